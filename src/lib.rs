@@ -1,1 +1,18 @@
-//! mouthsync
+//! mouthsync: speech in, a talking face whose mouth moves with the words out.
+//!
+//! An implementation of Xie & Liu, "Realistic Mouth-Synching for Speech-Driven Talking Face
+//! Using Articulatory Modelling" (IEEE Trans. Multimedia, 2007), built as HTK is: one module
+//! per pipeline stage, typed data between stages. See `docs/architecture.md`.
+
+pub mod blob;
+pub mod corpus;
+pub mod eigenlip;
+pub mod error;
+pub mod labels;
+pub mod lexicon;
+pub mod phones;
+pub mod plot;
+pub mod prepare;
+pub mod store;
+
+pub use error::{Error, Result};

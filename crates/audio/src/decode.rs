@@ -1,0 +1,399 @@
+//! Decoding audio files (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A) to mono `f32` samples.
+//!
+//! Decoding uses [symphonia] 0.6. Whatever the file holds (8/16/24/32-bit integer or float PCM,
+//! any number of channels, any sample rate), the result is one mono channel with full scale
+//! `1.0`: integer PCM is divided by `2^(bits-1)` (so a 16-bit sample `s` becomes exactly
+//! `s / 32768`, which the MFCC front end multiplies back to HTK's 16-bit integer units), and
+//! channels are downmixed by averaging them.
+//!
+//! Strictness: a stream that ends before its declared length, fails a CRC/MD5 check or holds an
+//! undecodable packet is an error ([`AudioError::Corrupt`]), not silently shortened audio. For
+//! lossy codecs (MP3, Vorbis, AAC), whose streams often carry an isolated damaged frame, up to 5%
+//! of packets may fail to decode and are skipped; more than that is an error.
+
+use std::io::Read;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::{Path, PathBuf};
+
+use symphonia::core::codecs::audio::well_known::{
+    CODEC_ID_FLAC, CODEC_ID_PCM_MULAW, CODEC_ID_PCM_S32LE,
+};
+use symphonia::core::codecs::audio::{AudioCodecId, AudioDecoderOptions};
+use symphonia::core::errors::Error as SymError;
+use symphonia::core::formats::probe::Hint;
+use symphonia::core::formats::{FormatOptions, TrackType};
+use symphonia::core::io::{MediaSource, MediaSourceStream, MediaSourceStreamOptions};
+use symphonia::core::meta::MetadataOptions;
+
+use crate::error::AudioError;
+
+/// Lowest sample rate accepted anywhere in this crate (Hz). Below this, speech is not
+/// intelligible and a rate this low almost always means a corrupt header.
+pub const MIN_SAMPLE_RATE: u32 = 4000;
+/// Highest sample rate accepted anywhere in this crate (Hz).
+pub const MAX_SAMPLE_RATE: u32 = 768_000;
+
+/// Fraction of packets of a lossy stream that may fail to decode before the stream is rejected.
+const MAX_BAD_PACKET_FRACTION: f64 = 0.05;
+
+/// Mono audio in memory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Audio {
+    /// Mono samples, full scale = 1.0 (a 16-bit sample `s` is stored as `s / 32768`).
+    pub samples: Vec<f32>,
+    /// Samples per second.
+    pub sample_rate: u32,
+}
+
+impl Audio {
+    /// Wrap samples at a rate.
+    pub fn new(samples: Vec<f32>, sample_rate: u32) -> Self {
+        Self {
+            samples,
+            sample_rate,
+        }
+    }
+
+    /// Duration in seconds (0 for a zero sample rate).
+    pub fn duration_secs(&self) -> f64 {
+        if self.sample_rate == 0 {
+            0.0
+        } else {
+            self.samples.len() as f64 / f64::from(self.sample_rate)
+        }
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.samples.len()
+    }
+
+    /// True when there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.samples.is_empty()
+    }
+
+    /// Check that the sample rate is supported and all samples are finite.
+    pub fn validate(&self) -> Result<(), AudioError> {
+        check_sample_rate(self.sample_rate)?;
+        check_finite(&self.samples)
+    }
+}
+
+/// Error unless `rate` is within [`MIN_SAMPLE_RATE`]..=[`MAX_SAMPLE_RATE`].
+pub(crate) fn check_sample_rate(rate: u32) -> Result<(), AudioError> {
+    if (MIN_SAMPLE_RATE..=MAX_SAMPLE_RATE).contains(&rate) {
+        Ok(())
+    } else {
+        Err(AudioError::UnsupportedSampleRate { path: None, rate })
+    }
+}
+
+/// Error naming the first NaN or infinite sample, if any.
+pub(crate) fn check_finite(samples: &[f32]) -> Result<(), AudioError> {
+    match samples.iter().position(|x| !x.is_finite()) {
+        None => Ok(()),
+        Some(index) => Err(AudioError::NonFinite {
+            path: None,
+            index,
+            value: samples[index],
+        }),
+    }
+}
+
+/// Decode an audio file to mono at its own sample rate.
+///
+/// The container is detected from the content (the extension is only a hint), so a FLAC file
+/// named `.wav` still decodes, and a text file named `.wav` is rejected with
+/// [`AudioError::Unsupported`].
+///
+/// # Errors
+/// [`AudioError::NotFound`], [`AudioError::Io`], [`AudioError::EmptyFile`],
+/// [`AudioError::Unsupported`], [`AudioError::Corrupt`], [`AudioError::ZeroLength`],
+/// [`AudioError::NonFinite`] (float files holding NaN/inf) and
+/// [`AudioError::UnsupportedSampleRate`], all naming `path`.
+pub fn decode_file(path: &Path) -> Result<Audio, AudioError> {
+    let file = std::fs::File::open(path).map_err(|e| io_error(path, e))?;
+    let meta = file.metadata().map_err(|e| io_error(path, e))?;
+    if meta.is_dir() {
+        return Err(AudioError::Io {
+            path: path.to_path_buf(),
+            source: std::io::Error::other("is a directory"),
+        });
+    }
+    if meta.len() == 0 {
+        return Err(AudioError::EmptyFile {
+            path: path.to_path_buf(),
+        });
+    }
+    let ext = path.extension().and_then(|e| e.to_str());
+    decode_source(Box::new(file), path, ext)
+}
+
+/// Decode a complete audio file held in memory (e.g. read from stdin).
+///
+/// `name` is used in error messages (e.g. `"<stdin>"`); `ext_hint` is an optional file
+/// extension (`"wav"`, `"flac"`, ...) that helps, but is not needed for, format detection.
+pub fn decode_bytes(bytes: Vec<u8>, name: &str, ext_hint: Option<&str>) -> Result<Audio, AudioError> {
+    let path = PathBuf::from(name);
+    if bytes.is_empty() {
+        return Err(AudioError::EmptyFile { path });
+    }
+    decode_source(Box::new(std::io::Cursor::new(bytes)), &path, ext_hint)
+}
+
+/// Read `reader` to its end and decode it like [`decode_bytes`]. Suitable for stdin.
+pub fn decode_reader<R: Read>(
+    mut reader: R,
+    name: &str,
+    ext_hint: Option<&str>,
+) -> Result<Audio, AudioError> {
+    let mut bytes = Vec::new();
+    reader
+        .read_to_end(&mut bytes)
+        .map_err(|e| io_error(Path::new(name), e))?;
+    decode_bytes(bytes, name, ext_hint)
+}
+
+fn io_error(path: &Path, e: std::io::Error) -> AudioError {
+    if e.kind() == std::io::ErrorKind::NotFound {
+        AudioError::NotFound {
+            path: path.to_path_buf(),
+        }
+    } else {
+        AudioError::Io {
+            path: path.to_path_buf(),
+            source: e,
+        }
+    }
+}
+
+fn corrupt(path: &Path, reason: impl Into<String>) -> AudioError {
+    AudioError::Corrupt {
+        path: path.to_path_buf(),
+        reason: reason.into(),
+    }
+}
+
+fn unsupported(path: &Path, reason: impl Into<String>) -> AudioError {
+    AudioError::Unsupported {
+        path: path.to_path_buf(),
+        reason: reason.into(),
+    }
+}
+
+/// Map a symphonia error met while reading the stream.
+fn stream_error(path: &Path, e: SymError) -> AudioError {
+    match e {
+        SymError::IoError(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => {
+            corrupt(path, "unexpected end of file (truncated)")
+        }
+        SymError::IoError(io) => AudioError::Io {
+            path: path.to_path_buf(),
+            source: io,
+        },
+        SymError::DecodeError(msg) => corrupt(path, msg),
+        SymError::Unsupported(msg) => unsupported(path, msg),
+        SymError::LimitError(msg) => corrupt(path, format!("limit exceeded: {msg}")),
+        SymError::ResetRequired => unsupported(path, "chained streams are not supported"),
+        other => corrupt(path, other.to_string()),
+    }
+}
+
+/// Is the codec lossless (PCM or FLAC), so that any shortfall or decode error is corruption?
+fn is_lossless(codec: AudioCodecId) -> bool {
+    codec == CODEC_ID_FLAC || (CODEC_ID_PCM_S32LE..=CODEC_ID_PCM_MULAW).contains(&codec)
+}
+
+fn decode_source(
+    source: Box<dyn MediaSource>,
+    path: &Path,
+    ext: Option<&str>,
+) -> Result<Audio, AudioError> {
+    // symphonia is written not to panic, but it parses untrusted bytes; a panic in it must not
+    // take the caller down, so it is turned into an error.
+    match catch_unwind(AssertUnwindSafe(|| decode_inner(source, path, ext))) {
+        Ok(result) => result.map_err(|e| e.with_path(path)),
+        Err(_) => Err(corrupt(path, "decoder failed on malformed data")),
+    }
+}
+
+fn decode_inner(
+    source: Box<dyn MediaSource>,
+    path: &Path,
+    ext: Option<&str>,
+) -> Result<Audio, AudioError> {
+    let mss = MediaSourceStream::new(source, MediaSourceStreamOptions::default());
+    let mut hint = Hint::new();
+    if let Some(ext) = ext {
+        hint.with_extension(ext);
+    }
+
+    let mut format = symphonia::default::get_probe()
+        .probe(
+            &hint,
+            mss,
+            FormatOptions::default(),
+            MetadataOptions::default(),
+        )
+        .map_err(|e| match e {
+            // While probing, a short read means the file is too short to hold a header.
+            SymError::IoError(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => {
+                corrupt(path, "file ends inside its header (truncated)")
+            }
+            SymError::Unsupported(msg) => unsupported(path, msg),
+            other => stream_error(path, other),
+        })?;
+
+    let track = format
+        .default_track(TrackType::Audio)
+        .or_else(|| {
+            format
+                .tracks()
+                .iter()
+                .find(|t| t.codec_params.as_ref().and_then(|p| p.audio()).is_some())
+        })
+        .ok_or_else(|| unsupported(path, "no audio track"))?;
+    let params = track
+        .codec_params
+        .as_ref()
+        .and_then(|p| p.audio())
+        .ok_or_else(|| unsupported(path, "no audio codec parameters"))?
+        .clone();
+    let track_id = track.id;
+    let declared_frames = track.num_frames;
+    let lossless = is_lossless(params.codec);
+
+    if let Some(rate) = params.sample_rate {
+        check_sample_rate(rate)?;
+    }
+
+    let mut opts = AudioDecoderOptions::default();
+    opts.verify = true;
+    let mut decoder = symphonia::default::get_codecs()
+        .make_audio_decoder(&params, &opts)
+        .map_err(|e| match e {
+            SymError::Unsupported(msg) => unsupported(path, format!("codec: {msg}")),
+            other => stream_error(path, other),
+        })?;
+
+    // Reserve for the declared length, but never trust a header for a huge allocation.
+    let reserve = declared_frames.unwrap_or(0).min(1 << 24) as usize;
+    let mut samples: Vec<f32> = Vec::with_capacity(reserve);
+    let mut planes: Vec<Vec<f32>> = Vec::new();
+    let mut rate: Option<u32> = None;
+    let mut decoded_frames: u64 = 0;
+    let mut packets: u64 = 0;
+    let mut bad_packets: u64 = 0;
+    let mut first_bad: Option<String> = None;
+
+    loop {
+        let packet = match format.next_packet() {
+            Ok(Some(packet)) => packet,
+            Ok(None) => break,
+            Err(SymError::IoError(io)) if io.kind() == std::io::ErrorKind::UnexpectedEof => {
+                if declared_frames.is_some() {
+                    return Err(corrupt(
+                        path,
+                        "file ends before its declared length (truncated)",
+                    ));
+                }
+                // Unknown length (e.g. streamed WAV): the end of the file is the end of audio.
+                break;
+            }
+            Err(e) => return Err(stream_error(path, e)),
+        };
+        if packet.track_id != track_id {
+            continue;
+        }
+        packets += 1;
+        let buf = match decoder.decode(&packet) {
+            Ok(buf) => buf,
+            Err(e @ (SymError::DecodeError(_) | SymError::IoError(_))) if !lossless => {
+                bad_packets += 1;
+                first_bad.get_or_insert_with(|| e.to_string());
+                continue;
+            }
+            Err(e) => return Err(stream_error(path, e)),
+        };
+        let frames = buf.frames();
+        let channels = buf.num_planes();
+        if frames == 0 || channels == 0 {
+            continue;
+        }
+        let buf_rate = buf.spec().rate();
+        match rate {
+            None => {
+                check_sample_rate(buf_rate)?;
+                rate = Some(buf_rate);
+            }
+            Some(r) if r != buf_rate => {
+                return Err(unsupported(
+                    path,
+                    format!("sample rate changes mid-stream ({r} Hz to {buf_rate} Hz)"),
+                ));
+            }
+            Some(_) => {}
+        }
+        buf.copy_to_vecs_planar::<f32>(&mut planes);
+        downmix_append(&planes[..channels.min(planes.len())], frames, &mut samples);
+        decoded_frames += frames as u64;
+    }
+
+    if bad_packets > 0 {
+        let fraction = bad_packets as f64 / packets.max(1) as f64;
+        if fraction > MAX_BAD_PACKET_FRACTION || decoded_frames == 0 {
+            return Err(corrupt(
+                path,
+                format!(
+                    "{bad_packets} of {packets} packets failed to decode ({})",
+                    first_bad.unwrap_or_default()
+                ),
+            ));
+        }
+    }
+    if decoder.finalize().verify_ok == Some(false) {
+        return Err(corrupt(path, "checksum (MD5) of decoded audio does not match"));
+    }
+    if lossless {
+        if let Some(declared) = declared_frames {
+            if decoded_frames < declared {
+                return Err(corrupt(
+                    path,
+                    format!("decoded {decoded_frames} of {declared} declared frames (truncated)"),
+                ));
+            }
+        }
+    }
+
+    let sample_rate = match rate.or(params.sample_rate) {
+        Some(r) => r,
+        None => return Err(unsupported(path, "sample rate unknown")),
+    };
+    if samples.is_empty() {
+        return Err(AudioError::ZeroLength {
+            path: Some(path.to_path_buf()),
+        });
+    }
+    check_finite(&samples)?;
+    Ok(Audio {
+        samples,
+        sample_rate,
+    })
+}
+
+/// Append the average of the channels of `planes` (each at least `frames` long) to `out`.
+fn downmix_append(planes: &[Vec<f32>], frames: usize, out: &mut Vec<f32>) {
+    match planes {
+        [] => {}
+        [mono] => out.extend_from_slice(&mono[..frames.min(mono.len())]),
+        _ => {
+            let n = planes.iter().map(Vec::len).fold(frames, usize::min);
+            let scale = 1.0 / planes.len() as f64;
+            out.extend((0..n).map(|i| {
+                let sum: f64 = planes.iter().map(|p| f64::from(p[i])).sum();
+                (sum * scale) as f32
+            }));
+        }
+    }
+}

@@ -1,0 +1,247 @@
+//! Eigenlips (paper §IV-A2): PCA of each RGB channel of normalised mouth images. The first
+//! [`PARAMS_PER_CHANNEL`] coefficients of each channel are the 90 visual parameters; the rest of
+//! the basis is kept for the fine-detail refinement of eqs. 12–13.
+
+use crate::error::{Error, Result};
+use faer::{Mat, Side};
+use image::RgbImage;
+use serde::{Deserialize, Serialize};
+
+/// Coefficients per colour channel used as visual parameters (the paper's 30).
+pub const PARAMS_PER_CHANNEL: usize = 30;
+/// Visual parameters per frame (3 × 30).
+pub const N_VISUAL: usize = 3 * PARAMS_PER_CHANNEL;
+
+/// A PCA basis per colour channel over mouth images of one size.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct EigenlipBasis {
+    pub width: u32,
+    pub height: u32,
+    /// Per channel: the mean image, `width*height` values in [0, 1].
+    pub mean: [Vec<f32>; 3],
+    /// Per channel: `n_components` unit-norm eigenimages, row-major (component × pixel).
+    pub components: [Vec<f32>; 3],
+    /// Per channel: variance along each component, decreasing.
+    pub eigenvalues: [Vec<f64>; 3],
+    /// Per channel: total variance of the training images (sum of all eigenvalues).
+    pub total_variance: [f64; 3],
+    pub n_components: usize,
+}
+
+impl EigenlipBasis {
+    /// Fits the basis by PCA of the images' channels, keeping up to `max_components` per channel.
+    /// Uses the Gram matrix (N×N) because there are fewer images than pixels.
+    pub fn fit(images: &[RgbImage], max_components: usize) -> Result<Self> {
+        let first = images
+            .first()
+            .ok_or_else(|| Error::Invalid("eigenlips: no training images".into()))?;
+        let (w, h) = first.dimensions();
+        if images.iter().any(|im| im.dimensions() != (w, h)) {
+            return Err(Error::Invalid(
+                "eigenlips: training images differ in size".into(),
+            ));
+        }
+        let n = images.len();
+        if n < 2 {
+            return Err(Error::Invalid("eigenlips: need at least 2 images".into()));
+        }
+        let p = (w * h) as usize;
+        let k = max_components.min(n - 1).max(1);
+        let mut mean: [Vec<f32>; 3] = Default::default();
+        let mut components: [Vec<f32>; 3] = Default::default();
+        let mut eigenvalues: [Vec<f64>; 3] = Default::default();
+        let mut total_variance = [0.0; 3];
+        for c in 0..3 {
+            let mut mu = vec![0.0f64; p];
+            for im in images {
+                for (m, px) in mu.iter_mut().zip(im.pixels()) {
+                    *m += px.0[c] as f64 / 255.0;
+                }
+            }
+            mu.iter_mut().for_each(|m| *m /= n as f64);
+            let x = Mat::<f64>::from_fn(n, p, |i, j| {
+                images[i].as_raw()[j * 3 + c] as f64 / 255.0 - mu[j]
+            });
+            let gram = &x * x.transpose();
+            let eig = gram
+                .self_adjoint_eigen(Side::Lower)
+                .map_err(|e| Error::Invalid(format!("eigenlips: eigen-decomposition failed: {e:?}")))?;
+            let s = eig.S().column_vector();
+            let u = eig.U();
+            let total: f64 = (0..n).map(|i| s[i].max(0.0)).sum::<f64>() / (n - 1) as f64;
+            let mut comps = vec![0.0f32; k * p];
+            let mut vals = Vec::with_capacity(k);
+            // Eigenvalues come in increasing order: walk from the largest.
+            for (r, i) in (0..n).rev().take(k).enumerate() {
+                let lam = s[i].max(0.0);
+                vals.push(lam / (n - 1) as f64);
+                let ui = u.col(i);
+                let v = x.transpose() * ui;
+                let norm = (0..p).map(|j| v[j] * v[j]).sum::<f64>().sqrt();
+                if norm > 1e-12 {
+                    for j in 0..p {
+                        comps[r * p + j] = (v[j] / norm) as f32;
+                    }
+                }
+            }
+            mean[c] = mu.iter().map(|&m| m as f32).collect();
+            components[c] = comps;
+            eigenvalues[c] = vals;
+            total_variance[c] = total;
+        }
+        Ok(EigenlipBasis {
+            width: w,
+            height: h,
+            mean,
+            components,
+            eigenvalues,
+            total_variance,
+            n_components: k,
+        })
+    }
+
+    fn pixels(&self) -> usize {
+        (self.width * self.height) as usize
+    }
+
+    /// Fraction of each channel's variance explained by the first `n` components.
+    pub fn explained_variance(&self, n: usize) -> [f64; 3] {
+        std::array::from_fn(|c| {
+            let s: f64 = self.eigenvalues[c].iter().take(n).sum();
+            if self.total_variance[c] > 0.0 {
+                s / self.total_variance[c]
+            } else {
+                0.0
+            }
+        })
+    }
+
+    /// The first `n` PCA coefficients of each channel, concatenated R, G, B (3n values).
+    pub fn project(&self, image: &RgbImage, n: usize) -> Result<Vec<f32>> {
+        if image.dimensions() != (self.width, self.height) {
+            return Err(Error::Invalid(format!(
+                "eigenlips: image is {:?}, basis is {}x{}",
+                image.dimensions(),
+                self.width,
+                self.height
+            )));
+        }
+        let n = n.min(self.n_components);
+        let p = self.pixels();
+        let raw = image.as_raw();
+        let mut out = Vec::with_capacity(3 * n);
+        for c in 0..3 {
+            let centred: Vec<f32> = (0..p)
+                .map(|j| raw[j * 3 + c] as f32 / 255.0 - self.mean[c][j])
+                .collect();
+            for r in 0..n {
+                let comp = &self.components[c][r * p..(r + 1) * p];
+                out.push(comp.iter().zip(&centred).map(|(a, b)| a * b).sum());
+            }
+        }
+        Ok(out)
+    }
+
+    /// The 90 visual parameters of a mouth image.
+    pub fn visual_params(&self, image: &RgbImage) -> Result<Vec<f32>> {
+        self.project(image, PARAMS_PER_CHANNEL)
+    }
+
+    /// PCA expansion: an image from per-channel coefficients (`coeffs[c]` may be shorter than
+    /// the basis; missing coefficients count as zero).
+    pub fn reconstruct(&self, coeffs: [&[f32]; 3]) -> RgbImage {
+        let p = self.pixels();
+        let mut img = RgbImage::new(self.width, self.height);
+        for (c, co) in coeffs.iter().enumerate() {
+            let mut acc: Vec<f32> = self.mean[c].clone();
+            for (r, &a) in co.iter().enumerate().take(self.n_components) {
+                let comp = &self.components[c][r * p..(r + 1) * p];
+                acc.iter_mut().zip(comp).for_each(|(x, b)| *x += a * b);
+            }
+            for (j, v) in acc.iter().enumerate() {
+                img.as_mut()[j * 3 + c] = (v * 255.0).round().clamp(0.0, 255.0) as u8;
+            }
+        }
+        img
+    }
+
+    /// Image from a 90-parameter vector (R, G, B blocks of 30).
+    pub fn reconstruct_params(&self, params: &[f32]) -> RgbImage {
+        let k = params.len() / 3;
+        self.reconstruct([&params[..k], &params[k..2 * k], &params[2 * k..3 * k]])
+    }
+}
+
+/// Linear interpolation of per-video-frame vectors (frame k at 40k ms) onto the 100 Hz audio
+/// frame clock (frame t at 10t ms), holding the end values. `dim` values per frame.
+pub fn upsample_25_to_100(video: &[f32], dim: usize, n_audio_frames: usize) -> Vec<f32> {
+    let n_video = if dim == 0 { 0 } else { video.len() / dim };
+    let mut out = vec![0.0f32; n_audio_frames * dim];
+    if n_video == 0 {
+        return out;
+    }
+    for t in 0..n_audio_frames {
+        let u = t as f64 / 4.0;
+        let k0 = (u.floor() as usize).min(n_video - 1);
+        let k1 = (k0 + 1).min(n_video - 1);
+        let a = (u - k0 as f64).clamp(0.0, 1.0) as f32;
+        let a = if k0 == k1 { 0.0 } else { a };
+        for d in 0..dim {
+            out[t * dim + d] = (1.0 - a) * video[k0 * dim + d] + a * video[k1 * dim + d];
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn synthetic_images(n: usize) -> Vec<RgbImage> {
+        // Images spanned by two known patterns per channel, plus a fixed mean.
+        (0..n)
+            .map(|i| {
+                let a = ((i as f32) * 0.37).sin();
+                let b = ((i as f32) * 0.91).cos() * 0.5;
+                RgbImage::from_fn(16, 10, |x, y| {
+                    let p1 = if x < 8 { 1.0 } else { -1.0 };
+                    let p2 = if y < 5 { 1.0 } else { -1.0 };
+                    let v = 0.5 + 0.2 * a * p1 + 0.2 * b * p2;
+                    let v = (v * 255.0).round() as u8;
+                    image::Rgb([v, v / 2 + 10, 255 - v])
+                })
+            })
+            .collect()
+    }
+
+    #[test]
+    fn two_patterns_explain_everything_and_reconstruct() {
+        let imgs = synthetic_images(40);
+        let basis = EigenlipBasis::fit(&imgs, 10).unwrap();
+        let ev = basis.explained_variance(2);
+        for c in 0..3 {
+            assert!(ev[c] > 0.995, "channel {c}: {}", ev[c]);
+        }
+        assert!(basis.eigenvalues[0][0] >= basis.eigenvalues[0][1]);
+        let coeffs = basis.project(&imgs[7], 2).unwrap();
+        let rec = basis.reconstruct([&coeffs[0..2], &coeffs[2..4], &coeffs[4..6]]);
+        let err: i32 = rec
+            .as_raw()
+            .iter()
+            .zip(imgs[7].as_raw())
+            .map(|(a, b)| (*a as i32 - *b as i32).abs())
+            .max()
+            .unwrap();
+        assert!(err <= 2, "max reconstruction error {err}");
+    }
+
+    #[test]
+    fn upsampling_interpolates_on_the_40ms_grid() {
+        let v = vec![0.0, 10.0, 4.0, 40.0];
+        let u = upsample_25_to_100(&v, 2, 10);
+        assert_eq!(&u[0..2], &[0.0, 10.0]);
+        assert_eq!(&u[2..4], &[1.0, 17.5]); // t=1 → a quarter of the way
+        assert_eq!(&u[8..10], &[4.0, 40.0]); // t=4 → frame 1
+        assert_eq!(&u[18..20], &[4.0, 40.0]); // held past the end
+    }
+}

@@ -1,0 +1,51 @@
+//! The library's error type: every failure names the file (or item) and the problem.
+
+use std::path::PathBuf;
+
+/// Errors of the mouthsync library. Front-end crates have their own typed errors, wrapped here.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error(transparent)]
+    Audio(#[from] mouthsync_audio::AudioError),
+    #[error(transparent)]
+    Video(#[from] mouthsync_video::VideoError),
+    #[error(transparent)]
+    Hmm(#[from] mouthsync_hmm::HmmError),
+    #[error("{path}: line {line}: {msg}")]
+    Parse {
+        path: PathBuf,
+        line: usize,
+        msg: String,
+    },
+    #[error("{path}: {msg}")]
+    BadFile { path: PathBuf, msg: String },
+    #[error("word `{word}` is not in the lexicon")]
+    UnknownWord { word: String },
+    #[error("unknown phone `{0}`")]
+    UnknownPhone(String),
+    #[error("{0}")]
+    Invalid(String),
+}
+
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+impl Error {
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Error::Io {
+            path: path.into(),
+            source,
+        }
+    }
+    pub fn bad_file(path: impl Into<PathBuf>, msg: impl Into<String>) -> Self {
+        Error::BadFile {
+            path: path.into(),
+            msg: msg.into(),
+        }
+    }
+}
