@@ -134,7 +134,11 @@ pub fn decode_file(path: &Path) -> Result<Audio, AudioError> {
 ///
 /// `name` is used in error messages (e.g. `"<stdin>"`); `ext_hint` is an optional file
 /// extension (`"wav"`, `"flac"`, ...) that helps, but is not needed for, format detection.
-pub fn decode_bytes(bytes: Vec<u8>, name: &str, ext_hint: Option<&str>) -> Result<Audio, AudioError> {
+pub fn decode_bytes(
+    bytes: Vec<u8>,
+    name: &str,
+    ext_hint: Option<&str>,
+) -> Result<Audio, AudioError> {
     let path = PathBuf::from(name);
     if bytes.is_empty() {
         return Err(AudioError::EmptyFile { path });
@@ -241,7 +245,10 @@ fn decode_inner(
             SymError::IoError(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => {
                 corrupt(path, "file ends inside its header (truncated)")
             }
-            SymError::Unsupported(msg) => unsupported(path, msg),
+            SymError::Unsupported(msg) => unsupported(
+                path,
+                format!("no WAV, FLAC, MP3, Ogg or MP4 stream recognised ({msg})"),
+            ),
             other => stream_error(path, other),
         })?;
 
@@ -353,7 +360,10 @@ fn decode_inner(
         }
     }
     if decoder.finalize().verify_ok == Some(false) {
-        return Err(corrupt(path, "checksum (MD5) of decoded audio does not match"));
+        return Err(corrupt(
+            path,
+            "checksum (MD5) of decoded audio does not match",
+        ));
     }
     if lossless {
         if let Some(declared) = declared_frames {

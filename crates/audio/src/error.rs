@@ -159,10 +159,10 @@ impl AudioError {
             | AudioError::NonFinite { path, .. }
             | AudioError::UnsupportedSampleRate { path, .. }
             | AudioError::SampleRateMismatch { path, .. }
-            | AudioError::Resample { path, .. } => {
-                if path.is_none() {
-                    *path = Some(file.to_path_buf());
-                }
+            | AudioError::Resample { path, .. }
+                if path.is_none() =>
+            {
+                *path = Some(file.to_path_buf());
             }
             _ => {}
         }
@@ -185,5 +185,33 @@ impl AudioError {
             | AudioError::Resample { path, .. } => path.as_deref(),
             AudioError::InvalidConfig(_) | AudioError::DimensionMismatch { .. } => None,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn with_path_fills_only_missing_paths() {
+        let e = AudioError::TooShort {
+            path: None,
+            samples: 10,
+            needed: 400,
+            sample_rate: 16_000,
+        };
+        assert_eq!(e.path(), None);
+        assert!(e.to_string().starts_with("audio too short"), "{e}");
+        let e = e.with_path(Path::new("a.wav"));
+        assert_eq!(e.path(), Some(Path::new("a.wav")));
+        assert!(e.to_string().starts_with("a.wav: audio too short"), "{e}");
+        let e = e.with_path(Path::new("b.wav"));
+        assert_eq!(e.path(), Some(Path::new("a.wav")));
+
+        let e = AudioError::EmptyFile {
+            path: PathBuf::from("c.wav"),
+        }
+        .with_path(Path::new("d.wav"));
+        assert_eq!(e.to_string(), "c.wav: file is empty (0 bytes)");
     }
 }

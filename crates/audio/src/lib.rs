@@ -1,1 +1,37 @@
-//! placeholder
+//! Audio front end of mouthsync: decode speech, resample it to 16 kHz and compute HTK-exact
+//! `MFCC_0_D_A` features.
+//!
+//! ```no_run
+//! use mouthsync_audio::{load_16k, MfccConfig, MfccExtractor};
+//! # fn main() -> Result<(), mouthsync_audio::AudioError> {
+//! let audio = load_16k(std::path::Path::new("bbaf2n.flac"))?; // decode + downmix + 16 kHz
+//! let extractor = MfccExtractor::new(MfccConfig::default())?; // reuse for many files
+//! let feats = extractor.mfcc_0_d_a(&audio.samples)?; // 39 columns, 100 frames/s
+//! println!("{} frames, C0 of frame 0 = {}", feats.n_frames(), feats.row(0)[12]);
+//! # Ok(()) }
+//! ```
+//!
+//! * [`decode`](mod@decode): WAV/FLAC/MP3/Ogg Vorbis/AAC via symphonia, to mono `f32` in
+//!   `[-1, 1]`.
+//! * [`resample`](mod@resample): band-limited FFT resampling (rubato) without delay.
+//! * [`mfcc`]: HTK's `HSigP.c`/`HParm.c` MFCC definition, batch ([`MfccExtractor`]) and
+//!   streaming ([`MfccStream`], [`DeltaStream`]).
+//! * [`error`]: [`AudioError`], the single error type; no function panics on bad input.
+
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod decode;
+pub mod error;
+pub mod mfcc;
+pub mod resample;
+
+pub use decode::{
+    decode_bytes, decode_file, decode_reader, Audio, MAX_SAMPLE_RATE, MIN_SAMPLE_RATE,
+};
+pub use error::AudioError;
+pub use mfcc::{
+    append_dynamics, deltas, mel, mfcc_0_d_a, mfcc_0_d_a_audio, static_cepstra, DeltaStream,
+    Features, Mfcc, MfccConfig, MfccExtractor, MfccStream, C0_COLUMN, MFCC_0_D_A_DIM,
+};
+pub use resample::{load_16k, resample, resample_samples, resampled_len, MFCC_SAMPLE_RATE};

@@ -63,10 +63,22 @@ pub fn resample_samples(samples: &[f32], from: u32, to: u32) -> Result<Vec<f32>,
     let err = |reason: String| AudioError::Resample { path: None, reason };
     let from_us = from as usize;
     let to_us = to as usize;
+    // rubato's FFT block holds `chunks * from/gcd` input and `chunks * to/gcd` output frames. Its
+    // anti-aliasing sinc is centred on input frame `block_in/2` and `output_delay()` trims
+    // `block_out/2` output frames, both with integer division: unless both block sizes are even
+    // the trimmed delay is off by a fraction of a sample (0.18 samples for 44.1 -> 16 kHz, half
+    // a sample for 16 -> 44.1 kHz). With even blocks the filter is exactly linear-phase with the
+    // delay that `process_all` trims, so the output is aligned with the input.
+    let g = gcd(from_us, to_us);
+    let (min_in, min_out) = (from_us / g, to_us / g);
+    let mut chunks = BLOCK_INPUT_FRAMES.div_ceil(min_in).max(1);
+    if (min_in % 2 == 1 || min_out % 2 == 1) && chunks % 2 == 1 {
+        chunks += 1;
+    }
     let mut resampler = Fft::<f64>::new_custom(
         from_us,
         to_us,
-        BLOCK_INPUT_FRAMES,
+        chunks * min_in,
         1,
         1,
         WindowFunction::BlackmanHarris2,
@@ -90,6 +102,13 @@ pub fn resample_samples(samples: &[f32], from: u32, to: u32) -> Result<Vec<f32>,
     }
     data.truncate(out_len);
     Ok(data.into_iter().map(|x| x as f32).collect())
+}
+
+fn gcd(mut a: usize, mut b: usize) -> usize {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
 }
 
 /// Decode `path`, downmix to mono and resample to 16 kHz: the input expected by

@@ -1,0 +1,960 @@
+//! MFCC features exactly as HTK's `HCopy` computes `TARGETKIND = MFCC_0_D_A` from a waveform.
+//!
+//! The acoustic models of the project follow the HTK recipe, so the features must be HTK's, not
+//! merely "an MFCC": HTK differs from most other implementations (librosa, Kaldi,
+//! python_speech_features) in the pre-emphasis edge rule, in using the *magnitude* spectrum, in
+//! where the mel filters sit (spaced between mel(0) and mel(Nyquist), DC bin excluded), in the
+//! floor of the log, in its DCT normalisation and in appending `C0` *after* `c1..c12`.
+//!
+//! The defaults of [`MfccConfig`] are HTK's `HParm` defaults plus the usual 16 kHz configuration
+//! (`WINDOWSIZE = 250000.0`, `TARGETRATE = 100000.0`, `NUMCHANS = 26`, `NUMCEPS = 12`,
+//! `CEPLIFTER = 22`, `PREEMCOEF = 0.97`, `USEHAMMING = T`, `USEPOWER = F`, `ZMEANSOURCE = F`,
+//! `DELTAWINDOW = ACCWINDOW = 2`). For each frame (as `HParm.c`'s `ConvertFrame` and the routines
+//! of `HSigP.c`):
+//!
+//! 1. take `window_size` samples every `frame_shift` samples, starting at sample 0; there are
+//!    `floor((N - window_size) / frame_shift) + 1` frames, none if `N < window_size`;
+//! 2. scale to HTK's 16-bit integer units (`x * 32768`);
+//! 3. optionally remove the frame's mean (`ZMEANSOURCE`, off by default);
+//! 4. pre-emphasise in place with HTK's edge rule: `s[i] -= k * s[i-1]` for `i` from the last
+//!    sample down to the second, then `s[1] *= 1 - k` (`PreEmphasise`);
+//! 5. Hamming window `0.54 - 0.46 cos(2π(i-1)/(N-1))`, `i = 1..N` (`GenHamWindow`);
+//! 6. zero-pad to the FFT size (the smallest power of two ≥ the window: 512) and take the
+//!    magnitude `|X[k]|` of the unnormalised DFT (`Wave2FBank` with `USEPOWER = F`);
+//! 7. sum into `NUMCHANS` triangular mel filters built as `InitFBank` builds them (see
+//!    [`MfccExtractor`]), floor each channel at 1.0 and take the natural log;
+//! 8. `c_j = sqrt(2/M) Σ_k fbank_k cos(π j (k - 0.5) / M)`, `j = 1..NUMCEPS` (`FBank2MFCC`), then
+//!    lifter `c_j *= 1 + L/2 sin(π j / L)` (`WeightCepstrum`);
+//! 9. `C0 = sqrt(2/M) Σ_k fbank_k` (`FBank2C0`, not liftered), stored after `c12`.
+//!
+//! Deltas and accelerations are HTK's regression (`Regress` in `HSigP.c`):
+//! `d_t = Σ_{θ=1..Θ} θ (c_{t+θ} - c_{t-θ}) / (2 Σ θ²)`, with the first/last frame replicated
+//! beyond the ends of the utterance; accelerations are the same regression applied to the deltas.
+//!
+//! Column order of the 39-dimensional output: `c1..c12, C0, Δc1..Δc12, ΔC0, ΔΔc1..ΔΔc12, ΔΔC0`.
+
+use std::sync::Arc;
+
+use realfft::num_complex::Complex;
+use realfft::{RealFftPlanner, RealToComplex};
+
+use crate::decode::{check_finite, check_sample_rate, Audio};
+use crate::error::AudioError;
+
+/// Dimension of HTK `MFCC_0_D_A` features with the default configuration (13 × 3).
+pub const MFCC_0_D_A_DIM: usize = 39;
+/// Column of `C0` in the default configuration (after `c1..c12`).
+pub const C0_COLUMN: usize = 12;
+
+/// HTK's mel scale: `1127 ln(1 + f/700)`.
+pub fn mel(hz: f64) -> f64 {
+    1127.0 * (1.0 + hz / 700.0).ln()
+}
+
+/// Parameters of the HTK MFCC front end. [`Default`] gives HTK's `MFCC_0_D_A` at 16 kHz.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MfccConfig {
+    /// Sample rate of the input (Hz). Default 16000.
+    pub sample_rate: u32,
+    /// Analysis window in samples (`WINDOWSIZE`). Default 400 = 25 ms.
+    pub window_size: usize,
+    /// Frame shift in samples (`TARGETRATE`). Default 160 = 10 ms.
+    pub frame_shift: usize,
+    /// FFT length; `None` = HTK's choice, the smallest power of two ≥ `window_size` (512).
+    pub fft_size: Option<usize>,
+    /// Number of mel filterbank channels (`NUMCHANS`). Default 26.
+    pub num_chans: usize,
+    /// Number of cepstra `c1..cN` (`NUMCEPS`), C0 excluded. Default 12.
+    pub num_ceps: usize,
+    /// Cepstral lifter `L` (`CEPLIFTER`); 0 disables liftering. Default 22.
+    pub cep_lifter: usize,
+    /// Pre-emphasis coefficient (`PREEMCOEF`); 0 disables. Default 0.97.
+    pub pre_emph: f64,
+    /// Apply the Hamming window (`USEHAMMING`). Default true.
+    pub use_hamming: bool,
+    /// Use the power spectrum instead of the magnitude (`USEPOWER`). Default false.
+    pub use_power: bool,
+    /// Remove each frame's mean before pre-emphasis (`ZMEANSOURCE`). Default false.
+    pub zero_mean: bool,
+    /// Low cut-off of the filterbank in Hz (`LOFREQ`); `None` = 0 Hz with the DC bin excluded.
+    pub lo_freq: Option<f64>,
+    /// High cut-off of the filterbank in Hz (`HIFREQ`); `None` = Nyquist.
+    pub hi_freq: Option<f64>,
+    /// Half-width Θ of the delta regression window (`DELTAWINDOW`). Default 2.
+    pub delta_window: usize,
+    /// Half-width of the acceleration regression window (`ACCWINDOW`). Default 2.
+    pub acc_window: usize,
+    /// Factor from `f32` full scale to HTK's sample units. Default 32768 (16-bit integers).
+    pub input_scale: f64,
+}
+
+impl Default for MfccConfig {
+    fn default() -> Self {
+        Self {
+            sample_rate: 16_000,
+            window_size: 400,
+            frame_shift: 160,
+            fft_size: None,
+            num_chans: 26,
+            num_ceps: 12,
+            cep_lifter: 22,
+            pre_emph: 0.97,
+            use_hamming: true,
+            use_power: false,
+            zero_mean: false,
+            lo_freq: None,
+            hi_freq: None,
+            delta_window: 2,
+            acc_window: 2,
+            input_scale: 32768.0,
+        }
+    }
+}
+
+impl MfccConfig {
+    /// Columns of a static frame: `num_ceps + 1` (`c1..cN, C0`).
+    pub fn static_dim(&self) -> usize {
+        self.num_ceps + 1
+    }
+
+    /// Columns of a full frame (statics, deltas, accelerations): `3 * static_dim()`.
+    pub fn dim(&self) -> usize {
+        3 * self.static_dim()
+    }
+
+    /// The FFT length used: `fft_size`, or the smallest power of two ≥ `window_size`.
+    pub fn fft_len(&self) -> usize {
+        self.fft_size
+            .unwrap_or_else(|| self.window_size.max(2).next_power_of_two())
+    }
+
+    /// Number of frames HTK produces from `n_samples` samples:
+    /// `floor((n - window) / shift) + 1`, or 0 when `n < window`.
+    pub fn num_frames(&self, n_samples: usize) -> usize {
+        if n_samples < self.window_size || self.frame_shift == 0 {
+            0
+        } else {
+            (n_samples - self.window_size) / self.frame_shift + 1
+        }
+    }
+
+    /// Check the configuration for consistency (HTK's `ValidCodeParms` rules and more).
+    pub fn validate(&self) -> Result<(), AudioError> {
+        let bad = |msg: String| Err(AudioError::InvalidConfig(msg));
+        check_sample_rate(self.sample_rate)?;
+        if self.window_size < 2 {
+            return bad(format!("window_size {} < 2", self.window_size));
+        }
+        if self.frame_shift == 0 || self.frame_shift > self.window_size {
+            return bad(format!(
+                "frame_shift {} must be in 1..=window_size ({})",
+                self.frame_shift, self.window_size
+            ));
+        }
+        let fft_len = self.fft_len();
+        if fft_len < self.window_size || !fft_len.is_power_of_two() {
+            return bad(format!(
+                "fft_size {fft_len} must be a power of two >= window_size {}",
+                self.window_size
+            ));
+        }
+        if !(2..=1000).contains(&self.num_chans) {
+            return bad(format!("num_chans {} not in 2..=1000", self.num_chans));
+        }
+        if self.num_ceps < 2 || self.num_ceps > self.num_chans {
+            return bad(format!(
+                "num_ceps {} must be in 2..=num_chans ({})",
+                self.num_ceps, self.num_chans
+            ));
+        }
+        if self.cep_lifter > 1000 {
+            return bad(format!("cep_lifter {} > 1000", self.cep_lifter));
+        }
+        if !(0.0..=1.0).contains(&self.pre_emph) {
+            return bad(format!("pre_emph {} not in [0, 1]", self.pre_emph));
+        }
+        if !(self.input_scale.is_finite() && self.input_scale > 0.0) {
+            return bad(format!("input_scale {} must be > 0", self.input_scale));
+        }
+        if self.delta_window == 0 || self.delta_window > 100 {
+            return bad(format!("delta_window {} not in 1..=100", self.delta_window));
+        }
+        if self.acc_window == 0 || self.acc_window > 100 {
+            return bad(format!("acc_window {} not in 1..=100", self.acc_window));
+        }
+        let nyquist = f64::from(self.sample_rate) / 2.0;
+        let lo = self.lo_freq.unwrap_or(0.0);
+        let hi = self.hi_freq.unwrap_or(nyquist);
+        if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && lo < hi && hi <= nyquist) {
+            return bad(format!(
+                "filterbank band {lo}..{hi} Hz must satisfy 0 <= lo < hi <= {nyquist}"
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Row-major feature matrix: `n_frames()` rows of `dim` columns.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Features {
+    /// Number of columns per frame.
+    pub dim: usize,
+    /// `n_frames * dim` values, frame after frame.
+    pub data: Vec<f32>,
+}
+
+impl Features {
+    /// An empty matrix with `dim` columns.
+    pub fn new(dim: usize) -> Self {
+        Self {
+            dim,
+            data: Vec::new(),
+        }
+    }
+
+    /// Wrap row-major data; errors unless `data.len()` is a multiple of `dim > 0`.
+    pub fn from_data(dim: usize, data: Vec<f32>) -> Result<Self, AudioError> {
+        if dim == 0 || !data.len().is_multiple_of(dim) {
+            return Err(AudioError::DimensionMismatch {
+                expected: dim,
+                actual: data.len(),
+            });
+        }
+        Ok(Self { dim, data })
+    }
+
+    /// Build from rows, which must all have the same length.
+    pub fn from_rows<R: AsRef<[f32]>>(rows: &[R]) -> Result<Self, AudioError> {
+        let dim = rows.first().map_or(0, |r| r.as_ref().len());
+        let mut f = Self::new(dim);
+        for r in rows {
+            f.push_row(r.as_ref())?;
+        }
+        Ok(f)
+    }
+
+    /// Number of frames (rows).
+    pub fn n_frames(&self) -> usize {
+        self.data.len().checked_div(self.dim).unwrap_or(0)
+    }
+
+    /// True when there are no frames.
+    pub fn is_empty(&self) -> bool {
+        self.n_frames() == 0
+    }
+
+    /// Frame `t`.
+    ///
+    /// # Panics
+    /// If `t >= n_frames()`, like slice indexing. Use [`Features::get`] to avoid that.
+    pub fn row(&self, t: usize) -> &[f32] {
+        &self.data[t * self.dim..(t + 1) * self.dim]
+    }
+
+    /// Frame `t`, or `None` past the end.
+    pub fn get(&self, t: usize) -> Option<&[f32]> {
+        if t < self.n_frames() {
+            Some(self.row(t))
+        } else {
+            None
+        }
+    }
+
+    /// Iterate over the frames.
+    pub fn rows(&self) -> impl Iterator<Item = &[f32]> + '_ {
+        self.data
+            .chunks_exact(self.dim.max(1))
+            .take(self.n_frames())
+    }
+
+    /// Column `j` over all frames (e.g. `column(C0_COLUMN)`).
+    pub fn column(&self, j: usize) -> Vec<f32> {
+        if j >= self.dim {
+            return Vec::new();
+        }
+        self.rows().map(|r| r[j]).collect()
+    }
+
+    /// Append one frame; its length must equal `dim`.
+    pub fn push_row(&mut self, row: &[f32]) -> Result<(), AudioError> {
+        if row.len() != self.dim {
+            return Err(AudioError::DimensionMismatch {
+                expected: self.dim,
+                actual: row.len(),
+            });
+        }
+        self.data.extend_from_slice(row);
+        Ok(())
+    }
+
+    /// Append all frames of `other` (same `dim`).
+    pub fn extend(&mut self, other: &Features) -> Result<(), AudioError> {
+        if other.is_empty() {
+            return Ok(());
+        }
+        if other.dim != self.dim {
+            return Err(AudioError::DimensionMismatch {
+                expected: self.dim,
+                actual: other.dim,
+            });
+        }
+        self.data.extend_from_slice(&other.data);
+        Ok(())
+    }
+}
+
+/// The MFCC feature matrix returned by [`mfcc_0_d_a`] (row-major [`Features`], 39 columns by
+/// default).
+pub type Mfcc = Features;
+
+/// Per-call working memory of [`MfccExtractor`].
+#[derive(Debug, Clone)]
+struct Scratch {
+    /// FFT input: the windowed frame, zero padded (realfft uses it as scratch too).
+    fft_in: Vec<f64>,
+    spectrum: Vec<Complex<f64>>,
+    fft_scratch: Vec<Complex<f64>>,
+    fbank: Vec<f64>,
+}
+
+/// A precomputed HTK MFCC front end: window, FFT plan, mel filterbank, DCT and lifter.
+///
+/// Build one per configuration and reuse it; all methods take `&self` (the extractor is
+/// `Send + Sync`, so one can serve many threads).
+///
+/// The filterbank follows HTK's `InitFBank` exactly (with `M = num_chans`, `fftN` the FFT
+/// length, FFT bins numbered from 1 as in HTK, bin `k` at frequency `(k-1) * rate / fftN`):
+/// * `klo = 2` (the DC bin is excluded), `khi = fftN/2` (the Nyquist bin is excluded);
+///   with `LOFREQ`/`HIFREQ` set, `klo = (int)(lo*fftN/rate + 2.5)`, `khi = (int)(hi*fftN/rate + 0.5)`;
+/// * `M + 1` centre frequencies `cf[c] = c/(M+1) * (mhi - mlo) + mlo`, `c = 1..M+1`, equally
+///   spaced in mel between `mlo = mel(0)` and `mhi = mel(rate/2)` (or the cut-offs);
+/// * each bin `k` in `klo..=khi` gets `loChan[k] = c - 1` for the first `c` with
+///   `cf[c] >= mel(k)`, and weight `loWt[k] = (cf[c+1] - mel(k)) / (cf[c+1] - cf[c])`
+///   for `c = loChan[k] > 0`, or `(cf[1] - mel(k)) / (cf[1] - mlo)` for `c = 0`;
+/// * the bin adds `loWt * |X|` to channel `loChan` (if > 0) and `(1 - loWt) * |X|` to channel
+///   `loChan + 1` (if ≤ M). These are triangles peaking at `cf[1..M]`.
+#[derive(Clone)]
+pub struct MfccExtractor {
+    cfg: MfccConfig,
+    fft_len: usize,
+    fft: Arc<dyn RealToComplex<f64>>,
+    /// Hamming window (all ones when disabled).
+    window: Vec<f64>,
+    /// First FFT bin used, 0-based (HTK's `klo - 1`).
+    bin_lo: usize,
+    /// HTK's `loChan` for bins `bin_lo..bin_lo + lo_chan.len()`: 0..=num_chans.
+    lo_chan: Vec<usize>,
+    /// HTK's `loWt` for the same bins.
+    lo_wt: Vec<f64>,
+    /// `num_ceps × num_chans` DCT matrix with `sqrt(2/M)` and the lifter folded in.
+    dct: Vec<f64>,
+    /// `sqrt(2/M)`, HTK's `mfnorm`, for C0.
+    mfnorm: f64,
+}
+
+impl std::fmt::Debug for MfccExtractor {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MfccExtractor")
+            .field("cfg", &self.cfg)
+            .field("fft_len", &self.fft_len)
+            .field("bin_lo", &self.bin_lo)
+            .field("n_bins", &self.lo_chan.len())
+            .finish_non_exhaustive()
+    }
+}
+
+impl MfccExtractor {
+    /// Precompute everything for `cfg` (validated first).
+    pub fn new(cfg: MfccConfig) -> Result<Self, AudioError> {
+        cfg.validate()?;
+        let fft_len = cfg.fft_len();
+        let nby2 = fft_len / 2;
+        let rate = f64::from(cfg.sample_rate);
+        let n = cfg.window_size;
+        let m = cfg.num_chans;
+
+        // GenHamWindow: 0.54 - 0.46 cos(2π(i-1)/(N-1)), i = 1..N.
+        let window: Vec<f64> = if cfg.use_hamming {
+            let a = 2.0 * std::f64::consts::PI / (n - 1) as f64;
+            (0..n).map(|i| 0.54 - 0.46 * (a * i as f64).cos()).collect()
+        } else {
+            vec![1.0; n]
+        };
+
+        // InitFBank. `mel_of_bin(k)` is HTK's Mel(k, fres) for the 1-based bin k.
+        let mel_of_bin = |k: usize| mel((k - 1) as f64 * rate / fft_len as f64);
+        let mut klo = 2usize;
+        let mut khi = nby2;
+        let mut mlo = 0.0;
+        let mut mhi = mel_of_bin(nby2 + 1);
+        if let Some(lo) = cfg.lo_freq {
+            mlo = mel(lo);
+            klo = ((lo * fft_len as f64 / rate) + 2.5) as usize;
+            klo = klo.max(2);
+        }
+        if let Some(hi) = cfg.hi_freq {
+            mhi = mel(hi);
+            khi = ((hi * fft_len as f64 / rate) + 0.5) as usize;
+            khi = khi.min(nby2);
+        }
+        if klo > khi {
+            return Err(AudioError::InvalidConfig(format!(
+                "filterbank band selects no FFT bins (klo {klo} > khi {khi})"
+            )));
+        }
+        let max_chan = m + 1;
+        // cf[0] = mlo (used by the c = 0 weight), cf[1..=M+1] as HTK.
+        let cf: Vec<f64> = (0..=max_chan)
+            .map(|c| c as f64 / max_chan as f64 * (mhi - mlo) + mlo)
+            .collect();
+        let mut lo_chan = Vec::with_capacity(khi - klo + 1);
+        let mut lo_wt = Vec::with_capacity(khi - klo + 1);
+        let mut chan = 1usize;
+        for k in klo..=khi {
+            let melk = mel_of_bin(k);
+            while chan < max_chan && cf[chan] < melk {
+                chan += 1;
+            }
+            let c = chan - 1;
+            let wt = if c > 0 {
+                (cf[c + 1] - melk) / (cf[c + 1] - cf[c])
+            } else {
+                (cf[1] - melk) / (cf[1] - mlo)
+            };
+            lo_chan.push(c);
+            lo_wt.push(wt);
+        }
+
+        // FBank2MFCC with the lifter of WeightCepstrum folded in.
+        let mfnorm = (2.0 / m as f64).sqrt();
+        let pi_factor = std::f64::consts::PI / m as f64;
+        let mut dct = Vec::with_capacity(cfg.num_ceps * m);
+        for j in 1..=cfg.num_ceps {
+            let lifter = if cfg.cep_lifter > 0 {
+                let l = cfg.cep_lifter as f64;
+                1.0 + l / 2.0 * (std::f64::consts::PI * j as f64 / l).sin()
+            } else {
+                1.0
+            };
+            for k in 1..=m {
+                let x = j as f64 * pi_factor * (k as f64 - 0.5);
+                dct.push(mfnorm * lifter * x.cos());
+            }
+        }
+
+        let fft = RealFftPlanner::<f64>::new().plan_fft_forward(fft_len);
+        Ok(Self {
+            cfg,
+            fft_len,
+            fft,
+            window,
+            bin_lo: klo - 1,
+            lo_chan,
+            lo_wt,
+            dct,
+            mfnorm,
+        })
+    }
+
+    /// The configuration this extractor was built for.
+    pub fn config(&self) -> &MfccConfig {
+        &self.cfg
+    }
+
+    fn scratch(&self) -> Scratch {
+        Scratch {
+            fft_in: self.fft.make_input_vec(),
+            spectrum: self.fft.make_output_vec(),
+            fft_scratch: self.fft.make_scratch_vec(),
+            fbank: vec![0.0; self.cfg.num_chans],
+        }
+    }
+
+    /// Steps 2–7 for one window of exactly `window_size` samples: leaves the log filterbank
+    /// in `s.fbank`.
+    fn fill_log_fbank(&self, frame: &[f32], s: &mut Scratch) -> Result<(), AudioError> {
+        let n = self.cfg.window_size;
+        let x = &mut s.fft_in;
+        for (dst, &src) in x[..n].iter_mut().zip(frame) {
+            *dst = f64::from(src) * self.cfg.input_scale;
+        }
+        x[n..].iter_mut().for_each(|v| *v = 0.0);
+        let x = &mut x[..n];
+        if self.cfg.zero_mean {
+            let mean = x.iter().sum::<f64>() / n as f64;
+            x.iter_mut().for_each(|v| *v -= mean);
+        }
+        let k = self.cfg.pre_emph;
+        if k > 0.0 {
+            for i in (1..n).rev() {
+                x[i] -= k * x[i - 1];
+            }
+            x[0] *= 1.0 - k;
+        }
+        for (v, w) in x.iter_mut().zip(&self.window) {
+            *v *= w;
+        }
+        self.fft
+            .process_with_scratch(&mut s.fft_in, &mut s.spectrum, &mut s.fft_scratch)
+            .map_err(|e| AudioError::InvalidConfig(format!("FFT failed: {e}")))?;
+
+        let m = self.cfg.num_chans;
+        let fbank = &mut s.fbank;
+        fbank.iter_mut().for_each(|v| *v = 0.0);
+        let bins = &s.spectrum[self.bin_lo..self.bin_lo + self.lo_chan.len()];
+        for ((bin, &chan), &wt) in bins.iter().zip(&self.lo_chan).zip(&self.lo_wt) {
+            let power = bin.norm_sqr();
+            let ek = if self.cfg.use_power {
+                power
+            } else {
+                power.sqrt()
+            };
+            let t1 = wt * ek;
+            if chan > 0 {
+                fbank[chan - 1] += t1;
+            }
+            if chan < m {
+                fbank[chan] += ek - t1;
+            }
+        }
+        for v in fbank.iter_mut() {
+            *v = v.max(1.0).ln();
+        }
+        Ok(())
+    }
+
+    /// Static cepstra of one window into `out` (`static_dim()` values: `c1..cN, C0`).
+    fn frame_into(
+        &self,
+        frame: &[f32],
+        s: &mut Scratch,
+        out: &mut [f32],
+    ) -> Result<(), AudioError> {
+        self.fill_log_fbank(frame, s)?;
+        let m = self.cfg.num_chans;
+        let nc = self.cfg.num_ceps;
+        for (j, o) in out[..nc].iter_mut().enumerate() {
+            let row = &self.dct[j * m..(j + 1) * m];
+            let c: f64 = row.iter().zip(&s.fbank).map(|(a, b)| a * b).sum();
+            *o = c as f32;
+        }
+        out[nc] = (self.mfnorm * s.fbank.iter().sum::<f64>()) as f32;
+        Ok(())
+    }
+
+    /// Log mel filterbank (natural log, floored at 1.0 before the log) of one analysis window
+    /// of exactly `window_size` samples. Mainly for inspection and tests.
+    pub fn log_filterbank(&self, frame: &[f32]) -> Result<Vec<f64>, AudioError> {
+        self.check_window(frame)?;
+        let mut s = self.scratch();
+        self.fill_log_fbank(frame, &mut s)?;
+        Ok(s.fbank)
+    }
+
+    /// Static cepstra (`c1..cN, C0`) of one analysis window of exactly `window_size` samples.
+    pub fn frame(&self, frame: &[f32]) -> Result<Vec<f32>, AudioError> {
+        self.check_window(frame)?;
+        let mut s = self.scratch();
+        let mut out = vec![0.0; self.cfg.static_dim()];
+        self.frame_into(frame, &mut s, &mut out)?;
+        Ok(out)
+    }
+
+    fn check_window(&self, frame: &[f32]) -> Result<(), AudioError> {
+        if frame.len() != self.cfg.window_size {
+            return Err(AudioError::DimensionMismatch {
+                expected: self.cfg.window_size,
+                actual: frame.len(),
+            });
+        }
+        check_finite(frame)
+    }
+
+    /// Static cepstra of every frame: `static_dim()` (13) columns `c1..c12, C0`.
+    ///
+    /// # Errors
+    /// [`AudioError::TooShort`] when there is not one full window,
+    /// [`AudioError::NonFinite`] for NaN/inf samples.
+    pub fn static_cepstra(&self, samples: &[f32]) -> Result<Features, AudioError> {
+        check_finite(samples)?;
+        let n_frames = self.cfg.num_frames(samples.len());
+        if n_frames == 0 {
+            return Err(AudioError::TooShort {
+                path: None,
+                samples: samples.len(),
+                needed: self.cfg.window_size,
+                sample_rate: self.cfg.sample_rate,
+            });
+        }
+        let dim = self.cfg.static_dim();
+        let mut data = vec![0.0f32; n_frames * dim];
+        let mut s = self.scratch();
+        for (t, out) in data.chunks_exact_mut(dim).enumerate() {
+            let start = t * self.cfg.frame_shift;
+            let frame = &samples[start..start + self.cfg.window_size];
+            self.frame_into(frame, &mut s, out)?;
+        }
+        Ok(Features { dim, data })
+    }
+
+    /// Full HTK `MFCC_0_D_A` features: statics, deltas and accelerations (39 columns by default).
+    pub fn mfcc_0_d_a(&self, samples: &[f32]) -> Result<Features, AudioError> {
+        let statics = self.static_cepstra(samples)?;
+        append_dynamics(&statics, self.cfg.delta_window, self.cfg.acc_window)
+    }
+}
+
+/// Static cepstra (`c1..c12, C0` by default) of 16 kHz samples; see [`MfccExtractor`].
+pub fn static_cepstra(samples_16k: &[f32], cfg: &MfccConfig) -> Result<Features, AudioError> {
+    MfccExtractor::new(cfg.clone())?.static_cepstra(samples_16k)
+}
+
+/// HTK `MFCC_0_D_A` features of 16 kHz mono samples (full scale 1.0).
+///
+/// For many files, build one [`MfccExtractor`] and call its `mfcc_0_d_a` instead.
+///
+/// # Errors
+/// [`AudioError::TooShort`] for fewer samples than one window (400), [`AudioError::NonFinite`],
+/// [`AudioError::InvalidConfig`].
+pub fn mfcc_0_d_a(samples_16k: &[f32], cfg: &MfccConfig) -> Result<Features, AudioError> {
+    MfccExtractor::new(cfg.clone())?.mfcc_0_d_a(samples_16k)
+}
+
+/// [`mfcc_0_d_a`] of an [`Audio`], checking that its rate is `cfg.sample_rate`.
+pub fn mfcc_0_d_a_audio(audio: &Audio, cfg: &MfccConfig) -> Result<Features, AudioError> {
+    if audio.sample_rate != cfg.sample_rate {
+        return Err(AudioError::SampleRateMismatch {
+            path: None,
+            expected: cfg.sample_rate,
+            actual: audio.sample_rate,
+        });
+    }
+    mfcc_0_d_a(&audio.samples, cfg)
+}
+
+/// HTK regression coefficients of every column (`Regress` in `HSigP.c`, `SIMPLEDIFFS = F`):
+/// `d_t = Σ_{θ=1..window} θ (x_{t+θ} - x_{t-θ}) / (2 Σ θ²)`, frames beyond either end replaced by
+/// the first/last frame. Same shape as the input.
+///
+/// # Errors
+/// [`AudioError::InvalidConfig`] for `window == 0`.
+pub fn deltas(features: &Features, window: usize) -> Result<Features, AudioError> {
+    if window == 0 {
+        return Err(AudioError::InvalidConfig(
+            "regression window must be >= 1".into(),
+        ));
+    }
+    let n = features.n_frames();
+    let dim = features.dim;
+    let mut out = Features {
+        dim,
+        data: vec![0.0; n * dim],
+    };
+    if n == 0 {
+        return Ok(out);
+    }
+    let norm = 2.0 * (1..=window).map(|t| (t * t) as f64).sum::<f64>();
+    let mut acc = vec![0.0f64; dim];
+    for t in 0..n {
+        acc.iter_mut().for_each(|v| *v = 0.0);
+        for theta in 1..=window {
+            let fwd = features.row((t + theta).min(n - 1));
+            let back = features.row(t.saturating_sub(theta));
+            for ((a, &f), &b) in acc.iter_mut().zip(fwd).zip(back) {
+                *a += theta as f64 * (f64::from(f) - f64::from(b));
+            }
+        }
+        for (o, a) in out.data[t * dim..(t + 1) * dim].iter_mut().zip(&acc) {
+            *o = (a / norm) as f32;
+        }
+    }
+    Ok(out)
+}
+
+/// Append deltas (window `delta_window`) and accelerations (deltas of the deltas, window
+/// `acc_window`) to static features: each output row is `[statics, deltas, accelerations]`.
+pub fn append_dynamics(
+    statics: &Features,
+    delta_window: usize,
+    acc_window: usize,
+) -> Result<Features, AudioError> {
+    let d = deltas(statics, delta_window)?;
+    let a = deltas(&d, acc_window)?;
+    let sd = statics.dim;
+    let mut out = Features {
+        dim: 3 * sd,
+        data: Vec::with_capacity(3 * statics.data.len()),
+    };
+    for t in 0..statics.n_frames() {
+        out.data.extend_from_slice(statics.row(t));
+        out.data.extend_from_slice(d.row(t));
+        out.data.extend_from_slice(a.row(t));
+    }
+    Ok(out)
+}
+
+/// Streaming static cepstra for live input: push 16 kHz samples in chunks of any size and get
+/// each frame as soon as its window is complete.
+///
+/// Frame `t` covers samples `t*shift .. t*shift + window` of the whole stream, exactly as in
+/// [`MfccExtractor::static_cepstra`], so the streamed frames are identical to the batch ones.
+/// Feed the result to a [`DeltaStream`] for deltas and accelerations.
+#[derive(Debug, Clone)]
+pub struct MfccStream {
+    extractor: MfccExtractor,
+    scratch: Scratch,
+    /// Samples not yet dropped; `pending[0]` is stream sample `frames * shift`.
+    pending: Vec<f32>,
+    frames: usize,
+    samples_seen: usize,
+}
+
+impl MfccStream {
+    /// A stream for `cfg`.
+    pub fn new(cfg: MfccConfig) -> Result<Self, AudioError> {
+        Ok(Self::from_extractor(MfccExtractor::new(cfg)?))
+    }
+
+    /// A stream reusing a prepared extractor.
+    pub fn from_extractor(extractor: MfccExtractor) -> Self {
+        let scratch = extractor.scratch();
+        Self {
+            extractor,
+            scratch,
+            pending: Vec::new(),
+            frames: 0,
+            samples_seen: 0,
+        }
+    }
+
+    /// Add samples; returns the static frames (`static_dim()` columns) completed by them,
+    /// possibly none.
+    ///
+    /// # Errors
+    /// [`AudioError::NonFinite`] (index counted from the start of the stream); the chunk is then
+    /// discarded and the stream is unchanged.
+    pub fn push(&mut self, chunk: &[f32]) -> Result<Features, AudioError> {
+        let mut out = Features::new(self.extractor.cfg.static_dim());
+        self.push_into(chunk, &mut out)?;
+        Ok(out)
+    }
+
+    /// Like [`MfccStream::push`], appending the new frames to `out` (which must have
+    /// `static_dim()` columns); returns how many were added.
+    pub fn push_into(&mut self, chunk: &[f32], out: &mut Features) -> Result<usize, AudioError> {
+        let dim = self.extractor.cfg.static_dim();
+        if out.dim != dim {
+            return Err(AudioError::DimensionMismatch {
+                expected: dim,
+                actual: out.dim,
+            });
+        }
+        if let Err(AudioError::NonFinite { index, value, .. }) = check_finite(chunk) {
+            return Err(AudioError::NonFinite {
+                path: None,
+                index: self.samples_seen + index,
+                value,
+            });
+        }
+        self.samples_seen += chunk.len();
+        self.pending.extend_from_slice(chunk);
+        let window = self.extractor.cfg.window_size;
+        let shift = self.extractor.cfg.frame_shift;
+        let mut pos = 0;
+        let mut added = 0;
+        let mut row = vec![0.0f32; dim];
+        while pos + window <= self.pending.len() {
+            self.extractor.frame_into(
+                &self.pending[pos..pos + window],
+                &mut self.scratch,
+                &mut row,
+            )?;
+            out.data.extend_from_slice(&row);
+            pos += shift;
+            added += 1;
+        }
+        self.pending.drain(..pos);
+        self.frames += added;
+        Ok(added)
+    }
+
+    /// Number of frames produced so far.
+    pub fn frames_emitted(&self) -> usize {
+        self.frames
+    }
+
+    /// The extractor's configuration.
+    pub fn config(&self) -> &MfccConfig {
+        &self.extractor.cfg
+    }
+
+    /// Forget all input and start a new stream.
+    pub fn reset(&mut self) {
+        self.pending.clear();
+        self.frames = 0;
+        self.samples_seen = 0;
+    }
+}
+
+/// Streaming deltas and accelerations over static frames, identical to [`append_dynamics`] on
+/// the whole sequence.
+///
+/// A full frame `t` needs the statics up to `t + delta_window + acc_window` (4 frames = 40 ms of
+/// look-ahead by default), so [`DeltaStream::push`] returns frames with that delay; at the end of
+/// the utterance [`DeltaStream::finish`] returns the rest, computed with the last frame
+/// replicated as HTK does.
+#[derive(Debug, Clone)]
+pub struct DeltaStream {
+    dim: usize,
+    delta_window: usize,
+    acc_window: usize,
+    norm_d: f64,
+    norm_a: f64,
+    /// Stored statics, frame `s_base` first.
+    statics: Vec<f32>,
+    s_base: usize,
+    /// Stored final deltas, frame `d_base` first.
+    deltas: Vec<f32>,
+    d_base: usize,
+    n_static: usize,
+    n_delta: usize,
+    n_out: usize,
+}
+
+impl DeltaStream {
+    /// A stream over static frames of `static_dim` columns.
+    pub fn new(
+        static_dim: usize,
+        delta_window: usize,
+        acc_window: usize,
+    ) -> Result<Self, AudioError> {
+        if static_dim == 0 || delta_window == 0 || acc_window == 0 {
+            return Err(AudioError::InvalidConfig(
+                "DeltaStream needs static_dim, delta_window and acc_window >= 1".into(),
+            ));
+        }
+        let norm = |w: usize| 2.0 * (1..=w).map(|t| (t * t) as f64).sum::<f64>();
+        Ok(Self {
+            dim: static_dim,
+            delta_window,
+            acc_window,
+            norm_d: norm(delta_window),
+            norm_a: norm(acc_window),
+            statics: Vec::new(),
+            s_base: 0,
+            deltas: Vec::new(),
+            d_base: 0,
+            n_static: 0,
+            n_delta: 0,
+            n_out: 0,
+        })
+    }
+
+    /// A stream matching an MFCC configuration's static dimension and windows.
+    pub fn for_config(cfg: &MfccConfig) -> Result<Self, AudioError> {
+        Self::new(cfg.static_dim(), cfg.delta_window, cfg.acc_window)
+    }
+
+    /// Add static frames; returns the full frames (`3 * static_dim` columns) now final.
+    pub fn push(&mut self, statics: &Features) -> Result<Features, AudioError> {
+        if !statics.is_empty() && statics.dim != self.dim {
+            return Err(AudioError::DimensionMismatch {
+                expected: self.dim,
+                actual: statics.dim,
+            });
+        }
+        self.statics.extend_from_slice(&statics.data);
+        self.n_static += statics.n_frames();
+        let mut out = Features::new(3 * self.dim);
+        self.advance(false, &mut out);
+        Ok(out)
+    }
+
+    /// End of the utterance: the remaining full frames.
+    pub fn finish(mut self) -> Features {
+        let mut out = Features::new(3 * self.dim);
+        self.advance(true, &mut out);
+        out
+    }
+
+    /// Full frames produced so far.
+    pub fn frames_emitted(&self) -> usize {
+        self.n_out
+    }
+
+    fn static_row(&self, t: usize) -> &[f32] {
+        let i = (t - self.s_base) * self.dim;
+        &self.statics[i..i + self.dim]
+    }
+
+    fn delta_row(&self, t: usize) -> &[f32] {
+        let i = (t - self.d_base) * self.dim;
+        &self.deltas[i..i + self.dim]
+    }
+
+    fn regress<'a>(
+        &'a self,
+        row: impl Fn(&'a Self, usize) -> &'a [f32],
+        t: usize,
+        last: usize,
+        window: usize,
+        norm: f64,
+        out: &mut Vec<f32>,
+    ) {
+        let mut acc = vec![0.0f64; self.dim];
+        for theta in 1..=window {
+            let fwd = row(self, (t + theta).min(last));
+            let back = row(self, t.saturating_sub(theta));
+            for ((a, &f), &b) in acc.iter_mut().zip(fwd).zip(back) {
+                *a += theta as f64 * (f64::from(f) - f64::from(b));
+            }
+        }
+        out.extend(acc.iter().map(|a| (a / norm) as f32));
+    }
+
+    fn advance(&mut self, end: bool, out: &mut Features) {
+        let (dw, aw) = (self.delta_window, self.acc_window);
+        let mut buf = Vec::with_capacity(self.dim);
+        while self.n_delta < self.n_static && (end || self.n_delta + dw < self.n_static) {
+            buf.clear();
+            self.regress(
+                Self::static_row,
+                self.n_delta,
+                self.n_static - 1,
+                dw,
+                self.norm_d,
+                &mut buf,
+            );
+            self.deltas.extend_from_slice(&buf);
+            self.n_delta += 1;
+        }
+        while self.n_out < self.n_delta && (end || self.n_out + aw < self.n_delta) {
+            let t = self.n_out;
+            out.data.extend_from_slice(self.static_row(t));
+            out.data.extend_from_slice(self.delta_row(t));
+            buf.clear();
+            self.regress(
+                Self::delta_row,
+                t,
+                self.n_delta - 1,
+                aw,
+                self.norm_a,
+                &mut buf,
+            );
+            out.data.extend_from_slice(&buf);
+            self.n_out += 1;
+        }
+        // Drop what no future frame can need: statics before the next delta's window and the
+        // next output frame; deltas before the next acceleration's window.
+        let keep_s = self.n_out.min(self.n_delta.saturating_sub(dw));
+        if keep_s > self.s_base {
+            self.statics.drain(..(keep_s - self.s_base) * self.dim);
+            self.s_base = keep_s;
+        }
+        let keep_d = self.n_out.saturating_sub(aw);
+        if keep_d > self.d_base {
+            self.deltas.drain(..(keep_d - self.d_base) * self.dim);
+            self.d_base = keep_d;
+        }
+    }
+}
