@@ -127,7 +127,9 @@ impl DiagGmm {
     /// variances must be positive (they are raised to [`MIN_VARIANCE`]).
     pub fn new(dim: usize, weights: Vec<f64>, means: Vec<f64>, vars: Vec<f64>) -> Result<Self> {
         if dim == 0 {
-            return Err(HmmError::InvalidParameter("GMM dimension must be > 0".into()));
+            return Err(HmmError::InvalidParameter(
+                "GMM dimension must be > 0".into(),
+            ));
         }
         let n = weights.len();
         if n == 0 {
@@ -156,9 +158,7 @@ impl DiagGmm {
         }
         let total: f64 = weights.iter().sum();
         if total <= 0.0 || !total.is_finite() {
-            return Err(HmmError::InvalidParameter(
-                "GMM weights sum to zero".into(),
-            ));
+            return Err(HmmError::InvalidParameter("GMM weights sum to zero".into()));
         }
         for (i, &m) in means.iter().enumerate() {
             if !m.is_finite() {
@@ -209,10 +209,13 @@ impl DiagGmm {
         floor: Option<&VarianceFloor>,
     ) -> Result<Self> {
         let (mean, var) = mean_var(data, dim)?;
-        let var = match floor {
+        let var: Vec<f64> = match floor {
             Some(f) => {
                 f.check_dim(dim)?;
-                var.iter().enumerate().map(|(d, &v)| f.apply(d, v)).collect()
+                var.iter()
+                    .enumerate()
+                    .map(|(d, &v)| f.apply(d, v))
+                    .collect()
             }
             None => var.into_iter().map(|v| v.max(MIN_VARIANCE)).collect(),
         };
@@ -813,8 +816,7 @@ impl GmmAccumulator {
 
     /// Adds another accumulator of the same mixture (parallel reduction).
     pub fn merge(&mut self, other: &GmmAccumulator) -> Result<()> {
-        if other.dim != self.dim || other.occ.len() != self.occ.len() || other.shift != self.shift
-        {
+        if other.dim != self.dim || other.occ.len() != self.occ.len() || other.shift != self.shift {
             return Err(HmmError::DimensionMismatch {
                 what: "merged GMM accumulators (different mixtures)",
                 expected: self.occ.len(),
@@ -855,7 +857,7 @@ impl GmmAccumulator {
             occupancy: total,
             ..Default::default()
         };
-        if !(total >= opts.min_occupancy) || total <= 0.0 {
+        if total < opts.min_occupancy || total <= 0.0 {
             stats.unchanged = true;
             return Ok(stats);
         }

@@ -53,10 +53,11 @@ pub mod gmm;
 pub mod graph;
 pub mod hmm;
 pub mod rng;
+pub mod synth;
 
 pub use align::{
-    train_aligner, train_aligner_with_progress, Aligner, AlignerConfig, AlignUtterance,
-    Alignment, PhoneLabel, Progress, StateLabel, TrainPhase, TrainReport, WordSegment,
+    phone_labels, train_aligner, AlignUtterance, Aligner, AlignerConfig, Alignment, PhoneLabel,
+    Progress, StateLabel, TrainPhase, TrainReport, WordSegment,
 };
 pub use engine::{
     forward_backward, forward_log_likelihood, viterbi, EmissionMatrix, Emissions, EngineOptions,
@@ -67,7 +68,7 @@ pub use gmm::{DiagGmm, GmmAccumulator, GmmUpdateOptions, GmmUpdateStats, Varianc
 pub use graph::{Arc, GraphBuilder, StateGraph, ALWAYS};
 pub use hmm::{
     FeatureEmissions, GraphMap, HmmAccumulator, HmmSet, IterationReport, PhoneHmm, SegmentSpec,
-    StateInfo, TrainOptions, TrainUtterance, UtteranceSpec,
+    StateInfo, TrainOptions, TrainUtterance, UpdateReport, UtteranceSpec,
 };
 
 /// Natural log of 2π.
@@ -125,7 +126,7 @@ pub fn check_features<T: Sample>(features: &[T], dim: usize, what: &'static str)
             "{what}: feature dimension must be > 0"
         )));
     }
-    if features.len() % dim != 0 {
+    if !features.len().is_multiple_of(dim) {
         return Err(HmmError::DimensionMismatch {
             what,
             expected: (features.len() / dim + 1) * dim,

@@ -4,7 +4,7 @@
 
 /// SplitMix64 generator (Steele, Lea & Flood 2014) with uniform and normal
 /// helpers.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct SplitMix64 {
     state: u64,
     spare_normal: Option<f64>,

@@ -1,0 +1,636 @@
+//! The one inference engine: forward–backward and Viterbi over any
+//! [`StateGraph`] with any [`Emissions`] source.
+//!
+//! ## Numerics: log space, per-target log-sum-exp
+//!
+//! Everything is computed with natural-log `f64` values. The forward
+//! recursion is evaluated *per target state* as
+//! `α_t(j) = m + ln Σ_i exp(α_{t−1}(i) + ln a_ij − m) + ln b_j(o_t)` with `m`
+//! the largest incoming term **of that target**. This was preferred over
+//! classic per-frame scaling because
+//!
+//! * 39–129-dimensional Gaussian log-likelihoods differ by hundreds or
+//!   thousands of nats between states of one frame; per-frame scaling (or a
+//!   per-frame maximum shift) would underflow every state more than ~745 nats
+//!   below the best one to exactly 0, and with time windows the best state
+//!   can be a dead end while only such a "hopeless" state survives — scaling
+//!   would then report no path where one exists;
+//! * `-inf` (impossible transitions, emissions, windows) is handled exactly:
+//!   a target whose incoming terms are all `-inf` is simply not activated, so
+//!   no `inf − inf` and no NaN can arise;
+//! * the cost is one `exp` per arc plus one `ln` per active state, small next
+//!   to the Gaussian evaluations (3·D flops per mixture component).
+//!
+//! ## Sparsity, windows and beam
+//!
+//! Frames are processed time-synchronously; the states considered at frame
+//! `t` are the successors of the states that survived at `t − 1` (or the
+//! initial states at `t = 0`) whose window contains `t`. Emissions are only
+//! evaluated for those states, once per (frame, emission id). With a beam,
+//! states whose forward log-probability (or Viterbi score) is more than
+//! `beam` below the best of the frame are dropped. The backward pass runs on
+//! exactly the lattice the forward pass kept, so with pruning the posteriors
+//! are the exact posteriors of the pruned path set: `Σ_s γ_t(s) = 1` for every
+//! frame either way. Memory is `O(Σ_t |active_t|)`.
+//!
+//! Caveat of any beam: pruning may keep only dead ends and lose the last
+//! viable path; the result is then [`HmmError::NoPath`] and callers may retry
+//! without beam (the trainer and aligner of this crate do).
+
+use crate::error::{HmmError, Result};
+use crate::graph::StateGraph;
+use serde::{Deserialize, Serialize};
+
+/// Source of emission log-likelihoods `ln b_e(o_t)`.
+///
+/// `e` is the emission id of a graph state (states may share ids). Values may
+/// be `-inf` (impossible); NaN and `+inf` are rejected by the engine with
+/// [`HmmError::NonFinite`] naming the frame.
+pub trait Emissions {
+    /// Number of frames `T`.
+    fn n_frames(&self) -> usize;
+    /// Number of emission ids this source can evaluate (ids `0..n`).
+    fn n_emissions(&self) -> usize;
+    /// `ln b_e(o_t)` for `t < n_frames()`, `e < n_emissions()`.
+    fn log_likelihood(&self, t: usize, emission: usize) -> f64;
+}
+
+impl<E: Emissions + ?Sized> Emissions for &E {
+    fn n_frames(&self) -> usize {
+        (**self).n_frames()
+    }
+    fn n_emissions(&self) -> usize {
+        (**self).n_emissions()
+    }
+    fn log_likelihood(&self, t: usize, e: usize) -> f64 {
+        (**self).log_likelihood(t, e)
+    }
+}
+
+/// Dense `T × n_emissions` matrix of emission log-likelihoods.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EmissionMatrix {
+    n_frames: usize,
+    n_emissions: usize,
+    data: Vec<f64>,
+}
+
+impl EmissionMatrix {
+    /// Row-major `data[t * n_emissions + e]`.
+    pub fn new(n_frames: usize, n_emissions: usize, data: Vec<f64>) -> Result<Self> {
+        if data.len() != n_frames * n_emissions {
+            return Err(HmmError::DimensionMismatch {
+                what: "emission matrix",
+                expected: n_frames * n_emissions,
+                got: data.len(),
+            });
+        }
+        Ok(Self {
+            n_frames,
+            n_emissions,
+            data,
+        })
+    }
+
+    /// Fills the matrix from `f(t, e)`.
+    pub fn from_fn(n_frames: usize, n_emissions: usize, f: impl Fn(usize, usize) -> f64) -> Self {
+        let mut data = Vec::with_capacity(n_frames * n_emissions);
+        for t in 0..n_frames {
+            for e in 0..n_emissions {
+                data.push(f(t, e));
+            }
+        }
+        Self {
+            n_frames,
+            n_emissions,
+            data,
+        }
+    }
+
+    /// Value at `(t, e)`.
+    pub fn get(&self, t: usize, e: usize) -> f64 {
+        self.data[t * self.n_emissions + e]
+    }
+}
+
+impl Emissions for EmissionMatrix {
+    fn n_frames(&self) -> usize {
+        self.n_frames
+    }
+    fn n_emissions(&self) -> usize {
+        self.n_emissions
+    }
+    #[inline]
+    fn log_likelihood(&self, t: usize, e: usize) -> f64 {
+        self.data[t * self.n_emissions + e]
+    }
+}
+
+/// Emissions computed on demand by a closure `f(t, e)`.
+pub struct FnEmissions<F> {
+    n_frames: usize,
+    n_emissions: usize,
+    f: F,
+}
+
+impl<F: Fn(usize, usize) -> f64> FnEmissions<F> {
+    /// Wraps `f`.
+    pub fn new(n_frames: usize, n_emissions: usize, f: F) -> Self {
+        Self {
+            n_frames,
+            n_emissions,
+            f,
+        }
+    }
+}
+
+impl<F: Fn(usize, usize) -> f64> Emissions for FnEmissions<F> {
+    fn n_frames(&self) -> usize {
+        self.n_frames
+    }
+    fn n_emissions(&self) -> usize {
+        self.n_emissions
+    }
+    #[inline]
+    fn log_likelihood(&self, t: usize, e: usize) -> f64 {
+        (self.f)(t, e)
+    }
+}
+
+/// Options of the engine.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct EngineOptions {
+    /// Drop states more than this many nats below the best of their frame
+    /// (`None`: exact, no pruning).
+    pub beam: Option<f64>,
+}
+
+impl EngineOptions {
+    /// Exact inference.
+    pub fn exact() -> Self {
+        Self { beam: None }
+    }
+    /// Inference with a beam of `beam` nats.
+    pub fn with_beam(beam: f64) -> Self {
+        Self { beam: Some(beam) }
+    }
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    Sum,
+    Max,
+}
+
+const NONE: usize = usize::MAX;
+
+/// Per-frame cache of emission values by emission id.
+struct EmCache {
+    stamp: Vec<usize>,
+    val: Vec<f64>,
+}
+
+impl EmCache {
+    fn new(n: usize) -> Self {
+        Self {
+            stamp: vec![NONE; n],
+            val: vec![0.0; n],
+        }
+    }
+    #[inline]
+    fn get<E: Emissions + ?Sized>(&mut self, em: &E, t: usize, e: usize) -> Result<f64> {
+        if self.stamp[e] == t {
+            return Ok(self.val[e]);
+        }
+        let v = em.log_likelihood(t, e);
+        if v.is_nan() || v == f64::INFINITY {
+            return Err(HmmError::NonFinite {
+                what: "emission log-likelihood",
+                frame: t,
+                index: e,
+            });
+        }
+        self.stamp[e] = t;
+        self.val[e] = v;
+        Ok(v)
+    }
+}
+
+/// Forward lattice: surviving states per frame with their scores.
+struct Lattice {
+    frame_start: Vec<usize>,
+    state: Vec<u32>,
+    alpha: Vec<f64>,
+    logb: Vec<f64>,
+    back: Vec<usize>,
+    back_arc: Vec<u32>,
+    end_score: f64,
+    end_best: usize,
+}
+
+fn validate<E: Emissions + ?Sized>(g: &StateGraph, em: &E, opts: &EngineOptions) -> Result<usize> {
+    let t = em.n_frames();
+    if t == 0 {
+        return Err(HmmError::EmptyData("no frames"));
+    }
+    if g.n_states() == 0 {
+        return Err(HmmError::EmptyData("state graph without states"));
+    }
+    if g.n_emissions() > em.n_emissions() {
+        return Err(HmmError::IndexOutOfRange {
+            what: "emission id of graph state",
+            index: g.n_emissions() - 1,
+            len: em.n_emissions(),
+        });
+    }
+    if let Some(b) = opts.beam {
+        if b.is_nan() || b < 0.0 {
+            return Err(HmmError::InvalidParameter(format!("beam {b}")));
+        }
+    }
+    Ok(t)
+}
+
+fn prune(lat: &mut Lattice, start: usize, beam: Option<f64>, viterbi: bool) {
+    let Some(beam) = beam else { return };
+    let end = lat.alpha.len();
+    let best = lat.alpha[start..end]
+        .iter()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max);
+    let thr = best - beam;
+    let mut w = start;
+    for r in start..end {
+        if lat.alpha[r] >= thr {
+            lat.state[w] = lat.state[r];
+            lat.alpha[w] = lat.alpha[r];
+            lat.logb[w] = lat.logb[r];
+            if viterbi {
+                lat.back[w] = lat.back[r];
+                lat.back_arc[w] = lat.back_arc[r];
+            }
+            w += 1;
+        }
+    }
+    lat.state.truncate(w);
+    lat.alpha.truncate(w);
+    lat.logb.truncate(w);
+    if viterbi {
+        lat.back.truncate(w);
+        lat.back_arc.truncate(w);
+    }
+}
+
+fn run_forward<E: Emissions + ?Sized>(
+    g: &StateGraph,
+    em: &E,
+    opts: &EngineOptions,
+    mode: Mode,
+) -> Result<Lattice> {
+    let n_frames = validate(g, em, opts)?;
+    let viterbi = mode == Mode::Max;
+    let n = g.n_states();
+    let mut cache = EmCache::new(g.n_emissions());
+    let mut pos = vec![NONE; n];
+    let mut mark = vec![NONE; n];
+    let mut cands: Vec<usize> = Vec::new();
+    let mut lat = Lattice {
+        frame_start: Vec::with_capacity(n_frames + 1),
+        state: Vec::new(),
+        alpha: Vec::new(),
+        logb: Vec::new(),
+        back: Vec::new(),
+        back_arc: Vec::new(),
+        end_score: f64::NEG_INFINITY,
+        end_best: NONE,
+    };
+    lat.frame_start.push(0);
+    for &s in g.initial_states() {
+        let s = s as usize;
+        if !g.allowed(s, 0) {
+            continue;
+        }
+        let b = cache.get(em, 0, g.emission(s))?;
+        let a = g.initial_log_prob(s) + b;
+        if a == f64::NEG_INFINITY {
+            continue;
+        }
+        lat.state.push(s as u32);
+        lat.alpha.push(a);
+        lat.logb.push(b);
+        if viterbi {
+            lat.back.push(NONE);
+            lat.back_arc.push(u32::MAX);
+        }
+    }
+    prune(&mut lat, 0, opts.beam, viterbi);
+    if lat.state.is_empty() {
+        return Err(HmmError::NoPath { frame: 0, n_frames });
+    }
+    lat.frame_start.push(lat.state.len());
+
+    for t in 1..n_frames {
+        let (p0, p1) = (lat.frame_start[t - 1], lat.frame_start[t]);
+        for idx in p0..p1 {
+            pos[lat.state[idx] as usize] = idx;
+        }
+        cands.clear();
+        for idx in p0..p1 {
+            for &a in g.arcs_from(lat.state[idx] as usize) {
+                let arc = g.arc(a as usize);
+                let j = arc.to;
+                if arc.log_prob == f64::NEG_INFINITY || mark[j] == t {
+                    continue;
+                }
+                mark[j] = t;
+                if g.allowed(j, t) {
+                    cands.push(j);
+                }
+            }
+        }
+        for &j in &cands {
+            let (val, bi, ba) = match mode {
+                Mode::Sum => {
+                    let mut m = f64::NEG_INFINITY;
+                    for &a in g.arcs_to(j) {
+                        let arc = g.arc(a as usize);
+                        let p = pos[arc.from];
+                        if p != NONE {
+                            m = m.max(lat.alpha[p] + arc.log_prob);
+                        }
+                    }
+                    if m == f64::NEG_INFINITY {
+                        continue;
+                    }
+                    let mut s = 0.0;
+                    for &a in g.arcs_to(j) {
+                        let arc = g.arc(a as usize);
+                        let p = pos[arc.from];
+                        if p != NONE {
+                            s += (lat.alpha[p] + arc.log_prob - m).exp();
+                        }
+                    }
+                    (m + s.ln(), NONE, u32::MAX)
+                }
+                Mode::Max => {
+                    let (mut best, mut bi, mut ba) = (f64::NEG_INFINITY, NONE, u32::MAX);
+                    for &a in g.arcs_to(j) {
+                        let arc = g.arc(a as usize);
+                        let p = pos[arc.from];
+                        if p != NONE {
+                            let v = lat.alpha[p] + arc.log_prob;
+                            if v > best {
+                                best = v;
+                                bi = p;
+                                ba = a;
+                            }
+                        }
+                    }
+                    if best == f64::NEG_INFINITY {
+                        continue;
+                    }
+                    (best, bi, ba)
+                }
+            };
+            let b = cache.get(em, t, g.emission(j))?;
+            let a = val + b;
+            if a == f64::NEG_INFINITY {
+                continue;
+            }
+            lat.state.push(j as u32);
+            lat.alpha.push(a);
+            lat.logb.push(b);
+            if viterbi {
+                lat.back.push(bi);
+                lat.back_arc.push(ba);
+            }
+        }
+        for idx in p0..p1 {
+            pos[lat.state[idx] as usize] = NONE;
+        }
+        prune(&mut lat, p1, opts.beam, viterbi);
+        if lat.state.len() == p1 {
+            return Err(HmmError::NoPath { frame: t, n_frames });
+        }
+        lat.frame_start.push(lat.state.len());
+    }
+
+    let (l0, l1) = (lat.frame_start[n_frames - 1], lat.frame_start[n_frames]);
+    match mode {
+        Mode::Sum => {
+            let mut m = f64::NEG_INFINITY;
+            for idx in l0..l1 {
+                m = m.max(lat.alpha[idx] + g.final_log_prob(lat.state[idx] as usize));
+            }
+            if m > f64::NEG_INFINITY {
+                let s: f64 = (l0..l1)
+                    .map(|idx| {
+                        (lat.alpha[idx] + g.final_log_prob(lat.state[idx] as usize) - m).exp()
+                    })
+                    .sum();
+                lat.end_score = m + s.ln();
+            }
+        }
+        Mode::Max => {
+            for idx in l0..l1 {
+                let v = lat.alpha[idx] + g.final_log_prob(lat.state[idx] as usize);
+                if v > lat.end_score {
+                    lat.end_score = v;
+                    lat.end_best = idx;
+                }
+            }
+        }
+    }
+    if lat.end_score == f64::NEG_INFINITY {
+        return Err(HmmError::NoPath {
+            frame: n_frames,
+            n_frames,
+        });
+    }
+    Ok(lat)
+}
+
+/// Total log-likelihood `ln p(O)` summed over all paths (forward pass only).
+pub fn forward_log_likelihood<E: Emissions + ?Sized>(
+    g: &StateGraph,
+    em: &E,
+    opts: &EngineOptions,
+) -> Result<f64> {
+    Ok(run_forward(g, em, opts, Mode::Sum)?.end_score)
+}
+
+/// State and transition posteriors of one utterance.
+///
+/// `γ_t(s)` is stored sparsely: for each frame, the states of the lattice
+/// (those that survived the forward pass) and their posteriors; they sum to
+/// one in every frame. Arc counts `Σ_t ξ_t(a)` are indexed by arc id; exit
+/// counts are the posteriors of leaving the graph from each final state after
+/// the last frame. For every state, `Σ_t γ_t(s)` equals the counts of its
+/// outgoing arcs plus its exit count.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Posteriors {
+    log_likelihood: f64,
+    frame_start: Vec<usize>,
+    states: Vec<u32>,
+    gamma: Vec<f64>,
+    arc_counts: Vec<f64>,
+    exit_counts: Vec<(usize, f64)>,
+}
+
+impl Posteriors {
+    /// `ln p(O)` over the (possibly pruned) path set.
+    pub fn log_likelihood(&self) -> f64 {
+        self.log_likelihood
+    }
+    /// Number of frames.
+    pub fn n_frames(&self) -> usize {
+        self.frame_start.len() - 1
+    }
+    /// Size of the lattice (active (frame, state) pairs).
+    pub fn n_entries(&self) -> usize {
+        self.states.len()
+    }
+    /// States active at frame `t` and their posteriors `γ_t(s)`.
+    pub fn frame(&self, t: usize) -> (&[u32], &[f64]) {
+        let r = self.frame_start[t]..self.frame_start[t + 1];
+        (&self.states[r.clone()], &self.gamma[r])
+    }
+    /// All `(t, state, γ)` triples, frame by frame.
+    pub fn iter(&self) -> impl Iterator<Item = (usize, usize, f64)> + '_ {
+        (0..self.n_frames()).flat_map(move |t| {
+            let (s, g) = self.frame(t);
+            s.iter().zip(g).map(move |(&s, &g)| (t, s as usize, g))
+        })
+    }
+    /// Expected number of traversals of each arc (by arc id).
+    pub fn arc_counts(&self) -> &[f64] {
+        &self.arc_counts
+    }
+    /// `(state, posterior)` of exiting from each final state at the end.
+    pub fn exit_counts(&self) -> &[(usize, f64)] {
+        &self.exit_counts
+    }
+    /// Total occupancy `Σ_t γ_t(s)` of every state (dense, `n_states` long).
+    pub fn state_occupancy(&self, n_states: usize) -> Vec<f64> {
+        let mut occ = vec![0.0; n_states];
+        for (s, g) in self.states.iter().zip(&self.gamma) {
+            if let Some(o) = occ.get_mut(*s as usize) {
+                *o += g;
+            }
+        }
+        occ
+    }
+}
+
+/// Forward–backward in log space: total log-likelihood, sparse state
+/// posteriors, expected arc and exit counts.
+pub fn forward_backward<E: Emissions + ?Sized>(
+    g: &StateGraph,
+    em: &E,
+    opts: &EngineOptions,
+) -> Result<Posteriors> {
+    let lat = run_forward(g, em, opts, Mode::Sum)?;
+    let total = lat.end_score;
+    let n_frames = lat.frame_start.len() - 1;
+    let len = lat.state.len();
+    let mut beta = vec![f64::NEG_INFINITY; len];
+    let mut arc_counts = vec![0.0; g.n_arcs()];
+    let mut pos = vec![NONE; g.n_states()];
+    let (l0, l1) = (lat.frame_start[n_frames - 1], lat.frame_start[n_frames]);
+    let mut exit_counts = Vec::new();
+    for (idx, b) in beta.iter_mut().enumerate().take(l1).skip(l0) {
+        let s = lat.state[idx] as usize;
+        *b = g.final_log_prob(s);
+        let c = (lat.alpha[idx] + *b - total).exp();
+        if c > 0.0 {
+            exit_counts.push((s, c));
+        }
+    }
+    for t in (0..n_frames.saturating_sub(1)).rev() {
+        let (n0, n1) = (lat.frame_start[t + 1], lat.frame_start[t + 2]);
+        for idx in n0..n1 {
+            pos[lat.state[idx] as usize] = idx;
+        }
+        for idx in lat.frame_start[t]..lat.frame_start[t + 1] {
+            let arcs = g.arcs_from(lat.state[idx] as usize);
+            let mut m = f64::NEG_INFINITY;
+            for &a in arcs {
+                let arc = g.arc(a as usize);
+                let p = pos[arc.to];
+                if p != NONE {
+                    m = m.max(arc.log_prob + lat.logb[p] + beta[p]);
+                }
+            }
+            if m == f64::NEG_INFINITY {
+                continue;
+            }
+            // ξ(a) = exp(α_t(i) + v_a − P) = exp(α_t(i) + m − P) · exp(v_a − m)
+            let scale = (lat.alpha[idx] + m - total).exp();
+            let mut s = 0.0;
+            for &a in arcs {
+                let arc = g.arc(a as usize);
+                let p = pos[arc.to];
+                if p != NONE {
+                    let e = (arc.log_prob + lat.logb[p] + beta[p] - m).exp();
+                    s += e;
+                    arc_counts[a as usize] += scale * e;
+                }
+            }
+            beta[idx] = m + s.ln();
+        }
+        for idx in n0..n1 {
+            pos[lat.state[idx] as usize] = NONE;
+        }
+    }
+    let gamma = lat
+        .alpha
+        .iter()
+        .zip(&beta)
+        .map(|(a, b)| (a + b - total).exp())
+        .collect();
+    Ok(Posteriors {
+        log_likelihood: total,
+        frame_start: lat.frame_start,
+        states: lat.state,
+        gamma,
+        arc_counts,
+        exit_counts,
+    })
+}
+
+/// Best state sequence.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ViterbiPath {
+    /// Log score of the best path (initial + arcs + emissions + exit).
+    pub log_likelihood: f64,
+    /// State at every frame.
+    pub states: Vec<usize>,
+    /// Arc id taken between frame `t` and `t + 1` (`T − 1` entries).
+    pub arcs: Vec<usize>,
+}
+
+/// Viterbi decoding with backtrace. Ties are broken towards the first
+/// incoming arc in arc-id order, so results are deterministic.
+pub fn viterbi<E: Emissions + ?Sized>(
+    g: &StateGraph,
+    em: &E,
+    opts: &EngineOptions,
+) -> Result<ViterbiPath> {
+    let lat = run_forward(g, em, opts, Mode::Max)?;
+    let n_frames = lat.frame_start.len() - 1;
+    let mut states = vec![0usize; n_frames];
+    let mut arcs = vec![0usize; n_frames.saturating_sub(1)];
+    let mut idx = lat.end_best;
+    for t in (0..n_frames).rev() {
+        states[t] = lat.state[idx] as usize;
+        if t > 0 {
+            arcs[t - 1] = lat.back_arc[idx] as usize;
+            idx = lat.back[idx];
+        }
+    }
+    Ok(ViterbiPath {
+        log_likelihood: lat.end_score,
+        states,
+        arcs,
+    })
+}

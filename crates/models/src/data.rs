@@ -1,0 +1,64 @@
+//! Training and inversion data, independent of where it was stored.
+
+use serde::{Deserialize, Serialize};
+
+/// MFCC_0_D_A dimensions.
+pub const AUDIO_DIM: usize = 39;
+/// Eigenlip parameters (30 per RGB channel).
+pub const VISUAL_DIM: usize = 90;
+
+/// The number of phones (39 ARPAbet + `sil` + `sp`) and their names, in this order. Ids index
+/// this table; `sil` = 39, `sp` = 40.
+pub const PHONES: [&str; 41] = [
+    "AA", "AE", "AH", "AO", "AW", "AY", "B", "CH", "D", "DH", "EH", "ER", "EY", "F", "G", "HH", "IH",
+    "IY", "JH", "K", "L", "M", "N", "NG", "OW", "OY", "P", "R", "S", "SH", "T", "TH", "UH", "UW",
+    "V", "W", "Y", "Z", "ZH", "sil", "sp",
+];
+pub const N_PHONES: usize = 41;
+pub const SIL: usize = 39;
+pub const SP: usize = 40;
+/// Emitting states per phone.
+pub const STATES_PER_PHONE: usize = 3;
+
+/// One utterance for training: frame-synchronous audio and visual vectors at 100 Hz and the
+/// phone-state label of every frame (from forced alignment).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct AvUtterance {
+    pub id: String,
+    pub n_frames: usize,
+    /// Row-major `n_frames × AUDIO_DIM`.
+    pub audio: Vec<f32>,
+    /// Row-major `n_frames × VISUAL_DIM`.
+    pub visual: Vec<f32>,
+    /// Per frame: (phone id, state 0..3).
+    pub states: Vec<(u16, u8)>,
+}
+
+impl AvUtterance {
+    pub fn audio_row(&self, t: usize) -> &[f32] {
+        &self.audio[t * AUDIO_DIM..(t + 1) * AUDIO_DIM]
+    }
+    pub fn visual_row(&self, t: usize) -> &[f32] {
+        &self.visual[t * VISUAL_DIM..(t + 1) * VISUAL_DIM]
+    }
+    /// The phone sequence (consecutive frames of one phone merged; a phone instance starts
+    /// where state 0 begins or the phone changes).
+    pub fn phone_sequence(&self) -> Vec<(usize, usize, usize)> {
+        let mut out: Vec<(usize, usize, usize)> = Vec::new(); // (phone, start, end)
+        for (t, &(p, s)) in self.states.iter().enumerate() {
+            let p = p as usize;
+            let new = match out.last() {
+                None => true,
+                Some(&(lp, _, _)) => {
+                    lp != p || (s == 0 && t > 0 && self.states[t - 1].1 != 0)
+                }
+            };
+            if new {
+                out.push((p, t, t + 1));
+            } else if let Some(last) = out.last_mut() {
+                last.2 = t + 1;
+            }
+        }
+        out
+    }
+}

@@ -1,0 +1,19 @@
+//! # mouthsync-models
+//!
+//! The three audio-visual systems of Xie & Liu (2007) and Baum–Welch inversion:
+//! - [`avpm`]: audio-visual phone models (3-state HMMs over the joint 129-dim vector),
+//! - [`avtm`]: context-dependent triphone/biphone/monophone models,
+//! - [`avam`]: the audio-visual articulatory model, a DBN with six articulator variables,
+//! - [`invert`]: HMMI/DBNI, one routine over any [`structure::AvStructure`].
+
+pub mod avam;
+pub mod avpm;
+pub mod avtm;
+pub mod data;
+pub mod error;
+pub mod invert;
+pub mod structure;
+
+pub use data::AvUtterance;
+pub use error::{ModelError, Result};
+pub use structure::AvStructure;
