@@ -4,10 +4,13 @@
 //! Using Articulatory Modelling" (IEEE Trans. Multimedia, 2007), built as HTK is: one module
 //! per pipeline stage, typed data between stages. See `docs/architecture.md`.
 
+pub mod baseline;
 pub mod blob;
 pub mod corpus;
+pub mod dataset;
 pub mod eigenlip;
 pub mod error;
+pub mod eval;
 pub mod labels;
 pub mod lexicon;
 pub mod phones;

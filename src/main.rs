@@ -46,6 +46,15 @@ enum Command {
         #[arg(long, default_value_t = 1500)]
         eigenlip_images: usize,
     },
+    /// Writes the store's train and dev utterances as postcard `Vec<AvUtterance>` files
+    /// (`train.bin`, `dev.bin`) for experiments outside the CLI.
+    #[command(hide = true)]
+    ExportAv {
+        #[arg(long)]
+        store: PathBuf,
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Draws an utterance's waveform and spectrogram with its phone boundaries (PNG).
     PlotAlignment {
         #[arg(long)]
@@ -129,6 +138,15 @@ fn run() -> Result<()> {
                 100.0 * m.eigenlip_explained[1],
                 100.0 * m.eigenlip_explained[2]
             );
+        }
+        Command::ExportAv { store, out } => {
+            let (store, m) = FeatureStore::open(&store)?;
+            for (name, ids) in [("train", &m.train), ("dev", &m.dev)] {
+                let utts = mouthsync::dataset::load_utterances(&store, ids)?;
+                let bytes = postcard::to_stdvec(&utts).context("serialising")?;
+                blob::write_atomic(&out.join(format!("{name}.bin")), &bytes)?;
+                eprintln!("{name}: {} utterances", utts.len());
+            }
         }
         Command::PlotAlignment { store, id, output } => {
             let (store, manifest) = FeatureStore::open(&store)?;

@@ -81,7 +81,7 @@ pub fn audio_features(path: &Path) -> Result<AudioEntry> {
 /// Tracks the mouth through a video file.
 pub fn mouth_track(path: &Path, cfg: &mouthsync_video::MouthTrackerConfig) -> Result<MouthEntry> {
     let video = mouthsync_video::decode_mp4(path)?;
-    let tracker = mouthsync_video::MouthTracker::new(cfg.clone());
+    let tracker = mouthsync_video::MouthTracker::new(cfg.clone())?;
     let track = tracker.track(&video.frames)?;
     let (width, height) = track
         .crops

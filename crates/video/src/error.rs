@@ -51,6 +51,9 @@ pub enum VideoError {
     /// The video (or the frame slice given to the tracker) contains no frames.
     #[error("the video has no frames")]
     NoFrames,
+    /// No frame of the clip contains a face the tracker can find.
+    #[error("no face found in any frame")]
+    NoFace,
     /// A frame, a track or a requested crop has a zero (or inconsistent) size.
     #[error("zero or inconsistent size: {width}x{height}")]
     ZeroSize {

@@ -1,0 +1,44 @@
+//! From the feature store to the models' training data ([`AvUtterance`]).
+
+use crate::error::{Error, Result};
+use crate::labels::frame_states;
+use crate::store::FeatureStore;
+use mouthsync_models::data::{AvUtterance, AUDIO_DIM, VISUAL_DIM};
+use rayon::prelude::*;
+
+/// Loads one utterance: audio, visual parameters and labels, checked to agree in length.
+pub fn load_utterance(store: &FeatureStore, id: &str) -> Result<AvUtterance> {
+    let audio = store.audio(id)?;
+    let visual = store.visual(id)?;
+    let labels = store.labels(id)?;
+    let states = frame_states(&labels);
+    let t = audio.n_frames;
+    if audio.dim != AUDIO_DIM || visual.dim != VISUAL_DIM {
+        return Err(Error::Invalid(format!(
+            "{id}: feature dimensions {}/{} (expected {AUDIO_DIM}/{VISUAL_DIM})",
+            audio.dim, visual.dim
+        )));
+    }
+    if visual.n_frames() != t || states.len() != t {
+        return Err(Error::Invalid(format!(
+            "{id}: {t} audio frames but {} visual frames and {} labelled frames",
+            visual.n_frames(),
+            states.len()
+        )));
+    }
+    Ok(AvUtterance {
+        id: id.to_string(),
+        n_frames: t,
+        audio: audio.data,
+        visual: visual.frame_rate,
+        states: states
+            .into_iter()
+            .map(|(p, s)| (p as u16, s as u8))
+            .collect(),
+    })
+}
+
+/// Loads many utterances in parallel.
+pub fn load_utterances(store: &FeatureStore, ids: &[String]) -> Result<Vec<AvUtterance>> {
+    ids.par_iter().map(|id| load_utterance(store, id)).collect()
+}

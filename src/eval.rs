@@ -1,0 +1,181 @@
+//! Objective evaluation (paper §IV-B): PNME per utterance (eq. 9) and per parameter (eq. 10),
+//! RMSE and Pearson correlation, all on parameters normalised by their range on the training data.
+
+use crate::error::{Error, Result};
+use mouthsync_models::data::{AvUtterance, VISUAL_DIM};
+use serde::{Deserialize, Serialize};
+
+/// Per-parameter affine normalisation `(v - min) / range`, from the training data.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct Normaliser {
+    pub min: Vec<f32>,
+    pub range: Vec<f32>,
+}
+
+impl Normaliser {
+    /// The per-parameter range (max − min) over every training frame.
+    pub fn fit(utts: &[AvUtterance]) -> Result<Self> {
+        let mut lo = vec![f32::INFINITY; VISUAL_DIM];
+        let mut hi = vec![f32::NEG_INFINITY; VISUAL_DIM];
+        for u in utts {
+            for t in 0..u.n_frames {
+                for (j, &v) in u.visual_row(t).iter().enumerate() {
+                    lo[j] = lo[j].min(v);
+                    hi[j] = hi[j].max(v);
+                }
+            }
+        }
+        if lo.iter().any(|v| !v.is_finite()) {
+            return Err(Error::Invalid("normaliser: no training frames".into()));
+        }
+        let range = lo
+            .iter()
+            .zip(&hi)
+            .map(|(l, h)| (h - l).max(1e-9))
+            .collect();
+        Ok(Normaliser { min: lo, range })
+    }
+
+    /// Normalises a row-major `T × 90` matrix.
+    pub fn apply(&self, v: &[f32]) -> Vec<f32> {
+        v.chunks(VISUAL_DIM)
+            .flat_map(|row| {
+                row.iter()
+                    .enumerate()
+                    .map(|(j, x)| (x - self.min[j]) / self.range[j])
+            })
+            .collect()
+    }
+}
+
+/// Scores of one system over a set of utterances (normalised units).
+#[derive(Debug, Clone, Serialize)]
+pub struct Scores {
+    pub system: String,
+    /// Eq. 9 per utterance, percent.
+    pub pnme_utt: Vec<f64>,
+    /// Eq. 10 per parameter, percent.
+    pub pnme_param: Vec<f64>,
+    /// Mean PNME over all frames and parameters, percent.
+    pub pnme: f64,
+    /// Root mean square error over all frames and parameters (normalised units).
+    pub rmse: f64,
+    /// Pearson correlation per parameter over all frames, then averaged over the 90.
+    pub corr_mean: f64,
+    /// Pearson correlation of parameter 1 (the first eigenlip of the red channel).
+    pub corr_p1: f64,
+}
+
+/// Scores estimated against actual visual parameters (both normalised, row-major `T × 90`,
+/// one pair per utterance with equal lengths).
+pub fn score(system: &str, actual: &[Vec<f32>], estimated: &[Vec<f32>]) -> Result<Scores> {
+    if actual.len() != estimated.len() || actual.is_empty() {
+        return Err(Error::Invalid(format!(
+            "scoring {system}: {} actual vs {} estimated utterances",
+            actual.len(),
+            estimated.len()
+        )));
+    }
+    let mut pnme_utt = Vec::with_capacity(actual.len());
+    let mut abs_param = vec![0.0f64; VISUAL_DIM];
+    let mut sq = 0.0f64;
+    let mut n_frames = 0usize;
+    // Sums for Pearson per parameter.
+    let (mut sx, mut sy, mut sxx, mut syy, mut sxy) = (
+        vec![0.0f64; VISUAL_DIM],
+        vec![0.0f64; VISUAL_DIM],
+        vec![0.0f64; VISUAL_DIM],
+        vec![0.0f64; VISUAL_DIM],
+        vec![0.0f64; VISUAL_DIM],
+    );
+    for (i, (a, e)) in actual.iter().zip(estimated).enumerate() {
+        if a.len() != e.len() || a.len() % VISUAL_DIM != 0 || a.is_empty() {
+            return Err(Error::Invalid(format!(
+                "scoring {system}: utterance {i} has {} actual and {} estimated values",
+                a.len(),
+                e.len()
+            )));
+        }
+        let t = a.len() / VISUAL_DIM;
+        let mut abs = 0.0f64;
+        for (k, (&x, &y)) in a.iter().zip(e).enumerate() {
+            let (x, y) = (x as f64, y as f64);
+            let j = k % VISUAL_DIM;
+            let d = (y - x).abs();
+            abs += d;
+            abs_param[j] += d;
+            sq += d * d;
+            sx[j] += x;
+            sy[j] += y;
+            sxx[j] += x * x;
+            syy[j] += y * y;
+            sxy[j] += x * y;
+        }
+        pnme_utt.push(100.0 * abs / (t * VISUAL_DIM) as f64);
+        n_frames += t;
+    }
+    let n = n_frames as f64;
+    let pnme_param: Vec<f64> = abs_param.iter().map(|s| 100.0 * s / n).collect();
+    let corr: Vec<f64> = (0..VISUAL_DIM)
+        .map(|j| {
+            let cov = sxy[j] / n - sx[j] / n * sy[j] / n;
+            let vx = sxx[j] / n - (sx[j] / n).powi(2);
+            let vy = syy[j] / n - (sy[j] / n).powi(2);
+            if vx <= 1e-18 || vy <= 1e-18 {
+                0.0
+            } else {
+                cov / (vx * vy).sqrt()
+            }
+        })
+        .collect();
+    Ok(Scores {
+        system: system.to_string(),
+        pnme: pnme_param.iter().sum::<f64>() / VISUAL_DIM as f64,
+        pnme_utt,
+        pnme_param,
+        rmse: (sq / (n * VISUAL_DIM as f64)).sqrt(),
+        corr_mean: corr.iter().sum::<f64>() / VISUAL_DIM as f64,
+        corr_p1: corr[0],
+    })
+}
+
+/// A 3-frame centred mean filter over time (the paper's jitter removal), ends held.
+pub fn mean_filter3(v: &[f32], dim: usize) -> Vec<f32> {
+    let t = v.len() / dim.max(1);
+    let mut out = v.to_vec();
+    for i in 0..t {
+        let a = i.saturating_sub(1);
+        let b = (i + 1).min(t - 1);
+        for d in 0..dim {
+            out[i * dim + d] = (v[a * dim + d] + v[i * dim + d] + v[b * dim + d]) / 3.0;
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pnme_of_a_known_offset() {
+        let a = vec![0.5f32; 10 * VISUAL_DIM];
+        let e: Vec<f32> = a.iter().map(|x| x + 0.1).collect();
+        let s = score("x", &[a.clone()], &[e]).unwrap();
+        assert!((s.pnme - 10.0).abs() < 1e-4, "{}", s.pnme);
+        assert!((s.pnme_utt[0] - 10.0).abs() < 1e-4);
+        assert!((s.rmse - 0.1).abs() < 1e-5);
+        // Perfect estimate: zero error, correlation 1 where the parameter varies.
+        let a: Vec<f32> = (0..10 * VISUAL_DIM).map(|i| (i / VISUAL_DIM) as f32 / 10.0).collect();
+        let s = score("y", &[a.clone()], &[a]).unwrap();
+        assert!(s.pnme.abs() < 1e-9);
+        assert!((s.corr_mean - 1.0).abs() < 1e-6);
+        assert!(score("z", &[vec![0.0; 90]], &[vec![0.0; 89]]).is_err());
+    }
+
+    #[test]
+    fn mean_filter_averages_neighbours() {
+        let v = vec![0.0, 3.0, 6.0, 9.0];
+        assert_eq!(mean_filter3(&v, 1), vec![1.0, 3.0, 6.0, 8.0]);
+    }
+}
