@@ -71,7 +71,9 @@ pub fn decode<T: DeserializeOwned>(kind: &str, bytes: &[u8], origin: &Path) -> R
     }
     let tag = &bytes[8..24];
     if tag != kind_tag(kind) {
-        let found = String::from_utf8_lossy(tag).trim_end_matches('\0').to_string();
+        let found = String::from_utf8_lossy(tag)
+            .trim_end_matches('\0')
+            .to_string();
         return Err(bad(format!("is a `{found}` file, expected `{kind}`")));
     }
     let len = u64::from_le_bytes(bytes[24..32].try_into().expect("8 bytes")) as usize;
@@ -127,7 +129,9 @@ mod tests {
         let mut bytes = std::fs::read(&p).unwrap();
         let n = bytes.len();
         bytes[n - 3] ^= 0xff;
-        let e = decode::<Vec<f32>>("test", &bytes, &p).unwrap_err().to_string();
+        let e = decode::<Vec<f32>>("test", &bytes, &p)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("checksum"), "{e}");
         // truncated
         let e = decode::<Vec<f32>>("test", &bytes[..n - 10], &p)
@@ -137,7 +141,9 @@ mod tests {
         // other version
         let mut bytes = std::fs::read(&p).unwrap();
         bytes[6] = 99;
-        let e = decode::<Vec<f32>>("test", &bytes, &p).unwrap_err().to_string();
+        let e = decode::<Vec<f32>>("test", &bytes, &p)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("version 99"), "{e}");
         // no temp files left behind
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);

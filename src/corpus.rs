@@ -54,7 +54,10 @@ pub fn parse_alignment(text: &str, origin: &Path) -> Result<Vec<AlignedWord>> {
         }
         let f: Vec<&str> = line.split_whitespace().collect();
         if f.len() != 3 {
-            return Err(bad(i + 1, format!("expected `start end word`, got `{line}`")));
+            return Err(bad(
+                i + 1,
+                format!("expected `start end word`, got `{line}`"),
+            ));
         }
         let parse = |s: &str| -> Result<f64> {
             s.parse::<f64>()
@@ -188,8 +191,17 @@ mod tests {
 
     #[test]
     fn rejects_malformed_alignments() {
-        for bad in ["", "0 10\n", "0 x bin\n", "10 5 bin\n", "0 100 a\n50 200 b\n"] {
-            assert!(parse_alignment(bad, Path::new("b.align")).is_err(), "{bad:?}");
+        for bad in [
+            "",
+            "0 10\n",
+            "0 x bin\n",
+            "10 5 bin\n",
+            "0 100 a\n50 200 b\n",
+        ] {
+            assert!(
+                parse_alignment(bad, Path::new("b.align")).is_err(),
+                "{bad:?}"
+            );
         }
     }
 }

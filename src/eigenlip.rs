@@ -63,9 +63,9 @@ impl EigenlipBasis {
                 images[i].as_raw()[j * 3 + c] as f64 / 255.0 - mu[j]
             });
             let gram = &x * x.transpose();
-            let eig = gram
-                .self_adjoint_eigen(Side::Lower)
-                .map_err(|e| Error::Invalid(format!("eigenlips: eigen-decomposition failed: {e:?}")))?;
+            let eig = gram.self_adjoint_eigen(Side::Lower).map_err(|e| {
+                Error::Invalid(format!("eigenlips: eigen-decomposition failed: {e:?}"))
+            })?;
             let s = eig.S().column_vector();
             let u = eig.U();
             let total: f64 = (0..n).map(|i| s[i].max(0.0)).sum::<f64>() / (n - 1) as f64;

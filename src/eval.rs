@@ -28,11 +28,7 @@ impl Normaliser {
         if lo.iter().any(|v| !v.is_finite()) {
             return Err(Error::Invalid("normaliser: no training frames".into()));
         }
-        let range = lo
-            .iter()
-            .zip(&hi)
-            .map(|(l, h)| (h - l).max(1e-9))
-            .collect();
+        let range = lo.iter().zip(&hi).map(|(l, h)| (h - l).max(1e-9)).collect();
         Ok(Normaliser { min: lo, range })
     }
 
@@ -166,7 +162,9 @@ mod tests {
         assert!((s.pnme_utt[0] - 10.0).abs() < 1e-4);
         assert!((s.rmse - 0.1).abs() < 1e-5);
         // Perfect estimate: zero error, correlation 1 where the parameter varies.
-        let a: Vec<f32> = (0..10 * VISUAL_DIM).map(|i| (i / VISUAL_DIM) as f32 / 10.0).collect();
+        let a: Vec<f32> = (0..10 * VISUAL_DIM)
+            .map(|i| (i / VISUAL_DIM) as f32 / 10.0)
+            .collect();
         let s = score("y", &[a.clone()], &[a]).unwrap();
         assert!(s.pnme.abs() < 1e-9);
         assert!((s.corr_mean - 1.0).abs() < 1e-6);

@@ -19,7 +19,14 @@ pub struct StateSpan {
 pub fn format_labels(spans: &[StateSpan]) -> String {
     let mut s = String::new();
     for l in spans {
-        let _ = writeln!(s, "{} {} {} {}", l.start, l.end, phone_name(l.phone), l.state);
+        let _ = writeln!(
+            s,
+            "{} {} {} {}",
+            l.start,
+            l.end,
+            phone_name(l.phone),
+            l.state
+        );
     }
     s
 }
@@ -39,7 +46,9 @@ pub fn parse_labels(text: &str, origin: &Path) -> Result<Vec<StateSpan>> {
         };
         let f: Vec<&str> = line.split_whitespace().collect();
         if f.len() != 4 {
-            return Err(bad(format!("expected `start end phone state`, got `{line}`")));
+            return Err(bad(format!(
+                "expected `start end phone state`, got `{line}`"
+            )));
         }
         let num = |s: &str| {
             s.parse::<usize>()
@@ -84,8 +93,18 @@ mod tests {
     #[test]
     fn labels_round_trip_and_gaps_are_rejected() {
         let spans = vec![
-            StateSpan { start: 0, end: 5, phone: 39, state: 0 },
-            StateSpan { start: 5, end: 9, phone: 6, state: 1 },
+            StateSpan {
+                start: 0,
+                end: 5,
+                phone: 39,
+                state: 0,
+            },
+            StateSpan {
+                start: 5,
+                end: 9,
+                phone: 6,
+                state: 1,
+            },
         ];
         let text = format_labels(&spans);
         assert_eq!(text, "0 5 sil 0\n5 9 B 1\n");

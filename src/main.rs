@@ -3,13 +3,19 @@
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
+use mouthsync::experiment::{self, Evaluation};
+use mouthsync::model::{ModelFile, SystemKind};
 use mouthsync::{blob, corpus::Corpus, prepare, store::FeatureStore};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 #[derive(Parser)]
-#[command(name = "mouthsync", version, about = "Speech-driven talking face with articulatory modelling")]
+#[command(
+    name = "mouthsync",
+    version,
+    about = "Speech-driven talking face with articulatory modelling"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -55,6 +61,46 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Trains one system (or a baseline) on a prepared feature store's training split.
+    Train {
+        #[arg(long)]
+        store: PathBuf,
+        #[arg(long, value_enum)]
+        system: SystemKind,
+        #[arg(short, long)]
+        output: PathBuf,
+    },
+    /// Audio → visual parameters by Baum–Welch inversion: one row per 100 Hz frame, 90 columns
+    /// (eigenlip units).
+    Invert {
+        #[arg(long)]
+        model: PathBuf,
+        audio: PathBuf,
+        #[arg(short, long)]
+        output: PathBuf,
+    },
+    /// Objective evaluation (PNME, RMSE, correlation) of models on a corpus in the GRID layout.
+    Eval {
+        #[arg(long, num_args = 1.., required = true)]
+        model: Vec<PathBuf>,
+        #[arg(long)]
+        corpus: PathBuf,
+        /// Only the ids listed in this file (e.g. WORKDIR/dev.txt).
+        #[arg(long)]
+        ids: Option<PathBuf>,
+        /// Write per-utterance CSVs: DIR/actual/ID.csv and DIR/SYSTEM/ID.csv (normalised units).
+        #[arg(long)]
+        dump: Option<PathBuf>,
+        /// Write plots (pnme.png, trajectories.png) here.
+        #[arg(long)]
+        plots: Option<PathBuf>,
+        /// Apply the paper's 3-frame mean filter to every system's estimate.
+        #[arg(long)]
+        smooth: bool,
+        /// Also write the table as Markdown to this file.
+        #[arg(long)]
+        table: Option<PathBuf>,
+    },
     /// Draws an utterance's waveform and spectrogram with its phone boundaries (PNG).
     PlotAlignment {
         #[arg(long)]
@@ -77,18 +123,7 @@ fn run() -> Result<()> {
     match cli.command {
         Command::Features { audio, output } => {
             let feats = prepare::audio_features(&audio)?;
-            let mut s = String::with_capacity(feats.data.len() * 10);
-            for t in 0..feats.n_frames {
-                let row = feats.row(t);
-                for (i, v) in row.iter().enumerate() {
-                    if i > 0 {
-                        s.push(',');
-                    }
-                    let _ = write!(s, "{v}");
-                }
-                s.push('\n');
-            }
-            blob::write_atomic(&output, s.as_bytes())?;
+            write_csv(&output, &feats.data, feats.dim)?;
             eprintln!("{} frames written to {}", feats.n_frames, output.display());
         }
         Command::Mouths {
@@ -103,7 +138,11 @@ fn run() -> Result<()> {
             let crops: Vec<image::RgbImage> = (0..m.n_frames()).filter_map(|k| m.crop(k)).collect();
             let sheet = mouthsync_video::contact_sheet(&crops, every, 8);
             save_png(&sheet, &output)?;
-            eprintln!("{} frames tracked; sheet written to {}", crops.len(), output.display());
+            eprintln!(
+                "{} frames tracked; sheet written to {}",
+                crops.len(),
+                output.display()
+            );
         }
         Command::Prepare {
             corpus,
@@ -139,6 +178,111 @@ fn run() -> Result<()> {
                 100.0 * m.eigenlip_explained[2]
             );
         }
+        Command::Train {
+            store,
+            system,
+            output,
+        } => {
+            let command = std::env::args().collect::<Vec<_>>().join(" ");
+            let t0 = std::time::Instant::now();
+            let bar = ProgressBar::new_spinner();
+            bar.enable_steady_tick(std::time::Duration::from_millis(200));
+            let say = |m: &str| bar.set_message(m.to_string());
+            let model = experiment::train_system(&store, system, &command, &say)?;
+            bar.finish_and_clear();
+            model.save(&output)?;
+            eprintln!(
+                "trained {} in {:.1} s → {}",
+                system.name(),
+                t0.elapsed().as_secs_f64(),
+                output.display()
+            );
+        }
+        Command::Invert {
+            model,
+            audio,
+            output,
+        } => {
+            let model = ModelFile::load(&model)?;
+            let feats = prepare::audio_features(&audio)?;
+            let v = model.estimate(&feats.data, feats.n_frames)?;
+            write_csv(&output, &v, 90)?;
+            eprintln!("{} frames written to {}", feats.n_frames, output.display());
+        }
+        Command::Eval {
+            model,
+            corpus,
+            ids,
+            dump,
+            plots,
+            smooth,
+            table,
+        } => {
+            let models: Vec<(String, ModelFile)> = model
+                .iter()
+                .map(|p| {
+                    let m = ModelFile::load(p)?;
+                    Ok((m.kind().name().to_string(), m))
+                })
+                .collect::<Result<_>>()?;
+            let mut corpus = Corpus::open(&corpus)?;
+            if let Some(ids) = ids {
+                corpus = corpus.with_ids_file(&ids)?;
+            }
+            let bar = BarProgress::new();
+            use prepare::Progress as _;
+            bar.stage("front-ends", corpus.ids.len());
+            let (inputs, failed) =
+                experiment::front_ends(&corpus, &models[0].1.tracker, &|| bar.tick());
+            for (id, why) in &failed {
+                bar.message(&format!("skipping {id}: {why}"));
+            }
+            if inputs.is_empty() {
+                bail!("no utterance of the corpus could be read");
+            }
+            bar.stage("inversion", inputs.len() * models.len());
+            let ev = experiment::evaluate(&models, &inputs, smooth, &|| bar.tick())?;
+            bar.finish();
+            let md = eval_table(&ev, inputs.len());
+            println!("{md}");
+            if let Some(t) = table {
+                blob::write_atomic(&t, md.as_bytes())?;
+            }
+            if let Some(dir) = dump {
+                for (i, id) in ev.ids.iter().enumerate() {
+                    write_csv(
+                        &dir.join("actual").join(format!("{id}.csv")),
+                        &ev.actual[i],
+                        90,
+                    )?;
+                    for (name, est, _) in &ev.systems {
+                        write_csv(&dir.join(name).join(format!("{id}.csv")), &est[i], 90)?;
+                    }
+                }
+            }
+            if let Some(dir) = plots {
+                let series: Vec<(&str, &[f64], &[f64])> = ev
+                    .systems
+                    .iter()
+                    .map(|(n, _, s)| (n.as_str(), s.pnme_utt.as_slice(), s.pnme_param.as_slice()))
+                    .collect();
+                mouthsync::plot::pnme_png(&series, &dir.join("pnme.png"))?;
+                // Trajectories of parameter 1 for eight utterances, for the last model given.
+                let (name, est, _) = ev.systems.last().expect("at least one model");
+                let items: Vec<(String, Vec<f32>, Vec<f32>)> = (0..ev.ids.len().min(8))
+                    .map(|i| {
+                        let col =
+                            |m: &Vec<f32>| m.iter().step_by(90).copied().collect::<Vec<f32>>();
+                        (
+                            format!("{} ({name})", ev.ids[i]),
+                            col(&ev.actual[i]),
+                            col(&est[i]),
+                        )
+                    })
+                    .collect();
+                mouthsync::plot::trajectories_png(&items, &dir.join("trajectories.png"))?;
+            }
+        }
         Command::ExportAv { store, out } => {
             let (store, m) = FeatureStore::open(&store)?;
             for (name, ids) in [("train", &m.train), ("dev", &m.dev)] {
@@ -163,10 +307,42 @@ fn run() -> Result<()> {
     Ok(())
 }
 
+fn write_csv(path: &Path, values: &[f32], cols: usize) -> Result<()> {
+    let mut s = String::with_capacity(values.len() * 10);
+    for row in values.chunks(cols) {
+        for (i, v) in row.iter().enumerate() {
+            if i > 0 {
+                s.push(',');
+            }
+            let _ = write!(s, "{v}");
+        }
+        s.push('\n');
+    }
+    blob::write_atomic(path, s.as_bytes())?;
+    Ok(())
+}
+
+fn eval_table(ev: &Evaluation, n_utts: usize) -> String {
+    let mut md = format!(
+        "| system | PNME (%) | RMSE | mean r | r of p1 | utterances |\n|---|---|---|---|---|---|\n"
+    );
+    for (name, _, s) in &ev.systems {
+        let _ = writeln!(
+            md,
+            "| {name} | {:.2} | {:.4} | {:.3} | {:.3} | {n_utts} |",
+            s.pnme, s.rmse, s.corr_mean, s.corr_p1
+        );
+    }
+    md
+}
+
 fn save_png(img: &image::RgbImage, path: &Path) -> Result<()> {
     let mut bytes = Vec::new();
-    img.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
-        .context("encoding PNG")?;
+    img.write_to(
+        &mut std::io::Cursor::new(&mut bytes),
+        image::ImageFormat::Png,
+    )
+    .context("encoding PNG")?;
     blob::write_atomic(path, &bytes)?;
     Ok(())
 }
@@ -197,9 +373,11 @@ impl prepare::Progress for BarProgress {
         }
         let b = ProgressBar::new(total as u64);
         b.set_style(
-            ProgressStyle::with_template("{msg:>18} [{bar:40}] {pos}/{len} {elapsed_precise} eta {eta}")
-                .unwrap_or_else(|_| ProgressStyle::default_bar())
-                .progress_chars("=> "),
+            ProgressStyle::with_template(
+                "{msg:>18} [{bar:40}] {pos}/{len} {elapsed_precise} eta {eta}",
+            )
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
         );
         b.set_message(name.to_string());
         *g = Some(b);

@@ -4,9 +4,9 @@ use crate::error::{Error, Result};
 
 /// The 39 ARPAbet phones, in CMUdict's order, then the two non-speech units.
 pub const PHONES: [&str; 41] = [
-    "AA", "AE", "AH", "AO", "AW", "AY", "B", "CH", "D", "DH", "EH", "ER", "EY", "F", "G", "HH", "IH",
-    "IY", "JH", "K", "L", "M", "N", "NG", "OW", "OY", "P", "R", "S", "SH", "T", "TH", "UH", "UW",
-    "V", "W", "Y", "Z", "ZH", "sil", "sp",
+    "AA", "AE", "AH", "AO", "AW", "AY", "B", "CH", "D", "DH", "EH", "ER", "EY", "F", "G", "HH",
+    "IH", "IY", "JH", "K", "L", "M", "N", "NG", "OW", "OY", "P", "R", "S", "SH", "T", "TH", "UH",
+    "UW", "V", "W", "Y", "Z", "ZH", "sil", "sp",
 ];
 
 /// Number of phones (41).

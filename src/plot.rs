@@ -49,16 +49,32 @@ pub fn alignment_png(audio: &Path, labels: &[StateSpan], title: &str, out: &Path
     let (lo, hi) = spec
         .iter()
         .flatten()
-        .fold((f32::INFINITY, f32::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
+        .fold((f32::INFINITY, f32::NEG_INFINITY), |(l, h), &v| {
+            (l.min(v), h.max(v))
+        });
     let lo = lo.max(hi - 10.0);
-    let dur = n_frames as f64 / 100.0;
 
+    atomic_png(out, |path| {
+        draw_alignment(path, x, labels, &spec, lo, hi, n_frames, title)
+    })
+}
+
+#[allow(clippy::too_many_arguments)]
+fn draw_alignment(
+    out: &Path,
+    x: &[f32],
+    labels: &[StateSpan],
+    spec: &[Vec<f32>],
+    lo: f32,
+    hi: f32,
+    n_frames: usize,
+    title: &str,
+) -> Result<()> {
+    let dur = n_frames as f64 / 100.0;
     let backend = BitMapBackend::new(out, (1400, 700));
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(plot_err)?;
-    let root = root
-        .titled(title, ("sans-serif", 22))
-        .map_err(plot_err)?;
+    let root = root.titled(title, ("sans-serif", 22)).map_err(plot_err)?;
     let (top, bottom) = root.split_vertically(250);
 
     let amp = x.iter().fold(0.0f32, |m, v| m.max(v.abs())).max(1e-6) as f64;
@@ -141,4 +157,145 @@ pub fn alignment_png(audio: &Path, labels: &[StateSpan], title: &str, out: &Path
     }
     root.present().map_err(plot_err)?;
     Ok(())
+}
+
+const PALETTE: [RGBColor; 6] = [
+    RGBColor(200, 30, 30),
+    RGBColor(30, 90, 200),
+    RGBColor(20, 150, 60),
+    RGBColor(160, 80, 200),
+    RGBColor(230, 140, 20),
+    RGBColor(90, 90, 90),
+];
+
+/// Writes to a temporary PNG beside `out`, then renames (plotters writes directly).
+fn atomic_png(out: &Path, draw: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
+    let tmp = out.with_extension("tmp.png");
+    if let Some(d) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d).map_err(|e| Error::io(d, e))?;
+    }
+    let r = draw(&tmp);
+    if r.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+        return r;
+    }
+    std::fs::rename(&tmp, out).map_err(|e| Error::io(out, e))
+}
+
+/// Fig. 5 of the paper: PNME per utterance (top) and per visual parameter (bottom), one line per
+/// system.
+pub fn pnme_png(systems: &[(&str, &[f64], &[f64])], out: &Path) -> Result<()> {
+    register_font();
+    atomic_png(out, |path| {
+        let root = BitMapBackend::new(path, (1200, 800)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let (top, bottom) = root.split_vertically(400);
+        for (panel, per_utt) in [(top, true), (bottom, false)] {
+            let series: Vec<&[f64]> = systems
+                .iter()
+                .map(|s| if per_utt { s.1 } else { s.2 })
+                .collect();
+            let n = series.iter().map(|s| s.len()).max().unwrap_or(1);
+            let ymax = series
+                .iter()
+                .flat_map(|s| s.iter())
+                .fold(0.0f64, |m, v| m.max(*v))
+                * 1.1;
+            let mut chart = ChartBuilder::on(&panel)
+                .margin(10)
+                .caption(
+                    if per_utt {
+                        "PNME per test utterance"
+                    } else {
+                        "PNME per visual parameter"
+                    },
+                    ("sans-serif", 18),
+                )
+                .x_label_area_size(35)
+                .y_label_area_size(50)
+                .build_cartesian_2d(0usize..n.max(2), 0.0..ymax.max(1e-6))
+                .map_err(plot_err)?;
+            chart
+                .configure_mesh()
+                .x_desc(if per_utt { "utterance" } else { "parameter" })
+                .y_desc("PNME (%)")
+                .draw()
+                .map_err(plot_err)?;
+            for (i, (s, name)) in series.iter().zip(systems.iter().map(|s| s.0)).enumerate() {
+                let c = PALETTE[i % PALETTE.len()];
+                chart
+                    .draw_series(LineSeries::new(
+                        s.iter().enumerate().map(|(k, v)| (k + 1, *v)),
+                        c.stroke_width(2),
+                    ))
+                    .map_err(plot_err)?
+                    .label(name.to_string())
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+                    });
+            }
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .draw()
+                .map_err(plot_err)?;
+        }
+        root.present().map_err(plot_err)
+    })
+}
+
+/// Fig. 6 of the paper: estimated (red) versus actual (black) trajectories of one visual
+/// parameter for up to eight utterances. Each entry: (title, actual, estimated) values per frame.
+pub fn trajectories_png(items: &[(String, Vec<f32>, Vec<f32>)], out: &Path) -> Result<()> {
+    register_font();
+    atomic_png(out, |path| {
+        let root = BitMapBackend::new(path, (1400, 700)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let panels = root.split_evenly((2, 4));
+        for (panel, (title, actual, est)) in panels.iter().zip(items) {
+            let (lo, hi) = actual
+                .iter()
+                .chain(est)
+                .fold((f32::INFINITY, f32::NEG_INFINITY), |(l, h), v| {
+                    (l.min(*v), h.max(*v))
+                });
+            let pad = ((hi - lo) * 0.1).max(1e-3);
+            let mut chart = ChartBuilder::on(panel)
+                .margin(6)
+                .caption(title, ("sans-serif", 15))
+                .x_label_area_size(25)
+                .y_label_area_size(40)
+                .build_cartesian_2d(
+                    0.0..actual.len() as f64 / 100.0,
+                    (lo - pad) as f64..(hi + pad) as f64,
+                )
+                .map_err(plot_err)?;
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .x_labels(4)
+                .y_labels(4)
+                .draw()
+                .map_err(plot_err)?;
+            chart
+                .draw_series(LineSeries::new(
+                    actual
+                        .iter()
+                        .enumerate()
+                        .map(|(t, v)| (t as f64 / 100.0, *v as f64)),
+                    BLACK.stroke_width(1),
+                ))
+                .map_err(plot_err)?;
+            chart
+                .draw_series(LineSeries::new(
+                    est.iter()
+                        .enumerate()
+                        .map(|(t, v)| (t as f64 / 100.0, *v as f64)),
+                    RED.stroke_width(2),
+                ))
+                .map_err(plot_err)?;
+        }
+        root.present().map_err(plot_err)
+    })
 }

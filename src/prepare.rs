@@ -200,7 +200,13 @@ pub fn prepare(
                     blob::save(&ap, AUDIO_KIND, &a)?;
                     a
                 };
-                word_segments(&words, &lexicon, audio.n_frames, audio.duration, &files.align)?;
+                word_segments(
+                    &words,
+                    &lexicon,
+                    audio.n_frames,
+                    audio.duration,
+                    &files.align,
+                )?;
                 let mp = store.mouth_path(id);
                 if !exists_ok::<MouthEntry>(&mp, MOUTH_KIND, cfg.force) {
                     let m = mouth_track(&files.video, &cfg.tracker)?;
@@ -292,8 +298,13 @@ pub fn prepare(
                 let audio = store.audio(id)?;
                 let files = corpus.files(id);
                 let words = read_alignment(&files.align)?;
-                let segments =
-                    word_segments(&words, &lexicon, audio.n_frames, audio.duration, &files.align)?;
+                let segments = word_segments(
+                    &words,
+                    &lexicon,
+                    audio.n_frames,
+                    audio.duration,
+                    &files.align,
+                )?;
                 Ok(AlignUtterance {
                     features: audio.data,
                     dim: audio.dim,
@@ -357,17 +368,19 @@ pub fn prepare(
         eigenlip_images: cfg.eigenlip_images,
         mouth_width: basis.width,
         mouth_height: basis.height,
+        tracker: cfg.tracker.clone(),
     };
+    for (name, ids) in [("train.txt", &manifest.train), ("dev.txt", &manifest.dev)] {
+        let mut text = ids.join("\n");
+        text.push('\n');
+        blob::write_atomic(&out.join(name), text.as_bytes())?;
+    }
     store.write_manifest(&manifest)?;
     Ok(manifest)
 }
 
 /// About `n` mouth images spread evenly over the frames of the given utterances.
-fn sample_mouths(
-    store: &FeatureStore,
-    ids: &[String],
-    n: usize,
-) -> Result<Vec<image::RgbImage>> {
+fn sample_mouths(store: &FeatureStore, ids: &[String], n: usize) -> Result<Vec<image::RgbImage>> {
     let per_utt = n.div_ceil(ids.len().max(1)).max(1);
     let picked: Vec<Vec<image::RgbImage>> = ids
         .par_iter()

@@ -100,6 +100,8 @@ pub struct Manifest {
     pub eigenlip_images: usize,
     pub mouth_width: u32,
     pub mouth_height: u32,
+    /// The tracker settings the mouths were cut with.
+    pub tracker: mouthsync_video::MouthTrackerConfig,
 }
 
 /// A feature store directory.

@@ -10,9 +10,9 @@ pub const VISUAL_DIM: usize = 90;
 /// The number of phones (39 ARPAbet + `sil` + `sp`) and their names, in this order. Ids index
 /// this table; `sil` = 39, `sp` = 40.
 pub const PHONES: [&str; 41] = [
-    "AA", "AE", "AH", "AO", "AW", "AY", "B", "CH", "D", "DH", "EH", "ER", "EY", "F", "G", "HH", "IH",
-    "IY", "JH", "K", "L", "M", "N", "NG", "OW", "OY", "P", "R", "S", "SH", "T", "TH", "UH", "UW",
-    "V", "W", "Y", "Z", "ZH", "sil", "sp",
+    "AA", "AE", "AH", "AO", "AW", "AY", "B", "CH", "D", "DH", "EH", "ER", "EY", "F", "G", "HH",
+    "IH", "IY", "JH", "K", "L", "M", "N", "NG", "OW", "OY", "P", "R", "S", "SH", "T", "TH", "UH",
+    "UW", "V", "W", "Y", "Z", "ZH", "sil", "sp",
 ];
 pub const N_PHONES: usize = 41;
 pub const SIL: usize = 39;
@@ -49,9 +49,7 @@ impl AvUtterance {
             let p = p as usize;
             let new = match out.last() {
                 None => true,
-                Some(&(lp, _, _)) => {
-                    lp != p || (s == 0 && t > 0 && self.states[t - 1].1 != 0)
-                }
+                Some(&(lp, _, _)) => lp != p || (s == 0 && t > 0 && self.states[t - 1].1 != 0),
             };
             if new {
                 out.push((p, t, t + 1));

@@ -1,1 +1,310 @@
-//! (being written)
+//! Baum–Welch inversion (HMMI / DBNI, eqs. 7–8): the visual parameters of maximum likelihood
+//! `argmax_v P(a, v | λ)` given the audio, for any [`AvStructure`].
+//!
+//! ## Algorithm
+//!
+//! The visual half of the observation is treated as a parameter and re-estimated by EM with
+//! the model fixed (the dual of Baum–Welch re-estimation):
+//!
+//! 1. `v⁽⁰⁾_t` = the model's global visual mean for every frame (§IV-A4);
+//! 2. E-step: emission log-likelihoods `ln p(a_t, v⁽ⁱ⁾_t | e)` of every emitter and frame,
+//!    forward–backward over the model's graph → state posteriors `γ_t(s)` and the total
+//!    `L⁽ⁱ⁾ = ln P(a, v⁽ⁱ⁾ | λ)`;
+//! 3. M-step (eq. 8): per frame, sum `γ` per emitter, then
+//!    `v⁽ⁱ⁺¹⁾_t = Σ γ r_k Σ_vk⁻¹ μ_vk / Σ γ r_k Σ_vk⁻¹` elementwise, with `r_k` the joint
+//!    responsibility of component `k` given `(a_t, v⁽ⁱ⁾_t)`; a dimension whose denominator
+//!    vanishes keeps its value;
+//! 4. repeat until the gain `(L⁽ⁱ⁾ − L⁽ⁱ⁻¹⁾) / T` is below `tol` or after `max_iters` updates.
+//!
+//! Being EM on the observation, `L` never decreases with exact inference. With a beam the path
+//! set changes between iterations and the guarantee is lost; an update that lowers `L` is then
+//! undone and the iteration stops. The optional 3-frame mean filter is applied to the result.
+//!
+//! Nothing is parallelised here: callers parallelise over utterances.
+
+use crate::common::validate_audio;
+use crate::data::VISUAL_DIM;
+use crate::error::{ModelError, Result};
+use crate::structure::AvStructure;
+use mouthsync_hmm::{engine, Emissions, EngineOptions, Posteriors, StateGraph};
+use serde::{Deserialize, Serialize};
+
+/// Options of [`invert`].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InvertOptions {
+    /// Maximum number of visual re-estimations (M-steps).
+    pub max_iters: usize,
+    /// Stop when the log-likelihood gain per frame falls below this.
+    pub tol: f64,
+    /// Beam (nats) of forward–backward; `None` is exact. A beam that loses every path is
+    /// retried without beam.
+    pub beam: Option<f64>,
+    /// 3-frame moving average of the result.
+    pub smooth: bool,
+}
+
+impl Default for InvertOptions {
+    fn default() -> Self {
+        Self {
+            max_iters: 8,
+            tol: 1e-3,
+            beam: None,
+            smooth: false,
+        }
+    }
+}
+
+/// Where inversion starts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Init {
+    /// The global mean of all visual Gaussians at every frame (the paper, §IV-A4).
+    #[default]
+    GlobalMean,
+    /// The audio-only posterior mean (forward–backward on the audio marginals, then eq. 8 with
+    /// the visual marginalised): robust when the visual Gaussians are so sharp that, at the
+    /// global mean, the visual term of the joint likelihood would override the audio.
+    AudioOnly,
+}
+
+/// Result of [`invert`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Inversion {
+    /// Row-major `T × 90` visual parameters.
+    pub visual: Vec<f32>,
+    /// `ln P(a, v⁽ⁱ⁾ | λ)` of the estimate before update `i` (`v⁽⁰⁾` the global mean); the last
+    /// entry is the likelihood of the returned estimate (before smoothing).
+    pub log_likelihoods: Vec<f64>,
+    /// Number of updates kept.
+    pub iterations: usize,
+}
+
+/// Row-major `T × n` emission matrix borrowed from a buffer.
+struct Dense<'a> {
+    n_frames: usize,
+    n_emissions: usize,
+    data: &'a [f64],
+}
+
+impl Emissions for Dense<'_> {
+    fn n_frames(&self) -> usize {
+        self.n_frames
+    }
+    fn n_emissions(&self) -> usize {
+        self.n_emissions
+    }
+    #[inline]
+    fn log_likelihood(&self, t: usize, e: usize) -> f64 {
+        self.data[t * self.n_emissions + e]
+    }
+}
+
+fn validate_options(opts: &InvertOptions) -> Result<()> {
+    if !opts.tol.is_finite() {
+        return Err(ModelError::Invalid(format!(
+            "inversion tolerance {} is not finite",
+            opts.tol
+        )));
+    }
+    if let Some(b) = opts.beam {
+        if !(b.is_finite() && b > 0.0) {
+            return Err(ModelError::Invalid(format!(
+                "inversion beam {b} must be finite and > 0"
+            )));
+        }
+    }
+    Ok(())
+}
+
+fn e_step(
+    graph: &StateGraph,
+    em: &[f64],
+    n_frames: usize,
+    n_emitters: usize,
+    beam: Option<f64>,
+) -> Result<Posteriors> {
+    let dense = Dense {
+        n_frames,
+        n_emissions: n_emitters,
+        data: em,
+    };
+    let opts = EngineOptions { beam };
+    match engine::forward_backward(graph, &dense, &opts) {
+        Err(e) if e.is_no_path() && beam.is_some() => Ok(engine::forward_backward(
+            graph,
+            &dense,
+            &EngineOptions::exact(),
+        )?),
+        r => Ok(r?),
+    }
+}
+
+/// 3-frame centred moving average (2 frames at the ends).
+pub fn smooth3(visual: &mut [f32], n_frames: usize) {
+    if n_frames < 2 || visual.len() != n_frames * VISUAL_DIM {
+        return;
+    }
+    let src = visual.to_vec();
+    for t in 0..n_frames {
+        let lo = t.saturating_sub(1);
+        let hi = (t + 1).min(n_frames - 1);
+        let n = (hi - lo + 1) as f32;
+        for d in 0..VISUAL_DIM {
+            let mut s = 0.0f32;
+            for u in lo..=hi {
+                s += src[u * VISUAL_DIM + d];
+            }
+            visual[t * VISUAL_DIM + d] = s / n;
+        }
+    }
+}
+
+/// Baum–Welch inversion of one utterance (see the module docs), starting from the model's
+/// global visual mean. `audio` is row-major `n_frames × 39`. Errors: zero frames, wrong length,
+/// non-finite audio, invalid options, a model whose graph and emitters disagree, no path
+/// through the graph.
+pub fn invert<S: AvStructure>(
+    model: &S,
+    audio: &[f32],
+    n_frames: usize,
+    opts: &InvertOptions,
+) -> Result<Inversion> {
+    let mean = model.visual_global_mean();
+    if mean.len() != VISUAL_DIM || mean.iter().any(|m| !m.is_finite()) {
+        return Err(ModelError::Invalid(format!(
+            "global visual mean has {} values (expected {VISUAL_DIM}) or is not finite",
+            mean.len()
+        )));
+    }
+    let mut init: Vec<f64> = Vec::with_capacity(n_frames.min(1 << 24) * VISUAL_DIM);
+    if audio.len() == n_frames * crate::data::AUDIO_DIM {
+        for _ in 0..n_frames {
+            init.extend_from_slice(&mean);
+        }
+    }
+    invert_from(model, audio, n_frames, &init, opts)
+}
+
+/// [`invert`] from a given starting estimate `init` (row-major `n_frames × 90`), e.g. the
+/// audio-only posterior mean of [`crate::common::JointBank::audio_only_visual`].
+pub fn invert_from<S: AvStructure>(
+    model: &S,
+    audio: &[f32],
+    n_frames: usize,
+    init: &[f64],
+    opts: &InvertOptions,
+) -> Result<Inversion> {
+    validate_audio(audio, n_frames)?;
+    validate_options(opts)?;
+    let graph = model.graph();
+    let ne = model.n_emitters();
+    if graph.n_states() == 0 {
+        return Err(ModelError::Invalid("model graph has no states".into()));
+    }
+    if graph.n_emissions() > ne {
+        return Err(ModelError::Invalid(format!(
+            "graph refers to emitter {} of {ne}",
+            graph.n_emissions() - 1
+        )));
+    }
+    if init.len() != n_frames * VISUAL_DIM || init.iter().any(|x| !x.is_finite()) {
+        return Err(ModelError::Invalid(format!(
+            "initial visual estimate has {} values (expected {n_frames} × {VISUAL_DIM}) or is \
+             not finite",
+            init.len()
+        )));
+    }
+    let cache = model.audio_cache(audio, n_frames);
+    let mut v: Vec<f64> = init.to_vec();
+    let mut em = vec![0.0f64; n_frames * ne];
+    let mut lls: Vec<f64> = Vec::new();
+    let mut iterations = 0usize;
+    // Per-frame scratch of the M-step.
+    let mut gsum = vec![0.0f64; ne];
+    let mut touched: Vec<usize> = Vec::new();
+    let mut num = vec![0.0f64; VISUAL_DIM];
+    let mut den = vec![0.0f64; VISUAL_DIM];
+    let mut prev_v: Vec<f64> = Vec::new();
+    loop {
+        for t in 0..n_frames {
+            model.log_emissions(
+                &cache,
+                t,
+                &v[t * VISUAL_DIM..(t + 1) * VISUAL_DIM],
+                &mut em[t * ne..(t + 1) * ne],
+            );
+        }
+        if let Some((t, e)) = em
+            .iter()
+            .position(|x| x.is_nan() || *x == f64::INFINITY)
+            .map(|i| (i / ne, i % ne))
+        {
+            return Err(ModelError::Invalid(format!(
+                "emitter {e} gave a non-finite log-likelihood at frame {t}"
+            )));
+        }
+        let post = e_step(graph, &em, n_frames, ne, opts.beam)?;
+        let ll = post.log_likelihood();
+        if let Some(&last) = lls.last() {
+            if ll < last {
+                // Only possible with a beam (or by rounding at convergence): undo the last
+                // update and stop.
+                v = std::mem::take(&mut prev_v);
+                iterations -= 1;
+                break;
+            }
+            lls.push(ll);
+            if (ll - last) / (n_frames as f64) < opts.tol {
+                break;
+            }
+        } else {
+            lls.push(ll);
+        }
+        if iterations >= opts.max_iters {
+            break;
+        }
+        // M-step (eq. 8).
+        prev_v.clone_from(&v);
+        let mut new_v = v.clone();
+        for t in 0..n_frames {
+            let (states, gammas) = post.frame(t);
+            for (&s, &g) in states.iter().zip(gammas) {
+                let e = graph.emission(s as usize);
+                if gsum[e] == 0.0 {
+                    touched.push(e);
+                }
+                gsum[e] += g;
+            }
+            num.iter_mut().for_each(|x| *x = 0.0);
+            den.iter_mut().for_each(|x| *x = 0.0);
+            let vt = &v[t * VISUAL_DIM..(t + 1) * VISUAL_DIM];
+            for &e in &touched {
+                let g = gsum[e];
+                gsum[e] = 0.0;
+                if g > 1e-12 {
+                    model.accumulate_visual(&cache, t, e, vt, g, &mut num, &mut den);
+                }
+            }
+            touched.clear();
+            let out = &mut new_v[t * VISUAL_DIM..(t + 1) * VISUAL_DIM];
+            for d in 0..VISUAL_DIM {
+                if den[d] > 1e-300 && num[d].is_finite() && den[d].is_finite() {
+                    let x = num[d] / den[d];
+                    if x.is_finite() {
+                        out[d] = x;
+                    }
+                }
+            }
+        }
+        v = new_v;
+        iterations += 1;
+    }
+    let mut visual: Vec<f32> = v.iter().map(|&x| x as f32).collect();
+    if opts.smooth {
+        smooth3(&mut visual, n_frames);
+    }
+    Ok(Inversion {
+        visual,
+        log_likelihoods: lls,
+        iterations,
+    })
+}

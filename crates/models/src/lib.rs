@@ -9,6 +9,7 @@
 pub mod avam;
 pub mod avpm;
 pub mod avtm;
+pub mod common;
 pub mod data;
 pub mod error;
 pub mod invert;

@@ -8,10 +8,17 @@ use mouthsync_video::{decode_mp4, MouthTracker};
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let dir = Path::new(&args[1]).to_path_buf();
-    let ids: Vec<String> = std::fs::read_to_string(&args[2]).unwrap().lines().map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect();
+    let ids: Vec<String> = std::fs::read_to_string(&args[2])
+        .unwrap()
+        .lines()
+        .map(|s| s.trim().to_string())
+        .filter(|s| !s.is_empty())
+        .collect();
     let threads: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(2);
     let t0 = Instant::now();
-    let chunks: Vec<Vec<String>> = (0..threads).map(|k| ids.iter().skip(k).step_by(threads).cloned().collect()).collect();
+    let chunks: Vec<Vec<String>> = (0..threads)
+        .map(|k| ids.iter().skip(k).step_by(threads).cloned().collect())
+        .collect();
     let handles: Vec<_> = chunks.into_iter().map(|chunk| {
         let dir = dir.clone();
         std::thread::spawn(move || {
@@ -46,14 +53,19 @@ fn main() {
                 let spanw = med(dets.iter().map(|d| d.span.1 - d.span.0).collect());
                 let off: Vec<f32> = tr.layouts.iter().map(|l| l.head_offset.0.abs().max(l.head_offset.1.abs())).collect();
                 let maxoff = off.iter().cloned().fold(0f32, f32::max);
-                lines.push(format!("{id} n={} dec={:.0}ms trk={:.0}ms ref={} scale={:.3} untracked={} maxstep={:.2} maxoff={:.1} nolips={} worst={:.1}@{}{} maxlipH={:.1} box0=({:.1},{:.1}) lipw={:.1} ed={:.1} spanw={:.1}",
-                    v.frames.len(), (b - a).as_secs_f64() * 1e3, (c - b).as_secs_f64() * 1e3, tr.reference_frame, tr.scale, untracked, maxstep, maxoff, nolips, worst.0, worst.1, worst.2, maxh, tr.boxes[0].cx, tr.boxes[0].cy, lipw, ed, spanw));
+                lines.push(format!("{id} n={} dec={:.0}ms trk={:.0}ms ref={} scale={:.3} untracked={} maxstep={:.2} maxoff={:.1} nolips={} worst={:.1}@{}{} maxlipH={:.1} box0=({:.1},{:.1}) lipw={:.1} ed={:.1} spanw={:.1} fw={:.1}",
+                    v.frames.len(), (b - a).as_secs_f64() * 1e3, (c - b).as_secs_f64() * 1e3, tr.reference_frame, tr.scale, untracked, maxstep, maxoff, nolips, worst.0, worst.1, worst.2, maxh, tr.boxes[0].cx, tr.boxes[0].cy, lipw, ed, spanw, tr.face_width));
             }
             lines
         })
     }).collect();
-    let mut all: Vec<String> = handles.into_iter().flat_map(|h| h.join().unwrap()).collect();
+    let mut all: Vec<String> = handles
+        .into_iter()
+        .flat_map(|h| h.join().unwrap())
+        .collect();
     all.sort();
-    for l in &all { println!("{l}"); }
+    for l in &all {
+        println!("{l}");
+    }
     eprintln!("total {:?} for {} clips", t0.elapsed(), ids.len());
 }

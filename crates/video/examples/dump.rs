@@ -12,10 +12,22 @@ fn main() {
     if args.len() > 4 {
         let f = &v.frames[idx[0]];
         let y: u32 = args[4].parse().unwrap();
-        let s: Vec<String> = (0..360).step_by(6).map(|x| { let p = f.get_pixel(x, y).0; format!("{x}:{},{},{}", p[0], p[1], p[2]) }).collect();
+        let s: Vec<String> = (0..360)
+            .step_by(6)
+            .map(|x| {
+                let p = f.get_pixel(x, y).0;
+                format!("{x}:{},{},{}", p[0], p[1], p[2])
+            })
+            .collect();
         println!("{}", s.join(" "));
         let x: u32 = args[5].parse().unwrap();
-        let s: Vec<String> = (0..288).step_by(6).map(|y| { let p = f.get_pixel(x, y).0; format!("{y}:{},{},{}", p[0], p[1], p[2]) }).collect();
+        let s: Vec<String> = (0..288)
+            .step_by(6)
+            .map(|y| {
+                let p = f.get_pixel(x, y).0;
+                format!("{y}:{},{},{}", p[0], p[1], p[2])
+            })
+            .collect();
         println!("{}", s.join(" "));
     }
 }

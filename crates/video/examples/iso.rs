@@ -4,7 +4,12 @@ fn main() {
     let v = mouthsync_video::decode_mp4(Path::new(&args[1])).unwrap();
     let mut out = String::new();
     // fixed region from the first detection with eyes
-    let det = v.frames.iter().rev().find_map(|f| mouthsync_video::face::detect_face(f).and_then(|d| d.eyes)).unwrap();
+    let det = v
+        .frames
+        .iter()
+        .rev()
+        .find_map(|f| mouthsync_video::face::detect_face(f).and_then(|d| d.eyes))
+        .unwrap();
     let (mx, my) = (0.5 * (det[0].0 + det[1].0), 0.5 * (det[0].1 + det[1].1));
     let d = det[1].0 - det[0].0;
     for (i, f) in v.frames.iter().enumerate() {

@@ -152,7 +152,8 @@ impl VideoReader {
 
     fn open_file(path: &Path, file: File, size: u64) -> Result<Self, VideoError> {
         let reader = BufReader::new(file);
-        let mp4 = mp4::Mp4Reader::read_header(reader, size).map_err(|e| not_mp4(path, e.to_string()))?;
+        let mp4 =
+            mp4::Mp4Reader::read_header(reader, size).map_err(|e| not_mp4(path, e.to_string()))?;
 
         // First video track (lowest id, for determinism).
         let mut ids: Vec<u32> = mp4.tracks().keys().copied().collect();
@@ -200,7 +201,8 @@ impl VideoReader {
 
         // Sanity-check sample sizes before the demuxer allocates a buffer for each.
         let stsz = &track.trak.mdia.minf.stbl.stsz;
-        if u64::from(stsz.sample_size) > size || stsz.sample_sizes.iter().any(|&s| u64::from(s) > size)
+        if u64::from(stsz.sample_size) > size
+            || stsz.sample_sizes.iter().any(|&s| u64::from(s) > size)
         {
             return Err(not_mp4(path, "sample larger than the file"));
         }
@@ -209,12 +211,13 @@ impl VideoReader {
         let track_id = track.track_id();
 
         let config = DecoderConfig::new().flush_after_decode(Flush::NoFlush);
-        let decoder = Decoder::with_api_config(OpenH264API::from_source(), config).map_err(|e| {
-            VideoError::Decode {
-                frame: 0,
-                message: format!("cannot create decoder: {e}"),
-            }
-        })?;
+        let decoder =
+            Decoder::with_api_config(OpenH264API::from_source(), config).map_err(|e| {
+                VideoError::Decode {
+                    frame: 0,
+                    message: format!("cannot create decoder: {e}"),
+                }
+            })?;
 
         Ok(Self {
             path: path.to_path_buf(),
@@ -489,7 +492,13 @@ fn yuv_to_rgb(yuv: &impl YUVSource) -> Result<RgbImage, VideoError> {
             }
         }
         let orow = &mut out[y * w * 3..(y + 1) * w * 3];
-        convert_row(&yp[y * sy..y * sy + w], &uu, &vv, (&mut rr, &mut gg, &mut bb), orow);
+        convert_row(
+            &yp[y * sy..y * sy + w],
+            &uu,
+            &vv,
+            (&mut rr, &mut gg, &mut bb),
+            orow,
+        );
     }
     RgbImage::from_raw(width, height, out).ok_or_else(bad)
 }

@@ -310,7 +310,12 @@ pub fn detect_face(img: &RgbImage) -> Option<FaceDetection> {
         })
         .collect();
     let scale = SUB as f32;
-    let to_src = |(x, y): (f64, f64)| ((x as f32 + 0.5) * scale - 0.5, (y as f32 + 0.5) * scale - 0.5);
+    let to_src = |(x, y): (f64, f64)| {
+        (
+            (x as f32 + 0.5) * scale - 0.5,
+            (y as f32 + 0.5) * scale - 0.5,
+        )
+    };
     // Plausible pairs: (score, mid, d, i, j).
     let mut pairs: Vec<(f64, (f64, f64), f64, usize, usize)> = Vec::new();
     for i in 0..cands.len() {
@@ -367,10 +372,24 @@ pub fn detect_face(img: &RgbImage) -> Option<FaceDetection> {
         None => top + (0.45 * face_w) as usize,
     }
     .min(h - 1);
-    let (sa, sb) = spans[span_row].or(spans[top]).unwrap_or((blob.x0, blob.x1));
+    // Average the span over a few rows around eye height: less quantised, and less
+    // sensitive to a stray hair lock.
+    let (mut sa, mut sb, mut k) = (0f32, 0f32, 0f32);
+    for y in span_row.saturating_sub(2)..(span_row + 3).min(h) {
+        if let Some((a, b)) = spans[y] {
+            sa += a as f32;
+            sb += b as f32;
+            k += 1.0;
+        }
+    }
+    let (sa, sb) = if k > 0.0 {
+        (sa / k, sb / k)
+    } else {
+        (blob.x0 as f32, blob.x1 as f32)
+    };
     Some(FaceDetection {
         eyes,
-        span: (sa as f32 * scale, (sb + 1) as f32 * scale - 1.0),
+        span: (sa * scale, (sb + 1.0) * scale - 1.0),
         top: top as f32 * scale,
     })
 }
@@ -459,17 +478,25 @@ pub fn detect_lips(img: &RgbImage, window: Rect) -> Option<LipMeasure> {
     let strong = med_ph + (3.0 * sigma).max(0.035);
     let weak = med_ph + (1.5 * sigma).max(0.018);
     let dark = 0.45 * med_lum;
-    let seed: Vec<bool> = (0..w * h).map(|i| ph[i] > strong || lum[i] < dark).collect();
+    let seed: Vec<bool> = (0..w * h)
+        .map(|i| ph[i] > strong || lum[i] < dark)
+        .collect();
     let grid = Grid {
         w,
         h,
         on: (0..w * h).map(|i| ph[i] > weak || lum[i] < dark).collect(),
     };
     let (labels, comps) = grid.label();
+    // Per component: seed pixels, and clearly red ones (a component of only dark
+    // pixels is a nostril or a shadow, not a lip).
     let mut seeds = vec![0usize; comps.len()];
+    let mut red = vec![0usize; comps.len()];
     for (i, &l) in labels.iter().enumerate() {
         if l != u32::MAX && seed[i] {
             seeds[l as usize] += 1;
+            if ph[i] > strong {
+                red[l as usize] += 1;
+            }
         }
     }
     // Main component: many seed pixels, close to the vertical centre line of the window.
@@ -477,7 +504,7 @@ pub fn detect_lips(img: &RgbImage, window: Rect) -> Option<LipMeasure> {
     let main = comps
         .iter()
         .enumerate()
-        .filter(|(i, _)| seeds[*i] >= 6)
+        .filter(|(i, _)| red[*i] >= 6)
         .max_by(|a, b| {
             let score = |(i, c): &(usize, &Component)| {
                 let (cx, _) = c.centroid();
@@ -504,24 +531,38 @@ pub fn detect_lips(img: &RgbImage, window: Rect) -> Option<LipMeasure> {
             } else {
                 mc.y0.saturating_sub(c.y1)
             } as f64;
-            seeds[i] >= 6 && ov >= 0.5 * (c.x1 - c.x0 + 1) as f64 && gap <= 0.25 * mw
+            red[i] >= 6 && ov >= 0.5 * (c.x1 - c.x0 + 1) as f64 && gap <= 0.25 * mw
         })
         .collect();
+    // Vertical extent from the clearly-lip (seed) pixels; horizontal extent from all
+    // lip pixels in those rows, so that the faint corners count but a reddish chin
+    // does not.
+    let mut sx = Vec::new();
+    let mut sy = Vec::new();
+    for (i, &l) in labels.iter().enumerate() {
+        if l != u32::MAX && keep[l as usize] && seed[i] {
+            sx.push((i % w) as f32);
+            sy.push((i / w) as f32);
+        }
+    }
+    if sx.len() < 10 {
+        return None;
+    }
+    let (ty, by) = (quantile(&mut sy, 0.01), quantile(&mut sy, 0.99));
+    let (slx, srx) = (quantile(&mut sx, 0.01), quantile(&mut sx, 0.99));
     let mut xs = Vec::new();
     let mut ys = Vec::new();
     for (i, &l) in labels.iter().enumerate() {
-        if l != u32::MAX && keep[l as usize] {
+        let y = (i / w) as f32;
+        if l != u32::MAX && keep[l as usize] && y >= ty && y <= by {
             xs.push((i % w) as f32);
-            ys.push((i / w) as f32);
+            ys.push(y);
         }
     }
-    if xs.len() < 10 {
-        return None;
-    }
-    let mut sx = xs.clone();
-    let mut sy = ys.clone();
-    let (lx, rx) = (quantile(&mut sx, 0.01), quantile(&mut sx, 0.99));
-    let (ty, by) = (quantile(&mut sy, 0.01), quantile(&mut sy, 0.99));
+    let mut ax = xs.clone();
+    let grow = 0.25 * (srx - slx);
+    let lx = quantile(&mut ax, 0.02).max(slx - grow);
+    let rx = quantile(&mut ax, 0.98).min(srx + grow);
     let band = (0.12 * (rx - lx)).max(1.0);
     let (mut s, mut n) = (0f32, 0f32);
     for (&x, &y) in xs.iter().zip(&ys) {

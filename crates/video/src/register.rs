@@ -71,17 +71,10 @@ impl Gray {
             let up = y.saturating_sub(1);
             let dn = (y + 1).min(h - 1);
             for x in 0..w {
-                data[y * w + x] =
-                    0.25 * (tmp[up * w + x] + tmp[dn * w + x]) + 0.5 * tmp[y * w + x];
+                data[y * w + x] = 0.25 * (tmp[up * w + x] + tmp[dn * w + x]) + 0.5 * tmp[y * w + x];
             }
         }
-        Self {
-            ox,
-            oy,
-            w,
-            h,
-            data,
-        }
+        Self { ox, oy, w, h, data }
     }
 
     /// Bilinear sample at frame coordinates; `None` outside the converted region.
@@ -191,7 +184,11 @@ impl Template {
                 inside += 1;
                 let r = v - self.vals[k] - bias;
                 resid.push(r.abs());
-                let w = if r.abs() <= huber { 1.0 } else { huber / r.abs() };
+                let w = if r.abs() <= huber {
+                    1.0
+                } else {
+                    huber / r.abs()
+                };
                 let j = [f64::from(self.gx[k]), f64::from(self.gy[k]), -1.0];
                 let (w, r) = (f64::from(w), f64::from(r));
                 for a in 0..3 {

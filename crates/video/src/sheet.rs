@@ -26,7 +26,9 @@ pub fn contact_sheet(crops: &[RgbImage], every: usize, columns: usize) -> RgbIma
     let every = every.max(1);
     let columns = columns.max(1);
     let picked: Vec<&RgbImage> = crops.iter().step_by(every).collect();
-    let (cw, ch) = crops.first().map_or((0, 0), |c| (c.width() * ZOOM, c.height() * ZOOM));
+    let (cw, ch) = crops
+        .first()
+        .map_or((0, 0), |c| (c.width() * ZOOM, c.height() * ZOOM));
     let cols = columns.min(picked.len()).max(1) as u32;
     let rows = picked.len().div_ceil(columns).max(1) as u32;
     let w = cols * (cw + GAP) + GAP;
@@ -68,7 +70,11 @@ pub fn draw_overlay(
     if let Some(l) = layout {
         let green = Rgb([0, 255, 0]);
         let f = l.face;
-        draw_polygon(&mut img, &[(f.x0, f.y0), (f.x1, f.y0), (f.x1, f.y1), (f.x0, f.y1)], green);
+        draw_polygon(
+            &mut img,
+            &[(f.x0, f.y0), (f.x1, f.y0), (f.x1, f.y1), (f.x0, f.y1)],
+            green,
+        );
         let cyan = Rgb([0, 255, 255]);
         draw_line(&mut img, (f.x0, l.eye_line_y), (f.x1, l.eye_line_y), cyan);
         for &(x, y) in &l.eyes {
@@ -76,7 +82,11 @@ pub fn draw_overlay(
         }
         if let Some(r) = l.lips {
             let magenta = Rgb([255, 0, 255]);
-            draw_polygon(&mut img, &[(r.x0, r.y0), (r.x1, r.y0), (r.x1, r.y1), (r.x0, r.y1)], magenta);
+            draw_polygon(
+                &mut img,
+                &[(r.x0, r.y0), (r.x1, r.y0), (r.x1, r.y1), (r.x0, r.y1)],
+                magenta,
+            );
         }
     }
     let yellow = Rgb([255, 255, 0]);

@@ -126,12 +126,15 @@ pub struct MouthTrackerConfig {
     pub crop_width: u32,
     /// Crop height in pixels (default 40).
     pub crop_height: u32,
-    /// Source width covered by the crop, in inter-ocular distances (default 1.6): the
-    /// mouth is about 0.95 of the inter-ocular distance wide, so this leaves room for
-    /// the corners when spreading plus a margin of cheek (needed for blending later).
-    pub width_eye_distances: f32,
+    /// Source width covered by the crop, as a fraction of the face width measured
+    /// cheek to cheek at eye height (default 0.74). The closed mouth is about 0.45 face
+    /// widths wide, so this leaves room for the corners when spreading plus a margin of
+    /// cheek (needed for blending later). The face width is the most stable size
+    /// measure available (3 % spread over the corpus, against 6 % for the eye
+    /// distance), and is fixed per clip.
+    pub width_face_widths: f32,
     /// How far the crop centre sits below the lip line at the mouth corners, as a
-    /// fraction of the crop height (default 0.12). The upper lip barely moves while the
+    /// fraction of the crop height (default 0.04). The upper lip barely moves while the
     /// lower lip drops by up to ~0.6 inter-ocular distances, so the mouth's centre of
     /// motion is below the lip line.
     pub center_offset: f32,
@@ -163,8 +166,8 @@ impl Default for MouthTrackerConfig {
         Self {
             crop_width: 64,
             crop_height: 40,
-            width_eye_distances: 1.6,
-            center_offset: 0.12,
+            width_face_widths: 0.74,
+            center_offset: 0.04,
             scale: None,
             smooth_sigma: 0.8,
             detect_every: 3,
@@ -189,8 +192,11 @@ pub struct MouthTrack {
     pub reference_frame: usize,
     /// The clip's crop scale (source pixels per crop pixel).
     pub scale: f32,
-    /// The clip's inter-ocular distance, source pixels.
+    /// The clip's median measured inter-ocular distance, source pixels.
     pub eye_distance: f32,
+    /// The clip's median face width (cheek to cheek at eye height), source pixels; the
+    /// crop scale is proportional to it.
+    pub face_width: f32,
 }
 
 /// Finds and follows the mouth through a clip; see the [module docs](self) for the method.
@@ -223,8 +229,8 @@ impl MouthTracker {
             });
         }
         let bad = |what: &str| Err(VideoError::InvalidConfig(what.to_string()));
-        if !(c.width_eye_distances.is_finite() && c.width_eye_distances > 0.0) {
-            return bad("width_eye_distances must be positive");
+        if !(c.width_face_widths.is_finite() && c.width_face_widths > 0.0) {
+            return bad("width_face_widths must be positive");
         }
         if !c.center_offset.is_finite() || c.center_offset.abs() > 1.0 {
             return bad("center_offset must be in [-1, 1]");
@@ -286,7 +292,7 @@ impl MouthTracker {
             .collect();
         let geo = clip_geometry(frames, &dets).ok_or(VideoError::NoFace)?;
         let r = geo.reference;
-        let d = geo.eye_distance;
+        let d = geo.unit;
         let (ex, ey) = geo.eye_mid;
 
         // 2. Head motion by registration of the rigid patch.
@@ -335,7 +341,7 @@ impl MouthTracker {
         // 4. Boxes and crops.
         let scale = cfg
             .scale
-            .unwrap_or(cfg.width_eye_distances * d / cfg.crop_width as f32);
+            .unwrap_or(cfg.width_face_widths * geo.face_width / cfg.crop_width as f32);
         let drop = cfg.center_offset * cfg.crop_height as f32 * scale;
         let face_rect = Rect {
             x0: geo.span.0,
@@ -373,7 +379,8 @@ impl MouthTracker {
             layouts,
             reference_frame: r,
             scale,
-            eye_distance: d,
+            eye_distance: geo.eye_distance,
+            face_width: geo.face_width,
         })
     }
 
@@ -444,7 +451,10 @@ impl MouthTracker {
         for i in 0..n {
             let Some((x, y)) = snapshot[i] else { continue };
             let (mut xs, mut ys) = (Vec::new(), Vec::new());
-            for p in snapshot[i.saturating_sub(3)..(i + 4).min(n)].iter().flatten() {
+            for p in snapshot[i.saturating_sub(3)..(i + 4).min(n)]
+                .iter()
+                .flatten()
+            {
                 xs.push(p.0);
                 ys.push(p.1);
             }
@@ -464,82 +474,103 @@ impl MouthTracker {
 /// Clip-level face geometry from the per-frame detections.
 struct ClipGeometry {
     reference: usize,
+    /// Median face width (skin span at eye height), source pixels.
+    face_width: f32,
+    /// Median measured inter-ocular distance (informative; the eye holes' centroids
+    /// are too noisy to set the scale with).
     eye_distance: f32,
+    /// Length unit for face proportions: `EYE_UNIT * face_width` (≈ eye distance).
+    unit: f32,
     eye_mid: (f32, f32),
     eyes: [(f32, f32); 2],
     span: (f32, f32),
     top: f32,
 }
 
-/// Where to look for the lips given the expected mouth position and eye distance.
-fn mouth_window(mouth: (f32, f32), d: f32) -> Rect {
+/// Inter-ocular distance as a fraction of the face width at eye height (GRID s1).
+const EYE_UNIT: f32 = 0.46;
+
+/// Where to look for the lips given the expected mouth position and unit `u`.
+fn mouth_window(mouth: (f32, f32), u: f32) -> Rect {
     Rect {
-        x0: mouth.0 - 0.8 * d,
-        x1: mouth.0 + 0.8 * d,
-        y0: mouth.1 - 0.45 * d,
-        y1: mouth.1 + 0.6 * d,
+        x0: mouth.0 - 0.8 * u,
+        x1: mouth.0 + 0.8 * u,
+        y0: mouth.1 - 0.35 * u,
+        y1: mouth.1 + 0.6 * u,
     }
 }
 
-/// Whether a lip measurement has a mouth's proportions for eye distance `d`.
-fn plausible_lips(m: &LipMeasure, d: f32) -> bool {
+/// Whether a lip measurement has a mouth's proportions for unit `u`.
+fn plausible_lips(m: &LipMeasure, u: f32) -> bool {
     let (w, h) = (m.rect.width(), m.rect.height());
-    w > 0.6 * d && w < 1.4 * d && h > 0.12 * d && h < 0.9 * d
+    w > 0.45 * u && w < 1.4 * u && h > 0.12 * u && h < 0.9 * u
 }
 
 fn clip_geometry(frames: &[RgbImage], dets: &[(usize, FaceDetection)]) -> Option<ClipGeometry> {
-    let all_eyes: Vec<(usize, &FaceDetection, [(f32, f32); 2])> = dets
+    type Cand<'a> = (usize, &'a FaceDetection, [(f32, f32); 2]);
+    let mid = |e: &[(f32, f32); 2]| (0.5 * (e[0].0 + e[1].0), 0.5 * (e[0].1 + e[1].1));
+    let span_w = |d: &FaceDetection| d.span.1 - d.span.0;
+    let all_eyes: Vec<Cand> = dets
         .iter()
         .filter_map(|(i, d)| d.eyes.map(|e| (*i, d, e)))
         .collect();
     // Candidates for the reference must also show a mouth of plausible shape where the
     // eyes predict it: this rejects frames whose lower face is damaged.
-    let verified: Vec<(usize, &FaceDetection, [(f32, f32); 2])> = all_eyes
+    let verified: Vec<Cand> = all_eyes
         .iter()
-        .filter(|(i, _, e)| {
-            let d = e[1].0 - e[0].0;
-            let mid = (0.5 * (e[0].0 + e[1].0), 0.5 * (e[0].1 + e[1].1));
-            let mouth = (mid.0, mid.1 + MOUTH_BELOW_EYES * d);
-            detect_lips(&frames[*i], mouth_window(mouth, d)).is_some_and(|m| plausible_lips(&m, d))
+        .filter(|(i, d, e)| {
+            let u = EYE_UNIT * span_w(d);
+            let (mx, my) = mid(e);
+            let window = mouth_window((mx, my + MOUTH_BELOW_EYES * u), u);
+            detect_lips(&frames[*i], window).is_some_and(|m| plausible_lips(&m, u))
         })
         .copied()
         .collect();
-    let with_eyes = if verified.is_empty() { all_eyes } else { verified };
+    let with_eyes = if verified.is_empty() {
+        all_eyes
+    } else {
+        verified
+    };
     if with_eyes.is_empty() {
         // No eyes anywhere: fall back to blob proportions of the first detection.
         let (i, d) = dets.first()?;
-        let w = d.span.1 - d.span.0;
-        let ed = 0.46 * w;
+        let u = EYE_UNIT * span_w(d);
         let cx = 0.5 * (d.span.0 + d.span.1);
-        let ey = d.top + 1.15 * ed;
+        let ey = d.top + 1.15 * u;
         return Some(ClipGeometry {
             reference: *i,
-            eye_distance: ed,
+            face_width: span_w(d),
+            eye_distance: u,
+            unit: u,
             eye_mid: (cx, ey),
-            eyes: [(cx - 0.5 * ed, ey), (cx + 0.5 * ed, ey)],
+            eyes: [(cx - 0.5 * u, ey), (cx + 0.5 * u, ey)],
             span: d.span,
             top: d.top,
         });
     }
     let mut ds: Vec<f32> = with_eyes.iter().map(|(_, _, e)| e[1].0 - e[0].0).collect();
-    let mut mx: Vec<f32> = with_eyes.iter().map(|(_, _, e)| 0.5 * (e[0].0 + e[1].0)).collect();
-    let mut my: Vec<f32> = with_eyes.iter().map(|(_, _, e)| 0.5 * (e[0].1 + e[1].1)).collect();
-    let (md, mmx, mmy) = (median(&mut ds), median(&mut mx), median(&mut my));
+    let mut ws: Vec<f32> = with_eyes.iter().map(|(_, d, _)| span_w(d)).collect();
+    let mut mx: Vec<f32> = with_eyes.iter().map(|(_, _, e)| mid(e).0).collect();
+    let mut my: Vec<f32> = with_eyes.iter().map(|(_, _, e)| mid(e).1).collect();
+    let (md, mw) = (median(&mut ds), median(&mut ws));
+    let (mmx, mmy) = (median(&mut mx), median(&mut my));
+    // Reference: the most typical frame (eyes and face width closest to the medians).
     let (ri, rd, re) = with_eyes
         .iter()
         .min_by(|a, b| {
-            let cost = |e: &[(f32, f32); 2]| {
-                let mid = (0.5 * (e[0].0 + e[1].0), 0.5 * (e[0].1 + e[1].1));
-                (mid.0 - mmx).hypot(mid.1 - mmy) + ((e[1].0 - e[0].0) - md).abs()
+            let cost = |c: &Cand| {
+                let (x, y) = mid(&c.2);
+                (x - mmx).hypot(y - mmy) + (span_w(c.1) - mw).abs()
             };
-            cost(&a.2).total_cmp(&cost(&b.2))
+            cost(a).total_cmp(&cost(b))
         })
         .copied()?;
-    let eye_mid = (0.5 * (re[0].0 + re[1].0), 0.5 * (re[0].1 + re[1].1));
     Some(ClipGeometry {
         reference: ri,
+        face_width: mw,
         eye_distance: md,
-        eye_mid,
+        unit: EYE_UNIT * mw,
+        eye_mid: mid(&re),
         eyes: re,
         span: rd.span,
         top: rd.top,
@@ -588,7 +619,11 @@ fn smooth(v: &[(f32, f32)], sigma: f32) -> Vec<(f32, f32)> {
             let (mut sx, mut sy, mut sw) = (0f32, 0f32, 0f32);
             for k in 0..=r {
                 let w = weights[k];
-                let idx: &[usize] = if k == 0 { &[i][..] } else { &[i - k, i + k][..] };
+                let idx: &[usize] = if k == 0 {
+                    &[i][..]
+                } else {
+                    &[i - k, i + k][..]
+                };
                 for &j in idx {
                     sx += w * v[j].0;
                     sy += w * v[j].1;

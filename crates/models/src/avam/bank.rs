@@ -1,0 +1,243 @@
+//! GMM sets per articulator configuration, training by mixture splitting, and the back-off
+//! rule for configurations with too little data.
+//!
+//! The audio stream has one key per full configuration (`0..N_CONFIGS`), the visual stream one
+//! per visible configuration (`0..N_VISIBLE_CONFIGS`). A key with at least
+//! `min_frames_per_set` frames of (expected) training data owns a GMM set; every other key
+//! **backs off** to the owning key at the smallest weighted distance
+//!
+//! `d(x, y) = Σ_i w_i · δ_i(x_i, y_i)`, `δ_i` = |index difference| for the ordinal lipRounding,
+//! 0/1 for the others,
+//!
+//! with weights (audio) voicing 2, velum 1.5, manner 3, lipRounding 0.5 per step,
+//! tongueShow 1, teethShow 0.5 — the acoustically decisive features (manner, voicing, nasality)
+//! must match first — and (visual) lipRounding 1 per step, tongueShow 1, teethShow 1.5.
+//! Ties go to the key with more training data, then to the smaller key, so the rule is
+//! deterministic.
+
+use super::articulators::{
+    value_distance, visible_values, Config, N_ARTICULATORS, N_CONFIGS, N_VISIBLE_CONFIGS,
+};
+use crate::error::{ModelError, Result};
+use mouthsync_hmm::{DiagGmm, GmmAccumulator, GmmUpdateOptions, VarianceFloor};
+use serde::{Deserialize, Serialize};
+
+/// Which stream a bank models.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Stream {
+    /// 39-dim audio, keyed by full configuration.
+    Audio,
+    /// 90-dim visual, keyed by visible configuration.
+    Visual,
+}
+
+const AUDIO_WEIGHTS: [f64; N_ARTICULATORS] = [2.0, 1.5, 3.0, 0.5, 1.0, 0.5];
+const VISUAL_WEIGHTS: [f64; 3] = [1.0, 1.0, 1.5];
+
+impl Stream {
+    /// Number of keys.
+    pub fn n_keys(self) -> usize {
+        match self {
+            Stream::Audio => N_CONFIGS,
+            Stream::Visual => N_VISIBLE_CONFIGS,
+        }
+    }
+
+    /// Back-off distance between two keys (module docs).
+    pub fn distance(self, x: usize, y: usize) -> f64 {
+        match self {
+            Stream::Audio => match (Config::from_index(x), Config::from_index(y)) {
+                (Some(cx), Some(cy)) => (0..N_ARTICULATORS)
+                    .map(|a| AUDIO_WEIGHTS[a] * value_distance(a, cx.get(a), cy.get(a)))
+                    .sum(),
+                _ => f64::INFINITY,
+            },
+            Stream::Visual => {
+                let (vx, vy) = (visible_values(x), visible_values(y));
+                (0..3)
+                    .map(|i| VISUAL_WEIGHTS[i] * value_distance(3 + i, vx[i], vy[i]))
+                    .sum()
+            }
+        }
+    }
+}
+
+/// The GMM sets of one stream.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GmmBank {
+    stream: Stream,
+    /// The trained sets.
+    sets: Vec<DiagGmm>,
+    /// Key that owns each set.
+    owner: Vec<u16>,
+    /// Set used by every key (own or backed off); `u32::MAX` if the bank is empty.
+    resolved: Vec<u32>,
+    /// Training frames (expected counts) per key, as of the last (re-)estimation.
+    frames: Vec<f64>,
+}
+
+/// How GMM sets are trained.
+#[derive(Clone, Copy, Debug)]
+pub struct GmmTraining<'a> {
+    pub max_mix: usize,
+    pub min_frames_per_mix: f64,
+    pub iterations: usize,
+    pub floor: &'a VarianceFloor,
+}
+
+impl GmmBank {
+    /// Empty bank.
+    pub fn new(stream: Stream) -> Self {
+        Self {
+            stream,
+            sets: Vec::new(),
+            owner: Vec::new(),
+            resolved: vec![u32::MAX; stream.n_keys()],
+            frames: vec![0.0; stream.n_keys()],
+        }
+    }
+
+    /// The stream.
+    pub fn stream(&self) -> Stream {
+        self.stream
+    }
+    /// Number of trained GMM sets.
+    pub fn n_sets(&self) -> usize {
+        self.sets.len()
+    }
+    /// Set `i`.
+    pub fn set(&self, i: usize) -> Option<&DiagGmm> {
+        self.sets.get(i)
+    }
+    /// Key owning set `i`.
+    pub fn owner(&self, i: usize) -> Option<usize> {
+        self.owner.get(i).map(|&k| k as usize)
+    }
+    /// Set used by `key` (its own or the back-off target).
+    pub fn resolve(&self, key: usize) -> Option<usize> {
+        match self.resolved.get(key) {
+            Some(&s) if s != u32::MAX => Some(s as usize),
+            _ => None,
+        }
+    }
+    /// True if `key` owns a set.
+    pub fn owns(&self, key: usize) -> bool {
+        self.resolve(key)
+            .is_some_and(|s| self.owner.get(s).is_some_and(|&o| o as usize == key))
+    }
+    /// Training frames of `key`.
+    pub fn frames(&self, key: usize) -> f64 {
+        self.frames.get(key).copied().unwrap_or(0.0)
+    }
+
+    /// The GMM used by `key`.
+    pub fn gmm(&self, key: usize) -> Option<&DiagGmm> {
+        self.resolve(key).and_then(|s| self.sets.get(s))
+    }
+
+    /// Installs (or replaces) the own set of `key`.
+    pub fn install(&mut self, key: usize, gmm: DiagGmm, frames: f64) {
+        if key >= self.stream.n_keys() {
+            return;
+        }
+        if let Some(i) = self.owner.iter().position(|&o| o as usize == key) {
+            self.sets[i] = gmm;
+        } else {
+            self.sets.push(gmm);
+            self.owner.push(key as u16);
+        }
+        self.frames[key] = frames;
+    }
+
+    /// Records the training frames of a key without a set of its own.
+    pub fn set_frames(&mut self, key: usize, frames: f64) {
+        if let Some(f) = self.frames.get_mut(key) {
+            *f = frames;
+        }
+    }
+
+    /// Recomputes the back-off table (module docs). Sets are ordered by owner key first so
+    /// the bank's layout does not depend on the order of installation.
+    pub fn resolve_all(&mut self) {
+        let mut order: Vec<usize> = (0..self.sets.len()).collect();
+        order.sort_by_key(|&i| self.owner[i]);
+        let sets: Vec<DiagGmm> = order.iter().map(|&i| self.sets[i].clone()).collect();
+        let owner: Vec<u16> = order.iter().map(|&i| self.owner[i]).collect();
+        self.sets = sets;
+        self.owner = owner;
+        let n = self.stream.n_keys();
+        for key in 0..n {
+            let mut best: Option<(f64, f64, usize, usize)> = None; // (dist, -frames, key, set)
+            for (s, &o) in self.owner.iter().enumerate() {
+                let o = o as usize;
+                let d = self.stream.distance(key, o);
+                let cand = (d, -self.frames[o], o, s);
+                let better = match best {
+                    None => true,
+                    Some(b) => {
+                        cand.0 < b.0
+                            || (cand.0 == b.0 && (cand.1 < b.1 || (cand.1 == b.1 && cand.2 < b.2)))
+                    }
+                };
+                if better {
+                    best = Some(cand);
+                }
+            }
+            self.resolved[key] = best.map_or(u32::MAX, |b| b.3 as u32);
+        }
+    }
+
+    pub(crate) fn validate(&self, dim: usize) -> Result<()> {
+        let n = self.stream.n_keys();
+        let bad = |m: &str| {
+            Err(ModelError::Invalid(format!(
+                "{:?} GMM bank: {m}",
+                self.stream
+            )))
+        };
+        if self.resolved.len() != n || self.frames.len() != n || self.owner.len() != self.sets.len()
+        {
+            return bad("table sizes");
+        }
+        if self.sets.is_empty() {
+            return bad("no GMM sets");
+        }
+        if self.sets.iter().any(|g| g.dim() != dim) {
+            return bad("GMM dimension");
+        }
+        if self.owner.iter().any(|&o| o as usize >= n)
+            || self.resolved.iter().any(|&r| r as usize >= self.sets.len())
+        {
+            return bad("index out of range");
+        }
+        Ok(())
+    }
+}
+
+/// Trains a GMM on the rows of `data` (`n × dim`) by HHEd-style mixture splitting: a single
+/// floored Gaussian, then one more component at a time up to
+/// `min(max_mix, n / min_frames_per_mix)`, with `iterations` EM passes after each split.
+pub fn train_gmm(data: &[f32], dim: usize, t: &GmmTraining<'_>) -> Result<DiagGmm> {
+    let n = data.len() / dim.max(1);
+    if n == 0 {
+        return Err(ModelError::NoData("GMM without frames".into()));
+    }
+    let mut g = DiagGmm::from_samples(data, dim, Some(t.floor))?;
+    let target =
+        ((n as f64 / t.min_frames_per_mix.max(1.0)).floor() as usize).clamp(1, t.max_mix.max(1));
+    let opts = GmmUpdateOptions::default();
+    let mut scratch = Vec::new();
+    let mut k = 1;
+    while k < target {
+        k += 1;
+        g.mix_up(k);
+        for _ in 0..t.iterations.max(1) {
+            let mut acc = GmmAccumulator::new(&g);
+            for row in data.chunks_exact(dim) {
+                acc.add_posterior(&g, row, 1.0, &mut scratch)?;
+            }
+            acc.update(&mut g, t.floor, &opts)?;
+        }
+    }
+    Ok(g)
+}

@@ -1,0 +1,790 @@
+//! The audio-visual articulatory model (AVAM, paper Fig. 2b) and its use by DBN inversion.
+//!
+//! ## The model
+//!
+//! Per 10 ms frame `t`: the sub-phone state `q_t` (41 phones × 3 states), six articulator
+//! variables `A_t = (a^1_t … a^6_t)` (Table I, see [`articulators`]) and two observation streams.
+//!
+//! * `P(q_t | q_{t−1})`: left-to-right inside a phone, a phone loop with bigram weights at
+//!   phone exits ([`cpd::PhoneLoop`]);
+//! * `P(a^i_t | a^i_{t−1}, q_t)` for each articulator ([`cpd::ArticulatorCpds`]): articulators
+//!   can lag or lead one another and the ordinal lipRounding only moves to adjacent values;
+//! * audio: a 5-component diagonal GMM per *full* configuration `A`;
+//! * visual: a 5-component diagonal GMM per *visible* configuration (lipRounding, tongueShow,
+//!   teethShow), with its own mixture variable.
+//!
+//! GMM sets exist only for configurations with enough (expected) training frames; the others
+//! back off to the nearest configuration with a set ([`bank`]).
+//!
+//! ## One engine
+//!
+//! The DBN is compiled into a sparse product state space over `(q, A)` ([`compile`]), a
+//! [`StateGraph`] whose emitters are the configurations; [`Avam`] implements
+//! [`AvStructure`], so DBNI is the same `invert` routine as HMMI, run by the same
+//! forward–backward. Training ([`train()`]) clamps `q` to the labels with the engine's time
+//! windows and runs EM over the hidden articulators.
+
+pub mod articulators;
+pub mod bank;
+pub mod compile;
+pub mod cpd;
+mod train;
+
+pub use articulators::{ArticulatorMap, Config};
+pub use compile::CompileConfig;
+pub use cpd::CpdPrior;
+pub use train::train;
+
+use crate::data::{AUDIO_DIM, VISUAL_DIM};
+use crate::error::{ModelError, Result};
+use crate::structure::AvStructure;
+use articulators::{CARDINALITIES, N_ARTICULATORS, N_Q};
+use bank::GmmBank;
+use compile::ProductGraph;
+use cpd::{ArticulatorCpds, PhoneLoop};
+use mouthsync_hmm::{forward_backward, EmissionMatrix, EngineOptions, Posteriors, StateGraph};
+use serde::{Deserialize, Serialize};
+use std::sync::Mutex;
+
+/// Training configuration of the AVAM.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AvamConfig {
+    /// Mixture components of every audio GMM set (paper: 5).
+    pub n_mix_audio: usize,
+    /// Mixture components of every visual GMM set (paper: 5).
+    pub n_mix_visual: usize,
+    /// A configuration owns a GMM set if it has at least this many (expected) training frames;
+    /// otherwise it backs off ([`bank`]).
+    pub min_frames_per_set: f64,
+    /// A set gets at most one component per this many frames.
+    pub min_frames_per_mix: f64,
+    /// EM passes after every mixture split.
+    pub split_iterations: usize,
+    /// Variance floor as a fraction of the global variance (HTK's 0.01).
+    pub variance_floor: f64,
+    /// Prior of the articulator CPDs.
+    pub cpd_prior: CpdPrior,
+    /// Prior strength (frames) of the sub-phone state transitions.
+    pub loop_prior_strength: f64,
+    /// Sub-phone state transitions below this probability are dropped.
+    pub min_loop_prob: f64,
+    /// EM iterations with hidden articulators and `q` clamped to the labels (0 = supervised
+    /// only).
+    pub em_iterations: usize,
+    /// Articulators may take the canonical values of labels up to this many runs (sub-phone
+    /// state segments) away: the reach of lag and lead during EM.
+    pub em_context_runs: usize,
+    /// At most this many candidate configurations per run during EM.
+    pub em_max_configs: usize,
+    /// Beam (nats) of the EM forward–backward (`None`: exact).
+    pub em_beam: Option<f64>,
+    /// The decoding graph.
+    pub compile: CompileConfig,
+}
+
+impl Default for AvamConfig {
+    fn default() -> Self {
+        Self {
+            n_mix_audio: 5,
+            n_mix_visual: 5,
+            min_frames_per_set: 50.0,
+            min_frames_per_mix: 20.0,
+            split_iterations: 3,
+            variance_floor: 0.01,
+            cpd_prior: CpdPrior::default(),
+            loop_prior_strength: 1.0,
+            min_loop_prob: 1e-4,
+            em_iterations: 2,
+            em_context_runs: 3,
+            em_max_configs: 64,
+            em_beam: Some(30.0),
+            compile: CompileConfig::default(),
+        }
+    }
+}
+
+impl AvamConfig {
+    fn validate(&self) -> Result<()> {
+        let bad = |m: &str| Err(ModelError::Invalid(format!("AVAM config: {m}")));
+        if self.n_mix_audio == 0 || self.n_mix_visual == 0 {
+            return bad("mixture counts must be > 0");
+        }
+        if !(self.min_frames_per_set.is_finite() && self.min_frames_per_set >= 1.0) {
+            return bad("min_frames_per_set must be >= 1");
+        }
+        if !(self.min_frames_per_mix.is_finite() && self.min_frames_per_mix >= 1.0) {
+            return bad("min_frames_per_mix must be >= 1");
+        }
+        if !(self.variance_floor.is_finite() && self.variance_floor >= 0.0) {
+            return bad("variance_floor must be >= 0");
+        }
+        let p = &self.cpd_prior;
+        if !(p.strength.is_finite()
+            && p.strength > 0.0
+            && p.hold > 0.0
+            && p.lead > 0.0
+            && p.hold + p.lead < 1.0)
+        {
+            return bad("cpd_prior needs strength > 0, hold > 0, lead > 0, hold + lead < 1");
+        }
+        if !(self.loop_prior_strength.is_finite() && self.loop_prior_strength > 0.0) {
+            return bad("loop_prior_strength must be > 0");
+        }
+        if !(self.min_loop_prob.is_finite() && (0.0..0.5).contains(&self.min_loop_prob)) {
+            return bad("min_loop_prob must be in [0, 0.5)");
+        }
+        if self.em_max_configs == 0 {
+            return bad("em_max_configs must be > 0");
+        }
+        for b in [self.em_beam, self.compile.beam].into_iter().flatten() {
+            if !(b > 0.0) {
+                return bad("beams must be > 0");
+            }
+        }
+        let c = &self.compile;
+        if !(c.min_config_share.is_finite()
+            && c.min_config_share >= 0.0
+            && c.min_config_frames.is_finite()
+            && c.min_arc_prob.is_finite()
+            && (0.0..1.0).contains(&c.min_arc_prob)
+            && c.max_configs_per_q > 0)
+        {
+            return bad("compile settings out of range");
+        }
+        Ok(())
+    }
+}
+
+/// What training did.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct AvamReport {
+    /// Training frames.
+    pub n_frames: usize,
+    /// Audio GMM sets (configurations with their own set).
+    pub n_audio_sets: usize,
+    /// Visual GMM sets.
+    pub n_visual_sets: usize,
+    /// Audio / visual sets after the supervised stage, before EM.
+    pub n_audio_sets_supervised: usize,
+    pub n_visual_sets_supervised: usize,
+    /// Average log-likelihood per frame of every EM iteration (clamped `q`).
+    pub em_log_likelihood_per_frame: Vec<f64>,
+    /// Expected fraction of frames where at least one articulator is off its canonical value,
+    /// per EM iteration (the asynchrony actually used).
+    pub off_canonical_fraction: Vec<f64>,
+    /// Same, per articulator, in the last EM iteration.
+    pub off_canonical_per_articulator: [f64; N_ARTICULATORS],
+    /// Phones with no training frame (their states use the canonical configuration).
+    pub unseen_phones: Vec<String>,
+    /// Decoding graph size.
+    pub n_states: usize,
+    pub n_arcs: usize,
+    pub n_emitters: usize,
+    /// Wall-clock training time.
+    pub seconds: f64,
+}
+
+/// A product graph tied to GMM sets: the part of the model inversion works on.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct View {
+    graph: StateGraph,
+    state_q: Vec<u8>,
+    state_config: Vec<u16>,
+    /// Configuration of every emitter.
+    emitters: Vec<u16>,
+    /// Audio slot / visual slot of every emitter.
+    emitter_audio: Vec<u32>,
+    emitter_visual: Vec<u32>,
+    /// Bank set of every audio / visual slot.
+    audio_sets: Vec<u32>,
+    visual_sets: Vec<u32>,
+}
+
+fn slots(sets: impl Iterator<Item = usize>) -> (Vec<u32>, Vec<u32>) {
+    let mut of_set: Vec<u32> = Vec::new();
+    let mut slot_sets = Vec::new();
+    let mut out = Vec::new();
+    for s in sets {
+        if s >= of_set.len() {
+            of_set.resize(s + 1, u32::MAX);
+        }
+        if of_set[s] == u32::MAX {
+            of_set[s] = slot_sets.len() as u32;
+            slot_sets.push(s as u32);
+        }
+        out.push(of_set[s]);
+    }
+    (out, slot_sets)
+}
+
+impl View {
+    fn new(pg: ProductGraph, audio: &GmmBank, visual: &GmmBank) -> Result<Self> {
+        let mut a_sets = Vec::with_capacity(pg.emitters.len());
+        let mut v_sets = Vec::with_capacity(pg.emitters.len());
+        for &c in &pg.emitters {
+            let cfg = Config::from_index(c as usize)
+                .ok_or_else(|| ModelError::Invalid("bad configuration index".into()))?;
+            let a = audio
+                .resolve(c as usize)
+                .ok_or_else(|| ModelError::Invalid("audio GMM bank is empty".into()))?;
+            let v = visual
+                .resolve(cfg.visible_index())
+                .ok_or_else(|| ModelError::Invalid("visual GMM bank is empty".into()))?;
+            a_sets.push(a);
+            v_sets.push(v);
+        }
+        let (emitter_audio, audio_sets) = slots(a_sets.into_iter());
+        let (emitter_visual, visual_sets) = slots(v_sets.into_iter());
+        Ok(Self {
+            graph: pg.builder.build()?,
+            state_q: pg.state_q,
+            state_config: pg.state_config,
+            emitters: pg.emitters,
+            emitter_audio,
+            emitter_visual,
+            audio_sets,
+            visual_sets,
+        })
+    }
+
+    fn validate(&self, audio: &GmmBank, visual: &GmmBank) -> Result<()> {
+        let n = self.graph.n_states();
+        let ne = self.emitters.len();
+        let ok = self.state_q.len() == n
+            && self.state_config.len() == n
+            && self.graph.n_emissions() <= ne
+            && self.emitter_audio.len() == ne
+            && self.emitter_visual.len() == ne
+            && self.state_q.iter().all(|&q| (q as usize) < N_Q)
+            && self
+                .state_config
+                .iter()
+                .chain(&self.emitters)
+                .all(|&c| (c as usize) < articulators::N_CONFIGS)
+            && self
+                .emitter_audio
+                .iter()
+                .all(|&s| (s as usize) < self.audio_sets.len())
+            && self
+                .emitter_visual
+                .iter()
+                .all(|&s| (s as usize) < self.visual_sets.len())
+            && self
+                .audio_sets
+                .iter()
+                .all(|&s| (s as usize) < audio.n_sets())
+            && self
+                .visual_sets
+                .iter()
+                .all(|&s| (s as usize) < visual.n_sets());
+        if ok {
+            Ok(())
+        } else {
+            Err(ModelError::Invalid("inconsistent AVAM graph tables".into()))
+        }
+    }
+}
+
+/// Serialised form of [`Avam`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct AvamData {
+    config: AvamConfig,
+    map: ArticulatorMap,
+    cpds: ArticulatorCpds,
+    phone_loop: PhoneLoop,
+    audio: GmmBank,
+    visual: GmmBank,
+    /// Training posterior occupancy of (q, configuration), sparse per q.
+    occupancy: Vec<Vec<(u16, f64)>>,
+    view: View,
+    visual_mean: Vec<f64>,
+    visual_min: Vec<f64>,
+    visual_max: Vec<f64>,
+    report: AvamReport,
+}
+
+/// A trained audio-visual articulatory model with its compiled decoding graph.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "AvamData", into = "AvamData")]
+pub struct Avam {
+    d: AvamData,
+}
+
+impl From<Avam> for AvamData {
+    fn from(a: Avam) -> Self {
+        a.d
+    }
+}
+
+impl TryFrom<AvamData> for Avam {
+    type Error = ModelError;
+    fn try_from(d: AvamData) -> Result<Self> {
+        d.config.validate()?;
+        d.map.validate()?;
+        d.cpds.validate()?;
+        d.phone_loop.validate()?;
+        d.audio.validate(AUDIO_DIM)?;
+        d.visual.validate(VISUAL_DIM)?;
+        d.view.validate(&d.audio, &d.visual)?;
+        if d.visual_mean.len() != VISUAL_DIM
+            || d.visual_min.len() != VISUAL_DIM
+            || d.visual_max.len() != VISUAL_DIM
+            || d.occupancy.len() != N_Q
+        {
+            return Err(ModelError::Invalid("AVAM visual statistics".into()));
+        }
+        Ok(Avam { d })
+    }
+}
+
+/// Per-utterance cache of an AVAM structure: audio log-likelihoods of every audio slot and,
+/// per frame, the visual component responsibilities at the current visual estimate.
+pub struct AvamAudioCache {
+    n_frames: usize,
+    n_audio: usize,
+    audio: Vec<f64>,
+    vis_offsets: Vec<usize>,
+    vis: Vec<Mutex<VisFrame>>,
+}
+
+#[derive(Default)]
+struct VisFrame {
+    est: Vec<f64>,
+    ll: Vec<f64>,
+    resp: Vec<f64>,
+}
+
+impl AvamAudioCache {
+    /// Number of frames.
+    pub fn n_frames(&self) -> usize {
+        self.n_frames
+    }
+}
+
+fn audio_cache(view: &View, d: &AvamData, audio: &[f32], n_frames: usize) -> AvamAudioCache {
+    let n_audio = view.audio_sets.len();
+    let mut a = vec![f64::NEG_INFINITY; n_frames * n_audio];
+    for t in 0..n_frames {
+        let Some(x) = audio.get(t * AUDIO_DIM..(t + 1) * AUDIO_DIM) else {
+            break; // missing frames stay impossible: the engine reports NoPath
+        };
+        for (j, &s) in view.audio_sets.iter().enumerate() {
+            if let Some(g) = d.audio.set(s as usize) {
+                let v = g.log_likelihood(x);
+                a[t * n_audio + j] = if v.is_nan() { f64::NEG_INFINITY } else { v };
+            }
+        }
+    }
+    let mut vis_offsets = Vec::with_capacity(view.visual_sets.len() + 1);
+    let mut off = 0;
+    for &s in &view.visual_sets {
+        vis_offsets.push(off);
+        off += d.visual.set(s as usize).map_or(0, |g| g.n_components());
+    }
+    vis_offsets.push(off);
+    AvamAudioCache {
+        n_frames,
+        n_audio,
+        audio: a,
+        vis_offsets,
+        vis: (0..n_frames)
+            .map(|_| Mutex::new(VisFrame::default()))
+            .collect(),
+    }
+}
+
+fn fill_visual(view: &View, d: &AvamData, offs: &[usize], visual: &[f64], f: &mut VisFrame) {
+    let nv = view.visual_sets.len();
+    f.est.clear();
+    f.est.extend_from_slice(visual);
+    f.ll.clear();
+    f.ll.resize(nv, f64::NEG_INFINITY);
+    f.resp.clear();
+    f.resp.resize(offs.last().copied().unwrap_or(0), 0.0);
+    if visual.len() != VISUAL_DIM {
+        return;
+    }
+    for (j, &s) in view.visual_sets.iter().enumerate() {
+        let Some(g) = d.visual.set(s as usize) else {
+            continue;
+        };
+        let r = &mut f.resp[offs[j]..offs[j + 1]];
+        match g.component_log_likelihoods(visual, r) {
+            Ok(total) if !total.is_nan() => {
+                f.ll[j] = total;
+                if total == f64::NEG_INFINITY {
+                    r.iter_mut().for_each(|x| *x = 0.0);
+                } else {
+                    r.iter_mut().for_each(|x| *x = (*x - total).exp());
+                }
+            }
+            _ => r.iter_mut().for_each(|x| *x = 0.0),
+        }
+    }
+}
+
+fn log_emissions(
+    view: &View,
+    d: &AvamData,
+    cache: &AvamAudioCache,
+    t: usize,
+    visual: &[f64],
+    out: &mut [f64],
+) {
+    out.iter_mut().for_each(|o| *o = f64::NEG_INFINITY);
+    let Some(m) = cache.vis.get(t) else { return };
+    let mut f = match m.lock() {
+        Ok(g) => g,
+        Err(p) => p.into_inner(),
+    };
+    fill_visual(view, d, &cache.vis_offsets, visual, &mut f);
+    let arow = &cache.audio[t * cache.n_audio..(t + 1) * cache.n_audio];
+    for (e, o) in out.iter_mut().enumerate().take(view.emitters.len()) {
+        let a = arow[view.emitter_audio[e] as usize];
+        let v = f.ll[view.emitter_visual[e] as usize];
+        *o = a + v;
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn accumulate_visual(
+    view: &View,
+    d: &AvamData,
+    cache: &AvamAudioCache,
+    t: usize,
+    e: usize,
+    visual: &[f64],
+    gamma: f64,
+    num: &mut [f64],
+    den: &mut [f64],
+) {
+    if !(gamma > 0.0)
+        || e >= view.emitters.len()
+        || num.len() < VISUAL_DIM
+        || den.len() < VISUAL_DIM
+    {
+        return;
+    }
+    let Some(m) = cache.vis.get(t) else { return };
+    let mut f = match m.lock() {
+        Ok(g) => g,
+        Err(p) => p.into_inner(),
+    };
+    if f.est.as_slice() != visual || f.ll.is_empty() {
+        fill_visual(view, d, &cache.vis_offsets, visual, &mut f);
+    }
+    let j = view.emitter_visual[e] as usize;
+    let Some(g) = d.visual.set(view.visual_sets[j] as usize) else {
+        return;
+    };
+    let r = &f.resp[cache.vis_offsets[j]..cache.vis_offsets[j + 1]];
+    let iv = g.inv_vars();
+    for (k, &rk) in r.iter().enumerate() {
+        let w = gamma * rk;
+        if w < 1e-300 {
+            continue;
+        }
+        let mu = g.mean(k);
+        let ivk = &iv[k * VISUAL_DIM..(k + 1) * VISUAL_DIM];
+        for dd in 0..VISUAL_DIM {
+            let p = w * ivk[dd];
+            num[dd] += p * mu[dd];
+            den[dd] += p;
+        }
+    }
+}
+
+/// Per-frame posteriors of every articulator value from engine posteriors.
+fn articulator_marginals(view: &View, post: &Posteriors) -> Vec<[Vec<f64>; N_ARTICULATORS]> {
+    (0..post.n_frames())
+        .map(|t| {
+            let mut m: [Vec<f64>; N_ARTICULATORS] =
+                std::array::from_fn(|a| vec![0.0; CARDINALITIES[a]]);
+            let (states, gammas) = post.frame(t);
+            for (&s, &g) in states.iter().zip(gammas) {
+                if let Some(c) = view
+                    .state_config
+                    .get(s as usize)
+                    .and_then(|&c| Config::from_index(c as usize))
+                {
+                    for (a, row) in m.iter_mut().enumerate() {
+                        row[c.get(a)] += g;
+                    }
+                }
+            }
+            m
+        })
+        .collect()
+}
+
+fn check_inputs(audio: &[f32], visual: &[f64]) -> Result<usize> {
+    let n = audio.len() / AUDIO_DIM;
+    if n == 0 || audio.len() != n * AUDIO_DIM || visual.len() != n * VISUAL_DIM {
+        return Err(ModelError::Invalid(format!(
+            "expected T × {AUDIO_DIM} audio and T × {VISUAL_DIM} visual values, got {} and {}",
+            audio.len(),
+            visual.len()
+        )));
+    }
+    if audio.iter().any(|v| !v.is_finite()) || visual.iter().any(|v| !v.is_finite()) {
+        return Err(ModelError::Invalid(
+            "non-finite audio or visual value".into(),
+        ));
+    }
+    Ok(n)
+}
+
+fn posteriors_of(
+    view: &View,
+    d: &AvamData,
+    audio: &[f32],
+    visual: &[f64],
+    opts: &EngineOptions,
+) -> Result<Posteriors> {
+    let n = check_inputs(audio, visual)?;
+    let cache = audio_cache(view, d, audio, n);
+    let ne = view.emitters.len();
+    let mut data = vec![0.0; n * ne];
+    for t in 0..n {
+        log_emissions(
+            view,
+            d,
+            &cache,
+            t,
+            &visual[t * VISUAL_DIM..(t + 1) * VISUAL_DIM],
+            &mut data[t * ne..(t + 1) * ne],
+        );
+    }
+    let em = EmissionMatrix::new(n, ne, data)?;
+    match forward_backward(&view.graph, &em, opts) {
+        Ok(p) => Ok(p),
+        Err(mouthsync_hmm::HmmError::NoPath { .. }) if opts.beam.is_some() => {
+            Ok(forward_backward(&view.graph, &em, &EngineOptions::exact())?)
+        }
+        Err(e) => Err(e.into()),
+    }
+}
+
+impl Avam {
+    /// The training configuration.
+    pub fn config(&self) -> &AvamConfig {
+        &self.d.config
+    }
+    /// The phone-state → articulator mapping.
+    pub fn mapping(&self) -> &ArticulatorMap {
+        &self.d.map
+    }
+    /// The articulator CPDs.
+    pub fn cpds(&self) -> &ArticulatorCpds {
+        &self.d.cpds
+    }
+    /// The sub-phone state dynamics.
+    pub fn phone_loop(&self) -> &PhoneLoop {
+        &self.d.phone_loop
+    }
+    /// The audio GMM sets (keyed by full configuration).
+    pub fn audio_bank(&self) -> &GmmBank {
+        &self.d.audio
+    }
+    /// The visual GMM sets (keyed by visible configuration).
+    pub fn visual_bank(&self) -> &GmmBank {
+        &self.d.visual
+    }
+    /// What training did.
+    pub fn report(&self) -> &AvamReport {
+        &self.d.report
+    }
+    /// Per-dimension minimum and maximum of the training visual parameters (the PNME
+    /// normalisation of eq. 9).
+    pub fn visual_range(&self) -> (&[f64], &[f64]) {
+        (&self.d.visual_min, &self.d.visual_max)
+    }
+    /// Engine options recommended for inversion with [`Avam::graph`] (its beam).
+    pub fn engine_options(&self) -> EngineOptions {
+        EngineOptions {
+            beam: self.d.config.compile.beam,
+        }
+    }
+    /// `(q, configuration)` of decoding-graph state `s`.
+    pub fn state(&self, s: usize) -> Option<(usize, Config)> {
+        let q = *self.d.view.state_q.get(s)? as usize;
+        let c = Config::from_index(*self.d.view.state_config.get(s)? as usize)?;
+        Some((q, c))
+    }
+    /// Configuration of emitter `e`.
+    pub fn emitter_config(&self, e: usize) -> Option<Config> {
+        Config::from_index(*self.d.view.emitters.get(e)? as usize)
+    }
+    /// The configurations the decoding graph keeps for `q`.
+    pub fn configs_of(&self, q: usize) -> Vec<Config> {
+        let v = &self.d.view;
+        (0..v.state_q.len())
+            .filter(|&s| v.state_q[s] as usize == q)
+            .filter_map(|s| Config::from_index(v.state_config[s] as usize))
+            .collect()
+    }
+    /// Mean of the visual GMM used by a visible configuration (the mixture's weighted mean).
+    pub fn visual_mean_of(&self, visible_index: usize) -> Option<Vec<f64>> {
+        let g = self.d.visual.gmm(visible_index)?;
+        let mut m = vec![0.0; VISUAL_DIM];
+        for (k, &w) in g.weights().iter().enumerate() {
+            for (o, &x) in m.iter_mut().zip(g.mean(k)) {
+                *o += w * x;
+            }
+        }
+        Some(m)
+    }
+
+    /// Engine posteriors over the decoding graph for audio (`T × 39`) and a visual estimate
+    /// (`T × 90`); with the model's beam, retried exactly if the beam loses every path.
+    pub fn posteriors(&self, audio: &[f32], visual: &[f64]) -> Result<Posteriors> {
+        posteriors_of(&self.d.view, &self.d, audio, visual, &self.engine_options())
+    }
+
+    /// Per-frame posterior of every value of every articulator (`[voicing, velum, manner,
+    /// lipRounding, tongueShow, teethShow]`, values in Table I order, each summing to 1) given
+    /// the audio and a visual estimate (e.g. the DBNI result).
+    pub fn articulator_posteriors(
+        &self,
+        audio: &[f32],
+        visual_estimate: &[f64],
+    ) -> Result<Vec<[Vec<f64>; N_ARTICULATORS]>> {
+        let post = self.posteriors(audio, visual_estimate)?;
+        Ok(articulator_marginals(&self.d.view, &post))
+    }
+
+    /// The model with `q` clamped to a label sequence (one `(phone, state)` per frame): a
+    /// structure for inversion with known phone states, articulators still hidden (lag/lead
+    /// over `context_runs` label runs). Works for any phone, seen in training or not.
+    pub fn clamped(&self, states: &[(u16, u8)], context_runs: usize) -> Result<ClampedAvam<'_>> {
+        let pg = compile::build_clamped(
+            &self.d.map,
+            &self.d.cpds,
+            states,
+            context_runs,
+            self.d.config.em_max_configs,
+        )?;
+        Ok(ClampedAvam {
+            model: self,
+            view: View::new(pg, &self.d.audio, &self.d.visual)?,
+        })
+    }
+}
+
+impl AvStructure for Avam {
+    type AudioCache = AvamAudioCache;
+
+    fn graph(&self) -> &StateGraph {
+        &self.d.view.graph
+    }
+
+    fn n_emitters(&self) -> usize {
+        self.d.view.emitters.len()
+    }
+
+    fn audio_cache(&self, audio: &[f32], n_frames: usize) -> AvamAudioCache {
+        audio_cache(&self.d.view, &self.d, audio, n_frames)
+    }
+
+    fn log_emissions(&self, cache: &AvamAudioCache, t: usize, visual: &[f64], out: &mut [f64]) {
+        log_emissions(&self.d.view, &self.d, cache, t, visual, out)
+    }
+
+    fn accumulate_visual(
+        &self,
+        cache: &AvamAudioCache,
+        t: usize,
+        e: usize,
+        visual: &[f64],
+        gamma: f64,
+        num: &mut [f64],
+        den: &mut [f64],
+    ) {
+        accumulate_visual(&self.d.view, &self.d, cache, t, e, visual, gamma, num, den)
+    }
+
+    fn visual_global_mean(&self) -> Vec<f64> {
+        self.d.visual_mean.clone()
+    }
+}
+
+/// An [`Avam`] with `q` clamped to a label sequence (see [`Avam::clamped`]).
+pub struct ClampedAvam<'a> {
+    model: &'a Avam,
+    view: View,
+}
+
+impl ClampedAvam<'_> {
+    /// Engine posteriors (exact) for audio and a visual estimate.
+    pub fn posteriors(&self, audio: &[f32], visual: &[f64]) -> Result<Posteriors> {
+        posteriors_of(
+            &self.view,
+            &self.model.d,
+            audio,
+            visual,
+            &EngineOptions::exact(),
+        )
+    }
+    /// Per-frame articulator posteriors (as [`Avam::articulator_posteriors`]).
+    pub fn articulator_posteriors(
+        &self,
+        audio: &[f32],
+        visual_estimate: &[f64],
+    ) -> Result<Vec<[Vec<f64>; N_ARTICULATORS]>> {
+        let post = self.posteriors(audio, visual_estimate)?;
+        Ok(articulator_marginals(&self.view, &post))
+    }
+    /// `(q, configuration)` of state `s`.
+    pub fn state(&self, s: usize) -> Option<(usize, Config)> {
+        let q = *self.view.state_q.get(s)? as usize;
+        let c = Config::from_index(*self.view.state_config.get(s)? as usize)?;
+        Some((q, c))
+    }
+}
+
+impl AvStructure for ClampedAvam<'_> {
+    type AudioCache = AvamAudioCache;
+
+    fn graph(&self) -> &StateGraph {
+        &self.view.graph
+    }
+
+    fn n_emitters(&self) -> usize {
+        self.view.emitters.len()
+    }
+
+    fn audio_cache(&self, audio: &[f32], n_frames: usize) -> AvamAudioCache {
+        audio_cache(&self.view, &self.model.d, audio, n_frames)
+    }
+
+    fn log_emissions(&self, cache: &AvamAudioCache, t: usize, visual: &[f64], out: &mut [f64]) {
+        log_emissions(&self.view, &self.model.d, cache, t, visual, out)
+    }
+
+    fn accumulate_visual(
+        &self,
+        cache: &AvamAudioCache,
+        t: usize,
+        e: usize,
+        visual: &[f64],
+        gamma: f64,
+        num: &mut [f64],
+        den: &mut [f64],
+    ) {
+        accumulate_visual(
+            &self.view,
+            &self.model.d,
+            cache,
+            t,
+            e,
+            visual,
+            gamma,
+            num,
+            den,
+        )
+    }
+
+    fn visual_global_mean(&self) -> Vec<f64> {
+        self.model.d.visual_mean.clone()
+    }
+}

@@ -1,0 +1,489 @@
+//! AVAM: mapping, CPDs, training, compilation and DBNI on a synthetic articulatory corpus.
+//!
+//! The synthetic corpus is generated *articulatorily*: every frame's audio mean is a fixed random
+//! vector of its full canonical configuration (plus a small per-state offset), its visual mean a
+//! fixed random vector of its visible configuration; the visible articulators lag by
+//! `lag` frames at the start of every phone (they still show the previous phone's visible
+//! configuration), which EM has to discover as asynchrony.
+
+use mouthsync_hmm::rng::SplitMix64;
+use mouthsync_models::avam::articulators::{
+    q_index, ArticulatorMap, Config, CARDINALITIES, N_ARTICULATORS, N_Q, ORDINAL,
+};
+use mouthsync_models::avam::{self, Avam, AvamConfig};
+use mouthsync_models::data::{AvUtterance, AUDIO_DIM, PHONES, SIL, VISUAL_DIM};
+use mouthsync_models::invert::{invert, InvertOptions};
+use mouthsync_models::{AvStructure, ModelError};
+
+fn quiet(_: &str) {}
+
+fn pid(name: &str) -> usize {
+    PHONES.iter().position(|&p| p == name).unwrap()
+}
+
+struct Synth {
+    map: ArticulatorMap,
+    audio_mean: Vec<Vec<f64>>,   // by config index
+    state_offset: Vec<Vec<f64>>, // by q
+    visual_mean: Vec<Vec<f64>>,  // by visible index
+    phones: Vec<usize>,
+    lag: usize,
+}
+
+fn randn_vec(rng: &mut SplitMix64, n: usize, sd: f64) -> Vec<f64> {
+    (0..n).map(|_| rng.normal() * sd).collect()
+}
+
+impl Synth {
+    fn new(phones: &[&str], lag: usize) -> Self {
+        let mut rng = SplitMix64::new(11);
+        Self {
+            map: ArticulatorMap::builtin().unwrap(),
+            audio_mean: (0..512)
+                .map(|_| randn_vec(&mut rng, AUDIO_DIM, 2.0))
+                .collect(),
+            state_offset: (0..N_Q)
+                .map(|_| randn_vec(&mut rng, AUDIO_DIM, 0.3))
+                .collect(),
+            visual_mean: (0..32)
+                .map(|_| randn_vec(&mut rng, VISUAL_DIM, 3.0))
+                .collect(),
+            phones: phones.iter().map(|p| pid(p)).collect(),
+            lag,
+        }
+    }
+
+    /// Utterance `sil p1 … pn sil` and the clean visual means of its frames.
+    fn utterance(&self, rng: &mut SplitMix64, id: String) -> (AvUtterance, Vec<f32>) {
+        let n = rng.range(3, 7);
+        let mut seq = vec![SIL];
+        for _ in 0..n {
+            loop {
+                let p = self.phones[rng.range(0, self.phones.len())];
+                if Some(&p) != seq.last() {
+                    seq.push(p);
+                    break;
+                }
+            }
+        }
+        seq.push(SIL);
+        self.render(rng, id, &seq, (2, 5))
+    }
+
+    fn render(
+        &self,
+        rng: &mut SplitMix64,
+        id: String,
+        seq: &[usize],
+        dur: (usize, usize),
+    ) -> (AvUtterance, Vec<f32>) {
+        let mut states = Vec::new();
+        let mut audio = Vec::new();
+        let mut visual = Vec::new();
+        let mut clean = Vec::new();
+        let mut prev_vis: Option<usize> = None;
+        for &p in seq {
+            let mut k = 0;
+            for s in 0..3 {
+                let q = q_index(p, s);
+                let c = self.map.canonical(q);
+                let d = rng.range(dur.0, dur.1 + 1);
+                for _ in 0..d {
+                    states.push((p as u16, s as u8));
+                    let am = &self.audio_mean[c.index()];
+                    for i in 0..AUDIO_DIM {
+                        audio.push((am[i] + self.state_offset[q][i] + rng.normal() * 0.7) as f32);
+                    }
+                    let vis = match prev_vis {
+                        Some(v) if k < self.lag => v,
+                        _ => c.visible_index(),
+                    };
+                    let vm = &self.visual_mean[vis];
+                    for &m in vm.iter() {
+                        clean.push(m as f32);
+                        visual.push((m + rng.normal() * 0.8) as f32);
+                    }
+                    k += 1;
+                }
+            }
+            prev_vis = Some(self.map.canonical(q_index(p, 2)).visible_index());
+        }
+        let n_frames = states.len();
+        (
+            AvUtterance {
+                id,
+                n_frames,
+                audio,
+                visual,
+                states,
+            },
+            clean,
+        )
+    }
+
+    fn corpus(&self, n: usize, seed: u64) -> (Vec<AvUtterance>, Vec<Vec<f32>>) {
+        let mut rng = SplitMix64::new(seed);
+        (0..n)
+            .map(|i| self.utterance(&mut rng, format!("u{seed}_{i}")))
+            .unzip()
+    }
+}
+
+fn small_cfg() -> AvamConfig {
+    AvamConfig {
+        n_mix_audio: 2,
+        n_mix_visual: 2,
+        min_frames_per_set: 20.0,
+        em_iterations: 2,
+        ..AvamConfig::default()
+    }
+}
+
+fn mae(a: &[f32], b: &[f32]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs() as f64)
+        .sum::<f64>()
+        / a.len() as f64
+}
+
+const PHONE_SET: [&str; 8] = ["B", "IY", "UW", "S", "AA", "T", "M", "AO"];
+
+fn trained() -> (Synth, Avam) {
+    let syn = Synth::new(&PHONE_SET, 2);
+    let (train, _) = syn.corpus(80, 1);
+    let model = avam::train(&train, &small_cfg(), &quiet).unwrap();
+    (syn, model)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Mapping and CPDs
+// ---------------------------------------------------------------------------------------------
+
+#[test]
+fn mapping_parses_and_covers_every_phone_state() {
+    let map = ArticulatorMap::builtin().unwrap();
+    assert_eq!(map.canonical_all().len(), 41 * 3);
+    for q in 0..N_Q {
+        let c = map.canonical(q);
+        assert!(c.is_valid(), "{q}");
+        assert!(!map.reason(q).is_empty(), "no reason for q {q}");
+        assert_eq!(Config::from_index(c.index()), Some(c));
+    }
+    let lips = |p: &str, s: usize| map.canonical(q_index(pid(p), s)).get(3);
+    let manner = |p: &str, s: usize| map.canonical(q_index(pid(p), s)).get(2);
+    let teeth = |p: &str, s: usize| map.canonical(q_index(pid(p), s)).get(5);
+    let tongue = |p: &str, s: usize| map.canonical(q_index(pid(p), s)).get(4);
+    assert_eq!(lips("UW", 1), 0); // rounded
+    assert_eq!(lips("IY", 1), 3); // wide
+    assert_eq!(lips("AW", 0), 2);
+    assert_eq!(lips("AW", 2), 0); // diphthong ends rounded
+    assert_eq!(manner("B", 0), 0); // closure
+    assert_eq!(manner("B", 2), 3); // burst
+    assert_eq!(teeth("M", 1), 1); // lips closed: no teeth
+    assert_eq!(tongue("TH", 1), 0); // tongue on the teeth
+    assert_eq!(tongue("T", 0), 2); // alveolar
+    assert_eq!(map.canonical(q_index(pid("M"), 1)).get(1), 0); // velum open for nasals
+    assert_eq!(map.canonical(q_index(pid("P"), 0)).get(0), 1); // voiceless
+}
+
+#[test]
+fn mapping_rejects_bad_tables() {
+    let good = mouthsync_models::avam::articulators::BUILTIN_MAPPING;
+    let missing: String = good
+        .lines()
+        .filter(|l| !l.starts_with("ZH "))
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert!(
+        matches!(ArticulatorMap::parse(&missing), Err(ModelError::Invalid(m)) if m.contains("ZH"))
+    );
+    let dup = format!("{good}\nAA * on closed sonorant mid other on\n");
+    assert!(
+        matches!(ArticulatorMap::parse(&dup), Err(ModelError::Invalid(m)) if m.contains("twice"))
+    );
+    let badval = good.replace(
+        "UW  *    on  closed sonorant rounded",
+        "UW  *    on  closed sonorant round",
+    );
+    assert!(ArticulatorMap::parse(&badval).is_err());
+    let badphone = format!("{good}\nXX * on closed sonorant mid other on\n");
+    assert!(ArticulatorMap::parse(&badphone).is_err());
+    let badstate = good.replace("B   2 ", "B   5 ");
+    assert!(ArticulatorMap::parse(&badstate).is_err());
+}
+
+#[test]
+fn cpd_rows_are_distributions_and_forbid_ordinal_jumps() {
+    let (_, model) = trained();
+    let cpds = model.cpds();
+    for a in 0..N_ARTICULATORS {
+        let c = CARDINALITIES[a];
+        for q in 0..N_Q {
+            for prev in 0..c {
+                let row = cpds.row(a, q, prev);
+                let s: f64 = row.iter().sum();
+                assert!((s - 1.0).abs() < 1e-9, "a {a} q {q} prev {prev}: {s}");
+                for (next, &p) in row.iter().enumerate() {
+                    assert!(p >= 0.0);
+                    if ORDINAL[a] && prev.abs_diff(next) > 1 {
+                        assert_eq!(p, 0.0, "ordinal jump {prev}->{next} for q {q}");
+                    } else {
+                        assert!(
+                            p > 0.0,
+                            "allowed transition without mass: a {a} q {q} {prev}->{next}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+    // Lag: an articulator away from its target keeps a real chance to hold (rounded lips held
+    // into IY), and to step to the intermediate value.
+    let iy = q_index(pid("IY"), 0);
+    assert!(cpds.prob(3, iy, 0, 0) > 0.01);
+    assert!(cpds.prob(3, iy, 0, 1) > 0.1);
+    assert_eq!(cpds.prob(3, iy, 0, 3), 0.0);
+    // Inside a steady phone the canonical value is held.
+    let uw = q_index(pid("UW"), 1);
+    assert!(cpds.prob(3, uw, 0, 0) > 0.9);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Training, compilation, DBNI
+// ---------------------------------------------------------------------------------------------
+
+#[test]
+fn training_reports_sets_asynchrony_and_graph() {
+    let (_, model) = trained();
+    let r = model.report();
+    assert!(r.n_audio_sets >= r.n_audio_sets_supervised);
+    assert!(r.n_audio_sets_supervised >= 8, "{r:?}");
+    assert!(r.n_visual_sets >= 5, "{r:?}");
+    assert_eq!(r.em_log_likelihood_per_frame.len(), 2);
+    // EM must not decrease the likelihood much (GMM sets are born between iterations).
+    assert!(
+        r.em_log_likelihood_per_frame[1] >= r.em_log_likelihood_per_frame[0] - 0.5,
+        "{r:?}"
+    );
+    // The visible articulators lag by 2 frames at every phone start: EM must use asynchrony.
+    let off = *r.off_canonical_fraction.last().unwrap();
+    assert!(off > 0.05, "off-canonical fraction {off}");
+    let vis_off = r.off_canonical_per_articulator[3]
+        .max(r.off_canonical_per_articulator[4])
+        .max(r.off_canonical_per_articulator[5]);
+    assert!(vis_off > 0.03, "{r:?}");
+    assert!(r.unseen_phones.contains(&"ZH".to_string()));
+    assert_eq!(r.n_states, model.graph().n_states());
+    assert!(r.n_states >= N_Q);
+    assert!(model.graph().n_arcs() > r.n_states);
+    // Every arc row sums to 1 (renormalised over the kept successors).
+    let g = model.graph();
+    for s in 0..g.n_states() {
+        let arcs = g.arcs_from(s);
+        if arcs.is_empty() {
+            continue;
+        }
+        let tot: f64 = arcs.iter().map(|&a| g.arc(a as usize).log_prob.exp()).sum();
+        assert!((tot - 1.0).abs() < 1e-9, "state {s}: {tot}");
+    }
+    // Every q keeps its canonical configuration.
+    for q in 0..N_Q {
+        assert!(
+            model.configs_of(q).contains(&model.mapping().canonical(q)),
+            "q {q}"
+        );
+    }
+}
+
+#[test]
+fn dbni_recovers_visual_per_phone() {
+    let (syn, model) = trained();
+    let (test, clean) = syn.corpus(10, 2);
+    let opts = InvertOptions {
+        beam: model.engine_options().beam,
+        ..InvertOptions::default()
+    };
+    let mean = model.visual_global_mean();
+    let (mut err, mut base) = (0.0, 0.0);
+    for (u, c) in test.iter().zip(&clean) {
+        let inv = invert(&model, &u.audio, u.n_frames, &opts).unwrap();
+        assert!(inv.iterations >= 1);
+        for w in inv.log_likelihoods.windows(2) {
+            assert!(w[1] >= w[0] - 1e-6 * w[0].abs());
+        }
+        err += mae(&inv.visual, c);
+        let m: Vec<f32> = (0..u.n_frames)
+            .flat_map(|_| mean.iter().map(|&x| x as f32))
+            .collect();
+        base += mae(&m, c);
+    }
+    err /= test.len() as f64;
+    base /= test.len() as f64;
+    assert!(
+        err < 0.35 * base,
+        "DBNI error {err} vs global-mean baseline {base}"
+    );
+    // Articulator posteriors are distributions and follow the phones.
+    let u = &test[0];
+    let inv = invert(&model, &u.audio, u.n_frames, &opts).unwrap();
+    let v: Vec<f64> = inv.visual.iter().map(|&x| x as f64).collect();
+    let post = model.articulator_posteriors(&u.audio, &v).unwrap();
+    assert_eq!(post.len(), u.n_frames);
+    let mut agree = 0;
+    for (t, p) in post.iter().enumerate() {
+        for row in p.iter() {
+            assert!((row.iter().sum::<f64>() - 1.0).abs() < 1e-6);
+        }
+        let q = q_index(u.states[t].0 as usize, u.states[t].1 as usize);
+        let lips = model.mapping().canonical(q).get(3);
+        let best = (0..4).max_by(|&a, &b| p[3][a].total_cmp(&p[3][b])).unwrap();
+        agree += (best == lips) as usize;
+    }
+    assert!(
+        agree as f64 > 0.7 * u.n_frames as f64,
+        "{agree}/{}",
+        u.n_frames
+    );
+}
+
+#[test]
+fn unseen_phone_gets_the_mouth_of_its_articulators() {
+    // UH never occurs in training; its visible configuration (slight, other, teeth off) is
+    // AO's, and its full configuration is AO's too, so the audio GMM exists by the mapping.
+    let (syn, model) = trained();
+    assert!(model.report().unseen_phones.contains(&"UH".to_string()));
+    let uh = pid("UH");
+    let ao = pid("AO");
+    let mut rng = SplitMix64::new(5);
+    let run = |p: usize, rng: &mut SplitMix64| {
+        let (u, _) = syn.render(rng, "x".into(), &[p], (6, 6));
+        let clamped = model.clamped(&u.states, 1).unwrap();
+        let inv = invert(&clamped, &u.audio, u.n_frames, &InvertOptions::default()).unwrap();
+        eprintln!(
+            "n_states {} n_em {} iters {} lls {:?}",
+            clamped.graph().n_states(),
+            clamped.n_emitters(),
+            inv.iterations,
+            inv.log_likelihoods
+        );
+        for s in 0..clamped.graph().n_states() {
+            eprintln!("  state {s} {:?}", clamped.state(s));
+        }
+        let mut m = vec![0.0f64; VISUAL_DIM];
+        for row in inv.visual.chunks_exact(VISUAL_DIM) {
+            for (o, &x) in m.iter_mut().zip(row) {
+                *o += x as f64 / u.n_frames as f64;
+            }
+        }
+        m
+    };
+    let est_uh = run(uh, &mut rng);
+    let est_ao = run(ao, &mut rng);
+    let vis = model.mapping().canonical(q_index(uh, 1)).visible_index();
+    let target = model.visual_mean_of(vis).unwrap();
+    let truth = &syn.visual_mean[vis];
+    let dist = |a: &[f64], b: &[f64]| {
+        a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum::<f64>() / a.len() as f64
+    };
+    let spread = dist(truth, &model.visual_global_mean());
+    eprintln!(
+        "target-truth {} est-target {} est-truth {} spread {spread}",
+        dist(&target, truth),
+        dist(&est_uh, &target),
+        dist(&est_uh, truth)
+    );
+    eprintln!(
+        "bank owns {} resolve {:?}",
+        model.visual_bank().owns(vis),
+        model.visual_bank().resolve(vis)
+    );
+    assert!(
+        dist(&est_uh, &target) < 0.1 * spread,
+        "{} vs {spread}",
+        dist(&est_uh, &target)
+    );
+    assert!(dist(&est_uh, truth) < 0.15 * spread);
+    assert!(dist(&est_uh, &est_ao) < 0.1 * spread);
+    // A phone whose visible configuration was never seen backs off to the nearest one.
+    let zh = pid("ZH");
+    let est_zh = run(zh, &mut rng);
+    assert!(est_zh.iter().all(|x| x.is_finite()));
+}
+
+#[test]
+fn serde_round_trip_preserves_the_model() {
+    let (syn, model) = trained();
+    let bytes = postcard::to_allocvec(&model).unwrap();
+    let back: Avam = postcard::from_bytes(&bytes).unwrap();
+    assert_eq!(back, model);
+    let (test, _) = syn.corpus(1, 9);
+    let u = &test[0];
+    let opts = InvertOptions::default();
+    let a = invert(&model, &u.audio, u.n_frames, &opts).unwrap();
+    let b = invert(&back, &u.audio, u.n_frames, &opts).unwrap();
+    assert_eq!(a, b);
+    // A damaged file is refused with an error, not a panic.
+    let mut broken = bytes.clone();
+    broken.truncate(bytes.len() / 2);
+    assert!(postcard::from_bytes::<Avam>(&broken).is_err());
+}
+
+#[test]
+fn training_is_deterministic() {
+    let syn = Synth::new(&["B", "IY", "UW", "S"], 1);
+    let (train, _) = syn.corpus(30, 3);
+    let cfg = AvamConfig {
+        em_iterations: 1,
+        ..small_cfg()
+    };
+    let a = avam::train(&train, &cfg, &quiet).unwrap();
+    let b = avam::train(&train, &cfg, &quiet).unwrap();
+    eprintln!("cpds {} audio {} visual {} loop {} graph {} report {}", a.cpds()==b.cpds(), a.audio_bank()==b.audio_bank(), a.visual_bank()==b.visual_bank(), a.phone_loop()==b.phone_loop(), a.graph()==b.graph(), a.report()==b.report());
+    let mut ra = a.report().clone(); ra.seconds = 0.0; let mut rb = b.report().clone(); rb.seconds = 0.0;
+    assert_eq!(ra, rb);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn bad_input_gives_typed_errors() {
+    let syn = Synth::new(&["B", "IY"], 0);
+    let (mut train, _) = syn.corpus(5, 4);
+    assert!(matches!(
+        avam::train(&[], &small_cfg(), &quiet),
+        Err(ModelError::NoData(_))
+    ));
+    let mut u = train[0].clone();
+    u.audio.pop();
+    assert!(matches!(
+        avam::train(&[u], &small_cfg(), &quiet),
+        Err(ModelError::BadUtterance { .. })
+    ));
+    let mut u = train[0].clone();
+    u.states[3] = (77, 0);
+    assert!(matches!(
+        avam::train(&[u], &small_cfg(), &quiet),
+        Err(ModelError::BadUtterance { .. })
+    ));
+    let mut u = train[0].clone();
+    u.visual[5] = f32::NAN;
+    assert!(matches!(
+        avam::train(&[u], &small_cfg(), &quiet),
+        Err(ModelError::BadUtterance { .. })
+    ));
+    let bad_cfg = AvamConfig {
+        n_mix_audio: 0,
+        ..small_cfg()
+    };
+    assert!(matches!(
+        avam::train(&train, &bad_cfg, &quiet),
+        Err(ModelError::Invalid(_))
+    ));
+    let model = avam::train(&train, &small_cfg(), &quiet).unwrap();
+    let u = train.pop().unwrap();
+    assert!(model.articulator_posteriors(&u.audio, &[0.0; 3]).is_err());
+    assert!(model.articulator_posteriors(&[], &[]).is_err());
+    assert!(model.clamped(&[], 1).is_err());
+    assert!(model.clamped(&[(99, 0)], 1).is_err());
+    assert!(invert(&model, &u.audio[..5], u.n_frames, &InvertOptions::default()).is_err());
+}

@@ -1,0 +1,190 @@
+//! The model stages of the pipeline: train a system from a feature store, and evaluate models
+//! on any corpus in the GRID layout (running the front-ends with each model's own settings).
+
+use crate::baseline::{global_mean, Ridge};
+use crate::corpus::Corpus;
+use crate::dataset::load_utterances;
+use crate::eigenlip::{upsample_25_to_100, N_VISUAL};
+use crate::error::{Error, Result};
+use crate::eval::{mean_filter3, score, Normaliser, Scores};
+use crate::model::{truncate_basis, ModelFile, System, SystemKind};
+use crate::prepare::{audio_features, mouth_track};
+use crate::store::{AudioEntry, FeatureStore, MouthEntry};
+use mouthsync_models::invert::InvertOptions;
+use rayon::prelude::*;
+use std::path::Path;
+
+/// Trains one system on the store's training split.
+pub fn train_system(
+    store_dir: &Path,
+    kind: SystemKind,
+    command: &str,
+    progress: &(dyn Fn(&str) + Sync),
+) -> Result<ModelFile> {
+    let (store, manifest) = FeatureStore::open(store_dir)?;
+    if manifest.train.is_empty() {
+        return Err(Error::Invalid(format!(
+            "{}: the store has no training utterances",
+            store_dir.display()
+        )));
+    }
+    progress(&format!(
+        "loading {} training utterances",
+        manifest.train.len()
+    ));
+    let utts = load_utterances(&store, &manifest.train)?;
+    let normaliser = Normaliser::fit(&utts)?;
+    let model_err = |e: mouthsync_models::ModelError| Error::Invalid(format!("training: {e}"));
+    let mut invert = InvertOptions::default();
+    let system = match kind {
+        SystemKind::Avpm => System::Avpm(
+            mouthsync_models::avpm::train(&utts, &Default::default(), progress)
+                .map_err(model_err)?,
+        ),
+        SystemKind::Avtm => System::Avtm(
+            mouthsync_models::avtm::train(&utts, &Default::default(), progress)
+                .map_err(model_err)?,
+        ),
+        SystemKind::Avam => {
+            invert.beam = Some(12.0);
+            System::Avam(
+                mouthsync_models::avam::train(&utts, &Default::default(), progress)
+                    .map_err(model_err)?,
+            )
+        }
+        SystemKind::Ridge => System::Ridge(Ridge::fit(&utts, 100.0)?),
+        SystemKind::Mean => System::Mean(global_mean(&utts)),
+    };
+    Ok(ModelFile {
+        system,
+        eigenlips: truncate_basis(&store.eigenlips()?),
+        normaliser,
+        tracker: manifest.tracker.clone(),
+        invert,
+        train_ids: manifest.train.clone(),
+        command: command.to_string(),
+    })
+}
+
+/// The front-end output of one evaluation utterance.
+pub struct EvalInput {
+    pub id: String,
+    pub audio: AudioEntry,
+    pub mouth: MouthEntry,
+}
+
+/// Runs the audio and video front-ends over a corpus's utterances (in parallel); failures are
+/// returned by id, not fatal.
+pub fn front_ends(
+    corpus: &Corpus,
+    tracker: &mouthsync_video::MouthTrackerConfig,
+    tick: &(dyn Fn() + Sync),
+) -> (Vec<EvalInput>, Vec<(String, String)>) {
+    let results: Vec<std::result::Result<EvalInput, (String, String)>> = corpus
+        .ids
+        .par_iter()
+        .map(|id| {
+            let files = corpus.files(id);
+            let r = (|| -> Result<EvalInput> {
+                let audio_path = files
+                    .audio
+                    .clone()
+                    .ok_or_else(|| Error::Invalid(format!("{id}: no audio file")))?;
+                Ok(EvalInput {
+                    id: id.clone(),
+                    audio: audio_features(&audio_path)?,
+                    mouth: mouth_track(&files.video, tracker)?,
+                })
+            })();
+            tick();
+            r.map_err(|e| (id.clone(), e.to_string()))
+        })
+        .collect();
+    let mut ok = Vec::new();
+    let mut failed = Vec::new();
+    for r in results {
+        match r {
+            Ok(x) => ok.push(x),
+            Err(e) => failed.push(e),
+        }
+    }
+    (ok, failed)
+}
+
+/// The actual visual parameters of an utterance in a model's basis, on the 100 Hz clock,
+/// normalised.
+pub fn actual_visual(model: &ModelFile, input: &EvalInput) -> Result<Vec<f32>> {
+    let m = &input.mouth;
+    let mut v = Vec::with_capacity(m.n_frames() * N_VISUAL);
+    for k in 0..m.n_frames() {
+        let crop = m
+            .crop(k)
+            .ok_or_else(|| Error::Invalid(format!("{}: truncated mouth crops", input.id)))?;
+        v.extend(model.eigenlips.visual_params(&crop)?);
+    }
+    let up = upsample_25_to_100(&v, N_VISUAL, input.audio.n_frames);
+    Ok(model.normaliser.apply(&up))
+}
+
+/// One model's normalised estimates for the inputs (parallel over utterances).
+pub fn estimated_visual(
+    model: &ModelFile,
+    inputs: &[EvalInput],
+    smooth: bool,
+    tick: &(dyn Fn() + Sync),
+) -> Result<Vec<Vec<f32>>> {
+    inputs
+        .par_iter()
+        .map(|x| {
+            let est = model.estimate(&x.audio.data, x.audio.n_frames)?;
+            tick();
+            let est = if smooth {
+                mean_filter3(&est, N_VISUAL)
+            } else {
+                est
+            };
+            Ok(model.normaliser.apply(&est))
+        })
+        .collect()
+}
+
+/// Scores of each model on the inputs, plus the per-utterance matrices for dumps and plots.
+pub struct Evaluation {
+    pub ids: Vec<String>,
+    pub actual: Vec<Vec<f32>>,
+    pub systems: Vec<(String, Vec<Vec<f32>>, Scores)>,
+}
+
+/// Evaluates models against the actual parameters (in the first model's basis and
+/// normalisation; models trained on the same store share them).
+pub fn evaluate(
+    models: &[(String, ModelFile)],
+    inputs: &[EvalInput],
+    smooth: bool,
+    tick: &(dyn Fn() + Sync),
+) -> Result<Evaluation> {
+    let first = &models
+        .first()
+        .ok_or_else(|| Error::Invalid("no model to evaluate".into()))?
+        .1;
+    let actual: Vec<Vec<f32>> = inputs
+        .par_iter()
+        .map(|x| actual_visual(first, x))
+        .collect::<Result<_>>()?;
+    let mut systems = Vec::new();
+    for (name, m) in models {
+        if m.normaliser != first.normaliser {
+            return Err(Error::Invalid(format!(
+                "model {name} was trained on another feature store than the first model"
+            )));
+        }
+        let est = estimated_visual(m, inputs, smooth, tick)?;
+        let s = score(name, &actual, &est)?;
+        systems.push((name.clone(), est, s));
+    }
+    Ok(Evaluation {
+        ids: inputs.iter().map(|x| x.id.clone()).collect(),
+        actual,
+        systems,
+    })
+}

@@ -1,0 +1,115 @@
+//! Model files: a trained system together with everything needed to use it on new data — the
+//! eigenlip basis (30 components per channel), the tracker settings and the normalisation of the
+//! visual parameters — versioned and checksummed (see [`crate::blob`]).
+
+use crate::baseline::Ridge;
+use crate::blob;
+use crate::eigenlip::{EigenlipBasis, PARAMS_PER_CHANNEL};
+use crate::error::{Error, Result};
+use crate::eval::Normaliser;
+use mouthsync_models::avam::Avam;
+use mouthsync_models::avpm::Avpm;
+use mouthsync_models::avtm::Avtm;
+use mouthsync_models::invert::{invert, InvertOptions};
+use mouthsync_video::MouthTrackerConfig;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+pub const MODEL_KIND: &str = "model";
+
+/// Which system a model is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize, Deserialize)]
+pub enum SystemKind {
+    Avpm,
+    Avtm,
+    Avam,
+    /// Baseline: ridge regression from ±5 frames of MFCCs.
+    Ridge,
+    /// Baseline: the global mean of the training visual parameters.
+    Mean,
+}
+
+impl SystemKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            SystemKind::Avpm => "avpm",
+            SystemKind::Avtm => "avtm",
+            SystemKind::Avam => "avam",
+            SystemKind::Ridge => "ridge",
+            SystemKind::Mean => "mean",
+        }
+    }
+}
+
+/// The trained system itself.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub enum System {
+    Avpm(Avpm),
+    Avtm(Avtm),
+    Avam(Avam),
+    Ridge(Ridge),
+    Mean(Vec<f32>),
+}
+
+/// A model file's contents.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ModelFile {
+    pub system: System,
+    /// The eigenlip basis the visual parameters are expressed in (30 components per channel).
+    pub eigenlips: EigenlipBasis,
+    pub normaliser: Normaliser,
+    pub tracker: MouthTrackerConfig,
+    pub invert: InvertOptions,
+    pub train_ids: Vec<String>,
+    /// The command line that made it.
+    pub command: String,
+}
+
+impl ModelFile {
+    pub fn kind(&self) -> SystemKind {
+        match self.system {
+            System::Avpm(_) => SystemKind::Avpm,
+            System::Avtm(_) => SystemKind::Avtm,
+            System::Avam(_) => SystemKind::Avam,
+            System::Ridge(_) => SystemKind::Ridge,
+            System::Mean(_) => SystemKind::Mean,
+        }
+    }
+
+    pub fn save(&self, path: &Path) -> Result<()> {
+        blob::save(path, MODEL_KIND, self)
+    }
+
+    pub fn load(path: &Path) -> Result<Self> {
+        blob::load(path, MODEL_KIND)
+    }
+
+    /// Estimates the visual parameters (row-major `T × 90`, in eigenlip units) of every 100 Hz
+    /// frame of an utterance's MFCCs.
+    pub fn estimate(&self, audio: &[f32], n_frames: usize) -> Result<Vec<f32>> {
+        let opts = &self.invert;
+        let out = match &self.system {
+            System::Avpm(m) => invert(m, audio, n_frames, opts).map(|i| i.visual),
+            System::Avtm(m) => invert(m, audio, n_frames, opts).map(|i| i.visual),
+            System::Avam(m) => invert(m, audio, n_frames, opts).map(|i| i.visual),
+            System::Ridge(r) => return Ok(r.predict(audio, n_frames)),
+            System::Mean(m) => return Ok(m.repeat(n_frames)),
+        };
+        out.map_err(|e| Error::Invalid(format!("inversion failed: {e}")))
+    }
+}
+
+/// The basis truncated to the 30 components the visual parameters use (what a model carries).
+pub fn truncate_basis(b: &EigenlipBasis) -> EigenlipBasis {
+    let k = PARAMS_PER_CHANNEL.min(b.n_components);
+    let p = (b.width * b.height) as usize;
+    EigenlipBasis {
+        width: b.width,
+        height: b.height,
+        mean: b.mean.clone(),
+        components: std::array::from_fn(|c| b.components[c][..k * p].to_vec()),
+        eigenvalues: std::array::from_fn(|c| b.eigenvalues[c][..k].to_vec()),
+        total_variance: b.total_variance,
+        n_components: k,
+    }
+}
