@@ -12,7 +12,7 @@ use mouthsync_models::avam::articulators::{
 };
 use mouthsync_models::avam::{self, Avam, AvamConfig};
 use mouthsync_models::data::{AvUtterance, AUDIO_DIM, PHONES, SIL, VISUAL_DIM};
-use mouthsync_models::invert::{invert, InvertOptions};
+use mouthsync_models::invert::{invert, Init, InvertOptions};
 use mouthsync_models::{AvStructure, ModelError};
 
 fn quiet(_: &str) {}
@@ -307,7 +307,9 @@ fn dbni_recovers_visual_per_phone() {
     let mean = model.visual_global_mean();
     let (mut err, mut base) = (0.0, 0.0);
     for (u, c) in test.iter().zip(&clean) {
-        let inv = invert(&model, &u.audio, u.n_frames, &opts).unwrap();
+        let inv = model
+            .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)
+            .unwrap();
         assert!(inv.iterations >= 1);
         for w in inv.log_likelihoods.windows(2) {
             assert!(w[1] >= w[0] - 1e-6 * w[0].abs());
@@ -326,7 +328,9 @@ fn dbni_recovers_visual_per_phone() {
     );
     // Articulator posteriors are distributions and follow the phones.
     let u = &test[0];
-    let inv = invert(&model, &u.audio, u.n_frames, &opts).unwrap();
+    let inv = model
+        .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)
+        .unwrap();
     let v: Vec<f64> = inv.visual.iter().map(|&x| x as f64).collect();
     let post = model.articulator_posteriors(&u.audio, &v).unwrap();
     assert_eq!(post.len(), u.n_frames);
@@ -351,7 +355,9 @@ fn dbni_recovers_visual_per_phone() {
 fn unseen_phone_gets_the_mouth_of_its_articulators() {
     // UH never occurs in training; its visible configuration (slight, other, teeth off) is
     // AO's, and its full configuration is AO's too, so the audio GMM exists by the mapping.
-    let (syn, model) = trained();
+    let syn = Synth::new(&PHONE_SET, 0);
+    let (train, _) = syn.corpus(60, 1);
+    let model = avam::train(&train, &small_cfg(), &quiet).unwrap();
     assert!(model.report().unseen_phones.contains(&"UH".to_string()));
     let uh = pid("UH");
     let ao = pid("AO");
@@ -416,7 +422,7 @@ fn serde_round_trip_preserves_the_model() {
     let (syn, model) = trained();
     let bytes = postcard::to_allocvec(&model).unwrap();
     let back: Avam = postcard::from_bytes(&bytes).unwrap();
-    assert_eq!(back, model);
+    assert!(back == model);
     let (test, _) = syn.corpus(1, 9);
     let u = &test[0];
     let opts = InvertOptions::default();
@@ -439,10 +445,15 @@ fn training_is_deterministic() {
     };
     let a = avam::train(&train, &cfg, &quiet).unwrap();
     let b = avam::train(&train, &cfg, &quiet).unwrap();
-    eprintln!("cpds {} audio {} visual {} loop {} graph {} report {}", a.cpds()==b.cpds(), a.audio_bank()==b.audio_bank(), a.visual_bank()==b.visual_bank(), a.phone_loop()==b.phone_loop(), a.graph()==b.graph(), a.report()==b.report());
-    let mut ra = a.report().clone(); ra.seconds = 0.0; let mut rb = b.report().clone(); rb.seconds = 0.0;
+    assert!(a.cpds() == b.cpds());
+    assert!(a.audio_bank() == b.audio_bank());
+    assert!(a.visual_bank() == b.visual_bank());
+    assert!(a.phone_loop() == b.phone_loop());
+    assert!(a.graph() == b.graph());
+    let (mut ra, mut rb) = (a.report().clone(), b.report().clone());
+    ra.seconds = 0.0;
+    rb.seconds = 0.0;
     assert_eq!(ra, rb);
-    assert_eq!(a, b);
 }
 
 #[test]

@@ -154,18 +154,6 @@ impl Template {
         (energy > 0.05).then_some(t)
     }
 
-    /// Bounding box of the template in the reference frame.
-    pub fn bounds(&self) -> (f32, f32, f32, f32) {
-        let (mut a, mut b, mut c, mut d) = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);
-        for &(x, y) in &self.pts {
-            a = a.min(x);
-            b = b.min(y);
-            c = c.max(x);
-            d = d.max(y);
-        }
-        (a, b, c, d)
-    }
-
     /// Robust Gauss–Newton registration starting from displacement `init`.
     pub fn register(&self, img: &Gray, init: (f32, f32)) -> Registration {
         let (mut dx, mut dy) = init;

@@ -2,32 +2,37 @@
 //!
 //! # Method
 //!
-//! 1. **Face geometry** ([`crate::face`]): on every `detect_every`-th frame the skin blob
-//!    and the eyes (the two dark holes in its upper half) are found. Their per-clip
-//!    medians give the inter-ocular distance `d` (the clip's scale: the camera is fixed,
-//!    so it is constant within a clip) and a *reference frame* whose eyes are closest to
-//!    the median position.
-//! 2. **Head motion** ([`crate::register`]): a patch of the reference frame that is rigid
-//!    with the skull — from just below the eyes to just above the upper lip, cheek to
-//!    cheek (nose, nostrils, cheeks; no eyes, which blink, no lips or jaw, which move with
+//! 1. **Face geometry** ([`crate::face`]): on every `detect_every`-th frame the bright
+//!    skin blob of the face and the eyes (the two dark holes in its upper part whose
+//!    predicted mouth position is lip-coloured, eyebrows rejected) are found. Their
+//!    per-clip medians give the face width `W` (cheek to cheek at eye height: the
+//!    clip's scale; the camera is fixed, so it is constant within a clip) and a
+//!    *reference frame*: the most typical one whose mouth is visible where the eyes
+//!    predict it (this excludes frames with a damaged lower face).
+//! 2. **Head motion** (`register`): a patch of the reference frame that is rigid with the
+//!    skull — from just below the eyes to just above the upper lip, cheek to cheek
+//!    (nose, nostrils, cheeks; no eyes, which blink, no lips or jaw, which move with
 //!    speech) — is registered into every frame with sub-pixel robust Lucas–Kanade
-//!    (translation + brightness offset), each frame starting from its neighbour's
-//!    solution and always against the same reference, so errors do not accumulate.
-//!    Frames that fail (no convergence, a residual far above the clip's typical one, or
-//!    a jump away from their neighbours — e.g. a damaged macroblock row or a garbage
-//!    frame) are replaced by interpolation between their good neighbours. The result is
-//!    smoothed lightly with a Gaussian (σ = `smooth_sigma` frames; the window shrinks
-//!    symmetrically at the ends so a uniform drift passes unchanged).
+//!    (translation + brightness offset, Huber weights), each frame starting from its
+//!    neighbour's solution but always against the same reference, so errors do not
+//!    accumulate. Frames that fail (no convergence, a residual above `max_residual` or
+//!    spiking above their neighbours', or a jump away from their neighbours: damaged
+//!    macroblocks, grey or ghosted frames of the source) are replaced by interpolation
+//!    between their good neighbours, and flagged in [`FaceLayout::tracked`]. The motion
+//!    is smoothed lightly with a Gaussian (σ = `smooth_sigma` frames; the window shrinks
+//!    symmetrically at the ends so that a uniform drift passes unchanged).
 //! 3. **Mouth position** ([`crate::face::detect_lips`]): in every frame the lips are
-//!    segmented by pseudo-hue `R/(R+G)` plus the dark opening, and measured in *head
-//!    coordinates* (the head displacement of step 2 subtracted). The clip medians of the
-//!    corners' centre `x` and of the lip line at the corners `y` fix the mouth's place
-//!    on the head; a speaking jaw therefore does not move the box, and single bad
-//!    measurements do not matter.
+//!    segmented by pseudo-hue `R/(R+G)` (with hysteresis) plus the dark opening, and
+//!    measured in *head coordinates* (the head displacement of step 2 subtracted). The
+//!    clip medians of their horizontal centre and of the lip line at the corners fix
+//!    the mouth's place on the head; a speaking jaw therefore does not move the box, and
+//!    bad single measurements do not matter.
 //! 4. **Box and crop**: centre = mouth place + head displacement, lowered by
-//!    `center_offset` crop heights so that the jaw-dropped lower lip stays inside; scale =
-//!    `width_eye_distances * d / crop_width`. The crop is resampled bilinearly at the
-//!    sub-pixel box.
+//!    `center_offset` crop heights; scale = `width_face_widths * W / crop_width`
+//!    (≈ 1.1 on GRID). The crop is resampled bilinearly at the sub-pixel box.
+//!
+//! Measured over all 900 GRID s1 clips: consecutive boxes move by < 1 px except where the
+//! source itself jumps (damaged clips), and the lips keep ≥ 4 crop pixels of margin.
 
 use image::RgbImage;
 use serde::{Deserialize, Serialize};
@@ -135,8 +140,9 @@ pub struct MouthTrackerConfig {
     pub width_face_widths: f32,
     /// How far the crop centre sits below the lip line at the mouth corners, as a
     /// fraction of the crop height (default 0.04). The upper lip barely moves while the
-    /// lower lip drops by up to ~0.6 inter-ocular distances, so the mouth's centre of
-    /// motion is below the lip line.
+    /// lower lip drops when the mouth opens, so the mouth's centre of motion is a little
+    /// below the lip line; with 0.04 the widest GRID openings keep a margin at the
+    /// bottom similar to the closed mouth's at the top.
     pub center_offset: f32,
     /// Fixed scale (source pixels per crop pixel) overriding the per-clip estimate.
     pub scale: Option<f32>,

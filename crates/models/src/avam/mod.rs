@@ -37,6 +37,7 @@ pub use train::train;
 
 use crate::data::{AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
+use crate::invert::{invert, invert_from, Init, InvertOptions, Inversion};
 use crate::structure::AvStructure;
 use articulators::{CARDINALITIES, N_ARTICULATORS, N_Q};
 use bank::GmmBank;
@@ -565,6 +566,81 @@ fn posteriors_of(
     }
 }
 
+/// The visual estimate from the audio alone: forward–backward with the visual stream
+/// marginalised (audio emissions only), then one eq. 8 step in which each visual component is
+/// weighted by its mixture weight (the visual mixture variable is independent of the audio given
+/// the articulators). Row-major `T × 90`.
+fn audio_only_of(
+    view: &View,
+    d: &AvamData,
+    audio: &[f32],
+    n_frames: usize,
+    beam: Option<f64>,
+) -> Result<Vec<f64>> {
+    if n_frames == 0 || audio.len() != n_frames * AUDIO_DIM {
+        return Err(ModelError::Invalid(format!(
+            "audio has {} values, expected {n_frames} × {AUDIO_DIM}",
+            audio.len()
+        )));
+    }
+    if audio.iter().any(|v| !v.is_finite()) {
+        return Err(ModelError::Invalid("non-finite audio value".into()));
+    }
+    let cache = audio_cache(view, d, audio, n_frames);
+    let ne = view.emitters.len();
+    let mut data = vec![0.0; n_frames * ne];
+    for t in 0..n_frames {
+        let arow = &cache.audio[t * cache.n_audio..(t + 1) * cache.n_audio];
+        for e in 0..ne {
+            data[t * ne + e] = arow[view.emitter_audio[e] as usize];
+        }
+    }
+    let em = EmissionMatrix::new(n_frames, ne, data)?;
+    let post = match forward_backward(&view.graph, &em, &EngineOptions { beam }) {
+        Err(mouthsync_hmm::HmmError::NoPath { .. }) if beam.is_some() => {
+            forward_backward(&view.graph, &em, &EngineOptions::exact())?
+        }
+        r => r?,
+    };
+    let nv = view.visual_sets.len();
+    let mut gv = vec![0.0; nv];
+    let mut out = Vec::with_capacity(n_frames * VISUAL_DIM);
+    let (mut num, mut den) = (vec![0.0; VISUAL_DIM], vec![0.0; VISUAL_DIM]);
+    for t in 0..n_frames {
+        let (states, gammas) = post.frame(t);
+        for (&s, &g) in states.iter().zip(gammas) {
+            let e = view.graph.emission(s as usize);
+            gv[view.emitter_visual[e] as usize] += g;
+        }
+        num.iter_mut().for_each(|x| *x = 0.0);
+        den.iter_mut().for_each(|x| *x = 0.0);
+        for (j, g) in gv.iter_mut().enumerate() {
+            if *g > 1e-12 {
+                if let Some(gm) = d.visual.set(view.visual_sets[j] as usize) {
+                    let iv = gm.inv_vars();
+                    for (k, &w) in gm.weights().iter().enumerate() {
+                        let mu = gm.mean(k);
+                        for dd in 0..VISUAL_DIM {
+                            let p = *g * w * iv[k * VISUAL_DIM + dd];
+                            num[dd] += p * mu[dd];
+                            den[dd] += p;
+                        }
+                    }
+                }
+            }
+            *g = 0.0;
+        }
+        for dd in 0..VISUAL_DIM {
+            out.push(if den[dd] > 0.0 {
+                num[dd] / den[dd]
+            } else {
+                d.visual_mean[dd]
+            });
+        }
+    }
+    Ok(out)
+}
+
 impl Avam {
     /// The training configuration.
     pub fn config(&self) -> &AvamConfig {
@@ -653,6 +729,39 @@ impl Avam {
         Ok(articulator_marginals(&self.d.view, &post))
     }
 
+    /// Baum–Welch DBN inversion (DBNI) from the global visual mean ([`invert`]).
+    pub fn invert(&self, audio: &[f32], n_frames: usize, opts: &InvertOptions) -> Result<Inversion> {
+        invert(self, audio, n_frames, opts)
+    }
+
+    /// DBNI from the chosen starting point.
+    pub fn invert_with(
+        &self,
+        audio: &[f32],
+        n_frames: usize,
+        init: Init,
+        opts: &InvertOptions,
+    ) -> Result<Inversion> {
+        match init {
+            Init::GlobalMean => invert(self, audio, n_frames, opts),
+            Init::AudioOnly => {
+                let v0 = self.audio_only_visual(audio, n_frames, opts.beam)?;
+                invert_from(self, audio, n_frames, &v0, opts)
+            }
+        }
+    }
+
+    /// The visual estimate from the audio alone (visual stream marginalised), `T × 90`: the
+    /// [`Init::AudioOnly`] starting point.
+    pub fn audio_only_visual(
+        &self,
+        audio: &[f32],
+        n_frames: usize,
+        beam: Option<f64>,
+    ) -> Result<Vec<f64>> {
+        audio_only_of(&self.d.view, &self.d, audio, n_frames, beam)
+    }
+
     /// The model with `q` clamped to a label sequence (one `(phone, state)` per frame): a
     /// structure for inversion with known phone states, articulators still hidden (lag/lead
     /// over `context_runs` label runs). Works for any phone, seen in training or not.
@@ -724,6 +833,22 @@ impl ClampedAvam<'_> {
             visual,
             &EngineOptions::exact(),
         )
+    }
+    /// DBNI with `q` clamped, from the chosen starting point.
+    pub fn invert_with(
+        &self,
+        audio: &[f32],
+        n_frames: usize,
+        init: Init,
+        opts: &InvertOptions,
+    ) -> Result<Inversion> {
+        match init {
+            Init::GlobalMean => invert(self, audio, n_frames, opts),
+            Init::AudioOnly => {
+                let v0 = audio_only_of(&self.view, &self.model.d, audio, n_frames, opts.beam)?;
+                invert_from(self, audio, n_frames, &v0, opts)
+            }
+        }
     }
     /// Per-frame articulator posteriors (as [`Avam::articulator_posteriors`]).
     pub fn articulator_posteriors(

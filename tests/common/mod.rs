@@ -1,0 +1,63 @@
+//! Shared test helpers: where the GRID corpus is, and small corpora made from it.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+/// `../shared` beside the checkout (or `$MOUTHSYNC_SHARED`).
+pub fn shared() -> PathBuf {
+    if let Ok(p) = std::env::var("MOUTHSYNC_SHARED") {
+        return PathBuf::from(p);
+    }
+    for a in Path::new(env!("CARGO_MANIFEST_DIR")).ancestors() {
+        let c = a.join("../shared");
+        if c.join("corpus/grid-s1/ids.txt").exists() {
+            return c;
+        }
+    }
+    panic!("the shared GRID corpus (../shared/corpus/grid-s1) is not beside the checkout");
+}
+
+pub fn grid() -> PathBuf {
+    shared().join("corpus/grid-s1")
+}
+
+/// A corpus in the GRID layout with copies of the given utterances.
+pub fn mini_corpus(dir: &Path, ids: &[&str]) {
+    let src = grid();
+    for sub in ["audio", "video", "align"] {
+        std::fs::create_dir_all(dir.join(sub)).unwrap();
+    }
+    for id in ids {
+        for (sub, ext) in [("audio", "flac"), ("video", "mp4"), ("align", "align")] {
+            std::fs::copy(
+                src.join(sub).join(format!("{id}.{ext}")),
+                dir.join(sub).join(format!("{id}.{ext}")),
+            )
+            .unwrap();
+        }
+    }
+    std::fs::write(dir.join("ids.txt"), ids.join("\n") + "\n").unwrap();
+}
+
+/// Makes copied files writable (the shared corpus is read-only).
+pub fn make_writable(dir: &Path) {
+    for e in walk(dir) {
+        let mut p = std::fs::metadata(&e).unwrap().permissions();
+        #[allow(clippy::permissions_set_readonly_false)]
+        p.set_readonly(false);
+        std::fs::set_permissions(&e, p).unwrap();
+    }
+}
+
+fn walk(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.is_dir() {
+            out.extend(walk(&p));
+        } else {
+            out.push(p);
+        }
+    }
+    out
+}
