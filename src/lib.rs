@@ -19,5 +19,6 @@ pub mod phones;
 pub mod plot;
 pub mod prepare;
 pub mod store;
+pub mod synth;
 
 pub use error::{Error, Result};

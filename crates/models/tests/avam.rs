@@ -354,7 +354,7 @@ fn dbni_recovers_visual_per_phone() {
 #[test]
 fn unseen_phone_gets_the_mouth_of_its_articulators() {
     // UH never occurs in training; its visible configuration (slight, other, teeth off) is
-    // AO's, and its full configuration is AO's too, so the audio GMM exists by the mapping.
+    // AO's, and its full configuration is AO's too, so both GMMs exist through the mapping.
     let syn = Synth::new(&PHONE_SET, 0);
     let (train, _) = syn.corpus(60, 1);
     let model = avam::train(&train, &small_cfg(), &quiet).unwrap();
@@ -365,17 +365,16 @@ fn unseen_phone_gets_the_mouth_of_its_articulators() {
     let run = |p: usize, rng: &mut SplitMix64| {
         let (u, _) = syn.render(rng, "x".into(), &[p], (6, 6));
         let clamped = model.clamped(&u.states, 1).unwrap();
-        let inv = invert(&clamped, &u.audio, u.n_frames, &InvertOptions::default()).unwrap();
-        eprintln!(
-            "n_states {} n_em {} iters {} lls {:?}",
-            clamped.graph().n_states(),
-            clamped.n_emitters(),
-            inv.iterations,
-            inv.log_likelihoods
+        // q is clamped to the phone's three states and no neighbour exists: the canonical
+        // configuration is the only candidate, so one emitter is active.
+        assert_eq!(clamped.n_emitters(), 1);
+        assert_eq!(
+            clamped.state(0).map(|s| s.1),
+            Some(model.mapping().canonical(q_index(p, 0)))
         );
-        for s in 0..clamped.graph().n_states() {
-            eprintln!("  state {s} {:?}", clamped.state(s));
-        }
+        let inv = clamped
+            .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &InvertOptions::default())
+            .unwrap();
         let mut m = vec![0.0f64; VISUAL_DIM];
         for row in inv.visual.chunks_exact(VISUAL_DIM) {
             for (o, &x) in m.iter_mut().zip(row) {
@@ -387,32 +386,31 @@ fn unseen_phone_gets_the_mouth_of_its_articulators() {
     let est_uh = run(uh, &mut rng);
     let est_ao = run(ao, &mut rng);
     let vis = model.mapping().canonical(q_index(uh, 1)).visible_index();
+    assert!(model.visual_bank().owns(vis));
     let target = model.visual_mean_of(vis).unwrap();
     let truth = &syn.visual_mean[vis];
     let dist = |a: &[f64], b: &[f64]| {
         a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum::<f64>() / a.len() as f64
     };
     let spread = dist(truth, &model.visual_global_mean());
-    eprintln!(
-        "target-truth {} est-target {} est-truth {} spread {spread}",
-        dist(&target, truth),
+    let (d_target, d_truth, d_ao) = (
         dist(&est_uh, &target),
-        dist(&est_uh, truth)
+        dist(&est_uh, truth),
+        dist(&est_uh, &est_ao),
     );
-    eprintln!(
-        "bank owns {} resolve {:?}",
-        model.visual_bank().owns(vis),
-        model.visual_bank().resolve(vis)
-    );
-    assert!(
-        dist(&est_uh, &target) < 0.1 * spread,
-        "{} vs {spread}",
-        dist(&est_uh, &target)
-    );
-    assert!(dist(&est_uh, truth) < 0.15 * spread);
-    assert!(dist(&est_uh, &est_ao) < 0.1 * spread);
-    // A phone whose visible configuration was never seen backs off to the nearest one.
+    let g = model.visual_bank().gmm(vis).unwrap();
+    for k in 0..g.n_components() {
+        eprintln!("comp {k} w {} d-truth {} d-est {}", g.weights()[k], dist(g.mean(k), truth), dist(g.mean(k), &est_uh));
+    }
+    eprintln!("frames {} truth-target {}", model.visual_bank().frames(vis), dist(truth, &target));
+    assert!(d_target < 0.1 * spread, "{d_target} vs {spread}");
+    assert!(d_truth < 0.15 * spread, "{d_truth} vs {spread}");
+    assert!(d_ao < 0.1 * spread, "{d_ao} vs {spread}");
+    // A phone whose visible configuration (slight, ridge, teeth on) was never seen backs off
+    // to the nearest trained one and still gets a finite mouth.
     let zh = pid("ZH");
+    let vz = model.mapping().canonical(q_index(zh, 1)).visible_index();
+    assert!(!model.visual_bank().owns(vz));
     let est_zh = run(zh, &mut rng);
     assert!(est_zh.iter().all(|x| x.is_finite()));
 }

@@ -2,15 +2,19 @@
 //!
 //! GRID is recorded against a saturated blue/cyan backdrop under fixed lighting, so a
 //! fixed chroma rule separates skin (R > G > B, R well above B) from the backdrop
-//! (G, B far above R), the hair (dark, R ≈ G) and the denim shirt (B ≥ R). On that mask
-//! the face is the largest skin blob; the eyes are the two dark *holes* in it that sit
-//! side by side in its upper part (eyes are never skin-coloured, and unlike the hair
-//! they are enclosed by skin). The lips are found below the eyes with a pseudo-hue
-//! `R / (R + G)`, which is markedly higher on lips than on the surrounding skin and does
-//! not depend on brightness, plus the dark mouth opening.
+//! (G, B far above R) and the denim shirt (B ≥ R). Cells darker than 0.62 of the
+//! bright skin are removed from the skin mask, which keeps brown hair (skin-like chroma
+//! under the warmer light of one recording session) out of the face and turns the eyes
+//! into *holes*. The face is the largest remaining blob; the eyes are the pair of holes
+//! side by side in its upper part whose predicted mouth position (1.0-1.6 eye distances
+//! below) is lip-coloured, and which has no similar pair just below it (that would make
+//! it the eyebrows). The lips are found with a pseudo-hue `R / (R + G)`, markedly higher
+//! on lips (≈0.65) than on the surrounding skin (≈0.57) and independent of brightness,
+//! plus the dark mouth opening.
 //!
 //! Everything here is a *per-frame measurement* that may fail or be noisy (blinks,
-//! compression damage); [`crate::track`] combines them robustly over a clip.
+//! compression damage, the eye holes' centroids wander by a few pixels);
+//! [`crate::track`] combines them robustly over a clip.
 
 use image::RgbImage;
 use serde::{Deserialize, Serialize};

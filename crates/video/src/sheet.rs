@@ -19,8 +19,8 @@ const ZOOM: u32 = 2;
 /// separated by 2-pixel dark lines (also around the border).
 ///
 /// All crops are expected to have the size of the first; smaller ones are drawn
-/// top-left aligned. An empty input (or `every`/`columns` of 0, treated as 1) gives a
-/// sheet of just the border.
+/// top-left aligned. `every` or `columns` of 0 count as 1; an empty input gives a
+/// `GAP x GAP` (2x2) separator-coloured image.
 #[must_use]
 pub fn contact_sheet(crops: &[RgbImage], every: usize, columns: usize) -> RgbImage {
     let every = every.max(1);
@@ -29,8 +29,8 @@ pub fn contact_sheet(crops: &[RgbImage], every: usize, columns: usize) -> RgbIma
     let (cw, ch) = crops
         .first()
         .map_or((0, 0), |c| (c.width() * ZOOM, c.height() * ZOOM));
-    let cols = columns.min(picked.len()).max(1) as u32;
-    let rows = picked.len().div_ceil(columns).max(1) as u32;
+    let cols = columns.min(picked.len()) as u32;
+    let rows = picked.len().div_ceil(columns) as u32;
     let w = cols * (cw + GAP) + GAP;
     let h = rows * (ch + GAP) + GAP;
     let mut sheet = RgbImage::from_pixel(w, h, SEPARATOR);
@@ -139,7 +139,7 @@ mod tests {
         assert_eq!((s.width(), s.height()), (15 * 130 + 2, 82));
         // Degenerate arguments do not panic.
         let s = contact_sheet(&[], 0, 0);
-        assert_eq!((s.width(), s.height()), (GAP * 2, GAP * 2));
+        assert_eq!((s.width(), s.height()), (GAP, GAP));
     }
 
     #[test]

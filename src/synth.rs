@@ -1,0 +1,263 @@
+//! Mouth images from visual parameters (paper §IV-D1): PCA expansion of the 30 estimated
+//! coefficients per channel, refined with fine detail from a candidate set of typical training
+//! mouths (eqs. 12–13).
+//!
+//! The paper keeps each candidate's full PCA coefficient vector `g = [g^r, g^d]` and expands
+//! `[o_t, ĝ^d]`. With a full-rank basis, the detail part `ĝ^d` expanded is exactly the
+//! candidate image minus its own 30-component expansion, so we keep the candidate images and add
+//! that residual: the same result without storing a 1500-component basis.
+
+use crate::eigenlip::{EigenlipBasis, PARAMS_PER_CHANNEL};
+use crate::error::{Error, Result};
+use image::RgbImage;
+use serde::{Deserialize, Serialize};
+
+/// The candidate set G of eq. 12: typical training mouth images, stored raw.
+#[derive(Debug, Clone, Serialize, Deserialize, Default)]
+pub struct CandidateSet {
+    pub width: u32,
+    pub height: u32,
+    /// RGB bytes, `width × height × 3` per candidate.
+    pub pixels: Vec<u8>,
+}
+
+impl CandidateSet {
+    pub fn from_images(images: &[RgbImage]) -> Self {
+        let (width, height) = images.first().map_or((0, 0), |i| i.dimensions());
+        CandidateSet {
+            width,
+            height,
+            pixels: images
+                .iter()
+                .flat_map(|i| i.as_raw().iter().copied())
+                .collect(),
+        }
+    }
+
+    pub fn images(&self) -> Vec<RgbImage> {
+        let n = (self.width * self.height * 3) as usize;
+        if n == 0 {
+            return Vec::new();
+        }
+        self.pixels
+            .chunks_exact(n)
+            .filter_map(|c| RgbImage::from_raw(self.width, self.height, c.to_vec()))
+            .collect()
+    }
+}
+
+/// Synthesises mouth images from visual parameters.
+#[derive(Debug, Clone)]
+pub struct MouthSynth {
+    basis: EigenlipBasis,
+    /// Per candidate, per channel: its first 30 coefficients.
+    coeffs: Vec<[Vec<f32>; 3]>,
+    /// Per candidate, per channel: image minus its 30-component expansion, in [−1, 1] units.
+    residuals: Vec<[Vec<f32>; 3]>,
+}
+
+impl MouthSynth {
+    /// Without candidates the synthesis is plain PCA expansion.
+    pub fn new(basis: EigenlipBasis, candidates: &CandidateSet) -> Result<Self> {
+        let p = (basis.width * basis.height) as usize;
+        let mut coeffs = Vec::new();
+        let mut residuals = Vec::new();
+        let images = candidates.images();
+        if !images.is_empty()
+            && (candidates.width, candidates.height) != (basis.width, basis.height)
+        {
+            return Err(Error::Invalid(format!(
+                "candidate mouths are {}x{}, the eigenlip basis is {}x{}",
+                candidates.width, candidates.height, basis.width, basis.height
+            )));
+        }
+        for img in &images {
+            let c = basis.project(img, PARAMS_PER_CHANNEL)?;
+            let k = c.len() / 3;
+            let mut res: [Vec<f32>; 3] = Default::default();
+            for (ch, r) in res.iter_mut().enumerate() {
+                let recf = expand_channel(&basis, ch, &c[ch * k..(ch + 1) * k]);
+                *r = (0..p)
+                    .map(|j| img.as_raw()[j * 3 + ch] as f32 / 255.0 - recf[j])
+                    .collect();
+            }
+            coeffs.push(std::array::from_fn(|ch| c[ch * k..(ch + 1) * k].to_vec()));
+            residuals.push(res);
+        }
+        Ok(MouthSynth {
+            basis,
+            coeffs,
+            residuals,
+        })
+    }
+
+    pub fn basis(&self) -> &EigenlipBasis {
+        &self.basis
+    }
+
+    /// The mouth image of one frame's 90 parameters; `refine` adds the nearest candidate's
+    /// fine detail per channel (eq. 13), otherwise plain PCA expansion.
+    pub fn mouth(&self, params: &[f32], refine: bool) -> Result<RgbImage> {
+        let k = params.len() / 3;
+        if k == 0 || params.len() % 3 != 0 || params.iter().any(|v| !v.is_finite()) {
+            return Err(Error::Invalid(format!(
+                "mouth synthesis: {} parameters (expected 3 × 30, finite)",
+                params.len()
+            )));
+        }
+        let p = (self.basis.width * self.basis.height) as usize;
+        let mut img = RgbImage::new(self.basis.width, self.basis.height);
+        for ch in 0..3 {
+            let o = &params[ch * k..(ch + 1) * k];
+            let mut v = expand_channel(&self.basis, ch, o);
+            if refine && !self.coeffs.is_empty() {
+                let best = self
+                    .coeffs
+                    .iter()
+                    .enumerate()
+                    .map(|(j, c)| {
+                        let d: f32 = c[ch].iter().zip(o).map(|(a, b)| (a - b) * (a - b)).sum();
+                        (j, d)
+                    })
+                    .min_by(|a, b| a.1.total_cmp(&b.1))
+                    .map(|(j, _)| j)
+                    .unwrap_or(0);
+                for (x, r) in v.iter_mut().zip(&self.residuals[best][ch]) {
+                    *x += r;
+                }
+            }
+            let raw: &mut [u8] = &mut img;
+            for j in 0..p {
+                raw[j * 3 + ch] = (v[j] * 255.0).round().clamp(0.0, 255.0) as u8;
+            }
+        }
+        Ok(img)
+    }
+}
+
+fn expand_channel(b: &EigenlipBasis, ch: usize, coeffs: &[f32]) -> Vec<f32> {
+    let p = (b.width * b.height) as usize;
+    let mut acc = b.mean[ch].clone();
+    for (r, &a) in coeffs.iter().enumerate().take(b.n_components) {
+        let comp = &b.components[ch][r * p..(r + 1) * p];
+        acc.iter_mut().zip(comp).for_each(|(x, c)| *x += a * c);
+    }
+    acc
+}
+
+/// Picks `n` typical mouths: k-means (deterministic farthest-point initialisation) over the
+/// 90 parameters of the given frames, then the frame nearest each centre.
+pub fn typical_mouths(params: &[Vec<f32>], n: usize, iterations: usize) -> Vec<usize> {
+    let m = params.len();
+    if m == 0 || n == 0 {
+        return Vec::new();
+    }
+    let n = n.min(m);
+    let dist =
+        |a: &[f32], b: &[f32]| -> f32 { a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum() };
+    // Farthest-point initialisation from the frame nearest the mean.
+    let dim = params[0].len();
+    let mean: Vec<f32> = (0..dim)
+        .map(|d| params.iter().map(|p| p[d]).sum::<f32>() / m as f32)
+        .collect();
+    let first = (0..m)
+        .min_by(|&a, &b| dist(&params[a], &mean).total_cmp(&dist(&params[b], &mean)))
+        .unwrap_or(0);
+    let mut centres: Vec<Vec<f32>> = vec![params[first].clone()];
+    let mut nearest: Vec<f32> = params.iter().map(|p| dist(p, &centres[0])).collect();
+    while centres.len() < n {
+        let far = (0..m)
+            .max_by(|&a, &b| nearest[a].total_cmp(&nearest[b]))
+            .unwrap_or(0);
+        centres.push(params[far].clone());
+        let c = centres.last().cloned().unwrap_or_default();
+        for (d, p) in nearest.iter_mut().zip(params) {
+            *d = d.min(dist(p, &c));
+        }
+    }
+    use rayon::prelude::*;
+    for _ in 0..iterations {
+        let assign: Vec<usize> = params
+            .par_iter()
+            .map(|p| {
+                (0..centres.len())
+                    .min_by(|&a, &b| dist(p, &centres[a]).total_cmp(&dist(p, &centres[b])))
+                    .unwrap_or(0)
+            })
+            .collect();
+        let mut sums = vec![vec![0.0f32; dim]; centres.len()];
+        let mut counts = vec![0usize; centres.len()];
+        for (p, &a) in params.iter().zip(&assign) {
+            counts[a] += 1;
+            sums[a].iter_mut().zip(p).for_each(|(s, v)| *s += v);
+        }
+        for (c, (s, &k)) in centres.iter_mut().zip(sums.iter().zip(&counts)) {
+            if k > 0 {
+                *c = s.iter().map(|v| v / k as f32).collect();
+            }
+        }
+    }
+    let mut picked: Vec<usize> = centres
+        .par_iter()
+        .map(|c| {
+            (0..m)
+                .min_by(|&a, &b| dist(&params[a], c).total_cmp(&dist(&params[b], c)))
+                .unwrap_or(0)
+        })
+        .collect();
+    picked.sort_unstable();
+    picked.dedup();
+    picked
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn refinement_restores_a_candidates_detail() {
+        // Images = smooth pattern (captured by 2 components) + fixed fine texture per image class.
+        let imgs: Vec<RgbImage> = (0..30)
+            .map(|i| {
+                let a = (i as f32 * 0.7).sin();
+                RgbImage::from_fn(16, 10, |x, y| {
+                    let smooth = 0.5 + 0.2 * a * if x < 8 { 1.0 } else { -1.0 };
+                    let h = (x * 73 + y * 151 + i as u32 * 977).wrapping_mul(2654435761) >> 28;
+                    let tex = (h as f32 / 15.0 - 0.5) * 0.1;
+                    let v = ((smooth + tex) * 255.0) as u8;
+                    image::Rgb([v, v, v])
+                })
+            })
+            .collect();
+        let basis = EigenlipBasis::fit(&imgs, 2).unwrap();
+        let synth = MouthSynth::new(basis.clone(), &CandidateSet::from_images(&imgs)).unwrap();
+        let params = basis.project(&imgs[5], 2).unwrap();
+        let plain = synth.mouth(&params, false).unwrap();
+        let refined = synth.mouth(&params, true).unwrap();
+        let err = |a: &RgbImage| -> f64 {
+            a.as_raw()
+                .iter()
+                .zip(imgs[5].as_raw())
+                .map(|(x, y)| (*x as f64 - *y as f64).abs())
+                .sum::<f64>()
+        };
+        assert!(
+            err(&refined) < 0.3 * err(&plain),
+            "{} vs {}",
+            err(&refined),
+            err(&plain)
+        );
+        assert!(synth.mouth(&[f32::NAN; 6], true).is_err());
+    }
+
+    #[test]
+    fn typical_mouths_cover_the_clusters() {
+        let pts: Vec<Vec<f32>> = (0..300)
+            .map(|i| vec![(i % 3) as f32 * 10.0 + (i as f32 * 0.01).sin(), 0.0])
+            .collect();
+        let picked = typical_mouths(&pts, 3, 5);
+        let mut clusters: Vec<usize> = picked.iter().map(|&i| i % 3).collect();
+        clusters.sort_unstable();
+        assert_eq!(clusters, vec![0, 1, 2]);
+    }
+}
