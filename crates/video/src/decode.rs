@@ -484,12 +484,14 @@ fn yuv_to_rgb(yuv: &impl YUVSource) -> Result<RgbImage, VideoError> {
         }
         // Horizontal: chroma sample i is co-sited with luma column 2i.
         for (src, dst) in [(&urow, &mut uu), (&vrow, &mut vv)] {
-            for (i, pair) in dst.chunks_exact_mut(2).enumerate() {
-                let a = src[i];
-                let b = src[(i + 1).min(cw - 1)];
-                pair[0] = 2 * a - 1024;
-                pair[1] = a + b - 1024;
+            for (pair, ab) in dst.chunks_exact_mut(2).zip(src.windows(2)) {
+                pair[0] = 2 * ab[0] - 1024;
+                pair[1] = ab[0] + ab[1] - 1024;
             }
+            // Last chroma column: no right neighbour, replicate.
+            let last = src[cw - 1];
+            dst[2 * cw - 2] = 2 * last - 1024;
+            dst[2 * cw - 1] = 2 * last - 1024;
         }
         let orow = &mut out[y * w * 3..(y + 1) * w * 3];
         convert_row(
@@ -583,6 +585,38 @@ mod tests {
         }
         fn v(&self) -> &[u8] {
             &self.v
+        }
+    }
+
+    #[test]
+    fn chroma_is_upsampled_with_h264_siting() {
+        // B = 1.164 (Y - 16) + 2.017 (U - 128); with Y = 128 and V = 128 only U matters.
+        let blue = |u: f64| (1.164_383 * 112.0 + 2.017_232 * (u - 128.0)).round() as i32;
+        // Horizontal: chroma columns 110 | 140 → luma columns 110, 125, 140, 140.
+        let p = Planes {
+            w: 4,
+            h: 2,
+            y: vec![128; 8],
+            u: vec![110, 140],
+            v: vec![128, 128],
+        };
+        let img = yuv_to_rgb(&p).unwrap();
+        for (x, u) in [(0, 110.0), (1, 125.0), (2, 140.0), (3, 140.0)] {
+            let b = i32::from(img.get_pixel(x, 0).0[2]);
+            assert!((b - blue(u)).abs() <= 1, "x={x}: {b} vs {}", blue(u));
+        }
+        // Vertical: chroma rows 110 / 140 sit between luma rows 0-1 and 2-3.
+        let p = Planes {
+            w: 2,
+            h: 4,
+            y: vec![128; 8],
+            u: vec![110, 140],
+            v: vec![128, 128],
+        };
+        let img = yuv_to_rgb(&p).unwrap();
+        for (y, u) in [(0, 110.0), (1, 117.5), (2, 132.5), (3, 140.0)] {
+            let b = i32::from(img.get_pixel(0, y).0[2]);
+            assert!((b - blue(u)).abs() <= 1, "y={y}: {b} vs {}", blue(u));
         }
     }
 

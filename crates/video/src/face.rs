@@ -321,7 +321,8 @@ pub fn detect_face(img: &RgbImage) -> Option<FaceDetection> {
         )
     };
     // Plausible pairs: (score, mid, d, i, j).
-    let mut pairs: Vec<(f64, (f64, f64), f64, usize, usize)> = Vec::new();
+    type Pair = (f64, (f64, f64), f64, usize, usize);
+    let mut pairs: Vec<Pair> = Vec::new();
     for i in 0..cands.len() {
         for j in 0..cands.len() {
             let (a, b) = (cands[i].centroid(), cands[j].centroid());
@@ -356,7 +357,7 @@ pub fn detect_face(img: &RgbImage) -> Option<FaceDetection> {
         }
     }
     // Eyebrows: a pair with another plausible pair of similar width just below it.
-    let is_brow = |p: &(f64, (f64, f64), f64, usize, usize)| {
+    let is_brow = |p: &Pair| {
         pairs.iter().any(|q| {
             let dy = q.1 .1 - p.1 .1;
             dy > 0.12 * p.2
@@ -379,8 +380,11 @@ pub fn detect_face(img: &RgbImage) -> Option<FaceDetection> {
     // Average the span over a few rows around eye height: less quantised, and less
     // sensitive to a stray hair lock.
     let (mut sa, mut sb, mut k) = (0f32, 0f32, 0f32);
-    for y in span_row.saturating_sub(2)..(span_row + 3).min(h) {
-        if let Some((a, b)) = spans[y] {
+    for &(a, b) in spans[span_row.saturating_sub(2)..(span_row + 3).min(h)]
+        .iter()
+        .flatten()
+    {
+        {
             sa += a as f32;
             sb += b as f32;
             k += 1.0;

@@ -200,9 +200,10 @@ impl Template {
             dx += sx as f32;
             dy += sy as f32;
             bias += delta[2] as f32;
-            // Huber threshold from the current residual spread (MAD-based sigma).
+            // Huber threshold from the residual spread (MAD-based sigma); it settles
+            // within a few iterations.
             let mid = resid.len() / 2;
-            if mid > 0 {
+            if mid > 0 && iter < 4 {
                 let med = *resid.select_nth_unstable_by(mid, f32::total_cmp).1;
                 huber = (1.5 * 1.4826 * med).max(2.0);
             }

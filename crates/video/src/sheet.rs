@@ -136,7 +136,7 @@ mod tests {
         assert_eq!(s.height(), 3 * (80 + GAP) + GAP);
         // 16 columns but only 15 cells: one row of 15.
         let s = contact_sheet(&crops, 5, 16);
-        assert_eq!((s.width(), s.height()), (15 * 130 + 2, 82));
+        assert_eq!((s.width(), s.height()), (15 * 130 + 2, 84));
         // Degenerate arguments do not panic.
         let s = contact_sheet(&[], 0, 0);
         assert_eq!((s.width(), s.height()), (GAP, GAP));

@@ -414,21 +414,15 @@ impl MouthTracker {
             best
         };
         // Outward from the reference, each frame starting from its neighbour's result.
-        let mut init = (0.0, 0.0);
-        for i in r..n {
-            let reg = register(i, init);
-            if reg.converged && reg.residual <= cfg.max_residual {
-                init = (reg.dx, reg.dy);
+        for order in [(r..n).collect::<Vec<_>>(), (0..r).rev().collect()] {
+            let mut init = (0.0, 0.0);
+            for i in order {
+                let reg = register(i, init);
+                if reg.converged && reg.residual <= cfg.max_residual {
+                    init = (reg.dx, reg.dy);
+                }
+                regs[i] = Some(reg);
             }
-            regs[i] = Some(reg);
-        }
-        init = (0.0, 0.0);
-        for i in (0..r).rev() {
-            let reg = register(i, init);
-            if reg.converged && reg.residual <= cfg.max_residual {
-                init = (reg.dx, reg.dy);
-            }
-            regs[i] = Some(reg);
         }
         let residual = |i: usize| regs[i].filter(|g| g.converged).map(|g| g.residual);
         let mut out: Vec<Option<(f32, f32)>> = (0..n)
@@ -623,8 +617,7 @@ fn smooth(v: &[(f32, f32)], sigma: f32) -> Vec<(f32, f32)> {
         .map(|i| {
             let r = radius.min(i).min(n - 1 - i);
             let (mut sx, mut sy, mut sw) = (0f32, 0f32, 0f32);
-            for k in 0..=r {
-                let w = weights[k];
+            for (k, &w) in weights.iter().enumerate().take(r + 1) {
                 let idx: &[usize] = if k == 0 {
                     &[i][..]
                 } else {
@@ -649,11 +642,83 @@ pub fn crop(frame: &RgbImage, b: &MouthBox, crop_w: u32, crop_h: u32) -> RgbImag
     if frame.width() == 0 || frame.height() == 0 {
         return out;
     }
-    for v in 0..crop_h {
-        for u in 0..crop_w {
-            let (x, y) = b.crop_to_source(u as f32, v as f32, crop_w, crop_h);
-            out.put_pixel(u, v, image::Rgb(sample_rgb(frame, x, y)));
+    let (s, c) = b.angle.sin_cos();
+    let (hw, hh) = ((crop_w as f32 - 1.0) * 0.5, (crop_h as f32 - 1.0) * 0.5);
+    for (v, row) in out.rows_mut().enumerate() {
+        let dv = v as f32 - hh;
+        for (u, px) in row.enumerate() {
+            let du = u as f32 - hw;
+            let x = b.cx + b.scale * (c * du - s * dv);
+            let y = b.cy + b.scale * (s * du + c * dv);
+            *px = image::Rgb(sample_rgb(frame, x, y));
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fill_gaps_interpolates_and_holds() {
+        let v = [None, Some((1.0, 2.0)), None, None, Some((4.0, -1.0)), None];
+        let f = fill_gaps(&v);
+        assert_eq!(f[0], (1.0, 2.0));
+        assert_eq!(f[2], (2.0, 1.0));
+        assert_eq!(f[3], (3.0, 0.0));
+        assert_eq!(f[5], (4.0, -1.0));
+        assert_eq!(fill_gaps(&[None, None]), vec![(0.0, 0.0); 2]);
+    }
+
+    #[test]
+    fn smoothing_keeps_linear_motion_and_damps_jitter() {
+        let lin: Vec<(f32, f32)> = (0..20)
+            .map(|i| (0.3 * i as f32, 5.0 - 0.1 * i as f32))
+            .collect();
+        for (a, b) in smooth(&lin, 1.0).iter().zip(&lin) {
+            assert!((a.0 - b.0).abs() < 1e-4 && (a.1 - b.1).abs() < 1e-4);
+        }
+        let jitter: Vec<(f32, f32)> = (0..20)
+            .map(|i| (if i % 2 == 0 { 1.0 } else { -1.0 }, 0.0))
+            .collect();
+        let s = smooth(&jitter, 0.8);
+        assert!(s[5..15].iter().all(|p| p.0.abs() < 0.5));
+    }
+
+    #[test]
+    fn box_mapping_round_trips() {
+        let b = MouthBox {
+            cx: 150.3,
+            cy: 210.7,
+            scale: 1.15,
+            angle: 0.05,
+        };
+        for &(u, v) in &[(0.0, 0.0), (63.0, 39.0), (31.5, 19.5), (10.0, 30.0)] {
+            let (x, y) = b.crop_to_source(u, v, 64, 40);
+            let (u2, v2) = b.source_to_crop(x, y, 64, 40);
+            assert!((u - u2).abs() < 1e-3 && (v - v2).abs() < 1e-3);
+        }
+        assert_eq!(b.crop_to_source(31.5, 19.5, 64, 40), (150.3, 210.7));
+    }
+
+    #[test]
+    fn crop_samples_bilinearly_at_subpixel_positions() {
+        // A horizontal ramp: value = 2 x. A crop centred at x = 10.25 with scale 1 has
+        // its centre column pair straddling 10.25.
+        let img = RgbImage::from_fn(40, 20, |x, _| image::Rgb([(2 * x) as u8, 0, 0]));
+        let b = MouthBox {
+            cx: 10.25,
+            cy: 10.0,
+            scale: 1.0,
+            angle: 0.0,
+        };
+        let c = crop(&img, &b, 4, 3);
+        // Crop column u maps to x = 10.25 + (u - 1.5): 8.75, 9.75, 10.75, 11.75.
+        let want = [17.5f32, 19.5, 21.5, 23.5];
+        for (u, w) in want.iter().enumerate() {
+            let got = f32::from(c.get_pixel(u as u32, 1).0[0]);
+            assert!((got - w).abs() <= 0.5, "u={u}: {got} vs {w}");
+        }
+    }
 }

@@ -25,7 +25,11 @@ fn decode_real_clip() {
         return;
     };
     let v = decode_mp4(&dir.join("video/bbaf2n.mp4")).unwrap();
-    assert!((70..=80).contains(&v.frames.len()), "{} frames", v.frames.len());
+    assert!(
+        (70..=80).contains(&v.frames.len()),
+        "{} frames",
+        v.frames.len()
+    );
     assert_eq!((v.width, v.height), (360, 288));
     assert!((v.fps - 25.0).abs() < 0.01, "fps {}", v.fps);
     for f in &v.frames {
@@ -34,10 +38,16 @@ fn decode_real_clip() {
     let f = &v.frames[v.frames.len() / 2];
     // Blue backdrop in the top-right corner: B and G well above R.
     let bg = mean_rgb(f, 300, 20, 40, 40);
-    assert!(bg[2] > bg[0] + 80.0 && bg[1] > bg[0] + 60.0, "background {bg:?}");
+    assert!(
+        bg[2] > bg[0] + 80.0 && bg[1] > bg[0] + 60.0,
+        "background {bg:?}"
+    );
     // The forehead/cheek is skin: R > G > B.
     let skin = mean_rgb(f, 140, 120, 30, 20);
-    assert!(skin[0] > skin[1] && skin[1] > skin[2] && skin[0] > 150.0, "skin {skin:?}");
+    assert!(
+        skin[0] > skin[1] && skin[1] > skin[2] && skin[0] > 150.0,
+        "skin {skin:?}"
+    );
     // Frames differ (the decoder really advances) but consecutive ones are close.
     let diff = |a: &RgbImage, b: &RgbImage| {
         a.as_raw()
@@ -75,7 +85,11 @@ fn tracking_real_clips() {
     };
     let ids = common::ids(&dir);
     assert!(!ids.is_empty());
-    let picks = [ids[0].clone(), ids[ids.len() / 2].clone(), ids[ids.len() - 1].clone()];
+    let picks = [
+        ids[0].clone(),
+        ids[ids.len() / 2].clone(),
+        ids[ids.len() - 1].clone(),
+    ];
     let tracker = MouthTracker::default();
     let (cw, ch) = (tracker.config().crop_width, tracker.config().crop_height);
     for id in &picks {
@@ -91,8 +105,14 @@ fn tracking_real_clips() {
             // Within the lower half of the face, horizontally inside it.
             let f = l.face;
             assert!(b.cx > f.x0 && b.cx < f.x1, "{id}:{i} {b:?} {f:?}");
-            assert!(b.cy > 0.5 * (f.y0 + f.y1) && b.cy < f.y1, "{id}:{i} {b:?} {f:?}");
-            assert!(b.cy > l.eye_line_y + 0.5 * t.eye_distance, "{id}:{i} below the eyes");
+            assert!(
+                b.cy > 0.5 * (f.y0 + f.y1) && b.cy < f.y1,
+                "{id}:{i} {b:?} {f:?}"
+            );
+            assert!(
+                b.cy > l.eye_line_y + 0.5 * t.eye_distance,
+                "{id}:{i} below the eyes"
+            );
             // Independent check on the crop itself: the lip-coloured pixels (pseudo-hue
             // clearly above the crop's median) are centred and clear of the borders.
             let ph: Vec<f32> = c
@@ -115,9 +135,18 @@ fn tracking_real_clips() {
                 }
             }
             assert!(n > 80.0, "{id}:{i} no lips in the crop ({n})");
-            let (mx, my) = (sx / n - (cw as f32 - 1.0) / 2.0, sy / n - (ch as f32 - 1.0) / 2.0);
-            assert!(mx.abs() < 6.0 && my.abs() < 8.0, "{id}:{i} lips off-centre ({mx}, {my})");
-            assert!(border < 10, "{id}:{i} lips touch the crop border ({border} px)");
+            let (mx, my) = (
+                sx / n - (cw as f32 - 1.0) / 2.0,
+                sy / n - (ch as f32 - 1.0) / 2.0,
+            );
+            assert!(
+                mx.abs() < 6.0 && my.abs() < 8.0,
+                "{id}:{i} lips off-centre ({mx}, {my})"
+            );
+            assert!(
+                border < 10,
+                "{id}:{i} lips touch the crop border ({border} px)"
+            );
         }
         for (i, w) in t.boxes.windows(2).enumerate() {
             let step = (w[1].cx - w[0].cx).hypot(w[1].cy - w[0].cy);
@@ -166,6 +195,9 @@ fn garbage_frames_inherit_neighbours_box() {
     assert!(!t.layouts[20].tracked && !t.layouts[21].tracked);
     for i in [19usize, 20, 21, 22] {
         let (a, b) = (t.boxes[i], clean.boxes[i]);
-        assert!((a.cx - b.cx).hypot(a.cy - b.cy) < 1.5, "frame {i}: {a:?} vs {b:?}");
+        assert!(
+            (a.cx - b.cx).hypot(a.cy - b.cy) < 1.5,
+            "frame {i}: {a:?} vs {b:?}"
+        );
     }
 }

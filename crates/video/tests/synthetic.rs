@@ -35,8 +35,16 @@ fn scene(x: f32, y: f32, fx: f32, fy: f32) -> [f32; 3] {
     }
     // Skin with a smooth texture attached to the face (so that it can be registered).
     let t = 14.0 * (0.31 * u).sin() * (0.23 * v).cos() + 8.0 * (0.17 * (u + 1.7 * v)).sin();
-    let shade = if in_ellipse(u, v, 0.0, 5.0, 7.0, 17.0) { -12.0 } else { 0.0 };
-    [215.0 + t + shade, 160.0 + 0.8 * t + shade, 120.0 + 0.6 * t + shade]
+    let shade = if in_ellipse(u, v, 0.0, 5.0, 7.0, 17.0) {
+        -12.0
+    } else {
+        0.0
+    };
+    [
+        215.0 + t + shade,
+        160.0 + 0.8 * t + shade,
+        120.0 + 0.6 * t + shade,
+    ]
 }
 
 /// Renders the scene with 4x4 supersampling (so sub-pixel shifts are real).
@@ -60,7 +68,12 @@ fn render(fx: f32, fy: f32) -> RgbImage {
 #[test]
 fn recovers_known_subpixel_motion() {
     let (fx0, fy0) = (180.3, 150.6);
-    let shift = |t: usize| (0.37 * t as f32, -0.23 * t as f32 + 0.05 * (t * t) as f32 / 4.0);
+    let shift = |t: usize| {
+        (
+            0.37 * t as f32,
+            -0.23 * t as f32 + 0.05 * (t * t) as f32 / 4.0,
+        )
+    };
     let n = 14;
     let frames: Vec<RgbImage> = (0..n)
         .map(|t| {
@@ -71,6 +84,7 @@ fn recovers_known_subpixel_motion() {
     let track = MouthTracker::default().track(&frames).unwrap();
     let r = track.reference_frame;
     let b0 = track.boxes[r];
+    let mut worst = 0f32;
     for t in 0..n {
         let (dx, dy) = (shift(t).0 - shift(r).0, shift(t).1 - shift(r).1);
         let (gx, gy) = (track.boxes[t].cx - b0.cx, track.boxes[t].cy - b0.cy);
@@ -78,13 +92,19 @@ fn recovers_known_subpixel_motion() {
             (gx - dx).abs() < 0.3 && (gy - dy).abs() < 0.3,
             "frame {t}: recovered ({gx:.3}, {gy:.3}), true ({dx:.3}, {dy:.3})"
         );
+        worst = worst.max((gx - dx).abs()).max((gy - dy).abs());
         assert!(track.layouts[t].tracked);
         assert_eq!(track.crops[t].dimensions(), (64, 40));
     }
+    eprintln!("worst shift error {worst:.3} px (reference frame {r})");
     // The box sits on the synthetic mouth (centre (0, +45) from the face centre).
     let (mx, my) = (fx0 + shift(r).0, fy0 + 45.0 + shift(r).1);
     assert!((b0.cx - mx).abs() < 1.5, "cx {} vs {mx}", b0.cx);
     assert!((b0.cy - my).abs() < 4.0, "cy {} vs {my}", b0.cy);
     // Scale from the face width: 0.74 * width / 64, the face being ~101 px wide there.
-    assert!(track.scale > 1.0 && track.scale < 1.35, "scale {}", track.scale);
+    assert!(
+        track.scale > 1.0 && track.scale < 1.35,
+        "scale {}",
+        track.scale
+    );
 }
