@@ -16,6 +16,10 @@ use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 pub const MODEL_KIND: &str = "model";
+/// Longest stretch inverted at once (20 s).
+pub const CHUNK_FRAMES: usize = 2000;
+/// Overlap of consecutive chunks (1 s).
+pub const CHUNK_OVERLAP: usize = 100;
 
 /// Which system a model is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize, Deserialize)]
@@ -85,8 +89,47 @@ impl ModelFile {
     }
 
     /// Estimates the visual parameters (row-major `T × 90`, in eigenlip units) of every 100 Hz
-    /// frame of an utterance's MFCCs.
+    /// frame of an utterance's MFCCs. Long input is inverted in overlapping chunks of
+    /// [`CHUNK_FRAMES`] (cross-faded over [`CHUNK_OVERLAP`] frames), so memory stays bounded
+    /// whatever the length.
     pub fn estimate(&self, audio: &[f32], n_frames: usize) -> Result<Vec<f32>> {
+        const D: usize = crate::eigenlip::N_VISUAL;
+        if audio.len() != n_frames * 39 || n_frames == 0 {
+            return Err(Error::Invalid(format!(
+                "estimate: {} audio values for {n_frames} frames of 39",
+                audio.len()
+            )));
+        }
+        if n_frames <= CHUNK_FRAMES {
+            return self.estimate_chunk(audio, n_frames);
+        }
+        let mut out = vec![0.0f32; n_frames * D];
+        let step = CHUNK_FRAMES - CHUNK_OVERLAP;
+        let mut start = 0usize;
+        loop {
+            let end = (start + CHUNK_FRAMES).min(n_frames);
+            let est = self.estimate_chunk(&audio[start * 39..end * 39], end - start)?;
+            for t in start..end {
+                // Linear cross-fade where this chunk overlaps the previous one.
+                let w = if start > 0 && t < start + CHUNK_OVERLAP {
+                    (t - start) as f32 / CHUNK_OVERLAP as f32
+                } else {
+                    1.0
+                };
+                for d in 0..D {
+                    let o = &mut out[t * D + d];
+                    *o = (1.0 - w) * *o + w * est[(t - start) * D + d];
+                }
+            }
+            if end == n_frames {
+                break;
+            }
+            start += step;
+        }
+        Ok(out)
+    }
+
+    fn estimate_chunk(&self, audio: &[f32], n_frames: usize) -> Result<Vec<f32>> {
         let opts = &self.invert;
         let out = match &self.system {
             System::Avpm(m) => invert(m, audio, n_frames, opts).map(|i| i.visual),
