@@ -135,6 +135,23 @@ pub fn score(system: &str, actual: &[Vec<f32>], estimated: &[Vec<f32>]) -> Resul
     })
 }
 
+/// Replaces the mean over frames of a row-major `T × dim` matrix by `target` (per column).
+pub fn mean_normalise(v: &mut [f32], dim: usize, target: &[f32]) {
+    let t = v.len() / dim.max(1);
+    if t == 0 {
+        return;
+    }
+    let mut mean = vec![0.0f64; dim];
+    for row in v.chunks(dim) {
+        mean.iter_mut().zip(row).for_each(|(m, x)| *m += *x as f64);
+    }
+    for row in v.chunks_mut(dim) {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x += target[j] - (mean[j] / t as f64) as f32;
+        }
+    }
+}
+
 /// A 3-frame centred mean filter over time (the paper's jitter removal), ends held.
 pub fn mean_filter3(v: &[f32], dim: usize) -> Vec<f32> {
     let t = v.len() / dim.max(1);

@@ -18,6 +18,7 @@ use std::path::Path;
 pub fn train_system(
     store_dir: &Path,
     kind: SystemKind,
+    mean_norm: bool,
     command: &str,
     progress: &(dyn Fn(&str) + Sync),
 ) -> Result<ModelFile> {
@@ -32,7 +33,16 @@ pub fn train_system(
         "loading {} training utterances",
         manifest.train.len()
     ));
-    let utts = load_utterances(&store, &manifest.train)?;
+    let mut utts = load_utterances(&store, &manifest.train)?;
+    let visual_mean = if mean_norm {
+        let g = global_mean(&utts);
+        for u in &mut utts {
+            crate::eval::mean_normalise(&mut u.visual, N_VISUAL, &g);
+        }
+        Some(g)
+    } else {
+        None
+    };
     let normaliser = Normaliser::fit(&utts)?;
     let model_err = |e: mouthsync_models::ModelError| Error::Invalid(format!("training: {e}"));
     let mut invert = InvertOptions::default();
@@ -59,6 +69,7 @@ pub fn train_system(
         system,
         eigenlips: truncate_basis(&store.eigenlips()?),
         normaliser,
+        visual_mean,
         tracker: manifest.tracker.clone(),
         invert,
         train_ids: manifest.train.clone(),
@@ -122,7 +133,10 @@ pub fn actual_visual(model: &ModelFile, input: &EvalInput) -> Result<Vec<f32>> {
             .ok_or_else(|| Error::Invalid(format!("{}: truncated mouth crops", input.id)))?;
         v.extend(model.eigenlips.visual_params(&crop)?);
     }
-    let up = upsample_25_to_100(&v, N_VISUAL, input.audio.n_frames);
+    let mut up = upsample_25_to_100(&v, N_VISUAL, input.audio.n_frames);
+    if let Some(g) = &model.visual_mean {
+        crate::eval::mean_normalise(&mut up, N_VISUAL, g);
+    }
     Ok(model.normaliser.apply(&up))
 }
 
@@ -173,7 +187,7 @@ pub fn evaluate(
         .collect::<Result<_>>()?;
     let mut systems = Vec::new();
     for (name, m) in models {
-        if m.normaliser != first.normaliser {
+        if m.normaliser != first.normaliser || m.visual_mean != first.visual_mean {
             return Err(Error::Invalid(format!(
                 "model {name} was trained on another feature store than the first model"
             )));

@@ -69,6 +69,9 @@ enum Command {
         system: SystemKind,
         #[arg(short, long)]
         output: PathBuf,
+        /// Train on raw visual parameters, without per-utterance visual mean normalisation.
+        #[arg(long)]
+        no_visual_mean_norm: bool,
     },
     /// Audio → visual parameters by Baum–Welch inversion: one row per 100 Hz frame, 90 columns
     /// (eigenlip units).
@@ -182,13 +185,14 @@ fn run() -> Result<()> {
             store,
             system,
             output,
+            no_visual_mean_norm,
         } => {
             let command = std::env::args().collect::<Vec<_>>().join(" ");
             let t0 = std::time::Instant::now();
             let bar = ProgressBar::new_spinner();
             bar.enable_steady_tick(std::time::Duration::from_millis(200));
             let say = |m: &str| bar.set_message(m.to_string());
-            let model = experiment::train_system(&store, system, &command, &say)?;
+            let model = experiment::train_system(&store, system, !no_visual_mean_norm, &command, &say)?;
             bar.finish_and_clear();
             model.save(&output)?;
             eprintln!(

@@ -62,6 +62,11 @@ pub struct ModelFile {
     /// The eigenlip basis the visual parameters are expressed in (30 components per channel).
     pub eigenlips: EigenlipBasis,
     pub normaliser: Normaliser,
+    /// Visual feature mean normalisation: when set, every utterance's actual visual parameters
+    /// have their own mean replaced by this global training mean (see
+    /// [`crate::eval::mean_normalise`]), removing per-recording appearance drift (lighting,
+    /// pose) that the audio cannot predict, as cepstral mean normalisation does for audio.
+    pub visual_mean: Option<Vec<f32>>,
     pub tracker: MouthTrackerConfig,
     pub invert: InvertOptions,
     pub train_ids: Vec<String>,
