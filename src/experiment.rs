@@ -65,9 +65,13 @@ pub fn train_system(
         SystemKind::Ridge => System::Ridge(Ridge::fit(&utts, 100.0)?),
         SystemKind::Mean => System::Mean(global_mean(&utts)),
     };
+    progress("choosing typical mouths for the refinement");
+    let eigenlips = truncate_basis(&store.eigenlips()?);
+    let candidates = candidate_mouths(&store, &manifest.train, &eigenlips, N_CANDIDATES)?;
     Ok(ModelFile {
         system,
-        eigenlips: truncate_basis(&store.eigenlips()?),
+        candidates,
+        eigenlips,
         normaliser,
         visual_mean,
         tracker: manifest.tracker.clone(),
@@ -75,6 +79,40 @@ pub fn train_system(
         train_ids: manifest.train.clone(),
         command: command.to_string(),
     })
+}
+
+/// Size of the refinement's candidate set (the paper's 500).
+pub const N_CANDIDATES: usize = 500;
+
+/// About `n` typical training mouths (k-means medoids over their 90 parameters).
+pub fn candidate_mouths(
+    store: &FeatureStore,
+    ids: &[String],
+    basis: &crate::eigenlip::EigenlipBasis,
+    n: usize,
+) -> Result<crate::synth::CandidateSet> {
+    // Every 6th video frame of every training utterance: ~10 000 mouths.
+    let crops: Vec<(image::RgbImage, Vec<f32>)> = ids
+        .par_iter()
+        .map(|id| -> Result<Vec<(image::RgbImage, Vec<f32>)>> {
+            let m = store.mouth(id)?;
+            (0..m.n_frames())
+                .step_by(6)
+                .filter_map(|k| m.crop(k))
+                .map(|c| {
+                    let p = basis.visual_params(&c)?;
+                    Ok((c, p))
+                })
+                .collect()
+        })
+        .collect::<Result<Vec<_>>>()?
+        .into_iter()
+        .flatten()
+        .collect();
+    let params: Vec<Vec<f32>> = crops.iter().map(|(_, p)| p.clone()).collect();
+    let picked = crate::synth::typical_mouths(&params, n, 8);
+    let images: Vec<image::RgbImage> = picked.iter().map(|&i| crops[i].0.clone()).collect();
+    Ok(crate::synth::CandidateSet::from_images(&images))
 }
 
 /// The front-end output of one evaluation utterance.

@@ -4,6 +4,7 @@
 //! Using Articulatory Modelling" (IEEE Trans. Multimedia, 2007), built as HTK is: one module
 //! per pipeline stage, typed data between stages. See `docs/architecture.md`.
 
+pub mod animate;
 pub mod baseline;
 pub mod blob;
 pub mod corpus;

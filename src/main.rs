@@ -104,6 +104,45 @@ enum Command {
         #[arg(long)]
         table: Option<PathBuf>,
     },
+    /// Speech in, a talking-face video out (MP4 with the speech as AAC; or GIF, or PNG frames).
+    Animate {
+        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis).
+        speech: PathBuf,
+        /// Output file (.mp4, or .gif with --gif), or directory with --frames.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Model file (default: the bundled AVAM trained on GRID s1).
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// Face assets (default: the bundled GRID s1 face), or a video to build them from.
+        #[arg(long)]
+        face: Option<PathBuf>,
+        /// Visual parameters (CSV, 90 columns, 100 Hz) instead of inverting the speech.
+        #[arg(long)]
+        params: Option<PathBuf>,
+        /// Write PNG frames into the output directory instead of an MP4.
+        #[arg(long)]
+        frames: bool,
+        /// Write an animated GIF instead of an MP4.
+        #[arg(long)]
+        gif: bool,
+        /// Output frame rate.
+        #[arg(long, default_value_t = 25.0)]
+        fps: f64,
+        /// Plain PCA expansion, without the fine-detail refinement of eqs. 12–13.
+        #[arg(long)]
+        no_refine: bool,
+    },
+    /// Builds face assets (base clip, blink, jaws) from a corpus's training videos.
+    BuildFace {
+        #[arg(long)]
+        corpus: PathBuf,
+        /// Use the training ids of this store (default: every id of the corpus).
+        #[arg(long)]
+        store: Option<PathBuf>,
+        #[arg(short, long)]
+        output: PathBuf,
+    },
     /// Draws an utterance's waveform and spectrogram with its phone boundaries (PNG).
     PlotAlignment {
         #[arg(long)]
@@ -192,7 +231,8 @@ fn run() -> Result<()> {
             let bar = ProgressBar::new_spinner();
             bar.enable_steady_tick(std::time::Duration::from_millis(200));
             let say = |m: &str| bar.set_message(m.to_string());
-            let model = experiment::train_system(&store, system, !no_visual_mean_norm, &command, &say)?;
+            let model =
+                experiment::train_system(&store, system, !no_visual_mean_norm, &command, &say)?;
             bar.finish_and_clear();
             model.save(&output)?;
             eprintln!(
@@ -287,6 +327,39 @@ fn run() -> Result<()> {
                 mouthsync::plot::trajectories_png(&items, &dir.join("trajectories.png"))?;
             }
         }
+        Command::Animate {
+            speech,
+            output,
+            model,
+            face,
+            params,
+            frames,
+            gif,
+            fps,
+            no_refine,
+        } => animate_cmd(
+            &speech, &output, model, face, params, frames, gif, fps, !no_refine,
+        )?,
+        Command::BuildFace {
+            corpus,
+            store,
+            output,
+        } => {
+            let ids = match store {
+                Some(s) => FeatureStore::open(&s)?.1.train,
+                None => Corpus::open(&corpus)?.ids,
+            };
+            let t0 = std::time::Instant::now();
+            let assets = mouthsync_render::assets::build_assets(&corpus, &ids, &Default::default())
+                .context("building face assets")?;
+            assets.save(&output).context("saving face assets")?;
+            eprintln!(
+                "face assets ({} bytes) written to {} in {:.1} s",
+                assets.byte_size(),
+                output.display(),
+                t0.elapsed().as_secs_f64()
+            );
+        }
         Command::ExportAv { store, out } => {
             let (store, m) = FeatureStore::open(&store)?;
             for (name, ids) in [("train", &m.train), ("dev", &m.dev)] {
@@ -309,6 +382,190 @@ fn run() -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The bundled default model (AVAM trained on GRID s1) and face (GRID s1).
+static DEFAULT_MODEL: &[u8] = include_bytes!("../assets/default/avam.model");
+static DEFAULT_FACE: &[u8] = include_bytes!("../assets/default/face.bin");
+
+#[allow(clippy::too_many_arguments)]
+fn animate_cmd(
+    speech: &Path,
+    output: &Path,
+    model: Option<PathBuf>,
+    face: Option<PathBuf>,
+    params: Option<PathBuf>,
+    frames: bool,
+    gif: bool,
+    fps: f64,
+    refine: bool,
+) -> Result<()> {
+    use mouthsync::animate::{render_params, AnimateOptions, StageTimes};
+    use mouthsync_render::{
+        FrameSink, GifWriter, PngSequenceWriter, Soundtrack, VideoConfig, VideoWriter,
+    };
+    if frames && gif {
+        bail!("--frames and --gif exclude each other");
+    }
+    if !(fps.is_finite() && fps > 0.0 && fps <= 120.0) {
+        bail!("--fps must be between 0 and 120");
+    }
+    let t_all = std::time::Instant::now();
+    let mut times = StageTimes::default();
+    let model = match &model {
+        Some(p) => ModelFile::load(p)?,
+        None => blob::decode(
+            mouthsync::model::MODEL_KIND,
+            DEFAULT_MODEL,
+            Path::new("<bundled model>"),
+        )?,
+    };
+    let face = match &face {
+        Some(p) => {
+            let is_video = p.extension().is_some_and(|e| e.eq_ignore_ascii_case("mp4"));
+            if is_video {
+                let dir = p
+                    .parent()
+                    .and_then(|d| d.parent())
+                    .unwrap_or(Path::new("."));
+                let id = p
+                    .file_stem()
+                    .and_then(|s| s.to_str())
+                    .unwrap_or_default()
+                    .to_string();
+                mouthsync_render::assets::build_assets(dir, &[id], &Default::default())
+                    .with_context(|| format!("building face assets from {}", p.display()))?
+            } else {
+                mouthsync_render::FaceAssets::load(p)
+                    .with_context(|| format!("reading face assets {}", p.display()))?
+            }
+        }
+        None => {
+            mouthsync_render::FaceAssets::from_bytes(DEFAULT_FACE).context("bundled face assets")?
+        }
+    };
+    let t0 = std::time::Instant::now();
+    let audio = mouthsync_audio::decode_file(speech)?;
+    let a16 = mouthsync_audio::resample(&audio, 16_000)?;
+    times.decode = t0.elapsed();
+    let (v100, n100) = match &params {
+        Some(p) => read_params_csv(p)?,
+        None => {
+            let t1 = std::time::Instant::now();
+            let feats = mouthsync_audio::mfcc_0_d_a(&a16.samples, &Default::default())?;
+            times.features = t1.elapsed();
+            let t2 = std::time::Instant::now();
+            let v = model.estimate(&feats.data, feats.n_frames())?;
+            times.inversion = t2.elapsed();
+            (v, feats.n_frames())
+        }
+    };
+    let synth = model.synth()?;
+    let comp_size = {
+        let c = mouthsync_render::compositor::Compositor::new(&face, Default::default())
+            .context("face assets")?;
+        c.dimensions()
+    };
+    let mut sink: Box<dyn FrameSink> = if frames {
+        Box::new(PngSequenceWriter::create(output, fps)?)
+    } else if gif {
+        Box::new(GifWriter::create(output, fps, None)?)
+    } else {
+        let cfg = VideoConfig {
+            fps,
+            ..Default::default()
+        };
+        Box::new(VideoWriter::create(
+            output,
+            comp_size.0,
+            comp_size.1,
+            &cfg,
+            Some(Soundtrack {
+                samples: &audio.samples,
+                sample_rate: audio.sample_rate,
+            }),
+        )?)
+    };
+    let bar = ProgressBar::new(1);
+    bar.set_style(
+        ProgressStyle::with_template("{msg:>10} [{bar:40}] {pos}/{len} frames {elapsed_precise}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    bar.set_message("rendering");
+    let opts = AnimateOptions {
+        fps,
+        refine,
+        ..Default::default()
+    };
+    let summary = render_params(
+        &v100,
+        n100,
+        &synth,
+        &face,
+        &audio.samples,
+        audio.sample_rate,
+        &opts,
+        sink.as_mut(),
+        &mut times,
+        &|done, total| {
+            bar.set_length(total);
+            bar.set_position(done);
+        },
+    )?;
+    bar.finish_and_clear();
+    let total = t_all.elapsed().as_secs_f64();
+    eprintln!(
+        "{}: {} frames, {:.2} s of video for {:.2} s of speech, made in {:.2} s ({:.1}x real time)",
+        summary.path.display(),
+        summary.frames,
+        summary.duration_secs,
+        audio.duration_secs(),
+        total,
+        audio.duration_secs() / total.max(1e-9)
+    );
+    eprintln!(
+        "stages: decode {:.3} s, features {:.3} s, inversion {:.3} s, mouths {:.3} s, compositing {:.3} s, encoding {:.3} s",
+        times.decode.as_secs_f64(),
+        times.features.as_secs_f64(),
+        times.inversion.as_secs_f64(),
+        times.mouths.as_secs_f64(),
+        times.composite.as_secs_f64(),
+        times.encode.as_secs_f64()
+    );
+    Ok(())
+}
+
+fn read_params_csv(path: &Path) -> Result<(Vec<f32>, usize)> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut v = Vec::new();
+    let mut n = 0;
+    for (i, line) in text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+    {
+        let row: Vec<f32> = line
+            .split(',')
+            .map(|x| x.trim().parse::<f32>())
+            .collect::<std::result::Result<_, _>>()
+            .with_context(|| format!("{}: line {}: not numbers", path.display(), i + 1))?;
+        if row.len() != 90 || row.iter().any(|x| !x.is_finite()) {
+            bail!(
+                "{}: line {}: expected 90 finite values, got {}",
+                path.display(),
+                i + 1,
+                row.len()
+            );
+        }
+        v.extend(row);
+        n += 1;
+    }
+    if n == 0 {
+        bail!("{}: no parameter rows", path.display());
+    }
+    Ok((v, n))
 }
 
 fn write_csv(path: &Path, values: &[f32], cols: usize) -> Result<()> {

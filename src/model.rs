@@ -7,6 +7,7 @@ use crate::blob;
 use crate::eigenlip::{EigenlipBasis, PARAMS_PER_CHANNEL};
 use crate::error::{Error, Result};
 use crate::eval::Normaliser;
+use crate::synth::{CandidateSet, MouthSynth};
 use mouthsync_models::avam::Avam;
 use mouthsync_models::avpm::Avpm;
 use mouthsync_models::avtm::Avtm;
@@ -68,6 +69,8 @@ pub struct ModelFile {
     /// pose) that the audio cannot predict, as cepstral mean normalisation does for audio.
     pub visual_mean: Option<Vec<f32>>,
     pub tracker: MouthTrackerConfig,
+    /// Typical training mouths for the fine-detail refinement of eqs. 12–13.
+    pub candidates: CandidateSet,
     pub invert: InvertOptions,
     pub train_ids: Vec<String>,
     /// The command line that made it.
@@ -83,6 +86,11 @@ impl ModelFile {
             System::Ridge(_) => SystemKind::Ridge,
             System::Mean(_) => SystemKind::Mean,
         }
+    }
+
+    /// The mouth synthesiser of this model (PCA expansion + refinement).
+    pub fn synth(&self) -> Result<MouthSynth> {
+        MouthSynth::new(self.eigenlips.clone(), &self.candidates)
     }
 
     pub fn save(&self, path: &Path) -> Result<()> {

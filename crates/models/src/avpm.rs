@@ -166,9 +166,7 @@ impl TryFrom<AvpmParts> for Avpm {
                 parts.set.n_models()
             )));
         }
-        if parts.counts.phone.len() != N_PHONES {
-            return Err(ModelError::Invalid("AVPM phone counts".into()));
-        }
+        parts.counts.validate()?;
         parts.network.validate()?;
         let graph = phone_loop(&parts.set, &parts.counts, &parts.network)?;
         let gmms: Vec<&DiagGmm> = parts.set.emitters().iter().collect();
@@ -391,6 +389,7 @@ fn progress_report(progress: &dyn Fn(&str), what: &str, r: &EmbeddedReport) {
 }
 
 /// Runs `iters` embedded Baum–Welch passes over phone-instance graphs; returns their reports.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn embedded_passes(
     set: &mut HmmSet,
     utts: &[AvUtterance],

@@ -225,6 +225,7 @@ impl TryFrom<AvtmParts> for Avtm {
                 )));
             }
         }
+        parts.counts.validate()?;
         parts.network.validate()?;
         let net = build_network(&parts, parts.nodes, &parts.network)?;
         Ok(Avtm { parts, net })
@@ -294,8 +295,11 @@ fn is_context_free(p: usize) -> bool {
     p == SIL || p == SP
 }
 
+/// A phone instance in context: `(l, p, r, start, end)`.
+type Instance = (usize, usize, usize, usize, usize);
+
 /// The `(l, p, r)` contexts of every phone instance of an utterance.
-fn instance_contexts(u: &AvUtterance) -> Vec<(usize, usize, usize, usize, usize)> {
+fn instance_contexts(u: &AvUtterance) -> Vec<Instance> {
     let seq = u.phone_sequence();
     (0..seq.len())
         .map(|i| {
@@ -599,8 +603,7 @@ pub fn train_from(
     let (_, _, floor) = crate::common::global_stats(utts, mcfg.var_floor)?;
 
     // Context counts.
-    let ctx: Vec<Vec<(usize, usize, usize, usize, usize)>> =
-        utts.iter().map(instance_contexts).collect();
+    let ctx: Vec<Vec<Instance>> = utts.iter().map(instance_contexts).collect();
     let mut tri: BTreeMap<(u16, u16, u16), usize> = BTreeMap::new();
     let mut left: BTreeMap<(u16, u16), usize> = BTreeMap::new();
     let mut right: BTreeMap<(u16, u16), usize> = BTreeMap::new();

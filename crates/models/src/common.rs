@@ -147,6 +147,29 @@ pub fn joint_features(u: &AvUtterance) -> Vec<f32> {
 // Emitter bank
 // ------------------------------------------------------------------------------------------
 
+/// Log-ratios below this are dropped from sums of probabilities: `e^-40 ≈ 4e-18`, below the
+/// rounding of a sum whose largest term is 1 (and it spares `exp` its slow underflow path).
+const NEGLIGIBLE: f64 = -40.0;
+
+/// `Σ exp(x − m)` over the terms within [`NEGLIGIBLE`] of `m` (`m` the maximum).
+#[inline]
+fn sum_exp_above(xs: &[f64], m: f64) -> f64 {
+    xs.iter()
+        .filter(|&&x| x - m >= NEGLIGIBLE)
+        .map(|&x| (x - m).exp())
+        .sum()
+}
+
+/// `ln Σ exp(x)` (`-inf` if empty or all `-inf`), negligible terms skipped.
+#[inline]
+fn lse(xs: &[f64]) -> f64 {
+    let m = xs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if m == f64::NEG_INFINITY {
+        return m;
+    }
+    m + sum_exp_above(xs, m).ln()
+}
+
 #[inline]
 fn quad(x: &[f64], mu: &[f64], iv: &[f64]) -> f64 {
     let mut acc = [0.0f64; LANES];
@@ -351,15 +374,11 @@ impl JointBank {
                 *o = if m == f64::NEG_INFINITY {
                     m
                 } else {
-                    m + buf[..c1 - c0]
-                        .iter()
-                        .map(|l| (l - m).exp())
-                        .sum::<f64>()
-                        .ln()
+                    m + sum_exp_above(&buf[..c1 - c0], m).ln()
                 };
             } else {
                 let ls: Vec<f64> = (c0..c1).map(|k| self.comp_ll(cache, t, k, &v)).collect();
-                *o = mouthsync_hmm::log_sum_exp(&ls);
+                *o = lse(&ls);
             }
         }
     }
@@ -383,12 +402,15 @@ impl JointBank {
         let v = Self::pad_visual(visual);
         let (c0, c1) = (self.comp_start[e], self.comp_start[e + 1]);
         let ls: Vec<f64> = (c0..c1).map(|k| self.comp_ll(cache, t, k, &v)).collect();
-        let total = mouthsync_hmm::log_sum_exp(&ls);
+        let total = lse(&ls);
         if total == f64::NEG_INFINITY {
             return;
         }
         let nd = VISUAL_DIM.min(num.len()).min(den.len());
         for (k, l) in (c0..c1).zip(ls) {
+            if l - total < NEGLIGIBLE {
+                continue;
+            }
             let w = gamma * (l - total).exp();
             if w <= 0.0 {
                 continue;
@@ -414,7 +436,7 @@ impl JointBank {
         }
         let row = &cache.data[t * cache.n_comp..(t + 1) * cache.n_comp];
         for (e, o) in out.iter_mut().enumerate().take(self.n_emitters()) {
-            *o = mouthsync_hmm::log_sum_exp(&row[self.comp_start[e]..self.comp_start[e + 1]]);
+            *o = lse(&row[self.comp_start[e]..self.comp_start[e + 1]]);
         }
     }
 
@@ -434,13 +456,16 @@ impl JointBank {
         }
         let row = &cache.data[t * cache.n_comp..(t + 1) * cache.n_comp];
         let (c0, c1) = (self.comp_start[e], self.comp_start[e + 1]);
-        let total = mouthsync_hmm::log_sum_exp(&row[c0..c1]);
+        let total = lse(&row[c0..c1]);
         if total == f64::NEG_INFINITY {
             return;
         }
         let nd = VISUAL_DIM.min(num.len()).min(den.len());
-        for k in c0..c1 {
-            let w = gamma * (row[k] - total).exp();
+        for (k, &l) in row.iter().enumerate().take(c1).skip(c0) {
+            if l - total < NEGLIGIBLE {
+                continue;
+            }
+            let w = gamma * (l - total).exp();
             if w <= 0.0 {
                 continue;
             }
@@ -549,9 +574,6 @@ impl NetworkOptions {
                 "network options must be finite and non-negative: {self:?}"
             )));
         }
-        if self.add_k == 0.0 && self.trigram_prior == 0.0 {
-            // Fine: pure ML, unseen transitions get -inf.
-        }
         if !self.insertion_penalty.is_finite() {
             return Err(ModelError::Invalid(format!(
                 "insertion penalty {} is not finite",
@@ -607,6 +629,33 @@ impl PhoneCounts {
             }
         }
         c
+    }
+
+    /// Checks table sizes, symbol ranges and finiteness (e.g. of deserialised counts).
+    pub fn validate(&self) -> Result<()> {
+        let ok = |v: &f64| v.is_finite() && *v >= 0.0;
+        if self.phone.len() != N_PHONES
+            || self.frames.len() != N_PHONES
+            || self.bigram.len() != N_SYMBOLS * N_SYMBOLS
+        {
+            return Err(ModelError::Invalid(
+                "phone count tables of the wrong size".into(),
+            ));
+        }
+        if !self.phone.iter().all(ok) || !self.frames.iter().all(ok) || !self.bigram.iter().all(ok)
+        {
+            return Err(ModelError::Invalid(
+                "phone counts not finite and non-negative".into(),
+            ));
+        }
+        for (&(a, b, c), v) in &self.trigram {
+            if a as usize > BOUNDARY || b as usize >= N_PHONES || c as usize > BOUNDARY || !ok(v) {
+                return Err(ModelError::Invalid(format!(
+                    "trigram count ({a}, {b}, {c}) = {v}"
+                )));
+            }
+        }
+        Ok(())
     }
 
     /// True if the phone occurs in the training labels.
@@ -832,13 +881,9 @@ pub fn map_blend(
     let mut weights = Vec::with_capacity(n);
     let mut means = Vec::with_capacity(n * dim);
     let mut vars = Vec::with_capacity(n * dim);
-    for c in 0..n {
-        let a = if occ[c] + tau > 0.0 {
-            occ[c] / (occ[c] + tau)
-        } else {
-            0.0
-        };
-        let wml = if total > 0.0 { occ[c] / total } else { 0.0 };
+    for (c, &oc) in occ.iter().enumerate() {
+        let a = if oc + tau > 0.0 { oc / (oc + tau) } else { 0.0 };
+        let wml = if total > 0.0 { oc / total } else { 0.0 };
         weights.push(a * wml + (1.0 - a) * prior.weights()[c]);
         let (m1, v1, m0, v0) = (ml.mean(c), ml.var(c), prior.mean(c), prior.var(c));
         for d in 0..dim {
@@ -852,7 +897,12 @@ pub fn map_blend(
     if weights.iter().sum::<f64>() <= 0.0 {
         weights = prior.weights().to_vec();
     }
-    Ok(DiagGmm::new(dim, weights, means, vars)?)
+    Ok(DiagGmm::new(
+        dim,
+        fixed_point_weights(weights),
+        means,
+        vars,
+    )?)
 }
 
 /// Fixed-alignment EM of each GMM on its own labelled frames (parallel over emitters,

@@ -91,8 +91,8 @@ impl Synth {
                 for _ in 0..d {
                     states.push((p as u16, s as u8));
                     let am = &self.audio_mean[c.index()];
-                    for i in 0..AUDIO_DIM {
-                        audio.push((am[i] + self.state_offset[q][i] + rng.normal() * 0.7) as f32);
+                    for (&m, &o) in am.iter().zip(&self.state_offset[q]) {
+                        audio.push((m + o + rng.normal() * 0.7) as f32);
                     }
                     let vis = match prev_vis {
                         Some(v) if k < self.lag => v,
@@ -357,7 +357,11 @@ fn unseen_phone_gets_the_mouth_of_its_articulators() {
     // AO's, and its full configuration is AO's too, so both GMMs exist through the mapping.
     let syn = Synth::new(&PHONE_SET, 0);
     let (train, _) = syn.corpus(60, 1);
-    let model = avam::train(&train, &small_cfg(), &quiet).unwrap();
+    let cfg = AvamConfig {
+        n_mix_visual: 1,
+        ..small_cfg()
+    };
+    let model = avam::train(&train, &cfg, &quiet).unwrap();
     assert!(model.report().unseen_phones.contains(&"UH".to_string()));
     let uh = pid("UH");
     let ao = pid("AO");
@@ -373,7 +377,12 @@ fn unseen_phone_gets_the_mouth_of_its_articulators() {
             Some(model.mapping().canonical(q_index(p, 0)))
         );
         let inv = clamped
-            .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &InvertOptions::default())
+            .invert_with(
+                &u.audio,
+                u.n_frames,
+                Init::AudioOnly,
+                &InvertOptions::default(),
+            )
             .unwrap();
         let mut m = vec![0.0f64; VISUAL_DIM];
         for row in inv.visual.chunks_exact(VISUAL_DIM) {
@@ -385,9 +394,10 @@ fn unseen_phone_gets_the_mouth_of_its_articulators() {
     };
     let est_uh = run(uh, &mut rng);
     let est_ao = run(ao, &mut rng);
-    let vis = model.mapping().canonical(q_index(uh, 1)).visible_index();
-    assert!(model.visual_bank().owns(vis));
-    let target = model.visual_mean_of(vis).unwrap();
+    let c_uh = model.mapping().canonical(q_index(uh, 1));
+    let vis = c_uh.visible_index();
+    assert!(model.visual_bank().owns(model.visual_bank().key(&c_uh)));
+    let target = model.visual_mean_of(&c_uh).unwrap();
     let truth = &syn.visual_mean[vis];
     let dist = |a: &[f64], b: &[f64]| {
         a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum::<f64>() / a.len() as f64
@@ -398,19 +408,16 @@ fn unseen_phone_gets_the_mouth_of_its_articulators() {
         dist(&est_uh, truth),
         dist(&est_uh, &est_ao),
     );
-    let g = model.visual_bank().gmm(vis).unwrap();
-    for k in 0..g.n_components() {
-        eprintln!("comp {k} w {} d-truth {} d-est {}", g.weights()[k], dist(g.mean(k), truth), dist(g.mean(k), &est_uh));
-    }
-    eprintln!("frames {} truth-target {}", model.visual_bank().frames(vis), dist(truth, &target));
-    assert!(d_target < 0.1 * spread, "{d_target} vs {spread}");
+    // With one visual Gaussian per set, eq. 8's fixed point for a single active emitter is
+    // exactly that Gaussian's mean.
+    assert!(d_target < 1e-3 * spread, "{d_target} vs {spread}");
     assert!(d_truth < 0.15 * spread, "{d_truth} vs {spread}");
     assert!(d_ao < 0.1 * spread, "{d_ao} vs {spread}");
     // A phone whose visible configuration (slight, ridge, teeth on) was never seen backs off
     // to the nearest trained one and still gets a finite mouth.
     let zh = pid("ZH");
-    let vz = model.mapping().canonical(q_index(zh, 1)).visible_index();
-    assert!(!model.visual_bank().owns(vz));
+    let c_zh = model.mapping().canonical(q_index(zh, 1));
+    assert!(!model.visual_bank().owns(model.visual_bank().key(&c_zh)));
     let est_zh = run(zh, &mut rng);
     assert!(est_zh.iter().all(|x| x.is_finite()));
 }

@@ -16,7 +16,10 @@ struct Mock {
 }
 
 fn joint(a: &[f32], v: &[f64]) -> Vec<f64> {
-    a.iter().map(|&x| x as f64).chain(v.iter().copied()).collect()
+    a.iter()
+        .map(|&x| x as f64)
+        .chain(v.iter().copied())
+        .collect()
 }
 
 impl AvStructure for Mock {
@@ -63,8 +66,8 @@ impl AvStructure for Mock {
         let mut m = vec![0.0; VISUAL_DIM];
         for g in &self.gmms {
             for k in 0..g.n_components() {
-                for d in 0..VISUAL_DIM {
-                    m[d] += g.weights()[k] * g.mean(k)[AUDIO_DIM + d] / self.gmms.len() as f64;
+                for (d, md) in m.iter_mut().enumerate() {
+                    *md += g.weights()[k] * g.mean(k)[AUDIO_DIM + d] / self.gmms.len() as f64;
                 }
             }
         }
@@ -112,7 +115,9 @@ fn mock(seed: u64, vscale: f64) -> Mock {
 
 fn random_audio(seed: u64, n: usize) -> Vec<f32> {
     let mut rng = SplitMix64::new(seed);
-    (0..n * AUDIO_DIM).map(|_| (1.5 * rng.normal()) as f32).collect()
+    (0..n * AUDIO_DIM)
+        .map(|_| (1.5 * rng.normal()) as f32)
+        .collect()
 }
 
 fn total_ll(m: &Mock, audio: &[f32], n: usize, v: &[f64]) -> f64 {
@@ -150,7 +155,10 @@ fn likelihood_never_decreases_and_matches_the_returned_estimate() {
         let v: Vec<f64> = inv.visual.iter().map(|&x| x as f64).collect();
         let ll = total_ll(&m, &audio, n, &v);
         let last = *inv.log_likelihoods.last().unwrap();
-        assert!((ll - last).abs() < 1e-3 * last.abs().max(1.0), "{ll} vs {last}");
+        assert!(
+            (ll - last).abs() < 1e-3 * last.abs().max(1.0),
+            "{ll} vs {last}"
+        );
     }
 }
 
@@ -238,7 +246,16 @@ fn beam_inversion_is_close_to_exact() {
     let audio = random_audio(4, n);
     let o = InvertOptions::default();
     let exact = invert(&m, &audio, n, &o).unwrap();
-    let beam = invert(&m, &audio, n, &InvertOptions { beam: Some(50.0), ..o }).unwrap();
+    let beam = invert(
+        &m,
+        &audio,
+        n,
+        &InvertOptions {
+            beam: Some(50.0),
+            ..o
+        },
+    )
+    .unwrap();
     let diff = exact
         .visual
         .iter()
@@ -247,7 +264,16 @@ fn beam_inversion_is_close_to_exact() {
         .fold(0.0f32, f32::max);
     assert!(diff < 1e-3, "{diff}");
     // A tiny beam still gives a result (retry without beam if every path is lost).
-    invert(&m, &audio, n, &InvertOptions { beam: Some(1e-6), ..o }).unwrap();
+    invert(
+        &m,
+        &audio,
+        n,
+        &InvertOptions {
+            beam: Some(1e-6),
+            ..o
+        },
+    )
+    .unwrap();
 }
 
 #[test]
@@ -266,7 +292,11 @@ fn bank_matches_joint_gmm_evaluation() {
         let x = joint(&audio[t * AUDIO_DIM..(t + 1) * AUDIO_DIM], &v);
         for (e, g) in gmms.iter().enumerate() {
             let want = g.log_likelihood(&x);
-            assert!((out[e] - want).abs() < 1e-9 * want.abs().max(1.0), "{} {want}", out[e]);
+            assert!(
+                (out[e] - want).abs() < 1e-9 * want.abs().max(1.0),
+                "{} {want}",
+                out[e]
+            );
             // Eq. 8 statistics against the reference.
             let (mut n1, mut d1) = (vec![0.0; VISUAL_DIM], vec![0.0; VISUAL_DIM]);
             let (mut n2, mut d2) = (vec![0.0; VISUAL_DIM], vec![0.0; VISUAL_DIM]);

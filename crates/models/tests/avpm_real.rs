@@ -10,19 +10,25 @@ use mouthsync_models::avpm::{self, Avpm, AvpmConfig};
 use mouthsync_models::avtm::{self, Avtm, AvtmConfig, NodeSet};
 use mouthsync_models::common::{pnme_sums, NetworkOptions, VisualRange};
 use mouthsync_models::data::{AvUtterance, VISUAL_DIM};
-use mouthsync_models::invert::{Init, InvertOptions, Inversion};
+use mouthsync_models::invert::{Init, Inversion, InvertOptions};
 use mouthsync_models::Result;
 use rayon::prelude::*;
 use std::path::PathBuf;
 use std::time::Instant;
 
 fn env<T: std::str::FromStr>(k: &str, d: T) -> T {
-    std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d)
+    std::env::var(k)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(d)
 }
 
-fn load(path: &PathBuf) -> Vec<AvUtterance> {
+fn load(path: &PathBuf) -> (Vec<AvUtterance>, u64) {
+    use std::hash::{Hash, Hasher};
     let bytes = std::fs::read(path).unwrap();
-    postcard::from_bytes(&bytes).unwrap()
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    bytes.hash(&mut h);
+    (postcard::from_bytes(&bytes).unwrap(), h.finish())
 }
 
 fn pnme_of(
@@ -74,8 +80,12 @@ fn cached<T: serde::Serialize + serde::de::DeserializeOwned>(
 #[ignore]
 fn grid_dev_pnme() {
     let dir = PathBuf::from(std::env::var("AVDATA").unwrap_or("/work/avdata".into()));
-    let train = load(&dir.join("train.bin"));
-    let dev = load(&dir.join("dev.bin"));
+    let (train, hash) = load(&dir.join("train.bin"));
+    let (dev, _) = load(&dir.join("dev.bin"));
+    eprintln!("train.bin hash {hash:016x}");
+    if let Ok(c) = std::env::var("AV_CACHE") {
+        std::env::set_var("AV_CACHE", format!("{c}/{hash:016x}"));
+    }
     let frames: usize = train.iter().map(|u| u.n_frames).sum();
     eprintln!(
         "train {} utterances / {frames} frames, dev {} utterances",
@@ -107,9 +117,10 @@ fn grid_dev_pnme() {
     };
     let log = |s: &str| eprintln!("  {s}");
     let t0 = Instant::now();
-    let mut mono: Avpm = cached(&format!("avpm_m{nmix}_e{}.bin", pcfg.embedded_iters), || {
-        avpm::train(&train, &pcfg, &log).unwrap()
-    });
+    let mut mono: Avpm = cached(
+        &format!("avpm_m{nmix}_e{}.bin", pcfg.embedded_iters),
+        || avpm::train(&train, &pcfg, &log).unwrap(),
+    );
     eprintln!("AVPM ready in {:.1} s", t0.elapsed().as_secs_f64());
     mono.set_network_options(network).unwrap();
     let tcfg = AvtmConfig {
@@ -150,15 +161,8 @@ fn grid_dev_pnme() {
         beam: (beam > 0.0).then_some(beam),
         smooth: false,
     };
-    let sm = InvertOptions {
-        smooth: true,
-        ..opts
-    };
     // Timing of one ~3 s utterance.
-    let u3 = dev
-        .iter()
-        .min_by_key(|u| u.n_frames.abs_diff(300))
-        .unwrap();
+    let u3 = dev.iter().min_by_key(|u| u.n_frames.abs_diff(300)).unwrap();
     for (name, f) in [
         (
             "AVPM",
@@ -183,50 +187,173 @@ fn grid_dev_pnme() {
                 .collect::<Vec<_>>()
         );
     }
-    let v = |r: Result<Vec<f64>>| r.map(|v| v.iter().map(|&x| x as f32).collect::<Vec<f32>>());
-    let runs: Vec<(&str, Box<dyn Fn(&AvUtterance) -> Result<Vec<f32>> + Sync>)> = vec![
-        (
-            "AVPM audio-only posterior mean",
-            Box::new(|u| v(mono.audio_only_visual(&u.audio, u.n_frames, opts.beam))),
-        ),
-        (
-            "AVPM HMMI (global-mean init)",
-            Box::new(|u| Ok(mono.invert(&u.audio, u.n_frames, &opts)?.visual)),
-        ),
-        (
-            "AVPM HMMI (global-mean init) + smoothing",
-            Box::new(|u| Ok(mono.invert(&u.audio, u.n_frames, &sm)?.visual)),
-        ),
-        (
-            "AVPM HMMI (audio-only init)",
-            Box::new(|u| Ok(mono.invert_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)?.visual)),
-        ),
-        (
-            "AVTM audio-only posterior mean",
-            Box::new(|u| v(tri.audio_only_visual(&u.audio, u.n_frames, opts.beam))),
-        ),
-        (
-            "AVTM HMMI (global-mean init)",
-            Box::new(|u| Ok(tri.invert(&u.audio, u.n_frames, &opts)?.visual)),
-        ),
-        (
-            "AVTM HMMI (global-mean init) + smoothing",
-            Box::new(|u| Ok(tri.invert(&u.audio, u.n_frames, &sm)?.visual)),
-        ),
-        (
-            "AVTM HMMI (audio-only init)",
-            Box::new(|u| Ok(tri.invert_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)?.visual)),
-        ),
-    ];
-    let only = std::env::var("AV_ONLY").unwrap_or_default();
-    for (name, f) in &runs {
-        if !only.is_empty() && !only.split(',').any(|o| name.contains(o)) {
-            continue;
+    // Oracle: the mixture-mean visual of the true (labelled) state of every frame.
+    let set = mono.hmm_set();
+    let (p, _) = pnme_of(&dev, &range, &|u| {
+        let mut out = Vec::with_capacity(u.n_frames * VISUAL_DIM);
+        for &(ph, st) in &u.states {
+            let g = &set.emitters()[ph as usize * 3 + st as usize];
+            for d in 0..VISUAL_DIM {
+                let m: f64 = (0..g.n_components())
+                    .map(|k| g.weights()[k] * g.mean(k)[39 + d])
+                    .sum();
+                out.push(m as f32);
+            }
         }
-        let t = Instant::now();
-        let (p, failed) = pnme_of(&dev, &range, f.as_ref());
+        Ok(out)
+    });
+    eprintln!("PNME oracle AVPM state means: {p:.3}%");
+    let (p, _) = pnme_of(&dev, &range, &|u| {
+        let mut m = vec![0.0f64; VISUAL_DIM];
+        for row in u.visual.chunks_exact(VISUAL_DIM) {
+            for d in 0..VISUAL_DIM {
+                m[d] += row[d] as f64 / u.n_frames as f64;
+            }
+        }
+        Ok((0..u.n_frames)
+            .flat_map(|_| m.iter().map(|&x| x as f32))
+            .collect())
+    });
+    eprintln!("PNME oracle utterance mean: {p:.3}%");
+    if std::env::var("AV_DIAG").is_ok() {
+        use mouthsync_hmm::{engine, EmissionMatrix, EngineOptions};
+        use mouthsync_models::AvStructure;
+        let (mut ok_a, mut ok_g, mut ok_c, mut tot) = (0usize, 0usize, 0usize, 0usize);
+        for u in dev.iter().take(30) {
+            let cache = mono.audio_cache(&u.audio, u.n_frames);
+            let ne = mono.n_emitters();
+            let g = mono.graph();
+            let acc = |v: &[f64]| -> Vec<usize> {
+                let mut em = vec![0.0; u.n_frames * ne];
+                for t in 0..u.n_frames {
+                    mono.log_emissions(
+                        &cache,
+                        t,
+                        &v[t * VISUAL_DIM..(t + 1) * VISUAL_DIM],
+                        &mut em[t * ne..(t + 1) * ne],
+                    );
+                }
+                let m = EmissionMatrix::new(u.n_frames, ne, em).unwrap();
+                let post = engine::forward_backward(g, &m, &EngineOptions::exact()).unwrap();
+                (0..u.n_frames)
+                    .map(|t| {
+                        let (st, ga) = post.frame(t);
+                        let mut best = (0usize, -1.0);
+                        for (&s, &x) in st.iter().zip(ga) {
+                            if x > best.1 {
+                                best = (g.emission(s as usize) / 3, x);
+                            }
+                        }
+                        best.0
+                    })
+                    .collect()
+            };
+            let gm = mono.visual_global_mean();
+            let v0: Vec<f64> = (0..u.n_frames).flat_map(|_| gm.iter().copied()).collect();
+            let pg = acc(&v0);
+            let inv = mono.invert(&u.audio, u.n_frames, &opts).unwrap();
+            let vc: Vec<f64> = inv.visual.iter().map(|&x| x as f64).collect();
+            let pc = acc(&vc);
+            // Audio only: the posterior via a tiny visual weight is not available; use v = truth
+            // free estimate: audio-only posterior mean then joint (approximation).
+            let ao = mono.audio_only_visual(&u.audio, u.n_frames, None).unwrap();
+            let pa = acc(&ao);
+            for t in 0..u.n_frames {
+                let truth = u.states[t].0 as usize;
+                ok_a += usize::from(pa[t] == truth);
+                ok_g += usize::from(pg[t] == truth);
+                ok_c += usize::from(pc[t] == truth);
+                tot += 1;
+            }
+        }
         eprintln!(
-            "PNME {name}: {p:.3}%  ({failed} failed, {:.1} s)",
+            "frame phone accuracy of argmax γ: joint@global-mean {:.3}, joint@converged {:.3}, joint@audio-only-estimate {:.3}",
+            ok_g as f64 / tot as f64, ok_c as f64 / tot as f64, ok_a as f64 / tot as f64
+        );
+    }
+    // Runs: MODEL:INIT:ITERS[:s], MODEL avpm|avtm, INIT gm|ao|post (post = audio-only posterior
+    // mean, no inversion).
+    let spec = std::env::var("AV_RUNS").unwrap_or(
+        "avpm:post:0,avpm:gm:8,avpm:gm:8:s,avpm:ao:8,avtm:post:0,avtm:gm:8,avtm:gm:8:s,avtm:ao:8"
+            .into(),
+    );
+    for run in spec.split(',') {
+        // MODEL:INIT:ITERS[:s|n[:SCALE[:BEAM[:PEN]]]]
+        let f: Vec<&str> = run.split(':').collect();
+        let model_is_tri = f[0] == "avtm";
+        let init = f.get(1).copied().unwrap_or("gm");
+        let it: usize = f.get(2).and_then(|x| x.parse().ok()).unwrap_or(iters);
+        let scale: f64 = f
+            .get(4)
+            .and_then(|x| x.parse().ok())
+            .unwrap_or(network.lm_scale);
+        let beam: f64 = f.get(5).and_then(|x| x.parse().ok()).unwrap_or(0.0);
+        let pen: f64 = f
+            .get(6)
+            .and_then(|x| x.parse().ok())
+            .unwrap_or(network.insertion_penalty);
+        let o = InvertOptions {
+            max_iters: it,
+            smooth: f.get(3) == Some(&"s"),
+            beam: (beam > 0.0).then_some(beam).or(opts.beam),
+            ..opts
+        };
+        let net = NetworkOptions {
+            lm_scale: scale,
+            insertion_penalty: pen,
+            ..network
+        };
+        let mut mono = mono.clone();
+        mono.set_network_options(net).unwrap();
+        let mut tri = tri.clone();
+        tri.set_network(nodes, net).unwrap();
+        let (mono, tri) = (&mono, &tri);
+        let fun = |u: &AvUtterance| -> Result<Vec<f32>> {
+            let (aov, inv): (Result<Vec<f64>>, _) = match (model_is_tri, init) {
+                (false, "post") => (mono.audio_only_visual(&u.audio, u.n_frames, o.beam), None),
+                (true, "post") => (tri.audio_only_visual(&u.audio, u.n_frames, o.beam), None),
+                (false, i) => (
+                    Ok(vec![]),
+                    Some(mono.invert_with(
+                        &u.audio,
+                        u.n_frames,
+                        if i == "ao" {
+                            Init::AudioOnly
+                        } else {
+                            Init::GlobalMean
+                        },
+                        &o,
+                    )?),
+                ),
+                (true, i) => (
+                    Ok(vec![]),
+                    Some(tri.invert_with(
+                        &u.audio,
+                        u.n_frames,
+                        if i == "ao" {
+                            Init::AudioOnly
+                        } else {
+                            Init::GlobalMean
+                        },
+                        &o,
+                    )?),
+                ),
+            };
+            match inv {
+                Some(i) => Ok(i.visual),
+                None => {
+                    let mut v: Vec<f32> = aov?.iter().map(|&x| x as f32).collect();
+                    if o.smooth {
+                        mouthsync_models::invert::smooth3(&mut v, u.n_frames);
+                    }
+                    Ok(v)
+                }
+            }
+        };
+        let t = Instant::now();
+        let (p, failed) = pnme_of(&dev, &range, &fun);
+        eprintln!(
+            "PNME {run}: {p:.3}%  ({failed} failed, {:.1} s)",
             t.elapsed().as_secs_f64()
         );
     }

@@ -1,22 +1,24 @@
 //! GMM sets per articulator configuration, training by mixture splitting, and the back-off
 //! rule for configurations with too little data.
 //!
-//! The audio stream has one key per full configuration (`0..N_CONFIGS`), the visual stream one
-//! per visible configuration (`0..N_VISIBLE_CONFIGS`). A key with at least
+//! A stream's GMM sets are conditioned on a set of parent articulators ([`KeySpace`]): all six
+//! for the audio stream (one key per full configuration), the visible ones (lipRounding,
+//! tongueShow, teethShow) for the visual stream of the paper. A key with at least
 //! `min_frames_per_set` frames of (expected) training data owns a GMM set; every other key
 //! **backs off** to the owning key at the smallest weighted distance
 //!
 //! `d(x, y) = Σ_i w_i · δ_i(x_i, y_i)`, `δ_i` = |index difference| for the ordinal lipRounding,
 //! 0/1 for the others,
 //!
-//! with weights (audio) voicing 2, velum 1.5, manner 3, lipRounding 0.5 per step,
-//! tongueShow 1, teethShow 0.5 — the acoustically decisive features (manner, voicing, nasality)
-//! must match first — and (visual) lipRounding 1 per step, tongueShow 1, teethShow 1.5.
+//! over the parent articulators, with weights (audio) voicing 2, velum 1.5, manner 3,
+//! lipRounding 0.5 per step, tongueShow 1, teethShow 0.5 — the acoustically decisive features
+//! (manner, voicing, nasality) must match first — and (visual) lipRounding 1 per step,
+//! tongueShow 1, teethShow 1.5 (and manner 1, voicing/velum 0.5 if they are visual parents).
 //! Ties go to the key with more training data, then to the smaller key, so the rule is
 //! deterministic.
 
 use super::articulators::{
-    value_distance, visible_values, Config, N_ARTICULATORS, N_CONFIGS, N_VISIBLE_CONFIGS,
+    value_distance, Config, ARTICULATOR_NAMES, CARDINALITIES, N_ARTICULATORS, VISIBLE,
 };
 use crate::error::{ModelError, Result};
 use mouthsync_hmm::{DiagGmm, GmmAccumulator, GmmUpdateOptions, VarianceFloor};
@@ -25,47 +27,126 @@ use serde::{Deserialize, Serialize};
 /// Which stream a bank models.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Stream {
-    /// 39-dim audio, keyed by full configuration.
+    /// 39-dim audio.
     Audio,
-    /// 90-dim visual, keyed by visible configuration.
+    /// 90-dim visual.
     Visual,
 }
 
+/// Back-off weight of a mismatch (per ordinal step) of each articulator.
 const AUDIO_WEIGHTS: [f64; N_ARTICULATORS] = [2.0, 1.5, 3.0, 0.5, 1.0, 0.5];
-const VISUAL_WEIGHTS: [f64; 3] = [1.0, 1.0, 1.5];
+const VISUAL_WEIGHTS: [f64; N_ARTICULATORS] = [0.5, 0.5, 1.0, 1.0, 1.0, 1.5];
 
-impl Stream {
-    /// Number of keys.
-    pub fn n_keys(self) -> usize {
-        match self {
-            Stream::Audio => N_CONFIGS,
-            Stream::Visual => N_VISIBLE_CONFIGS,
+/// The articulators a stream's GMM sets are conditioned on (its parents in the DBN), and the
+/// mixed-radix keys of their joint values.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct KeySpace {
+    stream: Stream,
+    parents: Vec<u8>,
+}
+
+impl KeySpace {
+    /// Keys over the given parent articulators (ascending, distinct, `< 6`).
+    pub fn new(stream: Stream, parents: &[usize]) -> Result<Self> {
+        if parents.is_empty()
+            || parents.windows(2).any(|w| w[0] >= w[1])
+            || parents.iter().any(|&a| a >= N_ARTICULATORS)
+        {
+            return Err(ModelError::Invalid(format!(
+                "GMM parents {parents:?} must be distinct ascending articulator indices < {N_ARTICULATORS}"
+            )));
+        }
+        Ok(Self {
+            stream,
+            parents: parents.iter().map(|&a| a as u8).collect(),
+        })
+    }
+    /// All six articulators (the audio stream).
+    pub fn audio() -> Self {
+        Self {
+            stream: Stream::Audio,
+            parents: (0..N_ARTICULATORS as u8).collect(),
         }
     }
-
-    /// Back-off distance between two keys (module docs).
-    pub fn distance(self, x: usize, y: usize) -> f64 {
-        match self {
-            Stream::Audio => match (Config::from_index(x), Config::from_index(y)) {
-                (Some(cx), Some(cy)) => (0..N_ARTICULATORS)
-                    .map(|a| AUDIO_WEIGHTS[a] * value_distance(a, cx.get(a), cy.get(a)))
-                    .sum(),
-                _ => f64::INFINITY,
-            },
-            Stream::Visual => {
-                let (vx, vy) = (visible_values(x), visible_values(y));
-                (0..3)
-                    .map(|i| VISUAL_WEIGHTS[i] * value_distance(3 + i, vx[i], vy[i]))
-                    .sum()
-            }
+    /// The visible articulators (the visual stream of the paper).
+    pub fn visible() -> Self {
+        Self {
+            stream: Stream::Visual,
+            parents: VISIBLE.iter().map(|&a| a as u8).collect(),
         }
+    }
+    /// The stream.
+    pub fn stream(&self) -> Stream {
+        self.stream
+    }
+    /// Parent articulators.
+    pub fn parents(&self) -> Vec<usize> {
+        self.parents.iter().map(|&a| a as usize).collect()
+    }
+    /// Number of keys.
+    pub fn n_keys(&self) -> usize {
+        self.parents
+            .iter()
+            .map(|&a| CARDINALITIES[a as usize])
+            .product()
+    }
+    /// Key of a configuration.
+    pub fn key(&self, c: &Config) -> usize {
+        let mut k = 0;
+        for &a in &self.parents {
+            k = k * CARDINALITIES[a as usize] + c.get(a as usize);
+        }
+        k
+    }
+    /// Parent values of a key (in parent order).
+    pub fn values(&self, mut key: usize) -> Vec<usize> {
+        let mut v = vec![0; self.parents.len()];
+        for (i, &a) in self.parents.iter().enumerate().rev() {
+            let c = CARDINALITIES[a as usize];
+            v[i] = key % c;
+            key /= c;
+        }
+        v
+    }
+    /// `lipRounding=mid tongueShow=other …` of a key.
+    pub fn describe(&self, key: usize) -> String {
+        let v = self.values(key);
+        self.parents
+            .iter()
+            .zip(v)
+            .map(|(&a, x)| {
+                let a = a as usize;
+                format!(
+                    "{}={}",
+                    ARTICULATOR_NAMES[a],
+                    super::articulators::VALUE_NAMES[a]
+                        .get(x)
+                        .copied()
+                        .unwrap_or("?")
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+    /// Back-off distance between two keys (module docs).
+    pub fn distance(&self, x: usize, y: usize) -> f64 {
+        let w = match self.stream {
+            Stream::Audio => &AUDIO_WEIGHTS,
+            Stream::Visual => &VISUAL_WEIGHTS,
+        };
+        let (vx, vy) = (self.values(x), self.values(y));
+        self.parents
+            .iter()
+            .enumerate()
+            .map(|(i, &a)| w[a as usize] * value_distance(a as usize, vx[i], vy[i]))
+            .sum()
     }
 }
 
 /// The GMM sets of one stream.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GmmBank {
-    stream: Stream,
+    space: KeySpace,
     /// The trained sets.
     sets: Vec<DiagGmm>,
     /// Key that owns each set.
@@ -87,19 +168,28 @@ pub struct GmmTraining<'a> {
 
 impl GmmBank {
     /// Empty bank.
-    pub fn new(stream: Stream) -> Self {
+    pub fn new(space: KeySpace) -> Self {
+        let n = space.n_keys();
         Self {
-            stream,
+            space,
             sets: Vec::new(),
             owner: Vec::new(),
-            resolved: vec![u32::MAX; stream.n_keys()],
-            frames: vec![0.0; stream.n_keys()],
+            resolved: vec![u32::MAX; n],
+            frames: vec![0.0; n],
         }
     }
 
-    /// The stream.
-    pub fn stream(&self) -> Stream {
-        self.stream
+    /// The key space (the stream and its parent articulators).
+    pub fn space(&self) -> &KeySpace {
+        &self.space
+    }
+    /// Number of keys.
+    pub fn n_keys(&self) -> usize {
+        self.resolved.len()
+    }
+    /// Key of a configuration.
+    pub fn key(&self, c: &Config) -> usize {
+        self.space.key(c)
     }
     /// Number of trained GMM sets.
     pub fn n_sets(&self) -> usize {
@@ -137,7 +227,7 @@ impl GmmBank {
 
     /// Installs (or replaces) the own set of `key`.
     pub fn install(&mut self, key: usize, gmm: DiagGmm, frames: f64) {
-        if key >= self.stream.n_keys() {
+        if key >= self.resolved.len() {
             return;
         }
         if let Some(i) = self.owner.iter().position(|&o| o as usize == key) {
@@ -165,12 +255,12 @@ impl GmmBank {
         let owner: Vec<u16> = order.iter().map(|&i| self.owner[i]).collect();
         self.sets = sets;
         self.owner = owner;
-        let n = self.stream.n_keys();
+        let n = self.resolved.len();
         for key in 0..n {
             let mut best: Option<(f64, f64, usize, usize)> = None; // (dist, -frames, key, set)
             for (s, &o) in self.owner.iter().enumerate() {
                 let o = o as usize;
-                let d = self.stream.distance(key, o);
+                let d = self.space.distance(key, o);
                 let cand = (d, -self.frames[o], o, s);
                 let better = match best {
                     None => true,
@@ -188,11 +278,11 @@ impl GmmBank {
     }
 
     pub(crate) fn validate(&self, dim: usize) -> Result<()> {
-        let n = self.stream.n_keys();
+        let n = self.space.n_keys();
         let bad = |m: &str| {
             Err(ModelError::Invalid(format!(
                 "{:?} GMM bank: {m}",
-                self.stream
+                self.space.stream
             )))
         };
         if self.resolved.len() != n || self.frames.len() != n || self.owner.len() != self.sets.len()

@@ -3,10 +3,10 @@
 //!
 //! Two compilations:
 //!
-//! * [`compile_decoder`]: the free phone loop used by inversion (DBNI). States are the pairs
+//! * `compile_decoder`: the free phone loop used by inversion (DBNI). States are the pairs
 //!   `(q, A)` kept for every `q` (see [`CompileConfig`]); an arc `(q, A) → (q', A')` carries
 //!   `ln P(q' | q) + Σ_i ln P(a'^i | a^i, q')`, renormalised over the kept successors.
-//! * [`build_clamped`]: `q` clamped to a label sequence (EM training with hidden articulators,
+//! * `build_clamped`: `q` clamped to a label sequence (EM training with hidden articulators,
 //!   or inversion with known phone states). Each run of equal labels gets its own copies of its
 //!   candidate configurations with the run's frames as time window, so the engine's window
 //!   mechanism restricts every frame to its labelled `q`.

@@ -80,7 +80,7 @@ impl CpdCounts {
     /// Adds `w` to every articulator's transition `from → to` under `q` (the ordinal
     /// articulator's non-adjacent jumps are projected to one step).
     pub fn add_config(&mut self, q: usize, from: &Config, to: &Config, w: f64) {
-        if q >= N_Q || !(w > 0.0) {
+        if q >= N_Q || w.is_nan() || w <= 0.0 {
             return;
         }
         for a in 0..N_ARTICULATORS {

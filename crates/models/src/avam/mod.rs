@@ -28,6 +28,7 @@ pub mod articulators;
 pub mod bank;
 pub mod compile;
 pub mod cpd;
+mod packed;
 mod train;
 
 pub use articulators::{ArticulatorMap, Config};
@@ -37,13 +38,14 @@ pub use train::train;
 
 use crate::data::{AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
-use crate::invert::{invert, invert_from, Init, InvertOptions, Inversion};
+use crate::invert::{invert, invert_from, Init, Inversion, InvertOptions};
 use crate::structure::AvStructure;
 use articulators::{CARDINALITIES, N_ARTICULATORS, N_Q};
 use bank::GmmBank;
 use compile::ProductGraph;
 use cpd::{ArticulatorCpds, PhoneLoop};
 use mouthsync_hmm::{forward_backward, EmissionMatrix, EngineOptions, Posteriors, StateGraph};
+use packed::Packed;
 use serde::{Deserialize, Serialize};
 use std::sync::Mutex;
 
@@ -54,6 +56,9 @@ pub struct AvamConfig {
     pub n_mix_audio: usize,
     /// Mixture components of every visual GMM set (paper: 5).
     pub n_mix_visual: usize,
+    /// Parent articulators of the visual stream (indices into Table I, ascending): the
+    /// visible ones `[3, 4, 5]` (lipRounding, tongueShow, teethShow) in the paper's Fig. 2b.
+    pub visual_parents: Vec<usize>,
     /// A configuration owns a GMM set if it has at least this many (expected) training frames;
     /// otherwise it backs off ([`bank`]).
     pub min_frames_per_set: f64,
@@ -88,6 +93,7 @@ impl Default for AvamConfig {
         Self {
             n_mix_audio: 5,
             n_mix_visual: 5,
+            visual_parents: articulators::VISIBLE.to_vec(),
             min_frames_per_set: 50.0,
             min_frames_per_mix: 20.0,
             split_iterations: 3,
@@ -110,6 +116,7 @@ impl AvamConfig {
         if self.n_mix_audio == 0 || self.n_mix_visual == 0 {
             return bad("mixture counts must be > 0");
         }
+        bank::KeySpace::new(bank::Stream::Visual, &self.visual_parents)?;
         if !(self.min_frames_per_set.is_finite() && self.min_frames_per_set >= 1.0) {
             return bad("min_frames_per_set must be >= 1");
         }
@@ -138,7 +145,7 @@ impl AvamConfig {
             return bad("em_max_configs must be > 0");
         }
         for b in [self.em_beam, self.compile.beam].into_iter().flatten() {
-            if !(b > 0.0) {
+            if b.is_nan() || b <= 0.0 {
                 return bad("beams must be > 0");
             }
         }
@@ -229,7 +236,7 @@ impl View {
                 .resolve(c as usize)
                 .ok_or_else(|| ModelError::Invalid("audio GMM bank is empty".into()))?;
             let v = visual
-                .resolve(cfg.visible_index())
+                .resolve(visual.key(&cfg))
                 .ok_or_else(|| ModelError::Invalid("visual GMM bank is empty".into()))?;
             a_sets.push(a);
             v_sets.push(v);
@@ -309,6 +316,9 @@ struct AvamData {
 #[serde(try_from = "AvamData", into = "AvamData")]
 pub struct Avam {
     d: AvamData,
+    /// Packed copies of the GMM sets for fast evaluation (derived, not serialised).
+    ap: Packed,
+    vp: Packed,
 }
 
 impl From<Avam> for AvamData {
@@ -334,7 +344,9 @@ impl TryFrom<AvamData> for Avam {
         {
             return Err(ModelError::Invalid("AVAM visual statistics".into()));
         }
-        Ok(Avam { d })
+        let ap = Packed::new(&d.audio, AUDIO_DIM);
+        let vp = Packed::new(&d.visual, VISUAL_DIM);
+        Ok(Avam { d, ap, vp })
     }
 }
 
@@ -362,25 +374,25 @@ impl AvamAudioCache {
     }
 }
 
-fn audio_cache(view: &View, d: &AvamData, audio: &[f32], n_frames: usize) -> AvamAudioCache {
+fn audio_cache(view: &View, m: &Avam, audio: &[f32], n_frames: usize) -> AvamAudioCache {
     let n_audio = view.audio_sets.len();
     let mut a = vec![f64::NEG_INFINITY; n_frames * n_audio];
+    let (mut x, mut scratch) = (Vec::new(), Vec::new());
     for t in 0..n_frames {
-        let Some(x) = audio.get(t * AUDIO_DIM..(t + 1) * AUDIO_DIM) else {
+        let Some(row) = audio.get(t * AUDIO_DIM..(t + 1) * AUDIO_DIM) else {
             break; // missing frames stay impossible: the engine reports NoPath
         };
+        m.ap.pad_into(row, &mut x);
         for (j, &s) in view.audio_sets.iter().enumerate() {
-            if let Some(g) = d.audio.set(s as usize) {
-                let v = g.log_likelihood(x);
-                a[t * n_audio + j] = if v.is_nan() { f64::NEG_INFINITY } else { v };
-            }
+            let v = m.ap.log_likelihood(s as usize, &x, &mut scratch);
+            a[t * n_audio + j] = if v.is_nan() { f64::NEG_INFINITY } else { v };
         }
     }
     let mut vis_offsets = Vec::with_capacity(view.visual_sets.len() + 1);
     let mut off = 0;
     for &s in &view.visual_sets {
         vis_offsets.push(off);
-        off += d.visual.set(s as usize).map_or(0, |g| g.n_components());
+        off += m.vp.components(s as usize).len();
     }
     vis_offsets.push(off);
     AvamAudioCache {
@@ -394,7 +406,7 @@ fn audio_cache(view: &View, d: &AvamData, audio: &[f32], n_frames: usize) -> Ava
     }
 }
 
-fn fill_visual(view: &View, d: &AvamData, offs: &[usize], visual: &[f64], f: &mut VisFrame) {
+fn fill_visual(view: &View, m: &Avam, offs: &[usize], visual: &[f64], f: &mut VisFrame) {
     let nv = view.visual_sets.len();
     f.est.clear();
     f.est.extend_from_slice(visual);
@@ -402,55 +414,69 @@ fn fill_visual(view: &View, d: &AvamData, offs: &[usize], visual: &[f64], f: &mu
     f.ll.resize(nv, f64::NEG_INFINITY);
     f.resp.clear();
     f.resp.resize(offs.last().copied().unwrap_or(0), 0.0);
-    if visual.len() != VISUAL_DIM {
+    if visual.len() != VISUAL_DIM || visual.iter().any(|v| !v.is_finite()) {
         return;
     }
+    let mut x = Vec::new();
+    m.vp.pad_into(visual, &mut x);
+    let mut buf = Vec::new();
     for (j, &s) in view.visual_sets.iter().enumerate() {
-        let Some(g) = d.visual.set(s as usize) else {
-            continue;
-        };
+        let total = m.vp.component_lls(s as usize, &x, &mut buf);
         let r = &mut f.resp[offs[j]..offs[j + 1]];
-        match g.component_log_likelihoods(visual, r) {
-            Ok(total) if !total.is_nan() => {
-                f.ll[j] = total;
-                if total == f64::NEG_INFINITY {
-                    r.iter_mut().for_each(|x| *x = 0.0);
-                } else {
-                    r.iter_mut().for_each(|x| *x = (*x - total).exp());
-                }
+        if total.is_finite() {
+            f.ll[j] = total;
+            for (o, &l) in r.iter_mut().zip(&buf) {
+                *o = (l - total).exp();
             }
-            _ => r.iter_mut().for_each(|x| *x = 0.0),
         }
+    }
+}
+
+fn lock(m: &Mutex<VisFrame>) -> std::sync::MutexGuard<'_, VisFrame> {
+    match m.lock() {
+        Ok(g) => g,
+        Err(p) => p.into_inner(),
     }
 }
 
 fn log_emissions(
     view: &View,
-    d: &AvamData,
+    m: &Avam,
     cache: &AvamAudioCache,
     t: usize,
     visual: &[f64],
     out: &mut [f64],
 ) {
     out.iter_mut().for_each(|o| *o = f64::NEG_INFINITY);
-    let Some(m) = cache.vis.get(t) else { return };
-    let mut f = match m.lock() {
-        Ok(g) => g,
-        Err(p) => p.into_inner(),
-    };
-    fill_visual(view, d, &cache.vis_offsets, visual, &mut f);
+    let Some(mx) = cache.vis.get(t) else { return };
+    let mut f = lock(mx);
+    fill_visual(view, m, &cache.vis_offsets, visual, &mut f);
     let arow = &cache.audio[t * cache.n_audio..(t + 1) * cache.n_audio];
     for (e, o) in out.iter_mut().enumerate().take(view.emitters.len()) {
-        let a = arow[view.emitter_audio[e] as usize];
-        let v = f.ll[view.emitter_visual[e] as usize];
-        *o = a + v;
+        *o = arow[view.emitter_audio[e] as usize] + f.ll[view.emitter_visual[e] as usize];
+    }
+}
+
+/// Adds `w · Σ_k⁻¹ μ_k` and `w · Σ_k⁻¹` of packed visual component `k` to `num`/`den`.
+#[inline]
+fn add_component(m: &Avam, k: usize, w: f64, num: &mut [f64], den: &mut [f64]) {
+    let (ivmu, iv) = m.vp.ivmu_iv(k);
+    for (((n, d), &a), &b) in num
+        .iter_mut()
+        .zip(den.iter_mut())
+        .zip(ivmu)
+        .zip(iv)
+        .take(VISUAL_DIM)
+    {
+        *n += w * a;
+        *d += w * b;
     }
 }
 
 #[allow(clippy::too_many_arguments)]
 fn accumulate_visual(
     view: &View,
-    d: &AvamData,
+    m: &Avam,
     cache: &AvamAudioCache,
     t: usize,
     e: usize,
@@ -459,38 +485,25 @@ fn accumulate_visual(
     num: &mut [f64],
     den: &mut [f64],
 ) {
-    if !(gamma > 0.0)
+    if !(gamma > 0.0 && gamma.is_finite())
         || e >= view.emitters.len()
         || num.len() < VISUAL_DIM
         || den.len() < VISUAL_DIM
     {
         return;
     }
-    let Some(m) = cache.vis.get(t) else { return };
-    let mut f = match m.lock() {
-        Ok(g) => g,
-        Err(p) => p.into_inner(),
-    };
+    let Some(mx) = cache.vis.get(t) else { return };
+    let mut f = lock(mx);
     if f.est.as_slice() != visual || f.ll.is_empty() {
-        fill_visual(view, d, &cache.vis_offsets, visual, &mut f);
+        fill_visual(view, m, &cache.vis_offsets, visual, &mut f);
     }
     let j = view.emitter_visual[e] as usize;
-    let Some(g) = d.visual.set(view.visual_sets[j] as usize) else {
-        return;
-    };
+    let comps = m.vp.components(view.visual_sets[j] as usize);
     let r = &f.resp[cache.vis_offsets[j]..cache.vis_offsets[j + 1]];
-    let iv = g.inv_vars();
-    for (k, &rk) in r.iter().enumerate() {
+    for (k, &rk) in comps.zip(r) {
         let w = gamma * rk;
-        if w < 1e-300 {
-            continue;
-        }
-        let mu = g.mean(k);
-        let ivk = &iv[k * VISUAL_DIM..(k + 1) * VISUAL_DIM];
-        for dd in 0..VISUAL_DIM {
-            let p = w * ivk[dd];
-            num[dd] += p * mu[dd];
-            den[dd] += p;
+        if w > 1e-300 {
+            add_component(m, k, w, num, den);
         }
     }
 }
@@ -537,19 +550,19 @@ fn check_inputs(audio: &[f32], visual: &[f64]) -> Result<usize> {
 
 fn posteriors_of(
     view: &View,
-    d: &AvamData,
+    m: &Avam,
     audio: &[f32],
     visual: &[f64],
     opts: &EngineOptions,
 ) -> Result<Posteriors> {
     let n = check_inputs(audio, visual)?;
-    let cache = audio_cache(view, d, audio, n);
+    let cache = audio_cache(view, m, audio, n);
     let ne = view.emitters.len();
     let mut data = vec![0.0; n * ne];
     for t in 0..n {
         log_emissions(
             view,
-            d,
+            m,
             &cache,
             t,
             &visual[t * VISUAL_DIM..(t + 1) * VISUAL_DIM],
@@ -572,7 +585,7 @@ fn posteriors_of(
 /// the articulators). Row-major `T × 90`.
 fn audio_only_of(
     view: &View,
-    d: &AvamData,
+    m: &Avam,
     audio: &[f32],
     n_frames: usize,
     beam: Option<f64>,
@@ -586,7 +599,7 @@ fn audio_only_of(
     if audio.iter().any(|v| !v.is_finite()) {
         return Err(ModelError::Invalid("non-finite audio value".into()));
     }
-    let cache = audio_cache(view, d, audio, n_frames);
+    let cache = audio_cache(view, m, audio, n_frames);
     let ne = view.emitters.len();
     let mut data = vec![0.0; n_frames * ne];
     for t in 0..n_frames {
@@ -616,15 +629,10 @@ fn audio_only_of(
         den.iter_mut().for_each(|x| *x = 0.0);
         for (j, g) in gv.iter_mut().enumerate() {
             if *g > 1e-12 {
-                if let Some(gm) = d.visual.set(view.visual_sets[j] as usize) {
-                    let iv = gm.inv_vars();
-                    for (k, &w) in gm.weights().iter().enumerate() {
-                        let mu = gm.mean(k);
-                        for dd in 0..VISUAL_DIM {
-                            let p = *g * w * iv[k * VISUAL_DIM + dd];
-                            num[dd] += p * mu[dd];
-                            den[dd] += p;
-                        }
+                let set = view.visual_sets[j] as usize;
+                if let Some(gm) = m.d.visual.set(set) {
+                    for (k, &w) in m.vp.components(set).zip(gm.weights()) {
+                        add_component(m, k, *g * w, &mut num, &mut den);
                     }
                 }
             }
@@ -634,7 +642,7 @@ fn audio_only_of(
             out.push(if den[dd] > 0.0 {
                 num[dd] / den[dd]
             } else {
-                d.visual_mean[dd]
+                m.d.visual_mean[dd]
             });
         }
     }
@@ -699,9 +707,9 @@ impl Avam {
             .filter_map(|s| Config::from_index(v.state_config[s] as usize))
             .collect()
     }
-    /// Mean of the visual GMM used by a visible configuration (the mixture's weighted mean).
-    pub fn visual_mean_of(&self, visible_index: usize) -> Option<Vec<f64>> {
-        let g = self.d.visual.gmm(visible_index)?;
+    /// Mean of the visual GMM used by a configuration (the mixture's weighted mean).
+    pub fn visual_mean_of(&self, config: &Config) -> Option<Vec<f64>> {
+        let g = self.d.visual.gmm(self.d.visual.key(config))?;
         let mut m = vec![0.0; VISUAL_DIM];
         for (k, &w) in g.weights().iter().enumerate() {
             for (o, &x) in m.iter_mut().zip(g.mean(k)) {
@@ -714,7 +722,7 @@ impl Avam {
     /// Engine posteriors over the decoding graph for audio (`T × 39`) and a visual estimate
     /// (`T × 90`); with the model's beam, retried exactly if the beam loses every path.
     pub fn posteriors(&self, audio: &[f32], visual: &[f64]) -> Result<Posteriors> {
-        posteriors_of(&self.d.view, &self.d, audio, visual, &self.engine_options())
+        posteriors_of(&self.d.view, self, audio, visual, &self.engine_options())
     }
 
     /// Per-frame posterior of every value of every articulator (`[voicing, velum, manner,
@@ -730,7 +738,12 @@ impl Avam {
     }
 
     /// Baum–Welch DBN inversion (DBNI) from the global visual mean ([`invert`]).
-    pub fn invert(&self, audio: &[f32], n_frames: usize, opts: &InvertOptions) -> Result<Inversion> {
+    pub fn invert(
+        &self,
+        audio: &[f32],
+        n_frames: usize,
+        opts: &InvertOptions,
+    ) -> Result<Inversion> {
         invert(self, audio, n_frames, opts)
     }
 
@@ -759,7 +772,30 @@ impl Avam {
         n_frames: usize,
         beam: Option<f64>,
     ) -> Result<Vec<f64>> {
-        audio_only_of(&self.d.view, &self.d, audio, n_frames, beam)
+        audio_only_of(&self.d.view, self, audio, n_frames, beam)
+    }
+
+    /// Recompiles the decoding graph with other settings (graph size against speed), from the
+    /// training posteriors stored in the model; no retraining.
+    pub fn recompile(&mut self, cfg: &CompileConfig) -> Result<()> {
+        let mut c = self.d.config.clone();
+        c.compile = cfg.clone();
+        c.validate()?;
+        let kept = compile::kept_configs(
+            &self.d.map,
+            &self.d.cpds,
+            &self.d.phone_loop,
+            &self.d.occupancy,
+            cfg,
+        );
+        let pg =
+            compile::compile_decoder(&self.d.map, &self.d.cpds, &self.d.phone_loop, &kept, cfg)?;
+        self.d.view = View::new(pg, &self.d.audio, &self.d.visual)?;
+        self.d.config = c;
+        self.d.report.n_states = self.d.view.graph.n_states();
+        self.d.report.n_arcs = self.d.view.graph.n_arcs();
+        self.d.report.n_emitters = self.d.view.emitters.len();
+        Ok(())
     }
 
     /// The model with `q` clamped to a label sequence (one `(phone, state)` per frame): a
@@ -792,11 +828,11 @@ impl AvStructure for Avam {
     }
 
     fn audio_cache(&self, audio: &[f32], n_frames: usize) -> AvamAudioCache {
-        audio_cache(&self.d.view, &self.d, audio, n_frames)
+        audio_cache(&self.d.view, self, audio, n_frames)
     }
 
     fn log_emissions(&self, cache: &AvamAudioCache, t: usize, visual: &[f64], out: &mut [f64]) {
-        log_emissions(&self.d.view, &self.d, cache, t, visual, out)
+        log_emissions(&self.d.view, self, cache, t, visual, out)
     }
 
     fn accumulate_visual(
@@ -809,7 +845,7 @@ impl AvStructure for Avam {
         num: &mut [f64],
         den: &mut [f64],
     ) {
-        accumulate_visual(&self.d.view, &self.d, cache, t, e, visual, gamma, num, den)
+        accumulate_visual(&self.d.view, self, cache, t, e, visual, gamma, num, den)
     }
 
     fn visual_global_mean(&self) -> Vec<f64> {
@@ -828,7 +864,7 @@ impl ClampedAvam<'_> {
     pub fn posteriors(&self, audio: &[f32], visual: &[f64]) -> Result<Posteriors> {
         posteriors_of(
             &self.view,
-            &self.model.d,
+            self.model,
             audio,
             visual,
             &EngineOptions::exact(),
@@ -845,7 +881,7 @@ impl ClampedAvam<'_> {
         match init {
             Init::GlobalMean => invert(self, audio, n_frames, opts),
             Init::AudioOnly => {
-                let v0 = audio_only_of(&self.view, &self.model.d, audio, n_frames, opts.beam)?;
+                let v0 = audio_only_of(&self.view, self.model, audio, n_frames, opts.beam)?;
                 invert_from(self, audio, n_frames, &v0, opts)
             }
         }
@@ -879,11 +915,11 @@ impl AvStructure for ClampedAvam<'_> {
     }
 
     fn audio_cache(&self, audio: &[f32], n_frames: usize) -> AvamAudioCache {
-        audio_cache(&self.view, &self.model.d, audio, n_frames)
+        audio_cache(&self.view, self.model, audio, n_frames)
     }
 
     fn log_emissions(&self, cache: &AvamAudioCache, t: usize, visual: &[f64], out: &mut [f64]) {
-        log_emissions(&self.view, &self.model.d, cache, t, visual, out)
+        log_emissions(&self.view, self.model, cache, t, visual, out)
     }
 
     fn accumulate_visual(
@@ -896,17 +932,7 @@ impl AvStructure for ClampedAvam<'_> {
         num: &mut [f64],
         den: &mut [f64],
     ) {
-        accumulate_visual(
-            &self.view,
-            &self.model.d,
-            cache,
-            t,
-            e,
-            visual,
-            gamma,
-            num,
-            den,
-        )
+        accumulate_visual(&self.view, self.model, cache, t, e, visual, gamma, num, den)
     }
 
     fn visual_global_mean(&self) -> Vec<f64> {

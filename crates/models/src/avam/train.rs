@@ -15,10 +15,8 @@
 //! Utterances are processed in parallel in fixed chunks whose statistics are merged in order,
 //! so results do not depend on the number of threads.
 
-use super::articulators::{
-    ArticulatorMap, Config, N_ARTICULATORS, N_CONFIGS, N_Q, N_VISIBLE_CONFIGS,
-};
-use super::bank::{train_gmm, GmmBank, GmmTraining, Stream};
+use super::articulators::{ArticulatorMap, Config, N_ARTICULATORS, N_CONFIGS, N_Q};
+use super::bank::{train_gmm, GmmBank, GmmTraining, KeySpace, Stream};
 use super::compile::{build_clamped, compile_decoder, kept_configs};
 use super::cpd::{ArticulatorCpds, CpdCounts, PhoneLoop};
 use super::{Avam, AvamConfig, AvamData, AvamReport, View};
@@ -135,13 +133,13 @@ fn global_stats(utts: &[AvUtterance], dim: usize, visual: bool) -> [Vec<f64>; 4]
 
 /// Trains GMM sets for every key with enough frames (in parallel, deterministic).
 fn train_bank(
-    stream: Stream,
+    space: KeySpace,
     rows: &[Vec<f32>],
     dim: usize,
     t: &GmmTraining<'_>,
     min_frames: f64,
 ) -> Result<GmmBank> {
-    let mut bank = GmmBank::new(stream);
+    let mut bank = GmmBank::new(space);
     let keys: Vec<usize> = (0..rows.len())
         .filter(|&k| (rows[k].len() / dim) as f64 >= min_frames)
         .collect();
@@ -181,10 +179,10 @@ struct EStats {
 }
 
 impl EStats {
-    fn new() -> Self {
+    fn new(n_visual_keys: usize) -> Self {
         Self {
             audio: vec![None; N_CONFIGS],
-            visual: vec![None; N_VISIBLE_CONFIGS],
+            visual: vec![None; n_visual_keys],
             cpd: CpdCounts::new(),
             occ: vec![0.0; N_Q * N_CONFIGS],
             log_likelihood: 0.0,
@@ -253,7 +251,7 @@ fn e_step_utterance(m: &Model<'_>, u: &AvUtterance, st: &mut EStats) -> Result<(
         );
         v_set.push(
             m.visual
-                .resolve(cfg.visible_index())
+                .resolve(m.visual.key(&cfg))
                 .ok_or_else(|| ModelError::Invalid("empty visual bank".into()))?,
         );
     }
@@ -343,7 +341,7 @@ fn e_step_utterance(m: &Model<'_>, u: &AvUtterance, st: &mut EStats) -> Result<(
                 let acc = st.audio[c].get_or_insert_with(|| GmmAccumulator::new(gm));
                 acc.add_posterior(gm, u.audio_row(t), g, &mut scratch)?;
             }
-            let vk = cfg.visible_index();
+            let vk = m.visual.key(&cfg);
             if let Some(gm) = m.visual.gmm(vk) {
                 let acc = st.visual[vk].get_or_insert_with(|| GmmAccumulator::new(gm));
                 acc.add_posterior(gm, u.visual_row(t), g, &mut scratch)?;
@@ -389,7 +387,7 @@ fn update_bank(
             }
         }
     }
-    for key in 0..bank.stream().n_keys() {
+    for key in 0..bank.n_keys() {
         let occ = accs
             .get(key)
             .and_then(|a| a.as_ref())
@@ -420,7 +418,8 @@ pub fn train(utts: &[AvUtterance], cfg: &AvamConfig, progress: &dyn Fn(&str)) ->
 
     // ---- Stage 1: supervised.
     let mut a_rows: Vec<Vec<f32>> = vec![Vec::new(); N_CONFIGS];
-    let mut v_rows: Vec<Vec<f32>> = vec![Vec::new(); N_VISIBLE_CONFIGS];
+    let v_space = KeySpace::new(Stream::Visual, &cfg.visual_parents)?;
+    let mut v_rows: Vec<Vec<f32>> = vec![Vec::new(); v_space.n_keys()];
     let mut counts = CpdCounts::new();
     let mut occ = vec![0.0; N_Q * N_CONFIGS];
     for u in utts {
@@ -428,7 +427,7 @@ pub fn train(utts: &[AvUtterance], cfg: &AvamConfig, progress: &dyn Fn(&str)) ->
             let q = q_of(u.states[t]);
             let c = map.canonical(q);
             a_rows[c.index()].extend_from_slice(u.audio_row(t));
-            v_rows[c.visible_index()].extend_from_slice(u.visual_row(t));
+            v_rows[v_space.key(&c)].extend_from_slice(u.visual_row(t));
             occ[q * N_CONFIGS + c.index()] += 1.0;
             if t > 0 {
                 let prev = map.canonical(q_of(u.states[t - 1]));
@@ -449,19 +448,13 @@ pub fn train(utts: &[AvUtterance], cfg: &AvamConfig, progress: &dyn Fn(&str)) ->
         floor: &v_floor,
     };
     let mut audio = train_bank(
-        Stream::Audio,
+        KeySpace::audio(),
         &a_rows,
         AUDIO_DIM,
         &ta,
         cfg.min_frames_per_set,
     )?;
-    let mut visual = train_bank(
-        Stream::Visual,
-        &v_rows,
-        VISUAL_DIM,
-        &tv,
-        cfg.min_frames_per_set,
-    )?;
+    let mut visual = train_bank(v_space, &v_rows, VISUAL_DIM, &tv, cfg.min_frames_per_set)?;
     drop(a_rows);
     drop(v_rows);
     let mut cpds = ArticulatorCpds::estimate(&counts, &map, &cfg.cpd_prior);
@@ -491,7 +484,7 @@ pub fn train(utts: &[AvUtterance], cfg: &AvamConfig, progress: &dyn Fn(&str)) ->
             };
             utts.par_chunks(CHUNK)
                 .map(|chunk| {
-                    let mut st = EStats::new();
+                    let mut st = EStats::new(visual.n_keys());
                     for u in chunk {
                         e_step_utterance(&m, u, &mut st)?;
                     }
@@ -499,7 +492,7 @@ pub fn train(utts: &[AvUtterance], cfg: &AvamConfig, progress: &dyn Fn(&str)) ->
                 })
                 .collect()
         };
-        let mut total = EStats::new();
+        let mut total = EStats::new(visual.n_keys());
         for c in chunks {
             total.merge(c?)?;
         }

@@ -136,7 +136,7 @@ impl SynthSource {
     /// `n` utterances drawn with `seed` (the means are those of the source).
     pub fn corpus(&self, n: usize, seed: u64) -> SynthCorpus {
         let cfg = &self.cfg;
-        let mut rng = SplitMix64::new(seed ^ 0x5EED_0F_AB);
+        let mut rng = SplitMix64::new(seed ^ 0x5EED_0FAB);
         let mut utterances = Vec::with_capacity(n);
         let mut clean_visual = Vec::with_capacity(n);
         for k in 0..n {

@@ -1,0 +1,980 @@
+//! The face assets of the 4-layer compositor (paper §IV-D2) and how they are found
+//! automatically in the GRID training videos.
+//!
+//! * **Base face**: one whole clip (3 s at 25 fps) with all frames tracked, little
+//!   speech activity and smooth, small head motion, played back and forth. The speaker
+//!   blinks often (almost every GRID clip has two or three blinks and narrows the eyes
+//!   while speaking), so instead of looking for a blink-free clip the base clip's
+//!   blink frames are *repaired*: the eye region of the nearest open-eye frame of the
+//!   same clip is Poisson-cloned over them. Stored as an H.264 stream at high quality
+//!   (≈0.3 MB) with the tracker's mouth box and eye positions per frame.
+//! * **Eye blink**: the cleanest blink found in the analysed clips — the eye region's
+//!   brightness (closed lids are brighter than the dark iris and lashes) rises sharply
+//!   from a steady open-eye baseline and returns to it — stored as eye-region patches
+//!   from the last open frame before to the first open frame after.
+//! * **Jaws**: ~24 patches of the chin region below the mouth, from frames of steady
+//!   heads, chosen so that their mouth openings ([`crate::mouth_opening`] on the frame's
+//!   mouth crop) cover the observed range evenly; each is tagged with that opening and
+//!   the waveform energy of its frame.
+//!
+//! All patches are stored in the tracker's normalised crop space (source pixels per
+//! crop pixel = the clip's `scale`), relative to the mouth box (jaw) or the eye
+//! midpoint (blink), so they paste onto any clip of the speaker.
+
+use std::fs;
+use std::path::Path;
+
+use image::{Rgb32FImage, RgbImage};
+use mouthsync_video::{crop, decode_mp4, FaceLayout, MouthBox, MouthTrack, MouthTracker};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::error::RenderError;
+use crate::h264::{decode_access_units, H264Encoder, H264Settings};
+use crate::opening::{frame_energies, mouth_opening};
+use crate::output::PendingFile;
+use crate::poisson::{Guidance, Mask, PoissonCloner};
+use crate::warp::{patch_to_source_grid, rgb_bytes_to_f32};
+
+/// Version of the asset format; [`FaceAssets::validate`] rejects others.
+pub const ASSETS_VERSION: u32 = 1;
+
+/// An 8-bit RGB image stored as raw bytes.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq, Eq)]
+pub struct Patch {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// `width * height * 3` bytes, row-major RGB.
+    pub rgb: Vec<u8>,
+}
+
+impl Patch {
+    /// Copies an image.
+    #[must_use]
+    pub fn from_image(img: &RgbImage) -> Self {
+        Self {
+            width: img.width(),
+            height: img.height(),
+            rgb: img.as_raw().clone(),
+        }
+    }
+
+    /// The image (`None` if the byte count is wrong).
+    #[must_use]
+    pub fn to_image(&self) -> Option<RgbImage> {
+        RgbImage::from_raw(self.width, self.height, self.rgb.clone())
+    }
+
+    /// The image as floats.
+    #[must_use]
+    pub fn to_f32(&self) -> Rgb32FImage {
+        rgb_bytes_to_f32(self.width, self.height, &self.rgb)
+    }
+
+    fn is_valid(&self) -> bool {
+        self.width > 0
+            && self.height > 0
+            && self.rgb.len() == self.width as usize * self.height as usize * 3
+    }
+}
+
+/// Sizes and shapes of the layers, in crop pixels (multiply by the clip's scale for
+/// source pixels).
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq)]
+pub struct Geometry {
+    /// Size of the synthesised mouth images (the tracker's crop size, 64x40).
+    pub mouth_size: (u32, u32),
+    /// Semi-axes of the mouth layer's elliptical region, centred on the crop.
+    pub mouth_radii: (f32, f32),
+    /// Size of a jaw patch.
+    pub jaw_size: (u32, u32),
+    /// How far below the mouth box centre the jaw patch (and its region) is centred.
+    pub jaw_offset: f32,
+    /// Semi-axes of the jaw layer's elliptical region.
+    pub jaw_radii: (f32, f32),
+    /// Size of an eye patch (centred on the eyes' midpoint).
+    pub eye_size: (u32, u32),
+    /// Semi-axes of each eye's elliptical region.
+    pub eye_radii: (f32, f32),
+}
+
+impl Default for Geometry {
+    fn default() -> Self {
+        Self {
+            mouth_size: (64, 40),
+            mouth_radii: (29.0, 17.0),
+            jaw_size: (62, 44),
+            jaw_offset: 15.0,
+            jaw_radii: (26.0, 18.0),
+            eye_size: (96, 32),
+            eye_radii: (15.0, 9.0),
+        }
+    }
+}
+
+/// Placement of the layers in one base frame.
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq)]
+pub struct BaseFrame {
+    /// The mouth box (the synthesised mouth goes here; the jaw below it).
+    pub mouth: MouthBox,
+    /// Eye centres, the one on the image's left first.
+    pub eyes: [(f32, f32); 2],
+}
+
+/// The base face clip.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+pub struct BaseClip {
+    /// Corpus id of the source clip.
+    pub id: String,
+    /// Frame size.
+    pub width: u32,
+    /// Frame size.
+    pub height: u32,
+    /// Frame rate.
+    pub fps: f64,
+    /// Source pixels per crop pixel.
+    pub scale: f32,
+    /// Half the inter-ocular distance, crop pixels.
+    pub eye_half_distance: f32,
+    /// One H.264 access unit (Annex B) per frame.
+    pub access_units: Vec<Vec<u8>>,
+    /// Placement per frame.
+    pub frames: Vec<BaseFrame>,
+    /// Frames whose eye region was repaired (blinks of the source clip removed).
+    pub repaired: Vec<usize>,
+}
+
+/// The eye-blink sequence.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+pub struct Blink {
+    /// Corpus id of the source clip (empty if no blink was found).
+    pub id: String,
+    /// Source frame of the first patch.
+    pub first_frame: usize,
+    /// Eye patches, open → closed → open (empty: no blinks are inserted).
+    pub patches: Vec<Patch>,
+}
+
+/// One jaw candidate.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+pub struct Jaw {
+    /// The chin-region patch.
+    pub patch: Patch,
+    /// [`mouth_opening`] of the frame's mouth crop.
+    pub opening: f32,
+    /// Waveform energy of the frame, dB re full scale.
+    pub energy_db: f32,
+    /// Corpus id of the source clip.
+    pub id: String,
+    /// Source frame.
+    pub frame: usize,
+}
+
+/// Everything the compositor needs besides the synthesised mouths.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+pub struct FaceAssets {
+    /// [`ASSETS_VERSION`].
+    pub version: u32,
+    /// Layer sizes and shapes.
+    pub geometry: Geometry,
+    /// The base face clip.
+    pub base: BaseClip,
+    /// The blink.
+    pub blink: Blink,
+    /// The jaw candidates, sorted by opening.
+    pub jaws: Vec<Jaw>,
+}
+
+impl FaceAssets {
+    /// Checks version and internal consistency.
+    ///
+    /// # Errors
+    /// [`RenderError::Assets`] describing the first problem found.
+    pub fn validate(&self) -> Result<(), RenderError> {
+        let bad = |m: String| Err(RenderError::Assets(m));
+        if self.version != ASSETS_VERSION {
+            return bad(format!(
+                "version {} (this build reads {ASSETS_VERSION})",
+                self.version
+            ));
+        }
+        let g = &self.geometry;
+        let sizes = [g.mouth_size, g.jaw_size, g.eye_size];
+        if sizes
+            .iter()
+            .any(|&(w, h)| w < 4 || h < 4 || w > 1024 || h > 1024)
+        {
+            return bad("layer sizes out of range".into());
+        }
+        let radii = [g.mouth_radii, g.jaw_radii, g.eye_radii];
+        if radii.iter().any(|&(a, b)| {
+            !(a.is_finite() && b.is_finite() && a > 0.5 && b > 0.5 && a < 1024.0 && b < 1024.0)
+        }) || !g.jaw_offset.is_finite()
+        {
+            return bad("layer radii out of range".into());
+        }
+        let b = &self.base;
+        if b.frames.is_empty() || b.frames.len() != b.access_units.len() {
+            return bad(format!(
+                "base clip has {} frames and {} access units",
+                b.frames.len(),
+                b.access_units.len()
+            ));
+        }
+        if b.width == 0 || b.height == 0 || b.width > 4096 || b.height > 4096 {
+            return bad(format!("base size {}x{}", b.width, b.height));
+        }
+        if !(b.fps.is_finite() && b.fps > 0.0 && b.fps <= 240.0) {
+            return bad(format!("base fps {}", b.fps));
+        }
+        let scale_ok = b.scale.is_finite() && b.scale > 0.05 && b.scale < 50.0;
+        let eyes_ok = b.eye_half_distance.is_finite() && b.eye_half_distance >= 0.0;
+        if !(scale_ok && eyes_ok) {
+            return bad("base scale out of range".into());
+        }
+        let finite_box = |m: &MouthBox| {
+            [m.cx, m.cy, m.scale, m.angle].iter().all(|v| v.is_finite()) && m.scale > 0.0
+        };
+        if b.frames.iter().any(|f| {
+            !finite_box(&f.mouth) || f.eyes.iter().any(|e| !(e.0.is_finite() && e.1.is_finite()))
+        }) {
+            return bad("non-finite base placement".into());
+        }
+        if self
+            .blink
+            .patches
+            .iter()
+            .any(|p| !p.is_valid() || (p.width, p.height) != g.eye_size)
+        {
+            return bad("blink patch of the wrong size".into());
+        }
+        if self.jaws.is_empty() {
+            return bad("no jaw patches".into());
+        }
+        if self.jaws.iter().any(|j| {
+            !j.patch.is_valid()
+                || (j.patch.width, j.patch.height) != g.jaw_size
+                || !j.opening.is_finite()
+                || !j.energy_db.is_finite()
+        }) {
+            return bad("jaw patch of the wrong size or with non-finite tags".into());
+        }
+        Ok(())
+    }
+
+    /// Compact binary form (postcard).
+    ///
+    /// # Errors
+    /// [`RenderError::Assets`] if serialisation fails.
+    pub fn to_bytes(&self) -> Result<Vec<u8>, RenderError> {
+        postcard::to_stdvec(self).map_err(|e| RenderError::Assets(format!("serialise: {e}")))
+    }
+
+    /// Reads [`Self::to_bytes`] output and validates it.
+    ///
+    /// # Errors
+    /// [`RenderError::Assets`] for bytes that do not decode or fail validation.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, RenderError> {
+        let a: Self = postcard::from_bytes(bytes)
+            .map_err(|e| RenderError::Assets(format!("deserialise: {e}")))?;
+        a.validate()?;
+        Ok(a)
+    }
+
+    /// Writes [`Self::to_bytes`] to `path` (atomically: temporary file, then rename).
+    ///
+    /// # Errors
+    /// [`RenderError::Io`] / [`RenderError::BadOutputPath`], [`RenderError::Assets`].
+    pub fn save(&self, path: &Path) -> Result<(), RenderError> {
+        use std::io::Write;
+        let bytes = self.to_bytes()?;
+        let (mut pending, mut file) = PendingFile::create(path)?;
+        file.write_all(&bytes)
+            .and_then(|()| file.sync_all())
+            .map_err(|e| RenderError::io(path, e))?;
+        drop(file);
+        pending.commit()
+    }
+
+    /// Reads and validates assets written by [`Self::save`].
+    ///
+    /// # Errors
+    /// [`RenderError::Io`] if the file cannot be read, [`RenderError::Assets`] if it is
+    /// not valid assets.
+    pub fn load(path: &Path) -> Result<Self, RenderError> {
+        let bytes = fs::read(path).map_err(|e| RenderError::io(path, e))?;
+        Self::from_bytes(&bytes)
+    }
+
+    /// Size of the serialised assets, bytes.
+    #[must_use]
+    pub fn byte_size(&self) -> usize {
+        self.to_bytes().map_or(0, |b| b.len())
+    }
+
+    /// Decodes the base clip's frames.
+    ///
+    /// # Errors
+    /// [`RenderError::VideoCodec`] if the stream does not decode, [`RenderError::Assets`]
+    /// if it decodes to the wrong number or size of frames.
+    pub fn decode_base_frames(&self) -> Result<Vec<RgbImage>, RenderError> {
+        let frames = decode_access_units(&self.base.access_units)?;
+        if frames.len() != self.base.frames.len() {
+            return Err(RenderError::Assets(format!(
+                "base stream decodes to {} frames, {} expected",
+                frames.len(),
+                self.base.frames.len()
+            )));
+        }
+        if frames
+            .iter()
+            .any(|f| f.dimensions() != (self.base.width, self.base.height))
+        {
+            return Err(RenderError::Assets("base frames of the wrong size".into()));
+        }
+        Ok(frames)
+    }
+}
+
+/// Tunables of [`build_assets`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct BuildOptions {
+    /// How many of the given clips to analyse (spread evenly over the list; default 40).
+    pub max_clips: usize,
+    /// Number of jaw patches (default 24; the paper used 28).
+    pub jaws: usize,
+    /// Layer geometry.
+    pub geometry: Geometry,
+    /// Quality of the stored base clip.
+    pub base_h264: H264Settings,
+}
+
+impl Default for BuildOptions {
+    fn default() -> Self {
+        Self {
+            max_clips: 40,
+            jaws: 24,
+            geometry: Geometry::default(),
+            base_h264: H264Settings {
+                bitrate: 2_500_000,
+                qp_min: 10,
+                qp_max: 20,
+                intra_period: 0,
+            },
+        }
+    }
+}
+
+/// Eye-region brightness above which (relative to the clip's median) the eyes count as
+/// closing, grey levels.
+const EYES_CLOSING: f32 = 2.0;
+/// Below this the eyes count as fully open.
+const EYES_OPEN: f32 = 0.8;
+
+/// What one training clip offers.
+struct ClipInfo {
+    id: String,
+    fps: f64,
+    size: (u32, u32),
+    scale: f32,
+    eye_half: f32,
+    boxes: Vec<MouthBox>,
+    layouts: Vec<FaceLayout>,
+    opening: Vec<f32>,
+    energy: Vec<f32>,
+    /// Eye-region brightness minus the clip's median.
+    eye_z: Vec<f32>,
+    jaw_patches: Vec<RgbImage>,
+    eye_patches: Vec<RgbImage>,
+}
+
+/// Placement (crop → source) of a jaw patch for mouth box `b`.
+#[must_use]
+pub fn jaw_placement(b: &MouthBox, g: &Geometry) -> MouthBox {
+    let (mw, mh) = g.mouth_size;
+    let (cx, cy) = b.crop_to_source(
+        (mw as f32 - 1.0) * 0.5,
+        (mh as f32 - 1.0) * 0.5 + g.jaw_offset,
+        mw,
+        mh,
+    );
+    MouthBox { cx, cy, ..*b }
+}
+
+/// Placement of an eye patch for eye centres `eyes` at crop scale `scale`.
+#[must_use]
+pub fn eye_placement(eyes: &[(f32, f32); 2], scale: f32, angle: f32) -> MouthBox {
+    MouthBox {
+        cx: 0.5 * (eyes[0].0 + eyes[1].0),
+        cy: 0.5 * (eyes[0].1 + eyes[1].1),
+        scale,
+        angle,
+    }
+}
+
+/// Semi-axes (crop pixels) of the region around each eye whose brightness tells open
+/// from closed: the lids and the iris, not the surrounding skin.
+const EYE_MEASURE_RADII: (f32, f32) = (11.0, 6.0);
+
+/// The measuring region of the two eyes in an eye-patch-sized crop-space grid.
+fn eye_weight_mask(g: &Geometry, eye_half: f32) -> Vec<bool> {
+    let (w, h) = g.eye_size;
+    let (cx, cy) = ((w as f32 - 1.0) * 0.5, (h as f32 - 1.0) * 0.5);
+    let (rx, ry) = EYE_MEASURE_RADII;
+    let mut m = Vec::with_capacity((w * h) as usize);
+    for y in 0..h {
+        for x in 0..w {
+            let dx = ((x as f32 - cx).abs() - eye_half) / rx;
+            let dy = (y as f32 - cy) / ry;
+            m.push(dx * dx + dy * dy <= 1.0);
+        }
+    }
+    m
+}
+
+fn mean_lum_in(img: &RgbImage, mask: &[bool]) -> f32 {
+    let (mut s, mut n) = (0f64, 0f64);
+    for (px, &m) in img.pixels().zip(mask) {
+        if m {
+            s += f64::from(px.0[0]) + f64::from(px.0[1]) + f64::from(px.0[2]);
+            n += 3.0;
+        }
+    }
+    if n > 0.0 {
+        (s / n) as f32
+    } else {
+        0.0
+    }
+}
+
+fn median(v: &[f32]) -> f32 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    let mut s = v.to_vec();
+    s.sort_by(f32::total_cmp);
+    s[s.len() / 2]
+}
+
+fn read_clip(corpus: &Path, id: &str) -> Result<(mouthsync_video::Video, MouthTrack), RenderError> {
+    let video = decode_mp4(&corpus.join("video").join(format!("{id}.mp4")))?;
+    let track = MouthTracker::default().track(&video.frames)?;
+    Ok((video, track))
+}
+
+fn analyse_clip(corpus: &Path, id: &str, g: &Geometry) -> Result<ClipInfo, RenderError> {
+    let (video, track) = read_clip(corpus, id)?;
+    let n = video.frames.len();
+    let audio = mouthsync_audio::decode_file(&corpus.join("audio").join(format!("{id}.flac")))?;
+    let energy = frame_energies(&audio.samples, audio.sample_rate, video.fps, n);
+    let s = track.scale;
+    let eye_half = median(
+        &track
+            .layouts
+            .iter()
+            .map(|l| 0.5 * (l.eyes[1].0 - l.eyes[0].0) / s)
+            .collect::<Vec<_>>(),
+    );
+    let eye_mask = eye_weight_mask(g, eye_half);
+    let mut jaw_patches = Vec::with_capacity(n);
+    let mut eye_patches = Vec::with_capacity(n);
+    let mut eye_lum = Vec::with_capacity(n);
+    for (k, frame) in video.frames.iter().enumerate() {
+        let b = &track.boxes[k];
+        jaw_patches.push(crop(
+            frame,
+            &jaw_placement(b, g),
+            g.jaw_size.0,
+            g.jaw_size.1,
+        ));
+        let e = crop(
+            frame,
+            &eye_placement(&track.layouts[k].eyes, s, b.angle),
+            g.eye_size.0,
+            g.eye_size.1,
+        );
+        eye_lum.push(mean_lum_in(&e, &eye_mask));
+        eye_patches.push(e);
+    }
+    let med = median(&eye_lum);
+    Ok(ClipInfo {
+        id: id.to_string(),
+        fps: video.fps,
+        size: (video.width, video.height),
+        scale: s,
+        eye_half,
+        opening: track.crops.iter().map(mouth_opening).collect(),
+        boxes: track.boxes,
+        layouts: track.layouts,
+        energy,
+        eye_z: eye_lum.iter().map(|v| v - med).collect(),
+        jaw_patches,
+        eye_patches,
+    })
+}
+
+/// A blink found in a clip: frames `onset..=offset`, with its quality score.
+#[derive(Clone, Copy, Debug)]
+struct BlinkEvent {
+    onset: usize,
+    offset: usize,
+    score: f32,
+}
+
+/// Blinks in an eye-brightness signal: a peak ≥ 8 grey levels that rises from a steady
+/// open-eye baseline within 4 frames and falls back within 8.
+fn find_blinks(z: &[f32]) -> Vec<BlinkEvent> {
+    let n = z.len();
+    let mut out = Vec::new();
+    for p in 1..n.saturating_sub(1) {
+        if z[p] < 8.0 || z[p] < z[p - 1] || z[p] < z[p + 1] {
+            continue;
+        }
+        let Some(onset) = (p.saturating_sub(4)..p).rev().find(|&t| z[t] <= 1.5) else {
+            continue;
+        };
+        let Some(offset) = (p + 1..(p + 9).min(n)).find(|&t| z[t] <= 2.0) else {
+            continue;
+        };
+        if onset < 3 || offset + 2 >= n {
+            continue;
+        }
+        let before = z[onset - 3..onset].iter().fold(0f32, |m, v| m.max(v.abs()));
+        let after = z[offset..offset + 2]
+            .iter()
+            .fold(0f32, |m, v| m.max(v.abs()));
+        if before > 2.0 {
+            continue;
+        }
+        let score = z[p] - 2.0 * before - after - 0.5 * (offset - p) as f32;
+        out.push(BlinkEvent {
+            onset,
+            offset,
+            score,
+        });
+    }
+    out
+}
+
+/// How well a clip suits as base face (lower is better); `None` if unusable.
+fn base_cost(c: &ClipInfo) -> Option<f32> {
+    let n = c.layouts.len();
+    if n < 25 || c.layouts.iter().any(|l| !l.tracked) {
+        return None;
+    }
+    let off: Vec<(f32, f32)> = c.layouts.iter().map(|l| l.head_offset).collect();
+    let dist = |a: (f32, f32), b: (f32, f32)| (a.0 - b.0).hypot(a.1 - b.1);
+    let mean = (
+        off.iter().map(|o| o.0).sum::<f32>() / n as f32,
+        off.iter().map(|o| o.1).sum::<f32>() / n as f32,
+    );
+    let amplitude = off.iter().map(|&o| dist(o, mean)).fold(0f32, f32::max);
+    let jerk = (1..n - 1)
+        .map(|t| {
+            let d = (
+                off[t + 1].0 - 2.0 * off[t].0 + off[t - 1].0,
+                off[t + 1].1 - 2.0 * off[t].1 + off[t - 1].1,
+            );
+            d.0.hypot(d.1)
+        })
+        .sum::<f32>()
+        / (n - 2) as f32;
+    let end_speed = dist(off[1], off[0]) + dist(off[n - 1], off[n - 2]);
+    let amp_penalty = if amplitude < 0.5 {
+        0.5 - amplitude
+    } else if amplitude > 4.0 {
+        amplitude - 4.0
+    } else {
+        0.0
+    };
+    let repairs = c.eye_z.iter().filter(|&&z| z > EYES_CLOSING).count() as f32;
+    let opening = c.opening.iter().sum::<f32>() / n as f32;
+    // A clip needs open-eye frames to repair the others from.
+    if c.eye_z.iter().filter(|&&z| z <= EYES_OPEN).count() < n / 4 {
+        return None;
+    }
+    Some(0.05 * repairs + 0.5 * opening + 4.0 * jerk + 3.0 * end_speed + 2.0 * amp_penalty)
+}
+
+/// The eye layer's Poisson region in source pixels for scale `s`, with its grid.
+pub(crate) fn eye_mask(g: &Geometry, eye_half: f32, s: f32) -> Mask {
+    let (rx, ry) = (g.eye_radii.0 * s, g.eye_radii.1 * s);
+    let hd = eye_half * s;
+    let w = (2.0 * (hd + rx)).ceil() as u32 + 4;
+    let h = (2.0 * ry).ceil() as u32 + 4;
+    let (cx, cy) = ((w as f32 - 1.0) * 0.5, (h as f32 - 1.0) * 0.5);
+    Mask::ellipse(w, h, cx - hd, cy, rx, ry)
+        .union(&Mask::ellipse(w, h, cx + hd, cy, rx, ry))
+        .unwrap_or_else(|_| Mask::ellipse(w, h, cx, cy, rx, ry))
+}
+
+/// The elliptical region of radii `r` (crop pixels) at scale `s`, with its grid.
+pub(crate) fn ellipse_mask(r: (f32, f32), s: f32) -> Mask {
+    let (rx, ry) = (r.0 * s, r.1 * s);
+    let w = (2.0 * rx).ceil() as u32 + 4;
+    let h = (2.0 * ry).ceil() as u32 + 4;
+    Mask::ellipse(w, h, (w as f32 - 1.0) * 0.5, (h as f32 - 1.0) * 0.5, rx, ry)
+}
+
+/// The mouth/jaw layer's Poisson region: an ellipse of semi-axes `r` crop pixels at
+/// scale `s` (source pixels per crop pixel), centred in a grid with a free border.
+#[must_use]
+pub fn ellipse_mask_for(r: (f32, f32), s: f32) -> Mask {
+    ellipse_mask(r, s)
+}
+
+/// Top-left corner of `mask`'s grid when its centre goes to source point `(cx, cy)`.
+#[must_use]
+pub fn grid_origin_for(mask: &Mask, cx: f32, cy: f32) -> (i64, i64) {
+    grid_origin(mask, cx, cy)
+}
+
+/// Top-left grid corner for a mask whose centre goes to source point `(cx, cy)`.
+pub(crate) fn grid_origin(mask: &Mask, cx: f32, cy: f32) -> (i64, i64) {
+    (
+        (cx - (mask.width() as f32 - 1.0) * 0.5).round() as i64,
+        (cy - (mask.height() as f32 - 1.0) * 0.5).round() as i64,
+    )
+}
+
+/// Clones `patch` (crop space, placed by `placement`) into `dst` over `cloner`'s region
+/// centred on the placement's centre.
+pub(crate) fn clone_patch(
+    dst: &mut RgbImage,
+    cloner: &PoissonCloner,
+    patch: &Rgb32FImage,
+    placement: &MouthBox,
+    guidance: Guidance,
+) -> Result<(), RenderError> {
+    let mask = cloner.mask();
+    let (x0, y0) = grid_origin(mask, placement.cx, placement.cy);
+    let src = patch_to_source_grid(patch, placement, x0, y0, mask.width(), mask.height());
+    cloner.clone_into(dst, x0, y0, &src, guidance)
+}
+
+/// Base clip from the chosen clip: frames re-read, blinks repaired, H.264-encoded.
+fn make_base(corpus: &Path, c: &ClipInfo, opts: &BuildOptions) -> Result<BaseClip, RenderError> {
+    let g = &opts.geometry;
+    let (video, _) = read_clip(corpus, &c.id)?;
+    let mut frames = video.frames;
+    let cloner = PoissonCloner::new(eye_mask(g, c.eye_half, c.scale))?;
+    let open: Vec<usize> = (0..frames.len())
+        .filter(|&t| c.eye_z[t] <= EYES_OPEN)
+        .collect();
+    let mut repaired = Vec::new();
+    for (t, frame) in frames.iter_mut().enumerate() {
+        if c.eye_z[t] <= EYES_CLOSING {
+            continue;
+        }
+        let Some(&r) = open.iter().min_by_key(|&&r| r.abs_diff(t)) else {
+            continue;
+        };
+        let placement = eye_placement(&c.layouts[t].eyes, c.scale, c.boxes[t].angle);
+        let patch = crate::poisson::to_f32(&c.eye_patches[r]);
+        if clone_patch(frame, &cloner, &patch, &placement, Guidance::Source).is_ok() {
+            repaired.push(t);
+        }
+    }
+    let mut enc = H264Encoder::new(c.size.0, c.size.1, c.fps, &opts.base_h264)?;
+    let mut units = Vec::with_capacity(frames.len());
+    for f in &frames {
+        let e = enc.encode(f)?;
+        if e.data.is_empty() {
+            return Err(RenderError::VideoCodec(
+                "base frame skipped by the encoder".into(),
+            ));
+        }
+        units.push(e.data);
+    }
+    Ok(BaseClip {
+        id: c.id.clone(),
+        width: c.size.0,
+        height: c.size.1,
+        fps: c.fps,
+        scale: c.scale,
+        eye_half_distance: c.eye_half,
+        access_units: units,
+        frames: c
+            .boxes
+            .iter()
+            .zip(&c.layouts)
+            .map(|(b, l)| BaseFrame {
+                mouth: *b,
+                eyes: l.eyes,
+            })
+            .collect(),
+        repaired,
+    })
+}
+
+fn choose_blink(clips: &[&ClipInfo]) -> Blink {
+    let best = clips
+        .iter()
+        .copied()
+        .flat_map(|c| {
+            find_blinks(&c.eye_z)
+                .into_iter()
+                .filter(|e| (e.onset..=e.offset).all(|t| c.layouts[t].tracked))
+                .map(move |e| (c, e))
+        })
+        .max_by(|a, b| a.1.score.total_cmp(&b.1.score));
+    match best {
+        Some((c, e)) => Blink {
+            id: c.id.clone(),
+            first_frame: e.onset,
+            patches: (e.onset..=e.offset)
+                .map(|t| Patch::from_image(&c.eye_patches[t]))
+                .collect(),
+        },
+        None => Blink {
+            id: String::new(),
+            first_frame: 0,
+            patches: Vec::new(),
+        },
+    }
+}
+
+/// Per-pixel mean of the base clip's own jaw patches: what a jaw must blend into.
+fn mean_patch(patches: &[RgbImage]) -> Vec<f32> {
+    let Some(first) = patches.first() else {
+        return Vec::new();
+    };
+    let mut acc = vec![0f32; first.as_raw().len()];
+    for p in patches {
+        for (a, &v) in acc.iter_mut().zip(p.as_raw()) {
+            *a += f32::from(v);
+        }
+    }
+    let n = patches.len() as f32;
+    acc.iter_mut().for_each(|a| *a /= n);
+    acc
+}
+
+/// Indices (into the interleaved RGB buffer, red channel) of the pixels in the band
+/// `0.8 ≤ r ≤ 1` just inside the jaw region's ellipse, in patch coordinates.
+fn jaw_ring(g: &Geometry) -> Vec<usize> {
+    let (w, h) = g.jaw_size;
+    let (cx, cy) = ((w as f32 - 1.0) * 0.5, (h as f32 - 1.0) * 0.5);
+    let (rx, ry) = g.jaw_radii;
+    let mut out = Vec::new();
+    for y in 0..h {
+        for x in 0..w {
+            let r = ((x as f32 - cx) / rx).hypot((y as f32 - cy) / ry);
+            if (0.8..=1.0).contains(&r) {
+                out.push(3 * (y * w + x) as usize);
+            }
+        }
+    }
+    out
+}
+
+/// How badly a jaw patch blends into the base: the RMS, along the border band of the
+/// region, of its difference to the base's mean chin after removing the mean
+/// difference. (Poisson cloning absorbs a constant offset exactly; what varies along
+/// the border spreads into the region as a smooth smear.)
+fn boundary_mismatch(patch: &RgbImage, reference: &[f32], ring: &[usize]) -> f32 {
+    if ring.is_empty() || reference.len() != patch.as_raw().len() {
+        return 0.0;
+    }
+    let raw = patch.as_raw();
+    let mut total = 0f32;
+    for c in 0..3 {
+        let d: Vec<f32> = ring
+            .iter()
+            .map(|&i| f32::from(raw[i + c]) - reference[i + c])
+            .collect();
+        let m = d.iter().sum::<f32>() / d.len() as f32;
+        total += d.iter().map(|v| (v - m) * (v - m)).sum::<f32>() / d.len() as f32;
+    }
+    (total / 3.0).sqrt()
+}
+
+fn choose_jaws(clips: &[&ClipInfo], base: &ClipInfo, g: &Geometry, count: usize) -> Vec<Jaw> {
+    let reference = mean_patch(&base.jaw_patches);
+    let ring = jaw_ring(g);
+    // Candidates: tracked frames of a steady head (no motion blur, no interpolation).
+    struct Cand {
+        clip: usize,
+        frame: usize,
+        opening: f32,
+        motion: f32,
+        mismatch: f32,
+    }
+    let mut cands: Vec<Cand> = Vec::new();
+    for (ci, c) in clips.iter().enumerate() {
+        let n = c.layouts.len();
+        for t in 1..n.saturating_sub(1) {
+            let l = &c.layouts;
+            if !(l[t - 1].tracked && l[t].tracked && l[t + 1].tracked) || l[t].lips.is_none() {
+                continue;
+            }
+            let d = |a: (f32, f32), b: (f32, f32)| (a.0 - b.0).hypot(a.1 - b.1);
+            let motion = d(l[t].head_offset, l[t - 1].head_offset)
+                .max(d(l[t].head_offset, l[t + 1].head_offset));
+            if motion < 0.8 {
+                cands.push(Cand {
+                    clip: ci,
+                    frame: t,
+                    opening: c.opening[t],
+                    motion,
+                    mismatch: boundary_mismatch(&c.jaw_patches[t], &reference, &ring),
+                });
+            }
+        }
+    }
+    if cands.is_empty() || count == 0 {
+        return Vec::new();
+    }
+    let mut openings: Vec<f32> = cands.iter().map(|c| c.opening).collect();
+    openings.sort_by(f32::total_cmp);
+    let q = |f: f32| openings[((openings.len() - 1) as f32 * f) as usize];
+    let (lo, hi) = (q(0.02), q(0.995));
+    let step = ((hi - lo) / count.max(2) as f32).max(0.05);
+    let mut used = vec![false; cands.len()];
+    let mut jaws = Vec::with_capacity(count);
+    for i in 0..count {
+        let target = if count == 1 {
+            0.5 * (lo + hi)
+        } else {
+            lo + (hi - lo) * i as f32 / (count - 1) as f32
+        };
+        // Near the target opening (within about one step), the best-blending frame.
+        let cost = |c: &Cand| {
+            let off = (c.opening - target).abs() / step;
+            off * off + c.mismatch / 2.0 + 0.2 * c.motion
+        };
+        let best = (0..cands.len())
+            .filter(|&k| !used[k])
+            .min_by(|&a, &b| cost(&cands[a]).total_cmp(&cost(&cands[b])));
+        let Some(k) = best else { break };
+        used[k] = true;
+        let c = &cands[k];
+        let clip = clips[c.clip];
+        jaws.push(Jaw {
+            patch: Patch::from_image(&clip.jaw_patches[c.frame]),
+            opening: c.opening,
+            energy_db: clip.energy[c.frame].max(-100.0),
+            id: clip.id.clone(),
+            frame: c.frame,
+        });
+    }
+    jaws.sort_by(|a, b| a.opening.total_cmp(&b.opening));
+    jaws
+}
+
+/// Finds the base clip, the blink and the jaw set automatically in the GRID clips
+/// `ids` of `corpus_dir` (`video/ID.mp4`, `audio/ID.flac`). Clips that fail to read or
+/// track are skipped.
+///
+/// # Errors
+/// [`RenderError::BuildAssets`] if no clip is usable as base or no jaw frames are
+/// found; codec errors while encoding the base clip.
+pub fn build_assets(
+    corpus_dir: &Path,
+    ids: &[String],
+    opts: &BuildOptions,
+) -> Result<FaceAssets, RenderError> {
+    if ids.is_empty() || opts.max_clips == 0 {
+        return Err(RenderError::BuildAssets("no clips given".into()));
+    }
+    let step = ids.len().div_ceil(opts.max_clips).max(1);
+    let chosen: Vec<&String> = ids.iter().step_by(step).take(opts.max_clips).collect();
+    let g = opts.geometry;
+    let clips: Vec<ClipInfo> = chosen
+        .par_iter()
+        .filter_map(|id| analyse_clip(corpus_dir, id, &g).ok())
+        .collect();
+    if clips.is_empty() {
+        return Err(RenderError::BuildAssets(format!(
+            "none of the {} clips could be read and tracked",
+            chosen.len()
+        )));
+    }
+    // Clips with an unusual colour balance are not used for the base or the blink.
+    let colour = |c: &ClipInfo| {
+        let mut m = [0f64; 3];
+        let mut n = 0f64;
+        for img in &c.jaw_patches {
+            for p in img.pixels() {
+                for (acc, &v) in m.iter_mut().zip(&p.0) {
+                    *acc += f64::from(v);
+                }
+                n += 1.0;
+            }
+        }
+        m.map(|v| (v / n.max(1.0)) as f32)
+    };
+    let colours: Vec<[f32; 3]> = clips.iter().map(colour).collect();
+    let med: Vec<f32> = (0..3)
+        .map(|k| median(&colours.iter().map(|m| m[k]).collect::<Vec<_>>()))
+        .collect();
+    let typical: Vec<&ClipInfo> = clips
+        .iter()
+        .zip(&colours)
+        .filter(|(_, m)| (0..3).all(|k| (m[k] - med[k]).abs() <= 10.0))
+        .map(|(c, _)| c)
+        .collect();
+    let base_clip = typical
+        .iter()
+        .copied()
+        .filter_map(|c| base_cost(c).map(|cost| (c, cost)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(c, _)| c)
+        .ok_or_else(|| RenderError::BuildAssets("no clip is usable as base face".into()))?;
+    let base = make_base(corpus_dir, base_clip, opts)?;
+    let blink = choose_blink(&typical);
+    let jaws = choose_jaws(&typical, base_clip, &g, opts.jaws);
+    if jaws.is_empty() {
+        return Err(RenderError::BuildAssets(
+            "no steady frames for jaw patches".into(),
+        ));
+    }
+    let assets = FaceAssets {
+        version: ASSETS_VERSION,
+        geometry: g,
+        base,
+        blink,
+        jaws,
+    };
+    assets.validate()?;
+    Ok(assets)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn blink_detector_finds_a_clean_peak_only() {
+        let mut z = vec![0.0f32; 40];
+        // A clean blink at 10..=15.
+        z[11] = 6.0;
+        z[12] = 14.0;
+        z[13] = 9.0;
+        z[14] = 4.0;
+        // A noisy rise without baseline before it (eyes already narrowed).
+        for v in &mut z[24..30] {
+            *v = 5.0;
+        }
+        z[30] = 12.0;
+        z[31] = 1.0;
+        let found = find_blinks(&z);
+        assert_eq!(found.len(), 1, "{found:?}");
+        assert_eq!((found[0].onset, found[0].offset), (10, 15));
+    }
+
+    #[test]
+    fn masks_have_free_borders() {
+        let g = Geometry::default();
+        for m in [
+            ellipse_mask(g.mouth_radii, 1.16),
+            ellipse_mask(g.jaw_radii, 1.16),
+            eye_mask(&g, 18.0, 1.16),
+        ] {
+            assert!(PoissonCloner::new(m.clone()).is_ok());
+            assert!(m.count() > 100);
+        }
+    }
+}

@@ -1,0 +1,441 @@
+//! The 4-layer face compositor (paper §IV-D2): base face, eye blink, jaw, mouth, each
+//! sewn in with Poisson cloning.
+
+use std::time::{Duration, Instant};
+
+use image::{Rgb32FImage, RgbImage};
+use mouthsync_video::MouthBox;
+use rayon::prelude::*;
+
+use crate::assets::{
+    clone_patch, ellipse_mask, eye_mask, eye_placement, jaw_placement, FaceAssets, Geometry,
+};
+use crate::error::RenderError;
+use crate::opening::mouth_opening;
+use crate::output::FrameSink;
+use crate::poisson::{to_f32, Guidance, PoissonCloner};
+use crate::warp::{blend, patch_to_source_grid};
+
+/// Tunables of a [`Compositor`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct CompositorConfig {
+    /// Seed of the blink schedule (deterministic: same seed, same blinks).
+    pub seed: u64,
+    /// Insert blinks (default true).
+    pub blinks: bool,
+    /// Paste jaw patches (default true; off leaves the base face's own chin).
+    pub jaws: bool,
+    /// Shortest and longest interval between blinks, seconds (default 2-4 s, as in the
+    /// paper).
+    pub blink_interval: (f64, f64),
+    /// Guidance field of the Poisson cloning.
+    pub guidance: Guidance,
+    /// Weight of the waveform energy relative to the mouth opening when choosing the
+    /// jaw (default 0.25: the opening decides, the energy breaks ties).
+    pub jaw_energy_weight: f32,
+    /// Scale of energy differences, dB (default 10).
+    pub energy_scale_db: f32,
+}
+
+impl Default for CompositorConfig {
+    fn default() -> Self {
+        Self {
+            seed: 0x6d6f_7574_6873_796e,
+            blinks: true,
+            jaws: true,
+            blink_interval: (2.0, 4.0),
+            guidance: Guidance::Source,
+            jaw_energy_weight: 0.25,
+            energy_scale_db: 10.0,
+        }
+    }
+}
+
+/// Renders talking-face frames from synthesised mouth crops.
+///
+/// Built once from [`FaceAssets`] (decodes the base clip and factorises the three
+/// Poisson systems); [`Compositor::frame`] is then `&self` and can run on many threads.
+pub struct Compositor {
+    geometry: Geometry,
+    config: CompositorConfig,
+    fps: f64,
+    base: Vec<RgbImage>,
+    placements: Vec<(MouthBox, [(f32, f32); 2])>,
+    scale: f32,
+    mouth: PoissonCloner,
+    jaw: PoissonCloner,
+    eyes: PoissonCloner,
+    jaws: Vec<(Rgb32FImage, f32, f32)>,
+    opening_scale: f32,
+    blink: Vec<Rgb32FImage>,
+}
+
+impl std::fmt::Debug for Compositor {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Compositor")
+            .field("base_frames", &self.base.len())
+            .field("jaws", &self.jaws.len())
+            .field("blink_frames", &self.blink.len())
+            .field("mouth", &self.mouth)
+            .field("jaw", &self.jaw)
+            .field("eyes", &self.eyes)
+            .finish_non_exhaustive()
+    }
+}
+
+/// Which layers went into a frame (for tests and diagnostics).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameInfo {
+    /// Base clip frame used.
+    pub base_frame: usize,
+    /// Blink patch index, if a blink was in progress.
+    pub blink: Option<usize>,
+    /// The one or two jaws blended, with weights.
+    pub jaws: [(usize, f32); 2],
+}
+
+/// splitmix64.
+fn next_random(state: &mut u64) -> f64 {
+    *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 53) as f64
+}
+
+impl Compositor {
+    /// Prepares compositing with `assets`.
+    ///
+    /// # Errors
+    /// [`RenderError::Assets`] for invalid assets, codec errors if the base clip does
+    /// not decode, [`RenderError::InvalidConfig`] for a bad blink interval.
+    pub fn new(assets: &FaceAssets, config: CompositorConfig) -> Result<Self, RenderError> {
+        assets.validate()?;
+        let (lo, hi) = config.blink_interval;
+        if !(lo.is_finite() && hi.is_finite() && lo > 0.1 && hi >= lo) {
+            return Err(RenderError::InvalidConfig(format!(
+                "blink interval {lo}..{hi} s"
+            )));
+        }
+        if !(config.jaw_energy_weight.is_finite()
+            && config.jaw_energy_weight >= 0.0
+            && config.energy_scale_db.is_finite()
+            && config.energy_scale_db > 0.0)
+        {
+            return Err(RenderError::InvalidConfig("jaw energy weighting".into()));
+        }
+        let g = assets.geometry;
+        let s = assets.base.scale;
+        let base = assets.decode_base_frames()?;
+        let mouth = PoissonCloner::new(ellipse_mask(g.mouth_radii, s))?;
+        let jaw = PoissonCloner::new(ellipse_mask(g.jaw_radii, s))?;
+        let eyes = PoissonCloner::new(eye_mask(&g, assets.base.eye_half_distance, s))?;
+        let jaws: Vec<(Rgb32FImage, f32, f32)> = assets
+            .jaws
+            .iter()
+            .map(|j| (j.patch.to_f32(), j.opening, j.energy_db.clamp(-70.0, 0.0)))
+            .collect();
+        // Openings are compared relative to the spread of the jaw set.
+        let mean = jaws.iter().map(|j| j.1).sum::<f32>() / jaws.len() as f32;
+        let var = jaws.iter().map(|j| (j.1 - mean).powi(2)).sum::<f32>() / jaws.len() as f32;
+        Ok(Self {
+            geometry: g,
+            fps: assets.base.fps,
+            placements: assets
+                .base
+                .frames
+                .iter()
+                .map(|f| (f.mouth, f.eyes))
+                .collect(),
+            scale: s,
+            base,
+            mouth,
+            jaw,
+            eyes,
+            jaws,
+            opening_scale: var.sqrt().max(0.3),
+            blink: assets.blink.patches.iter().map(|p| p.to_f32()).collect(),
+            config,
+        })
+    }
+
+    /// Output frame size.
+    #[must_use]
+    pub fn dimensions(&self) -> (u32, u32) {
+        self.base.first().map_or((0, 0), RgbImage::dimensions)
+    }
+
+    /// Frame rate of the base clip (= of the output).
+    #[must_use]
+    pub fn fps(&self) -> f64 {
+        self.fps
+    }
+
+    /// Size the mouth images must have.
+    #[must_use]
+    pub fn mouth_size(&self) -> (u32, u32) {
+        self.geometry.mouth_size
+    }
+
+    /// Number of base frames.
+    #[must_use]
+    pub fn base_len(&self) -> usize {
+        self.base.len()
+    }
+
+    /// The mouth box of output frame `k` (where the mouth goes, in frame pixels).
+    #[must_use]
+    pub fn mouth_box(&self, k: usize) -> MouthBox {
+        self.placements[self.base_index(k)].0
+    }
+
+    /// The eye centres of output frame `k` (frame pixels, the image's left eye first).
+    #[must_use]
+    pub fn eyes(&self, k: usize) -> [(f32, f32); 2] {
+        self.placements[self.base_index(k)].1
+    }
+
+    /// Base frame shown at output frame `k`: the clip played forwards, then backwards.
+    #[must_use]
+    pub fn base_index(&self, k: usize) -> usize {
+        let n = self.base.len();
+        if n <= 1 {
+            return 0;
+        }
+        let period = 2 * (n - 1);
+        let i = k % period;
+        if i < n {
+            i
+        } else {
+            period - i
+        }
+    }
+
+    /// The unmodified base frame of output frame `k`.
+    #[must_use]
+    pub fn base_frame(&self, k: usize) -> &RgbImage {
+        &self.base[self.base_index(k)]
+    }
+
+    /// Blink patch index at output frame `k`, if a blink is in progress.
+    ///
+    /// Blinks start at `U(0.5, 1) · interval_max` s and then every
+    /// `U(interval_min, interval_max)` s (uniform draws from the seeded generator).
+    #[must_use]
+    pub fn blink_at(&self, k: usize) -> Option<usize> {
+        if !self.config.blinks || self.blink.is_empty() {
+            return None;
+        }
+        let (lo, hi) = self.config.blink_interval;
+        let mut state = self.config.seed;
+        let mut t = hi * (0.5 + 0.5 * next_random(&mut state));
+        let now = k as f64 / self.fps;
+        let len = self.blink.len();
+        loop {
+            let start = (t * self.fps).round() as usize;
+            if start > k {
+                return None;
+            }
+            if k < start + len {
+                return Some(k - start);
+            }
+            t += lo + (hi - lo) * next_random(&mut state);
+            if t > now + hi + 1.0 {
+                return None;
+            }
+        }
+    }
+
+    /// The one or two jaws to blend for a mouth opening and waveform energy (dB), with
+    /// weights summing to 1.
+    #[must_use]
+    pub fn choose_jaw(&self, opening: f32, energy_db: f32) -> [(usize, f32); 2] {
+        let e = if energy_db.is_finite() {
+            energy_db.clamp(-70.0, 0.0)
+        } else {
+            -70.0
+        };
+        let o = if opening.is_finite() { opening } else { 0.0 };
+        let cost = |j: &(Rgb32FImage, f32, f32)| {
+            let dox = (o - j.1) / self.opening_scale;
+            let de = (e - j.2) / self.config.energy_scale_db;
+            dox * dox + self.config.jaw_energy_weight * de * de
+        };
+        let (mut best, mut second) = ((0usize, f32::INFINITY), (0usize, f32::INFINITY));
+        for (i, j) in self.jaws.iter().enumerate() {
+            let c = cost(j);
+            if c < best.1 {
+                second = best;
+                best = (i, c);
+            } else if c < second.1 {
+                second = (i, c);
+            }
+        }
+        if !second.1.is_finite() {
+            return [(best.0, 1.0), (best.0, 0.0)];
+        }
+        let total = best.1 + second.1;
+        if total <= 1e-9 {
+            return [(best.0, 0.5), (second.0, 0.5)];
+        }
+        [(best.0, second.1 / total), (second.0, best.1 / total)]
+    }
+
+    /// Output frame `k` with `mouth` (a crop-space mouth image of [`Self::mouth_size`])
+    /// pasted in; `opening` ([`mouth_opening`] of the mouth) and `energy_db` (waveform
+    /// energy of the frame, see [`crate::frame_energies`]) select the jaw.
+    ///
+    /// # Errors
+    /// [`RenderError::FrameSize`] for a mouth image of the wrong size.
+    pub fn frame(
+        &self,
+        k: usize,
+        mouth: &RgbImage,
+        opening: f32,
+        energy_db: f32,
+    ) -> Result<RgbImage, RenderError> {
+        self.frame_with_info(k, mouth, opening, energy_db)
+            .map(|(img, _)| img)
+    }
+
+    /// [`Self::frame`], also telling which layers were used.
+    ///
+    /// # Errors
+    /// As [`Self::frame`].
+    pub fn frame_with_info(
+        &self,
+        k: usize,
+        mouth: &RgbImage,
+        opening: f32,
+        energy_db: f32,
+    ) -> Result<(RgbImage, FrameInfo), RenderError> {
+        if mouth.dimensions() != self.geometry.mouth_size {
+            return Err(RenderError::FrameSize {
+                expected: self.geometry.mouth_size,
+                got: mouth.dimensions(),
+            });
+        }
+        let bi = self.base_index(k);
+        let (mbox, eyes) = self.placements[bi];
+        let mut out = self.base[bi].clone();
+        let guidance = self.config.guidance;
+
+        // Layer 3: eye blink.
+        let blink = self.blink_at(k);
+        if let Some(b) = blink {
+            let placement = eye_placement(&eyes, self.scale, mbox.angle);
+            paste_layer(&mut out, &self.eyes, &self.blink[b], &placement, guidance);
+        }
+        // Layer 2: jaw.
+        let jaws = self.choose_jaw(opening, energy_db);
+        if self.config.jaws {
+            let jaw_img = if jaws[1].1 > 0.0 && jaws[1].0 != jaws[0].0 {
+                blend(&self.jaws[jaws[0].0].0, &self.jaws[jaws[1].0].0, jaws[1].1)
+            } else {
+                self.jaws[jaws[0].0].0.clone()
+            };
+            let jp = jaw_placement(&mbox, &self.geometry);
+            paste_layer(&mut out, &self.jaw, &jaw_img, &jp, guidance);
+        }
+        // Layer 1: the synthesised mouth.
+        paste_layer(&mut out, &self.mouth, &to_f32(mouth), &mbox, guidance);
+        Ok((
+            out,
+            FrameInfo {
+                base_frame: bi,
+                blink,
+                jaws,
+            },
+        ))
+    }
+
+    /// Renders a whole sequence into `sink`: one frame per mouth image, the openings
+    /// measured with [`mouth_opening`] and lightly smoothed over time (1-2-1), the
+    /// energies taken from `energies_db` (missing values count as silence). Frames are
+    /// composited in parallel in small batches and pushed in order, so memory stays
+    /// bounded.
+    ///
+    /// # Errors
+    /// The first compositing or sink error.
+    pub fn render(
+        &self,
+        mouths: &[RgbImage],
+        energies_db: &[f32],
+        sink: &mut dyn FrameSink,
+    ) -> Result<RenderTimings, RenderError> {
+        let raw: Vec<f32> = mouths.par_iter().map(mouth_opening).collect();
+        let n = raw.len();
+        let openings: Vec<f32> = (0..n)
+            .map(|i| {
+                let a = raw[i.saturating_sub(1)];
+                let c = raw[i];
+                let b = raw[(i + 1).min(n - 1)];
+                0.25 * a + 0.5 * c + 0.25 * b
+            })
+            .collect();
+        let mut timings = RenderTimings::default();
+        let batch = 4 * rayon::current_num_threads().max(1);
+        for start in (0..n).step_by(batch) {
+            let t0 = Instant::now();
+            let end = (start + batch).min(n);
+            let frames: Vec<Result<RgbImage, RenderError>> = (start..end)
+                .into_par_iter()
+                .map(|k| {
+                    let e = energies_db.get(k).copied().unwrap_or(-100.0);
+                    self.frame(k, &mouths[k], openings[k], e)
+                })
+                .collect();
+            timings.composite += t0.elapsed();
+            let t1 = Instant::now();
+            for f in frames {
+                sink.push(&f?)?;
+            }
+            timings.encode += t1.elapsed();
+            timings.frames += (end - start) as u64;
+        }
+        Ok(timings)
+    }
+}
+
+/// Where the time of [`Compositor::render`] went.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RenderTimings {
+    /// Frames rendered.
+    pub frames: u64,
+    /// Wall time compositing (parallel).
+    pub composite: Duration,
+    /// Wall time pushing into the sink (encoding).
+    pub encode: Duration,
+}
+
+/// Pastes one layer with Poisson cloning; if the region does not fit in the frame (a
+/// head at the very edge), falls back to a direct copy of the part inside.
+fn paste_layer(
+    out: &mut RgbImage,
+    cloner: &PoissonCloner,
+    patch: &Rgb32FImage,
+    placement: &MouthBox,
+    guidance: Guidance,
+) {
+    if clone_patch(out, cloner, patch, placement, guidance).is_ok() {
+        return;
+    }
+    let mask = cloner.mask();
+    let (x0, y0) = crate::assets::grid_origin(mask, placement.cx, placement.cy);
+    let src = patch_to_source_grid(patch, placement, x0, y0, mask.width(), mask.height());
+    let (w, h) = (i64::from(out.width()), i64::from(out.height()));
+    for y in 0..i64::from(mask.height()) {
+        for x in 0..i64::from(mask.width()) {
+            let (fx, fy) = (x0 + x, y0 + y);
+            if mask.contains(x, y) && fx >= 0 && fy >= 0 && fx < w && fy < h {
+                let p = src.get_pixel(x as u32, y as u32).0;
+                out.put_pixel(
+                    fx as u32,
+                    fy as u32,
+                    image::Rgb(p.map(|v| v.round().clamp(0.0, 255.0) as u8)),
+                );
+            }
+        }
+    }
+}

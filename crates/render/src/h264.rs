@@ -1,0 +1,240 @@
+//! Thin wrappers around OpenH264 (built from its bundled source by the `openh264`
+//! crate): an RGB-in, Annex-B-out encoder, and an Annex-B decoder for the streams this
+//! crate stores itself (the base face clip of the assets).
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use image::RgbImage;
+use openh264::decoder::{Decoder, DecoderConfig, Flush};
+use openh264::encoder::{
+    BitRate, Complexity, Encoder, EncoderConfig, FrameRate, FrameType, IntraFramePeriod, QpRange,
+    RateControlMode, UsageType, VuiConfig,
+};
+use openh264::{OpenH264API, Timestamp};
+
+use crate::error::RenderError;
+use crate::yuv::{yuv_to_rgb, I420};
+
+/// H.264 encoder settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct H264Settings {
+    /// Target bitrate, bits per second (default 900 kbit/s: visually clean for a
+    /// 360x288 talking head at 25 fps; GRID's own files use ≈300 kbit/s).
+    pub bitrate: u32,
+    /// Quantiser range (default 12..=34; lower = better).
+    pub qp_min: u8,
+    /// Upper end of the quantiser range.
+    pub qp_max: u8,
+    /// Frames between IDR pictures (default 50 = 2 s at 25 fps, for seeking); 0 = only
+    /// the first frame.
+    pub intra_period: u32,
+}
+
+impl Default for H264Settings {
+    fn default() -> Self {
+        Self {
+            bitrate: 900_000,
+            qp_min: 12,
+            qp_max: 34,
+            intra_period: 50,
+        }
+    }
+}
+
+/// One encoded picture.
+#[derive(Clone, Debug)]
+pub struct EncodedFrame {
+    /// Annex B bytes (start-code prefixed NAL units; SPS/PPS before each IDR).
+    pub data: Vec<u8>,
+    /// Whether it is an IDR picture.
+    pub keyframe: bool,
+}
+
+/// RGB frames in, H.264 Constrained Baseline (4:2:0, BT.601 limited range) out.
+pub struct H264Encoder {
+    encoder: Encoder,
+    yuv: I420,
+    width: u32,
+    height: u32,
+    fps: f64,
+    count: u64,
+}
+
+impl std::fmt::Debug for H264Encoder {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("H264Encoder")
+            .field("width", &self.width)
+            .field("height", &self.height)
+            .field("fps", &self.fps)
+            .field("count", &self.count)
+            .finish_non_exhaustive()
+    }
+}
+
+/// Checks that a frame size can be encoded as 4:2:0 H.264.
+pub(crate) fn check_dimensions(width: u32, height: u32) -> Result<(), RenderError> {
+    let bad = |reason: &str| {
+        Err(RenderError::InvalidDimensions {
+            width,
+            height,
+            reason: reason.to_string(),
+        })
+    };
+    if width == 0 || height == 0 {
+        return bad("zero size");
+    }
+    if width % 2 == 1 || height % 2 == 1 {
+        return bad("4:2:0 video needs even dimensions");
+    }
+    if width.max(height) > 3840 || width.min(height) > 2160 {
+        return bad("larger than OpenH264's 3840x2160");
+    }
+    Ok(())
+}
+
+impl H264Encoder {
+    /// A new encoder for `width x height` frames at `fps`.
+    ///
+    /// # Errors
+    /// [`RenderError::InvalidDimensions`] (zero, odd, too large),
+    /// [`RenderError::InvalidConfig`] (fps, bitrate, QP range), or
+    /// [`RenderError::VideoCodec`] if OpenH264 cannot be initialised.
+    pub fn new(
+        width: u32,
+        height: u32,
+        fps: f64,
+        settings: &H264Settings,
+    ) -> Result<Self, RenderError> {
+        check_dimensions(width, height)?;
+        if !(fps.is_finite() && (1.0..=240.0).contains(&fps)) {
+            return Err(RenderError::InvalidConfig(format!(
+                "frame rate {fps} outside 1..=240"
+            )));
+        }
+        if settings.bitrate < 10_000 || settings.bitrate > 50_000_000 {
+            return Err(RenderError::InvalidConfig(format!(
+                "bitrate {} outside 10 kbit/s ..= 50 Mbit/s",
+                settings.bitrate
+            )));
+        }
+        if settings.qp_min > settings.qp_max || settings.qp_max > 51 {
+            return Err(RenderError::InvalidConfig(format!(
+                "QP range {}..={} invalid",
+                settings.qp_min, settings.qp_max
+            )));
+        }
+        let config = EncoderConfig::new()
+            .bitrate(BitRate::from_bps(settings.bitrate))
+            .max_frame_rate(FrameRate::from_hz(fps as f32))
+            .rate_control_mode(RateControlMode::Bitrate)
+            .skip_frames(false)
+            .usage_type(UsageType::CameraVideoRealTime)
+            .complexity(Complexity::Medium)
+            .qp(QpRange::new(settings.qp_min, settings.qp_max))
+            .intra_frame_period(IntraFramePeriod::from_num_frames(settings.intra_period))
+            .num_threads(1)
+            .vui(VuiConfig::bt601());
+        let mut encoder = Encoder::with_api_config(OpenH264API::from_source(), config)
+            .map_err(|e| RenderError::VideoCodec(format!("cannot create encoder: {e}")))?;
+        // OpenH264 logs a warning to stderr on initialisation because frame skipping is
+        // off (it is off on purpose: every pushed frame must appear). The wrapper only
+        // silences the log after initialising; do it before.
+        let mut quiet: u32 = openh264_sys2::WELS_LOG_QUIET as u32;
+        // SAFETY: the encoder instance is valid (just created), and `pOption` points to
+        // a `u32` trace level that lives for the whole call, as
+        // `ENCODER_OPTION_TRACE_LEVEL` requires. Setting the trace level is explicitly
+        // allowed before initialisation.
+        unsafe {
+            encoder.raw_api().set_option(
+                openh264_sys2::ENCODER_OPTION_TRACE_LEVEL,
+                std::ptr::addr_of_mut!(quiet).cast(),
+            );
+        }
+        Ok(Self {
+            encoder,
+            yuv: I420::new(width as usize, height as usize),
+            width,
+            height,
+            fps,
+            count: 0,
+        })
+    }
+
+    /// Frame size.
+    #[must_use]
+    pub fn dimensions(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+
+    /// Encodes one frame. An empty `data` means the encoder skipped the picture (it is
+    /// configured not to).
+    ///
+    /// # Errors
+    /// [`RenderError::FrameSize`] for a frame of another size; [`RenderError::VideoCodec`]
+    /// if OpenH264 fails.
+    pub fn encode(&mut self, frame: &RgbImage) -> Result<EncodedFrame, RenderError> {
+        if frame.dimensions() != (self.width, self.height) {
+            return Err(RenderError::FrameSize {
+                expected: (self.width, self.height),
+                got: frame.dimensions(),
+            });
+        }
+        self.yuv.fill_from_rgb(frame);
+        let ms = (self.count as f64 * 1000.0 / self.fps).round() as u64;
+        let (encoder, yuv) = (&mut self.encoder, &self.yuv);
+        let result = catch_unwind(AssertUnwindSafe(|| {
+            encoder
+                .encode_at(yuv, Timestamp::from_millis(ms))
+                .map(|bs| (bs.to_vec(), bs.frame_type()))
+        }));
+        let (data, frame_type) = match result {
+            Ok(Ok(v)) => v,
+            Ok(Err(e)) => return Err(RenderError::VideoCodec(format!("encode: {e}"))),
+            Err(_) => return Err(RenderError::VideoCodec("encoder panicked".into())),
+        };
+        self.count += 1;
+        Ok(EncodedFrame {
+            data,
+            keyframe: frame_type == FrameType::IDR,
+        })
+    }
+}
+
+/// Decodes H.264 access units (Annex B, one picture each, as written by
+/// [`H264Encoder`]) to RGB frames.
+///
+/// # Errors
+/// [`RenderError::VideoCodec`] if the decoder cannot be created or rejects the stream.
+pub fn decode_access_units(units: &[Vec<u8>]) -> Result<Vec<RgbImage>, RenderError> {
+    let config = DecoderConfig::new().flush_after_decode(Flush::NoFlush);
+    let mut decoder = Decoder::with_api_config(OpenH264API::from_source(), config)
+        .map_err(|e| RenderError::VideoCodec(format!("cannot create decoder: {e}")))?;
+    let mut frames = Vec::new();
+    let run = catch_unwind(AssertUnwindSafe(|| -> Result<(), RenderError> {
+        for unit in units {
+            match decoder.decode(unit) {
+                Ok(Some(yuv)) => frames.push(
+                    yuv_to_rgb(&yuv)
+                        .ok_or_else(|| RenderError::VideoCodec("bad decoded picture".into()))?,
+                ),
+                Ok(None) => {}
+                Err(e) => return Err(RenderError::VideoCodec(format!("decode: {e}"))),
+            }
+        }
+        for yuv in decoder
+            .flush_remaining()
+            .map_err(|e| RenderError::VideoCodec(format!("flush: {e}")))?
+        {
+            frames.push(
+                yuv_to_rgb(&yuv)
+                    .ok_or_else(|| RenderError::VideoCodec("bad decoded picture".into()))?,
+            );
+        }
+        Ok(())
+    }));
+    match run {
+        Ok(Ok(())) => Ok(frames),
+        Ok(Err(e)) => Err(e),
+        Err(_) => Err(RenderError::VideoCodec("decoder panicked".into())),
+    }
+}

@@ -1,0 +1,266 @@
+//! MP4 output: H.264 video (OpenH264) + AAC-LC speech (FDK AAC), muxed with `muxide`
+//! (fast start: `moov` before `mdat`, so browsers start playing at once).
+//!
+//! Frames are encoded as they are pushed, so memory holds the compressed stream only
+//! (≈110 kB per second of video at the default bitrate; `muxide` keeps the samples until
+//! it writes the file), never raw frames.
+//!
+//! With a soundtrack the video is made exactly as long as the audio: the number of
+//! frames is fixed at `round(audio_secs * fps)` (see [`VideoWriter::target_frames`]);
+//! frames pushed beyond it are dropped and, at [`VideoWriter::finish`], missing ones are
+//! filled by repeating the last frame.
+
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::Path;
+
+use image::RgbImage;
+use muxide::api::{AacProfile, AudioCodec, Muxer, MuxerBuilder, VideoCodec};
+
+use crate::aac::AacStream;
+use crate::error::RenderError;
+use crate::h264::{check_dimensions, H264Encoder, H264Settings};
+use crate::output::{FrameSink, PendingFile, WriteSummary};
+
+/// Settings of a [`VideoWriter`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct VideoConfig {
+    /// Frames per second (default 25, GRID's rate).
+    pub fps: f64,
+    /// H.264 settings.
+    pub h264: H264Settings,
+    /// AAC bitrate, bits per second (default: [`crate::aac::default_bitrate`], 88 kbit/s
+    /// at 44.1 kHz).
+    pub audio_bitrate: Option<u32>,
+}
+
+impl Default for VideoConfig {
+    fn default() -> Self {
+        Self {
+            fps: 25.0,
+            h264: H264Settings::default(),
+            audio_bitrate: None,
+        }
+    }
+}
+
+/// A mono soundtrack.
+#[derive(Clone, Copy, Debug)]
+pub struct Soundtrack<'a> {
+    /// Samples in `[-1, 1]`.
+    pub samples: &'a [f32],
+    /// Samples per second (any rate from 4 kHz; resampled if AAC does not support it).
+    pub sample_rate: u32,
+}
+
+/// Streaming MP4 writer: push RGB frames one by one, then [`VideoWriter::finish`].
+pub struct VideoWriter {
+    pending: PendingFile,
+    muxer: Option<Muxer<BufWriter<File>>>,
+    encoder: H264Encoder,
+    audio: Option<AacStream>,
+    fps: f64,
+    target: Option<u64>,
+    written: u64,
+    pushed: u64,
+    dropped: u64,
+    last: Option<RgbImage>,
+    finished: bool,
+}
+
+impl std::fmt::Debug for VideoWriter {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("VideoWriter")
+            .field("path", &self.pending.final_path())
+            .field("fps", &self.fps)
+            .field("target", &self.target)
+            .field("written", &self.written)
+            .finish_non_exhaustive()
+    }
+}
+
+fn mux_err(e: impl std::fmt::Display) -> RenderError {
+    RenderError::Mux(e.to_string())
+}
+
+impl VideoWriter {
+    /// Opens `path` (written as a temporary sibling until `finish`) for
+    /// `width x height` frames, with an optional soundtrack.
+    ///
+    /// # Errors
+    /// [`RenderError::InvalidDimensions`] / [`RenderError::InvalidConfig`] for unusable
+    /// settings, [`RenderError::InvalidAudio`] for an empty or broken soundtrack,
+    /// [`RenderError::Io`] / [`RenderError::BadOutputPath`] if the file cannot be
+    /// created, codec errors if an encoder cannot be initialised.
+    pub fn create(
+        path: &Path,
+        width: u32,
+        height: u32,
+        config: &VideoConfig,
+        audio: Option<Soundtrack<'_>>,
+    ) -> Result<Self, RenderError> {
+        check_dimensions(width, height)?;
+        let encoder = H264Encoder::new(width, height, config.fps, &config.h264)?;
+        let audio = audio
+            .map(|a| AacStream::new(a.samples, a.sample_rate, config.audio_bitrate))
+            .transpose()?;
+        let target = audio
+            .as_ref()
+            .map(|a| ((a.input_secs() * config.fps).round() as u64).max(1));
+        let (pending, file) = PendingFile::create(path)?;
+        let mut builder = MuxerBuilder::new(BufWriter::with_capacity(1 << 16, file))
+            .video(VideoCodec::H264, width, height, config.fps)
+            .with_fast_start(true);
+        if let Some(a) = &audio {
+            builder = builder.audio(AudioCodec::Aac(AacProfile::Lc), a.rate(), 1);
+        }
+        let muxer = builder.build().map_err(mux_err)?;
+        Ok(Self {
+            pending,
+            muxer: Some(muxer),
+            encoder,
+            audio,
+            fps: config.fps,
+            target,
+            written: 0,
+            pushed: 0,
+            dropped: 0,
+            last: None,
+            finished: false,
+        })
+    }
+
+    /// With a soundtrack: the number of frames the video will have (the audio's length
+    /// at the frame rate). `None` without audio (then every pushed frame is kept).
+    #[must_use]
+    pub fn target_frames(&self) -> Option<u64> {
+        self.target
+    }
+
+    /// Frame size.
+    #[must_use]
+    pub fn dimensions(&self) -> (u32, u32) {
+        self.encoder.dimensions()
+    }
+
+    fn write_frame(&mut self, frame: &RgbImage) -> Result<(), RenderError> {
+        let encoded = self.encoder.encode(frame)?;
+        let muxer = self.muxer.as_mut().ok_or(RenderError::Finished)?;
+        let pts = self.written as f64 / self.fps;
+        if encoded.data.is_empty() {
+            // A skipped picture: the previous one simply lasts longer. (The encoder is
+            // configured not to skip; only the very first frame cannot be missing.)
+            if self.written == 0 {
+                return Err(RenderError::VideoCodec(
+                    "first frame produced no data".into(),
+                ));
+            }
+        } else {
+            muxer
+                .write_video(pts, &encoded.data, encoded.keyframe || self.written == 0)
+                .map_err(mux_err)?;
+        }
+        self.written += 1;
+        // Interleave the audio up to the end of this frame.
+        let until = self.written as f64 / self.fps;
+        self.write_audio_until(until)
+    }
+
+    fn write_audio_until(&mut self, until: f64) -> Result<(), RenderError> {
+        let (Some(audio), Some(muxer)) = (self.audio.as_mut(), self.muxer.as_mut()) else {
+            return Ok(());
+        };
+        while audio.next_pts() < until {
+            let pts = audio.next_pts();
+            match audio.next_unit()? {
+                Some(unit) => muxer.write_audio(pts, unit).map_err(mux_err)?,
+                None => break,
+            }
+        }
+        Ok(())
+    }
+
+    fn finish_inner(&mut self) -> Result<WriteSummary, RenderError> {
+        if self.finished {
+            return Err(RenderError::Finished);
+        }
+        self.finished = true;
+        let Some(last) = self.last.take() else {
+            return Err(RenderError::NoFrames);
+        };
+        let mut padded = 0;
+        if let Some(target) = self.target {
+            while self.written < target {
+                self.write_frame(&last)?;
+                padded += 1;
+            }
+        }
+        self.write_audio_until(f64::INFINITY)?;
+        let mut muxer = self.muxer.take().ok_or(RenderError::Finished)?;
+        muxer.finish_in_place_with_stats().map_err(mux_err)?;
+        let mut writer = muxer.into_writer();
+        let path = self.pending.final_path().to_path_buf();
+        writer.flush().map_err(|e| RenderError::io(&path, e))?;
+        let file = writer
+            .into_inner()
+            .map_err(|e| RenderError::io(&path, e.into_error()))?;
+        file.sync_all().map_err(|e| RenderError::io(&path, e))?;
+        let bytes = file
+            .metadata()
+            .map_err(|e| RenderError::io(&path, e))?
+            .len();
+        drop(file);
+        self.pending.commit()?;
+        Ok(WriteSummary {
+            path,
+            frames: self.written,
+            duration_secs: self.written as f64 / self.fps,
+            audio_secs: self.audio.as_ref().map(AacStream::track_secs),
+            bytes,
+            padded,
+            dropped: self.dropped,
+        })
+    }
+
+    /// Pads to the soundtrack's length, writes the container and renames it into place.
+    ///
+    /// # Errors
+    /// See [`FrameSink::finish`].
+    pub fn finish(mut self) -> Result<WriteSummary, RenderError> {
+        self.finish_inner()
+    }
+}
+
+impl FrameSink for VideoWriter {
+    fn push(&mut self, frame: &RgbImage) -> Result<(), RenderError> {
+        if self.finished {
+            return Err(RenderError::Finished);
+        }
+        let expected = self.encoder.dimensions();
+        if frame.dimensions() != expected {
+            return Err(RenderError::FrameSize {
+                expected,
+                got: frame.dimensions(),
+            });
+        }
+        self.pushed += 1;
+        if self.target.is_some_and(|t| self.written >= t) {
+            self.dropped += 1;
+            return Ok(());
+        }
+        self.write_frame(frame)?;
+        match &mut self.last {
+            Some(l) => l.clone_from(frame),
+            None => self.last = Some(frame.clone()),
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self) -> Result<WriteSummary, RenderError> {
+        self.finish_inner()
+    }
+
+    fn frames_pushed(&self) -> u64 {
+        self.pushed
+    }
+}

@@ -1,0 +1,144 @@
+//! Measures on mouth crops and on the waveform that drive the jaw choice.
+
+use image::RgbImage;
+
+/// How open the mouth in a crop is: roughly the height, in crop pixels, of the mouth
+/// cavity (the dark region and the teeth between the lips), averaged over the central
+/// columns. About 0-1 for a closed mouth, 4-8 for a wide-open one in the tracker's
+/// 64x40 crops (it scales with the crop size).
+///
+/// Works on real crops and on PCA reconstructions (which are blurrier): it is relative
+/// to the crop's own skin brightness and colour, and soft (a pixel darker than the lips
+/// counts partly), so it varies smoothly with the opening.
+///
+/// Method: the skin reference is the median luminance and pseudo-hue `R/(R+G)` of the
+/// brighter half of the crop. In each of the central 40 % of the columns, in the
+/// vertical band 15-90 % of the height, between the topmost and the bottommost lip
+/// pixel (pseudo-hue 0.035 above the skin's), a pixel counts as cavity with weight
+/// `clamp((0.74·L_skin − L) / (0.28·L_skin), 0, 1)` (dark), or as teeth if it is
+/// bright, clearly less red than the skin, and lies below a dark or lip pixel
+/// (teeth are only visible inside an open mouth). The column's sum is its opening.
+#[must_use]
+pub fn mouth_opening(crop: &RgbImage) -> f32 {
+    let (w, h) = (crop.width() as usize, crop.height() as usize);
+    if w < 8 || h < 8 {
+        return 0.0;
+    }
+    let raw = crop.as_raw();
+    let mut lum = Vec::with_capacity(w * h);
+    let mut ph = Vec::with_capacity(w * h);
+    for px in raw.chunks_exact(3) {
+        let (r, g, b) = (f32::from(px[0]), f32::from(px[1]), f32::from(px[2]));
+        lum.push((r + g + b) / 3.0);
+        ph.push(r / (r + g + 1.0));
+    }
+    let mut sorted = lum.clone();
+    sorted.sort_by(f32::total_cmp);
+    let skin_lum = sorted[sorted.len() * 3 / 4];
+    if skin_lum < 8.0 {
+        return 0.0;
+    }
+    let mut skin_ph: Vec<f32> = lum
+        .iter()
+        .zip(&ph)
+        .filter(|(&l, _)| l >= sorted[sorted.len() / 2])
+        .map(|(_, &p)| p)
+        .collect();
+    skin_ph.sort_by(f32::total_cmp);
+    let skin_ph = skin_ph[skin_ph.len() / 2];
+
+    let (c0, c1) = ((w as f32 * 0.3) as usize, (w as f32 * 0.7).ceil() as usize);
+    let (r0, r1) = ((h as f32 * 0.15) as usize, (h as f32 * 0.9).ceil() as usize);
+    let dark_at = 0.74 * skin_lum;
+    let dark_span = 0.28 * skin_lum;
+    let lip_at = skin_ph + 0.035;
+    let mut total = 0f32;
+    for x in c0..c1.min(w) {
+        let is_lip = |y: usize| ph[y * w + x] > lip_at;
+        // The cavity lies between the top of the upper lip and the bottom of the lower
+        // lip; shadows above (nostrils) and below (under the lower lip) do not count.
+        let Some(top) = (r0..r1.min(h)).find(|&y| is_lip(y)) else {
+            continue;
+        };
+        let Some(bottom) = (r0..r1.min(h)).rev().find(|&y| is_lip(y)) else {
+            continue;
+        };
+        let mut col = 0f32;
+        let mut seen_lip_or_dark = false;
+        for y in top..=bottom {
+            let i = y * w + x;
+            let dark = ((dark_at - lum[i]) / dark_span).clamp(0.0, 1.0);
+            let lip = is_lip(y);
+            let teeth =
+                seen_lip_or_dark && !lip && lum[i] > 0.7 * skin_lum && ph[i] < skin_ph - 0.012;
+            col += if teeth { 1.0 } else { dark };
+            if lip || dark > 0.3 {
+                seen_lip_or_dark = true;
+            }
+        }
+        total += col;
+    }
+    total / (c1.min(w) - c0) as f32
+}
+
+/// Energy of the waveform per video frame, dB relative to full scale (RMS of the
+/// samples in `[k/fps, (k+1)/fps)`; -100 dB for silence or no samples).
+#[must_use]
+pub fn frame_energies(samples: &[f32], sample_rate: u32, fps: f64, n_frames: usize) -> Vec<f32> {
+    (0..n_frames)
+        .map(|k| {
+            if sample_rate == 0 || fps.is_nan() || fps <= 0.0 {
+                return -100.0;
+            }
+            let at = |k: usize| ((k as f64 / fps) * f64::from(sample_rate)).round() as usize;
+            let (a, b) = (at(k).min(samples.len()), at(k + 1).min(samples.len()));
+            if b <= a {
+                return -100.0;
+            }
+            let e: f64 = samples[a..b]
+                .iter()
+                .map(|&s| f64::from(s) * f64::from(s))
+                .sum::<f64>()
+                / (b - a) as f64;
+            (10.0 * e.max(1e-10).log10()) as f32
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn energies() {
+        let sr = 1000;
+        let mut s = vec![0.0f32; 100];
+        s.extend((0..100).map(|i| if i % 2 == 0 { 0.5 } else { -0.5 }));
+        let e = frame_energies(&s, sr, 10.0, 3);
+        assert_eq!(e[0], -100.0);
+        assert!((e[1] - 20.0 * 0.5f32.log10()).abs() < 1e-3);
+        assert_eq!(e[2], -100.0);
+    }
+
+    #[test]
+    fn synthetic_open_mouth_measures_larger() {
+        let skin = image::Rgb([200u8, 150, 110]);
+        let lip = image::Rgb([190u8, 90, 90]);
+        let make = |gap: u32| {
+            RgbImage::from_fn(64, 40, |x, y| {
+                if (16..48).contains(&x) && (14..17).contains(&y) {
+                    lip
+                } else if (16..48).contains(&x) && (17..17 + gap).contains(&y) {
+                    image::Rgb([40, 20, 20])
+                } else if (16..48).contains(&x) && (17 + gap..21 + gap).contains(&y) {
+                    lip
+                } else {
+                    skin
+                }
+            })
+        };
+        let (closed, open) = (mouth_opening(&make(0)), mouth_opening(&make(6)));
+        assert!(closed < 0.5, "{closed}");
+        assert!((open - 6.0).abs() < 0.6, "{open}");
+    }
+}

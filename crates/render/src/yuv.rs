@@ -1,0 +1,162 @@
+//! RGB ⇄ I420 (BT.601, limited "studio" range — the matrix `mouthsync-video`'s decoder
+//! assumes, and the one signalled in the SPS of the streams written here).
+
+use image::RgbImage;
+
+/// An I420 picture (planar Y, U, V; chroma subsampled 2x2), tightly packed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct I420 {
+    /// Luma width (even).
+    pub width: usize,
+    /// Luma height (even).
+    pub height: usize,
+    /// `width * height` luma samples.
+    pub y: Vec<u8>,
+    /// `width/2 * height/2` Cb samples.
+    pub u: Vec<u8>,
+    /// `width/2 * height/2` Cr samples.
+    pub v: Vec<u8>,
+}
+
+impl I420 {
+    /// A black picture of the given (even) size.
+    #[must_use]
+    pub fn new(width: usize, height: usize) -> Self {
+        let c = (width / 2) * (height / 2);
+        Self {
+            width,
+            height,
+            y: vec![16; width * height],
+            u: vec![128; c],
+            v: vec![128; c],
+        }
+    }
+
+    /// Converts `img` (even dimensions) into `self`, resizing if needed.
+    ///
+    /// Luma per pixel; chroma from the 2x2 block mean of the RGB values (fixed point).
+    pub fn fill_from_rgb(&mut self, img: &RgbImage) {
+        let (w, h) = (img.width() as usize, img.height() as usize);
+        if (self.width, self.height) != (w, h) {
+            *self = Self::new(w, h);
+        }
+        let raw = img.as_raw();
+        let cw = w / 2;
+        // Y = 16 + (65.481 R + 128.553 G + 24.966 B) / 255, 16.16 fixed point.
+        const YR: i32 = 16_829;
+        const YG: i32 = 33_039;
+        const YB: i32 = 6_416;
+        for (row, out) in raw.chunks_exact(3 * w).zip(self.y.chunks_exact_mut(w)) {
+            for (px, o) in row.chunks_exact(3).zip(out.iter_mut()) {
+                let (r, g, b) = (i32::from(px[0]), i32::from(px[1]), i32::from(px[2]));
+                *o = ((YR * r + YG * g + YB * b + (16 << 16) + (1 << 15)) >> 16) as u8;
+            }
+        }
+        // Cb = 128 + (-37.797 R - 74.203 G + 112 B)/255, Cr = 128 + (112 R - 93.786 G - 18.214 B)/255.
+        const UR: i32 = -9_714;
+        const UG: i32 = -19_070;
+        const UB: i32 = 28_784;
+        const VR: i32 = 28_784;
+        const VG: i32 = -24_103;
+        const VB: i32 = -4_681;
+        for cy in 0..h / 2 {
+            let r0 = &raw[(2 * cy) * 3 * w..(2 * cy + 1) * 3 * w];
+            let r1 = &raw[(2 * cy + 1) * 3 * w..(2 * cy + 2) * 3 * w];
+            for cx in 0..cw {
+                let k = 6 * cx;
+                let sum = |c: usize| {
+                    i32::from(r0[k + c])
+                        + i32::from(r0[k + 3 + c])
+                        + i32::from(r1[k + c])
+                        + i32::from(r1[k + 3 + c])
+                };
+                let (r, g, b) = (sum(0), sum(1), sum(2));
+                // Sums are 4x: shift by 18 instead of 16.
+                let u = (UR * r + UG * g + UB * b + (128 << 18) + (1 << 17)) >> 18;
+                let v = (VR * r + VG * g + VB * b + (128 << 18) + (1 << 17)) >> 18;
+                self.u[cy * cw + cx] = u.clamp(0, 255) as u8;
+                self.v[cy * cw + cx] = v.clamp(0, 255) as u8;
+            }
+        }
+    }
+}
+
+impl openh264::formats::YUVSource for I420 {
+    fn dimensions(&self) -> (usize, usize) {
+        (self.width, self.height)
+    }
+    fn strides(&self) -> (usize, usize, usize) {
+        (self.width, self.width / 2, self.width / 2)
+    }
+    fn y(&self) -> &[u8] {
+        &self.y
+    }
+    fn u(&self) -> &[u8] {
+        &self.u
+    }
+    fn v(&self) -> &[u8] {
+        &self.v
+    }
+}
+
+/// Converts a decoded picture back to RGB (BT.601 limited range, nearest chroma).
+///
+/// Used for the bundled base clip, which is decoded once when a compositor is built.
+pub(crate) fn yuv_to_rgb(src: &impl openh264::formats::YUVSource) -> Option<RgbImage> {
+    let (w, h) = src.dimensions();
+    let (sy, su, sv) = src.strides();
+    let (yp, up, vp) = (src.y(), src.u(), src.v());
+    if w == 0 || h == 0 {
+        return None;
+    }
+    let (cw, ch) = (w.div_ceil(2), h.div_ceil(2));
+    if yp.len() < sy * (h - 1) + w || up.len() < su * (ch - 1) + cw || vp.len() < sv * (ch - 1) + cw
+    {
+        return None;
+    }
+    let mut out = vec![0u8; w * h * 3];
+    for y in 0..h {
+        for x in 0..w {
+            let yy = (i32::from(yp[y * sy + x]) - 16) * 76_309 + (1 << 15);
+            let u = i32::from(up[(y / 2) * su + x / 2]) - 128;
+            let v = i32::from(vp[(y / 2) * sv + x / 2]) - 128;
+            let o = 3 * (y * w + x);
+            out[o] = ((yy + 104_597 * v) >> 16).clamp(0, 255) as u8;
+            out[o + 1] = ((yy - 25_675 * u - 53_279 * v) >> 16).clamp(0, 255) as u8;
+            out[o + 2] = ((yy + 132_201 * u) >> 16).clamp(0, 255) as u8;
+        }
+    }
+    RgbImage::from_raw(u32::try_from(w).ok()?, u32::try_from(h).ok()?, out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip_is_close() {
+        let img = RgbImage::from_fn(16, 8, |x, y| {
+            image::Rgb([(x * 15) as u8, (y * 30) as u8, (200 - x * 5) as u8])
+        });
+        // Flat 2x2 blocks so chroma subsampling loses nothing.
+        let img = RgbImage::from_fn(16, 8, |x, y| *img.get_pixel(x & !1, y & !1));
+        let mut yuv = I420::new(0, 0);
+        yuv.fill_from_rgb(&img);
+        let back = yuv_to_rgb(&yuv).unwrap();
+        for (a, b) in img.pixels().zip(back.pixels()) {
+            for c in 0..3 {
+                assert!(
+                    (i32::from(a.0[c]) - i32::from(b.0[c])).abs() <= 3,
+                    "{a:?} {b:?}"
+                );
+            }
+        }
+        // Primaries.
+        let white = RgbImage::from_pixel(2, 2, image::Rgb([255, 255, 255]));
+        yuv.fill_from_rgb(&white);
+        assert_eq!((yuv.y[0], yuv.u[0], yuv.v[0]), (235, 128, 128));
+        let black = RgbImage::from_pixel(2, 2, image::Rgb([0, 0, 0]));
+        yuv.fill_from_rgb(&black);
+        assert_eq!((yuv.y[0], yuv.u[0], yuv.v[0]), (16, 128, 128));
+    }
+}

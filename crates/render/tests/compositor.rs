@@ -1,0 +1,389 @@
+//! The face compositor and the asset builder on real GRID data (skipped, with a
+//! message, when the corpus is not there; set MOUTHSYNC_CORPUS to point elsewhere).
+
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+use std::time::Instant;
+
+use image::RgbImage;
+use mouthsync_render::*;
+use mouthsync_video::{crop, decode_mp4, MouthTracker};
+
+fn corpus() -> Option<PathBuf> {
+    let p = std::env::var_os("MOUTHSYNC_CORPUS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from("/work/shared/corpus/grid-s1"));
+    if p.join("ids.txt").is_file() {
+        Some(p)
+    } else {
+        eprintln!("GRID corpus not found at {}: test skipped", p.display());
+        None
+    }
+}
+
+fn ids(corpus: &Path) -> Vec<String> {
+    std::fs::read_to_string(corpus.join("ids.txt"))
+        .unwrap()
+        .lines()
+        .map(String::from)
+        .collect()
+}
+
+/// Assets built once per test binary (fewer clips than the default, for speed).
+fn assets() -> Option<&'static FaceAssets> {
+    static A: OnceLock<Option<FaceAssets>> = OnceLock::new();
+    A.get_or_init(|| {
+        let c = corpus()?;
+        let opts = BuildOptions {
+            max_clips: 24,
+            ..BuildOptions::default()
+        };
+        Some(build_assets(&c, &ids(&c), &opts).expect("build assets"))
+    })
+    .as_ref()
+}
+
+fn psnr(a: &RgbImage, b: &RgbImage, region: Option<(u32, u32, u32, u32)>) -> f64 {
+    let (x0, y0, w, h) = region.unwrap_or((0, 0, a.width(), a.height()));
+    let mut se = 0f64;
+    for y in y0..y0 + h {
+        for x in x0..x0 + w {
+            for c in 0..3 {
+                let d = f64::from(a.get_pixel(x, y).0[c]) - f64::from(b.get_pixel(x, y).0[c]);
+                se += d * d;
+            }
+        }
+    }
+    let mse = se / f64::from(3 * w * h);
+    if mse == 0.0 {
+        return 99.0;
+    }
+    10.0 * (255.0f64 * 255.0 / mse).log10()
+}
+
+fn mouth_region(c: &Compositor, k: usize) -> (u32, u32, u32, u32) {
+    let b = c.mouth_box(k);
+    let (w, h) = (56.0 * b.scale, 30.0 * b.scale);
+    (
+        (b.cx - w / 2.0) as u32,
+        (b.cy - h / 2.0) as u32,
+        w as u32,
+        h as u32,
+    )
+}
+
+/// Word intervals (frames) of a clip from its `.align` file.
+fn words(corpus: &Path, id: &str) -> Vec<(usize, usize, String)> {
+    std::fs::read_to_string(corpus.join("align").join(format!("{id}.align")))
+        .unwrap()
+        .lines()
+        .filter_map(|l| {
+            let p: Vec<&str> = l.split_whitespace().collect();
+            let f = |s: &str| s.parse::<usize>().ok().map(|v| v / 1000);
+            (p.len() == 3).then(|| Some((f(p[0])?, f(p[1])?, p[2].to_string())))?
+        })
+        .collect()
+}
+
+#[test]
+fn assets_are_small_and_round_trip() {
+    let Some(a) = assets() else { return };
+    let bytes = a.to_bytes().unwrap();
+    eprintln!(
+        "assets: {} bytes (base {} frames from {}, {} repaired; blink {} frames from {}@{}; {} jaws)",
+        bytes.len(),
+        a.base.frames.len(),
+        a.base.id,
+        a.base.repaired.len(),
+        a.blink.patches.len(),
+        a.blink.id,
+        a.blink.first_frame,
+        a.jaws.len()
+    );
+    assert!(bytes.len() < 2_000_000, "assets must stay small");
+    assert!(a.base.frames.len() >= 50, "a few seconds of base face");
+    assert!(
+        (3..=16).contains(&a.blink.patches.len()),
+        "a blink was found"
+    );
+    assert_eq!(a.jaws.len(), 24);
+    assert!(a.jaws.windows(2).all(|w| w[0].opening <= w[1].opening));
+    assert!(
+        a.jaws.last().unwrap().opening - a.jaws[0].opening > 2.0,
+        "jaws span openings"
+    );
+    assert_eq!(&FaceAssets::from_bytes(&bytes).unwrap(), a);
+    // Saved and loaded through a file.
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("face.assets");
+    a.save(&p).unwrap();
+    assert_eq!(&FaceAssets::load(&p).unwrap(), a);
+    // Corruption is a typed error, not a panic.
+    assert!(matches!(
+        FaceAssets::from_bytes(&bytes[..bytes.len() / 2]),
+        Err(RenderError::Assets(_))
+    ));
+    let mut wrong = a.clone();
+    wrong.version += 1;
+    assert!(matches!(wrong.validate(), Err(RenderError::Assets(_))));
+    let mut wrong = a.clone();
+    wrong.jaws.clear();
+    assert!(Compositor::new(&wrong, CompositorConfig::default()).is_err());
+    let mut wrong = a.clone();
+    wrong.base.access_units[3] = vec![0, 0, 0, 1, 0x65, 1, 2, 3];
+    assert!(Compositor::new(&wrong, CompositorConfig::default()).is_err());
+    assert!(matches!(
+        FaceAssets::load(&dir.path().join("missing")),
+        Err(RenderError::Io { .. })
+    ));
+}
+
+#[test]
+fn pasting_a_frames_own_mouth_back_changes_little() {
+    let Some(a) = assets() else { return };
+    let only_mouth = CompositorConfig {
+        blinks: false,
+        jaws: false,
+        ..CompositorConfig::default()
+    };
+    let c = Compositor::new(a, only_mouth).unwrap();
+    let full = Compositor::new(
+        a,
+        CompositorConfig {
+            blinks: false,
+            ..CompositorConfig::default()
+        },
+    )
+    .unwrap();
+    let (mut worst_frame, mut worst_mouth, mut worst_full) = (99f64, 99f64, 99f64);
+    for k in (0..c.base_len()).step_by(5) {
+        let base = c.base_frame(k);
+        let own = crop(base, &c.mouth_box(k), 64, 40);
+        let out = c.frame(k, &own, mouth_opening(&own), -30.0).unwrap();
+        worst_frame = worst_frame.min(psnr(&out, base, None));
+        worst_mouth = worst_mouth.min(psnr(&out, base, Some(mouth_region(&c, k))));
+        let out = full.frame(k, &own, mouth_opening(&own), -30.0).unwrap();
+        worst_full = worst_full.min(psnr(&out, base, None));
+    }
+    eprintln!("own mouth back: PSNR frame {worst_frame:.1} dB, mouth {worst_mouth:.1} dB, with jaw {worst_full:.1} dB");
+    // The crop is a bilinear resampling (scale ≈1.16): only interpolation blur remains.
+    // (Measured ≈57 / ≈41 dB; a one-pixel misplacement of the mouth gives ≈52 / ≈35.)
+    assert!(worst_frame > 54.0, "{worst_frame}");
+    assert!(worst_mouth > 38.0, "{worst_mouth}");
+    // With a jaw from other frames the chin changes, but moderately.
+    assert!(worst_full > 36.0, "{worst_full}");
+}
+
+#[test]
+fn a_different_mouth_changes_the_mouth_region_seamlessly() {
+    let (Some(a), Some(corpus)) = (assets(), corpus()) else {
+        return;
+    };
+    let c = Compositor::new(
+        a,
+        CompositorConfig {
+            blinks: false,
+            ..CompositorConfig::default()
+        },
+    )
+    .unwrap();
+    // Open mouth ('f' of "bin blue at f two now") and closed mouth (leading silence).
+    let v = decode_mp4(&corpus.join("video/bbaf2n.mp4")).unwrap();
+    let t = MouthTracker::default().track(&v.frames).unwrap();
+    let (open, closed) = (&t.crops[36], &t.crops[3]);
+    let k = 10;
+    let base = c.base_frame(k);
+    let with_open = c.frame(k, open, mouth_opening(open), -15.0).unwrap();
+    let with_closed = c.frame(k, closed, mouth_opening(closed), -60.0).unwrap();
+    let region = Some(mouth_region(&c, k));
+    // The mouth layer alone: a different mouth changes the region far more than the
+    // frame's own mouth does.
+    let only_mouth = Compositor::new(
+        a,
+        CompositorConfig {
+            blinks: false,
+            jaws: false,
+            ..CompositorConfig::default()
+        },
+    )
+    .unwrap();
+    let own = crop(base, &c.mouth_box(k), 64, 40);
+    let p = |m: &RgbImage| psnr(&only_mouth.frame(k, m, 0.0, -40.0).unwrap(), base, region);
+    let (p_own, p_open, p_closed) = (p(&own), p(open), p(closed));
+    eprintln!("mouth region PSNR vs base: own {p_own:.1} dB, open {p_open:.1} dB, closed {p_closed:.1} dB");
+    assert!(
+        p_open < p_own - 10.0,
+        "the open mouth must show: {p_open} vs {p_own}"
+    );
+    assert!(p_open < p_closed, "open differs more than closed");
+    // The pasted mouth is really there: re-cropped, it opens as much as the donor.
+    let back_open = mouth_opening(&crop(&with_open, &c.mouth_box(k), 64, 40));
+    let back_closed = mouth_opening(&crop(&with_closed, &c.mouth_box(k), 64, 40));
+    eprintln!(
+        "opening donor {:.2}/{:.2}, composited {back_open:.2}/{back_closed:.2}",
+        mouth_opening(open),
+        mouth_opening(closed)
+    );
+    assert!(back_open > back_closed + 1.5);
+    assert!((back_open - mouth_opening(open)).abs() < 1.2);
+    // No seam: across the mouth region's border the composite steps no more than the
+    // base face does there.
+    let mask = mouthsync_render::assets::ellipse_mask_for(a.geometry.mouth_radii, a.base.scale);
+    let b = c.mouth_box(k);
+    let (x0, y0) = mouthsync_render::assets::grid_origin_for(&mask, b.cx, b.cy);
+    let natural = mouthsync_render::poisson::seam(base, x0, y0, &mask);
+    let got = mouthsync_render::poisson::seam(&with_open, x0, y0, &mask);
+    eprintln!("seam: base {natural:?}, composite {got:?}");
+    assert!(got.mean <= natural.mean + 1.5, "{got:?} vs {natural:?}");
+    // Everything far from the face is untouched.
+    assert_eq!(
+        psnr(&with_open, base, Some((0, 0, 60, 100))),
+        99.0,
+        "background unchanged"
+    );
+    // A mouth of the wrong size is a typed error.
+    assert!(matches!(
+        c.frame(0, &RgbImage::new(32, 20), 0.0, 0.0),
+        Err(RenderError::FrameSize { .. })
+    ));
+}
+
+#[test]
+fn mouth_opening_is_larger_for_vowels_than_for_silence() {
+    let Some(corpus) = corpus() else { return };
+    for id in ["bbaf2n", "lgaz8p", "pbio7a", "sgwp8n", "swwv6n"] {
+        let v = decode_mp4(&corpus.join(format!("video/{id}.mp4"))).unwrap();
+        let t = MouthTracker::default().track(&v.frames).unwrap();
+        let w = words(&corpus, id);
+        let speech_start = w.iter().find(|x| x.2 != "sil").unwrap().0;
+        // Leading silence, before the breath that precedes speech.
+        let silence: Vec<f32> = (0..speech_start.saturating_sub(8).max(3))
+            .map(|k| mouth_opening(&t.crops[k]))
+            .collect();
+        // The middle of each word: its vowel nucleus in GRID's CVC-ish words.
+        let mut vowels: Vec<f32> = w
+            .iter()
+            .filter(|x| x.2 != "sil" && x.2 != "sp" && x.1 > x.0 + 2)
+            .map(|x| mouth_opening(&t.crops[((x.0 + x.1) / 2).min(t.crops.len() - 1)]))
+            .collect();
+        vowels.sort_by(f32::total_cmp);
+        let med = |v: &[f32]| {
+            let mut s = v.to_vec();
+            s.sort_by(f32::total_cmp);
+            s[s.len() / 2]
+        };
+        let (ms, mv) = (med(&silence), med(&vowels));
+        eprintln!("{id}: silence {ms:.2}, word middles {mv:.2}");
+        assert!(mv > ms + 0.8, "{id}: vowels {mv} vs silence {ms}");
+    }
+}
+
+#[test]
+fn blinks_are_inserted_every_two_to_four_seconds() {
+    let Some(a) = assets() else { return };
+    let c = Compositor::new(a, CompositorConfig::default()).unwrap();
+    let n = 25 * 30;
+    let starts: Vec<usize> = (0..n).filter(|&k| c.blink_at(k) == Some(0)).collect();
+    assert!(
+        starts[0] >= 25 && starts[0] <= 100,
+        "first blink within 1-4 s: {starts:?}"
+    );
+    for w in starts.windows(2) {
+        let gap = (w[1] - w[0]) as f64 / 25.0;
+        assert!((1.96..=4.04).contains(&gap), "gap {gap} s in {starts:?}");
+    }
+    assert!((7..=15).contains(&starts.len()), "{starts:?}");
+    // Deterministic for a seed, different for another.
+    let again = Compositor::new(a, CompositorConfig::default()).unwrap();
+    assert!((0..n).all(|k| again.blink_at(k) == c.blink_at(k)));
+    let other = Compositor::new(
+        a,
+        CompositorConfig {
+            seed: 7,
+            ..CompositorConfig::default()
+        },
+    )
+    .unwrap();
+    assert!((0..n).any(|k| other.blink_at(k) != c.blink_at(k)));
+    // The eyes change during a blink, and only then.
+    let e = a.base.frames[0].eyes;
+    let s = a.base.scale;
+    let half = (e[1].0 - e[0].0) / 2.0;
+    let eye_box = (
+        (e[0].0 - half) as u32,
+        (e[0].1 - 6.0 * s) as u32,
+        (4.0 * half) as u32,
+        (12.0 * s) as u32,
+    );
+    let mouth = crop(c.base_frame(0), &c.mouth_box(0), 64, 40);
+    for k in [starts[0] - 5, starts[0] + 3] {
+        let out = c.frame(k, &mouth, 1.0, -40.0).unwrap();
+        let e = c.eyes(k);
+        let region = Some((
+            (e[0].0 - half) as u32,
+            (e[0].1 - 6.0 * s) as u32,
+            eye_box.2,
+            eye_box.3,
+        ));
+        let p = psnr(&out, c.base_frame(k), region);
+        if c.blink_at(k).is_some() {
+            assert!(p < 28.0, "eyes closing at {k}: {p}");
+        } else {
+            assert_eq!(p, 99.0, "eyes untouched at {k}");
+        }
+    }
+}
+
+#[test]
+fn rendered_video_mouth_moves_like_the_real_one() {
+    let (Some(a), Some(corpus)) = (assets(), corpus()) else {
+        return;
+    };
+    let c = Compositor::new(a, CompositorConfig::default()).unwrap();
+    // Drive the face with a real clip's mouth crops and speech.
+    let id = "lgaz8p";
+    let v = decode_mp4(&corpus.join(format!("video/{id}.mp4"))).unwrap();
+    let t = MouthTracker::default().track(&v.frames).unwrap();
+    let audio = mouthsync_audio::decode_file(&corpus.join(format!("audio/{id}.flac"))).unwrap();
+    let energies = frame_energies(&audio.samples, audio.sample_rate, c.fps(), t.crops.len());
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("talking.mp4");
+    let (w, h) = c.dimensions();
+    let t0 = Instant::now();
+    let mut writer = VideoWriter::create(
+        &path,
+        w,
+        h,
+        &VideoConfig::default(),
+        Some(Soundtrack {
+            samples: &audio.samples,
+            sample_rate: audio.sample_rate,
+        }),
+    )
+    .unwrap();
+    let timings = c.render(&t.crops, &energies, &mut writer).unwrap();
+    let summary = writer.finish().unwrap();
+    let total = t0.elapsed();
+    eprintln!("render {timings:?}, total {total:?}, {summary:?}");
+    assert!((summary.duration_secs - audio.duration_secs()).abs() <= 0.04 + 1e-9);
+    // Generous bound here (tests run in parallel); the real figure is in the report.
+    assert!(total.as_secs_f64() < 4.0, "{total:?}");
+    // Decode and measure the mouth where the compositor put it.
+    let back = decode_mp4(&path).unwrap();
+    let n = t.crops.len().min(back.frames.len());
+    let real: Vec<f32> = t.crops[..n].iter().map(mouth_opening).collect();
+    let rendered: Vec<f32> = (0..n)
+        .map(|k| mouth_opening(&crop(&back.frames[k], &c.mouth_box(k), 64, 40)))
+        .collect();
+    let mean = |v: &[f32]| v.iter().sum::<f32>() / v.len() as f32;
+    let (mr, mo) = (mean(&real), mean(&rendered));
+    let cov: f32 = real
+        .iter()
+        .zip(&rendered)
+        .map(|(a, b)| (a - mr) * (b - mo))
+        .sum();
+    let var = |v: &[f32], m: f32| v.iter().map(|a| (a - m).powi(2)).sum::<f32>();
+    let r = cov / (var(&real, mr) * var(&rendered, mo)).sqrt();
+    eprintln!("opening correlation real vs rendered: {r:.3}");
+    assert!(r > 0.9, "{r}");
+}

@@ -1,0 +1,150 @@
+//! `mouthsync animate`: speech in, a talking-face video out (paper §IV-D).
+//!
+//! audio → MFCC → inversion (the model's system, AVAM by default) → visual parameters at 100 Hz →
+//! 25 fps (linear interpolation) → mouth images (PCA expansion + eqs. 12–13 refinement) → the face
+//! compositor (base clip, blink, jaw, mouth, Poisson cloning) → MP4 / GIF / PNG frames.
+//! Frames are made and written in batches, so memory stays bounded for input of any length.
+
+use crate::eigenlip::N_VISUAL;
+use crate::error::{Error, Result};
+use crate::model::ModelFile;
+use crate::synth::MouthSynth;
+use mouthsync_render::compositor::{Compositor, CompositorConfig};
+use mouthsync_render::{FaceAssets, FrameSink, WriteSummary};
+use rayon::prelude::*;
+use std::time::{Duration, Instant};
+
+/// Where the time went.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct StageTimes {
+    pub decode: Duration,
+    pub features: Duration,
+    pub inversion: Duration,
+    pub mouths: Duration,
+    pub composite: Duration,
+    pub encode: Duration,
+}
+
+/// Visual parameters of video frame `k` (at `k / fps` s) from the 100 Hz sequence.
+pub fn params_at_video_frame(v100: &[f32], n100: usize, k: usize, fps: f64) -> Vec<f32> {
+    let t = k as f64 * 100.0 / fps;
+    let t0 = (t.floor() as usize).min(n100.saturating_sub(1));
+    let t1 = (t0 + 1).min(n100.saturating_sub(1));
+    let a = if t1 == t0 {
+        0.0
+    } else {
+        (t - t0 as f64) as f32
+    };
+    (0..N_VISUAL)
+        .map(|d| (1.0 - a) * v100[t0 * N_VISUAL + d] + a * v100[t1 * N_VISUAL + d])
+        .collect()
+}
+
+/// Options of [`animate`].
+#[derive(Debug, Clone)]
+pub struct AnimateOptions {
+    pub fps: f64,
+    /// Fine-detail refinement of eqs. 12–13.
+    pub refine: bool,
+    pub compositor: CompositorConfig,
+}
+
+impl Default for AnimateOptions {
+    fn default() -> Self {
+        AnimateOptions {
+            fps: 25.0,
+            refine: true,
+            compositor: CompositorConfig::default(),
+        }
+    }
+}
+
+/// Frames per batch: bounded memory, and enough work for every core.
+const BATCH: usize = 64;
+
+/// Renders visual parameters (row-major `n100 × 90` at 100 Hz) with the face into `sink`.
+#[allow(clippy::too_many_arguments)]
+pub fn render_params(
+    v100: &[f32],
+    n100: usize,
+    synth: &MouthSynth,
+    face: &FaceAssets,
+    samples: &[f32],
+    sample_rate: u32,
+    opts: &AnimateOptions,
+    sink: &mut dyn FrameSink,
+    times: &mut StageTimes,
+    tick: &(dyn Fn(u64, u64) + Sync),
+) -> Result<WriteSummary> {
+    if n100 == 0 || v100.len() != n100 * N_VISUAL {
+        return Err(Error::Invalid(format!(
+            "animate: {} visual values for {n100} frames of {N_VISUAL}",
+            v100.len()
+        )));
+    }
+    let render_err = |e: mouthsync_render::RenderError| Error::Invalid(format!("render: {e}"));
+    let comp = Compositor::new(face, opts.compositor.clone()).map_err(render_err)?;
+    let duration = samples.len() as f64 / sample_rate.max(1) as f64;
+    let n_video = ((duration * opts.fps).round() as usize).max(1);
+    let energies =
+        mouthsync_render::opening::frame_energies(samples, sample_rate, opts.fps, n_video);
+    let (mw, mh) = comp.mouth_size();
+    let (bw, bh) = (synth.basis().width, synth.basis().height);
+    if (mw, mh) != (bw, bh) {
+        return Err(Error::Invalid(format!(
+            "the face assets paste {mw}x{mh} mouths but the model's mouths are {bw}x{bh}"
+        )));
+    }
+    let mut prev_opening: Option<f32> = None;
+    for start in (0..n_video).step_by(BATCH) {
+        let end = (start + BATCH).min(n_video);
+        // One frame of look-ahead for the 1-2-1 smoothing of the mouth opening.
+        let la = (end + 1).min(n_video);
+        let t0 = Instant::now();
+        let mouths: Vec<image::RgbImage> = (start..la)
+            .into_par_iter()
+            .map(|k| synth.mouth(&params_at_video_frame(v100, n100, k, opts.fps), opts.refine))
+            .collect::<Result<_>>()?;
+        let raw: Vec<f32> = mouths
+            .par_iter()
+            .map(mouthsync_render::opening::mouth_opening)
+            .collect();
+        times.mouths += t0.elapsed();
+        let t1 = Instant::now();
+        let frames: Vec<image::RgbImage> = (start..end)
+            .into_par_iter()
+            .map(|k| {
+                let i = k - start;
+                let before = if i == 0 {
+                    prev_opening.unwrap_or(raw[0])
+                } else {
+                    raw[i - 1]
+                };
+                let after = raw[(i + 1).min(raw.len() - 1)];
+                let opening = 0.25 * before + 0.5 * raw[i] + 0.25 * after;
+                comp.frame(k, &mouths[i], opening, energies[k])
+                    .map_err(render_err)
+            })
+            .collect::<Result<_>>()?;
+        prev_opening = raw.get(end - start - 1).copied();
+        times.composite += t1.elapsed();
+        let t2 = Instant::now();
+        for f in &frames {
+            sink.push(f).map_err(render_err)?;
+        }
+        times.encode += t2.elapsed();
+        tick(end as u64, n_video as u64);
+    }
+    let t3 = Instant::now();
+    let summary = sink.finish().map_err(render_err)?;
+    times.encode += t3.elapsed();
+    Ok(summary)
+}
+
+/// Estimates the visual parameters of a speech signal with a model (100 Hz).
+pub fn estimate_params(model: &ModelFile, audio16: &[f32]) -> Result<(Vec<f32>, usize)> {
+    let feats = mouthsync_audio::mfcc_0_d_a(audio16, &Default::default())?;
+    let n = feats.n_frames();
+    let v = model.estimate(&feats.data, n)?;
+    Ok((v, n))
+}
