@@ -74,6 +74,7 @@ pub fn train_system(
         eigenlips,
         normaliser,
         visual_mean,
+        init: mouthsync_models::invert::Init::AudioOnly,
         tracker: manifest.tracker.clone(),
         invert,
         train_ids: manifest.train.clone(),

@@ -103,6 +103,12 @@ enum Command {
         /// Also write the table as Markdown to this file.
         #[arg(long)]
         table: Option<PathBuf>,
+        /// Override the models' inversion start (global-mean = the paper's, audio-only).
+        #[arg(long)]
+        init: Option<String>,
+        /// Override the models' maximum number of inversion iterations.
+        #[arg(long)]
+        max_iters: Option<usize>,
     },
     /// Speech in, a talking-face video out (MP4 with the speech as AAC; or GIF, or PNG frames).
     Animate {
@@ -142,6 +148,24 @@ enum Command {
         store: Option<PathBuf>,
         #[arg(short, long)]
         output: PathBuf,
+    },
+    /// Audio-visual speech recognition under babble noise (the paper's Table II).
+    Avsr {
+        #[arg(long)]
+        store: PathBuf,
+        /// Estimated visual parameters: DIR/{avpm,avtm,avam,actual}/ID.csv (from `eval --dump`).
+        #[arg(long)]
+        dumps: Option<PathBuf>,
+        #[arg(long, value_delimiter = ',', default_value = "30,28,25,23,20,15,10")]
+        snr: Vec<f64>,
+        #[arg(long, value_delimiter = ',', default_value = "avpm,avtm,avam,actual")]
+        systems: Vec<String>,
+        /// Fail if a system's visual parameters are missing (default: skip it with a note).
+        #[arg(long)]
+        require_all: bool,
+        /// Directory for avsr_table.md, avsr_table.json and avsr_wer.png.
+        #[arg(short, long)]
+        out: PathBuf,
     },
     /// Draws an utterance's waveform and spectrogram with its phone boundaries (PNG).
     PlotAlignment {
@@ -261,11 +285,25 @@ fn run() -> Result<()> {
             plots,
             smooth,
             table,
+            init,
+            max_iters,
         } => {
+            let init = match init.as_deref() {
+                None => None,
+                Some("global-mean") => Some(mouthsync_models::invert::Init::GlobalMean),
+                Some("audio-only") => Some(mouthsync_models::invert::Init::AudioOnly),
+                Some(x) => bail!("--init {x}: expected global-mean or audio-only"),
+            };
             let models: Vec<(String, ModelFile)> = model
                 .iter()
                 .map(|p| {
-                    let m = ModelFile::load(p)?;
+                    let mut m = ModelFile::load(p)?;
+                    if let Some(i) = init {
+                        m.init = i;
+                    }
+                    if let Some(k) = max_iters {
+                        m.invert.max_iters = k;
+                    }
                     Ok((m.kind().name().to_string(), m))
                 })
                 .collect::<Result<_>>()?;
@@ -359,6 +397,48 @@ fn run() -> Result<()> {
                 output.display(),
                 t0.elapsed().as_secs_f64()
             );
+        }
+        Command::Avsr {
+            store,
+            dumps,
+            snr,
+            systems,
+            require_all,
+            out,
+        } => {
+            use mouthsync_avsr::{AvsrConfig, LexiconSource, VisualSystem};
+            let (st, manifest) = FeatureStore::open(&store)?;
+            let mut cfg = AvsrConfig::new(
+                &manifest.corpus,
+                &store,
+                LexiconSource::Text(mouthsync::lexicon::BUNDLED_CMUDICT),
+            );
+            cfg.dumps_dir = dumps;
+            cfg.snrs_db = snr;
+            cfg.require_all_systems = require_all;
+            cfg.systems = systems
+                .iter()
+                .map(|s| VisualSystem::parse(s))
+                .collect::<std::result::Result<_, _>>()?;
+            if cfg.dumps_dir.as_ref().is_none_or(|d| !d.join("actual").is_dir()) {
+                let all: Vec<String> = manifest.ids.clone();
+                let utts = mouthsync::dataset::load_utterances(&st, &all)?;
+                cfg.actual_visual_raw = Some(std::sync::Arc::new(
+                    utts.into_iter().map(|u| (u.id, u.visual)).collect(),
+                ));
+            }
+            let bar = ProgressBar::new_spinner();
+            bar.enable_steady_tick(std::time::Duration::from_millis(200));
+            let table = mouthsync_avsr::run_table(&cfg, &|m| bar.set_message(m.to_string()))?;
+            bar.finish_and_clear();
+            let md = table.to_markdown();
+            println!("{md}");
+            blob::write_atomic(&out.join("avsr_table.md"), md.as_bytes())?;
+            blob::write_atomic(
+                &out.join("avsr_table.json"),
+                serde_json::to_string_pretty(&table)?.as_bytes(),
+            )?;
+            mouthsync_avsr::plot_wer(&table, &out.join("avsr_wer.png"))?;
         }
         Command::ExportAv { store, out } => {
             let (store, m) = FeatureStore::open(&store)?;

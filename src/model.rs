@@ -11,7 +11,7 @@ use crate::synth::{CandidateSet, MouthSynth};
 use mouthsync_models::avam::Avam;
 use mouthsync_models::avpm::Avpm;
 use mouthsync_models::avtm::Avtm;
-use mouthsync_models::invert::{invert, InvertOptions};
+use mouthsync_models::invert::{Init, InvertOptions};
 use mouthsync_video::MouthTrackerConfig;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -72,6 +72,8 @@ pub struct ModelFile {
     /// Typical training mouths for the fine-detail refinement of eqs. 12–13.
     pub candidates: CandidateSet,
     pub invert: InvertOptions,
+    /// Where inversion starts: the paper's global mean, or the audio-only posterior mean.
+    pub init: Init,
     pub train_ids: Vec<String>,
     /// The command line that made it.
     pub command: String,
@@ -145,9 +147,9 @@ impl ModelFile {
     fn estimate_chunk(&self, audio: &[f32], n_frames: usize) -> Result<Vec<f32>> {
         let opts = &self.invert;
         let out = match &self.system {
-            System::Avpm(m) => invert(m, audio, n_frames, opts).map(|i| i.visual),
-            System::Avtm(m) => invert(m, audio, n_frames, opts).map(|i| i.visual),
-            System::Avam(m) => invert(m, audio, n_frames, opts).map(|i| i.visual),
+            System::Avpm(m) => m.invert_with(audio, n_frames, self.init, opts).map(|i| i.visual),
+            System::Avtm(m) => m.invert_with(audio, n_frames, self.init, opts).map(|i| i.visual),
+            System::Avam(m) => m.invert_with(audio, n_frames, self.init, opts).map(|i| i.visual),
             System::Ridge(r) => return Ok(r.predict(audio, n_frames)),
             System::Mean(m) => return Ok(m.repeat(n_frames)),
         };
