@@ -45,7 +45,14 @@ pub fn train_system(
     };
     let normaliser = Normaliser::fit(&utts)?;
     let model_err = |e: mouthsync_models::ModelError| Error::Invalid(format!("training: {e}"));
-    let mut invert = InvertOptions::default();
+    // Tuned on the dev split: the audio-only posterior mean (eq. 8 with γ from the audio) is the
+    // best estimate in PNME; further re-estimation raises the likelihood but moves the estimate
+    // towards single Gaussians' means and raises PNME (docs/results.md). `eval --max-iters` and
+    // `--init global-mean` run the paper's full procedure.
+    let mut invert = InvertOptions {
+        max_iters: 0,
+        ..Default::default()
+    };
     let system = match kind {
         SystemKind::Avpm => System::Avpm(
             mouthsync_models::avpm::train(&utts, &Default::default(), progress)
