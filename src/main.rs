@@ -109,6 +109,9 @@ enum Command {
         /// Override the models' maximum number of inversion iterations.
         #[arg(long)]
         max_iters: Option<usize>,
+        /// Override the models' forward–backward beam (nats; 0 = exact).
+        #[arg(long)]
+        beam: Option<f64>,
     },
     /// Speech in, a talking-face video out (MP4 with the speech as AAC; or GIF, or PNG frames).
     Animate {
@@ -287,6 +290,7 @@ fn run() -> Result<()> {
             table,
             init,
             max_iters,
+            beam,
         } => {
             let init = match init.as_deref() {
                 None => None,
@@ -303,6 +307,9 @@ fn run() -> Result<()> {
                     }
                     if let Some(k) = max_iters {
                         m.invert.max_iters = k;
+                    }
+                    if let Some(b) = beam {
+                        m.invert.beam = (b > 0.0).then_some(b);
                     }
                     Ok((m.kind().name().to_string(), m))
                 })
@@ -465,7 +472,7 @@ fn run() -> Result<()> {
 }
 
 /// The bundled default model (AVAM trained on GRID s1) and face (GRID s1).
-static DEFAULT_MODEL: &[u8] = include_bytes!("../assets/default/avam.model");
+static DEFAULT_MODEL: &[u8] = include_bytes!("../models/avam.model");
 static DEFAULT_FACE: &[u8] = include_bytes!("../assets/default/face.bin");
 
 #[allow(clippy::too_many_arguments)]
