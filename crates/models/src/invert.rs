@@ -76,6 +76,9 @@ pub struct Inversion {
     pub log_likelihoods: Vec<f64>,
     /// Number of updates kept.
     pub iterations: usize,
+    /// An update lowered the likelihood by more than rounding and was undone (possible only
+    /// with a beam; with exact inference this would be a bug).
+    pub reverted: bool,
 }
 
 /// Row-major `T × n` emission matrix borrowed from a buffer.
@@ -218,6 +221,7 @@ pub fn invert_from<S: AvStructure>(
     let mut em = vec![0.0f64; n_frames * ne];
     let mut lls: Vec<f64> = Vec::new();
     let mut iterations = 0usize;
+    let mut reverted = false;
     // Per-frame scratch of the M-step.
     let mut gsum = vec![0.0f64; ne];
     let mut touched: Vec<usize> = Vec::new();
@@ -248,6 +252,7 @@ pub fn invert_from<S: AvStructure>(
             if ll < last {
                 // Only possible with a beam (or by rounding at convergence): undo the last
                 // update and stop.
+                reverted = last - ll > 1e-9 * last.abs().max(1.0);
                 v = std::mem::take(&mut prev_v);
                 iterations -= 1;
                 break;
@@ -306,5 +311,6 @@ pub fn invert_from<S: AvStructure>(
         visual,
         log_likelihoods: lls,
         iterations,
+        reverted,
     })
 }

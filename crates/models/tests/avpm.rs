@@ -49,6 +49,7 @@ fn inversion_recovers_state_visual_means() {
         assert_eq!(inv.visual.len(), u.n_frames * VISUAL_DIM);
         assert!(inv.iterations >= 1);
         // The likelihood never decreases (exact EM on the observation).
+        assert!(!inv.reverted);
         for w in inv.log_likelihoods.windows(2) {
             assert!(
                 w[1] >= w[0] - 1e-6 * w[0].abs(),

@@ -62,6 +62,7 @@ fn avtm_beats_avpm_when_visual_depends_on_context() {
         for (u, clean) in test.utterances.iter().zip(&test.clean_visual) {
             let a = mono.invert_with(&u.audio, u.n_frames, init, &opts).unwrap();
             let b = tri.invert_with(&u.audio, u.n_frames, init, &opts).unwrap();
+            assert!(!a.reverted && !b.reverted);
             for w in b.log_likelihoods.windows(2) {
                 assert!(w[1] >= w[0] - 1e-6 * w[0].abs(), "{:?}", b.log_likelihoods);
             }

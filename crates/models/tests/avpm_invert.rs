@@ -145,6 +145,10 @@ fn likelihood_never_decreases_and_matches_the_returned_estimate() {
         };
         let inv = invert(&m, &audio, n, &opts).unwrap();
         assert!(inv.iterations > 0);
+        assert!(
+            !inv.reverted,
+            "seed {seed}: an EM update lowered the likelihood"
+        );
         assert_eq!(inv.log_likelihoods.len(), inv.iterations + 1);
         for w in inv.log_likelihoods.windows(2) {
             assert!(w[1] >= w[0] - 1e-9 * w[0].abs(), "seed {seed}: {w:?}");

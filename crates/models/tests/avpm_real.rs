@@ -340,7 +340,16 @@ fn grid_dev_pnme() {
                 ),
             };
             match inv {
-                Some(i) => Ok(i.visual),
+                Some(i) => {
+                    // EM on the observation: no update may lower the likelihood (exact).
+                    if o.beam.is_none() {
+                        assert!(!i.reverted, "{}: likelihood decreased", u.id);
+                        for w in i.log_likelihoods.windows(2) {
+                            assert!(w[1] >= w[0], "{}: {:?}", u.id, i.log_likelihoods);
+                        }
+                    }
+                    Ok(i.visual)
+                }
                 None => {
                     let mut v: Vec<f32> = aov?.iter().map(|&x| x as f32).collect();
                     if o.smooth {
