@@ -121,8 +121,8 @@ impl Ridge {
             window(audio, n_frames, t, &mut x);
             let row = &mut out[t * VISUAL_DIM..(t + 1) * VISUAL_DIM];
             let mut acc: Vec<f64> = self.weights[p * VISUAL_DIM..].to_vec();
-            for i in 0..p {
-                let xi = (x[i] - self.in_mean[i]) / self.in_std[i];
+            for (i, ((xv, m), sd)) in x.iter().zip(&self.in_mean).zip(&self.in_std).enumerate() {
+                let xi = (xv - m) / sd;
                 let w = &self.weights[i * VISUAL_DIM..(i + 1) * VISUAL_DIM];
                 for (a, wj) in acc.iter_mut().zip(w) {
                     *a += xi * wj;

@@ -175,7 +175,7 @@ impl EigenlipBasis {
 /// Linear interpolation of per-video-frame vectors (frame k at 40k ms) onto the 100 Hz audio
 /// frame clock (frame t at 10t ms), holding the end values. `dim` values per frame.
 pub fn upsample_25_to_100(video: &[f32], dim: usize, n_audio_frames: usize) -> Vec<f32> {
-    let n_video = if dim == 0 { 0 } else { video.len() / dim };
+    let n_video = video.len().checked_div(dim).unwrap_or(0);
     let mut out = vec![0.0f32; n_audio_frames * dim];
     if n_video == 0 {
         return out;
@@ -219,8 +219,8 @@ mod tests {
         let imgs = synthetic_images(40);
         let basis = EigenlipBasis::fit(&imgs, 10).unwrap();
         let ev = basis.explained_variance(2);
-        for c in 0..3 {
-            assert!(ev[c] > 0.995, "channel {c}: {}", ev[c]);
+        for (c, e) in ev.iter().enumerate() {
+            assert!(*e > 0.995, "channel {c}: {e}");
         }
         assert!(basis.eigenvalues[0][0] >= basis.eigenvalues[0][1]);
         let coeffs = basis.project(&imgs[7], 2).unwrap();

@@ -174,7 +174,7 @@ mod tests {
     fn pnme_of_a_known_offset() {
         let a = vec![0.5f32; 10 * VISUAL_DIM];
         let e: Vec<f32> = a.iter().map(|x| x + 0.1).collect();
-        let s = score("x", &[a.clone()], &[e]).unwrap();
+        let s = score("x", std::slice::from_ref(&a), &[e]).unwrap();
         assert!((s.pnme - 10.0).abs() < 1e-4, "{}", s.pnme);
         assert!((s.pnme_utt[0] - 10.0).abs() < 1e-4);
         assert!((s.rmse - 0.1).abs() < 1e-5);
@@ -182,7 +182,7 @@ mod tests {
         let a: Vec<f32> = (0..10 * VISUAL_DIM)
             .map(|i| (i / VISUAL_DIM) as f32 / 10.0)
             .collect();
-        let s = score("y", &[a.clone()], &[a]).unwrap();
+        let s = score("y", std::slice::from_ref(&a), std::slice::from_ref(&a)).unwrap();
         assert!(s.pnme.abs() < 1e-9);
         assert!((s.corr_mean - 1.0).abs() < 1e-6);
         assert!(score("z", &[vec![0.0; 90]], &[vec![0.0; 89]]).is_err());

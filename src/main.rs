@@ -427,7 +427,11 @@ fn run() -> Result<()> {
                 .iter()
                 .map(|s| VisualSystem::parse(s))
                 .collect::<std::result::Result<_, _>>()?;
-            if cfg.dumps_dir.as_ref().is_none_or(|d| !d.join("actual").is_dir()) {
+            if cfg
+                .dumps_dir
+                .as_ref()
+                .is_none_or(|d| !d.join("actual").is_dir())
+            {
                 let all: Vec<String> = manifest.ids.clone();
                 let utts = mouthsync::dataset::load_utterances(&st, &all)?;
                 cfg.actual_visual_raw = Some(std::sync::Arc::new(
@@ -464,7 +468,7 @@ fn run() -> Result<()> {
                 .audio
                 .with_context(|| format!("no audio for {id} in {}", corpus.root.display()))?;
             let labels = store.labels(&id)?;
-            mouthsync::plot::alignment_png(&audio, &labels, &format!("{id}"), &output)?;
+            mouthsync::plot::alignment_png(&audio, &labels, &id, &output)?;
             eprintln!("written {}", output.display());
         }
     }
@@ -671,9 +675,9 @@ fn write_csv(path: &Path, values: &[f32], cols: usize) -> Result<()> {
 }
 
 fn eval_table(ev: &Evaluation, n_utts: usize) -> String {
-    let mut md = format!(
+    let mut md =
         "| system | PNME (%) | RMSE | mean r | r of p1 | utterances |\n|---|---|---|---|---|---|\n"
-    );
+            .to_string();
     for (name, _, s) in &ev.systems {
         let _ = writeln!(
             md,

@@ -47,6 +47,7 @@ impl SystemKind {
 }
 
 /// The trained system itself.
+#[allow(clippy::large_enum_variant)] // one per model file; boxing buys nothing
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub enum System {
     Avpm(Avpm),
@@ -147,9 +148,15 @@ impl ModelFile {
     fn estimate_chunk(&self, audio: &[f32], n_frames: usize) -> Result<Vec<f32>> {
         let opts = &self.invert;
         let out = match &self.system {
-            System::Avpm(m) => m.invert_with(audio, n_frames, self.init, opts).map(|i| i.visual),
-            System::Avtm(m) => m.invert_with(audio, n_frames, self.init, opts).map(|i| i.visual),
-            System::Avam(m) => m.invert_with(audio, n_frames, self.init, opts).map(|i| i.visual),
+            System::Avpm(m) => m
+                .invert_with(audio, n_frames, self.init, opts)
+                .map(|i| i.visual),
+            System::Avtm(m) => m
+                .invert_with(audio, n_frames, self.init, opts)
+                .map(|i| i.visual),
+            System::Avam(m) => m
+                .invert_with(audio, n_frames, self.init, opts)
+                .map(|i| i.visual),
             System::Ridge(r) => return Ok(r.predict(audio, n_frames)),
             System::Mean(m) => return Ok(m.repeat(n_frames)),
         };

@@ -99,7 +99,7 @@ impl MouthSynth {
     /// fine detail per channel (eq. 13), otherwise plain PCA expansion.
     pub fn mouth(&self, params: &[f32], refine: bool) -> Result<RgbImage> {
         let k = params.len() / 3;
-        if k == 0 || params.len() % 3 != 0 || params.iter().any(|v| !v.is_finite()) {
+        if k == 0 || !params.len().is_multiple_of(3) || params.iter().any(|v| !v.is_finite()) {
             return Err(Error::Invalid(format!(
                 "mouth synthesis: {} parameters (expected 3 × 30, finite)",
                 params.len()

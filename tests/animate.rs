@@ -13,8 +13,14 @@ fn bin() -> Command {
 /// Per-frame mouth opening of a video, measured on the tracker's mouth crops.
 fn openings(video: &Path) -> Vec<f32> {
     let v = mouthsync_video::decode_mp4(video).unwrap();
-    let track = mouthsync_video::MouthTracker::default().track(&v.frames).unwrap();
-    track.crops.iter().map(mouthsync_render::opening::mouth_opening).collect()
+    let track = mouthsync_video::MouthTracker::default()
+        .track(&v.frames)
+        .unwrap();
+    track
+        .crops
+        .iter()
+        .map(mouthsync_render::opening::mouth_opening)
+        .collect()
 }
 
 fn pearson(a: &[f32], b: &[f32]) -> f64 {
@@ -53,7 +59,11 @@ fn rendered_mouth_follows_the_real_one_on_held_out_utterances() {
         let secs = mouthsync_audio::decode_file(&grid.join(format!("audio/{id}.flac")))
             .unwrap()
             .duration_secs();
-        assert!((rendered.len() as f64 - secs * 25.0).abs() <= 1.0, "{id}: {} frames", rendered.len());
+        assert!(
+            (rendered.len() as f64 - secs * 25.0).abs() <= 1.0,
+            "{id}: {} frames",
+            rendered.len()
+        );
         let r = pearson(&rendered, &real);
         eprintln!("{id}: r = {r:.3}");
         rs.push(r);
@@ -72,10 +82,19 @@ fn animate_rejects_bad_input_cleanly() {
     let cases: Vec<(std::path::PathBuf, std::path::PathBuf)> = vec![
         (grid.join("video/bbaf2n.mp4"), dir.path().join("a.mp4")),
         (text.clone(), dir.path().join("b.mp4")),
-        (grid.join("audio/bbaf2n.flac"), dir.path().join("no/such/dir/c.mp4")),
+        (
+            grid.join("audio/bbaf2n.flac"),
+            dir.path().join("no/such/dir/c.mp4"),
+        ),
     ];
     for (input, out) in cases {
-        let o = bin().arg("animate").arg(&input).arg("-o").arg(&out).output().unwrap();
+        let o = bin()
+            .arg("animate")
+            .arg(&input)
+            .arg("-o")
+            .arg(&out)
+            .output()
+            .unwrap();
         assert!(!o.status.success(), "{} accepted", input.display());
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(err.contains("error"), "{err}");
@@ -83,7 +102,10 @@ fn animate_rejects_bad_input_cleanly() {
         assert!(!out.exists());
     }
     // Leftover temporary files: none.
-    let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().filter_map(|e| e.ok()).collect();
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .collect();
     assert_eq!(left.len(), 1, "{left:?}"); // only x.wav
 }
 
@@ -115,16 +137,32 @@ fn animate_handles_silence_and_very_short_input() {
     let silence = dir.path().join("silence.wav");
     write_wav(&silence, &vec![0.0; 32000], 16000);
     let out = dir.path().join("silence.mp4");
-    let o = bin().arg("animate").arg(&silence).arg("-o").arg(&out).output().unwrap();
+    let o = bin()
+        .arg("animate")
+        .arg(&silence)
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v = mouthsync_video::decode_mp4(&out).unwrap();
-    assert!((v.frames.len() as i64 - 50).abs() <= 1, "{} frames", v.frames.len());
+    assert!(
+        (v.frames.len() as i64 - 50).abs() <= 1,
+        "{} frames",
+        v.frames.len()
+    );
     // 0.1 s of audio: a short video or a clear message, never a panic.
     let short = dir.path().join("short.wav");
     let tone: Vec<f32> = (0..1600).map(|i| (i as f32 * 0.1).sin() * 0.3).collect();
     write_wav(&short, &tone, 16000);
     let out = dir.path().join("short.mp4");
-    let o = bin().arg("animate").arg(&short).arg("-o").arg(&out).output().unwrap();
+    let o = bin()
+        .arg("animate")
+        .arg(&short)
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!err.contains("panicked"), "{err}");
     if o.status.success() {

@@ -32,6 +32,8 @@ pub trait AvStructure: Sync {
     /// posterior `gamma`: `Σ_k γ r_k Σ_k⁻¹ μ_k` and `Σ_k γ r_k Σ_k⁻¹`, over the emitter's visual
     /// mixture components `k`, with `r_k` the component's responsibility given the audio frame
     /// and the current visual estimate.
+    // Hot path (per frame and emitter): plain arguments rather than a struct built per call.
+    #[allow(clippy::too_many_arguments)]
     fn accumulate_visual(
         &self,
         cache: &Self::AudioCache,
