@@ -38,7 +38,7 @@ use crate::common::{
 };
 use crate::data::{AvUtterance, N_PHONES, PHONES, STATES_PER_PHONE, VISUAL_DIM};
 use crate::error::{ModelError, Result};
-use crate::invert::{invert, invert_from, Init, Inversion, InvertOptions};
+use crate::invert::{invert, Init, Inversion, InvertOptions};
 use crate::structure::AvStructure;
 use mouthsync_hmm::{
     DiagGmm, EngineOptions, GmmUpdateOptions, GraphBuilder, HmmSet, PhoneHmm, StateGraph,
@@ -225,13 +225,7 @@ impl Avpm {
         init: Init,
         opts: &InvertOptions,
     ) -> Result<Inversion> {
-        match init {
-            Init::GlobalMean => invert(self, audio, n_frames, opts),
-            Init::AudioOnly => {
-                let v0 = self.audio_only_visual(audio, n_frames, opts.beam)?;
-                invert_from(self, audio, n_frames, &v0, opts)
-            }
-        }
+        crate::invert::invert_with(self, audio, n_frames, init, opts)
     }
     /// The audio-only visual estimate ([`JointBank::audio_only_visual`]), `T × 90`.
     pub fn audio_only_visual(
@@ -246,6 +240,15 @@ impl Avpm {
 }
 
 impl AvStructure for Avpm {
+    fn audio_only_start(
+        &self,
+        audio: &[f32],
+        n_frames: usize,
+        beam: Option<f64>,
+    ) -> Result<Vec<f64>> {
+        self.audio_only_visual(audio, n_frames, beam)
+    }
+
     type AudioCache = AudioLl;
     fn graph(&self) -> &StateGraph {
         &self.graph

@@ -36,7 +36,7 @@ use crate::common::{
 };
 use crate::data::{AvUtterance, N_PHONES, PHONES, SIL, SP, STATES_PER_PHONE};
 use crate::error::{ModelError, Result};
-use crate::invert::{invert, invert_from, Init, Inversion, InvertOptions};
+use crate::invert::{invert, Init, Inversion, InvertOptions};
 use crate::structure::AvStructure;
 use mouthsync_hmm::{DiagGmm, GmmUpdateOptions, GraphBuilder, HmmSet, PhoneHmm, StateGraph};
 use serde::{Deserialize, Serialize};
@@ -527,13 +527,7 @@ impl Avtm {
         init: Init,
         opts: &InvertOptions,
     ) -> Result<Inversion> {
-        match init {
-            Init::GlobalMean => invert(self, audio, n_frames, opts),
-            Init::AudioOnly => {
-                let v0 = self.audio_only_visual(audio, n_frames, opts.beam)?;
-                invert_from(self, audio, n_frames, &v0, opts)
-            }
-        }
+        crate::invert::invert_with(self, audio, n_frames, init, opts)
     }
     /// The audio-only visual estimate over the AVTM network, `T × 90`.
     pub fn audio_only_visual(
@@ -549,6 +543,15 @@ impl Avtm {
 }
 
 impl AvStructure for Avtm {
+    fn audio_only_start(
+        &self,
+        audio: &[f32],
+        n_frames: usize,
+        beam: Option<f64>,
+    ) -> Result<Vec<f64>> {
+        self.audio_only_visual(audio, n_frames, beam)
+    }
+
     type AudioCache = AudioLl;
     fn graph(&self) -> &StateGraph {
         &self.net.graph

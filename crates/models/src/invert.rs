@@ -314,3 +314,21 @@ pub fn invert_from<S: AvStructure>(
         reverted,
     })
 }
+
+/// Inversion from the chosen starting point: the paper's global mean, or the audio-only
+/// posterior mean ([`AvStructure::audio_only_start`]). One routine for every structure.
+pub fn invert_with<S: AvStructure>(
+    model: &S,
+    audio: &[f32],
+    n_frames: usize,
+    init: Init,
+    opts: &InvertOptions,
+) -> Result<Inversion> {
+    match init {
+        Init::GlobalMean => invert(model, audio, n_frames, opts),
+        Init::AudioOnly => {
+            let v0 = model.audio_only_start(audio, n_frames, opts.beam)?;
+            invert_from(model, audio, n_frames, &v0, opts)
+        }
+    }
+}

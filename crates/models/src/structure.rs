@@ -47,4 +47,13 @@ pub trait AvStructure: Sync {
 
     /// The starting point of inversion: the global mean of all visual Gaussians (paper §IV-A4).
     fn visual_global_mean(&self) -> Vec<f64>;
+
+    /// The visual estimate from the audio alone (visual stream marginalised), row-major `T × 90`:
+    /// the [`crate::invert::Init::AudioOnly`] starting point.
+    fn audio_only_start(
+        &self,
+        audio: &[f32],
+        n_frames: usize,
+        beam: Option<f64>,
+    ) -> crate::Result<Vec<f64>>;
 }

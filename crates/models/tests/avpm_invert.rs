@@ -24,6 +24,15 @@ fn joint(a: &[f32], v: &[f64]) -> Vec<f64> {
 
 impl AvStructure for Mock {
     type AudioCache = Vec<f32>;
+    /// The mock has no audio-only model: it starts from the global mean.
+    fn audio_only_start(
+        &self,
+        _audio: &[f32],
+        n_frames: usize,
+        _beam: Option<f64>,
+    ) -> mouthsync_models::Result<Vec<f64>> {
+        Ok(self.visual_global_mean().repeat(n_frames))
+    }
     fn graph(&self) -> &StateGraph {
         &self.graph
     }

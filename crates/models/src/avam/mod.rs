@@ -38,7 +38,7 @@ pub use train::train;
 
 use crate::data::{AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
-use crate::invert::{invert, invert_from, Init, Inversion, InvertOptions};
+use crate::invert::{invert, Init, Inversion, InvertOptions};
 use crate::structure::AvStructure;
 use articulators::{CARDINALITIES, N_ARTICULATORS, N_Q};
 use bank::GmmBank;
@@ -755,13 +755,7 @@ impl Avam {
         init: Init,
         opts: &InvertOptions,
     ) -> Result<Inversion> {
-        match init {
-            Init::GlobalMean => invert(self, audio, n_frames, opts),
-            Init::AudioOnly => {
-                let v0 = self.audio_only_visual(audio, n_frames, opts.beam)?;
-                invert_from(self, audio, n_frames, &v0, opts)
-            }
-        }
+        crate::invert::invert_with(self, audio, n_frames, init, opts)
     }
 
     /// The visual estimate from the audio alone (visual stream marginalised), `T × 90`: the
@@ -817,6 +811,15 @@ impl Avam {
 }
 
 impl AvStructure for Avam {
+    fn audio_only_start(
+        &self,
+        audio: &[f32],
+        n_frames: usize,
+        beam: Option<f64>,
+    ) -> Result<Vec<f64>> {
+        self.audio_only_visual(audio, n_frames, beam)
+    }
+
     type AudioCache = AvamAudioCache;
 
     fn graph(&self) -> &StateGraph {
@@ -878,13 +881,7 @@ impl ClampedAvam<'_> {
         init: Init,
         opts: &InvertOptions,
     ) -> Result<Inversion> {
-        match init {
-            Init::GlobalMean => invert(self, audio, n_frames, opts),
-            Init::AudioOnly => {
-                let v0 = audio_only_of(&self.view, self.model, audio, n_frames, opts.beam)?;
-                invert_from(self, audio, n_frames, &v0, opts)
-            }
-        }
+        crate::invert::invert_with(self, audio, n_frames, init, opts)
     }
     /// Per-frame articulator posteriors (as [`Avam::articulator_posteriors`]).
     pub fn articulator_posteriors(
@@ -904,6 +901,15 @@ impl ClampedAvam<'_> {
 }
 
 impl AvStructure for ClampedAvam<'_> {
+    fn audio_only_start(
+        &self,
+        audio: &[f32],
+        n_frames: usize,
+        beam: Option<f64>,
+    ) -> Result<Vec<f64>> {
+        audio_only_of(&self.view, self.model, audio, n_frames, beam)
+    }
+
     type AudioCache = AvamAudioCache;
 
     fn graph(&self) -> &StateGraph {
