@@ -19,6 +19,7 @@ pub fn train_system(
     store_dir: &Path,
     kind: SystemKind,
     mean_norm: bool,
+    avam_visual_parents: Option<Vec<usize>>,
     command: &str,
     progress: &(dyn Fn(&str) + Sync),
 ) -> Result<ModelFile> {
@@ -64,10 +65,11 @@ pub fn train_system(
         ),
         SystemKind::Avam => {
             invert.beam = Some(12.0);
-            System::Avam(
-                mouthsync_models::avam::train(&utts, &Default::default(), progress)
-                    .map_err(model_err)?,
-            )
+            let mut cfg = mouthsync_models::avam::AvamConfig::default();
+            if let Some(p) = avam_visual_parents {
+                cfg.visual_parents = p;
+            }
+            System::Avam(mouthsync_models::avam::train(&utts, &cfg, progress).map_err(model_err)?)
         }
         SystemKind::Ridge => System::Ridge(Ridge::fit(&utts, 100.0)?),
         SystemKind::Mean => System::Mean(global_mean(&utts)),

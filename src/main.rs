@@ -72,6 +72,10 @@ enum Command {
         /// Train on raw visual parameters, without per-utterance visual mean normalisation.
         #[arg(long)]
         no_visual_mean_norm: bool,
+        /// AVAM only: the articulators the visual stream hangs on (Table I indices 0–5; the
+        /// paper's visible ones are 3,4,5).
+        #[arg(long, value_delimiter = ',')]
+        visual_parents: Option<Vec<usize>>,
     },
     /// Audio → visual parameters by Baum–Welch inversion: one row per 100 Hz frame, 90 columns
     /// (eigenlip units).
@@ -252,14 +256,21 @@ fn run() -> Result<()> {
             system,
             output,
             no_visual_mean_norm,
+            visual_parents,
         } => {
             let command = std::env::args().collect::<Vec<_>>().join(" ");
             let t0 = std::time::Instant::now();
             let bar = ProgressBar::new_spinner();
             bar.enable_steady_tick(std::time::Duration::from_millis(200));
             let say = |m: &str| bar.set_message(m.to_string());
-            let model =
-                experiment::train_system(&store, system, !no_visual_mean_norm, &command, &say)?;
+            let model = experiment::train_system(
+                &store,
+                system,
+                !no_visual_mean_norm,
+                visual_parents,
+                &command,
+                &say,
+            )?;
             bar.finish_and_clear();
             model.save(&output)?;
             eprintln!(
