@@ -11,7 +11,7 @@ use crate::synth::{CandidateSet, MouthSynth};
 use mouthsync_models::avam::Avam;
 use mouthsync_models::avpm::Avpm;
 use mouthsync_models::avtm::Avtm;
-use mouthsync_models::invert::{Init, InvertOptions};
+use mouthsync_models::invert::{Init, Invert, InvertOptions};
 use mouthsync_video::MouthTrackerConfig;
 use serde::{Deserialize, Serialize};
 use std::path::Path;

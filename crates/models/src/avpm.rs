@@ -38,7 +38,6 @@ use crate::common::{
 };
 use crate::data::{AvUtterance, N_PHONES, PHONES, STATES_PER_PHONE, VISUAL_DIM};
 use crate::error::{ModelError, Result};
-use crate::invert::{invert, Init, Inversion, InvertOptions};
 use crate::structure::AvStructure;
 use mouthsync_hmm::{
     DiagGmm, EngineOptions, GmmUpdateOptions, GraphBuilder, HmmSet, PhoneHmm, StateGraph,
@@ -206,26 +205,6 @@ impl Avpm {
     /// Occupancy of each emitter in training.
     pub fn occupancy(&self) -> &[f64] {
         &self.parts.occupancy
-    }
-    /// Baum–Welch inversion with this model from the global visual mean
-    /// ([`crate::invert::invert`]).
-    pub fn invert(
-        &self,
-        audio: &[f32],
-        n_frames: usize,
-        opts: &InvertOptions,
-    ) -> Result<Inversion> {
-        invert(self, audio, n_frames, opts)
-    }
-    /// Baum–Welch inversion from the chosen starting point.
-    pub fn invert_with(
-        &self,
-        audio: &[f32],
-        n_frames: usize,
-        init: Init,
-        opts: &InvertOptions,
-    ) -> Result<Inversion> {
-        crate::invert::invert_with(self, audio, n_frames, init, opts)
     }
     /// The audio-only visual estimate ([`JointBank::audio_only_visual`]), `T × 90`.
     pub fn audio_only_visual(

@@ -36,7 +36,6 @@ use crate::common::{
 };
 use crate::data::{AvUtterance, N_PHONES, PHONES, SIL, SP, STATES_PER_PHONE};
 use crate::error::{ModelError, Result};
-use crate::invert::{invert, Init, Inversion, InvertOptions};
 use crate::structure::AvStructure;
 use mouthsync_hmm::{DiagGmm, GmmUpdateOptions, GraphBuilder, HmmSet, PhoneHmm, StateGraph};
 use serde::{Deserialize, Serialize};
@@ -509,25 +508,6 @@ impl Avtm {
         self.parts.nodes = nodes;
         self.parts.network = opts;
         Ok(())
-    }
-    /// Baum–Welch inversion from the global visual mean.
-    pub fn invert(
-        &self,
-        audio: &[f32],
-        n_frames: usize,
-        opts: &InvertOptions,
-    ) -> Result<Inversion> {
-        invert(self, audio, n_frames, opts)
-    }
-    /// Baum–Welch inversion from the chosen starting point.
-    pub fn invert_with(
-        &self,
-        audio: &[f32],
-        n_frames: usize,
-        init: Init,
-        opts: &InvertOptions,
-    ) -> Result<Inversion> {
-        crate::invert::invert_with(self, audio, n_frames, init, opts)
     }
     /// The audio-only visual estimate over the AVTM network, `T × 90`.
     pub fn audio_only_visual(

@@ -332,3 +332,24 @@ pub fn invert_with<S: AvStructure>(
         }
     }
 }
+
+/// Inversion as a method of every [`AvStructure`] (AVPM, AVTM, AVAM, a clamped AVAM): the one
+/// routine of this module, so `model.invert_with(..)` reads the same for HMMI and DBNI.
+pub trait Invert: AvStructure + Sized {
+    /// Inversion from the global visual mean (the paper's start), [`invert`].
+    fn invert(&self, audio: &[f32], n_frames: usize, opts: &InvertOptions) -> Result<Inversion> {
+        invert(self, audio, n_frames, opts)
+    }
+    /// Inversion from the chosen starting point, [`invert_with`].
+    fn invert_with(
+        &self,
+        audio: &[f32],
+        n_frames: usize,
+        init: Init,
+        opts: &InvertOptions,
+    ) -> Result<Inversion> {
+        invert_with(self, audio, n_frames, init, opts)
+    }
+}
+
+impl<S: AvStructure> Invert for S {}

@@ -17,4 +17,5 @@ pub mod structure;
 
 pub use data::AvUtterance;
 pub use error::{ModelError, Result};
+pub use invert::Invert;
 pub use structure::AvStructure;

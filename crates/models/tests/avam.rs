@@ -13,6 +13,7 @@ use mouthsync_models::avam::articulators::{
 use mouthsync_models::avam::{self, Avam, AvamConfig};
 use mouthsync_models::data::{AvUtterance, AUDIO_DIM, PHONES, SIL, VISUAL_DIM};
 use mouthsync_models::invert::{invert, Init, InvertOptions};
+use mouthsync_models::Invert;
 use mouthsync_models::{AvStructure, ModelError};
 
 fn quiet(_: &str) {}

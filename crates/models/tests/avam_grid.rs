@@ -13,6 +13,7 @@ use mouthsync_models::common::{pnme_sums, VisualRange};
 use mouthsync_models::data::AvUtterance;
 use mouthsync_models::invert::{Init, InvertOptions};
 use mouthsync_models::AvStructure;
+use mouthsync_models::Invert;
 use std::path::PathBuf;
 use std::time::Instant;
 

@@ -4,6 +4,7 @@ use mouthsync_models::avpm::synth::{SynthConfig, SynthSource};
 use mouthsync_models::avpm::{self, Avpm, AvpmConfig};
 use mouthsync_models::data::{AUDIO_DIM, VISUAL_DIM};
 use mouthsync_models::invert::{invert, InvertOptions};
+use mouthsync_models::Invert;
 use mouthsync_models::{AvStructure, ModelError};
 
 fn quiet(_: &str) {}

@@ -6,6 +6,7 @@ use mouthsync_models::avpm::{self, AvpmConfig};
 use mouthsync_models::avtm::{self, Avtm, AvtmConfig, Context, NodeSet};
 use mouthsync_models::data::VISUAL_DIM;
 use mouthsync_models::invert::{Init, InvertOptions};
+use mouthsync_models::Invert;
 use mouthsync_models::ModelError;
 
 fn quiet(_: &str) {}

@@ -38,7 +38,6 @@ pub use train::train;
 
 use crate::data::{AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
-use crate::invert::{invert, Init, Inversion, InvertOptions};
 use crate::structure::AvStructure;
 use articulators::{CARDINALITIES, N_ARTICULATORS, N_Q};
 use bank::GmmBank;
@@ -737,27 +736,6 @@ impl Avam {
         Ok(articulator_marginals(&self.d.view, &post))
     }
 
-    /// Baum–Welch DBN inversion (DBNI) from the global visual mean ([`invert`]).
-    pub fn invert(
-        &self,
-        audio: &[f32],
-        n_frames: usize,
-        opts: &InvertOptions,
-    ) -> Result<Inversion> {
-        invert(self, audio, n_frames, opts)
-    }
-
-    /// DBNI from the chosen starting point.
-    pub fn invert_with(
-        &self,
-        audio: &[f32],
-        n_frames: usize,
-        init: Init,
-        opts: &InvertOptions,
-    ) -> Result<Inversion> {
-        crate::invert::invert_with(self, audio, n_frames, init, opts)
-    }
-
     /// The visual estimate from the audio alone (visual stream marginalised), `T × 90`: the
     /// [`Init::AudioOnly`] starting point.
     pub fn audio_only_visual(
@@ -872,16 +850,6 @@ impl ClampedAvam<'_> {
             visual,
             &EngineOptions::exact(),
         )
-    }
-    /// DBNI with `q` clamped, from the chosen starting point.
-    pub fn invert_with(
-        &self,
-        audio: &[f32],
-        n_frames: usize,
-        init: Init,
-        opts: &InvertOptions,
-    ) -> Result<Inversion> {
-        crate::invert::invert_with(self, audio, n_frames, init, opts)
     }
     /// Per-frame articulator posteriors (as [`Avam::articulator_posteriors`]).
     pub fn articulator_posteriors(
