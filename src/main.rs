@@ -163,6 +163,10 @@ enum Command {
         /// Estimated visual parameters: DIR/{avpm,avtm,avam,actual}/ID.csv (from `eval --dump`).
         #[arg(long)]
         dumps: Option<PathBuf>,
+        /// Models whose estimates (from clean audio, every utterance of the store's corpus) make
+        /// the visual streams; written to OUT/dumps first. Overrides --dumps.
+        #[arg(long, num_args = 1..)]
+        models: Vec<PathBuf>,
         #[arg(long, value_delimiter = ',', default_value = "30,28,25,23,20,15,10")]
         snr: Vec<f64>,
         #[arg(long, value_delimiter = ',', default_value = "avpm,avtm,avam,actual")]
@@ -349,16 +353,7 @@ fn run() -> Result<()> {
                 blob::write_atomic(&t, md.as_bytes())?;
             }
             if let Some(dir) = dump {
-                for (i, id) in ev.ids.iter().enumerate() {
-                    write_csv(
-                        &dir.join("actual").join(format!("{id}.csv")),
-                        &ev.actual[i],
-                        90,
-                    )?;
-                    for (name, est, _) in &ev.systems {
-                        write_csv(&dir.join(name).join(format!("{id}.csv")), &est[i], 90)?;
-                    }
-                }
+                write_dumps(&ev, &dir)?;
             }
             if let Some(dir) = plots {
                 let series: Vec<(&str, &[f64], &[f64])> = ev
@@ -419,6 +414,7 @@ fn run() -> Result<()> {
         Command::Avsr {
             store,
             dumps,
+            models,
             snr,
             systems,
             require_all,
@@ -426,6 +422,33 @@ fn run() -> Result<()> {
         } => {
             use mouthsync_avsr::{AvsrConfig, LexiconSource, VisualSystem};
             let (st, manifest) = FeatureStore::open(&store)?;
+            let dumps = if models.is_empty() {
+                dumps
+            } else {
+                let models: Vec<(String, ModelFile)> = models
+                    .iter()
+                    .map(|p| {
+                        let m = ModelFile::load(p)?;
+                        Ok((m.kind().name().to_string(), m))
+                    })
+                    .collect::<Result<_>>()?;
+                let mut corpus = Corpus::open(&manifest.corpus)?;
+                corpus.ids = manifest.ids.clone();
+                let bar = BarProgress::new();
+                use prepare::Progress as _;
+                bar.stage("front-ends", corpus.ids.len());
+                let (inputs, failed) =
+                    experiment::front_ends(&corpus, &models[0].1.tracker, &|| bar.tick());
+                for (id, why) in &failed {
+                    bar.message(&format!("skipping {id}: {why}"));
+                }
+                bar.stage("inversion", inputs.len() * models.len());
+                let ev = experiment::evaluate(&models, &inputs, false, &|| bar.tick())?;
+                bar.finish();
+                let dir = out.join("dumps");
+                write_dumps(&ev, &dir)?;
+                Some(dir)
+            };
             let mut cfg = AvsrConfig::new(
                 &manifest.corpus,
                 &store,
@@ -668,6 +691,21 @@ fn read_params_csv(path: &Path) -> Result<(Vec<f32>, usize)> {
         bail!("{}: no parameter rows", path.display());
     }
     Ok((v, n))
+}
+
+/// Per-utterance CSVs of an evaluation: DIR/actual/ID.csv and DIR/SYSTEM/ID.csv.
+fn write_dumps(ev: &Evaluation, dir: &Path) -> Result<()> {
+    for (i, id) in ev.ids.iter().enumerate() {
+        write_csv(
+            &dir.join("actual").join(format!("{id}.csv")),
+            &ev.actual[i],
+            90,
+        )?;
+        for (name, est, _) in &ev.systems {
+            write_csv(&dir.join(name).join(format!("{id}.csv")), &est[i], 90)?;
+        }
+    }
+    Ok(())
 }
 
 fn write_csv(path: &Path, values: &[f32], cols: usize) -> Result<()> {
