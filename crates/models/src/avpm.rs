@@ -206,8 +206,10 @@ impl Avpm {
     pub fn occupancy(&self) -> &[f64] {
         &self.parts.occupancy
     }
-    /// The audio-only visual estimate ([`JointBank::audio_only_visual`]), `T × 90`.
-    pub fn audio_only_visual(
+}
+
+impl AvStructure for Avpm {
+    fn audio_only_visual(
         &self,
         audio: &[f32],
         n_frames: usize,
@@ -215,17 +217,6 @@ impl Avpm {
     ) -> Result<Vec<f64>> {
         self.bank
             .audio_only_visual(&self.graph, audio, n_frames, beam)
-    }
-}
-
-impl AvStructure for Avpm {
-    fn audio_only_start(
-        &self,
-        audio: &[f32],
-        n_frames: usize,
-        beam: Option<f64>,
-    ) -> Result<Vec<f64>> {
-        self.audio_only_visual(audio, n_frames, beam)
     }
 
     type AudioCache = AudioLl;

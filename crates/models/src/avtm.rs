@@ -509,8 +509,10 @@ impl Avtm {
         self.parts.network = opts;
         Ok(())
     }
-    /// The audio-only visual estimate over the AVTM network, `T × 90`.
-    pub fn audio_only_visual(
+}
+
+impl AvStructure for Avtm {
+    fn audio_only_visual(
         &self,
         audio: &[f32],
         n_frames: usize,
@@ -519,17 +521,6 @@ impl Avtm {
         self.net
             .bank
             .audio_only_visual(&self.net.graph, audio, n_frames, beam)
-    }
-}
-
-impl AvStructure for Avtm {
-    fn audio_only_start(
-        &self,
-        audio: &[f32],
-        n_frames: usize,
-        beam: Option<f64>,
-    ) -> Result<Vec<f64>> {
-        self.audio_only_visual(audio, n_frames, beam)
     }
 
     type AudioCache = AudioLl;

@@ -316,7 +316,7 @@ pub fn invert_from<S: AvStructure>(
 }
 
 /// Inversion from the chosen starting point: the paper's global mean, or the audio-only
-/// posterior mean ([`AvStructure::audio_only_start`]). One routine for every structure.
+/// posterior mean ([`AvStructure::audio_only_visual`]). One routine for every structure.
 pub fn invert_with<S: AvStructure>(
     model: &S,
     audio: &[f32],
@@ -327,7 +327,7 @@ pub fn invert_with<S: AvStructure>(
     match init {
         Init::GlobalMean => invert(model, audio, n_frames, opts),
         Init::AudioOnly => {
-            let v0 = model.audio_only_start(audio, n_frames, opts.beam)?;
+            let v0 = model.audio_only_visual(audio, n_frames, opts.beam)?;
             invert_from(model, audio, n_frames, &v0, opts)
         }
     }

@@ -50,7 +50,7 @@ pub trait AvStructure: Sync {
 
     /// The visual estimate from the audio alone (visual stream marginalised), row-major `T × 90`:
     /// the [`crate::invert::Init::AudioOnly`] starting point.
-    fn audio_only_start(
+    fn audio_only_visual(
         &self,
         audio: &[f32],
         n_frames: usize,

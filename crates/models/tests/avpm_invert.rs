@@ -25,7 +25,7 @@ fn joint(a: &[f32], v: &[f64]) -> Vec<f64> {
 impl AvStructure for Mock {
     type AudioCache = Vec<f32>;
     /// The mock has no audio-only model: it starts from the global mean.
-    fn audio_only_start(
+    fn audio_only_visual(
         &self,
         _audio: &[f32],
         n_frames: usize,

@@ -11,6 +11,7 @@ use mouthsync_models::avtm::{self, Avtm, AvtmConfig, NodeSet};
 use mouthsync_models::common::{pnme_sums, NetworkOptions, VisualRange};
 use mouthsync_models::data::{AvUtterance, VISUAL_DIM};
 use mouthsync_models::invert::{Init, Inversion, InvertOptions};
+use mouthsync_models::AvStructure;
 use mouthsync_models::Invert;
 use mouthsync_models::Result;
 use rayon::prelude::*;

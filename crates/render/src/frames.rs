@@ -8,7 +8,7 @@ use image::codecs::png::{CompressionType, FilterType, PngEncoder};
 use image::{ImageEncoder, RgbImage};
 
 use crate::error::RenderError;
-use crate::output::{FrameSink, PendingDir, WriteSummary};
+use crate::output::{check_frame_size, FrameSink, PendingDir, WriteSummary};
 
 /// File name of frame `k` in a sequence.
 #[must_use]
@@ -93,13 +93,7 @@ impl FrameSink for PngSequenceWriter {
         if self.finished {
             return Err(RenderError::Finished);
         }
-        let size = *self.size.get_or_insert(frame.dimensions());
-        if frame.dimensions() != size {
-            return Err(RenderError::FrameSize {
-                expected: size,
-                got: frame.dimensions(),
-            });
-        }
+        check_frame_size(&mut self.size, frame)?;
         let path = self.pending.temp_path().join(frame_file_name(self.frames));
         let file = File::create(&path).map_err(|e| RenderError::io(&path, e))?;
         let mut w = BufWriter::new(file);

@@ -9,7 +9,7 @@ use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame, RgbImage};
 
 use crate::error::RenderError;
-use crate::output::{FrameSink, PendingFile, WriteSummary};
+use crate::output::{check_frame_size, close_file, FrameSink, PendingFile, WriteSummary};
 
 /// A writer the GIF encoder owns while the file stays reachable for flushing and
 /// error checks after the encoder has written its trailer.
@@ -133,15 +133,7 @@ impl GifWriter {
         let Some(writer) = writer else {
             return Err(RenderError::Finished);
         };
-        let file = writer
-            .into_inner()
-            .map_err(|e| RenderError::io(&path, e.into_error()))?;
-        file.sync_all().map_err(|e| RenderError::io(&path, e))?;
-        let bytes = file
-            .metadata()
-            .map_err(|e| RenderError::io(&path, e))?
-            .len();
-        drop(file);
+        let bytes = close_file(writer, &path)?;
         self.pending.commit()?;
         Ok(WriteSummary {
             path,
@@ -160,13 +152,7 @@ impl FrameSink for GifWriter {
         if self.finished {
             return Err(RenderError::Finished);
         }
-        let size = *self.size.get_or_insert(frame.dimensions());
-        if frame.dimensions() != size {
-            return Err(RenderError::FrameSize {
-                expected: size,
-                got: frame.dimensions(),
-            });
-        }
+        let size = check_frame_size(&mut self.size, frame)?;
         if size.0 == 0 || size.1 == 0 || size.0 > 65_535 || size.1 > 65_535 {
             return Err(RenderError::InvalidDimensions {
                 width: size.0,

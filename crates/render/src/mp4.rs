@@ -20,7 +20,7 @@ use muxide::api::{AacProfile, AudioCodec, Muxer, MuxerBuilder, VideoCodec};
 use crate::aac::AacStream;
 use crate::error::RenderError;
 use crate::h264::{check_dimensions, H264Encoder, H264Settings};
-use crate::output::{FrameSink, PendingFile, WriteSummary};
+use crate::output::{close_file, FrameSink, PendingFile, WriteSummary};
 
 /// Settings of a [`VideoWriter`].
 #[derive(Clone, Debug, PartialEq)]
@@ -201,15 +201,7 @@ impl VideoWriter {
         let mut writer = muxer.into_writer();
         let path = self.pending.final_path().to_path_buf();
         writer.flush().map_err(|e| RenderError::io(&path, e))?;
-        let file = writer
-            .into_inner()
-            .map_err(|e| RenderError::io(&path, e.into_error()))?;
-        file.sync_all().map_err(|e| RenderError::io(&path, e))?;
-        let bytes = file
-            .metadata()
-            .map_err(|e| RenderError::io(&path, e))?
-            .len();
-        drop(file);
+        let bytes = close_file(writer, &path)?;
         self.pending.commit()?;
         Ok(WriteSummary {
             path,

@@ -202,3 +202,31 @@ impl Drop for PendingDir {
         }
     }
 }
+
+/// The first frame fixes the size; a later frame of another size is an error.
+pub(crate) fn check_frame_size(
+    size: &mut Option<(u32, u32)>,
+    frame: &RgbImage,
+) -> Result<(u32, u32), RenderError> {
+    let expected = *size.get_or_insert(frame.dimensions());
+    if frame.dimensions() != expected {
+        return Err(RenderError::FrameSize {
+            expected,
+            got: frame.dimensions(),
+        });
+    }
+    Ok(expected)
+}
+
+/// Flushes a buffered output file to disk and returns its size in bytes.
+pub(crate) fn close_file(
+    writer: std::io::BufWriter<File>,
+    path: &Path,
+) -> Result<u64, RenderError> {
+    let file = writer
+        .into_inner()
+        .map_err(|e| RenderError::io(path, e.into_error()))?;
+    file.sync_all().map_err(|e| RenderError::io(path, e))?;
+    let bytes = file.metadata().map_err(|e| RenderError::io(path, e))?.len();
+    Ok(bytes)
+}

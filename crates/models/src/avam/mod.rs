@@ -736,17 +736,6 @@ impl Avam {
         Ok(articulator_marginals(&self.d.view, &post))
     }
 
-    /// The visual estimate from the audio alone (visual stream marginalised), `T × 90`: the
-    /// [`Init::AudioOnly`] starting point.
-    pub fn audio_only_visual(
-        &self,
-        audio: &[f32],
-        n_frames: usize,
-        beam: Option<f64>,
-    ) -> Result<Vec<f64>> {
-        audio_only_of(&self.d.view, self, audio, n_frames, beam)
-    }
-
     /// Recompiles the decoding graph with other settings (graph size against speed), from the
     /// training posteriors stored in the model; no retraining.
     pub fn recompile(&mut self, cfg: &CompileConfig) -> Result<()> {
@@ -789,13 +778,13 @@ impl Avam {
 }
 
 impl AvStructure for Avam {
-    fn audio_only_start(
+    fn audio_only_visual(
         &self,
         audio: &[f32],
         n_frames: usize,
         beam: Option<f64>,
     ) -> Result<Vec<f64>> {
-        self.audio_only_visual(audio, n_frames, beam)
+        audio_only_of(&self.d.view, self, audio, n_frames, beam)
     }
 
     type AudioCache = AvamAudioCache;
@@ -869,7 +858,7 @@ impl ClampedAvam<'_> {
 }
 
 impl AvStructure for ClampedAvam<'_> {
-    fn audio_only_start(
+    fn audio_only_visual(
         &self,
         audio: &[f32],
         n_frames: usize,
