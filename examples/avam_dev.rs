@@ -26,6 +26,7 @@ use mouthsync::store::FeatureStore;
 use mouthsync_models::avam::{self, Avam, AvamConfig};
 use mouthsync_models::data::{AvUtterance, VISUAL_DIM};
 use mouthsync_models::invert::{Init, Invert, InvertOptions};
+use mouthsync_models::network::{AudioVisualNet, NetworkConfig};
 use rayon::prelude::*;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -99,6 +100,42 @@ fn main() -> Result<()> {
             }
             eval_avam(&m, &dev, &norm, &report)?;
         }
+        Some("net") => {
+            // The network alone as an audio-to-visual regressor (NetworkConfig JSON overrides).
+            let mut cfg = serde_json::to_value(NetworkConfig::default())?;
+            if let Some(o) = args.get(1) {
+                merge(&mut cfg, &serde_json::from_str(o)?);
+            }
+            let cfg: NetworkConfig = serde_json::from_value(cfg)?;
+            let t = Instant::now();
+            let net = AudioVisualNet::train(&train, &cfg, &|s| {
+                eprintln!("  {s} ({:.0} s)", t.elapsed().as_secs_f64())
+            })?;
+            let secs = t.elapsed().as_secs_f64();
+            if let Some(out) = args.get(2) {
+                std::fs::write(out, postcard::to_stdvec(&net)?)?;
+            }
+            for k in [0usize, 3, 4, 5, 6] {
+                // Moving average over ±k frames of the network's output.
+                let est: Vec<Vec<f32>> = dev
+                    .iter()
+                    .map(|u| {
+                        let e = net.predict(&u.audio, u.n_frames);
+                        let n = u.n_frames;
+                        let mut o = vec![0.0f32; e.len()];
+                        for t in 0..n {
+                            let (a, b) = (t.saturating_sub(k), (t + k).min(n - 1));
+                            for d in 0..VISUAL_DIM {
+                                let s: f64 = (a..=b).map(|s| e[s * VISUAL_DIM + d]).sum();
+                                o[t * VISUAL_DIM + d] = (s / (b - a + 1) as f64) as f32;
+                            }
+                        }
+                        norm.apply(&o)
+                    })
+                    .collect();
+                report(&format!("network, mean over ±{k}"), est, secs)?;
+            }
+        }
         Some("load") => {
             for p in &args[1..] {
                 let m: Avam = postcard::from_bytes(&std::fs::read(p)?)?;
@@ -153,6 +190,16 @@ fn eval_avam(
             }
             let ta = t.elapsed().as_secs_f64() * 100.0;
             println!("  audio cache {tc:.1} ms, audio-only start {ta:.1} ms (includes one cache)");
+            if let Some(net) = m.visual_regression().and_then(|r| r.network()) {
+                let t = Instant::now();
+                for _ in 0..10 {
+                    std::hint::black_box(net.predict(&u.audio, u.n_frames));
+                }
+                println!(
+                    "  visual network {:.1} ms",
+                    t.elapsed().as_secs_f64() * 100.0
+                );
+            }
         }
         println!(
             "bench {}: {} frames, {ms:.1} ms per inversion ({:.0}x real time, one core)",

@@ -14,8 +14,9 @@ const MAGIC: &[u8; 6] = b"MSYNC\0";
 pub const FORMAT_VERSION: u16 = 1;
 /// Kinds whose payload changed shape after [`FORMAT_VERSION`] 1, with their own version, so a
 /// model-format change does not invalidate prepared feature stores. `model` 2: the AVAM's
-/// visual stream became part of its structure (the CLG stream of issue 3).
-const KIND_VERSIONS: &[(&str, u16)] = &[("model", 2)];
+/// visual stream became part of its structure (the CLG stream of issue 3); `model` 3: that
+/// stream may carry a network as its shared mean.
+const KIND_VERSIONS: &[(&str, u16)] = &[("model", 3)];
 
 /// The format version files of `kind` are written and read with.
 pub fn version_of(kind: &str) -> u16 {

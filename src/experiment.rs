@@ -28,6 +28,10 @@ pub struct AvamArgs {
     /// variable, Fig. 2b) instead of the conditional linear Gaussian on the audio window.
     #[arg(long)]
     pub visual_mixture: bool,
+    /// AVAM only: the conditional linear Gaussian with a ridge map as its shared mean instead
+    /// of the network ensemble (faster to train and to invert, ~0.35 PNME points worse).
+    #[arg(long, conflicts_with = "visual_mixture")]
+    pub visual_linear: bool,
     /// AVAM only: audio frames either side in the visual regression's window.
     #[arg(long)]
     pub visual_context: Option<usize>,
@@ -54,6 +58,9 @@ impl AvamArgs {
         if self.visual_mixture {
             cfg.visual_stream = VisualStream::Mixture;
         } else if let VisualStream::Regression(r) = &mut cfg.visual_stream {
+            if self.visual_linear {
+                r.network = None;
+            }
             if let Some(c) = self.visual_context {
                 r.context = c;
             }

@@ -491,16 +491,33 @@ impl JointBank {
         beam: Option<f64>,
     ) -> Result<Vec<f64>> {
         validate_audio(audio, n_frames)?;
+        let cache = self.audio_cache(audio, n_frames);
+        self.audio_only_visual_cached(graph, &cache, n_frames, beam)
+    }
+
+    /// [`Self::audio_only_visual`] from the utterance's cache (`n_frames` of it).
+    pub fn audio_only_visual_cached(
+        &self,
+        graph: &StateGraph,
+        cache: &AudioLl,
+        n_frames: usize,
+        beam: Option<f64>,
+    ) -> Result<Vec<f64>> {
+        if cache.n_frames() != n_frames {
+            return Err(ModelError::Invalid(format!(
+                "audio cache of {} frames for {n_frames}",
+                cache.n_frames()
+            )));
+        }
         let ne = self.n_emitters();
         if graph.n_emissions() > ne {
             return Err(ModelError::Invalid(
                 "graph refers to a missing emitter".into(),
             ));
         }
-        let cache = self.audio_cache(audio, n_frames);
         let mut em = vec![0.0; n_frames * ne];
         for t in 0..n_frames {
-            self.audio_log_emissions(&cache, t, &mut em[t * ne..(t + 1) * ne]);
+            self.audio_log_emissions(cache, t, &mut em[t * ne..(t + 1) * ne]);
         }
         let m = EmissionMatrix::new(n_frames, ne, em)?;
         let post = match forward_backward(graph, &m, &EngineOptions { beam }) {
@@ -521,7 +538,7 @@ impl JointBank {
             den.iter_mut().for_each(|x| *x = 0.0);
             for (e, g) in gsum.iter_mut().enumerate() {
                 if *g > 1e-12 {
-                    self.accumulate_visual_audio(&cache, t, e, *g, &mut num, &mut den);
+                    self.accumulate_visual_audio(cache, t, e, *g, &mut num, &mut den);
                 }
                 *g = 0.0;
             }
@@ -1099,6 +1116,18 @@ macro_rules! joint_bank_structure {
             ) -> Result<Vec<f64>> {
                 let $s = self;
                 $bank.audio_only_visual($graph, audio, n_frames, beam)
+            }
+
+            fn audio_only_visual_cached(
+                &self,
+                cache: &AudioLl,
+                audio: &[f32],
+                n_frames: usize,
+                beam: Option<f64>,
+            ) -> Result<Vec<f64>> {
+                let $s = self;
+                $crate::common::validate_audio(audio, n_frames)?;
+                $bank.audio_only_visual_cached($graph, cache, n_frames, beam)
             }
 
             type AudioCache = AudioLl;

@@ -198,6 +198,18 @@ pub fn invert_from<S: AvStructure>(
 ) -> Result<Inversion> {
     validate_audio(audio, n_frames)?;
     validate_options(opts)?;
+    let cache = model.audio_cache(audio, n_frames);
+    invert_from_cache(model, &cache, n_frames, init, opts)
+}
+
+/// [`invert_from`] with the utterance's audio cache already built (audio validated).
+fn invert_from_cache<S: AvStructure>(
+    model: &S,
+    cache: &S::AudioCache,
+    n_frames: usize,
+    init: &[f64],
+    opts: &InvertOptions,
+) -> Result<Inversion> {
     let graph = model.graph();
     let ne = model.n_emitters();
     if graph.n_states() == 0 {
@@ -216,7 +228,6 @@ pub fn invert_from<S: AvStructure>(
             init.len()
         )));
     }
-    let cache = model.audio_cache(audio, n_frames);
     let mut v: Vec<f64> = init.to_vec();
     let mut em = vec![0.0f64; n_frames * ne];
     let mut lls: Vec<f64> = Vec::new();
@@ -231,7 +242,7 @@ pub fn invert_from<S: AvStructure>(
     loop {
         for t in 0..n_frames {
             model.log_emissions(
-                &cache,
+                cache,
                 t,
                 &v[t * VISUAL_DIM..(t + 1) * VISUAL_DIM],
                 &mut em[t * ne..(t + 1) * ne],
@@ -286,7 +297,7 @@ pub fn invert_from<S: AvStructure>(
                 let g = gsum[e];
                 gsum[e] = 0.0;
                 if g > 1e-12 {
-                    model.accumulate_visual(&cache, t, e, vt, g, &mut num, &mut den);
+                    model.accumulate_visual(cache, t, e, vt, g, &mut num, &mut den);
                 }
             }
             touched.clear();
@@ -327,8 +338,11 @@ pub fn invert_with<S: AvStructure>(
     match init {
         Init::GlobalMean => invert(model, audio, n_frames, opts),
         Init::AudioOnly => {
-            let v0 = model.audio_only_visual(audio, n_frames, opts.beam)?;
-            invert_from(model, audio, n_frames, &v0, opts)
+            validate_audio(audio, n_frames)?;
+            validate_options(opts)?;
+            let cache = model.audio_cache(audio, n_frames);
+            let v0 = model.audio_only_visual_cached(&cache, audio, n_frames, opts.beam)?;
+            invert_from_cache(model, &cache, n_frames, &v0, opts)
         }
     }
 }

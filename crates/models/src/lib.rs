@@ -13,6 +13,7 @@ pub mod common;
 pub mod data;
 pub mod error;
 pub mod invert;
+pub mod network;
 pub mod structure;
 
 pub use data::AvUtterance;

@@ -56,4 +56,18 @@ pub trait AvStructure: Sync {
         n_frames: usize,
         beam: Option<f64>,
     ) -> crate::Result<Vec<f64>>;
+
+    /// [`Self::audio_only_visual`] from an already built cache of the same audio: inversion
+    /// from the audio-only start builds the cache once for the start and the iterations (an
+    /// AVAM's cache holds its visual network's predictions, the costliest part). The default
+    /// rebuilds it.
+    fn audio_only_visual_cached(
+        &self,
+        _cache: &Self::AudioCache,
+        audio: &[f32],
+        n_frames: usize,
+        beam: Option<f64>,
+    ) -> crate::Result<Vec<f64>> {
+        self.audio_only_visual(audio, n_frames, beam)
+    }
 }

@@ -13,6 +13,7 @@ use mouthsync_models::avam::articulators::{
 use mouthsync_models::avam::{self, Avam, AvamConfig};
 use mouthsync_models::data::{AvUtterance, AUDIO_DIM, PHONES, SIL, VISUAL_DIM};
 use mouthsync_models::invert::{invert, Init, InvertOptions};
+use mouthsync_models::network::NetworkConfig;
 use mouthsync_models::Invert;
 use mouthsync_models::{AvStructure, ModelError};
 
@@ -136,6 +137,9 @@ fn small_cfg() -> AvamConfig {
         n_mix_visual: 2,
         min_frames_per_set: 20.0,
         em_iterations: 2,
+        // The linear CLG: a network per test model would dominate the suite's time (one
+        // test below trains a small one).
+        visual_stream: avam::VisualStream::Regression(avam::RegressionConfig::linear()),
         ..AvamConfig::default()
     }
 }
@@ -358,7 +362,7 @@ fn unseen_phone_gets_the_mouth_of_its_articulators() {
     unseen_phone_with(avam::VisualStream::Regression(avam::RegressionConfig {
         context: 1,
         components: 8,
-        ..Default::default()
+        ..avam::RegressionConfig::linear()
     }));
 }
 
@@ -549,7 +553,7 @@ fn regression_stream_follows_the_audio_and_keeps_em_monotone() {
         visual_stream: avam::VisualStream::Regression(avam::RegressionConfig {
             context: 1,
             components: 8,
-            ..Default::default()
+            ..avam::RegressionConfig::linear()
         }),
         ..small_cfg()
     };
@@ -651,4 +655,95 @@ fn regression_stream_follows_the_audio_and_keeps_em_monotone() {
         avam::train(&train, &bad, &quiet),
         Err(ModelError::Invalid(_))
     ));
+}
+
+/// The network as the CLG's shared mean: on a visual part that follows the audio through an
+/// even function (`v_d += 0.6 · |a_{d mod 39}|`, which no linear map of the audio window can
+/// represent) the network stream beats the linear one by far, eq. 8 still never lowers the
+/// likelihood, and the model survives serialisation unchanged.
+#[test]
+fn network_stream_learns_a_nonlinear_coupling_and_keeps_em_monotone() {
+    let syn = Synth::new(&PHONE_SET, 1);
+    let even = |n: usize, seed: u64| {
+        let (mut utts, mut clean) = syn.corpus(n, seed);
+        for (u, c) in utts.iter_mut().zip(clean.iter_mut()) {
+            for t in 0..u.n_frames {
+                for d in 0..VISUAL_DIM {
+                    let a = 0.6 * u.audio[t * AUDIO_DIM + d % AUDIO_DIM].abs();
+                    u.visual[t * VISUAL_DIM + d] += a;
+                    c[t * VISUAL_DIM + d] += a;
+                }
+            }
+        }
+        (utts, clean)
+    };
+    let (train, _) = even(80, 31);
+    let (test, clean) = even(8, 32);
+    let linear = avam::RegressionConfig {
+        context: 1,
+        components: 8,
+        ..avam::RegressionConfig::linear()
+    };
+    let net = avam::RegressionConfig {
+        network: Some(NetworkConfig {
+            context: 1,
+            hidden: vec![64],
+            epochs: 30,
+            batch: 64,
+            learning_rate: 3e-3,
+            members: 2,
+            smooth: 0,
+            ..NetworkConfig::default()
+        }),
+        ..linear.clone()
+    };
+    let cfg = |r: avam::RegressionConfig| AvamConfig {
+        visual_stream: avam::VisualStream::Regression(r),
+        ..small_cfg()
+    };
+    let m_lin = avam::train(&train, &cfg(linear), &quiet).unwrap();
+    let m_net = avam::train(&train, &cfg(net), &quiet).unwrap();
+    let opts = InvertOptions {
+        max_iters: 0,
+        ..InvertOptions::default()
+    };
+    let (mut e_lin, mut e_net) = (0.0, 0.0);
+    for (u, c) in test.iter().zip(&clean) {
+        let a = m_lin
+            .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)
+            .unwrap();
+        let b = m_net
+            .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)
+            .unwrap();
+        e_lin += mae(&a.visual, c);
+        e_net += mae(&b.visual, c);
+    }
+    assert!(
+        e_net < 0.7 * e_lin,
+        "network stream error {e_net} vs linear {e_lin}"
+    );
+    let exact = InvertOptions {
+        max_iters: 6,
+        tol: 0.0,
+        beam: None,
+        smooth: false,
+    };
+    for u in &test[..2] {
+        let inv = m_net.invert(&u.audio, u.n_frames, &exact).unwrap();
+        assert!(inv.iterations >= 2, "{inv:?}");
+        for w in inv.log_likelihoods.windows(2) {
+            assert!(
+                w[1] >= w[0] - 1e-9 * w[0].abs(),
+                "{:?}",
+                inv.log_likelihoods
+            );
+        }
+    }
+    let back: Avam = postcard::from_bytes(&postcard::to_allocvec(&m_net).unwrap()).unwrap();
+    assert!(back == m_net);
+    let u = &test[0];
+    assert_eq!(
+        invert(&back, &u.audio, u.n_frames, &exact).unwrap(),
+        invert(&m_net, &u.audio, u.n_frames, &exact).unwrap()
+    );
 }

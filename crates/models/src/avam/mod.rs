@@ -804,6 +804,17 @@ fn audio_only_analysis(
         return Err(ModelError::Invalid("non-finite audio value".into()));
     }
     let cache = audio_cache(view, m, audio, n_frames);
+    audio_only_from_cache(view, m, &cache, beam)
+}
+
+/// [`audio_only_analysis`] from the utterance's cache.
+fn audio_only_from_cache(
+    view: &View,
+    m: &Avam,
+    cache: &AvamAudioCache,
+    beam: Option<f64>,
+) -> Result<(Posteriors, Vec<f64>)> {
+    let n_frames = cache.n_frames;
     let ne = view.emitters.len();
     let mut data = vec![0.0; n_frames * ne];
     for t in 0..n_frames {
@@ -835,7 +846,7 @@ fn audio_only_analysis(
             if *g > 1e-12 {
                 let set = view.visual_sets[j] as usize;
                 if m.d.regression.is_some() {
-                    add_regression(view, m, &cache, j, t, *g, &mut num, &mut den);
+                    add_regression(view, m, cache, j, t, *g, &mut num, &mut den);
                 } else if let Some(gm) = m.d.visual.set(set) {
                     for (k, &w) in m.vp.components(set).zip(gm.weights()) {
                         add_component(m, k, *g * w, &mut num, &mut den);
@@ -1020,6 +1031,20 @@ macro_rules! avam_structure {
             ) -> Result<Vec<f64>> {
                 let $s = self;
                 audio_only_of($view, $model, audio, n_frames, beam)
+            }
+
+            fn audio_only_visual_cached(
+                &self,
+                cache: &AvamAudioCache,
+                audio: &[f32],
+                n_frames: usize,
+                beam: Option<f64>,
+            ) -> Result<Vec<f64>> {
+                let $s = self;
+                if cache.n_frames != n_frames || audio.len() != n_frames * AUDIO_DIM {
+                    return audio_only_of($view, $model, audio, n_frames, beam);
+                }
+                audio_only_from_cache($view, $model, cache, beam).map(|(_, v)| v)
             }
 
             type AudioCache = AvamAudioCache;

@@ -26,6 +26,7 @@
 use super::bank::{resolve_owners, KeySpace};
 use crate::data::{AvUtterance, AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
+use crate::network::{AudioVisualNet, NetworkConfig};
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
 use mouthsync_hmm::VarianceFloor;
@@ -52,10 +53,30 @@ pub struct RegressionConfig {
     /// then averages the keys' means by their posteriors alone, so a key with a small residual
     /// variance cannot dominate the estimate of a frame it barely explains.
     pub tied_variance: bool,
+    /// The shared part of the mean as a feed-forward network of a (longer) audio window
+    /// instead of the ridge map `W₀ φ_t` ([`crate::network`]); `None`: the linear map.
+    pub network: Option<NetworkConfig>,
+    /// With a network: fit the per-key corrections on out-of-fold residuals (two networks,
+    /// each trained on half of the utterances, predict the other half), so the corrections
+    /// learn what the network gets wrong on audio it has not seen rather than on its own
+    /// training frames, where its residuals are smaller than on new speech.
+    pub cross_fit: bool,
 }
 
 impl Default for RegressionConfig {
+    /// The shipped stream: the network as the shared mean ([`NetworkConfig::shipped`]).
     fn default() -> Self {
+        Self {
+            network: Some(NetworkConfig::shipped()),
+            ..Self::linear()
+        }
+    }
+}
+
+impl RegressionConfig {
+    /// The linear stream: the ridge map `W₀ φ_t` as the shared mean (issue 3's first CLG,
+    /// cheaper to train and to run).
+    pub fn linear() -> Self {
         Self {
             parents: None,
             // Dev-tuned (docs/results.md): ±5 frames as the ridge baseline; 96 directions
@@ -66,14 +87,17 @@ impl Default for RegressionConfig {
             ridge: 100.0,
             key_ridge: 300.0,
             tied_variance: false,
+            network: None,
+            cross_fit: false,
         }
     }
-}
 
-impl RegressionConfig {
     pub(crate) fn validate(&self) -> Result<()> {
         if let Some(p) = &self.parents {
             KeySpace::new(super::bank::Stream::Visual, p)?;
+        }
+        if let Some(n) = &self.network {
+            n.validate()?;
         }
         let ok = self.context <= 50
             && (1..=(2 * self.context + 1) * AUDIO_DIM).contains(&self.components)
@@ -122,8 +146,10 @@ pub struct VisualRegression {
     /// Standardisation of the window (`p` each).
     in_mean: Vec<f64>,
     in_std: Vec<f64>,
-    /// `W₀`: `(p + 1) × 90` row-major, last row the intercept.
+    /// `W₀`: `(p + 1) × 90` row-major, last row the intercept (empty with a network).
     shared: Vec<f64>,
+    /// The non-linear shared mean, when configured (then `W₀` is unused).
+    net: Option<AudioVisualNet>,
     /// `P`: `r × p` row-major (orthonormal rows).
     proj: Vec<f64>,
     sets: Vec<KeyFit>,
@@ -168,6 +194,10 @@ impl VisualRegression {
     pub fn config(&self) -> &RegressionConfig {
         &self.cfg
     }
+    /// The network shared mean, if the stream has one.
+    pub fn network(&self) -> Option<&AudioVisualNet> {
+        self.net.as_ref()
+    }
     /// Number of keys owning a correction.
     pub fn n_sets(&self) -> usize {
         self.sets.len()
@@ -192,7 +222,17 @@ impl VisualRegression {
         let ok = self.in_mean.len() == p
             && self.in_std.len() == p
             && self.in_std.iter().all(|s| s.is_finite() && *s > 0.0)
-            && self.shared.len() == (p + 1) * VISUAL_DIM
+            && self.shared.len()
+                == if self.net.is_some() {
+                    0
+                } else {
+                    (p + 1) * VISUAL_DIM
+                }
+            && self.net.is_some() == self.cfg.network.is_some()
+            && self
+                .net
+                .as_ref()
+                .is_none_or(|n| Some(n.config()) == self.cfg.network.as_ref())
             && self.proj.len() == r * p
             && !self.sets.is_empty()
             && self.sets.iter().all(|s| {
@@ -214,6 +254,9 @@ impl VisualRegression {
                 .chain(&self.proj)
                 .chain(self.sets.iter().flat_map(|s| &s.coef))
                 .all(|x| x.is_finite());
+        if let Some(n) = &self.net {
+            n.validate()?;
+        }
         if ok {
             Ok(())
         } else {
@@ -234,6 +277,10 @@ impl VisualRegression {
         if audio.len() < n_frames * AUDIO_DIM || n_frames == 0 {
             return RegFeatures { base, z, r };
         }
+        let linear = self.net.is_none();
+        if let Some(net) = &self.net {
+            base = net.predict(audio, n_frames);
+        }
         // Both products as axpys over the window's entries (`p` rows of 90 and of `r`), which
         // vectorise; `Pᵀ` is laid out `p × r` for that once per call (`r·p` copies, cheap).
         let mut pt = vec![0.0; p * r];
@@ -253,16 +300,20 @@ impl VisualRegression {
                 &self.in_std,
                 &mut x,
             );
-            let b = &mut base[t * VISUAL_DIM..(t + 1) * VISUAL_DIM];
-            b.copy_from_slice(&self.shared[p * VISUAL_DIM..]);
             let zt = &mut z[t * r..(t + 1) * r];
             for (i, &xi) in x.iter().enumerate() {
-                let w = &self.shared[i * VISUAL_DIM..(i + 1) * VISUAL_DIM];
-                for (o, &wv) in b.iter_mut().zip(w) {
-                    *o += xi * wv;
-                }
                 for (o, &pv) in zt.iter_mut().zip(&pt[i * r..(i + 1) * r]) {
                     *o += xi * pv;
+                }
+            }
+            if linear {
+                let b = &mut base[t * VISUAL_DIM..(t + 1) * VISUAL_DIM];
+                b.copy_from_slice(&self.shared[p * VISUAL_DIM..]);
+                for (i, &xi) in x.iter().enumerate() {
+                    let w = &self.shared[i * VISUAL_DIM..(i + 1) * VISUAL_DIM];
+                    for (o, &wv) in b.iter_mut().zip(w) {
+                        *o += xi * wv;
+                    }
                 }
             }
         }
@@ -303,6 +354,7 @@ impl VisualRegression {
         posts: &[Vec<Vec<(u32, f32)>>],
         floor: &VarianceFloor,
         min_frames: f64,
+        progress: &dyn Fn(&str),
     ) -> Result<Self> {
         cfg.validate()?;
         if posts.len() != utts.len() || utts.iter().zip(posts).any(|(u, p)| p.len() != u.n_frames) {
@@ -375,19 +427,53 @@ impl VisualRegression {
             xty += b;
         }
         drop(parts);
-        let mut a = xtx.clone();
-        for i in 0..p {
-            a[(i, i)] += cfg.ridge;
-        }
-        a[(p, p)] += 1e-9;
-        let w0 = a
-            .llt(Side::Lower)
-            .map_err(|e| ModelError::Invalid(format!("visual regression: shared map: {e:?}")))?
-            .solve(&xty);
-        let shared: Vec<f64> = (0..q)
-            .flat_map(|i| (0..VISUAL_DIM).map(move |j| (i, j)))
-            .map(|(i, j)| w0[(i, j)])
-            .collect();
+        // The shared mean: the network when configured (trained on every frame, as the ridge
+        // map), else the ridge map.
+        let net = match &cfg.network {
+            Some(nc) => Some(AudioVisualNet::train(utts, nc, progress)?),
+            None => None,
+        };
+        let out_of_fold: Option<Vec<Vec<f64>>> = match &cfg.network {
+            Some(nc) if cfg.cross_fit => {
+                let fold = |f: usize| -> Vec<&AvUtterance> {
+                    utts.iter()
+                        .enumerate()
+                        .filter(|(i, _)| i % 2 == f)
+                        .map(|(_, u)| u)
+                        .collect()
+                };
+                let (a, b) = (fold(0), fold(1));
+                let na = AudioVisualNet::train(&a, nc, progress)?;
+                let nb = AudioVisualNet::train(&b, nc, progress)?;
+                Some(
+                    utts.par_iter()
+                        .enumerate()
+                        .map(|(i, u)| {
+                            let other = if i % 2 == 0 { &nb } else { &na };
+                            other.predict(&u.audio, u.n_frames)
+                        })
+                        .collect(),
+                )
+            }
+            _ => None,
+        };
+        let shared: Vec<f64> = if net.is_some() {
+            Vec::new()
+        } else {
+            let mut a = xtx.clone();
+            for i in 0..p {
+                a[(i, i)] += cfg.ridge;
+            }
+            a[(p, p)] += 1e-9;
+            let w0 = a
+                .llt(Side::Lower)
+                .map_err(|e| ModelError::Invalid(format!("visual regression: shared map: {e:?}")))?
+                .solve(&xty);
+            (0..q)
+                .flat_map(|i| (0..VISUAL_DIM).map(move |j| (i, j)))
+                .map(|(i, j)| w0[(i, j)])
+                .collect()
+        };
         // 3. Principal directions of the standardised window (its covariance from the same
         // moments), largest first.
         let cov = Mat::<f64>::from_fn(p, p, |i, j| {
@@ -407,6 +493,7 @@ impl VisualRegression {
             in_mean,
             in_std,
             shared,
+            net,
             proj,
             sets: Vec::new(),
             owner: Vec::new(),
@@ -421,12 +508,16 @@ impl VisualRegression {
         let chunk_accs: Vec<Vec<Option<KeyAcc>>> = utts
             .par_chunks(CHUNK)
             .zip(posts.par_chunks(CHUNK))
-            .map(|(cu, cp)| {
+            .enumerate()
+            .map(|(ci, (cu, cp))| {
                 let mut accs: Vec<Option<KeyAcc>> = vec![None; nk];
                 let mut zt = vec![0.0; rq];
                 let mut e = vec![0.0; VISUAL_DIM];
-                for (u, pu) in cu.iter().zip(cp) {
-                    let f = reg.features(&u.audio, u.n_frames);
+                for (ui, (u, pu)) in cu.iter().zip(cp).enumerate() {
+                    let mut f = reg.features(&u.audio, u.n_frames);
+                    if let Some(oof) = &out_of_fold {
+                        f.base.clone_from(&oof[ci * CHUNK + ui]);
+                    }
                     for (t, pt) in pu.iter().enumerate() {
                         zt[..r].copy_from_slice(&f.z[t * r..(t + 1) * r]);
                         zt[r] = 1.0;

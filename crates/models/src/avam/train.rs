@@ -416,6 +416,7 @@ fn fit_regression(
     m: &Model<'_>,
     utts: &[AvUtterance],
     floor: &VarianceFloor,
+    progress: &dyn Fn(&str),
 ) -> Result<super::VisualRegression> {
     let space = KeySpace::new(
         Stream::Visual,
@@ -461,7 +462,15 @@ fn fit_regression(
                 .collect()
         })
         .collect();
-    super::VisualRegression::fit(rc, space, utts, &posts, floor, m.cfg.min_frames_per_set)
+    super::VisualRegression::fit(
+        rc,
+        space,
+        utts,
+        &posts,
+        floor,
+        m.cfg.min_frames_per_set,
+        progress,
+    )
 }
 
 /// M-step of one bank: every key with enough expected frames gets (or keeps) its own set,
@@ -642,7 +651,7 @@ pub fn train(utts: &[AvUtterance], cfg: &AvamConfig, progress: &dyn Fn(&str)) ->
                 cfg,
                 collect: true,
             };
-            let r = fit_regression(rc, &m, utts, &v_floor)?;
+            let r = fit_regression(rc, &m, utts, &v_floor, progress)?;
             progress(&format!(
                 "AVAM visual regression: {} sets over {:?} (window ±{} frames, {} components) ({:.1} s)",
                 r.n_sets(),

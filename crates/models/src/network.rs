@@ -1,0 +1,857 @@
+//! A small feed-forward network from a window of MFCC frames to the 90 visual parameters: the
+//! non-linear audio-to-visual mean of the AVAM's visual stream ([`crate::avam::regress`]).
+//!
+//! Why a network: with the *true* phone state of every frame a linear regression from ±5 MFCC
+//! frames reaches 4.70 % PNME at best (docs/results.md), so no linear CPD can bring the AVAM 8 %
+//! below the AVPM; the remaining error is in eigenlips that depend non-linearly on the audio and
+//! on a longer context than ±50 ms. Two ReLU layers over ±`context` frames give that map; the
+//! DBN keeps its structure (the network is the mean of the visual node given its observed
+//! audio parent), so eq. 8 stays closed-form.
+//!
+//! Training is plain minibatch Adam on the squared error in range-normalised units (the units
+//! of PNME), with a fixed seed, a fixed split of every batch into two shards summed in order
+//! (so the result does not depend on the thread count) and early stopping on held-out
+//! training utterances (never the dev split). Matrix products are faer's, single-threaded per
+//! shard.
+
+use crate::data::{AvUtterance, AUDIO_DIM, VISUAL_DIM};
+use crate::error::{ModelError, Result};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, MatMut, MatRef, Par};
+use mouthsync_hmm::rng::SplitMix64;
+use serde::{Deserialize, Serialize};
+use std::borrow::Borrow;
+
+/// Settings of the network and its training.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct NetworkConfig {
+    /// Window offsets `−context, −context+stride, …, +context` frames.
+    pub context: usize,
+    /// Step between the window's frames.
+    pub stride: usize,
+    /// Widths of the hidden (ReLU) layers.
+    pub hidden: Vec<usize>,
+    /// Passes over the training frames (the best held-out epoch is kept).
+    pub epochs: usize,
+    /// Frames per minibatch.
+    pub batch: usize,
+    /// Adam's step size at the start (cosine-decayed to 5 % of it).
+    pub learning_rate: f64,
+    /// Decoupled weight decay (AdamW), per step and relative to the step size.
+    pub weight_decay: f64,
+    /// Every `holdout`-th training utterance is held out for early stopping (0: none, the
+    /// last epoch is kept).
+    pub holdout: usize,
+    /// Seed of the initial weights and of the batch order.
+    pub seed: u64,
+    /// Independently initialised networks whose outputs are averaged (an ensemble: each
+    /// member's errors are partly its own, so the average is closer than any one).
+    pub members: usize,
+    /// The training loss per parameter.
+    pub loss: Loss,
+    /// The output is averaged over frames `t − smooth … t + smooth`: the visual parameters
+    /// are interpolated from 25 fps video, so the real trajectory is smooth over 40 ms, while
+    /// the network predicts every frame on its own and its frame-to-frame jitter is error.
+    pub smooth: usize,
+}
+
+/// Training loss of the network, on range-normalised errors.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Loss {
+    /// Squared error: the conditional mean.
+    Squared,
+    /// Huber loss with this threshold: squared below, absolute above (robust to the
+    /// tracker's occasional outlier frames; PNME itself is an absolute error).
+    Huber(f32),
+}
+
+impl Loss {
+    fn value(self, e: f32) -> f32 {
+        match self {
+            Loss::Squared => e * e,
+            Loss::Huber(d) => {
+                let a = e.abs();
+                if a <= d {
+                    e * e
+                } else {
+                    2.0 * d * a - d * d
+                }
+            }
+        }
+    }
+    fn derivative(self, e: f32) -> f32 {
+        match self {
+            Loss::Squared => 2.0 * e,
+            Loss::Huber(d) => 2.0 * e.clamp(-d, d),
+        }
+    }
+}
+
+impl Default for NetworkConfig {
+    fn default() -> Self {
+        Self {
+            context: 10,
+            stride: 1,
+            hidden: vec![256, 256],
+            epochs: 12,
+            batch: 256,
+            learning_rate: 1e-3,
+            weight_decay: 1e-4,
+            holdout: 20,
+            seed: 7,
+            members: 1,
+            loss: Loss::Squared,
+            smooth: 0,
+        }
+    }
+}
+
+impl NetworkConfig {
+    /// The settings of the shipped AVAM (dev-tuned, docs/results.md).
+    pub fn shipped() -> Self {
+        Self {
+            members: 3,
+            loss: Loss::Huber(0.03),
+            smooth: 4,
+            ..Self::default()
+        }
+    }
+
+    pub(crate) fn validate(&self) -> Result<()> {
+        let ok = self.context <= 50
+            && self.stride >= 1
+            && self.stride <= self.context.max(1)
+            && !self.hidden.is_empty()
+            && self.hidden.len() <= 4
+            && self.hidden.iter().all(|&h| (1..=4096).contains(&h))
+            && self.epochs >= 1
+            && self.batch >= 2
+            && self.learning_rate.is_finite()
+            && self.learning_rate > 0.0
+            && self.weight_decay.is_finite()
+            && self.weight_decay >= 0.0
+            && (1..=8).contains(&self.members)
+            && self.smooth <= 25
+            && match self.loss {
+                Loss::Squared => true,
+                Loss::Huber(d) => d.is_finite() && d > 0.0,
+            };
+        if ok {
+            Ok(())
+        } else {
+            Err(ModelError::Invalid(format!(
+                "network settings out of range: {self:?}"
+            )))
+        }
+    }
+
+    fn offsets(&self) -> Vec<i64> {
+        let k = self.context as i64;
+        (-k..=k).step_by(self.stride).collect()
+    }
+
+    /// Inputs of the network: window frames × 39.
+    pub fn input_dim(&self) -> usize {
+        self.offsets().len() * AUDIO_DIM
+    }
+}
+
+/// One affine layer `y = x W + b` (`W` row-major `n_in × n_out`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct Dense {
+    n_in: usize,
+    n_out: usize,
+    w: Vec<f32>,
+    b: Vec<f32>,
+}
+
+/// A trained network (module docs).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AudioVisualNet {
+    cfg: NetworkConfig,
+    /// Standardisation of each MFCC dimension.
+    in_mean: Vec<f32>,
+    in_std: Vec<f32>,
+    /// The outputs are `(v − out_mean) / out_scale` (training range per parameter).
+    out_mean: Vec<f32>,
+    out_scale: Vec<f32>,
+    /// The members' layers (their outputs are averaged).
+    members: Vec<Vec<Dense>>,
+}
+
+/// Clears the upper halves of the AVX registers after a faer product. faer picks AVX2/AVX-512
+/// kernels at run time and can return with the upper register state dirty; the rest of the
+/// program is compiled for baseline x86-64 (SSE), and on Intel cores every SSE instruction then
+/// pays a transition penalty. Measured here: the AVAM's audio GMM evaluation after the network
+/// ran at 31.6 ms instead of 4.0 ms for a 3 s utterance, until this was added.
+fn clear_upper_state() {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx") {
+            #[target_feature(enable = "avx")]
+            fn zero_upper() {
+                std::arch::x86_64::_mm256_zeroupper()
+            }
+            // SAFETY: the `avx` target feature of `zero_upper` was detected at run time.
+            unsafe { zero_upper() }
+        }
+    }
+}
+
+/// `out = x · w` for row-major slices (`x`: `n × k`, `w`: `k × m`), replacing or adding.
+fn gemm(out: &mut [f32], x: &[f32], w: &[f32], n: usize, k: usize, m: usize, add: bool) {
+    let dst = MatMut::from_row_major_slice_mut(out, n, m);
+    let lhs = MatRef::from_row_major_slice(x, n, k);
+    let rhs = MatRef::from_row_major_slice(w, k, m);
+    let acc = if add { Accum::Add } else { Accum::Replace };
+    matmul(dst, acc, lhs, rhs, 1.0f32, Par::Seq);
+    clear_upper_state();
+}
+
+/// `out (k × m) += xᵀ · d` with `x`: `n × k`, `d`: `n × m`.
+fn gemm_tn(out: &mut [f32], x: &[f32], d: &[f32], n: usize, k: usize, m: usize) {
+    let dst = MatMut::from_row_major_slice_mut(out, k, m);
+    let lhs = MatRef::from_row_major_slice(x, n, k).transpose();
+    let rhs = MatRef::from_row_major_slice(d, n, m);
+    matmul(dst, Accum::Add, lhs, rhs, 1.0f32, Par::Seq);
+    clear_upper_state();
+}
+
+/// `out (n × k) = d · wᵀ` with `d`: `n × m`, `w`: `k × m`.
+fn gemm_nt(out: &mut [f32], d: &[f32], w: &[f32], n: usize, k: usize, m: usize) {
+    let dst = MatMut::from_row_major_slice_mut(out, n, k);
+    let lhs = MatRef::from_row_major_slice(d, n, m);
+    let rhs = MatRef::from_row_major_slice(w, k, m).transpose();
+    matmul(dst, Accum::Replace, lhs, rhs, 1.0f32, Par::Seq);
+    clear_upper_state();
+}
+
+impl AudioVisualNet {
+    /// The settings it was trained with.
+    pub fn config(&self) -> &NetworkConfig {
+        &self.cfg
+    }
+
+    pub(crate) fn validate(&self) -> Result<()> {
+        self.cfg.validate()?;
+        let n_in = self.cfg.input_dim();
+        let mut ok = self.in_mean.len() == AUDIO_DIM
+            && self.in_std.len() == AUDIO_DIM
+            && self.in_std.iter().all(|s| s.is_finite() && *s > 0.0)
+            && self.out_mean.len() == VISUAL_DIM
+            && self.out_scale.len() == VISUAL_DIM
+            && self.out_scale.iter().all(|s| s.is_finite() && *s > 0.0)
+            && self.members.len() == self.cfg.members;
+        for layers in &self.members {
+            ok &= layers.len() == self.cfg.hidden.len() + 1;
+            let mut n_in = n_in;
+            for (i, l) in layers.iter().enumerate() {
+                let want = self.cfg.hidden.get(i).copied().unwrap_or(VISUAL_DIM);
+                ok &= l.n_in == n_in
+                    && l.n_out == want
+                    && l.w.len() == l.n_in * l.n_out
+                    && l.b.len() == l.n_out
+                    && l.w.iter().chain(&l.b).all(|x| x.is_finite());
+                n_in = l.n_out;
+            }
+        }
+        if ok {
+            Ok(())
+        } else {
+            Err(ModelError::Invalid("inconsistent network tables".into()))
+        }
+    }
+
+    /// The standardised windows of frames `t0 .. t0 + n` (edges repeated) into `out`
+    /// (`n × input_dim`).
+    fn windows(&self, audio: &[f32], n_frames: usize, t0: usize, n: usize, out: &mut [f32]) {
+        let offs = self.cfg.offsets();
+        let p = offs.len() * AUDIO_DIM;
+        for (i, row) in out.chunks_exact_mut(p).take(n).enumerate() {
+            let t = (t0 + i) as i64;
+            for (j, &dt) in offs.iter().enumerate() {
+                let s = (t + dt).clamp(0, n_frames as i64 - 1) as usize;
+                let src = &audio[s * AUDIO_DIM..(s + 1) * AUDIO_DIM];
+                for d in 0..AUDIO_DIM {
+                    row[j * AUDIO_DIM + d] = (src[d] - self.in_mean[d]) / self.in_std[d];
+                }
+            }
+        }
+    }
+
+    /// The visual mean of every frame of an utterance (`audio` row-major `T × 39`), row-major
+    /// `T × 90` in the training data's units: the average of the members' outputs.
+    pub fn predict(&self, audio: &[f32], n_frames: usize) -> Vec<f64> {
+        let mut out = vec![0.0f64; n_frames * VISUAL_DIM];
+        if n_frames == 0 || audio.len() < n_frames * AUDIO_DIM || self.members.is_empty() {
+            return out;
+        }
+        const BLOCK: usize = 512;
+        let p = self.cfg.input_dim();
+        let mut x = vec![0.0f32; BLOCK.min(n_frames) * p];
+        let share = 1.0 / self.members.len() as f32;
+        for t0 in (0..n_frames).step_by(BLOCK) {
+            let n = BLOCK.min(n_frames - t0);
+            self.windows(audio, n_frames, t0, n, &mut x);
+            let mut y = vec![0.0f32; n * VISUAL_DIM];
+            for layers in &self.members {
+                let acts = forward(layers, &x[..n * p], n);
+                if let Some(last) = acts.last() {
+                    y.iter_mut().zip(last).for_each(|(o, &v)| *o += share * v);
+                }
+            }
+            for (i, row) in y.chunks_exact(VISUAL_DIM).enumerate() {
+                let o = &mut out[(t0 + i) * VISUAL_DIM..(t0 + i + 1) * VISUAL_DIM];
+                for d in 0..VISUAL_DIM {
+                    o[d] = (row[d] * self.out_scale[d] + self.out_mean[d]) as f64;
+                }
+            }
+        }
+        moving_average(&mut out, n_frames, VISUAL_DIM, self.cfg.smooth);
+        out
+    }
+
+    /// Trains the network on every frame of `utts` (module docs); `progress` gets one line
+    /// per epoch.
+    pub fn train<U: Borrow<AvUtterance> + Sync>(
+        utts: &[U],
+        cfg: &NetworkConfig,
+        progress: &dyn Fn(&str),
+    ) -> Result<Self> {
+        cfg.validate()?;
+        let utts: Vec<&AvUtterance> = utts.iter().map(Borrow::borrow).collect();
+        let n_total: usize = utts.iter().map(|u| u.n_frames).sum();
+        if n_total == 0 {
+            return Err(ModelError::NoData("network without training frames".into()));
+        }
+        if utts.iter().any(|u| {
+            u.audio.len() != u.n_frames * AUDIO_DIM || u.visual.len() != u.n_frames * VISUAL_DIM
+        }) {
+            return Err(ModelError::Invalid(
+                "network: an utterance's audio or visual rows do not match its frame count".into(),
+            ));
+        }
+        // Input standardisation per MFCC dimension; output normalisation by the range.
+        let mut sum = vec![0.0f64; AUDIO_DIM];
+        let mut sq = vec![0.0f64; AUDIO_DIM];
+        let mut lo = vec![f32::INFINITY; VISUAL_DIM];
+        let mut hi = vec![f32::NEG_INFINITY; VISUAL_DIM];
+        let mut vsum = vec![0.0f64; VISUAL_DIM];
+        for u in &utts {
+            for row in u.audio.chunks_exact(AUDIO_DIM) {
+                for d in 0..AUDIO_DIM {
+                    sum[d] += row[d] as f64;
+                    sq[d] += (row[d] as f64).powi(2);
+                }
+            }
+            for row in u.visual.chunks_exact(VISUAL_DIM) {
+                for d in 0..VISUAL_DIM {
+                    lo[d] = lo[d].min(row[d]);
+                    hi[d] = hi[d].max(row[d]);
+                    vsum[d] += row[d] as f64;
+                }
+            }
+        }
+        let nf = n_total as f64;
+        let in_mean: Vec<f32> = sum.iter().map(|s| (s / nf) as f32).collect();
+        let in_std: Vec<f32> = sq
+            .iter()
+            .zip(&sum)
+            .map(|(q, s)| ((q / nf - (s / nf).powi(2)).max(1e-12).sqrt()) as f32)
+            .collect();
+        let out_mean: Vec<f32> = vsum.iter().map(|s| (s / nf) as f32).collect();
+        let out_scale: Vec<f32> = lo
+            .iter()
+            .zip(&hi)
+            .map(|(l, h)| {
+                if (h - l).is_finite() && h - l > 1e-9 {
+                    h - l
+                } else {
+                    1.0
+                }
+            })
+            .collect();
+        let mut net = AudioVisualNet {
+            cfg: cfg.clone(),
+            in_mean,
+            in_std,
+            out_mean,
+            out_scale,
+            members: Vec::new(),
+        };
+        // Frames of the training and held-out utterances.
+        let held = |i: usize| cfg.holdout > 1 && i % cfg.holdout == cfg.holdout - 1;
+        let mut train_frames: Vec<(u32, u32)> = Vec::new();
+        let mut held_frames: Vec<(u32, u32)> = Vec::new();
+        for (i, u) in utts.iter().enumerate() {
+            let dst = if held(i) {
+                &mut held_frames
+            } else {
+                &mut train_frames
+            };
+            dst.extend((0..u.n_frames).map(|t| (i as u32, t as u32)));
+        }
+        if train_frames.len() < cfg.batch {
+            return Err(ModelError::NoData(format!(
+                "network: {} training frames, fewer than one batch",
+                train_frames.len()
+            )));
+        }
+        let data = TrainingFrames {
+            net: &net,
+            utts: &utts,
+            held: &held_frames,
+        };
+        let mut members = Vec::with_capacity(cfg.members);
+        for m in 0..cfg.members {
+            let seed = cfg.seed.wrapping_add(m as u64 * 0x9E37_79B9);
+            members.push(data.train_member(&mut train_frames, seed, m, progress)?);
+        }
+        net.members = members;
+        net.validate()?;
+        Ok(net)
+    }
+}
+
+/// The frames one network is trained on, with the normalisation they are read through.
+struct TrainingFrames<'a> {
+    net: &'a AudioVisualNet,
+    utts: &'a [&'a AvUtterance],
+    held: &'a [(u32, u32)],
+}
+
+impl TrainingFrames<'_> {
+    /// Windows and normalised targets of `frames` into `x`, `y`.
+    fn gather(&self, frames: &[(u32, u32)], x: &mut Vec<f32>, y: &mut Vec<f32>) {
+        let p = self.net.cfg.input_dim();
+        x.resize(frames.len() * p, 0.0);
+        y.resize(frames.len() * VISUAL_DIM, 0.0);
+        for (i, &(ui, t)) in frames.iter().enumerate() {
+            let u = self.utts[ui as usize];
+            self.net.windows(
+                &u.audio,
+                u.n_frames,
+                t as usize,
+                1,
+                &mut x[i * p..(i + 1) * p],
+            );
+            let v = u.visual_row(t as usize);
+            for d in 0..VISUAL_DIM {
+                y[i * VISUAL_DIM + d] = (v[d] - self.net.out_mean[d]) / self.net.out_scale[d];
+            }
+        }
+    }
+
+    /// Mean loss per parameter of `layers` on the held-out frames (NaN without any).
+    fn held_loss(&self, layers: &[Dense]) -> f64 {
+        if self.held.is_empty() {
+            return f64::NAN;
+        }
+        let (mut x, mut y) = (Vec::new(), Vec::new());
+        let mut tot = 0.0;
+        for c in self.held.chunks(1024) {
+            self.gather(c, &mut x, &mut y);
+            let acts = forward(layers, &x, c.len());
+            let out = acts.last().map(Vec::as_slice).unwrap_or(&[]);
+            tot += out
+                .iter()
+                .zip(&y)
+                .map(|(&a, &b)| self.net.cfg.loss.value(a - b) as f64)
+                .sum::<f64>();
+        }
+        tot / (self.held.len() * VISUAL_DIM) as f64
+    }
+
+    /// One member: He-initialised layers (the output layer small, so training starts near
+    /// the mean), Adam over shuffled minibatches, the best held-out epoch kept.
+    fn train_member(
+        &self,
+        frames: &mut [(u32, u32)],
+        seed: u64,
+        member: usize,
+        progress: &dyn Fn(&str),
+    ) -> Result<Vec<Dense>> {
+        let cfg = &self.net.cfg;
+        let mut rng = SplitMix64::new(seed);
+        let mut layers = Vec::new();
+        let mut n_in = cfg.input_dim();
+        for (i, &n_out) in cfg
+            .hidden
+            .iter()
+            .chain(std::iter::once(&VISUAL_DIM))
+            .enumerate()
+        {
+            let sd = if i < cfg.hidden.len() {
+                (2.0 / n_in as f64).sqrt()
+            } else {
+                (0.1 / n_in as f64).sqrt()
+            };
+            let w = (0..n_in * n_out)
+                .map(|_| (rng.normal() * sd) as f32)
+                .collect();
+            layers.push(Dense {
+                n_in,
+                n_out,
+                w,
+                b: vec![0.0; n_out],
+            });
+            n_in = n_out;
+        }
+        let zeros = |layers: &[Dense]| -> Vec<(Vec<f32>, Vec<f32>)> {
+            layers
+                .iter()
+                .map(|l| (vec![0.0; l.w.len()], vec![0.0; l.b.len()]))
+                .collect()
+        };
+        let mut m1 = zeros(&layers);
+        let mut m2 = zeros(&layers);
+        let steps_per_epoch = frames.len() / cfg.batch;
+        let total_steps = (steps_per_epoch * cfg.epochs).max(1);
+        let (b1, b2, eps) = (0.9f64, 0.999f64, 1e-8f64);
+        let mut step = 0usize;
+        let mut best: Option<(f64, Vec<Dense>)> = None;
+        let half = cfg.batch / 2;
+        let (mut xa, mut ya, mut xb, mut yb) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        for epoch in 0..cfg.epochs {
+            // Fisher–Yates with the seeded generator.
+            for i in (1..frames.len()).rev() {
+                let j = rng.range(0, i + 1);
+                frames.swap(i, j);
+            }
+            let mut epoch_loss = 0.0;
+            for batch in frames.chunks_exact(cfg.batch) {
+                let (fa, fb) = batch.split_at(half);
+                self.gather(fa, &mut xa, &mut ya);
+                self.gather(fb, &mut xb, &mut yb);
+                let mut ga = zeros(&layers);
+                let mut gb = zeros(&layers);
+                let (la, lb) = rayon::join(
+                    || shard_gradient(&layers, cfg.loss, &xa, &ya, fa.len(), &mut ga),
+                    || shard_gradient(&layers, cfg.loss, &xb, &yb, fb.len(), &mut gb),
+                );
+                epoch_loss += la + lb;
+                step += 1;
+                let done = step as f64 / total_steps as f64;
+                let lr = cfg.learning_rate
+                    * (0.05 + 0.95 * 0.5 * (1.0 + (std::f64::consts::PI * done).cos()));
+                let bc1 = 1.0 - b1.powi(step as i32);
+                let bc2 = 1.0 - b2.powi(step as i32);
+                let scale = 1.0 / cfg.batch as f32;
+                for (li, layer) in layers.iter_mut().enumerate() {
+                    let (m1w, m1b) = &mut m1[li];
+                    let (m2w, m2b) = &mut m2[li];
+                    let groups = [
+                        (
+                            &mut layer.w,
+                            &ga[li].0,
+                            &gb[li].0,
+                            m1w,
+                            m2w,
+                            cfg.weight_decay,
+                        ),
+                        (&mut layer.b, &ga[li].1, &gb[li].1, m1b, m2b, 0.0),
+                    ];
+                    for (param, g1, g2, m, v, decay) in groups {
+                        for i in 0..param.len() {
+                            let g = ((g1[i] + g2[i]) * scale) as f64;
+                            let mi = b1 * m[i] as f64 + (1.0 - b1) * g;
+                            let vi = b2 * v[i] as f64 + (1.0 - b2) * g * g;
+                            m[i] = mi as f32;
+                            v[i] = vi as f32;
+                            let upd =
+                                (mi / bc1) / ((vi / bc2).sqrt() + eps) + decay * param[i] as f64;
+                            param[i] -= (lr * upd) as f32;
+                        }
+                    }
+                }
+            }
+            let tl = epoch_loss / (steps_per_epoch * cfg.batch) as f64;
+            let hl = self.held_loss(&layers);
+            progress(&format!(
+                "network {}/{} epoch {}/{}: train {:.5}, held-out {:.5}",
+                member + 1,
+                cfg.members,
+                epoch + 1,
+                cfg.epochs,
+                tl,
+                hl
+            ));
+            if !tl.is_finite() {
+                return Err(ModelError::Invalid(
+                    "network training diverged (non-finite loss)".into(),
+                ));
+            }
+            let better = match &best {
+                None => true,
+                Some((b, _)) => hl.is_nan() || hl < *b,
+            };
+            if better {
+                best = Some((if hl.is_nan() { f64::INFINITY } else { hl }, layers.clone()));
+            }
+        }
+        Ok(best.map_or(layers, |(_, l)| l))
+    }
+}
+
+/// Replaces every row of `x` (`n × dim`) by the mean of rows `t − k … t + k` (clipped at the
+/// ends), by running sums.
+fn moving_average(x: &mut [f64], n: usize, dim: usize, k: usize) {
+    if k == 0 || n < 2 {
+        return;
+    }
+    let src = x.to_vec();
+    let mut acc = vec![0.0f64; dim];
+    let (mut lo, mut hi) = (0usize, 0usize); // rows lo..hi are in `acc`
+    for t in 0..n {
+        let (a, b) = (t.saturating_sub(k), (t + k + 1).min(n));
+        while hi < b {
+            acc.iter_mut()
+                .zip(&src[hi * dim..(hi + 1) * dim])
+                .for_each(|(s, &v)| *s += v);
+            hi += 1;
+        }
+        while lo < a {
+            acc.iter_mut()
+                .zip(&src[lo * dim..(lo + 1) * dim])
+                .for_each(|(s, &v)| *s -= v);
+            lo += 1;
+        }
+        let w = 1.0 / (b - a) as f64;
+        x[t * dim..(t + 1) * dim]
+            .iter_mut()
+            .zip(&acc)
+            .for_each(|(o, &s)| *o = s * w);
+    }
+}
+
+/// Forward pass of `n` rows; returns every layer's output (the last one linear).
+fn forward(layers: &[Dense], x: &[f32], n: usize) -> Vec<Vec<f32>> {
+    let mut acts: Vec<Vec<f32>> = Vec::with_capacity(layers.len());
+    for (li, l) in layers.iter().enumerate() {
+        let input: &[f32] = if li == 0 { x } else { &acts[li - 1] };
+        let mut y = vec![0.0f32; n * l.n_out];
+        gemm(&mut y, input, &l.w, n, l.n_in, l.n_out, false);
+        let relu = li + 1 < layers.len();
+        for row in y.chunks_exact_mut(l.n_out) {
+            for (v, &b) in row.iter_mut().zip(&l.b) {
+                *v += b;
+                if relu && *v < 0.0 {
+                    *v = 0.0;
+                }
+            }
+        }
+        acts.push(y);
+    }
+    acts
+}
+
+/// Gradient of the loss of one shard (`x`: `n × p` windows, `y`: `n × 90` normalised targets)
+/// added into `grads` (one `(dW, db)` per layer); returns the summed loss per parameter.
+fn shard_gradient(
+    layers: &[Dense],
+    loss: Loss,
+    x: &[f32],
+    y: &[f32],
+    n: usize,
+    grads: &mut [(Vec<f32>, Vec<f32>)],
+) -> f64 {
+    let acts = forward(layers, x, n);
+    let last = layers.len() - 1;
+    // d loss / d output, loss = Σ ℓ(ŷ − y) / 90 per frame.
+    let mut total = 0.0f64;
+    let mut delta: Vec<f32> = acts[last]
+        .iter()
+        .zip(y)
+        .map(|(&p, &t)| {
+            let e = p - t;
+            total += loss.value(e) as f64;
+            loss.derivative(e) / VISUAL_DIM as f32
+        })
+        .collect();
+    for li in (0..=last).rev() {
+        let l = &layers[li];
+        let input: &[f32] = if li == 0 { x } else { &acts[li - 1] };
+        let (gw, gb) = &mut grads[li];
+        gemm_tn(gw, input, &delta, n, l.n_in, l.n_out);
+        for row in delta.chunks_exact(l.n_out) {
+            for (g, &d) in gb.iter_mut().zip(row) {
+                *g += d;
+            }
+        }
+        if li > 0 {
+            let mut prev = vec![0.0f32; n * l.n_in];
+            gemm_nt(&mut prev, &delta, &l.w, n, l.n_in, l.n_out);
+            for (g, &a) in prev.iter_mut().zip(input) {
+                if a <= 0.0 {
+                    *g = 0.0;
+                }
+            }
+            delta = prev;
+        }
+    }
+    total / VISUAL_DIM as f64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A known non-linear map: each visual parameter is |a| or min(a², 4) of one of four audio
+    /// dimensions of the previous frame; the network must learn it far better than the mean
+    /// does (no linear map of the window explains either, both are even in `a`).
+    #[test]
+    fn learns_a_nonlinear_map_of_the_window() {
+        let mut rng = SplitMix64::new(3);
+        let utts: Vec<AvUtterance> = (0..24)
+            .map(|i| {
+                let n = 200;
+                let audio: Vec<f32> = (0..n * AUDIO_DIM).map(|_| rng.normal() as f32).collect();
+                let mut visual = vec![0.0f32; n * VISUAL_DIM];
+                for t in 0..n {
+                    let s = t.saturating_sub(1);
+                    for d in 0..VISUAL_DIM {
+                        let a = audio[s * AUDIO_DIM + d % 4];
+                        visual[t * VISUAL_DIM + d] = if d % 2 == 0 {
+                            a.abs()
+                        } else {
+                            (a * a).min(4.0)
+                        };
+                    }
+                }
+                AvUtterance {
+                    id: format!("u{i}"),
+                    n_frames: n,
+                    audio,
+                    visual,
+                    states: vec![(0, 0); n],
+                }
+            })
+            .collect();
+        let cfg = NetworkConfig {
+            context: 1,
+            hidden: vec![64],
+            epochs: 20,
+            batch: 64,
+            learning_rate: 3e-3,
+            holdout: 6,
+            ..NetworkConfig::default()
+        };
+        let net = AudioVisualNet::train(&utts[..20], &cfg, &|_| {}).unwrap();
+        let mut err = 0.0f64;
+        let mut var = 0.0f64;
+        for u in &utts[20..] {
+            let pred = net.predict(&u.audio, u.n_frames);
+            for d in 0..VISUAL_DIM {
+                let m: f64 = (0..u.n_frames)
+                    .map(|t| u.visual[t * VISUAL_DIM + d] as f64)
+                    .sum::<f64>()
+                    / u.n_frames as f64;
+                for t in 0..u.n_frames {
+                    let v = u.visual[t * VISUAL_DIM + d] as f64;
+                    err += (pred[t * VISUAL_DIM + d] - v).powi(2);
+                    var += (v - m).powi(2);
+                }
+            }
+        }
+        assert!(
+            err < 0.2 * var,
+            "explained only {:.3} of the variance",
+            1.0 - err / var
+        );
+        net.validate().unwrap();
+    }
+
+    /// The back-propagated gradient matches central finite differences of the loss, for both
+    /// losses (the Huber threshold puts errors on both of its sides).
+    #[test]
+    fn gradient_matches_finite_differences() {
+        let mut rng = SplitMix64::new(11);
+        let cfg = NetworkConfig {
+            context: 1,
+            hidden: vec![7, 5],
+            ..NetworkConfig::default()
+        };
+        let p = cfg.input_dim();
+        let mut layers = Vec::new();
+        let mut n_in = p;
+        for &n_out in cfg.hidden.iter().chain(std::iter::once(&VISUAL_DIM)) {
+            let w = (0..n_in * n_out)
+                .map(|_| (rng.normal() * 0.5) as f32)
+                .collect();
+            let b = (0..n_out).map(|_| (rng.normal() * 0.1) as f32).collect();
+            layers.push(Dense { n_in, n_out, w, b });
+            n_in = n_out;
+        }
+        let n = 4;
+        let x: Vec<f32> = (0..n * p).map(|_| rng.normal() as f32).collect();
+        let y: Vec<f32> = (0..n * VISUAL_DIM).map(|_| rng.normal() as f32).collect();
+        for loss in [Loss::Squared, Loss::Huber(0.8)] {
+            let zero: Vec<(Vec<f32>, Vec<f32>)> = layers
+                .iter()
+                .map(|l| (vec![0.0; l.w.len()], vec![0.0; l.b.len()]))
+                .collect();
+            let mut grads = zero.clone();
+            shard_gradient(&layers, loss, &x, &y, n, &mut grads);
+            let at = |layers: &[Dense]| shard_gradient(layers, loss, &x, &y, n, &mut zero.clone());
+            let mut checked = 0;
+            for li in 0..layers.len() {
+                let n_w = layers[li].w.len();
+                for i in (0..n_w).step_by(37).chain([usize::MAX]) {
+                    // usize::MAX: the first bias of the layer.
+                    let h = 1e-2f32;
+                    let probe = |d: f32, layers: &mut Vec<Dense>| {
+                        if i == usize::MAX {
+                            layers[li].b[0] += d;
+                        } else {
+                            layers[li].w[i] += d;
+                        }
+                    };
+                    let mut l2 = layers.clone();
+                    probe(h, &mut l2);
+                    let lp = at(&l2);
+                    probe(-2.0 * h, &mut l2);
+                    let lm = at(&l2);
+                    let fd = (lp - lm) / (2.0 * h as f64);
+                    let g = if i == usize::MAX {
+                        grads[li].1[0]
+                    } else {
+                        grads[li].0[i]
+                    } as f64;
+                    assert!(
+                        (fd - g).abs() < 1e-2 * (1.0 + fd.abs()),
+                        "{loss:?} layer {li} param {i}: {g} vs {fd}"
+                    );
+                    checked += 1;
+                }
+            }
+            assert!(checked > 20);
+        }
+    }
+
+    #[test]
+    fn moving_average_is_the_clipped_window_mean() {
+        // Two columns: a ramp (unchanged inside, pulled in at the ends) and a spike.
+        let mut x: Vec<f64> = (0..6)
+            .flat_map(|t| [t as f64, if t == 2 { 6.0 } else { 0.0 }])
+            .collect();
+        moving_average(&mut x, 6, 2, 1);
+        let ramp: Vec<f64> = x.iter().step_by(2).copied().collect();
+        let spike: Vec<f64> = x.iter().skip(1).step_by(2).copied().collect();
+        assert_eq!(ramp, vec![0.5, 1.0, 2.0, 3.0, 4.0, 4.5]);
+        assert_eq!(spike, vec![0.0, 2.0, 2.0, 2.0, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn rejects_bad_settings() {
+        let cfg = NetworkConfig {
+            hidden: vec![],
+            ..NetworkConfig::default()
+        };
+        assert!(cfg.validate().is_err());
+        let cfg = NetworkConfig {
+            learning_rate: f64::NAN,
+            ..NetworkConfig::default()
+        };
+        assert!(cfg.validate().is_err());
+    }
+}
