@@ -9,7 +9,8 @@
 //! # train an AVAM with config overrides (JSON merged over AvamConfig::default()) and score it:
 //! cargo run --release --example avam_dev -- train '{"visual_stream":{"Regression":{...}}}' [OUT.avam]
 //! ```
-//! Other modes: `load AVAM...` (postcard `Avam` files written by `train`), `proto MODEL` (the
+//! Other modes: `net 'JSON' [OUT]` (the visual network alone as a regressor, JSON merged over
+//! `NetworkConfig::default()`), `load AVAM...` (postcard `Avam` files written by `train`), `proto MODEL` (the
 //! prototype CLG on an existing AVAM's posteriors: `KEY`, `CTX`, `STRIDE`, `PCA`, `LAMBDAS`,
 //! `ORACLE`). Environment: `STORE` (default `/work/store`), `ITERS` (DBNI iterations, comma
 //! list), `BEAM` (`none` = exact), `BENCH` (one-core inversion timing).
@@ -115,26 +116,18 @@ fn main() -> Result<()> {
             if let Some(out) = args.get(2) {
                 std::fs::write(out, postcard::to_stdvec(&net)?)?;
             }
-            for k in [0usize, 3, 4, 5, 6] {
-                // Moving average over ±k frames of the network's output.
-                let est: Vec<Vec<f32>> = dev
-                    .iter()
-                    .map(|u| {
-                        let e = net.predict(&u.audio, u.n_frames);
-                        let n = u.n_frames;
-                        let mut o = vec![0.0f32; e.len()];
-                        for t in 0..n {
-                            let (a, b) = (t.saturating_sub(k), (t + k).min(n - 1));
-                            for d in 0..VISUAL_DIM {
-                                let s: f64 = (a..=b).map(|s| e[s * VISUAL_DIM + d]).sum();
-                                o[t * VISUAL_DIM + d] = (s / (b - a + 1) as f64) as f32;
-                            }
-                        }
-                        norm.apply(&o)
-                    })
-                    .collect();
-                report(&format!("network, mean over ±{k}"), est, secs)?;
-            }
+            let est: Vec<Vec<f32>> = dev
+                .iter()
+                .map(|u| {
+                    let e: Vec<f32> = net
+                        .predict(&u.audio, u.n_frames)
+                        .iter()
+                        .map(|&x| x as f32)
+                        .collect();
+                    norm.apply(&e)
+                })
+                .collect();
+            report("network", est, secs)?;
         }
         Some("load") => {
             for p in &args[1..] {

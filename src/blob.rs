@@ -160,15 +160,20 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("version 99"), "{e}");
-        // A model file of the previous format version (1) is refused with a clear message.
+        // Model files of the previous format versions (1, 2) are refused with a clear message.
         let bytes = encode("model", &vec![1.0f32]).unwrap();
-        assert_eq!(u16::from_le_bytes([bytes[6], bytes[7]]), 2);
-        let mut old = bytes.clone();
-        old[6..8].copy_from_slice(&1u16.to_le_bytes());
-        let e = decode::<Vec<f32>>("model", &old, &p)
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("version 1") && e.contains("re-create"), "{e}");
+        assert_eq!(u16::from_le_bytes([bytes[6], bytes[7]]), 3);
+        for v in [1u16, 2] {
+            let mut old = bytes.clone();
+            old[6..8].copy_from_slice(&v.to_le_bytes());
+            let e = decode::<Vec<f32>>("model", &old, &p)
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains(&format!("version {v}")) && e.contains("re-create"),
+                "{e}"
+            );
+        }
         assert_eq!(decode::<Vec<f32>>("model", &bytes, &p).unwrap(), vec![1.0]);
         // no temp files left behind
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);

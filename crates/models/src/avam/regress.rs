@@ -56,11 +56,6 @@ pub struct RegressionConfig {
     /// The shared part of the mean as a feed-forward network of a (longer) audio window
     /// instead of the ridge map `W₀ φ_t` ([`crate::network`]); `None`: the linear map.
     pub network: Option<NetworkConfig>,
-    /// With a network: fit the per-key corrections on out-of-fold residuals (two networks,
-    /// each trained on half of the utterances, predict the other half), so the corrections
-    /// learn what the network gets wrong on audio it has not seen rather than on its own
-    /// training frames, where its residuals are smaller than on new speech.
-    pub cross_fit: bool,
 }
 
 impl Default for RegressionConfig {
@@ -68,6 +63,11 @@ impl Default for RegressionConfig {
     fn default() -> Self {
         Self {
             network: Some(NetworkConfig::shipped()),
+            // Dev-tuned (docs/results.md): with the network the per-key corrections matter
+            // little (96 directions / key ridge 300: +0.013 PNME; 16 / 10 000: −0.002), and
+            // fewer directions are cheaper.
+            components: 32,
+            key_ridge: 3000.0,
             ..Self::linear()
         }
     }
@@ -88,7 +88,6 @@ impl RegressionConfig {
             key_ridge: 300.0,
             tied_variance: false,
             network: None,
-            cross_fit: false,
         }
     }
 
@@ -433,30 +432,6 @@ impl VisualRegression {
             Some(nc) => Some(AudioVisualNet::train(utts, nc, progress)?),
             None => None,
         };
-        let out_of_fold: Option<Vec<Vec<f64>>> = match &cfg.network {
-            Some(nc) if cfg.cross_fit => {
-                let fold = |f: usize| -> Vec<&AvUtterance> {
-                    utts.iter()
-                        .enumerate()
-                        .filter(|(i, _)| i % 2 == f)
-                        .map(|(_, u)| u)
-                        .collect()
-                };
-                let (a, b) = (fold(0), fold(1));
-                let na = AudioVisualNet::train(&a, nc, progress)?;
-                let nb = AudioVisualNet::train(&b, nc, progress)?;
-                Some(
-                    utts.par_iter()
-                        .enumerate()
-                        .map(|(i, u)| {
-                            let other = if i % 2 == 0 { &nb } else { &na };
-                            other.predict(&u.audio, u.n_frames)
-                        })
-                        .collect(),
-                )
-            }
-            _ => None,
-        };
         let shared: Vec<f64> = if net.is_some() {
             Vec::new()
         } else {
@@ -508,16 +483,12 @@ impl VisualRegression {
         let chunk_accs: Vec<Vec<Option<KeyAcc>>> = utts
             .par_chunks(CHUNK)
             .zip(posts.par_chunks(CHUNK))
-            .enumerate()
-            .map(|(ci, (cu, cp))| {
+            .map(|(cu, cp)| {
                 let mut accs: Vec<Option<KeyAcc>> = vec![None; nk];
                 let mut zt = vec![0.0; rq];
                 let mut e = vec![0.0; VISUAL_DIM];
-                for (ui, (u, pu)) in cu.iter().zip(cp).enumerate() {
-                    let mut f = reg.features(&u.audio, u.n_frames);
-                    if let Some(oof) = &out_of_fold {
-                        f.base.clone_from(&oof[ci * CHUNK + ui]);
-                    }
+                for (u, pu) in cu.iter().zip(cp) {
+                    let f = reg.features(&u.audio, u.n_frames);
                     for (t, pt) in pu.iter().enumerate() {
                         zt[..r].copy_from_slice(&f.z[t * r..(t + 1) * r]);
                         zt[r] = 1.0;
