@@ -241,14 +241,14 @@ pub struct ShapeRules {
 impl Default for ShapeRules {
     fn default() -> Self {
         // Tuned on 135 training utterances of GRID s1 (never the dev split) with
-        // `cargo run --release --example tune_cues`: the estimated opening is a posterior mean,
-        // compressed towards the middle, so its thresholds sit below the shapes' nominal
-        // openness.
+        // `cargo run --release --example tune_cues`, for the bundled AVAM: the estimated
+        // opening is a posterior mean, compressed towards the middle, so its thresholds sit
+        // below the shapes' nominal openness.
         ShapeRules {
             open_c: 0.45,
-            open_d: 0.65,
+            open_d: 0.75,
             rounded_open: 0.45,
-            closed_below: 0.1,
+            closed_below: 0.2,
             rest_below: 0.2,
             decide: 0.9,
             min_hold: 0.04,
