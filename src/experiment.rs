@@ -29,7 +29,7 @@ pub struct AvamArgs {
     #[arg(long)]
     pub visual_mixture: bool,
     /// AVAM only: the conditional linear Gaussian with a ridge map as its shared mean instead
-    /// of the network ensemble (faster to train and to invert, ~0.35 PNME points worse).
+    /// of the network ensemble (trains in ~30 s instead of ~3 min; ~0.4 PNME points worse).
     #[arg(long, conflicts_with = "visual_mixture")]
     pub visual_linear: bool,
     /// AVAM only: audio frames either side in the visual regression's window.

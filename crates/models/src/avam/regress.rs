@@ -75,7 +75,7 @@ impl Default for RegressionConfig {
 
 impl RegressionConfig {
     /// The linear stream: the ridge map `W₀ φ_t` as the shared mean (issue 3's first CLG,
-    /// cheaper to train and to run).
+    /// cheaper to train).
     pub fn linear() -> Self {
         Self {
             parents: None,
