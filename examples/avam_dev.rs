@@ -48,6 +48,17 @@ fn merge(base: &mut serde_json::Value, over: &serde_json::Value) {
     }
 }
 
+/// `T::default()` with the JSON overrides `over` merged in.
+fn overridden<T: Default + serde::Serialize + serde::de::DeserializeOwned>(
+    over: Option<&String>,
+) -> Result<T> {
+    let mut cfg = serde_json::to_value(T::default())?;
+    if let Some(o) = over {
+        merge(&mut cfg, &serde_json::from_str(o)?);
+    }
+    Ok(serde_json::from_value(cfg)?)
+}
+
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let store_dir = PathBuf::from(std::env::var("STORE").unwrap_or_else(|_| "/work/store".into()));
@@ -88,11 +99,7 @@ fn main() -> Result<()> {
             }
         }
         Some("train") => {
-            let mut cfg = serde_json::to_value(AvamConfig::default())?;
-            if let Some(o) = args.get(1) {
-                merge(&mut cfg, &serde_json::from_str(o)?);
-            }
-            let cfg: AvamConfig = serde_json::from_value(cfg)?;
+            let cfg: AvamConfig = overridden(args.get(1))?;
             let t = Instant::now();
             let m = avam::train(&train, &cfg, &|s| eprintln!("  {s}"))?;
             eprintln!("trained in {:.1} s", t.elapsed().as_secs_f64());
@@ -103,11 +110,7 @@ fn main() -> Result<()> {
         }
         Some("net") => {
             // The network alone as an audio-to-visual regressor (NetworkConfig JSON overrides).
-            let mut cfg = serde_json::to_value(NetworkConfig::default())?;
-            if let Some(o) = args.get(1) {
-                merge(&mut cfg, &serde_json::from_str(o)?);
-            }
-            let cfg: NetworkConfig = serde_json::from_value(cfg)?;
+            let cfg: NetworkConfig = overridden(args.get(1))?;
             let t = Instant::now();
             let net = AudioVisualNet::train(&train, &cfg, &|s| {
                 eprintln!("  {s} ({:.0} s)", t.elapsed().as_secs_f64())

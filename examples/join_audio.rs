@@ -18,24 +18,9 @@ fn main() -> Result<()> {
         let a = mouthsync_audio::load_16k(Path::new(p)).with_context(|| p.clone())?;
         samples.extend(a.samples);
     }
-    let data_len = (samples.len() * 2) as u32;
-    let mut bytes = Vec::with_capacity(44 + data_len as usize);
-    bytes.extend_from_slice(b"RIFF");
-    bytes.extend_from_slice(&(36 + data_len).to_le_bytes());
-    bytes.extend_from_slice(b"WAVEfmt ");
-    bytes.extend_from_slice(&16u32.to_le_bytes());
-    bytes.extend_from_slice(&1u16.to_le_bytes()); // PCM
-    bytes.extend_from_slice(&1u16.to_le_bytes()); // mono
-    bytes.extend_from_slice(&16_000u32.to_le_bytes());
-    bytes.extend_from_slice(&32_000u32.to_le_bytes());
-    bytes.extend_from_slice(&2u16.to_le_bytes());
-    bytes.extend_from_slice(&16u16.to_le_bytes());
-    bytes.extend_from_slice(b"data");
-    bytes.extend_from_slice(&data_len.to_le_bytes());
-    for s in samples {
-        bytes.extend_from_slice(&((s.clamp(-1.0, 1.0) * 32767.0).round() as i16).to_le_bytes());
-    }
-    std::fs::write(out, bytes).with_context(|| out.clone())?;
-    eprintln!("{out}: {:.1} s", (data_len / 2) as f64 / 16_000.0);
+    let rate = mouthsync_audio::MFCC_SAMPLE_RATE;
+    std::fs::write(out, mouthsync_audio::wav16_mono(&samples, rate))
+        .with_context(|| out.clone())?;
+    eprintln!("{out}: {:.1} s", samples.len() as f64 / f64::from(rate));
     Ok(())
 }

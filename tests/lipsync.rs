@@ -379,7 +379,7 @@ fn stream_matches_the_offline_analysis_frame_for_frame() {
     let r = mouthsync::lipsync::evaluate::pearson(&so, &oo);
     assert!(r > 0.9, "stream vs offline opening r = {r}");
 
-    let raw = common::pcm16(&a16.samples);
+    let raw = mouthsync_audio::pcm16(&a16.samples);
     let (ok, lines16, err) = stream_lines(&raw, &["--latency-ms", "120"]);
     assert!(ok, "{err}");
     assert_eq!(lines16.len(), offline.frames.len());

@@ -62,30 +62,7 @@ fn walk(dir: &Path) -> Vec<PathBuf> {
     out
 }
 
-/// 16-bit little-endian PCM of samples in [−1, 1] (clamped).
-pub fn pcm16(samples: &[f32]) -> Vec<u8> {
-    samples
-        .iter()
-        .flat_map(|s| ((s.clamp(-1.0, 1.0) * 32767.0) as i16).to_le_bytes())
-        .collect()
-}
-
 /// A mono 16-bit PCM WAV file's bytes.
 pub fn wav_bytes(samples: &[f32], rate: u32) -> Vec<u8> {
-    let n = samples.len() as u32;
-    let mut b = Vec::with_capacity(44 + 2 * samples.len());
-    b.extend_from_slice(b"RIFF");
-    b.extend_from_slice(&(36 + n * 2).to_le_bytes());
-    b.extend_from_slice(b"WAVEfmt ");
-    b.extend_from_slice(&16u32.to_le_bytes());
-    b.extend_from_slice(&1u16.to_le_bytes());
-    b.extend_from_slice(&1u16.to_le_bytes());
-    b.extend_from_slice(&rate.to_le_bytes());
-    b.extend_from_slice(&(rate * 2).to_le_bytes());
-    b.extend_from_slice(&2u16.to_le_bytes());
-    b.extend_from_slice(&16u16.to_le_bytes());
-    b.extend_from_slice(b"data");
-    b.extend_from_slice(&(n * 2).to_le_bytes());
-    b.extend(pcm16(samples));
-    b
+    mouthsync_audio::wav16_mono(samples, rate)
 }

@@ -25,6 +25,7 @@ pub mod decode;
 pub mod error;
 pub mod mfcc;
 pub mod resample;
+pub mod wav;
 
 pub use decode::{
     decode_bytes, decode_file, decode_reader, Audio, MAX_SAMPLE_RATE, MIN_SAMPLE_RATE,
@@ -35,3 +36,4 @@ pub use mfcc::{
     Features, Mfcc, MfccConfig, MfccExtractor, MfccStream, C0_COLUMN, MFCC_0_D_A_DIM,
 };
 pub use resample::{load_16k, resample, resample_samples, resampled_len, MFCC_SAMPLE_RATE};
+pub use wav::{pcm16, wav16_mono};

@@ -482,20 +482,8 @@ impl JointBank {
     /// The visual estimate from the audio alone: state posteriors of forward–backward on the
     /// audio marginals over `graph`, then the precision-weighted posterior mean of the visual
     /// means (one eq. 8 step with `v` marginalised). A good starting point for inversion when
-    /// the visual Gaussians are sharp. Row-major `T × 90`.
-    pub fn audio_only_visual(
-        &self,
-        graph: &StateGraph,
-        audio: &[f32],
-        n_frames: usize,
-        beam: Option<f64>,
-    ) -> Result<Vec<f64>> {
-        validate_audio(audio, n_frames)?;
-        let cache = self.audio_cache(audio, n_frames);
-        self.audio_only_visual_cached(graph, &cache, n_frames, beam)
-    }
-
-    /// [`Self::audio_only_visual`] from the utterance's cache (`n_frames` of it).
+    /// the visual Gaussians are sharp. Row-major `T × 90`, from the utterance's cache
+    /// (`n_frames` of it).
     pub fn audio_only_visual_cached(
         &self,
         graph: &StateGraph,
@@ -1108,25 +1096,13 @@ pub fn pnme(estimate: &[f32], truth: &[f32], range: &VisualRange) -> Result<f64>
 macro_rules! joint_bank_structure {
     ($ty:ty, |$s:ident| ($graph:expr, $bank:expr)) => {
         impl AvStructure for $ty {
-            fn audio_only_visual(
-                &self,
-                audio: &[f32],
-                n_frames: usize,
-                beam: Option<f64>,
-            ) -> Result<Vec<f64>> {
-                let $s = self;
-                $bank.audio_only_visual($graph, audio, n_frames, beam)
-            }
-
             fn audio_only_visual_cached(
                 &self,
                 cache: &AudioLl,
-                audio: &[f32],
                 n_frames: usize,
                 beam: Option<f64>,
             ) -> Result<Vec<f64>> {
                 let $s = self;
-                $crate::common::validate_audio(audio, n_frames)?;
                 $bank.audio_only_visual_cached($graph, cache, n_frames, beam)
             }
 

@@ -13,6 +13,34 @@ pub use mouthsync_phonetics::{N_PHONES, PHONES, SIL, SP};
 /// Emitting states per phone.
 pub const STATES_PER_PHONE: usize = 3;
 
+/// Mean and standard deviation (floored at 10⁻⁶) of every MFCC dimension over all frames of
+/// `utts`, with f64 sums: the input standardisation of the visual stream's regressions.
+pub(crate) fn audio_moments<'a>(
+    utts: impl IntoIterator<Item = &'a AvUtterance>,
+) -> (Vec<f64>, Vec<f64>) {
+    let mut sum = vec![0.0f64; AUDIO_DIM];
+    let mut sq = vec![0.0f64; AUDIO_DIM];
+    let mut n = 0usize;
+    for u in utts {
+        for row in u.audio.chunks_exact(AUDIO_DIM) {
+            for d in 0..AUDIO_DIM {
+                let x = row[d] as f64;
+                sum[d] += x;
+                sq[d] += x * x;
+            }
+            n += 1;
+        }
+    }
+    let n = n.max(1) as f64;
+    let mean: Vec<f64> = sum.iter().map(|s| s / n).collect();
+    let std = sq
+        .iter()
+        .zip(&mean)
+        .map(|(s, m)| (s / n - m * m).max(1e-12).sqrt())
+        .collect();
+    (mean, std)
+}
+
 /// One utterance for training: frame-synchronous audio and visual vectors at 100 Hz and the
 /// phone-state label of every frame (from forced alignment).
 #[derive(Debug, Clone, Serialize, Deserialize)]

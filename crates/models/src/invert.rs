@@ -188,7 +188,7 @@ pub fn invert<S: AvStructure>(
 }
 
 /// [`invert`] from a given starting estimate `init` (row-major `n_frames × 90`), e.g. the
-/// audio-only posterior mean of [`crate::common::JointBank::audio_only_visual`].
+/// audio-only posterior mean of [`crate::AvStructure::audio_only_visual`].
 pub fn invert_from<S: AvStructure>(
     model: &S,
     audio: &[f32],
@@ -341,7 +341,7 @@ pub fn invert_with<S: AvStructure>(
             validate_audio(audio, n_frames)?;
             validate_options(opts)?;
             let cache = model.audio_cache(audio, n_frames);
-            let v0 = model.audio_only_visual_cached(&cache, audio, n_frames, opts.beam)?;
+            let v0 = model.audio_only_visual_cached(&cache, n_frames, opts.beam)?;
             invert_from_cache(model, &cache, n_frames, &v0, opts)
         }
     }

@@ -8,13 +8,13 @@
 //! DBN keeps its structure (the network is the mean of the visual node given its observed
 //! audio parent), so eq. 8 stays closed-form.
 //!
-//! Training is plain minibatch Adam on the squared error in range-normalised units (the units
-//! of PNME), with a fixed seed, a fixed split of every batch into two shards summed in order
+//! Training is minibatch AdamW on a squared or Huber loss in range-normalised units (the units
+//! of PNME), for an ensemble of independently initialised members, with a fixed seed, a fixed split of every batch into two shards summed in order
 //! (so the result does not depend on the thread count) and early stopping on held-out
 //! training utterances (never the dev split). Matrix products are faer's, single-threaded per
 //! shard.
 
-use crate::data::{AvUtterance, AUDIO_DIM, VISUAL_DIM};
+use crate::data::{audio_moments, AvUtterance, AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
@@ -145,14 +145,15 @@ impl NetworkConfig {
         }
     }
 
-    fn offsets(&self) -> Vec<i64> {
+    /// The window's frame offsets (no allocation: the windows are built per training frame).
+    fn offsets(&self) -> impl Iterator<Item = i64> {
         let k = self.context as i64;
-        (-k..=k).step_by(self.stride).collect()
+        (-k..=k).step_by(self.stride.max(1))
     }
 
     /// Inputs of the network: window frames × 39.
     pub fn input_dim(&self) -> usize {
-        self.offsets().len() * AUDIO_DIM
+        (2 * self.context / self.stride.max(1) + 1) * AUDIO_DIM
     }
 }
 
@@ -198,13 +199,12 @@ fn clear_upper_state() {
     }
 }
 
-/// `out = x · w` for row-major slices (`x`: `n × k`, `w`: `k × m`), replacing or adding.
-fn gemm(out: &mut [f32], x: &[f32], w: &[f32], n: usize, k: usize, m: usize, add: bool) {
+/// `out = x · w` for row-major slices (`x`: `n × k`, `w`: `k × m`).
+fn gemm(out: &mut [f32], x: &[f32], w: &[f32], n: usize, k: usize, m: usize) {
     let dst = MatMut::from_row_major_slice_mut(out, n, m);
     let lhs = MatRef::from_row_major_slice(x, n, k);
     let rhs = MatRef::from_row_major_slice(w, k, m);
-    let acc = if add { Accum::Add } else { Accum::Replace };
-    matmul(dst, acc, lhs, rhs, 1.0f32, Par::Seq);
+    matmul(dst, Accum::Replace, lhs, rhs, 1.0f32, Par::Seq);
     clear_upper_state();
 }
 
@@ -265,11 +265,10 @@ impl AudioVisualNet {
     /// The standardised windows of frames `t0 .. t0 + n` (edges repeated) into `out`
     /// (`n × input_dim`).
     fn windows(&self, audio: &[f32], n_frames: usize, t0: usize, n: usize, out: &mut [f32]) {
-        let offs = self.cfg.offsets();
-        let p = offs.len() * AUDIO_DIM;
+        let p = self.cfg.input_dim();
         for (i, row) in out.chunks_exact_mut(p).take(n).enumerate() {
             let t = (t0 + i) as i64;
-            for (j, &dt) in offs.iter().enumerate() {
+            for (j, dt) in self.cfg.offsets().enumerate() {
                 let s = (t + dt).clamp(0, n_frames as i64 - 1) as usize;
                 let src = &audio[s * AUDIO_DIM..(s + 1) * AUDIO_DIM];
                 for d in 0..AUDIO_DIM {
@@ -332,18 +331,11 @@ impl AudioVisualNet {
             ));
         }
         // Input standardisation per MFCC dimension; output normalisation by the range.
-        let mut sum = vec![0.0f64; AUDIO_DIM];
-        let mut sq = vec![0.0f64; AUDIO_DIM];
+        let (in_mean, in_std) = audio_moments(utts.iter().copied());
         let mut lo = vec![f32::INFINITY; VISUAL_DIM];
         let mut hi = vec![f32::NEG_INFINITY; VISUAL_DIM];
         let mut vsum = vec![0.0f64; VISUAL_DIM];
         for u in &utts {
-            for row in u.audio.chunks_exact(AUDIO_DIM) {
-                for d in 0..AUDIO_DIM {
-                    sum[d] += row[d] as f64;
-                    sq[d] += (row[d] as f64).powi(2);
-                }
-            }
             for row in u.visual.chunks_exact(VISUAL_DIM) {
                 for d in 0..VISUAL_DIM {
                     lo[d] = lo[d].min(row[d]);
@@ -353,12 +345,6 @@ impl AudioVisualNet {
             }
         }
         let nf = n_total as f64;
-        let in_mean: Vec<f32> = sum.iter().map(|s| (s / nf) as f32).collect();
-        let in_std: Vec<f32> = sq
-            .iter()
-            .zip(&sum)
-            .map(|(q, s)| ((q / nf - (s / nf).powi(2)).max(1e-12).sqrt()) as f32)
-            .collect();
         let out_mean: Vec<f32> = vsum.iter().map(|s| (s / nf) as f32).collect();
         let out_scale: Vec<f32> = lo
             .iter()
@@ -373,8 +359,8 @@ impl AudioVisualNet {
             .collect();
         let mut net = AudioVisualNet {
             cfg: cfg.clone(),
-            in_mean,
-            in_std,
+            in_mean: in_mean.iter().map(|&m| m as f32).collect(),
+            in_std: in_std.iter().map(|&s| s as f32).collect(),
             out_mean,
             out_scale,
             members: Vec::new(),
@@ -512,6 +498,7 @@ impl TrainingFrames<'_> {
         let mut best: Option<(f64, Vec<Dense>)> = None;
         let half = cfg.batch / 2;
         let (mut xa, mut ya, mut xb, mut yb) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let (mut ga, mut gb) = (zeros(&layers), zeros(&layers));
         for epoch in 0..cfg.epochs {
             // Fisher–Yates with the seeded generator.
             for i in (1..frames.len()).rev() {
@@ -523,8 +510,10 @@ impl TrainingFrames<'_> {
                 let (fa, fb) = batch.split_at(half);
                 self.gather(fa, &mut xa, &mut ya);
                 self.gather(fb, &mut xb, &mut yb);
-                let mut ga = zeros(&layers);
-                let mut gb = zeros(&layers);
+                for (w, b) in ga.iter_mut().chain(gb.iter_mut()) {
+                    w.fill(0.0);
+                    b.fill(0.0);
+                }
                 let (la, lb) = rayon::join(
                     || shard_gradient(&layers, cfg.loss, &xa, &ya, fa.len(), &mut ga),
                     || shard_gradient(&layers, cfg.loss, &xb, &yb, fb.len(), &mut gb),
@@ -630,7 +619,7 @@ fn forward(layers: &[Dense], x: &[f32], n: usize) -> Vec<Vec<f32>> {
     for (li, l) in layers.iter().enumerate() {
         let input: &[f32] = if li == 0 { x } else { &acts[li - 1] };
         let mut y = vec![0.0f32; n * l.n_out];
-        gemm(&mut y, input, &l.w, n, l.n_in, l.n_out, false);
+        gemm(&mut y, input, &l.w, n, l.n_in, l.n_out);
         let relu = li + 1 < layers.len();
         for row in y.chunks_exact_mut(l.n_out) {
             for (v, &b) in row.iter_mut().zip(&l.b) {

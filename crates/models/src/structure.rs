@@ -48,26 +48,25 @@ pub trait AvStructure: Sync {
     /// The starting point of inversion: the global mean of all visual Gaussians (paper §IV-A4).
     fn visual_global_mean(&self) -> Vec<f64>;
 
-    /// The visual estimate from the audio alone (visual stream marginalised), row-major `T × 90`:
-    /// the [`crate::invert::Init::AudioOnly`] starting point.
+    /// The visual estimate from the audio alone (visual stream marginalised), row-major `T × 90`,
+    /// from the utterance's cache (`n_frames` of it): the [`crate::invert::Init::AudioOnly`]
+    /// starting point. Inversion builds the cache once for the start and the iterations (an
+    /// AVAM's cache holds its visual network's predictions, the costliest part).
+    fn audio_only_visual_cached(
+        &self,
+        cache: &Self::AudioCache,
+        n_frames: usize,
+        beam: Option<f64>,
+    ) -> crate::Result<Vec<f64>>;
+
+    /// [`Self::audio_only_visual_cached`] from the audio (validated, then cached).
     fn audio_only_visual(
         &self,
         audio: &[f32],
         n_frames: usize,
         beam: Option<f64>,
-    ) -> crate::Result<Vec<f64>>;
-
-    /// [`Self::audio_only_visual`] from an already built cache of the same audio: inversion
-    /// from the audio-only start builds the cache once for the start and the iterations (an
-    /// AVAM's cache holds its visual network's predictions, the costliest part). The default
-    /// rebuilds it.
-    fn audio_only_visual_cached(
-        &self,
-        _cache: &Self::AudioCache,
-        audio: &[f32],
-        n_frames: usize,
-        beam: Option<f64>,
     ) -> crate::Result<Vec<f64>> {
-        self.audio_only_visual(audio, n_frames, beam)
+        crate::common::validate_audio(audio, n_frames)?;
+        self.audio_only_visual_cached(&self.audio_cache(audio, n_frames), n_frames, beam)
     }
 }

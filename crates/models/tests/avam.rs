@@ -12,7 +12,7 @@ use mouthsync_models::avam::articulators::{
 };
 use mouthsync_models::avam::{self, Avam, AvamConfig};
 use mouthsync_models::data::{AvUtterance, AUDIO_DIM, PHONES, SIL, VISUAL_DIM};
-use mouthsync_models::invert::{invert, Init, InvertOptions};
+use mouthsync_models::invert::{invert, Init, Inversion, InvertOptions};
 use mouthsync_models::network::NetworkConfig;
 use mouthsync_models::Invert;
 use mouthsync_models::{AvStructure, ModelError};
@@ -527,21 +527,73 @@ fn bad_input_gives_typed_errors() {
 // ---------------------------------------------------------------------------------------------
 
 /// The synthetic corpus with a visual part that follows the audio *within* a configuration:
-/// `v_d += 0.6 · a_{d mod 39}`. A visual GMM per visible configuration cannot represent that
-/// (its estimate is piecewise constant); the CLG stream can. Returns the utterances and the
-/// noiseless visual targets.
-fn coupled(syn: &Synth, n: usize, seed: u64) -> (Vec<AvUtterance>, Vec<Vec<f32>>) {
+/// `v_d += f(a_{d mod 39})`. With `f(a) = 0.6 a` a visual GMM per visible configuration cannot
+/// represent that (its estimate is piecewise constant); the CLG stream can. Returns the
+/// utterances and the noiseless visual targets.
+fn coupled_by(
+    syn: &Synth,
+    n: usize,
+    seed: u64,
+    f: impl Fn(f32) -> f32,
+) -> (Vec<AvUtterance>, Vec<Vec<f32>>) {
     let (mut utts, mut clean) = syn.corpus(n, seed);
     for (u, c) in utts.iter_mut().zip(clean.iter_mut()) {
         for t in 0..u.n_frames {
             for d in 0..VISUAL_DIM {
-                let a = 0.6 * u.audio[t * AUDIO_DIM + d % AUDIO_DIM];
+                let a = f(u.audio[t * AUDIO_DIM + d % AUDIO_DIM]);
                 u.visual[t * VISUAL_DIM + d] += a;
                 c[t * VISUAL_DIM + d] += a;
             }
         }
     }
     (utts, clean)
+}
+
+fn coupled(syn: &Synth, n: usize, seed: u64) -> (Vec<AvUtterance>, Vec<Vec<f32>>) {
+    coupled_by(syn, n, seed, |a| 0.6 * a)
+}
+
+/// Summed mean absolute error of the audio-only DBNI estimates (no re-estimation) against
+/// the noiseless targets.
+fn audio_only_error(m: &Avam, test: &[AvUtterance], clean: &[Vec<f32>]) -> f64 {
+    let opts = InvertOptions {
+        max_iters: 0,
+        ..InvertOptions::default()
+    };
+    test.iter()
+        .zip(clean)
+        .map(|(u, c)| {
+            let inv = m
+                .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)
+                .unwrap();
+            mae(&inv.visual, c)
+        })
+        .sum()
+}
+
+/// Exact inversion from the global mean for `iters` iterations: it iterates at least twice and
+/// the likelihood never decreases (eq. 8 is EM on the visual estimate). Returns the runs.
+fn assert_em_monotone(m: &Avam, utts: &[AvUtterance], iters: usize) -> Vec<Inversion> {
+    let exact = InvertOptions {
+        max_iters: iters,
+        tol: 0.0,
+        beam: None,
+        smooth: false,
+    };
+    utts.iter()
+        .map(|u| {
+            let inv = m.invert(&u.audio, u.n_frames, &exact).unwrap();
+            assert!(inv.iterations >= 2, "{inv:?}");
+            for w in inv.log_likelihoods.windows(2) {
+                assert!(
+                    w[1] >= w[0] - 1e-9 * w[0].abs(),
+                    "{:?}",
+                    inv.log_likelihoods
+                );
+            }
+            inv
+        })
+        .collect()
 }
 
 #[test]
@@ -566,46 +618,26 @@ fn regression_stream_follows_the_audio_and_keeps_em_monotone() {
     assert!(reg.visual_regression().is_some() && mix.visual_regression().is_none());
     assert!(reg.report().n_regression_sets > 0);
     assert_eq!(mix.report().n_regression_sets, 0);
-    let opts = InvertOptions {
-        max_iters: 0,
-        ..InvertOptions::default()
-    };
-    let (mut e_reg, mut e_mix) = (0.0, 0.0);
-    for (u, c) in test.iter().zip(&clean) {
-        let a = reg
-            .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)
-            .unwrap();
-        let b = mix
-            .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)
-            .unwrap();
-        e_reg += mae(&a.visual, c);
-        e_mix += mae(&b.visual, c);
-    }
+    let (e_reg, e_mix) = (
+        audio_only_error(&reg, &test, &clean),
+        audio_only_error(&mix, &test, &clean),
+    );
     assert!(
         e_reg < 0.6 * e_mix,
         "CLG stream error {e_reg} vs mixture stream {e_mix}"
     );
     // Eq. 8 with the CLG stream is still EM on the visual estimate: exact inference from the
     // global mean never lowers the likelihood, and it moves.
+    for inv in assert_em_monotone(&reg, &test[..3], 8) {
+        assert!(!inv.reverted);
+        assert!(inv.log_likelihoods.last().unwrap() > &inv.log_likelihoods[0]);
+    }
     let exact = InvertOptions {
         max_iters: 8,
         tol: 0.0,
         beam: None,
         smooth: false,
     };
-    for u in &test[..3] {
-        let inv = reg.invert(&u.audio, u.n_frames, &exact).unwrap();
-        assert!(!inv.reverted);
-        assert!(inv.iterations >= 2, "{inv:?}");
-        for w in inv.log_likelihoods.windows(2) {
-            assert!(
-                w[1] >= w[0] - 1e-9 * w[0].abs(),
-                "{:?}",
-                inv.log_likelihoods
-            );
-        }
-        assert!(inv.log_likelihoods.last().unwrap() > &inv.log_likelihoods[0]);
-    }
     // The emissions are the audio GMM of the configuration plus the CLG density at the
     // regression mean (checked against an independent evaluation through the public API).
     let u = &test[0];
@@ -664,21 +696,9 @@ fn regression_stream_follows_the_audio_and_keeps_em_monotone() {
 #[test]
 fn network_stream_learns_a_nonlinear_coupling_and_keeps_em_monotone() {
     let syn = Synth::new(&PHONE_SET, 1);
-    let even = |n: usize, seed: u64| {
-        let (mut utts, mut clean) = syn.corpus(n, seed);
-        for (u, c) in utts.iter_mut().zip(clean.iter_mut()) {
-            for t in 0..u.n_frames {
-                for d in 0..VISUAL_DIM {
-                    let a = 0.6 * u.audio[t * AUDIO_DIM + d % AUDIO_DIM].abs();
-                    u.visual[t * VISUAL_DIM + d] += a;
-                    c[t * VISUAL_DIM + d] += a;
-                }
-            }
-        }
-        (utts, clean)
-    };
-    let (train, _) = even(80, 31);
-    let (test, clean) = even(8, 32);
+    let even = |a: f32| 0.6 * a.abs();
+    let (train, _) = coupled_by(&syn, 80, 31, even);
+    let (test, clean) = coupled_by(&syn, 8, 32, even);
     let linear = avam::RegressionConfig {
         context: 1,
         components: 8,
@@ -703,42 +723,21 @@ fn network_stream_learns_a_nonlinear_coupling_and_keeps_em_monotone() {
     };
     let m_lin = avam::train(&train, &cfg(linear), &quiet).unwrap();
     let m_net = avam::train(&train, &cfg(net), &quiet).unwrap();
-    let opts = InvertOptions {
-        max_iters: 0,
-        ..InvertOptions::default()
-    };
-    let (mut e_lin, mut e_net) = (0.0, 0.0);
-    for (u, c) in test.iter().zip(&clean) {
-        let a = m_lin
-            .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)
-            .unwrap();
-        let b = m_net
-            .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)
-            .unwrap();
-        e_lin += mae(&a.visual, c);
-        e_net += mae(&b.visual, c);
-    }
+    let (e_lin, e_net) = (
+        audio_only_error(&m_lin, &test, &clean),
+        audio_only_error(&m_net, &test, &clean),
+    );
     assert!(
         e_net < 0.7 * e_lin,
         "network stream error {e_net} vs linear {e_lin}"
     );
+    assert_em_monotone(&m_net, &test[..2], 6);
     let exact = InvertOptions {
         max_iters: 6,
         tol: 0.0,
         beam: None,
         smooth: false,
     };
-    for u in &test[..2] {
-        let inv = m_net.invert(&u.audio, u.n_frames, &exact).unwrap();
-        assert!(inv.iterations >= 2, "{inv:?}");
-        for w in inv.log_likelihoods.windows(2) {
-            assert!(
-                w[1] >= w[0] - 1e-9 * w[0].abs(),
-                "{:?}",
-                inv.log_likelihoods
-            );
-        }
-    }
     let back: Avam = postcard::from_bytes(&postcard::to_allocvec(&m_net).unwrap()).unwrap();
     assert!(back == m_net);
     let u = &test[0];

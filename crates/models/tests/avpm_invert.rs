@@ -25,9 +25,9 @@ fn joint(a: &[f32], v: &[f64]) -> Vec<f64> {
 impl AvStructure for Mock {
     type AudioCache = Vec<f32>;
     /// The mock has no audio-only model: it starts from the global mean.
-    fn audio_only_visual(
+    fn audio_only_visual_cached(
         &self,
-        _audio: &[f32],
+        _cache: &Vec<f32>,
         n_frames: usize,
         _beam: Option<f64>,
     ) -> mouthsync_models::Result<Vec<f64>> {

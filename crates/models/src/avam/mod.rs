@@ -775,18 +775,7 @@ fn posteriors_of(
 /// The visual estimate from the audio alone: forward–backward with the visual stream
 /// marginalised (audio emissions only), then one eq. 8 step in which each visual component is
 /// weighted by its mixture weight (the visual mixture variable is independent of the audio given
-/// the articulators). Row-major `T × 90`.
-fn audio_only_of(
-    view: &View,
-    m: &Avam,
-    audio: &[f32],
-    n_frames: usize,
-    beam: Option<f64>,
-) -> Result<Vec<f64>> {
-    audio_only_analysis(view, m, audio, n_frames, beam).map(|(_, v)| v)
-}
-
-/// The audio-only posteriors and the visual estimate made from them (see [`audio_only_of`]).
+/// the articulators). Row-major `T × 90`, with the posteriors.
 fn audio_only_analysis(
     view: &View,
     m: &Avam,
@@ -1023,26 +1012,18 @@ impl Avam {
 macro_rules! avam_structure {
     ($ty:ty, |$s:ident| ($view:expr, $model:expr)) => {
         impl AvStructure for $ty {
-            fn audio_only_visual(
-                &self,
-                audio: &[f32],
-                n_frames: usize,
-                beam: Option<f64>,
-            ) -> Result<Vec<f64>> {
-                let $s = self;
-                audio_only_of($view, $model, audio, n_frames, beam)
-            }
-
             fn audio_only_visual_cached(
                 &self,
                 cache: &AvamAudioCache,
-                audio: &[f32],
                 n_frames: usize,
                 beam: Option<f64>,
             ) -> Result<Vec<f64>> {
                 let $s = self;
-                if cache.n_frames != n_frames || audio.len() != n_frames * AUDIO_DIM {
-                    return audio_only_of($view, $model, audio, n_frames, beam);
+                if cache.n_frames != n_frames {
+                    return Err(ModelError::Invalid(format!(
+                        "audio cache of {} frames for {n_frames}",
+                        cache.n_frames
+                    )));
                 }
                 audio_only_from_cache($view, $model, cache, beam).map(|(_, v)| v)
             }

@@ -24,7 +24,7 @@
 //! rule ([`super::bank`]).
 
 use super::bank::{resolve_owners, KeySpace};
-use crate::data::{AvUtterance, AUDIO_DIM, VISUAL_DIM};
+use crate::data::{audio_moments, AvUtterance, AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
 use crate::network::{AudioVisualNet, NetworkConfig};
 use faer::linalg::solvers::Solve;
@@ -227,11 +227,7 @@ impl VisualRegression {
                 } else {
                     (p + 1) * VISUAL_DIM
                 }
-            && self.net.is_some() == self.cfg.network.is_some()
-            && self
-                .net
-                .as_ref()
-                .is_none_or(|n| Some(n.config()) == self.cfg.network.as_ref())
+            && self.net.as_ref().map(AudioVisualNet::config) == self.cfg.network.as_ref()
             && self.proj.len() == r * p
             && !self.sets.is_empty()
             && self.sets.iter().all(|s| {
@@ -373,24 +369,8 @@ impl VisualRegression {
         const CHUNK: usize = 32;
         // 1. Standardisation of the window: every window entry is some frame's value, so the
         // per-dimension frame statistics give it (edge repetition aside, negligible).
-        let mut sum = vec![0.0f64; AUDIO_DIM];
-        let mut sq = vec![0.0f64; AUDIO_DIM];
-        for u in utts {
-            for row in u.audio.chunks_exact(AUDIO_DIM) {
-                for d in 0..AUDIO_DIM {
-                    let x = row[d] as f64;
-                    sum[d] += x;
-                    sq[d] += x * x;
-                }
-            }
-        }
+        let (fm, fs) = audio_moments(utts);
         let n = n_total as f64;
-        let fm: Vec<f64> = sum.iter().map(|s| s / n).collect();
-        let fs: Vec<f64> = sq
-            .iter()
-            .zip(&fm)
-            .map(|(s, m)| (s / n - m * m).max(1e-12).sqrt())
-            .collect();
         let in_mean: Vec<f64> = (0..p).map(|i| fm[i % AUDIO_DIM]).collect();
         let in_std: Vec<f64> = (0..p).map(|i| fs[i % AUDIO_DIM]).collect();
         let q = p + 1;
