@@ -6,8 +6,9 @@
 //! audio seconds processed per compute second (one core).
 //!
 //! ```sh
-//! cargo run --release --example stream_latency -- examples/bbas3a.flac 200
+//! cargo run --release --example stream_latency -- examples/bbas3a.flac 200 [MODEL]
 //! ```
+//! (the bundled AVAM unless a model file is given).
 
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::stream::{LipStream, StreamConfig};
@@ -19,7 +20,10 @@ fn main() -> anyhow::Result<()> {
     let path = args.get(1).map_or("examples/bbas3a.flac", |s| s);
     let latency_ms: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(200.0);
     let audio = mouthsync_audio::load_16k(std::path::Path::new(path))?;
-    let ls = LipSync::bundled()?;
+    let ls = match args.get(3) {
+        Some(m) => LipSync::new(mouthsync::model::ModelFile::load(std::path::Path::new(m))?)?,
+        None => LipSync::bundled()?,
+    };
     let cfg = StreamConfig::for_latency_ms(latency_ms)?;
     let mut s = LipStream::new(&ls, cfg, ShapeRules::default(), ShapeSet::default())?;
     let mut clock = 0.0f64; // seconds, the analyser's virtual wall clock

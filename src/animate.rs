@@ -7,7 +7,6 @@
 
 use crate::eigenlip::N_VISUAL;
 use crate::error::{Error, Result};
-use crate::model::ModelFile;
 use crate::synth::MouthSynth;
 use mouthsync_render::compositor::{Compositor, CompositorConfig};
 use mouthsync_render::{FaceAssets, FrameSink, WriteSummary};
@@ -23,6 +22,8 @@ pub struct StageTimes {
     pub mouths: Duration,
     pub composite: Duration,
     pub encode: Duration,
+    /// The VTLN warp factor the features were made with (`None`: parameters given).
+    pub warp: Option<f64>,
 }
 
 /// Visual parameters of video frame `k` (at `k / fps` s) from the 100 Hz sequence.
@@ -139,12 +140,4 @@ pub fn render_params(
     let summary = sink.finish().map_err(render_err)?;
     times.encode += t3.elapsed();
     Ok(summary)
-}
-
-/// Estimates the visual parameters of a speech signal with a model (100 Hz).
-pub fn estimate_params(model: &ModelFile, audio16: &[f32]) -> Result<(Vec<f32>, usize)> {
-    let feats = mouthsync_audio::mfcc_0_d_a(audio16, &Default::default())?;
-    let n = feats.n_frames();
-    let v = model.estimate(&feats.data, n)?;
-    Ok((v, n))
 }

@@ -15,8 +15,9 @@ pub const FORMAT_VERSION: u16 = 1;
 /// Kinds whose payload changed shape after [`FORMAT_VERSION`] 1, with their own version, so a
 /// model-format change does not invalidate prepared feature stores. `model` 2: the AVAM's
 /// visual stream became part of its structure (the CLG stream of issue 3); `model` 3: that
-/// stream may carry a network as its shared mean.
-const KIND_VERSIONS: &[(&str, u16)] = &[("model", 3)];
+/// stream may carry a network as its shared mean; `model` 4: the speaker normalisation of the
+/// audio front end (CMVN, VTLN) is part of the model.
+const KIND_VERSIONS: &[(&str, u16)] = &[("model", 4)];
 
 /// The format version files of `kind` are written and read with.
 pub fn version_of(kind: &str) -> u16 {

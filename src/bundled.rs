@@ -1,19 +1,18 @@
 //! The assets compiled into the binary: the default AVAM (trained on GRID s1), the base face
 //! clip (GRID s1, CC BY 4.0) and the monophone forced aligner used for dialog text.
 
+use crate::aligner::{DialogAligner, DIALOG_ALIGNER_KIND};
 use crate::blob;
 use crate::error::Result;
 use crate::model::{ModelFile, MODEL_KIND};
-use crate::store::ALIGNER_KIND;
-use mouthsync_hmm::align::Aligner;
 use std::path::Path;
 
 /// The default model file's bytes (`models/avam.model`).
 pub static DEFAULT_MODEL: &[u8] = include_bytes!("../models/avam.model");
 /// The default face assets' bytes (`assets/default/face.bin`).
 pub static DEFAULT_FACE: &[u8] = include_bytes!("../assets/default/face.bin");
-/// The forced aligner's bytes (`assets/default/aligner.bin`, made by `mouthsync prepare` on
-/// the GRID s1 training split).
+/// The dialog aligner's bytes (`assets/default/aligner.bin`, made by `mouthsync train-aligner`
+/// on the GRID s1 training split).
 pub static DEFAULT_ALIGNER: &[u8] = include_bytes!("../assets/default/aligner.bin");
 
 /// The bundled default model.
@@ -22,9 +21,9 @@ pub fn default_model() -> Result<ModelFile> {
 }
 
 /// The bundled forced aligner.
-pub fn default_aligner() -> Result<Aligner> {
+pub fn default_aligner() -> Result<DialogAligner> {
     blob::decode(
-        ALIGNER_KIND,
+        DIALOG_ALIGNER_KIND,
         DEFAULT_ALIGNER,
         Path::new("<bundled aligner>"),
     )

@@ -6,8 +6,10 @@ use mouthsync::blob;
 use mouthsync::lipsync::export::{self, CueFormat, DatOptions};
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::stream::{LipStream, StreamConfig, StreamFrame, StreamResampler};
+use mouthsync::lipsync::Analysis;
 use mouthsync::lipsync::{tracks, transcript, Constraint, LipSync};
 use mouthsync::model::ModelFile;
+use mouthsync::speaker::WarpChoice;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
@@ -24,6 +26,12 @@ pub struct ShapeArgs {
     /// Shortest mouth cue, ms (shorter ones merge into a neighbour).
     #[arg(long, default_value_t = 40.0)]
     pub min_hold: f64,
+    /// The global `--warp` choice (set by `main`).
+    #[arg(skip = WarpChoice::Auto)]
+    pub warp: WarpChoice,
+    /// The global `--verbose` (set by `main`).
+    #[arg(skip)]
+    pub verbose: bool,
 }
 
 impl ShapeArgs {
@@ -39,10 +47,31 @@ impl ShapeArgs {
         Ok(ShapeSet::parse(&self.extended_shapes)?)
     }
     fn lipsync(&self) -> Result<LipSync> {
-        Ok(match &self.model {
+        let mut ls = match &self.model {
             None => LipSync::bundled()?,
             Some(p) => LipSync::new(ModelFile::load(p)?)?.with_bundled_text_tools(),
-        })
+        };
+        ls.warp = self.warp;
+        Ok(ls)
+    }
+
+    /// With `--verbose`, says on stderr how the input's voice was normalised.
+    fn report(&self, ls: &LipSync, a: &Analysis) {
+        if let (true, Some(x)) = (self.verbose, a.adaptation) {
+            eprintln!(
+                "speaker normalisation: {}, warp {:.2}{}",
+                ls.model().speaker_norm.describe(),
+                x.warp,
+                if x.estimated {
+                    format!(
+                        " (maximum likelihood, {:+.3} nats/frame over no warp)",
+                        x.log_likelihood_gain
+                    )
+                } else {
+                    String::new()
+                }
+            );
+        }
     }
 }
 
@@ -189,6 +218,7 @@ fn cues_inner(
         .with_context(|| format!("analysing {}", speech.display()))?;
     if !out.quiet && !out.machine_readable {
         warn_unknown(&a.unknown_words);
+        shape.report(&ls, &a);
     }
     let cues = a.cues(&rules, &set);
     let text = export::render(
@@ -242,6 +272,7 @@ pub fn tracks_cmd(
         .analyse_file(speech, &constraint)
         .with_context(|| format!("analysing {}", speech.display()))?;
     warn_unknown(&a.unknown_words);
+    shape.report(&ls, &a);
     let text = if csv {
         tracks::to_csv(&a, &rules, &set)
     } else {

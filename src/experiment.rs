@@ -9,7 +9,9 @@ use crate::error::{Error, Result};
 use crate::eval::{mean_filter3, score, Normaliser, Scores};
 use crate::model::{truncate_basis, ModelFile, System, SystemKind};
 use crate::prepare::{audio_features, mouth_track};
+use crate::speaker::WarpChoice;
 use crate::store::{AudioEntry, FeatureStore, MouthEntry};
+use mouthsync_models::data::AUDIO_DIM;
 use mouthsync_models::invert::InvertOptions;
 use rayon::prelude::*;
 use std::path::Path;
@@ -78,11 +80,38 @@ impl AvamArgs {
     }
 }
 
+/// How a system's audio front end is normalised for who is speaking (see [`crate::speaker`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NormTraining {
+    /// Per-utterance CMVN of every stream's MFCCs.
+    pub cmvn: bool,
+    /// A VTLN warp search at run time (its GMM is trained on the normalised frames).
+    pub vtln: bool,
+    /// Vocal-tract-length perturbation: each factor adds a copy of the training audio through
+    /// the filterbank warped by it (read again from the store's corpus).
+    pub perturb: Vec<f64>,
+}
+
+impl NormTraining {
+    /// The raw front end of the paper (no normalisation, no perturbation).
+    pub fn none() -> Self {
+        NormTraining {
+            cmvn: false,
+            vtln: false,
+            perturb: Vec::new(),
+        }
+    }
+}
+
+/// Components of the VTLN GMM.
+const VTLN_COMPONENTS: usize = 32;
+
 /// Trains one system on the store's training split.
 pub fn train_system(
     store_dir: &Path,
     kind: SystemKind,
     mean_norm: bool,
+    norm: &NormTraining,
     avam: &AvamArgs,
     command: &str,
     progress: &(dyn Fn(&str) + Sync),
@@ -99,6 +128,19 @@ pub fn train_system(
         manifest.train.len()
     ));
     let mut utts = load_utterances(&store, &manifest.train)?;
+    progress("speaker normalisation statistics");
+    let raw: Vec<&[f32]> = utts.iter().map(|u| u.audio.as_slice()).collect();
+    let speaker_norm = crate::speaker::train(&raw, norm.cmvn, norm.vtln, VTLN_COMPONENTS)?;
+    drop(raw);
+    for u in &mut utts {
+        let mut f = mouthsync_audio::Features::from_data(AUDIO_DIM, std::mem::take(&mut u.audio))?;
+        speaker_norm.normalise(&mut f);
+        u.audio = f.data;
+    }
+    if !norm.perturb.is_empty() {
+        progress("vocal-tract-length perturbed copies of the training audio");
+        utts = perturbed(&manifest.corpus, utts, &speaker_norm, &norm.perturb)?;
+    }
     let visual_mean = if mean_norm {
         let g = global_mean(&utts);
         for u in &mut utts {
@@ -147,10 +189,75 @@ pub fn train_system(
         init: mouthsync_models::invert::Init::AudioOnly,
         tracker: manifest.tracker.clone(),
         invert,
+        speaker_norm,
         train_ids: manifest.train.clone(),
         command: command.to_string(),
     })
 }
+
+/// The training utterances with one copy per factor whose audio went through the filterbank
+/// warped by it (same frames, visual parameters and labels). The order keeps each copy's
+/// position modulo [`HOLDOUT_BLOCK`] equal to its original's, so the network's early-stopping
+/// hold-out (every 20th utterance) holds out an utterance together with its copies; the last
+/// partial block gets no copies.
+fn perturbed(
+    corpus_root: &Path,
+    utts: Vec<mouthsync_models::AvUtterance>,
+    norm: &crate::speaker::SpeakerNorm,
+    factors: &[f64],
+) -> Result<Vec<mouthsync_models::AvUtterance>> {
+    let corpus = Corpus::open(corpus_root)?;
+    let full = utts.len() / HOLDOUT_BLOCK * HOLDOUT_BLOCK;
+    let copies: Vec<Vec<mouthsync_models::AvUtterance>> = utts[..full]
+        .par_iter()
+        .map(|u| -> Result<Vec<mouthsync_models::AvUtterance>> {
+            let path = corpus.files(&u.id).audio.ok_or_else(|| {
+                Error::Invalid(format!(
+                    "{}: no audio file in {}",
+                    u.id,
+                    corpus_root.display()
+                ))
+            })?;
+            let audio = mouthsync_audio::load_16k(&path)?;
+            factors
+                .iter()
+                .map(|&a| {
+                    let (f, _) =
+                        norm.features(&audio.samples, crate::speaker::WarpChoice::Fixed(a))?;
+                    if f.n_frames() != u.n_frames {
+                        return Err(Error::Invalid(format!(
+                            "{}: {} frames warped, {} stored",
+                            u.id,
+                            f.n_frames(),
+                            u.n_frames
+                        )));
+                    }
+                    Ok(mouthsync_models::AvUtterance {
+                        id: format!("{}@{a:.2}", u.id),
+                        audio: f.data,
+                        ..u.clone()
+                    })
+                })
+                .collect()
+        })
+        .collect::<Result<_>>()?;
+    let mut out = Vec::with_capacity(utts.len() * (1 + factors.len()));
+    let mut rest = utts.into_iter();
+    for block in 0..full / HOLDOUT_BLOCK {
+        let originals: Vec<_> = rest.by_ref().take(HOLDOUT_BLOCK).collect();
+        out.extend(originals);
+        for k in 0..factors.len() {
+            for j in 0..HOLDOUT_BLOCK {
+                out.push(copies[block * HOLDOUT_BLOCK + j][k].clone());
+            }
+        }
+    }
+    out.extend(rest);
+    Ok(out)
+}
+
+/// The network's hold-out period (every 20th training utterance).
+const HOLDOUT_BLOCK: usize = 20;
 
 /// Size of the refinement's candidate set (the paper's 500).
 pub const N_CANDIDATES: usize = 500;
@@ -189,7 +296,10 @@ pub fn candidate_mouths(
 /// The front-end output of one evaluation utterance.
 pub struct EvalInput {
     pub id: String,
+    /// The raw features (the frame count every stream follows).
     pub audio: AudioEntry,
+    /// The 16 kHz samples, for each model's own front end.
+    pub samples: Vec<f32>,
     pub mouth: MouthEntry,
 }
 
@@ -210,9 +320,11 @@ pub fn front_ends(
                     .audio
                     .clone()
                     .ok_or_else(|| Error::Invalid(format!("{id}: no audio file")))?;
+                let samples = mouthsync_audio::load_16k(&audio_path)?.samples;
                 Ok(EvalInput {
                     id: id.clone(),
                     audio: audio_features(&audio_path)?,
+                    samples,
                     mouth: mouth_track(&files.video, tracker)?,
                 })
             })();
@@ -254,12 +366,14 @@ pub fn estimated_visual(
     model: &ModelFile,
     inputs: &[EvalInput],
     smooth: bool,
+    warp: WarpChoice,
     tick: &(dyn Fn() + Sync),
 ) -> Result<Vec<Vec<f32>>> {
     inputs
         .par_iter()
         .map(|x| {
-            let est = model.estimate(&x.audio.data, x.audio.n_frames)?;
+            let (f, _) = model.features(&x.samples, warp)?;
+            let est = model.estimate(&f.data, f.n_frames())?;
             tick();
             let est = if smooth {
                 mean_filter3(&est, N_VISUAL)
@@ -284,6 +398,7 @@ pub fn evaluate(
     models: &[(String, ModelFile)],
     inputs: &[EvalInput],
     smooth: bool,
+    warp: WarpChoice,
     tick: &(dyn Fn() + Sync),
 ) -> Result<Evaluation> {
     let first = &models
@@ -301,7 +416,7 @@ pub fn evaluate(
                 "model {name} was trained on another feature store than the first model"
             )));
         }
-        let est = estimated_visual(m, inputs, smooth, tick)?;
+        let est = estimated_visual(m, inputs, smooth, warp, tick)?;
         let s = score(name, &actual, &est)?;
         systems.push((name.clone(), est, s));
     }

@@ -4,6 +4,7 @@
 //! Using Articulatory Modelling" (IEEE Trans. Multimedia, 2007), built as HTK is: one module
 //! per pipeline stage, typed data between stages. See `docs/architecture.md`.
 
+pub mod aligner;
 pub mod animate;
 pub mod baseline;
 pub mod blob;
@@ -21,6 +22,7 @@ pub mod model;
 pub mod phones;
 pub mod plot;
 pub mod prepare;
+pub mod speaker;
 pub mod store;
 pub mod synth;
 

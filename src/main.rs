@@ -21,6 +21,30 @@ mod cli_lipsync;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Vocal tract length normalisation of the input voice: `auto` chooses the filterbank warp
+    /// by maximum likelihood under the model's audio stream (when the model has VTLN), `off`
+    /// uses none, a number (e.g. 0.9) forces that factor. CMVN is part of the model and always
+    /// applied when the model was trained with it.
+    #[arg(long, global = true, default_value = "auto", value_parser = parse_warp)]
+    warp: mouthsync::speaker::WarpChoice,
+    /// Say on stderr how the input was processed (speaker normalisation, warp factor).
+    #[arg(long, global = true)]
+    verbose: bool,
+}
+
+fn parse_warp(s: &str) -> std::result::Result<mouthsync::speaker::WarpChoice, String> {
+    s.parse()
+}
+
+/// What `train --speaker-norm` builds into a model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum SpeakerNormFlag {
+    /// The raw HTK front end.
+    None,
+    /// Per-utterance cepstral mean and variance normalisation.
+    Cmvn,
+    /// CMVN and a per-input VTLN warp search.
+    Vtln,
 }
 
 #[derive(Subcommand)]
@@ -142,6 +166,16 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Trains the forced aligner of dialog text (`--dialog`) on a feature store's training
+    /// split, on CMVN-normalised features unless `--no-cmvn`.
+    TrainAligner {
+        #[arg(long)]
+        store: PathBuf,
+        #[arg(short, long)]
+        output: PathBuf,
+        #[arg(long)]
+        no_cmvn: bool,
+    },
     /// Trains one system (or a baseline) on a prepared feature store's training split.
     Train {
         #[arg(long)]
@@ -153,6 +187,13 @@ enum Command {
         /// Train on raw visual parameters, without per-utterance visual mean normalisation.
         #[arg(long)]
         no_visual_mean_norm: bool,
+        /// Speaker normalisation of the audio front end the model is trained with and applies.
+        #[arg(long, value_enum, default_value = "vtln")]
+        speaker_norm: SpeakerNormFlag,
+        /// Vocal-tract-length perturbation: add a copy of the training audio through the
+        /// filterbank warped by each factor (e.g. 0.9,1.1).
+        #[arg(long, value_delimiter = ',')]
+        perturb: Vec<f64>,
         #[command(flatten)]
         avam: experiment::AvamArgs,
     },
@@ -275,7 +316,15 @@ fn main() {
 }
 
 fn run() -> Result<()> {
-    let cli = Cli::parse();
+    let mut cli = Cli::parse();
+    if let Command::Cues { shape, .. }
+    | Command::Tracks { shape, .. }
+    | Command::Stream { shape, .. }
+    | Command::EvalCues { shape, .. } = &mut cli.command
+    {
+        shape.warp = cli.warp;
+        shape.verbose = cli.verbose;
+    }
     match cli.command {
         Command::Cues {
             speech,
@@ -383,13 +432,37 @@ fn run() -> Result<()> {
                 100.0 * m.eigenlip_explained[2]
             );
         }
+        Command::TrainAligner {
+            store,
+            output,
+            no_cmvn,
+        } => {
+            let t0 = std::time::Instant::now();
+            let a = mouthsync::aligner::DialogAligner::train(&store, !no_cmvn)?;
+            a.save(&output)?;
+            eprintln!(
+                "aligner trained in {:.1} s → {}",
+                t0.elapsed().as_secs_f64(),
+                output.display()
+            );
+        }
         Command::Train {
             store,
             system,
             output,
             no_visual_mean_norm,
+            speaker_norm,
+            perturb,
             avam,
         } => {
+            if let Some(a) = perturb.iter().find(|a| !(0.5..=2.0).contains(*a)) {
+                bail!("--perturb {a}: warp factors must be in 0.5..=2.0");
+            }
+            let norm = experiment::NormTraining {
+                cmvn: speaker_norm != SpeakerNormFlag::None,
+                vtln: speaker_norm == SpeakerNormFlag::Vtln,
+                perturb,
+            };
             let command = std::env::args().collect::<Vec<_>>().join(" ");
             let t0 = std::time::Instant::now();
             let bar = ProgressBar::new_spinner();
@@ -399,6 +472,7 @@ fn run() -> Result<()> {
                 &store,
                 system,
                 !no_visual_mean_norm,
+                &norm,
                 &avam,
                 &command,
                 &say,
@@ -418,10 +492,17 @@ fn run() -> Result<()> {
             output,
         } => {
             let model = ModelFile::load(&model)?;
-            let feats = prepare::audio_features(&audio)?;
-            let v = model.estimate(&feats.data, feats.n_frames)?;
+            let samples = mouthsync_audio::load_16k(&audio)?.samples;
+            let (feats, adapt) = model.features(&samples, cli.warp)?;
+            let v = model.estimate(&feats.data, feats.n_frames())?;
             write_csv(&output, &v, 90)?;
-            eprintln!("{} frames written to {}", feats.n_frames, output.display());
+            eprintln!(
+                "{} frames written to {} (speaker normalisation: {}, warp {:.2})",
+                feats.n_frames(),
+                output.display(),
+                model.speaker_norm.describe(),
+                adapt.warp
+            );
         }
         Command::Eval {
             model,
@@ -473,7 +554,7 @@ fn run() -> Result<()> {
                 bail!("no utterance of the corpus could be read");
             }
             bar.stage("inversion", inputs.len() * models.len());
-            let ev = experiment::evaluate(&models, &inputs, smooth, &|| bar.tick())?;
+            let ev = experiment::evaluate(&models, &inputs, smooth, cli.warp, &|| bar.tick())?;
             bar.finish();
             let md = eval_table(&ev, inputs.len());
             println!("{md}");
@@ -517,7 +598,7 @@ fn run() -> Result<()> {
             fps,
             no_refine,
         } => animate_cmd(
-            &speech, &output, model, face, params, frames, gif, fps, !no_refine,
+            &speech, &output, model, face, params, frames, gif, fps, !no_refine, cli.warp,
         )?,
         Command::BuildFace {
             corpus,
@@ -571,7 +652,7 @@ fn run() -> Result<()> {
                     bar.message(&format!("skipping {id}: {why}"));
                 }
                 bar.stage("inversion", inputs.len() * models.len());
-                let ev = experiment::evaluate(&models, &inputs, false, &|| bar.tick())?;
+                let ev = experiment::evaluate(&models, &inputs, false, cli.warp, &|| bar.tick())?;
                 bar.finish();
                 let dir = out.join("dumps");
                 write_dumps(&ev, &dir)?;
@@ -651,6 +732,7 @@ fn animate_cmd(
     gif: bool,
     fps: f64,
     refine: bool,
+    warp: mouthsync::speaker::WarpChoice,
 ) -> Result<()> {
     use mouthsync::animate::{render_params, AnimateOptions, StageTimes};
     use mouthsync_render::{
@@ -700,8 +782,9 @@ fn animate_cmd(
         Some(p) => read_params_csv(p)?,
         None => {
             let t1 = std::time::Instant::now();
-            let feats = mouthsync_audio::mfcc_0_d_a(&a16.samples, &Default::default())?;
+            let (feats, adapt) = model.features(&a16.samples, warp)?;
             times.features = t1.elapsed();
+            times.warp = Some(adapt.warp);
             let t2 = std::time::Instant::now();
             let v = model.estimate(&feats.data, feats.n_frames())?;
             times.inversion = t2.elapsed();
@@ -781,6 +864,12 @@ fn animate_cmd(
         times.composite.as_secs_f64(),
         times.encode.as_secs_f64()
     );
+    if let Some(w) = times.warp {
+        eprintln!(
+            "speaker normalisation: {}, warp {w:.2}",
+            model.speaker_norm.describe()
+        );
+    }
     Ok(())
 }
 

@@ -7,6 +7,7 @@ use crate::blob;
 use crate::eigenlip::{EigenlipBasis, PARAMS_PER_CHANNEL};
 use crate::error::{Error, Result};
 use crate::eval::Normaliser;
+use crate::speaker::{Adaptation, SpeakerNorm, WarpChoice};
 use crate::synth::{CandidateSet, MouthSynth};
 use mouthsync_models::avam::Avam;
 use mouthsync_models::avpm::Avpm;
@@ -73,6 +74,8 @@ pub struct ModelFile {
     /// Typical training mouths for the fine-detail refinement of eqs. 12–13.
     pub candidates: CandidateSet,
     pub invert: InvertOptions,
+    /// What the audio features go through before any stream reads them (CMVN, VTLN).
+    pub speaker_norm: SpeakerNorm,
     /// Where inversion starts: the paper's global mean, or the audio-only posterior mean.
     pub init: Init,
     pub train_ids: Vec<String>,
@@ -102,6 +105,16 @@ impl ModelFile {
 
     pub fn load(path: &Path) -> Result<Self> {
         blob::load(path, MODEL_KIND)
+    }
+
+    /// The model's audio features of 16 kHz samples: `MFCC_0_D_A` through its speaker
+    /// normalisation, the warp chosen as `warp` says.
+    pub fn features(
+        &self,
+        samples16k: &[f32],
+        warp: WarpChoice,
+    ) -> Result<(mouthsync_audio::Features, Adaptation)> {
+        self.speaker_norm.features(samples16k, warp)
     }
 
     /// Estimates the visual parameters (row-major `T × 90`, in eigenlip units) of every 100 Hz

@@ -101,6 +101,31 @@ pub fn mouth_track(path: &Path, cfg: &mouthsync_video::MouthTrackerConfig) -> Re
     })
 }
 
+/// The aligner's training input for a stored utterance: its raw features and the word
+/// segments of its alignment file.
+pub fn align_utterance(
+    store: &FeatureStore,
+    corpus: &Corpus,
+    lexicon: &Lexicon,
+    id: &str,
+) -> Result<AlignUtterance> {
+    let audio = store.audio(id)?;
+    let files = corpus.files(id);
+    let words = read_alignment(&files.align)?;
+    let segments = word_segments(
+        &words,
+        lexicon,
+        audio.n_frames,
+        audio.duration,
+        &files.align,
+    )?;
+    Ok(AlignUtterance {
+        features: audio.data,
+        dim: audio.dim,
+        segments,
+    })
+}
+
 /// Checks an alignment against the lexicon and the audio duration, and makes the aligner's
 /// word segments (100 Hz frames, contiguous, clipped to the audio).
 pub fn word_segments(
@@ -294,24 +319,9 @@ pub fn prepare(
     let utts: Vec<(String, AlignUtterance)> = ok_ids
         .par_iter()
         .filter_map(|id| {
-            let r = (|| -> Result<AlignUtterance> {
-                let audio = store.audio(id)?;
-                let files = corpus.files(id);
-                let words = read_alignment(&files.align)?;
-                let segments = word_segments(
-                    &words,
-                    &lexicon,
-                    audio.n_frames,
-                    audio.duration,
-                    &files.align,
-                )?;
-                Ok(AlignUtterance {
-                    features: audio.data,
-                    dim: audio.dim,
-                    segments,
-                })
-            })();
-            r.ok().map(|u| (id.clone(), u))
+            align_utterance(&store, &corpus, &lexicon, id)
+                .ok()
+                .map(|u| (id.clone(), u))
         })
         .collect();
     let aligner_path = store.aligner_path();

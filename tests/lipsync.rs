@@ -212,9 +212,10 @@ fn dialog_and_phone_timings_constrain_the_cues() {
     // label file) are used as given: every bilabial of 40 ms or more shows closed lips (A, or
     // X where a short closure joins the rest before the first word).
     let a16 = mouthsync_audio::load_16k(&audio(id)).unwrap();
-    let feats = mouthsync_audio::mfcc_0_d_a(&a16.samples, &Default::default()).unwrap();
+    let aligner = mouthsync::bundled::default_aligner().unwrap();
+    let feats = aligner.features(&a16.samples, 1.0).unwrap();
     let (states, _) = mouthsync::lipsync::transcript::align_dialog(
-        &mouthsync::bundled::default_aligner().unwrap(),
+        &aligner.aligner,
         &mouthsync::lexicon::Lexicon::bundled().unwrap(),
         "bin blue at s three again",
         &feats.data,

@@ -71,10 +71,10 @@ pub mod stream;
 pub mod tracks;
 pub mod transcript;
 
+use crate::aligner::DialogAligner;
 use crate::bundled;
 use crate::error::{Error, Result};
 use crate::model::{chunk_spans, chunk_weight, ModelFile, System};
-use mouthsync_hmm::align::Aligner;
 use mouthsync_hmm::Posteriors;
 use mouthsync_models::avam::articulators::{
     Config, ARTICULATOR_NAMES, CARDINALITIES, N_ARTICULATORS, VALUE_NAMES,
@@ -163,6 +163,8 @@ pub struct Analysis {
     pub frames: Vec<Frame>,
     /// Words of a dialog that were not in the lexicon (spelt by letter rules instead).
     pub unknown_words: Vec<String>,
+    /// The speaker normalisation applied (`None` when features were given).
+    pub adaptation: Option<crate::speaker::Adaptation>,
 }
 
 impl Analysis {
@@ -280,13 +282,15 @@ pub fn frame_loudness(samples16k: &[f32], n_frames: usize) -> Vec<f32> {
 pub struct LipSync {
     model: ModelFile,
     head: OpennessHead,
-    aligner: Option<Aligner>,
+    aligner: Option<DialogAligner>,
     lexicon: Option<crate::lexicon::Lexicon>,
     /// Load the bundled aligner and lexicon when dialog text first needs them.
     bundled_text_tools: bool,
     /// Label runs around each phone whose canonical articulator values a clamped AVAM may
     /// take (lag and lead) with `Constraint::Dialog` / `Constraint::Phones`.
     pub context_runs: usize,
+    /// How the input voice's filterbank warp is chosen (VTLN).
+    pub warp: crate::speaker::WarpChoice,
 }
 
 impl LipSync {
@@ -306,6 +310,7 @@ impl LipSync {
             lexicon: None,
             bundled_text_tools: false,
             context_runs: 3,
+            warp: crate::speaker::WarpChoice::Auto,
         })
     }
 
@@ -321,7 +326,7 @@ impl LipSync {
     }
 
     /// Sets the forced aligner used for `Constraint::Dialog`.
-    pub fn with_aligner(mut self, aligner: Aligner) -> Self {
+    pub fn with_aligner(mut self, aligner: DialogAligner) -> Self {
         self.aligner = Some(aligner);
         self
     }
@@ -362,7 +367,12 @@ impl LipSync {
                 "audio contains NaN or infinite samples".into(),
             ));
         }
-        let feats = mouthsync_audio::mfcc_0_d_a(samples16k, &Default::default())?;
+        if samples16k.len() < mouthsync_audio::MfccConfig::default().window_size {
+            return Err(Error::Invalid(
+                "audio too short: less than one 25 ms analysis window".into(),
+            ));
+        }
+        let (feats, adaptation) = self.model.features(samples16k, self.warp)?;
         let n = feats.n_frames();
         if n == 0 {
             return Err(Error::Invalid(
@@ -390,8 +400,11 @@ impl LipSync {
                         ))
                     }
                 };
+                // The aligner reads its own normalisation of the front end, warped as the
+                // model's features are.
+                let af = aligner.features(samples16k, adaptation.warp)?;
                 let (states, unknown) =
-                    transcript::align_dialog(aligner, lexicon, text, &feats.data, n)?;
+                    transcript::align_dialog(&aligner.aligner, lexicon, text, &af.data, n)?;
                 (Some(states), unknown)
             }
         };
@@ -404,6 +417,7 @@ impl LipSync {
             duration,
             frames,
             unknown_words,
+            adaptation: Some(adaptation),
         })
     }
 

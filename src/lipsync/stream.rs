@@ -14,7 +14,8 @@
 use super::shapes::{Shape, ShapeRules, ShapeSet};
 use super::{frame_loudness, Frame, LipSync, FRAME_RATE};
 use crate::error::{Error, Result};
-use mouthsync_audio::{DeltaStream, Features, MfccConfig, MfccStream};
+use crate::speaker::WarpChoice;
+use mouthsync_audio::{DeltaStream, Features, FreqWarp, MfccConfig, MfccStream, RunningCmvn};
 use std::collections::VecDeque;
 
 /// Window settings of the stream (frames of 10 ms).
@@ -200,7 +201,21 @@ pub struct LipStream<'a> {
     sample_base: usize,
     next_emit: usize,
     current: Option<(Shape, usize)>,
+    /// Causal CMVN of the feature rows (when the model has CMVN).
+    cmvn: Option<RunningCmvn>,
+    /// The last [`WARP_WINDOW`] samples, which the VTLN warp is re-estimated on.
+    recent: VecDeque<f32>,
+    samples_in: usize,
+    /// Sample count at which the warp is next re-estimated (`usize::MAX`: never).
+    next_warp_at: usize,
+    /// The warp the features are made with now.
+    warp: f64,
 }
+
+/// Samples the live warp search reads (the last 5 s).
+const WARP_WINDOW: usize = 5 * 16_000;
+/// The first warp estimate after 2 s of input, then every 5 s.
+const FIRST_WARP_AT: usize = 2 * 16_000;
 
 impl<'a> LipStream<'a> {
     /// A stream over an analyser.
@@ -216,8 +231,22 @@ impl<'a> LipStream<'a> {
             ));
         }
         rules.validate()?;
-        let mc = MfccConfig::default();
+        let norm = &lipsync.model().speaker_norm;
+        let (warp, next_warp_at) = match (lipsync.warp, &norm.vtln) {
+            (WarpChoice::Fixed(a), _) => (a, usize::MAX),
+            (WarpChoice::Auto, Some(_)) => (1.0, FIRST_WARP_AT),
+            _ => (1.0, usize::MAX),
+        };
+        let mc = MfccConfig {
+            warp: (warp != 1.0).then(|| FreqWarp::new(warp)),
+            ..Default::default()
+        };
         Ok(LipStream {
+            cmvn: norm.running_cmvn()?,
+            recent: VecDeque::new(),
+            samples_in: 0,
+            next_warp_at,
+            warp,
             lipsync,
             cfg,
             rules,
@@ -242,8 +271,33 @@ impl<'a> LipStream<'a> {
         for t in 0..f.n_frames() {
             let mut row = [0f32; 39];
             row.copy_from_slice(f.row(t));
+            if let Some(c) = &mut self.cmvn {
+                c.normalise(&mut row);
+            }
             self.feats.push_back(row);
         }
+    }
+
+    /// The warp factor the features are being made with.
+    pub fn warp(&self) -> f64 {
+        self.warp
+    }
+
+    /// Re-estimates the VTLN warp on the recent samples when it is due; frames after this
+    /// point use the new warp.
+    fn update_warp(&mut self) -> Result<()> {
+        if self.samples_in < self.next_warp_at {
+            return Ok(());
+        }
+        self.next_warp_at = self.samples_in + WARP_WINDOW;
+        let recent: Vec<f32> = self.recent.iter().copied().collect();
+        if let Some((a, _)) = self.lipsync.model().speaker_norm.estimate_warp(&recent)? {
+            if a != self.warp {
+                self.warp = a;
+                self.mfcc.set_warp((a != 1.0).then(|| FreqWarp::new(a)))?;
+            }
+        }
+        Ok(())
     }
 
     /// Adds 16 kHz samples; returns the frames now final.
@@ -254,6 +308,14 @@ impl<'a> LipStream<'a> {
             ));
         }
         self.samples.extend(samples16k.iter().copied());
+        if self.next_warp_at != usize::MAX {
+            self.recent.extend(samples16k.iter().copied());
+            while self.recent.len() > WARP_WINDOW {
+                self.recent.pop_front();
+            }
+        }
+        self.samples_in += samples16k.len();
+        self.update_warp()?;
         let statics = self.mfcc.push(samples16k)?;
         let full = self.deltas.push(&statics)?;
         self.add_features(&full);

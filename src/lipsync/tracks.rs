@@ -138,6 +138,12 @@ pub fn to_json(
                 .map(|(n, v)| json!({"name": n, "values": v}))
                 .collect::<Vec<_>>(),
             "arkit": ARKIT_NAMES,
+            "speakerNormalisation": a.adaptation.map(|x| json!({
+                "cmvn": x.cmvn,
+                "warp": x.warp,
+                "warpEstimated": x.estimated,
+                "logLikelihoodGain": x.log_likelihood_gain,
+            })),
         },
         "frames": frames,
     });
@@ -227,6 +233,7 @@ mod tests {
             duration: 0.03,
             frames: vec![frame([0.0, 0.0, 1.0, 0.0], 0.5); 3],
             unknown_words: vec![],
+            adaptation: None,
         };
         let csv = to_csv(&a, &ShapeRules::default(), &ShapeSet::default());
         let lines: Vec<&str> = csv.lines().collect();

@@ -24,6 +24,7 @@
 pub mod decode;
 pub mod error;
 pub mod mfcc;
+pub mod norm;
 pub mod resample;
 pub mod wav;
 
@@ -33,7 +34,9 @@ pub use decode::{
 pub use error::AudioError;
 pub use mfcc::{
     append_dynamics, deltas, mel, mfcc_0_d_a, mfcc_0_d_a_audio, static_cepstra, DeltaStream,
-    Features, Mfcc, MfccConfig, MfccExtractor, MfccStream, C0_COLUMN, MFCC_0_D_A_DIM,
+    Features, FreqWarp, Mfcc, MfccConfig, MfccExtractor, MfccStream, Spectra, C0_COLUMN,
+    MFCC_0_D_A_DIM,
 };
+pub use norm::{cmvn, column_stats, RunningCmvn, CMVN_VAR_FLOOR};
 pub use resample::{load_16k, resample, resample_samples, resampled_len, MFCC_SAMPLE_RATE};
 pub use wav::{pcm16, wav16_mono};

@@ -86,6 +86,108 @@ pub struct MfccConfig {
     pub acc_window: usize,
     /// Factor from `f32` full scale to HTK's sample units. Default 32768 (16-bit integers).
     pub input_scale: f64,
+    /// Vocal tract length normalisation of the filterbank (`WARPFREQ`); `None` = no warp.
+    pub warp: Option<FreqWarp>,
+}
+
+/// HTK's vocal tract length normalisation: a piecewise-linear warp of the mel filterbank's centre
+/// frequencies (`WARPFREQ`, `WARPLCUTOFF`, `WARPUCUTOFF`; `WarpFreq` in `HSigP.c`).
+///
+/// With `scale = 1/alpha`, a centre frequency `f` moves to `scale * f` between the two break
+/// points `cl = 2 lower_cutoff / (1 + scale)` and `cu = 2 upper_cutoff / (1 + scale)`; below
+/// `cl` and above `cu` straight lines join it to the band's ends, which stay where they are. A
+/// filter that sat at `f` listens at `f / alpha`: `alpha < 1` suits a shorter vocal tract than
+/// the models' (higher formants), `alpha > 1` a longer one.
+///
+/// ```
+/// use mouthsync_audio::FreqWarp;
+/// let w = FreqWarp::new(0.8);
+/// assert!((w.warp(1000.0, 0.0, 8000.0) - 1250.0).abs() < 1e-9); // the linear part: f / alpha
+/// assert_eq!(w.warp(8000.0, 0.0, 8000.0), 8000.0); // the band's ends stay
+/// assert_eq!(FreqWarp::new(1.0).warp(1234.0, 0.0, 8000.0), 1234.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FreqWarp {
+    /// The warp factor (`WARPFREQ`).
+    pub alpha: f64,
+    /// `WARPLCUTOFF` in Hz.
+    pub lower_cutoff: f64,
+    /// `WARPUCUTOFF` in Hz.
+    pub upper_cutoff: f64,
+}
+
+impl FreqWarp {
+    /// Default `WARPLCUTOFF` (Hz).
+    pub const LOWER_CUTOFF: f64 = 300.0;
+    /// Default `WARPUCUTOFF` (Hz): low enough that the upper segment keeps a positive slope
+    /// for every factor in 0.70–1.45 at 16 kHz.
+    pub const UPPER_CUTOFF: f64 = 5000.0;
+
+    /// A warp by `alpha` with the default cut-offs.
+    pub fn new(alpha: f64) -> Self {
+        Self {
+            alpha,
+            lower_cutoff: Self::LOWER_CUTOFF,
+            upper_cutoff: Self::UPPER_CUTOFF,
+        }
+    }
+
+    /// HTK's `WarpFreq`: where the filter centred at `freq` Hz goes, within `[min_freq,
+    /// max_freq]`, the filterbank's band.
+    pub fn warp(&self, freq: f64, min_freq: f64, max_freq: f64) -> f64 {
+        if self.alpha == 1.0 {
+            return freq;
+        }
+        let (cl, cu, al, au, scale) = self.segments(min_freq, max_freq);
+        if freq > cu {
+            au * (freq - cu) + scale * cu
+        } else if freq < cl {
+            al * (freq - min_freq) + min_freq
+        } else {
+            scale * freq
+        }
+    }
+
+    /// `(cl, cu, al, au, scale)`: the break points and the slopes of the three segments.
+    fn segments(&self, min_freq: f64, max_freq: f64) -> (f64, f64, f64, f64, f64) {
+        let scale = 1.0 / self.alpha;
+        let cu = self.upper_cutoff * 2.0 / (1.0 + scale);
+        let cl = self.lower_cutoff * 2.0 / (1.0 + scale);
+        let au = (max_freq - cu * scale) / (max_freq - cu);
+        let al = (cl * scale - min_freq) / (cl - min_freq);
+        (cl, cu, al, au, scale)
+    }
+
+    /// Checks that the warp is increasing over `[min_freq, max_freq]` (every slope positive,
+    /// the break points inside the band), so the warped filters keep their order.
+    pub fn validate(&self, min_freq: f64, max_freq: f64) -> Result<(), AudioError> {
+        let bad = |m: String| Err(AudioError::InvalidConfig(m));
+        if !(self.alpha.is_finite() && (0.5..=2.0).contains(&self.alpha)) {
+            return bad(format!("warp factor {} not in 0.5..=2.0", self.alpha));
+        }
+        if !(self.lower_cutoff.is_finite()
+            && self.upper_cutoff.is_finite()
+            && min_freq < self.lower_cutoff
+            && self.lower_cutoff < self.upper_cutoff)
+        {
+            return bad(format!(
+                "warp cut-offs {}..{} Hz must be increasing and above {min_freq} Hz",
+                self.lower_cutoff, self.upper_cutoff
+            ));
+        }
+        if self.alpha == 1.0 {
+            return Ok(());
+        }
+        let (cl, cu, al, au, _) = self.segments(min_freq, max_freq);
+        if !(min_freq < cl && cl < cu && cu < max_freq && al > 0.0 && au > 0.0) {
+            return bad(format!(
+                "warp factor {} with cut-offs {}..{} Hz folds the band {min_freq}..{max_freq} Hz \
+                 (lower the upper cut-off)",
+                self.alpha, self.lower_cutoff, self.upper_cutoff
+            ));
+        }
+        Ok(())
+    }
 }
 
 impl Default for MfccConfig {
@@ -107,6 +209,7 @@ impl Default for MfccConfig {
             delta_window: 2,
             acc_window: 2,
             input_scale: 32768.0,
+            warp: None,
         }
     }
 }
@@ -189,6 +292,9 @@ impl MfccConfig {
             return bad(format!(
                 "filterbank band {lo}..{hi} Hz must satisfy 0 <= lo < hi <= {nyquist}"
             ));
+        }
+        if let Some(w) = &self.warp {
+            w.validate(lo, hi)?;
         }
         Ok(())
     }
@@ -314,7 +420,25 @@ struct Scratch {
     fft_in: Vec<f64>,
     spectrum: Vec<Complex<f64>>,
     fft_scratch: Vec<Complex<f64>>,
+    /// The band's spectral values (magnitude or power) of the last frame.
+    mags: Vec<f64>,
     fbank: Vec<f64>,
+}
+
+/// Spectral values (steps 1–6) of every frame of a signal over an extractor's filterbank band;
+/// see [`MfccExtractor::spectra`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spectra {
+    bin_lo: usize,
+    n_bins: usize,
+    data: Vec<f64>,
+}
+
+impl Spectra {
+    /// Number of frames.
+    pub fn n_frames(&self) -> usize {
+        self.data.len() / self.n_bins.max(1)
+    }
 }
 
 /// A precomputed HTK MFCC front end: window, FFT plan, mel filterbank, DCT and lifter.
@@ -404,8 +528,17 @@ impl MfccExtractor {
         }
         let max_chan = m + 1;
         // cf[0] = mlo (used by the c = 0 weight), cf[1..=M+1] as HTK.
+        let hz = |m: f64| 700.0 * ((m / 1127.0).exp() - 1.0);
+        let (min_freq, max_freq) = (hz(mlo), hz(mhi));
         let cf: Vec<f64> = (0..=max_chan)
-            .map(|c| c as f64 / max_chan as f64 * (mhi - mlo) + mlo)
+            .map(|c| {
+                let m = c as f64 / max_chan as f64 * (mhi - mlo) + mlo;
+                match cfg.warp {
+                    // InitFBank warps every centre but keeps cf[0] = mlo for the c = 0 weight.
+                    Some(w) if c > 0 && w.alpha != 1.0 => mel(w.warp(hz(m), min_freq, max_freq)),
+                    _ => m,
+                }
+            })
             .collect();
         let mut lo_chan = Vec::with_capacity(khi - klo + 1);
         let mut lo_wt = Vec::with_capacity(khi - klo + 1);
@@ -466,6 +599,7 @@ impl MfccExtractor {
             fft_in: self.fft.make_input_vec(),
             spectrum: self.fft.make_output_vec(),
             fft_scratch: self.fft.make_scratch_vec(),
+            mags: vec![0.0; self.lo_chan.len()],
             fbank: vec![0.0; self.cfg.num_chans],
         }
     }
@@ -498,17 +632,24 @@ impl MfccExtractor {
             .process_with_scratch(&mut s.fft_in, &mut s.spectrum, &mut s.fft_scratch)
             .map_err(|e| AudioError::InvalidConfig(format!("FFT failed: {e}")))?;
 
-        let m = self.cfg.num_chans;
-        let fbank = &mut s.fbank;
-        fbank.iter_mut().for_each(|v| *v = 0.0);
         let bins = &s.spectrum[self.bin_lo..self.bin_lo + self.lo_chan.len()];
-        for ((bin, &chan), &wt) in bins.iter().zip(&self.lo_chan).zip(&self.lo_wt) {
+        for (e, bin) in s.mags.iter_mut().zip(bins) {
             let power = bin.norm_sqr();
-            let ek = if self.cfg.use_power {
+            *e = if self.cfg.use_power {
                 power
             } else {
                 power.sqrt()
             };
+        }
+        self.log_fbank_of(&s.mags, &mut s.fbank);
+        Ok(())
+    }
+
+    /// Step 7 on the band's spectral values `mags` (one per FFT bin of the band).
+    fn log_fbank_of(&self, mags: &[f64], fbank: &mut [f64]) {
+        let m = self.cfg.num_chans;
+        fbank.iter_mut().for_each(|v| *v = 0.0);
+        for ((&ek, &chan), &wt) in mags.iter().zip(&self.lo_chan).zip(&self.lo_wt) {
             let t1 = wt * ek;
             if chan > 0 {
                 fbank[chan - 1] += t1;
@@ -520,7 +661,72 @@ impl MfccExtractor {
         for v in fbank.iter_mut() {
             *v = v.max(1.0).ln();
         }
-        Ok(())
+    }
+
+    /// Steps 8–9: static cepstra of a log filterbank into `out`.
+    fn cepstra_of(&self, fbank: &[f64], out: &mut [f32]) {
+        let m = self.cfg.num_chans;
+        let nc = self.cfg.num_ceps;
+        for (j, o) in out[..nc].iter_mut().enumerate() {
+            let row = &self.dct[j * m..(j + 1) * m];
+            let c: f64 = row.iter().zip(fbank).map(|(a, b)| a * b).sum();
+            *o = c as f32;
+        }
+        out[nc] = (self.mfnorm * fbank.iter().sum::<f64>()) as f32;
+    }
+
+    /// The same front end with another filterbank warp (the FFT plan and window are shared).
+    pub fn with_warp(&self, warp: Option<FreqWarp>) -> Result<Self, AudioError> {
+        let cfg = MfccConfig {
+            warp,
+            ..self.cfg.clone()
+        };
+        let mut out = Self::new(cfg)?;
+        out.fft = Arc::clone(&self.fft);
+        Ok(out)
+    }
+
+    /// Steps 1–6 of every frame, kept so that the filterbank can be applied with several
+    /// warps without repeating the FFTs (the warp factor search of VTLN).
+    pub fn spectra(&self, samples: &[f32]) -> Result<Spectra, AudioError> {
+        let n_frames = self.frames_of(samples)?;
+        let n_bins = self.lo_chan.len();
+        let mut data = Vec::with_capacity(n_frames * n_bins);
+        let mut s = self.scratch();
+        for t in 0..n_frames {
+            let start = t * self.cfg.frame_shift;
+            self.fill_log_fbank(&samples[start..start + self.cfg.window_size], &mut s)?;
+            data.extend_from_slice(&s.mags);
+        }
+        Ok(Spectra {
+            bin_lo: self.bin_lo,
+            n_bins,
+            data,
+        })
+    }
+
+    /// Static cepstra of spectra from [`MfccExtractor::spectra`] of an extractor with the same
+    /// band (any warp): identical to [`MfccExtractor::static_cepstra`] of the samples.
+    pub fn static_cepstra_of(&self, spectra: &Spectra) -> Result<Features, AudioError> {
+        if spectra.bin_lo != self.bin_lo || spectra.n_bins != self.lo_chan.len() {
+            return Err(AudioError::DimensionMismatch {
+                expected: self.lo_chan.len(),
+                actual: spectra.n_bins,
+            });
+        }
+        let dim = self.cfg.static_dim();
+        let n = spectra.n_frames();
+        let mut data = vec![0.0f32; n * dim];
+        let mut fbank = vec![0.0; self.cfg.num_chans];
+        for (mags, out) in spectra
+            .data
+            .chunks_exact(spectra.n_bins.max(1))
+            .zip(data.chunks_exact_mut(dim))
+        {
+            self.log_fbank_of(mags, &mut fbank);
+            self.cepstra_of(&fbank, out);
+        }
+        Ok(Features { dim, data })
     }
 
     /// Static cepstra of one window into `out` (`static_dim()` values: `c1..cN, C0`).
@@ -531,14 +737,7 @@ impl MfccExtractor {
         out: &mut [f32],
     ) -> Result<(), AudioError> {
         self.fill_log_fbank(frame, s)?;
-        let m = self.cfg.num_chans;
-        let nc = self.cfg.num_ceps;
-        for (j, o) in out[..nc].iter_mut().enumerate() {
-            let row = &self.dct[j * m..(j + 1) * m];
-            let c: f64 = row.iter().zip(&s.fbank).map(|(a, b)| a * b).sum();
-            *o = c as f32;
-        }
-        out[nc] = (self.mfnorm * s.fbank.iter().sum::<f64>()) as f32;
+        self.cepstra_of(&s.fbank, out);
         Ok(())
     }
 
@@ -576,6 +775,20 @@ impl MfccExtractor {
     /// [`AudioError::TooShort`] when there is not one full window,
     /// [`AudioError::NonFinite`] for NaN/inf samples.
     pub fn static_cepstra(&self, samples: &[f32]) -> Result<Features, AudioError> {
+        let n_frames = self.frames_of(samples)?;
+        let dim = self.cfg.static_dim();
+        let mut data = vec![0.0f32; n_frames * dim];
+        let mut s = self.scratch();
+        for (t, out) in data.chunks_exact_mut(dim).enumerate() {
+            let start = t * self.cfg.frame_shift;
+            let frame = &samples[start..start + self.cfg.window_size];
+            self.frame_into(frame, &mut s, out)?;
+        }
+        Ok(Features { dim, data })
+    }
+
+    /// Number of frames of `samples`, checked finite and at least one window long.
+    fn frames_of(&self, samples: &[f32]) -> Result<usize, AudioError> {
         check_finite(samples)?;
         let n_frames = self.cfg.num_frames(samples.len());
         if n_frames == 0 {
@@ -586,15 +799,7 @@ impl MfccExtractor {
                 sample_rate: self.cfg.sample_rate,
             });
         }
-        let dim = self.cfg.static_dim();
-        let mut data = vec![0.0f32; n_frames * dim];
-        let mut s = self.scratch();
-        for (t, out) in data.chunks_exact_mut(dim).enumerate() {
-            let start = t * self.cfg.frame_shift;
-            let frame = &samples[start..start + self.cfg.window_size];
-            self.frame_into(frame, &mut s, out)?;
-        }
-        Ok(Features { dim, data })
+        Ok(n_frames)
     }
 
     /// Full HTK `MFCC_0_D_A` features: statics, deltas and accelerations (39 columns by default).
@@ -786,6 +991,12 @@ impl MfccStream {
     /// The extractor's configuration.
     pub fn config(&self) -> &MfccConfig {
         &self.extractor.cfg
+    }
+
+    /// Changes the filterbank warp of the frames not yet produced (live VTLN).
+    pub fn set_warp(&mut self, warp: Option<FreqWarp>) -> Result<(), AudioError> {
+        self.extractor = self.extractor.with_warp(warp)?;
+        Ok(())
     }
 
     /// Forget all input and start a new stream.

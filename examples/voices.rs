@@ -1,0 +1,225 @@
+//! The "voices" benchmark: held-out s1 utterances with the spectral envelope and pitch scaled by
+//! a pitch shift (duration unchanged, so s1's real video stays the exact truth), scored per shift
+//! for the cues, the continuous opening, the rendered mouth and PNME, for each model given.
+//!
+//! ```sh
+//! cargo run --release --example voices -- --corpus ../shared/corpus/grid-s1 \
+//!     --ids /work/store/dev.txt --n 20 --shifts -400,-300,-200,0,200,300,400,500,600 \
+//!     --cache /work/voices MODEL[:WARP] ...
+//! ```
+//! Each model is a file, optionally with `:off`, `:auto` or `:FACTOR` for its `--warp`. The
+//! shifted audio is made once with sox (`sox IN -r 16000 OUT pitch CENTS`, a dev-time tool, not
+//! needed by the tests) and kept in the cache folder.
+//!
+//! Measures, per utterance then averaged: Pearson r of the cues' openness and of the continuous
+//! opening estimate with the real video's mouth opening (as `eval-cues`); r of the mouth opening
+//! of the rendered face (the bundled face, frames tracked as the animate test does, without the
+//! H.264 round trip) with the real one; PNME of the 90 parameters (as `eval`, in the first
+//! model's basis and normalisation).
+
+use anyhow::{bail, Context, Result};
+use mouthsync::animate::{render_params, AnimateOptions, StageTimes};
+use mouthsync::corpus::Corpus;
+use mouthsync::experiment::{actual_visual, front_ends};
+use mouthsync::lipsync::evaluate::{pearson, real_opening, score};
+use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
+use mouthsync::lipsync::LipSync;
+use mouthsync::model::ModelFile;
+use mouthsync::speaker::WarpChoice;
+use mouthsync_render::output::{FrameSink, WriteSummary};
+use mouthsync_render::{FaceAssets, RenderError};
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// Collects rendered frames in memory.
+struct Frames(Vec<image::RgbImage>);
+
+impl FrameSink for Frames {
+    fn push(&mut self, frame: &image::RgbImage) -> Result<(), RenderError> {
+        self.0.push(frame.clone());
+        Ok(())
+    }
+    fn finish(&mut self) -> Result<WriteSummary, RenderError> {
+        Ok(WriteSummary {
+            path: PathBuf::new(),
+            frames: self.0.len() as u64,
+            duration_secs: self.0.len() as f64 / 25.0,
+            audio_secs: None,
+            bytes: 0,
+            padded: 0,
+            dropped: 0,
+        })
+    }
+    fn frames_pushed(&self) -> u64 {
+        self.0.len() as u64
+    }
+}
+
+fn openings_of(frames: &[image::RgbImage]) -> Result<Vec<f64>> {
+    let track = mouthsync_video::MouthTracker::default().track(frames)?;
+    Ok(track
+        .crops
+        .iter()
+        .map(|c| f64::from(mouthsync_render::opening::mouth_opening(c)))
+        .collect())
+}
+
+fn shifted(cache: &Path, src: &Path, id: &str, cents: i32) -> Result<PathBuf> {
+    if cents == 0 {
+        return Ok(src.to_path_buf());
+    }
+    let dir = cache.join(format!("{cents:+}"));
+    std::fs::create_dir_all(&dir)?;
+    let out = dir.join(format!("{id}.wav"));
+    if !out.exists() {
+        let tmp = dir.join(format!(".{id}.tmp.wav"));
+        let st = std::process::Command::new("sox")
+            .arg(src)
+            .args(["-r", "16000"])
+            .arg(&tmp)
+            .args(["pitch", &cents.to_string()])
+            .status()
+            .context("running sox (a dev-time tool: apt-get install sox)")?;
+        if !st.success() {
+            bail!("sox failed on {}", src.display());
+        }
+        std::fs::rename(&tmp, &out)?;
+    }
+    Ok(out)
+}
+
+struct Row {
+    cues: f64,
+    opening: f64,
+    rendered: f64,
+    loudness: f64,
+    pnme: f64,
+    warp: f64,
+}
+
+fn mean(v: &[f64]) -> f64 {
+    v.iter().sum::<f64>() / v.len().max(1) as f64
+}
+
+fn main() -> Result<()> {
+    let mut corpus = PathBuf::from("../shared/corpus/grid-s1");
+    let mut ids_file: Option<PathBuf> = None;
+    let mut n = 20usize;
+    let mut shifts: Vec<i32> = vec![-400, -300, 0, 300, 500, 600];
+    let mut cache = PathBuf::from("/work/voices");
+    let mut models: Vec<(String, WarpChoice)> = Vec::new();
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--corpus" => corpus = args.next().context("--corpus DIR")?.into(),
+            "--ids" => ids_file = Some(args.next().context("--ids FILE")?.into()),
+            "--n" => n = args.next().context("--n N")?.parse()?,
+            "--cache" => cache = args.next().context("--cache DIR")?.into(),
+            "--shifts" => {
+                shifts = args
+                    .next()
+                    .context("--shifts C,C,...")?
+                    .split(',')
+                    .map(|s| s.trim().parse())
+                    .collect::<Result<_, _>>()?
+            }
+            m => {
+                let (path, warp) = match m.rsplit_once(':') {
+                    Some((p, w)) => (p.to_string(), w.parse().map_err(anyhow::Error::msg)?),
+                    None => (m.to_string(), WarpChoice::Auto),
+                };
+                models.push((path, warp));
+            }
+        }
+    }
+    if models.is_empty() {
+        bail!("give at least one model file");
+    }
+    let mut c = Corpus::open(&corpus)?;
+    if let Some(f) = &ids_file {
+        c = c.with_ids_file(f)?;
+    }
+    c.ids.truncate(n);
+    let face = FaceAssets::from_bytes(mouthsync::bundled::DEFAULT_FACE)?;
+    let first = ModelFile::load(Path::new(&models[0].0))?;
+    eprintln!("front-ends of {} utterances", c.ids.len());
+    let (inputs, failed) = front_ends(&c, &first.tracker, &|| ());
+    if !failed.is_empty() {
+        bail!("front-ends failed: {failed:?}");
+    }
+    let actual: Vec<Vec<f32>> = inputs
+        .iter()
+        .map(|x| actual_visual(&first, x))
+        .collect::<mouthsync::Result<_>>()?;
+    let ls0 = LipSync::new(first.clone())?;
+    let real: Vec<(Vec<f64>, f64)> = inputs
+        .par_iter()
+        .map(|x| real_opening(&ls0, &c.files(&x.id).video))
+        .collect::<mouthsync::Result<_>>()?;
+    let (rules, set) = (ShapeRules::default(), ShapeSet::default());
+    println!("| model | warp | shift (cents) | cue r | opening r | rendered r | loudness r | PNME (%) | mean warp |");
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for (path, warp) in &models {
+        let model = ModelFile::load(Path::new(path))?;
+        let mut ls = LipSync::new(model.clone())?;
+        ls.warp = *warp;
+        let synth = model.synth()?;
+        for &cents in &shifts {
+            let t0 = std::time::Instant::now();
+            let rows: Vec<Row> = inputs
+                .par_iter()
+                .zip(&actual)
+                .zip(&real)
+                .map(|((x, act), (real, fps))| -> Result<Row> {
+                    let src = c.files(&x.id).audio.context("audio")?;
+                    let file = shifted(&cache, &src, &x.id, cents)?;
+                    let samples = mouthsync_audio::load_16k(&file)?.samples;
+                    let a = ls.analyse(&samples, &mouthsync::lipsync::Constraint::None)?;
+                    let s = score(&x.id, &a, real, *fps, &rules, &set);
+                    let (f, ad) = model.features(&samples, *warp)?;
+                    let est = model.estimate(&f.data, f.n_frames())?;
+                    let mut sink = Frames(Vec::new());
+                    render_params(
+                        &est,
+                        f.n_frames(),
+                        &synth,
+                        &face,
+                        &samples,
+                        16_000,
+                        &AnimateOptions::default(),
+                        &mut sink,
+                        &mut StageTimes::default(),
+                        &|_, _| {},
+                    )?;
+                    let rendered = pearson(&openings_of(&sink.0)?, real);
+                    let est_n = first.normaliser.apply(&est);
+                    let sc = mouthsync::eval::score("m", std::slice::from_ref(act), &[est_n])?;
+                    Ok(Row {
+                        cues: s.cues,
+                        opening: s.opening,
+                        rendered,
+                        loudness: s.loudness,
+                        pnme: sc.pnme,
+                        warp: ad.warp,
+                    })
+                })
+                .collect::<Result<_>>()?;
+            let col = |f: fn(&Row) -> f64| mean(&rows.iter().map(f).collect::<Vec<_>>());
+            println!(
+                "| {} | {:?} | {cents:+} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |",
+                Path::new(path)
+                    .file_name()
+                    .map_or(path.clone(), |s| s.to_string_lossy().into()),
+                warp,
+                col(|r| r.cues),
+                col(|r| r.opening),
+                col(|r| r.rendered),
+                col(|r| r.loudness),
+                col(|r| r.pnme),
+                col(|r| r.warp),
+            );
+            eprintln!("  ({:.1} s)", t0.elapsed().as_secs_f64());
+        }
+    }
+    Ok(())
+}

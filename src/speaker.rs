@@ -1,0 +1,345 @@
+//! Speaker normalisation of the audio front end: what a model's MFCCs go through so that the
+//! models, which learnt one voice, hear every voice as much like it as the standard tools allow.
+//!
+//! * **CMVN** ([`mouthsync_audio::cmvn`]): every column of an utterance's `MFCC_0_D_A` shifted
+//!   to zero mean and unit variance (offline), or normalised by forgotten running statistics
+//!   started from the training data's ([`SpeakerNorm::running_cmvn`], live input).
+//! * **VTLN** ([`mouthsync_audio::FreqWarp`], HTK's `WARPFREQ`): the mel filterbank warped by the
+//!   factor that makes the input most likely under the model's audio stream, summarised here by
+//!   a diagonal GMM of the training frames ([`Vtln::gmm`]): a coarse grid, then a fine one
+//!   around its best point, on one FFT of at most [`SEARCH_FRAMES`] frames.
+//!
+//! Every stream that reads MFCCs (audio GMMs, the visual network, the ridge map) is trained on
+//! the same normalised features it is given at run time: the model file carries its
+//! [`SpeakerNorm`].
+
+use crate::error::{Error, Result};
+use mouthsync_audio::{
+    append_dynamics, cmvn, Features, FreqWarp, MfccConfig, MfccExtractor, RunningCmvn,
+};
+use mouthsync_hmm::DiagGmm;
+use serde::{Deserialize, Serialize};
+
+/// Frames of the input the warp search reads at most (blocks spread over the whole input).
+pub const SEARCH_FRAMES: usize = 1500;
+/// Frames per block of the warp search on long input (deltas need contiguous frames).
+const SEARCH_BLOCK: usize = 150;
+
+/// What the features of a model go through. [`SpeakerNorm::none`] is the raw HTK front end.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SpeakerNorm {
+    /// Per-utterance CMVN (a running version for live input).
+    pub cmvn: bool,
+    /// Vocal tract length normalisation by a per-input warp factor.
+    pub vtln: Option<Vtln>,
+    /// Mean and variance of the raw training features, per column: where the running CMVN of
+    /// live input starts.
+    pub prior_mean: Vec<f64>,
+    pub prior_var: Vec<f64>,
+}
+
+/// The warp factor search of VTLN.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Vtln {
+    /// The audio stream's summary: a GMM of the (normalised, unwarped) training frames.
+    pub gmm: DiagGmm,
+    /// Smallest and largest factor searched.
+    pub min: f64,
+    pub max: f64,
+    /// Steps of the coarse grid and of the fine grid around its best point.
+    pub coarse_step: f64,
+    pub fine_step: f64,
+}
+
+impl Vtln {
+    /// The default search over `gmm`: 0.70–1.40 (HTK's factor, `1/alpha` the scale of the
+    /// input's formants against the model's), coarse steps of 0.05, then 0.01.
+    pub fn new(gmm: DiagGmm) -> Self {
+        Vtln {
+            gmm,
+            min: 0.70,
+            max: 1.40,
+            coarse_step: 0.05,
+            fine_step: 0.01,
+        }
+    }
+}
+
+/// How the warp of one input is chosen.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum WarpChoice {
+    /// By maximum likelihood, when the model has VTLN (1.0 otherwise).
+    Auto,
+    /// No warp (factor 1).
+    Off,
+    /// This factor.
+    Fixed(f64),
+}
+
+impl std::str::FromStr for WarpChoice {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "auto" => Ok(WarpChoice::Auto),
+            "off" | "none" => Ok(WarpChoice::Off),
+            _ => match s.parse::<f64>() {
+                Ok(a) if a.is_finite() && (0.5..=2.0).contains(&a) => Ok(WarpChoice::Fixed(a)),
+                _ => Err(format!(
+                    "'{s}' is not a warp choice: auto, off, or a factor in 0.5..=2.0"
+                )),
+            },
+        }
+    }
+}
+
+/// What was done to one input's features.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Adaptation {
+    /// The filterbank warp factor used (1 = none).
+    pub warp: f64,
+    /// Whether the warp was estimated (by maximum likelihood) rather than given or off.
+    pub estimated: bool,
+    /// Per-frame log-likelihood gain of the chosen warp over no warp under the VTLN GMM (0
+    /// when not estimated).
+    pub log_likelihood_gain: f64,
+    /// Whether CMVN was applied.
+    pub cmvn: bool,
+}
+
+impl SpeakerNorm {
+    /// The raw front end: no normalisation.
+    pub fn none() -> Self {
+        SpeakerNorm {
+            cmvn: false,
+            vtln: None,
+            prior_mean: Vec::new(),
+            prior_var: Vec::new(),
+        }
+    }
+
+    /// A short description for logs and metadata.
+    pub fn describe(&self) -> &'static str {
+        match (self.cmvn, self.vtln.is_some()) {
+            (false, false) => "none",
+            (true, false) => "cmvn",
+            (_, true) => "cmvn+vtln",
+        }
+    }
+
+    /// Normalises raw (unwarped) features in place as the model expects: CMVN if it has it.
+    pub fn normalise(&self, features: &mut Features) {
+        if self.cmvn {
+            cmvn(features);
+        }
+    }
+
+    /// The model's features of 16 kHz samples, with the warp chosen as `choice` says.
+    pub fn features(&self, samples: &[f32], choice: WarpChoice) -> Result<(Features, Adaptation)> {
+        let base = MfccExtractor::new(MfccConfig::default())?;
+        let (warp, estimated, gain) = match (choice, &self.vtln) {
+            (WarpChoice::Off, _) | (WarpChoice::Auto, None) => (1.0, false, 0.0),
+            (WarpChoice::Fixed(a), _) => (a, false, 0.0),
+            (WarpChoice::Auto, Some(v)) => {
+                let (a, gain) = self.search_warp(v, &base, samples)?;
+                (a, true, gain)
+            }
+        };
+        let ex = base.with_warp(warp_of(warp))?;
+        let mut f = ex.mfcc_0_d_a(samples)?;
+        self.normalise(&mut f);
+        Ok((
+            f,
+            Adaptation {
+                warp,
+                estimated,
+                log_likelihood_gain: gain,
+                cmvn: self.cmvn,
+            },
+        ))
+    }
+
+    /// The maximum-likelihood warp of `samples` and its per-frame log-likelihood gain over no
+    /// warp (`None` when the model has no VTLN or the input is shorter than one window).
+    pub fn estimate_warp(&self, samples: &[f32]) -> Result<Option<(f64, f64)>> {
+        let base = MfccExtractor::new(MfccConfig::default())?;
+        match &self.vtln {
+            Some(v) if base.config().num_frames(samples.len()) > 0 => {
+                self.search_warp(v, &base, samples).map(Some)
+            }
+            _ => Ok(None),
+        }
+    }
+
+    /// The raw front end (no CMVN) of 16 kHz samples through the filterbank warped by `warp`:
+    /// what the forced aligner, trained on raw features, reads.
+    pub fn raw_features(&self, samples: &[f32], warp: f64) -> Result<Features> {
+        let ex = MfccExtractor::new(MfccConfig {
+            warp: warp_of(warp),
+            ..Default::default()
+        })?;
+        Ok(ex.mfcc_0_d_a(samples)?)
+    }
+
+    /// The maximum-likelihood warp of `samples` under the VTLN GMM and its per-frame gain over
+    /// no warp.
+    fn search_warp(&self, v: &Vtln, base: &MfccExtractor, samples: &[f32]) -> Result<(f64, f64)> {
+        let blocks = search_blocks(base.config().num_frames(samples.len()));
+        let shift = base.config().frame_shift;
+        let window = base.config().window_size;
+        let spectra = blocks
+            .iter()
+            .map(|&(a, b)| base.spectra(&samples[a * shift..(b - 1) * shift + window]))
+            .collect::<std::result::Result<Vec<_>, _>>()?;
+        let score = |alpha: f64| -> Result<f64> {
+            let ex = base.with_warp(warp_of(alpha))?;
+            let mut all = Features::new(base.config().dim());
+            for s in &spectra {
+                let st = ex.static_cepstra_of(s)?;
+                let full = append_dynamics(&st, ex.config().delta_window, ex.config().acc_window)?;
+                all.extend(&full)?;
+            }
+            self.normalise(&mut all);
+            let n = all.n_frames().max(1) as f64;
+            let total: f64 = all.rows().map(|r| v.gmm.log_likelihood(r)).sum();
+            Ok(total / n)
+        };
+        let grid = |lo: f64, hi: f64, step: f64| -> Vec<f64> {
+            let n = ((hi - lo) / step + 1e-9).floor() as usize;
+            (0..=n).map(|k| round2(lo + step * k as f64)).collect()
+        };
+        let mut best = (1.0, score(1.0)?);
+        let at_one = best.1;
+        for a in grid(v.min, v.max, v.coarse_step) {
+            let s = score(a)?;
+            if s > best.1 {
+                best = (a, s);
+            }
+        }
+        let centre = best.0;
+        let lo = (centre - v.coarse_step + v.fine_step).max(v.min);
+        let hi = (centre + v.coarse_step - v.fine_step).min(v.max);
+        for a in grid(lo, hi, v.fine_step) {
+            if a == centre {
+                continue;
+            }
+            let s = score(a)?;
+            if s > best.1 {
+                best = (a, s);
+            }
+        }
+        Ok((best.0, best.1 - at_one))
+    }
+
+    /// Causal CMVN for live input, started from the training statistics (`None` when the
+    /// model has no CMVN).
+    pub fn running_cmvn(&self) -> Result<Option<RunningCmvn>> {
+        if !self.cmvn {
+            return Ok(None);
+        }
+        RunningCmvn::new(
+            self.prior_mean.clone(),
+            self.prior_var.clone(),
+            RUNNING_PRIOR_FRAMES,
+            RUNNING_SPAN_FRAMES,
+        )
+        .map(Some)
+        .map_err(|e| Error::Invalid(format!("the model's CMVN statistics: {e}")))
+    }
+}
+
+/// Weight of the training statistics in the running CMVN, in frames (1 s).
+pub const RUNNING_PRIOR_FRAMES: f64 = 100.0;
+/// Time constant of the running CMVN's forgetting, in frames (3 s: a GRID sentence).
+pub const RUNNING_SPAN_FRAMES: f64 = 300.0;
+
+fn warp_of(alpha: f64) -> Option<FreqWarp> {
+    (alpha != 1.0).then(|| FreqWarp::new(alpha))
+}
+
+fn round2(x: f64) -> f64 {
+    (x * 100.0).round() / 100.0
+}
+
+/// Frame spans `[a, b)` the warp search reads: everything when short, else blocks of
+/// [`SEARCH_BLOCK`] frames spread evenly over the input.
+fn search_blocks(n_frames: usize) -> Vec<(usize, usize)> {
+    if n_frames <= SEARCH_FRAMES {
+        return vec![(0, n_frames)];
+    }
+    let k = SEARCH_FRAMES / SEARCH_BLOCK;
+    let stride = (n_frames - SEARCH_BLOCK) / (k - 1);
+    (0..k)
+        .map(|i| (i * stride, i * stride + SEARCH_BLOCK))
+        .collect()
+}
+
+/// Trains what a [`SpeakerNorm`] needs from the raw training features (row-major `T × 39`
+/// per utterance): the prior statistics, and with `vtln` the GMM of the normalised frames
+/// (`components` components, every `stride`-th frame).
+pub fn train(raw: &[&[f32]], cmvn_on: bool, vtln: bool, components: usize) -> Result<SpeakerNorm> {
+    let dim = mouthsync_models::data::AUDIO_DIM;
+    let mut all = Features::new(dim);
+    let mut norm_rows: Vec<f32> = Vec::new();
+    // At most ~60 000 frames for the GMM.
+    let total: usize = raw.iter().map(|u| u.len() / dim).sum();
+    let stride = (total / 60_000).max(1);
+    for u in raw {
+        let f = Features::from_data(dim, u.to_vec())?;
+        all.extend(&f)?;
+        let mut g = f;
+        if cmvn_on {
+            cmvn(&mut g);
+        }
+        for t in (0..g.n_frames()).step_by(stride) {
+            norm_rows.extend_from_slice(g.row(t));
+        }
+    }
+    let (prior_mean, prior_var) = mouthsync_audio::column_stats(&all);
+    let vtln = if vtln {
+        let floor = mouthsync_hmm::gmm::VarianceFloor::from_data(&norm_rows, dim, 0.01)?;
+        let gmm = mouthsync_models::avam::bank::train_gmm(
+            &norm_rows,
+            dim,
+            &mouthsync_models::avam::bank::GmmTraining {
+                max_mix: components,
+                min_frames_per_mix: 100.0,
+                iterations: 2,
+                floor: &floor,
+            },
+        )
+        .map_err(|e| Error::Invalid(format!("VTLN GMM: {e}")))?;
+        Some(Vtln::new(gmm))
+    } else {
+        None
+    };
+    Ok(SpeakerNorm {
+        cmvn: cmvn_on,
+        vtln,
+        prior_mean,
+        prior_var,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn search_blocks_cover_short_input_whole_and_spread_over_long_input() {
+        assert_eq!(search_blocks(300), vec![(0, 300)]);
+        let b = search_blocks(60_000);
+        assert_eq!(b.len(), SEARCH_FRAMES / SEARCH_BLOCK);
+        assert_eq!(b[0].0, 0);
+        assert!(b.last().unwrap().1 <= 60_000 && b.last().unwrap().1 > 59_000);
+        assert!(b.windows(2).all(|w| w[0].1 <= w[1].0));
+    }
+
+    #[test]
+    fn warp_choices_parse() {
+        assert_eq!("auto".parse::<WarpChoice>(), Ok(WarpChoice::Auto));
+        assert_eq!("off".parse::<WarpChoice>(), Ok(WarpChoice::Off));
+        assert_eq!("0.9".parse::<WarpChoice>(), Ok(WarpChoice::Fixed(0.9)));
+        assert!("3".parse::<WarpChoice>().is_err());
+        assert!("x".parse::<WarpChoice>().is_err());
+    }
+}
