@@ -5,7 +5,7 @@
 //! ```sh
 //! cargo run --release --example tune_cues -- ../shared/corpus/grid-s1 /work/store/train.txt 6
 //! ```
-//! (corpus, id list, take every Nth id).
+//! (corpus, id list, take every Nth id; `MODEL=FILE` for another AVAM than the bundled one).
 
 use mouthsync::corpus::Corpus;
 use mouthsync::lipsync::evaluate::{real_opening, score};
@@ -21,7 +21,11 @@ fn main() -> anyhow::Result<()> {
     let every: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(6);
     let c = Corpus::open(&corpus)?.with_ids_file(&ids_file)?;
     let ids: Vec<String> = c.ids.iter().step_by(every.max(1)).cloned().collect();
-    let ls = LipSync::bundled()?;
+    // The bundled AVAM, or the model file in $MODEL.
+    let ls = match std::env::var("MODEL") {
+        Ok(m) => LipSync::new(mouthsync::model::ModelFile::load(std::path::Path::new(&m))?)?,
+        Err(_) => LipSync::bundled()?,
+    };
     let t0 = std::time::Instant::now();
     let data: Vec<(String, Analysis, Vec<f64>, f64)> = ids
         .par_iter()
@@ -45,7 +49,7 @@ fn main() -> anyhow::Result<()> {
             .map(|(id, a, real, fps)| {
                 let f = c.files(id);
                 let au = mouthsync_audio::load_16k(f.audio.as_ref().unwrap()).unwrap();
-                let feats = mouthsync_audio::mfcc_0_d_a(&au.samples, &Default::default()).unwrap();
+                let (feats, _) = m.features(&au.samples, ls.warp).unwrap();
                 let v = m.estimate(&feats.data, feats.n_frames()).unwrap();
                 let o: Vec<f64> = v
                     .chunks_exact(90)
@@ -243,14 +247,18 @@ fn main() -> anyhow::Result<()> {
     for open_c in [0.2f32, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55] {
         for open_d in [0.55f32, 0.65, 0.75, 0.85] {
             for closed_below in [0.0f32, 0.05, 0.1, 0.15, 0.2] {
-                for decide in [0.5f32, 0.7, 0.8, 0.9] {
-                    for rounded_open in [0.3f32, 0.45, 0.6] {
+                for decide in [0.5f32, 0.7, 0.8, 0.9, 0.95, 0.98] {
+                    for (rounded_open, closure_gate) in [0.3f32, 0.45, 0.6]
+                        .into_iter()
+                        .flat_map(|r| [0.25f32, 0.3, 0.4, 1.0].map(|g| (r, g)))
+                    {
                         let rules = ShapeRules {
                             open_c,
                             open_d,
                             closed_below,
                             decide,
                             rounded_open,
+                            closure_gate,
                             ..base
                         };
                         if rules.validate().is_err() {
@@ -285,7 +293,7 @@ fn main() -> anyhow::Result<()> {
     for rest_below in [0.15f32, 0.2, 0.25] {
         for open_c in [0.35f32, 0.4, 0.45, 0.5, 0.55] {
             for open_d in [0.6f32, 0.65, 0.75] {
-                for decide in [0.7f32, 0.8, 0.9] {
+                for decide in [0.8f32, 0.9, 0.95, 0.98] {
                     for closed_below in [0.05f32, 0.1, 0.15] {
                         let rules = ShapeRules {
                             rest_below,
@@ -314,6 +322,20 @@ fn main() -> anyhow::Result<()> {
             "joint best, min hold {:>3.0} ms: {:.4}",
             min_hold * 1000.0,
             eval(&rules, &none).0
+        );
+    }
+    // A closure the opening estimate contradicts: lips-closed evidence ignored above a gate.
+    for gate in [0.25f32, 0.3, 0.35, 0.4, 0.5, 0.6] {
+        let t = move |a: &mut Analysis| {
+            a.frames.iter_mut().for_each(|f| {
+                if f.evidence.opening > gate {
+                    f.evidence.lips_closed = 0.0
+                }
+            })
+        };
+        println!(
+            "best rules, lips-closed only below opening {gate}: {:.4}",
+            eval(&best.1, &t).0
         );
     }
     for (name, t) in &drops_again {

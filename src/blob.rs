@@ -161,10 +161,10 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("version 99"), "{e}");
-        // Model files of the previous format versions (1, 2) are refused with a clear message.
+        // Model files of the previous format versions (1–3) are refused with a clear message.
         let bytes = encode("model", &vec![1.0f32]).unwrap();
-        assert_eq!(u16::from_le_bytes([bytes[6], bytes[7]]), 3);
-        for v in [1u16, 2] {
+        assert_eq!(u16::from_le_bytes([bytes[6], bytes[7]]), 4);
+        for v in [1u16, 2, 3] {
             let mut old = bytes.clone();
             old[6..8].copy_from_slice(&v.to_le_bytes());
             let e = decode::<Vec<f32>>("model", &old, &p)

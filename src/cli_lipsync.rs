@@ -64,8 +64,9 @@ impl ShapeArgs {
                 x.warp,
                 if x.estimated {
                     format!(
-                        " (maximum likelihood, {:+.3} nats/frame over no warp)",
-                        x.log_likelihood_gain
+                        " (maximum likelihood, {:+.3} nats/frame over no warp, searched in {:.0} ms)",
+                        x.log_likelihood_gain,
+                        x.search_secs * 1000.0
                     )
                 } else {
                     String::new()

@@ -87,9 +87,28 @@ pub struct NormTraining {
     pub cmvn: bool,
     /// A VTLN warp search at run time (its GMM is trained on the normalised frames).
     pub vtln: bool,
-    /// Vocal-tract-length perturbation: each factor adds a copy of the training audio through
-    /// the filterbank warped by it (read again from the store's corpus).
-    pub perturb: Vec<f64>,
+    /// Perturbed copies of the training audio (read again from the store's corpus).
+    pub perturb: Vec<Perturbation>,
+}
+
+/// One perturbed copy of every training utterance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Perturbation {
+    /// Vocal-tract-length perturbation: the filterbank warped by this factor.
+    Warp(f64),
+    /// The audio pitch-shifted by this many cents (pitch and envelope, duration kept), then
+    /// through the model's front end with its warp estimated as at run time: what is left is
+    /// the voice's pitch, which VTLN does not undo.
+    Pitch(f64),
+}
+
+impl std::fmt::Display for Perturbation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Perturbation::Warp(a) => write!(f, "w{a:.2}"),
+            Perturbation::Pitch(c) => write!(f, "p{c:+.0}"),
+        }
+    }
 }
 
 impl NormTraining {
@@ -204,7 +223,7 @@ fn perturbed(
     corpus_root: &Path,
     utts: Vec<mouthsync_models::AvUtterance>,
     norm: &crate::speaker::SpeakerNorm,
-    factors: &[f64],
+    factors: &[Perturbation],
 ) -> Result<Vec<mouthsync_models::AvUtterance>> {
     let corpus = Corpus::open(corpus_root)?;
     let full = utts.len() / HOLDOUT_BLOCK * HOLDOUT_BLOCK;
@@ -221,9 +240,16 @@ fn perturbed(
             let audio = mouthsync_audio::load_16k(&path)?;
             factors
                 .iter()
-                .map(|&a| {
-                    let (f, _) =
-                        norm.features(&audio.samples, crate::speaker::WarpChoice::Fixed(a))?;
+                .map(|&p| {
+                    let (f, _) = match p {
+                        Perturbation::Warp(a) => {
+                            norm.features(&audio.samples, crate::speaker::WarpChoice::Fixed(a))?
+                        }
+                        Perturbation::Pitch(c) => {
+                            let x = mouthsync_audio::pitch_shift(&audio.samples, 16_000, c)?;
+                            norm.features(&x, crate::speaker::WarpChoice::Auto)?
+                        }
+                    };
                     if f.n_frames() != u.n_frames {
                         return Err(Error::Invalid(format!(
                             "{}: {} frames warped, {} stored",
@@ -233,7 +259,7 @@ fn perturbed(
                         )));
                     }
                     Ok(mouthsync_models::AvUtterance {
-                        id: format!("{}@{a:.2}", u.id),
+                        id: format!("{}@{p}", u.id),
                         audio: f.data,
                         ..u.clone()
                     })
@@ -243,13 +269,10 @@ fn perturbed(
         .collect::<Result<_>>()?;
     let mut out = Vec::with_capacity(utts.len() * (1 + factors.len()));
     let mut rest = utts.into_iter();
-    for block in 0..full / HOLDOUT_BLOCK {
-        let originals: Vec<_> = rest.by_ref().take(HOLDOUT_BLOCK).collect();
-        out.extend(originals);
+    for block in copies.chunks(HOLDOUT_BLOCK) {
+        out.extend(rest.by_ref().take(HOLDOUT_BLOCK));
         for k in 0..factors.len() {
-            for j in 0..HOLDOUT_BLOCK {
-                out.push(copies[block * HOLDOUT_BLOCK + j][k].clone());
-            }
+            out.extend(block.iter().map(|c| c[k].clone()));
         }
     }
     out.extend(rest);

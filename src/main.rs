@@ -192,8 +192,12 @@ enum Command {
         speaker_norm: SpeakerNormFlag,
         /// Vocal-tract-length perturbation: add a copy of the training audio through the
         /// filterbank warped by each factor (e.g. 0.9,1.1).
-        #[arg(long, value_delimiter = ',')]
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
         perturb: Vec<f64>,
+        /// Pitch perturbation: add a copy of the training audio pitch-shifted by each number
+        /// of cents (e.g. -300,300), through the front end with its warp estimated.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        perturb_pitch: Vec<f64>,
         #[command(flatten)]
         avam: experiment::AvamArgs,
     },
@@ -453,15 +457,30 @@ fn run() -> Result<()> {
             no_visual_mean_norm,
             speaker_norm,
             perturb,
+            perturb_pitch,
             avam,
         } => {
+            use experiment::Perturbation;
             if let Some(a) = perturb.iter().find(|a| !(0.5..=2.0).contains(*a)) {
                 bail!("--perturb {a}: warp factors must be in 0.5..=2.0");
+            }
+            if let Some(c) = perturb_pitch
+                .iter()
+                .find(|c| !(-2400.0..=2400.0).contains(*c))
+            {
+                bail!("--perturb-pitch {c}: shifts must be within ±2400 cents");
+            }
+            if !perturb_pitch.is_empty() && speaker_norm != SpeakerNormFlag::Vtln {
+                bail!("--perturb-pitch needs --speaker-norm vtln (the copies' warp is estimated)");
             }
             let norm = experiment::NormTraining {
                 cmvn: speaker_norm != SpeakerNormFlag::None,
                 vtln: speaker_norm == SpeakerNormFlag::Vtln,
-                perturb,
+                perturb: perturb
+                    .into_iter()
+                    .map(Perturbation::Warp)
+                    .chain(perturb_pitch.into_iter().map(Perturbation::Pitch))
+                    .collect(),
             };
             let command = std::env::args().collect::<Vec<_>>().join(" ");
             let t0 = std::time::Instant::now();

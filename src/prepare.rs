@@ -319,7 +319,7 @@ pub fn prepare(
     let utts: Vec<(String, AlignUtterance)> = ok_ids
         .par_iter()
         .filter_map(|id| {
-            align_utterance(&store, &corpus, &lexicon, id)
+            align_utterance(&store, corpus, &lexicon, id)
                 .ok()
                 .map(|u| (id.clone(), u))
         })

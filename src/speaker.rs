@@ -21,9 +21,12 @@ use mouthsync_hmm::DiagGmm;
 use serde::{Deserialize, Serialize};
 
 /// Frames of the input the warp search reads at most (blocks spread over the whole input).
-pub const SEARCH_FRAMES: usize = 1500;
+pub const SEARCH_FRAMES: usize = 1000;
 /// Frames per block of the warp search on long input (deltas need contiguous frames).
-const SEARCH_BLOCK: usize = 150;
+const SEARCH_BLOCK: usize = 100;
+/// Share of the searched frames, the loudest by `C0`, whose likelihood decides the warp:
+/// silence says nothing of the vocal tract.
+const SEARCH_SPEECH_SHARE: f64 = 0.6;
 
 /// What the features of a model go through. [`SpeakerNorm::none`] is the raw HTK front end.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -104,6 +107,8 @@ pub struct Adaptation {
     pub log_likelihood_gain: f64,
     /// Whether CMVN was applied.
     pub cmvn: bool,
+    /// Time the warp search took, seconds.
+    pub search_secs: f64,
 }
 
 impl SpeakerNorm {
@@ -136,6 +141,7 @@ impl SpeakerNorm {
     /// The model's features of 16 kHz samples, with the warp chosen as `choice` says.
     pub fn features(&self, samples: &[f32], choice: WarpChoice) -> Result<(Features, Adaptation)> {
         let base = MfccExtractor::new(MfccConfig::default())?;
+        let t0 = std::time::Instant::now();
         let (warp, estimated, gain) = match (choice, &self.vtln) {
             (WarpChoice::Off, _) | (WarpChoice::Auto, None) => (1.0, false, 0.0),
             (WarpChoice::Fixed(a), _) => (a, false, 0.0),
@@ -144,6 +150,7 @@ impl SpeakerNorm {
                 (a, true, gain)
             }
         };
+        let search_secs = t0.elapsed().as_secs_f64();
         let ex = base.with_warp(warp_of(warp))?;
         let mut f = ex.mfcc_0_d_a(samples)?;
         self.normalise(&mut f);
@@ -154,6 +161,7 @@ impl SpeakerNorm {
                 estimated,
                 log_likelihood_gain: gain,
                 cmvn: self.cmvn,
+                search_secs,
             },
         ))
     }
@@ -190,7 +198,7 @@ impl SpeakerNorm {
             .iter()
             .map(|&(a, b)| base.spectra(&samples[a * shift..(b - 1) * shift + window]))
             .collect::<std::result::Result<Vec<_>, _>>()?;
-        let score = |alpha: f64| -> Result<f64> {
+        let features = |alpha: f64| -> Result<Features> {
             let ex = base.with_warp(warp_of(alpha))?;
             let mut all = Features::new(base.config().dim());
             for s in &spectra {
@@ -198,10 +206,28 @@ impl SpeakerNorm {
                 let full = append_dynamics(&st, ex.config().delta_window, ex.config().acc_window)?;
                 all.extend(&full)?;
             }
+            Ok(all)
+        };
+        // The frames that decide: the loudest share by the unwarped C0.
+        let plain = features(1.0)?;
+        let c0: Vec<f32> = plain.column(mouthsync_audio::C0_COLUMN);
+        let mut sorted = c0.clone();
+        sorted.sort_by(f32::total_cmp);
+        let at = ((sorted.len() as f64) * (1.0 - SEARCH_SPEECH_SHARE)) as usize;
+        let cut = sorted[at.min(sorted.len() - 1)];
+        let speech: Vec<usize> = (0..c0.len()).filter(|&t| c0[t] >= cut).collect();
+        let score = |alpha: f64| -> Result<f64> {
+            let mut all = if alpha == 1.0 {
+                plain.clone()
+            } else {
+                features(alpha)?
+            };
             self.normalise(&mut all);
-            let n = all.n_frames().max(1) as f64;
-            let total: f64 = all.rows().map(|r| v.gmm.log_likelihood(r)).sum();
-            Ok(total / n)
+            let total: f64 = speech
+                .iter()
+                .map(|&t| v.gmm.log_likelihood(all.row(t)))
+                .sum();
+            Ok(total / speech.len().max(1) as f64)
         };
         let grid = |lo: f64, hi: f64, step: f64| -> Vec<f64> {
             let n = ((hi - lo) / step + 1e-9).floor() as usize;

@@ -81,7 +81,7 @@ fn the_warp_search_undoes_a_scaled_vocal_tract() {
     };
     let (a1, g1) = warp_of(1.0);
     assert!((a1 - 1.0).abs() <= 0.03, "reference voice: warp {a1}");
-    assert!(g1 >= 0.0 && g1 < 0.5, "gain {g1}");
+    assert!((0.0..0.5).contains(&g1), "gain {g1}");
     for k in [1.25, 1.12, 0.88] {
         let (a, gain) = warp_of(k);
         assert!(

@@ -234,6 +234,9 @@ pub struct ShapeRules {
     pub rest_below: f32,
     /// Posterior above which an articulatory class decides the shape.
     pub decide: f32,
+    /// Opening above which the articulators' "lips shut" is not believed: the visual estimate
+    /// (the better-measured of the two) contradicts a closure there.
+    pub closure_gate: f32,
     /// Shortest cue (seconds); shorter ones are merged into a neighbour.
     pub min_hold: f64,
 }
@@ -245,12 +248,13 @@ impl Default for ShapeRules {
         // opening is a posterior mean, compressed towards the middle, so its thresholds sit
         // below the shapes' nominal openness.
         ShapeRules {
-            open_c: 0.45,
+            open_c: 0.4,
             open_d: 0.75,
             rounded_open: 0.45,
-            closed_below: 0.2,
-            rest_below: 0.2,
-            decide: 0.9,
+            closed_below: 0.15,
+            rest_below: 0.25,
+            decide: 0.98,
+            closure_gate: 0.3,
             min_hold: 0.04,
         }
     }
@@ -266,6 +270,7 @@ impl ShapeRules {
             && unit(self.closed_below)
             && unit(self.rest_below)
             && unit(self.decide)
+            && unit(self.closure_gate)
             && self.open_c <= self.open_d)
         {
             return Err(Error::Invalid(
@@ -293,7 +298,7 @@ impl ShapeRules {
                 Shape::C
             };
         }
-        if e.lips_closed > p || e.opening < self.closed_below {
+        if (e.lips_closed > p && e.opening < self.closure_gate) || e.opening < self.closed_below {
             return Shape::A;
         }
         if e.labiodental > p {
@@ -505,7 +510,7 @@ mod tests {
         // A lateral with the mouth nearly closed is B, not H.
         assert_eq!(
             r.decide(&ShapeEvidence {
-                lateral: 0.95,
+                lateral: 0.99,
                 opening: 0.3,
                 ..speech
             }),
@@ -515,7 +520,7 @@ mod tests {
         // the next sound is shaped by the opening.
         assert_eq!(
             r.decide(&ShapeEvidence {
-                silence: 0.95,
+                silence: 0.99,
                 opening: 0.1,
                 ..speech
             }),
@@ -523,21 +528,30 @@ mod tests {
         );
         assert_eq!(
             r.decide(&ShapeEvidence {
-                silence: 0.95,
+                silence: 0.99,
                 ..speech
             }),
             Shape::C
         );
+        // Closed lips by the articulators, unless the visual estimate says the mouth is open.
         assert_eq!(
             r.decide(&ShapeEvidence {
-                lips_closed: 0.95,
+                lips_closed: 0.99,
+                opening: 0.2,
                 ..speech
             }),
             Shape::A
         );
         assert_eq!(
             r.decide(&ShapeEvidence {
-                rounded: 0.95,
+                lips_closed: 0.99,
+                ..speech
+            }),
+            Shape::C
+        );
+        assert_eq!(
+            r.decide(&ShapeEvidence {
+                rounded: 0.99,
                 opening: 0.3,
                 ..speech
             }),
@@ -545,7 +559,7 @@ mod tests {
         );
         assert_eq!(
             r.decide(&ShapeEvidence {
-                rounded: 0.95,
+                rounded: 0.99,
                 opening: 0.6,
                 ..speech
             }),
@@ -553,14 +567,14 @@ mod tests {
         );
         assert_eq!(
             r.decide(&ShapeEvidence {
-                labiodental: 0.95,
+                labiodental: 0.99,
                 ..speech
             }),
             Shape::G
         );
         assert_eq!(
             r.decide(&ShapeEvidence {
-                lateral: 0.95,
+                lateral: 0.99,
                 ..speech
             }),
             Shape::H

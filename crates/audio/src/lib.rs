@@ -25,6 +25,7 @@ pub mod decode;
 pub mod error;
 pub mod mfcc;
 pub mod norm;
+pub mod pitch;
 pub mod resample;
 pub mod wav;
 
@@ -38,5 +39,6 @@ pub use mfcc::{
     MFCC_0_D_A_DIM,
 };
 pub use norm::{cmvn, column_stats, RunningCmvn, CMVN_VAR_FLOOR};
+pub use pitch::pitch_shift;
 pub use resample::{load_16k, resample, resample_samples, resampled_len, MFCC_SAMPLE_RATE};
 pub use wav::{pcm16, wav16_mono};

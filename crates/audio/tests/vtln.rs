@@ -44,11 +44,14 @@ fn the_warped_bank_hears_a_scaled_spectrum_as_the_plain_bank_hears_the_original(
                 .log_filterbank(&tone(f / alpha, 400))
                 .expect("warped");
             assert_eq!(argmax(&a), argmax(&b), "alpha {alpha}, {f} Hz");
-            // And not by accident: the unscaled tone peaks elsewhere through the warped bank.
-            let c = warped
-                .log_filterbank(&tone(f, 400))
-                .expect("warped, unscaled");
-            assert_ne!(argmax(&c), argmax(&a), "alpha {alpha}, {f} Hz");
+            // And not by accident: for a warp wider than a channel the unscaled tone peaks
+            // elsewhere through the warped bank.
+            if (alpha - 1.0f64).abs() >= 0.15 {
+                let c = warped
+                    .log_filterbank(&tone(f, 400))
+                    .expect("warped, unscaled");
+                assert_ne!(argmax(&c), argmax(&a), "alpha {alpha}, {f} Hz");
+            }
         }
     }
 }
