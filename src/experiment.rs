@@ -156,10 +156,6 @@ pub fn train_system(
         speaker_norm.normalise(&mut f);
         u.audio = f.data;
     }
-    if !norm.perturb.is_empty() {
-        progress("vocal-tract-length perturbed copies of the training audio");
-        utts = perturbed(&manifest.corpus, utts, &speaker_norm, &norm.perturb)?;
-    }
     let visual_mean = if mean_norm {
         let g = global_mean(&utts);
         for u in &mut utts {
@@ -170,6 +166,11 @@ pub fn train_system(
         None
     };
     let normaliser = Normaliser::fit(&utts)?;
+    // The copies come after the visual statistics, which stay those of the recordings.
+    if !norm.perturb.is_empty() {
+        progress("perturbed copies of the training audio");
+        utts = perturbed(&manifest.corpus, utts, &speaker_norm, &norm.perturb)?;
+    }
     let model_err = |e: mouthsync_models::ModelError| Error::Invalid(format!("training: {e}"));
     // Tuned on the dev split: the audio-only posterior mean (eq. 8 with γ from the audio) is the
     // best estimate in PNME; further re-estimation raises the likelihood but moves the estimate

@@ -281,6 +281,28 @@ fn tracks_give_normalised_posteriors_per_frame() {
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let frames = v["frames"].as_array().unwrap();
     assert_eq!(frames.len(), n);
+    // The speaker normalisation is reported: s1's own voice needs (almost) no warp.
+    let sn = &v["metadata"]["speakerNormalisation"];
+    assert_eq!(sn["cmvn"], true, "{sn}");
+    assert_eq!(sn["warpEstimated"], true, "{sn}");
+    assert!((sn["warp"].as_f64().unwrap() - 1.0).abs() <= 0.04, "{sn}");
+    // A forced warp is used as given.
+    let forced = dir.path().join("forced.json");
+    run_ok(&[
+        "tracks",
+        a,
+        "--warp",
+        "0.85",
+        "-o",
+        forced.to_str().unwrap(),
+    ]);
+    let f: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&forced).unwrap()).unwrap();
+    assert_eq!(f["metadata"]["speakerNormalisation"]["warp"], 0.85);
+    assert_eq!(
+        f["metadata"]["speakerNormalisation"]["warpEstimated"],
+        false
+    );
     let mut open_speech = 0.0;
     let mut open_rest = 0.0;
     for f in frames {

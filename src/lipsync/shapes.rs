@@ -246,15 +246,15 @@ impl Default for ShapeRules {
         // Tuned on 135 training utterances of GRID s1 (never the dev split) with
         // `cargo run --release --example tune_cues`, for the bundled AVAM: the estimated
         // opening is a posterior mean, compressed towards the middle, so its thresholds sit
-        // below the shapes' nominal openness.
+        // below the shapes' nominal openness; the articulators decide only when nearly sure.
         ShapeRules {
-            open_c: 0.4,
+            open_c: 0.45,
             open_d: 0.75,
             rounded_open: 0.45,
-            closed_below: 0.15,
+            closed_below: 0.2,
             rest_below: 0.25,
             decide: 0.98,
-            closure_gate: 0.3,
+            closure_gate: 0.25,
             min_hold: 0.04,
         }
     }
