@@ -1,7 +1,8 @@
 //! The bundled model on a voice it never heard: held-out s1 utterances pitch-shifted by +400
 //! cents (pitch and formants ×1.26, duration kept, so s1's video stays the truth). VTLN must find
-//! the warp that undoes the shift, and the cues must follow the real mouth about as well as on
-//! the unshifted audio and clearly better than without the warp.
+//! the warp that undoes the shift, and the estimated mouth opening must follow the real mouth
+//! about as well as on the unshifted audio and clearly better than without the warp (the
+//! continuous opening: on four utterances the cues' correlation is too coarse to compare).
 
 mod common;
 
@@ -50,7 +51,7 @@ fn a_higher_voice_is_warped_back_and_its_cues_follow_the_mouth() {
             a1.warp
         );
         assert!(a1.estimated && a1.log_likelihood_gain > 0.0, "{a1:?}");
-        eprintln!("{id}: cue r {r0:.3} plain, {r1:.3} shifted, {r2:.3} shifted without warp");
+        eprintln!("{id}: opening r {r0:.3} plain, {r1:.3} shifted, {r2:.3} shifted without warp");
         plain.push(r0);
         warped.push(r1);
         unwarped.push(r2);
