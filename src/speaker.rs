@@ -145,6 +145,10 @@ impl SpeakerNorm {
         let (warp, estimated, gain) = match (choice, &self.vtln) {
             (WarpChoice::Off, _) | (WarpChoice::Auto, None) => (1.0, false, 0.0),
             (WarpChoice::Fixed(a), _) => (a, false, 0.0),
+            // Shorter than one window: no search; the extractor below says what is wrong.
+            (WarpChoice::Auto, Some(_)) if base.config().num_frames(samples.len()) == 0 => {
+                (1.0, false, 0.0)
+            }
             (WarpChoice::Auto, Some(v)) => {
                 let (a, gain) = self.search_warp(v, &base, samples)?;
                 (a, true, gain)

@@ -123,6 +123,12 @@ fn features_report_their_adaptation_and_cmvn_removes_a_gain() {
     };
     let (_, c) = cmvn_only.features(&x, WarpChoice::Auto).expect("cmvn only");
     assert_eq!(c.warp, 1.0);
+    // Input shorter than one analysis window is an error, not a panic, whatever the choice.
+    for choice in [WarpChoice::Auto, WarpChoice::Off, WarpChoice::Fixed(0.9)] {
+        assert!(norm.features(&x[..300], choice).is_err());
+        assert!(norm.features(&[], choice).is_err());
+    }
+    assert_eq!(norm.estimate_warp(&x[..300]).unwrap(), None);
 }
 
 #[test]
