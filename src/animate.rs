@@ -47,6 +47,11 @@ pub struct AnimateOptions {
     pub fps: f64,
     /// Fine-detail refinement of eqs. 12–13.
     pub refine: bool,
+    /// Strength of the liveliness post-filter ([`crate::trajectory`]; `None` off).
+    pub liveliness: Option<f64>,
+    /// Weight of the candidates' fine detail at the video's resolution, when the model has
+    /// it ([`mouthsync_render::detail`]; `None` off).
+    pub fine_detail: Option<f32>,
     pub compositor: CompositorConfig,
 }
 
@@ -55,10 +60,16 @@ impl Default for AnimateOptions {
         AnimateOptions {
             fps: 25.0,
             refine: true,
+            liveliness: None,
+            fine_detail: Some(1.0),
             compositor: CompositorConfig::default(),
         }
     }
 }
+
+/// A frame keeps the previous frame's detail candidate unless another is this many times
+/// nearer (squared distance): detail that changes every frame shimmers.
+const DETAIL_HYSTERESIS: f32 = 1.5;
 
 /// Frames per batch: bounded memory, and enough work for every core.
 const BATCH: usize = 64;
@@ -83,6 +94,16 @@ pub fn render_params(
             v100.len()
         )));
     }
+    let enlivened;
+    let v100 = match opts.liveliness {
+        Some(strength) => {
+            let mut v = v100.to_vec();
+            synth.enliven(&mut v, strength)?;
+            enlivened = v;
+            &enlivened[..]
+        }
+        None => v100,
+    };
     let render_err = |e: mouthsync_render::RenderError| Error::Invalid(format!("render: {e}"));
     let comp = Compositor::new(face, opts.compositor.clone()).map_err(render_err)?;
     let duration = samples.len() as f64 / sample_rate.max(1) as f64;
@@ -97,15 +118,35 @@ pub fn render_params(
         )));
     }
     let mut prev_opening: Option<f32> = None;
+    let detail_bank = synth.fine_detail();
+    let mut detail_choice: Option<usize> = None;
     for start in (0..n_video).step_by(BATCH) {
         let end = (start + BATCH).min(n_video);
         // One frame of look-ahead for the 1-2-1 smoothing of the mouth opening.
         let la = (end + 1).min(n_video);
         let t0 = Instant::now();
-        let mouths: Vec<image::RgbImage> = (start..la)
-            .into_par_iter()
-            .map(|k| synth.mouth(&params_at_video_frame(v100, n100, k, opts.fps), opts.refine))
+        let params: Vec<Vec<f32>> = (start..la)
+            .map(|k| params_at_video_frame(v100, n100, k, opts.fps))
+            .collect();
+        let mouths: Vec<image::RgbImage> = params
+            .par_iter()
+            .map(|p| synth.mouth(p, opts.refine))
             .collect::<Result<_>>()?;
+        let detail: Vec<Option<usize>> = match (detail_bank, opts.fine_detail) {
+            (Some(_), Some(_)) => params[..end - start]
+                .iter()
+                .map(|p| {
+                    let d = synth.candidate_distances(p);
+                    let best = (0..d.len()).min_by(|&a, &b| d[a].total_cmp(&d[b]));
+                    detail_choice = match (detail_choice, best) {
+                        (Some(c), Some(b)) if d[c] <= DETAIL_HYSTERESIS * d[b] => Some(c),
+                        (_, b) => b,
+                    };
+                    detail_choice
+                })
+                .collect(),
+            _ => vec![None; end - start],
+        };
         let raw: Vec<f32> = mouths
             .par_iter()
             .map(mouthsync_render::opening::mouth_opening)
@@ -123,8 +164,14 @@ pub fn render_params(
                 };
                 let after = raw[(i + 1).min(raw.len() - 1)];
                 let opening = 0.25 * before + 0.5 * raw[i] + 0.25 * after;
-                comp.frame(k, &mouths[i], opening, energies[k])
-                    .map_err(render_err)
+                let mut f = comp
+                    .frame(k, &mouths[i], opening, energies[k])
+                    .map_err(render_err)?;
+                if let (Some(bank), Some(c), Some(w)) = (detail_bank, detail[i], opts.fine_detail) {
+                    bank.add(&mut f, c, &comp.mouth_box(k), w)
+                        .map_err(render_err)?;
+                }
+                Ok(f)
             })
             .collect::<Result<_>>()?;
         prev_opening = raw.get(end - start - 1).copied();

@@ -16,8 +16,9 @@ pub const FORMAT_VERSION: u16 = 1;
 /// model-format change does not invalidate prepared feature stores. `model` 2: the AVAM's
 /// visual stream became part of its structure (the CLG stream of issue 3); `model` 3: that
 /// stream may carry a network as its shared mean; `model` 4: the speaker normalisation of the
-/// audio front end (CMVN, VTLN) is part of the model.
-const KIND_VERSIONS: &[(&str, u16)] = &[("model", 4)];
+/// audio front end (CMVN, VTLN) is part of the model; `model` 5: the trajectory statistics of
+/// the liveliness post-filter.
+const KIND_VERSIONS: &[(&str, u16)] = &[("model", 5)];
 
 /// The format version files of `kind` are written and read with.
 pub fn version_of(kind: &str) -> u16 {
@@ -70,8 +71,24 @@ pub fn encode<T: Serialize>(kind: &str, value: &T) -> Result<Vec<u8>> {
     Ok(out)
 }
 
+/// The format version in a file's header, if it has one.
+pub fn version_in(bytes: &[u8]) -> Option<u16> {
+    (bytes.len() >= HEADER && &bytes[..6] == MAGIC)
+        .then(|| u16::from_le_bytes([bytes[6], bytes[7]]))
+}
+
 /// Parses bytes written by [`encode`], checking magic, version, kind, length and checksum.
 pub fn decode<T: DeserializeOwned>(kind: &str, bytes: &[u8], origin: &Path) -> Result<T> {
+    decode_version(kind, version_of(kind), bytes, origin)
+}
+
+/// [`decode`] of a file of format `expected` (an older version a reader still accepts).
+pub fn decode_version<T: DeserializeOwned>(
+    kind: &str,
+    expected: u16,
+    bytes: &[u8],
+    origin: &Path,
+) -> Result<T> {
     let bad = |msg: String| Error::bad_file(origin, msg);
     if bytes.len() < HEADER || &bytes[..6] != MAGIC {
         return Err(bad("not a mouthsync file (bad magic or too short)".into()));
@@ -85,7 +102,6 @@ pub fn decode<T: DeserializeOwned>(kind: &str, bytes: &[u8], origin: &Path) -> R
         return Err(bad(format!("is a `{found}` file, expected `{kind}`")));
     }
     let version = u16::from_le_bytes([bytes[6], bytes[7]]);
-    let expected = version_of(kind);
     if version != expected {
         return Err(bad(format!(
             "written by format version {version}, this mouthsync reads version {expected} for \
@@ -161,10 +177,12 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("version 99"), "{e}");
-        // Model files of the previous format versions (1–3) are refused with a clear message.
+        // Model files of the previous format versions are refused with a clear message (the
+        // model reader itself still takes version 4: `model::tests`).
         let bytes = encode("model", &vec![1.0f32]).unwrap();
-        assert_eq!(u16::from_le_bytes([bytes[6], bytes[7]]), 4);
-        for v in [1u16, 2, 3] {
+        assert_eq!(u16::from_le_bytes([bytes[6], bytes[7]]), 5);
+        assert_eq!(version_in(&bytes), Some(5));
+        for v in [1u16, 2, 3, 4] {
             let mut old = bytes.clone();
             old[6..8].copy_from_slice(&v.to_le_bytes());
             let e = decode::<Vec<f32>>("model", &old, &p)

@@ -4,7 +4,7 @@
 use crate::aligner::{DialogAligner, DIALOG_ALIGNER_KIND};
 use crate::blob;
 use crate::error::Result;
-use crate::model::{ModelFile, MODEL_KIND};
+use crate::model::ModelFile;
 use std::path::Path;
 
 /// The default model file's bytes (`models/avam.model`).
@@ -17,7 +17,7 @@ pub static DEFAULT_ALIGNER: &[u8] = include_bytes!("../assets/default/aligner.bi
 
 /// The bundled default model.
 pub fn default_model() -> Result<ModelFile> {
-    blob::decode(MODEL_KIND, DEFAULT_MODEL, Path::new("<bundled model>"))
+    ModelFile::from_bytes(DEFAULT_MODEL, Path::new("<bundled model>"))
 }
 
 /// The bundled forced aligner.

@@ -166,6 +166,10 @@ pub fn train_system(
         None
     };
     let normaliser = Normaliser::fit(&utts)?;
+    let trajectory = {
+        let visual: Vec<&[f32]> = utts.iter().map(|u| u.visual.as_slice()).collect();
+        Some(crate::trajectory::GlobalVariance::fit(&visual, N_VISUAL)?)
+    };
     // The copies come after the visual statistics, which stay those of the recordings.
     if !norm.perturb.is_empty() {
         progress("perturbed copies of the training audio");
@@ -199,10 +203,20 @@ pub fn train_system(
     };
     progress("choosing typical mouths for the refinement");
     let eigenlips = truncate_basis(&store.eigenlips()?);
-    let candidates = candidate_mouths(&store, &manifest.train, &eigenlips, N_CANDIDATES)?;
+    let (candidates, sources) =
+        candidate_mouths(&store, &manifest.train, &eigenlips, N_CANDIDATES)?;
+    progress("their fine detail at the video's resolution");
+    let fine_detail = Some(fine_detail_bank(
+        &Corpus::open(&manifest.corpus)?,
+        &store,
+        &sources,
+        (manifest.tracker.crop_width, manifest.tracker.crop_height),
+    )?);
     Ok(ModelFile {
         system,
         candidates,
+        trajectory,
+        fine_detail,
         eigenlips,
         normaliser,
         visual_mean,
@@ -292,18 +306,18 @@ pub fn candidate_mouths(
     ids: &[String],
     basis: &crate::eigenlip::EigenlipBasis,
     n: usize,
-) -> Result<crate::synth::CandidateSet> {
+) -> Result<(crate::synth::CandidateSet, Vec<(String, usize)>)> {
     // Every 6th video frame of every training utterance: ~10 000 mouths.
-    let crops: Vec<(image::RgbImage, Vec<f32>)> = ids
+    let crops: Vec<((String, usize), image::RgbImage, Vec<f32>)> = ids
         .par_iter()
-        .map(|id| -> Result<Vec<(image::RgbImage, Vec<f32>)>> {
+        .map(|id| -> Result<Vec<_>> {
             let m = store.mouth(id)?;
             (0..m.n_frames())
                 .step_by(6)
-                .filter_map(|k| m.crop(k))
-                .map(|c| {
+                .filter_map(|k| m.crop(k).map(|c| (k, c)))
+                .map(|(k, c)| {
                     let p = basis.visual_params(&c)?;
-                    Ok((c, p))
+                    Ok(((id.clone(), k), c, p))
                 })
                 .collect()
         })
@@ -311,10 +325,59 @@ pub fn candidate_mouths(
         .into_iter()
         .flatten()
         .collect();
-    let params: Vec<Vec<f32>> = crops.iter().map(|(_, p)| p.clone()).collect();
+    let params: Vec<Vec<f32>> = crops.iter().map(|(_, _, p)| p.clone()).collect();
     let picked = crate::synth::typical_mouths(&params, n, 8);
-    let images: Vec<image::RgbImage> = picked.iter().map(|&i| crops[i].0.clone()).collect();
-    Ok(crate::synth::CandidateSet::from_images(&images))
+    let images: Vec<image::RgbImage> = picked.iter().map(|&i| crops[i].1.clone()).collect();
+    let sources = picked.iter().map(|&i| crops[i].0.clone()).collect();
+    Ok((crate::synth::CandidateSet::from_images(&images), sources))
+}
+
+/// Standard deviation, source pixels, of the blur whose residue the fine-detail bank keeps.
+pub const FINE_DETAIL_SIGMA: f32 = 1.0;
+
+/// The fine-detail bank of the candidates taken from `sources` (utterance, video frame): the
+/// high-pass luma of each real frame around its tracked mouth box, the box's size in source
+/// pixels.
+pub fn fine_detail_bank(
+    corpus: &Corpus,
+    store: &FeatureStore,
+    sources: &[(String, usize)],
+    crop: (u32, u32),
+) -> Result<mouthsync_render::detail::DetailBank> {
+    let mut by_id: std::collections::BTreeMap<&str, Vec<(usize, usize)>> = Default::default();
+    for (j, (id, k)) in sources.iter().enumerate() {
+        by_id.entry(id.as_str()).or_default().push((j, *k));
+    }
+    let grabbed: Vec<Vec<(usize, image::RgbImage, mouthsync_video::MouthBox)>> = by_id
+        .par_iter()
+        .map(|(id, want)| -> Result<Vec<_>> {
+            let boxes = store.mouth(id)?.boxes;
+            let video = mouthsync_video::decode_mp4(&corpus.files(id).video)?;
+            want.iter()
+                .map(|&(j, k)| {
+                    let f = video.frames.get(k).cloned();
+                    match (f, boxes.get(k)) {
+                        (Some(f), Some(b)) => Ok((j, f, *b)),
+                        _ => Err(Error::Invalid(format!("{id}: no video frame {k}"))),
+                    }
+                })
+                .collect()
+        })
+        .collect::<Result<_>>()?;
+    let mut all: Vec<_> = grabbed.into_iter().flatten().collect();
+    all.sort_by_key(|(j, _, _)| *j);
+    let mut scales: Vec<f32> = all.iter().map(|(_, _, b)| b.scale).collect();
+    scales.sort_by(f32::total_cmp);
+    let s = scales.get(scales.len() / 2).copied().unwrap_or(1.0);
+    let mut bank = mouthsync_render::detail::DetailBank::new(
+        (crop.0 as f32 * s).round() as u32,
+        (crop.1 as f32 * s).round() as u32,
+        FINE_DETAIL_SIGMA,
+    );
+    for (_, f, b) in &all {
+        bank.push(f, b);
+    }
+    Ok(bank)
 }
 
 /// The front-end output of one evaluation utterance.

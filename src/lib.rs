@@ -25,5 +25,6 @@ pub mod prepare;
 pub mod speaker;
 pub mod store;
 pub mod synth;
+pub mod trajectory;
 
 pub use error::{Error, Result};

@@ -269,6 +269,14 @@ enum Command {
         /// Plain PCA expansion, without the fine-detail refinement of eqs. 12–13.
         #[arg(long)]
         no_refine: bool,
+        /// Weight of the real mouths' fine detail (teeth, lip edges) added at the video's own
+        /// resolution, 0 for none (models without it ignore it).
+        #[arg(long, default_value_t = 1.0, value_parser = parse_fine_detail)]
+        fine_detail: f32,
+        /// Liveliness post-filter: restore this share (0 to 2, 0 off) of the training
+        /// trajectories' variance the estimate lacks (models without the statistics ignore it).
+        #[arg(long, default_value_t = 0.0, value_parser = parse_liveliness)]
+        liveliness: f64,
     },
     /// Builds face assets (base clip, blink, jaws) from a corpus's training videos.
     BuildFace {
@@ -616,9 +624,20 @@ fn run() -> Result<()> {
             gif,
             fps,
             no_refine,
-        } => animate_cmd(
-            &speech, &output, model, face, params, frames, gif, fps, !no_refine, cli.warp,
-        )?,
+            fine_detail,
+            liveliness,
+        } => {
+            let opts = mouthsync::animate::AnimateOptions {
+                fps,
+                refine: !no_refine,
+                fine_detail: (fine_detail > 0.0).then_some(fine_detail),
+                liveliness: (liveliness > 0.0).then_some(liveliness),
+                ..Default::default()
+            };
+            animate_cmd(
+                &speech, &output, model, face, params, frames, gif, opts, cli.warp,
+            )?
+        }
         Command::BuildFace {
             corpus,
             store,
@@ -749,11 +768,11 @@ fn animate_cmd(
     params: Option<PathBuf>,
     frames: bool,
     gif: bool,
-    fps: f64,
-    refine: bool,
+    opts: mouthsync::animate::AnimateOptions,
     warp: mouthsync::speaker::WarpChoice,
 ) -> Result<()> {
-    use mouthsync::animate::{render_params, AnimateOptions, StageTimes};
+    let fps = opts.fps;
+    use mouthsync::animate::{render_params, StageTimes};
     use mouthsync_render::{
         FrameSink, GifWriter, PngSequenceWriter, Soundtrack, VideoConfig, VideoWriter,
     };
@@ -843,11 +862,6 @@ fn animate_cmd(
             .progress_chars("=> "),
     );
     bar.set_message("rendering");
-    let opts = AnimateOptions {
-        fps,
-        refine,
-        ..Default::default()
-    };
     let summary = render_params(
         &v100,
         n100,
@@ -1025,5 +1039,19 @@ impl prepare::Progress for BarProgress {
         } else {
             eprintln!("{msg}");
         }
+    }
+}
+
+fn parse_fine_detail(s: &str) -> std::result::Result<f32, String> {
+    match s.parse::<f32>() {
+        Ok(w) if w.is_finite() && (0.0..=2.0).contains(&w) => Ok(w),
+        _ => Err(format!("'{s}' is not a weight from 0 to 2")),
+    }
+}
+
+fn parse_liveliness(s: &str) -> std::result::Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(w) if w.is_finite() && (0.0..=2.0).contains(&w) => Ok(w),
+        _ => Err(format!("'{s}' is not a strength from 0 to 2")),
     }
 }

@@ -9,6 +9,7 @@ use crate::error::{Error, Result};
 use crate::eval::Normaliser;
 use crate::speaker::{Adaptation, SpeakerNorm, WarpChoice};
 use crate::synth::{CandidateSet, MouthSynth};
+use crate::trajectory::GlobalVariance;
 use mouthsync_models::avam::Avam;
 use mouthsync_models::avpm::Avpm;
 use mouthsync_models::avtm::Avtm;
@@ -73,6 +74,12 @@ pub struct ModelFile {
     pub tracker: MouthTrackerConfig,
     /// Typical training mouths for the fine-detail refinement of eqs. 12–13.
     pub candidates: CandidateSet,
+    /// The within-utterance variance of the real training trajectories, which the rendered
+    /// face's liveliness post-filter restores ([`crate::trajectory`]; `None`: no post-filter).
+    pub trajectory: Option<GlobalVariance>,
+    /// The candidates' high-pass detail at the video's resolution, one patch per candidate
+    /// (`None`: the rendered mouth has only what the crops carry).
+    pub fine_detail: Option<mouthsync_render::detail::DetailBank>,
     pub invert: InvertOptions,
     /// What the audio features go through before any stream reads them (CMVN, VTLN).
     pub speaker_norm: SpeakerNorm,
@@ -94,9 +101,12 @@ impl ModelFile {
         }
     }
 
-    /// The mouth synthesiser of this model (PCA expansion + refinement).
+    /// The mouth synthesiser of this model (PCA expansion + refinement, and the liveliness
+    /// post-filter when the model has its statistics).
     pub fn synth(&self) -> Result<MouthSynth> {
-        MouthSynth::new(self.eigenlips.clone(), &self.candidates)
+        MouthSynth::new(self.eigenlips.clone(), &self.candidates)?
+            .with_trajectory(self.trajectory.clone())
+            .with_fine_detail(self.fine_detail.clone())
     }
 
     pub fn save(&self, path: &Path) -> Result<()> {
@@ -104,7 +114,18 @@ impl ModelFile {
     }
 
     pub fn load(path: &Path) -> Result<Self> {
-        blob::load(path, MODEL_KIND)
+        let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        Self::from_bytes(&bytes, path)
+    }
+
+    /// Parses a model file's bytes (`origin` names it in errors). Files of the previous
+    /// format (4, without the trajectory statistics) are read too, without the post-filter.
+    pub fn from_bytes(bytes: &[u8], origin: &Path) -> Result<Self> {
+        if blob::version_in(bytes) == Some(4) {
+            let v4: ModelFileV4 = blob::decode_version(MODEL_KIND, 4, bytes, origin)?;
+            return Ok(v4.into());
+        }
+        blob::decode(MODEL_KIND, bytes, origin)
     }
 
     /// The model's audio features of 16 kHz samples: `MFCC_0_D_A` through its speaker
@@ -203,5 +224,79 @@ pub fn truncate_basis(b: &EigenlipBasis) -> EigenlipBasis {
         eigenvalues: std::array::from_fn(|c| b.eigenvalues[c][..k].to_vec()),
         total_variance: b.total_variance,
         n_components: k,
+    }
+}
+
+/// A model file of format version 4: [`ModelFile`] without the trajectory statistics and the
+/// fine detail.
+#[derive(Deserialize)]
+#[cfg_attr(test, derive(Serialize))]
+struct ModelFileV4 {
+    system: System,
+    eigenlips: EigenlipBasis,
+    normaliser: Normaliser,
+    visual_mean: Option<Vec<f32>>,
+    tracker: MouthTrackerConfig,
+    candidates: CandidateSet,
+    invert: InvertOptions,
+    speaker_norm: SpeakerNorm,
+    init: Init,
+    train_ids: Vec<String>,
+    command: String,
+}
+
+impl From<ModelFileV4> for ModelFile {
+    fn from(m: ModelFileV4) -> Self {
+        ModelFile {
+            system: m.system,
+            eigenlips: m.eigenlips,
+            normaliser: m.normaliser,
+            visual_mean: m.visual_mean,
+            tracker: m.tracker,
+            candidates: m.candidates,
+            trajectory: None,
+            fine_detail: None,
+            invert: m.invert,
+            speaker_norm: m.speaker_norm,
+            init: m.init,
+            train_ids: m.train_ids,
+            command: m.command,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A version-4 file (the bundled model's contents without the format-5 fields) reads as the
+    /// same model with the post-filter and the fine detail absent; a damaged one is refused.
+    #[test]
+    fn version_4_files_are_read_without_the_new_fields() {
+        let m = crate::bundled::default_model().unwrap();
+        assert!(m.trajectory.is_some() && m.fine_detail.is_some());
+        let v4 = ModelFileV4 {
+            system: m.system.clone(),
+            eigenlips: m.eigenlips.clone(),
+            normaliser: m.normaliser.clone(),
+            visual_mean: m.visual_mean.clone(),
+            tracker: m.tracker.clone(),
+            candidates: m.candidates.clone(),
+            invert: m.invert,
+            speaker_norm: m.speaker_norm.clone(),
+            init: m.init,
+            train_ids: m.train_ids.clone(),
+            command: m.command.clone(),
+        };
+        let mut bytes = blob::encode(MODEL_KIND, &v4).unwrap();
+        bytes[6..8].copy_from_slice(&4u16.to_le_bytes());
+        let back = ModelFile::from_bytes(&bytes, Path::new("v4.model")).unwrap();
+        assert!(back.trajectory.is_none() && back.fine_detail.is_none());
+        assert_eq!(back.train_ids, m.train_ids);
+        assert_eq!(back.candidates.pixels, m.candidates.pixels);
+        let n = bytes.len();
+        bytes[n - 1] ^= 1;
+        let e = ModelFile::from_bytes(&bytes, Path::new("v4.model")).unwrap_err();
+        assert!(e.to_string().contains("checksum"), "{e}");
     }
 }

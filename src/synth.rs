@@ -9,7 +9,9 @@
 
 use crate::eigenlip::{EigenlipBasis, PARAMS_PER_CHANNEL};
 use crate::error::{Error, Result};
+use crate::trajectory::GlobalVariance;
 use image::RgbImage;
+use mouthsync_render::detail::DetailBank;
 use serde::{Deserialize, Serialize};
 
 /// The candidate set G of eq. 12: typical training mouth images, stored raw.
@@ -54,6 +56,10 @@ pub struct MouthSynth {
     coeffs: Vec<[Vec<f32>; 3]>,
     /// Per candidate, per channel: image minus its 30-component expansion, in [−1, 1] units.
     residuals: Vec<[Vec<f32>; 3]>,
+    /// The training trajectories' variance, for the liveliness post-filter.
+    trajectory: Option<GlobalVariance>,
+    /// The candidates' detail at the video's resolution.
+    fine_detail: Option<DetailBank>,
 }
 
 impl MouthSynth {
@@ -88,11 +94,63 @@ impl MouthSynth {
             basis,
             coeffs,
             residuals,
+            trajectory: None,
+            fine_detail: None,
         })
+    }
+
+    /// The synthesiser with the candidates' detail at the video's resolution (one patch per
+    /// candidate).
+    pub fn with_fine_detail(mut self, detail: Option<DetailBank>) -> Result<Self> {
+        if let Some(d) = &detail {
+            if d.len() != self.coeffs.len() {
+                return Err(Error::Invalid(format!(
+                    "fine detail for {} mouths, {} candidates",
+                    d.len(),
+                    self.coeffs.len()
+                )));
+            }
+        }
+        self.fine_detail = detail;
+        Ok(self)
+    }
+
+    /// The candidates' detail at the video's resolution, if the model has it.
+    pub fn fine_detail(&self) -> Option<&DetailBank> {
+        self.fine_detail.as_ref()
+    }
+
+    /// Squared distances of one frame's 90 parameters to every candidate's.
+    pub fn candidate_distances(&self, params: &[f32]) -> Vec<f32> {
+        self.coeffs
+            .iter()
+            .map(|c| {
+                c.iter()
+                    .flatten()
+                    .zip(params)
+                    .map(|(a, b)| (a - b) * (a - b))
+                    .sum()
+            })
+            .collect()
+    }
+
+    /// The synthesiser with the statistics of the liveliness post-filter.
+    pub fn with_trajectory(mut self, trajectory: Option<GlobalVariance>) -> Self {
+        self.trajectory = trajectory;
+        self
     }
 
     pub fn basis(&self) -> &EigenlipBasis {
         &self.basis
+    }
+
+    /// Applies the liveliness post-filter at `strength` to a trajectory of visual parameters
+    /// (row-major `T × 90`) in place; `Ok(None)` when this synthesiser has no statistics.
+    pub fn enliven(&self, v: &mut [f32], strength: f64) -> Result<Option<Vec<f64>>> {
+        match &self.trajectory {
+            Some(gv) => gv.apply(v, strength).map(Some),
+            None => Ok(None),
+        }
     }
 
     /// The mouth image of one frame's 90 parameters; `refine` adds the nearest candidate's

@@ -282,7 +282,22 @@ impl Compositor {
         [(best.0, second.1 / total), (second.0, best.1 / total)]
     }
 
-    /// Output frame `k` with `mouth` (a crop-space mouth image of [`Self::mouth_size`])
+    /// How many times finer than [`Self::mouth_size`] a mouth image of `size` is (1, 2, …):
+    /// mouths may carry more detail than the crops they were learnt from.
+    fn mouth_factor(&self, size: (u32, u32)) -> Result<u32, RenderError> {
+        let (w, h) = self.geometry.mouth_size;
+        let f = size.0.checked_div(w).unwrap_or(0);
+        if f == 0 || size != (w * f, h * f) {
+            return Err(RenderError::FrameSize {
+                expected: self.geometry.mouth_size,
+                got: size,
+            });
+        }
+        Ok(f)
+    }
+
+    /// Output frame `k` with `mouth` (a crop-space mouth image of [`Self::mouth_size`], or an
+    /// integer multiple of it for a finer one)
     /// pasted in; `opening` ([`mouth_opening`] of the mouth) and `energy_db` (waveform
     /// energy of the frame, see [`crate::frame_energies`]) select the jaw.
     ///
@@ -310,12 +325,7 @@ impl Compositor {
         opening: f32,
         energy_db: f32,
     ) -> Result<(RgbImage, FrameInfo), RenderError> {
-        if mouth.dimensions() != self.geometry.mouth_size {
-            return Err(RenderError::FrameSize {
-                expected: self.geometry.mouth_size,
-                got: mouth.dimensions(),
-            });
-        }
+        let factor = self.mouth_factor(mouth.dimensions())?;
         let bi = self.base_index(k);
         let (mbox, eyes) = self.placements[bi];
         let mut out = self.base[bi].clone();
@@ -338,8 +348,12 @@ impl Compositor {
             let jp = jaw_placement(&mbox, &self.geometry);
             paste_layer(&mut out, &self.jaw, &jaw_img, &jp, guidance);
         }
-        // Layer 1: the synthesised mouth.
-        paste_layer(&mut out, &self.mouth, &to_f32(mouth), &mbox, guidance);
+        // Layer 1: the synthesised mouth, finer crops on a finer grid over the same box.
+        let fine_box = MouthBox {
+            scale: mbox.scale / factor as f32,
+            ..mbox
+        };
+        paste_layer(&mut out, &self.mouth, &to_f32(mouth), &fine_box, guidance);
         Ok((
             out,
             FrameInfo {
@@ -364,7 +378,14 @@ impl Compositor {
         energies_db: &[f32],
         sink: &mut dyn FrameSink,
     ) -> Result<RenderTimings, RenderError> {
-        let raw: Vec<f32> = mouths.par_iter().map(mouth_opening).collect();
+        // The opening scales with the crop size; the jaws were measured on unit crops.
+        let raw: Vec<f32> = mouths
+            .par_iter()
+            .map(|m| {
+                let f = self.mouth_factor(m.dimensions()).unwrap_or(1);
+                mouth_opening(m) / f as f32
+            })
+            .collect();
         let n = raw.len();
         let openings: Vec<f32> = (0..n)
             .map(|i| {

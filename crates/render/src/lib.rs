@@ -32,6 +32,7 @@
 pub mod aac;
 pub mod assets;
 pub mod compositor;
+pub mod detail;
 pub mod error;
 pub mod frames;
 pub mod gif;
@@ -40,6 +41,7 @@ pub mod mp4;
 pub mod opening;
 pub mod output;
 pub mod poisson;
+pub mod quality;
 pub mod warp;
 pub mod yuv;
 
