@@ -277,6 +277,10 @@ enum Command {
         /// trajectories' variance the estimate lacks (models without the statistics ignore it).
         #[arg(long, default_value_t = 0.0, value_parser = parse_liveliness)]
         liveliness: f64,
+        /// Put this video (e.g. the speaker's own recording of the same speech) on the left of
+        /// every frame: `real | rendered`, for looking at the two together.
+        #[arg(long, value_name = "VIDEO")]
+        beside: Option<PathBuf>,
     },
     /// Builds face assets (base clip, blink, jaws) from a corpus's training videos.
     BuildFace {
@@ -626,6 +630,7 @@ fn run() -> Result<()> {
             no_refine,
             fine_detail,
             liveliness,
+            beside,
         } => {
             let opts = mouthsync::animate::AnimateOptions {
                 fps,
@@ -635,7 +640,7 @@ fn run() -> Result<()> {
                 ..Default::default()
             };
             animate_cmd(
-                &speech, &output, model, face, params, frames, gif, opts, cli.warp,
+                &speech, &output, model, face, params, beside, frames, gif, opts, cli.warp,
             )?
         }
         Command::BuildFace {
@@ -766,6 +771,7 @@ fn animate_cmd(
     model: Option<PathBuf>,
     face: Option<PathBuf>,
     params: Option<PathBuf>,
+    beside: Option<PathBuf>,
     frames: bool,
     gif: bool,
     opts: mouthsync::animate::AnimateOptions,
@@ -835,6 +841,25 @@ fn animate_cmd(
             .context("face assets")?;
         c.dimensions()
     };
+    let reference = match &beside {
+        Some(p) => {
+            let frames = mouthsync_video::decode_mp4(p)
+                .with_context(|| format!("reading {}", p.display()))?
+                .frames;
+            if frames.is_empty() {
+                bail!("{}: the video has no frames", p.display());
+            }
+            Some(frames)
+        }
+        None => None,
+    };
+    let comp_size = match &reference {
+        Some(r) => (
+            mouthsync_render::beside::SideBySide::joined_width(&r[0], comp_size.0, comp_size.1),
+            comp_size.1,
+        ),
+        None => comp_size,
+    };
     let mut sink: Box<dyn FrameSink> = if frames {
         Box::new(PngSequenceWriter::create(output, fps)?)
     } else if gif {
@@ -862,6 +887,14 @@ fn animate_cmd(
             .progress_chars("=> "),
     );
     bar.set_message("rendering");
+    let mut beside_sink;
+    let target: &mut dyn FrameSink = match reference {
+        Some(r) => {
+            beside_sink = mouthsync_render::beside::SideBySide::new(sink.as_mut(), r)?;
+            &mut beside_sink
+        }
+        None => sink.as_mut(),
+    };
     let summary = render_params(
         &v100,
         n100,
@@ -870,7 +903,7 @@ fn animate_cmd(
         &audio.samples,
         audio.sample_rate,
         &opts,
-        sink.as_mut(),
+        target,
         &mut times,
         &|done, total| {
             bar.set_length(total);

@@ -31,6 +31,7 @@
 
 pub mod aac;
 pub mod assets;
+pub mod beside;
 pub mod compositor;
 pub mod detail;
 pub mod error;
