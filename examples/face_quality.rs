@@ -184,6 +184,7 @@ fn main() -> Result<()> {
     };
     let synth = model.synth()?;
     let face = FaceAssets::from_bytes(mouthsync::bundled::DEFAULT_FACE)?;
+    let comp = opts.compositor(&face)?;
     let rows: Vec<Row> = ids
         .par_iter()
         .map(|id| -> Result<Row> {
@@ -202,7 +203,6 @@ fn main() -> Result<()> {
                         cfg.crop_height *= 2;
                     }
                     let track = mouthsync_video::MouthTracker::new(cfg)?.track(&video.frames)?;
-                    let comp = mouthsync_render::Compositor::new(&face, Default::default())?;
                     let energies = mouthsync_render::frame_energies(
                         &samples,
                         16_000,
@@ -228,7 +228,7 @@ fn main() -> Result<()> {
                         &est,
                         f.n_frames(),
                         &synth,
-                        &face,
+                        &comp,
                         &samples,
                         16_000,
                         &opts,

@@ -184,6 +184,7 @@ fn main() -> Result<()> {
     }
     c.ids.truncate(n);
     let face = FaceAssets::from_bytes(mouthsync::bundled::DEFAULT_FACE)?;
+    let comp = AnimateOptions::default().compositor(&face)?;
     let first = ModelFile::load(Path::new(&models[0].0))?;
     eprintln!("front-ends of {} utterances", c.ids.len());
     let (inputs, failed) = front_ends(&c, &first.tracker, &|| ());
@@ -227,7 +228,7 @@ fn main() -> Result<()> {
                         &est,
                         f.n_frames(),
                         &synth,
-                        &face,
+                        &comp,
                         &samples,
                         16_000,
                         &AnimateOptions::default(),

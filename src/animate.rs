@@ -74,13 +74,23 @@ const DETAIL_HYSTERESIS: f32 = 1.5;
 /// Frames per batch: bounded memory, and enough work for every core.
 const BATCH: usize = 64;
 
-/// Renders visual parameters (row-major `n100 × 90` at 100 Hz) with the face into `sink`.
+impl AnimateOptions {
+    /// The compositor of `face` with these options: built once (it decodes the base clip and
+    /// factorises the Poisson systems) and shared by every render.
+    pub fn compositor(&self, face: &FaceAssets) -> Result<Compositor> {
+        Compositor::new(face, self.compositor.clone())
+            .map_err(|e| Error::Invalid(format!("face assets: {e}")))
+    }
+}
+
+/// Renders visual parameters (row-major `n100 × 90` at 100 Hz) with the face's compositor (see
+/// [`AnimateOptions::compositor`]) into `sink`.
 #[allow(clippy::too_many_arguments)]
 pub fn render_params(
     v100: &[f32],
     n100: usize,
     synth: &MouthSynth,
-    face: &FaceAssets,
+    comp: &Compositor,
     samples: &[f32],
     sample_rate: u32,
     opts: &AnimateOptions,
@@ -105,7 +115,6 @@ pub fn render_params(
         None => v100,
     };
     let render_err = |e: mouthsync_render::RenderError| Error::Invalid(format!("render: {e}"));
-    let comp = Compositor::new(face, opts.compositor.clone()).map_err(render_err)?;
     let duration = samples.len() as f64 / sample_rate.max(1) as f64;
     let n_video = ((duration * opts.fps).round() as usize).max(1);
     let energies =

@@ -836,11 +836,8 @@ fn animate_cmd(
         }
     };
     let synth = model.synth()?;
-    let comp_size = {
-        let c = mouthsync_render::compositor::Compositor::new(&face, Default::default())
-            .context("face assets")?;
-        c.dimensions()
-    };
+    let comp = opts.compositor(&face)?;
+    let comp_size = comp.dimensions();
     let reference = match &beside {
         Some(p) => {
             let frames = mouthsync_video::decode_mp4(p)
@@ -899,7 +896,7 @@ fn animate_cmd(
         &v100,
         n100,
         &synth,
-        &face,
+        &comp,
         &audio.samples,
         audio.sample_rate,
         &opts,
