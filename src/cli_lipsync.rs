@@ -10,6 +10,7 @@ use mouthsync::lipsync::Analysis;
 use mouthsync::lipsync::{tracks, transcript, Constraint, LipSync};
 use mouthsync::model::ModelFile;
 use mouthsync::speaker::WarpChoice;
+use mouthsync_files::note;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
@@ -58,7 +59,7 @@ impl ShapeArgs {
     /// With `--verbose`, says on stderr how the input's voice was normalised.
     fn report(&self, ls: &LipSync, a: &Analysis) {
         if let (true, Some(x)) = (self.verbose, a.adaptation) {
-            eprintln!(
+            note!(
                 "speaker normalisation: {}, warp {:.2}{}",
                 ls.model().speaker_norm.describe(),
                 x.warp,
@@ -113,22 +114,15 @@ fn sound_file_name(p: &Path) -> String {
         .to_string()
 }
 
+/// Writes text output to its file, or to stdout without `-o` (as Rhubarb does) or with `-o -`.
 fn emit(output: Option<&Path>, text: &str) -> Result<()> {
-    match output {
-        Some(o) => blob::write_atomic(o, text.as_bytes())
-            .with_context(|| format!("writing {}", o.display())),
-        None => {
-            let mut out = std::io::stdout().lock();
-            out.write_all(text.as_bytes())?;
-            out.flush()?;
-            Ok(())
-        }
-    }
+    let o = output.unwrap_or(Path::new("-"));
+    blob::write_atomic(o, text.as_bytes()).with_context(|| format!("writing {}", o.display()))
 }
 
 fn warn_unknown(words: &[String]) {
     if !words.is_empty() {
-        eprintln!(
+        note!(
             "warning: not in the lexicon, pronounced by letter rules: {}",
             words.join(", ")
         );
@@ -151,7 +145,7 @@ fn status_event(kind: &str, extra: serde_json::Value, level: &str, message: &str
             o.insert(k.clone(), x.clone());
         }
     }
-    eprintln!("{v}");
+    note!("{v}");
 }
 
 /// `mouthsync cues`.
@@ -240,7 +234,7 @@ fn cues_inner(
     }
     emit(output, &text)?;
     if output.is_some() && !out.quiet && !out.machine_readable {
-        eprintln!(
+        note!(
             "{} cues for {:.2} s of speech in {:.0} ms",
             cues.len(),
             a.duration,
@@ -254,6 +248,7 @@ fn cues_inner(
 pub fn tracks_cmd(
     speech: &Path,
     output: &Path,
+    format: Option<TrackFormat>,
     shape: &ShapeArgs,
     known: &ConstraintArgs,
 ) -> Result<()> {
@@ -262,10 +257,12 @@ pub fn tracks_cmd(
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase);
-    let csv = match ext.as_deref() {
-        Some("csv") => true,
-        Some("json") => false,
-        _ => bail!("tracks: the output must end in .json or .csv"),
+    let csv = match (format, ext.as_deref()) {
+        (Some(f), _) => f == TrackFormat::Csv,
+        (None, Some("csv")) => true,
+        (None, Some("json")) => false,
+        (None, _) if mouthsync_files::is_stdout(output) => false,
+        _ => bail!("tracks: the output must end in .json or .csv (or give --format)"),
     };
     let constraint = known.constraint()?;
     let ls = shape.lipsync()?;
@@ -280,13 +277,20 @@ pub fn tracks_cmd(
         tracks::to_json(&a, &sound_file_name(speech), &rules, &set)?
     };
     emit(Some(output), &text)?;
-    eprintln!(
+    note!(
         "{} frames ({:.2} s) written to {}",
         a.frames.len(),
         a.duration,
         output.display()
     );
     Ok(())
+}
+
+/// The file format of `tracks`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum TrackFormat {
+    Json,
+    Csv,
 }
 
 /// Reads the rest of a WAV header whose first four bytes (`RIFF`) were already read, up to the
@@ -338,6 +342,7 @@ fn read_wav_header(r: &mut impl Read, first: [u8; 4]) -> Result<(u32, u16, u16)>
 pub fn stream(shape: &ShapeArgs, rate: u32, channels: u16, latency_ms: f64) -> Result<()> {
     let (rules, set) = (shape.rules()?, shape.set()?);
     let cfg = StreamConfig::for_latency_ms(latency_ms)?;
+    mouthsync_files::stdio::check_stdout()?;
     let ls = shape.lipsync()?;
     let mut input = std::io::stdin().lock();
     let mut first = [0u8; 4];
@@ -360,7 +365,7 @@ pub fn stream(shape: &ShapeArgs, rate: u32, channels: u16, latency_ms: f64) -> R
     }
     let mut resampler = StreamResampler::new(rate)?;
     let mut lip = LipStream::new(&ls, cfg, rules, set)?;
-    eprintln!(
+    note!(
         "stream: {rate} Hz, {channels} channel(s); lag {} ms, hop {} ms, latency ≤ {:.0} ms + compute",
         cfg.lag * 10,
         cfg.hop * 10,
@@ -439,7 +444,7 @@ pub fn eval_cues(
     let scores = evaluate::evaluate(&ls, &c, &c.ids, &rules, &set, transcripts)?;
     let n = scores.len() as f64;
     let mean = |f: &dyn Fn(&evaluate::CueScore) -> f64| scores.iter().map(f).sum::<f64>() / n;
-    println!(
+    crate::print_stdout(&format!(
         "{} utterances ({:.1} s): mean r with the real mouth opening — cues {:.3}, continuous opening {:.3}, loudness {:.3}, loudness-only cues {:.3}, phone-lookup cues {:.3}",
         scores.len(),
         t0.elapsed().as_secs_f64(),
@@ -448,7 +453,7 @@ pub fn eval_cues(
         mean(&|s| s.loudness),
         mean(&|s| s.loudness_cues),
         mean(&|s| s.phone_cues)
-    );
+    ))?;
     if let Some(t) = table {
         let mut s =
             String::from("id\tframes\tcues\topening\tloudness\tloudness_cues\tphone_cues\n");

@@ -31,6 +31,8 @@ pub enum Error {
     UnknownPhone(String),
     #[error("{0}")]
     Invalid(String),
+    #[error(transparent)]
+    Output(mouthsync_files::FilesError),
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;
@@ -46,6 +48,17 @@ impl Error {
         Error::BadFile {
             path: path.into(),
             msg: msg.into(),
+        }
+    }
+}
+
+impl From<mouthsync_files::FilesError> for Error {
+    fn from(e: mouthsync_files::FilesError) -> Self {
+        use mouthsync_files::FilesError as F;
+        match e {
+            F::Io { path, source } => Error::Io { path, source },
+            F::BadFile { path, msg } => Error::BadFile { path, msg },
+            other => Error::Output(other),
         }
     }
 }

@@ -10,6 +10,8 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
+use mouthsync_files::note;
+
 mod cli_lipsync;
 
 #[derive(Parser)]
@@ -115,11 +117,14 @@ enum Command {
         recognizer: Option<String>,
     },
     /// Speech → per-frame articulator posteriors, mouth opening and ARKit-style weights
-    /// (JSON or CSV by the output's extension).
+    /// (JSON or CSV by the output's extension or `--format`; `-o -` is stdout, JSON by default).
     Tracks {
         speech: PathBuf,
         #[arg(short, long)]
         output: PathBuf,
+        /// Output format (default: from the extension).
+        #[arg(short, long, value_enum)]
+        format: Option<cli_lipsync::TrackFormat>,
         #[command(flatten)]
         shape: cli_lipsync::ShapeArgs,
         #[command(flatten)]
@@ -313,10 +318,35 @@ enum Command {
 }
 
 fn main() {
+    // Without it an interrupted run would leave its temporary outputs behind.
+    if let Err(e) = mouthsync_files::install_interrupt_cleanup() {
+        note!("warning: {e}");
+    }
     if let Err(e) = run() {
-        eprintln!("error: {e:#}");
+        if broken_pipe(&e) {
+            // The reader of our stdout went away (`| head`): it wanted no more, so no
+            // message; the status is the one a process killed by SIGPIPE would have.
+            std::process::exit(141);
+        }
+        note!("error: {e:#}");
         std::process::exit(1);
     }
+}
+
+/// Whether the error is a write to a pipe whose reader has closed it.
+fn broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+            || c.downcast_ref::<mouthsync_files::FilesError>()
+                .is_some_and(mouthsync_files::FilesError::is_broken_pipe)
+    })
+}
+
+/// Writes text to stdout, failing if stdout is closed (rather than losing it).
+pub(crate) fn print_stdout(text: &str) -> Result<()> {
+    mouthsync_files::write_output(Path::new("-"), text.as_bytes())?;
+    Ok(())
 }
 
 fn run() -> Result<()> {
@@ -357,9 +387,10 @@ fn run() -> Result<()> {
         Command::Tracks {
             speech,
             output,
+            format,
             shape,
             known,
-        } => cli_lipsync::tracks_cmd(&speech, &output, &shape, &known)?,
+        } => cli_lipsync::tracks_cmd(&speech, &output, format, &shape, &known)?,
         Command::Stream {
             shape,
             rate,
@@ -382,7 +413,7 @@ fn run() -> Result<()> {
         Command::Features { audio, output } => {
             let feats = prepare::audio_features(&audio)?;
             write_csv(&output, &feats.data, feats.dim)?;
-            eprintln!("{} frames written to {}", feats.n_frames, output.display());
+            note!("{} frames written to {}", feats.n_frames, output.display());
         }
         Command::Mouths {
             video,
@@ -396,7 +427,7 @@ fn run() -> Result<()> {
             let crops: Vec<image::RgbImage> = (0..m.n_frames()).filter_map(|k| m.crop(k)).collect();
             let sheet = mouthsync_video::contact_sheet(&crops, every, 8);
             save_png(&sheet, &output)?;
-            eprintln!(
+            note!(
                 "{} frames tracked; sheet written to {}",
                 crops.len(),
                 output.display()
@@ -418,7 +449,7 @@ fn run() -> Result<()> {
             let t0 = std::time::Instant::now();
             let m = prepare::prepare(&corpus, &out, &cfg, &bar)?;
             bar.finish();
-            eprintln!(
+            note!(
                 "prepared {} utterances ({} train, {} dev) in {:.1} s; {} failed",
                 m.ids.len(),
                 m.train.len(),
@@ -427,9 +458,9 @@ fn run() -> Result<()> {
                 m.failed.len()
             );
             for (id, why) in &m.failed {
-                eprintln!("  failed {id}: {why}");
+                note!("  failed {id}: {why}");
             }
-            eprintln!(
+            note!(
                 "eigenlips: 30 components explain R {:.1}%, G {:.1}%, B {:.1}% of the variance",
                 100.0 * m.eigenlip_explained[0],
                 100.0 * m.eigenlip_explained[1],
@@ -444,7 +475,7 @@ fn run() -> Result<()> {
             let t0 = std::time::Instant::now();
             let a = mouthsync::aligner::DialogAligner::train(&store, !no_cmvn)?;
             a.save(&output)?;
-            eprintln!(
+            note!(
                 "aligner trained in {:.1} s → {}",
                 t0.elapsed().as_secs_f64(),
                 output.display()
@@ -498,7 +529,7 @@ fn run() -> Result<()> {
             )?;
             bar.finish_and_clear();
             model.save(&output)?;
-            eprintln!(
+            note!(
                 "trained {} in {:.1} s → {}",
                 system.name(),
                 t0.elapsed().as_secs_f64(),
@@ -515,7 +546,7 @@ fn run() -> Result<()> {
             let (feats, adapt) = model.features(&samples, cli.warp)?;
             let v = model.estimate(&feats.data, feats.n_frames())?;
             write_csv(&output, &v, 90)?;
-            eprintln!(
+            note!(
                 "{} frames written to {} (speaker normalisation: {}, warp {:.2})",
                 feats.n_frames(),
                 output.display(),
@@ -576,7 +607,7 @@ fn run() -> Result<()> {
             let ev = experiment::evaluate(&models, &inputs, smooth, cli.warp, &|| bar.tick())?;
             bar.finish();
             let md = eval_table(&ev, inputs.len());
-            println!("{md}");
+            print_stdout(&format!("{md}\n"))?;
             if let Some(t) = table {
                 blob::write_atomic(&t, md.as_bytes())?;
             }
@@ -632,7 +663,7 @@ fn run() -> Result<()> {
             let assets = mouthsync_render::assets::build_assets(&corpus, &ids, &Default::default())
                 .context("building face assets")?;
             assets.save(&output).context("saving face assets")?;
-            eprintln!(
+            note!(
                 "face assets ({} bytes) written to {} in {:.1} s",
                 assets.byte_size(),
                 output.display(),
@@ -705,7 +736,7 @@ fn run() -> Result<()> {
             let table = mouthsync_avsr::run_table(&cfg, &|m| bar.set_message(m.to_string()))?;
             bar.finish_and_clear();
             let md = table.to_markdown();
-            println!("{md}");
+            print_stdout(&format!("{md}\n"))?;
             blob::write_atomic(&out.join("avsr_table.md"), md.as_bytes())?;
             blob::write_atomic(
                 &out.join("avsr_table.json"),
@@ -719,7 +750,7 @@ fn run() -> Result<()> {
                 let utts = mouthsync::dataset::load_utterances(&store, ids)?;
                 let bytes = postcard::to_stdvec(&utts).context("serialising")?;
                 blob::write_atomic(&out.join(format!("{name}.bin")), &bytes)?;
-                eprintln!("{name}: {} utterances", utts.len());
+                note!("{name}: {} utterances", utts.len());
             }
         }
         Command::PlotAlignment { store, id, output } => {
@@ -731,7 +762,7 @@ fn run() -> Result<()> {
                 .with_context(|| format!("no audio for {id} in {}", corpus.root.display()))?;
             let labels = store.labels(&id)?;
             mouthsync::plot::alignment_png(&audio, &labels, &id, &output)?;
-            eprintln!("written {}", output.display());
+            note!("written {}", output.display());
         }
     }
     Ok(())
@@ -865,7 +896,7 @@ fn animate_cmd(
     )?;
     bar.finish_and_clear();
     let total = t_all.elapsed().as_secs_f64();
-    eprintln!(
+    note!(
         "{}: {} frames, {:.2} s of video for {:.2} s of speech, made in {:.2} s ({:.1}x real time)",
         summary.path.display(),
         summary.frames,
@@ -874,7 +905,7 @@ fn animate_cmd(
         total,
         audio.duration_secs() / total.max(1e-9)
     );
-    eprintln!(
+    note!(
         "stages: decode {:.3} s, features {:.3} s, inversion {:.3} s, mouths {:.3} s, compositing {:.3} s, encoding {:.3} s",
         times.decode.as_secs_f64(),
         times.features.as_secs_f64(),
@@ -884,7 +915,7 @@ fn animate_cmd(
         times.encode.as_secs_f64()
     );
     if let Some(w) = times.warp {
-        eprintln!(
+        note!(
             "speaker normalisation: {}, warp {w:.2}",
             model.speaker_norm.describe()
         );
@@ -1023,7 +1054,7 @@ impl prepare::Progress for BarProgress {
         if let Some(b) = self.bar.lock().unwrap_or_else(|p| p.into_inner()).as_ref() {
             b.println(msg);
         } else {
-            eprintln!("{msg}");
+            note!("{msg}");
         }
     }
 }

@@ -32,9 +32,12 @@ use serde::{Deserialize, Serialize};
 use crate::error::RenderError;
 use crate::h264::{decode_access_units, H264Encoder, H264Settings};
 use crate::opening::{frame_energies, mouth_opening};
-use crate::output::PendingFile;
 use crate::poisson::{Guidance, Mask, PoissonCloner};
 use crate::warp::{patch_to_source_grid, rgb_bytes_to_f32};
+use mouthsync_files::blob;
+
+/// The kind tag of face files in their checksummed header.
+pub const FACE_KIND: &str = "face";
 
 /// Version of the asset format; [`FaceAssets::validate`] rejects others.
 pub const ASSETS_VERSION: u32 = 1;
@@ -264,38 +267,46 @@ impl FaceAssets {
         Ok(())
     }
 
-    /// Compact binary form (postcard).
+    /// The file form: mouthsync's checksummed header (magic, version, kind `face`, length,
+    /// CRC-32; `mouthsync_files::blob`) around the postcard payload.
     ///
     /// # Errors
     /// [`RenderError::Assets`] if serialisation fails.
     pub fn to_bytes(&self) -> Result<Vec<u8>, RenderError> {
-        postcard::to_stdvec(self).map_err(|e| RenderError::Assets(format!("serialise: {e}")))
+        blob::encode(FACE_KIND, self).map_err(|e| RenderError::Assets(format!("serialise: {e}")))
     }
 
-    /// Reads [`Self::to_bytes`] output and validates it.
+    /// Reads [`Self::to_bytes`] output, checks its header and checksum, and validates it.
     ///
     /// # Errors
-    /// [`RenderError::Assets`] for bytes that do not decode or fail validation.
+    /// [`RenderError::Assets`] for bytes of another kind or version, truncated or damaged,
+    /// that do not decode or that fail validation; face files of the first format (bare
+    /// postcard, no checksum) are refused with a message saying how to re-create them.
     pub fn from_bytes(bytes: &[u8]) -> Result<Self, RenderError> {
-        let a: Self = postcard::from_bytes(bytes)
-            .map_err(|e| RenderError::Assets(format!("deserialise: {e}")))?;
+        Self::from_bytes_of(bytes, Path::new("face file"))
+    }
+
+    fn from_bytes_of(bytes: &[u8], origin: &Path) -> Result<Self, RenderError> {
+        if !blob::has_magic(bytes) {
+            return Err(RenderError::Assets(format!(
+                "{}: not a face file of this mouthsync (face files from before the checksummed \
+                 format, or another file): re-create it with `mouthsync build-face`",
+                origin.display()
+            )));
+        }
+        let a: Self = blob::decode(FACE_KIND, bytes, origin)
+            .map_err(|e| RenderError::Assets(e.to_string()))?;
         a.validate()?;
         Ok(a)
     }
 
-    /// Writes [`Self::to_bytes`] to `path` (atomically: temporary file, then rename).
+    /// Writes [`Self::to_bytes`] to the output `path` (a regular file atomically: temporary
+    /// file, then rename).
     ///
     /// # Errors
-    /// [`RenderError::Io`] / [`RenderError::BadOutputPath`], [`RenderError::Assets`].
+    /// [`RenderError::Output`], [`RenderError::Assets`].
     pub fn save(&self, path: &Path) -> Result<(), RenderError> {
-        use std::io::Write;
-        let bytes = self.to_bytes()?;
-        let (mut pending, mut file) = PendingFile::create(path)?;
-        file.write_all(&bytes)
-            .and_then(|()| file.sync_all())
-            .map_err(|e| RenderError::io(path, e))?;
-        drop(file);
-        pending.commit()
+        Ok(mouthsync_files::write_output(path, &self.to_bytes()?)?)
     }
 
     /// Reads and validates assets written by [`Self::save`].
@@ -305,7 +316,7 @@ impl FaceAssets {
     /// not valid assets.
     pub fn load(path: &Path) -> Result<Self, RenderError> {
         let bytes = fs::read(path).map_err(|e| RenderError::io(path, e))?;
-        Self::from_bytes(&bytes)
+        Self::from_bytes_of(&bytes, path)
     }
 
     /// Size of the serialised assets, bytes.

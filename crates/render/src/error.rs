@@ -27,6 +27,10 @@ pub enum RenderError {
         /// Why.
         reason: String,
     },
+    /// The output path cannot be written (a directory, a block device, closed stdout), or
+    /// writing it failed.
+    #[error(transparent)]
+    Output(#[from] mouthsync_files::FilesError),
     /// `finish()` was called without any frame having been pushed.
     #[error("no frames were written")]
     NoFrames,

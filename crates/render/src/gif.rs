@@ -1,6 +1,6 @@
 //! Animated GIF output (image's `GifEncoder`: NeuQuant palette per frame, loops forever).
 
-use std::fs::File;
+use mouthsync_files::OutputFile;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 use std::sync::{Arc, Mutex};
@@ -14,7 +14,7 @@ use crate::output::{check_frame_size, close_file, FrameSink, PendingFile, WriteS
 /// A writer the GIF encoder owns while the file stays reachable for flushing and
 /// error checks after the encoder has written its trailer.
 #[derive(Clone)]
-struct Shared(Arc<Mutex<Option<BufWriter<File>>>>);
+struct Shared(Arc<Mutex<Option<BufWriter<OutputFile>>>>);
 
 impl Write for Shared {
     fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
@@ -134,7 +134,6 @@ impl GifWriter {
             return Err(RenderError::Finished);
         };
         let bytes = close_file(writer, &path)?;
-        self.pending.commit()?;
         Ok(WriteSummary {
             path,
             frames: self.frames,

@@ -10,7 +10,7 @@
 //! frames pushed beyond it are dropped and, at [`VideoWriter::finish`], missing ones are
 //! filled by repeating the last frame.
 
-use std::fs::File;
+use mouthsync_files::OutputFile;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
@@ -56,7 +56,7 @@ pub struct Soundtrack<'a> {
 /// Streaming MP4 writer: push RGB frames one by one, then [`VideoWriter::finish`].
 pub struct VideoWriter {
     pending: PendingFile,
-    muxer: Option<Muxer<BufWriter<File>>>,
+    muxer: Option<Muxer<BufWriter<OutputFile>>>,
     encoder: H264Encoder,
     audio: Option<AacStream>,
     fps: f64,
@@ -202,7 +202,6 @@ impl VideoWriter {
         let path = self.pending.final_path().to_path_buf();
         writer.flush().map_err(|e| RenderError::io(&path, e))?;
         let bytes = close_file(writer, &path)?;
-        self.pending.commit()?;
         Ok(WriteSummary {
             path,
             frames: self.written,

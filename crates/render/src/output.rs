@@ -1,9 +1,10 @@
-//! Shared pieces of the writers: the [`FrameSink`] trait, the summary, and
-//! write-to-temporary-then-rename handling.
+//! Shared pieces of the writers: the [`FrameSink`] trait, the summary, and the output
+//! files and directories (written through `mouthsync_files`).
 
-use std::fs::{self, File};
+use std::fs;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
+
+use mouthsync_files::{OutputFile, TempDir};
 
 use image::RgbImage;
 
@@ -53,56 +54,21 @@ pub trait FrameSink: Send {
     fn frames_pushed(&self) -> u64;
 }
 
-static COUNTER: AtomicU64 = AtomicU64::new(0);
-
-/// The temporary sibling name for `path`.
-fn temp_sibling(path: &Path) -> Result<PathBuf, RenderError> {
-    let name = path
-        .file_name()
-        .ok_or_else(|| RenderError::BadOutputPath {
-            path: path.to_path_buf(),
-            reason: "no file name".into(),
-        })?
-        .to_string_lossy()
-        .into_owned();
-    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-    let temp = format!(".{name}.partial-{}-{n}", std::process::id());
-    Ok(match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.join(temp),
-        _ => PathBuf::from(temp),
-    })
-}
-
-/// A file being written under a temporary name.
-#[derive(Debug)]
+/// An output file being written: a temporary sibling renamed into place by
+/// [`PendingFile::commit`], or stdout, a device or a FIFO written in place (the rules of
+/// `mouthsync_files::OutputFile`, shared with every verb). Dropped uncommitted, the temporary
+/// is removed.
 pub(crate) struct PendingFile {
     final_path: PathBuf,
-    temp_path: PathBuf,
-    committed: bool,
 }
 
 impl PendingFile {
-    /// Creates the temporary file for `path`.
-    pub fn create(path: &Path) -> Result<(Self, File), RenderError> {
-        if path.as_os_str().is_empty() {
-            return Err(RenderError::BadOutputPath {
-                path: path.to_path_buf(),
-                reason: "empty path".into(),
-            });
-        }
-        if path.is_dir() {
-            return Err(RenderError::BadOutputPath {
-                path: path.to_path_buf(),
-                reason: "is a directory".into(),
-            });
-        }
-        let temp_path = temp_sibling(path)?;
-        let file = File::create(&temp_path).map_err(|e| RenderError::io(path, e))?;
+    /// Opens the output `path`.
+    pub fn create(path: &Path) -> Result<(Self, OutputFile), RenderError> {
+        let file = OutputFile::create(path)?;
         Ok((
             Self {
                 final_path: path.to_path_buf(),
-                temp_path,
-                committed: false,
             },
             file,
         ))
@@ -111,30 +77,13 @@ impl PendingFile {
     pub fn final_path(&self) -> &Path {
         &self.final_path
     }
-
-    /// Renames the temporary file to the final path.
-    pub fn commit(&mut self) -> Result<(), RenderError> {
-        fs::rename(&self.temp_path, &self.final_path)
-            .map_err(|e| RenderError::io(&self.final_path, e))?;
-        self.committed = true;
-        Ok(())
-    }
-}
-
-impl Drop for PendingFile {
-    fn drop(&mut self) {
-        if !self.committed {
-            let _ = fs::remove_file(&self.temp_path);
-        }
-    }
 }
 
 /// A directory being filled under a temporary name.
 #[derive(Debug)]
 pub(crate) struct PendingDir {
     final_path: PathBuf,
-    temp_path: PathBuf,
-    committed: bool,
+    temp: TempDir,
 }
 
 impl PendingDir {
@@ -165,12 +114,9 @@ impl PendingDir {
                 }
             }
         }
-        let temp_path = temp_sibling(path)?;
-        fs::create_dir(&temp_path).map_err(|e| RenderError::io(path, e))?;
         Ok(Self {
             final_path: path.to_path_buf(),
-            temp_path,
-            committed: false,
+            temp: TempDir::create(path)?,
         })
     }
 
@@ -179,27 +125,13 @@ impl PendingDir {
     }
 
     pub fn temp_path(&self) -> &Path {
-        &self.temp_path
+        self.temp.path()
     }
 
-    /// Moves the temporary directory into place (replacing an earlier sequence).
+    /// Moves the temporary directory into place (replacing an earlier sequence, whose
+    /// files were checked to be ours at creation).
     pub fn commit(&mut self) -> Result<(), RenderError> {
-        let fin = &self.final_path;
-        if fin.exists() {
-            // Only our own files are there (checked at creation); clear them.
-            fs::remove_dir_all(fin).map_err(|e| RenderError::io(fin, e))?;
-        }
-        fs::rename(&self.temp_path, fin).map_err(|e| RenderError::io(fin, e))?;
-        self.committed = true;
-        Ok(())
-    }
-}
-
-impl Drop for PendingDir {
-    fn drop(&mut self) {
-        if !self.committed {
-            let _ = fs::remove_dir_all(&self.temp_path);
-        }
+        Ok(self.temp.commit()?)
     }
 }
 
@@ -218,15 +150,13 @@ pub(crate) fn check_frame_size(
     Ok(expected)
 }
 
-/// Flushes a buffered output file to disk and returns its size in bytes.
+/// Flushes a buffered output, moves it into place and returns its size in bytes.
 pub(crate) fn close_file(
-    writer: std::io::BufWriter<File>,
+    writer: std::io::BufWriter<OutputFile>,
     path: &Path,
 ) -> Result<u64, RenderError> {
     let file = writer
         .into_inner()
         .map_err(|e| RenderError::io(path, e.into_error()))?;
-    file.sync_all().map_err(|e| RenderError::io(path, e))?;
-    let bytes = file.metadata().map_err(|e| RenderError::io(path, e))?.len();
-    Ok(bytes)
+    Ok(file.finish()?)
 }

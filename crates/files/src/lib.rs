@@ -1,0 +1,21 @@
+//! mouthsync's file handling, shared by every verb and crate that writes:
+//!
+//! - [`OutputFile`], [`write_output`], [`TempDir`]: where an output path leads (standard
+//!   output for `-`, devices and FIFOs in place, symlinks followed, special files refused)
+//!   and writing regular files through a temporary sibling and a rename;
+//! - [`install_interrupt_cleanup`]: no temporary left behind on SIGINT/SIGTERM, and
+//!   [`remove_stale_temps`] for those of processes that died anyway;
+//! - [`blob`]: versioned, checksummed binary files;
+//! - [`stdio`]: stderr messages that never panic ([`note!`]) and the closed-stdout check.
+
+pub mod blob;
+mod error;
+mod output;
+mod signals;
+pub mod stdio;
+
+pub use error::FilesError;
+pub use output::{
+    is_stdout, remove_stale_temps, resolve, write_output, Destination, OutputFile, TempDir,
+};
+pub use signals::install_interrupt_cleanup;
