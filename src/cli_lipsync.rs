@@ -211,7 +211,12 @@ fn cues_inner(
     let a = ls
         .analyse_file(speech, &constraint)
         .with_context(|| format!("analysing {}", speech.display()))?;
-    if !out.quiet && !out.machine_readable {
+    if out.machine_readable {
+        for w in &a.warnings {
+            status_event("log", serde_json::json!({}), "Warn", w);
+        }
+    } else if !out.quiet {
+        crate::warn_all(&a.warnings);
         warn_unknown(&a.unknown_words);
         shape.report(&ls, &a);
     }
@@ -269,6 +274,7 @@ pub fn tracks_cmd(
     let a = ls
         .analyse_file(speech, &constraint)
         .with_context(|| format!("analysing {}", speech.display()))?;
+    crate::warn_all(&a.warnings);
     warn_unknown(&a.unknown_words);
     shape.report(&ls, &a);
     let text = if csv {
@@ -299,24 +305,40 @@ fn read_wav_header(r: &mut impl Read, first: [u8; 4]) -> Result<(u32, u16, u16)>
     if &first != b"RIFF" {
         bail!("not a WAV header");
     }
+    // Names what was being read when the input stopped, instead of "failed to fill whole
+    // buffer".
+    let read = |r: &mut dyn Read, buf: &mut [u8], what: &str| -> Result<()> {
+        r.read_exact(buf).map_err(|e| {
+            if e.kind() == std::io::ErrorKind::UnexpectedEof {
+                anyhow::anyhow!(
+                    "stdin: starts with RIFF but ends inside its WAV header ({what}): not a \
+                     complete WAV stream"
+                )
+            } else {
+                anyhow::Error::new(e).context("reading stdin")
+            }
+        })
+    };
     let mut hdr = [0u8; 8];
-    r.read_exact(&mut hdr)?;
+    read(r, &mut hdr, "RIFF size and form type")?;
     if &hdr[4..8] != b"WAVE" {
-        bail!("stdin: RIFF data is not WAVE");
+        bail!(
+            "stdin: starts with RIFF but is not a WAV stream (form type {:?}, expected \"WAVE\")",
+            String::from_utf8_lossy(&hdr[4..8])
+        );
     }
     let (mut rate, mut channels, mut bits) = (0u32, 0u16, 0u16);
     loop {
         let mut ch = [0u8; 8];
-        r.read_exact(&mut ch)
-            .context("stdin: WAV header ends early")?;
+        read(r, &mut ch, "chunk header")?;
         let len = u32::from_le_bytes([ch[4], ch[5], ch[6], ch[7]]) as usize;
         match &ch[0..4] {
             b"fmt " => {
-                let mut f = vec![0u8; len];
-                r.read_exact(&mut f)?;
-                if f.len() < 16 {
-                    bail!("stdin: WAV fmt chunk too short");
+                if !(16..=1024).contains(&len) {
+                    bail!("stdin: WAV fmt chunk of {len} bytes (a valid one has 16 to 40)");
                 }
+                let mut f = vec![0u8; len];
+                read(r, &mut f, "fmt chunk")?;
                 let format = u16::from_le_bytes([f[0], f[1]]);
                 channels = u16::from_le_bytes([f[2], f[3]]);
                 rate = u32::from_le_bytes([f[4], f[5], f[6], f[7]]);
@@ -326,9 +348,18 @@ fn read_wav_header(r: &mut impl Read, first: [u8; 4]) -> Result<(u32, u16, u16)>
                 }
             }
             b"data" => break,
-            _ => {
-                let mut skip = vec![0u8; len + (len & 1)];
-                r.read_exact(&mut skip)?;
+            id => {
+                // Skipped without buffering: a garbage length must not become an allocation.
+                let want = (len + (len & 1)) as u64;
+                let got = std::io::copy(&mut r.by_ref().take(want), &mut std::io::sink())
+                    .context("reading stdin")?;
+                if got < want {
+                    bail!(
+                        "stdin: WAV chunk {:?} declares {want} bytes but the input ends after \
+                         {got}: not a complete WAV stream",
+                        String::from_utf8_lossy(id)
+                    );
+                }
             }
         }
     }

@@ -343,6 +343,13 @@ fn broken_pipe(e: &anyhow::Error) -> bool {
     })
 }
 
+/// Says each warning on stderr.
+pub(crate) fn warn_all(warnings: &[String]) {
+    for w in warnings {
+        note!("warning: {w}");
+    }
+}
+
 /// Writes text to stdout, failing if stdout is closed (rather than losing it).
 pub(crate) fn print_stdout(text: &str) -> Result<()> {
     mouthsync_files::write_output(Path::new("-"), text.as_bytes())?;
@@ -411,7 +418,8 @@ fn run() -> Result<()> {
             transcripts,
         )?,
         Command::Features { audio, output } => {
-            let feats = prepare::audio_features(&audio)?;
+            let (feats, warnings) = prepare::audio_features_warning(&audio)?;
+            warn_all(&warnings);
             write_csv(&output, &feats.data, feats.dim)?;
             note!("{} frames written to {}", feats.n_frames, output.display());
         }
@@ -542,7 +550,9 @@ fn run() -> Result<()> {
             output,
         } => {
             let model = ModelFile::load(&model)?;
-            let samples = mouthsync_audio::load_16k(&audio)?.samples;
+            let a16 = mouthsync_audio::load_16k(&audio)?;
+            warn_all(&a16.warnings);
+            let samples = a16.samples;
             let (feats, adapt) = model.features(&samples, cli.warp)?;
             let v = model.estimate(&feats.data, feats.n_frames())?;
             write_csv(&output, &v, 90)?;
@@ -826,6 +836,7 @@ fn animate_cmd(
     };
     let t0 = std::time::Instant::now();
     let audio = mouthsync_audio::decode_file(speech)?;
+    warn_all(&audio.warnings);
     let a16 = mouthsync_audio::resample(&audio, 16_000)?;
     times.decode = t0.elapsed();
     let (v100, n100) = match &params {

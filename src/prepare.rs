@@ -66,16 +66,22 @@ const END_SLACK_SECS: f64 = 0.1;
 
 /// Computes the MFCC_0_D_A features of an audio file.
 pub fn audio_features(path: &Path) -> Result<AudioEntry> {
+    Ok(audio_features_warning(path)?.0)
+}
+
+/// [`audio_features`], with the decoder's warnings (see `mouthsync_audio::Audio::warnings`).
+pub fn audio_features_warning(path: &Path) -> Result<(AudioEntry, Vec<String>)> {
     let audio = mouthsync_audio::load_16k(path)?;
     let mfcc = mouthsync_audio::mfcc_0_d_a(&audio.samples, &Default::default())?;
     let n_frames = mfcc.n_frames();
     let data: Vec<f32> = (0..n_frames).flat_map(|t| mfcc.row(t).to_vec()).collect();
-    Ok(AudioEntry {
+    let entry = AudioEntry {
         n_frames,
         dim: 39,
         data,
         duration: audio.duration_secs(),
-    })
+    };
+    Ok((entry, audio.warnings))
 }
 
 /// Tracks the mouth through a video file.

@@ -3,7 +3,7 @@
 //! damaged face files, odd input. Every test runs the built binary on audio it generates.
 
 use std::fs;
-use std::io::Read;
+use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
@@ -290,4 +290,225 @@ fn every_verb_creates_a_missing_output_directory() {
         s(&dir.path().join("g/x.gif")),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn face_files_carry_a_checksum() {
+    let dir = tempfile::tempdir().unwrap();
+    let a = wav(dir.path(), "a.wav", 0.5);
+    let face =
+        fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/default/face.bin")).unwrap();
+    assert!(
+        face.starts_with(b"MSYNC\0"),
+        "the bundled face has the blob header"
+    );
+    let good = dir.path().join("good.face");
+    fs::write(&good, &face).unwrap();
+    let out = dir.path().join("v.mp4");
+    let o = run(&["animate", s(&a), "--face", s(&good), "-o", s(&out)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // One flipped byte in the payload.
+    let mut flipped = face.clone();
+    let mid = flipped.len() / 2;
+    flipped[mid] ^= 0x10;
+    let bad = dir.path().join("bad.face");
+    fs::write(&bad, &flipped).unwrap();
+    let o = run(&["animate", s(&a), "--face", s(&bad), "-o", s(&out)]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("checksum"), "{}", stderr(&o));
+    // A face of the first format (no header) is refused with what to do about it.
+    let old = dir.path().join("old.face");
+    fs::write(&old, &face[36..]).unwrap();
+    let o = run(&["animate", s(&a), "--face", s(&old), "-o", s(&out)]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("mouthsync build-face"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+fn data(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
+}
+
+#[test]
+fn messages_say_what_is_wrong() {
+    let dir = tempfile::tempdir().unwrap();
+    // An Ogg Vorbis file cut in half (tests/data/tone3s.ogg, made once with sox).
+    let ogg = fs::read(data("tone3s.ogg")).unwrap();
+    let half = dir.path().join("half.ogg");
+    fs::write(&half, &ogg[..ogg.len() / 2]).unwrap();
+    let o = run(&["cues", s(&half)]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    assert!(
+        e.contains("truncated") && !e.contains("inside its header"),
+        "{e}"
+    );
+    // Garbage after RIFF on stdin.
+    for input in [
+        &b"RIFF\x10\x00"[..],
+        b"RIFF\x10\x00\x00\x00WAVEfmt \x10\x00",
+    ] {
+        let mut child = bin()
+            .arg("stream")
+            .stdin(Stdio::piped())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        child.stdin.take().unwrap().write_all(input).unwrap();
+        let o = child.wait_with_output().unwrap();
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{e}");
+        assert!(
+            e.contains("ends inside its WAV header") && !e.contains("fill whole buffer"),
+            "{e}"
+        );
+    }
+}
+
+/// A mono 32-bit float WAV.
+fn wav_f32(samples: &[f32], rate: u32) -> Vec<u8> {
+    let data: Vec<u8> = samples.iter().flat_map(|x| x.to_le_bytes()).collect();
+    let mut b = Vec::new();
+    b.extend_from_slice(b"RIFF");
+    b.extend_from_slice(&(36 + data.len() as u32).to_le_bytes());
+    b.extend_from_slice(b"WAVEfmt ");
+    b.extend_from_slice(&16u32.to_le_bytes());
+    b.extend_from_slice(&3u16.to_le_bytes());
+    b.extend_from_slice(&1u16.to_le_bytes());
+    b.extend_from_slice(&rate.to_le_bytes());
+    b.extend_from_slice(&(rate * 4).to_le_bytes());
+    b.extend_from_slice(&4u16.to_le_bytes());
+    b.extend_from_slice(&32u16.to_le_bytes());
+    b.extend_from_slice(b"data");
+    b.extend_from_slice(&(data.len() as u32).to_le_bytes());
+    b.extend_from_slice(&data);
+    b
+}
+
+/// The movie header's duration of an MP4, seconds.
+fn mp4_duration(bytes: &[u8]) -> f64 {
+    let at = bytes
+        .windows(4)
+        .position(|w| w == b"mvhd")
+        .expect("an mvhd box");
+    let b = &bytes[at + 4..];
+    let u32_at = |i: usize| u32::from_be_bytes([b[i], b[i + 1], b[i + 2], b[i + 3]]);
+    if b[0] == 0 {
+        f64::from(u32_at(16)) / f64::from(u32_at(12))
+    } else {
+        let d = u64::from(u32_at(24)) << 32 | u64::from(u32_at(28));
+        d as f64 / f64::from(u32_at(20))
+    }
+}
+
+#[test]
+fn odd_input_is_fixed_with_a_warning_or_warned_about() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    // Float samples far beyond full scale: scaled to ±1 with a warning, so the cues are those
+    // of the same signal at full scale.
+    let base = speechlike(2.0, 16_000);
+    let peak = base.iter().fold(0.0f32, |m, x| m.max(x.abs()));
+    let unit: Vec<f32> = base.iter().map(|x| x / peak).collect();
+    let loud: Vec<f32> = unit.iter().map(|x| x * 40.0).collect();
+    fs::write(d.join("unit.wav"), wav_f32(&unit, 16_000)).unwrap();
+    fs::write(d.join("loud.wav"), wav_f32(&loud, 16_000)).unwrap();
+    let reference = run(&["cues", s(&d.join("unit.wav"))]);
+    let o = run(&["cues", s(&d.join("loud.wav"))]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("beyond full scale"), "{}", stderr(&o));
+    assert!(!stderr(&reference).contains("beyond full scale"));
+    assert_eq!(o.stdout, reference.stdout);
+
+    // A truncated MP3 (tests/data/tone3s.mp3, 3.1 s, cut inside a frame).
+    let mp3 = fs::read(data("tone3s.mp3")).unwrap();
+    let cut = d.join("cut.mp3");
+    fs::write(&cut, &mp3[..mp3.len() * 3 / 10]).unwrap();
+    let o = run(&["cues", s(&cut)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("truncated"), "{}", stderr(&o));
+    let o = run(&["cues", s(&data("tone3s.mp3"))]);
+    assert!(!stderr(&o).contains("truncated"), "{}", stderr(&o));
+
+    // Phone timings past the end of a 1 s recording.
+    let a = wav(d, "a.wav", 1.0);
+    fs::write(
+        d.join("p.lab"),
+        "0.0 0.4 sil\n0.4 0.9 aa\n0.9 1.6 m\n1.6 2.0 sil\n",
+    )
+    .unwrap();
+    let o = run(&["cues", s(&a), "--phones", s(&d.join("p.lab"))]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("past the end of the audio"),
+        "{}",
+        stderr(&o)
+    );
+    fs::write(d.join("q.lab"), "0.0 0.4 sil\n0.4 1.0 aa\n").unwrap();
+    let o = run(&["cues", s(&a), "--phones", s(&d.join("q.lab"))]);
+    assert!(!stderr(&o).contains("past the end"), "{}", stderr(&o));
+
+    // 0.05 s of speech still gives a video that lasts at least as long.
+    let short = wav(d, "short.wav", 0.05);
+    let out = d.join("short.mp4");
+    let o = run(&["animate", s(&short), "-o", s(&out)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let secs = mp4_duration(&fs::read(&out).unwrap());
+    assert!((0.05..=0.2).contains(&secs), "duration {secs}");
+}
+
+fn partials(dir: &Path) -> Vec<String> {
+    fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains(".partial-"))
+        .collect()
+}
+
+#[test]
+fn an_interrupted_animate_leaves_no_temporary_and_stale_ones_are_removed() {
+    use std::os::unix::process::ExitStatusExt;
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let long = wav(d, "long.wav", 90.0);
+    for sig in ["TERM", "INT"] {
+        let mut child = bin()
+            .args(["animate", s(&long), "-o", s(&d.join("v.mp4"))])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        let t0 = std::time::Instant::now();
+        while partials(d).is_empty() && t0.elapsed().as_secs() < 60 {
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        assert!(!partials(d).is_empty(), "animate wrote a temporary");
+        let ok = Command::new("kill")
+            .args([format!("-{sig}"), child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(ok.success());
+        let st = child.wait().unwrap();
+        let expected = if sig == "TERM" { 15 } else { 2 };
+        assert_eq!(st.signal(), Some(expected), "{st:?}");
+        assert!(partials(d).is_empty(), "{sig}: {:?}", partials(d));
+        assert!(!d.join("v.mp4").exists());
+    }
+    // A temporary of a process that no longer runs is removed by the next run; one of a live
+    // process (this test) is left alone.
+    let stale = d.join(".v.mp4.partial-2147483646-0");
+    let live = d.join(format!(".v.mp4.partial-{}-0", std::process::id()));
+    fs::write(&stale, b"half").unwrap();
+    fs::write(&live, b"busy").unwrap();
+    let a = wav(d, "a.wav", 0.5);
+    let o = run(&["animate", s(&a), "-o", s(&d.join("v.mp4"))]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stale.exists());
+    assert!(live.exists());
 }

@@ -165,6 +165,9 @@ pub struct Analysis {
     pub unknown_words: Vec<String>,
     /// The speaker normalisation applied (`None` when features were given).
     pub adaptation: Option<crate::speaker::Adaptation>,
+    /// What was worked around and the user should hear about (audio that ends early or was
+    /// beyond full scale, phone timings past the end of the audio).
+    pub warnings: Vec<String>,
 }
 
 impl Analysis {
@@ -357,7 +360,9 @@ impl LipSync {
     /// Decodes any supported audio file (WAV, FLAC, MP3, Ogg Vorbis) and analyses it.
     pub fn analyse_file(&self, path: &Path, constraint: &Constraint) -> Result<Analysis> {
         let audio = mouthsync_audio::load_16k(path)?;
-        self.analyse(&audio.samples, constraint)
+        let mut a = self.analyse(&audio.samples, constraint)?;
+        a.warnings.splice(0..0, audio.warnings);
+        Ok(a)
     }
 
     /// Analyses 16 kHz mono samples.
@@ -380,6 +385,18 @@ impl LipSync {
             ));
         }
         let duration = samples16k.len() as f64 / 16_000.0;
+        let mut warnings = Vec::new();
+        if let Constraint::Phones(spans) = constraint {
+            let end = spans.iter().map(|s| s.end).fold(0.0, f64::max);
+            // Half a frame of slack: label files round their last boundary.
+            if end > duration + 0.005 {
+                let lost = spans.iter().filter(|s| s.start >= duration).count();
+                warnings.push(format!(
+                    "the phone timings run to {end:.2} s, past the end of the audio at \
+                     {duration:.2} s: the part after it is dropped ({lost} phone(s) entirely)"
+                ));
+            }
+        }
         let (labels, unknown_words) = match constraint {
             Constraint::None => (None, Vec::new()),
             Constraint::Phones(spans) => (Some(transcript::frame_states(spans, n)?), Vec::new()),
@@ -418,6 +435,7 @@ impl LipSync {
             frames,
             unknown_words,
             adaptation: Some(adaptation),
+            warnings,
         })
     }
 

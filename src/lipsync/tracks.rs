@@ -234,6 +234,7 @@ mod tests {
             frames: vec![frame([0.0, 0.0, 1.0, 0.0], 0.5); 3],
             unknown_words: vec![],
             adaptation: None,
+            warnings: vec![],
         };
         let csv = to_csv(&a, &ShapeRules::default(), &ShapeSet::default());
         let lines: Vec<&str> = csv.lines().collect();

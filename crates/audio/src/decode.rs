@@ -16,7 +16,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 
 use symphonia::core::codecs::audio::well_known::{
-    CODEC_ID_FLAC, CODEC_ID_PCM_MULAW, CODEC_ID_PCM_S32LE,
+    CODEC_ID_FLAC, CODEC_ID_MP3, CODEC_ID_PCM_MULAW, CODEC_ID_PCM_S32LE,
 };
 use symphonia::core::codecs::audio::{AudioCodecId, AudioDecoderOptions};
 use symphonia::core::errors::Error as SymError;
@@ -36,6 +36,14 @@ pub const MAX_SAMPLE_RATE: u32 = 768_000;
 /// Fraction of packets of a lossy stream that may fail to decode before the stream is rejected.
 const MAX_BAD_PACKET_FRACTION: f64 = 0.05;
 
+/// A peak above this is not a lossy decoder's overshoot but a float file beyond full scale
+/// (scaled down with a warning; between 1 and this, scaled down without one).
+const LOUD_PEAK_WARNING: f32 = 1.1;
+
+/// Fraction of a lossy stream's declared length that may be missing (encoder delay and padding)
+/// before the file is reported as ending early.
+const LOSSY_SHORTFALL: f64 = 0.02;
+
 /// Mono audio in memory.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Audio {
@@ -43,6 +51,9 @@ pub struct Audio {
     pub samples: Vec<f32>,
     /// Samples per second.
     pub sample_rate: u32,
+    /// What the decoder noticed and worked around, for the user to hear about (a file that
+    /// ends early, samples beyond full scale that were scaled down).
+    pub warnings: Vec<String>,
 }
 
 impl Audio {
@@ -51,6 +62,7 @@ impl Audio {
         Self {
             samples,
             sample_rate,
+            warnings: Vec::new(),
         }
     }
 
@@ -227,6 +239,8 @@ fn decode_inner(
     path: &Path,
     ext: Option<&str>,
 ) -> Result<Audio, AudioError> {
+    let mut source = source;
+    let mp3_layout = mp3_tags(&mut source);
     let mss = MediaSourceStream::new(source, MediaSourceStreamOptions::default());
     let mut hint = Hint::new();
     if let Some(ext) = ext {
@@ -241,10 +255,14 @@ fn decode_inner(
             MetadataOptions::default(),
         )
         .map_err(|e| match e {
-            // While probing, a short read means the file is too short to hold a header.
-            SymError::IoError(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => {
-                corrupt(path, "file ends inside its header (truncated)")
-            }
+            // While probing, a short read means the file stops before its structure is
+            // complete: inside the header, or (Ogg, whose reader checks the last page up
+            // front) inside a page of the body.
+            SymError::IoError(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => corrupt(
+                path,
+                "file is truncated: it ends in the middle of its header or of a page of its \
+                 stream (an incomplete copy or download?)",
+            ),
             SymError::Unsupported(msg) => unsupported(
                 path,
                 format!("no WAV, FLAC, MP3, Ogg or MP4 stream recognised ({msg})"),
@@ -293,6 +311,8 @@ fn decode_inner(
     let mut packets: u64 = 0;
     let mut bad_packets: u64 = 0;
     let mut first_bad: Option<String> = None;
+    let mut cut_short = false;
+    let mut packet_bytes: u64 = 0;
 
     loop {
         let packet = match format.next_packet() {
@@ -305,7 +325,11 @@ fn decode_inner(
                         "file ends before its declared length (truncated)",
                     ));
                 }
-                // Unknown length (e.g. streamed WAV): the end of the file is the end of audio.
+                // Unknown length (e.g. streamed WAV): the end of the file is the end of audio,
+                // unless it cuts a compressed packet in two.
+                if !lossless {
+                    cut_short = true;
+                }
                 break;
             }
             Err(e) => return Err(stream_error(path, e)),
@@ -314,6 +338,7 @@ fn decode_inner(
             continue;
         }
         packets += 1;
+        packet_bytes += packet.data.len() as u64;
         let buf = match decoder.decode(&packet) {
             Ok(buf) => buf,
             Err(e @ (SymError::DecodeError(_) | SymError::IoError(_))) if !lossless => {
@@ -359,6 +384,9 @@ fn decode_inner(
             ));
         }
     }
+    let partial_mp3 = params.codec == CODEC_ID_MP3
+        && mp3_layout
+            .is_some_and(|l| l.ends_in_partial_frame(packet_bytes, &mut format.into_inner()));
     if decoder.finalize().verify_ok == Some(false) {
         return Err(corrupt(
             path,
@@ -386,9 +414,115 @@ fn decode_inner(
         });
     }
     check_finite(&samples)?;
+    let mut warnings = Vec::new();
+    let secs = |frames: u64| frames as f64 / f64::from(sample_rate);
+    let short_of_declared = declared_frames
+        .filter(|&d| (decoded_frames as f64) < d as f64 * (1.0 - LOSSY_SHORTFALL))
+        .filter(|_| !lossless);
+    if let Some(declared) = short_of_declared {
+        warnings.push(format!(
+            "{}: the file ends early: decoded {:.2} s of the {:.2} s its header declares \
+             (truncated?)",
+            path.display(),
+            secs(decoded_frames),
+            secs(declared)
+        ));
+    } else if cut_short || partial_mp3 {
+        warnings.push(format!(
+            "{}: the file ends in the middle of a packet after {:.2} s: it is probably \
+             truncated, the rest of the recording is missing",
+            path.display(),
+            secs(decoded_frames)
+        ));
+    }
+    if let Some(w) = normalise_peak(&mut samples) {
+        warnings.push(format!("{}: {w}", path.display()));
+    }
     Ok(Audio {
         samples,
         sample_rate,
+        warnings,
+    })
+}
+
+/// Where the MP3 frames of a file can lie: after an ID3v2 tag, before an ID3v1 tag.
+#[derive(Clone, Copy, Debug)]
+struct Mp3Layout {
+    len: u64,
+    head_tag: u64,
+    tail_tag: u64,
+}
+
+impl Mp3Layout {
+    /// Whether bytes after the last decoded frame start another frame (its sync word) that
+    /// the file cuts off: symphonia drops such a fragment without an error.
+    fn ends_in_partial_frame(&self, packet_bytes: u64, stream: &mut MediaSourceStream) -> bool {
+        use std::io::{Seek, SeekFrom};
+        let frames_end = self.head_tag + packet_bytes;
+        if self.len.saturating_sub(self.tail_tag) <= frames_end {
+            return false;
+        }
+        let mut sync = [0u8; 2];
+        stream.seek(SeekFrom::Start(frames_end)).is_ok()
+            && stream.read_exact(&mut sync).is_ok()
+            && sync[0] == 0xFF
+            && sync[1] & 0xE0 == 0xE0
+    }
+}
+
+/// The tag sizes of a seekable source, and its length, restoring its position; `None` if the
+/// source cannot seek.
+fn mp3_tags(source: &mut Box<dyn MediaSource>) -> Option<Mp3Layout> {
+    use std::io::{Seek, SeekFrom};
+    if !source.is_seekable() {
+        return None;
+    }
+    let len = source.byte_len()?;
+    let mut head = [0u8; 10];
+    let read_at = |s: &mut Box<dyn MediaSource>, at: u64, buf: &mut [u8]| -> Option<()> {
+        s.seek(SeekFrom::Start(at)).ok()?;
+        s.read_exact(buf).ok()
+    };
+    let head_tag = if read_at(source, 0, &mut head).is_some() && &head[..3] == b"ID3" {
+        let size = head[6..10]
+            .iter()
+            .fold(0u64, |a, &b| (a << 7) | u64::from(b & 0x7F));
+        10 + size + if head[5] & 0x10 != 0 { 10 } else { 0 }
+    } else {
+        0
+    };
+    let mut tag = [0u8; 3];
+    let tail_tag = if len >= 128 && read_at(source, len - 128, &mut tag).is_some() && &tag == b"TAG"
+    {
+        128
+    } else {
+        0
+    };
+    source.seek(SeekFrom::Start(0)).ok()?;
+    Some(Mp3Layout {
+        len,
+        head_tag,
+        tail_tag,
+    })
+}
+
+/// Scales samples whose peak exceeds full scale (float files may hold any value) down to a
+/// peak of 1: the models and the AAC soundtrack expect ±1, and clipping would distort both.
+/// Returns a warning when the peak is beyond a lossy decoder's overshoot.
+fn normalise_peak(samples: &mut [f32]) -> Option<String> {
+    let peak = samples.iter().fold(0.0f32, |m, &x| m.max(x.abs()));
+    if peak <= 1.0 {
+        return None;
+    }
+    let g = 1.0 / peak;
+    for x in samples.iter_mut() {
+        *x *= g;
+    }
+    (peak > LOUD_PEAK_WARNING).then(|| {
+        format!(
+            "samples reach ±{peak:.3}, beyond full scale (±1): scaled down by {:.1} dB",
+            20.0 * f64::from(peak).log10()
+        )
     })
 }
 

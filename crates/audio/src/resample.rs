@@ -43,7 +43,9 @@ pub fn resampled_len(n: usize, from: u32, to: u32) -> usize {
 /// [`AudioError::NonFinite`] for NaN/inf input, [`AudioError::Resample`] if rubato fails.
 pub fn resample(audio: &Audio, target_rate: u32) -> Result<Audio, AudioError> {
     let samples = resample_samples(&audio.samples, audio.sample_rate, target_rate)?;
-    Ok(Audio::new(samples, target_rate))
+    let mut out = Audio::new(samples, target_rate);
+    out.warnings.clone_from(&audio.warnings);
+    Ok(out)
 }
 
 /// Resample raw mono samples from `from` Hz to `to` Hz (see [`resample`]).

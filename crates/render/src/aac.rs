@@ -132,7 +132,9 @@ impl AacStream {
             rate: enc_rate,
             samples: pcm,
             pos: 0,
-            target_units: n.div_ceil(AAC_FRAME) as u64,
+            // Two units at least: the muxer times the last unit by the gap before it, so a
+            // lone unit would make a track of length 0.
+            target_units: (n.div_ceil(AAC_FRAME) as u64).max(2),
             emitted: 0,
             out: vec![0u8; out_len],
             zeros: vec![0i16; AAC_FRAME],

@@ -53,6 +53,12 @@ pub struct Soundtrack<'a> {
     pub sample_rate: u32,
 }
 
+/// The fewest frames an MP4 gets: the muxer times the last frame by the gap before it, so a
+/// single frame would last one tick and the file's duration would be 0 (players show
+/// nothing). Two frames give the shortest speech a playable video of one frame interval past
+/// its end at most.
+const MIN_FRAMES: u64 = 2;
+
 /// Streaming MP4 writer: push RGB frames one by one, then [`VideoWriter::finish`].
 pub struct VideoWriter {
     pending: PendingFile,
@@ -106,7 +112,7 @@ impl VideoWriter {
             .transpose()?;
         let target = audio
             .as_ref()
-            .map(|a| ((a.input_secs() * config.fps).round() as u64).max(1));
+            .map(|a| ((a.input_secs() * config.fps).round() as u64).max(MIN_FRAMES));
         let (pending, file) = PendingFile::create(path)?;
         let mut builder = MuxerBuilder::new(BufWriter::with_capacity(1 << 16, file))
             .video(VideoCodec::H264, width, height, config.fps)
@@ -189,11 +195,10 @@ impl VideoWriter {
             return Err(RenderError::NoFrames);
         };
         let mut padded = 0;
-        if let Some(target) = self.target {
-            while self.written < target {
-                self.write_frame(&last)?;
-                padded += 1;
-            }
+        let target = self.target.unwrap_or(0).max(MIN_FRAMES);
+        while self.written < target {
+            self.write_frame(&last)?;
+            padded += 1;
         }
         self.write_audio_until(f64::INFINITY)?;
         let mut muxer = self.muxer.take().ok_or(RenderError::Finished)?;
