@@ -62,16 +62,14 @@ fn rendered_mouth_follows_the_real_one_on_held_out_utterances() {
 fn animate_rejects_bad_input_cleanly() {
     let dir = tempfile::tempdir().unwrap();
     let grid = common::grid();
-    // A video file has no audio stream; a text file is not audio; an unwritable output path.
+    // A video file has no audio stream; a text file is not audio; an output path under a
+    // regular file (a missing directory would be created).
     let text = dir.path().join("x.wav");
     std::fs::write(&text, "not audio").unwrap();
     let cases: Vec<(std::path::PathBuf, std::path::PathBuf)> = vec![
         (grid.join("video/bbaf2n.mp4"), dir.path().join("a.mp4")),
         (text.clone(), dir.path().join("b.mp4")),
-        (
-            grid.join("audio/bbaf2n.flac"),
-            dir.path().join("no/such/dir/c.mp4"),
-        ),
+        (grid.join("audio/bbaf2n.flac"), text.join("c.mp4")),
     ];
     for (input, out) in cases {
         let o = bin()

@@ -235,11 +235,10 @@ fn decode_source(
 }
 
 fn decode_inner(
-    source: Box<dyn MediaSource>,
+    mut source: Box<dyn MediaSource>,
     path: &Path,
     ext: Option<&str>,
 ) -> Result<Audio, AudioError> {
-    let mut source = source;
     let mp3_layout = mp3_tags(&mut source);
     let mss = MediaSourceStream::new(source, MediaSourceStreamOptions::default());
     let mut hint = Hint::new();

@@ -490,3 +490,83 @@ impl Drop for TempDir {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::os::unix::fs::symlink;
+
+    #[test]
+    fn paths_resolve_to_what_they_lead_to() {
+        let dir = tempfile::tempdir().unwrap();
+        let d = dir.path();
+        assert_eq!(resolve(Path::new("-")).unwrap(), Destination::Stdout);
+        assert_eq!(
+            resolve(Path::new("/dev/null")).unwrap(),
+            Destination::Direct("/dev/null".into())
+        );
+        assert_eq!(
+            resolve(&d.join("new.txt")).unwrap(),
+            Destination::Replace(d.join("new.txt"))
+        );
+        fs::write(d.join("t.txt"), "x").unwrap();
+        symlink("t.txt", d.join("l1")).unwrap();
+        symlink(d.join("l1"), d.join("l2")).unwrap();
+        assert_eq!(
+            resolve(&d.join("l2")).unwrap(),
+            Destination::Replace(d.join("t.txt"))
+        );
+        symlink("loop-b", d.join("loop-a")).unwrap();
+        symlink("loop-a", d.join("loop-b")).unwrap();
+        let e = resolve(&d.join("loop-a")).unwrap_err().to_string();
+        assert!(e.contains("symlink loop"), "{e}");
+        let e = resolve(d).unwrap_err().to_string();
+        assert!(e.contains("is a directory"), "{e}");
+        assert!(resolve(Path::new("")).is_err());
+    }
+
+    #[test]
+    fn writes_replace_atomically_and_keep_the_mode() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("a/b/out.txt");
+        write_output(&p, b"one").unwrap();
+        fs::set_permissions(&p, fs::Permissions::from_mode(0o640)).unwrap();
+        write_output(&p, b"two").unwrap();
+        assert_eq!(fs::read(&p).unwrap(), b"two");
+        assert_eq!(
+            fs::metadata(&p).unwrap().permissions().mode() & 0o777,
+            0o640
+        );
+        // Dropped unfinished: the old content stays, no temporary is left.
+        let mut f = OutputFile::create(&p).unwrap();
+        f.write_all(b"three").unwrap();
+        drop(f);
+        assert_eq!(fs::read(&p).unwrap(), b"two");
+        assert_eq!(fs::read_dir(p.parent().unwrap()).unwrap().count(), 1);
+        assert!(pending().is_empty());
+    }
+
+    #[test]
+    fn stale_temporaries_of_dead_processes_are_removed() {
+        assert_eq!(temp_owner(".v.mp4.partial-123-4", "v.mp4"), Some(123));
+        assert_eq!(temp_owner(".v.mp4.partial-123-x", "v.mp4"), None);
+        assert_eq!(temp_owner(".w.mp4.partial-123-4", "v.mp4"), None);
+        let dir = tempfile::tempdir().unwrap();
+        let t = dir.path().join("v.mp4");
+        let dead = dir.path().join(".v.mp4.partial-2147483646-0");
+        let mine = dir
+            .path()
+            .join(format!(".v.mp4.partial-{}-7", std::process::id()));
+        let dead_dir = dir.path().join(".v.mp4.partial-2147483645-1");
+        let other = dir.path().join(".w.mp4.partial-2147483646-0");
+        fs::write(&dead, "x").unwrap();
+        fs::write(&mine, "x").unwrap();
+        fs::create_dir(&dead_dir).unwrap();
+        fs::write(dead_dir.join("frame.png"), "x").unwrap();
+        fs::write(&other, "x").unwrap();
+        assert_eq!(remove_stale_temps(&t), 2);
+        assert!(!dead.exists() && !dead_dir.exists());
+        assert!(mine.exists() && other.exists());
+    }
+}

@@ -304,7 +304,7 @@ impl FaceAssets {
     /// file, then rename).
     ///
     /// # Errors
-    /// [`RenderError::Output`], [`RenderError::Assets`].
+    /// [`RenderError::Io`] / [`RenderError::BadOutputPath`], [`RenderError::Assets`].
     pub fn save(&self, path: &Path) -> Result<(), RenderError> {
         Ok(mouthsync_files::write_output(path, &self.to_bytes()?)?)
     }

@@ -27,10 +27,9 @@ pub enum RenderError {
         /// Why.
         reason: String,
     },
-    /// The output path cannot be written (a directory, a block device, closed stdout), or
-    /// writing it failed.
+    /// Standard output (`-`) is closed.
     #[error(transparent)]
-    Output(#[from] mouthsync_files::FilesError),
+    Output(mouthsync_files::FilesError),
     /// `finish()` was called without any frame having been pushed.
     #[error("no frames were written")]
     NoFrames,
@@ -119,6 +118,18 @@ impl RenderError {
         Self::Io {
             path: path.into(),
             source,
+        }
+    }
+}
+
+impl From<mouthsync_files::FilesError> for RenderError {
+    fn from(e: mouthsync_files::FilesError) -> Self {
+        use mouthsync_files::FilesError as F;
+        match e {
+            F::Io { path, source } => RenderError::Io { path, source },
+            F::BadOutput { path, reason } => RenderError::BadOutputPath { path, reason },
+            F::BadFile { path, msg } => RenderError::Assets(format!("{}: {msg}", path.display())),
+            other => RenderError::Output(other),
         }
     }
 }

@@ -330,12 +330,15 @@ fn mp4_without_audio_keeps_every_frame() {
 fn bad_input_gives_typed_errors_and_leaves_no_file() {
     let dir = tempfile::tempdir().unwrap();
     let cfg = VideoConfig::default();
-    // Unwritable: the parent directory does not exist.
-    let missing = dir.path().join("no/such/dir/out.mp4");
+    // Unwritable: the parent is a regular file (a missing directory would be created).
+    let file = dir.path().join("plain");
+    std::fs::write(&file, b"x").unwrap();
+    let missing = file.join("out.mp4");
     assert!(matches!(
         VideoWriter::create(&missing, W, H, &cfg, None),
         Err(RenderError::Io { .. })
     ));
+    std::fs::remove_file(&file).unwrap();
     // A directory where the file should go.
     assert!(matches!(
         VideoWriter::create(dir.path(), W, H, &cfg, None),
