@@ -439,7 +439,9 @@ impl TempDir {
         if is_stdout(target) || target.as_os_str().is_empty() {
             return Err(FilesError::BadOutput {
                 path: target.to_path_buf(),
-                reason: "a directory is needed here".into(),
+                reason: "a sequence of frames needs a directory path, not standard output or an \
+                         empty path"
+                    .into(),
             });
         }
         let (temp, ()) = create_temp(target, target, |t| fs::create_dir(t))?;
