@@ -263,7 +263,7 @@ mod tests {
             image::Rgb([v, v, v])
         });
         // Every Laplacian is ±4·100: the variance is 160 000 exactly.
-        let d = mouth_detail(&[sharp.clone()], &[centred_box(1.0)], (20, 10)).unwrap();
+        let d = mouth_detail(std::slice::from_ref(&sharp), &[centred_box(1.0)], (20, 10)).unwrap();
         assert!((d - 160_000.0).abs() < 10.0, "{d}");
         let blurred = RgbImage::from_fn(64, 48, |x, y| {
             let p = |xx: u32, yy: u32| f32::from(sharp.get_pixel(xx.min(63), yy.min(47)).0[0]);
