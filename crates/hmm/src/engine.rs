@@ -288,7 +288,53 @@ fn run_forward<E: Emissions + ?Sized>(
     mode: Mode,
 ) -> Result<Lattice> {
     let n_frames = validate(g, em, opts)?;
+    run_span(g, em, opts, mode, 0..n_frames, None, n_frames)
+}
+
+/// The surviving states of one frame and their scores: where a span of the forward pass
+/// starts again.
+struct Frontier {
+    state: Vec<u32>,
+    alpha: Vec<f64>,
+}
+
+impl Lattice {
+    /// The last frame's states and scores.
+    fn frontier(&self) -> Frontier {
+        let (a, b) = (
+            self.frame_start[self.frame_start.len() - 2],
+            self.frame_start[self.frame_start.len() - 1],
+        );
+        Frontier {
+            state: self.state[a..b].to_vec(),
+            alpha: self.alpha[a..b].to_vec(),
+        }
+    }
+}
+
+/// The forward pass over the frames `span` of an utterance of `n_frames`. Without `from`, the
+/// span starts the utterance (frame 0 from the initial states); with it, the lattice's first
+/// frame is `from` — the frontier of frame `span.start − 1`, back pointers of `span.start`
+/// index into it — and the frames of `span` follow. The exit scores are taken when the span
+/// ends the utterance. A span started again from the frontier a longer pass left there gives
+/// exactly the lattice that pass had over it.
+fn run_span<E: Emissions + ?Sized>(
+    g: &StateGraph,
+    em: &E,
+    opts: &EngineOptions,
+    mode: Mode,
+    span: std::ops::Range<usize>,
+    from: Option<&Frontier>,
+    n_frames: usize,
+) -> Result<Lattice> {
     let viterbi = mode == Mode::Max;
+    // Absolute frame of the lattice's first frame.
+    let base = if from.is_some() {
+        span.start - 1
+    } else {
+        span.start
+    };
+    let local_frames = span.end - base;
     let n = g.n_states();
     let mut cache = EmCache::new(g.n_emissions());
     let mut pos = vec![NONE; n];
@@ -305,32 +351,49 @@ fn run_forward<E: Emissions + ?Sized>(
         end_best: NONE,
     };
     lat.frame_start.push(0);
-    for &s in g.initial_states() {
-        let s = s as usize;
-        if !g.allowed(s, 0) {
-            continue;
+    match from {
+        Some(f) => {
+            lat.state.extend_from_slice(&f.state);
+            lat.alpha.extend_from_slice(&f.alpha);
+            lat.logb.resize(f.state.len(), 0.0);
+            if viterbi {
+                lat.back.resize(f.state.len(), NONE);
+                lat.back_arc.resize(f.state.len(), u32::MAX);
+            }
         }
-        let b = cache.get(em, 0, g.emission(s))?;
-        let a = g.initial_log_prob(s) + b;
-        if a == f64::NEG_INFINITY {
-            continue;
-        }
-        lat.state.push(s as u32);
-        lat.alpha.push(a);
-        lat.logb.push(b);
-        if viterbi {
-            lat.back.push(NONE);
-            lat.back_arc.push(u32::MAX);
+        None => {
+            for &s in g.initial_states() {
+                let s = s as usize;
+                if !g.allowed(s, base) {
+                    continue;
+                }
+                let b = cache.get(em, base, g.emission(s))?;
+                let a = g.initial_log_prob(s) + b;
+                if a == f64::NEG_INFINITY {
+                    continue;
+                }
+                lat.state.push(s as u32);
+                lat.alpha.push(a);
+                lat.logb.push(b);
+                if viterbi {
+                    lat.back.push(NONE);
+                    lat.back_arc.push(u32::MAX);
+                }
+            }
+            prune(&mut lat, 0, opts.beam, viterbi);
         }
     }
-    prune(&mut lat, 0, opts.beam, viterbi);
     if lat.state.is_empty() {
-        return Err(HmmError::NoPath { frame: 0, n_frames });
+        return Err(HmmError::NoPath {
+            frame: base,
+            n_frames,
+        });
     }
     lat.frame_start.push(lat.state.len());
 
-    for t in 1..n_frames {
-        let (p0, p1) = (lat.frame_start[t - 1], lat.frame_start[t]);
+    for lt in 1..local_frames {
+        let t = base + lt;
+        let (p0, p1) = (lat.frame_start[lt - 1], lat.frame_start[lt]);
         for idx in p0..p1 {
             pos[lat.state[idx] as usize] = idx;
         }
@@ -415,7 +478,13 @@ fn run_forward<E: Emissions + ?Sized>(
         lat.frame_start.push(lat.state.len());
     }
 
-    let (l0, l1) = (lat.frame_start[n_frames - 1], lat.frame_start[n_frames]);
+    if span.end < n_frames {
+        return Ok(lat);
+    }
+    let (l0, l1) = (
+        lat.frame_start[local_frames - 1],
+        lat.frame_start[local_frames],
+    );
     match mode {
         Mode::Sum => {
             let mut m = f64::NEG_INFINITY;
@@ -609,27 +678,81 @@ pub struct ViterbiPath {
     pub arcs: Vec<usize>,
 }
 
+/// Frames per span of [`viterbi`]'s checkpointed forward pass.
+pub const VITERBI_SPAN: usize = 1000;
+
 /// Viterbi decoding with backtrace. Ties are broken towards the first
 /// incoming arc in arc-id order, so results are deterministic.
+///
+/// Memory is bounded by [`VITERBI_SPAN`] frames of the lattice, whatever the length: the
+/// forward pass keeps only each span's last frame (its frontier), and the backtrace runs each
+/// span again from the frontier before it, last span first. That costs a second forward pass
+/// over all but the last span and gives the same path as keeping the whole lattice.
 pub fn viterbi<E: Emissions + ?Sized>(
     g: &StateGraph,
     em: &E,
     opts: &EngineOptions,
 ) -> Result<ViterbiPath> {
-    let lat = run_forward(g, em, opts, Mode::Max)?;
-    let n_frames = lat.frame_start.len() - 1;
+    viterbi_in_spans(g, em, opts, VITERBI_SPAN)
+}
+
+/// [`viterbi`] with spans of `span` frames (the same path for every `span ≥ 1`; smaller spans
+/// hold less of the lattice at a time).
+pub fn viterbi_in_spans<E: Emissions + ?Sized>(
+    g: &StateGraph,
+    em: &E,
+    opts: &EngineOptions,
+    span: usize,
+) -> Result<ViterbiPath> {
+    let n_frames = validate(g, em, opts)?;
+    let span = span.max(1);
+    let starts: Vec<usize> = (0..n_frames).step_by(span).collect();
+    let range = |i: usize| starts[i]..(starts[i] + span).min(n_frames);
+    // Forward: the frontier each span starts from.
+    let mut frontiers: Vec<Option<Frontier>> = Vec::with_capacity(starts.len());
+    let mut lat = run_span(g, em, opts, Mode::Max, range(0), None, n_frames)?;
+    frontiers.push(None);
+    for i in 1..starts.len() {
+        let f = lat.frontier();
+        lat = run_span(g, em, opts, Mode::Max, range(i), Some(&f), n_frames)?;
+        frontiers.push(Some(f));
+    }
+    let log_likelihood = lat.end_score;
+    // Backward: the last span's lattice is at hand; the others are run again.
     let mut states = vec![0usize; n_frames];
     let mut arcs = vec![0usize; n_frames.saturating_sub(1)];
     let mut idx = lat.end_best;
-    for t in (0..n_frames).rev() {
-        states[t] = lat.state[idx] as usize;
-        if t > 0 {
-            arcs[t - 1] = lat.back_arc[idx] as usize;
-            idx = lat.back[idx];
+    for i in (0..starts.len()).rev() {
+        if i + 1 < starts.len() {
+            lat = run_span(
+                g,
+                em,
+                opts,
+                Mode::Max,
+                range(i),
+                frontiers[i].as_ref(),
+                n_frames,
+            )?;
+            // `idx` is an index into the frontier of span i + 1, which is this lattice's
+            // last frame.
+            idx += lat.frame_start[lat.frame_start.len() - 2];
         }
+        let r = range(i);
+        let first_local = usize::from(frontiers[i].is_some());
+        for t in r.clone().rev() {
+            let lt = t - r.start + first_local;
+            debug_assert!(idx >= lat.frame_start[lt] && idx < lat.frame_start[lt + 1]);
+            states[t] = lat.state[idx] as usize;
+            if t > 0 {
+                arcs[t - 1] = lat.back_arc[idx] as usize;
+                idx = lat.back[idx];
+            }
+        }
+        // Now an index into frame r.start − 1: this span's frontier, whose entries are in
+        // the order of span i − 1's last frame.
     }
     Ok(ViterbiPath {
-        log_likelihood: lat.end_score,
+        log_likelihood,
         states,
         arcs,
     })

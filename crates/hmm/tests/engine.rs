@@ -2,8 +2,8 @@
 
 use mouthsync_hmm::rng::SplitMix64;
 use mouthsync_hmm::{
-    forward_backward, forward_log_likelihood, log_sum_exp, viterbi, EmissionMatrix, EngineOptions,
-    GraphBuilder, HmmError, StateGraph,
+    forward_backward, forward_log_likelihood, log_sum_exp, viterbi, viterbi_in_spans,
+    EmissionMatrix, EngineOptions, GraphBuilder, HmmError, StateGraph,
 };
 
 /// Brute force over all S^T state sequences: total log-likelihood, γ, arc
@@ -355,4 +355,61 @@ fn graph_serde_roundtrip() {
     let bytes = postcard::to_allocvec(&g).unwrap();
     let back: StateGraph = postcard::from_bytes(&bytes).unwrap();
     assert_eq!(back, g);
+}
+
+/// A left-to-right chain with self-loops and skips, like a forced-alignment graph; some states
+/// with a time window.
+fn chain_graph(rng: &mut SplitMix64, n: usize, n_em: usize) -> StateGraph {
+    let mut b = GraphBuilder::new();
+    for i in 0..n {
+        b.add_state(i % n_em);
+    }
+    let lp = |rng: &mut SplitMix64| (0.05 + rng.uniform()).ln();
+    for i in 0..n {
+        b.add_arc(i, i, lp(rng)).unwrap();
+        if i + 1 < n {
+            b.add_arc(i, i + 1, lp(rng)).unwrap();
+        }
+        if i + 2 < n {
+            b.add_arc(i, i + 2, lp(rng)).unwrap();
+        }
+    }
+    b.set_initial(0, 0.0).unwrap();
+    b.set_initial(1, lp(rng)).unwrap();
+    b.set_final(n - 1, 0.0).unwrap();
+    b.set_final(n - 2, lp(rng)).unwrap();
+    b.set_window(n / 2, 5, 40).unwrap();
+    b.build().unwrap()
+}
+
+/// The checkpointed Viterbi (spans of any length, started again from their frontiers) gives
+/// exactly the path, arcs and score of one pass over the whole lattice, exact and with a beam.
+#[test]
+fn viterbi_in_spans_equals_the_whole_lattice() {
+    let mut rng = SplitMix64::new(29);
+    for case in 0..12 {
+        let g = chain_graph(&mut rng, 14, 5);
+        let t_len = 47;
+        let em = random_emissions(&mut rng, t_len, 5, if case % 2 == 0 { 1.0 } else { 8.0 });
+        for opts in [EngineOptions::exact(), EngineOptions::with_beam(6.0)] {
+            let whole = match viterbi_in_spans(&g, &em, &opts, t_len) {
+                Ok(p) => p,
+                // A tight beam may lose every path; the spans must then fail alike.
+                Err(e) => {
+                    assert!(e.is_no_path(), "{e}");
+                    assert!(viterbi_in_spans(&g, &em, &opts, 5).is_err());
+                    continue;
+                }
+            };
+            assert_eq!(whole.states.len(), t_len);
+            for span in [1, 2, 3, 7, 16, 46, 100] {
+                let p = viterbi_in_spans(&g, &em, &opts, span).unwrap();
+                assert_eq!(p.states, whole.states, "case {case} span {span}");
+                assert_eq!(p.arcs, whole.arcs, "case {case} span {span}");
+                assert_eq!(p.log_likelihood, whole.log_likelihood);
+            }
+            // And the public entry point.
+            assert_eq!(viterbi(&g, &em, &opts).unwrap(), whole);
+        }
+    }
 }
