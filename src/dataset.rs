@@ -42,3 +42,26 @@ pub fn load_utterance(store: &FeatureStore, id: &str) -> Result<AvUtterance> {
 pub fn load_utterances(store: &FeatureStore, ids: &[String]) -> Result<Vec<AvUtterance>> {
     ids.par_iter().map(|id| load_utterance(store, id)).collect()
 }
+
+/// `mouthsync export-av`: writes the store's train and dev utterances as postcard
+/// `Vec<AvUtterance>` files `train.bin` and `dev.bin` in `out` (created if needed), for
+/// experiments outside the CLI (the AVSR crate reads them). Returns the counts written.
+pub fn export_av(store_dir: &std::path::Path, out: &std::path::Path) -> Result<(usize, usize)> {
+    let (store, m) = FeatureStore::open(store_dir)?;
+    std::fs::create_dir_all(out).map_err(|e| Error::Io {
+        path: out.to_path_buf(),
+        source: e,
+    })?;
+    let mut counts = [0usize; 2];
+    for (k, (name, ids)) in [("train", &m.train), ("dev", &m.dev)]
+        .into_iter()
+        .enumerate()
+    {
+        let utts = load_utterances(&store, ids)?;
+        let bytes = postcard::to_stdvec(&utts)
+            .map_err(|e| Error::Invalid(format!("serialising {name}.bin: {e}")))?;
+        crate::blob::write_atomic(&out.join(format!("{name}.bin")), &bytes)?;
+        counts[k] = utts.len();
+    }
+    Ok((counts[0], counts[1]))
+}

@@ -714,13 +714,9 @@ fn run() -> Result<()> {
             mouthsync_avsr::plot_wer(&table, &out.join("avsr_wer.png"))?;
         }
         Command::ExportAv { store, out } => {
-            let (store, m) = FeatureStore::open(&store)?;
-            for (name, ids) in [("train", &m.train), ("dev", &m.dev)] {
-                let utts = mouthsync::dataset::load_utterances(&store, ids)?;
-                let bytes = postcard::to_stdvec(&utts).context("serialising")?;
-                blob::write_atomic(&out.join(format!("{name}.bin")), &bytes)?;
-                eprintln!("{name}: {} utterances", utts.len());
-            }
+            let (train, dev) = mouthsync::dataset::export_av(&store, &out)?;
+            eprintln!("train: {train} utterances");
+            eprintln!("dev: {dev} utterances");
         }
         Command::PlotAlignment { store, id, output } => {
             let (store, manifest) = FeatureStore::open(&store)?;

@@ -259,9 +259,7 @@ fn mutated_wavs_never_panic() {
 
 #[test]
 fn grid_flac_decodes_and_truncated_or_damaged_copies_fail() {
-    let Some(src) = grid_flac("bbaf2n") else {
-        return;
-    };
+    let src = grid_flac("bbaf2n");
     let audio = decode_file(&src).expect("decode GRID flac");
     assert_eq!(audio.sample_rate, 44_100);
     assert!(

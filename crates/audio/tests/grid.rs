@@ -1,5 +1,5 @@
 //! A real GRID utterance through the whole front end: decode, resample, MFCC_0_D_A.
-//! Skipped (with a message) when the shared corpus is not beside the repository.
+//! Fails, saying so, when the shared corpus is not beside the repository.
 
 mod common;
 
@@ -10,7 +10,7 @@ use mouthsync_audio::{
 
 /// (start, end, word) in seconds from a GRID `.align` file (units of 1/25000 s).
 fn read_align(id: &str) -> Vec<(f64, f64, String)> {
-    let dir = shared_dir().expect("shared dir");
+    let dir = shared_dir();
     let text = std::fs::read_to_string(dir.join(format!("corpus/grid-s1/align/{id}.align")))
         .expect("read align");
     text.lines()
@@ -30,9 +30,7 @@ fn mean(x: &[f32]) -> f64 {
 #[test]
 fn grid_utterance_through_the_front_end() {
     let id = "bbaf2n";
-    let Some(path) = grid_flac(id) else {
-        return;
-    };
+    let path = grid_flac(id);
     let native = decode_file(&path).expect("decode");
     assert_eq!(native.sample_rate, 44_100);
     let audio = load_16k(&path).expect("load_16k");

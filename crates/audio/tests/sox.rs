@@ -1,39 +1,22 @@
-//! Optional cross-checks against SoX, run only when `sox` is on the PATH (it is not required):
-//! decoding of MP3/Ogg Vorbis/FLAC/24-bit WAV files that SoX writes, and our 44.1 -> 16 kHz
-//! resampling (and the MFCCs computed from it) against SoX's `rate` effect.
+//! Cross-checks against SoX without needing SoX: decoding of FLAC, Ogg Vorbis and MP3 files
+//! that SoX wrote (committed fixtures, `tests/fixtures/README.md` has how they were made and
+//! what SoX's own decoder reads in them), of 24-bit WAV written here, and our 44.1 -> 16 kHz
+//! resampling (and the MFCCs computed from it) against SoX's `rate` effect on a GRID utterance.
 
 mod common;
 
 use std::f64::consts::PI;
-use std::path::Path;
-use std::process::Command;
+use std::path::{Path, PathBuf};
 
-use common::grid_flac;
+use common::{grid_flac, wav_int};
 use mouthsync_audio::{decode_file, load_16k, mfcc_0_d_a, MfccConfig};
 
-fn sox(args: &[&str]) -> bool {
-    match Command::new("sox").args(args).output() {
-        Ok(out) if out.status.success() => true,
-        Ok(out) => {
-            eprintln!(
-                "sox {args:?} failed: {}",
-                String::from_utf8_lossy(&out.stderr)
-            );
-            false
-        }
-        Err(_) => false,
-    }
-}
-
-fn have_sox() -> bool {
-    let ok = Command::new("sox")
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !ok {
-        eprintln!("skipping: sox not available");
-    }
-    ok
+fn fixture(name: &str) -> PathBuf {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures")
+        .join(name);
+    assert!(p.is_file(), "fixture {} is missing", p.display());
+    p
 }
 
 /// Amplitude of the `freq` component of `x` (least squares on sin/cos), over its middle half.
@@ -48,87 +31,86 @@ fn tone_amplitude(x: &[f32], rate: u32, freq: f64) -> f64 {
     2.0 * (s * s + c * c).sqrt() / (b - a) as f64
 }
 
+/// The 1 s, 44.1 kHz stereo, 1 kHz tone of amplitude 0.5 that the fixtures were made from,
+/// as 24-bit integer PCM WAV.
+fn tone24_wav() -> Vec<u8> {
+    let ints: Vec<i32> = (0..44_100)
+        .flat_map(|i| {
+            let x = 0.5 * (2.0 * PI * 1000.0 * f64::from(i) / 44_100.0).sin();
+            let v = (x * 8_388_608.0).round() as i32;
+            [v, v]
+        })
+        .collect();
+    wav_int(24, 2, 44_100, &ints)
+}
+
 #[test]
 fn decodes_files_written_by_sox() {
-    if !have_sox() {
-        return;
-    }
     let dir = tempfile::tempdir().expect("tempdir");
-    let wav = dir.path().join("tone.wav");
-    let wav_s = wav.to_str().expect("utf8 path");
-    assert!(sox(&[
-        "-n", "-r", "44100", "-c", "2", wav_s, "synth", "1.0", "sine", "1000", "vol", "0.5"
-    ]));
-    for (name, extra) in [
-        ("tone.flac", &[][..]),
-        ("tone24.wav", &["-b", "24"][..]),
-        ("tone.ogg", &[][..]),
-        ("tone.mp3", &[][..]),
-    ] {
-        let out = dir.path().join(name);
-        let out_s = out.to_str().expect("utf8 path");
-        let mut args = vec![wav_s];
-        args.extend_from_slice(extra);
-        args.push(out_s);
-        if !sox(&args) {
-            eprintln!("skipping {name}: sox cannot write it here");
-            continue;
-        }
-        let audio = decode_file(&out).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let wav24 = dir.path().join("tone24.wav");
+    std::fs::write(&wav24, tone24_wav()).expect("write wav");
+    // (file, samples per channel SoX's decoder gives, 1 kHz amplitude in SoX's decoding);
+    // the 24-bit WAV is exact.
+    let cases = [
+        (fixture("tone.flac"), 44_100, 0.499_999_95),
+        (wav24, 44_100, 0.5),
+        (fixture("tone.ogg"), 44_100, 0.502_276_67),
+        (fixture("tone.mp3"), 44_928, 0.475_069_06),
+    ];
+    for (path, sox_len, ref_amp) in cases {
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let audio = decode_file(&path).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(audio.sample_rate, 44_100, "{name}");
         let dur = audio.duration_secs();
         // MP3 without a gapless (LAME/Xing) tag keeps the encoder delay and padding.
         let tol = if name.ends_with(".mp3") { 0.06 } else { 0.001 };
         assert!((dur - 1.0).abs() <= tol, "{name}: duration {dur}");
+        if !name.ends_with(".mp3") {
+            assert_eq!(audio.samples.len(), sox_len, "{name}");
+        } else {
+            // Decoders may differ in how much of the priming and padding they drop.
+            assert!(audio.samples.len().abs_diff(sox_len) <= 2304, "{name}");
+        }
         let amp = tone_amplitude(&audio.samples, audio.sample_rate, 1000.0);
-        // Lossy encoders may change the level a little (LAME here: -0.4 dB); the reference is
-        // what SoX's own decoder makes of the same file.
-        let back = dir.path().join(format!("{name}.decoded.wav"));
-        assert!(sox(&[
-            out_s,
-            "-e",
-            "floating-point",
-            "-b",
-            "32",
-            back.to_str().expect("utf8")
-        ]));
-        let reference = decode_file(&back).expect("decode sox's decoding");
-        let ref_amp = tone_amplitude(&reference.samples, reference.sample_rate, 1000.0);
         eprintln!(
             "{name}: {} samples, 1 kHz amplitude {amp:.4} (sox's decoder: {ref_amp:.4})",
             audio.samples.len()
         );
+        // Lossy encoders may change the level a little (LAME here: -0.4 dB); the reference is
+        // what SoX's own decoder makes of the same file.
         assert!(
             (amp - ref_amp).abs() < 0.005,
             "{name}: amplitude {amp} vs {ref_amp}"
         );
         assert!((amp - 0.5).abs() < 0.05, "{name}: amplitude {amp}");
+        if name == "tone24.wav" {
+            // Written here: the samples are the tone itself, to 24-bit precision.
+            let worst = audio
+                .samples
+                .iter()
+                .enumerate()
+                .map(|(i, &v)| {
+                    let x = 0.5 * (2.0 * PI * 1000.0 * i as f64 / 44_100.0).sin();
+                    (f64::from(v) - x).abs()
+                })
+                .fold(0.0, f64::max);
+            assert!(worst < 1e-6, "{name}: a sample is {worst} off the tone");
+        }
+        if name == "tone.flac" {
+            // Lossless (24-bit FLAC): the level is SoX's to the last digits.
+            assert!(
+                (amp - ref_amp).abs() < 1e-5,
+                "{name}: amplitude {amp} vs {ref_amp}"
+            );
+        }
     }
 }
 
 #[test]
 fn resampling_and_mfcc_agree_with_sox() {
-    if !have_sox() {
-        return;
-    }
-    let Some(src) = grid_flac("bbaf2n") else {
-        return;
-    };
-    let dir = tempfile::tempdir().expect("tempdir");
-    let out = dir.path().join("sox16k.wav");
-    // Float output: no dither, no clipping; SoX's default `rate` is high quality, linear phase.
-    if !sox(&[
-        src.to_str().expect("utf8 path"),
-        "-e",
-        "floating-point",
-        "-b",
-        "32",
-        out.to_str().expect("utf8 path"),
-        "rate",
-        "16000",
-    ]) {
-        return;
-    }
+    let src = grid_flac("bbaf2n");
+    // SoX's `rate 16000` of the same file (16-bit, no dither; see tests/fixtures/README.md).
+    let out = fixture("bbaf2n_sox16k.flac");
     let theirs = decode_file(Path::new(&out)).expect("decode sox output");
     let ours = load_16k(&src).expect("load_16k");
     assert_eq!(theirs.sample_rate, 16_000);

@@ -1,12 +1,10 @@
-//! Corpus and store reading on real data (skipped when absent), label helpers, uniform
-//! segmentation and visual normalisation.
+//! Label helpers, uniform segmentation, visual normalisation and dump reading. (Reading real
+//! utterances against a feature store is `tests/avsr_store.rs` of the main crate, which
+//! prepares the store it needs.)
 
-mod common;
-
-use mouthsync_audio::{MfccConfig, MfccExtractor};
 use mouthsync_avsr::data::{
-    actual_visual_from_avdata, frame_states, load_utterances, parse_align, parse_labels,
-    phone_sequence, read_avdata, reference_words, uniform_labels, LabelSource, VisualNorm,
+    frame_states, parse_align, parse_labels, phone_sequence, reference_words, uniform_labels,
+    VisualNorm,
 };
 use mouthsync_avsr::experiment::{evenly_spaced, split_development};
 use mouthsync_avsr::lexicon::{phone_id, SIL, SP};
@@ -112,42 +110,6 @@ fn visual_normalisation_maps_the_train_range_to_unit() {
     // Dimension 0: values 0 and 1 → 0 and 1.
     assert_eq!((b[0], b[90]), (0.0, 1.0));
     assert!(VisualNorm::fit(std::iter::empty::<&[f32]>()).is_err());
-}
-
-#[test]
-fn real_utterances_match_the_feature_store() {
-    let (Some(corpus), Some(store), Some(avdata)) = (
-        common::corpus_dir(),
-        common::store_dir(),
-        common::avdata_dir(),
-    ) else {
-        eprintln!("corpus, store or avdata not found; skipped");
-        return;
-    };
-    let dev = read_avdata(&avdata.join("dev.bin")).unwrap();
-    let ids: Vec<String> = dev.iter().take(3).map(|u| u.id.clone()).collect();
-    let utts = load_utterances(&corpus, &ids, &LabelSource::Dir(store.join("labels"))).unwrap();
-    let ex = MfccExtractor::new(MfccConfig::default()).unwrap();
-    for (u, av) in utts.iter().zip(&dev) {
-        assert_eq!(u.n_frames, av.n_frames);
-        assert_eq!(u.states, av.states, "{}", u.id);
-        // Our clean MFCCs are the store's.
-        let f = ex.mfcc_0_d_a(&u.samples).unwrap();
-        let maxdiff = f
-            .data
-            .iter()
-            .zip(&av.audio)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0f32, f32::max);
-        assert!(maxdiff < 1e-3, "{}: MFCC differs by {maxdiff}", u.id);
-        assert_eq!(u.words.len(), 6);
-    }
-    let vis = actual_visual_from_avdata(&avdata).unwrap();
-    let v = &vis[&ids[0]];
-    assert_eq!(v.len(), dev[0].n_frames * 90);
-    // Test utterances are normalised with the train range: mostly inside [0, 1].
-    let inside = v.iter().filter(|x| (-0.05..=1.05).contains(*x)).count();
-    assert!(inside as f64 > 0.95 * v.len() as f64);
 }
 
 #[test]

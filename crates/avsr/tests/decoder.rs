@@ -112,35 +112,20 @@ fn synthetic_grammar_decodes_exactly() {
 
 #[test]
 fn small_clean_audio_only_grid_recogniser() {
-    let (Some(corpus), Some(lexp)) = (common::corpus_dir(), common::lexicon_path()) else {
-        eprintln!("shared corpus not found; skipped");
-        return;
-    };
+    let (corpus, lexp) = (common::corpus_dir(), common::lexicon_path());
     let cmudict = Lexicon::load(&lexp).unwrap();
-    // Labels from the feature store when present, else a uniform segmentation of the align
-    // files refined by more Baum–Welch iterations (flat start).
-    let store = common::store_dir();
+    // Labels from a uniform segmentation of the align files refined by Baum–Welch (flat start):
+    // the same everywhere, no prepared store needed.
     let all_ids = read_ids(&corpus.join("ids.txt")).unwrap();
-    let (train_ids, test_ids) = match &store {
-        Some(s) => (
-            evenly_spaced(&read_ids(&s.join("train.txt")).unwrap(), 100),
-            evenly_spaced(&read_ids(&s.join("dev.txt")).unwrap(), 8),
-        ),
-        None => {
-            let test = evenly_spaced(&all_ids, 8);
-            let rest: Vec<String> = all_ids
-                .iter()
-                .filter(|i| !test.contains(i))
-                .cloned()
-                .collect();
-            (evenly_spaced(&rest, 100), test)
-        }
-    };
+    let test_ids = evenly_spaced(&all_ids, 8);
+    let rest: Vec<String> = all_ids
+        .iter()
+        .filter(|i| !test_ids.contains(i))
+        .cloned()
+        .collect();
+    let train_ids = evenly_spaced(&rest, 100);
     let base_lex = grid_lexicon(&cmudict, &[]).unwrap();
-    let (labels, iterations) = match &store {
-        Some(s) => (LabelSource::Dir(s.join("labels")), 2),
-        None => (LabelSource::Uniform(base_lex.clone()), 5),
-    };
+    let (labels, iterations) = (LabelSource::Uniform(base_lex.clone()), 5);
     let train = load_utterances(&corpus, &train_ids, &labels).unwrap();
     let test = load_utterances(&corpus, &test_ids, &labels).unwrap();
     let train_r: Vec<&Utterance> = train.iter().collect();
@@ -161,16 +146,10 @@ fn small_clean_audio_only_grid_recogniser() {
         })
         .collect();
     let mut stream = train_from_labels(&lab, 39, &StreamTrainConfig::default()).unwrap();
-    let specs: Vec<UtteranceSpec> = match &store {
-        Some(_) => train
-            .iter()
-            .map(|u| UtteranceSpec::from_phones(&u.phones))
-            .collect(),
-        None => train
-            .iter()
-            .map(|u| word_spec(&u.align, &base_lex).unwrap())
-            .collect(),
-    };
+    let specs: Vec<UtteranceSpec> = train
+        .iter()
+        .map(|u| word_spec(&u.align, &base_lex).unwrap())
+        .collect();
     let fr: Vec<&[f32]> = feats.iter().map(|f| f.as_slice()).collect();
     let rep = refine_embedded(
         &mut stream,

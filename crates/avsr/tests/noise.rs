@@ -132,10 +132,7 @@ fn bad_mixing_input_is_a_typed_error() {
 
 #[test]
 fn real_grid_babble_at_10_db() {
-    let Some(corpus) = common::corpus_dir() else {
-        eprintln!("shared corpus not found; skipped");
-        return;
-    };
+    let corpus = common::corpus_dir();
     let ids: Vec<String> = std::fs::read_to_string(corpus.join("ids.txt"))
         .unwrap()
         .lines()

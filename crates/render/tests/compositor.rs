@@ -1,5 +1,5 @@
-//! The face compositor and the asset builder on real GRID data (skipped, with a
-//! message, when the corpus is not there; set MOUTHSYNC_CORPUS to point elsewhere).
+//! The face compositor and the asset builder on real GRID data (`../shared` beside the
+//! checkout, or `$MOUTHSYNC_SHARED`; the tests fail, saying so, when it is not there).
 
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -9,16 +9,26 @@ use image::RgbImage;
 use mouthsync_render::*;
 use mouthsync_video::{crop, decode_mp4, MouthTracker};
 
-fn corpus() -> Option<PathBuf> {
-    let p = std::env::var_os("MOUTHSYNC_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("/work/shared/corpus/grid-s1"));
-    if p.join("ids.txt").is_file() {
-        Some(p)
-    } else {
-        eprintln!("GRID corpus not found at {}: test skipped", p.display());
-        None
+/// The GRID corpus: `$MOUTHSYNC_SHARED/corpus/grid-s1`, else `../shared/corpus/grid-s1` beside
+/// an ancestor of the crate (the rule of every other test). Panics, saying what is missing, when
+/// it is absent: no test passes without its data.
+fn corpus() -> PathBuf {
+    if let Ok(dir) = std::env::var("MOUTHSYNC_SHARED") {
+        let p = PathBuf::from(&dir).join("corpus/grid-s1");
+        assert!(
+            p.join("ids.txt").is_file(),
+            "MOUTHSYNC_SHARED={dir} has no corpus/grid-s1/ids.txt"
+        );
+        return p;
     }
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .ancestors()
+        .map(|a| a.join("../shared/corpus/grid-s1"))
+        .find(|p| p.join("ids.txt").is_file())
+        .expect(
+            "the shared GRID corpus is missing: no ../shared/corpus/grid-s1/ids.txt beside the \
+             checkout (or set MOUTHSYNC_SHARED)",
+        )
 }
 
 fn ids(corpus: &Path) -> Vec<String> {
@@ -30,17 +40,16 @@ fn ids(corpus: &Path) -> Vec<String> {
 }
 
 /// Assets built once per test binary (fewer clips than the default, for speed).
-fn assets() -> Option<&'static FaceAssets> {
-    static A: OnceLock<Option<FaceAssets>> = OnceLock::new();
+fn assets() -> &'static FaceAssets {
+    static A: OnceLock<FaceAssets> = OnceLock::new();
     A.get_or_init(|| {
-        let c = corpus()?;
+        let c = corpus();
         let opts = BuildOptions {
             max_clips: 24,
             ..BuildOptions::default()
         };
-        Some(build_assets(&c, &ids(&c), &opts).expect("build assets"))
+        build_assets(&c, &ids(&c), &opts).expect("build assets")
     })
-    .as_ref()
 }
 
 fn psnr(a: &RgbImage, b: &RgbImage, region: Option<(u32, u32, u32, u32)>) -> f64 {
@@ -87,7 +96,7 @@ fn words(corpus: &Path, id: &str) -> Vec<(usize, usize, String)> {
 
 #[test]
 fn assets_are_small_and_round_trip() {
-    let Some(a) = assets() else { return };
+    let a = assets();
     let bytes = a.to_bytes().unwrap();
     eprintln!(
         "assets: {} bytes (base {} frames from {}, {} repaired; blink {} frames from {}@{}; {} jaws)",
@@ -140,7 +149,7 @@ fn assets_are_small_and_round_trip() {
 
 #[test]
 fn pasting_a_frames_own_mouth_back_changes_little() {
-    let Some(a) = assets() else { return };
+    let a = assets();
     let only_mouth = CompositorConfig {
         blinks: false,
         jaws: false,
@@ -176,9 +185,7 @@ fn pasting_a_frames_own_mouth_back_changes_little() {
 
 #[test]
 fn a_different_mouth_changes_the_mouth_region_seamlessly() {
-    let (Some(a), Some(corpus)) = (assets(), corpus()) else {
-        return;
-    };
+    let (a, corpus) = (assets(), corpus());
     let c = Compositor::new(
         a,
         CompositorConfig {
@@ -250,7 +257,7 @@ fn a_different_mouth_changes_the_mouth_region_seamlessly() {
 
 #[test]
 fn mouth_opening_is_larger_for_vowels_than_for_silence() {
-    let Some(corpus) = corpus() else { return };
+    let corpus = corpus();
     for id in ["bbaf2n", "lgaz8p", "pbio7a", "sgwp8n", "swwv6n"] {
         let v = decode_mp4(&corpus.join(format!("video/{id}.mp4"))).unwrap();
         let t = MouthTracker::default().track(&v.frames).unwrap();
@@ -280,7 +287,7 @@ fn mouth_opening_is_larger_for_vowels_than_for_silence() {
 
 #[test]
 fn blinks_are_inserted_every_two_to_four_seconds() {
-    let Some(a) = assets() else { return };
+    let a = assets();
     let c = Compositor::new(a, CompositorConfig::default()).unwrap();
     let n = 25 * 30;
     let starts: Vec<usize> = (0..n).filter(|&k| c.blink_at(k) == Some(0)).collect();
@@ -336,9 +343,7 @@ fn blinks_are_inserted_every_two_to_four_seconds() {
 
 #[test]
 fn rendered_video_mouth_moves_like_the_real_one() {
-    let (Some(a), Some(corpus)) = (assets(), corpus()) else {
-        return;
-    };
+    let (a, corpus) = (assets(), corpus());
     let c = Compositor::new(a, CompositorConfig::default()).unwrap();
     // Drive the face with a real clip's mouth crops and speech.
     let id = "lgaz8p";

@@ -69,22 +69,26 @@ fn random_bytes_are_rejected() {
 }
 
 #[test]
-fn truncated_real_clip_does_not_panic() {
-    let Some(dir) = common::corpus_dir() else {
-        eprintln!("corpus not found; skipping");
-        return;
-    };
+fn truncated_or_corrupt_real_clip_gives_typed_errors() {
+    let dir = common::corpus_dir();
     let src = dir.join("video/bbaf2n.mp4");
     let bytes = std::fs::read(&src).unwrap();
     let d = common::scratch("trunc");
+    // GRID's moov box comes first: a cut inside it or in the media data leaves a box that
+    // claims more bytes than the file has.
     for frac in [0.01, 0.1, 0.5, 0.9] {
         let p = d.join(format!("t{frac}.mp4"));
         std::fs::write(&p, &bytes[..(bytes.len() as f64 * frac) as usize]).unwrap();
-        // Any outcome but a panic is fine (moov may be at the end or the start).
-        let _ = decode_mp4(&p);
+        match decode_mp4(&p) {
+            Err(VideoError::NotMp4 { path, reason }) => {
+                assert_eq!(path, p);
+                assert!(reason.contains("size"), "cut at {frac}: {reason}");
+            }
+            other => panic!("cut at {frac}: {:?}", other.map(|v| v.frames.len())),
+        }
     }
-    // Corrupt the middle of the file (the media data): frames may fail to decode,
-    // but iteration must go on without panicking.
+    // Corrupt the middle of the file (the media data): the frames before the damage decode,
+    // the damaged ones fail with a decode error naming their index, and iteration goes on.
     let mut bad = bytes.clone();
     let n = bad.len();
     for b in &mut bad[n / 3..n / 3 + 4000] {
@@ -92,10 +96,38 @@ fn truncated_real_clip_does_not_panic() {
     }
     let p = d.join("corrupt.mp4");
     std::fs::write(&p, &bad).unwrap();
-    if let Ok(reader) = VideoReader::open(&p) {
-        let n = reader.count();
-        assert!(n > 0);
+    let reader = VideoReader::open(&p).unwrap();
+    let results: Vec<_> = reader.collect();
+    assert!(results.len() >= 75, "{} frames", results.len());
+    let first_bad = results
+        .iter()
+        .position(Result::is_err)
+        .expect("damaged media data decoded without an error");
+    assert!(first_bad >= 10, "frame {first_bad} fails before the damage");
+    assert!(results[..first_bad].iter().all(Result::is_ok));
+    // The error names the sample in decode order (the decoder holds a frame or two back):
+    // at or after the output position, one sample per error, in order, within the clip.
+    let mut last: Option<usize> = None;
+    let mut first_frame = None;
+    for (i, r) in results.iter().enumerate() {
+        if let Err(e) = r {
+            let VideoError::Decode { frame, .. } = e else {
+                panic!("frame {i}: {e:?}");
+            };
+            assert!(*frame >= i && *frame < 75, "output {i}: sample {frame}");
+            assert!(
+                last.is_none_or(|l| *frame > l),
+                "output {i}: sample {frame} after {last:?}"
+            );
+            last = Some(*frame);
+            first_frame.get_or_insert(*frame);
+        }
     }
+    let first_bad = first_frame.unwrap();
+    assert!(matches!(
+        decode_mp4(&p),
+        Err(VideoError::Decode { frame, .. }) if frame == first_bad
+    ));
 }
 
 #[test]

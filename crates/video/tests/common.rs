@@ -3,22 +3,27 @@
 
 use std::path::PathBuf;
 
-/// The shared corpus directory (`.../shared/corpus/grid-s1`), if present: from
-/// `MOUTHSYNC_SHARED` (the `shared` dir itself or the corpus dir), or `../shared` beside
-/// an ancestor of this crate.
-pub fn corpus_dir() -> Option<PathBuf> {
+/// The shared corpus directory (`.../shared/corpus/grid-s1`): from `MOUTHSYNC_SHARED` (the
+/// `shared` dir itself or the corpus dir), or `../shared` beside an ancestor of this crate.
+/// Panics, saying what is missing, when it is absent: no test passes without its data.
+pub fn corpus_dir() -> PathBuf {
     if let Ok(s) = std::env::var("MOUTHSYNC_SHARED") {
-        let p = PathBuf::from(s);
+        let p = PathBuf::from(&s);
         for cand in [p.join("corpus/grid-s1"), p.clone()] {
             if cand.join("ids.txt").is_file() {
-                return Some(cand);
+                return cand;
             }
         }
+        panic!("MOUTHSYNC_SHARED={s} has no corpus/grid-s1/ids.txt");
     }
     let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     here.ancestors()
         .map(|p| p.join("../shared/corpus/grid-s1"))
         .find(|p| p.join("ids.txt").is_file())
+        .expect(
+            "the shared GRID corpus is missing: no ../shared/corpus/grid-s1/ids.txt beside the \
+             checkout (or set MOUTHSYNC_SHARED)",
+        )
 }
 
 /// Clip ids in corpus order.

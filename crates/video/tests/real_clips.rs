@@ -1,4 +1,4 @@
-//! Decoding and tracking on real GRID clips (skipped when the corpus is absent).
+//! Decoding and tracking on real GRID clips (they fail, saying so, when the corpus is absent).
 
 mod common;
 
@@ -20,10 +20,7 @@ fn mean_rgb(img: &RgbImage, x0: u32, y0: u32, w: u32, h: u32) -> [f64; 3] {
 
 #[test]
 fn decode_real_clip() {
-    let Some(dir) = common::corpus_dir() else {
-        eprintln!("corpus not found; skipping");
-        return;
-    };
+    let dir = common::corpus_dir();
     let v = decode_mp4(&dir.join("video/bbaf2n.mp4")).unwrap();
     assert!(
         (70..=80).contains(&v.frames.len()),
@@ -64,10 +61,7 @@ fn decode_real_clip() {
 
 #[test]
 fn streaming_reader_matches_decode() {
-    let Some(dir) = common::corpus_dir() else {
-        eprintln!("corpus not found; skipping");
-        return;
-    };
+    let dir = common::corpus_dir();
     let p = dir.join("video/bbaf2n.mp4");
     let all = decode_mp4(&p).unwrap();
     let reader = VideoReader::open(&p).unwrap();
@@ -79,10 +73,7 @@ fn streaming_reader_matches_decode() {
 
 #[test]
 fn tracking_real_clips() {
-    let Some(dir) = common::corpus_dir() else {
-        eprintln!("corpus not found; skipping");
-        return;
-    };
+    let dir = common::corpus_dir();
     let ids = common::ids(&dir);
     assert!(!ids.is_empty());
     let picks = [
@@ -162,10 +153,7 @@ fn tracking_real_clips() {
 
 #[test]
 fn tracking_is_deterministic() {
-    let Some(dir) = common::corpus_dir() else {
-        eprintln!("corpus not found; skipping");
-        return;
-    };
+    let dir = common::corpus_dir();
     let v = decode_mp4(&dir.join("video/bbaf2n.mp4")).unwrap();
     let frames = &v.frames[..30];
     let a = MouthTracker::default().track(frames).unwrap();
@@ -176,10 +164,7 @@ fn tracking_is_deterministic() {
 
 #[test]
 fn garbage_frames_inherit_neighbours_box() {
-    let Some(dir) = common::corpus_dir() else {
-        eprintln!("corpus not found; skipping");
-        return;
-    };
+    let dir = common::corpus_dir();
     let v = decode_mp4(&dir.join("video/bbaf2n.mp4")).unwrap();
     let mut frames: Vec<RgbImage> = v.frames[..40].to_vec();
     let clean = MouthTracker::default().track(&frames).unwrap();

@@ -94,30 +94,33 @@ pub fn test_signal(n: usize, rate: u32) -> Vec<f32> {
 }
 
 /// The shared data directory (`../shared` beside the repository), found by walking up from the
-/// crate, or `$MOUTHSYNC_SHARED`.
-pub fn shared_dir() -> Option<PathBuf> {
+/// crate, or `$MOUTHSYNC_SHARED`. Panics, saying what is missing, when it is not there: the tests
+/// that need the corpus fail rather than pass silently.
+pub fn shared_dir() -> PathBuf {
     if let Ok(dir) = std::env::var("MOUTHSYNC_SHARED") {
-        let p = PathBuf::from(dir);
-        if p.join("corpus/grid-s1/ids.txt").exists() {
-            return Some(p);
-        }
+        let p = PathBuf::from(&dir);
+        assert!(
+            p.join("corpus/grid-s1/ids.txt").exists(),
+            "MOUTHSYNC_SHARED={dir} has no corpus/grid-s1/ids.txt"
+        );
+        return p;
     }
     let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     manifest
         .ancestors()
         .map(|p| p.join("../shared"))
         .find(|p| p.join("corpus/grid-s1/ids.txt").exists())
+        .expect(
+            "the shared GRID corpus is missing: no ../shared/corpus/grid-s1/ids.txt beside the \
+             checkout (or set MOUTHSYNC_SHARED)",
+        )
 }
 
-/// A GRID audio file, if the shared corpus is present.
-pub fn grid_flac(id: &str) -> Option<PathBuf> {
-    let p = shared_dir()?
+/// A GRID audio file of the shared corpus (panics, naming it, when it is absent).
+pub fn grid_flac(id: &str) -> PathBuf {
+    let p = shared_dir()
         .join("corpus/grid-s1/audio")
         .join(format!("{id}.flac"));
-    if p.exists() {
-        Some(p)
-    } else {
-        eprintln!("skipping: {} not found", p.display());
-        None
-    }
+    assert!(p.exists(), "GRID audio {} is missing", p.display());
+    p
 }

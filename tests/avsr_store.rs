@@ -1,0 +1,196 @@
+//! The AVSR experiment on real data it builds itself: a small GRID corpus (80 utterances spread
+//! over s1) copied from `../shared`, prepared into a feature store by the library code of
+//! `mouthsync prepare` and exported by that of `mouthsync export-av`, in a scratch directory.
+//! Then the AVSR crate's readers must agree with the store, and `run_table` must run end to end.
+//! (These were in `crates/avsr/tests`, skipped without a store at a developer's absolute path.)
+
+mod common;
+
+use mouthsync::corpus::Corpus;
+use mouthsync::prepare::{prepare, NoProgress, PrepareConfig};
+use mouthsync_audio::{MfccConfig, MfccExtractor};
+use mouthsync_avsr::data::{
+    actual_visual_from_avdata, load_utterances, read_avdata, read_ids, LabelSource,
+};
+use mouthsync_avsr::experiment::LexiconSource;
+use mouthsync_avsr::{plot_wer, run_table, AvsrConfig, VisualSystem};
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+/// Utterances in the small corpus: 72 train, 8 dev (every 10th of the sorted ids).
+const N_UTTERANCES: usize = 80;
+
+struct Fixture {
+    corpus: PathBuf,
+    store: PathBuf,
+    avdata: PathBuf,
+}
+
+/// The corpus, store and exported AV data, made once per test binary in the target's scratch
+/// directory (removed and made again on every run).
+fn fixture() -> &'static Fixture {
+    static F: OnceLock<Fixture> = OnceLock::new();
+    F.get_or_init(|| {
+        let root = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("avsr-store");
+        let _ = std::fs::remove_dir_all(&root);
+        let all: Vec<String> = read_ids(&common::grid().join("ids.txt")).unwrap();
+        let ids: Vec<&str> = (0..N_UTTERANCES)
+            .map(|i| all[i * all.len() / N_UTTERANCES].as_str())
+            .collect();
+        let corpus = root.join("corpus");
+        common::mini_corpus(&corpus, &ids);
+        let store = root.join("store");
+        let t0 = std::time::Instant::now();
+        let cfg = PrepareConfig {
+            eigenlip_images: 600,
+            ..Default::default()
+        };
+        let m = prepare(&Corpus::open(&corpus).unwrap(), &store, &cfg, &NoProgress).unwrap();
+        assert!(m.failed.is_empty(), "prepare failed on {:?}", m.failed);
+        assert_eq!((m.train.len(), m.dev.len()), (72, 8));
+        let avdata = root.join("avdata");
+        let (n_train, n_dev) = mouthsync::dataset::export_av(&store, &avdata).unwrap();
+        assert_eq!((n_train, n_dev), (72, 8));
+        eprintln!(
+            "store of {N_UTTERANCES} utterances prepared and exported in {:.0} s",
+            t0.elapsed().as_secs_f64()
+        );
+        Fixture {
+            corpus,
+            store,
+            avdata,
+        }
+    })
+}
+
+#[test]
+fn real_utterances_match_the_feature_store() {
+    let f = fixture();
+    let dev = read_avdata(&f.avdata.join("dev.bin")).unwrap();
+    assert_eq!(dev.len(), 8);
+    let ids: Vec<String> = dev.iter().take(3).map(|u| u.id.clone()).collect();
+    let utts = load_utterances(&f.corpus, &ids, &LabelSource::Dir(f.store.join("labels"))).unwrap();
+    assert_eq!(utts.len(), ids.len());
+    let ex = MfccExtractor::new(MfccConfig::default()).unwrap();
+    for (u, av) in utts.iter().zip(&dev) {
+        assert_eq!(u.id, av.id);
+        assert_eq!(u.n_frames, av.n_frames);
+        assert_eq!(u.states, av.states, "{}", u.id);
+        // Our clean MFCCs are the store's.
+        let feats = ex.mfcc_0_d_a(&u.samples).unwrap();
+        assert_eq!(feats.data.len(), av.audio.len(), "{}", u.id);
+        let maxdiff = feats
+            .data
+            .iter()
+            .zip(&av.audio)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0f32, f32::max);
+        assert!(maxdiff < 1e-3, "{}: MFCC differs by {maxdiff}", u.id);
+        assert_eq!(u.words.len(), 6);
+    }
+    let vis = actual_visual_from_avdata(&f.avdata).unwrap();
+    assert_eq!(vis.len(), 80);
+    let v = &vis[&ids[0]];
+    assert_eq!(v.len(), dev[0].n_frames * 90);
+    // Test utterances are normalised with the train range: mostly inside [0, 1].
+    let inside = v.iter().filter(|x| (-0.05..=1.05).contains(*x)).count();
+    assert!(inside as f64 > 0.95 * v.len() as f64);
+    // ... and not all at one value: the mouth moves.
+    let (lo, hi) = v
+        .iter()
+        .fold((f32::MAX, f32::MIN), |(l, h), &x| (l.min(x), h.max(x)));
+    assert!(hi - lo > 0.3, "visual parameters span only {lo}..{hi}");
+}
+
+#[test]
+fn small_table_end_to_end_is_deterministic() {
+    let f = fixture();
+    let lex = common::shared().join("lexicon/cmudict.dict");
+    assert!(lex.is_file(), "the lexicon {} is missing", lex.display());
+    let mut cfg = AvsrConfig::new(&f.corpus, &f.store, LexiconSource::File(lex));
+    cfg.avdata_dir = Some(f.avdata.clone());
+    cfg.dumps_dir = None;
+    cfg.snrs_db = vec![20.0, 0.0];
+    cfg.systems = vec![VisualSystem::Actual, VisualSystem::Avam];
+    cfg.dev_size = 12;
+    cfg.max_train = Some(60);
+    cfg.max_test = Some(8);
+    cfg.delta_v_grid = vec![0.0, 0.1, 0.2];
+    cfg.embedded.iterations = 1;
+    let lines = std::sync::Mutex::new(Vec::new());
+    let t1 = run_table(&cfg, &|m| lines.lock().unwrap().push(m.to_string())).unwrap();
+    let t2 = run_table(&cfg, &|_| {}).unwrap();
+    assert_eq!(
+        t1.rows.len(),
+        t2.rows.len(),
+        "run_table is not deterministic"
+    );
+    for (a, b) in t1.rows.iter().zip(&t2.rows) {
+        assert_eq!(a, b, "run_table is not deterministic");
+    }
+    // AVAM has no dumps here: skipped with a note, not an error.
+    assert!(t1.notes.iter().any(|n| n.contains("AV-AVAM skipped")));
+    // AO and AV-actual.
+    assert_eq!(t1.rows.len(), 2);
+    assert_eq!((t1.n_train, t1.n_dev, t1.n_test), (60, 12, 8));
+    for r in &t1.rows {
+        assert_eq!(r.cells.len(), 2);
+        for c in &r.cells {
+            let k = &c.counts;
+            assert_eq!(k.n, 48);
+            assert_eq!(k.sentences, 8);
+            assert_eq!(k.hits + k.subs + k.dels, k.n, "{k:?}");
+            // The WER from the counts, by its definition: (S + D + I) / N.
+            let wer = 100.0 * (k.subs + k.dels + k.ins) as f64 / 48.0;
+            assert!((c.wer - wer).abs() < 1e-9, "WER {} vs counts {k:?}", c.wer);
+            assert!(cfg.delta_v_grid.contains(&c.delta_v));
+            if r.system != "AO" {
+                // The exponent chosen is the best on the development curve.
+                assert_eq!(c.dev_curve.len(), cfg.delta_v_grid.len());
+                let at = c
+                    .dev_curve
+                    .iter()
+                    .find(|(d, _)| *d == c.delta_v)
+                    .expect("the chosen exponent is on the curve");
+                assert!(
+                    (at.1 - c.dev_wer).abs() < 1e-9,
+                    "{:?} {}",
+                    c.dev_curve,
+                    c.dev_wer
+                );
+                let best = c.dev_curve.iter().map(|p| p.1).fold(f64::MAX, f64::min);
+                assert!((c.dev_wer - best).abs() < 1e-9, "{:?}", c.dev_curve);
+            }
+        }
+    }
+    // Noise hurts the audio-only recogniser.
+    let ao = &t1.rows[0];
+    assert_eq!(ao.system, "AO");
+    assert!(ao.cells[1].counts.errors() > ao.cells[0].counts.errors());
+    let md = t1.to_markdown();
+    assert!(
+        md.contains("| AO |") && md.contains("| 20 dB | 0 dB |"),
+        "{md}"
+    );
+    assert!(!lines.lock().unwrap().is_empty());
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("wer.png");
+    plot_wer(&t1, &png).unwrap();
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[1..4], b"PNG");
+    // The same actual parameters handed over in memory (raw) give the same table.
+    let mut raw = std::collections::HashMap::new();
+    for name in ["train.bin", "dev.bin"] {
+        for u in read_avdata(&f.avdata.join(name)).unwrap() {
+            raw.insert(u.id, u.visual);
+        }
+    }
+    let mut c3 = cfg.clone();
+    c3.avdata_dir = None;
+    c3.actual_visual_raw = Some(std::sync::Arc::new(raw));
+    let t3 = run_table(&c3, &|_| {}).unwrap();
+    assert_eq!(t3.rows, t1.rows);
+    // Requiring all systems turns the missing AVAM into an error.
+    cfg.require_all_systems = true;
+    assert!(run_table(&cfg, &|_| {}).is_err());
+}
