@@ -27,7 +27,7 @@ fn openings(video: &Path) -> Vec<f32> {
 fn rendered_mouth_follows_the_real_one_on_held_out_utterances() {
     let dir = tempfile::tempdir().unwrap();
     let grid = common::grid();
-    let mut rs = Vec::new();
+    let (mut rs, mut loud_rs) = (Vec::new(), Vec::new());
     for id in ["bbas3a", "bbbm2p", "bgahzn"] {
         let out = dir.path().join(format!("{id}.mp4"));
         let o = bin()
@@ -51,11 +51,105 @@ fn rendered_mouth_follows_the_real_one_on_held_out_utterances() {
         );
         let f64s = |v: &[f32]| v.iter().map(|&x| f64::from(x)).collect::<Vec<f64>>();
         let r = mouthsync::lipsync::evaluate::pearson(&f64s(&rendered), &f64s(&real));
-        eprintln!("{id}: r = {r:.3}");
+        // The reference a model must beat: the loudness of the speech itself (dB per video
+        // frame) against the real opening.
+        let speech = mouthsync_audio::decode_file(&grid.join(format!("audio/{id}.flac"))).unwrap();
+        let loud = mouthsync_render::opening::frame_energies(
+            &speech.samples,
+            speech.sample_rate,
+            25.0,
+            real.len(),
+        );
+        let r_loud = mouthsync::lipsync::evaluate::pearson(&f64s(&loud), &f64s(&real));
+        // The mouth at rest in the leading and trailing silence (GRID's `sil`, 0.1 s clear of
+        // speech), open in speech.
+        let (sil, spoken) = silence_and_speech_frames(id, rendered.len());
+        let mean_at = |v: &[f32], ks: &[usize]| {
+            ks.iter().map(|&k| f64::from(v[k])).sum::<f64>() / ks.len() as f64
+        };
+        let (rest_r, speech_r) = (mean_at(&rendered, &sil), mean_at(&rendered, &spoken));
+        let n = real.len().min(rendered.len());
+        let sil_real: Vec<usize> = sil.iter().copied().filter(|&k| k < n).collect();
+        let rest_real = mean_at(&real, &sil_real);
+        let sd_rendered = {
+            let m = rendered.iter().map(|&x| f64::from(x)).sum::<f64>() / rendered.len() as f64;
+            (rendered
+                .iter()
+                .map(|&x| (f64::from(x) - m).powi(2))
+                .sum::<f64>()
+                / rendered.len() as f64)
+                .sqrt()
+        };
+        eprintln!(
+            "{id}: r = {r:.3} (loudness r = {r_loud:.3}); rendered opening: silence {rest_r:.2}, \
+             speech {speech_r:.2}; real in silence {rest_real:.2}"
+        );
+        // Measured: 0.5–1.4 standard deviations of the rendered opening.
+        assert!(
+            speech_r - rest_r > REST_MARGIN_SD * sd_rendered,
+            "{id}: the rendered mouth is not at rest in silence: {rest_r} vs speech {speech_r} \
+             (sd {sd_rendered})"
+        );
+        // At rest: no more open than the real mouth at rest (measured 0.3–1.1 less).
+        assert!(
+            rest_r < rest_real + REST_TOLERANCE,
+            "{id}: rendered mouth in silence {rest_r}, the real one {rest_real}"
+        );
         rs.push(r);
+        loud_rs.push(r_loud);
     }
-    let mean = rs.iter().sum::<f64>() / rs.len() as f64;
-    assert!(mean > 0.5, "mouth opening correlation too low: {rs:?}");
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    assert!(mean(&rs) > 0.5, "mouth opening correlation too low: {rs:?}");
+    // Measured: 0.87 against 0.53 for the loudness (0.61 in the issue); the model must beat it by
+    // a margin, not merely match it.
+    assert!(
+        mean(&rs) > mean(&loud_rs) + 0.15,
+        "rendered r {rs:?} does not beat loudness r {loud_rs:?} by 0.15"
+    );
+}
+
+/// How much more open the rendered mouth is on average in speech than in silence, in standard
+/// deviations of the rendered opening over the utterance.
+const REST_MARGIN_SD: f64 = 0.3;
+/// How much more open than the real mouth at rest the rendered one may be in silence (the
+/// opening measure's units; the real mouth's opening varies by about 1.3 over an utterance).
+const REST_TOLERANCE: f64 = 0.25;
+/// How much the opening may vary over a silent input (tracking and blinks move the crop a
+/// little).
+const SILENT_SPREAD: f32 = 1.0;
+
+/// Video frames (25 fps) of an utterance's leading/trailing silence and of its speech (from
+/// the end of the leading to the start of the trailing silence), from its GRID alignment,
+/// each at least 0.1 s from those boundaries.
+fn silence_and_speech_frames(id: &str, n: usize) -> (Vec<usize>, Vec<usize>) {
+    let text = std::fs::read_to_string(common::grid().join(format!("align/{id}.align"))).unwrap();
+    let segs: Vec<(f64, f64, bool)> = text
+        .lines()
+        .filter_map(|l| {
+            let f: Vec<&str> = l.split_whitespace().collect();
+            (f.len() == 3).then(|| {
+                let t = |x: &str| x.parse::<f64>().unwrap() / 25_000.0;
+                (t(f[0]), t(f[1]), f[2] == "sil")
+            })
+        })
+        .collect();
+    let (lead, trail) = (segs[0], segs[segs.len() - 1]);
+    assert!(
+        lead.2 && trail.2,
+        "{id}: GRID utterances start and end in silence"
+    );
+    let (mut sil, mut speech) = (Vec::new(), Vec::new());
+    for k in 0..n {
+        let (a, b) = (k as f64 / 25.0, (k + 1) as f64 / 25.0);
+        let inside = |s: f64, e: f64| a >= s + 0.1 && b <= e - 0.1;
+        if inside(lead.0, lead.1) || inside(trail.0, trail.1) {
+            sil.push(k);
+        } else if inside(lead.1, trail.0) {
+            speech.push(k);
+        }
+    }
+    assert!(sil.len() >= 5 && speech.len() >= 20, "{id}: {sil:?}");
+    (sil, speech)
 }
 
 #[test]
@@ -115,6 +209,24 @@ fn animate_handles_silence_and_very_short_input() {
         (v.frames.len() as i64 - 50).abs() <= 1,
         "{} frames",
         v.frames.len()
+    );
+    // The mouth stays at rest: as closed as the real speaker's in GRID's leading silence,
+    // and still.
+    let rest = openings(&out);
+    let real = openings(&common::grid().join("video/bbas3a.mp4"));
+    let (sil, _) = silence_and_speech_frames("bbas3a", real.len());
+    let real_rest = sil.iter().map(|&k| f64::from(real[k])).sum::<f64>() / sil.len() as f64;
+    let (lo, hi) = rest
+        .iter()
+        .fold((f32::MAX, f32::MIN), |(l, h), &x| (l.min(x), h.max(x)));
+    eprintln!("silence: rendered opening {lo:.2}..{hi:.2}; real at rest {real_rest:.2}");
+    assert!(
+        f64::from(hi) < real_rest + REST_TOLERANCE,
+        "the mouth opens in silence: up to {hi} (real at rest {real_rest})"
+    );
+    assert!(
+        hi - lo < SILENT_SPREAD,
+        "the mouth moves in silence: {lo}..{hi}"
     );
     // 0.1 s of audio: a short video or a clear message, never a panic.
     let short = dir.path().join("short.wav");

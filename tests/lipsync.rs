@@ -165,7 +165,8 @@ fn cue_openness_follows_the_real_mouth_better_than_loudness_and_phone_lookup() {
     let ls = LipSync::bundled().unwrap();
     let (rules, set) = (ShapeRules::default(), ShapeSet::default());
     let (mut ours, mut loud, mut lookup) = (Vec::new(), Vec::new(), Vec::new());
-    for id in ["bbas3a", "bbbm2p", "bgahzn", "lrbe8p"] {
+    // Held out of all training: the dev split (every 10th sorted id).
+    for id in ["bbas3a", "bbbm2p", "bgahzn", "lrbr5s"] {
         let a = ls.analyse_file(&audio(id), &Constraint::None).unwrap();
         let (real, fps) =
             real_opening(&ls, &common::grid().join(format!("video/{id}.mp4"))).unwrap();
@@ -303,8 +304,8 @@ fn tracks_give_normalised_posteriors_per_frame() {
         f["metadata"]["speakerNormalisation"]["warpEstimated"],
         false
     );
-    let mut open_speech = 0.0;
-    let mut open_rest = 0.0;
+    let (mut open_speech, mut n_speech) = (0.0, 0usize);
+    let (mut open_rest, mut n_rest) = (0.0, 0usize);
     for f in frames {
         for (_, vals) in f["articulators"].as_object().unwrap() {
             let s: f64 = vals
@@ -319,11 +320,24 @@ fn tracks_give_normalised_posteriors_per_frame() {
         assert!((0.0..=1.0).contains(&jaw));
         if f["silence"].as_f64().unwrap() > 0.9 {
             open_rest += jaw;
+            n_rest += 1;
         } else {
             open_speech += jaw;
+            n_speech += 1;
         }
     }
-    assert!(open_speech > 0.0 && open_rest >= 0.0);
+    // GRID utterances start and end in silence, and are mostly speech.
+    assert!(
+        n_rest >= 20 && n_speech >= 100,
+        "{n_rest} rest, {n_speech} speech"
+    );
+    let (open_speech, open_rest) = (open_speech / n_speech as f64, open_rest / n_rest as f64);
+    eprintln!("mean jawOpen: speech {open_speech:.3}, rest {open_rest:.3}");
+    // The jaw opens in speech and rests in silence: the mean opening differs by a margin.
+    assert!(
+        open_speech > open_rest + JAW_MARGIN,
+        "mean jawOpen: speech {open_speech}, rest {open_rest}"
+    );
     let csv = dir.path().join("t.csv");
     run_ok(&["tracks", a, "-o", csv.to_str().unwrap()]);
     let text = std::fs::read_to_string(&csv).unwrap();
@@ -334,6 +348,9 @@ fn tracks_give_normalised_posteriors_per_frame() {
         .unwrap()
         .starts_with("time,shape,opening"));
 }
+
+/// How much more the jaw opens on average in speech than in silence (ARKit weight, 0–1).
+const JAW_MARGIN: f64 = 0.15;
 
 fn stream_lines(input: &[u8], extra: &[&str]) -> (bool, Vec<serde_json::Value>, String) {
     use std::io::Write;
@@ -411,6 +428,93 @@ fn stream_matches_the_offline_analysis_frame_for_frame() {
         .map(|l| l["opening"].as_f64().unwrap())
         .collect();
     assert!(mouthsync::lipsync::evaluate::pearson(&s16, &oo) > 0.85);
+}
+
+#[test]
+fn stream_latency_settings_are_the_documented_ones() {
+    use mouthsync::lipsync::stream::{LipStream, StreamConfig};
+    // README: `stream` defaults to a latency of at most 195 ms (docs/results.md: `--latency-ms
+    // 200` is lag 80 ms + hop 50 ms, `--latency-ms 120` is 10 + 50 ms), 80–2000 ms accepted.
+    let c200 = StreamConfig::for_latency_ms(200.0).unwrap();
+    assert_eq!((c200.lag, c200.hop, c200.context), (8, 5, 60));
+    assert_eq!(c200.latency_ms(), 195.0);
+    let c120 = StreamConfig::for_latency_ms(120.0).unwrap();
+    assert_eq!((c120.lag, c120.hop, c120.context), (1, 5, 60));
+    for ms in [130.0, 195.0, 200.0, 500.0, 2000.0] {
+        let c = StreamConfig::for_latency_ms(ms).unwrap();
+        assert!(c.latency_ms() <= ms, "{ms}: {c:?}");
+        assert!(c.latency_ms() > ms - 10.0, "{ms}: {c:?} wastes latency");
+    }
+    assert!(StreamConfig::for_latency_ms(80.0).is_ok());
+    for ms in [79.0, 2001.0, f64::NAN] {
+        assert!(StreamConfig::for_latency_ms(ms).is_err(), "{ms}");
+    }
+    // The verb's default is the 200 ms setting.
+    let mut child = bin()
+        .arg("stream")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    {
+        use std::io::Write;
+        let mut stdin = child.stdin.take().unwrap();
+        stdin
+            .write_all(&mouthsync_audio::pcm16(&vec![0.0; 8000]))
+            .unwrap();
+    }
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("lag 80 ms, hop 50 ms, latency ≤ 195 ms"),
+        "{err}"
+    );
+    // What the settings do: with audio arriving in 10 ms packets, each frame comes out after
+    // `lag` frames of its future have arrived and within the stated latency of its end, in
+    // blocks of `hop` frames.
+    let ls = LipSync::bundled().unwrap();
+    let a16 = mouthsync_audio::load_16k(&audio("bgahzn")).unwrap();
+    for cfg in [c200, c120] {
+        let mut lip = LipStream::new(&ls, cfg, ShapeRules::default(), ShapeSet::default()).unwrap();
+        let (mut n_out, mut min_ms, mut max_ms) = (0usize, f64::MAX, 0.0f64);
+        for (k, packet) in a16.samples.chunks(160).enumerate() {
+            let frames = lip.push(packet).unwrap();
+            if frames.is_empty() {
+                continue;
+            }
+            assert_eq!(
+                frames.len() % cfg.hop,
+                0,
+                "{cfg:?}: {} frames at once",
+                frames.len()
+            );
+            let arrived_ms = 10.0 * (k + 1) as f64;
+            for f in &frames {
+                let t = f.index;
+                assert_eq!(t, n_out, "frames in order");
+                n_out += 1;
+                let delay = arrived_ms - 10.0 * (t + 1) as f64;
+                min_ms = min_ms.min(delay);
+                max_ms = max_ms.max(delay);
+            }
+        }
+        let rest = lip.finish().unwrap();
+        let n_frames = (a16.samples.len() - 400) / 160 + 1;
+        assert_eq!(n_out + rest.len(), n_frames, "{cfg:?}");
+        eprintln!(
+            "{cfg:?}: delay {min_ms} to {max_ms} ms (stated ≤ {})",
+            cfg.latency_ms()
+        );
+        assert!(min_ms >= 10.0 * cfg.lag as f64, "{cfg:?}: {min_ms} ms");
+        assert!(max_ms <= cfg.latency_ms(), "{cfg:?}: {max_ms} ms");
+        // ... and the lag is used, not squandered: the spread is the hop.
+        assert!(
+            max_ms - min_ms <= 10.0 * cfg.hop as f64,
+            "{cfg:?}: {min_ms}..{max_ms}"
+        );
+    }
 }
 
 #[test]

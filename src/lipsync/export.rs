@@ -289,6 +289,35 @@ mod tests {
     }
 
     #[test]
+    fn dat_drops_a_cue_that_starts_in_the_frame_already_keyed() {
+        let cues: Vec<Cue> = [(0.0, 0.02, X), (0.02, 0.1, D), (0.1, 0.3, C), (0.3, 0.5, X)]
+            .into_iter()
+            .map(|(start, end, shape)| Cue { start, end, shape })
+            .collect();
+        // 24 fps: X at 0.00 → frame 1, D at 0.02 → frame 1 as well: one key per frame, the
+        // first; C at 0.10 → 3, X at 0.30 → 8, end 0.50 → 13.
+        let d = to_dat(&cues, 0.5, &ShapeSet::default(), &DatOptions::default()).unwrap();
+        assert_eq!(d, "MohoSwitch1\n1 X\n3 C\n8 X\n13 X\n");
+    }
+
+    #[test]
+    fn dat_closing_key_moves_one_frame_past_a_key_in_the_last_frame() {
+        let cues: Vec<Cue> = [(0.0, 0.1, X), (0.1, 0.46, D), (0.46, 0.47, B)]
+            .into_iter()
+            .map(|(start, end, shape)| Cue { start, end, shape })
+            .collect();
+        // 24 fps: B at 0.46 → frame 12, and the end 0.47 → frame 12 too: the closing rest
+        // key goes to frame 13 so that B is shown for a frame.
+        let d = to_dat(&cues, 0.47, &ShapeSet::default(), &DatOptions::default()).unwrap();
+        assert_eq!(d, "MohoSwitch1\n1 X\n3 D\n12 B\n13 X\n");
+        // Where the end falls in a later frame, it is keyed there.
+        let d = to_dat(&cues, 0.5, &ShapeSet::default(), &DatOptions::default()).unwrap();
+        assert_eq!(d, "MohoSwitch1\n1 X\n3 D\n12 B\n13 X\n");
+        let d = to_dat(&cues, 0.55, &ShapeSet::default(), &DatOptions::default()).unwrap();
+        assert_eq!(d, "MohoSwitch1\n1 X\n3 D\n12 B\n14 X\n");
+    }
+
+    #[test]
     fn times_truncate_to_centiseconds() {
         assert_eq!(secs(0.0), "0.00");
         assert_eq!(secs(0.4799), "0.47");

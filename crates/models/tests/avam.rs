@@ -572,7 +572,8 @@ fn audio_only_error(m: &Avam, test: &[AvUtterance], clean: &[Vec<f32>]) -> f64 {
 }
 
 /// Exact inversion from the global mean for `iters` iterations: it iterates at least twice and
-/// the likelihood never decreases (eq. 8 is EM on the visual estimate). Returns the runs.
+/// the likelihood never decreases (eq. 8 is EM on the visual estimate: no step is reverted) and
+/// rises overall. Returns the runs.
 fn assert_em_monotone(m: &Avam, utts: &[AvUtterance], iters: usize) -> Vec<Inversion> {
     let exact = InvertOptions {
         max_iters: iters,
@@ -584,6 +585,14 @@ fn assert_em_monotone(m: &Avam, utts: &[AvUtterance], iters: usize) -> Vec<Inver
         .map(|u| {
             let inv = m.invert(&u.audio, u.n_frames, &exact).unwrap();
             assert!(inv.iterations >= 2, "{inv:?}");
+            // `invert` undoes an update that lowers the likelihood and stops, without recording
+            // it: the recorded sequence is monotone by construction, so a decrease shows only as
+            // `reverted` (beyond rounding).
+            assert!(
+                !inv.reverted,
+                "an EM step lowered the likelihood: {:?}",
+                inv.log_likelihoods
+            );
             for w in inv.log_likelihoods.windows(2) {
                 assert!(
                     w[1] >= w[0] - 1e-9 * w[0].abs(),
@@ -591,6 +600,13 @@ fn assert_em_monotone(m: &Avam, utts: &[AvUtterance], iters: usize) -> Vec<Inver
                     inv.log_likelihoods
                 );
             }
+            // ... and it moves: the estimate from the global mean gains likelihood.
+            let (first, last) = (inv.log_likelihoods[0], *inv.log_likelihoods.last().unwrap());
+            assert!(
+                last - first > 1e-6 * first.abs(),
+                "the likelihood did not increase: {:?}",
+                inv.log_likelihoods
+            );
             inv
         })
         .collect()

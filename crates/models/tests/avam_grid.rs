@@ -27,7 +27,7 @@ fn env_usize(name: &str) -> Option<usize> {
 }
 
 #[test]
-#[ignore]
+#[ignore = "needs an exported GRID s1 train/dev (`mouthsync export-av`, $AVAM_DATA) and tens of minutes of CPU"]
 fn grid_s1_train_and_dbni() {
     let dir = PathBuf::from(std::env::var("AVAM_DATA").unwrap_or_else(|_| "/work/avdata".into()));
     let train = load(&dir.join("train.bin"));
@@ -340,6 +340,28 @@ fn grid_s1_train_and_dbni() {
         }
         eprintln!("AVPM audio-only posterior mean: PNME {:.3}%", s / n as f64);
     }
+    // The constant global mean: the baseline every estimate must beat (5.96 % on s1's dev
+    // split, docs/results.md).
+    let gm_pnme = {
+        let gm: Vec<f32> = model
+            .visual_global_mean()
+            .iter()
+            .map(|&x| x as f32)
+            .collect();
+        let (mut s, mut n) = (0.0, 0usize);
+        for u in dev {
+            let c: Vec<f32> = (0..u.n_frames).flat_map(|_| gm.iter().copied()).collect();
+            let (a, b) = pnme_sums(&c, &u.visual, &range).unwrap();
+            s += a;
+            n += b;
+        }
+        s / n as f64
+    };
+    eprintln!("constant global mean: PNME {gm_pnme:.3}%");
+    assert!(
+        gm_pnme > 4.0,
+        "global-mean PNME {gm_pnme}: the data look wrong"
+    );
     {
         let (mut s, mut n) = (0.0, 0usize);
         for u in dev {
@@ -349,9 +371,12 @@ fn grid_s1_train_and_dbni() {
             s += a;
             n += b;
         }
-        eprintln!(
-            "audio-only posterior mean (no DBNI iteration): PNME {:.3}%",
-            s / n as f64
+        let ao = s / n as f64;
+        eprintln!("audio-only posterior mean (no DBNI iteration): PNME {ao:.3}%");
+        // The AVAM's audio-only estimate is its visual network's (4.57 % against 5.96 %).
+        assert!(
+            ao < 0.85 * gm_pnme,
+            "audio-only PNME {ao} vs global mean {gm_pnme}"
         );
         if std::env::var("AVAM_SHIFT").is_ok() {
             use mouthsync_models::data::VISUAL_DIM;
@@ -401,6 +426,17 @@ fn grid_s1_train_and_dbni() {
                 iters += inv.iterations;
             }
             let secs = t0.elapsed().as_secs_f64();
+            let pnme = s / n as f64;
+            // DBNI from the audio-only estimate, the shipped procedure: 4.56 % on s1 against
+            // 5.96 % (docs/results.md). (From the global mean, the paper's start, it is known
+            // not to beat the constant here: 6.41 %.)
+            if init == Init::AudioOnly {
+                assert!(
+                    pnme < 0.85 * gm_pnme,
+                    "DBNI {init:?} smooth={smooth}: PNME {pnme} vs global mean {gm_pnme}"
+                );
+            }
+            assert!(pnme.is_finite());
             eprintln!(
                 "DBNI {init:?} smooth={smooth} beam={beam:?}: PNME {:.3}% over {} utterances; {:.2} iterations avg; {:.1} ms per 3 s of audio ({:.0}× real time)",
                 s / n as f64,

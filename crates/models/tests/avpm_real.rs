@@ -79,7 +79,7 @@ fn cached<T: serde::Serialize + serde::de::DeserializeOwned>(
 }
 
 #[test]
-#[ignore]
+#[ignore = "needs an exported GRID s1 train/dev (`mouthsync export-av`, $AVDATA) and tens of minutes of CPU"]
 fn grid_dev_pnme() {
     let dir = PathBuf::from(std::env::var("AVDATA").unwrap_or("/work/avdata".into()));
     let (train, hash) = load(&dir.join("train.bin"));
@@ -100,10 +100,15 @@ fn grid_dev_pnme() {
         .iter()
         .map(|&x| x as f32)
         .collect();
-    let (p, _) = pnme_of(&dev, &range, &|u| {
+    let (gm_pnme, _) = pnme_of(&dev, &range, &|u| {
         Ok((0..u.n_frames).flat_map(|_| gm.iter().copied()).collect())
     });
-    eprintln!("PNME global mean: {p:.3}%");
+    eprintln!("PNME global mean: {gm_pnme:.3}%");
+    // GRID s1's dev split: 5.96 % (docs/results.md); a constant cannot do much better.
+    assert!(
+        gm_pnme > 4.0,
+        "global-mean PNME {gm_pnme}: the data look wrong"
+    );
 
     let nmix = env("AV_NMIX", 5usize);
     let network = NetworkOptions {
@@ -205,6 +210,11 @@ fn grid_dev_pnme() {
         Ok(out)
     });
     eprintln!("PNME oracle AVPM state means: {p:.3}%");
+    // Knowing the state must beat knowing nothing, by far.
+    assert!(
+        p < 0.9 * gm_pnme,
+        "oracle state means {p} vs global mean {gm_pnme}"
+    );
     let (p, _) = pnme_of(&dev, &range, &|u| {
         let mut m = vec![0.0f64; VISUAL_DIM];
         for row in u.visual.chunks_exact(VISUAL_DIM) {
@@ -367,6 +377,16 @@ fn grid_dev_pnme() {
             "PNME {run}: {p:.3}%  ({failed} failed, {:.1} s)",
             t.elapsed().as_secs_f64()
         );
+        assert_eq!(failed, 0, "{run}: {failed} utterances failed");
+        // Every estimate from the audio-only start or the audio-only posterior mean beats the
+        // constant global mean by a clear margin (docs/results.md: AVPM 5.01 %, AVTM 4.85 %,
+        // against 5.96 %). (From the global mean, the paper's start, AVPM reaches only 5.90 %.)
+        if init != "gm" {
+            assert!(
+                p < 0.92 * gm_pnme,
+                "{run}: PNME {p} vs global mean {gm_pnme}"
+            );
+        }
     }
     let _ = VISUAL_DIM;
 }
