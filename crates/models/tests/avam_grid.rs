@@ -18,7 +18,13 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 fn load(path: &PathBuf) -> Vec<AvUtterance> {
-    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let bytes = std::fs::read(path).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e} (make it with `mouthsync prepare` and `mouthsync export-av`, then set \
+             AVAM_DATA)",
+            path.display()
+        )
+    });
     postcard::from_bytes(&bytes).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 

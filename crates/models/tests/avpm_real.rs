@@ -27,7 +27,13 @@ fn env<T: std::str::FromStr>(k: &str, d: T) -> T {
 
 fn load(path: &PathBuf) -> (Vec<AvUtterance>, u64) {
     use std::hash::{Hash, Hasher};
-    let bytes = std::fs::read(path).unwrap();
+    let bytes = std::fs::read(path).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e} (make it with `mouthsync prepare` and `mouthsync export-av`, then set \
+             AVDATA)",
+            path.display()
+        )
+    });
     let mut h = std::collections::hash_map::DefaultHasher::new();
     bytes.hash(&mut h);
     (postcard::from_bytes(&bytes).unwrap(), h.finish())
