@@ -18,7 +18,13 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 fn load(path: &PathBuf) -> Vec<AvUtterance> {
-    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let bytes = std::fs::read(path).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e} (make it with `mouthsync prepare` and `mouthsync export-av`, then set \
+             AVAM_DATA)",
+            path.display()
+        )
+    });
     postcard::from_bytes(&bytes).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
@@ -27,7 +33,7 @@ fn env_usize(name: &str) -> Option<usize> {
 }
 
 #[test]
-#[ignore]
+#[ignore = "needs an exported GRID s1 train/dev (`mouthsync export-av`, $AVAM_DATA) and 4–6 minutes of CPU on two cores"]
 fn grid_s1_train_and_dbni() {
     let dir = PathBuf::from(std::env::var("AVAM_DATA").unwrap_or_else(|_| "/work/avdata".into()));
     let train = load(&dir.join("train.bin"));
@@ -340,6 +346,29 @@ fn grid_s1_train_and_dbni() {
         }
         eprintln!("AVPM audio-only posterior mean: PNME {:.3}%", s / n as f64);
     }
+    // The constant global mean: the baseline every estimate must beat. (PNME here is on the
+    // raw parameters, without the per-utterance visual mean normalisation of `mouthsync eval`:
+    // 7.38 % on the first 30 dev utterances, where `eval` gives 5.96 % on all 90.)
+    let gm_pnme = {
+        let gm: Vec<f32> = model
+            .visual_global_mean()
+            .iter()
+            .map(|&x| x as f32)
+            .collect();
+        let (mut s, mut n) = (0.0, 0usize);
+        for u in dev {
+            let c: Vec<f32> = (0..u.n_frames).flat_map(|_| gm.iter().copied()).collect();
+            let (a, b) = pnme_sums(&c, &u.visual, &range).unwrap();
+            s += a;
+            n += b;
+        }
+        s / n as f64
+    };
+    eprintln!("constant global mean: PNME {gm_pnme:.3}%");
+    assert!(
+        gm_pnme > 4.0,
+        "global-mean PNME {gm_pnme}: the data look wrong"
+    );
     {
         let (mut s, mut n) = (0.0, 0usize);
         for u in dev {
@@ -349,9 +378,13 @@ fn grid_s1_train_and_dbni() {
             s += a;
             n += b;
         }
-        eprintln!(
-            "audio-only posterior mean (no DBNI iteration): PNME {:.3}%",
-            s / n as f64
+        let ao = s / n as f64;
+        eprintln!("audio-only posterior mean (no DBNI iteration): PNME {ao:.3}%");
+        // The AVAM's audio-only estimate is its visual network's (measured 6.22 % against
+        // 7.38 %; `eval`: 4.57 % against 5.96 %).
+        assert!(
+            ao < 0.9 * gm_pnme,
+            "audio-only PNME {ao} vs global mean {gm_pnme}"
         );
         if std::env::var("AVAM_SHIFT").is_ok() {
             use mouthsync_models::data::VISUAL_DIM;
@@ -401,6 +434,17 @@ fn grid_s1_train_and_dbni() {
                 iters += inv.iterations;
             }
             let secs = t0.elapsed().as_secs_f64();
+            let pnme = s / n as f64;
+            // DBNI from the audio-only estimate, the shipped procedure: measured 6.36 % against
+            // 7.38 % (`eval`: 4.56 % against 5.96 %). (From the global mean, the paper's start,
+            // it gains less: 6.39 % here, and `eval` has found it worse than the constant.)
+            if init == Init::AudioOnly {
+                assert!(
+                    pnme < 0.9 * gm_pnme,
+                    "DBNI {init:?} smooth={smooth}: PNME {pnme} vs global mean {gm_pnme}"
+                );
+            }
+            assert!(pnme.is_finite());
             eprintln!(
                 "DBNI {init:?} smooth={smooth} beam={beam:?}: PNME {:.3}% over {} utterances; {:.2} iterations avg; {:.1} ms per 3 s of audio ({:.0}× real time)",
                 s / n as f64,

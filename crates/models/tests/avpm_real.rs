@@ -27,7 +27,13 @@ fn env<T: std::str::FromStr>(k: &str, d: T) -> T {
 
 fn load(path: &PathBuf) -> (Vec<AvUtterance>, u64) {
     use std::hash::{Hash, Hasher};
-    let bytes = std::fs::read(path).unwrap();
+    let bytes = std::fs::read(path).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e} (make it with `mouthsync prepare` and `mouthsync export-av`, then set \
+             AVDATA)",
+            path.display()
+        )
+    });
     let mut h = std::collections::hash_map::DefaultHasher::new();
     bytes.hash(&mut h);
     (postcard::from_bytes(&bytes).unwrap(), h.finish())
@@ -79,7 +85,7 @@ fn cached<T: serde::Serialize + serde::de::DeserializeOwned>(
 }
 
 #[test]
-#[ignore]
+#[ignore = "needs an exported GRID s1 train/dev (`mouthsync export-av`, $AVDATA) and 4–6 minutes of CPU on two cores"]
 fn grid_dev_pnme() {
     let dir = PathBuf::from(std::env::var("AVDATA").unwrap_or("/work/avdata".into()));
     let (train, hash) = load(&dir.join("train.bin"));
@@ -100,10 +106,15 @@ fn grid_dev_pnme() {
         .iter()
         .map(|&x| x as f32)
         .collect();
-    let (p, _) = pnme_of(&dev, &range, &|u| {
+    let (gm_pnme, _) = pnme_of(&dev, &range, &|u| {
         Ok((0..u.n_frames).flat_map(|_| gm.iter().copied()).collect())
     });
-    eprintln!("PNME global mean: {p:.3}%");
+    eprintln!("PNME global mean: {gm_pnme:.3}%");
+    // GRID s1's dev split: 5.96 % (docs/results.md); a constant cannot do much better.
+    assert!(
+        gm_pnme > 4.0,
+        "global-mean PNME {gm_pnme}: the data look wrong"
+    );
 
     let nmix = env("AV_NMIX", 5usize);
     let network = NetworkOptions {
@@ -205,6 +216,12 @@ fn grid_dev_pnme() {
         Ok(out)
     });
     eprintln!("PNME oracle AVPM state means: {p:.3}%");
+    // Knowing the state must beat knowing nothing (measured on raw parameters, without
+    // `eval`'s per-utterance mean normalisation: 6.58 % against 7.04 %).
+    assert!(
+        p < 0.97 * gm_pnme,
+        "oracle state means {p} vs global mean {gm_pnme}"
+    );
     let (p, _) = pnme_of(&dev, &range, &|u| {
         let mut m = vec![0.0f64; VISUAL_DIM];
         for row in u.visual.chunks_exact(VISUAL_DIM) {
@@ -279,6 +296,7 @@ fn grid_dev_pnme() {
         "avpm:post:0,avpm:gm:8,avpm:gm:8:s,avpm:ao:8,avtm:post:0,avtm:gm:8,avtm:gm:8:s,avtm:ao:8"
             .into(),
     );
+    let mut results = std::collections::HashMap::new();
     for run in spec.split(',') {
         // MODEL:INIT:ITERS[:s|n[:SCALE[:BEAM[:PEN]]]]
         let f: Vec<&str> = run.split(':').collect();
@@ -367,6 +385,22 @@ fn grid_dev_pnme() {
             "PNME {run}: {p:.3}%  ({failed} failed, {:.1} s)",
             t.elapsed().as_secs_f64()
         );
+        assert_eq!(failed, 0, "{run}: {failed} utterances failed");
+        // Every estimate from the audio-only start or the audio-only posterior mean beats the
+        // constant global mean (measured on raw parameters, without `eval`'s per-utterance mean
+        // normalisation, against 7.04 %: AVPM 6.52 % posterior mean, 6.81 % inverted; AVTM
+        // 6.41 / 6.68 %). (From the global mean, the paper's start, AVPM does not: 7.14 %.)
+        if init != "gm" {
+            assert!(
+                p < 0.98 * gm_pnme,
+                "{run}: PNME {p} vs global mean {gm_pnme}"
+            );
+        }
+        results.insert(run.to_string(), p);
+    }
+    // The triphones' context helps (docs/results.md: AVTM 4.85 % against AVPM 5.01 %).
+    if let (Some(mono), Some(tri)) = (results.get("avpm:post:0"), results.get("avtm:post:0")) {
+        assert!(tri < mono, "AVTM {tri} vs AVPM {mono}");
     }
     let _ = VISUAL_DIM;
 }
