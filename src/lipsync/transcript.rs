@@ -225,6 +225,32 @@ pub fn spell(word: &str) -> Vec<PhoneId> {
     out
 }
 
+/// Audio longer than this (frames) is aligned with a beam: the exact lattice of a long
+/// text is as wide as the text, the beam keeps it to the words near the best path.
+pub const LONG_DIALOG_FRAMES: usize = 6000;
+/// The beams tried in turn on long audio (nats below the best path of the frame).
+pub const LONG_DIALOG_BEAMS: [f64; 2] = [300.0, 1200.0];
+
+/// The alignment of `utt`: exact for short audio (with the aligner's own beam, if any), with
+/// [`LONG_DIALOG_BEAMS`] for long audio; the Viterbi holds a bounded span of the lattice.
+fn align_words(
+    aligner: &Aligner,
+    utt: &AlignUtterance,
+) -> std::result::Result<Vec<mouthsync_hmm::StateLabel>, mouthsync_hmm::HmmError> {
+    if utt.n_frames() <= LONG_DIALOG_FRAMES {
+        return aligner.align(utt);
+    }
+    let mut last = None;
+    for beam in LONG_DIALOG_BEAMS {
+        match aligner.align_with(utt, &mouthsync_hmm::EngineOptions::with_beam(beam)) {
+            Ok(a) => return Ok(a.states),
+            Err(e) if e.is_no_path() => last = Some(e),
+            Err(e) => return Err(e),
+        }
+    }
+    Err(last.unwrap_or(mouthsync_hmm::HmmError::EmptyData("no beam")))
+}
+
 /// Force-aligns dialog text: optional silence, the words (all their pronunciations, an
 /// optional short pause or silence between words), optional silence; the words may fall
 /// anywhere in the recording. Returns the per-frame `(phone, state)` and the words that were
@@ -270,9 +296,9 @@ pub fn align_dialog(
         dim: 39,
         segments,
     };
-    let states = aligner.align(&utt).map_err(|e| {
+    let states = align_words(aligner, &utt).map_err(|e| {
         Error::Invalid(format!(
-            "the dialog text could not be aligned to the audio ({e}); is the audio long enough for the words?"
+            "the dialog text could not be aligned to the audio ({e}); is the audio long enough for the words, and are they the words spoken?"
         ))
     })?;
     let mut out = vec![(SIL as u16, 0u8); n_frames];

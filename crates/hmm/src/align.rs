@@ -665,8 +665,23 @@ impl Aligner {
         Ok(self.align_detailed(utt)?.states)
     }
 
+    /// State labels with the engine's beam set here (e.g. a beam for long audio, whose exact
+    /// lattice would be wide); no retry without the beam.
+    pub fn align_with(&self, utt: &AlignUtterance, opts: &EngineOptions) -> Result<Alignment> {
+        self.align_inner(utt, Some(opts))
+    }
+
     /// State and phone labels, chosen pronunciations and score.
     pub fn align_detailed(&self, utt: &AlignUtterance) -> Result<Alignment> {
+        self.align_inner(utt, None)
+    }
+
+    /// With `given` options exactly those, else the configured beam and a retry without it.
+    fn align_inner(
+        &self,
+        utt: &AlignUtterance,
+        given: Option<&EngineOptions>,
+    ) -> Result<Alignment> {
         let t = validate_utterance(utt, self.hmms.dim(), self.n_phones())?;
         let (spec, relaxed) = build_spec(
             utt,
@@ -677,10 +692,15 @@ impl Aligner {
         );
         let em = self.hmms.emissions(&utt.features)?;
         let (graph, map) = self.hmms.build_graph(&spec)?;
-        let opts = EngineOptions {
-            beam: self.config.beam,
+        let path = match given {
+            Some(opts) => engine::viterbi(&graph, &em, opts)?,
+            None => with_beam_retry(
+                &EngineOptions {
+                    beam: self.config.beam,
+                },
+                |o| engine::viterbi(&graph, &em, o),
+            )?,
         };
-        let path = with_beam_retry(&opts, |o| engine::viterbi(&graph, &em, o))?;
         let states = state_labels(&path.states, &map);
         Ok(Alignment {
             phones: phone_labels(&states),

@@ -226,6 +226,15 @@ struct Lattice {
     back_arc: Vec<u32>,
     end_score: f64,
     end_best: usize,
+    /// Absolute frame of the lattice's first frame.
+    base: usize,
+}
+
+impl Lattice {
+    /// One past the last absolute frame the lattice holds.
+    fn end_frame(&self) -> usize {
+        self.base + self.frame_start.len() - 1
+    }
 }
 
 fn validate<E: Emissions + ?Sized>(g: &StateGraph, em: &E, opts: &EngineOptions) -> Result<usize> {
@@ -288,7 +297,7 @@ fn run_forward<E: Emissions + ?Sized>(
     mode: Mode,
 ) -> Result<Lattice> {
     let n_frames = validate(g, em, opts)?;
-    run_span(g, em, opts, mode, 0..n_frames, None, n_frames)
+    run_span(g, em, opts, mode, 0..n_frames, None, n_frames, usize::MAX)
 }
 
 /// The surviving states of one frame and their scores: where a span of the forward pass
@@ -317,7 +326,9 @@ impl Lattice {
 /// frame is `from` — the frontier of frame `span.start − 1`, back pointers of `span.start`
 /// index into it — and the frames of `span` follow. The exit scores are taken when the span
 /// ends the utterance. A span started again from the frontier a longer pass left there gives
-/// exactly the lattice that pass had over it.
+/// exactly the lattice that pass had over it. The span ends early, after the frame at which
+/// the lattice holds more than `max_entries` entries (see [`Lattice::end_frame`]).
+#[allow(clippy::too_many_arguments)] // one private engine entry with its span bounds
 fn run_span<E: Emissions + ?Sized>(
     g: &StateGraph,
     em: &E,
@@ -326,6 +337,7 @@ fn run_span<E: Emissions + ?Sized>(
     span: std::ops::Range<usize>,
     from: Option<&Frontier>,
     n_frames: usize,
+    max_entries: usize,
 ) -> Result<Lattice> {
     let viterbi = mode == Mode::Max;
     // Absolute frame of the lattice's first frame.
@@ -335,6 +347,7 @@ fn run_span<E: Emissions + ?Sized>(
         span.start
     };
     let local_frames = span.end - base;
+    debug_assert!(local_frames >= 1);
     let n = g.n_states();
     let mut cache = EmCache::new(g.n_emissions());
     let mut pos = vec![NONE; n];
@@ -349,6 +362,7 @@ fn run_span<E: Emissions + ?Sized>(
         back_arc: Vec::new(),
         end_score: f64::NEG_INFINITY,
         end_best: NONE,
+        base,
     };
     lat.frame_start.push(0);
     match from {
@@ -476,7 +490,12 @@ fn run_span<E: Emissions + ?Sized>(
             return Err(HmmError::NoPath { frame: t, n_frames });
         }
         lat.frame_start.push(lat.state.len());
+        if lat.state.len() > max_entries && t + 1 < span.end {
+            lat.base = base;
+            return Ok(lat);
+        }
     }
+    lat.base = base;
 
     if span.end < n_frames {
         return Ok(lat);
@@ -704,41 +723,64 @@ pub fn viterbi_in_spans<E: Emissions + ?Sized>(
     opts: &EngineOptions,
     span: usize,
 ) -> Result<ViterbiPath> {
+    viterbi_bounded(g, em, opts, span, VITERBI_SPAN_ENTRIES)
+}
+
+/// Lattice entries (32 bytes each) a span of [`viterbi`] holds at most, beyond its last frame:
+/// wide lattices (exact inference over large graphs) get shorter spans.
+pub const VITERBI_SPAN_ENTRIES: usize = 2_000_000;
+
+/// [`viterbi_in_spans`], a span also ending once it holds `max_entries` lattice entries.
+pub fn viterbi_bounded<E: Emissions + ?Sized>(
+    g: &StateGraph,
+    em: &E,
+    opts: &EngineOptions,
+    span: usize,
+    max_entries: usize,
+) -> Result<ViterbiPath> {
     let n_frames = validate(g, em, opts)?;
     let span = span.max(1);
-    let starts: Vec<usize> = (0..n_frames).step_by(span).collect();
-    let range = |i: usize| starts[i]..(starts[i] + span).min(n_frames);
-    // Forward: the frontier each span starts from.
-    let mut frontiers: Vec<Option<Frontier>> = Vec::with_capacity(starts.len());
-    let mut lat = run_span(g, em, opts, Mode::Max, range(0), None, n_frames)?;
-    frontiers.push(None);
-    for i in 1..starts.len() {
-        let f = lat.frontier();
-        lat = run_span(g, em, opts, Mode::Max, range(i), Some(&f), n_frames)?;
-        frontiers.push(Some(f));
-    }
+    // Forward: each span's frames and the frontier it starts from.
+    let mut spans: Vec<(std::ops::Range<usize>, Option<Frontier>)> = Vec::new();
+    let mut from: Option<Frontier> = None;
+    let mut start = 0;
+    let lat = loop {
+        let want = start..(start + span).min(n_frames);
+        let lat = run_span(
+            g,
+            em,
+            opts,
+            Mode::Max,
+            want,
+            from.as_ref(),
+            n_frames,
+            max_entries,
+        )?;
+        let end = lat.end_frame();
+        if end >= n_frames {
+            spans.push((start..end, from.take()));
+            break lat;
+        }
+        let next = lat.frontier();
+        spans.push((start..end, from.replace(next)));
+        start = end;
+    };
     let log_likelihood = lat.end_score;
-    // Backward: the last span's lattice is at hand; the others are run again.
+    // Backward: the last span's lattice is at hand; the others are run again over the same
+    // frames from the same frontiers, which gives the lattices the forward pass had.
     let mut states = vec![0usize; n_frames];
     let mut arcs = vec![0usize; n_frames.saturating_sub(1)];
     let mut idx = lat.end_best;
-    for i in (0..starts.len()).rev() {
-        if i + 1 < starts.len() {
-            lat = run_span(
-                g,
-                em,
-                opts,
-                Mode::Max,
-                range(i),
-                frontiers[i].as_ref(),
-                n_frames,
-            )?;
+    let mut lat = lat;
+    for i in (0..spans.len()).rev() {
+        let (r, f) = (&spans[i].0, spans[i].1.as_ref());
+        if i + 1 < spans.len() {
+            lat = run_span(g, em, opts, Mode::Max, r.clone(), f, n_frames, usize::MAX)?;
             // `idx` is an index into the frontier of span i + 1, which is this lattice's
             // last frame.
             idx += lat.frame_start[lat.frame_start.len() - 2];
         }
-        let r = range(i);
-        let first_local = usize::from(frontiers[i].is_some());
+        let first_local = usize::from(f.is_some());
         for t in r.clone().rev() {
             let lt = t - r.start + first_local;
             debug_assert!(idx >= lat.frame_start[lt] && idx < lat.frame_start[lt + 1]);

@@ -60,8 +60,8 @@ pub use align::{
     Progress, StateLabel, TrainPhase, TrainReport, WordSegment,
 };
 pub use engine::{
-    forward_backward, forward_log_likelihood, viterbi, viterbi_in_spans, EmissionMatrix, Emissions,
-    EngineOptions, FnEmissions, Posteriors, ViterbiPath,
+    forward_backward, forward_log_likelihood, viterbi, viterbi_bounded, viterbi_in_spans,
+    EmissionMatrix, Emissions, EngineOptions, FnEmissions, Posteriors, ViterbiPath,
 };
 pub use error::{HmmError, Result};
 pub use gmm::{DiagGmm, GmmAccumulator, GmmUpdateOptions, GmmUpdateStats, VarianceFloor};

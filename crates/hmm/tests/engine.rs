@@ -2,8 +2,8 @@
 
 use mouthsync_hmm::rng::SplitMix64;
 use mouthsync_hmm::{
-    forward_backward, forward_log_likelihood, log_sum_exp, viterbi, viterbi_in_spans,
-    EmissionMatrix, EngineOptions, GraphBuilder, HmmError, StateGraph,
+    forward_backward, forward_log_likelihood, log_sum_exp, viterbi, viterbi_bounded,
+    viterbi_in_spans, EmissionMatrix, EngineOptions, GraphBuilder, HmmError, StateGraph,
 };
 
 /// Brute force over all S^T state sequences: total log-likelihood, γ, arc
@@ -407,6 +407,11 @@ fn viterbi_in_spans_equals_the_whole_lattice() {
                 assert_eq!(p.states, whole.states, "case {case} span {span}");
                 assert_eq!(p.arcs, whole.arcs, "case {case} span {span}");
                 assert_eq!(p.log_likelihood, whole.log_likelihood);
+            }
+            // Spans cut short by a budget of lattice entries, down to one frame each.
+            for max_entries in [1, 10, 40] {
+                let p = viterbi_bounded(&g, &em, &opts, 20, max_entries).unwrap();
+                assert_eq!(p, whole, "case {case} max_entries {max_entries}");
             }
             // And the public entry point.
             assert_eq!(viterbi(&g, &em, &opts).unwrap(), whole);

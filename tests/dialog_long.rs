@@ -1,0 +1,109 @@
+//! `cues --dialog` on 20 minutes of speech with its transcript: the long-audio alignment
+//! (beam, Viterbi in bounded spans) succeeds in bounded memory, and the library's alignment of
+//! the whole puts the words where aligning one utterance at a time does. (One test in this binary: the peak memory read is that of the
+//! largest child process waited for.)
+
+mod common;
+
+use mouthsync::lipsync::transcript::align_dialog;
+use std::process::Command;
+
+/// Peak resident memory, bytes, of the largest child process this process has waited for.
+fn children_peak_rss() -> u64 {
+    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+    // SAFETY: `u` is a valid rusage for getrusage to fill.
+    let rc = unsafe { libc::getrusage(libc::RUSAGE_CHILDREN, &mut u) };
+    assert_eq!(rc, 0);
+    u.ru_maxrss as u64 * 1024
+}
+
+#[test]
+fn twenty_minutes_of_dialog_align_in_bounded_memory() {
+    let grid = common::grid();
+    let mut ids: Vec<String> = std::fs::read_to_string(grid.join("ids.txt"))
+        .unwrap()
+        .lines()
+        .map(|l| l.trim().to_string())
+        .filter(|l| !l.is_empty())
+        .collect();
+    ids.sort();
+    let ids = &ids[..400];
+    let mut samples = Vec::new();
+    let mut text = String::new();
+    let aligner = mouthsync::bundled::default_aligner().unwrap();
+    let lexicon = mouthsync::lexicon::Lexicon::bundled().unwrap();
+    let mut alone: Vec<(usize, Vec<(u16, u8)>)> = Vec::new();
+    for id in ids {
+        let s = mouthsync_audio::load_16k(&grid.join(format!("audio/{id}.flac")))
+            .unwrap()
+            .samples;
+        let align = std::fs::read_to_string(grid.join(format!("align/{id}.align"))).unwrap();
+        let words: Vec<&str> = align
+            .lines()
+            .filter_map(|l| l.split_whitespace().nth(2))
+            .filter(|w| *w != "sil" && *w != "sp")
+            .collect();
+        let f = aligner.features(&s, 1.0).unwrap();
+        let (states, _) = align_dialog(
+            &aligner.aligner,
+            &lexicon,
+            &words.join(" "),
+            &f.data,
+            f.n_frames(),
+        )
+        .unwrap();
+        alone.push((samples.len() / 160, states));
+        text.push_str(&words.join(" "));
+        text.push(' ');
+        samples.extend_from_slice(&s);
+    }
+    assert!(samples.len() as f64 / 16_000.0 > 1150.0);
+    let dir = tempfile::tempdir().unwrap();
+    let wav = dir.path().join("long.wav");
+    std::fs::write(&wav, common::wav_bytes(&samples, 16_000)).unwrap();
+    let joined = samples;
+    let dialog = dir.path().join("long.txt");
+    std::fs::write(&dialog, &text).unwrap();
+    let out = dir.path().join("long.json");
+    let o = Command::new(env!("CARGO_BIN_EXE_mouthsync"))
+        .arg("cues")
+        .arg(&wav)
+        .arg("--dialog")
+        .arg(&dialog)
+        .args(["-f", "json"])
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let peak = children_peak_rss();
+    eprintln!(
+        "cues --dialog on 20 minutes: peak {:.0} MB",
+        peak as f64 / 1e6
+    );
+    assert!(peak < 300_000_000, "peak memory {peak} bytes");
+    assert!(std::fs::read_to_string(&out).unwrap().contains("mouthCues"));
+    // The words go where aligning one utterance at a time puts them: the phone of nearly
+    // every frame agrees (96 % measured; CMVN over the whole file differs from per
+    // utterance, and boundaries move by a frame or two).
+    let aligner = mouthsync::bundled::default_aligner().unwrap();
+    let lexicon = mouthsync::lexicon::Lexicon::bundled().unwrap();
+    let f = aligner.features(&joined, 1.0).unwrap();
+    let (whole, _) =
+        align_dialog(&aligner.aligner, &lexicon, &text, &f.data, f.n_frames()).unwrap();
+    let (mut agree, mut total) = (0usize, 0usize);
+    for (offset, states) in &alone {
+        for (k, s) in states.iter().enumerate() {
+            if let Some(w) = whole.get(offset + k) {
+                total += 1;
+                agree += usize::from(w.0 == s.0);
+            }
+        }
+    }
+    let share = agree as f64 / total as f64;
+    eprintln!(
+        "phone agreement with one utterance at a time: {:.2} %",
+        100.0 * share
+    );
+    assert!(share > 0.93, "phone agreement {share:.4}");
+}
