@@ -9,7 +9,7 @@
 //! CI runs a short pass with a fixed seed. The long pass:
 //!
 //! ```sh
-//! MOUTHSYNC_FUZZ_SECS=600 cargo test --release --test fuzz -- --nocapture --test-threads 1
+//! MOUTHSYNC_FUZZ_SECS=600 cargo test --release --test fuzz -- --nocapture --test-threads 7
 //! ```
 //! runs each target for that many seconds (seed from `MOUTHSYNC_FUZZ_SEED`, default fixed) and
 //! prints the number of inputs tried.
@@ -261,7 +261,7 @@ fn model_face_and_aligner_readers_never_panic() {
 }
 
 #[test]
-fn phone_label_and_dialog_parsers_never_panic() {
+fn phone_label_parser_never_panics() {
     let labels = vec![
         b"0.00 0.12 sil\n0.12 0.30 b\n0.30 0.41 ih\n0.41 0.55 n\n0.55 1.00 sil\n".to_vec(),
         b"0 1200000 sil\n1200000 3000000 b\n3000000 4100000 uw\n".to_vec(),
@@ -275,6 +275,10 @@ fn phone_label_and_dialog_parsers_never_panic() {
             let _ = mouthsync::lipsync::transcript::frame_states(&spans, 300);
         }
     });
+}
+
+#[test]
+fn dialog_text_never_panics_the_aligner() {
     // Dialog text through the aligner on a real short utterance.
     let grid = common::grid();
     let samples = mouthsync_audio::load_16k(&grid.join("audio/bbas3a.flac"))
