@@ -223,7 +223,7 @@ fn fuzz_blob(name: &str, kind: &'static str, file: &[u8], iterations: usize, rea
 }
 
 #[test]
-fn model_face_and_aligner_readers_never_panic() {
+fn model_reader_never_panics() {
     // The default model is 12 MB: a mutation decodes in tens of ms.
     fuzz_blob(
         "model",
@@ -234,6 +234,10 @@ fn model_face_and_aligner_readers_never_panic() {
             let _ = mouthsync::model::ModelFile::from_bytes(b, Path::new("<fuzz>"));
         },
     );
+}
+
+#[test]
+fn face_reader_never_panics() {
     fuzz_blob(
         "face",
         "face",
@@ -245,6 +249,10 @@ fn model_face_and_aligner_readers_never_panic() {
             }
         },
     );
+}
+
+#[test]
+fn aligner_reader_never_panics() {
     fuzz_blob(
         "aligner",
         mouthsync::aligner::DIALOG_ALIGNER_KIND,
