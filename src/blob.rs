@@ -18,6 +18,15 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     Ok(mouthsync_files::write_output(path, bytes)?)
 }
 
+/// Writes the output `path` as `write` produces it (the rule of [`write_atomic`]), for outputs
+/// that grow with the input and are written as they are made.
+pub fn write_streamed(
+    path: &Path,
+    write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+) -> Result<()> {
+    Ok(mouthsync_files::write_output_with(path, write)?)
+}
+
 /// Serialises `value` with a header naming its `kind`.
 pub fn encode<T: Serialize>(kind: &str, value: &T) -> Result<Vec<u8>> {
     Ok(mouthsync_files::blob::encode(kind, value)?)

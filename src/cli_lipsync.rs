@@ -277,12 +277,15 @@ pub fn tracks_cmd(
     crate::warn_all(&a.warnings);
     warn_unknown(&a.unknown_words);
     shape.report(&ls, &a);
-    let text = if csv {
-        tracks::to_csv(&a, &rules, &set)
-    } else {
-        tracks::to_json(&a, &sound_file_name(speech), &rules, &set)?
-    };
-    emit(Some(output), &text)?;
+    let sound_file = sound_file_name(speech);
+    blob::write_streamed(output, |w| {
+        if csv {
+            tracks::write_csv(&a, &rules, &set, w)
+        } else {
+            tracks::write_json(&a, &sound_file, &rules, &set, w)
+        }
+    })
+    .with_context(|| format!("writing {}", output.display()))?;
     note!(
         "{} frames ({:.2} s) written to {}",
         a.frames.len(),

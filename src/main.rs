@@ -1025,18 +1025,24 @@ fn write_dumps(ev: &Evaluation, dir: &Path) -> Result<()> {
     Ok(())
 }
 
+/// Writes `values` as CSV rows of `cols`, row by row (the text of 20 minutes of visual
+/// parameters would be 120 MB).
 fn write_csv(path: &Path, values: &[f32], cols: usize) -> Result<()> {
-    let mut s = String::with_capacity(values.len() * 10);
-    for row in values.chunks(cols) {
-        for (i, v) in row.iter().enumerate() {
-            if i > 0 {
-                s.push(',');
+    blob::write_streamed(path, |w| {
+        let mut s = String::new();
+        for row in values.chunks(cols.max(1)) {
+            s.clear();
+            for (i, v) in row.iter().enumerate() {
+                if i > 0 {
+                    s.push(',');
+                }
+                let _ = write!(s, "{v}");
             }
-            let _ = write!(s, "{v}");
+            s.push('\n');
+            w.write_all(s.as_bytes())?;
         }
-        s.push('\n');
-    }
-    blob::write_atomic(path, s.as_bytes())?;
+        Ok(())
+    })?;
     Ok(())
 }
 

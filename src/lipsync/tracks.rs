@@ -119,14 +119,28 @@ pub fn to_json(
     rules: &ShapeRules,
     set: &ShapeSet,
 ) -> Result<String> {
-    let shapes = a.shapes(rules);
-    let frames: Vec<Value> = a
-        .frames
-        .iter()
-        .zip(&shapes)
-        .enumerate()
-        .map(|(t, (f, &s))| frame_json(t as f64 / FRAME_RATE, set.map(s), f))
-        .collect();
+    let mut out = Vec::new();
+    write_json(a, sound_file, rules, set, &mut out)
+        .map_err(|e| crate::error::Error::Invalid(format!("tracks JSON: {e}")))?;
+    String::from_utf8(out).map_err(|e| crate::error::Error::Invalid(format!("tracks JSON: {e}")))
+}
+
+/// Writes [`to_json`]'s document to `w` frame by frame: the bytes are the same, but only one
+/// frame's JSON value exists at a time (the whole document as `serde_json` values takes ~18 kB
+/// per second of audio).
+///
+/// # Errors
+/// The writer's errors; a serialisation error as [`std::io::Error`].
+pub fn write_json(
+    a: &Analysis,
+    sound_file: &str,
+    rules: &ShapeRules,
+    set: &ShapeSet,
+    w: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
+    // The document is pretty-printed with an empty frame list, which is then filled in: the
+    // pretty printer's layout depends only on depth, so each frame printed alone and indented
+    // by its depth (two levels, four spaces) is what printing the whole document would give.
     let doc = json!({
         "metadata": {
             "soundFile": sound_file,
@@ -145,19 +159,57 @@ pub fn to_json(
                 "logLikelihoodGain": x.log_likelihood_gain,
             })),
         },
-        "frames": frames,
+        "frames": [],
     });
-    serde_json::to_string_pretty(&doc)
-        .map(|mut s| {
-            s.push('\n');
-            s
-        })
-        .map_err(|e| crate::error::Error::Invalid(format!("tracks JSON: {e}")))
+    let text = serde_json::to_string_pretty(&doc).map_err(std::io::Error::other)?;
+    // A quote inside a JSON string is always escaped, so this finds the key, not a file name.
+    const EMPTY: &str = "\n  \"frames\": []";
+    let at = text
+        .find(EMPTY)
+        .ok_or_else(|| std::io::Error::other("tracks JSON: no frame list in the document"))?;
+    let split = at + EMPTY.len() - 1;
+    w.write_all(&text.as_bytes()[..split])?;
+    if a.frames.is_empty() {
+        w.write_all(&text.as_bytes()[split..])?;
+        return w.write_all(b"\n");
+    }
+    let shapes = a.shapes(rules);
+    for (t, (f, &sh)) in a.frames.iter().zip(&shapes).enumerate() {
+        let frame = frame_json(t as f64 / FRAME_RATE, set.map(sh), f);
+        let one = serde_json::to_string_pretty(&frame).map_err(std::io::Error::other)?;
+        w.write_all(if t == 0 { b"\n" } else { b",\n" })?;
+        for (i, line) in one.split('\n').enumerate() {
+            if i > 0 {
+                w.write_all(b"\n")?;
+            }
+            w.write_all(b"    ")?;
+            w.write_all(line.as_bytes())?;
+        }
+    }
+    w.write_all(b"\n  ")?;
+    w.write_all(&text.as_bytes()[split..])?;
+    w.write_all(b"\n")
 }
 
 /// Tracks as CSV: a header row, then one row per 10 ms frame with `time, shape, opening,
 /// silence, loudness_db`, every `articulator.value` posterior and every ARKit weight.
 pub fn to_csv(a: &Analysis, rules: &ShapeRules, set: &ShapeSet) -> String {
+    let mut out = Vec::new();
+    // Writing to memory cannot fail, and the text is ASCII.
+    let _ = write_csv(a, rules, set, &mut out);
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Writes [`to_csv`]'s text to `w` row by row.
+///
+/// # Errors
+/// The writer's errors.
+pub fn write_csv(
+    a: &Analysis,
+    rules: &ShapeRules,
+    set: &ShapeSet,
+    w: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
     let mut s = String::from("time,shape,opening,silence,loudness_db");
     for a in 0..N_ARTICULATORS {
         for v in VALUE_NAMES[a] {
@@ -168,8 +220,10 @@ pub fn to_csv(a: &Analysis, rules: &ShapeRules, set: &ShapeSet) -> String {
         let _ = write!(s, ",{n}");
     }
     s.push('\n');
+    w.write_all(s.as_bytes())?;
     let shapes = a.shapes(rules);
     for (t, (f, &sh)) in a.frames.iter().zip(&shapes).enumerate() {
+        s.clear();
         let _ = write!(
             s,
             "{:.2},{},{:.3},{:.3},{:.1}",
@@ -186,8 +240,9 @@ pub fn to_csv(a: &Analysis, rules: &ShapeRules, set: &ShapeSet) -> String {
             let _ = write!(s, ",{w:.3}");
         }
         s.push('\n');
+        w.write_all(s.as_bytes())?;
     }
-    s
+    Ok(())
 }
 
 #[cfg(test)]

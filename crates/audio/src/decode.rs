@@ -125,6 +125,44 @@ pub(crate) fn check_finite(samples: &[f32]) -> Result<(), AudioError> {
 /// [`AudioError::NonFinite`] (float files holding NaN/inf) and
 /// [`AudioError::UnsupportedSampleRate`], all naming `path`.
 pub fn decode_file(path: &Path) -> Result<Audio, AudioError> {
+    let file = open_input(path)?;
+    let ext = path.extension().and_then(|e| e.to_str());
+    decode_source(Box::new(file), path, ext)
+}
+
+/// Decode an audio file, downmix it and resample it to `rate` Hz as it is decoded: only the
+/// output is held, never the file's own rate (a 20-minute 44.1 kHz file would need 210 MB
+/// at its rate, and more for the resampler's copy). The samples are those of
+/// [`resample`](crate::resample()) of [`decode_file`], except that a float file beyond full
+/// scale is scaled down after resampling rather than before (the same up to rounding).
+///
+/// # Errors
+/// As [`decode_file`], and [`AudioError::Resample`].
+pub fn decode_file_at(path: &Path, rate: u32) -> Result<Audio, AudioError> {
+    check_sample_rate(rate).map_err(|e| e.with_path(path))?;
+    let file = open_input(path)?;
+    let ext = path.extension().and_then(|e| e.to_str());
+    let mut sink = ResamplingSink {
+        rate,
+        resampler: None,
+        out: Vec::new(),
+        seen: 0,
+        peak: 0.0,
+    };
+    let mut audio = decode_source_into(Box::new(file), path, ext, &mut sink)?;
+    if let Some(r) = sink.resampler.take() {
+        r.finish(&mut sink.out).map_err(|e| e.with_path(path))?;
+    }
+    audio.samples = sink.out;
+    audio.sample_rate = rate;
+    if let Some(w) = scale_to_full(&mut audio.samples, sink.peak) {
+        audio.warnings.push(format!("{}: {w}", path.display()));
+    }
+    Ok(audio)
+}
+
+/// Opens an input file, refusing directories and empty files.
+fn open_input(path: &Path) -> Result<std::fs::File, AudioError> {
     let file = std::fs::File::open(path).map_err(|e| io_error(path, e))?;
     let meta = file.metadata().map_err(|e| io_error(path, e))?;
     if meta.is_dir() {
@@ -138,8 +176,76 @@ pub fn decode_file(path: &Path) -> Result<Audio, AudioError> {
             path: path.to_path_buf(),
         });
     }
-    let ext = path.extension().and_then(|e| e.to_str());
-    decode_source(Box::new(file), path, ext)
+    Ok(file)
+}
+
+/// Where the decoder puts the mono samples, packet by packet.
+trait MonoSink {
+    /// The stream's rate, once, before the first samples.
+    fn start(&mut self, rate: u32, declared_frames: Option<u64>) -> Result<(), AudioError>;
+    /// The next mono samples.
+    fn push(&mut self, mono: &[f32]) -> Result<(), AudioError>;
+    /// Samples pushed so far.
+    fn len(&self) -> usize;
+}
+
+/// Keeps the samples at the file's rate.
+struct KeepSink(Vec<f32>);
+
+impl MonoSink for KeepSink {
+    fn start(&mut self, _rate: u32, declared_frames: Option<u64>) -> Result<(), AudioError> {
+        // Reserve for the declared length, but never trust a header for a huge allocation.
+        let reserve = declared_frames.unwrap_or(0).min(1 << 24) as usize;
+        self.0.reserve(reserve);
+        Ok(())
+    }
+    fn push(&mut self, mono: &[f32]) -> Result<(), AudioError> {
+        self.0.extend_from_slice(mono);
+        Ok(())
+    }
+    fn len(&self) -> usize {
+        self.0.len()
+    }
+}
+
+/// Resamples the samples to `rate` as they come, noting their peak.
+struct ResamplingSink {
+    rate: u32,
+    resampler: Option<crate::resample::ChunkedResampler>,
+    out: Vec<f32>,
+    seen: usize,
+    peak: f32,
+}
+
+impl MonoSink for ResamplingSink {
+    fn start(&mut self, rate: u32, declared_frames: Option<u64>) -> Result<(), AudioError> {
+        let reserve = declared_frames.unwrap_or(0).min(1 << 24) as usize;
+        self.out
+            .reserve(crate::resample::resampled_len(reserve, rate, self.rate));
+        self.resampler = Some(crate::resample::ChunkedResampler::new(rate, self.rate)?);
+        Ok(())
+    }
+    fn push(&mut self, mono: &[f32]) -> Result<(), AudioError> {
+        if let Some(i) = mono.iter().position(|x| !x.is_finite()) {
+            return Err(AudioError::NonFinite {
+                path: None,
+                index: self.seen + i,
+                value: mono[i],
+            });
+        }
+        self.seen += mono.len();
+        self.peak = mono.iter().fold(self.peak, |m, &x| m.max(x.abs()));
+        match self.resampler.as_mut() {
+            Some(r) => r.push(mono, &mut self.out),
+            None => Err(AudioError::Resample {
+                path: None,
+                reason: "samples before the stream's rate is known".into(),
+            }),
+        }
+    }
+    fn len(&self) -> usize {
+        self.seen
+    }
 }
 
 /// Decode a complete audio file held in memory (e.g. read from stdin).
@@ -226,9 +332,28 @@ fn decode_source(
     path: &Path,
     ext: Option<&str>,
 ) -> Result<Audio, AudioError> {
+    let mut sink = KeepSink(Vec::new());
+    let mut audio = decode_source_into(source, path, ext, &mut sink)?;
+    audio.samples = sink.0;
+    check_finite(&audio.samples).map_err(|e| e.with_path(path))?;
+    let peak = audio.samples.iter().fold(0.0f32, |m, &x| m.max(x.abs()));
+    if let Some(w) = scale_to_full(&mut audio.samples, peak) {
+        audio.warnings.push(format!("{}: {w}", path.display()));
+    }
+    Ok(audio)
+}
+
+/// Decodes into `sink`; the [`Audio`] returned has the rate and warnings but no samples (the
+/// sink has them), and peak scaling is left to the caller.
+fn decode_source_into(
+    source: Box<dyn MediaSource>,
+    path: &Path,
+    ext: Option<&str>,
+    sink: &mut dyn MonoSink,
+) -> Result<Audio, AudioError> {
     // symphonia is written not to panic, but it parses untrusted bytes; a panic in it must not
     // take the caller down, so it is turned into an error.
-    match catch_unwind(AssertUnwindSafe(|| decode_inner(source, path, ext))) {
+    match catch_unwind(AssertUnwindSafe(|| decode_inner(source, path, ext, sink))) {
         Ok(result) => result.map_err(|e| e.with_path(path)),
         Err(_) => Err(corrupt(path, "decoder failed on malformed data")),
     }
@@ -238,6 +363,7 @@ fn decode_inner(
     mut source: Box<dyn MediaSource>,
     path: &Path,
     ext: Option<&str>,
+    sink: &mut dyn MonoSink,
 ) -> Result<Audio, AudioError> {
     let mp3_layout = mp3_tags(&mut source);
     let mss = MediaSourceStream::new(source, MediaSourceStreamOptions::default());
@@ -301,9 +427,7 @@ fn decode_inner(
             other => stream_error(path, other),
         })?;
 
-    // Reserve for the declared length, but never trust a header for a huge allocation.
-    let reserve = declared_frames.unwrap_or(0).min(1 << 24) as usize;
-    let mut samples: Vec<f32> = Vec::with_capacity(reserve);
+    let mut mono: Vec<f32> = Vec::new();
     let mut planes: Vec<Vec<f32>> = Vec::new();
     let mut rate: Option<u32> = None;
     let mut decoded_frames: u64 = 0;
@@ -357,6 +481,7 @@ fn decode_inner(
             None => {
                 check_sample_rate(buf_rate)?;
                 rate = Some(buf_rate);
+                sink.start(buf_rate, declared_frames)?;
             }
             Some(r) if r != buf_rate => {
                 return Err(unsupported(
@@ -367,7 +492,9 @@ fn decode_inner(
             Some(_) => {}
         }
         buf.copy_to_vecs_planar::<f32>(&mut planes);
-        downmix_append(&planes[..channels.min(planes.len())], frames, &mut samples);
+        mono.clear();
+        downmix_append(&planes[..channels.min(planes.len())], frames, &mut mono);
+        sink.push(&mono)?;
         decoded_frames += frames as u64;
     }
 
@@ -407,12 +534,11 @@ fn decode_inner(
         Some(r) => r,
         None => return Err(unsupported(path, "sample rate unknown")),
     };
-    if samples.is_empty() {
+    if sink.len() == 0 {
         return Err(AudioError::ZeroLength {
             path: Some(path.to_path_buf()),
         });
     }
-    check_finite(&samples)?;
     let mut warnings = Vec::new();
     let secs = |frames: u64| frames as f64 / f64::from(sample_rate);
     let short_of_declared = declared_frames
@@ -434,11 +560,8 @@ fn decode_inner(
             secs(decoded_frames)
         ));
     }
-    if let Some(w) = normalise_peak(&mut samples) {
-        warnings.push(format!("{}: {w}", path.display()));
-    }
     Ok(Audio {
-        samples,
+        samples: Vec::new(),
         sample_rate,
         warnings,
     })
@@ -505,11 +628,10 @@ fn mp3_tags(source: &mut Box<dyn MediaSource>) -> Option<Mp3Layout> {
     })
 }
 
-/// Scales samples whose peak exceeds full scale (float files may hold any value) down to a
-/// peak of 1: the models and the AAC soundtrack expect ±1, and clipping would distort both.
-/// Returns a warning when the peak is beyond a lossy decoder's overshoot.
-fn normalise_peak(samples: &mut [f32]) -> Option<String> {
-    let peak = samples.iter().fold(0.0f32, |m, &x| m.max(x.abs()));
+/// Scales samples whose decoded peak `peak` exceeds full scale (float files may hold any
+/// value) down by `1/peak`: the models and the AAC soundtrack expect ±1, and clipping would
+/// distort both. Returns a warning when the peak is beyond a lossy decoder's overshoot.
+fn scale_to_full(samples: &mut [f32], peak: f32) -> Option<String> {
     if peak <= 1.0 {
         return None;
     }

@@ -30,7 +30,8 @@ pub mod resample;
 pub mod wav;
 
 pub use decode::{
-    decode_bytes, decode_file, decode_reader, Audio, MAX_SAMPLE_RATE, MIN_SAMPLE_RATE,
+    decode_bytes, decode_file, decode_file_at, decode_reader, Audio, MAX_SAMPLE_RATE,
+    MIN_SAMPLE_RATE,
 };
 pub use error::AudioError;
 pub use mfcc::{
@@ -40,5 +41,7 @@ pub use mfcc::{
 };
 pub use norm::{cmvn, column_stats, RunningCmvn, CMVN_VAR_FLOOR};
 pub use pitch::pitch_shift;
-pub use resample::{load_16k, resample, resample_samples, resampled_len, MFCC_SAMPLE_RATE};
+pub use resample::{
+    load_16k, resample, resample_samples, resampled_len, ChunkedResampler, MFCC_SAMPLE_RATE,
+};
 pub use wav::{pcm16, wav16_mono};

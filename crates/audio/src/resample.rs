@@ -12,7 +12,7 @@ use std::path::Path;
 use rubato::audioadapter_buffers::direct::InterleavedSlice;
 use rubato::{Fft, FixedSync, Resampler, WindowFunction};
 
-use crate::decode::{check_finite, check_sample_rate, decode_file, Audio};
+use crate::decode::{check_finite, check_sample_rate, Audio};
 use crate::error::AudioError;
 
 /// The sample rate the MFCC front end works at (HTK's 16 kHz speech convention).
@@ -56,54 +56,190 @@ pub fn resample_samples(samples: &[f32], from: u32, to: u32) -> Result<Vec<f32>,
     if from == to {
         return Ok(samples.to_vec());
     }
-    let n = samples.len();
-    let out_len = resampled_len(n, from, to);
-    if n == 0 {
-        return Ok(Vec::new());
+    let mut out = Vec::with_capacity(resampled_len(samples.len(), from, to));
+    let mut r = ChunkedResampler::new(from, to)?;
+    r.push(samples, &mut out)?;
+    r.finish(&mut out)?;
+    Ok(out)
+}
+
+/// Resampling of a mono stream pushed in pieces of any size, holding only one FFT block: the
+/// output is the same, sample for sample, as [`resample_samples`] of the whole signal (which
+/// runs through this), so a long file can be resampled as it is decoded.
+pub struct ChunkedResampler {
+    /// `None` when the rates are equal (samples are passed through).
+    fft: Option<Fft<f64>>,
+    /// Input frames per FFT block.
+    block_in: usize,
+    /// Input not yet resampled (less than one block).
+    pending: Vec<f64>,
+    /// Output of one block.
+    block_out: Vec<f64>,
+    /// Output frames still to drop: the resampler's startup delay.
+    to_trim: usize,
+    /// The resampler's delay (output frames).
+    delay: usize,
+    from: u32,
+    to: u32,
+    n_in: usize,
+    /// Output frames produced by the resampler, trimmed ones included.
+    raw_out: usize,
+    /// Output frames handed out.
+    n_out: usize,
+}
+
+impl std::fmt::Debug for ChunkedResampler {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ChunkedResampler")
+            .field("from", &self.from)
+            .field("to", &self.to)
+            .field("n_in", &self.n_in)
+            .finish_non_exhaustive()
+    }
+}
+
+impl ChunkedResampler {
+    /// A resampler from `from` Hz to `to` Hz.
+    ///
+    /// # Errors
+    /// [`AudioError::UnsupportedSampleRate`] for a rate outside the supported range,
+    /// [`AudioError::Resample`] if rubato refuses the rates.
+    pub fn new(from: u32, to: u32) -> Result<Self, AudioError> {
+        check_sample_rate(from)?;
+        check_sample_rate(to)?;
+        let mut r = ChunkedResampler {
+            fft: None,
+            block_in: 0,
+            pending: Vec::new(),
+            block_out: Vec::new(),
+            to_trim: 0,
+            delay: 0,
+            from,
+            to,
+            n_in: 0,
+            raw_out: 0,
+            n_out: 0,
+        };
+        if from == to {
+            return Ok(r);
+        }
+        let (from_us, to_us) = (from as usize, to as usize);
+        // rubato's FFT block holds `chunks * from/gcd` input and `chunks * to/gcd` output
+        // frames. Its anti-aliasing sinc is centred on input frame `block_in/2` and
+        // `output_delay()` trims `block_out/2` output frames, both with integer division:
+        // unless both block sizes are even the trimmed delay is off by a fraction of a sample
+        // (0.18 samples for 44.1 -> 16 kHz, half a sample for 16 -> 44.1 kHz). With even blocks
+        // the filter is exactly linear-phase with the delay trimmed, so the output is aligned
+        // with the input.
+        let g = gcd(from_us, to_us);
+        let (min_in, min_out) = (from_us / g, to_us / g);
+        let mut chunks = BLOCK_INPUT_FRAMES.div_ceil(min_in).max(1);
+        if (min_in % 2 == 1 || min_out % 2 == 1) && chunks % 2 == 1 {
+            chunks += 1;
+        }
+        let fft = Fft::<f64>::new_custom(
+            from_us,
+            to_us,
+            chunks * min_in,
+            1,
+            1,
+            WindowFunction::BlackmanHarris2,
+            FixedSync::Input,
+        )
+        .map_err(|e| resample_error(e.to_string()))?;
+        r.block_in = fft.input_frames_next();
+        r.block_out = vec![0.0; fft.output_frames_max()];
+        r.delay = fft.output_delay();
+        r.to_trim = r.delay;
+        r.pending = Vec::with_capacity(r.block_in);
+        r.fft = Some(fft);
+        Ok(r)
     }
 
-    let err = |reason: String| AudioError::Resample { path: None, reason };
-    let from_us = from as usize;
-    let to_us = to as usize;
-    // rubato's FFT block holds `chunks * from/gcd` input and `chunks * to/gcd` output frames. Its
-    // anti-aliasing sinc is centred on input frame `block_in/2` and `output_delay()` trims
-    // `block_out/2` output frames, both with integer division: unless both block sizes are even
-    // the trimmed delay is off by a fraction of a sample (0.18 samples for 44.1 -> 16 kHz, half
-    // a sample for 16 -> 44.1 kHz). With even blocks the filter is exactly linear-phase with the
-    // delay that `process_all` trims, so the output is aligned with the input.
-    let g = gcd(from_us, to_us);
-    let (min_in, min_out) = (from_us / g, to_us / g);
-    let mut chunks = BLOCK_INPUT_FRAMES.div_ceil(min_in).max(1);
-    if (min_in % 2 == 1 || min_out % 2 == 1) && chunks % 2 == 1 {
-        chunks += 1;
+    /// Resamples `samples` (the next part of the stream), appending what is ready to `out`.
+    ///
+    /// # Errors
+    /// [`AudioError::NonFinite`] for NaN/inf input, [`AudioError::Resample`] if rubato fails.
+    pub fn push(&mut self, samples: &[f32], out: &mut Vec<f32>) -> Result<(), AudioError> {
+        check_finite(samples)?;
+        self.n_in += samples.len();
+        if self.fft.is_none() {
+            out.extend_from_slice(samples);
+            self.n_out += samples.len();
+            return Ok(());
+        }
+        let mut rest = samples;
+        while !rest.is_empty() {
+            let take = (self.block_in - self.pending.len()).min(rest.len());
+            self.pending
+                .extend(rest[..take].iter().map(|&x| f64::from(x)));
+            rest = &rest[take..];
+            if self.pending.len() == self.block_in {
+                self.run_block(out, usize::MAX)?;
+            }
+        }
+        Ok(())
     }
-    let mut resampler = Fft::<f64>::new_custom(
-        from_us,
-        to_us,
-        chunks * min_in,
-        1,
-        1,
-        WindowFunction::BlackmanHarris2,
-        FixedSync::Input,
-    )
-    .map_err(|e| err(e.to_string()))?;
 
-    let input: Vec<f64> = samples.iter().map(|&x| f64::from(x)).collect();
-    let adapter = InterleavedSlice::new(&input[..], 1, n).map_err(|e| err(e.to_string()))?;
-    // `process_all` resamples the whole clip, trims the startup delay and returns
-    // ceil(n * to / from) frames; keep round(n * to / from) of them.
-    let output = resampler
-        .process_all(&adapter, n, None)
-        .map_err(|e| err(e.to_string()))?;
-    let mut data = output.take_data();
-    if data.len() < out_len {
-        return Err(err(format!(
-            "resampler produced {} samples, expected {out_len}",
-            data.len()
-        )));
+    /// Ends the stream: resamples what is pending and appends the last samples, so that the
+    /// whole output has `round(n * to / from)` samples for `n` pushed.
+    ///
+    /// # Errors
+    /// [`AudioError::Resample`] if rubato fails or produces too little.
+    pub fn finish(mut self, out: &mut Vec<f32>) -> Result<(), AudioError> {
+        let Some(ratio) = self.fft.as_ref().map(|f| f.resample_ratio()) else {
+            return Ok(());
+        };
+        let wanted = resampled_len(self.n_in, self.from, self.to);
+        if self.n_in == 0 {
+            return Ok(());
+        }
+        // As rubato's `process_all`: the partial last block, then blocks of zeros until the
+        // delayed output covers ceil(n * to / from) frames; of those, round(...) are kept.
+        let expected = (ratio * self.n_in as f64).ceil() as usize;
+        if !self.pending.is_empty() {
+            self.run_block(out, wanted)?;
+        }
+        while self.raw_out < expected + self.delay {
+            self.run_block(out, wanted)?;
+        }
+        if self.n_out < wanted {
+            return Err(resample_error(format!(
+                "resampler produced {} samples, expected {wanted}",
+                self.n_out
+            )));
+        }
+        Ok(())
     }
-    data.truncate(out_len);
-    Ok(data.into_iter().map(|x| x as f32).collect())
+
+    /// Resamples the pending input, zero-padded to a block, keeping at most `limit` output
+    /// frames in all.
+    fn run_block(&mut self, out: &mut Vec<f32>, limit: usize) -> Result<(), AudioError> {
+        let Some(fft) = self.fft.as_mut() else {
+            return Ok(());
+        };
+        self.pending.resize(self.block_in, 0.0);
+        let input = InterleavedSlice::new(&self.pending[..], 1, self.block_in)
+            .map_err(|e| resample_error(e.to_string()))?;
+        let frames_out = self.block_out.len();
+        let mut output = InterleavedSlice::new_mut(&mut self.block_out[..], 1, frames_out)
+            .map_err(|e| resample_error(e.to_string()))?;
+        let (_, produced) = fft
+            .process_into_buffer(&input, &mut output, None)
+            .map_err(|e| resample_error(e.to_string()))?;
+        self.pending.clear();
+        self.raw_out += produced;
+        let skip = self.to_trim.min(produced);
+        self.to_trim -= skip;
+        let keep = (produced - skip).min(limit.saturating_sub(self.n_out));
+        out.extend(self.block_out[skip..skip + keep].iter().map(|&x| x as f32));
+        self.n_out += keep;
+        Ok(())
+    }
+}
+
+fn resample_error(reason: String) -> AudioError {
+    AudioError::Resample { path: None, reason }
 }
 
 fn gcd(mut a: usize, mut b: usize) -> usize {
@@ -113,12 +249,11 @@ fn gcd(mut a: usize, mut b: usize) -> usize {
     a
 }
 
-/// Decode `path`, downmix to mono and resample to 16 kHz: the input expected by
-/// [`mfcc_0_d_a`](crate::mfcc_0_d_a).
+/// Decode `path`, downmix to mono and resample to 16 kHz as it is decoded: the input expected by
+/// [`mfcc_0_d_a`](crate::mfcc_0_d_a). See [`decode_file_at`](crate::decode_file_at).
 ///
 /// # Errors
-/// Any error of [`decode_file`] or [`resample`], naming `path`.
+/// Any error of [`decode_file`](crate::decode_file) or [`resample`], naming `path`.
 pub fn load_16k(path: &Path) -> Result<Audio, AudioError> {
-    let audio = decode_file(path)?;
-    resample(&audio, MFCC_SAMPLE_RATE).map_err(|e| e.with_path(path))
+    crate::decode::decode_file_at(path, MFCC_SAMPLE_RATE)
 }

@@ -120,3 +120,72 @@ fn bad_rates_and_samples_are_errors() {
     let e = resample_samples(&y, 44_100, 16_000).expect_err("nan");
     assert!(matches!(e, AudioError::NonFinite { index: 5, .. }), "{e:?}");
 }
+
+/// Pushed in pieces of any size (shorter and longer than its FFT block), the chunked
+/// resampler gives exactly what resampling the whole signal gives, for every length class.
+#[test]
+fn chunked_resampling_equals_whole_resampling() {
+    let mut rng = common::Lcg(7);
+    for (from, to) in [
+        (44_100u32, 16_000u32),
+        (48_000, 16_000),
+        (8_000, 16_000),
+        (16_000, 16_000),
+    ] {
+        for n in [1usize, 399, 4410, 44_100 + 17] {
+            let x = common::test_signal(n, from);
+            let whole = resample_samples(&x, from, to).unwrap();
+            let mut r = mouthsync_audio::ChunkedResampler::new(from, to).unwrap();
+            let mut out = Vec::new();
+            let mut at = 0;
+            while at < n {
+                let k = (1 + rng.next_usize(3000)).min(n - at);
+                r.push(&x[at..at + k], &mut out).unwrap();
+                at += k;
+            }
+            r.finish(&mut out).unwrap();
+            assert_eq!(out, whole, "{from} -> {to} Hz, {n} samples");
+            assert_eq!(out.len(), resampled_len(n, from, to));
+        }
+    }
+}
+
+/// Decoding a file straight to 16 kHz gives the samples of decoding it at its own rate and
+/// resampling, stereo and beyond-full-scale float included (the warning too).
+#[test]
+fn decoding_to_16k_equals_decoding_then_resampling() {
+    let n = 44_100 * 2 + 5;
+    let left = common::test_signal(n, 44_100);
+    let interleaved: Vec<i32> = left
+        .iter()
+        .enumerate()
+        .flat_map(|(i, &l)| {
+            let r = if i % 3 == 0 { -l } else { 0.5 * l };
+            [(l * 20_000.0) as i32, (r * 20_000.0) as i32]
+        })
+        .collect();
+    let dir = std::env::temp_dir().join(format!("mouthsync-decode16k-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let int_path = dir.join("stereo.wav");
+    std::fs::write(&int_path, common::wav_int(16, 2, 44_100, &interleaved)).unwrap();
+    let loud: Vec<f32> = left.iter().map(|&x| 8.0 * x).collect();
+    let float_path = dir.join("loud.wav");
+    std::fs::write(&float_path, common::wav_f32(1, 48_000, &loud)).unwrap();
+    for p in [&int_path, &float_path] {
+        let direct = mouthsync_audio::load_16k(p).unwrap();
+        let two_step = resample(&mouthsync_audio::decode_file(p).unwrap(), 16_000).unwrap();
+        assert_eq!(direct.sample_rate, 16_000);
+        assert_eq!(direct.samples.len(), two_step.samples.len());
+        assert_eq!(direct.warnings, two_step.warnings, "{}", p.display());
+        let worst = direct
+            .samples
+            .iter()
+            .zip(&two_step.samples)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0f32, f32::max);
+        // Equal for integer PCM; scaling after rather than before resampling rounds differently.
+        let allowed = if p == &int_path { 0.0 } else { 1e-6 };
+        assert!(worst <= allowed, "{}: {worst}", p.display());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

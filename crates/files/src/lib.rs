@@ -16,6 +16,7 @@ pub mod stdio;
 
 pub use error::FilesError;
 pub use output::{
-    is_stdout, remove_stale_temps, resolve, write_output, Destination, OutputFile, TempDir,
+    is_stdout, remove_stale_temps, resolve, write_output, write_output_with, Destination,
+    OutputFile, TempDir,
 };
 pub use signals::install_interrupt_cleanup;

@@ -417,6 +417,28 @@ pub fn write_output(path: &Path, bytes: &[u8]) -> Result<(), FilesError> {
     Ok(())
 }
 
+/// Writes the output `path` (see [`OutputFile`]) as `write` produces it, through a buffer: an
+/// output as large as the input's length (tracks, features of an audiobook) never has to be
+/// built in memory first.
+///
+/// # Errors
+/// As [`OutputFile::create`] and [`OutputFile::finish`]; an error of `write` names the path
+/// (and leaves the destination as it was).
+pub fn write_output_with(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+) -> Result<(), FilesError> {
+    let out = OutputFile::create(path)?;
+    let shown = out.shown_path().to_path_buf();
+    let mut buffered = io::BufWriter::with_capacity(1 << 16, out);
+    write(&mut buffered).map_err(|e| FilesError::io(&shown, e))?;
+    let out = buffered
+        .into_inner()
+        .map_err(|e| FilesError::io(&shown, e.into_error()))?;
+    out.finish()?;
+    Ok(())
+}
+
 // ---------------------------------------------------------------------------------------------
 // Directories (PNG sequences).
 
