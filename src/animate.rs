@@ -83,6 +83,27 @@ impl AnimateOptions {
     }
 }
 
+/// What the rendering reads from the soundtrack: its duration (the number of video frames)
+/// and the energy of every video frame (the jaw). Small, so the samples need not be kept.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SoundEnergy {
+    /// Duration of the soundtrack, seconds.
+    pub duration: f64,
+    /// Energy (dB full scale) of the audio under every video frame.
+    pub energies: Vec<f32>,
+}
+
+impl SoundEnergy {
+    /// The energies of `samples` at `sample_rate` for video at `fps`.
+    pub fn of(samples: &[f32], sample_rate: u32, fps: f64) -> Self {
+        let duration = samples.len() as f64 / sample_rate.max(1) as f64;
+        let n_video = ((duration * fps).round() as usize).max(1);
+        let energies =
+            mouthsync_render::opening::frame_energies(samples, sample_rate, fps, n_video);
+        SoundEnergy { duration, energies }
+    }
+}
+
 /// Renders visual parameters (row-major `n100 × 90` at 100 Hz) with the face's compositor (see
 /// [`AnimateOptions::compositor`]) into `sink`.
 #[allow(clippy::too_many_arguments)]
@@ -93,6 +114,23 @@ pub fn render_params(
     comp: &Compositor,
     samples: &[f32],
     sample_rate: u32,
+    opts: &AnimateOptions,
+    sink: &mut dyn FrameSink,
+    times: &mut StageTimes,
+    tick: &(dyn Fn(u64, u64) + Sync),
+) -> Result<WriteSummary> {
+    let sound = SoundEnergy::of(samples, sample_rate, opts.fps);
+    render_with_energy(v100, n100, synth, comp, &sound, opts, sink, times, tick)
+}
+
+/// [`render_params`] with the soundtrack's [`SoundEnergy`] instead of its samples.
+#[allow(clippy::too_many_arguments)]
+pub fn render_with_energy(
+    v100: &[f32],
+    n100: usize,
+    synth: &MouthSynth,
+    comp: &Compositor,
+    sound: &SoundEnergy,
     opts: &AnimateOptions,
     sink: &mut dyn FrameSink,
     times: &mut StageTimes,
@@ -115,10 +153,11 @@ pub fn render_params(
         None => v100,
     };
     let render_err = |e: mouthsync_render::RenderError| Error::Invalid(format!("render: {e}"));
-    let duration = samples.len() as f64 / sample_rate.max(1) as f64;
-    let n_video = ((duration * opts.fps).round() as usize).max(1);
-    let energies =
-        mouthsync_render::opening::frame_energies(samples, sample_rate, opts.fps, n_video);
+    let energies = &sound.energies;
+    let n_video = energies.len();
+    if n_video == 0 {
+        return Err(Error::Invalid("animate: no video frames".into()));
+    }
     let (mw, mh) = comp.mouth_size();
     let (bw, bh) = (synth.basis().width, synth.basis().height);
     if (mw, mh) != (bw, bh) {

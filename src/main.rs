@@ -819,7 +819,7 @@ fn animate_cmd(
     warp: mouthsync::speaker::WarpChoice,
 ) -> Result<()> {
     let fps = opts.fps;
-    use mouthsync::animate::{render_params, StageTimes};
+    use mouthsync::animate::{render_with_energy, StageTimes};
     use mouthsync_render::{
         FrameSink, GifWriter, PngSequenceWriter, Soundtrack, VideoConfig, VideoWriter,
     };
@@ -860,15 +860,19 @@ fn animate_cmd(
         }
     };
     let t0 = std::time::Instant::now();
-    let audio = mouthsync_audio::decode_file(speech)?;
+    let mut audio = mouthsync_audio::decode_file(speech)?;
     warn_all(&audio.warnings);
-    let a16 = mouthsync_audio::resample(&audio, 16_000)?;
     times.decode = t0.elapsed();
     let (v100, n100) = match &params {
         Some(p) => read_params_csv(p)?,
         None => {
             let t1 = std::time::Instant::now();
+            let a16 = mouthsync_audio::resample(&audio, 16_000)?;
+            times.decode += t1.elapsed();
+            let t1 = std::time::Instant::now();
             let (feats, adapt) = model.features(&a16.samples, warp)?;
+            // The 16 kHz copy lives only as long as the features are being made.
+            drop(a16);
             times.features = t1.elapsed();
             times.warp = Some(adapt.warp);
             let t2 = std::time::Instant::now();
@@ -919,6 +923,10 @@ fn animate_cmd(
             }),
         )?)
     };
+    // The encoder holds its own 16-bit copy of the soundtrack and the jaw needs only the
+    // energy of each video frame: the decoded samples can go.
+    let sound = mouthsync::animate::SoundEnergy::of(&audio.samples, audio.sample_rate, fps);
+    audio.samples = Vec::new();
     let bar = ProgressBar::new(1);
     bar.set_style(
         ProgressStyle::with_template("{msg:>10} [{bar:40}] {pos}/{len} frames {elapsed_precise}")
@@ -934,13 +942,12 @@ fn animate_cmd(
         }
         None => sink.as_mut(),
     };
-    let summary = render_params(
+    let summary = render_with_energy(
         &v100,
         n100,
         &synth,
         &comp,
-        &audio.samples,
-        audio.sample_rate,
+        &sound,
         &opts,
         target,
         &mut times,
@@ -956,9 +963,9 @@ fn animate_cmd(
         summary.path.display(),
         summary.frames,
         summary.duration_secs,
-        audio.duration_secs(),
+        sound.duration,
         total,
-        audio.duration_secs() / total.max(1e-9)
+        sound.duration / total.max(1e-9)
     );
     note!(
         "stages: decode {:.3} s, features {:.3} s, inversion {:.3} s, mouths {:.3} s, compositing {:.3} s, encoding {:.3} s",

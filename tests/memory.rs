@@ -1,0 +1,119 @@
+//! Peak memory of the offline verbs on long input: 20 minutes of speech at 44.1 kHz must
+//! stay under [`LIMIT_MB`] of resident memory (issue 14: it was 0.9–2.3 GB, growing with the
+//! input). The peak is the child's own `ru_maxrss`, from `wait4`, so nothing else the test
+//! process does counts.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+/// Resident memory allowed for any verb, whatever the length of the input.
+const LIMIT_MB: f64 = 300.0;
+/// `animate` still holds the decoded samples at the file's rate while the AAC encoder makes
+/// its 16-bit copy (315 MB for 20 minutes at 44.1 kHz): its own, higher bound.
+const ANIMATE_LIMIT_MB: f64 = 480.0;
+/// Length of the generated input.
+const MINUTES: f64 = 20.0;
+
+/// Runs `cmd` and returns whether it succeeded, its peak resident set in MB and its stderr.
+// The child is reaped by `wait4`, which also gives its rusage; `Child::wait` cannot.
+#[allow(clippy::zombie_processes)]
+fn run_measured(cmd: &mut Command) -> (bool, f64, String) {
+    let child = cmd
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let pid = child.id() as libc::pid_t;
+    let mut stderr = child.stderr.unwrap();
+    let reader = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = std::io::Read::read_to_string(&mut stderr, &mut s);
+        s
+    });
+    let mut status = 0;
+    // SAFETY: `rusage` is plain data, zero-initialised; `wait4` reaps our own child, which
+    // `child` no longer owns a wait on (its handles were moved out, it is never waited).
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    let r = unsafe { libc::wait4(pid, &mut status, 0, &mut usage) };
+    assert_eq!(r, pid, "wait4 failed");
+    let ok = libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0;
+    // Linux reports ru_maxrss in kilobytes.
+    (ok, usage.ru_maxrss as f64 / 1024.0, reader.join().unwrap())
+}
+
+/// A 16-bit WAV of `MINUTES` of GRID speech (20 utterances repeated, at the corpus' 44.1 kHz),
+/// written in pieces: a child's `ru_maxrss` starts from its parent's high-water mark (the
+/// forked or shared address space is accounted at `exec`), so this process must stay small.
+fn long_input(path: &Path) {
+    use std::io::Write;
+    let mut ids: Vec<String> = std::fs::read_to_string(common::grid().join("ids.txt"))
+        .unwrap()
+        .lines()
+        .map(str::to_string)
+        .collect();
+    ids.truncate(20);
+    let mut one = Vec::new();
+    let mut rate = 0;
+    for id in &ids {
+        let a =
+            mouthsync_audio::decode_file(&common::grid().join(format!("audio/{id}.flac"))).unwrap();
+        rate = a.sample_rate;
+        one.extend(a.samples);
+    }
+    let n = (MINUTES * 60.0 * f64::from(rate)) as usize;
+    let pcm = mouthsync_audio::pcm16(&one);
+    // The header of `wav16_mono` for `n` samples, then the repeated PCM.
+    let mut header = mouthsync_audio::wav16_mono(&[], rate);
+    let data_bytes = (2 * n) as u32;
+    header[4..8].copy_from_slice(&(36 + data_bytes).to_le_bytes());
+    header[40..44].copy_from_slice(&data_bytes.to_le_bytes());
+    let mut w = std::io::BufWriter::new(std::fs::File::create(path).unwrap());
+    w.write_all(&header).unwrap();
+    let mut left = 2 * n;
+    while left > 0 {
+        let k = left.min(pcm.len());
+        w.write_all(&pcm[..k]).unwrap();
+        left -= k;
+    }
+    w.flush().unwrap();
+}
+
+#[test]
+fn long_input_stays_under_the_memory_limit() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("long.wav");
+    long_input(&input);
+    let bin = env!("CARGO_BIN_EXE_mouthsync");
+    // (verb, output, limit)
+    let runs = [
+        ("cues", "c.tsv", LIMIT_MB),
+        ("tracks", "t.json", LIMIT_MB),
+        ("features", "f.csv", LIMIT_MB),
+        ("animate", "a.mp4", ANIMATE_LIMIT_MB),
+    ];
+    let mut report = Vec::new();
+    for (verb, out, limit) in runs {
+        let mut cmd = Command::new(bin);
+        cmd.current_dir(dir.path())
+            .arg(verb)
+            .arg(&input)
+            .args(["-o", out]);
+        let (ok, mb, err) = run_measured(&mut cmd);
+        assert!(ok, "{verb} failed: {err}");
+        report.push(format!("{verb} {mb:.0} MB"));
+        assert!(
+            mb < limit,
+            "{verb}: peak {mb:.0} MB on {MINUTES} min (limit {limit} MB)"
+        );
+    }
+    eprintln!("peak memory on {MINUTES} min: {}", report.join(", "));
+    let tracks = std::fs::read_to_string(dir.path().join("t.json")).unwrap();
+    let frames = tracks.matches("\"time\":").count();
+    let expected = (MINUTES * 6000.0) as usize;
+    assert!(
+        frames.abs_diff(expected) < 5,
+        "{frames} frames for {MINUTES} min"
+    );
+}
