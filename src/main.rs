@@ -815,7 +815,7 @@ fn animate_cmd(
     warp: mouthsync::speaker::WarpChoice,
 ) -> Result<()> {
     let fps = opts.fps;
-    use mouthsync::animate::{render_params, StageTimes};
+    use mouthsync::animate::{render_with_energy, StageTimes};
     use mouthsync_render::{
         FrameSink, GifWriter, PngSequenceWriter, Soundtrack, VideoConfig, VideoWriter,
     };
@@ -856,15 +856,19 @@ fn animate_cmd(
         }
     };
     let t0 = std::time::Instant::now();
-    let audio = mouthsync_audio::decode_file(speech)?;
+    let mut audio = mouthsync_audio::decode_file(speech)?;
     warn_all(&audio.warnings);
-    let a16 = mouthsync_audio::resample(&audio, 16_000)?;
     times.decode = t0.elapsed();
     let (v100, n100) = match &params {
         Some(p) => read_params_csv(p)?,
         None => {
             let t1 = std::time::Instant::now();
+            let a16 = mouthsync_audio::resample(&audio, 16_000)?;
+            times.decode += t1.elapsed();
+            let t1 = std::time::Instant::now();
             let (feats, adapt) = model.features(&a16.samples, warp)?;
+            // The 16 kHz copy lives only as long as the features are being made.
+            drop(a16);
             times.features = t1.elapsed();
             times.warp = Some(adapt.warp);
             let t2 = std::time::Instant::now();
@@ -915,6 +919,10 @@ fn animate_cmd(
             }),
         )?)
     };
+    // The encoder holds its own 16-bit copy of the soundtrack and the jaw needs only the
+    // energy of each video frame: the decoded samples can go.
+    let sound = mouthsync::animate::SoundEnergy::of(&audio.samples, audio.sample_rate, fps);
+    audio.samples = Vec::new();
     let bar = ProgressBar::new(1);
     bar.set_style(
         ProgressStyle::with_template("{msg:>10} [{bar:40}] {pos}/{len} frames {elapsed_precise}")
@@ -930,13 +938,12 @@ fn animate_cmd(
         }
         None => sink.as_mut(),
     };
-    let summary = render_params(
+    let summary = render_with_energy(
         &v100,
         n100,
         &synth,
         &comp,
-        &audio.samples,
-        audio.sample_rate,
+        &sound,
         &opts,
         target,
         &mut times,
@@ -952,9 +959,9 @@ fn animate_cmd(
         summary.path.display(),
         summary.frames,
         summary.duration_secs,
-        audio.duration_secs(),
+        sound.duration,
         total,
-        audio.duration_secs() / total.max(1e-9)
+        sound.duration / total.max(1e-9)
     );
     note!(
         "stages: decode {:.3} s, features {:.3} s, inversion {:.3} s, mouths {:.3} s, compositing {:.3} s, encoding {:.3} s",
@@ -1021,18 +1028,24 @@ fn write_dumps(ev: &Evaluation, dir: &Path) -> Result<()> {
     Ok(())
 }
 
+/// Writes `values` as CSV rows of `cols`, row by row (the text of 20 minutes of visual
+/// parameters would be 120 MB).
 fn write_csv(path: &Path, values: &[f32], cols: usize) -> Result<()> {
-    let mut s = String::with_capacity(values.len() * 10);
-    for row in values.chunks(cols) {
-        for (i, v) in row.iter().enumerate() {
-            if i > 0 {
-                s.push(',');
+    blob::write_streamed(path, |w| {
+        let mut s = String::new();
+        for row in values.chunks(cols.max(1)) {
+            s.clear();
+            for (i, v) in row.iter().enumerate() {
+                if i > 0 {
+                    s.push(',');
+                }
+                let _ = write!(s, "{v}");
             }
-            let _ = write!(s, "{v}");
+            s.push('\n');
+            w.write_all(s.as_bytes())?;
         }
-        s.push('\n');
-    }
-    blob::write_atomic(path, s.as_bytes())?;
+        Ok(())
+    })?;
     Ok(())
 }
 

@@ -1,21 +1,11 @@
 //! `cues --dialog` on 20 minutes of speech with its transcript: the long-audio alignment
 //! (beam, Viterbi in bounded spans) succeeds in bounded memory, and the library's alignment of
-//! the whole puts the words where aligning one utterance at a time does. (One test in this binary: the peak memory read is that of the
-//! largest child process waited for.)
+//! the whole puts the words where aligning one utterance at a time does.
 
 mod common;
 
 use mouthsync::lipsync::transcript::align_dialog;
 use std::process::Command;
-
-/// Peak resident memory, bytes, of the largest child process this process has waited for.
-fn children_peak_rss() -> u64 {
-    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
-    // SAFETY: `u` is a valid rusage for getrusage to fill.
-    let rc = unsafe { libc::getrusage(libc::RUSAGE_CHILDREN, &mut u) };
-    assert_eq!(rc, 0);
-    u.ru_maxrss as u64 * 1024
-}
 
 #[test]
 fn twenty_minutes_of_dialog_align_in_bounded_memory() {
@@ -65,23 +55,19 @@ fn twenty_minutes_of_dialog_align_in_bounded_memory() {
     let dialog = dir.path().join("long.txt");
     std::fs::write(&dialog, &text).unwrap();
     let out = dir.path().join("long.json");
-    let o = Command::new(env!("CARGO_BIN_EXE_mouthsync"))
-        .arg("cues")
-        .arg(&wav)
-        .arg("--dialog")
-        .arg(&dialog)
-        .args(["-f", "json"])
-        .arg("-o")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let peak = children_peak_rss();
-    eprintln!(
-        "cues --dialog on 20 minutes: peak {:.0} MB",
-        peak as f64 / 1e6
+    let (ok, peak_mb, err) = common::run_measured(
+        Command::new(env!("CARGO_BIN_EXE_mouthsync"))
+            .arg("cues")
+            .arg(&wav)
+            .arg("--dialog")
+            .arg(&dialog)
+            .args(["-f", "json"])
+            .arg("-o")
+            .arg(&out),
     );
-    assert!(peak < 300_000_000, "peak memory {peak} bytes");
+    assert!(ok, "{err}");
+    eprintln!("cues --dialog on 20 minutes: peak {peak_mb:.0} MB");
+    assert!(peak_mb < 300.0, "peak memory {peak_mb:.0} MB");
     assert!(std::fs::read_to_string(&out).unwrap().contains("mouthCues"));
     // The words go where aligning one utterance at a time puts them: the phone of nearly
     // every frame agrees (96 % measured; CMVN over the whole file differs from per

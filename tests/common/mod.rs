@@ -66,3 +66,31 @@ fn walk(dir: &Path) -> Vec<PathBuf> {
 pub fn wav_bytes(samples: &[f32], rate: u32) -> Vec<u8> {
     mouthsync_audio::wav16_mono(samples, rate)
 }
+
+/// Runs `cmd` and returns whether it succeeded, its peak resident set in MB and its stderr.
+/// (`ru_maxrss` starts from this process's size at the fork: keep the caller small.)
+// The child is reaped by `wait4`, which also gives its rusage; `Child::wait` cannot.
+#[allow(clippy::zombie_processes)]
+pub fn run_measured(cmd: &mut std::process::Command) -> (bool, f64, String) {
+    let child = cmd
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let pid = child.id() as libc::pid_t;
+    let mut stderr = child.stderr.unwrap();
+    let reader = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = std::io::Read::read_to_string(&mut stderr, &mut s);
+        s
+    });
+    let mut status = 0;
+    // SAFETY: `rusage` is plain data, zero-initialised; `wait4` reaps our own child, which
+    // `child` no longer owns a wait on (its handles were moved out, it is never waited).
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    let r = unsafe { libc::wait4(pid, &mut status, 0, &mut usage) };
+    assert_eq!(r, pid, "wait4 failed");
+    let ok = libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0;
+    // Linux reports ru_maxrss in kilobytes.
+    (ok, usage.ru_maxrss as f64 / 1024.0, reader.join().unwrap())
+}
