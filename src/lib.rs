@@ -24,6 +24,7 @@ pub mod plot;
 pub mod prepare;
 pub mod speaker;
 pub mod store;
+pub mod study;
 pub mod synth;
 pub mod trajectory;
 

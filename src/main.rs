@@ -13,6 +13,7 @@ use std::sync::Mutex;
 use mouthsync_files::note;
 
 mod cli_lipsync;
+mod cli_study;
 
 #[derive(Parser)]
 #[command(
@@ -319,6 +320,11 @@ enum Command {
         #[arg(short, long)]
         out: PathBuf,
     },
+    /// The viewer study (§IV-D, Table III, Fig. 9): `study make`, `study serve`, `study report`.
+    Study {
+        #[command(subcommand)]
+        command: cli_study::StudyCommand,
+    },
     /// Draws an utterance's waveform and spectrogram with its phone boundaries (PNG).
     PlotAlignment {
         #[arg(long)]
@@ -429,6 +435,7 @@ fn run() -> Result<()> {
             table.as_deref(),
             transcripts,
         )?,
+        Command::Study { command } => cli_study::run(command, cli.warp)?,
         Command::Features { audio, output } => {
             let (feats, warnings) = prepare::audio_features_warning(&audio)?;
             warn_all(&warnings);

@@ -391,3 +391,100 @@ pub fn cues_png(
         root.present().map_err(plot_err)
     })
 }
+
+/// A box plot (median, quartiles, whiskers to the furthest value within 1.5 IQR, every value
+/// as a dot) of each group's values on a 0–1 axis, e.g. Fig. 9's correct identification rates.
+/// Drawn from rectangles and lines: plotters' own box plot is a feature we would build for one
+/// figure.
+pub fn boxplot_png(
+    groups: &[(String, Vec<f64>)],
+    title: &str,
+    y_desc: &str,
+    out: &Path,
+) -> Result<()> {
+    register_font();
+    let n = groups.len().max(1);
+    let names: Vec<String> = groups.iter().map(|g| g.0.clone()).collect();
+    atomic_png(out, |path| {
+        let root = BitMapBackend::new(path, (200 + 140 * n as u32, 480)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .margin(12)
+            .caption(title, ("sans-serif", 18))
+            .x_label_area_size(35)
+            .y_label_area_size(50)
+            .build_cartesian_2d(-0.5f64..n as f64 - 0.5, -0.02f64..1.02)
+            .map_err(plot_err)?;
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(n + 1)
+            .x_label_formatter(&|x| {
+                let i = x.round();
+                if (x - i).abs() < 1e-6 && i >= 0.0 {
+                    names.get(i as usize).cloned().unwrap_or_default()
+                } else {
+                    String::new()
+                }
+            })
+            .y_desc(y_desc)
+            .draw()
+            .map_err(plot_err)?;
+        for (i, (_, values)) in groups.iter().enumerate() {
+            let x = i as f64;
+            let mut v: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+            if v.is_empty() {
+                continue;
+            }
+            v.sort_by(f64::total_cmp);
+            let q = |p: f64| {
+                let h = p * (v.len() - 1) as f64;
+                let (k, f) = (h.floor() as usize, h - h.floor());
+                v[k] + f * (v[(k + 1).min(v.len() - 1)] - v[k])
+            };
+            let (q1, med, q3) = (q(0.25), q(0.5), q(0.75));
+            let iqr = q3 - q1;
+            let lo = v
+                .iter()
+                .copied()
+                .find(|&y| y >= q1 - 1.5 * iqr)
+                .unwrap_or(q1);
+            let hi = v
+                .iter()
+                .rev()
+                .copied()
+                .find(|&y| y <= q3 + 1.5 * iqr)
+                .unwrap_or(q3);
+            let c = PALETTE[i % PALETTE.len()];
+            chart
+                .draw_series([Rectangle::new(
+                    [(x - 0.3, q1), (x + 0.3, q3)],
+                    c.mix(0.25).filled(),
+                )])
+                .map_err(plot_err)?;
+            chart
+                .draw_series([
+                    PathElement::new(
+                        vec![
+                            (x - 0.3, q1),
+                            (x + 0.3, q1),
+                            (x + 0.3, q3),
+                            (x - 0.3, q3),
+                            (x - 0.3, q1),
+                        ],
+                        c.stroke_width(2),
+                    ),
+                    PathElement::new(vec![(x - 0.3, med), (x + 0.3, med)], BLACK.stroke_width(3)),
+                    PathElement::new(vec![(x, q3), (x, hi)], c.stroke_width(2)),
+                    PathElement::new(vec![(x, q1), (x, lo)], c.stroke_width(2)),
+                    PathElement::new(vec![(x - 0.12, hi), (x + 0.12, hi)], c.stroke_width(2)),
+                    PathElement::new(vec![(x - 0.12, lo), (x + 0.12, lo)], c.stroke_width(2)),
+                ])
+                .map_err(plot_err)?;
+            chart
+                .draw_series(v.iter().map(|&y| Circle::new((x, y), 3, BLACK.filled())))
+                .map_err(plot_err)?;
+        }
+        root.present().map_err(plot_err)
+    })
+}

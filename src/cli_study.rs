@@ -1,0 +1,135 @@
+//! `mouthsync study make | serve | report`: the viewer study's verbs (logic in
+//! `mouthsync::study`).
+
+use anyhow::{Context, Result};
+use clap::Subcommand;
+use mouthsync::corpus::Corpus;
+use mouthsync::study::{self, make::MakeOptions, serve::ServeOptions};
+use mouthsync_files::note;
+use std::path::PathBuf;
+
+#[derive(Subcommand)]
+pub enum StudyCommand {
+    /// Renders the study's clips: per utterance one per model (the real audio) and the "Ori"
+    /// clip (the real mouth's parameters), all through the same face, under random names;
+    /// STUDY_DIR/manifest.json (never served) says which is which.
+    Make {
+        #[arg(long)]
+        corpus: PathBuf,
+        /// Utterance ids, one a line (default: every id of the corpus).
+        #[arg(long)]
+        ids: Option<PathBuf>,
+        /// Model files, one synthesised condition each.
+        #[arg(long, num_args = 1.., required = true)]
+        models: Vec<PathBuf>,
+        /// Face assets (default: the bundled GRID s1 face).
+        #[arg(long)]
+        face: Option<PathBuf>,
+        /// Seed of the clip names.
+        #[arg(long, default_value_t = 17)]
+        seed: u64,
+        #[arg(short, long, value_name = "STUDY_DIR")]
+        output: PathBuf,
+    },
+    /// Serves the study to raters on a local web page and records their answers in SQLite.
+    Serve {
+        study_dir: PathBuf,
+        /// The answers database (created if missing).
+        #[arg(long, default_value = "study.sqlite")]
+        db: PathBuf,
+        /// Where to listen; a non-loopback address needs --admin-token.
+        #[arg(long, default_value = "127.0.0.1:8080")]
+        addr: std::net::SocketAddr,
+        /// Token the results page (/results?token=T) asks for.
+        #[arg(long)]
+        admin_token: Option<String>,
+        /// Clips per session (a break page between sessions).
+        #[arg(long, default_value_t = 10)]
+        session_size: usize,
+    },
+    /// Table III, CIR per rater and condition (eq. 14) with a box plot, and the share of
+    /// synthesised clips judged real: report.md, table3.csv, cir.csv, cir_boxplot.png.
+    Report {
+        study_dir: PathBuf,
+        #[arg(long)]
+        db: PathBuf,
+        /// Output directory (default: STUDY_DIR/report).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
+}
+
+pub fn run(cmd: StudyCommand, warp: mouthsync::speaker::WarpChoice) -> Result<()> {
+    match cmd {
+        StudyCommand::Make {
+            corpus,
+            ids,
+            models,
+            face,
+            seed,
+            output,
+        } => {
+            let mut corpus = Corpus::open(&corpus)?;
+            if let Some(ids) = ids {
+                corpus = corpus.with_ids_file(&ids)?;
+            }
+            let t0 = std::time::Instant::now();
+            let opts = MakeOptions {
+                models,
+                face,
+                seed,
+                warp,
+            };
+            let m = study::make::make_study(&corpus, &opts, &output, &|m| note!("rendering {m}"))?;
+            note!(
+                "{} clips ({} utterances × {} conditions) in {} in {:.1} s",
+                m.clips.len(),
+                corpus.ids.len(),
+                m.conditions.len(),
+                output.display(),
+                t0.elapsed().as_secs_f64()
+            );
+        }
+        StudyCommand::Serve {
+            study_dir,
+            db,
+            addr,
+            admin_token,
+            session_size,
+        } => {
+            let server = study::serve::StudyServer::open(
+                &study_dir,
+                &db,
+                ServeOptions {
+                    admin_token,
+                    session_size,
+                },
+            )?;
+            let rt = tokio::runtime::Builder::new_multi_thread()
+                .worker_threads(2)
+                .enable_all()
+                .build()
+                .context("starting the server's runtime")?;
+            note!(
+                "serving {} on http://{addr}/ (answers in {}); Ctrl-C stops",
+                study_dir.display(),
+                db.display()
+            );
+            rt.block_on(study::serve::serve(server, addr))?;
+        }
+        StudyCommand::Report {
+            study_dir,
+            db,
+            output,
+        } => {
+            let manifest = study::Manifest::load(&study_dir)?;
+            let answers = study::db::StudyDb::open_read_only(&db)?.answers()?;
+            let summary = study::report::Summary::compute(&manifest, &answers)?;
+            let out = output.unwrap_or_else(|| study_dir.join("report"));
+            summary.write(&out)?;
+            crate::print_stdout(&summary.to_markdown())?;
+            note!("report written to {}", out.display());
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,200 @@
+//! `mouthsync study make`: one clip per (utterance, condition) through the same face, so the
+//! only thing that differs between conditions is how the mouth moves.
+//!
+//! Every condition is rendered by the same path as `animate` ([`crate::animate::render_params`],
+//! the first model's mouth synthesiser, the same compositor): a model's clip from its inversion
+//! of the real audio, the "Ori" clip from the real mouth's own eigenlip parameters (the tracked
+//! crops projected on the first model's basis, mean-normalised as the models' estimates are).
+//! Rendering the real mouth through the synthesiser, rather than showing the recording, keeps
+//! the rendering's own artefacts in every condition, as the paper's Ori condition does.
+
+use super::{clip_path, Clip, Manifest, Result, SplitMix, StudyError, CLIPS, MANIFEST, ORIGINAL};
+use crate::animate::{render_params, AnimateOptions, StageTimes};
+use crate::corpus::Corpus;
+use crate::eigenlip::{upsample_25_to_100, N_VISUAL};
+use crate::model::ModelFile;
+use crate::speaker::WarpChoice;
+use mouthsync_render::{FaceAssets, Soundtrack, VideoConfig, VideoWriter};
+use std::path::{Path, PathBuf};
+
+/// What [`make_study`] needs besides the corpus.
+pub struct MakeOptions {
+    /// Model files, one synthesised condition each.
+    pub models: Vec<PathBuf>,
+    /// Face assets (`None`: the bundled GRID s1 face).
+    pub face: Option<PathBuf>,
+    /// Seed of the clip names.
+    pub seed: u64,
+    pub warp: WarpChoice,
+}
+
+/// Makes a study of every utterance of `corpus` (its ids, e.g. narrowed by an ids file) in
+/// `out`: `clips/NAME.mp4` and, written last so an interrupted run leaves no study that looks
+/// complete, `manifest.json`. `say` hears progress.
+pub fn make_study(
+    corpus: &Corpus,
+    opts: &MakeOptions,
+    out: &Path,
+    say: &dyn Fn(&str),
+) -> Result<Manifest> {
+    if opts.models.is_empty() {
+        return Err(StudyError::Invalid(
+            "study make: give at least one --models file".into(),
+        ));
+    }
+    if corpus.ids.is_empty() {
+        return Err(StudyError::Invalid("study make: no utterances".into()));
+    }
+    if out.join(MANIFEST).exists() {
+        return Err(StudyError::Invalid(format!(
+            "{} already holds a study (its manifest.json); choose another directory",
+            out.display()
+        )));
+    }
+    let mut models: Vec<(String, ModelFile)> = Vec::new();
+    let mut model_paths = Vec::new();
+    for p in &opts.models {
+        let m = ModelFile::load(p)?;
+        let mut name = m.kind().name().to_string();
+        // Two models of one system (e.g. two AVAM variants) are told apart by their file names.
+        if name == ORIGINAL || models.iter().any(|(n, _)| *n == name) {
+            let stem = p
+                .file_stem()
+                .and_then(|s| s.to_str())
+                .unwrap_or("model")
+                .to_ascii_lowercase();
+            name = format!("{name}-{stem}");
+        }
+        if models.iter().any(|(n, _)| *n == name) {
+            return Err(StudyError::Invalid(format!(
+                "study make: {} is given twice",
+                p.display()
+            )));
+        }
+        model_paths.push((name.clone(), p.display().to_string()));
+        models.push((name, m));
+    }
+    let face = match &opts.face {
+        Some(p) => FaceAssets::load(p)
+            .map_err(|e| StudyError::Invalid(format!("face assets {}: {e}", p.display())))?,
+        None => FaceAssets::from_bytes(crate::bundled::DEFAULT_FACE)
+            .map_err(|e| StudyError::Invalid(format!("bundled face assets: {e}")))?,
+    };
+    let anim = AnimateOptions::default();
+    let comp = anim.compositor(&face)?;
+    let reference = &models[0].1;
+    let synth = reference.synth()?;
+    let clips_dir = out.join(CLIPS);
+    std::fs::create_dir_all(&clips_dir).map_err(|e| StudyError::io(&clips_dir, e))?;
+
+    let mut conditions = vec![ORIGINAL.to_string()];
+    conditions.extend(models.iter().map(|(n, _)| n.clone()));
+    let mut rng = SplitMix(opts.seed);
+    let mut clips = Vec::new();
+    for id in &corpus.ids {
+        let files = corpus.files(id);
+        let audio_path = files
+            .audio
+            .clone()
+            .ok_or_else(|| StudyError::Invalid(format!("{id}: no audio file in the corpus")))?;
+        let audio = mouthsync_audio::decode_file(&audio_path).map_err(crate::Error::from)?;
+        let a16 = mouthsync_audio::resample(&audio, 16_000).map_err(crate::Error::from)?;
+        for condition in &conditions {
+            say(&format!("{id}: {condition}"));
+            let (v100, n100) = if condition == ORIGINAL {
+                let (feats, _) = reference.features(&a16.samples, opts.warp)?;
+                (
+                    real_mouth(reference, &files.video, feats.n_frames())?,
+                    feats.n_frames(),
+                )
+            } else {
+                let m = &models
+                    .iter()
+                    .find(|(n, _)| n == condition)
+                    .ok_or_else(|| StudyError::Invalid(format!("no model for {condition}")))?
+                    .1;
+                let (feats, _) = m.features(&a16.samples, opts.warp)?;
+                (m.estimate(&feats.data, feats.n_frames())?, feats.n_frames())
+            };
+            let name = fresh_name(&mut rng, &clips);
+            let path = clip_path(out, &name);
+            let (w, h) = comp.dimensions();
+            let cfg = VideoConfig {
+                fps: anim.fps,
+                ..Default::default()
+            };
+            let mut sink = VideoWriter::create(
+                &path,
+                w,
+                h,
+                &cfg,
+                Some(Soundtrack {
+                    samples: &audio.samples,
+                    sample_rate: audio.sample_rate,
+                }),
+            )
+            .map_err(|e| StudyError::Invalid(format!("{}: {e}", path.display())))?;
+            render_params(
+                &v100,
+                n100,
+                &synth,
+                &comp,
+                &audio.samples,
+                audio.sample_rate,
+                &anim,
+                &mut sink,
+                &mut StageTimes::default(),
+                &|_, _| {},
+            )?;
+            clips.push(Clip {
+                name,
+                utterance: id.clone(),
+                condition: condition.clone(),
+            });
+        }
+    }
+    let manifest = Manifest {
+        format: 1,
+        seed: opts.seed,
+        conditions,
+        models: model_paths,
+        clips,
+    };
+    let json = serde_json::to_string_pretty(&manifest)
+        .map_err(|e| StudyError::Invalid(format!("manifest: {e}")))?;
+    crate::blob::write_atomic(&out.join(MANIFEST), json.as_bytes())?;
+    Ok(manifest)
+}
+
+/// The real mouth of `video` as 100 Hz visual parameters in `model`'s units: the tracked crops
+/// projected on its eigenlips, held to the audio's frame count, mean-normalised as its
+/// estimates are (so appearance drift of the recording does not mark the Ori clips).
+pub fn real_mouth(model: &ModelFile, video: &Path, n100: usize) -> Result<Vec<f32>> {
+    let track = crate::prepare::mouth_track(video, &model.tracker)?;
+    let mut v = Vec::with_capacity(track.n_frames() * N_VISUAL);
+    for k in 0..track.n_frames() {
+        let crop = track.crop(k).ok_or_else(|| StudyError::BadFile {
+            path: video.to_path_buf(),
+            msg: "truncated mouth crops".into(),
+        })?;
+        v.extend(model.eigenlips.visual_params(&crop)?);
+    }
+    let mut up = upsample_25_to_100(&v, N_VISUAL, n100);
+    if let Some(g) = &model.visual_mean {
+        crate::eval::mean_normalise(&mut up, N_VISUAL, g);
+    }
+    Ok(up)
+}
+
+/// A name no clip has yet.
+fn fresh_name(rng: &mut SplitMix, taken: &[Clip]) -> String {
+    const ALPHABET: &[u8] = b"abcdefghijklmnopqrstuvwxyz0123456789";
+    loop {
+        let name: String = (0..super::NAME_LEN)
+            .map(|_| ALPHABET[rng.below(ALPHABET.len())] as char)
+            .collect();
+        if !taken.iter().any(|c| c.name == name) {
+            return name;
+        }
+    }
+}

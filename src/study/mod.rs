@@ -1,0 +1,171 @@
+//! The viewer study of the paper's §IV-D (Table III, Fig. 9, eq. 14) as a local web app:
+//! [`make`] renders the clips, [`serve`] collects the raters' answers in SQLite, [`report`]
+//! turns them into the table, the correct identification rates and the box plot.
+//!
+//! A study directory holds `clips/NAME.mp4` (random, meaningless names, so neither a rater nor
+//! the page source can tell the condition) and `manifest.json`, which maps each name to its
+//! utterance and condition and is never served.
+
+pub mod db;
+pub mod make;
+pub mod report;
+pub mod serve;
+
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// The condition of the real mouth (the tracked crops' own eigenlip parameters).
+pub const ORIGINAL: &str = "ori";
+
+/// Errors of the viewer study.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyError {
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{path}: {msg}")]
+    BadFile { path: PathBuf, msg: String },
+    #[error("study database {path}: {source}")]
+    Db {
+        path: PathBuf,
+        #[source]
+        source: rusqlite::Error,
+    },
+    #[error("study database {path} is read-only: the server must record answers (make it writable or give another --db)")]
+    ReadOnlyDb { path: PathBuf },
+    #[error("{0}")]
+    Invalid(String),
+    #[error(transparent)]
+    Library(#[from] crate::Error),
+}
+
+pub type Result<T, E = StudyError> = std::result::Result<T, E>;
+
+impl StudyError {
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        StudyError::Io {
+            path: path.into(),
+            source,
+        }
+    }
+}
+
+/// One clip of a study.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Eq)]
+pub struct Clip {
+    /// The random name the raters see (`clips/NAME.mp4`).
+    pub name: String,
+    pub utterance: String,
+    /// [`ORIGINAL`] or a model's condition name (its system, e.g. `avam`).
+    pub condition: String,
+}
+
+/// `manifest.json` of a study directory: hidden from the raters.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Manifest {
+    pub format: u32,
+    /// The seed the clip names were drawn with.
+    pub seed: u64,
+    /// Conditions in presentation order of the report: [`ORIGINAL`] first, then the models'.
+    pub conditions: Vec<String>,
+    /// Model file behind each synthesised condition (condition, path).
+    pub models: Vec<(String, String)>,
+    pub clips: Vec<Clip>,
+}
+
+pub const MANIFEST: &str = "manifest.json";
+pub const CLIPS: &str = "clips";
+const MANIFEST_FORMAT: u32 = 1;
+
+impl Manifest {
+    /// Reads and checks `DIR/manifest.json`: names unique and safe as file names, every clip's
+    /// file present, every condition declared.
+    pub fn load(study_dir: &Path) -> Result<Self> {
+        let path = study_dir.join(MANIFEST);
+        let text = std::fs::read_to_string(&path).map_err(|e| StudyError::io(&path, e))?;
+        let m: Manifest = serde_json::from_str(&text).map_err(|e| StudyError::BadFile {
+            path: path.clone(),
+            msg: format!("not a study manifest: {e}"),
+        })?;
+        let bad = |msg: String| StudyError::BadFile {
+            path: path.clone(),
+            msg,
+        };
+        if m.format != MANIFEST_FORMAT {
+            return Err(bad(format!(
+                "manifest format {} (this mouthsync reads {MANIFEST_FORMAT})",
+                m.format
+            )));
+        }
+        let mut seen = std::collections::HashSet::new();
+        for c in &m.clips {
+            if !is_clip_name(&c.name) {
+                return Err(bad(format!("clip name `{}` is not a study name", c.name)));
+            }
+            if !seen.insert(c.name.as_str()) {
+                return Err(bad(format!("clip name `{}` appears twice", c.name)));
+            }
+            if !m.conditions.contains(&c.condition) {
+                return Err(bad(format!(
+                    "clip {} has undeclared condition `{}`",
+                    c.name, c.condition
+                )));
+            }
+            let f = clip_path(study_dir, &c.name);
+            if !f.is_file() {
+                return Err(bad(format!("clip file {} is missing", f.display())));
+            }
+        }
+        if m.clips.is_empty() {
+            return Err(bad("the study has no clips".into()));
+        }
+        Ok(m)
+    }
+
+    pub fn clip(&self, name: &str) -> Option<&Clip> {
+        self.clips.iter().find(|c| c.name == name)
+    }
+}
+
+/// `DIR/clips/NAME.mp4`.
+pub fn clip_path(study_dir: &Path, name: &str) -> PathBuf {
+    study_dir.join(CLIPS).join(format!("{name}.mp4"))
+}
+
+/// Clip names are [`NAME_LEN`] lowercase letters and digits: nothing a path or a page could
+/// misread.
+pub fn is_clip_name(s: &str) -> bool {
+    s.len() == NAME_LEN
+        && s.bytes()
+            .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit())
+}
+
+pub const NAME_LEN: usize = 10;
+
+/// SplitMix64: a few seeded draws need no generator crate, and the same seed must give the
+/// same names on every machine.
+#[derive(Debug, Clone)]
+pub struct SplitMix(pub u64);
+
+impl SplitMix {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in `0..n` (`n > 0`); the modulo bias is negligible for study sizes.
+    pub fn below(&mut self, n: usize) -> usize {
+        (self.next_u64() % n.max(1) as u64) as usize
+    }
+    pub fn shuffle<T>(&mut self, v: &mut [T]) {
+        for i in (1..v.len()).rev() {
+            let j = self.below(i + 1);
+            v.swap(i, j);
+        }
+    }
+}
