@@ -418,6 +418,7 @@ fn stream_matches_the_offline_analysis_frame_for_frame() {
         .collect();
     let r = mouthsync::lipsync::evaluate::pearson(&so, &oo);
     assert!(r > 0.9, "stream vs offline opening r = {r}");
+    agrees_with_offline(&lines, &offline, "48 kHz WAV, 200 ms");
 
     let raw = mouthsync_audio::pcm16(&a16.samples);
     let (ok, lines16, err) = stream_lines(&raw, &["--latency-ms", "120"]);
@@ -428,7 +429,86 @@ fn stream_matches_the_offline_analysis_frame_for_frame() {
         .map(|l| l["opening"].as_f64().unwrap())
         .collect();
     assert!(mouthsync::lipsync::evaluate::pearson(&s16, &oo) > 0.85);
+    agrees_with_offline(&lines16, &offline, "16 kHz PCM, 120 ms");
 }
+
+/// The stream's frames against the offline analysis beyond the opening's correlation: the
+/// opening's scale (mean and spread), every articulator posterior, and the shapes.
+fn agrees_with_offline(
+    lines: &[serde_json::Value],
+    offline: &mouthsync::lipsync::Analysis,
+    what: &str,
+) {
+    let n = lines.len().min(offline.frames.len());
+    let shapes = offline.shapes(&ShapeRules::default());
+    let set = ShapeSet::default();
+    let (mut so, mut oo) = (Vec::new(), Vec::new());
+    let (mut art_sum, mut art_max, mut art_n) = (0.0f64, 0.0f64, 0usize);
+    let mut same_shape = 0usize;
+    for t in 0..n {
+        let l = &lines[t];
+        let f = &offline.frames[t];
+        so.push(l["opening"].as_f64().unwrap());
+        oo.push(f64::from(f.opening));
+        let arts = l["articulators"].as_object().unwrap();
+        for (name, vals) in arts {
+            for (value, p) in vals.as_object().unwrap() {
+                let off = f64::from(f.articulator(name, value).expect("known articulator"));
+                let d = (p.as_f64().unwrap() - off).abs();
+                art_sum += d;
+                art_max = art_max.max(d);
+                art_n += 1;
+            }
+        }
+        if l["shape"].as_str().unwrap() == set.map(shapes[t]).to_string() {
+            same_shape += 1;
+        }
+    }
+    assert_eq!(
+        art_n,
+        n * mouthsync::lipsync::N_VALUES,
+        "{what}: articulator values per frame"
+    );
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let sd = |v: &[f64]| {
+        let m = mean(v);
+        (v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / v.len() as f64).sqrt()
+    };
+    let (ms, mo, ss, sdo) = (mean(&so), mean(&oo), sd(&so), sd(&oo));
+    let art_mean = art_sum / art_n as f64;
+    let shape_share = same_shape as f64 / n as f64;
+    eprintln!(
+        "{what}: opening mean {ms:.3} vs {mo:.3}, sd {ss:.3} vs {sdo:.3}; articulator \
+         posteriors differ by {art_mean:.4} on average, {art_max:.3} at most; shapes agree on \
+         {:.1} % of {n} frames",
+        100.0 * shape_share
+    );
+    assert!(
+        (ms - mo).abs() < STREAM_OPENING_MEAN,
+        "{what}: opening mean {ms} vs {mo}"
+    );
+    assert!(
+        (ss / sdo - 1.0).abs() < STREAM_OPENING_SCALE,
+        "{what}: opening sd {ss} vs {sdo}"
+    );
+    assert!(
+        art_mean < STREAM_ARTICULATOR_MEAN,
+        "{what}: articulator posteriors differ by {art_mean} on average"
+    );
+    assert!(
+        shape_share > STREAM_SHAPES_AGREE,
+        "{what}: shapes agree on only {shape_share} of the frames"
+    );
+}
+
+/// Margins of the stream against the offline analysis on bgahzn: difference of the mean
+/// opening (measured 0.042 at 200 ms, 0.047 at 120 ms), relative difference of its standard
+/// deviation (0.04, 0.07), mean absolute difference of the articulator posteriors (0.089,
+/// 0.090), share of frames with the same shape (72 %, 62.5 %).
+const STREAM_OPENING_MEAN: f64 = 0.07;
+const STREAM_OPENING_SCALE: f64 = 0.15;
+const STREAM_ARTICULATOR_MEAN: f64 = 0.11;
+const STREAM_SHAPES_AGREE: f64 = 0.55;
 
 #[test]
 fn stream_latency_settings_are_the_documented_ones() {
