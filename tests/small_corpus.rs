@@ -1,0 +1,605 @@
+//! The project's headline on a small slice of GRID s1, and the CLI verbs that need a store or
+//! a model: a feature store is prepared once per test binary (by the library code of
+//! `mouthsync prepare`) from training utterances of `../shared`, the three systems are trained
+//! on it by the library code of `mouthsync train`, and evaluated on held-out dev utterances by
+//! that of `mouthsync eval`. Everything is made in the target's scratch directory.
+
+mod common;
+
+use mouthsync::corpus::{is_dev, Corpus};
+use mouthsync::experiment::{evaluate, front_ends, train_system, AvamArgs, NormTraining};
+use mouthsync::model::{ModelFile, SystemKind};
+use mouthsync::prepare::{prepare, NoProgress, PrepareConfig};
+use mouthsync::speaker::WarpChoice;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+use std::time::Instant;
+
+/// Utterances of the training corpus (all from GRID s1's training split; the store's own
+/// every-10th split then holds out 14 of them, so 126 are trained on).
+const N_TRAIN_CORPUS: usize = 140;
+/// Dev utterances of GRID s1 (never trained on) the systems are scored on.
+const N_DEV: usize = 30;
+
+struct Fixture {
+    /// The small training corpus and its store.
+    corpus: PathBuf,
+    store: PathBuf,
+    /// A corpus of `N_DEV` of GRID s1's dev utterances.
+    dev: PathBuf,
+    dev_ids: Vec<String>,
+}
+
+fn sorted_ids() -> Vec<String> {
+    let mut ids: Vec<String> = std::fs::read_to_string(common::grid().join("ids.txt"))
+        .unwrap()
+        .lines()
+        .map(|l| l.trim().to_string())
+        .filter(|l| !l.is_empty())
+        .collect();
+    ids.sort();
+    ids
+}
+
+fn fixture() -> &'static Fixture {
+    static F: OnceLock<Fixture> = OnceLock::new();
+    F.get_or_init(|| {
+        let root = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("small-corpus");
+        let _ = std::fs::remove_dir_all(&root);
+        let all = sorted_ids();
+        let (dev_all, train_all): (Vec<&String>, Vec<&String>) =
+            all.iter().partition(|id| is_dev(&all, id));
+        let pick = |from: &[&String], n: usize| -> Vec<String> {
+            (0..n).map(|i| from[i * from.len() / n].clone()).collect()
+        };
+        let train_ids = pick(&train_all, N_TRAIN_CORPUS);
+        let dev_ids = pick(&dev_all, N_DEV);
+        let corpus = root.join("corpus");
+        common::mini_corpus(
+            &corpus,
+            &train_ids.iter().map(String::as_str).collect::<Vec<_>>(),
+        );
+        let dev = root.join("dev");
+        common::mini_corpus(
+            &dev,
+            &dev_ids.iter().map(String::as_str).collect::<Vec<_>>(),
+        );
+        let store = root.join("store");
+        let t0 = Instant::now();
+        let cfg = PrepareConfig {
+            eigenlip_images: 600,
+            ..Default::default()
+        };
+        let m = prepare(&Corpus::open(&corpus).unwrap(), &store, &cfg, &NoProgress).unwrap();
+        assert!(m.failed.is_empty(), "prepare failed on {:?}", m.failed);
+        assert_eq!((m.train.len(), m.dev.len()), (126, 14));
+        eprintln!(
+            "store of {N_TRAIN_CORPUS} utterances prepared in {:.0} s",
+            t0.elapsed().as_secs_f64()
+        );
+        Fixture {
+            corpus,
+            store,
+            dev,
+            dev_ids,
+        }
+    })
+}
+
+/// The three systems trained on the fixture's store (as `mouthsync train` does, default
+/// options), saved beside it; made once.
+fn models() -> &'static Vec<(SystemKind, PathBuf, ModelFile)> {
+    static M: OnceLock<Vec<(SystemKind, PathBuf, ModelFile)>> = OnceLock::new();
+    M.get_or_init(|| {
+        let f = fixture();
+        let norm = NormTraining {
+            cmvn: true,
+            vtln: true,
+            perturb: Vec::new(),
+        };
+        [SystemKind::Avpm, SystemKind::Avtm, SystemKind::Avam]
+            .into_iter()
+            .map(|kind| {
+                let t0 = Instant::now();
+                let m = train_system(
+                    &f.store,
+                    kind,
+                    true,
+                    &norm,
+                    &AvamArgs::default(),
+                    "test",
+                    &|_| {},
+                )
+                .unwrap();
+                let path = f
+                    .store
+                    .join(format!("{}.model", kind.name().to_lowercase()));
+                m.save(&path).unwrap();
+                eprintln!(
+                    "{} trained in {:.0} s",
+                    kind.name(),
+                    t0.elapsed().as_secs_f64()
+                );
+                (kind, path, m)
+            })
+            .collect()
+    })
+}
+
+/// How far below the AVTM's PNME the AVAM's must be, and the AVTM's below the AVPM's, and the
+/// AVAM's below the AVPM's (percentage points). Measured on this slice (training is
+/// deterministic): AVPM 6.977, AVTM 6.851, AVAM 6.435 %, so margins of 0.126, 0.416 and 0.542
+/// points; see docs/results.md.
+const AVAM_BELOW_AVTM: f64 = 0.25;
+const AVTM_BELOW_AVPM: f64 = 0.06;
+const AVAM_BELOW_AVPM: f64 = 0.4;
+
+#[test]
+fn pnme_ordering_avam_avtm_avpm_on_a_small_slice() {
+    let f = fixture();
+    let models = models();
+    let t0 = Instant::now();
+    let corpus = Corpus::open(&f.dev).unwrap();
+    assert_eq!(corpus.ids, f.dev_ids);
+    let (inputs, failed) = front_ends(&corpus, &models[0].2.tracker, &|| {});
+    assert!(failed.is_empty(), "{failed:?}");
+    let named: Vec<(String, ModelFile)> = models
+        .iter()
+        .map(|(k, p, _)| (k.name().to_string(), ModelFile::load(p).unwrap()))
+        .collect();
+    let ev = evaluate(&named, &inputs, false, WarpChoice::Auto, &|| {}).unwrap();
+    let pnme: Vec<f64> = ev.systems.iter().map(|(_, _, s)| s.pnme).collect();
+    for (name, _, s) in &ev.systems {
+        eprintln!(
+            "{name}: PNME {:.3} %, RMSE {:.4}, mean r {:.3}, r1 {:.3}",
+            s.pnme, s.rmse, s.corr_mean, s.corr_p1
+        );
+    }
+    eprintln!(
+        "evaluated on {} dev utterances in {:.0} s",
+        inputs.len(),
+        t0.elapsed().as_secs_f64()
+    );
+    let (avpm, avtm, avam) = (pnme[0], pnme[1], pnme[2]);
+    eprintln!(
+        "margins: AVTM {:.3} below AVPM, AVAM {:.3} below AVTM (points)",
+        avpm - avtm,
+        avtm - avam
+    );
+    assert!(
+        avam < avtm - AVAM_BELOW_AVTM,
+        "AVAM {avam:.3} % is not {AVAM_BELOW_AVTM} below AVTM {avtm:.3} %"
+    );
+    assert!(
+        avam < avpm - AVAM_BELOW_AVPM,
+        "AVAM {avam:.3} % is not {AVAM_BELOW_AVPM} below AVPM {avpm:.3} %"
+    );
+    assert!(
+        avtm < avpm - AVTM_BELOW_AVPM,
+        "AVTM {avtm:.3} % is not {AVTM_BELOW_AVPM} below AVPM {avpm:.3} %"
+    );
+}
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_mouthsync"))
+}
+
+/// Runs the binary; (success, stdout, stderr).
+fn run(args: &[&str]) -> (bool, String, String) {
+    let o = bin().args(args).output().unwrap();
+    (
+        o.status.success(),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+fn run_ok(args: &[&str]) -> (String, String) {
+    let (ok, out, err) = run(args);
+    assert!(ok, "{args:?} failed: {err}");
+    (out, err)
+}
+
+/// Fails, with a message (no panic) containing `needle`.
+fn run_err(args: &[&str], needle: &str) {
+    let (ok, _, err) = run(args);
+    assert!(!ok, "{args:?} succeeded");
+    assert!(err.contains("error:"), "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
+    assert!(err.contains(needle), "{args:?}: {needle:?} not in {err}");
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+fn shipped(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("models")
+        .join(name)
+}
+
+#[test]
+fn mouths_writes_a_contact_sheet_of_the_tracked_mouths() {
+    let dir = tempfile::tempdir().unwrap();
+    let video = common::grid().join("video/bbas3a.mp4");
+    let png = dir.path().join("sheet.png");
+    let (_, err) = run_ok(&["mouths", s(&video), "-o", s(&png), "--every", "5"]);
+    assert!(err.contains("75 frames tracked"), "{err}");
+    let img = image::open(&png).unwrap().to_rgb8();
+    // 75 frames, every 5th: 15 crops of 64×40 zoomed ×2, 8 a row, 2 px gaps.
+    assert_eq!(img.dimensions(), (8 * 130 + 2, 2 * 82 + 2));
+    // The same crops as the library's tracker, in place.
+    let m = mouthsync::prepare::mouth_track(&video, &Default::default()).unwrap();
+    for t in [0usize, 5, 70] {
+        let k = t / 5;
+        let c = m.crop(t).unwrap();
+        let (x0, y0) = (2 + (k as u32 % 8) * 130, 2 + (k as u32 / 8) * 82);
+        for (x, y) in [(0u32, 0u32), (31, 19), (63, 39)] {
+            assert_eq!(
+                img.get_pixel(x0 + 2 * x, y0 + 2 * y),
+                c.get_pixel(x, y),
+                "frame {t}"
+            );
+        }
+    }
+    // Every 25th frame: 3 crops in one row.
+    run_ok(&["mouths", s(&video), "-o", s(&png), "--every", "25"]);
+    assert_eq!(
+        image::open(&png).unwrap().to_rgb8().dimensions(),
+        (3 * 130 + 2, 84)
+    );
+    run_err(
+        &["mouths", s(&video), "-o", s(&png), "--every", "0"],
+        "--every",
+    );
+    let bad = dir.path().join("not.mp4");
+    std::fs::write(&bad, b"not a video at all").unwrap();
+    run_err(&["mouths", s(&bad), "-o", s(&png)], "not.mp4");
+}
+
+#[test]
+fn eval_cues_scores_cues_against_the_real_mouth() {
+    let f = fixture();
+    let dir = tempfile::tempdir().unwrap();
+    let ids = dir.path().join("ids.txt");
+    std::fs::write(&ids, f.dev_ids[..4].join("\n") + "\n").unwrap();
+    let table = dir.path().join("cues.tsv");
+    let (out, _) = run_ok(&[
+        "eval-cues",
+        "--corpus",
+        s(&f.dev),
+        "--ids",
+        s(&ids),
+        "--table",
+        s(&table),
+    ]);
+    assert!(out.starts_with("4 utterances"), "{out}");
+    let text = std::fs::read_to_string(&table).unwrap();
+    let rows: Vec<Vec<&str>> = text.lines().map(|l| l.split('\t').collect()).collect();
+    assert_eq!(
+        rows[0],
+        [
+            "id",
+            "frames",
+            "cues",
+            "opening",
+            "loudness",
+            "loudness_cues",
+            "phone_cues"
+        ]
+    );
+    assert_eq!(rows.len(), 5);
+    let mut cues = 0.0;
+    for (r, id) in rows[1..].iter().zip(&f.dev_ids) {
+        assert_eq!(r[0], id);
+        assert_eq!(r[1], "75", "{r:?}");
+        let v: Vec<f64> = r[2..].iter().map(|x| x.parse().unwrap()).collect();
+        assert!(v.iter().all(|x| (-1.0..=1.0).contains(x)), "{r:?}");
+        cues += v[0] / 4.0;
+    }
+    // The summary is the table's mean, and the cues follow the real mouth.
+    assert!(
+        out.contains(&format!("cues {cues:.3}")),
+        "{cues:.3} in {out}"
+    );
+    assert!(cues > 0.5, "mean r of the cues {cues}");
+    // The default ids are the corpus's dev split: of its 30 ids, every 10th sorted.
+    let (out, _) = run_ok(&["eval-cues", "--corpus", s(&f.dev)]);
+    assert!(out.starts_with("3 utterances"), "{out}");
+    let missing = dir.path().join("missing.txt");
+    std::fs::write(&missing, "nosuchid\n").unwrap();
+    run_err(
+        &["eval-cues", "--corpus", s(&f.dev), "--ids", s(&missing)],
+        "nosuchid",
+    );
+    run_err(
+        &["eval-cues", "--corpus", s(&dir.path().join("nothing"))],
+        "nothing",
+    );
+}
+
+#[test]
+fn invert_writes_the_models_estimate_per_frame() {
+    let dir = tempfile::tempdir().unwrap();
+    let audio = common::grid().join("audio/bbas3a.flac");
+    let model = shipped("avam.model");
+    let csv = dir.path().join("v.csv");
+    run_ok(&["invert", "--model", s(&model), s(&audio), "-o", s(&csv)]);
+    let rows: Vec<Vec<f32>> = std::fs::read_to_string(&csv)
+        .unwrap()
+        .lines()
+        .map(|l| l.split(',').map(|x| x.trim().parse().unwrap()).collect())
+        .collect();
+    let m = ModelFile::load(&model).unwrap();
+    let a = mouthsync_audio::load_16k(&audio).unwrap();
+    let (feats, _) = m.features(&a.samples, WarpChoice::Auto).unwrap();
+    let est = m.estimate(&feats.data, feats.n_frames()).unwrap();
+    assert_eq!(rows.len(), feats.n_frames());
+    let mut worst = 0.0f32;
+    for (t, r) in rows.iter().enumerate() {
+        assert_eq!(r.len(), 90);
+        for (d, x) in r.iter().enumerate() {
+            worst = worst.max((x - est[t * 90 + d]).abs());
+        }
+    }
+    assert!(
+        worst < 1e-3,
+        "CSV differs from the library's estimate by {worst}"
+    );
+    // The mouth moves: the first parameter varies over the utterance.
+    let p1: Vec<f32> = rows.iter().map(|r| r[0]).collect();
+    let (lo, hi) = p1
+        .iter()
+        .fold((f32::MAX, f32::MIN), |(l, h), &x| (l.min(x), h.max(x)));
+    assert!(hi - lo > 0.1, "parameter 1 spans {lo}..{hi}");
+    let junk = dir.path().join("junk.model");
+    std::fs::write(&junk, b"MSYNjunk").unwrap();
+    run_err(
+        &["invert", "--model", s(&junk), s(&audio), "-o", s(&csv)],
+        "junk.model",
+    );
+    run_err(
+        &["invert", "--model", s(&model), s(&junk), "-o", s(&csv)],
+        "junk.model",
+    );
+}
+
+#[test]
+fn eval_prints_the_librarys_scores() {
+    let f = fixture();
+    let dir = tempfile::tempdir().unwrap();
+    let ids = dir.path().join("ids.txt");
+    let few = &f.dev_ids[..5];
+    std::fs::write(&ids, few.join("\n") + "\n").unwrap();
+    let (avpm, avam) = (shipped("avpm.model"), shipped("avam.model"));
+    let table = dir.path().join("t.md");
+    let plots = dir.path().join("plots");
+    let (out, _) = run_ok(&[
+        "eval",
+        "--model",
+        s(&avpm),
+        s(&avam),
+        "--corpus",
+        s(&f.dev),
+        "--ids",
+        s(&ids),
+        "--table",
+        s(&table),
+        "--plots",
+        s(&plots),
+    ]);
+    assert_eq!(std::fs::read_to_string(&table).unwrap().trim(), out.trim());
+    // The same scores from the library.
+    let mut corpus = Corpus::open(&f.dev).unwrap();
+    corpus.ids = few.to_vec();
+    let named: Vec<(String, ModelFile)> = [&avpm, &avam]
+        .iter()
+        .map(|p| {
+            let m = ModelFile::load(p).unwrap();
+            (m.kind().name().to_string(), m)
+        })
+        .collect();
+    let (inputs, _) = front_ends(&corpus, &named[0].1.tracker, &|| {});
+    let ev = evaluate(&named, &inputs, false, WarpChoice::Auto, &|| {}).unwrap();
+    let lines: Vec<&str> = out.trim_end().lines().collect();
+    assert_eq!(lines.len(), 4, "{out}");
+    for ((name, _, sc), line) in ev.systems.iter().zip(&lines[2..]) {
+        let want = format!(
+            "| {name} | {:.2} | {:.4} | {:.3} | {:.3} | 5 |",
+            sc.pnme, sc.rmse, sc.corr_mean, sc.corr_p1
+        );
+        assert_eq!(*line, want);
+    }
+    assert!(ev.systems[1].2.pnme < ev.systems[0].2.pnme, "{out}");
+    for p in ["pnme.png", "trajectories.png"] {
+        let b = std::fs::read(plots.join(p)).unwrap();
+        assert_eq!(&b[1..4], b"PNG", "{p}");
+    }
+    // Bad input: an unknown start, and models of different stores together.
+    run_err(
+        &[
+            "eval",
+            "--model",
+            s(&avam),
+            "--corpus",
+            s(&f.dev),
+            "--init",
+            "bogus",
+        ],
+        "--init bogus",
+    );
+    let small = &models()[0].1;
+    run_err(
+        &[
+            "eval",
+            "--model",
+            s(&avam),
+            s(small),
+            "--corpus",
+            s(&f.dev),
+            "--ids",
+            s(&ids),
+        ],
+        "another feature store",
+    );
+}
+
+#[test]
+fn train_writes_a_model_of_the_stores_training_split() {
+    let f = fixture();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("ridge.model");
+    let (_, err) = run_ok(&[
+        "train",
+        "--store",
+        s(&f.store),
+        "--system",
+        "ridge",
+        "-o",
+        s(&out),
+    ]);
+    assert!(err.contains("trained"), "{err}");
+    let m = ModelFile::load(&out).unwrap();
+    assert_eq!(m.kind(), SystemKind::Ridge);
+    let (_, manifest) = mouthsync::store::FeatureStore::open(&f.store).unwrap();
+    assert_eq!(m.train_ids, manifest.train);
+    assert!(m.command.contains("--system ridge"), "{}", m.command);
+    // It inverts: an estimate per frame that moves.
+    let a = mouthsync_audio::load_16k(&common::grid().join("audio/bbas3a.flac")).unwrap();
+    let (feats, _) = m.features(&a.samples, WarpChoice::Auto).unwrap();
+    let est = m.estimate(&feats.data, feats.n_frames()).unwrap();
+    assert_eq!(est.len(), feats.n_frames() * 90);
+    run_err(
+        &[
+            "train",
+            "--store",
+            s(&f.store),
+            "--system",
+            "ridge",
+            "-o",
+            s(&out),
+            "--perturb",
+            "3",
+        ],
+        "--perturb 3",
+    );
+    run_err(
+        &[
+            "train",
+            "--store",
+            s(&dir.path().join("none")),
+            "--system",
+            "avpm",
+            "-o",
+            s(&out),
+        ],
+        "none",
+    );
+}
+
+#[test]
+fn build_face_writes_face_assets_from_the_training_videos() {
+    let f = fixture();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("face.bin");
+    let t0 = Instant::now();
+    let (_, err) = run_ok(&[
+        "build-face",
+        "--corpus",
+        s(&f.corpus),
+        "--store",
+        s(&f.store),
+        "-o",
+        s(&out),
+    ]);
+    eprintln!("build-face: {:.0} s", t0.elapsed().as_secs_f64());
+    assert!(err.contains("face assets"), "{err}");
+    let face = mouthsync_render::assets::FaceAssets::load(&out).unwrap();
+    face.validate().unwrap();
+    assert!(!face.jaws.is_empty());
+    assert!(
+        face.base.frames.len() >= 25,
+        "{} base frames",
+        face.base.frames.len()
+    );
+    // GRID's 360×288 video, the base clip one of the store's training utterances.
+    assert_eq!((face.base.width, face.base.height), (360, 288));
+    let (_, manifest) = mouthsync::store::FeatureStore::open(&f.store).unwrap();
+    assert!(
+        manifest.train.contains(&face.base.id),
+        "base clip {} is not a training utterance",
+        face.base.id
+    );
+    // It animates: a few frames of speech with the bundled model.
+    let wav = dir.path().join("s.wav");
+    let a = mouthsync_audio::load_16k(&common::grid().join("audio/bbas3a.flac")).unwrap();
+    std::fs::write(&wav, common::wav_bytes(&a.samples[..16_000], 16_000)).unwrap();
+    let frames = dir.path().join("frames");
+    run_ok(&[
+        "animate",
+        s(&wav),
+        "--face",
+        s(&out),
+        "--frames",
+        "-o",
+        s(&frames),
+    ]);
+    let n = std::fs::read_dir(&frames).unwrap().count();
+    assert!((24..=26).contains(&n), "{n} frames for 1 s at 25 fps");
+    run_err(
+        &[
+            "build-face",
+            "--corpus",
+            s(&dir.path().join("none")),
+            "-o",
+            s(&out),
+        ],
+        "none",
+    );
+}
+
+#[test]
+fn plot_alignment_draws_an_utterance_of_the_store() {
+    let f = fixture();
+    let dir = tempfile::tempdir().unwrap();
+    let (_, manifest) = mouthsync::store::FeatureStore::open(&f.store).unwrap();
+    let id = &manifest.train[0];
+    let png = dir.path().join("a.png");
+    run_ok(&["plot-alignment", "--store", s(&f.store), id, "-o", s(&png)]);
+    let img = image::open(&png).unwrap().to_rgb8();
+    let (w, h) = img.dimensions();
+    assert!(w >= 400 && h >= 200, "{w}×{h}");
+    // Not blank: many colours (the spectrogram).
+    let colours: std::collections::HashSet<[u8; 3]> = img.pixels().map(|p| p.0).collect();
+    assert!(colours.len() > 100, "{} colours", colours.len());
+    // The utterance's own audio and store labels, as the library draws them; other labels
+    // give another picture.
+    let (store, _) = mouthsync::store::FeatureStore::open(&f.store).unwrap();
+    let audio = f.corpus.join(format!("audio/{id}.flac"));
+    let labels = store.labels(id).unwrap();
+    let lib = dir.path().join("lib.png");
+    mouthsync::plot::alignment_png(&audio, &labels, id, &lib).unwrap();
+    assert!(
+        img == image::open(&lib).unwrap().to_rgb8(),
+        "not the library's plot"
+    );
+    let other = store.labels(&manifest.train[1]).unwrap();
+    mouthsync::plot::alignment_png(&audio, &other, id, &lib).unwrap();
+    assert!(
+        img != image::open(&lib).unwrap().to_rgb8(),
+        "labels make no difference"
+    );
+    run_err(
+        &[
+            "plot-alignment",
+            "--store",
+            s(&f.store),
+            "nosuchid",
+            "-o",
+            s(&png),
+        ],
+        "nosuchid",
+    );
+}
