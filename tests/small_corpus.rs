@@ -88,7 +88,9 @@ fn fixture() -> &'static Fixture {
 }
 
 /// The three systems trained on the fixture's store (as `mouthsync train` does, default
-/// options), saved beside it; made once.
+/// options: CMVN + VTLN and the shipped AVAM structure, but not the shipped AVAM's perturbed
+/// copies of the training audio, which would take five times as long), saved beside it; made
+/// once.
 fn models() -> &'static Vec<(SystemKind, PathBuf, ModelFile)> {
     static M: OnceLock<Vec<(SystemKind, PathBuf, ModelFile)>> = OnceLock::new();
     M.get_or_init(|| {
