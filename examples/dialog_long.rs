@@ -9,7 +9,7 @@
 //! (exact), and reports the share of frames whose phone agrees, and the time of each.
 
 use anyhow::{Context, Result};
-use mouthsync::lipsync::transcript::align_dialog;
+use mouthsync::lipsync::transcript::{align_dialog, phone_agreement};
 use std::path::PathBuf;
 
 fn main() -> Result<()> {
@@ -67,20 +67,12 @@ fn main() -> Result<()> {
     let f = aligner.features(&joined, 1.0)?;
     let (whole, _) = align_dialog(&aligner.aligner, &lexicon, &text, &f.data, f.n_frames())?;
     let t_whole = t_whole.elapsed();
-    let (mut agree, mut total) = (0usize, 0usize);
-    for (offset, states) in &alone {
-        for (k, s) in states.iter().enumerate() {
-            if let Some(w) = whole.get(offset + k) {
-                total += 1;
-                agree += usize::from(w.0 == s.0);
-            }
-        }
-    }
+    let (share, total) = phone_agreement(&whole, &alone);
     println!(
         "{} utterances, {:.1} s: phone agreement {:.2} % of {total} frames; whole {:.2} s, one at a time {:.2} s",
         ids.len(),
         joined.len() as f64 / 16_000.0,
-        100.0 * agree as f64 / total.max(1) as f64,
+        100.0 * share,
         t_whole.as_secs_f64(),
         t_alone.as_secs_f64()
     );

@@ -19,37 +19,13 @@ use mouthsync::animate::{render_params, AnimateOptions, StageTimes};
 use mouthsync::lipsync::evaluate::pearson;
 use mouthsync::model::ModelFile;
 use mouthsync::speaker::WarpChoice;
-use mouthsync_render::output::{FrameSink, WriteSummary};
+use mouthsync_render::output::{FrameBuffer, FrameSink};
 use mouthsync_render::quality::{
     most_moving_window, motion_spread, mouth_detail, window_activity, window_detail,
 };
-use mouthsync_render::{FaceAssets, RenderError};
+use mouthsync_render::FaceAssets;
 use rayon::prelude::*;
 use std::path::PathBuf;
-
-/// Collects rendered frames in memory.
-struct Frames(Vec<image::RgbImage>);
-
-impl FrameSink for Frames {
-    fn push(&mut self, frame: &image::RgbImage) -> Result<(), RenderError> {
-        self.0.push(frame.clone());
-        Ok(())
-    }
-    fn finish(&mut self) -> Result<WriteSummary, RenderError> {
-        Ok(WriteSummary {
-            path: PathBuf::new(),
-            frames: self.0.len() as u64,
-            duration_secs: self.0.len() as f64 / 25.0,
-            audio_secs: None,
-            bytes: 0,
-            padded: 0,
-            dropped: 0,
-        })
-    }
-    fn frames_pushed(&self) -> u64 {
-        self.0.len() as u64
-    }
-}
 
 /// What is measured on one clip.
 struct Measures {
@@ -192,7 +168,7 @@ fn main() -> Result<()> {
                 mouthsync_audio::load_16k(&corpus.join(format!("audio/{id}.flac")))?.samples;
             let (f, _) = model.features(&samples, WarpChoice::Auto)?;
             let video = mouthsync_video::decode_mp4(&corpus.join(format!("video/{id}.mp4")))?;
-            let mut sink = Frames(Vec::new());
+            let mut sink = FrameBuffer::new(25.0);
             match oracle.as_str() {
                 // The real mouth crops pasted as they are: what the compositor alone loses.
                 "crops" | "crops2" => {
@@ -243,18 +219,18 @@ fn main() -> Result<()> {
                 // As users see it: through the H.264 encoder and back.
                 let dir = tempfile_dir(id)?;
                 let path = dir.join("v.mp4");
-                let (w, h) = sink.0[0].dimensions();
+                let (w, h) = sink.frames[0].dimensions();
                 let mut out =
                     mouthsync_render::VideoWriter::create(&path, w, h, &Default::default(), None)?;
-                for f in &sink.0 {
+                for f in &sink.frames {
                     out.push(f)?;
                 }
                 out.finish()?;
-                sink.0 = mouthsync_video::decode_mp4(&path)?.frames;
+                sink.frames = mouthsync_video::decode_mp4(&path)?.frames;
                 std::fs::remove_dir_all(&dir)?;
             }
             let real = measure(&real.frames)?;
-            let ren = measure(&sink.0)?;
+            let ren = measure(&sink.frames)?;
             let r_of = |a: &[f32], b: &[f32]| {
                 let m = a.len().min(b.len());
                 let f64s = |v: &[f32]| v[..m].iter().map(|&x| f64::from(x)).collect::<Vec<_>>();

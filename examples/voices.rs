@@ -27,34 +27,10 @@ use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::LipSync;
 use mouthsync::model::ModelFile;
 use mouthsync::speaker::WarpChoice;
-use mouthsync_render::output::{FrameSink, WriteSummary};
-use mouthsync_render::{FaceAssets, RenderError};
+use mouthsync_render::output::FrameBuffer;
+use mouthsync_render::FaceAssets;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
-
-/// Collects rendered frames in memory.
-struct Frames(Vec<image::RgbImage>);
-
-impl FrameSink for Frames {
-    fn push(&mut self, frame: &image::RgbImage) -> Result<(), RenderError> {
-        self.0.push(frame.clone());
-        Ok(())
-    }
-    fn finish(&mut self) -> Result<WriteSummary, RenderError> {
-        Ok(WriteSummary {
-            path: PathBuf::new(),
-            frames: self.0.len() as u64,
-            duration_secs: self.0.len() as f64 / 25.0,
-            audio_secs: None,
-            bytes: 0,
-            padded: 0,
-            dropped: 0,
-        })
-    }
-    fn frames_pushed(&self) -> u64 {
-        self.0.len() as u64
-    }
-}
 
 fn openings_of(frames: &[image::RgbImage]) -> Result<Vec<f64>> {
     let track = mouthsync_video::MouthTracker::default().track(frames)?;
@@ -223,7 +199,7 @@ fn main() -> Result<()> {
                     let s = score(&x.id, &a, real, *fps, &rules, &set);
                     let (f, ad) = model.features(&samples, *warp)?;
                     let est = model.estimate(&f.data, f.n_frames())?;
-                    let mut sink = Frames(Vec::new());
+                    let mut sink = FrameBuffer::new(25.0);
                     render_params(
                         &est,
                         f.n_frames(),
@@ -236,7 +212,7 @@ fn main() -> Result<()> {
                         &mut StageTimes::default(),
                         &|_, _| {},
                     )?;
-                    let rendered = pearson(&openings_of(&sink.0)?, real);
+                    let rendered = pearson(&openings_of(&sink.frames)?, real);
                     let est_n = first.normaliser.apply(&est);
                     let sc = mouthsync::eval::score("m", std::slice::from_ref(act), &[est_n])?;
                     Ok(Row {

@@ -4,7 +4,7 @@
 
 mod common;
 
-use mouthsync::lipsync::transcript::align_dialog;
+use mouthsync::lipsync::transcript::{align_dialog, phone_agreement};
 use std::process::Command;
 
 #[test]
@@ -77,16 +77,7 @@ fn twenty_minutes_of_dialog_align_in_bounded_memory() {
     let f = aligner.features(&joined, 1.0).unwrap();
     let (whole, _) =
         align_dialog(&aligner.aligner, &lexicon, &text, &f.data, f.n_frames()).unwrap();
-    let (mut agree, mut total) = (0usize, 0usize);
-    for (offset, states) in &alone {
-        for (k, s) in states.iter().enumerate() {
-            if let Some(w) = whole.get(offset + k) {
-                total += 1;
-                agree += usize::from(w.0 == s.0);
-            }
-        }
-    }
-    let share = agree as f64 / total as f64;
+    let (share, _) = phone_agreement(&whole, &alone);
     eprintln!(
         "phone agreement with one utterance at a time: {:.2} %",
         100.0 * share

@@ -251,6 +251,20 @@ fn align_words(
     Err(last.unwrap_or(mouthsync_hmm::HmmError::EmptyData("no beam")))
 }
 
+/// Share of frames whose phone agrees between an alignment of a whole recording and
+/// alignments of its pieces (each with the frame it starts at in the whole), and the number of
+/// frames compared.
+pub fn phone_agreement(whole: &[(u16, u8)], pieces: &[(usize, FrameStates)]) -> (f64, usize) {
+    let (mut agree, mut total) = (0usize, 0usize);
+    for (offset, states) in pieces {
+        for (w, s) in whole.iter().skip(*offset).zip(states) {
+            total += 1;
+            agree += usize::from(w.0 == s.0);
+        }
+    }
+    (agree as f64 / total.max(1) as f64, total)
+}
+
 /// Force-aligns dialog text: optional silence, the words (all their pronunciations, an
 /// optional short pause or silence between words), optional silence; the words may fall
 /// anywhere in the recording. Returns the per-frame `(phone, state)` and the words that were

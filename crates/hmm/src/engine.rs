@@ -231,6 +231,19 @@ struct Lattice {
 }
 
 impl Lattice {
+    /// Appends state `s` of the current frame with its score and emission, and, for Viterbi,
+    /// its back pointer and arc.
+    #[inline]
+    fn push(&mut self, s: usize, alpha: f64, logb: f64, back: Option<(usize, u32)>) {
+        self.state.push(s as u32);
+        self.alpha.push(alpha);
+        self.logb.push(logb);
+        if let Some((b, a)) = back {
+            self.back.push(b);
+            self.back_arc.push(a);
+        }
+    }
+
     /// One past the last absolute frame the lattice holds.
     fn end_frame(&self) -> usize {
         self.base + self.frame_start.len() - 1
@@ -386,13 +399,7 @@ fn run_span<E: Emissions + ?Sized>(
                 if a == f64::NEG_INFINITY {
                     continue;
                 }
-                lat.state.push(s as u32);
-                lat.alpha.push(a);
-                lat.logb.push(b);
-                if viterbi {
-                    lat.back.push(NONE);
-                    lat.back_arc.push(u32::MAX);
-                }
+                lat.push(s, a, b, viterbi.then_some((NONE, u32::MAX)));
             }
             prune(&mut lat, 0, opts.beam, viterbi);
         }
@@ -474,13 +481,7 @@ fn run_span<E: Emissions + ?Sized>(
             if a == f64::NEG_INFINITY {
                 continue;
             }
-            lat.state.push(j as u32);
-            lat.alpha.push(a);
-            lat.logb.push(b);
-            if viterbi {
-                lat.back.push(bi);
-                lat.back_arc.push(ba);
-            }
+            lat.push(j, a, b, viterbi.then_some((bi, ba)));
         }
         for idx in p0..p1 {
             pos[lat.state[idx] as usize] = NONE;

@@ -83,26 +83,12 @@ impl FrameSink for SideBySide<'_> {
 mod tests {
     use super::*;
 
-    struct Collect(Vec<RgbImage>);
-    impl FrameSink for Collect {
-        fn push(&mut self, f: &RgbImage) -> Result<(), RenderError> {
-            self.0.push(f.clone());
-            Ok(())
-        }
-        fn finish(&mut self) -> Result<WriteSummary, RenderError> {
-            Err(RenderError::NoFrames)
-        }
-        fn frames_pushed(&self) -> u64 {
-            self.0.len() as u64
-        }
-    }
-
     #[test]
     fn reference_on_the_left_rendered_on_the_right_last_reference_held() {
         let refs: Vec<RgbImage> = (0..2)
             .map(|k| RgbImage::from_pixel(4, 3, image::Rgb([10 * k as u8, 0, 0])))
             .collect();
-        let mut c = Collect(Vec::new());
+        let mut c = crate::output::FrameBuffer::new(25.0);
         {
             let mut s = SideBySide::new(&mut c, refs).unwrap();
             for k in 0..3u8 {
@@ -110,11 +96,11 @@ mod tests {
                     .unwrap();
             }
         }
-        assert_eq!(c.0.len(), 3);
-        assert_eq!(c.0[0].dimensions(), (9, 3));
-        assert_eq!(c.0[1].get_pixel(0, 0).0, [10, 0, 0]);
-        assert_eq!(c.0[2].get_pixel(0, 0).0, [10, 0, 0]);
-        assert_eq!(c.0[2].get_pixel(4, 1).0, [0, 102, 0]);
+        assert_eq!(c.frames.len(), 3);
+        assert_eq!(c.frames[0].dimensions(), (9, 3));
+        assert_eq!(c.frames[1].get_pixel(0, 0).0, [10, 0, 0]);
+        assert_eq!(c.frames[2].get_pixel(0, 0).0, [10, 0, 0]);
+        assert_eq!(c.frames[2].get_pixel(4, 1).0, [0, 102, 0]);
         // A reference of another height is scaled to the rendered height.
         let tall = RgbImage::new(8, 6);
         assert_eq!(SideBySide::joined_width(&tall, 5, 3), 9);

@@ -53,5 +53,5 @@ pub use frames::PngSequenceWriter;
 pub use gif::GifWriter;
 pub use mp4::{Soundtrack, VideoConfig, VideoWriter};
 pub use opening::{frame_energies, mouth_opening};
-pub use output::{FrameSink, WriteSummary};
+pub use output::{FrameBuffer, FrameSink, WriteSummary};
 pub use poisson::{Guidance, Mask, PoissonCloner};

@@ -54,6 +54,50 @@ pub trait FrameSink: Send {
     fn frames_pushed(&self) -> u64;
 }
 
+/// A [`FrameSink`] that keeps the frames in memory (for measuring rendered video without an
+/// encoder round trip; `animate --frames` writes the same frames).
+#[derive(Debug, Default)]
+pub struct FrameBuffer {
+    /// Frame rate the summary's duration is computed at.
+    pub fps: f64,
+    /// The frames pushed so far.
+    pub frames: Vec<RgbImage>,
+}
+
+impl FrameBuffer {
+    /// An empty buffer for video at `fps`.
+    #[must_use]
+    pub fn new(fps: f64) -> Self {
+        FrameBuffer {
+            fps,
+            frames: Vec::new(),
+        }
+    }
+}
+
+impl FrameSink for FrameBuffer {
+    fn push(&mut self, frame: &RgbImage) -> Result<(), RenderError> {
+        self.frames.push(frame.clone());
+        Ok(())
+    }
+
+    fn finish(&mut self) -> Result<WriteSummary, RenderError> {
+        Ok(WriteSummary {
+            path: PathBuf::new(),
+            frames: self.frames.len() as u64,
+            duration_secs: self.frames.len() as f64 / self.fps.max(f64::MIN_POSITIVE),
+            audio_secs: None,
+            bytes: 0,
+            padded: 0,
+            dropped: 0,
+        })
+    }
+
+    fn frames_pushed(&self) -> u64 {
+        self.frames.len() as u64
+    }
+}
+
 /// An output file being written: a temporary sibling renamed into place by
 /// [`PendingFile::commit`], or stdout, a device or a FIFO written in place (the rules of
 /// `mouthsync_files::OutputFile`, shared with every verb). Dropped uncommitted, the temporary
