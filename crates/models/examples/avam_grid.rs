@@ -1,8 +1,9 @@
 //! AVAM on the prepared GRID s1 corpus (`/work/avdata/{train,dev}.bin`, postcard
 //! `Vec<AvUtterance>`): training time, graph size, DBNI speed and dev PNME (eq. 9).
 //!
-//! Ignored by default (needs the corpus and minutes of CPU):
-//! `cargo test --release -p mouthsync-models --test avam_grid -- --ignored --nocapture`.
+//! An experiment harness, not a test (it needs an exported corpus and minutes of CPU); the
+//! shipped models' dev PNME is pinned by the root crate's `tests/headline.rs`.
+//! `cargo run --release -p mouthsync-models --example avam_grid`.
 //! Environment: `AVAM_DATA` (directory, default `/work/avdata`), `AVAM_MODEL` (a model file to
 //! load instead of training; written after training if it does not exist), `AVAM_DEV_LIMIT`
 //! (number of dev utterances), `AVAM_EM` (EM iterations), `AVAM_BEAM` (inversion beam, `none`
@@ -32,9 +33,7 @@ fn env_usize(name: &str) -> Option<usize> {
     std::env::var(name).ok().and_then(|v| v.parse().ok())
 }
 
-#[test]
-#[ignore = "needs an exported GRID s1 train/dev (`mouthsync export-av`, $AVAM_DATA) and 4–6 minutes of CPU on two cores"]
-fn grid_s1_train_and_dbni() {
+fn main() {
     let dir = PathBuf::from(std::env::var("AVAM_DATA").unwrap_or_else(|_| "/work/avdata".into()));
     let train = load(&dir.join("train.bin"));
     let dev = load(&dir.join("dev.bin"));

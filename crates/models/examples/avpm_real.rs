@@ -1,7 +1,7 @@
-//! Real-data experiment (ignored by default): train the AVPM and the AVTM on
+//! Real-data experiment harness (the pinned figures are in the root crate's `tests/headline.rs`): train the AVPM and the AVTM on
 //! `/work/avdata/train.bin`, invert `/work/avdata/dev.bin`, report eq. 9 PNMEs.
 //!
-//! `cargo test --release -p mouthsync-models --test avpm_real -- --ignored --nocapture`
+//! `cargo run --release -p mouthsync-models --example avpm_real`
 //! Environment: `AVDATA` (directory), `AV_CACHE` (directory for trained models, reused),
 //! `AV_NMIX`, `AV_MINTRI`, `AV_MINBI`, `AV_TAU`, `AV_SCALE`, `AV_PEN`, `AV_ITERS`, `AV_BEAM`,
 //! `AV_EMB`.
@@ -84,9 +84,7 @@ fn cached<T: serde::Serialize + serde::de::DeserializeOwned>(
     m
 }
 
-#[test]
-#[ignore = "needs an exported GRID s1 train/dev (`mouthsync export-av`, $AVDATA) and 4–6 minutes of CPU on two cores"]
-fn grid_dev_pnme() {
+fn main() {
     let dir = PathBuf::from(std::env::var("AVDATA").unwrap_or("/work/avdata".into()));
     let (train, hash) = load(&dir.join("train.bin"));
     let (dev, _) = load(&dir.join("dev.bin"));
