@@ -104,6 +104,157 @@ impl SoundEnergy {
     }
 }
 
+/// The speech file as `animate` reads it, in one pass: the 16 kHz samples for the features and
+/// the energy under every video frame, never the samples at the file's own rate (210 MB for
+/// 20 minutes at 44.1 kHz). The soundtrack is decoded again as the video is written
+/// ([`AnimateInput::soundtrack`]).
+#[derive(Debug)]
+pub struct AnimateInput {
+    /// The speech at 16 kHz, scaled within full scale.
+    pub samples_16k: Vec<f32>,
+    /// Duration and the energy under every video frame.
+    pub sound: SoundEnergy,
+    /// The file's own rate and length.
+    pub sample_rate: u32,
+    pub n_samples: usize,
+    /// The gain that brings the file within full scale (1 when it is).
+    pub gain: f32,
+    /// What the decoder noticed (a file that ends early, a float file beyond full scale).
+    pub warnings: Vec<String>,
+}
+
+/// Both products of the first pass from the same decoded packets.
+struct FirstPass {
+    at_16k: mouthsync_audio::ResamplingSink,
+    energies: Option<mouthsync_render::FrameEnergies>,
+    fps: f64,
+}
+
+impl mouthsync_audio::MonoSink for FirstPass {
+    fn start(
+        &mut self,
+        rate: u32,
+        declared_frames: Option<u64>,
+    ) -> std::result::Result<(), mouthsync_audio::AudioError> {
+        self.energies = Some(mouthsync_render::FrameEnergies::new(rate, self.fps));
+        self.at_16k.start(rate, declared_frames)
+    }
+    fn push(&mut self, mono: &[f32]) -> std::result::Result<(), mouthsync_audio::AudioError> {
+        self.at_16k.push(mono)?;
+        if let Some(e) = self.energies.as_mut() {
+            e.push(mono);
+        }
+        Ok(())
+    }
+    fn len(&self) -> usize {
+        self.at_16k.len()
+    }
+}
+
+impl AnimateInput {
+    /// Reads `path` for video at `fps`.
+    ///
+    /// # Errors
+    /// The decoder's, naming the file.
+    pub fn read(path: &std::path::Path, fps: f64) -> Result<Self> {
+        let mut pass = FirstPass {
+            at_16k: mouthsync_audio::ResamplingSink::new(16_000)?,
+            energies: None,
+            fps,
+        };
+        let audio = mouthsync_audio::decode_file_into(path, &mut pass)?;
+        let gain = mouthsync_audio::full_scale_gain(pass.at_16k.peak());
+        let mut warnings = audio.warnings;
+        let energies = pass
+            .energies
+            .take()
+            .unwrap_or_else(|| mouthsync_render::FrameEnergies::new(audio.sample_rate, fps));
+        let n_samples = energies.len();
+        let (samples_16k, warning) = pass
+            .at_16k
+            .finish()
+            .map_err(|e| mouthsync_audio::AudioError::with_path(e, path))?;
+        warnings.extend(warning.map(|w| format!("{}: {w}", path.display())));
+        let duration = n_samples as f64 / f64::from(audio.sample_rate.max(1));
+        let n_video = ((duration * fps).round() as usize).max(1);
+        Ok(Self {
+            samples_16k,
+            sound: SoundEnergy {
+                duration,
+                energies: energies.finish(n_video, gain),
+            },
+            sample_rate: audio.sample_rate,
+            n_samples,
+            gain,
+            warnings,
+        })
+    }
+
+    /// The soundtrack of `path` (the file this was read from), decoded again on a thread of
+    /// its own as the encoder asks for it: a few packets are held at a time.
+    #[must_use]
+    pub fn soundtrack(&self, path: &std::path::Path) -> mouthsync_render::StreamedSoundtrack {
+        let (tx, rx) = std::sync::mpsc::sync_channel::<std::result::Result<Vec<f32>, String>>(
+            SOUNDTRACK_PACKETS,
+        );
+        let path = path.to_path_buf();
+        let gain = self.gain;
+        std::thread::spawn(move || {
+            let mut sink = ChannelSink {
+                tx: tx.clone(),
+                gain,
+                n: 0,
+            };
+            if let Err(e) = mouthsync_audio::decode_file_into(&path, &mut sink) {
+                // A receiver that has gone needs no message.
+                let _ = tx.send(Err(e.to_string()));
+            }
+        });
+        mouthsync_render::StreamedSoundtrack {
+            sample_rate: self.sample_rate,
+            n_samples: self.n_samples,
+            chunks: Box::new(rx.into_iter()),
+        }
+    }
+}
+
+/// Decoded packets in flight between the soundtrack's decoder and the encoder.
+const SOUNDTRACK_PACKETS: usize = 32;
+
+/// Sends each decoded packet, scaled, to the encoder.
+struct ChannelSink {
+    tx: std::sync::mpsc::SyncSender<std::result::Result<Vec<f32>, String>>,
+    gain: f32,
+    n: usize,
+}
+
+impl mouthsync_audio::MonoSink for ChannelSink {
+    fn start(
+        &mut self,
+        _rate: u32,
+        _declared_frames: Option<u64>,
+    ) -> std::result::Result<(), mouthsync_audio::AudioError> {
+        Ok(())
+    }
+    fn push(&mut self, mono: &[f32]) -> std::result::Result<(), mouthsync_audio::AudioError> {
+        self.n += mono.len();
+        let chunk = if self.gain == 1.0 {
+            mono.to_vec()
+        } else {
+            mono.iter().map(|&x| x * self.gain).collect()
+        };
+        self.tx
+            .send(Ok(chunk))
+            .map_err(|_| mouthsync_audio::AudioError::Resample {
+                path: None,
+                reason: "the video writer stopped reading the soundtrack".into(),
+            })
+    }
+    fn len(&self) -> usize {
+        self.n
+    }
+}
+
 /// Renders visual parameters (row-major `n100 × 90` at 100 Hz) with the face's compositor (see
 /// [`AnimateOptions::compositor`]) into `sink`.
 #[allow(clippy::too_many_arguments)]

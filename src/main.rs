@@ -823,9 +823,7 @@ fn animate_cmd(
 ) -> Result<()> {
     let fps = opts.fps;
     use mouthsync::animate::{render_with_energy, StageTimes};
-    use mouthsync_render::{
-        FrameSink, GifWriter, PngSequenceWriter, Soundtrack, VideoConfig, VideoWriter,
-    };
+    use mouthsync_render::{FrameSink, GifWriter, PngSequenceWriter, VideoConfig, VideoWriter};
     if frames && gif {
         bail!("--frames and --gif exclude each other");
     }
@@ -863,19 +861,16 @@ fn animate_cmd(
         }
     };
     let t0 = std::time::Instant::now();
-    let mut audio = mouthsync_audio::decode_file(speech)?;
-    warn_all(&audio.warnings);
+    let mut input = mouthsync::animate::AnimateInput::read(speech, fps)?;
+    warn_all(&input.warnings);
     times.decode = t0.elapsed();
     let (v100, n100) = match &params {
         Some(p) => read_params_csv(p)?,
         None => {
             let t1 = std::time::Instant::now();
-            let a16 = mouthsync_audio::resample(&audio, 16_000)?;
-            times.decode += t1.elapsed();
-            let t1 = std::time::Instant::now();
-            let (feats, adapt) = model.features(&a16.samples, warp)?;
+            let (feats, adapt) = model.features(&input.samples_16k, warp)?;
             // The 16 kHz copy lives only as long as the features are being made.
-            drop(a16);
+            input.samples_16k = Vec::new();
             times.features = t1.elapsed();
             times.warp = Some(adapt.warp);
             let t2 = std::time::Instant::now();
@@ -915,21 +910,15 @@ fn animate_cmd(
             fps,
             ..Default::default()
         };
-        Box::new(VideoWriter::create(
+        Box::new(VideoWriter::create_streamed(
             output,
             comp_size.0,
             comp_size.1,
             &cfg,
-            Some(Soundtrack {
-                samples: &audio.samples,
-                sample_rate: audio.sample_rate,
-            }),
+            input.soundtrack(speech),
         )?)
     };
-    // The encoder holds its own 16-bit copy of the soundtrack and the jaw needs only the
-    // energy of each video frame: the decoded samples can go.
-    let sound = mouthsync::animate::SoundEnergy::of(&audio.samples, audio.sample_rate, fps);
-    audio.samples = Vec::new();
+    let sound = input.sound;
     let bar = ProgressBar::new(1);
     bar.set_style(
         ProgressStyle::with_template("{msg:>10} [{bar:40}] {pos}/{len} frames {elapsed_precise}")

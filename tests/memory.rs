@@ -10,9 +10,6 @@ use std::process::Command;
 
 /// Resident memory allowed for any verb, whatever the length of the input.
 const LIMIT_MB: f64 = 300.0;
-/// `animate` still holds the decoded samples at the file's rate while the AAC encoder makes
-/// its 16-bit copy (315 MB for 20 minutes at 44.1 kHz): its own, higher bound.
-const ANIMATE_LIMIT_MB: f64 = 480.0;
 /// Length of the generated input.
 const MINUTES: f64 = 20.0;
 
@@ -59,20 +56,25 @@ fn long_input_stays_under_the_memory_limit() {
     let input = dir.path().join("long.wav");
     long_input(&input);
     let bin = env!("CARGO_BIN_EXE_mouthsync");
-    // (verb, output, limit)
-    let runs = [
-        ("cues", "c.tsv", LIMIT_MB),
-        ("tracks", "t.json", LIMIT_MB),
-        ("features", "f.csv", LIMIT_MB),
-        ("animate", "a.mp4", ANIMATE_LIMIT_MB),
+    let model = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/avam.model");
+    let model = model.to_str().unwrap();
+    // (verb, output, further arguments)
+    let runs: [(&str, &str, &[&str]); 5] = [
+        ("cues", "c.tsv", &[]),
+        ("tracks", "t.json", &[]),
+        ("features", "f.csv", &[]),
+        ("invert", "v.csv", &["--model", model]),
+        ("animate", "a.mp4", &[]),
     ];
     let mut report = Vec::new();
-    for (verb, out, limit) in runs {
+    for (verb, out, more) in runs {
+        let limit = LIMIT_MB;
         let mut cmd = Command::new(bin);
         cmd.current_dir(dir.path())
             .arg(verb)
             .arg(&input)
-            .args(["-o", out]);
+            .args(["-o", out])
+            .args(more);
         let (ok, mb, err) = common::run_measured(&mut cmd);
         assert!(ok, "{verb} failed: {err}");
         report.push(format!("{verb} {mb:.0} MB"));

@@ -139,26 +139,27 @@ pub fn decode_file(path: &Path) -> Result<Audio, AudioError> {
 /// # Errors
 /// As [`decode_file`], and [`AudioError::Resample`].
 pub fn decode_file_at(path: &Path, rate: u32) -> Result<Audio, AudioError> {
-    check_sample_rate(rate).map_err(|e| e.with_path(path))?;
+    let mut sink = ResamplingSink::new(rate).map_err(|e| e.with_path(path))?;
+    let mut audio = decode_file_into(path, &mut sink)?;
+    let (samples, warning) = sink.finish().map_err(|e| e.with_path(path))?;
+    audio.samples = samples;
+    audio.sample_rate = rate;
+    audio
+        .warnings
+        .extend(warning.map(|w| format!("{}: {w}", path.display())));
+    Ok(audio)
+}
+
+/// Decode an audio file into `sink`, packet by packet, so that nothing of the file need be
+/// held: the [`Audio`] returned has the file's rate and the decoder's warnings but no samples
+/// (the sink has them), and scaling a float file beyond full scale is the sink's to do.
+///
+/// # Errors
+/// As [`decode_file`], and whatever the sink returns.
+pub fn decode_file_into(path: &Path, sink: &mut dyn MonoSink) -> Result<Audio, AudioError> {
     let file = open_input(path)?;
     let ext = path.extension().and_then(|e| e.to_str());
-    let mut sink = ResamplingSink {
-        rate,
-        resampler: None,
-        out: Vec::new(),
-        seen: 0,
-        peak: 0.0,
-    };
-    let mut audio = decode_source_into(Box::new(file), path, ext, &mut sink)?;
-    if let Some(r) = sink.resampler.take() {
-        r.finish(&mut sink.out).map_err(|e| e.with_path(path))?;
-    }
-    audio.samples = sink.out;
-    audio.sample_rate = rate;
-    if let Some(w) = scale_to_full(&mut audio.samples, sink.peak) {
-        audio.warnings.push(format!("{}: {w}", path.display()));
-    }
-    Ok(audio)
+    decode_source_into(Box::new(file), path, ext, sink)
 }
 
 /// Opens an input file, refusing directories and empty files.
@@ -179,14 +180,18 @@ fn open_input(path: &Path) -> Result<std::fs::File, AudioError> {
     Ok(file)
 }
 
-/// Where the decoder puts the mono samples, packet by packet.
-trait MonoSink {
+/// Where the decoder puts the mono samples (the average of the channels), packet by packet.
+pub trait MonoSink {
     /// The stream's rate, once, before the first samples.
     fn start(&mut self, rate: u32, declared_frames: Option<u64>) -> Result<(), AudioError>;
     /// The next mono samples.
     fn push(&mut self, mono: &[f32]) -> Result<(), AudioError>;
     /// Samples pushed so far.
     fn len(&self) -> usize;
+    /// True before the first sample.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
 }
 
 /// Keeps the samples at the file's rate.
@@ -208,13 +213,60 @@ impl MonoSink for KeepSink {
     }
 }
 
-/// Resamples the samples to `rate` as they come, noting their peak.
-struct ResamplingSink {
+/// Resamples the samples to `rate` as they come, noting their peak: only the output is held.
+#[derive(Debug)]
+pub struct ResamplingSink {
     rate: u32,
     resampler: Option<crate::resample::ChunkedResampler>,
     out: Vec<f32>,
     seen: usize,
     peak: f32,
+}
+
+impl ResamplingSink {
+    /// A sink whose output is at `rate` Hz.
+    ///
+    /// # Errors
+    /// [`AudioError::UnsupportedSampleRate`].
+    pub fn new(rate: u32) -> Result<Self, AudioError> {
+        check_sample_rate(rate)?;
+        Ok(Self {
+            rate,
+            resampler: None,
+            out: Vec::new(),
+            seen: 0,
+            peak: 0.0,
+        })
+    }
+
+    /// The largest magnitude of the samples pushed so far (before resampling).
+    #[must_use]
+    pub fn peak(&self) -> f32 {
+        self.peak
+    }
+
+    /// The resampled samples, scaled down if the input went beyond full scale, and the
+    /// warning to give for that.
+    ///
+    /// # Errors
+    /// [`AudioError::Resample`].
+    pub fn finish(mut self) -> Result<(Vec<f32>, Option<String>), AudioError> {
+        if let Some(r) = self.resampler.take() {
+            r.finish(&mut self.out)?;
+        }
+        let warning = scale_to_full(&mut self.out, self.peak);
+        Ok((self.out, warning))
+    }
+}
+
+/// The gain that brings a file whose samples reach `peak` within full scale (1 when it is).
+#[must_use]
+pub fn full_scale_gain(peak: f32) -> f32 {
+    if peak > 1.0 {
+        1.0 / peak
+    } else {
+        1.0
+    }
 }
 
 impl MonoSink for ResamplingSink {
@@ -534,7 +586,7 @@ fn decode_inner(
         Some(r) => r,
         None => return Err(unsupported(path, "sample rate unknown")),
     };
-    if sink.len() == 0 {
+    if sink.is_empty() {
         return Err(AudioError::ZeroLength {
             path: Some(path.to_path_buf()),
         });
@@ -635,7 +687,7 @@ fn scale_to_full(samples: &mut [f32], peak: f32) -> Option<String> {
     if peak <= 1.0 {
         return None;
     }
-    let g = 1.0 / peak;
+    let g = full_scale_gain(peak);
     for x in samples.iter_mut() {
         *x *= g;
     }

@@ -30,8 +30,8 @@ pub mod resample;
 pub mod wav;
 
 pub use decode::{
-    decode_bytes, decode_file, decode_file_at, decode_reader, Audio, MAX_SAMPLE_RATE,
-    MIN_SAMPLE_RATE,
+    decode_bytes, decode_file, decode_file_at, decode_file_into, decode_reader, full_scale_gain,
+    Audio, MonoSink, ResamplingSink, MAX_SAMPLE_RATE, MIN_SAMPLE_RATE,
 };
 pub use error::AudioError;
 pub use mfcc::{

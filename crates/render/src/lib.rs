@@ -46,12 +46,13 @@ pub mod quality;
 pub mod warp;
 pub mod yuv;
 
+pub use aac::StreamedSoundtrack;
 pub use assets::{build_assets, BuildOptions, FaceAssets, Geometry};
 pub use compositor::{Compositor, CompositorConfig, FrameInfo, RenderTimings};
 pub use error::RenderError;
 pub use frames::PngSequenceWriter;
 pub use gif::GifWriter;
 pub use mp4::{Soundtrack, VideoConfig, VideoWriter};
-pub use opening::{frame_energies, mouth_opening};
+pub use opening::{frame_energies, mouth_opening, FrameEnergies};
 pub use output::{FrameBuffer, FrameSink, WriteSummary};
 pub use poisson::{Guidance, Mask, PoissonCloner};

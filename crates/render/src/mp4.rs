@@ -17,7 +17,7 @@ use std::path::Path;
 use image::RgbImage;
 use muxide::api::{AacProfile, AudioCodec, Muxer, MuxerBuilder, VideoCodec};
 
-use crate::aac::AacStream;
+use crate::aac::{AacStream, StreamedSoundtrack};
 use crate::error::RenderError;
 use crate::h264::{check_dimensions, H264Encoder, H264Settings};
 use crate::output::{close_file, FrameSink, PendingFile, WriteSummary};
@@ -106,10 +106,38 @@ impl VideoWriter {
         audio: Option<Soundtrack<'_>>,
     ) -> Result<Self, RenderError> {
         check_dimensions(width, height)?;
-        let encoder = H264Encoder::new(width, height, config.fps, &config.h264)?;
         let audio = audio
             .map(|a| AacStream::new(a.samples, a.sample_rate, config.audio_bitrate))
             .transpose()?;
+        Self::with_audio(path, width, height, config, audio)
+    }
+
+    /// [`VideoWriter::create`] with a soundtrack read piece by piece as the frames are
+    /// written, so that its samples are never all in memory.
+    ///
+    /// # Errors
+    /// As [`VideoWriter::create`]; a chunk that fails or holds non-finite samples fails the
+    /// push that needed it.
+    pub fn create_streamed(
+        path: &Path,
+        width: u32,
+        height: u32,
+        config: &VideoConfig,
+        audio: StreamedSoundtrack,
+    ) -> Result<Self, RenderError> {
+        check_dimensions(width, height)?;
+        let audio = AacStream::streamed(audio, config.audio_bitrate)?;
+        Self::with_audio(path, width, height, config, Some(audio))
+    }
+
+    fn with_audio(
+        path: &Path,
+        width: u32,
+        height: u32,
+        config: &VideoConfig,
+        audio: Option<AacStream>,
+    ) -> Result<Self, RenderError> {
+        let encoder = H264Encoder::new(width, height, config.fps, &config.h264)?;
         let target = audio
             .as_ref()
             .map(|a| ((a.input_secs() * config.fps).round() as u64).max(MIN_FRAMES));

@@ -87,24 +87,104 @@ pub fn mouth_opening(crop: &RgbImage) -> f32 {
 /// samples in `[k/fps, (k+1)/fps)`; -100 dB for silence or no samples).
 #[must_use]
 pub fn frame_energies(samples: &[f32], sample_rate: u32, fps: f64, n_frames: usize) -> Vec<f32> {
-    (0..n_frames)
-        .map(|k| {
-            if sample_rate == 0 || fps.is_nan() || fps <= 0.0 {
-                return -100.0;
+    let mut acc = FrameEnergies::new(sample_rate, fps);
+    acc.push(samples);
+    acc.finish(n_frames, 1.0)
+}
+
+/// [`frame_energies`] over samples that arrive in pieces (a file decoded packet by packet):
+/// the sum of squares under each video frame, so only one number per frame is held.
+#[derive(Debug, Clone)]
+pub struct FrameEnergies {
+    sample_rate: u32,
+    fps: f64,
+    /// Sum of squares of the samples under each frame begun so far.
+    sums: Vec<f64>,
+    /// Samples pushed.
+    n: usize,
+    /// First sample of the frame after the last one begun.
+    next_start: usize,
+}
+
+impl FrameEnergies {
+    /// Energies of audio at `sample_rate` under video frames at `fps`.
+    #[must_use]
+    pub fn new(sample_rate: u32, fps: f64) -> Self {
+        let mut e = Self {
+            sample_rate,
+            fps,
+            sums: Vec::new(),
+            n: 0,
+            next_start: 0,
+        };
+        e.next_start = e.start_of(0);
+        e
+    }
+
+    fn valid(&self) -> bool {
+        self.sample_rate != 0 && self.fps.is_finite() && self.fps > 0.0
+    }
+
+    /// First sample under frame `k`.
+    fn start_of(&self, k: usize) -> usize {
+        ((k as f64 / self.fps) * f64::from(self.sample_rate)).round() as usize
+    }
+
+    /// The next samples.
+    pub fn push(&mut self, samples: &[f32]) {
+        if !self.valid() {
+            self.n += samples.len();
+            return;
+        }
+        for &s in samples {
+            while self.n >= self.next_start {
+                self.sums.push(0.0);
+                self.next_start = self.start_of(self.sums.len());
             }
-            let at = |k: usize| ((k as f64 / fps) * f64::from(sample_rate)).round() as usize;
-            let (a, b) = (at(k).min(samples.len()), at(k + 1).min(samples.len()));
-            if b <= a {
-                return -100.0;
+            if let Some(last) = self.sums.last_mut() {
+                *last += f64::from(s) * f64::from(s);
             }
-            let e: f64 = samples[a..b]
-                .iter()
-                .map(|&s| f64::from(s) * f64::from(s))
-                .sum::<f64>()
-                / (b - a) as f64;
-            (10.0 * e.max(1e-10).log10()) as f32
-        })
-        .collect()
+            self.n += 1;
+        }
+    }
+
+    /// Samples pushed so far.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.n
+    }
+
+    /// True before any sample.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.n == 0
+    }
+
+    /// The energy (dB) of `n_frames` frames, of the samples scaled by `gain`; frames with no
+    /// sample under them are −100 dB.
+    #[must_use]
+    pub fn finish(self, n_frames: usize, gain: f32) -> Vec<f32> {
+        let g2 = f64::from(gain) * f64::from(gain);
+        (0..n_frames)
+            .map(|k| {
+                if !self.valid() {
+                    return -100.0;
+                }
+                let (a, b) = (
+                    self.start_of(k).min(self.n),
+                    self.start_of(k + 1).min(self.n),
+                );
+                if b <= a {
+                    return -100.0;
+                }
+                let mut e = self.sums[k];
+                if gain != 1.0 {
+                    e *= g2;
+                }
+                (10.0 * (e / (b - a) as f64).max(1e-10).log10()) as f32
+            })
+            .collect()
+    }
 }
 
 #[cfg(test)]
@@ -120,6 +200,32 @@ mod tests {
         assert_eq!(e[0], -100.0);
         assert!((e[1] - 20.0 * 0.5f32.log10()).abs() < 1e-3);
         assert_eq!(e[2], -100.0);
+    }
+
+    #[test]
+    fn energies_in_pieces_are_the_energies_of_the_whole() {
+        let sr = 44_100;
+        let s: Vec<f32> = (0..sr * 2 + 77)
+            .map(|i| 0.3 * (i as f32 * 0.013).sin() * (1.0 + (i as f32 * 1e-4).cos()))
+            .collect();
+        let whole = frame_energies(&s, sr as u32, 25.0, 52);
+        let mut acc = FrameEnergies::new(sr as u32, 25.0);
+        for piece in s.chunks(1151) {
+            acc.push(piece);
+        }
+        assert_eq!(acc.len(), s.len());
+        assert_eq!(acc.clone().finish(52, 1.0), whole);
+        // Past the end there is nothing under the frames.
+        assert!(
+            whole[51] == -100.0 && whole[50] > -40.0,
+            "{:?}",
+            &whole[49..]
+        );
+        // A gain shifts every energy by its dB.
+        let half = acc.finish(52, 0.5);
+        for (a, b) in half.iter().zip(&whole).take(50) {
+            assert!((a - (b - 20.0 * 2f32.log10())).abs() < 1e-3, "{a} {b}");
+        }
     }
 
     #[test]
