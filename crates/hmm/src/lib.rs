@@ -106,13 +106,34 @@ pub fn log_add(a: f64, b: f64) -> f64 {
     }
 }
 
-/// `ln Σ exp(x_i)`; `-inf` for an empty slice or when all terms are `-inf`.
+/// Log-ratios below this are dropped from sums of probabilities: `e^-40 ≈ 4e-18`, below the
+/// rounding of a sum whose largest term is 1 (and it spares `exp` its slow underflow path).
+pub const NEGLIGIBLE_LOG_RATIO: f64 = -40.0;
+
+/// `Σ exp(x − m)` over the terms within [`NEGLIGIBLE_LOG_RATIO`] of `m` (`m` the maximum).
+#[inline]
+pub fn sum_exp_above(xs: &[f64], m: f64) -> f64 {
+    xs.iter()
+        .filter(|&&x| x - m >= NEGLIGIBLE_LOG_RATIO)
+        .map(|&x| (x - m).exp())
+        .sum()
+}
+
+/// `ln Σ exp(x_i)`; `-inf` for an empty slice or when all terms are `-inf`. Terms below
+/// [`NEGLIGIBLE_LOG_RATIO`] of the largest are skipped.
+///
+/// ```
+/// let l = mouthsync_hmm::log_sum_exp(&[0.0, 2f64.ln(), f64::NEG_INFINITY]);
+/// assert!((l - 3f64.ln()).abs() < 1e-15);
+/// assert_eq!(mouthsync_hmm::log_sum_exp(&[]), f64::NEG_INFINITY);
+/// ```
+#[inline]
 pub fn log_sum_exp(xs: &[f64]) -> f64 {
     let m = xs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     if m == f64::NEG_INFINITY {
         return m;
     }
-    m + xs.iter().map(|&x| (x - m).exp()).sum::<f64>().ln()
+    m + sum_exp_above(xs, m).ln()
 }
 
 /// Checks that every value of a row-major `T × dim` matrix is finite.

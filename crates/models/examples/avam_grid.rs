@@ -10,9 +10,9 @@
 //! for exact).
 
 use mouthsync_models::avam::{self, Avam, AvamConfig};
-use mouthsync_models::common::{pnme_sums, VisualRange};
 use mouthsync_models::data::AvUtterance;
 use mouthsync_models::invert::{Init, InvertOptions};
+use mouthsync_models::pnme::{pnme_sums, VisualRange};
 use mouthsync_models::AvStructure;
 use mouthsync_models::Invert;
 use std::path::PathBuf;

@@ -8,9 +8,10 @@
 
 use mouthsync_models::avpm::{self, Avpm, AvpmConfig};
 use mouthsync_models::avtm::{self, Avtm, AvtmConfig, NodeSet};
-use mouthsync_models::common::{pnme_sums, NetworkOptions, VisualRange};
 use mouthsync_models::data::{AvUtterance, VISUAL_DIM};
 use mouthsync_models::invert::{Init, Inversion, InvertOptions};
+use mouthsync_models::phone_ngrams::NetworkOptions;
+use mouthsync_models::pnme::{pnme_sums, VisualRange};
 use mouthsync_models::AvStructure;
 use mouthsync_models::Invert;
 use mouthsync_models::Result;

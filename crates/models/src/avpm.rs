@@ -31,14 +31,17 @@
 
 pub mod synth;
 
-use crate::common::{
-    embedded_accumulate, frames_mean_var, global_stats, instance_spec, label_em, ln_or_neg_inf,
-    validate_corpus, AudioLl, EmbeddedReport, FrameLists, JointBank, NetworkOptions, PhoneCounts,
-    BOUNDARY, JOINT_DIM,
-};
+use crate::data::JOINT_DIM;
 use crate::data::{AvUtterance, N_PHONES, PHONES, STATES_PER_PHONE, VISUAL_DIM};
 use crate::error::{ModelError, Result};
+use crate::joint_bank::{AudioLl, JointBank};
+use crate::phone_ngrams::{ln_or_neg_inf, NetworkOptions, PhoneCounts, BOUNDARY};
 use crate::structure::AvStructure;
+use crate::training::{
+    embedded_accumulate, frames_mean_var, global_stats, instance_spec, label_em, EmbeddedReport,
+    FrameLists,
+};
+use crate::validation::validate_corpus;
 use mouthsync_hmm::{
     DiagGmm, EngineOptions, GmmUpdateOptions, GraphBuilder, HmmSet, PhoneHmm, StateGraph,
     TrainOptions, VarianceFloor,
@@ -208,7 +211,7 @@ impl Avpm {
     }
 }
 
-crate::common::joint_bank_structure!(Avpm, |m| (&m.graph, m.bank));
+crate::joint_bank::joint_bank_structure!(Avpm, |m| (&m.graph, m.bank));
 
 /// The phone-loop decoding network (see the module docs). Models are indexed by phone id;
 /// only phones seen in training take part.
@@ -524,7 +527,7 @@ pub fn train(utts: &[AvUtterance], cfg: &AvpmConfig, progress: &dyn Fn(&str)) ->
             occupancy = occ;
         }
     }
-    crate::common::canonicalise(&mut set)?;
+    crate::training::canonicalise(&mut set)?;
     Avpm::try_from(AvpmParts {
         set,
         counts,

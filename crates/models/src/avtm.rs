@@ -30,13 +30,14 @@
 //! final nodes `(l, p, ⟨/s⟩)`.
 
 use crate::avpm::{self, label_transition_counts, self_prob, Avpm, AvpmConfig};
-use crate::common::{
-    label_em, ln_or_neg_inf, validate_corpus, AudioLl, FrameLists, JointBank, NetworkOptions,
-    PhoneCounts, BOUNDARY, JOINT_DIM,
-};
+use crate::data::JOINT_DIM;
 use crate::data::{AvUtterance, N_PHONES, PHONES, SIL, SP, STATES_PER_PHONE};
 use crate::error::{ModelError, Result};
+use crate::joint_bank::{AudioLl, JointBank};
+use crate::phone_ngrams::{ln_or_neg_inf, NetworkOptions, PhoneCounts, BOUNDARY};
 use crate::structure::AvStructure;
+use crate::training::{label_em, FrameLists};
+use crate::validation::validate_corpus;
 use mouthsync_hmm::{DiagGmm, GmmUpdateOptions, GraphBuilder, HmmSet, PhoneHmm, StateGraph};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
@@ -511,7 +512,7 @@ impl Avtm {
     }
 }
 
-crate::common::joint_bank_structure!(Avtm, |m| (&m.net.graph, m.net.bank));
+crate::joint_bank::joint_bank_structure!(Avtm, |m| (&m.net.graph, m.net.bank));
 
 /// Trains the monophone AVPM (`cfg.avpm`) and then the AVTM on top of it.
 pub fn train(utts: &[AvUtterance], cfg: &AvtmConfig, progress: &dyn Fn(&str)) -> Result<Avtm> {
@@ -532,7 +533,7 @@ pub fn train_from(
     validate_corpus(utts)?;
     let mcfg = *mono.config();
     let counts = PhoneCounts::from_corpus(utts);
-    let (_, _, floor) = crate::common::global_stats(utts, mcfg.var_floor)?;
+    let (_, _, floor) = crate::training::global_stats(utts, mcfg.var_floor)?;
 
     // Context counts.
     let ctx: Vec<Vec<Instance>> = utts.iter().map(instance_contexts).collect();
@@ -659,7 +660,7 @@ pub fn train_from(
         }
     }
     let mut set = assemble_set(mono, &contexts, gmms, &tc, cfg)?;
-    crate::common::canonicalise(&mut set)?;
+    crate::training::canonicalise(&mut set)?;
     let mut occupancy: Vec<f64> = mono.occupancy().to_vec();
     occupancy.resize(N_PHONES * STATES_PER_PHONE, 0.0);
     occupancy.extend(frames.iter().map(|f| f.len() as f64));

@@ -81,3 +81,23 @@ impl AvUtterance {
         out
     }
 }
+
+/// Dimension of the joint audio-visual vector (audio first).
+pub const JOINT_DIM: usize = AUDIO_DIM + VISUAL_DIM;
+
+/// Writes the joint vector of frame `t` into `out` (129 values).
+#[inline]
+pub fn joint_row(u: &AvUtterance, t: usize, out: &mut [f32; JOINT_DIM]) {
+    out[..AUDIO_DIM].copy_from_slice(u.audio_row(t));
+    out[AUDIO_DIM..].copy_from_slice(u.visual_row(t));
+}
+
+/// Row-major `T × 129` joint feature matrix of an utterance.
+pub fn joint_features(u: &AvUtterance) -> Vec<f32> {
+    let mut out = Vec::with_capacity(u.n_frames * JOINT_DIM);
+    for t in 0..u.n_frames {
+        out.extend_from_slice(u.audio_row(t));
+        out.extend_from_slice(u.visual_row(t));
+    }
+    out
+}

@@ -22,10 +22,10 @@
 //!
 //! Nothing is parallelised here: callers parallelise over utterances.
 
-use crate::common::validate_audio;
 use crate::data::VISUAL_DIM;
 use crate::error::{ModelError, Result};
 use crate::structure::AvStructure;
+use crate::validation::validate_audio;
 use mouthsync_hmm::{engine, Emissions, EngineOptions, Posteriors, StateGraph};
 use serde::{Deserialize, Serialize};
 

@@ -9,12 +9,16 @@
 pub mod avam;
 pub mod avpm;
 pub mod avtm;
-pub mod common;
 pub mod data;
 pub mod error;
 pub mod invert;
+pub mod joint_bank;
 pub mod network;
+pub mod phone_ngrams;
+pub mod pnme;
 pub mod structure;
+pub mod training;
+pub mod validation;
 
 pub use data::AvUtterance;
 pub use error::{ModelError, Result};

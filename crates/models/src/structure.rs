@@ -66,7 +66,7 @@ pub trait AvStructure: Sync {
         n_frames: usize,
         beam: Option<f64>,
     ) -> crate::Result<Vec<f64>> {
-        crate::common::validate_audio(audio, n_frames)?;
+        crate::validation::validate_audio(audio, n_frames)?;
         self.audio_only_visual_cached(&self.audio_cache(audio, n_frames), n_frames, beam)
     }
 }

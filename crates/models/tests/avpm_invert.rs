@@ -4,9 +4,10 @@
 
 use mouthsync_hmm::rng::SplitMix64;
 use mouthsync_hmm::{engine, DiagGmm, EngineOptions, FnEmissions, GraphBuilder, StateGraph};
-use mouthsync_models::common::{JointBank, JOINT_DIM};
+use mouthsync_models::data::JOINT_DIM;
 use mouthsync_models::data::{AUDIO_DIM, VISUAL_DIM};
 use mouthsync_models::invert::{invert, smooth3, InvertOptions};
+use mouthsync_models::joint_bank::JointBank;
 use mouthsync_models::AvStructure;
 
 /// A reference structure: joint GMMs evaluated directly on `[a; v]`.

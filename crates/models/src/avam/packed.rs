@@ -7,7 +7,7 @@
 
 use super::bank::GmmBank;
 
-use crate::common::{quad, LANES};
+use crate::joint_bank::{quad, LANES};
 
 #[derive(Clone, Debug, Default, PartialEq)]
 pub(crate) struct Packed {
