@@ -130,13 +130,29 @@ impl EigenlipBasis {
         let p = self.pixels();
         let raw = image.as_raw();
         let mut out = Vec::with_capacity(3 * n);
+        // Each dot product is summed in pixel order from −0.0, as `Sum` does, but four of them
+        // advance together so that their additions do not wait on one another.
         for c in 0..3 {
             let centred: Vec<f32> = (0..p)
                 .map(|j| raw[j * 3 + c] as f32 / 255.0 - self.mean[c][j])
                 .collect();
-            for r in 0..n {
-                let comp = &self.components[c][r * p..(r + 1) * p];
-                out.push(comp.iter().zip(&centred).map(|(a, b)| a * b).sum());
+            let rows: Vec<&[f32]> = self.components[c][..n * p].chunks_exact(p).collect();
+            for block in rows.chunks(4) {
+                if let [r0, r1, r2, r3] = block {
+                    let mut acc = [-0.0f32; 4];
+                    for ((((x, a), b), cc), d) in centred.iter().zip(*r0).zip(*r1).zip(*r2).zip(*r3)
+                    {
+                        acc[0] += a * x;
+                        acc[1] += b * x;
+                        acc[2] += cc * x;
+                        acc[3] += d * x;
+                    }
+                    out.extend_from_slice(&acc);
+                } else {
+                    for row in block {
+                        out.push(row.iter().zip(&centred).map(|(a, b)| a * b).sum());
+                    }
+                }
             }
         }
         Ok(out)

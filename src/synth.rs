@@ -13,6 +13,7 @@ use crate::trajectory::GlobalVariance;
 use image::RgbImage;
 use mouthsync_render::detail::DetailBank;
 use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
 
 /// The candidate set G of eq. 12: typical training mouth images, stored raw.
 #[derive(Debug, Clone, Serialize, Deserialize, Default)]
@@ -54,8 +55,11 @@ pub struct MouthSynth {
     basis: EigenlipBasis,
     /// Per candidate, per channel: its first 30 coefficients.
     coeffs: Vec<[Vec<f32>; 3]>,
-    /// Per candidate, per channel: image minus its 30-component expansion, in [−1, 1] units.
-    residuals: Vec<[Vec<f32>; 3]>,
+    /// The candidates' RGB bytes, `width × height × 3` each.
+    pixels: Vec<u8>,
+    /// Per candidate, per channel: image minus its 30-component expansion, in [−1, 1] units;
+    /// made the first time the candidate is chosen (a line uses a few dozen of the 500).
+    residuals: Vec<[OnceLock<Vec<f32>>; 3]>,
     /// The training trajectories' variance, for the liveliness post-filter.
     trajectory: Option<GlobalVariance>,
     /// The candidates' detail at the video's resolution.
@@ -65,9 +69,7 @@ pub struct MouthSynth {
 impl MouthSynth {
     /// Without candidates the synthesis is plain PCA expansion.
     pub fn new(basis: EigenlipBasis, candidates: &CandidateSet) -> Result<Self> {
-        let p = (basis.width * basis.height) as usize;
         let mut coeffs = Vec::new();
-        let mut residuals = Vec::new();
         let images = candidates.images();
         if !images.is_empty()
             && (candidates.width, candidates.height) != (basis.width, basis.height)
@@ -80,22 +82,27 @@ impl MouthSynth {
         for img in &images {
             let c = basis.project(img, PARAMS_PER_CHANNEL)?;
             let k = c.len() / 3;
-            let mut res: [Vec<f32>; 3] = Default::default();
-            for (ch, r) in res.iter_mut().enumerate() {
-                let recf = expand_channel(&basis, ch, &c[ch * k..(ch + 1) * k]);
-                *r = (0..p)
-                    .map(|j| img.as_raw()[j * 3 + ch] as f32 / 255.0 - recf[j])
-                    .collect();
-            }
             coeffs.push(std::array::from_fn(|ch| c[ch * k..(ch + 1) * k].to_vec()));
-            residuals.push(res);
         }
         Ok(MouthSynth {
             basis,
+            residuals: (0..coeffs.len()).map(|_| Default::default()).collect(),
             coeffs,
-            residuals,
+            pixels: candidates.pixels.clone(),
             trajectory: None,
             fine_detail: None,
+        })
+    }
+
+    /// Candidate `j`'s channel `ch` minus its own 30-component expansion.
+    fn residual(&self, j: usize, ch: usize) -> &[f32] {
+        self.residuals[j][ch].get_or_init(|| {
+            let p = (self.basis.width * self.basis.height) as usize;
+            let raw = &self.pixels[j * p * 3..(j + 1) * p * 3];
+            let recf = expand_channel(&self.basis, ch, &self.coeffs[j][ch]);
+            (0..p)
+                .map(|i| raw[i * 3 + ch] as f32 / 255.0 - recf[i])
+                .collect()
         })
     }
 
@@ -180,7 +187,7 @@ impl MouthSynth {
                     .min_by(|a, b| a.1.total_cmp(&b.1))
                     .map(|(j, _)| j)
                     .unwrap_or(0);
-                for (x, r) in v.iter_mut().zip(&self.residuals[best][ch]) {
+                for (x, r) in v.iter_mut().zip(self.residual(best, ch)) {
                     *x += r;
                 }
             }
