@@ -115,15 +115,30 @@ pub(crate) fn yuv_to_rgb(src: &impl openh264::formats::YUVSource) -> Option<RgbI
         return None;
     }
     let mut out = vec![0u8; w * h * 3];
-    for y in 0..h {
-        for x in 0..w {
-            let yy = (i32::from(yp[y * sy + x]) - 16) * 76_309 + (1 << 15);
-            let u = i32::from(up[(y / 2) * su + x / 2]) - 128;
-            let v = i32::from(vp[(y / 2) * sv + x / 2]) - 128;
-            let o = 3 * (y * w + x);
-            out[o] = ((yy + 104_597 * v) >> 16).clamp(0, 255) as u8;
-            out[o + 1] = ((yy - 25_675 * u - 53_279 * v) >> 16).clamp(0, 255) as u8;
-            out[o + 2] = ((yy + 132_201 * u) >> 16).clamp(0, 255) as u8;
+    // Row by row, two pixels per chroma sample: the chroma terms are computed once per pair.
+    let pixel = |px: &mut [u8], y: u8, (r, g, b): (i32, i32, i32)| {
+        let yy = (i32::from(y) - 16) * 76_309 + (1 << 15);
+        px[0] = ((yy + r) >> 16).clamp(0, 255) as u8;
+        px[1] = ((yy + g) >> 16).clamp(0, 255) as u8;
+        px[2] = ((yy + b) >> 16).clamp(0, 255) as u8;
+    };
+    let chroma = |u: u8, v: u8| {
+        let (u, v) = (i32::from(u) - 128, i32::from(v) - 128);
+        (104_597 * v, -25_675 * u - 53_279 * v, 132_201 * u)
+    };
+    for (y, row) in out.chunks_exact_mut(3 * w).enumerate() {
+        let yr = &yp[y * sy..y * sy + w];
+        let ur = &up[(y / 2) * su..(y / 2) * su + cw];
+        let vr = &vp[(y / 2) * sv..(y / 2) * sv + cw];
+        let mut pairs = row.chunks_exact_mut(6);
+        for (((px, ys), &u), &v) in pairs.by_ref().zip(yr.chunks_exact(2)).zip(ur).zip(vr) {
+            let c = chroma(u, v);
+            pixel(&mut px[..3], ys[0], c);
+            pixel(&mut px[3..], ys[1], c);
+        }
+        let last = pairs.into_remainder();
+        if !last.is_empty() {
+            pixel(last, yr[w - 1], chroma(ur[cw - 1], vr[cw - 1]));
         }
     }
     RgbImage::from_raw(u32::try_from(w).ok()?, u32::try_from(h).ok()?, out)
