@@ -1,9 +1,10 @@
-//! `mouthsync study make | serve | report`: the viewer study's verbs (logic in
+//! `mouthsync study make | serve | report | observe`: the viewer study's verbs (logic in
 //! `mouthsync::study`).
 
 use anyhow::{Context, Result};
 use clap::Subcommand;
 use mouthsync::corpus::Corpus;
+use mouthsync::study::observer::{FeatureSet, ObserveOptions, Reference};
 use mouthsync::study::{self, make::MakeOptions, serve::ServeOptions};
 use mouthsync_files::note;
 use std::path::PathBuf;
@@ -57,6 +58,49 @@ pub enum StudyCommand {
         #[arg(short, long)]
         output: Option<PathBuf>,
     },
+    /// The automatic observer: a classifier of real against synthesised mouths on the tracked
+    /// clips' eigenlip trajectories, cross-validated by utterance; per system the share of its
+    /// clips judged real (a machine CIR): observer.md, observer.csv.
+    Observe {
+        study_dir: PathBuf,
+        /// The corpus the study was made from (its recordings are the `video` reference).
+        #[arg(long)]
+        corpus: Option<PathBuf>,
+        /// What counts as real: the recordings, the Ori clips, or each in turn.
+        #[arg(long, value_enum, default_value_t = RealArg::Both)]
+        real: RealArg,
+        /// Tracker and eigenlips (default: the study's first model).
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// Eigenlip coefficients per colour channel.
+        #[arg(long, default_value_t = 4)]
+        per_channel: usize,
+        /// Cross-validation folds (whole utterances).
+        #[arg(long, default_value_t = 5)]
+        folds: usize,
+        /// Seed of the fold assignment.
+        #[arg(long, default_value_t = 17)]
+        seed: u64,
+        /// The trajectory statistics the classifier sees: levels and changes, or changes only.
+        #[arg(long, value_enum, default_value_t = FeaturesArg::All)]
+        features: FeaturesArg,
+        /// Output directory (default: STUDY_DIR/observer).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum FeaturesArg {
+    All,
+    Motion,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum RealArg {
+    Video,
+    Ori,
+    Both,
 }
 
 pub fn run(cmd: StudyCommand, warp: mouthsync::speaker::WarpChoice) -> Result<()> {
@@ -129,6 +173,51 @@ pub fn run(cmd: StudyCommand, warp: mouthsync::speaker::WarpChoice) -> Result<()
             summary.write(&out)?;
             crate::print_stdout(&summary.to_markdown())?;
             note!("report written to {}", out.display());
+        }
+        StudyCommand::Observe {
+            study_dir,
+            corpus,
+            real,
+            model,
+            per_channel,
+            folds,
+            seed,
+            features,
+            output,
+        } => {
+            let references = match real {
+                RealArg::Video => vec![Reference::Video],
+                RealArg::Ori => vec![Reference::Ori],
+                RealArg::Both => vec![Reference::Video, Reference::Ori],
+            };
+            if references.contains(&Reference::Video) && corpus.is_none() {
+                anyhow::bail!(
+                    "the recordings as the real class need --corpus (or give --real ori)"
+                );
+            }
+            let manifest = study::Manifest::load(&study_dir)?;
+            let opts = ObserveOptions {
+                references,
+                corpus,
+                model,
+                per_channel,
+                folds,
+                seed,
+                features: match features {
+                    FeaturesArg::All => FeatureSet::All,
+                    FeaturesArg::Motion => FeatureSet::Motion,
+                },
+            };
+            let t0 = std::time::Instant::now();
+            let obs = study::observer::observe(&study_dir, &manifest, &opts, &|m| note!("{m}"))?;
+            let out = output.unwrap_or_else(|| study_dir.join("observer"));
+            obs.write(&out)?;
+            crate::print_stdout(&obs.to_markdown())?;
+            note!(
+                "observer written to {} in {:.1} s",
+                out.display(),
+                t0.elapsed().as_secs_f64()
+            );
         }
     }
     Ok(())

@@ -320,7 +320,8 @@ enum Command {
         #[arg(short, long)]
         out: PathBuf,
     },
-    /// The viewer study (§IV-D, Table III, Fig. 9): `study make`, `study serve`, `study report`.
+    /// The viewer study (§IV-D, Table III, Fig. 9): `study make`, `study serve`, `study report`,
+    /// `study observe`.
     Study {
         #[command(subcommand)]
         command: cli_study::StudyCommand,

@@ -157,6 +157,67 @@ async fn study_make_serve_report_end_to_end() {
     assert!(!again.status.success());
     assert!(String::from_utf8_lossy(&again.stderr).contains("already holds a study"));
 
+    // The automatic observer on the same clips: one row per (reference, system), every
+    // utterance held out once.
+    let obs = dir.path().join("observer");
+    let o = bin()
+        .args(["study", "observe"])
+        .arg(&study_dir)
+        .arg("--corpus")
+        .arg(&grid)
+        .args(["--folds", "2", "-o"])
+        .arg(&obs)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(obs.join("observer.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    let pairs: Vec<(&str, &str)> = rows.iter().map(|r| (r[0], r[1])).collect();
+    assert_eq!(
+        pairs,
+        [
+            ("video", "Ori"),
+            ("video", "AVPM"),
+            ("video", "AVAM"),
+            ("ori", "AVPM"),
+            ("ori", "AVAM")
+        ]
+    );
+    for r in &rows {
+        assert_eq!((r[2], r[7]), ("2", "2"), "{r:?}");
+    }
+    assert!(std::fs::read_to_string(obs.join("observer.md"))
+        .unwrap()
+        .contains("| AVAM | 2 |"));
+    for (args, msg) in [
+        (vec!["--real", "video"], "need --corpus"),
+        (
+            vec!["--real", "ori", "--folds", "3"],
+            "at most as many utterances",
+        ),
+        (
+            vec!["--real", "ori", "--per-channel", "100000"],
+            "eigenlip coefficients",
+        ),
+    ] {
+        let o = bin()
+            .args(["study", "observe"])
+            .arg(&study_dir)
+            .args(&args)
+            .arg("-o")
+            .arg(dir.path().join("unused"))
+            .output()
+            .unwrap();
+        assert!(!o.status.success(), "{args:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(msg), "{args:?}: {err}");
+    }
+    assert!(!dir.path().join("unused").exists());
+
     let db = dir.path().join("answers.sqlite");
     let app = StudyServer::open(
         &study_dir,
@@ -527,4 +588,91 @@ fn a_non_loopback_address_needs_the_admin_token() {
         .unwrap();
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("--admin-token"));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_locked_database_gives_a_clear_error_and_stores_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    fake_study(dir.path());
+    let db = dir.path().join("answers.sqlite");
+    let app = StudyServer::open(dir.path(), &db, ServeOptions::default())
+        .unwrap()
+        .router();
+    let rater = new_rater(&app).await;
+    // Another process holds the database (an exclusive transaction, as a second server or a
+    // backup tool writing it would).
+    let other = rusqlite::Connection::open(&db).unwrap();
+    other.execute_batch("BEGIN EXCLUSIVE;").unwrap();
+    let form = "clip=aaaaaaaaa1&score=4&judged=real";
+    let r = send(&app, post_form("/answer", Some(rater.as_str()), form)).await;
+    assert_eq!(r.status, StatusCode::INTERNAL_SERVER_ERROR, "{}", r.text());
+    assert!(
+        r.text().contains("is locked by another process"),
+        "{}",
+        r.text()
+    );
+    // A second server on the locked file is refused at start-up, by name.
+    let o = bin()
+        .args(["study", "serve"])
+        .arg(dir.path())
+        .arg("--db")
+        .arg(&db)
+        .args(["--addr", "127.0.0.1:0"])
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("is locked") && err.contains("answers.sqlite"),
+        "{err}"
+    );
+    other.execute_batch("COMMIT;").unwrap();
+    drop(other);
+    assert!(answers(&db).is_empty());
+    // Once the lock is gone the same answer goes through, once.
+    let r = send(&app, post_form("/answer", Some(rater.as_str()), form)).await;
+    assert_eq!(r.status, StatusCode::SEE_OTHER, "{}", r.text());
+    let stored = answers(&db);
+    assert_eq!(stored.len(), 1);
+    assert_eq!((stored[0].score, stored[0].judged_real), (4, true));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn raters_answering_at_the_same_time_all_count_once() {
+    let dir = tempfile::tempdir().unwrap();
+    fake_study(dir.path());
+    let db = dir.path().join("answers.sqlite");
+    let app = StudyServer::open(dir.path(), &db, ServeOptions::default())
+        .unwrap()
+        .router();
+    let mut raters = Vec::new();
+    for _ in 0..6 {
+        raters.push(new_rater(&app).await);
+    }
+    // Every rater answers both clips, each answer sent twice, all at once.
+    let mut tasks = Vec::new();
+    for (i, rater) in raters.iter().enumerate() {
+        for clip in ["aaaaaaaaa1", "bbbbbbbbb2"] {
+            for _ in 0..2 {
+                let (app, rater) = (app.clone(), rater.clone());
+                let form = format!("clip={clip}&score={}&judged=real", i % 5 + 1);
+                tasks.push(tokio::spawn(async move {
+                    send(&app, post_form("/answer", Some(rater.as_str()), &form))
+                        .await
+                        .status
+                }));
+            }
+        }
+    }
+    for t in tasks {
+        assert_eq!(t.await.unwrap(), StatusCode::SEE_OTHER);
+    }
+    let stored = answers(&db);
+    assert_eq!(stored.len(), 12);
+    for (i, rater) in raters.iter().enumerate() {
+        let id = rater.split('=').nth(1).unwrap();
+        let mine: Vec<_> = stored.iter().filter(|a| a.rater == id).collect();
+        assert_eq!(mine.len(), 2);
+        assert!(mine.iter().all(|a| a.score as usize == i % 5 + 1));
+    }
 }

@@ -208,8 +208,16 @@ impl StudyDb {
 }
 
 fn db_err(path: &Path, e: rusqlite::Error) -> StudyError {
-    if e.sqlite_error_code() == Some(ErrorCode::ReadOnly) {
+    let code = e.sqlite_error_code();
+    if code == Some(ErrorCode::ReadOnly) {
         StudyError::ReadOnlyDb {
+            path: path.to_path_buf(),
+        }
+    } else if matches!(
+        code,
+        Some(ErrorCode::DatabaseBusy) | Some(ErrorCode::DatabaseLocked)
+    ) {
+        StudyError::LockedDb {
             path: path.to_path_buf(),
         }
     } else {

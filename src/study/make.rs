@@ -11,7 +11,7 @@
 use super::{clip_path, Clip, Manifest, Result, SplitMix, StudyError, CLIPS, MANIFEST, ORIGINAL};
 use crate::animate::{render_params, AnimateOptions, StageTimes};
 use crate::corpus::Corpus;
-use crate::eigenlip::{upsample_25_to_100, N_VISUAL};
+use crate::eigenlip::{upsample_25_to_100, N_VISUAL, PARAMS_PER_CHANNEL};
 use crate::model::ModelFile;
 use crate::speaker::WarpChoice;
 use mouthsync_render::{FaceAssets, Soundtrack, VideoConfig, VideoWriter};
@@ -170,20 +170,28 @@ pub fn make_study(
 /// projected on its eigenlips, held to the audio's frame count, mean-normalised as its
 /// estimates are (so appearance drift of the recording does not mark the Ori clips).
 pub fn real_mouth(model: &ModelFile, video: &Path, n100: usize) -> Result<Vec<f32>> {
-    let track = crate::prepare::mouth_track(video, &model.tracker)?;
-    let mut v = Vec::with_capacity(track.n_frames() * N_VISUAL);
-    for k in 0..track.n_frames() {
-        let crop = track.crop(k).ok_or_else(|| StudyError::BadFile {
-            path: video.to_path_buf(),
-            msg: "truncated mouth crops".into(),
-        })?;
-        v.extend(model.eigenlips.visual_params(&crop)?);
-    }
+    let v = tracked_params(model, video, PARAMS_PER_CHANNEL)?;
     let mut up = upsample_25_to_100(&v, N_VISUAL, n100);
     if let Some(g) = &model.visual_mean {
         crate::eval::mean_normalise(&mut up, N_VISUAL, g);
     }
     Ok(up)
+}
+
+/// The mouth of `video` (a recording or a rendered clip) as the first `per_channel` eigenlip
+/// coefficients of each channel per video frame (`3 · per_channel` values a frame): tracked
+/// and cropped by `model`'s tracker, projected on its eigenlips.
+pub fn tracked_params(model: &ModelFile, video: &Path, per_channel: usize) -> Result<Vec<f32>> {
+    let track = crate::prepare::mouth_track(video, &model.tracker)?;
+    let mut v = Vec::with_capacity(track.n_frames() * 3 * per_channel);
+    for k in 0..track.n_frames() {
+        let crop = track.crop(k).ok_or_else(|| StudyError::BadFile {
+            path: video.to_path_buf(),
+            msg: "truncated mouth crops".into(),
+        })?;
+        v.extend(model.eigenlips.project(&crop, per_channel)?);
+    }
+    Ok(v)
 }
 
 /// A name no clip has yet.

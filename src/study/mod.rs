@@ -8,6 +8,7 @@
 
 pub mod db;
 pub mod make;
+pub mod observer;
 pub mod report;
 pub mod serve;
 
@@ -36,6 +37,8 @@ pub enum StudyError {
     },
     #[error("study database {path} is read-only: the server must record answers (make it writable or give another --db)")]
     ReadOnlyDb { path: PathBuf },
+    #[error("study database {path} is locked by another process (is another server using it?)")]
+    LockedDb { path: PathBuf },
     #[error("{0}")]
     Invalid(String),
     #[error(transparent)]
