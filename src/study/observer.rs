@@ -121,6 +121,9 @@ pub struct SystemRow {
     /// The reference's held-out clips judged real.
     pub real_n: usize,
     pub real_judged_real: usize,
+    /// Area under the ROC curve of the held-out probabilities: the chance that a real clip
+    /// looks more real to the observer than a system's clip (0.5: indistinguishable).
+    pub auc: f64,
     /// The regularisation each outer fold chose on its training utterances.
     pub lambdas: Vec<f64>,
 }
@@ -141,6 +144,9 @@ impl SystemRow {
 #[derive(Debug, Clone)]
 pub struct Observation {
     pub rows: Vec<SystemRow>,
+    /// Per source (`video` or a condition): the mean over its clips of the mean frame-to-frame
+    /// change ‖Δ‖ and of the mean ‖Δ²‖ of the trajectory.
+    pub motion: Vec<(String, f64, f64)>,
     pub utterances: usize,
     pub folds: usize,
     pub per_channel: usize,
@@ -217,20 +223,38 @@ pub fn observe(
         }
     }
     let k = opts.per_channel;
-    let feats: Vec<Vec<f64>> = sources
+    let all: Vec<Vec<f64>> = sources
         .par_iter()
         .map(|(id, source, path)| {
             say(&format!("{id}: tracking {source}"));
             let p = tracked_params(&model, path, k)?;
             let p: Vec<f64> = p.iter().map(|&x| f64::from(x)).collect();
-            features(&p, 3 * k)
-                .map(|f| opts.features.select(f, 3 * k))
-                .ok_or_else(|| StudyError::BadFile {
-                    path: path.clone(),
-                    msg: "too few frames for the observer (needs 3)".into(),
-                })
+            features(&p, 3 * k).ok_or_else(|| StudyError::BadFile {
+                path: path.clone(),
+                msg: "too few frames for the observer (needs 3)".into(),
+            })
         })
         .collect::<Result<_>>()?;
+    // Per source the mean over clips of the mean ‖Δ‖ and ‖Δ²‖ (the overall statistics follow
+    // the per-parameter ones).
+    let overall = PER_PARAM * 3 * k;
+    let mut motion: Vec<(String, f64, f64)> = Vec::new();
+    for name in std::iter::once(VIDEO).chain(manifest.conditions.iter().map(String::as_str)) {
+        let of: Vec<&Vec<f64>> = all
+            .iter()
+            .zip(&sources)
+            .filter(|(_, s)| s.1 == name)
+            .map(|(f, _)| f)
+            .collect();
+        if !of.is_empty() {
+            let avg = |i: usize| of.iter().map(|f| f[i]).sum::<f64>() / of.len() as f64;
+            motion.push((name.to_string(), avg(overall), avg(overall + 4)));
+        }
+    }
+    let feats: Vec<Vec<f64>> = all
+        .into_iter()
+        .map(|f| opts.features.select(f, 3 * k))
+        .collect();
 
     let mut rows = Vec::new();
     let mut utterances: Vec<&str> = sources.iter().map(|s| s.0.as_str()).collect();
@@ -271,7 +295,16 @@ pub fn observe(
             };
             let (n, judged_real) = judged(false);
             let (real_n, real_judged_real) = judged(true);
+            let of = |label: bool| -> Vec<f64> {
+                cv.prob
+                    .iter()
+                    .zip(&y)
+                    .filter(|(_, &l)| l == label)
+                    .map(|(&p, _)| p)
+                    .collect()
+            };
             rows.push(SystemRow {
+                auc: auc(&of(true), &of(false)),
                 reference,
                 system: system.clone(),
                 n,
@@ -285,6 +318,7 @@ pub fn observe(
     }
     Ok(Observation {
         rows,
+        motion,
         utterances: utterances.len(),
         folds: opts.folds,
         per_channel: k,
@@ -351,6 +385,25 @@ fn std(v: &[f64]) -> f64 {
 
 fn quantile(sorted: &[f64], q: f64) -> f64 {
     super::report::quantile(sorted, q).unwrap_or(0.0)
+}
+
+/// The Mann–Whitney estimate of P(a score of `pos` > one of `neg`), ties counting half
+/// (0.5 when either is empty).
+pub fn auc(pos: &[f64], neg: &[f64]) -> f64 {
+    if pos.is_empty() || neg.is_empty() {
+        return 0.5;
+    }
+    let wins: f64 = pos
+        .iter()
+        .flat_map(|p| {
+            neg.iter().map(move |n| match p.total_cmp(n) {
+                std::cmp::Ordering::Greater => 1.0,
+                std::cmp::Ordering::Equal => 0.5,
+                std::cmp::Ordering::Less => 0.0,
+            })
+        })
+        .sum();
+    wins / (pos.len() * neg.len()) as f64
 }
 
 /// Wilson score 95 % interval of `k` successes in `n` trials (`(0, 1)` for no trials).
@@ -630,11 +683,11 @@ impl Observation {
     /// One row per (reference, system).
     pub fn to_csv(&self) -> String {
         let mut s = String::from(
-            "reference,system,n,judged_real,machine_cir,ci95_low,ci95_high,real_n,real_judged_real,accuracy,lambdas\n",
+            "reference,system,n,judged_real,machine_cir,ci95_low,ci95_high,real_n,real_judged_real,accuracy,auc,lambdas\n",
         );
         for r in &self.rows {
             s.push_str(&format!(
-                "{},{},{},{},{:.4},{:.4},{:.4},{},{},{:.4},{}\n",
+                "{},{},{},{},{:.4},{:.4},{:.4},{},{},{:.4},{:.4},{}\n",
                 r.reference.name(),
                 label(&r.system),
                 r.n,
@@ -645,6 +698,7 @@ impl Observation {
                 r.real_n,
                 r.real_judged_real,
                 r.accuracy(),
+                r.auc,
                 r.lambdas
                     .iter()
                     .map(|l| format!("{l}"))
@@ -680,12 +734,12 @@ impl Observation {
             };
             s.push_str(&format!(
                 "\nReal = {what}.\n\n\
-| system | clips | judged real | machine CIR | 95 % interval | real judged real | accuracy |\n\
-|---|---:|---:|---:|---|---:|---:|\n"
+| system | clips | judged real | machine CIR | 95 % interval | real judged real | accuracy | AUC |\n\
+|---|---:|---:|---:|---|---:|---:|---:|\n"
             ));
             for r in rows {
                 s.push_str(&format!(
-                    "| {} | {} | {} | {:.1} % | {:.1}–{:.1} % | {}/{} | {:.1} % |\n",
+                    "| {} | {} | {} | {:.1} % | {:.1}–{:.1} % | {}/{} | {:.1} % | {:.3} |\n",
                     label(&r.system),
                     r.n,
                     r.judged_real,
@@ -694,9 +748,22 @@ impl Observation {
                     100.0 * r.ci95.1,
                     r.real_judged_real,
                     r.real_n,
-                    100.0 * r.accuracy()
+                    100.0 * r.accuracy(),
+                    r.auc
                 ));
             }
+        }
+        s.push_str(
+            "\nHow much the tracked trajectories move (means over clips):\n\n\
+| source | mean ‖Δ‖ per frame | mean ‖Δ²‖ per frame |\n|---|---:|---:|\n",
+        );
+        for (name, d, dd) in &self.motion {
+            let name = if name == VIDEO {
+                "recording".to_string()
+            } else {
+                label(name)
+            };
+            s.push_str(&format!("| {name} | {d:.4} | {dd:.4} |\n"));
         }
         s
     }
@@ -833,6 +900,13 @@ mod tests {
             m,
             [2.0, 2.0, 2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0, 2.0, 2.0, 2.0, 0.0]
         );
+    }
+
+    #[test]
+    fn auc_of_known_orders() {
+        assert_eq!(auc(&[0.9, 0.8], &[0.1, 0.2]), 1.0);
+        assert_eq!(auc(&[0.1], &[0.9]), 0.0);
+        assert_eq!(auc(&[0.5, 0.7], &[0.5, 0.6]), 0.625);
     }
 
     #[test]
