@@ -332,7 +332,7 @@ async fn a_rater_in_a_real_browser_plays_answers_resumes_and_is_reported() {
             .text()
             .await
             .unwrap();
-        assert!(text.contains("3 answers from 1 raters"), "{text}");
+        assert!(text.contains("3 answers from 1 rater"), "{text}");
         given
     }
     .await;

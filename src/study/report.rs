@@ -190,10 +190,12 @@ is it this study's database?",
 
     pub fn to_markdown(&self) -> String {
         let mut s = format!(
-            "# Viewer study\n\n{} answers from {} raters.\n\n## Table III: naturalness scores\n\n\
+            "# Viewer study\n\n{} answers from {} rater{}.\n\n## Table III: naturalness scores\n\n\
 | condition | 1 Bad | 2 Poor | 3 Fair | 4 Good | 5 Excellent | n | MOS | 95 % interval |\n\
 |---|---|---|---|---|---|---|---|---|\n",
-            self.answers, self.raters
+            self.answers,
+            self.raters,
+            plural(self.raters)
         );
         for r in &self.rows {
             let (lo, hi) = interval(r);
@@ -243,10 +245,12 @@ clips taken for real recordings. Per rater: `cir.csv`; box plot: `cir_boxplot.pn
 
     pub fn to_html(&self) -> String {
         let mut s = format!(
-            "<p>{} answers from {} raters.</p><h2>Table III</h2><table><tr><th>condition</th>\
+            "<p>{} answers from {} rater{}.</p><h2>Table III</h2><table><tr><th>condition</th>\
 <th>1 Bad</th><th>2 Poor</th><th>3 Fair</th><th>4 Good</th><th>5 Excellent</th><th>n</th>\
 <th>MOS</th><th>±95 %</th><th>judged real</th></tr>",
-            self.answers, self.raters
+            self.answers,
+            self.raters,
+            plural(self.raters)
         );
         for r in &self.rows {
             let _ = write!(
@@ -306,6 +310,14 @@ fn label(condition: &str) -> String {
         "Ori".into()
     } else {
         condition.to_ascii_uppercase()
+    }
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 {
+        ""
+    } else {
+        "s"
     }
 }
 
