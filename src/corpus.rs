@@ -2,6 +2,7 @@
 //! (`start end word` in 1/25000 s; `sil` silence, `sp` short pause).
 
 use crate::error::{Error, Result};
+use mouthsync_render::assets::FaceClip;
 use std::path::{Path, PathBuf};
 
 /// GRID's alignment time unit: 1/25000 s.
@@ -163,6 +164,53 @@ impl Corpus {
             video: self.root.join("video").join(format!("{id}.mp4")),
             align: self.root.join("align").join(format!("{id}.align")),
         }
+    }
+
+    /// The clips of `ids` a face can be built from: each one's video and its audio in any of
+    /// the formats [`Corpus::files`] accepts.
+    ///
+    /// # Errors
+    /// An id with no audio file.
+    pub fn face_clips(&self, ids: &[String]) -> Result<Vec<FaceClip>> {
+        ids.iter()
+            .map(|id| {
+                let f = self.files(id);
+                let audio = f.audio.ok_or_else(|| {
+                    Error::Invalid(format!(
+                        "{id}: no audio file in {}",
+                        self.root.join("audio").display()
+                    ))
+                })?;
+                Ok(FaceClip {
+                    id: f.id,
+                    video: f.video,
+                    audio,
+                })
+            })
+            .collect()
+    }
+}
+
+/// A face from one video: its speech is the corpus layout's audio file beside it
+/// (`DIR/video/ID.mp4` → `DIR/audio/ID.*`) when there is one, else the video's own soundtrack.
+pub fn face_clip_of_video(video: &Path) -> FaceClip {
+    let id = video
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or_default()
+        .to_string();
+    let beside = video
+        .parent()
+        .and_then(Path::parent)
+        .map(|root| Corpus {
+            root: root.to_path_buf(),
+            ids: Vec::new(),
+        })
+        .and_then(|c| c.files(&id).audio);
+    FaceClip {
+        audio: beside.unwrap_or_else(|| video.to_path_buf()),
+        video: video.to_path_buf(),
+        id,
     }
 }
 

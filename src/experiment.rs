@@ -20,36 +20,29 @@ use std::path::Path;
 /// dev-tuned structure).
 ///
 /// [`AvamConfig::default`]: mouthsync_models::avam::AvamConfig
-#[derive(clap::Args, Clone, Debug, Default)]
-pub struct AvamArgs {
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct AvamOverrides {
     /// AVAM only: the articulators the visual stream hangs on (Table I indices 0–5; the
     /// paper's visible ones are 3,4,5).
-    #[arg(long, value_delimiter = ',')]
     pub visual_parents: Option<Vec<usize>>,
     /// AVAM only: the paper's visual stream (a GMM per visual key with its own mixture
     /// variable, Fig. 2b) instead of the conditional linear Gaussian on the audio window.
-    #[arg(long)]
     pub visual_mixture: bool,
     /// AVAM only: the conditional linear Gaussian with a ridge map as its shared mean instead
     /// of the network ensemble (trains in ~30 s instead of ~3 min; ~0.4 PNME points worse).
-    #[arg(long, conflicts_with = "visual_mixture")]
     pub visual_linear: bool,
     /// AVAM only: audio frames either side in the visual regression's window.
-    #[arg(long)]
     pub visual_context: Option<usize>,
     /// AVAM only: principal directions of the window the per-key corrections use.
-    #[arg(long)]
     pub visual_components: Option<usize>,
     /// AVAM only: ridge strength (frames) of the per-key corrections.
-    #[arg(long)]
     pub visual_key_ridge: Option<f64>,
     /// AVAM only: the articulators the visual regression is keyed on, if not the visual
     /// parents (which then key only the GMM sets EM uses).
-    #[arg(long, value_delimiter = ',')]
     pub visual_regression_parents: Option<Vec<usize>>,
 }
 
-impl AvamArgs {
+impl AvamOverrides {
     /// The AVAM configuration these options describe.
     pub fn config(&self) -> mouthsync_models::avam::AvamConfig {
         use mouthsync_models::avam::{AvamConfig, VisualStream};
@@ -131,7 +124,7 @@ pub fn train_system(
     kind: SystemKind,
     mean_norm: bool,
     norm: &NormTraining,
-    avam: &AvamArgs,
+    avam: &AvamOverrides,
     command: &str,
     progress: &(dyn Fn(&str) + Sync),
 ) -> Result<ModelFile> {

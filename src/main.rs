@@ -4,7 +4,7 @@ use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use mouthsync::experiment::{self, Evaluation};
-use mouthsync::model::{ModelFile, SystemKind};
+use mouthsync::model::ModelFile;
 use mouthsync::{blob, corpus::Corpus, prepare, store::FeatureStore};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -14,6 +14,7 @@ use mouthsync_files::note;
 
 mod cli_lipsync;
 mod cli_study;
+mod cli_train;
 
 #[derive(Parser)]
 #[command(
@@ -187,7 +188,7 @@ enum Command {
         #[arg(long)]
         store: PathBuf,
         #[arg(long, value_enum)]
-        system: SystemKind,
+        system: cli_train::SystemFlag,
         #[arg(short, long)]
         output: PathBuf,
         /// Train on raw visual parameters, without per-utterance visual mean normalisation.
@@ -205,7 +206,7 @@ enum Command {
         #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
         perturb_pitch: Vec<f64>,
         #[command(flatten)]
-        avam: experiment::AvamArgs,
+        avam: cli_train::AvamFlags,
     },
     /// Audio → visual parameters by Baum–Welch inversion: one row per 100 Hz frame, 90 columns
     /// (eigenlip units).
@@ -520,6 +521,8 @@ fn run() -> Result<()> {
             avam,
         } => {
             use experiment::Perturbation;
+            let system = mouthsync::model::SystemKind::from(system);
+            let avam = experiment::AvamOverrides::from(avam);
             if let Some(a) = perturb.iter().find(|a| !(0.5..=2.0).contains(*a)) {
                 bail!("--perturb {a}: warp factors must be in 0.5..=2.0");
             }
@@ -697,12 +700,14 @@ fn run() -> Result<()> {
             store,
             output,
         } => {
+            let opened = Corpus::open(&corpus)?;
             let ids = match store {
                 Some(s) => FeatureStore::open(&s)?.1.train,
-                None => Corpus::open(&corpus)?.ids,
+                None => opened.ids.clone(),
             };
+            let clips = opened.face_clips(&ids)?;
             let t0 = std::time::Instant::now();
-            let assets = mouthsync_render::assets::build_assets(&corpus, &ids, &Default::default())
+            let assets = mouthsync_render::assets::build_assets(&clips, &Default::default())
                 .context("building face assets")?;
             assets.save(&output).context("saving face assets")?;
             note!(
@@ -841,16 +846,8 @@ fn animate_cmd(
         Some(p) => {
             let is_video = p.extension().is_some_and(|e| e.eq_ignore_ascii_case("mp4"));
             if is_video {
-                let dir = p
-                    .parent()
-                    .and_then(|d| d.parent())
-                    .unwrap_or(Path::new("."));
-                let id = p
-                    .file_stem()
-                    .and_then(|s| s.to_str())
-                    .unwrap_or_default()
-                    .to_string();
-                mouthsync_render::assets::build_assets(dir, &[id], &Default::default())
+                let clip = mouthsync::corpus::face_clip_of_video(p);
+                mouthsync_render::assets::build_assets(&[clip], &Default::default())
                     .with_context(|| format!("building face assets from {}", p.display()))?
             } else {
                 mouthsync_render::FaceAssets::load(p)

@@ -25,7 +25,7 @@ pub const CHUNK_FRAMES: usize = 2000;
 pub const CHUNK_OVERLAP: usize = 100;
 
 /// Which system a model is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum SystemKind {
     Avpm,
     Avtm,

@@ -7,7 +7,7 @@
 mod common;
 
 use mouthsync::corpus::{is_dev, Corpus};
-use mouthsync::experiment::{evaluate, front_ends, train_system, AvamArgs, NormTraining};
+use mouthsync::experiment::{evaluate, front_ends, train_system, AvamOverrides, NormTraining};
 use mouthsync::model::{ModelFile, SystemKind};
 use mouthsync::prepare::{prepare, NoProgress, PrepareConfig};
 use mouthsync::speaker::WarpChoice;
@@ -109,7 +109,7 @@ fn models() -> &'static Vec<(SystemKind, PathBuf, ModelFile)> {
                     kind,
                     true,
                     &norm,
-                    &AvamArgs::default(),
+                    &AvamOverrides::default(),
                     "test",
                     &|_| {},
                 )
@@ -559,6 +559,51 @@ fn build_face_writes_face_assets_from_the_training_videos() {
             s(&out),
         ],
         "none",
+    );
+}
+
+#[test]
+fn build_face_takes_each_clips_audio_in_any_format() {
+    // A corpus whose audio is WAV, not GRID's FLAC: every clip is used.
+    let dir = tempfile::tempdir().unwrap();
+    let ids = ["bbaf2n", "bbas3a", "bgahzn"];
+    let corpus = dir.path().join("wav-corpus");
+    common::mini_corpus(&corpus, &ids);
+    for id in ids {
+        let flac = corpus.join(format!("audio/{id}.flac"));
+        let a = mouthsync_audio::decode_file(&flac).unwrap();
+        std::fs::write(
+            corpus.join(format!("audio/{id}.wav")),
+            common::wav_bytes(&a.samples, a.sample_rate),
+        )
+        .unwrap();
+        std::fs::remove_file(&flac).unwrap();
+    }
+    let out = dir.path().join("face.bin");
+    let (_, err) = run_ok(&["build-face", "--corpus", s(&corpus), "-o", s(&out)]);
+    assert!(err.contains("face assets"), "{err}");
+    let face = mouthsync_render::assets::FaceAssets::load(&out).unwrap();
+    assert!(
+        ids.contains(&face.base.id.as_str()),
+        "base {}",
+        face.base.id
+    );
+    // A video with no soundtrack and no audio beside it: refused, saying why.
+    let lone = dir.path().join("lone.mp4");
+    std::fs::copy(corpus.join("video/bbas3a.mp4"), &lone).unwrap();
+    let wav = dir.path().join("s.wav");
+    let a = mouthsync_audio::load_16k(&common::grid().join("audio/bbas3a.flac")).unwrap();
+    std::fs::write(&wav, common::wav_bytes(&a.samples[..8_000], 16_000)).unwrap();
+    run_err(
+        &[
+            "animate",
+            s(&wav),
+            "--face",
+            s(&lone),
+            "-o",
+            s(&dir.path().join("x.mp4")),
+        ],
+        "no audio track",
     );
 }
 

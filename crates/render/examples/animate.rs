@@ -32,7 +32,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .lines()
                 .map(String::from)
                 .collect();
-            let a = build_assets(&corpus, &ids, &BuildOptions::default())?;
+            let a = build_assets(&grid_clips(&corpus, &ids), &BuildOptions::default())?;
             a.save(&assets_path)?;
             println!("built assets in {:?}", t.elapsed());
             a
@@ -123,4 +123,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let _ = Path::new(".");
     Ok(())
+}
+
+/// The clips of a corpus in the GRID layout (`video/ID.mp4`, `audio/ID.flac`).
+fn grid_clips(corpus: &std::path::Path, ids: &[String]) -> Vec<mouthsync_render::assets::FaceClip> {
+    ids.iter()
+        .map(|id| mouthsync_render::assets::FaceClip {
+            id: id.clone(),
+            video: corpus.join("video").join(format!("{id}.mp4")),
+            audio: corpus.join("audio").join(format!("{id}.flac")),
+        })
+        .collect()
 }

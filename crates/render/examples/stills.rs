@@ -33,7 +33,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .lines()
         .map(String::from)
         .collect();
-    let assets = build_assets(&corpus, &ids, &BuildOptions::default())?;
+    let assets = build_assets(&grid_clips(&corpus, &ids), &BuildOptions::default())?;
     let comp = Compositor::new(&assets, CompositorConfig::default())?;
     // A real open mouth from another clip ("bin blue at f two now", frame 36: the 'f').
     let donor = "bbaf2n";
@@ -87,4 +87,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let _ = Path::new(".");
     Ok(())
+}
+
+/// The clips of a corpus in the GRID layout (`video/ID.mp4`, `audio/ID.flac`).
+fn grid_clips(corpus: &std::path::Path, ids: &[String]) -> Vec<mouthsync_render::assets::FaceClip> {
+    ids.iter()
+        .map(|id| mouthsync_render::assets::FaceClip {
+            id: id.clone(),
+            video: corpus.join("video").join(format!("{id}.mp4")),
+            audio: corpus.join("audio").join(format!("{id}.flac")),
+        })
+        .collect()
 }

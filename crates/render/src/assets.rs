@@ -22,7 +22,7 @@
 //! midpoint (blink), so they paste onto any clip of the speaker.
 
 use std::fs;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use image::{Rgb32FImage, RgbImage};
 use mouthsync_video::{crop, decode_mp4, FaceLayout, MouthBox, MouthTrack, MouthTracker};
@@ -469,16 +469,16 @@ fn median(v: &[f32]) -> f32 {
     s[s.len() / 2]
 }
 
-fn read_clip(corpus: &Path, id: &str) -> Result<(mouthsync_video::Video, MouthTrack), RenderError> {
-    let video = decode_mp4(&corpus.join("video").join(format!("{id}.mp4")))?;
+fn read_clip(clip: &FaceClip) -> Result<(mouthsync_video::Video, MouthTrack), RenderError> {
+    let video = decode_mp4(&clip.video)?;
     let track = MouthTracker::default().track(&video.frames)?;
     Ok((video, track))
 }
 
-fn analyse_clip(corpus: &Path, id: &str, g: &Geometry) -> Result<ClipInfo, RenderError> {
-    let (video, track) = read_clip(corpus, id)?;
+fn analyse_clip(clip: &FaceClip, g: &Geometry) -> Result<ClipInfo, RenderError> {
+    let (video, track) = read_clip(clip)?;
     let n = video.frames.len();
-    let audio = mouthsync_audio::decode_file(&corpus.join("audio").join(format!("{id}.flac")))?;
+    let audio = mouthsync_audio::decode_file(&clip.audio)?;
     let energy = frame_energies(&audio.samples, audio.sample_rate, video.fps, n);
     let s = track.scale;
     let eye_half = median(
@@ -511,7 +511,7 @@ fn analyse_clip(corpus: &Path, id: &str, g: &Geometry) -> Result<ClipInfo, Rende
     }
     let med = median(&eye_lum);
     Ok(ClipInfo {
-        id: id.to_string(),
+        id: clip.id.clone(),
         fps: video.fps,
         size: (video.width, video.height),
         scale: s,
@@ -666,9 +666,9 @@ pub(crate) fn clone_patch(
 }
 
 /// Base clip from the chosen clip: frames re-read, blinks repaired, H.264-encoded.
-fn make_base(corpus: &Path, c: &ClipInfo, opts: &BuildOptions) -> Result<BaseClip, RenderError> {
+fn make_base(clip: &FaceClip, c: &ClipInfo, opts: &BuildOptions) -> Result<BaseClip, RenderError> {
     let g = &opts.geometry;
-    let (video, _) = read_clip(corpus, &c.id)?;
+    let (video, _) = read_clip(clip)?;
     let mut frames = video.frames;
     let cloner = PoissonCloner::new(eye_mask(g, c.eye_half, c.scale))?;
     let open: Vec<usize> = (0..frames.len())
@@ -875,34 +875,54 @@ fn choose_jaws(clips: &[&ClipInfo], base: &ClipInfo, g: &Geometry, count: usize)
     jaws
 }
 
-/// Finds the base clip, the blink and the jaw set automatically in the GRID clips
-/// `ids` of `corpus_dir` (`video/ID.mp4`, `audio/ID.flac`). Clips that fail to read or
-/// track are skipped.
+/// One recording of the face: its video and the speech that goes with it (which may be the
+/// video file itself, when it has a soundtrack).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FaceClip {
+    /// A name for messages and the assets' provenance (the corpus id).
+    pub id: String,
+    /// The MP4 video.
+    pub video: PathBuf,
+    /// The audio (any format the decoder reads).
+    pub audio: PathBuf,
+}
+
+/// Finds the base clip, the blink and the jaw set automatically among `clips` (at most
+/// [`BuildOptions::max_clips`] of them, evenly spaced). Clips that fail to read or track are
+/// skipped.
 ///
 /// # Errors
 /// [`RenderError::BuildAssets`] if no clip is usable as base or no jaw frames are
 /// found; codec errors while encoding the base clip.
-pub fn build_assets(
-    corpus_dir: &Path,
-    ids: &[String],
-    opts: &BuildOptions,
-) -> Result<FaceAssets, RenderError> {
-    if ids.is_empty() || opts.max_clips == 0 {
+pub fn build_assets(clips: &[FaceClip], opts: &BuildOptions) -> Result<FaceAssets, RenderError> {
+    if clips.is_empty() || opts.max_clips == 0 {
         return Err(RenderError::BuildAssets("no clips given".into()));
     }
-    let step = ids.len().div_ceil(opts.max_clips).max(1);
-    let chosen: Vec<&String> = ids.iter().step_by(step).take(opts.max_clips).collect();
+    let step = clips.len().div_ceil(opts.max_clips).max(1);
+    let chosen: Vec<&FaceClip> = clips.iter().step_by(step).take(opts.max_clips).collect();
     let g = opts.geometry;
-    let clips: Vec<ClipInfo> = chosen
+    let analysed: Vec<Result<(&FaceClip, ClipInfo), RenderError>> = chosen
         .par_iter()
-        .filter_map(|id| analyse_clip(corpus_dir, id, &g).ok())
+        .map(|clip| analyse_clip(clip, &g).map(|info| (*clip, info)))
         .collect();
-    if clips.is_empty() {
+    let mut first_error = None;
+    let mut infos = Vec::new();
+    for a in analysed {
+        match a {
+            Ok(i) => infos.push(i),
+            Err(e) => {
+                first_error.get_or_insert(e);
+            }
+        }
+    }
+    if infos.is_empty() {
         return Err(RenderError::BuildAssets(format!(
-            "none of the {} clips could be read and tracked",
-            chosen.len()
+            "none of the {} clips could be read and tracked{}",
+            chosen.len(),
+            first_error.map_or(String::new(), |e| format!(" (first: {e})"))
         )));
     }
+    let (sources, clips): (Vec<&FaceClip>, Vec<ClipInfo>) = infos.into_iter().unzip();
     // Clips with an unusual colour balance are not used for the base or the blink.
     let colour = |c: &ClipInfo| {
         let mut m = [0f64; 3];
@@ -934,7 +954,12 @@ pub fn build_assets(
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map(|(c, _)| c)
         .ok_or_else(|| RenderError::BuildAssets("no clip is usable as base face".into()))?;
-    let base = make_base(corpus_dir, base_clip, opts)?;
+    let source = clips
+        .iter()
+        .position(|c| c.id == base_clip.id)
+        .map(|i| sources[i])
+        .ok_or_else(|| RenderError::BuildAssets("the base clip's files went missing".into()))?;
+    let base = make_base(source, base_clip, opts)?;
     let blink = choose_blink(&typical);
     let jaws = choose_jaws(&typical, base_clip, &g, opts.jaws);
     if jaws.is_empty() {

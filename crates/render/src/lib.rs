@@ -16,7 +16,7 @@
 //! use mouthsync_render::*;
 //! # fn main() -> Result<(), RenderError> {
 //! # let (assets_path, mouths, samples, rate): (&std::path::Path, Vec<image::RgbImage>, Vec<f32>, u32) = todo!();
-//! let assets = FaceAssets::load(assets_path)?;        // or build_assets(corpus, &ids, &BuildOptions::default())
+//! let assets = FaceAssets::load(assets_path)?;        // or build_assets(&clips, &BuildOptions::default())
 //! let comp = Compositor::new(&assets, CompositorConfig::default())?;
 //! let energies = frame_energies(&samples, rate, comp.fps(), mouths.len());
 //! let (w, h) = comp.dimensions();

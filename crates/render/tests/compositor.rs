@@ -48,7 +48,7 @@ fn assets() -> &'static FaceAssets {
             max_clips: 24,
             ..BuildOptions::default()
         };
-        build_assets(&c, &ids(&c), &opts).expect("build assets")
+        build_assets(&grid_clips(&c, &ids(&c)), &opts).expect("build assets")
     })
 }
 
@@ -391,4 +391,15 @@ fn rendered_video_mouth_moves_like_the_real_one() {
     let r = cov / (var(&real, mr) * var(&rendered, mo)).sqrt();
     eprintln!("opening correlation real vs rendered: {r:.3}");
     assert!(r > 0.9, "{r}");
+}
+
+/// The clips of a corpus in the GRID layout (`video/ID.mp4`, `audio/ID.flac`).
+fn grid_clips(corpus: &std::path::Path, ids: &[String]) -> Vec<mouthsync_render::assets::FaceClip> {
+    ids.iter()
+        .map(|id| mouthsync_render::assets::FaceClip {
+            id: id.clone(),
+            video: corpus.join("video").join(format!("{id}.mp4")),
+            audio: corpus.join("audio").join(format!("{id}.flac")),
+        })
+        .collect()
 }
