@@ -1,5 +1,7 @@
 //! The lip-sync verbs of the command line: `cues`, `tracks`, `stream`, `eval-cues`.
 
+use crate::cli::log::{Console, Level, Log};
+use crate::cli::{batch, Reported};
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use mouthsync::blob;
@@ -27,6 +29,11 @@ pub struct ShapeArgs {
     /// Shortest mouth cue, ms (shorter ones merge into a neighbour).
     #[arg(long, default_value_t = 40.0)]
     pub min_hold: f64,
+    /// Show the inhale before a phrase (the mouth opening in silence) instead of the rest
+    /// shape where the silence is explicit (a silence label of `--phones`, or audio at the
+    /// noise floor).
+    #[arg(long)]
+    pub breaths: bool,
     /// The global `--warp` choice (set by `main`).
     #[arg(skip = WarpChoice::Auto)]
     pub warp: WarpChoice,
@@ -39,13 +46,15 @@ impl ShapeArgs {
     fn rules(&self) -> Result<ShapeRules> {
         let r = ShapeRules {
             min_hold: self.min_hold / 1000.0,
+            breaths: self.breaths,
             ..Default::default()
         };
         r.validate()?;
         Ok(r)
     }
     fn set(&self) -> Result<ShapeSet> {
-        Ok(ShapeSet::parse(&self.extended_shapes)?)
+        // A literal `""` is how some integrations (Spine's, on Unix) pass the empty set.
+        Ok(ShapeSet::parse(&self.extended_shapes.replace('"', ""))?)
     }
     fn lipsync(&self) -> Result<LipSync> {
         let mut ls = match &self.model {
@@ -120,144 +129,383 @@ fn emit(output: Option<&Path>, text: &str) -> Result<()> {
     blob::write_atomic(o, text.as_bytes()).with_context(|| format!("writing {}", o.display()))
 }
 
-fn warn_unknown(words: &[String]) {
-    if !words.is_empty() {
-        note!(
-            "warning: not in the lexicon, pronounced by letter rules: {}",
-            words.join(", ")
-        );
+/// Logs what the analysis of a recording worked around, with the file's name when it is one
+/// of many.
+fn report_analysis(log: &Log, many: Option<&Path>, a: &Analysis) {
+    let name = many.map_or(String::new(), |p| format!("{}: ", p.display()));
+    for w in &a.warnings {
+        log.log(Level::Warn, &format!("{name}{w}"));
     }
-}
-
-/// How `cues` writes and reports.
-pub struct CueOutput {
-    pub dat_frame_rate: f64,
-    pub dat_preston_blair: bool,
-    pub quiet: bool,
-    pub machine_readable: bool,
-}
-
-/// One of Rhubarb's machine-readable status events on stderr.
-fn status_event(kind: &str, extra: serde_json::Value, level: &str, message: &str) {
-    let mut v = serde_json::json!({ "type": kind, "log": { "level": level, "message": message } });
-    if let (Some(o), Some(e)) = (v.as_object_mut(), extra.as_object()) {
-        for (k, x) in e {
-            o.insert(k.clone(), x.clone());
-        }
-    }
-    note!("{v}");
-}
-
-/// `mouthsync cues`.
-pub fn cues(
-    speech: &Path,
-    format: CueFormat,
-    output: Option<&Path>,
-    shape: &ShapeArgs,
-    known: &ConstraintArgs,
-    out: &CueOutput,
-) -> Result<()> {
-    let machine = out.machine_readable;
-    if machine {
-        status_event(
-            "start",
-            serde_json::json!({ "file": speech.display().to_string() }),
-            "Info",
+    if !a.unknown_words.is_empty() {
+        log.log(
+            Level::Warn,
             &format!(
-                "Application startup. Input file: {:?}.",
-                speech.display().to_string()
+                "{name}not in the lexicon, pronounced by letter rules: {}",
+                a.unknown_words.join(", ")
             ),
         );
     }
-    let r = cues_inner(speech, format, output, shape, known, out);
-    if machine {
-        match &r {
-            Ok(()) => status_event(
-                "success",
-                serde_json::json!({}),
-                "Info",
-                "Application terminating normally.",
-            ),
-            Err(e) => status_event(
-                "failure",
-                serde_json::json!({ "reason": format!("{e:#}") }),
-                "Fatal",
-                &format!("Application terminating with error: {e:#}"),
-            ),
-        }
-    }
-    r
 }
 
-fn cues_inner(
-    speech: &Path,
+/// Many recordings in one run.
+#[derive(Args, Debug, Clone)]
+pub struct BatchArgs {
+    /// Batch: write DIR/NAME.EXT for every input, on all cores with one model; inputs whose
+    /// output is newer are skipped, failures are listed at the end (exit status 1).
+    #[arg(long, value_name = "DIR", conflicts_with = "output")]
+    pub out_dir: Option<PathBuf>,
+    /// With `--out-dir`: redo outputs that are up to date too.
+    #[arg(long, requires = "out_dir")]
+    pub force: bool,
+}
+
+/// Rhubarb's recognisers (`-r`): both run the AVAM, which recognises phones and is what
+/// `pocketSphinx` is for English; `phonetic`, which Rhubarb offers for other languages, sets
+/// the (English) dialog text aside as Rhubarb's phonetic recogniser does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Recognizer {
+    #[value(name = "pocketSphinx")]
+    PocketSphinx,
+    Phonetic,
+}
+
+/// The flags of `cues` (Rhubarb's names are accepted as aliases).
+#[derive(Args, Debug, Clone)]
+pub struct CueArgs {
+    /// Speech file (WAV, FLAC, MP3, Ogg Vorbis, M4A); with `--out-dir`, any number of files
+    /// and directories (whose audio files are taken).
+    #[arg(required = true, value_name = "SPEECH")]
+    pub speech: Vec<PathBuf>,
+    /// Output format.
+    #[arg(short, long, value_enum, default_value = "tsv", alias = "exportFormat")]
+    pub format: CueFormat,
+    /// Output file (default: stdout).
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+    #[command(flatten)]
+    pub many: BatchArgs,
+    #[command(flatten)]
+    pub shape: ShapeArgs,
+    #[command(flatten)]
+    pub known: ConstraintArgs,
+    /// Frame rate of the Moho/OpenToonz switch keys (dat format, 24–100).
+    #[arg(long, default_value_t = 24.0, alias = "datFrameRate")]
+    pub dat_frame_rate: f64,
+    /// Preston Blair layer names in the dat format (MBP, etc, E, AI, O, U, FV, L, rest).
+    #[arg(long, alias = "datUsePrestonBlair")]
+    pub dat_preston_blair: bool,
+    /// No messages on stderr except entries at `--console-level` and above.
+    #[arg(short, long)]
+    pub quiet: bool,
+    /// Status on stderr as one JSON object a line (Rhubarb's start / progress / success /
+    /// failure / log events), for tools that drive the command.
+    #[arg(long, alias = "machineReadable")]
+    pub machine_readable: bool,
+    /// Rhubarb's recogniser choice; both are the AVAM, `phonetic` ignores the dialog text.
+    #[arg(short, long, value_enum, ignore_case = true)]
+    pub recognizer: Option<Recognizer>,
+    /// Write a log (Rhubarb's layout) to this file.
+    #[arg(long, alias = "logFile", value_name = "FILE")]
+    pub log_file: Option<PathBuf>,
+    /// Lowest level written to the log file.
+    #[arg(
+        long,
+        alias = "logLevel",
+        value_enum,
+        ignore_case = true,
+        default_value = "debug"
+    )]
+    pub log_level: Level,
+    /// Lowest level shown on stderr with `-q` or `--machine-readable`.
+    #[arg(
+        long,
+        alias = "consoleLevel",
+        value_enum,
+        ignore_case = true,
+        default_value = "error"
+    )]
+    pub console_level: Level,
+    /// Worker threads (default: one per core).
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
+    pub threads: Option<u16>,
+}
+
+/// What `cues` does, from its flags, checked once.
+struct CuePlan {
     format: CueFormat,
-    output: Option<&Path>,
-    shape: &ShapeArgs,
-    known: &ConstraintArgs,
-    out: &CueOutput,
-) -> Result<()> {
-    let (rules, set) = (shape.rules()?, shape.set()?);
-    let dat = DatOptions {
-        frame_rate: out.dat_frame_rate,
-        preston_blair: out.dat_preston_blair,
-    };
-    if format == CueFormat::Dat && !(24.0..=100.0).contains(&out.dat_frame_rate) {
-        bail!("--dat-frame-rate must be between 24 and 100");
-    }
-    let constraint = known.constraint()?;
-    let ls = shape.lipsync()?;
-    let t0 = std::time::Instant::now();
-    let a = ls
-        .analyse_file(speech, &constraint)
-        .with_context(|| format!("analysing {}", speech.display()))?;
-    if out.machine_readable {
-        for w in &a.warnings {
-            status_event("log", serde_json::json!({}), "Warn", w);
+    rules: ShapeRules,
+    set: ShapeSet,
+    dat: DatOptions,
+    constraint: Constraint,
+    /// Phone timings or dialog text were given but are not used.
+    constraint_note: Option<&'static str>,
+}
+
+impl CuePlan {
+    fn new(a: &CueArgs) -> Result<Self> {
+        if a.format == CueFormat::Dat && !(24.0..=100.0).contains(&a.dat_frame_rate) {
+            bail!("--dat-frame-rate must be between 24 and 100");
         }
-    } else if !out.quiet {
-        crate::warn_all(&a.warnings);
-        warn_unknown(&a.unknown_words);
-        shape.report(&ls, &a);
+        if a.speech.len() > 1 && a.many.out_dir.is_none() {
+            bail!(
+                "{} speech files given: several need --out-dir DIR (one output each)",
+                a.speech.len()
+            );
+        }
+        if a.many.out_dir.is_some() && (a.known.dialog.is_some() || a.known.phones.is_some()) {
+            bail!("--dialog and --phones describe one recording: give them with a single file, not with --out-dir");
+        }
+        let (constraint, constraint_note) = match (a.recognizer, &a.known.dialog) {
+            (Some(Recognizer::Phonetic), Some(_)) => (
+                Constraint::None,
+                Some("the phonetic recognizer does not use the dialog text"),
+            ),
+            _ => (a.known.constraint()?, None),
+        };
+        Ok(CuePlan {
+            format: a.format,
+            rules: a.shape.rules()?,
+            set: a.shape.set()?,
+            dat: DatOptions {
+                frame_rate: a.dat_frame_rate,
+                preston_blair: a.dat_preston_blair,
+            },
+            constraint,
+            constraint_note,
+        })
     }
-    let cues = a.cues(&rules, &set);
+}
+
+/// The file extension of a cue format's output.
+fn cue_extension(f: CueFormat) -> &'static str {
+    match f {
+        CueFormat::Tsv => "tsv",
+        CueFormat::Json => "json",
+        CueFormat::Xml => "xml",
+        CueFormat::Dat => "dat",
+    }
+}
+
+/// `mouthsync cues` (and `rhubarb`).
+pub fn cues(a: &CueArgs) -> Result<()> {
+    let console = if a.machine_readable {
+        Console::Machine
+    } else if a.quiet {
+        Console::Quiet
+    } else {
+        Console::Nice
+    };
+    let log = Log::new(console, a.console_level);
+    let log = match &a.log_file {
+        Some(f) => match log.with_file(f, a.log_level) {
+            Ok(l) => l,
+            Err(e) => {
+                Log::new(console, a.console_level).failure(&format!("{e:#}"));
+                return Err(Reported.into());
+            }
+        },
+        None => log,
+    };
+    let r = cues_logged(a, &log);
+    match r {
+        Ok(()) => {
+            log.success();
+            Ok(())
+        }
+        Err(e) if e.is::<Reported>() => Err(e),
+        Err(e) => {
+            log.failure(&format!("{e:#}"));
+            Err(Reported.into())
+        }
+    }
+}
+
+fn cues_logged(a: &CueArgs, log: &Log) -> Result<()> {
+    if let Some(n) = a.threads {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(usize::from(n))
+            .build_global()
+            .context("setting up --threads")?;
+    }
+    if a.many.out_dir.is_none() {
+        log.start(&a.speech[0]);
+    }
+    log.log(
+        Level::Debug,
+        &format!(
+            "Command line: {}",
+            std::env::args()
+                .map(|x| format!("\"{x}\""))
+                .collect::<Vec<_>>()
+                .join(" ")
+        ),
+    );
+    let plan = CuePlan::new(a)?;
+    if let Some(n) = plan.constraint_note {
+        log.log(Level::Info, n);
+    }
+    let ls = a.shape.lipsync()?;
+    match &a.many.out_dir {
+        None => cue_file(&ls, &plan, a, &a.speech[0], a.output.as_deref(), log, true),
+        Some(dir) => {
+            let jobs = batch::plan(&a.speech, dir, cue_extension(plan.format))?;
+            std::fs::create_dir_all(dir)
+                .with_context(|| format!("creating the output directory {}", dir.display()))?;
+            cue_batch(&ls, &plan, a, &jobs, log)
+        }
+    }
+}
+
+/// The cues of one recording, written to `output` (stdout without).
+fn cue_file(
+    ls: &LipSync,
+    plan: &CuePlan,
+    a: &CueArgs,
+    speech: &Path,
+    output: Option<&Path>,
+    log: &Log,
+    single: bool,
+) -> Result<()> {
+    let t0 = std::time::Instant::now();
+    if single {
+        log.log(Level::Info, "Starting animation.");
+    }
+    let analysis = ls
+        .analyse_file_with(speech, &plan.constraint, &mut |p| {
+            if single {
+                log.progress(p);
+            }
+        })
+        .with_context(|| format!("analysing {}", speech.display()))?;
+    report_analysis(log, (!single).then_some(speech), &analysis);
+    if log.console() == Console::Nice {
+        a.shape.report(ls, &analysis);
+    }
+    let cues = analysis.cues(&plan.rules, &plan.set);
+    for c in &cues {
+        log.timed("shape", c.start, c.end, &c.shape.to_string());
+    }
+    if single {
+        log.log(Level::Info, "Done animating.");
+        log.log(Level::Info, "Starting export.");
+    }
     let text = export::render(
-        format,
+        plan.format,
         &cues,
         &sound_file_name(speech),
-        a.duration,
-        &set,
-        &dat,
+        analysis.duration,
+        &plan.set,
+        &plan.dat,
     )?;
-    if out.machine_readable {
-        status_event(
-            "progress",
-            serde_json::json!({ "value": 1.0 }),
-            "Trace",
-            "Progress: 100%",
-        );
-    }
     emit(output, &text)?;
-    if output.is_some() && !out.quiet && !out.machine_readable {
-        note!(
-            "{} cues for {:.2} s of speech in {:.0} ms",
-            cues.len(),
-            a.duration,
-            t0.elapsed().as_secs_f64() * 1000.0
-        );
+    if single {
+        log.progress(1.0);
+        log.log(Level::Info, "Done exporting.");
+        if output.is_some() {
+            log.say(&format!(
+                "{} cues for {:.2} s of speech in {:.0} ms",
+                cues.len(),
+                analysis.duration,
+                t0.elapsed().as_secs_f64() * 1000.0
+            ));
+        }
     }
     Ok(())
 }
 
+/// Runs `work` over the batch's jobs with overall progress on stderr, then lists what failed.
+fn run_batch(
+    jobs: &[batch::Job],
+    force: bool,
+    log: &Log,
+    work: &(dyn Fn(&batch::Job) -> Result<()> + Sync),
+) -> Result<()> {
+    let t0 = std::time::Instant::now();
+    let bar = if log.console() == Console::Nice {
+        indicatif::ProgressBar::new(jobs.len() as u64)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} files, {elapsed} (eta {eta})",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let outcome = batch::run(jobs, force, work, &|done, total| {
+        bar.set_position(done as u64);
+        log.progress(done as f64 / total as f64);
+    });
+    bar.finish_and_clear();
+    for (_, why) in &outcome.failed {
+        log.log(Level::Error, why);
+    }
+    log.say(&format!(
+        "{} written, {} up to date (skipped), {} failed, of {} files in {:.1} s",
+        outcome.written,
+        outcome.skipped,
+        outcome.failed.len(),
+        jobs.len(),
+        t0.elapsed().as_secs_f64()
+    ));
+    if outcome.failed.is_empty() {
+        Ok(())
+    } else {
+        bail!("{} of {} files failed", outcome.failed.len(), jobs.len())
+    }
+}
+
+fn cue_batch(
+    ls: &LipSync,
+    plan: &CuePlan,
+    a: &CueArgs,
+    jobs: &[batch::Job],
+    log: &Log,
+) -> Result<()> {
+    run_batch(jobs, a.many.force, log, &|job| {
+        cue_file(ls, plan, a, &job.input, Some(&job.output), log, false)
+    })
+}
+
 /// `mouthsync tracks`.
 pub fn tracks_cmd(
-    speech: &Path,
-    output: &Path,
+    speech: &[PathBuf],
+    output: Option<&Path>,
     format: Option<TrackFormat>,
+    many: &BatchArgs,
     shape: &ShapeArgs,
     known: &ConstraintArgs,
 ) -> Result<()> {
     let (rules, set) = (shape.rules()?, shape.set()?);
+    let log = Log::new(Console::Nice, Level::Error);
+    let (output, dir) = match (output, &many.out_dir) {
+        (_, Some(dir)) => {
+            if known.dialog.is_some() || known.phones.is_some() {
+                bail!("--dialog and --phones describe one recording: give them with a single file, not with --out-dir");
+            }
+            let csv = format == Some(TrackFormat::Csv);
+            let jobs = batch::plan(speech, dir, if csv { "csv" } else { "json" })?;
+            std::fs::create_dir_all(dir)
+                .with_context(|| format!("creating the output directory {}", dir.display()))?;
+            let ls = shape.lipsync()?;
+            return run_batch(&jobs, many.force, &log, &|job| {
+                let t = TrackJob {
+                    csv,
+                    rules: &rules,
+                    set: &set,
+                    constraint: &Constraint::None,
+                    single: false,
+                };
+                track_file(&ls, &t, &job.input, &job.output, shape, &log)
+            });
+        }
+        (Some(o), None) if speech.len() == 1 => (o, &speech[0]),
+        (Some(_), None) => bail!(
+            "{} speech files given: several need --out-dir DIR (one output each)",
+            speech.len()
+        ),
+        (None, None) => bail!("tracks: give -o FILE, or --out-dir DIR for many files"),
+    };
     let ext = output
         .extension()
         .and_then(|e| e.to_str())
@@ -271,27 +519,58 @@ pub fn tracks_cmd(
     };
     let constraint = known.constraint()?;
     let ls = shape.lipsync()?;
+    let t = TrackJob {
+        csv,
+        rules: &rules,
+        set: &set,
+        constraint: &constraint,
+        single: true,
+    };
+    track_file(&ls, &t, dir, output, shape, &log)
+}
+
+/// How `tracks` writes one recording.
+struct TrackJob<'a> {
+    csv: bool,
+    rules: &'a ShapeRules,
+    set: &'a ShapeSet,
+    constraint: &'a Constraint,
+    /// The only recording of the run (says what it wrote; warnings without the file name).
+    single: bool,
+}
+
+fn track_file(
+    ls: &LipSync,
+    t: &TrackJob,
+    speech: &Path,
+    output: &Path,
+    shape: &ShapeArgs,
+    log: &Log,
+) -> Result<()> {
     let a = ls
-        .analyse_file(speech, &constraint)
+        .analyse_file(speech, t.constraint)
         .with_context(|| format!("analysing {}", speech.display()))?;
-    crate::warn_all(&a.warnings);
-    warn_unknown(&a.unknown_words);
-    shape.report(&ls, &a);
+    report_analysis(log, (!t.single).then_some(speech), &a);
+    if t.single {
+        shape.report(ls, &a);
+    }
     let sound_file = sound_file_name(speech);
     blob::write_streamed(output, |w| {
-        if csv {
-            tracks::write_csv(&a, &rules, &set, w)
+        if t.csv {
+            tracks::write_csv(&a, t.rules, t.set, w)
         } else {
-            tracks::write_json(&a, &sound_file, &rules, &set, w)
+            tracks::write_json(&a, &sound_file, t.rules, t.set, w)
         }
     })
     .with_context(|| format!("writing {}", output.display()))?;
-    note!(
-        "{} frames ({:.2} s) written to {}",
-        a.frames.len(),
-        a.duration,
-        output.display()
-    );
+    if t.single {
+        log.say(&format!(
+            "{} frames ({:.2} s) written to {}",
+            a.frames.len(),
+            a.duration,
+            output.display()
+        ));
+    }
     Ok(())
 }
 

@@ -12,6 +12,7 @@ use std::sync::Mutex;
 
 use mouthsync_files::note;
 
+mod cli;
 mod cli_lipsync;
 mod cli_study;
 
@@ -84,45 +85,25 @@ enum Command {
     /// Speech → mouth cues in Rhubarb Lip Sync's formats (TSV, JSON, XML, Moho DAT), shapes
     /// A–H and X from the AVAM's articulators and estimated mouth opening.
     ///
-    /// Accepts Rhubarb's option names too (`--exportFormat`, `--extendedShapes`, `-d`/
+    /// Accepts all of Rhubarb's options too (`--exportFormat`, `--extendedShapes`, `-d`/
     /// `--dialogFile`, `--datFrameRate`, `--datUsePrestonBlair`, `-q`, `--machineReadable`,
-    /// `-r`), so tools that call Rhubarb can call mouthsync instead.
+    /// `-r`, `--logFile`, `--logLevel`, `--consoleLevel`, `--threads`, `--version`), and the
+    /// binary started as `rhubarb` (a symlink or copy so named) is this verb, so tools that
+    /// call Rhubarb can call mouthsync instead.
     Cues {
-        speech: PathBuf,
-        /// Output format.
-        #[arg(short, long, value_enum, default_value = "tsv", alias = "exportFormat")]
-        format: mouthsync::lipsync::export::CueFormat,
-        /// Output file (default: stdout).
-        #[arg(short, long)]
-        output: Option<PathBuf>,
         #[command(flatten)]
-        shape: cli_lipsync::ShapeArgs,
-        #[command(flatten)]
-        known: cli_lipsync::ConstraintArgs,
-        /// Frame rate of the Moho/OpenToonz switch keys (dat format).
-        #[arg(long, default_value_t = 24.0, alias = "datFrameRate")]
-        dat_frame_rate: f64,
-        /// Preston Blair layer names in the dat format (MBP, etc, E, AI, O, U, FV, L, rest).
-        #[arg(long, alias = "datUsePrestonBlair")]
-        dat_preston_blair: bool,
-        /// No messages on stderr unless an error occurs.
-        #[arg(short, long)]
-        quiet: bool,
-        /// Status on stderr as one JSON object a line (Rhubarb's start / progress / success /
-        /// failure events), for tools that drive the command.
-        #[arg(long, alias = "machineReadable")]
-        machine_readable: bool,
-        /// Accepted for compatibility with Rhubarb (`pocketSphinx`, `phonetic`) and ignored:
-        /// the recogniser is the AVAM.
-        #[arg(short, long, hide = true)]
-        recognizer: Option<String>,
+        args: cli_lipsync::CueArgs,
     },
     /// Speech → per-frame articulator posteriors, mouth opening and ARKit-style weights
     /// (JSON or CSV by the output's extension or `--format`; `-o -` is stdout, JSON by default).
     Tracks {
-        speech: PathBuf,
-        #[arg(short, long)]
-        output: PathBuf,
+        /// Speech file; with `--out-dir`, any number of files and directories.
+        #[arg(required = true, value_name = "SPEECH")]
+        speech: Vec<PathBuf>,
+        #[arg(short, long, required_unless_present = "out_dir")]
+        output: Option<PathBuf>,
+        #[command(flatten)]
+        many: cli_lipsync::BatchArgs,
         /// Output format (default: from the extension).
         #[arg(short, long, value_enum)]
         format: Option<cli_lipsync::TrackFormat>,
@@ -340,7 +321,40 @@ fn main() {
     if let Err(e) = mouthsync_files::install_interrupt_cleanup() {
         note!("warning: {e}");
     }
-    if let Err(e) = run() {
+    let args = match cli::rhubarb::entry(std::env::args_os().collect()) {
+        cli::rhubarb::Entry::Version => {
+            let _ = print_stdout(&cli::rhubarb::version_text());
+            return;
+        }
+        cli::rhubarb::Entry::Run(args) => args,
+    };
+    let cli = match Cli::try_parse_from(&args) {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+                let _ = e.print();
+                std::process::exit(0);
+            }
+            // Usage errors exit with 1, as Rhubarb's do.
+            if cli::rhubarb::machine_readable(&args) {
+                let log = cli::log::Log::new(cli::log::Console::Machine, cli::log::Level::Fatal);
+                let said = e.render().to_string();
+                let first = said.lines().next().unwrap_or_default();
+                log.failure(&format!(
+                    "Invalid command line. {}",
+                    first.trim_start_matches("error: ")
+                ));
+            } else {
+                let _ = e.print();
+            }
+            std::process::exit(1);
+        }
+    };
+    if let Err(e) = run(cli) {
+        if e.is::<cli::Reported>() {
+            std::process::exit(1);
+        }
         if broken_pipe(&e) {
             // The reader of our stdout went away (`| head`): it wanted no more, so no
             // message; the status is the one a process killed by SIGPIPE would have.
@@ -374,9 +388,10 @@ pub(crate) fn print_stdout(text: &str) -> Result<()> {
     Ok(())
 }
 
-fn run() -> Result<()> {
-    let mut cli = Cli::parse();
-    if let Command::Cues { shape, .. }
+fn run(mut cli: Cli) -> Result<()> {
+    if let Command::Cues {
+        args: cli_lipsync::CueArgs { shape, .. },
+    }
     | Command::Tracks { shape, .. }
     | Command::Stream { shape, .. }
     | Command::EvalCues { shape, .. } = &mut cli.command
@@ -385,37 +400,15 @@ fn run() -> Result<()> {
         shape.verbose = cli.verbose;
     }
     match cli.command {
-        Command::Cues {
-            speech,
-            format,
-            output,
-            shape,
-            known,
-            dat_frame_rate,
-            dat_preston_blair,
-            quiet,
-            machine_readable,
-            recognizer: _,
-        } => cli_lipsync::cues(
-            &speech,
-            format,
-            output.as_deref(),
-            &shape,
-            &known,
-            &cli_lipsync::CueOutput {
-                dat_frame_rate,
-                dat_preston_blair,
-                quiet,
-                machine_readable,
-            },
-        )?,
+        Command::Cues { args } => cli_lipsync::cues(&args)?,
         Command::Tracks {
             speech,
             output,
+            many,
             format,
             shape,
             known,
-        } => cli_lipsync::tracks_cmd(&speech, &output, format, &shape, &known)?,
+        } => cli_lipsync::tracks_cmd(&speech, output.as_deref(), format, &many, &shape, &known)?,
         Command::Stream {
             shape,
             rate,

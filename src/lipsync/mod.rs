@@ -96,6 +96,29 @@ pub fn value_offset(a: usize) -> usize {
     CARDINALITIES[..a].iter().sum()
 }
 
+/// How far an analysis is when its stages end (for progress reports).
+const PROGRESS_DECODED: f64 = 0.1;
+const PROGRESS_FEATURES: f64 = 0.3;
+const PROGRESS_ALIGNED: f64 = 0.4;
+const PROGRESS_ANALYSED: f64 = 0.95;
+
+/// A frame within this many dB of the recording's noise floor is at the floor.
+pub const NOISE_FLOOR_MARGIN_DB: f32 = 6.0;
+/// A frame below this loudness (dB full scale) is at the noise floor whatever the recording.
+pub const HUSHED_DB: f32 = -60.0;
+/// The noise floor is this quantile of a recording's frame loudness.
+const NOISE_FLOOR_QUANTILE: f64 = 0.1;
+
+/// The noise floor of a recording (dB full scale): a low quantile of its frames' loudness.
+pub fn noise_floor_db(loudness_db: &[f32]) -> f32 {
+    if loudness_db.is_empty() {
+        return HUSHED_DB;
+    }
+    let mut v = loudness_db.to_vec();
+    v.sort_by(f32::total_cmp);
+    v[((v.len() - 1) as f64 * NOISE_FLOOR_QUANTILE) as usize]
+}
+
 const PHONE_HH: usize = 15;
 const PHONE_SIL: usize = 39;
 const PHONE_SP: usize = 40;
@@ -171,6 +194,17 @@ pub struct Analysis {
 }
 
 impl Analysis {
+    /// An analysis of audio too short for a single frame: the rest shape throughout.
+    pub fn empty(duration: f64, warnings: Vec<String>) -> Self {
+        Analysis {
+            duration,
+            frames: Vec::new(),
+            unknown_words: Vec::new(),
+            adaptation: None,
+            warnings,
+        }
+    }
+
     /// The shape of every frame (before the shape set and the minimum hold).
     pub fn shapes(&self, rules: &ShapeRules) -> Vec<Shape> {
         self.frames
@@ -254,6 +288,7 @@ pub(crate) fn frame_marginals(
                     rounded: f.articulators[value_offset(3)],
                     slightly_rounded: n(slight),
                     opening: 0.0,
+                    hushed: false,
                 };
             }
             f
@@ -289,11 +324,16 @@ pub struct LipSync {
     lexicon: Option<crate::lexicon::Lexicon>,
     /// Load the bundled aligner and lexicon when dialog text first needs them.
     bundled_text_tools: bool,
+    /// The bundled aligner and lexicon once loaded.
+    bundled_tools: std::sync::OnceLock<(DialogAligner, crate::lexicon::Lexicon)>,
     /// Label runs around each phone whose canonical articulator values a clamped AVAM may
     /// take (lag and lead) with `Constraint::Dialog` / `Constraint::Phones`.
     pub context_runs: usize,
     /// How the input voice's filterbank warp is chosen (VTLN).
     pub warp: crate::speaker::WarpChoice,
+    /// Dialog text whose alignment fits the audio worse than this (nats per frame, see
+    /// [`transcript::alignment_fit`]) is set aside with a warning and the words are recognised.
+    pub dialog_fit_floor: f64,
 }
 
 impl LipSync {
@@ -312,8 +352,10 @@ impl LipSync {
             aligner: None,
             lexicon: None,
             bundled_text_tools: false,
+            bundled_tools: std::sync::OnceLock::new(),
             context_runs: 3,
             warp: crate::speaker::WarpChoice::Auto,
+            dialog_fit_floor: transcript::DIALOG_FIT_FLOOR,
         })
     }
 
@@ -359,32 +401,111 @@ impl LipSync {
 
     /// Decodes any supported audio file (WAV, FLAC, MP3, Ogg Vorbis) and analyses it.
     pub fn analyse_file(&self, path: &Path, constraint: &Constraint) -> Result<Analysis> {
-        let audio = mouthsync_audio::load_16k(path)?;
-        let mut a = self.analyse(&audio.samples, constraint)?;
+        self.analyse_file_with(path, constraint, &mut |_| {})
+    }
+
+    /// [`LipSync::analyse_file`], telling `progress` how far it is (0–1) as it goes.
+    pub fn analyse_file_with(
+        &self,
+        path: &Path,
+        constraint: &Constraint,
+        progress: &mut dyn FnMut(f64),
+    ) -> Result<Analysis> {
+        let audio = match mouthsync_audio::load_16k(path) {
+            Ok(a) => a,
+            // An empty recording is a valid one: the rest shape for no time (as Rhubarb).
+            Err(mouthsync_audio::AudioError::ZeroLength { .. }) => {
+                return Ok(Analysis::empty(0.0, Vec::new()))
+            }
+            Err(e) => return Err(e.into()),
+        };
+        progress(PROGRESS_DECODED);
+        let mut a = self.analyse_with(&audio.samples, constraint, progress)?;
         a.warnings.splice(0..0, audio.warnings);
         Ok(a)
     }
 
     /// Analyses 16 kHz mono samples.
     pub fn analyse(&self, samples16k: &[f32], constraint: &Constraint) -> Result<Analysis> {
+        self.analyse_with(samples16k, constraint, &mut |_| {})
+    }
+
+    /// How well dialog text fits 16 kHz mono samples ([`transcript::alignment_fit`]), with the
+    /// speaker normalisation [`LipSync::analyse`] would apply.
+    pub fn dialog_fit(&self, samples16k: &[f32], text: &str) -> Result<f64> {
+        let (feats, adaptation) = self.model.features(samples16k, self.warp)?;
+        Ok(self
+            .align_text(samples16k, adaptation.warp, text, feats.n_frames())?
+            .fit)
+    }
+
+    fn align_text(
+        &self,
+        samples16k: &[f32],
+        warp: f64,
+        text: &str,
+        n: usize,
+    ) -> Result<transcript::DialogAlignment> {
+        let (aligner, lexicon) = match (&self.aligner, &self.lexicon) {
+            (Some(a), Some(l)) => (a, l),
+            _ if self.bundled_text_tools => {
+                if self.bundled_tools.get().is_none() {
+                    let tools = (
+                        bundled::default_aligner()?,
+                        crate::lexicon::Lexicon::bundled()?,
+                    );
+                    // Another thread may have loaded them meanwhile: either copy is the same.
+                    let _ = self.bundled_tools.set(tools);
+                }
+                let (a, l) = self.bundled_tools.get().ok_or_else(|| {
+                    Error::Invalid("the bundled aligner could not be loaded".into())
+                })?;
+                (a, l)
+            }
+            _ => {
+                return Err(Error::Invalid(
+                    "dialog text needs a forced aligner and a lexicon".into(),
+                ))
+            }
+        };
+        // The aligner reads its own normalisation of the front end, warped as the model's
+        // features are.
+        let af = aligner.features(samples16k, warp)?;
+        transcript::align_dialog_scored(&aligner.aligner, lexicon, text, &af.data, n)
+    }
+
+    /// [`LipSync::analyse`], telling `progress` how far it is (0–1) as it goes.
+    pub fn analyse_with(
+        &self,
+        samples16k: &[f32],
+        constraint: &Constraint,
+        progress: &mut dyn FnMut(f64),
+    ) -> Result<Analysis> {
         if samples16k.iter().any(|s| !s.is_finite()) {
             return Err(Error::Invalid(
                 "audio contains NaN or infinite samples".into(),
             ));
         }
+        let duration = samples16k.len() as f64 / 16_000.0;
+        let too_short = || {
+            Analysis::empty(
+                duration,
+                vec![format!(
+                    "the audio ({:.0} ms) is shorter than one 25 ms analysis window: shown as \
+                     the rest shape",
+                    duration * 1000.0
+                )],
+            )
+        };
         if samples16k.len() < mouthsync_audio::MfccConfig::default().window_size {
-            return Err(Error::Invalid(
-                "audio too short: less than one 25 ms analysis window".into(),
-            ));
+            return Ok(too_short());
         }
         let (feats, adaptation) = self.model.features(samples16k, self.warp)?;
         let n = feats.n_frames();
         if n == 0 {
-            return Err(Error::Invalid(
-                "audio too short: less than one 25 ms analysis window".into(),
-            ));
+            return Ok(too_short());
         }
-        let duration = samples16k.len() as f64 / 16_000.0;
+        progress(PROGRESS_FEATURES);
         let mut warnings = Vec::new();
         if let Constraint::Phones(spans) = constraint {
             let end = spans.iter().map(|s| s.end).fold(0.0, f64::max);
@@ -400,35 +521,39 @@ impl LipSync {
         let (labels, unknown_words) = match constraint {
             Constraint::None => (None, Vec::new()),
             Constraint::Phones(spans) => (Some(transcript::frame_states(spans, n)?), Vec::new()),
+            // Dialog text is a hint, as in Rhubarb: none given is no constraint.
+            Constraint::Dialog(text) if transcript::dialog_words(text).is_empty() => {
+                (None, Vec::new())
+            }
             Constraint::Dialog(text) => {
-                let loaded;
-                let (aligner, lexicon) = match (&self.aligner, &self.lexicon) {
-                    (Some(a), Some(l)) => (a, l),
-                    _ if self.bundled_text_tools => {
-                        loaded = (
-                            bundled::default_aligner()?,
-                            crate::lexicon::Lexicon::bundled()?,
-                        );
-                        (&loaded.0, &loaded.1)
-                    }
-                    _ => {
-                        return Err(Error::Invalid(
-                            "dialog text needs a forced aligner and a lexicon".into(),
-                        ))
-                    }
-                };
-                // The aligner reads its own normalisation of the front end, warped as the
-                // model's features are.
-                let af = aligner.features(samples16k, adaptation.warp)?;
-                let (states, unknown) =
-                    transcript::align_dialog(&aligner.aligner, lexicon, text, &af.data, n)?;
-                (Some(states), unknown)
+                let a = self.align_text(samples16k, adaptation.warp, text, n)?;
+                if a.fit < self.dialog_fit_floor {
+                    warnings.push(format!(
+                        "the dialog text does not fit the audio (alignment fit {:.2} nats per \
+                         frame, below {:.2}): is it what was said? The words are recognised \
+                         instead",
+                        a.fit, self.dialog_fit_floor
+                    ));
+                    (None, Vec::new())
+                } else {
+                    (Some(a.states), a.unknown)
+                }
             }
         };
-        let mut frames = self.analyse_features(&feats.data, n, labels.as_deref())?;
+        progress(PROGRESS_ALIGNED);
+        let mut frames =
+            self.analyse_features_with(&feats.data, n, labels.as_deref(), &mut |done| {
+                progress(PROGRESS_ALIGNED + (PROGRESS_ANALYSED - PROGRESS_ALIGNED) * done)
+            })?;
         let loud = frame_loudness(samples16k, n);
-        for (f, l) in frames.iter_mut().zip(loud) {
+        let hushed_below = noise_floor_db(&loud) + NOISE_FLOOR_MARGIN_DB;
+        for (t, (f, l)) in frames.iter_mut().zip(loud).enumerate() {
             f.loudness_db = l;
+            let labelled_silence = labels
+                .as_ref()
+                .filter(|_| matches!(constraint, Constraint::Phones(_)))
+                .is_some_and(|s| crate::phones::is_silence(s[t].0 as usize));
+            f.evidence.hushed = labelled_silence || l < hushed_below || l < HUSHED_DB;
         }
         Ok(Analysis {
             duration,
@@ -447,6 +572,16 @@ impl LipSync {
         n: usize,
         labels: Option<&[(u16, u8)]>,
     ) -> Result<Vec<Frame>> {
+        self.analyse_features_with(mfcc, n, labels, &mut |_| {})
+    }
+
+    fn analyse_features_with(
+        &self,
+        mfcc: &[f32],
+        n: usize,
+        labels: Option<&[(u16, u8)]>,
+        progress: &mut dyn FnMut(f64),
+    ) -> Result<Vec<Frame>> {
         if n == 0 || mfcc.len() != n * 39 {
             return Err(Error::Invalid(format!(
                 "analysis: {} feature values for {n} frames of 39",
@@ -459,7 +594,8 @@ impl LipSync {
             ));
         }
         let mut out: Vec<Frame> = Vec::with_capacity(n);
-        for (start, end) in chunk_spans(n) {
+        let spans = chunk_spans(n);
+        for (k, &(start, end)) in spans.iter().enumerate() {
             let chunk = self.analyse_chunk(
                 &mfcc[start * 39..end * 39],
                 end - start,
@@ -473,6 +609,7 @@ impl LipSync {
                     out.push(f);
                 }
             }
+            progress((k + 1) as f64 / spans.len() as f64);
         }
         Ok(out)
     }

@@ -214,6 +214,10 @@ pub struct ShapeEvidence {
     pub slightly_rounded: f32,
     /// Estimated mouth opening, 0 (closed) – 1 (wide open).
     pub opening: f32,
+    /// The silence is explicit: a silence label of given phone timings, or audio at the
+    /// recording's noise floor. Such a frame shows the rest shape unless
+    /// [`ShapeRules::breaths`] asks for the inhale.
+    pub hushed: bool,
 }
 
 /// Settings of the shape decision and the cue timing.
@@ -239,6 +243,10 @@ pub struct ShapeRules {
     pub closure_gate: f32,
     /// Shortest cue (seconds); shorter ones are merged into a neighbour.
     pub min_hold: f64,
+    /// Shape explicit silence by the estimated opening too (the inhale before a phrase);
+    /// without it explicit silence is the rest shape.
+    #[serde(default)]
+    pub breaths: bool,
 }
 
 impl Default for ShapeRules {
@@ -256,6 +264,7 @@ impl Default for ShapeRules {
             decide: 0.98,
             closure_gate: 0.25,
             min_hold: 0.04,
+            breaths: false,
         }
     }
 }
@@ -288,7 +297,7 @@ impl ShapeRules {
     /// The shape of one frame (before the shape set is applied).
     pub fn decide(&self, e: &ShapeEvidence) -> Shape {
         let p = self.decide;
-        if e.silence > p && e.opening < self.rest_below {
+        if e.silence > p && (e.opening < self.rest_below || (e.hushed && !self.breaths)) {
             return Shape::X;
         }
         if e.silence > p {
@@ -579,6 +588,31 @@ mod tests {
             }),
             Shape::H
         );
+    }
+
+    #[test]
+    fn explicit_silence_rests_unless_breaths_are_asked_for() {
+        // A silent frame with the mouth open (the inhale before a phrase).
+        let inhale = ShapeEvidence {
+            silence: 0.99,
+            opening: 0.6,
+            ..Default::default()
+        };
+        let hushed = ShapeEvidence {
+            hushed: true,
+            ..inhale
+        };
+        let r = ShapeRules::default();
+        let breaths = ShapeRules { breaths: true, ..r };
+        assert_eq!(r.decide(&inhale), Shape::C);
+        assert_eq!(r.decide(&hushed), Shape::X);
+        assert_eq!(breaths.decide(&hushed), Shape::C);
+        // Speech is never hushed into X.
+        let speech = ShapeEvidence {
+            silence: 0.1,
+            ..hushed
+        };
+        assert_eq!(r.decide(&speech), Shape::C);
     }
 
     #[test]

@@ -236,19 +236,48 @@ pub const LONG_DIALOG_BEAMS: [f64; 2] = [300.0, 1200.0];
 fn align_words(
     aligner: &Aligner,
     utt: &AlignUtterance,
-) -> std::result::Result<Vec<mouthsync_hmm::StateLabel>, mouthsync_hmm::HmmError> {
+) -> std::result::Result<mouthsync_hmm::Alignment, mouthsync_hmm::HmmError> {
     if utt.n_frames() <= LONG_DIALOG_FRAMES {
-        return aligner.align(utt);
+        return aligner.align_detailed(utt);
     }
     let mut last = None;
     for beam in LONG_DIALOG_BEAMS {
         match aligner.align_with(utt, &mouthsync_hmm::EngineOptions::with_beam(beam)) {
-            Ok(a) => return Ok(a.states),
+            Ok(a) => return Ok(a),
             Err(e) if e.is_no_path() => last = Some(e),
             Err(e) => return Err(e),
         }
     }
     Err(last.unwrap_or(mouthsync_hmm::HmmError::EmptyData("no beam")))
+}
+
+/// Alignment fit (nats per frame) below which dialog text is taken not to be what was said
+/// and is set aside for recognition. Calibrated on GRID s1 training utterances with their own
+/// transcripts against another utterance's (`cargo run --release --example dialog_fit`, see
+/// docs/results.md): on 270 of them every own transcript scored above it (median −1.3, lowest
+/// −3.3) and all but 2 of another utterance's below (median −7.8).
+pub const DIALOG_FIT_FLOOR: f64 = -3.5;
+
+/// How well an alignment explains its audio: its Viterbi score minus, at every frame, the
+/// best any phone state of the aligner could do there, averaged over the frames (nats per
+/// frame, ≤ 0). Text that was really said costs little against this bound; words that were
+/// not force speech frames into the wrong phones and cost much more.
+pub fn alignment_fit(aligner: &Aligner, mfcc: &[f32], n_frames: usize, log_likelihood: f64) -> f64 {
+    use rayon::prelude::*;
+    let emitters = aligner.hmms.emitters();
+    let dim = aligner.hmms.dim();
+    let n = n_frames.min(mfcc.len() / dim.max(1));
+    let bound: f64 = (0..n)
+        .into_par_iter()
+        .map(|t| {
+            let x = &mfcc[t * dim..(t + 1) * dim];
+            emitters
+                .iter()
+                .map(|g| g.log_likelihood(x))
+                .fold(f64::NEG_INFINITY, f64::max)
+        })
+        .sum();
+    (log_likelihood - bound) / n.max(1) as f64
 }
 
 /// Share of frames whose phone agrees between an alignment of a whole recording and
@@ -265,6 +294,17 @@ pub fn phone_agreement(whole: &[(u16, u8)], pieces: &[(usize, FrameStates)]) -> 
     (agree as f64 / total.max(1) as f64, total)
 }
 
+/// A forced alignment of dialog text.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DialogAlignment {
+    /// The `(phone, state)` of every frame.
+    pub states: FrameStates,
+    /// Words that were not in the lexicon (spelt by letter rules).
+    pub unknown: Vec<String>,
+    /// [`alignment_fit`] of the alignment.
+    pub fit: f64,
+}
+
 /// Force-aligns dialog text: optional silence, the words (all their pronunciations, an
 /// optional short pause or silence between words), optional silence; the words may fall
 /// anywhere in the recording. Returns the per-frame `(phone, state)` and the words that were
@@ -276,6 +316,18 @@ pub fn align_dialog(
     mfcc: &[f32],
     n_frames: usize,
 ) -> Result<(FrameStates, Vec<String>)> {
+    let a = align_dialog_scored(aligner, lexicon, text, mfcc, n_frames)?;
+    Ok((a.states, a.unknown))
+}
+
+/// [`align_dialog`] with the alignment's fit to the audio.
+pub fn align_dialog_scored(
+    aligner: &Aligner,
+    lexicon: &Lexicon,
+    text: &str,
+    mfcc: &[f32],
+    n_frames: usize,
+) -> Result<DialogAlignment> {
     let words = dialog_words(text);
     if words.is_empty() {
         return Err(Error::Invalid("the dialog text has no words".into()));
@@ -310,18 +362,22 @@ pub fn align_dialog(
         dim: 39,
         segments,
     };
-    let states = align_words(aligner, &utt).map_err(|e| {
+    let alignment = align_words(aligner, &utt).map_err(|e| {
         Error::Invalid(format!(
             "the dialog text could not be aligned to the audio ({e}); is the audio long enough for the words, and are they the words spoken?"
         ))
     })?;
     let mut out = vec![(SIL as u16, 0u8); n_frames];
-    for l in &states {
+    for l in &alignment.states {
         for o in out[l.start.min(n_frames)..l.end.min(n_frames)].iter_mut() {
             *o = (l.phone as u16, l.state as u8);
         }
     }
-    Ok((out, unknown))
+    Ok(DialogAlignment {
+        states: out,
+        unknown,
+        fit: alignment_fit(aligner, mfcc, n_frames, alignment.log_likelihood),
+    })
 }
 
 #[cfg(test)]
