@@ -334,8 +334,8 @@ fn cues_logged(a: &CueArgs, log: &Log) -> Result<()> {
         Level::Debug,
         &format!(
             "Command line: {}",
-            std::env::args()
-                .map(|x| format!("\"{x}\""))
+            std::env::args_os()
+                .map(|x| format!("\"{}\"", x.to_string_lossy()))
                 .collect::<Vec<_>>()
                 .join(" ")
         ),

@@ -711,7 +711,9 @@ fn rhubarbs_command_line_is_understood() {
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(
-        err.lines().any(|l| l.contains("\"type\":\"failure\"")),
+        err.lines()
+            .any(|l| serde_json::from_str::<serde_json::Value>(l)
+                .is_ok_and(|e| e["type"] == "failure")),
         "{err}"
     );
 }

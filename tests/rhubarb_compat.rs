@@ -153,6 +153,9 @@ fn after_effects_script_runs_unchanged() {
     assert!(!r.path("f.json").exists());
 }
 
+/// Progress values and cues of a successful run.
+type SpineResult = (Vec<f64>, Vec<(f64, String)>);
+
 /// Runs Spine's command line and reads stderr as `RhubarbTask` does: every line a JSON object,
 /// `progress` values, then `success` (stdout is the result) or `failure` (its `reason`).
 fn spine(
@@ -160,7 +163,7 @@ fn spine(
     audio: &str,
     dialog: Option<&Path>,
     extended: &str,
-) -> Result<(Vec<f64>, Vec<(f64, String)>), String> {
+) -> Result<SpineResult, String> {
     // extras/esoteric-software-spine/src/main/kotlin/rhubarb-task.kt, createProcessBuilderArgs:
     // no extended shapes is passed as the two characters `""`.
     let extended = if extended.is_empty() {

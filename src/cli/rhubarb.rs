@@ -77,7 +77,7 @@ mod tests {
             Entry::Version => panic!("not a version request"),
         }
         assert!(matches!(
-            entry(args(&["C:\\x\\Rhubarb.exe", "--version"])),
+            entry(args(&["/opt/rhubarb/Rhubarb.exe", "--version"])),
             Entry::Version
         ));
         assert!(matches!(
