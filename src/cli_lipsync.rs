@@ -312,7 +312,8 @@ pub fn cues(a: &CueArgs) -> Result<()> {
             log.success();
             Ok(())
         }
-        Err(e) if e.is::<Reported>() => Err(e),
+        // Said already, or the reader of stdout has gone (which `main` ends quietly).
+        Err(e) if e.is::<Reported>() || crate::broken_pipe(&e) => Err(e),
         Err(e) => {
             log.failure(&format!("{e:#}"));
             Err(Reported.into())

@@ -677,3 +677,28 @@ impl LipSync {
         Ok(frames)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_noise_floor_is_the_quiet_tenth() {
+        // 20 frames of room noise, 80 of speech: the floor is the noise.
+        let mut loud = vec![-20.0f32; 80];
+        loud.extend([-71.0, -70.0].repeat(10));
+        assert!(
+            (noise_floor_db(&loud) + 70.5).abs() <= 0.5,
+            "{}",
+            noise_floor_db(&loud)
+        );
+        assert_eq!(noise_floor_db(&[]), HUSHED_DB);
+        // A one-window clip: silence is the rest shape, not an error.
+        let ls = LipSync::bundled().unwrap();
+        let a = ls.analyse(&[0.0; 100], &Constraint::None).unwrap();
+        let cues = a.cues(&ShapeRules::default(), &ShapeSet::default());
+        assert_eq!(cues.len(), 1);
+        assert_eq!((cues[0].shape, cues[0].end), (Shape::X, 100.0 / 16_000.0));
+        assert_eq!(a.warnings.len(), 1);
+    }
+}
