@@ -89,7 +89,8 @@ impl ShapeArgs {
 /// What is known about the words.
 #[derive(Args, Debug, Clone)]
 pub struct ConstraintArgs {
-    /// Plain-text file with the words spoken: constrains the decoding.
+    /// Plain-text file with the words spoken: a hint for the decoding, as in Rhubarb (an empty
+    /// file is none; text that does not fit the audio is set aside with a warning).
     #[arg(short, long, conflicts_with = "phones", alias = "dialogFile")]
     pub dialog: Option<PathBuf>,
     /// Phone timings (`start end phone` per line, seconds, or an HTK label file): used as

@@ -467,6 +467,17 @@ fn dialog_text_is_a_hint_that_is_set_aside_when_it_does_not_fit() {
     );
     // The wrong text is not forced on the audio: the cues are those of recognition.
     assert_eq!(tsv(&with_wrong), tsv(&none));
+    // Far more words than the audio can hold: no alignment exists, same fallback.
+    let long = r.path("long.txt");
+    std::fs::write(&long, "bin blue at s three again ".repeat(20)).unwrap();
+    let with_long = machine(&long);
+    assert!(with_long.status.success(), "{}", stderr(&with_long));
+    let w = warnings(&with_long);
+    assert!(
+        w.iter().any(|m| m.contains("no alignment of its words")),
+        "{w:?}"
+    );
+    assert_eq!(tsv(&with_long), tsv(&none));
     // The right text is used: the alignment puts the lips shut for the B of "blue" (GRID's
     // alignment: "blue" from 0.91 s).
     let right_cues = tsv(&with_right);

@@ -528,11 +528,17 @@ impl LipSync {
             Constraint::Dialog(text) => {
                 let a = self.align_text(samples16k, adaptation.warp, text, n)?;
                 if a.fit < self.dialog_fit_floor {
+                    let how = if a.fit.is_finite() {
+                        format!(
+                            "alignment fit {:.2} nats per frame, below {:.2}",
+                            a.fit, self.dialog_fit_floor
+                        )
+                    } else {
+                        "no alignment of its words exists".into()
+                    };
                     warnings.push(format!(
-                        "the dialog text does not fit the audio (alignment fit {:.2} nats per \
-                         frame, below {:.2}): is it what was said? The words are recognised \
-                         instead",
-                        a.fit, self.dialog_fit_floor
+                        "the dialog text does not fit the audio ({how}): is it what was said? \
+                         The words are recognised instead"
                     ));
                     (None, Vec::new())
                 } else {

@@ -301,7 +301,8 @@ pub struct DialogAlignment {
     pub states: FrameStates,
     /// Words that were not in the lexicon (spelt by letter rules).
     pub unknown: Vec<String>,
-    /// [`alignment_fit`] of the alignment.
+    /// [`alignment_fit`] of the alignment; −∞ when no alignment exists (then `states` are
+    /// all silence).
     pub fit: f64,
 }
 
@@ -317,10 +318,20 @@ pub fn align_dialog(
     n_frames: usize,
 ) -> Result<(FrameStates, Vec<String>)> {
     let a = align_dialog_scored(aligner, lexicon, text, mfcc, n_frames)?;
+    if a.fit == f64::NEG_INFINITY {
+        return Err(not_aligned(&"no path through the words"));
+    }
     Ok((a.states, a.unknown))
 }
 
-/// [`align_dialog`] with the alignment's fit to the audio.
+fn not_aligned(why: &dyn std::fmt::Display) -> Error {
+    Error::Invalid(format!(
+        "the dialog text could not be aligned to the audio ({why}); is the audio long enough for the words, and are they the words spoken?"
+    ))
+}
+
+/// [`align_dialog`] with the alignment's fit to the audio; text that cannot be aligned at all
+/// (no path through its words) is not an error here but a fit of −∞.
 pub fn align_dialog_scored(
     aligner: &Aligner,
     lexicon: &Lexicon,
@@ -362,11 +373,18 @@ pub fn align_dialog_scored(
         dim: 39,
         segments,
     };
-    let alignment = align_words(aligner, &utt).map_err(|e| {
-        Error::Invalid(format!(
-            "the dialog text could not be aligned to the audio ({e}); is the audio long enough for the words, and are they the words spoken?"
-        ))
-    })?;
+    let alignment = match align_words(aligner, &utt) {
+        Ok(a) => a,
+        // No path through the words: the text fits not at all.
+        Err(e) if e.is_no_path() => {
+            return Ok(DialogAlignment {
+                states: vec![(SIL as u16, 0u8); n_frames],
+                unknown,
+                fit: f64::NEG_INFINITY,
+            })
+        }
+        Err(e) => return Err(not_aligned(&e)),
+    };
     let mut out = vec![(SIL as u16, 0u8); n_frames];
     for l in &alignment.states {
         for o in out[l.start.min(n_frames)..l.end.min(n_frames)].iter_mut() {
