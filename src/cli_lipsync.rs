@@ -158,6 +158,41 @@ pub struct BatchArgs {
     /// With `--out-dir`: redo outputs that are up to date too.
     #[arg(long, requires = "out_dir")]
     pub force: bool,
+    /// With `--out-dir`: NAME.txt beside an input is its dialog text (a hint, as `--dialog`).
+    #[arg(long, requires = "out_dir")]
+    pub dialog_beside: bool,
+}
+
+impl BatchArgs {
+    /// The jobs of a batch writing `extension` files.
+    fn jobs(
+        &self,
+        inputs: &[PathBuf],
+        extension: &str,
+        known: &ConstraintArgs,
+    ) -> Result<Vec<batch::Job>> {
+        let Some(dir) = &self.out_dir else {
+            bail!("no --out-dir");
+        };
+        if known.dialog.is_some() || known.phones.is_some() {
+            bail!("--dialog and --phones describe one recording: give them with a single file, not with --out-dir (see --dialog-beside)");
+        }
+        let jobs = batch::plan(inputs, dir, extension, self.dialog_beside)?;
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("creating the output directory {}", dir.display()))?;
+        Ok(jobs)
+    }
+}
+
+/// What is known about a batch job's words: its dialog text, if it has one.
+fn job_constraint(job: &batch::Job) -> Result<Constraint> {
+    Ok(match &job.dialog {
+        Some(d) => Constraint::Dialog(
+            std::fs::read_to_string(d)
+                .with_context(|| format!("reading dialog file {}", d.display()))?,
+        ),
+        None => Constraint::None,
+    })
 }
 
 /// Rhubarb's recognisers (`-r`): both run the AVAM, which recognises phones and is what
@@ -253,11 +288,9 @@ impl CuePlan {
                 a.speech.len()
             );
         }
-        if a.many.out_dir.is_some() && (a.known.dialog.is_some() || a.known.phones.is_some()) {
-            bail!("--dialog and --phones describe one recording: give them with a single file, not with --out-dir");
-        }
-        let (constraint, constraint_note) = match (a.recognizer, &a.known.dialog) {
-            (Some(Recognizer::Phonetic), Some(_)) => (
+        let dialog = a.known.dialog.is_some() || a.many.dialog_beside;
+        let (constraint, constraint_note) = match (a.recognizer, dialog) {
+            (Some(Recognizer::Phonetic), true) => (
                 Constraint::None,
                 Some("the phonetic recognizer does not use the dialog text"),
             ),
@@ -348,32 +381,48 @@ fn cues_logged(a: &CueArgs, log: &Log) -> Result<()> {
     }
     let ls = a.shape.lipsync()?;
     match &a.many.out_dir {
-        None => cue_file(&ls, &plan, a, &a.speech[0], a.output.as_deref(), log, true),
-        Some(dir) => {
-            let jobs = batch::plan(&a.speech, dir, cue_extension(plan.format))?;
-            std::fs::create_dir_all(dir)
-                .with_context(|| format!("creating the output directory {}", dir.display()))?;
+        None => {
+            let job = CueJob {
+                speech: &a.speech[0],
+                output: a.output.as_deref(),
+                constraint: &plan.constraint,
+                single: true,
+            };
+            cue_file(&ls, &plan, &job, a, log)
+        }
+        Some(_) => {
+            let jobs = a
+                .many
+                .jobs(&a.speech, cue_extension(plan.format), &a.known)?;
             cue_batch(&ls, &plan, a, &jobs, log)
         }
     }
 }
 
-/// The cues of one recording, written to `output` (stdout without).
-fn cue_file(
-    ls: &LipSync,
-    plan: &CuePlan,
-    a: &CueArgs,
-    speech: &Path,
-    output: Option<&Path>,
-    log: &Log,
+/// One recording of `cues`.
+struct CueJob<'a> {
+    speech: &'a Path,
+    /// Where the cues go (stdout without).
+    output: Option<&'a Path>,
+    constraint: &'a Constraint,
+    /// The only recording of the run (its progress and stages are reported).
     single: bool,
-) -> Result<()> {
+}
+
+/// The cues of one recording.
+fn cue_file(ls: &LipSync, plan: &CuePlan, job: &CueJob, a: &CueArgs, log: &Log) -> Result<()> {
+    let CueJob {
+        speech,
+        output,
+        constraint,
+        single,
+    } = *job;
     let t0 = std::time::Instant::now();
     if single {
         log.log(Level::Info, "Starting animation.");
     }
     let analysis = ls
-        .analyse_file_with(speech, &plan.constraint, &mut |p| {
+        .analyse_file_with(speech, constraint, &mut |p| {
             if single {
                 log.progress(p);
             }
@@ -464,8 +513,21 @@ fn cue_batch(
     jobs: &[batch::Job],
     log: &Log,
 ) -> Result<()> {
+    // The phonetic recogniser does not use dialog text.
+    let texts = plan.constraint_note.is_none();
     run_batch(jobs, a.many.force, log, &|job| {
-        cue_file(ls, plan, a, &job.input, Some(&job.output), log, false)
+        let constraint = if texts {
+            job_constraint(job)?
+        } else {
+            Constraint::None
+        };
+        let one = CueJob {
+            speech: &job.input,
+            output: Some(&job.output),
+            constraint: &constraint,
+            single: false,
+        };
+        cue_file(ls, plan, &one, a, log)
     })
 }
 
@@ -481,21 +543,16 @@ pub fn tracks_cmd(
     let (rules, set) = (shape.rules()?, shape.set()?);
     let log = Log::new(Console::Nice, Level::Error);
     let (output, dir) = match (output, &many.out_dir) {
-        (_, Some(dir)) => {
-            if known.dialog.is_some() || known.phones.is_some() {
-                bail!("--dialog and --phones describe one recording: give them with a single file, not with --out-dir");
-            }
+        (_, Some(_)) => {
             let csv = format == Some(TrackFormat::Csv);
-            let jobs = batch::plan(speech, dir, if csv { "csv" } else { "json" })?;
-            std::fs::create_dir_all(dir)
-                .with_context(|| format!("creating the output directory {}", dir.display()))?;
+            let jobs = many.jobs(speech, if csv { "csv" } else { "json" }, known)?;
             let ls = shape.lipsync()?;
             return run_batch(&jobs, many.force, &log, &|job| {
                 let t = TrackJob {
                     csv,
                     rules: &rules,
                     set: &set,
-                    constraint: &Constraint::None,
+                    constraint: &job_constraint(job)?,
                     single: false,
                 };
                 track_file(&ls, &t, &job.input, &job.output, shape, &log)

@@ -192,3 +192,53 @@ fn tracks_batch_and_misuse() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("distinct names"), "{}", stderr(&o));
 }
+
+#[test]
+fn dialog_text_beside_each_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let lines = folder(dir.path());
+    std::fs::remove_file(lines.join("broken.wav")).unwrap();
+    // bbas3a's own words; bbaf2n gets another sentence's, which must be set aside.
+    std::fs::write(lines.join("bbas3a.txt"), "bin blue at s three again").unwrap();
+    std::fs::write(lines.join("bbaf2n.txt"), "lay green with j four now").unwrap();
+    let out = dir.path().join("o");
+    let run = || {
+        bin()
+            .args([
+                "cues",
+                s(&lines),
+                "--out-dir",
+                s(&out),
+                "--dialog-beside",
+                "-f",
+                "json",
+            ])
+            .output()
+            .unwrap()
+    };
+    let o = run();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains("bbaf2n.flac") && err.contains("does not fit"),
+        "{err}"
+    );
+    let single = |id: &str, dialog: bool| {
+        let mut c = bin();
+        c.args(["cues", s(&lines.join(format!("{id}.flac"))), "-f", "json"]);
+        if dialog {
+            c.args(["--dialog", s(&lines.join(format!("{id}.txt")))]);
+        }
+        String::from_utf8(c.output().unwrap().stdout).unwrap()
+    };
+    let got = |id: &str| std::fs::read_to_string(out.join(format!("{id}.json"))).unwrap();
+    assert_eq!(got("bbas3a"), single("bbas3a", true));
+    assert_ne!(got("bbas3a"), single("bbas3a", false));
+    assert_eq!(got("bbaf2n"), single("bbaf2n", false));
+    assert_eq!(got("bbal6n"), single("bbal6n", false));
+    // A dialog text newer than its output redoes that output only.
+    std::thread::sleep(std::time::Duration::from_millis(20));
+    std::fs::write(lines.join("bbaf2n.txt"), "bin blue at f two now").unwrap();
+    let err = stderr(&run());
+    assert!(err.contains("1 written, 2 up to date"), "{err}");
+}

@@ -16,12 +16,20 @@ const AUDIO_EXTENSIONS: [&str; 7] = ["wav", "flac", "mp3", "ogg", "m4a", "mp4", 
 pub struct Job {
     pub input: PathBuf,
     pub output: PathBuf,
+    /// The input's dialog text (`NAME.txt` beside it), when asked for and present.
+    pub dialog: Option<PathBuf>,
 }
 
 /// The jobs of a batch: every file given, and the audio files (by extension) directly inside
-/// every directory given, each to `out_dir/STEM.EXTENSION`. Two inputs with the same stem
-/// would overwrite each other's output and are refused.
-pub fn plan(inputs: &[PathBuf], out_dir: &Path, extension: &str) -> Result<Vec<Job>> {
+/// every directory given, each to `out_dir/STEM.EXTENSION`, with `STEM.txt` beside the input as
+/// its dialog text if `dialog_beside` and it exists. Two inputs with the same stem would
+/// overwrite each other's output and are refused.
+pub fn plan(
+    inputs: &[PathBuf],
+    out_dir: &Path,
+    extension: &str,
+    dialog_beside: bool,
+) -> Result<Vec<Job>> {
     let mut files = Vec::new();
     for i in inputs {
         if i.is_dir() {
@@ -60,19 +68,26 @@ pub fn plan(inputs: &[PathBuf], out_dir: &Path, extension: &str) -> Result<Vec<J
             );
         }
         let output = out_dir.join(&stem).with_extension(extension);
-        jobs.push(Job { input, output });
+        let text = input.with_extension("txt");
+        let dialog = (dialog_beside && text.is_file()).then_some(text);
+        jobs.push(Job {
+            input,
+            output,
+            dialog,
+        });
     }
     Ok(jobs)
 }
 
-/// Whether `output` exists, is not empty and is at least as new as `input` (outputs are
-/// written atomically, so one that exists is complete).
+/// Whether `output` exists, is not empty and is at least as new as the input and its dialog
+/// text (outputs are written atomically, so one that exists is complete).
 pub fn up_to_date(job: &Job) -> bool {
     let modified = |p: &Path| std::fs::metadata(p).and_then(|m| Ok((m.len(), m.modified()?)));
-    match (modified(&job.input), modified(&job.output)) {
-        (Ok((_, i)), Ok((len, o))) => len > 0 && o >= i,
-        _ => false,
-    }
+    let Ok((len, out)) = modified(&job.output) else {
+        return false;
+    };
+    let newer = |p: &Path| modified(p).is_ok_and(|(_, t)| t <= out);
+    len > 0 && newer(&job.input) && job.dialog.as_deref().is_none_or(newer)
 }
 
 /// What a batch did.
@@ -129,18 +144,28 @@ mod tests {
     fn plans_one_output_per_input_and_refuses_clashes() {
         let dir = tempfile::tempdir().unwrap();
         let d = dir.path();
-        for f in ["a.wav", "b.FLAC", "notes.txt"] {
+        for f in ["a.wav", "b.FLAC", "b.txt", "notes.txt"] {
             std::fs::write(d.join(f), b"x").unwrap();
         }
         let out = d.join("out");
-        let jobs = plan(&[d.to_path_buf()], &out, "tsv").unwrap();
+        let jobs = plan(&[d.to_path_buf()], &out, "tsv", true).unwrap();
         let names: Vec<_> = jobs.iter().map(|j| j.output.clone()).collect();
         assert_eq!(names, vec![out.join("a.tsv"), out.join("b.tsv")]);
+        let dialogs: Vec<_> = jobs.iter().map(|j| j.dialog.clone()).collect();
+        assert_eq!(dialogs, vec![None, Some(d.join("b.txt"))]);
+        assert!(plan(&[d.to_path_buf()], &out, "tsv", false).unwrap()[1]
+            .dialog
+            .is_none());
         std::fs::create_dir(d.join("sub")).unwrap();
         std::fs::write(d.join("sub/a.mp3"), b"x").unwrap();
-        let clash = plan(&[d.to_path_buf(), d.join("sub/a.mp3")], &out, "tsv");
+        let clash = plan(&[d.to_path_buf(), d.join("sub/a.mp3")], &out, "tsv", false);
         assert!(clash.unwrap_err().to_string().contains("distinct names"));
         // A missing file is planned: it fails when its turn comes, with the others done.
-        assert_eq!(plan(&[d.join("none.wav")], &out, "tsv").unwrap().len(), 1);
+        assert_eq!(
+            plan(&[d.join("none.wav")], &out, "tsv", false)
+                .unwrap()
+                .len(),
+            1
+        );
     }
 }
