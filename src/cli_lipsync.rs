@@ -213,7 +213,14 @@ pub struct CueArgs {
     #[arg(required = true, value_name = "SPEECH")]
     pub speech: Vec<PathBuf>,
     /// Output format.
-    #[arg(short, long, value_enum, default_value = "tsv", alias = "exportFormat")]
+    #[arg(
+        short,
+        long,
+        value_enum,
+        ignore_case = true,
+        default_value = "tsv",
+        alias = "exportFormat"
+    )]
     pub format: CueFormat,
     /// Output file (default: stdout).
     #[arg(short, long)]

@@ -100,11 +100,12 @@ enum Command {
         /// Speech file; with `--out-dir`, any number of files and directories.
         #[arg(required = true, value_name = "SPEECH")]
         speech: Vec<PathBuf>,
+        /// Output file (.json or .csv, `-` for stdout).
         #[arg(short, long, required_unless_present = "out_dir")]
         output: Option<PathBuf>,
         #[command(flatten)]
         many: cli_lipsync::BatchArgs,
-        /// Output format (default: from the extension).
+        /// Output format (default: from the extension; JSON with `--out-dir`).
         #[arg(short, long, value_enum)]
         format: Option<cli_lipsync::TrackFormat>,
         #[command(flatten)]
