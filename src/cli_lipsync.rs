@@ -280,7 +280,7 @@ pub fn tracks_cmd(
     let sound_file = sound_file_name(speech);
     blob::write_streamed(output, |w| {
         if csv {
-            tracks::write_csv(&a, &rules, &set, w)
+            tracks::write_csv(&a, &sound_file, &rules, &set, w)
         } else {
             tracks::write_json(&a, &sound_file, &rules, &set, w)
         }
