@@ -2,7 +2,8 @@
 //! recording fed in 10 ms packets as a live source would deliver them.
 //!
 //! Each packet "arrives" at its real time; the analyser runs when it is free. A frame's latency
-//! is the time from the arrival of the end of its 10 ms of audio to its output. Throughput is
+//! is the time from its start (frame `i` at `i` × 10 ms) on the audio's clock to its output, as
+//! `stream` announces it: the nominal latency plus the compute. Throughput is
 //! audio seconds processed per compute second (one core).
 //!
 //! ```sh
@@ -38,9 +39,7 @@ fn main() -> anyhow::Result<()> {
         compute += dt;
         clock += dt;
         for f in frames {
-            // The frame's audio ends at (index + 1) × 10 ms (plus the 15 ms the 25 ms window
-            // reaches beyond it).
-            lat.push(clock - ((f.index + 1) as f64 * 0.01 + 0.015));
+            lat.push(clock - f.index as f64 * 0.01);
         }
     }
     let t0 = Instant::now();

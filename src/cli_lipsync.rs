@@ -1,17 +1,16 @@
-//! The lip-sync verbs of the command line: `cues`, `tracks`, `stream`, `eval-cues`.
+//! The lip-sync verbs of the command line: `cues`, `tracks`, `eval-cues` (`stream` is in
+//! `cli_stream`).
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use mouthsync::blob;
 use mouthsync::lipsync::export::{self, CueFormat, DatOptions};
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
-use mouthsync::lipsync::stream::{LipStream, StreamConfig, StreamFrame, StreamResampler};
 use mouthsync::lipsync::Analysis;
 use mouthsync::lipsync::{tracks, transcript, Constraint, LipSync};
 use mouthsync::model::ModelFile;
 use mouthsync::speaker::WarpChoice;
 use mouthsync_files::note;
-use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 /// Options shared by the lip-sync verbs.
@@ -36,7 +35,7 @@ pub struct ShapeArgs {
 }
 
 impl ShapeArgs {
-    fn rules(&self) -> Result<ShapeRules> {
+    pub(crate) fn rules(&self) -> Result<ShapeRules> {
         let r = ShapeRules {
             min_hold: self.min_hold / 1000.0,
             ..Default::default()
@@ -44,10 +43,10 @@ impl ShapeArgs {
         r.validate()?;
         Ok(r)
     }
-    fn set(&self) -> Result<ShapeSet> {
+    pub(crate) fn set(&self) -> Result<ShapeSet> {
         Ok(ShapeSet::parse(&self.extended_shapes)?)
     }
-    fn lipsync(&self) -> Result<LipSync> {
+    pub(crate) fn lipsync(&self) -> Result<LipSync> {
         let mut ls = match &self.model {
             None => LipSync::bundled()?,
             Some(p) => LipSync::new(ModelFile::load(p)?)?.with_bundled_text_tools(),
@@ -300,149 +299,6 @@ pub fn tracks_cmd(
 pub enum TrackFormat {
     Json,
     Csv,
-}
-
-/// Reads the rest of a WAV header whose first four bytes (`RIFF`) were already read, up to the
-/// start of the `data` chunk; returns (sample rate, channels, bits per sample).
-fn read_wav_header(r: &mut impl Read, first: [u8; 4]) -> Result<(u32, u16, u16)> {
-    if &first != b"RIFF" {
-        bail!("not a WAV header");
-    }
-    // Names what was being read when the input stopped, instead of "failed to fill whole
-    // buffer".
-    let read = |r: &mut dyn Read, buf: &mut [u8], what: &str| -> Result<()> {
-        r.read_exact(buf).map_err(|e| {
-            if e.kind() == std::io::ErrorKind::UnexpectedEof {
-                anyhow::anyhow!(
-                    "stdin: starts with RIFF but ends inside its WAV header ({what}): not a \
-                     complete WAV stream"
-                )
-            } else {
-                anyhow::Error::new(e).context("reading stdin")
-            }
-        })
-    };
-    let mut hdr = [0u8; 8];
-    read(r, &mut hdr, "RIFF size and form type")?;
-    if &hdr[4..8] != b"WAVE" {
-        bail!(
-            "stdin: starts with RIFF but is not a WAV stream (form type {:?}, expected \"WAVE\")",
-            String::from_utf8_lossy(&hdr[4..8])
-        );
-    }
-    let (mut rate, mut channels, mut bits) = (0u32, 0u16, 0u16);
-    loop {
-        let mut ch = [0u8; 8];
-        read(r, &mut ch, "chunk header")?;
-        let len = u32::from_le_bytes([ch[4], ch[5], ch[6], ch[7]]) as usize;
-        match &ch[0..4] {
-            b"fmt " => {
-                if !(16..=1024).contains(&len) {
-                    bail!("stdin: WAV fmt chunk of {len} bytes (a valid one has 16 to 40)");
-                }
-                let mut f = vec![0u8; len];
-                read(r, &mut f, "fmt chunk")?;
-                let format = u16::from_le_bytes([f[0], f[1]]);
-                channels = u16::from_le_bytes([f[2], f[3]]);
-                rate = u32::from_le_bytes([f[4], f[5], f[6], f[7]]);
-                bits = u16::from_le_bytes([f[14], f[15]]);
-                if !(format == 1 || format == 0xFFFE) || bits != 16 {
-                    bail!("stdin: only 16-bit integer PCM WAV is supported (format {format}, {bits} bits)");
-                }
-            }
-            b"data" => break,
-            id => {
-                // Skipped without buffering: a garbage length must not become an allocation.
-                let want = (len + (len & 1)) as u64;
-                let got = std::io::copy(&mut r.by_ref().take(want), &mut std::io::sink())
-                    .context("reading stdin")?;
-                if got < want {
-                    bail!(
-                        "stdin: WAV chunk {:?} declares {want} bytes but the input ends after \
-                         {got}: not a complete WAV stream",
-                        String::from_utf8_lossy(id)
-                    );
-                }
-            }
-        }
-    }
-    if rate == 0 || channels == 0 {
-        bail!("stdin: WAV data before its fmt chunk");
-    }
-    Ok((rate, channels, bits))
-}
-
-/// `mouthsync stream`: 16-bit PCM (or WAV) on stdin, one JSON line per 10 ms frame on stdout.
-pub fn stream(shape: &ShapeArgs, rate: u32, channels: u16, latency_ms: f64) -> Result<()> {
-    let (rules, set) = (shape.rules()?, shape.set()?);
-    let cfg = StreamConfig::for_latency_ms(latency_ms)?;
-    mouthsync_files::stdio::check_stdout()?;
-    let ls = shape.lipsync()?;
-    let mut input = std::io::stdin().lock();
-    let mut first = [0u8; 4];
-    let mut got = 0;
-    while got < 4 {
-        let n = input.read(&mut first[got..])?;
-        if n == 0 {
-            bail!("stdin: no audio");
-        }
-        got += n;
-    }
-    let (rate, channels, pending) = if &first == b"RIFF" {
-        let (r, c, _) = read_wav_header(&mut input, first)?;
-        (r, c, Vec::new())
-    } else {
-        (rate, channels, first.to_vec())
-    };
-    if channels == 0 {
-        bail!("--channels must be >= 1");
-    }
-    let mut resampler = StreamResampler::new(rate)?;
-    let mut lip = LipStream::new(&ls, cfg, rules, set)?;
-    note!(
-        "stream: {rate} Hz, {channels} channel(s); lag {} ms, hop {} ms, latency ≤ {:.0} ms + compute",
-        cfg.lag * 10,
-        cfg.hop * 10,
-        cfg.latency_ms()
-    );
-    let mut out = std::io::stdout().lock();
-    let mut carry: Vec<u8> = pending;
-    let mut buf = vec![0u8; 3200 * channels as usize];
-    let frame_bytes = 2 * channels as usize;
-    let write_frames = |out: &mut std::io::StdoutLock, frames: Vec<StreamFrame>| -> Result<()> {
-        for f in frames {
-            let v = tracks::frame_json(f.time(), f.shape, &f.frame);
-            writeln!(out, "{v}")?;
-        }
-        out.flush()?;
-        Ok(())
-    };
-    loop {
-        let n = input.read(&mut buf)?;
-        if n == 0 {
-            break;
-        }
-        carry.extend_from_slice(&buf[..n]);
-        let whole = carry.len() / frame_bytes * frame_bytes;
-        let mono: Vec<f32> = carry[..whole]
-            .chunks_exact(frame_bytes)
-            .map(|fr| {
-                fr.chunks_exact(2)
-                    .map(|b| f32::from(i16::from_le_bytes([b[0], b[1]])) / 32768.0)
-                    .sum::<f32>()
-                    / channels as f32
-            })
-            .collect();
-        carry.drain(..whole);
-        let s16 = resampler.push(&mono);
-        let frames = lip.push(&s16)?;
-        write_frames(&mut out, frames)?;
-    }
-    let tail = resampler.finish();
-    let mut frames = lip.push(&tail)?;
-    frames.extend(lip.finish()?);
-    write_frames(&mut out, frames)?;
-    Ok(())
 }
 
 /// `mouthsync eval-cues`.

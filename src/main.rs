@@ -13,6 +13,7 @@ use std::sync::Mutex;
 use mouthsync_files::note;
 
 mod cli_lipsync;
+mod cli_stream;
 mod cli_study;
 
 #[derive(Parser)]
@@ -421,7 +422,7 @@ fn run() -> Result<()> {
             rate,
             channels,
             latency_ms,
-        } => cli_lipsync::stream(&shape, rate, channels, latency_ms)?,
+        } => cli_stream::stream(&shape, rate, channels, latency_ms)?,
         Command::EvalCues {
             corpus,
             ids,

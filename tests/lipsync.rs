@@ -513,10 +513,10 @@ const STREAM_SHAPES_AGREE: f64 = 0.55;
 #[test]
 fn stream_latency_settings_are_the_documented_ones() {
     use mouthsync::lipsync::stream::{LipStream, StreamConfig};
-    // README: `stream` defaults to a latency of at most 195 ms (docs/results.md: `--latency-ms
-    // 200` is lag 80 ms + hop 50 ms, `--latency-ms 120` is 10 + 50 ms), 80–2000 ms accepted.
+    // README: `stream` defaults to a latency of 195 ms (docs/results.md: `--latency-ms 200` is
+    // lag 90 ms + hop 50 ms, `--latency-ms 120` is 10 + 50 ms), 80–2000 ms accepted.
     let c200 = StreamConfig::for_latency_ms(200.0).unwrap();
-    assert_eq!((c200.lag, c200.hop, c200.context), (8, 5, 60));
+    assert_eq!((c200.lag, c200.hop, c200.context), (9, 5, 60));
     assert_eq!(c200.latency_ms(), 195.0);
     let c120 = StreamConfig::for_latency_ms(120.0).unwrap();
     assert_eq!((c120.lag, c120.hop, c120.context), (1, 5, 60));
@@ -548,7 +548,7 @@ fn stream_latency_settings_are_the_documented_ones() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
     assert!(
-        err.contains("lag 80 ms, hop 50 ms, latency ≤ 195 ms"),
+        err.contains("lag 90 ms, hop 50 ms: latency 195 ms"),
         "{err}"
     );
     // What the settings do: with audio arriving in 10 ms packets, each frame comes out after

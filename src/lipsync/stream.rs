@@ -5,8 +5,9 @@
 //! and the frames that now have `lag` frames of future behind them are emitted. A frame's
 //! posteriors therefore see `lag` (up to `lag + hop − 1`) frames of the future and at least
 //! `context` frames of the past; memory holds one window whatever the length of the stream.
-//! Latency = MFCC look-ahead (25 ms window + 40 ms of delta context) + `lag` + up to `hop`
-//! frames + the compute time of one window.
+//! Latency (frame `i` at `i` × 10 ms is out once the audio up to `i` × 10 ms + latency has
+//! come in) = MFCC look-ahead (the 25 ms window's 15 ms past the frame, 40 ms of delta context)
+//! + `lag` + `hop` frames, and then the compute time of one window.
 //!
 //! Shapes are decided per frame as offline; the minimum hold is applied causally (a new shape
 //! replaces the current one only after the current has been shown for `min_hold`).
@@ -39,29 +40,39 @@ impl Default for StreamConfig {
     }
 }
 
+/// Frames of audio beyond a frame's start that its MFCC row needs: the 25 ms window reaches
+/// 15 ms past the frame's 10 ms, and the deltas and accelerations need two frames each of
+/// the future (40 ms).
+const MFCC_LOOKAHEAD_MS: f64 = 55.0;
+/// The longest hop: frames emitted per window run.
+const MAX_HOP: usize = 5;
+
 impl StreamConfig {
-    /// Settings for a target latency (ms): `lag` takes what is left after the MFCC look-ahead
-    /// and the hop.
+    /// Settings for a target latency (ms, 80 to 2000): the latency [`StreamConfig::latency_ms`]
+    /// gives is the largest multiple of 10 ms plus the MFCC look-ahead that does not exceed
+    /// it; the hop is 5 frames (fewer when the target leaves no room) and the lag takes the
+    /// rest.
     pub fn for_latency_ms(ms: f64) -> Result<Self> {
         if !(ms.is_finite() && (80.0..=2000.0).contains(&ms)) {
             return Err(Error::Invalid(
-                "stream latency must be between 80 and 2000 ms".into(),
+                "--latency-ms must be 80 to 2000 (ms)".into(),
             ));
         }
-        let hop = 5usize;
-        let lag = (((ms - 65.0) / 10.0).floor() as usize)
-            .saturating_sub(hop)
-            .max(1);
+        // lag + hop in frames; at 80 ms it is 2.
+        let total = ((ms - MFCC_LOOKAHEAD_MS) / 10.0).floor() as usize;
+        let hop = MAX_HOP.min(total - 1);
         Ok(StreamConfig {
-            lag,
+            lag: total - hop,
             hop,
             context: 60,
         })
     }
 
-    /// The longest delay from a sample's arrival to its frame's output, excluding compute.
+    /// The latency, excluding compute: frame `i` (at `i` × 10 ms) is out once the audio up to
+    /// `i` × 10 ms + this has arrived. It is exact for the first frame of each hop; the others
+    /// of the hop come out with it, up to (hop − 1) × 10 ms sooner after their own audio.
     pub fn latency_ms(&self) -> f64 {
-        65.0 + 10.0 * (self.lag + self.hop) as f64
+        MFCC_LOOKAHEAD_MS + 10.0 * (self.lag + self.hop) as f64
     }
 }
 

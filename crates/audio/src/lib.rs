@@ -23,6 +23,7 @@
 
 pub mod decode;
 pub mod error;
+pub mod live;
 pub mod mfcc;
 pub mod norm;
 pub mod pitch;
@@ -34,6 +35,7 @@ pub use decode::{
     MIN_SAMPLE_RATE,
 };
 pub use error::AudioError;
+pub use live::{open_live, LiveInput, PcmLayout, SampleFormat};
 pub use mfcc::{
     append_dynamics, deltas, mel, mfcc_0_d_a, mfcc_0_d_a_audio, static_cepstra, DeltaStream,
     Features, FreqWarp, Mfcc, MfccConfig, MfccExtractor, MfccStream, Spectra, C0_COLUMN,

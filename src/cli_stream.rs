@@ -1,0 +1,85 @@
+//! `mouthsync stream`: live audio on stdin (raw PCM or a WAV stream), one JSON line per 10 ms
+//! frame on stdout.
+
+use crate::cli_lipsync::ShapeArgs;
+use anyhow::{Context, Result};
+use mouthsync::lipsync::stream::{LipStream, StreamConfig, StreamFrame, StreamResampler};
+use mouthsync::lipsync::tracks;
+use mouthsync_audio::{open_live, PcmLayout, SampleFormat};
+use mouthsync_files::note;
+use std::io::{Read, Write};
+
+/// Bytes read from stdin at a time: 10 ms of 16 kHz 16-bit mono, so a live source's frames
+/// come out as soon as they can.
+const READ_BYTES: usize = 320;
+
+/// `mouthsync stream`.
+pub fn stream(shape: &ShapeArgs, rate: u32, channels: u16, latency_ms: f64) -> Result<()> {
+    let (rules, set) = (shape.rules()?, shape.set()?);
+    let cfg = StreamConfig::for_latency_ms(latency_ms)?;
+    mouthsync_files::stdio::check_stdout()?;
+    let ls = shape.lipsync()?;
+    let mut input = std::io::stdin().lock();
+    let raw = PcmLayout {
+        rate,
+        channels,
+        format: SampleFormat::I16,
+    };
+    let live = match open_live(&mut input, raw) {
+        Err(mouthsync_audio::AudioError::EmptyFile { .. }) => {
+            anyhow::bail!("stdin: no audio (the input is empty)")
+        }
+        other => other?,
+    };
+    let layout = live.layout;
+    let mut resampler = StreamResampler::new(layout.rate)?;
+    let mut lip = LipStream::new(&ls, cfg, rules, set)?;
+    note!(
+        "stream: {} {} {} Hz, {} channel(s); lag {} ms, hop {} ms: latency {:.0} ms + compute \
+         (frame i, at i × 10 ms, is out once the audio up to i × 10 ms + {:.0} ms has come in)",
+        if live.wav { "WAV" } else { "raw PCM" },
+        layout.format,
+        layout.rate,
+        layout.channels,
+        cfg.lag * 10,
+        cfg.hop * 10,
+        cfg.latency_ms(),
+        cfg.latency_ms()
+    );
+    let mut out = std::io::stdout().lock();
+    let write_frames = |out: &mut std::io::StdoutLock, frames: Vec<StreamFrame>| -> Result<()> {
+        for f in frames {
+            let v = tracks::frame_json(f.time(), f.shape, &f.frame);
+            writeln!(out, "{v}")?;
+        }
+        out.flush()?;
+        Ok(())
+    };
+    let mut body: Box<dyn Read> = match live.data_len {
+        Some(n) => Box::new(input.take(n.saturating_sub(live.pending.len() as u64))),
+        None => Box::new(input),
+    };
+    let mut carry: Vec<u8> = live.pending;
+    let mut buf = vec![0u8; READ_BYTES.max(layout.frame_bytes())];
+    let mut mono = Vec::new();
+    loop {
+        let n = match body.read(&mut buf) {
+            Ok(0) => break,
+            Ok(n) => n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e).context("reading stdin"),
+        };
+        carry.extend_from_slice(&buf[..n]);
+        mono.clear();
+        let used = layout.mix_to_mono(&carry, &mut mono);
+        carry.drain(..used);
+        let s16 = resampler.push(&mono);
+        let frames = lip.push(&s16)?;
+        write_frames(&mut out, frames)?;
+    }
+    let tail = resampler.finish();
+    let mut frames = lip.push(&tail)?;
+    frames.extend(lip.finish()?);
+    write_frames(&mut out, frames)?;
+    Ok(())
+}
