@@ -6,6 +6,10 @@
 //! `s / 32768`, which the MFCC front end multiplies back to HTK's 16-bit integer units), and
 //! channels are downmixed by averaging them.
 //!
+//! MP4/M4A tracks are presented as their edit list (or iTunes' `iTunSMPB` tag) says: the
+//! encoder's priming samples are dropped and its end padding cut, so the audio starts where the
+//! recording did.
+//!
 //! Strictness: a stream that ends before its declared length, fails a CRC/MD5 check or holds an
 //! undecodable packet is an error ([`AudioError::Corrupt`]), not silently shortened audio. For
 //! lossy codecs (MP3, Vorbis, AAC), whose streams often carry an isolated damaged frame, up to 5%
@@ -26,6 +30,7 @@ use symphonia::core::io::{MediaSource, MediaSourceStream, MediaSourceStreamOptio
 use symphonia::core::meta::MetadataOptions;
 
 use crate::error::AudioError;
+use crate::mp4edit::{mp4_trim, Mp4Trim};
 
 /// Lowest sample rate accepted anywhere in this crate (Hz). Below this, speech is not
 /// intelligible and a rate this low almost always means a corrupt header.
@@ -366,6 +371,20 @@ fn decode_inner(
     sink: &mut dyn MonoSink,
 ) -> Result<Audio, AudioError> {
     let mp3_layout = mp3_tags(&mut source);
+    let trim = mp4_edit(&mut source);
+    let mut trimmed;
+    let sink: &mut dyn MonoSink = match trim {
+        Some(trim) => {
+            trimmed = TrimSink {
+                inner: sink,
+                trim,
+                skip: 0,
+                keep: None,
+            };
+            &mut trimmed
+        }
+        None => sink,
+    };
     let mss = MediaSourceStream::new(source, MediaSourceStreamOptions::default());
     let mut hint = Hint::new();
     if let Some(ext) = ext {
@@ -565,6 +584,54 @@ fn decode_inner(
         sample_rate,
         warnings,
     })
+}
+
+/// The edit (priming and length) of a seekable MP4 source, restoring its position.
+fn mp4_edit(source: &mut Box<dyn MediaSource>) -> Option<Mp4Trim> {
+    use std::io::{Seek, SeekFrom};
+    if !source.is_seekable() {
+        return None;
+    }
+    let trim = mp4_trim(source);
+    source.seek(SeekFrom::Start(0)).ok()?;
+    trim
+}
+
+/// Presents only the part of the decoded track its MP4 edit list keeps.
+struct TrimSink<'a> {
+    inner: &'a mut dyn MonoSink,
+    trim: Mp4Trim,
+    /// Samples still to drop.
+    skip: u64,
+    /// Samples still to keep (`None`: all).
+    keep: Option<u64>,
+}
+
+impl MonoSink for TrimSink<'_> {
+    fn start(&mut self, rate: u32, declared_frames: Option<u64>) -> Result<(), AudioError> {
+        (self.skip, self.keep) = self.trim.samples(rate);
+        let declared = declared_frames.map(|d| {
+            let d = d.saturating_sub(self.skip);
+            self.keep.map_or(d, |k| d.min(k))
+        });
+        self.inner.start(rate, declared)
+    }
+    fn push(&mut self, mono: &[f32]) -> Result<(), AudioError> {
+        let drop = (self.skip as usize).min(mono.len());
+        self.skip -= drop as u64;
+        let rest = &mono[drop..];
+        let n = self.keep.map_or(rest.len(), |k| (k as usize).min(rest.len()));
+        if let Some(k) = &mut self.keep {
+            *k -= n as u64;
+        }
+        if n == 0 {
+            return Ok(());
+        }
+        self.inner.push(&rest[..n])
+    }
+    fn len(&self) -> usize {
+        self.inner.len()
+    }
 }
 
 /// Where the MP3 frames of a file can lie: after an ID3v2 tag, before an ID3v1 tag.

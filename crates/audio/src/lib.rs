@@ -25,6 +25,7 @@ pub mod decode;
 pub mod error;
 pub mod live;
 pub mod mfcc;
+mod mp4edit;
 pub mod norm;
 pub mod pitch;
 pub mod resample;
