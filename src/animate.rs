@@ -13,6 +13,66 @@ use mouthsync_render::{FaceAssets, FrameSink, WriteSummary};
 use rayon::prelude::*;
 use std::time::{Duration, Instant};
 
+/// What `animate` writes, as the output's name says.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutputKind {
+    /// H.264 video with the speech as AAC (`.mp4`, `.m4v`, `.mov`, `-`, or no extension).
+    Mp4,
+    /// An animated GIF (`.gif`).
+    Gif,
+    /// PNG frames in a directory (an existing directory, a name ending in `/`, or `--frames`).
+    Frames,
+}
+
+impl OutputKind {
+    /// The kind for `output`, given the `--gif` and `--frames` flags: the extension decides,
+    /// and a flag that disagrees with it is refused (it would write a GIF named `.mp4`).
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] saying what to change, for both flags, a flag that disagrees with
+    /// the extension, or an extension that is none of the three kinds.
+    pub fn for_output(output: &std::path::Path, gif: bool, frames: bool) -> Result<Self> {
+        let shown = output.display();
+        if gif && frames {
+            return Err(Error::Invalid(
+                "--gif and --frames exclude each other: give one (or neither, and let the \
+                 output's name decide)"
+                    .into(),
+            ));
+        }
+        let text = output.as_os_str().to_string_lossy();
+        let dir_like = text.ends_with('/') || output.is_dir();
+        let ext = output
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        let by_name = match ext.as_deref() {
+            _ if dir_like => Some(OutputKind::Frames),
+            Some("mp4" | "m4v" | "mov") => Some(OutputKind::Mp4),
+            Some("gif") => Some(OutputKind::Gif),
+            None => None,
+            Some(other) => {
+                return Err(Error::Invalid(format!(
+                    "{shown}: animate writes .mp4 (video with sound), .gif, or PNG frames into \
+                     a directory; .{other} is none of them: rename the output"
+                )))
+            }
+        };
+        match (gif, frames, by_name) {
+            (true, _, Some(OutputKind::Gif) | None) => Ok(OutputKind::Gif),
+            (true, _, Some(_)) => Err(Error::Invalid(format!(
+                "--gif writes a GIF but {shown} is not named .gif: name it .gif (or drop --gif)"
+            ))),
+            (_, true, Some(OutputKind::Frames) | None) => Ok(OutputKind::Frames),
+            (_, true, Some(_)) => Err(Error::Invalid(format!(
+                "--frames writes PNG frames into a directory but {shown} is a file name: give a \
+                 directory (e.g. frames/) or drop --frames"
+            ))),
+            (false, false, kind) => Ok(kind.unwrap_or(OutputKind::Mp4)),
+        }
+    }
+}
+
 /// Where the time went.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct StageTimes {
@@ -235,4 +295,34 @@ pub fn render_with_energy(
     let summary = sink.finish().map_err(render_err)?;
     times.encode += t3.elapsed();
     Ok(summary)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_output_name_decides_what_is_written() {
+        use std::path::Path;
+        let k = |p: &str, gif, frames| OutputKind::for_output(Path::new(p), gif, frames);
+        assert_eq!(k("a.mp4", false, false).unwrap(), OutputKind::Mp4);
+        assert_eq!(k("a.MOV", false, false).unwrap(), OutputKind::Mp4);
+        assert_eq!(k("a", false, false).unwrap(), OutputKind::Mp4);
+        assert_eq!(k("-", false, false).unwrap(), OutputKind::Mp4);
+        assert_eq!(k("a.gif", false, false).unwrap(), OutputKind::Gif);
+        assert_eq!(k("a", true, false).unwrap(), OutputKind::Gif);
+        assert_eq!(k("a.gif", true, false).unwrap(), OutputKind::Gif);
+        assert_eq!(k("out/", false, false).unwrap(), OutputKind::Frames);
+        assert_eq!(k("out", false, true).unwrap(), OutputKind::Frames);
+        for (p, gif, frames) in [
+            ("a.mp4", true, false),
+            ("a.gif", false, true),
+            ("a.mp4", false, true),
+            ("out/", true, false),
+            ("a.avi", false, false),
+            ("a", true, true),
+        ] {
+            assert!(k(p, gif, frames).is_err(), "{p} gif={gif} frames={frames}");
+        }
+    }
 }

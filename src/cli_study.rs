@@ -14,6 +14,7 @@ pub enum StudyCommand {
     /// clip (the real mouth's parameters), all through the same face, under random names;
     /// STUDY_DIR/manifest.json (never served) says which is which.
     Make {
+        /// Corpus in the GRID layout (audio/, video/, align/) the clips are made from.
         #[arg(long)]
         corpus: PathBuf,
         /// Utterance ids, one a line (default: every id of the corpus).
@@ -28,11 +29,13 @@ pub enum StudyCommand {
         /// Seed of the clip names.
         #[arg(long, default_value_t = 17)]
         seed: u64,
+        /// Directory the clips and the manifest are written to.
         #[arg(short, long, value_name = "STUDY_DIR")]
         output: PathBuf,
     },
     /// Serves the study to raters on a local web page and records their answers in SQLite.
     Serve {
+        /// A directory made by `study make`.
         study_dir: PathBuf,
         /// The answers database (created if missing).
         #[arg(long, default_value = "study.sqlite")]
@@ -50,7 +53,9 @@ pub enum StudyCommand {
     /// Table III, CIR per rater and condition (eq. 14) with a box plot, and the share of
     /// synthesised clips judged real: report.md, table3.csv, cir.csv, cir_boxplot.png.
     Report {
+        /// A directory made by `study make`.
         study_dir: PathBuf,
+        /// The answers database `study serve` recorded.
         #[arg(long)]
         db: PathBuf,
         /// Output directory (default: STUDY_DIR/report).

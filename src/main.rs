@@ -53,201 +53,6 @@ enum SpeakerNormFlag {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Audio → HTK MFCC_0_D_A at 100 Hz: one frame a row, 39 comma-separated numbers.
-    Features {
-        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis; any rate, any channels).
-        audio: PathBuf,
-        #[arg(short, long)]
-        output: PathBuf,
-    },
-    /// Video → a contact sheet of the tracked mouth crops (every 5th frame).
-    Mouths {
-        video: PathBuf,
-        #[arg(short, long)]
-        output: PathBuf,
-        /// Take every Nth frame.
-        #[arg(long, default_value_t = 5)]
-        every: usize,
-    },
-    /// Runs the front-ends and the forced alignment over a corpus in the GRID layout.
-    Prepare {
-        #[arg(long)]
-        corpus: PathBuf,
-        #[arg(long)]
-        out: PathBuf,
-        /// Redo every stage, even where its output already exists.
-        #[arg(long)]
-        force: bool,
-        /// Mouth images for the eigenlip PCA.
-        #[arg(long, default_value_t = 1500)]
-        eigenlip_images: usize,
-    },
-    /// Speech → mouth cues in Rhubarb Lip Sync's formats (TSV, JSON, XML, Moho DAT), shapes
-    /// A–H and X from the AVAM's articulators and estimated mouth opening.
-    ///
-    /// Accepts Rhubarb's option names too (`--exportFormat`, `--extendedShapes`, `-d`/
-    /// `--dialogFile`, `--datFrameRate`, `--datUsePrestonBlair`, `-q`, `--machineReadable`,
-    /// `-r`), so tools that call Rhubarb can call mouthsync instead.
-    Cues {
-        speech: PathBuf,
-        /// Output format.
-        #[arg(short, long, value_enum, default_value = "tsv", alias = "exportFormat")]
-        format: mouthsync::lipsync::export::CueFormat,
-        /// Output file (default: stdout).
-        #[arg(short, long)]
-        output: Option<PathBuf>,
-        #[command(flatten)]
-        shape: cli_lipsync::ShapeArgs,
-        #[command(flatten)]
-        known: cli_lipsync::ConstraintArgs,
-        /// Frame rate of the Moho/OpenToonz switch keys (dat format).
-        #[arg(long, default_value_t = 24.0, alias = "datFrameRate")]
-        dat_frame_rate: f64,
-        /// Preston Blair layer names in the dat format (MBP, etc, E, AI, O, U, FV, L, rest).
-        #[arg(long, alias = "datUsePrestonBlair")]
-        dat_preston_blair: bool,
-        /// No messages on stderr unless an error occurs.
-        #[arg(short, long)]
-        quiet: bool,
-        /// Status on stderr as one JSON object a line (Rhubarb's start / progress / success /
-        /// failure events), for tools that drive the command.
-        #[arg(long, alias = "machineReadable")]
-        machine_readable: bool,
-        /// Accepted for compatibility with Rhubarb (`pocketSphinx`, `phonetic`) and ignored:
-        /// the recogniser is the AVAM.
-        #[arg(short, long, hide = true)]
-        recognizer: Option<String>,
-    },
-    /// Speech → per-frame articulator posteriors, mouth opening and ARKit-style weights
-    /// (JSON or CSV by the output's extension or `--format`; `-o -` is stdout, JSON by default).
-    Tracks {
-        speech: PathBuf,
-        #[arg(short, long)]
-        output: PathBuf,
-        /// Output format (default: from the extension).
-        #[arg(short, long, value_enum)]
-        format: Option<cli_lipsync::TrackFormat>,
-        #[command(flatten)]
-        shape: cli_lipsync::ShapeArgs,
-        #[command(flatten)]
-        known: cli_lipsync::ConstraintArgs,
-    },
-    /// Live: 16-bit PCM (or a WAV stream) on stdin → one JSON line per 10 ms frame on stdout,
-    /// with a fixed latency.
-    Stream {
-        #[command(flatten)]
-        shape: cli_lipsync::ShapeArgs,
-        /// Sample rate of raw PCM input (a WAV header overrides it).
-        #[arg(long, default_value_t = 16000)]
-        rate: u32,
-        /// Interleaved channels of raw PCM input (mixed to mono).
-        #[arg(long, default_value_t = 1)]
-        channels: u16,
-        /// Target latency, ms (80–2000): sets the inference lag.
-        #[arg(long, default_value_t = 200.0)]
-        latency_ms: f64,
-    },
-    /// Scores cues against the real mouth in a GRID-layout corpus: correlation of the cues'
-    /// openness with the video's mouth opening, ours against loudness-only references.
-    EvalCues {
-        #[arg(long)]
-        corpus: PathBuf,
-        /// Utterance ids, one a line (default: the corpus's dev split).
-        #[arg(long)]
-        ids: Option<PathBuf>,
-        #[command(flatten)]
-        shape: cli_lipsync::ShapeArgs,
-        /// Per-utterance table (TSV) to write.
-        #[arg(long)]
-        table: Option<PathBuf>,
-        /// Give each utterance's words (from its .align file) as dialog text.
-        #[arg(long)]
-        transcripts: bool,
-    },
-    /// Writes the store's train and dev utterances as postcard `Vec<AvUtterance>` files
-    /// (`train.bin`, `dev.bin`) for experiments outside the CLI.
-    #[command(hide = true)]
-    ExportAv {
-        #[arg(long)]
-        store: PathBuf,
-        #[arg(long)]
-        out: PathBuf,
-    },
-    /// Trains the forced aligner of dialog text (`--dialog`) on a feature store's training
-    /// split, on CMVN-normalised features unless `--no-cmvn`.
-    TrainAligner {
-        #[arg(long)]
-        store: PathBuf,
-        #[arg(short, long)]
-        output: PathBuf,
-        #[arg(long)]
-        no_cmvn: bool,
-    },
-    /// Trains one system (or a baseline) on a prepared feature store's training split.
-    Train {
-        #[arg(long)]
-        store: PathBuf,
-        #[arg(long, value_enum)]
-        system: SystemKind,
-        #[arg(short, long)]
-        output: PathBuf,
-        /// Train on raw visual parameters, without per-utterance visual mean normalisation.
-        #[arg(long)]
-        no_visual_mean_norm: bool,
-        /// Speaker normalisation of the audio front end the model is trained with and applies.
-        #[arg(long, value_enum, default_value = "vtln")]
-        speaker_norm: SpeakerNormFlag,
-        /// Vocal-tract-length perturbation: add a copy of the training audio through the
-        /// filterbank warped by each factor (e.g. 0.9,1.1).
-        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-        perturb: Vec<f64>,
-        /// Pitch perturbation: add a copy of the training audio pitch-shifted by each number
-        /// of cents (e.g. -300,300), through the front end with its warp estimated.
-        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-        perturb_pitch: Vec<f64>,
-        #[command(flatten)]
-        avam: experiment::AvamArgs,
-    },
-    /// Audio → visual parameters by Baum–Welch inversion: one row per 100 Hz frame, 90 columns
-    /// (eigenlip units).
-    Invert {
-        #[arg(long)]
-        model: PathBuf,
-        audio: PathBuf,
-        #[arg(short, long)]
-        output: PathBuf,
-    },
-    /// Objective evaluation (PNME, RMSE, correlation) of models on a corpus in the GRID layout.
-    Eval {
-        #[arg(long, num_args = 1.., required = true)]
-        model: Vec<PathBuf>,
-        #[arg(long)]
-        corpus: PathBuf,
-        /// Only the ids listed in this file (e.g. WORKDIR/dev.txt).
-        #[arg(long)]
-        ids: Option<PathBuf>,
-        /// Write per-utterance CSVs: DIR/actual/ID.csv and DIR/SYSTEM/ID.csv (normalised units).
-        #[arg(long)]
-        dump: Option<PathBuf>,
-        /// Write plots (pnme.png, trajectories.png) here.
-        #[arg(long)]
-        plots: Option<PathBuf>,
-        /// Apply the paper's 3-frame mean filter to every system's estimate.
-        #[arg(long)]
-        smooth: bool,
-        /// Also write the table as Markdown to this file.
-        #[arg(long)]
-        table: Option<PathBuf>,
-        /// Override the models' inversion start (global-mean = the paper's, audio-only).
-        #[arg(long)]
-        init: Option<String>,
-        /// Override the models' maximum number of inversion iterations.
-        #[arg(long)]
-        max_iters: Option<usize>,
-        /// Override the models' forward–backward beam (nats; 0 = exact).
-        #[arg(long)]
-        beam: Option<f64>,
-    },
     /// Speech in, a talking-face video out (MP4 with the speech as AAC; or GIF, or PNG frames).
     Animate {
         /// Speech file (WAV, FLAC, MP3, Ogg Vorbis).
@@ -289,18 +94,252 @@ enum Command {
         #[arg(long, value_name = "VIDEO")]
         beside: Option<PathBuf>,
     },
+    /// Audio → HTK MFCC_0_D_A at 100 Hz: one frame a row, 39 comma-separated numbers.
+    #[command(display_order = 8)]
+    Features {
+        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A; any rate, any channels).
+        audio: PathBuf,
+        /// Output CSV: one row per 10 ms frame, 39 columns.
+        #[arg(short, long)]
+        output: PathBuf,
+    },
+    /// Video → a contact sheet of the tracked mouth crops (every 5th frame).
+    #[command(display_order = 8)]
+    Mouths {
+        /// Video (H.264 in MP4) of a face speaking.
+        video: PathBuf,
+        /// Output PNG.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Take every Nth frame.
+        #[arg(long, default_value_t = 5)]
+        every: usize,
+    },
+    /// Runs the front-ends and the forced alignment over a corpus in the GRID layout.
+    #[command(display_order = 8)]
+    Prepare {
+        /// Corpus in the GRID layout (audio/, video/, align/, ids.txt).
+        #[arg(long)]
+        corpus: PathBuf,
+        /// Feature store directory to write (resumable: finished stages are kept).
+        #[arg(long)]
+        out: PathBuf,
+        /// Redo every stage, even where its output already exists.
+        #[arg(long)]
+        force: bool,
+        /// Mouth images for the eigenlip PCA.
+        #[arg(long, default_value_t = 1500)]
+        eigenlip_images: usize,
+    },
+    /// Speech → mouth cues in Rhubarb Lip Sync's formats (TSV, JSON, XML, Moho DAT), shapes
+    /// A–H and X from the AVAM's articulators and estimated mouth opening.
+    ///
+    /// Accepts Rhubarb's option names too (`--exportFormat`, `--extendedShapes`, `-d`/
+    /// `--dialogFile`, `--datFrameRate`, `--datUsePrestonBlair`, `-q`, `--machineReadable`,
+    /// `-r`), so tools that call Rhubarb can call mouthsync instead.
+    Cues {
+        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A; any rate, any channels).
+        speech: PathBuf,
+        /// Output format.
+        #[arg(short, long, value_enum, default_value = "tsv", alias = "exportFormat")]
+        format: mouthsync::lipsync::export::CueFormat,
+        /// Output file (default: stdout).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        #[command(flatten)]
+        shape: cli_lipsync::ShapeArgs,
+        #[command(flatten)]
+        known: cli_lipsync::ConstraintArgs,
+        /// Frame rate of the Moho/OpenToonz switch keys (dat format).
+        #[arg(long, default_value_t = 24.0, alias = "datFrameRate")]
+        dat_frame_rate: f64,
+        /// Preston Blair layer names in the dat format (MBP, etc, E, AI, O, U, FV, L, rest).
+        #[arg(long, alias = "datUsePrestonBlair")]
+        dat_preston_blair: bool,
+        /// No messages on stderr unless an error occurs.
+        #[arg(short, long)]
+        quiet: bool,
+        /// Status on stderr as one JSON object a line (Rhubarb's start / progress / success /
+        /// failure events), for tools that drive the command.
+        #[arg(long, alias = "machineReadable")]
+        machine_readable: bool,
+        /// Accepted for compatibility with Rhubarb (`pocketSphinx`, `phonetic`) and ignored:
+        /// the recogniser is the AVAM.
+        #[arg(short, long, hide = true)]
+        recognizer: Option<String>,
+    },
+    /// Speech → per-frame tracks for rigs and avatars: ARKit blendshapes, Meta visemes, opening.
+    ///
+    /// Per 10 ms frame: the posterior of every articulator value, the mouth opening, loudness,
+    /// the cue shape, ARKit blendshape weights (by ARKit's own names) and Meta's 15 viseme
+    /// weights. JSON or CSV by the output's extension or `--format`; the metadata states the
+    /// units.
+    Tracks {
+        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A; any rate, any channels).
+        speech: PathBuf,
+        /// Output file (.json or .csv; `-` is stdout, JSON unless `--format csv`).
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Output format (default: from the extension).
+        #[arg(short, long, value_enum)]
+        format: Option<cli_lipsync::TrackFormat>,
+        #[command(flatten)]
+        shape: cli_lipsync::ShapeArgs,
+        #[command(flatten)]
+        known: cli_lipsync::ConstraintArgs,
+    },
+    /// Live: raw PCM or a WAV stream on stdin → one JSON line per 10 ms frame, fixed latency.
+    ///
+    /// Raw input is 16-bit little-endian PCM at `--rate` with `--channels`; a WAV stream (8,
+    /// 16, 24 or 32-bit integer, 32 or 64-bit float) is recognised by its header. Compressed
+    /// input (FLAC, MP3, Ogg, MP4/M4A, …) is refused: decode it first, e.g. `ffmpeg -i IN -f
+    /// wav - | mouthsync stream`. Each line is a `tracks` frame.
+    Stream {
+        #[command(flatten)]
+        shape: cli_lipsync::ShapeArgs,
+        /// Sample rate of raw PCM input, Hz (a WAV header overrides it).
+        #[arg(long, default_value_t = 16000)]
+        rate: u32,
+        /// Interleaved channels of raw PCM input (mixed to mono).
+        #[arg(long, default_value_t = 1)]
+        channels: u16,
+        /// Target latency, ms (80 to 2000): the latency used is the largest 55 + 10·k ms within
+        /// it, and is announced on stderr (frame i, at i × 10 ms, is out once the audio up to
+        /// i × 10 ms + latency has arrived; compute time comes on top).
+        #[arg(long, default_value_t = 200.0)]
+        latency_ms: f64,
+    },
+    /// Scores cues against the real mouths of a GRID-layout corpus.
+    ///
+    /// The correlation of the cues' openness with the video's mouth opening, against
+    /// loudness-only references.
+    EvalCues {
+        /// Corpus in the GRID layout (audio/, video/, align/).
+        #[arg(long)]
+        corpus: PathBuf,
+        /// Utterance ids, one a line (default: the corpus's dev split).
+        #[arg(long)]
+        ids: Option<PathBuf>,
+        #[command(flatten)]
+        shape: cli_lipsync::ShapeArgs,
+        /// Per-utterance table (TSV) to write.
+        #[arg(long)]
+        table: Option<PathBuf>,
+        /// Give each utterance's words (from its .align file) as dialog text.
+        #[arg(long)]
+        transcripts: bool,
+    },
+    /// Writes the store's train and dev utterances as postcard `Vec<AvUtterance>` files
+    /// (`train.bin`, `dev.bin`) for experiments outside the CLI.
+    #[command(hide = true)]
+    ExportAv {
+        #[arg(long)]
+        store: PathBuf,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Trains the forced aligner of dialog text (`--dialog`) on a feature store.
+    ///
+    /// On the store's training split, with CMVN-normalised features unless `--no-cmvn`.
+    TrainAligner {
+        /// Feature store made by `prepare`.
+        #[arg(long)]
+        store: PathBuf,
+        /// Aligner file to write.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Train on the raw features, without per-utterance CMVN.
+        #[arg(long)]
+        no_cmvn: bool,
+    },
+    /// Trains one system (or a baseline) on a prepared feature store's training split.
+    Train {
+        /// Feature store made by `prepare`.
+        #[arg(long)]
+        store: PathBuf,
+        /// The system to train.
+        #[arg(long, value_enum)]
+        system: SystemKind,
+        /// Model file to write.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Train on raw visual parameters, without per-utterance visual mean normalisation.
+        #[arg(long)]
+        no_visual_mean_norm: bool,
+        /// Speaker normalisation of the audio front end the model is trained with and applies.
+        #[arg(long, value_enum, default_value = "vtln")]
+        speaker_norm: SpeakerNormFlag,
+        /// Vocal-tract-length perturbation: add a copy of the training audio through the
+        /// filterbank warped by each factor (e.g. 0.9,1.1).
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        perturb: Vec<f64>,
+        /// Pitch perturbation: add a copy of the training audio pitch-shifted by each number
+        /// of cents (e.g. -300,300), through the front end with its warp estimated.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        perturb_pitch: Vec<f64>,
+        #[command(flatten)]
+        avam: experiment::AvamArgs,
+    },
+    /// Audio → visual parameters by Baum–Welch inversion: one row per 100 Hz frame, 90 columns
+    /// (eigenlip units).
+    Invert {
+        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A; any rate, any channels).
+        audio: PathBuf,
+        /// Output CSV: one row per 100 Hz frame, 90 visual parameters.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Model file (default: the bundled AVAM trained on GRID s1).
+        #[arg(long)]
+        model: Option<PathBuf>,
+    },
+    /// Objective evaluation (PNME, RMSE, correlation) of models on a corpus in the GRID layout.
+    Eval {
+        /// Model files to compare (one or more).
+        #[arg(long, num_args = 1.., required = true)]
+        model: Vec<PathBuf>,
+        /// Corpus in the GRID layout (audio/, video/, align/).
+        #[arg(long)]
+        corpus: PathBuf,
+        /// Only the ids listed in this file (e.g. WORKDIR/dev.txt).
+        #[arg(long)]
+        ids: Option<PathBuf>,
+        /// Write per-utterance CSVs: DIR/actual/ID.csv and DIR/SYSTEM/ID.csv (normalised units).
+        #[arg(long)]
+        dump: Option<PathBuf>,
+        /// Write plots (pnme.png, trajectories.png) here.
+        #[arg(long)]
+        plots: Option<PathBuf>,
+        /// Apply the paper's 3-frame mean filter to every system's estimate.
+        #[arg(long)]
+        smooth: bool,
+        /// Also write the table as Markdown to this file.
+        #[arg(long)]
+        table: Option<PathBuf>,
+        /// Override the models' inversion start (global-mean = the paper's, audio-only).
+        #[arg(long)]
+        init: Option<String>,
+        /// Override the models' maximum number of inversion iterations.
+        #[arg(long)]
+        max_iters: Option<usize>,
+        /// Override the models' forward–backward beam (nats; 0 = exact).
+        #[arg(long)]
+        beam: Option<f64>,
+    },
     /// Builds face assets (base clip, blink, jaws) from a corpus's training videos.
     BuildFace {
+        /// Corpus in the GRID layout whose videos give the face.
         #[arg(long)]
         corpus: PathBuf,
         /// Use the training ids of this store (default: every id of the corpus).
         #[arg(long)]
         store: Option<PathBuf>,
+        /// Face assets file to write.
         #[arg(short, long)]
         output: PathBuf,
     },
     /// Audio-visual speech recognition under babble noise (the paper's Table II).
     Avsr {
+        /// Feature store made by `prepare`.
         #[arg(long)]
         store: PathBuf,
         /// Estimated visual parameters: DIR/{avpm,avtm,avam,actual}/ID.csv (from `eval --dump`).
@@ -310,8 +349,10 @@ enum Command {
         /// the visual streams; written to OUT/dumps first. Overrides --dumps.
         #[arg(long, num_args = 1..)]
         models: Vec<PathBuf>,
+        /// Signal-to-noise ratios of the babble noise, dB.
         #[arg(long, value_delimiter = ',', default_value = "30,28,25,23,20,15,10")]
         snr: Vec<f64>,
+        /// Visual streams to recognise with (`actual`: the real video's parameters).
         #[arg(long, value_delimiter = ',', default_value = "avpm,avtm,avam,actual")]
         systems: Vec<String>,
         /// Fail if a system's visual parameters are missing (default: skip it with a note).
@@ -328,9 +369,12 @@ enum Command {
     },
     /// Draws an utterance's waveform and spectrogram with its phone boundaries (PNG).
     PlotAlignment {
+        /// Feature store made by `prepare`.
         #[arg(long)]
         store: PathBuf,
+        /// Utterance id (e.g. bbaf2n).
         id: String,
+        /// Output PNG.
         #[arg(short, long)]
         output: PathBuf,
     },
@@ -347,9 +391,38 @@ fn main() {
             // message; the status is the one a process killed by SIGPIPE would have.
             std::process::exit(141);
         }
-        note!("error: {e:#}");
+        note!("error: {}", error_text(&e));
         std::process::exit(1);
     }
+}
+
+/// The error and its causes joined by ": ", each said once: library errors name their cause
+/// in their own text (`…: No such file or directory (os error 2)`) and also give it as their
+/// source, so a cause already said is left out, and so is a cause's leading "PATH: " when the
+/// text before it ends with that PATH.
+fn error_text(e: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in e.chain() {
+        let c = cause.to_string();
+        if text.is_empty() {
+            text = c;
+            continue;
+        }
+        if text.contains(&c) {
+            continue;
+        }
+        let mut rest = c.as_str();
+        for (at, _) in c.match_indices(": ") {
+            if text.ends_with(&c[..at]) {
+                rest = &c[at + 2..];
+            }
+        }
+        if !text.contains(rest) {
+            text.push_str(": ");
+            text.push_str(rest);
+        }
+    }
+    text
 }
 
 /// Whether the error is a write to a pipe whose reader has closed it.
@@ -569,7 +642,10 @@ fn run() -> Result<()> {
             audio,
             output,
         } => {
-            let model = ModelFile::load(&model)?;
+            let model = match &model {
+                Some(p) => ModelFile::load(p)?,
+                None => mouthsync::bundled::default_model()?,
+            };
             let a16 = mouthsync_audio::load_16k(&audio)?;
             warn_all(&a16.warnings);
             let samples = a16.samples;
@@ -827,11 +903,9 @@ fn animate_cmd(
     use mouthsync_render::{
         FrameSink, GifWriter, PngSequenceWriter, Soundtrack, VideoConfig, VideoWriter,
     };
-    if frames && gif {
-        bail!("--frames and --gif exclude each other");
-    }
-    if !(fps.is_finite() && fps > 0.0 && fps <= 120.0) {
-        bail!("--fps must be between 0 and 120");
+    let kind = mouthsync::animate::OutputKind::for_output(output, gif, frames)?;
+    if !(fps.is_finite() && (1.0..=120.0).contains(&fps)) {
+        bail!("--fps must be 1 to 120 (frames per second), not {fps}");
     }
     let t_all = std::time::Instant::now();
     let mut times = StageTimes::default();
@@ -907,9 +981,10 @@ fn animate_cmd(
         ),
         None => comp_size,
     };
-    let mut sink: Box<dyn FrameSink> = if frames {
+    use mouthsync::animate::OutputKind;
+    let mut sink: Box<dyn FrameSink> = if kind == OutputKind::Frames {
         Box::new(PngSequenceWriter::create(output, fps)?)
-    } else if gif {
+    } else if kind == OutputKind::Gif {
         Box::new(GifWriter::create(output, fps, None)?)
     } else {
         let cfg = VideoConfig {
