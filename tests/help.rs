@@ -69,9 +69,17 @@ fn arguments(text: &str) -> Vec<(String, String)> {
 fn every_argument_of_every_verb_is_described() {
     let top = help(&[]);
     let list = verbs(&top);
-    assert_eq!(list.first().map(String::as_str), Some("animate"), "{list:?}");
+    assert_eq!(
+        list.first().map(String::as_str),
+        Some("animate"),
+        "{list:?}"
+    );
     // The verbs people want come first: the talking face, cues, tracks and stream.
-    assert_eq!(&list[..4], ["animate", "cues", "tracks", "stream"], "{list:?}");
+    assert_eq!(
+        &list[..4],
+        ["animate", "cues", "tracks", "stream"],
+        "{list:?}"
+    );
     let mut bare = Vec::new();
     let mut checked = 0;
     let mut todo: Vec<Vec<String>> = list.iter().map(|v| vec![v.clone()]).collect();
@@ -90,8 +98,15 @@ fn every_argument_of_every_verb_is_described() {
             }
         }
     }
-    assert!(checked > 100, "only {checked} arguments found: is the help format parsed?");
-    assert!(bare.is_empty(), "arguments without a description:\n{}", bare.join("\n"));
+    assert!(
+        checked > 100,
+        "only {checked} arguments found: is the help format parsed?"
+    );
+    assert!(
+        bare.is_empty(),
+        "arguments without a description:\n{}",
+        bare.join("\n")
+    );
 }
 
 #[test]
@@ -154,12 +169,26 @@ fn animate_writes_the_kind_its_output_name_says() {
     let dir = tempfile::tempdir().unwrap();
     let speech = example();
     let gif = dir.path().join("face.gif");
-    let o = run(&["animate", &speech, "-o", gif.to_str().unwrap(), "--fps", "5"]);
+    let o = run(&[
+        "animate",
+        &speech,
+        "-o",
+        gif.to_str().unwrap(),
+        "--fps",
+        "5",
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let bytes = std::fs::read(&gif).unwrap();
     assert_eq!(&bytes[..6], b"GIF89a", "a .gif is a GIF without --gif");
     let frames = dir.path().join("frames/");
-    let o = run(&["animate", &speech, "-o", frames.to_str().unwrap(), "--fps", "5"]);
+    let o = run(&[
+        "animate",
+        &speech,
+        "-o",
+        frames.to_str().unwrap(),
+        "--fps",
+        "5",
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let pngs = std::fs::read_dir(&frames)
         .unwrap()
@@ -171,7 +200,10 @@ fn animate_writes_the_kind_its_output_name_says() {
                 .is_some_and(|x| x == "png")
         })
         .count();
-    assert!(pngs >= 14, "a directory gets PNG frames without --frames: {pngs}");
+    assert!(
+        pngs >= 14,
+        "a directory gets PNG frames without --frames: {pngs}"
+    );
 }
 
 #[test]

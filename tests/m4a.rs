@@ -41,7 +41,10 @@ fn m4a_priming_is_trimmed_so_the_samples_line_up() {
         m4a.samples.len(),
         flac.samples.len()
     );
-    assert!(lag.abs() <= 16, "M4A is {lag} samples off the FLAC (> 1 ms)");
+    assert!(
+        lag.abs() <= 16,
+        "M4A is {lag} samples off the FLAC (> 1 ms)"
+    );
     // The edit list's length is the recording's: no padding at the end either.
     let d = m4a.samples.len() as i64 - flac.samples.len() as i64;
     assert!(d.abs() <= 16, "M4A is {d} samples longer than the FLAC");
@@ -91,10 +94,18 @@ fn m4a_cues_are_the_lossless_files_within_a_frame() {
                 .min_by(|x, y| x.abs().total_cmp(&y.abs()))
         })
         .collect();
-    assert!(offsets.len() * 10 >= a.len() * 7, "{} of {} cues match", offsets.len(), a.len());
+    assert!(
+        offsets.len() * 10 >= a.len() * 7,
+        "{} of {} cues match",
+        offsets.len(),
+        a.len()
+    );
     offsets.sort_by(f64::total_cmp);
     let median = offsets[offsets.len() / 2];
-    eprintln!("median cue offset M4A − FLAC: {median:+.3} s over {} cues", offsets.len());
+    eprintln!(
+        "median cue offset M4A − FLAC: {median:+.3} s over {} cues",
+        offsets.len()
+    );
     assert!(median.abs() <= 0.01 + 1e-9, "median offset {median} s");
 }
 
@@ -149,8 +160,12 @@ fn the_mp4_we_write_lasts_as_long_as_its_soundtrack() {
         .unwrap();
         let frames = w.target_frames().unwrap();
         for k in 0..frames {
-            w.push(&image::RgbImage::from_pixel(64, 48, image::Rgb([k as u8, 90, 120])))
-                .unwrap();
+            w.push(&image::RgbImage::from_pixel(
+                64,
+                48,
+                image::Rgb([k as u8, 90, 120]),
+            ))
+            .unwrap();
         }
         FrameSink::finish(&mut w).unwrap();
         let bytes = std::fs::read(&path).unwrap();
@@ -167,13 +182,22 @@ fn the_mp4_we_write_lasts_as_long_as_its_soundtrack() {
             let media_secs = f64::from(media_dur) / f64::from(media_scale);
             let handler = String::from_utf8_lossy(&find(mdia, "hdlr")[0][8..12]).into_owned();
             eprintln!("{secs} s at {rate} Hz: {handler} track {media_secs:.4} s (tkhd {tk_secs:.4}), movie {movie_secs:.4} s");
-            assert!(tk_secs + 1e-3 >= media_secs, "{handler}: tkhd {tk_secs} < media {media_secs}");
-            assert!(movie_secs + 1e-3 >= tk_secs, "movie {movie_secs} s < {handler} track {tk_secs} s");
+            assert!(
+                tk_secs + 1e-3 >= media_secs,
+                "{handler}: tkhd {tk_secs} < media {media_secs}"
+            );
+            assert!(
+                movie_secs + 1e-3 >= tk_secs,
+                "movie {movie_secs} s < {handler} track {tk_secs} s"
+            );
             if handler == "soun" {
                 audio_secs = Some(media_secs);
             }
         }
         let audio_secs = audio_secs.expect("an audio track");
-        assert!(audio_secs + 1e-3 >= secs, "the soundtrack covers the speech");
+        assert!(
+            audio_secs + 1e-3 >= secs,
+            "the soundtrack covers the speech"
+        );
     }
 }

@@ -53,7 +53,12 @@ fn compressed_and_container_input_is_refused_by_name() {
         let bytes = std::fs::read(&file).unwrap();
         let (ok, lines, err) = stream(&bytes, &[]);
         assert!(!ok, "{}: accepted", file.display());
-        assert!(lines.is_empty(), "{}: printed {} lines", file.display(), lines.len());
+        assert!(
+            lines.is_empty(),
+            "{}: printed {} lines",
+            file.display(),
+            lines.len()
+        );
         assert!(
             err.contains(name) && err.contains("WAV") && err.contains("ffmpeg"),
             "{}: {err}",
@@ -108,7 +113,10 @@ fn wav_of_24_bit_and_float_gives_the_16_bit_frames() {
     assert!(ok, "{err}");
     assert!(err.contains("WAV 16-bit 16000 Hz"), "{err}");
     assert!(base.len() > 250, "{} frames", base.len());
-    for (bytes, what) in [(wav(1, 24, 16_000, &b24), "24-bit"), (wav(3, 32, 16_000, &f32s), "32-bit float")] {
+    for (bytes, what) in [
+        (wav(1, 24, 16_000, &b24), "24-bit"),
+        (wav(3, 32, 16_000, &f32s), "32-bit float"),
+    ] {
         let (ok, lines, err) = stream(&bytes, &[]);
         assert!(ok, "{what}: {err}");
         assert!(err.contains(&format!("WAV {what} 16000 Hz")), "{err}");
@@ -128,16 +136,25 @@ fn same_frames(lines: &[String], base: &[String], what: &str) {
     assert_eq!(lines.len(), base.len(), "{what}: frame count");
     let (mut worst, mut same_shape) = (0.0f64, 0usize);
     for (a, b) in lines.iter().zip(base) {
-        let (a, b): (serde_json::Value, serde_json::Value) =
-            (serde_json::from_str(a).unwrap(), serde_json::from_str(b).unwrap());
+        let (a, b): (serde_json::Value, serde_json::Value) = (
+            serde_json::from_str(a).unwrap(),
+            serde_json::from_str(b).unwrap(),
+        );
         assert_eq!(a["time"], b["time"]);
         let d = (a["opening"].as_f64().unwrap() - b["opening"].as_f64().unwrap()).abs();
         worst = worst.max(d);
         same_shape += usize::from(a["shape"] == b["shape"]);
     }
-    eprintln!("{what}: opening differs by at most {worst:.4}, {same_shape} of {} shapes the same", base.len());
+    eprintln!(
+        "{what}: opening differs by at most {worst:.4}, {same_shape} of {} shapes the same",
+        base.len()
+    );
     assert!(worst <= 0.01, "{what}: opening differs by {worst}");
-    assert!(same_shape * 100 >= base.len() * 98, "{what}: {same_shape} of {} shapes", base.len());
+    assert!(
+        same_shape * 100 >= base.len() * 98,
+        "{what}: {same_shape} of {} shapes",
+        base.len()
+    );
 }
 
 /// The announced latency in `stream`'s first stderr line.
@@ -177,7 +194,9 @@ fn announced_latency_is_the_measured_one() {
                 n += 1;
             }
         }
-        eprintln!("--latency-ms {ms}: announced {announced} ms, measured {lo}..{hi} ms over {n} frames");
+        eprintln!(
+            "--latency-ms {ms}: announced {announced} ms, measured {lo}..{hi} ms over {n} frames"
+        );
         assert!(n > 200);
         assert_eq!(hi, announced, "--latency-ms {ms}: {cfg:?}");
         // The other frames of a hop come out with its first.

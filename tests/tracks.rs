@@ -153,7 +153,12 @@ fn arkit_names_are_arkits_and_weights_combine_as_arkit_rigs_apply_them() {
         assert!(keys.iter().all(|k| names.contains(k)), "{keys:?}");
         let w = |n: &str| ark[n].as_f64().unwrap();
         for k in &keys {
-            assert!((0.0..=1.0).contains(&w(k)), "{k} = {} at {}", w(k), f["time"]);
+            assert!(
+                (0.0..=1.0).contains(&w(k)),
+                "{k} = {} at {}",
+                w(k),
+                f["time"]
+            );
         }
         // ARKit rigs add mouthClose on top of jawOpen (lips together while the jaw is open):
         // it can never exceed jawOpen, equal means sealed lips.
@@ -188,7 +193,11 @@ fn arkit_names_are_arkits_and_weights_combine_as_arkit_rigs_apply_them() {
         all.sort_unstable();
         assert_eq!(vk, all);
         let sum: f64 = vis.values().map(|x| x.as_f64().unwrap()).sum();
-        assert!((sum - 1.0).abs() <= 0.01, "visemes sum to {sum} at {}", f["time"]);
+        assert!(
+            (sum - 1.0).abs() <= 0.01,
+            "visemes sum to {sum} at {}",
+            f["time"]
+        );
     }
     // The dialog puts TH in "three" and L in "blue"; the tongue shows there, not on the lips'
     // closures or in silence.
@@ -197,7 +206,10 @@ fn arkit_names_are_arkits_and_weights_combine_as_arkit_rigs_apply_them() {
     eprintln!("mean tongueOut: TH {tongue_th:.3}, L {tongue_l:.3}; max on lips/silence {tongue_lips_max:.3}");
     assert!(tongue_th > 0.6, "tongueOut on TH {tongue_th}");
     assert!(tongue_l > 0.2, "tongueOut on L {tongue_l}");
-    assert!(tongue_lips_max < 0.1, "tongueOut on B/P/M/sil {tongue_lips_max}");
+    assert!(
+        tongue_lips_max < 0.1,
+        "tongueOut on B/P/M/sil {tongue_lips_max}"
+    );
     assert!(sealed >= 3, "{sealed} bilabial frames with the lips sealed");
     // The visemes name the sounds: in TH frames TH leads, in S frames SS.
     let lead = |phone: &str| -> (usize, usize) {
@@ -210,18 +222,22 @@ fn arkit_names_are_arkits_and_weights_combine_as_arkit_rigs_apply_them() {
                     .iter()
                     .max_by(|a, b| a.1.as_f64().unwrap().total_cmp(&b.1.as_f64().unwrap()))
                     .unwrap();
-                best.0 == match phone {
-                    "TH" => "TH",
-                    "S" => "SS",
-                    _ => "nn",
-                }
+                best.0
+                    == match phone {
+                        "TH" => "TH",
+                        "S" => "SS",
+                        _ => "nn",
+                    }
             })
             .count();
         (hits, fs.len())
     };
     for p in ["TH", "S", "N"] {
         let (hits, n) = lead(p);
-        assert!(n > 0 && hits * 2 > n, "{p}: its viseme leads in {hits} of {n} frames");
+        assert!(
+            n > 0 && hits * 2 > n,
+            "{p}: its viseme leads in {hits} of {n} frames"
+        );
     }
     // Units are stated for every quantity a frame carries.
     let units = meta["units"].as_object().unwrap();

@@ -620,7 +620,9 @@ impl MonoSink for TrimSink<'_> {
         let drop = (self.skip as usize).min(mono.len());
         self.skip -= drop as u64;
         let rest = &mono[drop..];
-        let n = self.keep.map_or(rest.len(), |k| (k as usize).min(rest.len()));
+        let n = self
+            .keep
+            .map_or(rest.len(), |k| (k as usize).min(rest.len()));
         if let Some(k) = &mut self.keep {
             *k -= n as u64;
         }

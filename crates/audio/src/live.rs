@@ -226,8 +226,7 @@ pub fn open_live(r: &mut dyn Read, raw: PcmLayout) -> Result<LiveInput, AudioErr
     if head.starts_with(b"RIFF") {
         if n < 12 {
             return Err(corrupt(
-                "starts with RIFF but ends inside its WAV header: not a complete WAV stream"
-                    .into(),
+                "starts with RIFF but ends inside its WAV header: not a complete WAV stream".into(),
             ));
         }
         let (layout, data_len) = read_wav_chunks(r)?;

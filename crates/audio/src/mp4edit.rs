@@ -84,7 +84,10 @@ fn first_edit(elst: &[u8]) -> Option<(u64, u64)> {
         let (dur, time) = if v1 {
             (be64(elst, e)?, be64(elst, e + 8)? as i64)
         } else {
-            (u64::from(be32(elst, e)?), i64::from(be32(elst, e + 4)? as i32))
+            (
+                u64::from(be32(elst, e)?),
+                i64::from(be32(elst, e + 4)? as i32),
+            )
         };
         // -1 is an empty edit (a pause before the media starts).
         (time >= 0).then_some((dur, time as u64))
@@ -99,7 +102,11 @@ fn itunsmpb(moov: &[u8]) -> Option<(u64, u64)> {
     let data = rest.windows(4).position(|w| w == b"data")?;
     // `data` box: type and locale (8 bytes), then the text.
     let text = rest.get(data + 12..)?;
-    let end = text.iter().position(|&b| b == 0).unwrap_or(text.len()).min(200);
+    let end = text
+        .iter()
+        .position(|&b| b == 0)
+        .unwrap_or(text.len())
+        .min(200);
     let text = std::str::from_utf8(&text[..end]).ok()?;
     let f: Vec<u64> = text
         .split_whitespace()
@@ -222,7 +229,10 @@ mod tests {
         // No edit, no tag: nothing to trim; not an MP4: nothing either.
         let plain = [mp4box(b"ftyp", b"isom"), mp4box(b"moov", &moov(None))].concat();
         assert_eq!(mp4_trim(&mut std::io::Cursor::new(plain)), None);
-        assert_eq!(mp4_trim(&mut std::io::Cursor::new(b"RIFF....WAVE".to_vec())), None);
+        assert_eq!(
+            mp4_trim(&mut std::io::Cursor::new(b"RIFF....WAVE".to_vec())),
+            None
+        );
     }
 
     #[test]

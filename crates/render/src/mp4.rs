@@ -347,7 +347,8 @@ fn child_boxes(data: &[u8]) -> Vec<([u8; 4], usize, usize)> {
     let mut out = Vec::new();
     let mut at = 0usize;
     while at + 8 <= data.len() {
-        let size = u32::from_be_bytes([data[at], data[at + 1], data[at + 2], data[at + 3]]) as usize;
+        let size =
+            u32::from_be_bytes([data[at], data[at + 1], data[at + 2], data[at + 3]]) as usize;
         if size < 8 || at + size > data.len() {
             break;
         }
