@@ -259,7 +259,8 @@ fn dash_is_standard_output_for_every_text_format() {
         39
     );
     assert_eq!(first_line(&["tracks", s(&a), "-o", "-"]), "{");
-    assert!(first_line(&["tracks", s(&a), "-o", "-", "-f", "csv"]).starts_with("time"));
+    // The CSV opens with its metadata as a comment line.
+    assert!(first_line(&["tracks", s(&a), "-o", "-", "-f", "csv"]).starts_with("# {"));
     assert!(!Path::new("-").exists());
 }
 

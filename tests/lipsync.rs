@@ -341,10 +341,12 @@ fn tracks_give_normalised_posteriors_per_frame() {
     let csv = dir.path().join("t.csv");
     run_ok(&["tracks", a, "-o", csv.to_str().unwrap()]);
     let text = std::fs::read_to_string(&csv).unwrap();
-    assert_eq!(text.lines().count(), n + 1);
+    // The metadata comment, the header, a row per frame.
+    assert_eq!(text.lines().count(), n + 2);
+    assert!(text.lines().next().unwrap().starts_with("# {"));
     assert!(text
         .lines()
-        .next()
+        .nth(1)
         .unwrap()
         .starts_with("time,shape,opening"));
 }
