@@ -286,8 +286,10 @@ fn mp4_video_is_padded_or_trimmed_to_the_audio() {
     assert_eq!((s.frames, s.padded, s.dropped), (38, 0, 22));
     let (movie, tracks) = mp4_durations(&std::fs::read(&p2).unwrap());
     let aud = tracks.iter().find(|t| t.0 == "soun").unwrap().1;
+    // The movie lasts as long as its longest track: here the AAC track's whole 1024-sample
+    // units (1.536 s) run past the 38 frames (1.52 s).
     assert!(
-        (movie - 1.52).abs() < 1e-3 && (aud - 1.5).abs() < 0.04,
+        (movie - aud.max(1.52)).abs() < 1e-3 && (aud - 1.5).abs() < 0.04,
         "{movie} {aud}"
     );
     assert_eq!(mouthsync_video::decode_mp4(&p2).unwrap().frames.len(), 38);
