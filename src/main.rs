@@ -4,7 +4,7 @@ use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use mouthsync::experiment::{self, Evaluation};
-use mouthsync::model::{ModelFile, SystemKind};
+use mouthsync::model::ModelFile;
 use mouthsync::{blob, corpus::Corpus, prepare, store::FeatureStore};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -15,6 +15,7 @@ use mouthsync_files::note;
 mod cli_lipsync;
 mod cli_stream;
 mod cli_study;
+mod cli_train;
 
 #[derive(Parser)]
 #[command(
@@ -55,9 +56,10 @@ enum SpeakerNormFlag {
 enum Command {
     /// Speech in, a talking-face video out (MP4 with the speech as AAC; or GIF, or PNG frames).
     Animate {
-        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis).
+        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A; any rate, any channels).
         speech: PathBuf,
-        /// Output file (.mp4, or .gif with --gif), or directory with --frames.
+        /// Output: .mp4 (video with the speech as its soundtrack), .gif, or a directory
+        /// (`frames/`) for PNG frames; the name decides.
         #[arg(short, long)]
         output: PathBuf,
         /// Model file (default: the bundled AVAM trained on GRID s1).
@@ -69,10 +71,10 @@ enum Command {
         /// Visual parameters (CSV, 90 columns, 100 Hz) instead of inverting the speech.
         #[arg(long)]
         params: Option<PathBuf>,
-        /// Write PNG frames into the output directory instead of an MP4.
+        /// Write PNG frames into the output directory (the default for a name ending in `/`).
         #[arg(long)]
         frames: bool,
-        /// Write an animated GIF instead of an MP4.
+        /// Write an animated GIF (the default for a name ending in .gif).
         #[arg(long)]
         gif: bool,
         /// Output frame rate.
@@ -259,7 +261,7 @@ enum Command {
         store: PathBuf,
         /// The system to train.
         #[arg(long, value_enum)]
-        system: SystemKind,
+        system: cli_train::SystemFlag,
         /// Model file to write.
         #[arg(short, long)]
         output: PathBuf,
@@ -278,7 +280,7 @@ enum Command {
         #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
         perturb_pitch: Vec<f64>,
         #[command(flatten)]
-        avam: experiment::AvamArgs,
+        avam: cli_train::AvamFlags,
     },
     /// Audio → visual parameters by Baum–Welch inversion: one row per 100 Hz frame, 90 columns
     /// (eigenlip units).
@@ -362,7 +364,8 @@ enum Command {
         #[arg(short, long)]
         out: PathBuf,
     },
-    /// The viewer study (§IV-D, Table III, Fig. 9): `study make`, `study serve`, `study report`.
+    /// The viewer study (§IV-D, Table III, Fig. 9): `study make`, `study serve`, `study report`,
+    /// `study observe`.
     Study {
         #[command(subcommand)]
         command: cli_study::StudyCommand,
@@ -593,6 +596,8 @@ fn run() -> Result<()> {
             avam,
         } => {
             use experiment::Perturbation;
+            let system = mouthsync::model::SystemKind::from(system);
+            let avam = experiment::AvamOverrides::from(avam);
             if let Some(a) = perturb.iter().find(|a| !(0.5..=2.0).contains(*a)) {
                 bail!("--perturb {a}: warp factors must be in 0.5..=2.0");
             }
@@ -773,12 +778,14 @@ fn run() -> Result<()> {
             store,
             output,
         } => {
+            let opened = Corpus::open(&corpus)?;
             let ids = match store {
                 Some(s) => FeatureStore::open(&s)?.1.train,
-                None => Corpus::open(&corpus)?.ids,
+                None => opened.ids.clone(),
             };
+            let clips = opened.face_clips(&ids)?;
             let t0 = std::time::Instant::now();
-            let assets = mouthsync_render::assets::build_assets(&corpus, &ids, &Default::default())
+            let assets = mouthsync_render::assets::build_assets(&clips, &Default::default())
                 .context("building face assets")?;
             assets.save(&output).context("saving face assets")?;
             note!(
@@ -900,9 +907,7 @@ fn animate_cmd(
 ) -> Result<()> {
     let fps = opts.fps;
     use mouthsync::animate::{render_with_energy, StageTimes};
-    use mouthsync_render::{
-        FrameSink, GifWriter, PngSequenceWriter, Soundtrack, VideoConfig, VideoWriter,
-    };
+    use mouthsync_render::{FrameSink, GifWriter, PngSequenceWriter, VideoConfig, VideoWriter};
     let kind = mouthsync::animate::OutputKind::for_output(output, gif, frames)?;
     if !(fps.is_finite() && (1.0..=120.0).contains(&fps)) {
         bail!("--fps must be 1 to 120 (frames per second), not {fps}");
@@ -917,16 +922,8 @@ fn animate_cmd(
         Some(p) => {
             let is_video = p.extension().is_some_and(|e| e.eq_ignore_ascii_case("mp4"));
             if is_video {
-                let dir = p
-                    .parent()
-                    .and_then(|d| d.parent())
-                    .unwrap_or(Path::new("."));
-                let id = p
-                    .file_stem()
-                    .and_then(|s| s.to_str())
-                    .unwrap_or_default()
-                    .to_string();
-                mouthsync_render::assets::build_assets(dir, &[id], &Default::default())
+                let clip = mouthsync::corpus::face_clip_of_video(p);
+                mouthsync_render::assets::build_assets(&[clip], &Default::default())
                     .with_context(|| format!("building face assets from {}", p.display()))?
             } else {
                 mouthsync_render::FaceAssets::load(p)
@@ -938,19 +935,16 @@ fn animate_cmd(
         }
     };
     let t0 = std::time::Instant::now();
-    let mut audio = mouthsync_audio::decode_file(speech)?;
-    warn_all(&audio.warnings);
+    let mut input = mouthsync::animate::AnimateInput::read(speech, fps)?;
+    warn_all(&input.warnings);
     times.decode = t0.elapsed();
     let (v100, n100) = match &params {
         Some(p) => read_params_csv(p)?,
         None => {
             let t1 = std::time::Instant::now();
-            let a16 = mouthsync_audio::resample(&audio, 16_000)?;
-            times.decode += t1.elapsed();
-            let t1 = std::time::Instant::now();
-            let (feats, adapt) = model.features(&a16.samples, warp)?;
+            let (feats, adapt) = model.features(&input.samples_16k, warp)?;
             // The 16 kHz copy lives only as long as the features are being made.
-            drop(a16);
+            input.samples_16k = Vec::new();
             times.features = t1.elapsed();
             times.warp = Some(adapt.warp);
             let t2 = std::time::Instant::now();
@@ -991,21 +985,15 @@ fn animate_cmd(
             fps,
             ..Default::default()
         };
-        Box::new(VideoWriter::create(
+        Box::new(VideoWriter::create_streamed(
             output,
             comp_size.0,
             comp_size.1,
             &cfg,
-            Some(Soundtrack {
-                samples: &audio.samples,
-                sample_rate: audio.sample_rate,
-            }),
+            input.soundtrack(speech),
         )?)
     };
-    // The encoder holds its own 16-bit copy of the soundtrack and the jaw needs only the
-    // energy of each video frame: the decoded samples can go.
-    let sound = mouthsync::animate::SoundEnergy::of(&audio.samples, audio.sample_rate, fps);
-    audio.samples = Vec::new();
+    let sound = input.sound;
     let bar = ProgressBar::new(1);
     bar.set_style(
         ProgressStyle::with_template("{msg:>10} [{bar:40}] {pos}/{len} frames {elapsed_precise}")

@@ -16,7 +16,7 @@
 //! use mouthsync_render::*;
 //! # fn main() -> Result<(), RenderError> {
 //! # let (assets_path, mouths, samples, rate): (&std::path::Path, Vec<image::RgbImage>, Vec<f32>, u32) = todo!();
-//! let assets = FaceAssets::load(assets_path)?;        // or build_assets(corpus, &ids, &BuildOptions::default())
+//! let assets = FaceAssets::load(assets_path)?;        // or build_assets(&clips, &BuildOptions::default())
 //! let comp = Compositor::new(&assets, CompositorConfig::default())?;
 //! let energies = frame_energies(&samples, rate, comp.fps(), mouths.len());
 //! let (w, h) = comp.dimensions();
@@ -46,12 +46,13 @@ pub mod quality;
 pub mod warp;
 pub mod yuv;
 
+pub use aac::StreamedSoundtrack;
 pub use assets::{build_assets, BuildOptions, FaceAssets, Geometry};
 pub use compositor::{Compositor, CompositorConfig, FrameInfo, RenderTimings};
 pub use error::RenderError;
 pub use frames::PngSequenceWriter;
 pub use gif::GifWriter;
 pub use mp4::{Soundtrack, VideoConfig, VideoWriter};
-pub use opening::{frame_energies, mouth_opening};
+pub use opening::{frame_energies, mouth_opening, FrameEnergies};
 pub use output::{FrameBuffer, FrameSink, WriteSummary};
 pub use poisson::{Guidance, Mask, PoissonCloner};
