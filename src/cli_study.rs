@@ -67,6 +67,7 @@ pub enum StudyCommand {
     /// clips' eigenlip trajectories, cross-validated by utterance; per system the share of its
     /// clips judged real (a machine CIR): observer.md, observer.csv.
     Observe {
+        /// A directory made by `study make`.
         study_dir: PathBuf,
         /// The corpus the study was made from (its recordings are the `video` reference).
         #[arg(long)]
