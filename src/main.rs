@@ -14,6 +14,7 @@ use mouthsync_files::note;
 
 mod cli;
 mod cli_lipsync;
+mod cli_stream;
 mod cli_study;
 mod cli_train;
 
@@ -54,16 +55,63 @@ enum SpeakerNormFlag {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Speech in, a talking-face video out (MP4 with the speech as AAC; or GIF, or PNG frames).
+    Animate {
+        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A; any rate, any channels).
+        speech: PathBuf,
+        /// Output: .mp4 (video with the speech as its soundtrack), .gif, or a directory
+        /// (`frames/`) for PNG frames; the name decides.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Model file (default: the bundled AVAM trained on GRID s1).
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// Face assets (default: the bundled GRID s1 face), or a video to build them from.
+        #[arg(long)]
+        face: Option<PathBuf>,
+        /// Visual parameters (CSV, 90 columns, 100 Hz) instead of inverting the speech.
+        #[arg(long)]
+        params: Option<PathBuf>,
+        /// Write PNG frames into the output directory (the default for a name ending in `/`).
+        #[arg(long)]
+        frames: bool,
+        /// Write an animated GIF (the default for a name ending in .gif).
+        #[arg(long)]
+        gif: bool,
+        /// Output frame rate.
+        #[arg(long, default_value_t = 25.0)]
+        fps: f64,
+        /// Plain PCA expansion, without the fine-detail refinement of eqs. 12–13.
+        #[arg(long)]
+        no_refine: bool,
+        /// Weight of the real mouths' fine detail (teeth, lip edges) added at the video's own
+        /// resolution, 0 for none (models without it ignore it).
+        #[arg(long, default_value_t = 1.0, value_parser = parse_fine_detail)]
+        fine_detail: f32,
+        /// Liveliness post-filter: restore this share (0 to 2, 0 off) of the training
+        /// trajectories' variance the estimate lacks (models without the statistics ignore it).
+        #[arg(long, default_value_t = 0.0, value_parser = parse_liveliness)]
+        liveliness: f64,
+        /// Put this video (e.g. the speaker's own recording of the same speech) on the left of
+        /// every frame: `real | rendered`, for looking at the two together.
+        #[arg(long, value_name = "VIDEO")]
+        beside: Option<PathBuf>,
+    },
     /// Audio → HTK MFCC_0_D_A at 100 Hz: one frame a row, 39 comma-separated numbers.
+    #[command(display_order = 8)]
     Features {
-        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis; any rate, any channels).
+        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A; any rate, any channels).
         audio: PathBuf,
+        /// Output CSV: one row per 10 ms frame, 39 columns.
         #[arg(short, long)]
         output: PathBuf,
     },
     /// Video → a contact sheet of the tracked mouth crops (every 5th frame).
+    #[command(display_order = 8)]
     Mouths {
+        /// Video (H.264 in MP4) of a face speaking.
         video: PathBuf,
+        /// Output PNG.
         #[arg(short, long)]
         output: PathBuf,
         /// Take every Nth frame.
@@ -71,9 +119,12 @@ enum Command {
         every: usize,
     },
     /// Runs the front-ends and the forced alignment over a corpus in the GRID layout.
+    #[command(display_order = 8)]
     Prepare {
+        /// Corpus in the GRID layout (audio/, video/, align/, ids.txt).
         #[arg(long)]
         corpus: PathBuf,
+        /// Feature store directory to write (resumable: finished stages are kept).
         #[arg(long)]
         out: PathBuf,
         /// Redo every stage, even where its output already exists.
@@ -95,13 +146,18 @@ enum Command {
         #[command(flatten)]
         args: cli_lipsync::CueArgs,
     },
-    /// Speech → per-frame articulator posteriors, mouth opening and ARKit-style weights
-    /// (JSON or CSV by the output's extension or `--format`; `-o -` is stdout, JSON by default).
+    /// Speech → per-frame tracks for rigs and avatars: ARKit blendshapes, Meta visemes, opening.
+    ///
+    /// Per 10 ms frame: the posterior of every articulator value, the mouth opening, loudness,
+    /// the cue shape, ARKit blendshape weights (by ARKit's own names) and Meta's 15 viseme
+    /// weights. JSON or CSV by the output's extension or `--format`; the metadata states the
+    /// units.
     Tracks {
-        /// Speech file; with `--out-dir`, any number of files and directories.
+        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A; any rate, any channels); with
+        /// `--out-dir`, any number of files and directories.
         #[arg(required = true, value_name = "SPEECH")]
         speech: Vec<PathBuf>,
-        /// Output file (.json or .csv, `-` for stdout).
+        /// Output file (.json or .csv; `-` is stdout, JSON unless `--format csv`).
         #[arg(short, long, required_unless_present = "out_dir")]
         output: Option<PathBuf>,
         #[command(flatten)]
@@ -114,24 +170,33 @@ enum Command {
         #[command(flatten)]
         known: cli_lipsync::ConstraintArgs,
     },
-    /// Live: 16-bit PCM (or a WAV stream) on stdin → one JSON line per 10 ms frame on stdout,
-    /// with a fixed latency.
+    /// Live: raw PCM or a WAV stream on stdin → one JSON line per 10 ms frame, fixed latency.
+    ///
+    /// Raw input is 16-bit little-endian PCM at `--rate` with `--channels`; a WAV stream (8,
+    /// 16, 24 or 32-bit integer, 32 or 64-bit float) is recognised by its header. Compressed
+    /// input (FLAC, MP3, Ogg, MP4/M4A, …) is refused: decode it first, e.g. `ffmpeg -i IN -f
+    /// wav - | mouthsync stream`. Each line is a `tracks` frame.
     Stream {
         #[command(flatten)]
         shape: cli_lipsync::ShapeArgs,
-        /// Sample rate of raw PCM input (a WAV header overrides it).
+        /// Sample rate of raw PCM input, Hz (a WAV header overrides it).
         #[arg(long, default_value_t = 16000)]
         rate: u32,
         /// Interleaved channels of raw PCM input (mixed to mono).
         #[arg(long, default_value_t = 1)]
         channels: u16,
-        /// Target latency, ms (80–2000): sets the inference lag.
+        /// Target latency, ms (80 to 2000): the latency used is the largest 55 + 10·k ms within
+        /// it, and is announced on stderr (frame i, at i × 10 ms, is out once the audio up to
+        /// i × 10 ms + latency has arrived; compute time comes on top).
         #[arg(long, default_value_t = 200.0)]
         latency_ms: f64,
     },
-    /// Scores cues against the real mouth in a GRID-layout corpus: correlation of the cues'
-    /// openness with the video's mouth opening, ours against loudness-only references.
+    /// Scores cues against the real mouths of a GRID-layout corpus.
+    ///
+    /// The correlation of the cues' openness with the video's mouth opening, against
+    /// loudness-only references.
     EvalCues {
+        /// Corpus in the GRID layout (audio/, video/, align/).
         #[arg(long)]
         corpus: PathBuf,
         /// Utterance ids, one a line (default: the corpus's dev split).
@@ -155,22 +220,29 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
-    /// Trains the forced aligner of dialog text (`--dialog`) on a feature store's training
-    /// split, on CMVN-normalised features unless `--no-cmvn`.
+    /// Trains the forced aligner of dialog text (`--dialog`) on a feature store.
+    ///
+    /// On the store's training split, with CMVN-normalised features unless `--no-cmvn`.
     TrainAligner {
+        /// Feature store made by `prepare`.
         #[arg(long)]
         store: PathBuf,
+        /// Aligner file to write.
         #[arg(short, long)]
         output: PathBuf,
+        /// Train on the raw features, without per-utterance CMVN.
         #[arg(long)]
         no_cmvn: bool,
     },
     /// Trains one system (or a baseline) on a prepared feature store's training split.
     Train {
+        /// Feature store made by `prepare`.
         #[arg(long)]
         store: PathBuf,
+        /// The system to train.
         #[arg(long, value_enum)]
         system: cli_train::SystemFlag,
+        /// Model file to write.
         #[arg(short, long)]
         output: PathBuf,
         /// Train on raw visual parameters, without per-utterance visual mean normalisation.
@@ -193,16 +265,21 @@ enum Command {
     /// Audio → visual parameters by Baum–Welch inversion: one row per 100 Hz frame, 90 columns
     /// (eigenlip units).
     Invert {
-        #[arg(long)]
-        model: PathBuf,
+        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A; any rate, any channels).
         audio: PathBuf,
+        /// Output CSV: one row per 100 Hz frame, 90 visual parameters.
         #[arg(short, long)]
         output: PathBuf,
+        /// Model file (default: the bundled AVAM trained on GRID s1).
+        #[arg(long)]
+        model: Option<PathBuf>,
     },
     /// Objective evaluation (PNME, RMSE, correlation) of models on a corpus in the GRID layout.
     Eval {
+        /// Model files to compare (one or more).
         #[arg(long, num_args = 1.., required = true)]
         model: Vec<PathBuf>,
+        /// Corpus in the GRID layout (audio/, video/, align/).
         #[arg(long)]
         corpus: PathBuf,
         /// Only the ids listed in this file (e.g. WORKDIR/dev.txt).
@@ -230,59 +307,21 @@ enum Command {
         #[arg(long)]
         beam: Option<f64>,
     },
-    /// Speech in, a talking-face video out (MP4 with the speech as AAC; or GIF, or PNG frames).
-    Animate {
-        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis).
-        speech: PathBuf,
-        /// Output file (.mp4, or .gif with --gif), or directory with --frames.
-        #[arg(short, long)]
-        output: PathBuf,
-        /// Model file (default: the bundled AVAM trained on GRID s1).
-        #[arg(long)]
-        model: Option<PathBuf>,
-        /// Face assets (default: the bundled GRID s1 face), or a video to build them from.
-        #[arg(long)]
-        face: Option<PathBuf>,
-        /// Visual parameters (CSV, 90 columns, 100 Hz) instead of inverting the speech.
-        #[arg(long)]
-        params: Option<PathBuf>,
-        /// Write PNG frames into the output directory instead of an MP4.
-        #[arg(long)]
-        frames: bool,
-        /// Write an animated GIF instead of an MP4.
-        #[arg(long)]
-        gif: bool,
-        /// Output frame rate.
-        #[arg(long, default_value_t = 25.0)]
-        fps: f64,
-        /// Plain PCA expansion, without the fine-detail refinement of eqs. 12–13.
-        #[arg(long)]
-        no_refine: bool,
-        /// Weight of the real mouths' fine detail (teeth, lip edges) added at the video's own
-        /// resolution, 0 for none (models without it ignore it).
-        #[arg(long, default_value_t = 1.0, value_parser = parse_fine_detail)]
-        fine_detail: f32,
-        /// Liveliness post-filter: restore this share (0 to 2, 0 off) of the training
-        /// trajectories' variance the estimate lacks (models without the statistics ignore it).
-        #[arg(long, default_value_t = 0.0, value_parser = parse_liveliness)]
-        liveliness: f64,
-        /// Put this video (e.g. the speaker's own recording of the same speech) on the left of
-        /// every frame: `real | rendered`, for looking at the two together.
-        #[arg(long, value_name = "VIDEO")]
-        beside: Option<PathBuf>,
-    },
     /// Builds face assets (base clip, blink, jaws) from a corpus's training videos.
     BuildFace {
+        /// Corpus in the GRID layout whose videos give the face.
         #[arg(long)]
         corpus: PathBuf,
         /// Use the training ids of this store (default: every id of the corpus).
         #[arg(long)]
         store: Option<PathBuf>,
+        /// Face assets file to write.
         #[arg(short, long)]
         output: PathBuf,
     },
     /// Audio-visual speech recognition under babble noise (the paper's Table II).
     Avsr {
+        /// Feature store made by `prepare`.
         #[arg(long)]
         store: PathBuf,
         /// Estimated visual parameters: DIR/{avpm,avtm,avam,actual}/ID.csv (from `eval --dump`).
@@ -292,8 +331,10 @@ enum Command {
         /// the visual streams; written to OUT/dumps first. Overrides --dumps.
         #[arg(long, num_args = 1..)]
         models: Vec<PathBuf>,
+        /// Signal-to-noise ratios of the babble noise, dB.
         #[arg(long, value_delimiter = ',', default_value = "30,28,25,23,20,15,10")]
         snr: Vec<f64>,
+        /// Visual streams to recognise with (`actual`: the real video's parameters).
         #[arg(long, value_delimiter = ',', default_value = "avpm,avtm,avam,actual")]
         systems: Vec<String>,
         /// Fail if a system's visual parameters are missing (default: skip it with a note).
@@ -311,9 +352,12 @@ enum Command {
     },
     /// Draws an utterance's waveform and spectrogram with its phone boundaries (PNG).
     PlotAlignment {
+        /// Feature store made by `prepare`.
         #[arg(long)]
         store: PathBuf,
+        /// Utterance id (e.g. bbaf2n).
         id: String,
+        /// Output PNG.
         #[arg(short, long)]
         output: PathBuf,
     },
@@ -363,9 +407,38 @@ fn main() {
             // message; the status is the one a process killed by SIGPIPE would have.
             std::process::exit(141);
         }
-        note!("error: {e:#}");
+        note!("error: {}", error_text(&e));
         std::process::exit(1);
     }
+}
+
+/// The error and its causes joined by ": ", each said once: library errors name their cause
+/// in their own text (`…: No such file or directory (os error 2)`) and also give it as their
+/// source, so a cause already said is left out, and so is a cause's leading "PATH: " when the
+/// text before it ends with that PATH.
+fn error_text(e: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in e.chain() {
+        let c = cause.to_string();
+        if text.is_empty() {
+            text = c;
+            continue;
+        }
+        if text.contains(&c) {
+            continue;
+        }
+        let mut rest = c.as_str();
+        for (at, _) in c.match_indices(": ") {
+            if text.ends_with(&c[..at]) {
+                rest = &c[at + 2..];
+            }
+        }
+        if !text.contains(rest) {
+            text.push_str(": ");
+            text.push_str(rest);
+        }
+    }
+    text
 }
 
 /// Whether the error is a write to a pipe whose reader has closed it.
@@ -417,7 +490,7 @@ fn run(mut cli: Cli) -> Result<()> {
             rate,
             channels,
             latency_ms,
-        } => cli_lipsync::stream(&shape, rate, channels, latency_ms)?,
+        } => cli_stream::stream(&shape, rate, channels, latency_ms)?,
         Command::EvalCues {
             corpus,
             ids,
@@ -566,7 +639,10 @@ fn run(mut cli: Cli) -> Result<()> {
             audio,
             output,
         } => {
-            let model = ModelFile::load(&model)?;
+            let model = match &model {
+                Some(p) => ModelFile::load(p)?,
+                None => mouthsync::bundled::default_model()?,
+            };
             let a16 = mouthsync_audio::load_16k(&audio)?;
             warn_all(&a16.warnings);
             let samples = a16.samples;
@@ -824,11 +900,9 @@ fn animate_cmd(
     let fps = opts.fps;
     use mouthsync::animate::{render_with_energy, StageTimes};
     use mouthsync_render::{FrameSink, GifWriter, PngSequenceWriter, VideoConfig, VideoWriter};
-    if frames && gif {
-        bail!("--frames and --gif exclude each other");
-    }
-    if !(fps.is_finite() && fps > 0.0 && fps <= 120.0) {
-        bail!("--fps must be between 0 and 120");
+    let kind = mouthsync::animate::OutputKind::for_output(output, gif, frames)?;
+    if !(fps.is_finite() && (1.0..=120.0).contains(&fps)) {
+        bail!("--fps must be 1 to 120 (frames per second), not {fps}");
     }
     let t_all = std::time::Instant::now();
     let mut times = StageTimes::default();
@@ -893,9 +967,10 @@ fn animate_cmd(
         ),
         None => comp_size,
     };
-    let mut sink: Box<dyn FrameSink> = if frames {
+    use mouthsync::animate::OutputKind;
+    let mut sink: Box<dyn FrameSink> = if kind == OutputKind::Frames {
         Box::new(PngSequenceWriter::create(output, fps)?)
-    } else if gif {
+    } else if kind == OutputKind::Gif {
         Box::new(GifWriter::create(output, fps, None)?)
     } else {
         let cfg = VideoConfig {

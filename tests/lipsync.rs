@@ -341,10 +341,12 @@ fn tracks_give_normalised_posteriors_per_frame() {
     let csv = dir.path().join("t.csv");
     run_ok(&["tracks", a, "-o", csv.to_str().unwrap()]);
     let text = std::fs::read_to_string(&csv).unwrap();
-    assert_eq!(text.lines().count(), n + 1);
+    // The metadata comment, the header, a row per frame.
+    assert_eq!(text.lines().count(), n + 2);
+    assert!(text.lines().next().unwrap().starts_with("# {"));
     assert!(text
         .lines()
-        .next()
+        .nth(1)
         .unwrap()
         .starts_with("time,shape,opening"));
 }
@@ -513,10 +515,10 @@ const STREAM_SHAPES_AGREE: f64 = 0.55;
 #[test]
 fn stream_latency_settings_are_the_documented_ones() {
     use mouthsync::lipsync::stream::{LipStream, StreamConfig};
-    // README: `stream` defaults to a latency of at most 195 ms (docs/results.md: `--latency-ms
-    // 200` is lag 80 ms + hop 50 ms, `--latency-ms 120` is 10 + 50 ms), 80–2000 ms accepted.
+    // README: `stream` defaults to a latency of 195 ms (docs/results.md: `--latency-ms 200` is
+    // lag 90 ms + hop 50 ms, `--latency-ms 120` is 10 + 50 ms), 80–2000 ms accepted.
     let c200 = StreamConfig::for_latency_ms(200.0).unwrap();
-    assert_eq!((c200.lag, c200.hop, c200.context), (8, 5, 60));
+    assert_eq!((c200.lag, c200.hop, c200.context), (9, 5, 60));
     assert_eq!(c200.latency_ms(), 195.0);
     let c120 = StreamConfig::for_latency_ms(120.0).unwrap();
     assert_eq!((c120.lag, c120.hop, c120.context), (1, 5, 60));
@@ -548,7 +550,7 @@ fn stream_latency_settings_are_the_documented_ones() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
     assert!(
-        err.contains("lag 80 ms, hop 50 ms, latency ≤ 195 ms"),
+        err.contains("lag 90 ms, hop 50 ms: latency 195 ms"),
         "{err}"
     );
     // What the settings do: with audio arriving in 10 ms packets, each frame comes out after

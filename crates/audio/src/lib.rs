@@ -23,7 +23,9 @@
 
 pub mod decode;
 pub mod error;
+pub mod live;
 pub mod mfcc;
+mod mp4edit;
 pub mod norm;
 pub mod pitch;
 pub mod resample;
@@ -34,6 +36,7 @@ pub use decode::{
     Audio, MonoSink, ResamplingSink, MAX_SAMPLE_RATE, MIN_SAMPLE_RATE,
 };
 pub use error::AudioError;
+pub use live::{open_live, LiveInput, PcmLayout, SampleFormat};
 pub use mfcc::{
     append_dynamics, deltas, mel, mfcc_0_d_a, mfcc_0_d_a_audio, static_cepstra, DeltaStream,
     Features, FreqWarp, Mfcc, MfccConfig, MfccExtractor, MfccStream, Spectra, C0_COLUMN,
