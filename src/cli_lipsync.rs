@@ -471,7 +471,7 @@ fn cue_file(ls: &LipSync, plan: &CuePlan, job: &CueJob, a: &CueArgs, log: &Log) 
 }
 
 /// Runs `work` over the batch's jobs with overall progress on stderr, then lists what failed.
-fn run_batch(
+pub(crate) fn run_batch(
     jobs: &[batch::Job],
     force: bool,
     log: &Log,

@@ -13,6 +13,7 @@ use std::sync::Mutex;
 use mouthsync_files::note;
 
 mod cli;
+mod cli_animate;
 mod cli_lipsync;
 mod cli_stream;
 mod cli_study;
@@ -57,12 +58,22 @@ enum SpeakerNormFlag {
 enum Command {
     /// Speech in, a talking-face video out (MP4 with the speech as AAC; or GIF, or PNG frames).
     Animate {
-        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A; any rate, any channels).
-        speech: PathBuf,
+        /// Speech file (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A; any rate, any channels); with
+        /// `--out-dir`, any number of files and directories.
+        #[arg(required = true, value_name = "SPEECH")]
+        speech: Vec<PathBuf>,
         /// Output: .mp4 (video with the speech as its soundtrack), .gif, or a directory
         /// (`frames/`) for PNG frames; the name decides.
-        #[arg(short, long)]
-        output: PathBuf,
+        #[arg(short, long, required_unless_present = "out_dir")]
+        output: Option<PathBuf>,
+        /// Batch: write DIR/NAME.mp4 (NAME.gif with `--gif`) for every input, with the model and
+        /// face loaded once; inputs whose output is newer are skipped, failures are listed at
+        /// the end (exit status 1).
+        #[arg(long, value_name = "DIR", conflicts_with = "output")]
+        out_dir: Option<PathBuf>,
+        /// With `--out-dir`: redo outputs that are up to date too.
+        #[arg(long, requires = "out_dir")]
+        force: bool,
         /// Model file (default: the bundled AVAM trained on GRID s1).
         #[arg(long)]
         model: Option<PathBuf>,
@@ -743,6 +754,8 @@ fn run(mut cli: Cli) -> Result<()> {
         Command::Animate {
             speech,
             output,
+            out_dir,
+            force,
             model,
             face,
             params,
@@ -761,8 +774,22 @@ fn run(mut cli: Cli) -> Result<()> {
                 liveliness: (liveliness > 0.0).then_some(liveliness),
                 ..Default::default()
             };
-            animate_cmd(
-                &speech, &output, model, face, params, beside, frames, gif, opts, cli.warp,
+            let plan = cli_animate::AnimatePlan::new(
+                model.as_deref(),
+                face.as_deref(),
+                params,
+                beside.as_deref(),
+                opts,
+                cli.warp,
+            )?;
+            cli_animate::animate_cmd(
+                &plan,
+                &speech,
+                output.as_deref(),
+                out_dir.as_deref(),
+                force,
+                gif,
+                frames,
             )?
         }
         Command::BuildFace {
@@ -881,170 +908,8 @@ fn run(mut cli: Cli) -> Result<()> {
     Ok(())
 }
 
-/// The bundled default model (AVAM trained on GRID s1) and face (GRID s1).
-use mouthsync::bundled::DEFAULT_FACE;
-
-#[allow(clippy::too_many_arguments)]
-fn animate_cmd(
-    speech: &Path,
-    output: &Path,
-    model: Option<PathBuf>,
-    face: Option<PathBuf>,
-    params: Option<PathBuf>,
-    beside: Option<PathBuf>,
-    frames: bool,
-    gif: bool,
-    opts: mouthsync::animate::AnimateOptions,
-    warp: mouthsync::speaker::WarpChoice,
-) -> Result<()> {
-    let fps = opts.fps;
-    use mouthsync::animate::{render_with_energy, StageTimes};
-    use mouthsync_render::{FrameSink, GifWriter, PngSequenceWriter, VideoConfig, VideoWriter};
-    let kind = mouthsync::animate::OutputKind::for_output(output, gif, frames)?;
-    if !(fps.is_finite() && (1.0..=120.0).contains(&fps)) {
-        bail!("--fps must be 1 to 120 (frames per second), not {fps}");
-    }
-    let t_all = std::time::Instant::now();
-    let mut times = StageTimes::default();
-    let model = match &model {
-        Some(p) => ModelFile::load(p)?,
-        None => mouthsync::bundled::default_model()?,
-    };
-    let face = match &face {
-        Some(p) => {
-            let is_video = p.extension().is_some_and(|e| e.eq_ignore_ascii_case("mp4"));
-            if is_video {
-                let clip = mouthsync::corpus::face_clip_of_video(p);
-                mouthsync_render::assets::build_assets(&[clip], &Default::default())
-                    .with_context(|| format!("building face assets from {}", p.display()))?
-            } else {
-                mouthsync_render::FaceAssets::load(p)
-                    .with_context(|| format!("reading face assets {}", p.display()))?
-            }
-        }
-        None => {
-            mouthsync_render::FaceAssets::from_bytes(DEFAULT_FACE).context("bundled face assets")?
-        }
-    };
-    let t0 = std::time::Instant::now();
-    let mut input = mouthsync::animate::AnimateInput::read(speech, fps)?;
-    warn_all(&input.warnings);
-    times.decode = t0.elapsed();
-    let (v100, n100) = match &params {
-        Some(p) => read_params_csv(p)?,
-        None => {
-            let t1 = std::time::Instant::now();
-            let (feats, adapt) = model.features(&input.samples_16k, warp)?;
-            // The 16 kHz copy lives only as long as the features are being made.
-            input.samples_16k = Vec::new();
-            times.features = t1.elapsed();
-            times.warp = Some(adapt.warp);
-            let t2 = std::time::Instant::now();
-            let v = model.estimate(&feats.data, feats.n_frames())?;
-            times.inversion = t2.elapsed();
-            (v, feats.n_frames())
-        }
-    };
-    let synth = model.synth()?;
-    let comp = opts.compositor(&face)?;
-    let comp_size = comp.dimensions();
-    let reference = match &beside {
-        Some(p) => {
-            let frames = mouthsync_video::decode_mp4(p)
-                .with_context(|| format!("reading {}", p.display()))?
-                .frames;
-            if frames.is_empty() {
-                bail!("{}: the video has no frames", p.display());
-            }
-            Some(frames)
-        }
-        None => None,
-    };
-    let comp_size = match &reference {
-        Some(r) => (
-            mouthsync_render::beside::SideBySide::joined_width(&r[0], comp_size.0, comp_size.1),
-            comp_size.1,
-        ),
-        None => comp_size,
-    };
-    use mouthsync::animate::OutputKind;
-    let mut sink: Box<dyn FrameSink> = if kind == OutputKind::Frames {
-        Box::new(PngSequenceWriter::create(output, fps)?)
-    } else if kind == OutputKind::Gif {
-        Box::new(GifWriter::create(output, fps, None)?)
-    } else {
-        let cfg = VideoConfig {
-            fps,
-            ..Default::default()
-        };
-        Box::new(VideoWriter::create_streamed(
-            output,
-            comp_size.0,
-            comp_size.1,
-            &cfg,
-            input.soundtrack(speech),
-        )?)
-    };
-    let sound = input.sound;
-    let bar = ProgressBar::new(1);
-    bar.set_style(
-        ProgressStyle::with_template("{msg:>10} [{bar:40}] {pos}/{len} frames {elapsed_precise}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar())
-            .progress_chars("=> "),
-    );
-    bar.set_message("rendering");
-    let mut beside_sink;
-    let target: &mut dyn FrameSink = match reference {
-        Some(r) => {
-            beside_sink = mouthsync_render::beside::SideBySide::new(sink.as_mut(), r)?;
-            &mut beside_sink
-        }
-        None => sink.as_mut(),
-    };
-    let summary = render_with_energy(
-        &v100,
-        n100,
-        &synth,
-        &comp,
-        &sound,
-        &opts,
-        target,
-        &mut times,
-        &|done, total| {
-            bar.set_length(total);
-            bar.set_position(done);
-        },
-    )?;
-    bar.finish_and_clear();
-    let total = t_all.elapsed().as_secs_f64();
-    note!(
-        "{}: {} frames, {:.2} s of video for {:.2} s of speech, made in {:.2} s ({:.1}x real time)",
-        summary.path.display(),
-        summary.frames,
-        summary.duration_secs,
-        sound.duration,
-        total,
-        sound.duration / total.max(1e-9)
-    );
-    note!(
-        "stages: decode {:.3} s, features {:.3} s, inversion {:.3} s, mouths {:.3} s, compositing {:.3} s, encoding {:.3} s",
-        times.decode.as_secs_f64(),
-        times.features.as_secs_f64(),
-        times.inversion.as_secs_f64(),
-        times.mouths.as_secs_f64(),
-        times.composite.as_secs_f64(),
-        times.encode.as_secs_f64()
-    );
-    if let Some(w) = times.warp {
-        note!(
-            "speaker normalisation: {}, warp {w:.2}",
-            model.speaker_norm.describe()
-        );
-    }
-    Ok(())
-}
-
-fn read_params_csv(path: &Path) -> Result<(Vec<f32>, usize)> {
+/// Visual parameters from a CSV: one 100 Hz frame a row, 90 columns.
+pub(crate) fn read_params_csv(path: &Path) -> Result<(Vec<f32>, usize)> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
     let mut v = Vec::new();

@@ -242,3 +242,50 @@ fn dialog_text_beside_each_input() {
     let err = stderr(&run());
     assert!(err.contains("1 written, 2 up to date"), "{err}");
 }
+
+#[test]
+fn animate_batch_renders_every_good_file_with_one_load() {
+    let dir = tempfile::tempdir().unwrap();
+    let lines = folder(dir.path());
+    let out = dir.path().join("videos");
+    let run = |extra: &[&str]| {
+        let o = bin()
+            .args(["animate", s(&lines), "--out-dir", s(&out)])
+            .args(extra)
+            .output()
+            .unwrap();
+        (o.status.code(), stderr(&o))
+    };
+    let (code, err) = run(&[]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("broken.wav") && err.contains("1 of 4 files failed"),
+        "{err}"
+    );
+    assert!(err.contains("3 written, 0 up to date"), "{err}");
+    // Each video is the one the single-file command makes, byte for byte.
+    let single = dir.path().join("single.mp4");
+    let o = bin()
+        .args(["animate", s(&lines.join("bbas3a.flac")), "-o", s(&single)])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    for id in IDS {
+        let v = std::fs::read(out.join(format!("{id}.mp4"))).unwrap();
+        assert_eq!(&v[4..8], b"ftyp", "{id}");
+        if id == "bbas3a" {
+            assert!(
+                v == std::fs::read(&single).unwrap(),
+                "batch and single differ"
+            );
+        }
+    }
+    // Done outputs are skipped on the next run.
+    let (code, err) = run(&[]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("0 written, 3 up to date"), "{err}");
+    // One recording's options are refused with a batch.
+    let (code, err) = run(&["--params", s(&lines.join("notes.txt"))]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("one recording"), "{err}");
+}

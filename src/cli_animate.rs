@@ -1,0 +1,256 @@
+//! `mouthsync animate`: the flags checked once into an [`AnimatePlan`] that loads the model and
+//! the face and builds the compositor once, then one file or a batch (`--out-dir`) through it.
+
+use crate::cli::batch;
+use crate::cli::log::{Console, Level, Log};
+use crate::{read_params_csv, warn_all};
+use anyhow::{bail, Context, Result};
+use image::RgbImage;
+use indicatif::{ProgressBar, ProgressStyle};
+use mouthsync::animate::{
+    render_with_energy, AnimateInput, AnimateOptions, OutputKind, StageTimes,
+};
+use mouthsync::bundled::DEFAULT_FACE;
+use mouthsync::model::ModelFile;
+use mouthsync::speaker::WarpChoice;
+use mouthsync::synth::MouthSynth;
+use mouthsync_files::note;
+use mouthsync_render::compositor::Compositor;
+use mouthsync_render::{FrameSink, GifWriter, PngSequenceWriter, VideoConfig, VideoWriter};
+use std::path::{Path, PathBuf};
+
+/// What every file of one `animate` run shares: built once.
+pub struct AnimatePlan {
+    model: ModelFile,
+    synth: MouthSynth,
+    comp: Compositor,
+    opts: AnimateOptions,
+    warp: WarpChoice,
+    /// Visual parameters given instead of the speech's (one recording only).
+    params: Option<PathBuf>,
+    /// Frames of a real video to put on the left (one recording only).
+    beside: Option<Vec<RgbImage>>,
+}
+
+impl AnimatePlan {
+    /// Checks the options and loads what they name.
+    pub fn new(
+        model: Option<&Path>,
+        face: Option<&Path>,
+        params: Option<PathBuf>,
+        beside: Option<&Path>,
+        opts: AnimateOptions,
+        warp: WarpChoice,
+    ) -> Result<Self> {
+        let fps = opts.fps;
+        if !(fps.is_finite() && (1.0..=120.0).contains(&fps)) {
+            bail!("--fps must be 1 to 120 (frames per second), not {fps}");
+        }
+        let model = match model {
+            Some(p) => ModelFile::load(p)?,
+            None => mouthsync::bundled::default_model()?,
+        };
+        let face = match face {
+            Some(p) if p.extension().is_some_and(|e| e.eq_ignore_ascii_case("mp4")) => {
+                let clip = mouthsync::corpus::face_clip_of_video(p);
+                mouthsync_render::assets::build_assets(&[clip], &Default::default())
+                    .with_context(|| format!("building face assets from {}", p.display()))?
+            }
+            Some(p) => mouthsync_render::FaceAssets::load(p)
+                .with_context(|| format!("reading face assets {}", p.display()))?,
+            None => mouthsync_render::FaceAssets::from_bytes(DEFAULT_FACE)
+                .context("bundled face assets")?,
+        };
+        let beside = match beside {
+            Some(p) => {
+                let frames = mouthsync_video::decode_mp4(p)
+                    .with_context(|| format!("reading {}", p.display()))?
+                    .frames;
+                if frames.is_empty() {
+                    bail!("{}: the video has no frames", p.display());
+                }
+                Some(frames)
+            }
+            None => None,
+        };
+        Ok(Self {
+            synth: model.synth()?,
+            comp: opts.compositor(&face)?,
+            model,
+            opts,
+            warp,
+            params,
+            beside,
+        })
+    }
+
+    /// Renders `speech` into `output` as `kind`; `quiet` leaves out the progress bar and the
+    /// per-file notes (a batch has its own).
+    pub fn animate(
+        &self,
+        speech: &Path,
+        output: &Path,
+        kind: OutputKind,
+        quiet: bool,
+    ) -> Result<()> {
+        let fps = self.opts.fps;
+        let t_all = std::time::Instant::now();
+        let mut times = StageTimes::default();
+        let t0 = std::time::Instant::now();
+        let mut input = AnimateInput::read(speech, fps)?;
+        warn_all(&input.warnings);
+        times.decode = t0.elapsed();
+        let (v100, n100) = match &self.params {
+            Some(p) => read_params_csv(p)?,
+            None => {
+                let t1 = std::time::Instant::now();
+                let (feats, adapt) = self.model.features(&input.samples_16k, self.warp)?;
+                // The 16 kHz copy lives only as long as the features are being made.
+                input.samples_16k = Vec::new();
+                times.features = t1.elapsed();
+                times.warp = Some(adapt.warp);
+                let t2 = std::time::Instant::now();
+                let v = self.model.estimate(&feats.data, feats.n_frames())?;
+                times.inversion = t2.elapsed();
+                (v, feats.n_frames())
+            }
+        };
+        let (w, h) = self.comp.dimensions();
+        let size = match &self.beside {
+            Some(r) => (
+                mouthsync_render::beside::SideBySide::joined_width(&r[0], w, h),
+                h,
+            ),
+            None => (w, h),
+        };
+        let mut sink: Box<dyn FrameSink> = match kind {
+            OutputKind::Frames => Box::new(PngSequenceWriter::create(output, fps)?),
+            OutputKind::Gif => Box::new(GifWriter::create(output, fps, None)?),
+            OutputKind::Mp4 => {
+                let cfg = VideoConfig {
+                    fps,
+                    ..Default::default()
+                };
+                Box::new(VideoWriter::create_streamed(
+                    output,
+                    size.0,
+                    size.1,
+                    &cfg,
+                    input.soundtrack(speech),
+                )?)
+            }
+        };
+        let sound = input.sound;
+        let bar = if quiet {
+            ProgressBar::hidden()
+        } else {
+            ProgressBar::new(1)
+        };
+        bar.set_style(
+            ProgressStyle::with_template(
+                "{msg:>10} [{bar:40}] {pos}/{len} frames {elapsed_precise}",
+            )
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+        );
+        bar.set_message("rendering");
+        let mut beside_sink;
+        let target: &mut dyn FrameSink = match &self.beside {
+            Some(r) => {
+                beside_sink = mouthsync_render::beside::SideBySide::new(sink.as_mut(), r.clone())?;
+                &mut beside_sink
+            }
+            None => sink.as_mut(),
+        };
+        let summary = render_with_energy(
+            &v100,
+            n100,
+            &self.synth,
+            &self.comp,
+            &sound,
+            &self.opts,
+            target,
+            &mut times,
+            &|done, total| {
+                bar.set_length(total);
+                bar.set_position(done);
+            },
+        )?;
+        bar.finish_and_clear();
+        if quiet {
+            return Ok(());
+        }
+        let total = t_all.elapsed().as_secs_f64();
+        note!(
+            "{}: {} frames, {:.2} s of video for {:.2} s of speech, made in {:.2} s ({:.1}x real time)",
+            summary.path.display(),
+            summary.frames,
+            summary.duration_secs,
+            sound.duration,
+            total,
+            sound.duration / total.max(1e-9)
+        );
+        note!(
+            "stages: decode {:.3} s, features {:.3} s, inversion {:.3} s, mouths {:.3} s, compositing {:.3} s, encoding {:.3} s",
+            times.decode.as_secs_f64(),
+            times.features.as_secs_f64(),
+            times.inversion.as_secs_f64(),
+            times.mouths.as_secs_f64(),
+            times.composite.as_secs_f64(),
+            times.encode.as_secs_f64()
+        );
+        if let Some(w) = times.warp {
+            note!(
+                "speaker normalisation: {}, warp {w:.2}",
+                self.model.speaker_norm.describe()
+            );
+        }
+        Ok(())
+    }
+}
+
+/// `mouthsync animate SPEECH -o OUT` or `mouthsync animate SPEECH… --out-dir DIR`.
+#[allow(clippy::too_many_arguments)]
+pub fn animate_cmd(
+    plan: &AnimatePlan,
+    speech: &[PathBuf],
+    output: Option<&Path>,
+    out_dir: Option<&Path>,
+    force: bool,
+    gif: bool,
+    frames: bool,
+) -> Result<()> {
+    match (output, out_dir) {
+        (Some(o), None) if speech.len() == 1 => {
+            let kind = OutputKind::for_output(o, gif, frames)?;
+            plan.animate(&speech[0], o, kind, false)
+        }
+        (Some(_), None) => bail!(
+            "{} speech files given: several need --out-dir DIR (one output each)",
+            speech.len()
+        ),
+        (None, Some(dir)) => {
+            if plan.params.is_some() || plan.beside.is_some() {
+                bail!("--params and --beside describe one recording: give them with a single file, not with --out-dir");
+            }
+            if frames {
+                bail!(
+                    "--frames writes a directory per recording: give a single file, not --out-dir"
+                );
+            }
+            let (kind, ext) = if gif {
+                (OutputKind::Gif, "gif")
+            } else {
+                (OutputKind::Mp4, "mp4")
+            };
+            let jobs = batch::plan(speech, dir, ext, false)?;
+            let log = Log::new(Console::Nice, Level::Error);
+            crate::cli_lipsync::run_batch(&jobs, force, &log, &|job| {
+                plan.animate(&job.input, &job.output, kind, true)
+                    .with_context(|| job.input.display().to_string())
+            })
+        }
+        (None, None) => bail!("animate: give -o FILE, or --out-dir DIR for many files"),
+        (Some(_), Some(_)) => bail!("-o and --out-dir exclude each other"),
+    }
+}
