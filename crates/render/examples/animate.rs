@@ -4,6 +4,8 @@
 //! The clip's own tracked mouth crops stand in for the synthesised mouths (the lead's
 //! pipeline passes the PCA-expanded mouth images instead); the speech is the clip's
 //! FLAC. Assets are built from the corpus (and cached at ASSETS) if missing.
+mod common;
+use common::grid_clips;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -123,15 +125,4 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let _ = Path::new(".");
     Ok(())
-}
-
-/// The clips of a corpus in the GRID layout (`video/ID.mp4`, `audio/ID.flac`).
-fn grid_clips(corpus: &std::path::Path, ids: &[String]) -> Vec<mouthsync_render::assets::FaceClip> {
-    ids.iter()
-        .map(|id| mouthsync_render::assets::FaceClip {
-            id: id.clone(),
-            video: corpus.join("video").join(format!("{id}.mp4")),
-            audio: corpus.join("audio").join(format!("{id}.flac")),
-        })
-        .collect()
 }

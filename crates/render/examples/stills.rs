@@ -1,5 +1,7 @@
 //! Writes the before/after stills of docs/img/ from the GRID corpus:
 //! `cargo run --release -p mouthsync-render --example stills -- [CORPUS] [OUT_DIR]`.
+mod common;
+use common::grid_clips;
 use std::path::{Path, PathBuf};
 
 use image::{Rgb, RgbImage};
@@ -87,15 +89,4 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let _ = Path::new(".");
     Ok(())
-}
-
-/// The clips of a corpus in the GRID layout (`video/ID.mp4`, `audio/ID.flac`).
-fn grid_clips(corpus: &std::path::Path, ids: &[String]) -> Vec<mouthsync_render::assets::FaceClip> {
-    ids.iter()
-        .map(|id| mouthsync_render::assets::FaceClip {
-            id: id.clone(),
-            video: corpus.join("video").join(format!("{id}.mp4")),
-            audio: corpus.join("audio").join(format!("{id}.flac")),
-        })
-        .collect()
 }

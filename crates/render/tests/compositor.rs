@@ -1,6 +1,9 @@
 //! The face compositor and the asset builder on real GRID data (`../shared` beside the
 //! checkout, or `$MOUTHSYNC_SHARED`; the tests fail, saying so, when it is not there).
 
+#[path = "../examples/common/mod.rs"]
+mod grid_layout;
+use grid_layout::grid_clips;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 use std::time::Instant;
@@ -391,15 +394,4 @@ fn rendered_video_mouth_moves_like_the_real_one() {
     let r = cov / (var(&real, mr) * var(&rendered, mo)).sqrt();
     eprintln!("opening correlation real vs rendered: {r:.3}");
     assert!(r > 0.9, "{r}");
-}
-
-/// The clips of a corpus in the GRID layout (`video/ID.mp4`, `audio/ID.flac`).
-fn grid_clips(corpus: &std::path::Path, ids: &[String]) -> Vec<mouthsync_render::assets::FaceClip> {
-    ids.iter()
-        .map(|id| mouthsync_render::assets::FaceClip {
-            id: id.clone(),
-            video: corpus.join("video").join(format!("{id}.mp4")),
-            audio: corpus.join("audio").join(format!("{id}.flac")),
-        })
-        .collect()
 }
