@@ -156,11 +156,25 @@ pub struct SoundEnergy {
 impl SoundEnergy {
     /// The energies of `samples` at `sample_rate` for video at `fps`.
     pub fn of(samples: &[f32], sample_rate: u32, fps: f64) -> Self {
-        let duration = samples.len() as f64 / sample_rate.max(1) as f64;
+        let mut acc = mouthsync_render::FrameEnergies::new(sample_rate, fps);
+        acc.push(samples);
+        Self::from_sums(acc, sample_rate, fps, 1.0)
+    }
+
+    /// The energies summed by `acc` over a soundtrack at `sample_rate`, scaled by `gain`: as
+    /// many video frames at `fps` as the soundtrack lasts (at least one).
+    fn from_sums(
+        acc: mouthsync_render::FrameEnergies,
+        sample_rate: u32,
+        fps: f64,
+        gain: f32,
+    ) -> Self {
+        let duration = acc.len() as f64 / f64::from(sample_rate.max(1));
         let n_video = ((duration * fps).round() as usize).max(1);
-        let energies =
-            mouthsync_render::opening::frame_energies(samples, sample_rate, fps, n_video);
-        SoundEnergy { duration, energies }
+        SoundEnergy {
+            duration,
+            energies: acc.finish(n_video, gain),
+        }
     }
 }
 
@@ -186,7 +200,8 @@ pub struct AnimateInput {
 /// Both products of the first pass from the same decoded packets.
 struct FirstPass {
     at_16k: mouthsync_audio::ResamplingSink,
-    energies: Option<mouthsync_render::FrameEnergies>,
+    /// Made when the decoder tells the rate.
+    energies: mouthsync_render::FrameEnergies,
     fps: f64,
 }
 
@@ -196,14 +211,12 @@ impl mouthsync_audio::MonoSink for FirstPass {
         rate: u32,
         declared_frames: Option<u64>,
     ) -> std::result::Result<(), mouthsync_audio::AudioError> {
-        self.energies = Some(mouthsync_render::FrameEnergies::new(rate, self.fps));
+        self.energies = mouthsync_render::FrameEnergies::new(rate, self.fps);
         self.at_16k.start(rate, declared_frames)
     }
     fn push(&mut self, mono: &[f32]) -> std::result::Result<(), mouthsync_audio::AudioError> {
         self.at_16k.push(mono)?;
-        if let Some(e) = self.energies.as_mut() {
-            e.push(mono);
-        }
+        self.energies.push(mono);
         Ok(())
     }
     fn len(&self) -> usize {
@@ -219,30 +232,22 @@ impl AnimateInput {
     pub fn read(path: &std::path::Path, fps: f64) -> Result<Self> {
         let mut pass = FirstPass {
             at_16k: mouthsync_audio::ResamplingSink::new(16_000)?,
-            energies: None,
+            energies: mouthsync_render::FrameEnergies::new(0, fps),
             fps,
         };
         let audio = mouthsync_audio::decode_file_into(path, &mut pass)?;
         let gain = mouthsync_audio::full_scale_gain(pass.at_16k.peak());
-        let mut warnings = audio.warnings;
-        let energies = pass
-            .energies
-            .take()
-            .unwrap_or_else(|| mouthsync_render::FrameEnergies::new(audio.sample_rate, fps));
-        let n_samples = energies.len();
+        let n_samples = pass.energies.len();
+        let sound = SoundEnergy::from_sums(pass.energies, audio.sample_rate, fps, gain);
         let (samples_16k, warning) = pass
             .at_16k
             .finish()
             .map_err(|e| mouthsync_audio::AudioError::with_path(e, path))?;
+        let mut warnings = audio.warnings;
         warnings.extend(warning.map(|w| format!("{}: {w}", path.display())));
-        let duration = n_samples as f64 / f64::from(audio.sample_rate.max(1));
-        let n_video = ((duration * fps).round() as usize).max(1);
         Ok(Self {
             samples_16k,
-            sound: SoundEnergy {
-                duration,
-                energies: energies.finish(n_video, gain),
-            },
+            sound,
             sample_rate: audio.sample_rate,
             n_samples,
             gain,

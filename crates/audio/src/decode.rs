@@ -199,14 +199,18 @@ pub trait MonoSink {
     }
 }
 
+/// How many samples to reserve for a header's declared length: never trust a header for a
+/// huge allocation.
+fn trusted_reserve(declared_frames: Option<u64>) -> usize {
+    declared_frames.unwrap_or(0).min(1 << 24) as usize
+}
+
 /// Keeps the samples at the file's rate.
 struct KeepSink(Vec<f32>);
 
 impl MonoSink for KeepSink {
     fn start(&mut self, _rate: u32, declared_frames: Option<u64>) -> Result<(), AudioError> {
-        // Reserve for the declared length, but never trust a header for a huge allocation.
-        let reserve = declared_frames.unwrap_or(0).min(1 << 24) as usize;
-        self.0.reserve(reserve);
+        self.0.reserve(trusted_reserve(declared_frames));
         Ok(())
     }
     fn push(&mut self, mono: &[f32]) -> Result<(), AudioError> {
@@ -276,9 +280,11 @@ pub fn full_scale_gain(peak: f32) -> f32 {
 
 impl MonoSink for ResamplingSink {
     fn start(&mut self, rate: u32, declared_frames: Option<u64>) -> Result<(), AudioError> {
-        let reserve = declared_frames.unwrap_or(0).min(1 << 24) as usize;
-        self.out
-            .reserve(crate::resample::resampled_len(reserve, rate, self.rate));
+        self.out.reserve(crate::resample::resampled_len(
+            trusted_reserve(declared_frames),
+            rate,
+            self.rate,
+        ));
         self.resampler = Some(crate::resample::ChunkedResampler::new(rate, self.rate)?);
         Ok(())
     }

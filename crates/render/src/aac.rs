@@ -86,32 +86,14 @@ impl AacStream {
         if samples.iter().any(|s| !s.is_finite()) {
             return Err(RenderError::InvalidAudio("non-finite samples".into()));
         }
-        let enc_rate = encoder_rate(rate);
-        let resampled;
-        let input: &[f32] = if enc_rate == rate {
-            samples
-        } else {
-            resampled = mouthsync_audio::resample_samples(samples, rate, enc_rate)?;
-            &resampled
-        };
-        let (encoder, delay) = configure(enc_rate, bitrate)?;
-        let n = input.len();
-        let pcm = PcmQueue {
-            buf: input
-                .iter()
-                .skip(delay.min(n))
-                .map(|&s| to_i16(s))
-                .collect(),
-            pos: 0,
-            source: None,
-        };
-        Ok(Self::assemble(
-            encoder,
-            enc_rate,
-            pcm,
-            n,
-            samples.len() as f64 / f64::from(rate),
-        ))
+        Self::streamed(
+            StreamedSoundtrack {
+                sample_rate: rate,
+                n_samples: samples.len(),
+                chunks: Box::new(std::iter::once(Ok(samples.to_vec()))),
+            },
+            bitrate,
+        )
     }
 
     /// The same stream, from samples decoded as the encoder asks for them: only about one
@@ -293,7 +275,7 @@ fn to_i16(s: f32) -> i16 {
     (s.clamp(-1.0, 1.0) * 32767.0).round() as i16
 }
 
-/// The encoder's input: 16-bit samples at its rate, all held or refilled from a source.
+/// The encoder's input: 16-bit samples at its rate, refilled from a source of chunks.
 struct PcmQueue {
     buf: Vec<i16>,
     pos: usize,
@@ -308,7 +290,8 @@ struct ChunkSource {
     scratch: Vec<f32>,
 }
 
-/// Consumed samples kept before the buffer is compacted.
+/// Consumed samples kept before the buffer is compacted (and then only once they are at least
+/// half of it, so that a track given as one chunk is not moved again and again).
 const PCM_COMPACT: usize = 1 << 16;
 
 impl PcmQueue {
@@ -322,7 +305,7 @@ impl PcmQueue {
 
     fn consume(&mut self, n: usize) {
         self.pos = (self.pos + n).min(self.buf.len());
-        if self.source.is_some() && self.pos >= PCM_COMPACT {
+        if self.pos >= PCM_COMPACT && 2 * self.pos >= self.buf.len() {
             self.buf.drain(..self.pos);
             self.pos = 0;
         }
