@@ -14,6 +14,12 @@ pub enum SystemFlag {
     Ridge,
     /// Baseline: the global mean of the training visual parameters.
     Mean,
+    /// The AVPM with the AVAM's visual family: a network-mean conditional linear Gaussian per
+    /// state, around the network of `--network-from`.
+    AvpmNet,
+    /// The AVTM with the AVAM's visual family (per tied state), around `--network-from`'s
+    /// network.
+    AvtmNet,
 }
 
 impl From<SystemFlag> for SystemKind {
@@ -24,6 +30,8 @@ impl From<SystemFlag> for SystemKind {
             SystemFlag::Avam => SystemKind::Avam,
             SystemFlag::Ridge => SystemKind::Ridge,
             SystemFlag::Mean => SystemKind::Mean,
+            SystemFlag::AvpmNet => SystemKind::AvpmNet,
+            SystemFlag::AvtmNet => SystemKind::AvtmNet,
         }
     }
 }
@@ -46,16 +54,22 @@ pub struct AvamFlags {
     /// AVAM only: audio frames either side in the visual regression's window.
     #[arg(long)]
     pub visual_context: Option<usize>,
-    /// AVAM only: principal directions of the window the per-key corrections use.
+    /// AVAM (and avpm-net/avtm-net): principal directions of the window the per-key
+    /// corrections use.
     #[arg(long)]
     pub visual_components: Option<usize>,
-    /// AVAM only: ridge strength (frames) of the per-key corrections.
+    /// AVAM (and avpm-net/avtm-net): ridge strength (frames) of the per-key corrections.
     #[arg(long)]
     pub visual_key_ridge: Option<f64>,
     /// AVAM only: the articulators the visual regression is keyed on, if not the visual
     /// parents (which then key only the GMM sets EM uses).
     #[arg(long, value_delimiter = ',')]
     pub visual_regression_parents: Option<Vec<usize>>,
+    /// avpm-net / avtm-net (and avam): the AVAM model whose visual network the visual stream
+    /// shares instead of training one (its speaker normalisation must be the one this store
+    /// gives).
+    #[arg(long)]
+    pub network_from: Option<std::path::PathBuf>,
 }
 
 impl From<AvamFlags> for AvamOverrides {
@@ -68,6 +82,7 @@ impl From<AvamFlags> for AvamOverrides {
             visual_components: f.visual_components,
             visual_key_ridge: f.visual_key_ridge,
             visual_regression_parents: f.visual_regression_parents,
+            network_from: f.network_from,
         }
     }
 }

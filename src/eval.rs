@@ -166,9 +166,85 @@ pub fn mean_filter3(v: &[f32], dim: usize) -> Vec<f32> {
     out
 }
 
+/// A paired comparison of two systems on the same utterances: the per-utterance differences
+/// `a − b` (e.g. of PNME), their mean, Student's 95 % interval and a paired bootstrap 95 %
+/// percentile interval.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PairedDifference {
+    pub n: usize,
+    pub mean: f64,
+    /// Student's t interval of the mean difference.
+    pub t95: (f64, f64),
+    /// Percentile interval of the mean difference over [`BOOTSTRAP_RESAMPLES`] resamples of
+    /// the utterances (fixed seed).
+    pub bootstrap95: (f64, f64),
+    /// Utterances where `a < b`.
+    pub a_lower: usize,
+}
+
+/// Resamples of [`paired_difference`]'s bootstrap.
+pub const BOOTSTRAP_RESAMPLES: usize = 10_000;
+
+/// Compares `a` with `b` utterance by utterance ([`PairedDifference`]); `None` below two pairs
+/// or when the lengths differ.
+pub fn paired_difference(a: &[f64], b: &[f64]) -> Option<PairedDifference> {
+    let n = a.len();
+    if n < 2 || b.len() != n {
+        return None;
+    }
+    let d: Vec<f64> = a.iter().zip(b).map(|(x, y)| x - y).collect();
+    let (Some(mean), Some(h)) = crate::study::report::mean_ci95(&d) else {
+        return None;
+    };
+    let mut rng = mouthsync_hmm::rng::SplitMix64::new(0x5eed_d1ff);
+    let mut means: Vec<f64> = (0..BOOTSTRAP_RESAMPLES)
+        .map(|_| {
+            let s: f64 = (0..n).map(|_| d[rng.range(0, n)]).sum();
+            s / n as f64
+        })
+        .collect();
+    means.sort_by(f64::total_cmp);
+    let q =
+        |p: f64| means[((p * BOOTSTRAP_RESAMPLES as f64) as usize).min(BOOTSTRAP_RESAMPLES - 1)];
+    Some(PairedDifference {
+        n,
+        mean,
+        t95: (mean - h, mean + h),
+        bootstrap95: (q(0.025), q(0.975)),
+        a_lower: d.iter().filter(|&&x| x < 0.0).count(),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A constant offset plus symmetric noise: both intervals hold the offset and exclude
+    /// zero; swapped arguments mirror them; identical systems give a zero-width interval.
+    #[test]
+    fn paired_difference_of_a_known_offset() {
+        let b: Vec<f64> = (0..90).map(|i| 5.0 + (i % 7) as f64 * 0.1).collect();
+        let a: Vec<f64> = b
+            .iter()
+            .enumerate()
+            .map(|(i, x)| x - 0.3 + if i % 2 == 0 { 0.05 } else { -0.05 })
+            .collect();
+        let p = paired_difference(&a, &b).unwrap();
+        assert!((p.mean + 0.3).abs() < 1e-9, "{p:?}");
+        assert!(p.t95.0 < -0.3 && p.t95.1 > -0.3 && p.t95.1 < 0.0);
+        assert!(p.bootstrap95.0 < -0.3 && p.bootstrap95.1 > -0.3 && p.bootstrap95.1 < 0.0);
+        assert!((p.t95.1 - p.t95.0) < 0.03, "{p:?}");
+        assert_eq!(p.a_lower, 90);
+        let q = paired_difference(&b, &a).unwrap();
+        assert!((q.mean - 0.3).abs() < 1e-9 && (q.t95.0 + p.t95.1).abs() < 1e-9);
+        let z = paired_difference(&a, &a).unwrap();
+        assert_eq!(
+            (z.mean, z.t95, z.bootstrap95, z.a_lower),
+            (0.0, (0.0, 0.0), (0.0, 0.0), 0)
+        );
+        assert!(paired_difference(&a[..1], &b[..1]).is_none());
+        assert!(paired_difference(&a, &b[..89]).is_none());
+    }
 
     #[test]
     fn pnme_of_a_known_offset() {

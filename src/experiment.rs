@@ -11,8 +11,10 @@ use crate::model::{truncate_basis, ModelFile, System, SystemKind};
 use crate::prepare::{audio_features, mouth_track};
 use crate::speaker::WarpChoice;
 use crate::store::{AudioEntry, FeatureStore, MouthEntry};
+use mouthsync_models::avam::VisualStream;
 use mouthsync_models::data::AUDIO_DIM;
 use mouthsync_models::invert::InvertOptions;
+use mouthsync_models::net_hmm::NetHmm;
 use rayon::prelude::*;
 use std::path::Path;
 
@@ -33,13 +35,17 @@ pub struct AvamOverrides {
     pub visual_linear: bool,
     /// AVAM only: audio frames either side in the visual regression's window.
     pub visual_context: Option<usize>,
-    /// AVAM only: principal directions of the window the per-key corrections use.
+    /// AVAM (and the network-mean HMMs): principal directions of the window the per-key
+    /// corrections use.
     pub visual_components: Option<usize>,
-    /// AVAM only: ridge strength (frames) of the per-key corrections.
+    /// AVAM (and the network-mean HMMs): ridge strength (frames) of the per-key corrections.
     pub visual_key_ridge: Option<f64>,
     /// AVAM only: the articulators the visual regression is keyed on, if not the visual
     /// parents (which then key only the GMM sets EM uses).
     pub visual_regression_parents: Option<Vec<usize>>,
+    /// avpm-net / avtm-net (and the AVAM): the AVAM model file whose visual network the
+    /// model's visual stream shares instead of training its own.
+    pub network_from: Option<std::path::PathBuf>,
 }
 
 impl AvamOverrides {
@@ -188,8 +194,39 @@ pub fn train_system(
         ),
         SystemKind::Avam => {
             invert.beam = Some(12.0);
-            let cfg = avam.config();
-            System::Avam(mouthsync_models::avam::train(&utts, &cfg, progress).map_err(model_err)?)
+            let mut cfg = avam.config();
+            let shared = match (&avam.network_from, &mut cfg.visual_stream) {
+                (Some(_), VisualStream::Regression(r)) if r.network.is_some() => {
+                    let (net, _) = shared_network(avam, &speaker_norm, visual_mean.as_deref())?;
+                    r.network = Some(net.config().clone());
+                    Some(net)
+                }
+                (Some(_), _) => {
+                    return Err(Error::Invalid(
+                        "--network-from needs the network-mean visual stream (not \
+                         --visual-mixture or --visual-linear)"
+                            .into(),
+                    ))
+                }
+                (None, _) => None,
+            };
+            System::Avam(
+                mouthsync_models::avam::train_sharing(&utts, &cfg, shared.as_ref(), progress)
+                    .map_err(model_err)?,
+            )
+        }
+        SystemKind::AvpmNet | SystemKind::AvtmNet => {
+            let (net, cfg) = shared_network(avam, &speaker_norm, visual_mean.as_deref())?;
+            progress("the network-mean visual stream of every state");
+            if kind == SystemKind::AvpmNet {
+                let hmm = mouthsync_models::avpm::train(&utts, &Default::default(), progress)
+                    .map_err(model_err)?;
+                System::AvpmNet(NetHmm::fit(hmm, net, &cfg, &utts).map_err(model_err)?)
+            } else {
+                let hmm = mouthsync_models::avtm::train(&utts, &Default::default(), progress)
+                    .map_err(model_err)?;
+                System::AvtmNet(NetHmm::fit(hmm, net, &cfg, &utts).map_err(model_err)?)
+            }
         }
         SystemKind::Ridge => System::Ridge(Ridge::fit(&utts, 100.0)?),
         SystemKind::Mean => System::Mean(global_mean(&utts)),
@@ -220,6 +257,50 @@ pub fn train_system(
         train_ids: manifest.train.clone(),
         command: command.to_string(),
     })
+}
+
+/// The visual network (and its stream's settings, with `avam`'s overrides of the per-key
+/// corrections) of the AVAM model `avam.network_from`, for a network-mean HMM trained on the
+/// same front end: its speaker normalisation and visual mean must be the ones this training
+/// run computed, or the network would read other features.
+fn shared_network(
+    avam: &AvamOverrides,
+    speaker_norm: &crate::speaker::SpeakerNorm,
+    visual_mean: Option<&[f32]>,
+) -> Result<(
+    mouthsync_models::network::AudioVisualNet,
+    mouthsync_models::clg::RegressionConfig,
+)> {
+    let path = avam.network_from.as_deref().ok_or_else(|| {
+        Error::Invalid("avpm-net and avtm-net need --network-from AVAM.model".into())
+    })?;
+    let donor = ModelFile::load(path)?;
+    let reg = match &donor.system {
+        System::Avam(a) => a.visual_regression(),
+        _ => None,
+    };
+    let Some((reg, net)) = reg.and_then(|r| r.network().map(|n| (r, n))) else {
+        return Err(Error::Invalid(format!(
+            "{}: not an AVAM with a network-mean visual stream",
+            path.display()
+        )));
+    };
+    if &donor.speaker_norm != speaker_norm || donor.visual_mean.as_deref() != visual_mean {
+        return Err(Error::Invalid(format!(
+            "{}: its speaker normalisation or visual mean differs from this store's with these \
+             settings, so its network reads other features",
+            path.display()
+        )));
+    }
+    let mut cfg = reg.config().clone();
+    cfg.parents = None;
+    if let Some(c) = avam.visual_components {
+        cfg.components = c;
+    }
+    if let Some(k) = avam.visual_key_ridge {
+        cfg.key_ridge = k;
+    }
+    Ok((net.clone(), cfg))
 }
 
 /// The training utterances with one copy per factor whose audio went through the filterbank

@@ -699,7 +699,12 @@ fn run(mut cli: Cli) -> Result<()> {
                     if let Some(b) = beam {
                         m.invert.beam = (b > 0.0).then_some(b);
                     }
-                    Ok((m.kind().name().to_string(), m))
+                    // The file's stem names the row (several files may hold one system kind).
+                    let name = p
+                        .file_stem()
+                        .and_then(|s| s.to_str())
+                        .map_or_else(|| m.kind().name().to_string(), str::to_string);
+                    Ok((name, m))
                 })
                 .collect::<Result<_>>()?;
             let mut corpus = Corpus::open(&corpus)?;
@@ -987,6 +992,23 @@ fn eval_table(ev: &Evaluation, n_utts: usize) -> String {
             "| {name} | {:.2} | {:.4} | {:.3} | {:.3} | {n_utts} |",
             s.pnme, s.rmse, s.corr_mean, s.corr_p1
         );
+    }
+    if ev.systems.len() > 1 {
+        md.push_str(
+            "\nPaired per-utterance PNME differences (points; negative: the first is better):\n\n\
+             | first − second | mean | t 95 % | bootstrap 95 % | first lower |\n|---|---|---|---|---|\n",
+        );
+        for (i, (na, _, sa)) in ev.systems.iter().enumerate() {
+            for (nb, _, sb) in &ev.systems[i + 1..] {
+                if let Some(p) = mouthsync::eval::paired_difference(&sa.pnme_utt, &sb.pnme_utt) {
+                    let _ = writeln!(
+                        md,
+                        "| {na} − {nb} | {:+.3} | [{:+.3}, {:+.3}] | [{:+.3}, {:+.3}] | {}/{} |",
+                        p.mean, p.t95.0, p.t95.1, p.bootstrap95.0, p.bootstrap95.1, p.a_lower, p.n
+                    );
+                }
+            }
+        }
     }
     md
 }

@@ -14,6 +14,7 @@ use mouthsync_models::avam::Avam;
 use mouthsync_models::avpm::Avpm;
 use mouthsync_models::avtm::Avtm;
 use mouthsync_models::invert::{Init, Invert, InvertOptions};
+use mouthsync_models::net_hmm::{AvpmNet, AvtmNet};
 use mouthsync_video::MouthTrackerConfig;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -30,6 +31,10 @@ pub enum SystemKind {
     Avpm,
     Avtm,
     Avam,
+    /// The AVPM's structure with the AVAM's visual family (a network-mean CLG per state).
+    AvpmNet,
+    /// The AVTM's structure with the AVAM's visual family (a network-mean CLG per tied state).
+    AvtmNet,
     /// Baseline: ridge regression from ±5 frames of MFCCs.
     Ridge,
     /// Baseline: the global mean of the training visual parameters.
@@ -44,6 +49,8 @@ impl SystemKind {
             SystemKind::Avam => "avam",
             SystemKind::Ridge => "ridge",
             SystemKind::Mean => "mean",
+            SystemKind::AvpmNet => "avpm-net",
+            SystemKind::AvtmNet => "avtm-net",
         }
     }
 }
@@ -57,6 +64,8 @@ pub enum System {
     Avam(Avam),
     Ridge(Ridge),
     Mean(Vec<f32>),
+    AvpmNet(AvpmNet),
+    AvtmNet(AvtmNet),
 }
 
 /// A model file's contents.
@@ -98,6 +107,8 @@ impl ModelFile {
             System::Avam(_) => SystemKind::Avam,
             System::Ridge(_) => SystemKind::Ridge,
             System::Mean(_) => SystemKind::Mean,
+            System::AvpmNet(_) => SystemKind::AvpmNet,
+            System::AvtmNet(_) => SystemKind::AvtmNet,
         }
     }
 
@@ -177,6 +188,12 @@ impl ModelFile {
                 .invert_with(audio, n_frames, self.init, opts)
                 .map(|i| i.visual),
             System::Avam(m) => m
+                .invert_with(audio, n_frames, self.init, opts)
+                .map(|i| i.visual),
+            System::AvpmNet(m) => m
+                .invert_with(audio, n_frames, self.init, opts)
+                .map(|i| i.visual),
+            System::AvtmNet(m) => m
                 .invert_with(audio, n_frames, self.init, opts)
                 .map(|i| i.visual),
             System::Ridge(r) => return Ok(r.predict(audio, n_frames)),

@@ -209,6 +209,24 @@ impl Avpm {
     pub fn occupancy(&self) -> &[f64] {
         &self.parts.occupancy
     }
+    /// The decoding network (states point at the set's emitters: `3·phone + state`).
+    pub fn decoding_graph(&self) -> &StateGraph {
+        &self.graph
+    }
+    /// The joint emitters in the form inversion reads.
+    pub fn emitter_bank(&self) -> &JointBank {
+        &self.bank
+    }
+    /// The emitter of every frame's labelled phone state.
+    pub fn frame_emitters(&self, u: &AvUtterance) -> Vec<Option<u32>> {
+        u.states
+            .iter()
+            .map(|&(p, s)| {
+                let m = self.parts.set.model(p as usize)?;
+                m.emitters.get(s as usize).map(|&e| e as u32)
+            })
+            .collect()
+    }
 }
 
 crate::joint_bank::joint_bank_structure!(Avpm, |m| (&m.graph, m.bank));

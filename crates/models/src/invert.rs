@@ -141,6 +141,62 @@ fn e_step(
     }
 }
 
+/// `(t, e, γ, num, den)`: adds emitter `e`'s eq. 8 terms at frame `t` with weight `γ`.
+pub(crate) type AccumulateVisual<'a> = dyn Fn(usize, usize, f64, &mut [f64], &mut [f64]) + 'a;
+
+/// The visual estimate from the audio alone, for structures whose visual stream can be
+/// marginalised: state posteriors of forward–backward over `graph` on the audio emissions
+/// (`audio_ll(t, out)` fills the `n_emitters` of frame `t`), then per frame the
+/// precision-weighted posterior mean of the emitters' visual means (one eq. 8 step with `v`
+/// marginalised; `accumulate(t, e, γ, num, den)` adds emitter `e`'s terms). A dimension
+/// nothing informs takes `fallback`. Row-major `T × 90`.
+pub(crate) fn posterior_visual_mean(
+    graph: &StateGraph,
+    n_frames: usize,
+    n_emitters: usize,
+    beam: Option<f64>,
+    audio_ll: &dyn Fn(usize, &mut [f64]),
+    accumulate: &AccumulateVisual<'_>,
+    fallback: &[f64],
+) -> Result<Vec<f64>> {
+    if graph.n_emissions() > n_emitters {
+        return Err(ModelError::Invalid(
+            "graph refers to a missing emitter".into(),
+        ));
+    }
+    let mut em = vec![0.0; n_frames * n_emitters];
+    for t in 0..n_frames {
+        audio_ll(t, &mut em[t * n_emitters..(t + 1) * n_emitters]);
+    }
+    let post = e_step(graph, &em, n_frames, n_emitters, beam)?;
+    drop(em);
+    let mut out = Vec::with_capacity(n_frames * VISUAL_DIM);
+    let mut gsum = vec![0.0; n_emitters];
+    let (mut num, mut den) = (vec![0.0; VISUAL_DIM], vec![0.0; VISUAL_DIM]);
+    for t in 0..n_frames {
+        let (states, gammas) = post.frame(t);
+        for (&s, &g) in states.iter().zip(gammas) {
+            gsum[graph.emission(s as usize)] += g;
+        }
+        num.iter_mut().for_each(|x| *x = 0.0);
+        den.iter_mut().for_each(|x| *x = 0.0);
+        for (e, g) in gsum.iter_mut().enumerate() {
+            if *g > 1e-12 {
+                accumulate(t, e, *g, &mut num, &mut den);
+            }
+            *g = 0.0;
+        }
+        for d in 0..VISUAL_DIM {
+            out.push(if den[d] > 1e-300 {
+                num[d] / den[d]
+            } else {
+                fallback[d]
+            });
+        }
+    }
+    Ok(out)
+}
+
 /// 3-frame centred moving average (2 frames at the ends).
 pub fn smooth3(visual: &mut [f32], n_frames: usize) {
     if n_frames < 2 || visual.len() != n_frames * VISUAL_DIM {

@@ -14,8 +14,7 @@
 use crate::data::{AUDIO_DIM, JOINT_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
 use mouthsync_hmm::{
-    forward_backward, log_sum_exp, sum_exp_above, DiagGmm, EmissionMatrix, EngineOptions,
-    StateGraph, LN_2PI, NEGLIGIBLE_LOG_RATIO,
+    log_sum_exp, sum_exp_above, DiagGmm, StateGraph, LN_2PI, NEGLIGIBLE_LOG_RATIO,
 };
 
 const AUDIO_PAD: usize = 40;
@@ -349,48 +348,15 @@ impl JointBank {
                 cache.n_frames()
             )));
         }
-        let ne = self.n_emitters();
-        if graph.n_emissions() > ne {
-            return Err(ModelError::Invalid(
-                "graph refers to a missing emitter".into(),
-            ));
-        }
-        let mut em = vec![0.0; n_frames * ne];
-        for t in 0..n_frames {
-            self.audio_log_emissions(cache, t, &mut em[t * ne..(t + 1) * ne]);
-        }
-        let m = EmissionMatrix::new(n_frames, ne, em)?;
-        let post = match forward_backward(graph, &m, &EngineOptions { beam }) {
-            Err(e) if e.is_no_path() && beam.is_some() => {
-                forward_backward(graph, &m, &EngineOptions::exact())?
-            }
-            r => r?,
-        };
-        let mut out = Vec::with_capacity(n_frames * VISUAL_DIM);
-        let mut gsum = vec![0.0; ne];
-        let (mut num, mut den) = (vec![0.0; VISUAL_DIM], vec![0.0; VISUAL_DIM]);
-        for t in 0..n_frames {
-            let (states, gammas) = post.frame(t);
-            for (&s, &g) in states.iter().zip(gammas) {
-                gsum[graph.emission(s as usize)] += g;
-            }
-            num.iter_mut().for_each(|x| *x = 0.0);
-            den.iter_mut().for_each(|x| *x = 0.0);
-            for (e, g) in gsum.iter_mut().enumerate() {
-                if *g > 1e-12 {
-                    self.accumulate_visual_audio(cache, t, e, *g, &mut num, &mut den);
-                }
-                *g = 0.0;
-            }
-            for d in 0..VISUAL_DIM {
-                out.push(if den[d] > 1e-300 {
-                    num[d] / den[d]
-                } else {
-                    self.global_mean[d]
-                });
-            }
-        }
-        Ok(out)
+        crate::invert::posterior_visual_mean(
+            graph,
+            n_frames,
+            self.n_emitters(),
+            beam,
+            &|t, out| self.audio_log_emissions(cache, t, out),
+            &|t, e, g, num, den| self.accumulate_visual_audio(cache, t, e, g, num, den),
+            &self.global_mean,
+        )
     }
 }
 

@@ -9,10 +9,12 @@
 pub mod avam;
 pub mod avpm;
 pub mod avtm;
+pub mod clg;
 pub mod data;
 pub mod error;
 pub mod invert;
 pub mod joint_bank;
+pub mod net_hmm;
 pub mod network;
 pub mod phone_ngrams;
 pub mod pnme;

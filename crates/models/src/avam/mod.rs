@@ -45,7 +45,7 @@ pub use articulators::{ArticulatorMap, Config};
 pub use compile::CompileConfig;
 pub use cpd::CpdPrior;
 pub use regress::{RegressionConfig, VisualRegression, VisualStream};
-pub use train::train;
+pub use train::{train, train_sharing};
 
 use crate::data::{AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
@@ -425,17 +425,7 @@ impl TryFrom<AvamData> for Avam {
         }
         let ap = Packed::new(&d.audio, AUDIO_DIM);
         let vp = Packed::new(&d.visual, VISUAL_DIM);
-        let rp = d.regression.as_ref().map(|r| {
-            let mut iv = Vec::with_capacity(r.n_sets() * VISUAL_DIM);
-            let mut konst = Vec::with_capacity(r.n_sets());
-            for s in 0..r.n_sets() {
-                let var = r.var(s);
-                iv.extend(var.iter().map(|v| 1.0 / v));
-                let logdet: f64 = var.iter().map(|v| v.ln()).sum();
-                konst.push(-0.5 * (VISUAL_DIM as f64 * mouthsync_hmm::LN_2PI + logdet));
-            }
-            (iv, konst)
-        });
+        let rp = d.regression.as_ref().map(|r| r.tables().precisions());
         Ok(Avam { d, ap, vp, rp })
     }
 }
@@ -449,7 +439,7 @@ pub struct AvamAudioCache {
     vis_offsets: Vec<usize>,
     vis: Vec<Mutex<VisFrame>>,
     /// Shared predictions and window projections of the CLG visual stream.
-    reg: Option<regress::RegFeatures>,
+    reg: Option<crate::clg::RegFeatures>,
 }
 
 #[derive(Default)]
@@ -469,7 +459,7 @@ impl VisFrame {
     fn slot_mean(
         &mut self,
         r: &VisualRegression,
-        feats: &regress::RegFeatures,
+        feats: &crate::clg::RegFeatures,
         n_slots: usize,
         j: usize,
         s: usize,

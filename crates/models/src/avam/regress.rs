@@ -1,122 +1,15 @@
-//! The conditional linear-Gaussian (CLG) visual stream: the visual vector depends on the
-//! visual parent articulators *and* on the observed audio around the frame,
-//!
-//! `v_t | (key c, audio) ~ N(W₀ φ_t + B_c z_t + b_c, diag σ²_c)`,
-//!
-//! with `φ_t` the standardised window of MFCC frames `t−k … t+k` (plus a constant), `W₀` one
-//! ridge regression shared by every key, `z_t = P φ_t` the window's projection on its first
-//! principal directions and `(B_c, b_c)` a per-key correction (ridge-shrunk towards zero, its
-//! intercept unpenalised).
-//!
-//! Why: with a visual GMM per visible configuration and its own mixture variable (Fig. 2b),
-//! the visual estimate of DBNI is a posterior mixture of ≤ 32 constant means — piecewise
-//! constant — and the within-configuration co-variation of audio and lips that the HMMs' joint
-//! Gaussians carry is lost. An arc from the (observed) audio to the visual node restores it
-//! while the DBN stays the same: the log-density is still quadratic in `v` with the audio
-//! fixed, so eq. 8's closed-form re-estimation and EM's likelihood non-decrease hold unchanged
-//! (the mean `μ_c(t)` merely varies with `t`). The shared map plus a low-dimensional per-key
-//! correction keeps inversion cheap (one `p × 90` product per frame, then `(r+1) × 90` per key)
-//! and needs little data per key.
-//!
-//! Training is weighted least squares with the EM posteriors of the keys as weights (f64
-//! normal equations, parallel over fixed utterance chunks merged in order, so the result does
-//! not depend on the thread count); keys with too few expected frames back off by the bank's
-//! rule ([`super::bank`]).
+//! The AVAM's visual stream: the paper's per-configuration GMMs (Fig. 2b), or the
+//! network-mean conditional linear Gaussian of [`crate::clg`] keyed on the visual parents'
+//! configurations, whose keys back off by the GMM banks' rule ([`super::bank`]).
 
 use super::bank::{resolve_owners, KeySpace};
-use crate::data::{audio_moments, AvUtterance, AUDIO_DIM, VISUAL_DIM};
-use crate::error::{ModelError, Result};
-use crate::network::{AudioVisualNet, NetworkConfig};
-use faer::linalg::solvers::Solve;
-use faer::{Mat, Side};
+pub use crate::clg::RegressionConfig;
+use crate::clg::{ClgTables, RegFeatures};
+use crate::data::AvUtterance;
+use crate::error::Result;
+use crate::network::AudioVisualNet;
 use mouthsync_hmm::VarianceFloor;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-
-/// Settings of the CLG visual stream.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct RegressionConfig {
-    /// Parent articulators of the CLG stream (Table I indices, ascending); `None`: the
-    /// visual stream's `visual_parents` (which then only key the GMM sets EM and
-    /// [`super::Avam::visual_mean_of`] use).
-    pub parents: Option<Vec<usize>>,
-    /// Audio frames either side of the current one in the window `φ_t`.
-    pub context: usize,
-    /// Principal directions of the window the per-key corrections use (`r`).
-    pub components: usize,
-    /// Ridge strength of the shared map `W₀` (standardised inputs; the ridge baseline's 100).
-    pub ridge: f64,
-    /// Ridge strength (in frames) of the per-key corrections `B_c`, shrinking them towards the
-    /// shared map.
-    pub key_ridge: f64,
-    /// One residual variance for every key (pooled over keys) instead of one per key: eq. 8
-    /// then averages the keys' means by their posteriors alone, so a key with a small residual
-    /// variance cannot dominate the estimate of a frame it barely explains.
-    pub tied_variance: bool,
-    /// The shared part of the mean as a feed-forward network of a (longer) audio window
-    /// instead of the ridge map `W₀ φ_t` ([`crate::network`]); `None`: the linear map.
-    pub network: Option<NetworkConfig>,
-}
-
-impl Default for RegressionConfig {
-    /// The shipped stream: the network as the shared mean ([`NetworkConfig::shipped`]).
-    fn default() -> Self {
-        Self {
-            network: Some(NetworkConfig::shipped()),
-            // Dev-tuned (docs/results.md): with the network the per-key corrections matter
-            // little (96 directions / key ridge 300: +0.013 PNME; 16 / 10 000: −0.002), and
-            // fewer directions are cheaper.
-            components: 32,
-            key_ridge: 3000.0,
-            ..Self::linear()
-        }
-    }
-}
-
-impl RegressionConfig {
-    /// The linear stream: the ridge map `W₀ φ_t` as the shared mean (issue 3's first CLG,
-    /// cheaper to train).
-    pub fn linear() -> Self {
-        Self {
-            parents: None,
-            // Dev-tuned (docs/results.md): ±5 frames as the ridge baseline; 96 directions
-            // (64: +0.03 PNME, 160: −0.01 at 1.6× the inversion time); the key ridge hardly
-            // matters between 30 and 1000.
-            context: 5,
-            components: 96,
-            ridge: 100.0,
-            key_ridge: 300.0,
-            tied_variance: false,
-            network: None,
-        }
-    }
-
-    pub(crate) fn validate(&self) -> Result<()> {
-        if let Some(p) = &self.parents {
-            KeySpace::new(super::bank::Stream::Visual, p)?;
-        }
-        if let Some(n) = &self.network {
-            n.validate()?;
-        }
-        let ok = self.context <= 50
-            && (1..=(2 * self.context + 1) * AUDIO_DIM).contains(&self.components)
-            && self.ridge.is_finite()
-            && self.ridge > 0.0
-            && self.key_ridge.is_finite()
-            && self.key_ridge >= 0.0;
-        if ok {
-            Ok(())
-        } else {
-            Err(ModelError::Invalid(format!(
-                "visual regression settings out of range: {self:?} (components 1..=(2·context+1)·39, ridges > 0)"
-            )))
-        }
-    }
-
-    fn window_dim(&self) -> usize {
-        (2 * self.context + 1) * AUDIO_DIM
-    }
-}
 
 /// Which visual stream an AVAM has (part of its structure, serialised with the model).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
@@ -128,60 +21,12 @@ pub enum VisualStream {
     Regression(RegressionConfig),
 }
 
-/// The per-key correction `(B_c, b_c)` and variances of one owning key.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-struct KeyFit {
-    /// `(r + 1) × 90` row-major; the last row is the intercept `b_c`.
-    coef: Vec<f64>,
-    /// Residual variances (floored).
-    var: Vec<f64>,
-}
-
-/// A trained CLG visual stream.
+/// A trained CLG visual stream of an AVAM.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct VisualRegression {
     cfg: RegressionConfig,
     space: KeySpace,
-    /// Standardisation of the window (`p` each).
-    in_mean: Vec<f64>,
-    in_std: Vec<f64>,
-    /// `W₀`: `(p + 1) × 90` row-major, last row the intercept (empty with a network).
-    shared: Vec<f64>,
-    /// The non-linear shared mean, when configured (then `W₀` is unused).
-    net: Option<AudioVisualNet>,
-    /// `P`: `r × p` row-major (orthonormal rows).
-    proj: Vec<f64>,
-    sets: Vec<KeyFit>,
-    owner: Vec<u16>,
-    resolved: Vec<u32>,
-    frames: Vec<f64>,
-}
-
-/// Per-utterance features of the regression: the shared prediction `W₀ φ_t` (`T × 90`) and
-/// the projections `z_t` (`T × r`).
-pub(crate) struct RegFeatures {
-    pub base: Vec<f64>,
-    pub z: Vec<f64>,
-    pub r: usize,
-}
-
-/// The window of frames `t−k … t+k` (edges repeated), standardised, into `out` (length `p`).
-fn window(
-    audio: &[f32],
-    n_frames: usize,
-    t: usize,
-    k: usize,
-    mean: &[f64],
-    std: &[f64],
-    out: &mut [f64],
-) {
-    for (j, dt) in (-(k as i64)..=k as i64).enumerate() {
-        let s = (t as i64 + dt).clamp(0, n_frames as i64 - 1) as usize;
-        for d in 0..AUDIO_DIM {
-            let i = j * AUDIO_DIM + d;
-            out[i] = (audio[s * AUDIO_DIM + d] as f64 - mean[i]) / std[i];
-        }
-    }
+    tables: ClgTables,
 }
 
 impl VisualRegression {
@@ -193,155 +38,42 @@ impl VisualRegression {
     pub fn config(&self) -> &RegressionConfig {
         &self.cfg
     }
+    /// The fitted tables (shared mean, projections, per-key corrections).
+    pub fn tables(&self) -> &ClgTables {
+        &self.tables
+    }
     /// The network shared mean, if the stream has one.
     pub fn network(&self) -> Option<&AudioVisualNet> {
-        self.net.as_ref()
+        self.tables.network()
     }
     /// Number of keys owning a correction.
     pub fn n_sets(&self) -> usize {
-        self.sets.len()
+        self.tables.n_sets()
     }
     /// Set used by a key (own or backed off).
     pub fn resolve(&self, key: usize) -> Option<usize> {
-        match self.resolved.get(key) {
-            Some(&s) if s != u32::MAX => Some(s as usize),
-            _ => None,
-        }
-    }
-    /// Residual variances of set `s`.
-    pub(crate) fn var(&self, s: usize) -> &[f64] {
-        &self.sets[s].var
+        self.tables.resolve(key)
     }
 
     pub(crate) fn validate(&self) -> Result<()> {
-        self.cfg.validate()?;
-        let p = self.cfg.window_dim();
-        let r = self.cfg.components;
-        let n = self.space.n_keys();
-        let ok = self.in_mean.len() == p
-            && self.in_std.len() == p
-            && self.in_std.iter().all(|s| s.is_finite() && *s > 0.0)
-            && self.shared.len()
-                == if self.net.is_some() {
-                    0
-                } else {
-                    (p + 1) * VISUAL_DIM
-                }
-            && self.net.as_ref().map(AudioVisualNet::config) == self.cfg.network.as_ref()
-            && self.proj.len() == r * p
-            && !self.sets.is_empty()
-            && self.sets.iter().all(|s| {
-                s.coef.len() == (r + 1) * VISUAL_DIM
-                    && s.var.len() == VISUAL_DIM
-                    && s.var.iter().all(|v| v.is_finite() && *v > 0.0)
-            })
-            && self.owner.len() == self.sets.len()
-            && self.owner.iter().all(|&o| (o as usize) < n)
-            && self.resolved.len() == n
-            && self
-                .resolved
-                .iter()
-                .all(|&x| (x as usize) < self.sets.len())
-            && self.frames.len() == n
-            && self
-                .shared
-                .iter()
-                .chain(&self.proj)
-                .chain(self.sets.iter().flat_map(|s| &s.coef))
-                .all(|x| x.is_finite());
-        if let Some(n) = &self.net {
-            n.validate()?;
-        }
-        if ok {
-            Ok(())
-        } else {
-            Err(ModelError::Invalid(
-                "inconsistent visual regression tables".into(),
-            ))
-        }
+        self.tables.validate(&self.cfg, self.space.n_keys())
     }
 
-    /// Shared prediction and projections of every frame (`audio` row-major `T × 39`; frames
-    /// beyond the data are left at zero, the engine then finds them impossible through the
-    /// audio term).
+    /// Shared prediction and projections of every frame (see [`ClgTables::features`]).
     pub(crate) fn features(&self, audio: &[f32], n_frames: usize) -> RegFeatures {
-        let p = self.cfg.window_dim();
-        let r = self.cfg.components;
-        let mut base = vec![0.0; n_frames * VISUAL_DIM];
-        let mut z = vec![0.0; n_frames * r];
-        if audio.len() < n_frames * AUDIO_DIM || n_frames == 0 {
-            return RegFeatures { base, z, r };
-        }
-        let linear = self.net.is_none();
-        if let Some(net) = &self.net {
-            base = net.predict(audio, n_frames);
-        }
-        // Both products as axpys over the window's entries (`p` rows of 90 and of `r`), which
-        // vectorise; `Pᵀ` is laid out `p × r` for that once per call (`r·p` copies, cheap).
-        let mut pt = vec![0.0; p * r];
-        for k in 0..r {
-            for i in 0..p {
-                pt[i * r + k] = self.proj[k * p + i];
-            }
-        }
-        let mut x = vec![0.0; p];
-        for t in 0..n_frames {
-            window(
-                audio,
-                n_frames,
-                t,
-                self.cfg.context,
-                &self.in_mean,
-                &self.in_std,
-                &mut x,
-            );
-            let zt = &mut z[t * r..(t + 1) * r];
-            for (i, &xi) in x.iter().enumerate() {
-                for (o, &pv) in zt.iter_mut().zip(&pt[i * r..(i + 1) * r]) {
-                    *o += xi * pv;
-                }
-            }
-            if linear {
-                let b = &mut base[t * VISUAL_DIM..(t + 1) * VISUAL_DIM];
-                b.copy_from_slice(&self.shared[p * VISUAL_DIM..]);
-                for (i, &xi) in x.iter().enumerate() {
-                    let w = &self.shared[i * VISUAL_DIM..(i + 1) * VISUAL_DIM];
-                    for (o, &wv) in b.iter_mut().zip(w) {
-                        *o += xi * wv;
-                    }
-                }
-            }
-        }
-        RegFeatures { base, z, r }
+        self.tables.features(&self.cfg, audio, n_frames)
     }
 
-    /// `μ_s(t) = W₀ φ_t + b_s + B_s z_t`, the mean of set `s` at frame `t`, into `out` (90).
+    /// `μ_s(t)` of set `s` at frame `t` into `out` (90).
     #[inline]
     pub(crate) fn mean_into(&self, f: &RegFeatures, s: usize, t: usize, out: &mut [f64]) {
-        let r = f.r;
-        let Some(set) = self.sets.get(s) else {
-            return;
-        };
-        let (rows, intercept) = set.coef.split_at(r * VISUAL_DIM);
-        for ((m, &b), &c) in out
-            .iter_mut()
-            .zip(&f.base[t * VISUAL_DIM..(t + 1) * VISUAL_DIM])
-            .zip(intercept)
-        {
-            *m = b + c;
-        }
-        for (&zk, w) in f.z[t * r..(t + 1) * r]
-            .iter()
-            .zip(rows.chunks_exact(VISUAL_DIM))
-        {
-            for (m, &wv) in out.iter_mut().zip(w) {
-                *m += zk * wv;
-            }
-        }
+        self.tables.mean_into(f, s, t, out)
     }
 
-    /// Trains the stream (module docs). `posts[u][t]` lists `(key, γ)` of frame `t` of
-    /// utterance `u` in `space`; `min_frames` expected frames make a key own a correction.
+    /// Trains the stream: the shared network when configured (`shared`, else trained on every
+    /// frame of `utts`), then the tables. `posts[u][t]` lists `(key, γ)` of frame `t` of utterance `u` in
+    /// `space`; `min_frames` expected frames make a key own a correction.
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn fit(
         cfg: &RegressionConfig,
         space: KeySpace,
@@ -349,256 +81,29 @@ impl VisualRegression {
         posts: &[Vec<Vec<(u32, f32)>>],
         floor: &VarianceFloor,
         min_frames: f64,
+        shared: Option<&AudioVisualNet>,
         progress: &dyn Fn(&str),
     ) -> Result<Self> {
         cfg.validate()?;
-        if posts.len() != utts.len() || utts.iter().zip(posts).any(|(u, p)| p.len() != u.n_frames) {
-            return Err(ModelError::Invalid(
-                "visual regression: posteriors do not match the utterances".into(),
-            ));
-        }
-        let n_total: usize = utts.iter().map(|u| u.n_frames).sum();
-        if n_total == 0 {
-            return Err(ModelError::NoData(
-                "visual regression without frames".into(),
-            ));
-        }
-        let p = cfg.window_dim();
-        let r = cfg.components;
-        let k = cfg.context;
-        const CHUNK: usize = 32;
-        // 1. Standardisation of the window: every window entry is some frame's value, so the
-        // per-dimension frame statistics give it (edge repetition aside, negligible).
-        let (fm, fs) = audio_moments(utts);
-        let n = n_total as f64;
-        let in_mean: Vec<f64> = (0..p).map(|i| fm[i % AUDIO_DIM]).collect();
-        let in_std: Vec<f64> = (0..p).map(|i| fs[i % AUDIO_DIM]).collect();
-        let q = p + 1;
-        // 2. Normal equations of the shared map (and the window's second moments for P).
-        let parts: Vec<(Mat<f64>, Mat<f64>)> = utts
-            .par_chunks(CHUNK)
-            .map(|chunk| {
-                let rows: usize = chunk.iter().map(|u| u.n_frames).sum();
-                let mut xm = Mat::<f64>::zeros(rows, q);
-                let mut ym = Mat::<f64>::zeros(rows, VISUAL_DIM);
-                let mut x = vec![0.0; p];
-                let mut i = 0;
-                for u in chunk {
-                    for t in 0..u.n_frames {
-                        window(&u.audio, u.n_frames, t, k, &in_mean, &in_std, &mut x);
-                        for (j, &v) in x.iter().enumerate() {
-                            xm[(i, j)] = v;
-                        }
-                        xm[(i, p)] = 1.0;
-                        for (j, &v) in u.visual_row(t).iter().enumerate() {
-                            ym[(i, j)] = v as f64;
-                        }
-                        i += 1;
-                    }
-                }
-                (xm.transpose() * &xm, xm.transpose() * &ym)
-            })
-            .collect();
-        let mut xtx = Mat::<f64>::zeros(q, q);
-        let mut xty = Mat::<f64>::zeros(q, VISUAL_DIM);
-        for (a, b) in &parts {
-            xtx += a;
-            xty += b;
-        }
-        drop(parts);
-        // The shared mean: the network when configured (trained on every frame, as the ridge
-        // map), else the ridge map.
-        let net = match &cfg.network {
-            Some(nc) => Some(AudioVisualNet::train(utts, nc, progress)?),
-            None => None,
+        let net = match (&cfg.network, shared) {
+            (Some(_), Some(n)) => Some(n.clone()),
+            (Some(nc), None) => Some(AudioVisualNet::train(utts, nc, progress)?),
+            (None, _) => None,
         };
-        let shared: Vec<f64> = if net.is_some() {
-            Vec::new()
-        } else {
-            let mut a = xtx.clone();
-            for i in 0..p {
-                a[(i, i)] += cfg.ridge;
-            }
-            a[(p, p)] += 1e-9;
-            let w0 = a
-                .llt(Side::Lower)
-                .map_err(|e| ModelError::Invalid(format!("visual regression: shared map: {e:?}")))?
-                .solve(&xty);
-            (0..q)
-                .flat_map(|i| (0..VISUAL_DIM).map(move |j| (i, j)))
-                .map(|(i, j)| w0[(i, j)])
-                .collect()
-        };
-        // 3. Principal directions of the standardised window (its covariance from the same
-        // moments), largest first.
-        let cov = Mat::<f64>::from_fn(p, p, |i, j| {
-            xtx[(i, j)] / n - (xtx[(i, p)] / n) * (xtx[(j, p)] / n)
-        });
-        let evd = cov
-            .self_adjoint_eigen(Side::Lower)
-            .map_err(|e| ModelError::Invalid(format!("visual regression: PCA: {e:?}")))?;
-        let u_mat = evd.U();
-        let proj: Vec<f64> = (0..r)
-            .flat_map(|c| (0..p).map(move |i| (c, i)))
-            .map(|(c, i)| u_mat[(i, p - 1 - c)])
-            .collect();
-        let mut reg = VisualRegression {
+        let tables = ClgTables::fit(
+            cfg,
+            space.n_keys(),
+            utts,
+            posts,
+            floor,
+            min_frames,
+            net,
+            &|owner, frames| resolve_owners(&space, owner, frames),
+        )?;
+        Ok(Self {
             cfg: cfg.clone(),
             space,
-            in_mean,
-            in_std,
-            shared,
-            net,
-            proj,
-            sets: Vec::new(),
-            owner: Vec::new(),
-            resolved: Vec::new(),
-            frames: Vec::new(),
-        };
-        // 4. Per-key weighted normal equations of the residual `v − W₀ φ` on `[z; 1]`:
-        // `A = Σ γ z̃ z̃ᵀ`, `B = Σ γ z̃ eᵀ`, `s = Σ γ e²`, occupancy.
-        let nk = reg.space.n_keys();
-        let rq = r + 1;
-        type KeyAcc = (Vec<f64>, Vec<f64>, Vec<f64>, f64);
-        let chunk_accs: Vec<Vec<Option<KeyAcc>>> = utts
-            .par_chunks(CHUNK)
-            .zip(posts.par_chunks(CHUNK))
-            .map(|(cu, cp)| {
-                let mut accs: Vec<Option<KeyAcc>> = vec![None; nk];
-                let mut zt = vec![0.0; rq];
-                let mut e = vec![0.0; VISUAL_DIM];
-                for (u, pu) in cu.iter().zip(cp) {
-                    let f = reg.features(&u.audio, u.n_frames);
-                    for (t, pt) in pu.iter().enumerate() {
-                        zt[..r].copy_from_slice(&f.z[t * r..(t + 1) * r]);
-                        zt[r] = 1.0;
-                        for (d, o) in e.iter_mut().enumerate() {
-                            *o = u.visual_row(t)[d] as f64 - f.base[t * VISUAL_DIM + d];
-                        }
-                        for &(key, g) in pt {
-                            let g = g as f64;
-                            if g.is_nan() || g <= 0.0 || key as usize >= nk {
-                                continue;
-                            }
-                            let acc = accs[key as usize].get_or_insert_with(|| {
-                                (
-                                    vec![0.0; rq * rq],
-                                    vec![0.0; rq * VISUAL_DIM],
-                                    vec![0.0; VISUAL_DIM],
-                                    0.0,
-                                )
-                            });
-                            acc.3 += g;
-                            for i in 0..rq {
-                                let gz = g * zt[i];
-                                for (o, &zj) in acc.0[i * rq..(i + 1) * rq].iter_mut().zip(&zt) {
-                                    *o += gz * zj;
-                                }
-                                for (o, &ed) in acc.1[i * VISUAL_DIM..(i + 1) * VISUAL_DIM]
-                                    .iter_mut()
-                                    .zip(&e)
-                                {
-                                    *o += gz * ed;
-                                }
-                            }
-                            for (o, &ed) in acc.2.iter_mut().zip(&e) {
-                                *o += g * ed * ed;
-                            }
-                        }
-                    }
-                }
-                accs
-            })
-            .collect();
-        let mut accs: Vec<Option<KeyAcc>> = vec![None; nk];
-        for ca in chunk_accs {
-            for (t, s) in accs.iter_mut().zip(ca) {
-                match (t.as_mut(), s) {
-                    (Some(x), Some(y)) => {
-                        x.0.iter_mut().zip(&y.0).for_each(|(a, b)| *a += b);
-                        x.1.iter_mut().zip(&y.1).for_each(|(a, b)| *a += b);
-                        x.2.iter_mut().zip(&y.2).for_each(|(a, b)| *a += b);
-                        x.3 += y.3;
-                    }
-                    (None, Some(y)) => *t = Some(y),
-                    _ => {}
-                }
-            }
-        }
-        // 5. Solve every key with enough frames; the others back off.
-        let fl = floor.values();
-        let mut frames = vec![0.0; nk];
-        for (key, acc) in accs.iter().enumerate() {
-            let Some((am, bm, s2, occ)) = acc else {
-                continue;
-            };
-            frames[key] = *occ;
-            if *occ < min_frames.max(1.0) {
-                continue;
-            }
-            let mut a = Mat::<f64>::from_fn(rq, rq, |i, j| am[i * rq + j]);
-            for i in 0..r {
-                a[(i, i)] += cfg.key_ridge;
-            }
-            a[(r, r)] += 1e-9;
-            let b = Mat::<f64>::from_fn(rq, VISUAL_DIM, |i, j| bm[i * VISUAL_DIM + j]);
-            let w = a
-                .llt(Side::Lower)
-                .map_err(|e| ModelError::Invalid(format!("visual regression key {key}: {e:?}")))?
-                .solve(&b);
-            // Weighted residual variance Σγ (e − wᵀz̃)² / occ = (s − 2 wᵀb + wᵀ A w) / occ.
-            let var: Vec<f64> = (0..VISUAL_DIM)
-                .map(|d| {
-                    let mut wb = 0.0;
-                    let mut waw = 0.0;
-                    for i in 0..rq {
-                        wb += w[(i, d)] * bm[i * VISUAL_DIM + d];
-                        let mut aw = 0.0;
-                        for j in 0..rq {
-                            aw += am[i * rq + j] * w[(j, d)];
-                        }
-                        waw += w[(i, d)] * aw;
-                    }
-                    let v = (s2[d] - 2.0 * wb + waw) / occ;
-                    v.max(fl.get(d).copied().unwrap_or(0.0)).max(1e-12)
-                })
-                .collect();
-            let coef: Vec<f64> = (0..rq)
-                .flat_map(|i| (0..VISUAL_DIM).map(move |j| (i, j)))
-                .map(|(i, j)| w[(i, j)])
-                .collect();
-            reg.sets.push(KeyFit { coef, var });
-            reg.owner.push(key as u16);
-        }
-        if cfg.tied_variance && !reg.sets.is_empty() {
-            // Occupancy-weighted mean of the keys' residual variances.
-            let mut pooled = vec![0.0; VISUAL_DIM];
-            let mut tot = 0.0;
-            for (set, &o) in reg.sets.iter().zip(&reg.owner) {
-                let w = reg_frames(&frames, o);
-                tot += w;
-                for (p, &v) in pooled.iter_mut().zip(&set.var) {
-                    *p += w * v;
-                }
-            }
-            for set in &mut reg.sets {
-                for (v, &p) in set.var.iter_mut().zip(&pooled) {
-                    *v = p / tot.max(1e-300);
-                }
-            }
-        }
-        if reg.sets.is_empty() {
-            return Err(ModelError::NoData(format!(
-                "visual regression: no key has {min_frames} expected frames"
-            )));
-        }
-        reg.frames = frames;
-        reg.resolved = resolve_owners(&reg.space, &reg.owner, &reg.frames);
-        reg.validate()?;
-        Ok(reg)
+            tables,
+        })
     }
-}
-
-fn reg_frames(frames: &[f64], key: u16) -> f64 {
-    frames.get(key as usize).copied().unwrap_or(0.0)
 }

@@ -22,6 +22,7 @@ use super::cpd::{ArticulatorCpds, CpdCounts, PhoneLoop};
 use super::{Avam, AvamConfig, AvamData, AvamReport, View};
 use crate::data::{AvUtterance, AUDIO_DIM, N_PHONES, PHONES, STATES_PER_PHONE, VISUAL_DIM};
 use crate::error::{ModelError, Result};
+use crate::network::AudioVisualNet;
 use mouthsync_hmm::{
     forward_backward, DiagGmm, EngineOptions, FnEmissions, GmmAccumulator, GmmUpdateOptions,
     HmmError, VarianceFloor,
@@ -416,6 +417,7 @@ fn fit_regression(
     m: &Model<'_>,
     utts: &[AvUtterance],
     floor: &VarianceFloor,
+    shared: Option<&AudioVisualNet>,
     progress: &dyn Fn(&str),
 ) -> Result<super::VisualRegression> {
     let space = KeySpace::new(
@@ -469,6 +471,7 @@ fn fit_regression(
         &posts,
         floor,
         m.cfg.min_frames_per_set,
+        shared,
         progress,
     )
 }
@@ -515,6 +518,17 @@ fn update_bank(
 /// Trains an AVAM on labelled audio-visual utterances (see the module docs of
 /// [`crate::avam`]). `progress` receives one line per stage.
 pub fn train(utts: &[AvUtterance], cfg: &AvamConfig, progress: &dyn Fn(&str)) -> Result<Avam> {
+    train_sharing(utts, cfg, None, progress)
+}
+
+/// [`train`] with the visual stream's shared network given (trained once, e.g. by another
+/// model) instead of trained here; `cfg`'s network settings must be the network's.
+pub fn train_sharing(
+    utts: &[AvUtterance],
+    cfg: &AvamConfig,
+    shared: Option<&AudioVisualNet>,
+    progress: &dyn Fn(&str),
+) -> Result<Avam> {
     let start = Instant::now();
     cfg.validate()?;
     let n_frames = validate_utterances(utts)?;
@@ -651,7 +665,7 @@ pub fn train(utts: &[AvUtterance], cfg: &AvamConfig, progress: &dyn Fn(&str)) ->
                 cfg,
                 collect: true,
             };
-            let r = fit_regression(rc, &m, utts, &v_floor, progress)?;
+            let r = fit_regression(rc, &m, utts, &v_floor, shared, progress)?;
             progress(&format!(
                 "AVAM visual regression: {} sets over {:?} (window ±{} frames, {} components) ({:.1} s)",
                 r.n_sets(),
