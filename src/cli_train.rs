@@ -20,6 +20,8 @@ pub enum SystemFlag {
     /// The AVTM with the AVAM's visual family (per tied state), around `--network-from`'s
     /// network.
     AvtmNet,
+    /// Baseline: `--network-from`'s visual network alone, as a regressor.
+    Net,
 }
 
 impl From<SystemFlag> for SystemKind {
@@ -32,6 +34,7 @@ impl From<SystemFlag> for SystemKind {
             SystemFlag::Mean => SystemKind::Mean,
             SystemFlag::AvpmNet => SystemKind::AvpmNet,
             SystemFlag::AvtmNet => SystemKind::AvtmNet,
+            SystemFlag::Net => SystemKind::Net,
         }
     }
 }
@@ -65,6 +68,11 @@ pub struct AvamFlags {
     /// parents (which then key only the GMM sets EM uses).
     #[arg(long, value_delimiter = ',')]
     pub visual_regression_parents: Option<Vec<usize>>,
+    /// AVAM only, the asynchrony ablation: articulators take the canonical values of their
+    /// own label (no lag or lead) in training and decoding, besides the bridge values an
+    /// ordinal articulator needs to step between phones.
+    #[arg(long)]
+    pub synchronous: bool,
     /// avpm-net / avtm-net (and avam): the AVAM model whose visual network the visual stream
     /// shares instead of training one (its speaker normalisation must be the one this store
     /// gives).
@@ -82,6 +90,7 @@ impl From<AvamFlags> for AvamOverrides {
             visual_components: f.visual_components,
             visual_key_ridge: f.visual_key_ridge,
             visual_regression_parents: f.visual_regression_parents,
+            synchronous: f.synchronous,
             network_from: f.network_from,
         }
     }

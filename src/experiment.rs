@@ -43,6 +43,10 @@ pub struct AvamOverrides {
     /// AVAM only: the articulators the visual regression is keyed on, if not the visual
     /// parents (which then key only the GMM sets EM uses).
     pub visual_regression_parents: Option<Vec<usize>>,
+    /// AVAM only, the asynchrony ablation: articulators at the canonical values of their own
+    /// label in EM (no lag or lead) and one configuration per sub-phone state in the decoding
+    /// graph, besides the bridges an ordinal articulator needs to step between values.
+    pub synchronous: bool,
     /// avpm-net / avtm-net (and the AVAM): the AVAM model file whose visual network the
     /// model's visual stream shares instead of training its own.
     pub network_from: Option<std::path::PathBuf>,
@@ -74,6 +78,10 @@ impl AvamOverrides {
             if let Some(p) = &self.visual_regression_parents {
                 r.parents = Some(p.clone());
             }
+        }
+        if self.synchronous {
+            cfg.em_context_runs = 0;
+            cfg.compile.max_configs_per_q = 1;
         }
         cfg
     }
@@ -228,6 +236,9 @@ pub fn train_system(
                 System::AvtmNet(NetHmm::fit(hmm, net, &cfg, &utts).map_err(model_err)?)
             }
         }
+        SystemKind::Net => {
+            System::Net(shared_network(avam, &speaker_norm, visual_mean.as_deref())?.0)
+        }
         SystemKind::Ridge => System::Ridge(Ridge::fit(&utts, 100.0)?),
         SystemKind::Mean => System::Mean(global_mean(&utts)),
     };
@@ -272,7 +283,7 @@ fn shared_network(
     mouthsync_models::clg::RegressionConfig,
 )> {
     let path = avam.network_from.as_deref().ok_or_else(|| {
-        Error::Invalid("avpm-net and avtm-net need --network-from AVAM.model".into())
+        Error::Invalid("avpm-net, avtm-net and net need --network-from AVAM.model".into())
     })?;
     let donor = ModelFile::load(path)?;
     let reg = match &donor.system {

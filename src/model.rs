@@ -15,6 +15,7 @@ use mouthsync_models::avpm::Avpm;
 use mouthsync_models::avtm::Avtm;
 use mouthsync_models::invert::{Init, Invert, InvertOptions};
 use mouthsync_models::net_hmm::{AvpmNet, AvtmNet};
+use mouthsync_models::network::AudioVisualNet;
 use mouthsync_video::MouthTrackerConfig;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -39,6 +40,8 @@ pub enum SystemKind {
     Ridge,
     /// Baseline: the global mean of the training visual parameters.
     Mean,
+    /// Baseline: an AVAM's visual network alone, as a regressor from the audio window.
+    Net,
 }
 
 impl SystemKind {
@@ -51,6 +54,7 @@ impl SystemKind {
             SystemKind::Mean => "mean",
             SystemKind::AvpmNet => "avpm-net",
             SystemKind::AvtmNet => "avtm-net",
+            SystemKind::Net => "net",
         }
     }
 }
@@ -66,6 +70,7 @@ pub enum System {
     Mean(Vec<f32>),
     AvpmNet(AvpmNet),
     AvtmNet(AvtmNet),
+    Net(AudioVisualNet),
 }
 
 /// A model file's contents.
@@ -109,6 +114,7 @@ impl ModelFile {
             System::Mean(_) => SystemKind::Mean,
             System::AvpmNet(_) => SystemKind::AvpmNet,
             System::AvtmNet(_) => SystemKind::AvtmNet,
+            System::Net(_) => SystemKind::Net,
         }
     }
 
@@ -197,6 +203,10 @@ impl ModelFile {
                 .invert_with(audio, n_frames, self.init, opts)
                 .map(|i| i.visual),
             System::Ridge(r) => return Ok(r.predict(audio, n_frames)),
+            System::Net(n) => {
+                let v = n.predict(audio, n_frames);
+                return Ok(v.iter().map(|&x| x as f32).collect());
+            }
             System::Mean(m) => return Ok(m.repeat(n_frames)),
         };
         out.map_err(|e| Error::Invalid(format!("inversion failed: {e}")))

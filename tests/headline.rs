@@ -1,10 +1,12 @@
 //! The project's headline figures, on the full dev split of GRID s1 (90 utterances never trained
 //! on), from the shipped models: the objective evaluation of the paper (eq. 9 PNME) reproduces
-//! docs/results.md's table to the third decimal, and the ordering AVAM < AVTM < AVPM holds
-//! per utterance, with paired 95 % intervals of the differences below zero.
+//! docs/results.md's table to the third decimal, and the orderings hold per utterance, with
+//! paired 95 % intervals of the differences below zero: AVAM < AVTM < AVPM for the paper's
+//! HMMs against the network-mean AVAM, and AVTM-net < AVPM-net < AVAM once the HMMs have the
+//! AVAM's visual family.
 //!
-//! This is what `mouthsync eval --model models/{avpm,avtm,avam}.model --corpus
-//! ../shared/corpus/grid-s1 --ids DEV` computes, through the same library calls.
+//! This is what `mouthsync eval --model models/{avpm,avtm,avam,avpm-net,avtm-net}.model
+//! --corpus ../shared/corpus/grid-s1 --ids DEV` computes, through the same library calls.
 
 mod common;
 
@@ -20,6 +22,9 @@ use std::path::Path;
 const PNME_AVPM: f64 = 5.007;
 const PNME_AVTM: f64 = 4.845;
 const PNME_AVAM: f64 = 4.559;
+/// The HMMs with the AVAM's visual family (its network, per-state corrections).
+const PNME_AVPM_NET: f64 = 4.523;
+const PNME_AVTM_NET: f64 = 4.492;
 
 #[test]
 fn shipped_models_reproduce_the_dev_pnme_table() {
@@ -33,7 +38,7 @@ fn shipped_models_reproduce_the_dev_pnme_table() {
         "GRID s1's dev split is every 10th of 900 sorted ids"
     );
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
-    let models: Vec<(String, ModelFile)> = ["avpm", "avtm", "avam"]
+    let models: Vec<(String, ModelFile)> = ["avpm", "avtm", "avam", "avpm-net", "avtm-net"]
         .iter()
         .map(|n| {
             let m = ModelFile::load(&root.join(format!("{n}.model"))).unwrap();
@@ -45,13 +50,15 @@ fn shipped_models_reproduce_the_dev_pnme_table() {
     let ev = evaluate(&models, &inputs, false, WarpChoice::Auto, &|| {}).unwrap();
     let pnme: Vec<f64> = ev.systems.iter().map(|s| s.2.pnme).collect();
     eprintln!(
-        "dev PNME: AVPM {:.4} %, AVTM {:.4} %, AVAM {:.4} %",
-        pnme[0], pnme[1], pnme[2]
+        "dev PNME: AVPM {:.4} %, AVTM {:.4} %, AVAM {:.4} %, AVPM-net {:.4} %, AVTM-net {:.4} %",
+        pnme[0], pnme[1], pnme[2], pnme[3], pnme[4]
     );
     for (got, want, name) in [
         (pnme[0], PNME_AVPM, "AVPM"),
         (pnme[1], PNME_AVTM, "AVTM"),
         (pnme[2], PNME_AVAM, "AVAM"),
+        (pnme[3], PNME_AVPM_NET, "AVPM-net"),
+        (pnme[4], PNME_AVTM_NET, "AVTM-net"),
     ] {
         assert!(
             (got - want).abs() < 0.001,
@@ -64,6 +71,10 @@ fn shipped_models_reproduce_the_dev_pnme_table() {
         (2, 1, "AVAM − AVTM"),
         (1, 0, "AVTM − AVPM"),
         (2, 0, "AVAM − AVPM"),
+        // With the same visual family the structures' order turns round: the phone and
+        // triphone HMMs beat the articulatory DBN (docs/results.md, "The paper's claim").
+        (3, 2, "AVPM-net − AVAM"),
+        (4, 3, "AVTM-net − AVPM-net"),
     ] {
         let d: Vec<f64> = per_utt(better)
             .iter()

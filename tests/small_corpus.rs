@@ -8,7 +8,7 @@ mod common;
 
 use mouthsync::corpus::{is_dev, Corpus};
 use mouthsync::experiment::{evaluate, front_ends, train_system, AvamOverrides, NormTraining};
-use mouthsync::model::{ModelFile, SystemKind};
+use mouthsync::model::{ModelFile, System, SystemKind};
 use mouthsync::prepare::{prepare, NoProgress, PrepareConfig};
 use mouthsync::speaker::WarpChoice;
 use std::path::{Path, PathBuf};
@@ -181,6 +181,95 @@ fn pnme_ordering_avam_avtm_avpm_on_a_small_slice() {
         avtm < avpm - AVTM_BELOW_AVPM,
         "AVTM {avtm:.3} % is not {AVTM_BELOW_AVPM} below AVPM {avpm:.3} %"
     );
+}
+
+/// `train --system avpm-net --network-from AVAM` gives the AVPM's structure the AVAM's visual
+/// network bit for bit (trained once, shared) with per-state corrections; on the slice it
+/// scores below the paper-family AVPM and the network alone; a donor of another store (other
+/// speaker statistics) and a donor without a network are refused.
+#[test]
+fn network_mean_avpm_shares_the_avams_network() {
+    let f = fixture();
+    let models = models();
+    let avam_path = &models[2].1;
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("avpm-net.model");
+    run_ok(&[
+        "train",
+        "--store",
+        s(&f.store),
+        "--system",
+        "avpm-net",
+        "--network-from",
+        s(avam_path),
+        "-o",
+        s(&out),
+    ]);
+    let net_path = dir.path().join("net.model");
+    run_ok(&[
+        "train",
+        "--store",
+        s(&f.store),
+        "--system",
+        "net",
+        "--network-from",
+        s(avam_path),
+        "-o",
+        s(&net_path),
+    ]);
+    let m = ModelFile::load(&out).unwrap();
+    let (System::AvpmNet(hmm), System::Avam(avam)) = (&m.system, &models[2].2.system) else {
+        panic!("{:?} / {:?}", m.kind(), models[2].2.kind());
+    };
+    assert!(
+        hmm.tables().network() == avam.visual_regression().and_then(|r| r.network()),
+        "the network is not the AVAM's"
+    );
+    assert!(hmm.n_own_corrections() > 60, "{}", hmm.n_own_corrections());
+    let corpus = Corpus::open(&f.dev).unwrap();
+    let (inputs, _) = front_ends(&corpus, &m.tracker, &|| {});
+    let named = vec![
+        ("avpm".to_string(), ModelFile::load(&models[0].1).unwrap()),
+        ("net".to_string(), ModelFile::load(&net_path).unwrap()),
+        ("avpm-net".to_string(), m),
+    ];
+    let ev = evaluate(&named, &inputs, false, WarpChoice::Auto, &|| {}).unwrap();
+    let pnme: Vec<f64> = ev.systems.iter().map(|(_, _, s)| s.pnme).collect();
+    eprintln!(
+        "slice PNME: avpm {:.3}, net {:.3}, avpm-net {:.3}",
+        pnme[0], pnme[1], pnme[2]
+    );
+    assert!(pnme[2] < pnme[0] - 0.3, "{pnme:?}");
+    assert!(pnme[2] < pnme[1], "{pnme:?}");
+    run_err(
+        &[
+            "train",
+            "--store",
+            s(&f.store),
+            "--system",
+            "avpm-net",
+            "--network-from",
+            s(&shipped("avam.model")),
+            "-o",
+            s(&dir.path().join("x.model")),
+        ],
+        "speaker normalisation",
+    );
+    run_err(
+        &[
+            "train",
+            "--store",
+            s(&f.store),
+            "--system",
+            "avtm-net",
+            "--network-from",
+            s(&models[0].1),
+            "-o",
+            s(&dir.path().join("y.model")),
+        ],
+        "not an AVAM with a network-mean visual stream",
+    );
+    assert!(!dir.path().join("x.model").exists() && !dir.path().join("y.model").exists());
 }
 
 fn bin() -> Command {
@@ -406,14 +495,23 @@ fn eval_prints_the_librarys_scores() {
     let (inputs, _) = front_ends(&corpus, &named[0].1.tracker, &|| {});
     let ev = evaluate(&named, &inputs, false, WarpChoice::Auto, &|| {}).unwrap();
     let lines: Vec<&str> = out.trim_end().lines().collect();
-    assert_eq!(lines.len(), 4, "{out}");
-    for ((name, _, sc), line) in ev.systems.iter().zip(&lines[2..]) {
+    assert_eq!(lines.len(), 4 + 6, "{out}");
+    for ((name, _, sc), line) in ev.systems.iter().zip(&lines[2..4]) {
         let want = format!(
             "| {name} | {:.2} | {:.4} | {:.3} | {:.3} | 5 |",
             sc.pnme, sc.rmse, sc.corr_mean, sc.corr_p1
         );
         assert_eq!(*line, want);
     }
+    // The paired comparison of the two rows, from the same per-utterance scores.
+    let p =
+        mouthsync::eval::paired_difference(&ev.systems[0].2.pnme_utt, &ev.systems[1].2.pnme_utt)
+            .unwrap();
+    let want = format!(
+        "| avpm − avam | {:+.3} | [{:+.3}, {:+.3}] | [{:+.3}, {:+.3}] | {}/5 |",
+        p.mean, p.t95.0, p.t95.1, p.bootstrap95.0, p.bootstrap95.1, p.a_lower
+    );
+    assert_eq!(lines[9], want, "{out}");
     assert!(ev.systems[1].2.pnme < ev.systems[0].2.pnme, "{out}");
     for p in ["pnme.png", "trajectories.png"] {
         let b = std::fs::read(plots.join(p)).unwrap();
