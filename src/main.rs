@@ -686,7 +686,7 @@ fn run(mut cli: Cli) -> Result<()> {
                 Some("audio-only") => Some(mouthsync_models::invert::Init::AudioOnly),
                 Some(x) => bail!("--init {x}: expected global-mean or audio-only"),
             };
-            let models: Vec<(String, ModelFile)> = model
+            let mut models: Vec<(String, ModelFile)> = model
                 .iter()
                 .map(|p| {
                     let mut m = ModelFile::load(p)?;
@@ -707,6 +707,14 @@ fn run(mut cli: Cli) -> Result<()> {
                     Ok((name, m))
                 })
                 .collect::<Result<_>>()?;
+            for i in 1..models.len() {
+                let base = models[i].0.clone();
+                let mut k = 2;
+                while models[..i].iter().any(|(n, _)| *n == models[i].0) {
+                    models[i].0 = format!("{base}-{k}");
+                    k += 1;
+                }
+            }
             let mut corpus = Corpus::open(&corpus)?;
             if let Some(ids) = ids {
                 corpus = corpus.with_ids_file(&ids)?;

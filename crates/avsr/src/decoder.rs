@@ -202,12 +202,7 @@ impl WordDecoder {
     /// Viterbi decoding of one utterance.
     pub fn decode<E: Emissions + ?Sized>(&self, em: &E) -> Result<Decoding> {
         let opts = EngineOptions { beam: self.beam };
-        let path = match engine::viterbi(&self.graph, em, &opts) {
-            Err(e) if e.is_no_path() && self.beam.is_some() => {
-                engine::viterbi(&self.graph, em, &EngineOptions::exact())
-            }
-            r => r,
-        }?;
+        let path = mouthsync_hmm::with_beam_retry(&opts, |o| engine::viterbi(&self.graph, em, o))?;
         Ok(Decoding {
             words: self.words_of_path(&path.states),
             log_likelihood: path.log_likelihood,

@@ -1001,8 +1001,8 @@ impl HmmSet {
 }
 
 /// Runs `f` with `opts`; if that fails with no path under a beam, once more
-/// without beam.
-pub(crate) fn with_beam_retry<R>(
+/// without beam: the one rule every beamed search of the project falls back by.
+pub fn with_beam_retry<R>(
     opts: &EngineOptions,
     f: impl Fn(&EngineOptions) -> Result<R>,
 ) -> Result<R> {

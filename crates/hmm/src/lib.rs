@@ -67,8 +67,8 @@ pub use error::{HmmError, Result};
 pub use gmm::{DiagGmm, GmmAccumulator, GmmUpdateOptions, GmmUpdateStats, VarianceFloor};
 pub use graph::{Arc, GraphBuilder, StateGraph, ALWAYS};
 pub use hmm::{
-    FeatureEmissions, GraphMap, HmmAccumulator, HmmSet, IterationReport, PhoneHmm, SegmentSpec,
-    StateInfo, TrainOptions, TrainUtterance, UpdateReport, UtteranceSpec,
+    with_beam_retry, FeatureEmissions, GraphMap, HmmAccumulator, HmmSet, IterationReport, PhoneHmm,
+    SegmentSpec, StateInfo, TrainOptions, TrainUtterance, UpdateReport, UtteranceSpec,
 };
 
 /// Natural log of 2π.

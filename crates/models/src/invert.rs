@@ -26,7 +26,7 @@ use crate::data::VISUAL_DIM;
 use crate::error::{ModelError, Result};
 use crate::structure::AvStructure;
 use crate::validation::validate_audio;
-use mouthsync_hmm::{engine, Emissions, EngineOptions, Posteriors, StateGraph};
+use mouthsync_hmm::{engine, with_beam_retry, Emissions, EngineOptions, Posteriors, StateGraph};
 use serde::{Deserialize, Serialize};
 
 /// Options of [`invert`].
@@ -130,15 +130,9 @@ fn e_step(
         n_emissions: n_emitters,
         data: em,
     };
-    let opts = EngineOptions { beam };
-    match engine::forward_backward(graph, &dense, &opts) {
-        Err(e) if e.is_no_path() && beam.is_some() => Ok(engine::forward_backward(
-            graph,
-            &dense,
-            &EngineOptions::exact(),
-        )?),
-        r => Ok(r?),
-    }
+    Ok(with_beam_retry(&EngineOptions { beam }, |o| {
+        engine::forward_backward(graph, &dense, o)
+    })?)
 }
 
 /// `(t, e, γ, num, den)`: adds emitter `e`'s eq. 8 terms at frame `t` with weight `γ`.

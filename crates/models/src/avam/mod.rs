@@ -753,13 +753,9 @@ fn posteriors_of(
         );
     }
     let em = EmissionMatrix::new(n, ne, data)?;
-    match forward_backward(&view.graph, &em, opts) {
-        Ok(p) => Ok(p),
-        Err(mouthsync_hmm::HmmError::NoPath { .. }) if opts.beam.is_some() => {
-            Ok(forward_backward(&view.graph, &em, &EngineOptions::exact())?)
-        }
-        Err(e) => Err(e.into()),
-    }
+    Ok(mouthsync_hmm::with_beam_retry(opts, |o| {
+        forward_backward(&view.graph, &em, o)
+    })?)
 }
 
 /// The visual estimate from the audio alone: forward–backward with the visual stream
@@ -803,12 +799,9 @@ fn audio_only_from_cache(
         }
     }
     let em = EmissionMatrix::new(n_frames, ne, data)?;
-    let post = match forward_backward(&view.graph, &em, &EngineOptions { beam }) {
-        Err(mouthsync_hmm::HmmError::NoPath { .. }) if beam.is_some() => {
-            forward_backward(&view.graph, &em, &EngineOptions::exact())?
-        }
-        r => r?,
-    };
+    let post = mouthsync_hmm::with_beam_retry(&EngineOptions { beam }, |o| {
+        forward_backward(&view.graph, &em, o)
+    })?;
     let nv = view.visual_sets.len();
     let mut gv = vec![0.0; nv];
     let mut out = Vec::with_capacity(n_frames * VISUAL_DIM);

@@ -25,7 +25,7 @@ use crate::error::{ModelError, Result};
 use crate::network::AudioVisualNet;
 use mouthsync_hmm::{
     forward_backward, DiagGmm, EngineOptions, FnEmissions, GmmAccumulator, GmmUpdateOptions,
-    HmmError, VarianceFloor,
+    VarianceFloor,
 };
 use rayon::prelude::*;
 use std::cell::RefCell;
@@ -294,28 +294,9 @@ fn e_step_utterance(m: &Model<'_>, ui: usize, u: &AvUtterance, st: &mut EStats) 
     let opts = EngineOptions {
         beam: m.cfg.em_beam,
     };
-    let post = match forward_backward(&graph, &em, &opts) {
+    // The memo is keyed by frame, so a retry without beam may reuse it.
+    let post = match mouthsync_hmm::with_beam_retry(&opts, |o| forward_backward(&graph, &em, o)) {
         Ok(p) => p,
-        Err(HmmError::NoPath { .. }) if opts.beam.is_some() => {
-            // Fresh memo: the engine restarts from frame 0.
-            memo_a
-                .borrow_mut()
-                .0
-                .iter_mut()
-                .for_each(|x| *x = usize::MAX);
-            memo_v
-                .borrow_mut()
-                .0
-                .iter_mut()
-                .for_each(|x| *x = usize::MAX);
-            match forward_backward(&graph, &em, &EngineOptions::exact()) {
-                Ok(p) => p,
-                Err(e) => {
-                    st.failed.push(format!("{}: {e}", u.id));
-                    return Ok(());
-                }
-            }
-        }
         Err(e) => {
             st.failed.push(format!("{}: {e}", u.id));
             return Ok(());
