@@ -76,14 +76,11 @@ pub fn score(system: &str, actual: &[Vec<f32>], estimated: &[Vec<f32>]) -> Resul
     let mut abs_param = vec![0.0f64; VISUAL_DIM];
     let mut sq = 0.0f64;
     let mut n_frames = 0usize;
-    // Sums for Pearson per parameter.
-    let (mut sx, mut sy, mut sxx, mut syy, mut sxy) = (
-        vec![0.0f64; VISUAL_DIM],
-        vec![0.0f64; VISUAL_DIM],
-        vec![0.0f64; VISUAL_DIM],
-        vec![0.0f64; VISUAL_DIM],
-        vec![0.0f64; VISUAL_DIM],
-    );
+    // Every frame's value per parameter, for Pearson.
+    let total: usize = actual.iter().map(Vec::len).sum::<usize>() / VISUAL_DIM;
+    let column =
+        || -> Vec<Vec<f64>> { (0..VISUAL_DIM).map(|_| Vec::with_capacity(total)).collect() };
+    let (mut cols_a, mut cols_e) = (column(), column());
     for (i, (a, e)) in actual.iter().zip(estimated).enumerate() {
         if a.len() != e.len() || a.len() % VISUAL_DIM != 0 || a.is_empty() {
             return Err(Error::Invalid(format!(
@@ -101,28 +98,18 @@ pub fn score(system: &str, actual: &[Vec<f32>], estimated: &[Vec<f32>]) -> Resul
             abs += d;
             abs_param[j] += d;
             sq += d * d;
-            sx[j] += x;
-            sy[j] += y;
-            sxx[j] += x * x;
-            syy[j] += y * y;
-            sxy[j] += x * y;
+            cols_a[j].push(x);
+            cols_e[j].push(y);
         }
         pnme_utt.push(100.0 * abs / (t * VISUAL_DIM) as f64);
         n_frames += t;
     }
     let n = n_frames as f64;
     let pnme_param: Vec<f64> = abs_param.iter().map(|s| 100.0 * s / n).collect();
-    let corr: Vec<f64> = (0..VISUAL_DIM)
-        .map(|j| {
-            let cov = sxy[j] / n - sx[j] / n * sy[j] / n;
-            let vx = sxx[j] / n - (sx[j] / n).powi(2);
-            let vy = syy[j] / n - (sy[j] / n).powi(2);
-            if vx <= 1e-18 || vy <= 1e-18 {
-                0.0
-            } else {
-                cov / (vx * vy).sqrt()
-            }
-        })
+    let corr: Vec<f64> = cols_a
+        .iter()
+        .zip(&cols_e)
+        .map(|(a, e)| pearson(a, e))
         .collect();
     Ok(Scores {
         system: system.to_string(),
@@ -152,18 +139,30 @@ pub fn mean_normalise(v: &mut [f32], dim: usize, target: &[f32]) {
     }
 }
 
-/// A 3-frame centred mean filter over time (the paper's jitter removal), ends held.
-pub fn mean_filter3(v: &[f32], dim: usize) -> Vec<f32> {
-    let t = v.len() / dim.max(1);
-    let mut out = v.to_vec();
-    for i in 0..t {
-        let a = i.saturating_sub(1);
-        let b = (i + 1).min(t - 1);
-        for d in 0..dim {
-            out[i * dim + d] = (v[a * dim + d] + v[i * dim + d] + v[b * dim + d]) / 3.0;
-        }
+pub use mouthsync_models::invert::mean_filter3;
+
+/// Pearson correlation, two-pass (0 when either side is constant): the one correlation of the
+/// project's evaluations.
+pub fn pearson(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    if n < 2 {
+        return 0.0;
     }
-    out
+    let (a, b) = (&a[..n], &b[..n]);
+    let ma = a.iter().sum::<f64>() / n as f64;
+    let mb = b.iter().sum::<f64>() / n as f64;
+    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
+    for (x, y) in a.iter().zip(b) {
+        let (x, y) = (x - ma, y - mb);
+        sab += x * y;
+        saa += x * x;
+        sbb += y * y;
+    }
+    if saa <= 0.0 || sbb <= 0.0 {
+        0.0
+    } else {
+        sab / (saa * sbb).sqrt()
+    }
 }
 
 /// A paired comparison of two systems on the same utterances: the per-utterance differences

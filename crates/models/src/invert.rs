@@ -191,24 +191,29 @@ pub(crate) fn posterior_visual_mean(
     Ok(out)
 }
 
-/// 3-frame centred moving average (2 frames at the ends).
+/// The paper's 3-frame centred mean filter over time of a row-major `T × dim` matrix, the
+/// end frames held (each end's missing neighbour is the end itself): the one smoother of the
+/// project, used by `eval --smooth` and [`InvertOptions::smooth`].
+pub fn mean_filter3(v: &[f32], dim: usize) -> Vec<f32> {
+    let t = v.len().checked_div(dim).unwrap_or(0);
+    let mut out = v.to_vec();
+    for i in 0..t {
+        let a = i.saturating_sub(1);
+        let b = (i + 1).min(t - 1);
+        for d in 0..dim {
+            out[i * dim + d] = (v[a * dim + d] + v[i * dim + d] + v[b * dim + d]) / 3.0;
+        }
+    }
+    out
+}
+
+/// [`mean_filter3`] in place on a `T × 90` visual estimate.
 pub fn smooth3(visual: &mut [f32], n_frames: usize) {
     if n_frames < 2 || visual.len() != n_frames * VISUAL_DIM {
         return;
     }
-    let src = visual.to_vec();
-    for t in 0..n_frames {
-        let lo = t.saturating_sub(1);
-        let hi = (t + 1).min(n_frames - 1);
-        let n = (hi - lo + 1) as f32;
-        for d in 0..VISUAL_DIM {
-            let mut s = 0.0f32;
-            for u in lo..=hi {
-                s += src[u * VISUAL_DIM + d];
-            }
-            visual[t * VISUAL_DIM + d] = s / n;
-        }
-    }
+    let out = mean_filter3(visual, VISUAL_DIM);
+    visual.copy_from_slice(&out);
 }
 
 /// Baum–Welch inversion of one utterance (see the module docs), starting from the model's

@@ -251,6 +251,9 @@ fn smoothing_is_a_three_frame_mean() {
         + raw.visual[(t + 1) * VISUAL_DIM + d])
         / 3.0;
     assert!((sm.visual[t * VISUAL_DIM + d] - avg).abs() < 1e-5);
+    // The end frames are held: the first averages itself twice with its neighbour.
+    let end = (2.0 * raw.visual[d] + raw.visual[VISUAL_DIM + d]) / 3.0;
+    assert!((sm.visual[d] - end).abs() < 1e-5);
 }
 
 #[test]
