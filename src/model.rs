@@ -185,23 +185,22 @@ impl ModelFile {
     }
 
     fn estimate_chunk(&self, audio: &[f32], n_frames: usize) -> Result<Vec<f32>> {
-        let opts = &self.invert;
+        fn visual_of<S: Invert>(
+            m: &S,
+            audio: &[f32],
+            n_frames: usize,
+            init: Init,
+            opts: &InvertOptions,
+        ) -> mouthsync_models::Result<Vec<f32>> {
+            m.invert_with(audio, n_frames, init, opts).map(|i| i.visual)
+        }
+        let (init, opts) = (self.init, &self.invert);
         let out = match &self.system {
-            System::Avpm(m) => m
-                .invert_with(audio, n_frames, self.init, opts)
-                .map(|i| i.visual),
-            System::Avtm(m) => m
-                .invert_with(audio, n_frames, self.init, opts)
-                .map(|i| i.visual),
-            System::Avam(m) => m
-                .invert_with(audio, n_frames, self.init, opts)
-                .map(|i| i.visual),
-            System::AvpmNet(m) => m
-                .invert_with(audio, n_frames, self.init, opts)
-                .map(|i| i.visual),
-            System::AvtmNet(m) => m
-                .invert_with(audio, n_frames, self.init, opts)
-                .map(|i| i.visual),
+            System::Avpm(m) => visual_of(m, audio, n_frames, init, opts),
+            System::Avtm(m) => visual_of(m, audio, n_frames, init, opts),
+            System::Avam(m) => visual_of(m, audio, n_frames, init, opts),
+            System::AvpmNet(m) => visual_of(m, audio, n_frames, init, opts),
+            System::AvtmNet(m) => visual_of(m, audio, n_frames, init, opts),
             System::Ridge(r) => return Ok(r.predict(audio, n_frames)),
             System::Net(n) => {
                 let v = n.predict(audio, n_frames);

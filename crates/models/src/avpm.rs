@@ -209,16 +209,19 @@ impl Avpm {
     pub fn occupancy(&self) -> &[f64] {
         &self.parts.occupancy
     }
-    /// The decoding network (states point at the set's emitters: `3·phone + state`).
-    pub fn decoding_graph(&self) -> &StateGraph {
+}
+
+crate::joint_bank::joint_bank_structure!(Avpm, |m| (&m.graph, m.bank));
+
+impl crate::net_hmm::JointHmm for Avpm {
+    fn graph(&self) -> &StateGraph {
         &self.graph
     }
-    /// The joint emitters in the form inversion reads.
-    pub fn emitter_bank(&self) -> &JointBank {
+    fn bank(&self) -> &JointBank {
         &self.bank
     }
-    /// The emitter of every frame's labelled phone state.
-    pub fn frame_emitters(&self, u: &AvUtterance) -> Vec<Option<u32>> {
+    /// Emitter ids are `3·phone + state`.
+    fn label_emitters(&self, u: &AvUtterance) -> Vec<Option<u32>> {
         u.states
             .iter()
             .map(|&(p, s)| {
@@ -228,8 +231,6 @@ impl Avpm {
             .collect()
     }
 }
-
-crate::joint_bank::joint_bank_structure!(Avpm, |m| (&m.graph, m.bank));
 
 /// The phone-loop decoding network (see the module docs). Models are indexed by phone id;
 /// only phones seen in training take part.

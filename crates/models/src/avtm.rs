@@ -486,39 +486,6 @@ impl Avtm {
     pub fn nodes(&self) -> &[((u16, u16, u16), usize)] {
         &self.net.nodes
     }
-    /// The decoding network (states point at compact emitter ids).
-    pub fn decoding_graph(&self) -> &StateGraph {
-        &self.net.graph
-    }
-    /// The network's joint emitters (compact ids) in the form inversion reads.
-    pub fn emitter_bank(&self) -> &JointBank {
-        &self.net.bank
-    }
-    /// The network emitter (compact id) of every frame's labelled phone state in its
-    /// triphone context, resolved as the network resolves contexts; `None` where that model
-    /// is not in the network.
-    pub fn frame_emitters(&self, u: &AvUtterance) -> Vec<Option<u32>> {
-        let res = Resolver::new(&self.parts.contexts, &self.parts.instances);
-        let mut compact = vec![u32::MAX; self.parts.set.emitters().len()];
-        for (c, &e) in self.net.emitters.iter().enumerate() {
-            compact[e] = c as u32;
-        }
-        let mut out = vec![None; u.n_frames];
-        for (l, p, r, start, end) in instance_contexts(u) {
-            let Some(m) = self.parts.set.model(res.resolve(l, p, r)) else {
-                continue;
-            };
-            for (t, o) in out.iter_mut().enumerate().take(end).skip(start) {
-                let s = u.states[t].1 as usize;
-                *o = m
-                    .emitters
-                    .get(s)
-                    .map(|&e| compact[e])
-                    .filter(|&c| c != u32::MAX);
-            }
-        }
-        out
-    }
     /// Set emitter id of every network emitter (the ids [`AvStructure`] speaks of).
     pub fn network_emitters(&self) -> &[usize] {
         &self.net.emitters
@@ -546,6 +513,40 @@ impl Avtm {
 }
 
 crate::joint_bank::joint_bank_structure!(Avtm, |m| (&m.net.graph, m.net.bank));
+
+impl crate::net_hmm::JointHmm for Avtm {
+    fn graph(&self) -> &StateGraph {
+        &self.net.graph
+    }
+    fn bank(&self) -> &JointBank {
+        &self.net.bank
+    }
+    /// The compact emitter of every frame's labelled phone state in its triphone context,
+    /// resolved as the network resolves contexts; `None` where that model is not in the
+    /// network.
+    fn label_emitters(&self, u: &AvUtterance) -> Vec<Option<u32>> {
+        let res = Resolver::new(&self.parts.contexts, &self.parts.instances);
+        let mut compact = vec![u32::MAX; self.parts.set.emitters().len()];
+        for (c, &e) in self.net.emitters.iter().enumerate() {
+            compact[e] = c as u32;
+        }
+        let mut out = vec![None; u.n_frames];
+        for (l, p, r, start, end) in instance_contexts(u) {
+            let Some(m) = self.parts.set.model(res.resolve(l, p, r)) else {
+                continue;
+            };
+            for (t, o) in out.iter_mut().enumerate().take(end).skip(start) {
+                let s = u.states[t].1 as usize;
+                *o = m
+                    .emitters
+                    .get(s)
+                    .map(|&e| compact[e])
+                    .filter(|&c| c != u32::MAX);
+            }
+        }
+        out
+    }
+}
 
 /// Trains the monophone AVPM (`cfg.avpm`) and then the AVTM on top of it.
 pub fn train(utts: &[AvUtterance], cfg: &AvtmConfig, progress: &dyn Fn(&str)) -> Result<Avtm> {

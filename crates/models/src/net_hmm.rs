@@ -44,30 +44,6 @@ pub trait JointHmm: Sync {
     fn label_emitters(&self, u: &AvUtterance) -> Vec<Option<u32>>;
 }
 
-impl JointHmm for Avpm {
-    fn graph(&self) -> &StateGraph {
-        self.decoding_graph()
-    }
-    fn bank(&self) -> &JointBank {
-        self.emitter_bank()
-    }
-    fn label_emitters(&self, u: &AvUtterance) -> Vec<Option<u32>> {
-        self.frame_emitters(u)
-    }
-}
-
-impl JointHmm for Avtm {
-    fn graph(&self) -> &StateGraph {
-        self.decoding_graph()
-    }
-    fn bank(&self) -> &JointBank {
-        self.emitter_bank()
-    }
-    fn label_emitters(&self, u: &AvUtterance) -> Vec<Option<u32>> {
-        self.frame_emitters(u)
-    }
-}
-
 /// The serialised form of a [`NetHmm`] (precisions are derived on load).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct NetHmmParts<H> {

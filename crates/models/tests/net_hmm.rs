@@ -8,7 +8,7 @@ use mouthsync_models::avtm::{self, AvtmConfig};
 use mouthsync_models::clg::RegressionConfig;
 use mouthsync_models::data::{AvUtterance, AUDIO_DIM, VISUAL_DIM};
 use mouthsync_models::invert::{invert, Init, InvertOptions};
-use mouthsync_models::net_hmm::{AvpmNet, AvtmNet, NetHmm};
+use mouthsync_models::net_hmm::{AvpmNet, AvtmNet, JointHmm, NetHmm};
 use mouthsync_models::network::{AudioVisualNet, NetworkConfig};
 use mouthsync_models::{AvStructure, Invert};
 
@@ -98,7 +98,7 @@ fn the_network_family_carries_what_joint_gaussians_cannot_and_keeps_em_monotone(
     // the four phones (and silence) has the frames to own a correction.
     assert!(train
         .iter()
-        .all(|u| paper.frame_emitters(u).iter().all(Option::is_some)));
+        .all(|u| paper.label_emitters(u).iter().all(Option::is_some)));
     assert_eq!(
         with_net.n_own_corrections(),
         5 * 3,
@@ -175,7 +175,7 @@ fn the_network_family_carries_what_joint_gaussians_cannot_and_keeps_em_monotone(
     let tri = avtm::train_from(&paper, &train, &tc, &quiet).unwrap();
     let labelled = train
         .iter()
-        .flat_map(|u| tri.frame_emitters(u))
+        .flat_map(|u| tri.label_emitters(u))
         .filter(Option::is_some)
         .count();
     let frames: usize = train.iter().map(|u| u.n_frames).sum();
