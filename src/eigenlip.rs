@@ -11,6 +11,8 @@ use serde::{Deserialize, Serialize};
 pub const PARAMS_PER_CHANNEL: usize = 30;
 /// Visual parameters per frame (3 × 30).
 pub const N_VISUAL: usize = 3 * PARAMS_PER_CHANNEL;
+/// Components summed side by side by [`EigenlipBasis::project_many`].
+const LANES: usize = 8;
 
 /// A PCA basis per colour channel over mouth images of one size.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -158,6 +160,63 @@ impl EigenlipBasis {
         Ok(out)
     }
 
+    /// [`Self::project`] of many images of the basis's size, each given as its RGB bytes: the
+    /// same coefficients bit for bit (every dot product summed in pixel order from −0.0), made
+    /// eight components at a time from a component-interleaved copy of the basis, so that one
+    /// pass over an image's pixels feeds eight independent sums that vectorise.
+    pub fn project_many<'a>(
+        &self,
+        images: impl IntoIterator<Item = &'a [u8]>,
+        n: usize,
+    ) -> Result<Vec<Vec<f32>>> {
+        let n = n.min(self.n_components);
+        let p = self.pixels();
+        let blocks = n.div_ceil(LANES);
+        // Per channel and block of eight components, pixel-major: lane `l` of pixel `j` is
+        // component `LANES·b + l` at `j` (zero past the last component: those lanes are unused).
+        let interleaved: [Vec<[f32; LANES]>; 3] = std::array::from_fn(|c| {
+            let comps = &self.components[c];
+            let mut t = vec![[0f32; LANES]; blocks * p];
+            for (b, block) in t.chunks_exact_mut(p).enumerate() {
+                for l in 0..LANES.min(n - LANES * b) {
+                    let row = &comps[(LANES * b + l) * p..(LANES * b + l + 1) * p];
+                    for (lanes, &v) in block.iter_mut().zip(row) {
+                        lanes[l] = v;
+                    }
+                }
+            }
+            t
+        });
+        let mut centred = vec![0f32; p];
+        let mut all = Vec::new();
+        for raw in images {
+            if raw.len() != 3 * p {
+                return Err(Error::Invalid(format!(
+                    "eigenlips: image of {} bytes, basis is {}x{} RGB",
+                    raw.len(),
+                    self.width,
+                    self.height
+                )));
+            }
+            let mut out = Vec::with_capacity(3 * n);
+            for (c, comps) in interleaved.iter().enumerate() {
+                for ((x, px), m) in centred
+                    .iter_mut()
+                    .zip(raw.chunks_exact(3))
+                    .zip(&self.mean[c])
+                {
+                    *x = px[c] as f32 / 255.0 - m;
+                }
+                for (b, block) in comps.chunks_exact(p).enumerate() {
+                    let acc = dot_lanes_fastest(block, &centred);
+                    out.extend_from_slice(&acc[..LANES.min(n - LANES * b)]);
+                }
+            }
+            all.push(out);
+        }
+        Ok(all)
+    }
+
     /// The 90 visual parameters of a mouth image.
     pub fn visual_params(&self, image: &RgbImage) -> Result<Vec<f32>> {
         self.project(image, PARAMS_PER_CHANNEL)
@@ -186,6 +245,36 @@ impl EigenlipBasis {
         let k = params.len() / 3;
         self.reconstruct([&params[..k], &params[k..2 * k], &params[2 * k..3 * k]])
     }
+}
+
+/// [`dot_lanes`] with the widest vectors the CPU has.
+fn dot_lanes_fastest(block: &[[f32; LANES]], x: &[f32]) -> [f32; LANES] {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: the CPU has AVX, checked just above.
+        return unsafe { dot_lanes_avx(block, x) };
+    }
+    dot_lanes(block, x)
+}
+
+/// [`dot_lanes`] compiled for AVX: one eight-wide multiply and add per pixel.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn dot_lanes_avx(block: &[[f32; LANES]], x: &[f32]) -> [f32; LANES] {
+    dot_lanes(block, x)
+}
+
+/// Lane `l`: the sum over pixels `j`, in order from −0.0, of `block[j][l] · x[j]` (a separate
+/// multiply and add, as the scalar dot product rounds).
+#[inline(always)]
+fn dot_lanes(block: &[[f32; LANES]], x: &[f32]) -> [f32; LANES] {
+    let mut acc = [-0.0f32; LANES];
+    for (lanes, &x) in block.iter().zip(x) {
+        for (a, &v) in acc.iter_mut().zip(lanes) {
+            *a += v * x;
+        }
+    }
+    acc
 }
 
 /// Linear interpolation of per-video-frame vectors (frame k at 40k ms) onto the 100 Hz audio
@@ -249,6 +338,49 @@ mod tests {
             .max()
             .unwrap();
         assert!(err <= 2, "max reconstruction error {err}");
+    }
+
+    /// The batched projection gives `project`'s coefficients bit for bit, for component counts
+    /// below, at and past a block of eight and past the basis, and refuses a wrong-sized image.
+    #[test]
+    fn batched_projection_is_bit_identical() {
+        let imgs = synthetic_images(40);
+        // Texture the images so that all ten components carry non-trivial coefficients.
+        let imgs: Vec<RgbImage> = imgs
+            .iter()
+            .enumerate()
+            .map(|(i, im)| {
+                RgbImage::from_fn(16, 10, |x, y| {
+                    let h = (x * 73 + y * 151 + i as u32 * 977).wrapping_mul(2_654_435_761) >> 27;
+                    let p = im.get_pixel(x, y).0;
+                    image::Rgb(p.map(|v| v.saturating_add(h as u8)))
+                })
+            })
+            .collect();
+        let basis = EigenlipBasis::fit(&imgs, 10).unwrap();
+        assert_eq!(basis.n_components, 10);
+        for n in [3, 8, 10, 30] {
+            let many = basis
+                .project_many(imgs.iter().map(|im| im.as_raw().as_slice()), n)
+                .unwrap();
+            assert_eq!(many.len(), imgs.len());
+            for (im, got) in imgs.iter().zip(&many) {
+                let want = basis.project(im, n).unwrap();
+                assert_eq!(got.len(), want.len());
+                for (a, b) in got.iter().zip(&want) {
+                    assert_eq!(a.to_bits(), b.to_bits(), "n = {n}");
+                }
+            }
+        }
+        assert!(basis.project_many([&[0u8; 7][..]], 10).is_err());
+        // The portable build of the kernel gives the same sums as the one dispatched to.
+        let block: Vec<[f32; LANES]> = (0..97)
+            .map(|j| std::array::from_fn(|l| ((j * 31 + l * 7) % 19) as f32 * 0.013 - 0.1))
+            .collect();
+        let x: Vec<f32> = (0..97).map(|j| (j % 23) as f32 * 0.041 - 0.4).collect();
+        let fast = dot_lanes_fastest(&block, &x);
+        let portable = dot_lanes(&block, &x);
+        assert_eq!(fast.map(f32::to_bits), portable.map(f32::to_bits));
     }
 
     #[test]

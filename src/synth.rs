@@ -21,6 +21,7 @@ pub struct CandidateSet {
     pub width: u32,
     pub height: u32,
     /// RGB bytes, `width × height × 3` per candidate.
+    #[serde(with = "mouthsync_files::bytes::u8s")]
     pub pixels: Vec<u8>,
 }
 
@@ -69,9 +70,9 @@ pub struct MouthSynth {
 impl MouthSynth {
     /// Without candidates the synthesis is plain PCA expansion.
     pub fn new(basis: EigenlipBasis, candidates: &CandidateSet) -> Result<Self> {
-        let mut coeffs = Vec::new();
-        let images = candidates.images();
-        if !images.is_empty()
+        let size = (candidates.width * candidates.height * 3) as usize;
+        if size > 0
+            && !candidates.pixels.is_empty()
             && (candidates.width, candidates.height) != (basis.width, basis.height)
         {
             return Err(Error::Invalid(format!(
@@ -79,11 +80,19 @@ impl MouthSynth {
                 candidates.width, candidates.height, basis.width, basis.height
             )));
         }
-        for img in &images {
-            let c = basis.project(img, PARAMS_PER_CHANNEL)?;
-            let k = c.len() / 3;
-            coeffs.push(std::array::from_fn(|ch| c[ch * k..(ch + 1) * k].to_vec()));
-        }
+        let images = candidates.pixels.chunks_exact(size.max(1));
+        let coeffs: Vec<[Vec<f32>; 3]> = if size == 0 {
+            Vec::new()
+        } else {
+            basis
+                .project_many(images, PARAMS_PER_CHANNEL)?
+                .into_iter()
+                .map(|c| {
+                    let k = c.len() / 3;
+                    std::array::from_fn(|ch| c[ch * k..(ch + 1) * k].to_vec())
+                })
+                .collect()
+        };
         Ok(MouthSynth {
             basis,
             residuals: (0..coeffs.len()).map(|_| Default::default()).collect(),

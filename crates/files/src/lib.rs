@@ -5,10 +5,12 @@
 //!   and writing regular files through a temporary sibling and a rename;
 //! - [`install_interrupt_cleanup`]: no temporary left behind on SIGINT/SIGTERM, and
 //!   [`remove_stale_temps`] for those of processes that died anyway;
-//! - [`blob`]: versioned, checksummed binary files;
+//! - [`blob`]: versioned, checksummed binary files, and [`bytes`]: their byte buffers read
+//!   as one slice;
 //! - [`stdio`]: stderr messages that never panic ([`note!`]) and the closed-stdout check.
 
 pub mod blob;
+pub mod bytes;
 mod error;
 mod output;
 mod signals;

@@ -50,6 +50,7 @@ pub struct Patch {
     /// Height in pixels.
     pub height: u32,
     /// `width * height * 3` bytes, row-major RGB.
+    #[serde(with = "mouthsync_files::bytes::u8s")]
     pub rgb: Vec<u8>,
 }
 

@@ -23,6 +23,7 @@ pub struct DetailBank {
     /// Standard deviation of the Gaussian whose output was removed, source pixels.
     pub sigma: f32,
     /// Per candidate, `width × height` high-pass values, luma units, clamped to ±127.
+    #[serde(with = "mouthsync_files::bytes::i8s")]
     pub patches: Vec<i8>,
 }
 
