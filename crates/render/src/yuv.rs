@@ -99,6 +99,39 @@ impl openh264::formats::YUVSource for I420 {
     }
 }
 
+/// `(Y − 16) · 1.164` in 16.16 fixed point with the rounding half added, per luma value.
+const LUMA_TERM: [i32; 256] = {
+    let mut t = [0i32; 256];
+    let mut y = 0;
+    while y < 256 {
+        t[y] = (y as i32 - 16) * 76_309 + (1 << 15);
+        y += 1;
+    }
+    t
+};
+
+/// Where 0 sits in [`CLAMP`]: luma and chroma terms of 8-bit samples sum to −277…534 after the
+/// shift, so every index lies inside the table and the mask in the lookup never changes one.
+const CLAMP_OFFSET: i32 = 384;
+
+/// `clamp(i − CLAMP_OFFSET, 0, 255)`.
+const CLAMP: [u8; 1024] = {
+    let mut t = [0u8; 1024];
+    let mut i = 0;
+    while i < 1024 {
+        let v = i as i32 - CLAMP_OFFSET;
+        t[i] = if v < 0 {
+            0
+        } else if v > 255 {
+            255
+        } else {
+            v as u8
+        };
+        i += 1;
+    }
+    t
+};
+
 /// Converts a decoded picture back to RGB (BT.601 limited range, nearest chroma).
 ///
 /// Used for the bundled base clip, which is decoded once when a compositor is built.
@@ -115,12 +148,14 @@ pub(crate) fn yuv_to_rgb(src: &impl openh264::formats::YUVSource) -> Option<RgbI
         return None;
     }
     let mut out = vec![0u8; w * h * 3];
-    // Row by row, two pixels per chroma sample: the chroma terms are computed once per pair.
+    // Row by row, two pixels per chroma sample: the chroma terms are computed once per pair,
+    // the luma term and the clamping looked up in tables (the same values as the arithmetic).
     let pixel = |px: &mut [u8], y: u8, (r, g, b): (i32, i32, i32)| {
-        let yy = (i32::from(y) - 16) * 76_309 + (1 << 15);
-        px[0] = ((yy + r) >> 16).clamp(0, 255) as u8;
-        px[1] = ((yy + g) >> 16).clamp(0, 255) as u8;
-        px[2] = ((yy + b) >> 16).clamp(0, 255) as u8;
+        let yy = LUMA_TERM[usize::from(y)];
+        let clamp = |t: i32| CLAMP[((t >> 16) + CLAMP_OFFSET) as usize & (CLAMP.len() - 1)];
+        px[0] = clamp(yy + r);
+        px[1] = clamp(yy + g);
+        px[2] = clamp(yy + b);
     };
     let chroma = |u: u8, v: u8| {
         let (u, v) = (i32::from(u) - 128, i32::from(v) - 128);
@@ -147,6 +182,48 @@ pub(crate) fn yuv_to_rgb(src: &impl openh264::formats::YUVSource) -> Option<RgbI
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The conversion pixel by pixel, as the matrix is written: what [`yuv_to_rgb`] must equal.
+    fn yuv_to_rgb_reference(p: &I420) -> RgbImage {
+        RgbImage::from_fn(p.width as u32, p.height as u32, |x, y| {
+            let (x, y) = (x as usize, y as usize);
+            let c = (y / 2) * (p.width / 2) + x / 2;
+            let (u, v) = (i32::from(p.u[c]) - 128, i32::from(p.v[c]) - 128);
+            let yy = (i32::from(p.y[y * p.width + x]) - 16) * 76_309 + (1 << 15);
+            let ch = |t: i32| ((yy + t) >> 16).clamp(0, 255) as u8;
+            image::Rgb([
+                ch(104_597 * v),
+                ch(-25_675 * u - 53_279 * v),
+                ch(132_201 * u),
+            ])
+        })
+    }
+
+    /// Every luma value with every chroma pair (the clamping at both ends included) converts as
+    /// the per-pixel formula does.
+    #[test]
+    fn conversion_matches_the_per_pixel_formula() {
+        // One row pair per (u, v) combination, luma running over all 256 values along it.
+        let (w, h) = (256usize, 2usize);
+        let mut p = I420::new(w, h);
+        for (i, v) in p.y.iter_mut().enumerate() {
+            *v = (i % 256) as u8;
+        }
+        for u in (0..=255u8).step_by(15).chain([255]) {
+            for v in (0..=255u8).step_by(15).chain([255]) {
+                p.u.fill(u);
+                p.v.fill(v);
+                // Neighbouring pairs with other chroma, so a mix-up between pairs shows.
+                p.u[1] = 255 - u;
+                p.v[2] = 255 - v;
+                assert_eq!(
+                    yuv_to_rgb(&p).unwrap(),
+                    yuv_to_rgb_reference(&p),
+                    "u {u} v {v}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn round_trip_is_close() {
