@@ -99,6 +99,129 @@ impl openh264::formats::YUVSource for I420 {
     }
 }
 
+/// Converts the leading multiple of sixteen pixels of one row with AVX2 and says how many; only
+/// called where the CPU has AVX2 (`yuv_to_rgb`'s check).
+fn rows16(yr: &[u8], ur: &[u8], vr: &[u8], out: &mut [u8]) -> usize {
+    #[cfg(target_arch = "x86_64")]
+    {
+        // SAFETY: callers pass `wide` only when `is_x86_feature_detected!("avx2")` said so.
+        unsafe { simd::rows16_avx2(yr, ur, vr, out) }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let _ = (yr, ur, vr, out);
+        0
+    }
+}
+
+/// The conversion sixteen pixels (eight chroma pairs) at a time: the same integer arithmetic in
+/// eight 32-bit lanes, the clamp done by the saturating packs (every sum lies in −277…534, within
+/// 16 bits), and the planar result interleaved to RGB with byte shuffles.
+#[cfg(target_arch = "x86_64")]
+mod simd {
+    use std::arch::x86_64::{
+        __m128i, __m256i, _mm256_add_epi32, _mm256_castsi256_si128, _mm256_cvtepu16_epi32,
+        _mm256_cvtepu8_epi32, _mm256_mullo_epi32, _mm256_packs_epi32, _mm256_packus_epi16,
+        _mm256_permute4x64_epi64, _mm256_set1_epi32, _mm256_srai_epi32, _mm256_sub_epi32,
+        _mm256_unpackhi_epi32, _mm256_unpacklo_epi32, _mm_and_si128, _mm_loadl_epi64,
+        _mm_loadu_si128, _mm_or_si128, _mm_set1_epi16, _mm_shuffle_epi8, _mm_srli_epi16,
+        _mm_storeu_si128,
+    };
+
+    /// For output block `k` (bytes `16k..16k+16` of the 48) and channel `c`: which byte of that
+    /// channel's sixteen goes where, `0x80` (zero) where another channel's does.
+    const SHUFFLES: [[[u8; 16]; 3]; 3] = {
+        let mut m = [[[0x80u8; 16]; 3]; 3];
+        let mut k = 0;
+        while k < 3 {
+            let mut j = 0;
+            while j < 16 {
+                let n = 16 * k + j;
+                m[k][n % 3][j] = (n / 3) as u8;
+                j += 1;
+            }
+            k += 1;
+        }
+        m
+    };
+
+    /// `(y − 16) · 76 309 + 2¹⁵` per lane.
+    #[target_feature(enable = "avx2")]
+    fn luma(y: __m256i) -> __m256i {
+        _mm256_add_epi32(
+            _mm256_mullo_epi32(
+                _mm256_sub_epi32(y, _mm256_set1_epi32(16)),
+                _mm256_set1_epi32(76_309),
+            ),
+            _mm256_set1_epi32(1 << 15),
+        )
+    }
+
+    /// One channel of sixteen pixels in order, clamped to bytes, from the even and odd pixels'
+    /// luma terms and the pairs' chroma term.
+    #[target_feature(enable = "avx2")]
+    fn channel(even: __m256i, odd: __m256i, chroma: __m256i) -> __m128i {
+        let e = _mm256_srai_epi32::<16>(_mm256_add_epi32(even, chroma));
+        let o = _mm256_srai_epi32::<16>(_mm256_add_epi32(odd, chroma));
+        // e0 o0 e1 o1 | e4 o4 e5 o5 and e2 o2 e3 o3 | e6 o6 e7 o7: packed, pixels 0–7 | 8–15.
+        let words = _mm256_packs_epi32(_mm256_unpacklo_epi32(e, o), _mm256_unpackhi_epi32(e, o));
+        let bytes = _mm256_packus_epi16(words, words);
+        _mm256_castsi256_si128(_mm256_permute4x64_epi64::<0b1000>(bytes))
+    }
+
+    /// See [`super::rows16`].
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[target_feature(enable = "avx2")]
+    pub(super) unsafe fn rows16_avx2(yr: &[u8], ur: &[u8], vr: &[u8], out: &mut [u8]) -> usize {
+        let n = (yr.len() / 16)
+            .min(ur.len() / 8)
+            .min(vr.len() / 8)
+            .min(out.len() / 48);
+        // SAFETY (every `unsafe` below): unaligned loads of 16 or 8 bytes from slices of at
+        // least that length, unaligned stores of 16 bytes into 16-byte slices.
+        let shuffles =
+            SHUFFLES.map(|block| block.map(|m| unsafe { _mm_loadu_si128(m.as_ptr().cast()) }));
+        let half = _mm256_set1_epi32(128);
+        for c in 0..n {
+            let (ys, us, vs) = (&yr[16 * c..][..16], &ur[8 * c..][..8], &vr[8 * c..][..8]);
+            let y16 = unsafe { _mm_loadu_si128(ys.as_ptr().cast()) };
+            let u8s = unsafe { _mm_loadl_epi64(us.as_ptr().cast()) };
+            let v8s = unsafe { _mm_loadl_epi64(vs.as_ptr().cast()) };
+            let u = _mm256_sub_epi32(_mm256_cvtepu8_epi32(u8s), half);
+            let v = _mm256_sub_epi32(_mm256_cvtepu8_epi32(v8s), half);
+            let even = luma(_mm256_cvtepu16_epi32(_mm_and_si128(
+                y16,
+                _mm_set1_epi16(0xff),
+            )));
+            let odd = luma(_mm256_cvtepu16_epi32(_mm_srli_epi16::<8>(y16)));
+            let cr = _mm256_mullo_epi32(v, _mm256_set1_epi32(104_597));
+            let cg = _mm256_add_epi32(
+                _mm256_mullo_epi32(u, _mm256_set1_epi32(-25_675)),
+                _mm256_mullo_epi32(v, _mm256_set1_epi32(-53_279)),
+            );
+            let cb = _mm256_mullo_epi32(u, _mm256_set1_epi32(132_201));
+            let rgb = [
+                channel(even, odd, cr),
+                channel(even, odd, cg),
+                channel(even, odd, cb),
+            ];
+            for (block, masks) in out[48 * c..][..48].chunks_exact_mut(16).zip(&shuffles) {
+                let mixed = _mm_or_si128(
+                    _mm_or_si128(
+                        _mm_shuffle_epi8(rgb[0], masks[0]),
+                        _mm_shuffle_epi8(rgb[1], masks[1]),
+                    ),
+                    _mm_shuffle_epi8(rgb[2], masks[2]),
+                );
+                unsafe { _mm_storeu_si128(block.as_mut_ptr().cast(), mixed) };
+            }
+        }
+        16 * n
+    }
+}
+
 /// `(Y − 16) · 1.164` in 16.16 fixed point with the rounding half added, per luma value.
 const LUMA_TERM: [i32; 256] = {
     let mut t = [0i32; 256];
@@ -136,6 +259,16 @@ const CLAMP: [u8; 1024] = {
 ///
 /// Used for the bundled base clip, which is decoded once when a compositor is built.
 pub(crate) fn yuv_to_rgb(src: &impl openh264::formats::YUVSource) -> Option<RgbImage> {
+    #[cfg(target_arch = "x86_64")]
+    let wide = std::arch::is_x86_feature_detected!("avx2");
+    #[cfg(not(target_arch = "x86_64"))]
+    let wide = false;
+    yuv_to_rgb_with(src, wide)
+}
+
+/// [`yuv_to_rgb`], sixteen pixels at a time with AVX2 if `wide` (the CPU must have it), the rest
+/// of each row (or all of it) a pair at a time.
+fn yuv_to_rgb_with(src: &impl openh264::formats::YUVSource, wide: bool) -> Option<RgbImage> {
     let (w, h) = src.dimensions();
     let (sy, su, sv) = src.strides();
     let (yp, up, vp) = (src.y(), src.u(), src.v());
@@ -165,8 +298,11 @@ pub(crate) fn yuv_to_rgb(src: &impl openh264::formats::YUVSource) -> Option<RgbI
         let yr = &yp[y * sy..y * sy + w];
         let ur = &up[(y / 2) * su..(y / 2) * su + cw];
         let vr = &vp[(y / 2) * sv..(y / 2) * sv + cw];
-        let mut pairs = row.chunks_exact_mut(6);
-        for (((px, ys), &u), &v) in pairs.by_ref().zip(yr.chunks_exact(2)).zip(ur).zip(vr) {
+        let done = if wide { rows16(yr, ur, vr, row) } else { 0 };
+        let mut pairs = row[3 * done..].chunks_exact_mut(6);
+        let pair_lumas = yr[done..].chunks_exact(2);
+        let pair_chromas = ur[done / 2..].iter().zip(&vr[done / 2..]);
+        for ((px, ys), (&u, &v)) in pairs.by_ref().zip(pair_lumas).zip(pair_chromas) {
             let c = chroma(u, v);
             pixel(&mut px[..3], ys[0], c);
             pixel(&mut px[3..], ys[1], c);
@@ -204,23 +340,27 @@ mod tests {
     #[test]
     fn conversion_matches_the_per_pixel_formula() {
         // One row pair per (u, v) combination, luma running over all 256 values along it.
-        let (w, h) = (256usize, 2usize);
-        let mut p = I420::new(w, h);
-        for (i, v) in p.y.iter_mut().enumerate() {
-            *v = (i % 256) as u8;
-        }
-        for u in (0..=255u8).step_by(15).chain([255]) {
-            for v in (0..=255u8).step_by(15).chain([255]) {
-                p.u.fill(u);
-                p.v.fill(v);
-                // Neighbouring pairs with other chroma, so a mix-up between pairs shows.
-                p.u[1] = 255 - u;
-                p.v[2] = 255 - v;
-                assert_eq!(
-                    yuv_to_rgb(&p).unwrap(),
-                    yuv_to_rgb_reference(&p),
-                    "u {u} v {v}"
-                );
+        // 256: sixteen-pixel blocks only; 250: blocks and a tail of pairs; 10: pairs only.
+        for w in [256usize, 250, 10] {
+            let mut p = I420::new(w, 2);
+            for (i, v) in p.y.iter_mut().enumerate() {
+                *v = ((i + i / w * 128) % 256) as u8;
+            }
+            for u in (0..=255u8).step_by(15).chain([255]) {
+                for v in (0..=255u8).step_by(15).chain([255]) {
+                    p.u.fill(u);
+                    p.v.fill(v);
+                    // Neighbouring pairs with other chroma, so a mix-up between pairs shows.
+                    p.u[1] = 255 - u;
+                    p.v[2] = 255 - v;
+                    let want = yuv_to_rgb_reference(&p);
+                    assert_eq!(yuv_to_rgb(&p).unwrap(), want, "w {w} u {u} v {v}");
+                    assert_eq!(
+                        yuv_to_rgb_with(&p, false).unwrap(),
+                        want,
+                        "w {w} u {u} v {v}"
+                    );
+                }
             }
         }
     }
