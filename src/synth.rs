@@ -70,7 +70,8 @@ pub struct MouthSynth {
 impl MouthSynth {
     /// Without candidates the synthesis is plain PCA expansion.
     pub fn new(basis: EigenlipBasis, candidates: &CandidateSet) -> Result<Self> {
-        let size = (candidates.width * candidates.height * 3) as usize;
+        // In usize: a damaged file's sizes must not overflow.
+        let size = candidates.width as usize * candidates.height as usize * 3;
         if size > 0
             && !candidates.pixels.is_empty()
             && (candidates.width, candidates.height) != (basis.width, basis.height)
