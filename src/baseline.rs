@@ -5,7 +5,7 @@
 use crate::error::{Error, Result};
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
-use mouthsync_models::data::{AvUtterance, AUDIO_DIM, VISUAL_DIM};
+use mouthsync_models::data::{context_window, AvUtterance, AUDIO_DIM, VISUAL_DIM};
 use serde::{Deserialize, Serialize};
 
 /// Context frames either side of the current one.
@@ -23,12 +23,8 @@ pub struct Ridge {
 }
 
 fn window(audio: &[f32], n_frames: usize, t: usize, out: &mut [f64]) {
-    for (j, dt) in (-(RIDGE_CONTEXT as i64)..=RIDGE_CONTEXT as i64).enumerate() {
-        let s = (t as i64 + dt).clamp(0, n_frames as i64 - 1) as usize;
-        for d in 0..AUDIO_DIM {
-            out[j * AUDIO_DIM + d] = audio[s * AUDIO_DIM + d] as f64;
-        }
-    }
+    let k = RIDGE_CONTEXT as i64;
+    context_window(audio, n_frames, t, -k..=k, out);
 }
 
 impl Ridge {

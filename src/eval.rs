@@ -2,47 +2,10 @@
 //! RMSE and Pearson correlation, all on parameters normalised by their range on the training data.
 
 use crate::error::{Error, Result};
-use mouthsync_models::data::{AvUtterance, VISUAL_DIM};
-use serde::{Deserialize, Serialize};
+use mouthsync_models::data::VISUAL_DIM;
+use serde::Serialize;
 
-/// Per-parameter affine normalisation `(v - min) / range`, from the training data.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
-pub struct Normaliser {
-    pub min: Vec<f32>,
-    pub range: Vec<f32>,
-}
-
-impl Normaliser {
-    /// The per-parameter range (max − min) over every training frame.
-    pub fn fit(utts: &[AvUtterance]) -> Result<Self> {
-        let mut lo = vec![f32::INFINITY; VISUAL_DIM];
-        let mut hi = vec![f32::NEG_INFINITY; VISUAL_DIM];
-        for u in utts {
-            for t in 0..u.n_frames {
-                for (j, &v) in u.visual_row(t).iter().enumerate() {
-                    lo[j] = lo[j].min(v);
-                    hi[j] = hi[j].max(v);
-                }
-            }
-        }
-        if lo.iter().any(|v| !v.is_finite()) {
-            return Err(Error::Invalid("normaliser: no training frames".into()));
-        }
-        let range = lo.iter().zip(&hi).map(|(l, h)| (h - l).max(1e-9)).collect();
-        Ok(Normaliser { min: lo, range })
-    }
-
-    /// Normalises a row-major `T × 90` matrix.
-    pub fn apply(&self, v: &[f32]) -> Vec<f32> {
-        v.chunks(VISUAL_DIM)
-            .flat_map(|row| {
-                row.iter()
-                    .enumerate()
-                    .map(|(j, x)| (x - self.min[j]) / self.range[j])
-            })
-            .collect()
-    }
-}
+pub use mouthsync_models::pnme::Normaliser;
 
 /// Scores of one system over a set of utterances (normalised units).
 #[derive(Debug, Clone, Serialize)]

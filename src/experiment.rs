@@ -172,7 +172,8 @@ pub fn train_system(
     } else {
         None
     };
-    let normaliser = Normaliser::fit(&utts)?;
+    let normaliser =
+        Normaliser::fit(&utts).map_err(|e| Error::Invalid(format!("training: {e}")))?;
     let trajectory = {
         let visual: Vec<&[f32]> = utts.iter().map(|u| u.visual.as_slice()).collect();
         Some(crate::trajectory::GlobalVariance::fit(&visual, N_VISUAL)?)

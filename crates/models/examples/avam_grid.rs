@@ -12,7 +12,7 @@
 use mouthsync_models::avam::{self, Avam, AvamConfig};
 use mouthsync_models::data::AvUtterance;
 use mouthsync_models::invert::{Init, InvertOptions};
-use mouthsync_models::pnme::{pnme_sums, VisualRange};
+use mouthsync_models::pnme::{pnme_sums, Normaliser};
 use mouthsync_models::AvStructure;
 use mouthsync_models::Invert;
 use std::path::PathBuf;
@@ -37,7 +37,7 @@ fn main() {
     let dir = PathBuf::from(std::env::var("AVAM_DATA").unwrap_or_else(|_| "/work/avdata".into()));
     let train = load(&dir.join("train.bin"));
     let dev = load(&dir.join("dev.bin"));
-    let range = VisualRange::from_corpus(&train).unwrap();
+    let range = Normaliser::fit(&train).unwrap();
     eprintln!(
         "train {} utterances ({} frames), dev {}",
         train.len(),
@@ -261,7 +261,7 @@ fn main() {
                 let q = p as usize * 3 + st as usize;
                 let row = u.visual_row(t);
                 for d in 0..VISUAL_DIM {
-                    let r = range.max[d] - range.min[d];
+                    let r = range.range[d] as f64;
                     let x = row[d] as f64;
                     d0[d] += (x - gm[d]).abs() / r * 100.0;
                     d1[d] += (x - state_sum[q][d] / state_n[q].max(1.0)).abs() / r * 100.0;

@@ -11,7 +11,7 @@ use mouthsync_models::avtm::{self, Avtm, AvtmConfig, NodeSet};
 use mouthsync_models::data::{AvUtterance, VISUAL_DIM};
 use mouthsync_models::invert::{Init, Inversion, InvertOptions};
 use mouthsync_models::phone_ngrams::NetworkOptions;
-use mouthsync_models::pnme::{pnme_sums, VisualRange};
+use mouthsync_models::pnme::{pnme_sums, Normaliser};
 use mouthsync_models::AvStructure;
 use mouthsync_models::Invert;
 use mouthsync_models::Result;
@@ -42,7 +42,7 @@ fn load(path: &PathBuf) -> (Vec<AvUtterance>, u64) {
 
 fn pnme_of(
     dev: &[AvUtterance],
-    range: &VisualRange,
+    range: &Normaliser,
     f: &(dyn Fn(&AvUtterance) -> Result<Vec<f32>> + Sync),
 ) -> (f64, usize) {
     let r: Vec<(f64, usize, bool)> = dev
@@ -99,7 +99,7 @@ fn main() {
         train.len(),
         dev.len()
     );
-    let range = VisualRange::from_corpus(&train).unwrap();
+    let range = Normaliser::fit(&train).unwrap();
     let gm: Vec<f32> = avpm::global_mean_visual(&train)
         .unwrap()
         .iter()

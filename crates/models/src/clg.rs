@@ -26,7 +26,7 @@
 //! rule.
 
 use crate::avam::bank::{KeySpace, Stream};
-use crate::data::{audio_moments, AvUtterance, AUDIO_DIM, VISUAL_DIM};
+use crate::data::{audio_moments, context_window, AvUtterance, AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
 use crate::network::{AudioVisualNet, NetworkConfig};
 use faer::linalg::solvers::Solve;
@@ -147,12 +147,10 @@ fn window(
     std: &[f64],
     out: &mut [f64],
 ) {
-    for (j, dt) in (-(k as i64)..=k as i64).enumerate() {
-        let s = (t as i64 + dt).clamp(0, n_frames as i64 - 1) as usize;
-        for d in 0..AUDIO_DIM {
-            let i = j * AUDIO_DIM + d;
-            out[i] = (audio[s * AUDIO_DIM + d] as f64 - mean[i]) / std[i];
-        }
+    let k = k as i64;
+    context_window(audio, n_frames, t, -k..=k, out);
+    for ((x, m), s) in out.iter_mut().zip(mean).zip(std) {
+        *x = (*x - m) / s;
     }
 }
 

@@ -13,6 +13,26 @@ pub use mouthsync_phonetics::{N_PHONES, PHONES, SIL, SP};
 /// Emitting states per phone.
 pub const STATES_PER_PHONE: usize = 3;
 
+/// The MFCC frames `t + dt` for every offset `dt` (in order, frames past either end repeat the
+/// end frame) into `out`, `AUDIO_DIM` values each: the one audio context window of the project
+/// (the ridge baseline's, the CLG's and the network's). `audio` is row-major `n_frames × 39`.
+#[inline]
+pub fn context_window<T: From<f32>>(
+    audio: &[f32],
+    n_frames: usize,
+    t: usize,
+    offsets: impl IntoIterator<Item = i64>,
+    out: &mut [T],
+) {
+    let last = n_frames as i64 - 1;
+    for (o, dt) in out.chunks_exact_mut(AUDIO_DIM).zip(offsets) {
+        let s = (t as i64 + dt).clamp(0, last) as usize;
+        for (x, &a) in o.iter_mut().zip(&audio[s * AUDIO_DIM..(s + 1) * AUDIO_DIM]) {
+            *x = T::from(a);
+        }
+    }
+}
+
 /// Mean and standard deviation (floored at 10⁻⁶) of every MFCC dimension over all frames of
 /// `utts`, with f64 sums: the input standardisation of the visual stream's regressions.
 pub(crate) fn audio_moments<'a>(

@@ -14,7 +14,7 @@
 //! training utterances (never the dev split). Matrix products are faer's, single-threaded per
 //! shard.
 
-use crate::data::{audio_moments, AvUtterance, AUDIO_DIM, VISUAL_DIM};
+use crate::data::{audio_moments, context_window, AvUtterance, AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
@@ -267,12 +267,10 @@ impl AudioVisualNet {
     fn windows(&self, audio: &[f32], n_frames: usize, t0: usize, n: usize, out: &mut [f32]) {
         let p = self.cfg.input_dim();
         for (i, row) in out.chunks_exact_mut(p).take(n).enumerate() {
-            let t = (t0 + i) as i64;
-            for (j, dt) in self.cfg.offsets().enumerate() {
-                let s = (t + dt).clamp(0, n_frames as i64 - 1) as usize;
-                let src = &audio[s * AUDIO_DIM..(s + 1) * AUDIO_DIM];
-                for d in 0..AUDIO_DIM {
-                    row[j * AUDIO_DIM + d] = (src[d] - self.in_mean[d]) / self.in_std[d];
+            context_window(audio, n_frames, t0 + i, self.cfg.offsets(), row);
+            for frame in row.chunks_exact_mut(AUDIO_DIM) {
+                for ((x, m), s) in frame.iter_mut().zip(&self.in_mean).zip(&self.in_std) {
+                    *x = (*x - m) / s;
                 }
             }
         }

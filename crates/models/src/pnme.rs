@@ -1,42 +1,54 @@
-//! The objective measure of the paper (eq. 9): per-parameter ranges and PNME.
+//! The objective measure of the paper (eq. 9): the per-parameter range normalisation of the
+//! training data and PNME — the one home of both (`mouthsync eval` scores with them too).
 
 use crate::data::{AvUtterance, VISUAL_DIM};
 use crate::error::{ModelError, Result};
 use serde::{Deserialize, Serialize};
 
-/// Per-parameter normalisation ranges (max − min over the training data), eq. 9.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct VisualRange {
-    /// Minimum of each visual parameter.
-    pub min: Vec<f64>,
-    /// Maximum of each visual parameter.
-    pub max: Vec<f64>,
+/// Per-parameter affine normalisation `(v - min) / range`, from the training data; a parameter
+/// that never varies gets the range 10⁻⁹ (so it scores its error in huge units rather than
+/// dividing by zero).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct Normaliser {
+    pub min: Vec<f32>,
+    pub range: Vec<f32>,
 }
 
-impl VisualRange {
-    /// Ranges of the visual parameters of a (training) corpus.
-    pub fn from_corpus(utts: &[AvUtterance]) -> Result<Self> {
-        let mut min = vec![f64::INFINITY; VISUAL_DIM];
-        let mut max = vec![f64::NEG_INFINITY; VISUAL_DIM];
+impl Normaliser {
+    /// The per-parameter range (max − min) over every training frame.
+    pub fn fit(utts: &[AvUtterance]) -> Result<Self> {
+        let mut lo = vec![f32::INFINITY; VISUAL_DIM];
+        let mut hi = vec![f32::NEG_INFINITY; VISUAL_DIM];
         for u in utts {
-            for row in u.visual.chunks_exact(VISUAL_DIM) {
-                for d in 0..VISUAL_DIM {
-                    let x = row[d] as f64;
-                    min[d] = min[d].min(x);
-                    max[d] = max[d].max(x);
+            for t in 0..u.n_frames {
+                for (j, &v) in u.visual_row(t).iter().enumerate() {
+                    lo[j] = lo[j].min(v);
+                    hi[j] = hi[j].max(v);
                 }
             }
         }
-        if min[0] > max[0] {
-            return Err(ModelError::NoData("no visual frames for the ranges".into()));
+        if lo.iter().any(|v| !v.is_finite()) {
+            return Err(ModelError::NoData("normaliser: no training frames".into()));
         }
-        Ok(Self { min, max })
+        let range = lo.iter().zip(&hi).map(|(l, h)| (h - l).max(1e-9)).collect();
+        Ok(Normaliser { min: lo, range })
+    }
+
+    /// Normalises a row-major `T × 90` matrix.
+    pub fn apply(&self, v: &[f32]) -> Vec<f32> {
+        v.chunks(VISUAL_DIM)
+            .flat_map(|row| {
+                row.iter()
+                    .enumerate()
+                    .map(|(j, x)| (x - self.min[j]) / self.range[j])
+            })
+            .collect()
     }
 }
 
 /// Σ|ĉ − c| / range over frames × parameters (the numerator of eq. 9, ×100) and the number of
 /// values, for one utterance. `estimate` and `truth` are `T × 90`.
-pub fn pnme_sums(estimate: &[f32], truth: &[f32], range: &VisualRange) -> Result<(f64, usize)> {
+pub fn pnme_sums(estimate: &[f32], truth: &[f32], norm: &Normaliser) -> Result<(f64, usize)> {
     if estimate.len() != truth.len() || !truth.len().is_multiple_of(VISUAL_DIM) {
         return Err(ModelError::Invalid(format!(
             "PNME: estimate has {} values, truth {}",
@@ -50,16 +62,15 @@ pub fn pnme_sums(estimate: &[f32], truth: &[f32], range: &VisualRange) -> Result
         .zip(truth.chunks_exact(VISUAL_DIM))
     {
         for d in 0..VISUAL_DIM {
-            let r = (range.max[d] - range.min[d]).max(1e-12);
-            s += (er[d] as f64 - tr[d] as f64).abs() / r;
+            s += (er[d] as f64 - tr[d] as f64).abs() / norm.range[d] as f64;
         }
     }
     Ok((100.0 * s, truth.len()))
 }
 
 /// Eq. 9 PNME (in %) of one utterance.
-pub fn pnme(estimate: &[f32], truth: &[f32], range: &VisualRange) -> Result<f64> {
-    let (s, n) = pnme_sums(estimate, truth, range)?;
+pub fn pnme(estimate: &[f32], truth: &[f32], norm: &Normaliser) -> Result<f64> {
+    let (s, n) = pnme_sums(estimate, truth, norm)?;
     if n == 0 {
         return Err(ModelError::Invalid("PNME of zero frames".into()));
     }
