@@ -302,15 +302,11 @@ pub fn frame_loudness(samples16k: &[f32], n_frames: usize) -> Vec<f32> {
         .map(|t| {
             let a = (t * 160).min(samples16k.len());
             let b = (t * 160 + 400).min(samples16k.len());
-            if b <= a {
-                return -100.0;
-            }
-            let e = samples16k[a..b]
+            let e = samples16k[a..b.max(a)]
                 .iter()
                 .map(|&s| f64::from(s) * f64::from(s))
-                .sum::<f64>()
-                / (b - a) as f64;
-            (10.0 * e.max(1e-10).log10()) as f32
+                .sum::<f64>();
+            mouthsync_audio::power_db(e, b.saturating_sub(a))
         })
         .collect()
 }

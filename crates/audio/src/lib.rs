@@ -48,3 +48,21 @@ pub use resample::{
     load_16k, resample, resample_samples, resampled_len, ChunkedResampler, MFCC_SAMPLE_RATE,
 };
 pub use wav::{pcm16, wav16_mono};
+
+/// Mean power of `count` samples whose squares sum to `sum_sq`, in dB (floored at −100 dB;
+/// −100 for no samples): the one frame-energy measure of the lip-sync read-out and the face's
+/// jaw choice.
+///
+/// ```
+/// use mouthsync_audio::power_db;
+/// assert!(power_db(4.0, 4).abs() < 1e-6); // unit mean power: 0 dB
+/// assert!((power_db(0.04, 4) + 20.0).abs() < 1e-4);
+/// assert_eq!(power_db(0.0, 10), -100.0);
+/// assert_eq!(power_db(1.0, 0), -100.0);
+/// ```
+pub fn power_db(sum_sq: f64, count: usize) -> f32 {
+    if count == 0 {
+        return -100.0;
+    }
+    (10.0 * (sum_sq / count as f64).max(1e-10).log10()) as f32
+}

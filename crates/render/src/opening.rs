@@ -174,14 +174,11 @@ impl FrameEnergies {
                     self.start_of(k).min(self.n),
                     self.start_of(k + 1).min(self.n),
                 );
-                if b <= a {
-                    return -100.0;
-                }
                 let mut e = self.sums[k];
                 if gain != 1.0 {
                     e *= g2;
                 }
-                (10.0 * (e / (b - a) as f64).max(1e-10).log10()) as f32
+                mouthsync_audio::power_db(e, b.saturating_sub(a))
             })
             .collect()
     }
