@@ -310,8 +310,13 @@ impl OutputFile {
             ),
             Destination::Replace(target) => {
                 let keep = fs::metadata(&target).ok().map(|m| m.permissions());
+                // Readable too: a writer may move what it wrote (see `temp_file`).
                 let (temp, file) = create_temp(&target, path, |t| {
-                    OpenOptions::new().write(true).create_new(true).open(t)
+                    OpenOptions::new()
+                        .read(true)
+                        .write(true)
+                        .create_new(true)
+                        .open(t)
                 })?;
                 if let Some(perm) = keep {
                     // The replacement keeps the mode of the file it replaces.
@@ -331,6 +336,19 @@ impl OutputFile {
     #[must_use]
     pub fn shown_path(&self) -> &Path {
         &self.shown
+    }
+
+    /// The temporary file of an output written beside its target, for a writer that goes
+    /// back into what it wrote (an MP4 that puts its index before the samples once they are
+    /// all on disk). `None` for standard output, devices and FIFOs, which are written in
+    /// place and cannot be gone back into. Bytes written through it are not counted by
+    /// [`OutputFile::bytes`].
+    #[must_use]
+    pub fn temp_file(&self) -> Option<&File> {
+        match &self.sink {
+            Sink::Replace { file, .. } => Some(file),
+            _ => None,
+        }
     }
 
     /// Bytes written so far.

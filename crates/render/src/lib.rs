@@ -33,6 +33,7 @@ pub mod aac;
 pub mod assets;
 pub mod beside;
 pub mod compositor;
+mod container;
 pub mod detail;
 pub mod error;
 pub mod frames;

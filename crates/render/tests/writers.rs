@@ -56,30 +56,51 @@ fn tone(secs: f64, rate: u32, onset: f64) -> Vec<f32> {
         .collect()
 }
 
+/// The boxes directly inside `data`, as (type, payload).
+fn boxes(data: &[u8]) -> Vec<([u8; 4], &[u8])> {
+    let mut out = Vec::new();
+    let mut p = 0;
+    while p + 8 <= data.len() {
+        let size = u32::from_be_bytes(data[p..p + 4].try_into().unwrap()) as usize;
+        let kind: [u8; 4] = data[p + 4..p + 8].try_into().unwrap();
+        let (hdr, size) = if size == 1 {
+            (
+                16,
+                u64::from_be_bytes(data[p + 8..p + 16].try_into().unwrap()) as usize,
+            )
+        } else {
+            (8, size)
+        };
+        if size < hdr || p + size > data.len() {
+            break;
+        }
+        out.push((kind, &data[p + hdr..p + size]));
+        p += size;
+    }
+    out
+}
+
+/// The payload of the first box along `path` (types, outermost first) inside `data`.
+fn find_box<'a>(data: &'a [u8], path: &[&[u8; 4]]) -> Option<&'a [u8]> {
+    let (first, rest) = path.split_first()?;
+    let inner = boxes(data).into_iter().find(|b| &b.0 == *first)?.1;
+    if rest.is_empty() {
+        Some(inner)
+    } else {
+        find_box(inner, rest)
+    }
+}
+
+/// The big-endian `u32`s of a full box's table after its version, flags and entry count.
+fn table(payload: &[u8], skip: usize) -> Vec<u32> {
+    payload[skip..]
+        .chunks_exact(4)
+        .map(|c| u32::from_be_bytes(c.try_into().unwrap()))
+        .collect()
+}
+
 /// Minimal ISO-BMFF walk: (`mvhd` duration in s, per-track `mdhd` durations in s, handler).
 fn mp4_durations(bytes: &[u8]) -> (f64, Vec<(String, f64)>) {
-    fn boxes(data: &[u8]) -> Vec<([u8; 4], &[u8])> {
-        let mut out = Vec::new();
-        let mut p = 0;
-        while p + 8 <= data.len() {
-            let size = u32::from_be_bytes(data[p..p + 4].try_into().unwrap()) as usize;
-            let kind: [u8; 4] = data[p + 4..p + 8].try_into().unwrap();
-            let (hdr, size) = if size == 1 {
-                (
-                    16,
-                    u64::from_be_bytes(data[p + 8..p + 16].try_into().unwrap()) as usize,
-                )
-            } else {
-                (8, size)
-            };
-            if size < hdr || p + size > data.len() {
-                break;
-            }
-            out.push((kind, &data[p + hdr..p + size]));
-            p += size;
-        }
-        out
-    }
     fn full_duration(payload: &[u8], mvhd: bool) -> f64 {
         let _ = mvhd;
         let version = payload[0];
@@ -326,6 +347,125 @@ fn mp4_without_audio_keeps_every_frame() {
     }
     assert_eq!(w.finish().unwrap().frames, 7);
     assert_eq!(mouthsync_video::decode_mp4(&path).unwrap().frames.len(), 7);
+}
+
+/// A textured frame, so that every sample is kilobytes and the file's growth shows.
+fn busy_frame(k: u32) -> RgbImage {
+    RgbImage::from_fn(W, H, |x, y| {
+        Rgb([
+            ((x * 7 + k * 3) ^ y) as u8,
+            ((x * y + k) % 251) as u8,
+            (y * 5 + x / 3 + k) as u8,
+        ])
+    })
+}
+
+/// The size of the writer's temporary file in `dir` (there is exactly one).
+fn partial_size(dir: &Path) -> u64 {
+    let partial: Vec<PathBuf> = no_leftovers(dir)
+        .into_iter()
+        .filter(|p| p.to_string_lossy().contains(".partial"))
+        .collect();
+    assert_eq!(partial.len(), 1, "{partial:?}");
+    std::fs::metadata(&partial[0]).unwrap().len()
+}
+
+/// Writes `frames` busy frames over `secs` of a tone to `path`.
+fn write_busy(path: &Path, secs: f64, frames: u32, mut each: impl FnMut(u32)) -> u64 {
+    let rate = 16_000;
+    let audio = tone(secs, rate, 0.0);
+    let track = Soundtrack {
+        samples: &audio,
+        sample_rate: rate,
+    };
+    let mut w = VideoWriter::create(path, W, H, &VideoConfig::default(), Some(track)).unwrap();
+    for k in 0..frames {
+        w.push(&busy_frame(k)).unwrap();
+        each(k);
+    }
+    w.finish().unwrap().bytes
+}
+
+#[test]
+fn mp4_samples_reach_the_disk_as_they_are_made() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("out.mp4");
+    let mut sizes = Vec::new();
+    let bytes = write_busy(&path, 12.0, 300, |k| {
+        if (k + 1) % 60 == 0 {
+            sizes.push(partial_size(dir.path()));
+        }
+    });
+    let file = std::fs::read(&path).unwrap();
+    assert_eq!(file.len() as u64, bytes);
+    let top = boxes(&file);
+    let kinds: Vec<&[u8; 4]> = top.iter().map(|b| &b.0).collect();
+    assert_eq!(kinds, [b"ftyp", b"moov", b"mdat"], "fast start layout");
+    let (ftyp, moov, mdat) = (top[0].1.len() + 8, top[1].1.len() + 8, top[2].1.len());
+    assert!(
+        mdat > 16 << 16,
+        "samples of {mdat} bytes are too few to see growth"
+    );
+    // The file grows with every frame, and before `finish` everything but the last write
+    // buffer (64 KiB) and the audio of the last frame is on disk.
+    assert!(sizes.windows(2).all(|p| p[1] > p[0]), "{sizes:?}");
+    let before_finish = *sizes.last().unwrap();
+    assert!(
+        before_finish + (1 << 16) + 4096 >= mdat as u64,
+        "{before_finish} bytes on disk of {mdat} bytes of samples"
+    );
+
+    // The tables describe the samples: both tracks' sizes add up to `mdat`, every chunk
+    // starts inside it, the first right after its header.
+    let data_start = (ftyp + moov + 8) as u64;
+    let mut total = 0u64;
+    let mut first = u64::MAX;
+    for trak in boxes(top[1].1).into_iter().filter(|b| &b.0 == b"trak") {
+        let stbl = find_box(trak.1, &[b"mdia", b"minf", b"stbl"]).unwrap();
+        let sizes = table(find_box(stbl, &[b"stsz"]).unwrap(), 12);
+        let offsets = table(find_box(stbl, &[b"stco"]).unwrap(), 8);
+        assert_eq!(sizes.len(), offsets.len(), "a chunk per sample");
+        total += sizes.iter().map(|&s| u64::from(s)).sum::<u64>();
+        for (&o, &s) in offsets.iter().zip(&sizes) {
+            let o = u64::from(o);
+            assert!(o >= data_start && o + u64::from(s) <= data_start + mdat as u64);
+            first = first.min(o);
+        }
+    }
+    assert_eq!(total, mdat as u64);
+    assert_eq!(first, data_start);
+
+    // And it decodes back: every frame, the whole soundtrack.
+    assert_eq!(
+        mouthsync_video::decode_mp4(&path).unwrap().frames.len(),
+        300
+    );
+    let a = mouthsync_audio::decode_file(&path).unwrap();
+    assert!((a.samples.len() as f64 / 16_000.0 - 12.0).abs() < 0.07);
+}
+
+#[test]
+fn mp4_to_a_fifo_is_the_same_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("pipe.mp4");
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if !made.is_ok_and(|s| s.success()) {
+        eprintln!("mkfifo not available: the spooled path is not checked");
+        return;
+    }
+    let reader = {
+        let fifo = fifo.clone();
+        std::thread::spawn(move || std::fs::read(fifo).unwrap())
+    };
+    let bytes = write_busy(&fifo, 3.0, 75, |_| {});
+    let piped = reader.join().unwrap();
+    assert_eq!(piped.len() as u64, bytes);
+    let plain = dir.path().join("plain.mp4");
+    write_busy(&plain, 3.0, 75, |_| {});
+    assert!(
+        piped == std::fs::read(&plain).unwrap(),
+        "written through a FIFO (samples spooled, then copied after moov), the MP4 is the file's"
+    );
 }
 
 #[test]
