@@ -527,14 +527,23 @@ impl LipSync {
             }
             Constraint::Dialog(text) => {
                 let a = self.align_text(samples16k, adaptation.warp, text, n)?;
-                if a.fit < self.dialog_fit_floor {
-                    let how = if a.fit.is_finite() {
-                        format!(
-                            "alignment fit {:.2} nats per frame, below {:.2}",
-                            a.fit, self.dialog_fit_floor
-                        )
-                    } else {
-                        "no alignment of its words exists".into()
+                let floor = self.dialog_fit_floor;
+                let piece = a.worst_piece.filter(|p| p.fit < floor);
+                if a.fit < floor || piece.is_some() {
+                    let how = match piece {
+                        _ if !a.fit.is_finite() => "no alignment of its words exists".into(),
+                        _ if a.fit < floor => format!(
+                            "alignment fit {:.2} nats per frame, below {floor:.2}",
+                            a.fit
+                        ),
+                        Some(p) => format!(
+                            "from {:.1} s to {:.1} s the alignment fit is {:.2} nats per frame, \
+                             below {floor:.2}",
+                            p.start as f64 / FRAME_RATE,
+                            p.end as f64 / FRAME_RATE,
+                            p.fit
+                        ),
+                        None => String::new(),
                     };
                     warnings.push(format!(
                         "the dialog text does not fit the audio ({how}): is it what was said? \

@@ -263,11 +263,21 @@ pub const DIALOG_FIT_FLOOR: f64 = -3.5;
 /// frame, ≤ 0). Text that was really said costs little against this bound; words that were
 /// not force speech frames into the wrong phones and cost much more.
 pub fn alignment_fit(aligner: &Aligner, mfcc: &[f32], n_frames: usize, log_likelihood: f64) -> f64 {
+    fit_against(&best_frame_scores(aligner, mfcc, n_frames), log_likelihood)
+}
+
+/// [`alignment_fit`] given [`best_frame_scores`].
+fn fit_against(bound: &[f64], log_likelihood: f64) -> f64 {
+    (log_likelihood - bound.iter().sum::<f64>()) / bound.len().max(1) as f64
+}
+
+/// At every frame, the best log-likelihood any emitter of the aligner gives it.
+fn best_frame_scores(aligner: &Aligner, mfcc: &[f32], n_frames: usize) -> Vec<f64> {
     use rayon::prelude::*;
     let emitters = aligner.hmms.emitters();
     let dim = aligner.hmms.dim();
     let n = n_frames.min(mfcc.len() / dim.max(1));
-    let bound: f64 = (0..n)
+    (0..n)
         .into_par_iter()
         .map(|t| {
             let x = &mfcc[t * dim..(t + 1) * dim];
@@ -276,8 +286,68 @@ pub fn alignment_fit(aligner: &Aligner, mfcc: &[f32], n_frames: usize, log_likel
                 .map(|g| g.log_likelihood(x))
                 .fold(f64::NEG_INFINITY, f64::max)
         })
-        .sum();
-    (log_likelihood - bound) / n.max(1) as f64
+        .collect()
+}
+
+/// Frames of the pieces whose fit is also judged one by one on long audio: a stretch of
+/// wrong text a few sentences long drags its piece's fit far below [`DIALOG_FIT_FLOOR`]
+/// while the average over a long file hardly moves. Ten seconds hold a few sentences, so
+/// that text really said stays above the floor (its single sentences do).
+pub const DIALOG_FIT_PIECE_FRAMES: usize = 1000;
+
+/// The fit of a stretch of an alignment.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PieceFit {
+    /// First frame.
+    pub start: usize,
+    /// One past the last frame.
+    pub end: usize,
+    /// [`alignment_fit`] of the stretch: the scores of its frames in the aligned states
+    /// (emission and transition) against the best emitter's.
+    pub fit: f64,
+}
+
+/// The piece of [`DIALOG_FIT_PIECE_FRAMES`] (the last one up to half again as long) whose
+/// alignment fits worst; `bound` is [`best_frame_scores`].
+fn worst_piece(
+    aligner: &Aligner,
+    mfcc: &[f32],
+    states: &[mouthsync_hmm::align::StateLabel],
+    bound: &[f64],
+) -> Option<PieceFit> {
+    let dim = aligner.hmms.dim();
+    let mut score = vec![0f64; bound.len()];
+    for l in states {
+        let model = aligner.hmms.model(l.phone)?;
+        let g = aligner.hmms.emitter(*model.emitters.get(l.state)?)?;
+        let end = l.end.min(score.len());
+        for (t, s) in score.iter_mut().enumerate().take(end).skip(l.start) {
+            let stay = if t + 1 == l.end {
+                model.log_next[l.state]
+            } else {
+                model.log_self[l.state]
+            };
+            *s = g.log_likelihood(&mfcc[t * dim..(t + 1) * dim]) + stay;
+        }
+    }
+    let n = bound.len();
+    let mut pieces = Vec::new();
+    let mut start = 0;
+    while start < n {
+        let end = if n - start < DIALOG_FIT_PIECE_FRAMES * 3 / 2 {
+            n
+        } else {
+            start + DIALOG_FIT_PIECE_FRAMES
+        };
+        let gap: f64 = (start..end).map(|t| score[t] - bound[t]).sum();
+        pieces.push(PieceFit {
+            start,
+            end,
+            fit: gap / (end - start) as f64,
+        });
+        start = end;
+    }
+    pieces.into_iter().min_by(|a, b| a.fit.total_cmp(&b.fit))
 }
 
 /// Share of frames whose phone agrees between an alignment of a whole recording and
@@ -304,6 +374,8 @@ pub struct DialogAlignment {
     /// [`alignment_fit`] of the alignment; −∞ when no alignment exists (then `states` are
     /// all silence).
     pub fit: f64,
+    /// On audio longer than [`LONG_DIALOG_FRAMES`], the piece that fits worst.
+    pub worst_piece: Option<PieceFit>,
 }
 
 /// Force-aligns dialog text: optional silence, the words (all their pronunciations, an
@@ -381,6 +453,7 @@ pub fn align_dialog_scored(
                 states: vec![(SIL as u16, 0u8); n_frames],
                 unknown,
                 fit: f64::NEG_INFINITY,
+                worst_piece: None,
             })
         }
         Err(e) => return Err(not_aligned(&e)),
@@ -391,10 +464,15 @@ pub fn align_dialog_scored(
             *o = (l.phone as u16, l.state as u8);
         }
     }
+    let bound = best_frame_scores(aligner, mfcc, n_frames);
+    let worst_piece = (n_frames > LONG_DIALOG_FRAMES)
+        .then(|| worst_piece(aligner, mfcc, &alignment.states, &bound))
+        .flatten();
     Ok(DialogAlignment {
         states: out,
         unknown,
-        fit: alignment_fit(aligner, mfcc, n_frames, alignment.log_likelihood),
+        fit: fit_against(&bound, alignment.log_likelihood),
+        worst_piece,
     })
 }
 
