@@ -12,6 +12,11 @@ use std::process::Command;
 const LIMIT_MB: f64 = 300.0;
 /// Length of the generated input.
 const MINUTES: f64 = 20.0;
+/// Address space allowed for one verb under `prlimit --as` (what `ulimit -v` limits): what a
+/// process reserves and never touches counts there, so a library's oversized scratch
+/// reservation (960 MiB per thread of faer's matrix product on a VM reporting a huge L3)
+/// aborts it.
+const ADDRESS_SPACE_BYTES: u64 = 1 << 30;
 
 /// A 16-bit WAV of `MINUTES` of GRID speech (20 utterances repeated, at the corpus' 44.1 kHz),
 /// written in pieces: a child's `ru_maxrss` starts from its parent's high-water mark (the
@@ -84,6 +89,28 @@ fn long_input_stays_under_the_memory_limit() {
         );
     }
     eprintln!("peak memory on {MINUTES} min: {}", report.join(", "));
+    let prlimit = Command::new("prlimit").arg("--version").output();
+    if prlimit.is_ok_and(|o| o.status.success()) {
+        let mut cmd = Command::new("prlimit");
+        cmd.current_dir(dir.path())
+            .arg(format!("--as={ADDRESS_SPACE_BYTES}"))
+            .arg(bin)
+            .arg("cues")
+            .arg(&input)
+            .args(["-o", "limited.tsv"]);
+        let (ok, _, err) = common::run_measured(&mut cmd);
+        assert!(
+            ok,
+            "cues under prlimit --as={ADDRESS_SPACE_BYTES} failed: {err}"
+        );
+        let read = |name: &str| std::fs::read(dir.path().join(name)).unwrap();
+        assert!(
+            read("limited.tsv") == read("c.tsv"),
+            "same cues under the limit"
+        );
+    } else {
+        eprintln!("prlimit not available: the address-space limit is not checked");
+    }
     let tracks = std::fs::read_to_string(dir.path().join("t.json")).unwrap();
     let frames = tracks.matches("\"time\":").count();
     let expected = (MINUTES * 6000.0) as usize;
