@@ -11,13 +11,7 @@ use std::process::Command;
 #[test]
 fn twenty_minutes_of_dialog_align_in_bounded_memory() {
     let grid = common::grid();
-    let mut ids: Vec<String> = std::fs::read_to_string(grid.join("ids.txt"))
-        .unwrap()
-        .lines()
-        .map(|l| l.trim().to_string())
-        .filter(|l| !l.is_empty())
-        .collect();
-    ids.sort();
+    let ids = common::sorted_ids();
     let ids = &ids[..400];
     let mut samples = Vec::new();
     let mut text = String::new();
@@ -25,26 +19,12 @@ fn twenty_minutes_of_dialog_align_in_bounded_memory() {
     let lexicon = mouthsync::lexicon::Lexicon::bundled().unwrap();
     let mut alone: Vec<(usize, Vec<(u16, u8)>)> = Vec::new();
     for id in ids {
-        let s = mouthsync_audio::load_16k(&grid.join(format!("audio/{id}.flac")))
-            .unwrap()
-            .samples;
-        let align = std::fs::read_to_string(grid.join(format!("align/{id}.align"))).unwrap();
-        let words: Vec<&str> = align
-            .lines()
-            .filter_map(|l| l.split_whitespace().nth(2))
-            .filter(|w| *w != "sil" && *w != "sp")
-            .collect();
+        let (s, words) = utterance(&grid, id);
         let f = aligner.features(&s, 1.0).unwrap();
-        let (states, _) = align_dialog(
-            &aligner.aligner,
-            &lexicon,
-            &words.join(" "),
-            &f.data,
-            f.n_frames(),
-        )
-        .unwrap();
+        let (states, _) =
+            align_dialog(&aligner.aligner, &lexicon, &words, &f.data, f.n_frames()).unwrap();
         alone.push((samples.len() / 160, states));
-        text.push_str(&words.join(" "));
+        text.push_str(&words);
         text.push(' ');
         samples.extend_from_slice(&s);
     }
@@ -104,13 +84,7 @@ fn utterance(grid: &std::path::Path, id: &str) -> (Vec<f32>, String) {
 #[test]
 fn text_that_does_not_fit_long_audio_is_recognised_instead() {
     let grid = common::grid();
-    let mut ids: Vec<String> = std::fs::read_to_string(grid.join("ids.txt"))
-        .unwrap()
-        .lines()
-        .map(|l| l.trim().to_string())
-        .filter(|l| !l.is_empty())
-        .collect();
-    ids.sort();
+    let ids = common::sorted_ids();
     // 30 utterances (about 90 s: the long-audio aligner), and the words of 30 others.
     let mut samples = Vec::new();
     let mut said = Vec::new();

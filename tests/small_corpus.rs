@@ -31,23 +31,12 @@ struct Fixture {
     dev_ids: Vec<String>,
 }
 
-fn sorted_ids() -> Vec<String> {
-    let mut ids: Vec<String> = std::fs::read_to_string(common::grid().join("ids.txt"))
-        .unwrap()
-        .lines()
-        .map(|l| l.trim().to_string())
-        .filter(|l| !l.is_empty())
-        .collect();
-    ids.sort();
-    ids
-}
-
 fn fixture() -> &'static Fixture {
     static F: OnceLock<Fixture> = OnceLock::new();
     F.get_or_init(|| {
         let root = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("small-corpus");
         let _ = std::fs::remove_dir_all(&root);
-        let all = sorted_ids();
+        let all = common::sorted_ids();
         let (dev_all, train_all): (Vec<&String>, Vec<&String>) =
             all.iter().partition(|id| is_dev(&all, id));
         let pick = |from: &[&String], n: usize| -> Vec<String> {

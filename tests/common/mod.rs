@@ -21,6 +21,18 @@ pub fn grid() -> PathBuf {
     shared().join("corpus/grid-s1")
 }
 
+/// The GRID utterance ids, sorted.
+pub fn sorted_ids() -> Vec<String> {
+    let mut ids: Vec<String> = std::fs::read_to_string(grid().join("ids.txt"))
+        .unwrap()
+        .lines()
+        .map(|l| l.trim().to_string())
+        .filter(|l| !l.is_empty())
+        .collect();
+    ids.sort();
+    ids
+}
+
 /// A corpus in the GRID layout with copies of the given utterances.
 pub fn mini_corpus(dir: &Path, ids: &[&str]) {
     let src = grid();

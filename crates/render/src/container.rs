@@ -304,68 +304,116 @@ impl Container {
         b.open(b"moov");
         mvhd(&mut b, movie_dur, if audio_dur.is_some() { 3 } else { 2 });
         let one_chunk = self.audio_rate.is_none();
-        // Video track.
-        b.open(b"trak");
-        tkhd(&mut b, 1, 0, self.width, self.height, video_dur);
-        b.open(b"mdia");
-        mdhd(&mut b, self.video.media_duration());
-        hdlr(&mut b, b"vide", b"VideoHandler");
-        b.open(b"minf");
-        b.full(b"vmhd", 0, 1);
-        b.u16(0);
-        b.u16(0);
-        b.u16(0);
-        b.u16(0);
-        b.close();
-        dinf(&mut b);
-        b.open(b"stbl");
-        b.full(b"stsd", 0, 0);
-        b.u32(1);
-        avc1(&mut b, self.width, self.height, avc);
-        b.close();
-        sample_tables(&mut b, &self.video, data_start, wide, one_chunk);
-        let keys: Vec<u32> = (1u32..)
-            .zip(&self.video.samples)
-            .filter_map(|(i, s)| s.key.then_some(i))
-            .collect();
-        if !keys.is_empty() {
-            b.full(b"stss", 0, 0);
-            b.u32(keys.len() as u32);
-            for k in keys {
-                b.u32(k);
-            }
-            b.close();
-        }
-        b.close(); // stbl
-        b.close(); // minf
-        b.close(); // mdia
-        b.close(); // trak
-        if let (Some(rate), Some(dur)) = (self.audio_rate, audio_dur) {
-            b.open(b"trak");
-            tkhd(&mut b, 2, 0x0100, 0, 0, dur);
-            b.open(b"mdia");
-            mdhd(&mut b, self.audio.media_duration());
-            hdlr(&mut b, b"soun", b"SoundHandler");
-            b.open(b"minf");
-            b.full(b"smhd", 0, 0);
-            b.u16(0);
-            b.u16(0);
-            b.close();
-            dinf(&mut b);
-            b.open(b"stbl");
-            b.full(b"stsd", 0, 0);
-            b.u32(1);
-            mp4a(&mut b, rate);
-            b.close();
-            sample_tables(&mut b, &self.audio, data_start, wide, false);
-            b.close(); // stbl
-            b.close(); // minf
-            b.close(); // mdia
-            b.close(); // trak
+        let video = TrakHead {
+            id: 1,
+            volume: 0,
+            size: (self.width, self.height),
+            duration: video_dur,
+            media_duration: self.video.media_duration(),
+            handler: b"vide",
+            name: b"VideoHandler",
+        };
+        trak(
+            &mut b,
+            &video,
+            |b| {
+                // Flag 1, then graphics mode and colour: required as they are.
+                b.full(b"vmhd", 0, 1);
+                b.bytes(&[0; 8]);
+                b.close();
+            },
+            |b| avc1(b, self.width, self.height, avc),
+            |b| {
+                sample_tables(b, &self.video, data_start, wide, one_chunk);
+                let keys: Vec<u32> = (1u32..)
+                    .zip(&self.video.samples)
+                    .filter_map(|(i, s)| s.key.then_some(i))
+                    .collect();
+                if !keys.is_empty() {
+                    b.full(b"stss", 0, 0);
+                    b.u32(keys.len() as u32);
+                    for k in keys {
+                        b.u32(k);
+                    }
+                    b.close();
+                }
+            },
+        );
+        if let (Some(rate), Some(duration)) = (self.audio_rate, audio_dur) {
+            let audio = TrakHead {
+                id: 2,
+                volume: 0x0100,
+                size: (0, 0),
+                duration,
+                media_duration: self.audio.media_duration(),
+                handler: b"soun",
+                name: b"SoundHandler",
+            };
+            trak(
+                &mut b,
+                &audio,
+                |b| {
+                    // Balance 0, reserved.
+                    b.full(b"smhd", 0, 0);
+                    b.bytes(&[0; 4]);
+                    b.close();
+                },
+                |b| mp4a(b, rate),
+                |b| sample_tables(b, &self.audio, data_start, wide, false),
+            );
         }
         b.close(); // moov
         b.out
     }
+}
+
+/// What a `trak` says about itself.
+struct TrakHead {
+    id: u32,
+    volume: u16,
+    size: (u16, u16),
+    /// In the movie's timescale.
+    duration: u64,
+    /// In the media's.
+    media_duration: u64,
+    handler: &'static [u8; 4],
+    name: &'static [u8],
+}
+
+/// A `trak`: its header boxes, `media_header` (`vmhd`/`smhd`), and in `stbl` a one-entry `stsd`
+/// of `entry`, then `tables`.
+fn trak(
+    b: &mut Boxes,
+    head: &TrakHead,
+    media_header: impl FnOnce(&mut Boxes),
+    entry: impl FnOnce(&mut Boxes),
+    tables: impl FnOnce(&mut Boxes),
+) {
+    b.open(b"trak");
+    tkhd(
+        b,
+        head.id,
+        head.volume,
+        head.size.0,
+        head.size.1,
+        head.duration,
+    );
+    b.open(b"mdia");
+    mdhd(b, head.media_duration);
+    hdlr(b, head.handler, head.name);
+    b.open(b"minf");
+    media_header(b);
+    dinf(b);
+    b.open(b"stbl");
+    b.full(b"stsd", 0, 0);
+    b.u32(1);
+    entry(b);
+    b.close();
+    tables(b);
+    b.close(); // stbl
+    b.close(); // minf
+    b.close(); // mdia
+    b.close(); // trak
 }
 
 /// Moves `len` bytes of `file` from offset `from` up to offset `to` (`to >= from`), the
