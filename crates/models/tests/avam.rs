@@ -13,11 +13,11 @@ use mouthsync_models::avam::articulators::{
 use mouthsync_models::avam::{self, Avam, AvamConfig};
 use mouthsync_models::data::{AvUtterance, AUDIO_DIM, PHONES, SIL, VISUAL_DIM};
 use mouthsync_models::invert::{invert, Init, Inversion, InvertOptions};
-use mouthsync_models::network::NetworkConfig;
 use mouthsync_models::Invert;
 use mouthsync_models::{AvStructure, ModelError};
 
-fn quiet(_: &str) {}
+mod common;
+use common::quiet;
 
 fn pid(name: &str) -> usize {
     PHONES.iter().position(|&p| p == name).unwrap()
@@ -715,24 +715,8 @@ fn network_stream_learns_a_nonlinear_coupling_and_keeps_em_monotone() {
     let even = |a: f32| 0.6 * a.abs();
     let (train, _) = coupled_by(&syn, 80, 31, even);
     let (test, clean) = coupled_by(&syn, 8, 32, even);
-    let linear = avam::RegressionConfig {
-        context: 1,
-        components: 8,
-        ..avam::RegressionConfig::linear()
-    };
-    let net = avam::RegressionConfig {
-        network: Some(NetworkConfig {
-            context: 1,
-            hidden: vec![64],
-            epochs: 30,
-            batch: 64,
-            learning_rate: 3e-3,
-            members: 2,
-            smooth: 0,
-            ..NetworkConfig::default()
-        }),
-        ..linear.clone()
-    };
+    let linear = common::small_linear_stream();
+    let net = common::small_network_stream();
     let cfg = |r: avam::RegressionConfig| AvamConfig {
         visual_stream: avam::VisualStream::Regression(r),
         ..small_cfg()

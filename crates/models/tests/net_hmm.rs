@@ -12,7 +12,8 @@ use mouthsync_models::net_hmm::{AvpmNet, AvtmNet, JointHmm, NetHmm};
 use mouthsync_models::network::{AudioVisualNet, NetworkConfig};
 use mouthsync_models::{AvStructure, Invert};
 
-fn quiet(_: &str) {}
+mod common;
+use common::quiet;
 
 /// The synthetic corpus with `v_d += |a_{d mod 39}|` added to every frame (and to the
 /// clean truth).
@@ -30,23 +31,6 @@ fn coupled(src: &SynthSource, n: usize, seed: u64) -> (Vec<AvUtterance>, Vec<Vec
     (c.utterances, c.clean_visual)
 }
 
-fn stream() -> RegressionConfig {
-    RegressionConfig {
-        context: 1,
-        components: 8,
-        network: Some(NetworkConfig {
-            context: 1,
-            hidden: vec![64],
-            epochs: 30,
-            batch: 64,
-            learning_rate: 3e-3,
-            members: 2,
-            smooth: 0,
-            ..NetworkConfig::default()
-        }),
-        ..RegressionConfig::linear()
-    }
-}
 
 fn hmm_cfg() -> AvpmConfig {
     AvpmConfig {
@@ -90,7 +74,7 @@ fn the_network_family_carries_what_joint_gaussians_cannot_and_keeps_em_monotone(
     .unwrap();
     let (train, _) = coupled(&src, 160, 41);
     let (test, clean) = coupled(&src, 8, 42);
-    let cfg = stream();
+    let cfg = common::small_network_stream();
     let net = AudioVisualNet::train(&train, cfg.network.as_ref().unwrap(), &quiet).unwrap();
     let paper = avpm::train(&train, &hmm_cfg(), &quiet).unwrap();
     let with_net: AvpmNet = NetHmm::fit(paper.clone(), net.clone(), &cfg, &train).unwrap();
@@ -204,7 +188,7 @@ fn mismatched_settings_are_refused() {
     })
     .unwrap();
     let (train, _) = coupled(&src, 30, 5);
-    let cfg = stream();
+    let cfg = common::small_network_stream();
     let net = AudioVisualNet::train(&train, cfg.network.as_ref().unwrap(), &quiet).unwrap();
     let paper = avpm::train(&train, &hmm_cfg(), &quiet).unwrap();
     let other = RegressionConfig {
