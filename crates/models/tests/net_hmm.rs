@@ -31,7 +31,6 @@ fn coupled(src: &SynthSource, n: usize, seed: u64) -> (Vec<AvUtterance>, Vec<Vec
     (c.utterances, c.clean_visual)
 }
 
-
 fn hmm_cfg() -> AvpmConfig {
     AvpmConfig {
         n_mix: 2,
