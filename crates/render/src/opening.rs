@@ -174,11 +174,12 @@ impl FrameEnergies {
                     self.start_of(k).min(self.n),
                     self.start_of(k + 1).min(self.n),
                 );
-                let mut e = self.sums[k];
-                if gain != 1.0 {
-                    e *= g2;
-                }
-                mouthsync_audio::power_db(e, b.saturating_sub(a))
+                // Frames past the samples have no sum.
+                let Some(&sum) = self.sums.get(k).filter(|_| b > a) else {
+                    return -100.0;
+                };
+                let e = if gain != 1.0 { sum * g2 } else { sum };
+                mouthsync_audio::power_db(e, b - a)
             })
             .collect()
     }
