@@ -87,9 +87,13 @@ impl AvamOverrides {
     }
 }
 
-/// How a system's audio front end is normalised for who is speaking (see [`crate::speaker`]).
+/// What a system is trained on: which of the store's training utterances, and how its audio
+/// front end is normalised for who is speaking (see [`crate::speaker`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct NormTraining {
+pub struct TrainingData {
+    /// Only these utterances of the store's training split (e.g. to keep a validation split
+    /// out); `None`: all of it.
+    pub ids: Option<Vec<String>>,
     /// Per-utterance CMVN of every stream's MFCCs.
     pub cmvn: bool,
     /// A VTLN warp search at run time (its GMM is trained on the normalised frames).
@@ -118,10 +122,12 @@ impl std::fmt::Display for Perturbation {
     }
 }
 
-impl NormTraining {
-    /// The raw front end of the paper (no normalisation, no perturbation).
+impl TrainingData {
+    /// The whole training split through the raw front end of the paper (no normalisation, no
+    /// perturbation).
     pub fn none() -> Self {
-        NormTraining {
+        TrainingData {
+            ids: None,
             cmvn: false,
             vtln: false,
             perturb: Vec::new(),
@@ -137,7 +143,7 @@ pub fn train_system(
     store_dir: &Path,
     kind: SystemKind,
     mean_norm: bool,
-    norm: &NormTraining,
+    norm: &TrainingData,
     avam: &AvamOverrides,
     command: &str,
     progress: &(dyn Fn(&str) + Sync),
@@ -149,11 +155,24 @@ pub fn train_system(
             store_dir.display()
         )));
     }
-    progress(&format!(
-        "loading {} training utterances",
-        manifest.train.len()
-    ));
-    let mut utts = load_utterances(&store, &manifest.train)?;
+    let train_ids = match &norm.ids {
+        None => manifest.train.clone(),
+        Some(ids) => {
+            let split: std::collections::HashSet<&String> = manifest.train.iter().collect();
+            if let Some(bad) = ids.iter().find(|id| !split.contains(id)) {
+                return Err(Error::Invalid(format!(
+                    "{bad}: not in the training split of {}",
+                    store_dir.display()
+                )));
+            }
+            if ids.is_empty() {
+                return Err(Error::Invalid("no training utterance listed".into()));
+            }
+            ids.clone()
+        }
+    };
+    progress(&format!("loading {} training utterances", train_ids.len()));
+    let mut utts = load_utterances(&store, &train_ids)?;
     progress("speaker normalisation statistics");
     let raw: Vec<&[f32]> = utts.iter().map(|u| u.audio.as_slice()).collect();
     let speaker_norm = crate::speaker::train(&raw, norm.cmvn, norm.vtln, VTLN_COMPONENTS)?;
@@ -245,8 +264,7 @@ pub fn train_system(
     };
     progress("choosing typical mouths for the refinement");
     let eigenlips = truncate_basis(&store.eigenlips()?);
-    let (candidates, sources) =
-        candidate_mouths(&store, &manifest.train, &eigenlips, N_CANDIDATES)?;
+    let (candidates, sources) = candidate_mouths(&store, &train_ids, &eigenlips, N_CANDIDATES)?;
     progress("their fine detail at the video's resolution");
     let fine_detail = Some(fine_detail_bank(
         &Corpus::open(&manifest.corpus)?,
@@ -266,7 +284,7 @@ pub fn train_system(
         tracker: manifest.tracker.clone(),
         invert,
         speaker_norm,
-        train_ids: manifest.train.clone(),
+        train_ids,
         command: command.to_string(),
     })
 }

@@ -270,6 +270,10 @@ enum Command {
         /// of cents (e.g. -300,300), through the front end with its warp estimated.
         #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
         perturb_pitch: Vec<f64>,
+        /// Train on only the utterances listed in this file (one id a line; all must be in
+        /// the store's training split), e.g. to keep a validation split out.
+        #[arg(long)]
+        ids: Option<PathBuf>,
         #[command(flatten)]
         avam: cli_train::AvamFlags,
     },
@@ -596,6 +600,7 @@ fn run(mut cli: Cli) -> Result<()> {
             speaker_norm,
             perturb,
             perturb_pitch,
+            ids,
             avam,
         } => {
             use experiment::Perturbation;
@@ -613,7 +618,20 @@ fn run(mut cli: Cli) -> Result<()> {
             if !perturb_pitch.is_empty() && speaker_norm != SpeakerNormFlag::Vtln {
                 bail!("--perturb-pitch needs --speaker-norm vtln (the copies' warp is estimated)");
             }
-            let norm = experiment::NormTraining {
+            let ids = match &ids {
+                None => None,
+                Some(p) => Some(
+                    std::fs::read_to_string(p)
+                        .with_context(|| format!("reading {}", p.display()))?
+                        .lines()
+                        .map(str::trim)
+                        .filter(|l| !l.is_empty())
+                        .map(str::to_string)
+                        .collect(),
+                ),
+            };
+            let norm = experiment::TrainingData {
+                ids,
                 cmvn: speaker_norm != SpeakerNormFlag::None,
                 vtln: speaker_norm == SpeakerNormFlag::Vtln,
                 perturb: perturb

@@ -7,7 +7,7 @@
 mod common;
 
 use mouthsync::corpus::{is_dev, Corpus};
-use mouthsync::experiment::{evaluate, front_ends, train_system, AvamOverrides, NormTraining};
+use mouthsync::experiment::{evaluate, front_ends, train_system, AvamOverrides, TrainingData};
 use mouthsync::model::{ModelFile, System, SystemKind};
 use mouthsync::prepare::{prepare, NoProgress, PrepareConfig};
 use mouthsync::speaker::WarpChoice;
@@ -84,7 +84,8 @@ fn models() -> &'static Vec<(SystemKind, PathBuf, ModelFile)> {
     static M: OnceLock<Vec<(SystemKind, PathBuf, ModelFile)>> = OnceLock::new();
     M.get_or_init(|| {
         let f = fixture();
-        let norm = NormTraining {
+        let norm = TrainingData {
+            ids: None,
             cmvn: true,
             vtln: true,
             perturb: Vec::new(),
@@ -555,6 +556,50 @@ fn train_writes_a_model_of_the_stores_training_split() {
     let (_, manifest) = mouthsync::store::FeatureStore::open(&f.store).unwrap();
     assert_eq!(m.train_ids, manifest.train);
     assert!(m.command.contains("--system ridge"), "{}", m.command);
+    // `--ids` trains on a part of the split only (a validation split kept out), and refuses an
+    // id outside it without writing.
+    let part = dir.path().join("part.txt");
+    std::fs::write(&part, manifest.train[..40].join("\n") + "\n").unwrap();
+    let sub = dir.path().join("ridge-part.model");
+    run_ok(&[
+        "train",
+        "--store",
+        s(&f.store),
+        "--system",
+        "ridge",
+        "--ids",
+        s(&part),
+        "-o",
+        s(&sub),
+    ]);
+    let ms = ModelFile::load(&sub).unwrap();
+    assert_eq!(ms.train_ids, manifest.train[..40].to_vec());
+    assert!(
+        ms.normaliser != m.normaliser,
+        "the normaliser of 40 utterances is the whole split's"
+    );
+    let foreign = dir.path().join("foreign.txt");
+    std::fs::write(
+        &foreign,
+        format!("{}\n{}\n", manifest.train[0], f.dev_ids[0]),
+    )
+    .unwrap();
+    let never = dir.path().join("never.model");
+    run_err(
+        &[
+            "train",
+            "--store",
+            s(&f.store),
+            "--system",
+            "ridge",
+            "--ids",
+            s(&foreign),
+            "-o",
+            s(&never),
+        ],
+        "not in the training split",
+    );
+    assert!(!never.exists());
     // It inverts: an estimate per frame that moves.
     let a = mouthsync_audio::load_16k(&common::grid().join("audio/bbas3a.flac")).unwrap();
     let (feats, _) = m.features(&a.samples, WarpChoice::Auto).unwrap();
