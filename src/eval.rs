@@ -39,11 +39,8 @@ pub fn score(system: &str, actual: &[Vec<f32>], estimated: &[Vec<f32>]) -> Resul
     let mut abs_param = vec![0.0f64; VISUAL_DIM];
     let mut sq = 0.0f64;
     let mut n_frames = 0usize;
-    // Every frame's value per parameter, for Pearson.
-    let total: usize = actual.iter().map(Vec::len).sum::<usize>() / VISUAL_DIM;
-    let column =
-        || -> Vec<Vec<f64>> { (0..VISUAL_DIM).map(|_| Vec::with_capacity(total)).collect() };
-    let (mut cols_a, mut cols_e) = (column(), column());
+    // Pearson per parameter, accumulated as the frames go by.
+    let mut corr = [Correlation::default(); VISUAL_DIM];
     for (i, (a, e)) in actual.iter().zip(estimated).enumerate() {
         if a.len() != e.len() || a.len() % VISUAL_DIM != 0 || a.is_empty() {
             return Err(Error::Invalid(format!(
@@ -61,19 +58,14 @@ pub fn score(system: &str, actual: &[Vec<f32>], estimated: &[Vec<f32>]) -> Resul
             abs += d;
             abs_param[j] += d;
             sq += d * d;
-            cols_a[j].push(x);
-            cols_e[j].push(y);
+            corr[j].push(x, y);
         }
         pnme_utt.push(100.0 * abs / (t * VISUAL_DIM) as f64);
         n_frames += t;
     }
     let n = n_frames as f64;
     let pnme_param: Vec<f64> = abs_param.iter().map(|s| 100.0 * s / n).collect();
-    let corr: Vec<f64> = cols_a
-        .iter()
-        .zip(&cols_e)
-        .map(|(a, e)| pearson(a, e))
-        .collect();
+    let corr: Vec<f64> = corr.iter().map(Correlation::r).collect();
     Ok(Scores {
         system: system.to_string(),
         pnme: pnme_param.iter().sum::<f64>() / VISUAL_DIM as f64,
@@ -104,28 +96,49 @@ pub fn mean_normalise(v: &mut [f32], dim: usize, target: &[f32]) {
 
 pub use mouthsync_models::invert::mean_filter3;
 
-/// Pearson correlation, two-pass (0 when either side is constant): the one correlation of the
-/// project's evaluations.
+/// Pearson correlation accumulated one pair at a time (Welford's co-moments, as accurate as two
+/// passes and constant in memory): the one correlation of the project's evaluations.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Correlation {
+    n: f64,
+    mean_a: f64,
+    mean_b: f64,
+    m2_a: f64,
+    m2_b: f64,
+    co: f64,
+}
+
+impl Correlation {
+    /// Adds one pair.
+    #[inline]
+    pub fn push(&mut self, a: f64, b: f64) {
+        self.n += 1.0;
+        let da = a - self.mean_a;
+        self.mean_a += da / self.n;
+        let db = b - self.mean_b;
+        self.mean_b += db / self.n;
+        self.m2_a += da * (a - self.mean_a);
+        self.m2_b += db * (b - self.mean_b);
+        self.co += da * (b - self.mean_b);
+    }
+
+    /// r of the pairs so far (0 below two pairs or when either side is constant).
+    pub fn r(&self) -> f64 {
+        if self.n < 2.0 || self.m2_a <= 0.0 || self.m2_b <= 0.0 {
+            0.0
+        } else {
+            self.co / (self.m2_a * self.m2_b).sqrt()
+        }
+    }
+}
+
+/// Pearson correlation of the common length of `a` and `b` ([`Correlation`]).
 pub fn pearson(a: &[f64], b: &[f64]) -> f64 {
-    let n = a.len().min(b.len());
-    if n < 2 {
-        return 0.0;
+    let mut c = Correlation::default();
+    for (&x, &y) in a.iter().zip(b) {
+        c.push(x, y);
     }
-    let (a, b) = (&a[..n], &b[..n]);
-    let ma = a.iter().sum::<f64>() / n as f64;
-    let mb = b.iter().sum::<f64>() / n as f64;
-    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
-    for (x, y) in a.iter().zip(b) {
-        let (x, y) = (x - ma, y - mb);
-        sab += x * y;
-        saa += x * x;
-        sbb += y * y;
-    }
-    if saa <= 0.0 || sbb <= 0.0 {
-        0.0
-    } else {
-        sab / (saa * sbb).sqrt()
-    }
+    c.r()
 }
 
 /// A paired comparison of two systems on the same utterances: the per-utterance differences

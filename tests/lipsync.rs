@@ -355,36 +355,12 @@ fn tracks_give_normalised_posteriors_per_frame() {
 const JAW_MARGIN: f64 = 0.15;
 
 fn stream_lines(input: &[u8], extra: &[&str]) -> (bool, Vec<serde_json::Value>, String) {
-    use std::io::Write;
-    let mut child = bin()
-        .arg("stream")
-        .args(extra)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut stdin = child.stdin.take().unwrap();
-    let data = input.to_vec();
-    let writer = std::thread::spawn(move || {
-        for chunk in data.chunks(1000) {
-            if stdin.write_all(chunk).is_err() {
-                break;
-            }
-        }
-    });
-    let o = child.wait_with_output().unwrap();
-    writer.join().unwrap();
-    let lines = String::from_utf8(o.stdout)
-        .unwrap()
-        .lines()
+    let (ok, lines, err) = common::run_stream(input, extra);
+    let json = lines
+        .iter()
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
-    (
-        o.status.success(),
-        lines,
-        String::from_utf8_lossy(&o.stderr).into(),
-    )
+    (ok, json, err)
 }
 
 #[test]

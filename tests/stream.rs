@@ -5,35 +5,11 @@ mod common;
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::stream::{LipStream, StreamConfig};
 use mouthsync::lipsync::LipSync;
-use std::io::Write;
 use std::path::Path;
-use std::process::{Command, Stdio};
 
 /// Runs `stream` with `input` on stdin: (success, stdout lines, stderr).
 fn stream(input: &[u8], extra: &[&str]) -> (bool, Vec<String>, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_mouthsync"))
-        .arg("stream")
-        .args(extra)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    // Written from a thread: the stream's output fills its pipe while it is still reading.
-    let mut stdin = child.stdin.take().unwrap();
-    let data = input.to_vec();
-    let writer = std::thread::spawn(move || {
-        // The stream stops reading at a refused header: a broken pipe here is expected.
-        let _ = stdin.write_all(&data);
-    });
-    let o = child.wait_with_output().unwrap();
-    writer.join().unwrap();
-    let out = String::from_utf8(o.stdout).unwrap();
-    (
-        o.status.success(),
-        out.lines().map(str::to_string).collect(),
-        String::from_utf8_lossy(&o.stderr).into_owned(),
-    )
+    common::run_stream(input, extra)
 }
 
 fn repo(p: &str) -> std::path::PathBuf {

@@ -106,3 +106,40 @@ pub fn run_measured(cmd: &mut std::process::Command) -> (bool, f64, String) {
     // Linux reports ru_maxrss in kilobytes.
     (ok, usage.ru_maxrss as f64 / 1024.0, reader.join().unwrap())
 }
+
+/// Runs `mouthsync stream EXTRA…` with `input` on its standard input: (success, stdout lines,
+/// stderr). The input is written from a thread, in pieces, because the stream's output fills
+/// its pipe while it is still reading; a stream that stops reading (a refused header) ends the
+/// writing, not the test.
+pub fn run_stream(input: &[u8], extra: &[&str]) -> (bool, Vec<String>, String) {
+    use std::io::Write;
+    use std::process::Stdio;
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_mouthsync"))
+        .arg("stream")
+        .args(extra)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let data = input.to_vec();
+    let writer = std::thread::spawn(move || {
+        for chunk in data.chunks(1000) {
+            if stdin.write_all(chunk).is_err() {
+                break;
+            }
+        }
+    });
+    let o = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    (
+        o.status.success(),
+        String::from_utf8(o.stdout)
+            .unwrap()
+            .lines()
+            .map(str::to_string)
+            .collect(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
