@@ -10,6 +10,7 @@ pub mod baseline;
 pub mod blob;
 pub mod bundled;
 pub mod corpus;
+pub mod cross_fit;
 pub mod dataset;
 pub mod eigenlip;
 pub mod error;

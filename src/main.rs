@@ -14,6 +14,7 @@ use mouthsync_files::note;
 
 mod cli;
 mod cli_animate;
+mod cli_avsr;
 mod cli_lipsync;
 mod cli_stream;
 mod cli_study;
@@ -335,30 +336,7 @@ enum Command {
         output: PathBuf,
     },
     /// Audio-visual speech recognition under babble noise (the paper's Table II).
-    Avsr {
-        /// Feature store made by `prepare`.
-        #[arg(long)]
-        store: PathBuf,
-        /// Estimated visual parameters: DIR/{avpm,avtm,avam,actual}/ID.csv (from `eval --dump`).
-        #[arg(long)]
-        dumps: Option<PathBuf>,
-        /// Models whose estimates (from clean audio, every utterance of the store's corpus) make
-        /// the visual streams; written to OUT/dumps first. Overrides --dumps.
-        #[arg(long, num_args = 1..)]
-        models: Vec<PathBuf>,
-        /// Signal-to-noise ratios of the babble noise, dB.
-        #[arg(long, value_delimiter = ',', default_value = "30,28,25,23,20,15,10")]
-        snr: Vec<f64>,
-        /// Visual streams to recognise with (`actual`: the real video's parameters).
-        #[arg(long, value_delimiter = ',', default_value = "avpm,avtm,avam,actual")]
-        systems: Vec<String>,
-        /// Fail if a system's visual parameters are missing (default: skip it with a note).
-        #[arg(long)]
-        require_all: bool,
-        /// Directory for avsr_table.md, avsr_table.json and avsr_wer.png.
-        #[arg(short, long)]
-        out: PathBuf,
-    },
+    Avsr(cli_avsr::AvsrArgs),
     /// The viewer study (§IV-D, Table III, Fig. 9): `study make`, `study serve`, `study report`,
     /// `study observe`.
     Study {
@@ -704,33 +682,16 @@ fn run(mut cli: Cli) -> Result<()> {
                 Some("audio-only") => Some(mouthsync_models::invert::Init::AudioOnly),
                 Some(x) => bail!("--init {x}: expected global-mean or audio-only"),
             };
-            let mut models: Vec<(String, ModelFile)> = model
-                .iter()
-                .map(|p| {
-                    let mut m = ModelFile::load(p)?;
-                    if let Some(i) = init {
-                        m.init = i;
-                    }
-                    if let Some(k) = max_iters {
-                        m.invert.max_iters = k;
-                    }
-                    if let Some(b) = beam {
-                        m.invert.beam = (b > 0.0).then_some(b);
-                    }
-                    // The file's stem names the row (several files may hold one system kind).
-                    let name = p
-                        .file_stem()
-                        .and_then(|s| s.to_str())
-                        .map_or_else(|| m.kind().name().to_string(), str::to_string);
-                    Ok((name, m))
-                })
-                .collect::<Result<_>>()?;
-            for i in 1..models.len() {
-                let base = models[i].0.clone();
-                let mut k = 2;
-                while models[..i].iter().any(|(n, _)| *n == models[i].0) {
-                    models[i].0 = format!("{base}-{k}");
-                    k += 1;
+            let mut models = mouthsync::cross_fit::named_models(&model)?;
+            for (_, m) in &mut models {
+                if let Some(i) = init {
+                    m.init = i;
+                }
+                if let Some(k) = max_iters {
+                    m.invert.max_iters = k;
+                }
+                if let Some(b) = beam {
+                    m.invert.beam = (b > 0.0).then_some(b);
                 }
             }
             let mut corpus = Corpus::open(&corpus)?;
@@ -845,80 +806,7 @@ fn run(mut cli: Cli) -> Result<()> {
                 t0.elapsed().as_secs_f64()
             );
         }
-        Command::Avsr {
-            store,
-            dumps,
-            models,
-            snr,
-            systems,
-            require_all,
-            out,
-        } => {
-            use mouthsync_avsr::{AvsrConfig, LexiconSource, VisualSystem};
-            let (st, manifest) = FeatureStore::open(&store)?;
-            let dumps = if models.is_empty() {
-                dumps
-            } else {
-                let models: Vec<(String, ModelFile)> = models
-                    .iter()
-                    .map(|p| {
-                        let m = ModelFile::load(p)?;
-                        Ok((m.kind().name().to_string(), m))
-                    })
-                    .collect::<Result<_>>()?;
-                let mut corpus = Corpus::open(&manifest.corpus)?;
-                corpus.ids = manifest.ids.clone();
-                let bar = BarProgress::new();
-                use prepare::Progress as _;
-                bar.stage("front-ends", corpus.ids.len());
-                let (inputs, failed) =
-                    experiment::front_ends(&corpus, &models[0].1.tracker, &|| bar.tick());
-                for (id, why) in &failed {
-                    bar.message(&format!("skipping {id}: {why}"));
-                }
-                bar.stage("inversion", inputs.len() * models.len());
-                let ev = experiment::evaluate(&models, &inputs, false, cli.warp, &|| bar.tick())?;
-                bar.finish();
-                let dir = out.join("dumps");
-                write_dumps(&ev, &dir)?;
-                Some(dir)
-            };
-            let mut cfg = AvsrConfig::new(
-                &manifest.corpus,
-                &store,
-                LexiconSource::Text(mouthsync::lexicon::BUNDLED_CMUDICT),
-            );
-            cfg.dumps_dir = dumps;
-            cfg.snrs_db = snr;
-            cfg.require_all_systems = require_all;
-            cfg.systems = systems
-                .iter()
-                .map(|s| VisualSystem::parse(s))
-                .collect::<std::result::Result<_, _>>()?;
-            if cfg
-                .dumps_dir
-                .as_ref()
-                .is_none_or(|d| !d.join("actual").is_dir())
-            {
-                let all: Vec<String> = manifest.ids.clone();
-                let utts = mouthsync::dataset::load_utterances(&st, &all)?;
-                cfg.actual_visual_raw = Some(std::sync::Arc::new(
-                    utts.into_iter().map(|u| (u.id, u.visual)).collect(),
-                ));
-            }
-            let bar = ProgressBar::new_spinner();
-            bar.enable_steady_tick(std::time::Duration::from_millis(200));
-            let table = mouthsync_avsr::run_table(&cfg, &|m| bar.set_message(m.to_string()))?;
-            bar.finish_and_clear();
-            let md = table.to_markdown();
-            print_stdout(&format!("{md}\n"))?;
-            blob::write_atomic(&out.join("avsr_table.md"), md.as_bytes())?;
-            blob::write_atomic(
-                &out.join("avsr_table.json"),
-                serde_json::to_string_pretty(&table)?.as_bytes(),
-            )?;
-            mouthsync_avsr::plot_wer(&table, &out.join("avsr_wer.png"))?;
-        }
+        Command::Avsr(args) => cli_avsr::run(args, cli.warp)?,
         Command::ExportAv { store, out } => {
             let (train, dev) = mouthsync::dataset::export_av(&store, &out)?;
             note!("train: {train} utterances");

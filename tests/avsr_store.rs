@@ -111,7 +111,7 @@ fn small_table_end_to_end_is_deterministic() {
     cfg.avdata_dir = Some(f.avdata.clone());
     cfg.dumps_dir = None;
     cfg.snrs_db = vec![20.0, 0.0];
-    cfg.systems = vec![VisualSystem::Actual, VisualSystem::Avam];
+    cfg.systems = vec![VisualSystem::actual(), VisualSystem::parse("avam").unwrap()];
     cfg.dev_size = 12;
     cfg.max_train = Some(60);
     cfg.max_test = Some(8);
@@ -192,5 +192,82 @@ fn small_table_end_to_end_is_deterministic() {
     assert_eq!(t3.rows, t1.rows);
     // Requiring all systems turns the missing AVAM into an error.
     cfg.require_all_systems = true;
+    assert!(run_table(&cfg, &|_| {}).is_err());
+}
+
+/// Hands back the actual parameters whatever it hears, and notes how loud what it heard was.
+struct Oracle {
+    actual: std::collections::HashMap<String, Vec<f32>>,
+    heard: std::sync::Mutex<Vec<(String, f64)>>,
+}
+
+impl mouthsync_avsr::VisualEstimator for Oracle {
+    fn estimate(&self, id: &str, samples: &[f32], n_frames: usize) -> Result<Vec<f32>, String> {
+        let power = mouthsync_avsr::noise::power(samples);
+        self.heard.lock().unwrap().push((id.to_string(), power));
+        let v = self.actual.get(id).ok_or("unknown id")?.clone();
+        assert_eq!(v.len(), n_frames * 90);
+        Ok(v)
+    }
+}
+
+#[test]
+fn estimators_hear_what_the_audio_stream_hears() {
+    use mouthsync_avsr::EstimateFrom;
+    use std::sync::Arc;
+    let f = fixture();
+    let lex = common::shared().join("lexicon/cmudict.dict");
+    let mut cfg = AvsrConfig::new(&f.corpus, &f.store, LexiconSource::File(lex));
+    cfg.avdata_dir = Some(f.avdata.clone());
+    cfg.snrs_db = vec![20.0, 0.0];
+    cfg.systems = vec![VisualSystem::actual()];
+    cfg.dev_size = 12;
+    cfg.max_train = Some(40);
+    cfg.max_test = Some(6);
+    cfg.delta_v_grid = vec![0.0, 0.1, 0.2];
+    cfg.embedded.iterations = 1;
+    let oracle = Arc::new(Oracle {
+        actual: actual_visual_from_avdata(&f.avdata).unwrap(),
+        heard: Default::default(),
+    });
+    cfg.estimators = vec![(VisualSystem::parse("Oracle").unwrap(), oracle.clone())];
+    for from in [EstimateFrom::NoisyAudio, EstimateFrom::CleanAudio] {
+        oracle.heard.lock().unwrap().clear();
+        cfg.estimate_from = from;
+        let t = run_table(&cfg, &|_| {}).unwrap();
+        let names: Vec<&str> = t.rows.iter().map(|r| r.system.as_str()).collect();
+        assert_eq!(names, ["AO", "AV-ORACLE", "AV-actual"]);
+        // The same parameters, estimated or read, make the same visual stream and results,
+        // whether it is trained once or at every SNR.
+        assert_eq!(t.rows[1].cells, t.rows[2].cells, "{from:?}");
+        let heard = oracle.heard.lock().unwrap();
+        // Fit, development and test utterances, once per SNR or once in all.
+        let per_run = 40 + 12 + 6;
+        let runs = if from == EstimateFrom::NoisyAudio {
+            2
+        } else {
+            1
+        };
+        assert_eq!(heard.len(), per_run * runs, "{from:?}");
+        let mut by_id: std::collections::HashMap<&str, Vec<f64>> = Default::default();
+        for (id, p) in heard.iter() {
+            by_id.entry(id).or_default().push(*p);
+        }
+        assert_eq!(by_id.len(), per_run);
+        for p in by_id.values() {
+            if from == EstimateFrom::NoisyAudio {
+                // Speech plus babble at 20 dB, then at 0 dB: 1.01 and 2 times the speech.
+                let ratio = p[1] / p[0];
+                assert!((ratio - 2.0 / 1.01).abs() < 0.1, "power ratio {ratio}");
+            } else {
+                assert_eq!(p.len(), 1);
+            }
+        }
+    }
+    // An estimator may not stand in for the real video, nor share a name with a read stream.
+    cfg.estimators = vec![(VisualSystem::actual(), oracle.clone())];
+    assert!(run_table(&cfg, &|_| {}).is_err());
+    cfg.systems = vec![VisualSystem::parse("oracle").unwrap()];
+    cfg.estimators = vec![(VisualSystem::parse("oracle").unwrap(), oracle)];
     assert!(run_table(&cfg, &|_| {}).is_err());
 }

@@ -782,3 +782,152 @@ fn plot_alignment_draws_an_utterance_of_the_store() {
         "nosuchid",
     );
 }
+
+#[test]
+fn avsr_estimates_each_utterance_with_a_model_that_never_saw_it() {
+    use mouthsync::cross_fit::HeldOutEstimator;
+    let f = fixture();
+    let dir = tempfile::tempdir().unwrap();
+    let (_, manifest) = mouthsync::store::FeatureStore::open(&f.store).unwrap();
+    let train = &manifest.train;
+    let half = train.len() / 2;
+    let train_ridge = |ids: Option<&[String]>, out: &Path| {
+        let mut args = vec!["train", "--store", s(&f.store), "--system", "ridge"];
+        let list = out.with_extension("txt");
+        if let Some(ids) = ids {
+            std::fs::write(&list, ids.join("\n") + "\n").unwrap();
+            args.extend(["--ids", s(&list)]);
+        }
+        args.extend(["-o", s(out)]);
+        run_ok(&args);
+        ModelFile::load(out).unwrap()
+    };
+    std::fs::create_dir_all(dir.path().join("a")).unwrap();
+    std::fs::create_dir_all(dir.path().join("b")).unwrap();
+    let full_path = dir.path().join("ridge.model");
+    let (a_path, b_path) = (
+        dir.path().join("a/ridge.model"),
+        dir.path().join("b/ridge.model"),
+    );
+    let full = train_ridge(None, &full_path);
+    let fold_a = train_ridge(Some(&train[..half]), &a_path);
+    let fold_b = train_ridge(Some(&train[half..]), &b_path);
+
+    // Which model estimates what: the full model what it never saw, a fold what the other fold
+    // was trained on; nothing is estimated in sample unless that is allowed.
+    let est = HeldOutEstimator::new(
+        "ridge",
+        vec![full.clone(), fold_a.clone(), fold_b.clone()],
+        WarpChoice::Auto,
+    )
+    .unwrap();
+    assert_eq!(est.model_for(&f.dev_ids[0]), Some(0));
+    assert_eq!(est.model_for(&train[0]), Some(2));
+    assert_eq!(est.model_for(&train[half]), Some(1));
+    let alone = HeldOutEstimator::new("ridge", vec![full.clone()], WarpChoice::Auto).unwrap();
+    assert_eq!(alone.model_for(&train[0]), None);
+    assert_eq!(alone.in_sample_allowed().model_for(&train[0]), Some(0));
+
+    // A fold's estimate is put in the full model's units: its visual mean, its normaliser.
+    let id = &train[0];
+    let audio = mouthsync_audio::load_16k(&f.corpus.join(format!("audio/{id}.flac"))).unwrap();
+    let (feats, _) = fold_b.features(&audio.samples, WarpChoice::Auto).unwrap();
+    let raw = fold_b.estimate(&feats.data, feats.n_frames()).unwrap();
+    let got = est.estimate(id, &audio.samples, feats.n_frames()).unwrap();
+    assert_ne!(fold_b.normaliser, full.normaliser);
+    let (g, gb) = (
+        full.visual_mean.as_ref().unwrap(),
+        fold_b.visual_mean.as_ref().unwrap(),
+    );
+    for (t, row) in got.chunks(90).enumerate() {
+        for j in 0..90 {
+            let back = row[j] * full.normaliser.range[j] + full.normaliser.min[j] - (g[j] - gb[j]);
+            let want = raw[t * 90 + j];
+            assert!(
+                (back - want).abs() < 1e-3 * (1.0 + want.abs()),
+                "{t},{j}: {back} {want}"
+            );
+        }
+    }
+    assert!(est
+        .estimate(id, &audio.samples, feats.n_frames() + 1)
+        .is_err());
+
+    // The recogniser end to end, its visual stream heard from the noisy audio and cross-fitted.
+    let out = dir.path().join("avsr");
+    let (table, _) = run_ok(&[
+        "avsr",
+        "--store",
+        s(&f.store),
+        "--models",
+        s(&full_path),
+        "--cross-fit",
+        s(&a_path),
+        s(&b_path),
+        "--visual-from",
+        "noisy",
+        "--snr",
+        "0",
+        "--max-train",
+        "20",
+        "--max-test",
+        "4",
+        "-o",
+        s(&out),
+    ]);
+    assert!(table.contains("| AV-RIDGE |"), "{table}");
+    assert!(table.contains("| AV-actual |"), "{table}");
+    assert!(out.join("avsr_table.json").is_file());
+    // One fold only: the other fold's utterances have no model that left them out.
+    run_err(
+        &[
+            "avsr",
+            "--store",
+            s(&f.store),
+            "--models",
+            s(&full_path),
+            "--cross-fit",
+            s(&a_path),
+            "--visual-from",
+            "noisy",
+            "--snr",
+            "0",
+            "--max-train",
+            "20",
+            "--max-test",
+            "4",
+            "-o",
+            s(&dir.path().join("x")),
+        ],
+        "every model given was trained on",
+    );
+    let other = dir.path().join("other.model");
+    std::fs::copy(&a_path, &other).unwrap();
+    run_err(
+        &[
+            "avsr",
+            "--store",
+            s(&f.store),
+            "--models",
+            s(&full_path),
+            "--cross-fit",
+            s(&other),
+            "-o",
+            s(&dir.path().join("x")),
+        ],
+        "no --models file has that stem",
+    );
+    run_err(
+        &[
+            "avsr",
+            "--store",
+            s(&f.store),
+            "--visual-from",
+            "noisy",
+            "-o",
+            s(&dir.path().join("x")),
+        ],
+        "--visual-from noisy needs --models",
+    );
+    assert!(!dir.path().join("x").exists());
+}

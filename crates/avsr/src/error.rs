@@ -79,6 +79,15 @@ pub enum AvsrError {
     #[error(transparent)]
     Hmm(#[from] mouthsync_hmm::HmmError),
     /// Plotting failed.
+    /// A [`crate::experiment::VisualEstimator`] failed on an utterance.
+    #[error("{system} could not estimate the visual parameters: {reason}")]
+    Estimation {
+        /// Row label of the system.
+        system: String,
+        /// Why.
+        reason: String,
+    },
+
     #[error("plot: {0}")]
     Plot(String),
 }

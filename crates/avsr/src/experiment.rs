@@ -1,6 +1,6 @@
 //! The AVSR experiment of Section IV-C / Table II: matched-condition training and testing under
 //! babble noise, audio-only versus multi-stream audio-visual recognisers whose visual stream is
-//! the estimated (AVPM, AVTM, AVAM) or the actual visual parameters.
+//! estimated (AVPM, AVTM, AVAM, or any other system) or the actual visual parameters.
 //!
 //! ## Protocol
 //!
@@ -14,8 +14,13 @@
 //!   once per SNR and shared by all systems.
 //! * **Models.** Per SNR, the audio stream is trained on the noisy fit set (labels → 1..5
 //!   Gaussians → embedded Baum–Welch, see [`crate::model`]); per system the visual stream is
-//!   trained once (it does not depend on the SNR: the visual parameters were estimated from
-//!   clean audio). AO uses the audio stream alone (`δv = 0`).
+//!   trained once when its parameters do not depend on the SNR (read from dumps, or estimated
+//!   from the clean audio as in the paper), and again at every SNR when a [`VisualEstimator`]
+//!   hears the same noisy audio as the audio stream ([`EstimateFrom::NoisyAudio`]: what a
+//!   deployed recogniser faces). AO uses the audio stream alone (`δv = 0`).
+//! * **Estimates of the training utterances.** An estimator gets each utterance's id, so it can
+//!   use a model that was not trained on it (cross-fitting): the visual streams are then trained
+//!   on estimates of the same quality as the ones they are tested on.
 //! * **Stream exponent.** For each SNR and system, `δv` is chosen from `delta_v_grid` by the
 //!   development-set WER; among equally good values the middle one (in grid order, lower
 //!   middle for an even count) is taken, so a flat optimum does not collapse to an edge.
@@ -45,50 +50,92 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
 
-/// Source of a recogniser's visual stream.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum VisualSystem {
-    /// Estimated by the audio-visual phoneme model (HMMI).
-    Avpm,
-    /// Estimated by the audio-visual triphone model.
-    Avtm,
-    /// Estimated by the audio-visual articulatory model (DBNI).
-    Avam,
-    /// The actual eigenlip parameters.
-    Actual,
-}
+/// A recogniser's visual stream, by name: `actual` is the real video's parameters; any other
+/// name is a system whose estimates are in the dumps directory under that name or come from a
+/// [`VisualEstimator`] given that name.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct VisualSystem(String);
 
 impl VisualSystem {
-    /// All four, in table order.
-    pub const ALL: [VisualSystem; 4] = [Self::Avpm, Self::Avtm, Self::Avam, Self::Actual];
-
-    /// Directory name under the dumps directory (`avpm`, `avtm`, `avam`, `actual`).
-    pub fn dump_name(self) -> &'static str {
-        match self {
-            Self::Avpm => "avpm",
-            Self::Avtm => "avtm",
-            Self::Avam => "avam",
-            Self::Actual => "actual",
-        }
+    /// The real video's eigenlip parameters.
+    pub fn actual() -> Self {
+        VisualSystem("actual".into())
     }
 
-    /// Row label (`AV-AVPM`, …, `AV-actual`).
-    pub fn row_label(self) -> &'static str {
-        match self {
-            Self::Avpm => "AV-AVPM",
-            Self::Avtm => "AV-AVTM",
-            Self::Avam => "AV-AVAM",
-            Self::Actual => "AV-actual",
-        }
-    }
-
-    /// Parses `avpm`, `avtm`, `avam`, `actual` (case-insensitive).
-    pub fn parse(s: &str) -> Result<Self> {
-        Self::ALL
+    /// The paper's four: AVPM, AVTM, AVAM and the actual parameters, in table order.
+    pub fn paper() -> Vec<Self> {
+        ["avpm", "avtm", "avam", "actual"]
             .into_iter()
-            .find(|v| v.dump_name().eq_ignore_ascii_case(s.trim()))
-            .ok_or_else(|| AvsrError::InvalidParameter(format!("unknown visual system `{s}`")))
+            .map(|n| VisualSystem(n.into()))
+            .collect()
     }
+
+    /// Whether this is the real video's stream.
+    pub fn is_actual(&self) -> bool {
+        self.0 == "actual"
+    }
+
+    /// Directory name under the dumps directory (`avpm`, `avpm-net`, `actual`, …).
+    pub fn dump_name(&self) -> &str {
+        &self.0
+    }
+
+    /// Row label: `AV-actual`, otherwise `AV-` and the name in capitals (`AV-AVPM-NET`).
+    pub fn row_label(&self) -> String {
+        if self.is_actual() {
+            "AV-actual".into()
+        } else {
+            format!("AV-{}", self.0.to_ascii_uppercase())
+        }
+    }
+
+    /// A name of ASCII letters, digits, `-`, `_` and `.` (it names a directory), lower-cased.
+    pub fn parse(s: &str) -> Result<Self> {
+        let s = s.trim();
+        if s.is_empty()
+            || s.starts_with('.')
+            || !s
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
+        {
+            return Err(AvsrError::InvalidParameter(format!(
+                "visual system `{s}`: expected a name of letters, digits, `-`, `_` and `.`"
+            )));
+        }
+        Ok(VisualSystem(s.to_ascii_lowercase()))
+    }
+}
+
+/// Visual parameters estimated from the audio itself, for visual streams that see what a
+/// deployed recogniser would: the estimator is called with the very samples the audio stream
+/// hears (noisy at every SNR under [`EstimateFrom::NoisyAudio`]).
+pub trait VisualEstimator: Send + Sync {
+    /// Normalised visual parameters of utterance `id` (`n_frames × 90`, row-major, the units
+    /// of the dumps) from its 16 kHz samples. The id lets the estimator pick a model that was
+    /// not trained on the utterance.
+    fn estimate(
+        &self,
+        id: &str,
+        samples16k: &[f32],
+        n_frames: usize,
+    ) -> std::result::Result<Vec<f32>, String>;
+}
+
+impl std::fmt::Debug for dyn VisualEstimator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("VisualEstimator")
+    }
+}
+
+/// Which audio the [`VisualEstimator`]s hear.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum EstimateFrom {
+    /// The clean recording, whatever the SNR (the paper's protocol): one visual stream per
+    /// system for every SNR.
+    CleanAudio,
+    /// The same noisy audio as the audio stream: estimates and visual stream again at every
+    /// SNR.
+    NoisyAudio,
 }
 
 /// Where the pronouncing dictionary comes from.
@@ -128,8 +175,13 @@ pub struct AvsrConfig {
     pub lexicon: LexiconSource,
     /// Test SNRs in dB (`f64::INFINITY`: clean).
     pub snrs_db: Vec<f64>,
-    /// AV systems to build (AO is always built).
+    /// AV systems whose visual parameters are read (dumps, actual); AO is always built.
     pub systems: Vec<VisualSystem>,
+    /// AV systems whose visual parameters are estimated here from the audio, rows before
+    /// [`Self::systems`]'.
+    pub estimators: Vec<(VisualSystem, Arc<dyn VisualEstimator>)>,
+    /// The audio the estimators hear.
+    pub estimate_from: EstimateFrom,
     /// Fail if a requested system's visual parameters are missing (otherwise it is skipped and
     /// noted).
     pub require_all_systems: bool,
@@ -170,7 +222,9 @@ impl AvsrConfig {
             actual_visual_raw: None,
             lexicon,
             snrs_db: vec![30.0, 28.0, 25.0, 23.0, 20.0, 15.0, 10.0],
-            systems: VisualSystem::ALL.to_vec(),
+            systems: VisualSystem::paper(),
+            estimators: Vec::new(),
+            estimate_from: EstimateFrom::CleanAudio,
             require_all_systems: false,
             dev_size: 60,
             delta_v_grid: DEFAULT_DELTA_V_GRID.to_vec(),
@@ -194,6 +248,25 @@ impl AvsrConfig {
             .find(|s| s.is_nan() || **s == f64::NEG_INFINITY)
         {
             return Err(AvsrError::InvalidParameter(format!("SNR {s} dB")));
+        }
+        let mut names: Vec<&VisualSystem> = self
+            .estimators
+            .iter()
+            .map(|(n, _)| n)
+            .chain(&self.systems)
+            .collect();
+        names.sort_by(|a, b| a.dump_name().cmp(b.dump_name()));
+        if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
+            return Err(AvsrError::InvalidParameter(format!(
+                "visual system {} given twice",
+                w[0].dump_name()
+            )));
+        }
+        if let Some((n, _)) = self.estimators.iter().find(|(n, _)| n.is_actual()) {
+            return Err(AvsrError::InvalidParameter(format!(
+                "{} is the real video's stream, not an estimate",
+                n.row_label()
+            )));
         }
         if self.delta_v_grid.is_empty() {
             return Err(AvsrError::InvalidParameter("empty δv grid".into()));
@@ -251,6 +324,10 @@ pub struct Cell {
     pub dev_wer: f64,
     /// Development WER for every grid value (empty for AO).
     pub dev_curve: Vec<(f64, f64)>,
+    /// Per test utterance (in test order): errors `S + D + I` and reference words `N`, for
+    /// paired comparisons between rows.
+    #[serde(default)]
+    pub test_utterances: Vec<(usize, usize)>,
 }
 
 /// One system's results over all SNRs.
@@ -358,22 +435,39 @@ impl Table {
     }
 }
 
-/// Noisy (or clean) MFCC_0_D_A of every utterance at `snr_db`.
-pub fn noisy_features(
+/// The estimators of a run with the system each is named by.
+pub type Estimators = [(VisualSystem, Arc<dyn VisualEstimator>)];
+
+/// What a set of utterances sounds like to the recogniser at one SNR.
+pub struct Heard {
+    /// MFCC_0_D_A of each utterance.
+    pub features: Vec<Vec<f32>>,
+    /// Per estimator (outer index), the visual parameters of each utterance.
+    pub visual: Vec<Vec<Vec<f32>>>,
+}
+
+/// What each utterance sounds like at `snr_db` (clean when infinite), heard by the audio
+/// front end and by every estimator. The babble is made once per utterance, so the audio
+/// stream and the estimators hear the same samples.
+pub fn hear(
     utts: &[&Utterance],
     pool: &BabblePool,
     snr_db: f64,
     extractor: &MfccExtractor,
-) -> Result<Vec<Vec<f32>>> {
-    utts.par_iter()
+    estimators: &Estimators,
+) -> Result<Heard> {
+    let per_utt: Vec<(Vec<f32>, Vec<Vec<f32>>)> = utts
+        .par_iter()
         .map(|u| {
-            let one = || -> Result<Vec<f32>> {
-                let f = if snr_db.is_infinite() {
-                    extractor.mfcc_0_d_a(&u.samples)?
+            let one = || -> Result<(Vec<f32>, Vec<Vec<f32>>)> {
+                let noisy;
+                let x: &[f32] = if snr_db.is_infinite() {
+                    &u.samples
                 } else {
-                    let x = pool.corrupt(&u.id, &u.samples, snr_db)?;
-                    extractor.mfcc_0_d_a(&x)?
+                    noisy = pool.corrupt(&u.id, &u.samples, snr_db)?;
+                    &noisy
                 };
+                let f = extractor.mfcc_0_d_a(x)?;
                 if f.n_frames() != u.n_frames {
                     return Err(AvsrError::Mismatch {
                         what: "MFCC frames of the noisy audio".into(),
@@ -381,10 +475,81 @@ pub fn noisy_features(
                         got: f.n_frames(),
                     });
                 }
-                Ok(f.data)
+                let visual = estimators
+                    .iter()
+                    .map(|(sys, e)| {
+                        let v = e.estimate(&u.id, x, u.n_frames).map_err(|reason| {
+                            AvsrError::Estimation {
+                                system: sys.row_label(),
+                                reason,
+                            }
+                        })?;
+                        check_visual(sys, u, &v)?;
+                        Ok(v)
+                    })
+                    .collect::<Result<_>>()?;
+                Ok((f.data, visual))
             };
             one().map_err(|e| e.in_utterance(&u.id))
         })
+        .collect::<Result<_>>()?;
+    let mut visual: Vec<Vec<Vec<f32>>> = vec![Vec::with_capacity(utts.len()); estimators.len()];
+    let mut features = Vec::with_capacity(utts.len());
+    for (f, vs) in per_utt {
+        features.push(f);
+        for (k, v) in vs.into_iter().enumerate() {
+            visual[k].push(v);
+        }
+    }
+    Ok(Heard { features, visual })
+}
+
+fn check_visual(sys: &VisualSystem, u: &Utterance, v: &[f32]) -> Result<()> {
+    if v.len() != u.n_frames * VISUAL_DIM {
+        return Err(AvsrError::Mismatch {
+            what: format!("{} visual values of {}", sys.row_label(), u.id),
+            expected: u.n_frames * VISUAL_DIM,
+            got: v.len(),
+        });
+    }
+    if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+        return Err(AvsrError::Estimation {
+            system: sys.row_label(),
+            reason: format!("non-finite visual parameter {x} in {}", u.id),
+        });
+    }
+    Ok(())
+}
+
+/// Trains a visual stream on the fit utterances' parameters (from their labels) and caches its
+/// emissions on the evaluation (development and test) utterances.
+fn visual_stream_tables(
+    sys: &VisualSystem,
+    fit: &[&Utterance],
+    fit_visual: &[&[f32]],
+    eval: &[&Utterance],
+    eval_visual: &[&[f32]],
+    cfg: &StreamTrainConfig,
+) -> Result<Vec<EmissionTable>> {
+    for (u, v) in fit
+        .iter()
+        .zip(fit_visual)
+        .chain(eval.iter().zip(eval_visual))
+    {
+        check_visual(sys, u, v)?;
+    }
+    let lab: Vec<LabelledFeatures<'_>> = fit
+        .iter()
+        .zip(fit_visual)
+        .map(|(u, v)| LabelledFeatures {
+            features: v,
+            states: &u.states,
+        })
+        .collect();
+    let stream = train_from_labels(&lab, VISUAL_DIM, cfg)?;
+    eval_visual
+        .par_iter()
+        .map(|v| EmissionTable::compute(&stream.hmms, v))
         .collect()
 }
 
@@ -456,6 +621,19 @@ pub fn score_set(
     visual: Option<&[EmissionTable]>,
     delta_v: f64,
 ) -> Result<ScoreCounts> {
+    Ok(ScoreCounts::sum(&score_each(
+        decoder, utts, audio, visual, delta_v,
+    )?))
+}
+
+/// [`score_set`] utterance by utterance.
+pub fn score_each(
+    decoder: &WordDecoder,
+    utts: &[&Utterance],
+    audio: &[EmissionTable],
+    visual: Option<&[EmissionTable]>,
+    delta_v: f64,
+) -> Result<Vec<ScoreCounts>> {
     if audio.len() != utts.len() || visual.is_some_and(|v| v.len() != utts.len()) {
         return Err(AvsrError::Mismatch {
             what: "emission tables for the utterances".into(),
@@ -463,7 +641,7 @@ pub fn score_set(
             got: audio.len(),
         });
     }
-    let parts: Vec<ScoreCounts> = (0..utts.len())
+    (0..utts.len())
         .into_par_iter()
         .map(|i| {
             let d = match visual {
@@ -475,8 +653,11 @@ pub fn score_set(
             .map_err(|e| e.in_utterance(&utts[i].id))?;
             Ok(align(&utts[i].words, &d.words))
         })
-        .collect::<Result<_>>()?;
-    Ok(ScoreCounts::sum(&parts))
+        .collect()
+}
+
+fn per_utterance(counts: &[ScoreCounts]) -> Vec<(usize, usize)> {
+    counts.iter().map(|c| (c.errors(), c.n)).collect()
 }
 
 /// Picks `δv` from a development curve: minimum WER, middle of ties.
@@ -489,7 +670,7 @@ pub fn choose_delta(curve: &[(f64, ScoreCounts)]) -> Option<(f64, f64)> {
 
 fn load_visual(
     cfg: &AvsrConfig,
-    system: VisualSystem,
+    system: &VisualSystem,
     ids: &[String],
     train_ids: &[String],
 ) -> std::result::Result<(HashMap<String, Vec<f32>>, String), String> {
@@ -501,7 +682,7 @@ fn load_visual(
                 .map_err(|e| e.to_string());
         }
     }
-    if system == VisualSystem::Actual {
+    if system.is_actual() {
         if let Some(raw) = &cfg.actual_visual_raw {
             let norm = VisualNorm::fit(
                 train_ids
@@ -544,7 +725,7 @@ fn load_visual(
         || "no dumps directory given".to_string(),
         |d| format!("{} does not exist", d.join(system.dump_name()).display()),
     );
-    Err(if system == VisualSystem::Actual {
+    Err(if system.is_actual() {
         format!("{dumps} and no avdata directory given")
     } else {
         dumps
@@ -595,68 +776,6 @@ pub fn run_table(cfg: &AvsrConfig, progress: &dyn Fn(&str)) -> Result<Table> {
     let lex = grid_lexicon(&cmudict, &fit_r)?;
     let mut notes = Vec::new();
 
-    // Visual streams: trained once per system.
-    let all_ids: Vec<String> = fit_ids
-        .iter()
-        .chain(&dev_ids)
-        .chain(&test_ids)
-        .cloned()
-        .collect();
-    let mut systems: Vec<(VisualSystem, Vec<EmissionTable>)> = Vec::new();
-    for &sys in &cfg.systems {
-        let (vis, source) = match load_visual(cfg, sys, &all_ids, &train_ids) {
-            Ok(v) => v,
-            Err(reason) => {
-                if cfg.require_all_systems {
-                    return Err(AvsrError::MissingVisual {
-                        system: sys.row_label().into(),
-                        reason,
-                    });
-                }
-                progress(&format!("{}: skipped ({reason})", sys.row_label()));
-                notes.push(format!("{} skipped: {reason}", sys.row_label()));
-                continue;
-            }
-        };
-        let get = |u: &Utterance| -> Result<&[f32]> {
-            let v = vis.get(&u.id).ok_or_else(|| AvsrError::MissingVisual {
-                system: sys.row_label().into(),
-                reason: format!("no parameters for {}", u.id),
-            })?;
-            if v.len() != u.n_frames * VISUAL_DIM {
-                return Err(AvsrError::Mismatch {
-                    what: format!("{} visual values of {}", sys.row_label(), u.id),
-                    expected: u.n_frames * VISUAL_DIM,
-                    got: v.len(),
-                });
-            }
-            Ok(v)
-        };
-        let t = Instant::now();
-        let lab = fit
-            .iter()
-            .map(|u| {
-                Ok(LabelledFeatures {
-                    features: get(u)?,
-                    states: &u.states,
-                })
-            })
-            .collect::<Result<Vec<_>>>()?;
-        let stream = train_from_labels(&lab, VISUAL_DIM, &cfg.stream)?;
-        let tables = eval_r
-            .par_iter()
-            .map(|u| EmissionTable::compute(&stream.hmms, get(u)?))
-            .collect::<Result<Vec<_>>>()?;
-        let msg = format!(
-            "{}: visual stream from {source} trained in {:.1} s",
-            sys.row_label(),
-            t.elapsed().as_secs_f64()
-        );
-        progress(&msg);
-        notes.push(msg);
-        systems.push((sys, tables));
-    }
-
     // Babble pool: the training utterances (fit + development).
     let pool_utts: Vec<&Utterance> = fit.iter().chain(&dev).collect();
     let pool = BabblePool::new(
@@ -666,23 +785,115 @@ pub fn run_table(cfg: &AvsrConfig, progress: &dyn Fn(&str)) -> Result<Table> {
         cfg.seed,
     )?;
     let extractor = MfccExtractor::new(MfccConfig::default())?;
+    let noisy_estimates = cfg.estimate_from == EstimateFrom::NoisyAudio;
 
-    let mut rows: Vec<Row> = std::iter::once("AO")
-        .chain(systems.iter().map(|(s, _)| s.row_label()))
-        .map(|s| Row {
-            system: s.to_string(),
+    // Visual streams that do not depend on the SNR, trained once per system: estimates from
+    // the clean audio, then the parameters read from dumps (or the store).
+    let mut fixed: Vec<(VisualSystem, Vec<EmissionTable>)> = Vec::new();
+    if !noisy_estimates && !cfg.estimators.is_empty() {
+        let t = Instant::now();
+        let fit_v = hear(&fit_r, &pool, f64::INFINITY, &extractor, &cfg.estimators)?.visual;
+        let eval_v = hear(&eval_r, &pool, f64::INFINITY, &extractor, &cfg.estimators)?.visual;
+        for ((sys, _), (fv, ev)) in cfg.estimators.iter().zip(fit_v.iter().zip(&eval_v)) {
+            let fv: Vec<&[f32]> = fv.iter().map(Vec::as_slice).collect();
+            let ev: Vec<&[f32]> = ev.iter().map(Vec::as_slice).collect();
+            let tables = visual_stream_tables(sys, &fit_r, &fv, &eval_r, &ev, &cfg.stream)?;
+            fixed.push((sys.clone(), tables));
+        }
+        let msg = format!(
+            "{}: estimated from the clean audio, visual streams trained in {:.1} s",
+            cfg.estimators
+                .iter()
+                .map(|(s, _)| s.row_label())
+                .collect::<Vec<_>>()
+                .join(", "),
+            t.elapsed().as_secs_f64()
+        );
+        progress(&msg);
+        notes.push(msg);
+    }
+    let all_ids: Vec<String> = fit_ids
+        .iter()
+        .chain(&dev_ids)
+        .chain(&test_ids)
+        .cloned()
+        .collect();
+    let mut read: Vec<VisualSystem> = Vec::new();
+    for sys in &cfg.systems {
+        let (vis, source) = match load_visual(cfg, sys, &all_ids, &train_ids) {
+            Ok(v) => v,
+            Err(reason) => {
+                if cfg.require_all_systems {
+                    return Err(AvsrError::MissingVisual {
+                        system: sys.row_label(),
+                        reason,
+                    });
+                }
+                progress(&format!("{}: skipped ({reason})", sys.row_label()));
+                notes.push(format!("{} skipped: {reason}", sys.row_label()));
+                continue;
+            }
+        };
+        let get = |u: &&Utterance| -> Result<&[f32]> {
+            vis.get(&u.id)
+                .map(Vec::as_slice)
+                .ok_or_else(|| AvsrError::MissingVisual {
+                    system: sys.row_label(),
+                    reason: format!("no parameters for {}", u.id),
+                })
+        };
+        let t = Instant::now();
+        let fv = fit_r.iter().map(get).collect::<Result<Vec<_>>>()?;
+        let ev = eval_r.iter().map(get).collect::<Result<Vec<_>>>()?;
+        let tables = visual_stream_tables(sys, &fit_r, &fv, &eval_r, &ev, &cfg.stream)?;
+        let msg = format!(
+            "{}: visual stream from {source} trained in {:.1} s",
+            sys.row_label(),
+            t.elapsed().as_secs_f64()
+        );
+        progress(&msg);
+        notes.push(msg);
+        read.push(sys.clone());
+        fixed.push((sys.clone(), tables));
+    }
+
+    let mut rows: Vec<Row> = std::iter::once("AO".to_string())
+        .chain(cfg.estimators.iter().map(|(s, _)| s.row_label()))
+        .chain(read.iter().map(VisualSystem::row_label))
+        .map(|system| Row {
+            system,
             cells: Vec::new(),
         })
         .collect();
+    let per_snr_estimators: &Estimators = if noisy_estimates {
+        &cfg.estimators
+    } else {
+        &[]
+    };
     for &snr in &cfg.snrs_db {
         let ts = Instant::now();
         let label = snr_label(snr);
-        let train_feats = noisy_features(&fit_r, &pool, snr, &extractor)?;
-        let eval_feats = noisy_features(&eval_r, &pool, snr, &extractor)?;
+        let Heard {
+            features: train_feats,
+            visual: fit_v,
+        } = hear(&fit_r, &pool, snr, &extractor, per_snr_estimators)?;
+        let Heard {
+            features: eval_feats,
+            visual: eval_v,
+        } = hear(&eval_r, &pool, snr, &extractor, per_snr_estimators)?;
         let t_feat = ts.elapsed().as_secs_f64();
         let (audio, rep) = train_audio_stream(&fit_r, &train_feats, &cfg.stream, &cfg.embedded)?;
         drop(train_feats);
         let t_train = ts.elapsed().as_secs_f64() - t_feat;
+        let mut heard: Vec<(VisualSystem, Vec<EmissionTable>)> = Vec::new();
+        for ((sys, _), (fv, ev)) in per_snr_estimators.iter().zip(fit_v.iter().zip(&eval_v)) {
+            let fv: Vec<&[f32]> = fv.iter().map(Vec::as_slice).collect();
+            let ev: Vec<&[f32]> = ev.iter().map(Vec::as_slice).collect();
+            let tables = visual_stream_tables(sys, &fit_r, &fv, &eval_r, &ev, &cfg.stream)?;
+            heard.push((sys.clone(), tables));
+        }
+        drop((fit_v, eval_v));
+        let t_visual = ts.elapsed().as_secs_f64() - t_feat - t_train;
         let decoder = WordDecoder::grid(&audio.hmms, &lex)?.with_beam(cfg.decode_beam);
         let audio_tables = eval_feats
             .par_iter()
@@ -691,24 +902,30 @@ pub fn run_table(cfg: &AvsrConfig, progress: &dyn Fn(&str)) -> Result<Table> {
         drop(eval_feats);
         let (dev_a, test_a) = audio_tables.split_at(n_dev);
         let ao_dev = score_set(&decoder, &dev_r, dev_a, None, 0.0)?;
-        let ao_test = score_set(&decoder, &test_r, test_a, None, 0.0)?;
+        let ao_each = score_each(&decoder, &test_r, test_a, None, 0.0)?;
+        let ao_test = ScoreCounts::sum(&ao_each);
         rows[0].cells.push(Cell {
             wer: ao_test.wer().unwrap_or(0.0),
             counts: ao_test,
             delta_v: 0.0,
             dev_wer: ao_dev.wer().unwrap_or(0.0),
             dev_curve: Vec::new(),
+            test_utterances: per_utterance(&ao_each),
         });
         let mut line = format!(
-            "{label}: features {t_feat:.0} s, audio training {t_train:.0} s (BW log-lik/frame {}), AO {:.1}",
+            "{label}: features{} {t_feat:.0} s, audio training {t_train:.0} s (BW log-lik/frame {}), ",
+            if heard.is_empty() { "" } else { " and estimates" },
             rep.log_likelihood_per_frame
                 .iter()
                 .map(|v| format!("{v:.2}"))
                 .collect::<Vec<_>>()
                 .join(" → "),
-            ao_test.wer().unwrap_or(0.0)
         );
-        for (k, (sys, vtables)) in systems.iter().enumerate() {
+        if !heard.is_empty() {
+            let _ = write!(line, "visual streams {t_visual:.0} s, ");
+        }
+        let _ = write!(line, "AO {:.1}", ao_test.wer().unwrap_or(0.0));
+        for (k, (sys, vtables)) in heard.iter().chain(&fixed).enumerate() {
             let (dev_v, test_v) = vtables.split_at(n_dev);
             let mut curve = Vec::with_capacity(cfg.delta_v_grid.len());
             for &d in &cfg.delta_v_grid {
@@ -720,11 +937,12 @@ pub fn run_table(cfg: &AvsrConfig, progress: &dyn Fn(&str)) -> Result<Table> {
                 curve.push((d, c));
             }
             let (delta, dev_wer) = choose_delta(&curve).unwrap_or((0.0, 0.0));
-            let test_c = if delta == 0.0 {
-                ao_test
+            let test_each = if delta == 0.0 {
+                ao_each.clone()
             } else {
-                score_set(&decoder, &test_r, test_a, Some(test_v), delta)?
+                score_each(&decoder, &test_r, test_a, Some(test_v), delta)?
             };
+            let test_c = ScoreCounts::sum(&test_each);
             let _ = write!(
                 line,
                 ", {} {:.1} (δv {delta})",
@@ -740,6 +958,7 @@ pub fn run_table(cfg: &AvsrConfig, progress: &dyn Fn(&str)) -> Result<Table> {
                     .iter()
                     .map(|(d, c)| (*d, c.wer().unwrap_or(0.0)))
                     .collect(),
+                test_utterances: per_utterance(&test_each),
             });
         }
         let _ = write!(line, "; {:.0} s", ts.elapsed().as_secs_f64());

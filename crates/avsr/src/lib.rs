@@ -49,7 +49,10 @@ pub mod score;
 
 pub use decoder::{Decoding, WordDecoder};
 pub use error::{AvsrError, Result};
-pub use experiment::{run_table, AvsrConfig, Cell, LexiconSource, Row, Table, VisualSystem};
+pub use experiment::{
+    run_table, AvsrConfig, Cell, EstimateFrom, LexiconSource, Row, Table, VisualEstimator,
+    VisualSystem,
+};
 pub use lexicon::Lexicon;
 pub use plot::plot_wer;
 pub use score::{align, ScoreCounts};

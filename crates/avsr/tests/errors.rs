@@ -159,10 +159,22 @@ fn bad_shapes_and_parameters() {
         split_development(&["a".to_string()], 1),
         Err(AvsrError::InvalidParameter(_))
     ));
-    assert!(matches!(
-        VisualSystem::parse("avxm"),
-        Err(AvsrError::InvalidParameter(_))
-    ));
+    for bad in ["av/xm", "", "..", "a b"] {
+        assert!(
+            matches!(
+                VisualSystem::parse(bad),
+                Err(AvsrError::InvalidParameter(_))
+            ),
+            "{bad:?}"
+        );
+    }
+    let s = VisualSystem::parse(" AVPM-Net ").unwrap();
+    assert_eq!(
+        (s.dump_name(), s.row_label().as_str()),
+        ("avpm-net", "AV-AVPM-NET")
+    );
+    assert_eq!(VisualSystem::actual().row_label(), "AV-actual");
+    assert!(VisualSystem::parse("Actual").unwrap().is_actual());
 }
 
 #[test]
