@@ -315,7 +315,11 @@ fn shared_network(
             path.display()
         )));
     };
-    if &donor.speaker_norm != speaker_norm || donor.visual_mean.as_deref() != visual_mean {
+    // Compared as stored: loading renormalises a GMM's weights, which moves their last bits.
+    let stored = postcard::to_allocvec(speaker_norm)
+        .ok()
+        .and_then(|b| postcard::from_bytes::<crate::speaker::SpeakerNorm>(&b).ok());
+    if stored.as_ref() != Some(&donor.speaker_norm) || donor.visual_mean.as_deref() != visual_mean {
         return Err(Error::Invalid(format!(
             "{}: its speaker normalisation or visual mean differs from this store's with these \
              settings, so its network reads other features",
