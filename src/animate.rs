@@ -104,6 +104,8 @@ pub fn params_at_video_frame(v100: &[f32], n100: usize, k: usize, fps: f64) -> V
 /// Options of [`animate`].
 #[derive(Debug, Clone)]
 pub struct AnimateOptions {
+    /// Output frames per second; the base clip's head motion and the blinks keep their
+    /// real-time speed at any rate ([`CompositorConfig::output_fps`]).
     pub fps: f64,
     /// Fine-detail refinement of eqs. 12–13.
     pub refine: bool,
@@ -138,8 +140,11 @@ impl AnimateOptions {
     /// The compositor of `face` with these options: built once (it decodes the base clip and
     /// factorises the Poisson systems) and shared by every render.
     pub fn compositor(&self, face: &FaceAssets) -> Result<Compositor> {
-        Compositor::new(face, self.compositor.clone())
-            .map_err(|e| Error::Invalid(format!("face assets: {e}")))
+        let config = CompositorConfig {
+            output_fps: Some(self.fps),
+            ..self.compositor.clone()
+        };
+        Compositor::new(face, config).map_err(|e| Error::Invalid(format!("face assets: {e}")))
     }
 }
 

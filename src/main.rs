@@ -90,7 +90,8 @@ enum Command {
         /// Write an animated GIF (the default for a name ending in .gif).
         #[arg(long)]
         gif: bool,
-        /// Output frame rate.
+        /// Output frame rate (1 to 120); the head's motion and the blinks keep their real-time
+        /// speed at any rate.
         #[arg(long, default_value_t = 25.0)]
         fps: f64,
         /// Plain PCA expansion, without the fine-detail refinement of eqs. 12–13.

@@ -35,6 +35,10 @@ pub struct CompositorConfig {
     pub jaw_energy_weight: f32,
     /// Scale of energy differences, dB (default 10).
     pub energy_scale_db: f32,
+    /// Frame rate of the output (`None`: the base clip's). The head's motion and the blinks
+    /// keep their real-time speed at any rate: output frame `k` shows the base clip and the
+    /// blink at time `k / rate`.
+    pub output_fps: Option<f64>,
 }
 
 impl Default for CompositorConfig {
@@ -47,6 +51,7 @@ impl Default for CompositorConfig {
             guidance: Guidance::Source,
             jaw_energy_weight: 0.25,
             energy_scale_db: 10.0,
+            output_fps: None,
         }
     }
 }
@@ -125,6 +130,13 @@ impl Compositor {
         {
             return Err(RenderError::InvalidConfig("jaw energy weighting".into()));
         }
+        if let Some(r) = config.output_fps {
+            if !(r.is_finite() && (1.0..=240.0).contains(&r)) {
+                return Err(RenderError::InvalidConfig(format!(
+                    "output frame rate {r} (1 to 240 frames per second)"
+                )));
+            }
+        }
         let g = assets.geometry;
         let s = assets.base.scale;
         let base = assets.decode_base_frames()?;
@@ -166,10 +178,18 @@ impl Compositor {
         self.base.first().map_or((0, 0), RgbImage::dimensions)
     }
 
-    /// Frame rate of the base clip (= of the output).
+    /// Frame rate of the output (the base clip's unless [`CompositorConfig::output_fps`]).
     #[must_use]
     pub fn fps(&self) -> f64 {
-        self.fps
+        self.config.output_fps.unwrap_or(self.fps)
+    }
+
+    /// Output frame `k`'s time in base-clip frames: `k` itself at the base clip's rate.
+    fn base_position(&self, k: usize) -> f64 {
+        match self.config.output_fps {
+            Some(r) if r != self.fps => k as f64 * self.fps / r,
+            _ => k as f64,
+        }
     }
 
     /// Size the mouth images must have.
@@ -196,7 +216,8 @@ impl Compositor {
         self.placements[self.base_index(k)].1
     }
 
-    /// Base frame shown at output frame `k`: the clip played forwards, then backwards.
+    /// Base frame shown at output frame `k`: the clip played forwards, then backwards, the
+    /// frame nearest in time at another output rate.
     #[must_use]
     pub fn base_index(&self, k: usize) -> usize {
         let n = self.base.len();
@@ -204,7 +225,7 @@ impl Compositor {
             return 0;
         }
         let period = 2 * (n - 1);
-        let i = k % period;
+        let i = (self.base_position(k) + 0.5).floor() as usize % period;
         if i < n {
             i
         } else {
@@ -230,15 +251,18 @@ impl Compositor {
         let (lo, hi) = self.config.blink_interval;
         let mut state = self.config.seed;
         let mut t = hi * (0.5 + 0.5 * next_random(&mut state));
-        let now = k as f64 / self.fps;
+        // In base-clip frames, where the blink patches step.
+        let pos = self.base_position(k);
+        let now = pos / self.fps;
         let len = self.blink.len();
         loop {
-            let start = (t * self.fps).round() as usize;
-            if start > k {
+            let start = (t * self.fps).round();
+            if start > pos + 1e-9 {
                 return None;
             }
-            if k < start + len {
-                return Some(k - start);
+            let i = (pos - start + 1e-9).floor() as usize;
+            if i < len {
+                return Some(i);
             }
             t += lo + (hi - lo) * next_random(&mut state);
             if t > now + hi + 1.0 {

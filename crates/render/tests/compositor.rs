@@ -395,3 +395,47 @@ fn rendered_video_mouth_moves_like_the_real_one() {
     eprintln!("opening correlation real vs rendered: {r:.3}");
     assert!(r > 0.9, "{r}");
 }
+
+#[test]
+fn any_output_rate_keeps_the_head_and_the_blinks_in_real_time() {
+    let a = assets();
+    let at = |fps: Option<f64>| {
+        Compositor::new(
+            a,
+            CompositorConfig {
+                output_fps: fps,
+                blink_interval: (0.5, 1.0),
+                ..CompositorConfig::default()
+            },
+        )
+        .unwrap()
+    };
+    let (base, same, double, half) = (at(None), at(Some(25.0)), at(Some(50.0)), at(Some(12.5)));
+    assert_eq!((base.fps(), double.fps(), half.fps()), (25.0, 50.0, 12.5));
+    let n = 4 * base.base_len();
+    let mut blinks = 0;
+    for k in 0..n {
+        assert_eq!(same.base_index(k), base.base_index(k));
+        assert_eq!(same.blink_at(k), base.blink_at(k));
+        // At 50 fps, frame 2k is the time of frame k at 25 fps; at 12.5 fps, frame k of 2k.
+        assert_eq!(double.base_index(2 * k), base.base_index(k), "{k}");
+        assert_eq!(double.blink_at(2 * k), base.blink_at(k), "{k}");
+        assert_eq!(half.base_index(k / 2), base.base_index(2 * (k / 2)), "{k}");
+        assert_eq!(half.blink_at(k / 2), base.blink_at(2 * (k / 2)), "{k}");
+        blinks += usize::from(base.blink_at(k) == Some(0));
+    }
+    // The test means something only if the clip wraps and blinks happen.
+    assert!(blinks >= 3, "{blinks} blinks");
+    let between: Vec<usize> = (0..20).map(|k| double.base_index(2 * k + 1)).collect();
+    assert!(
+        between.iter().zip(0..).all(|(&b, k)| b == k || b == k + 1),
+        "{between:?}"
+    );
+    for bad in [0.5, 300.0, f64::NAN] {
+        let c = CompositorConfig {
+            output_fps: Some(bad),
+            ..CompositorConfig::default()
+        };
+        assert!(Compositor::new(a, c).is_err(), "{bad}");
+    }
+}
