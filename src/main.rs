@@ -3,7 +3,7 @@
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use mouthsync::experiment::{self, Evaluation};
+use mouthsync::experiment;
 use mouthsync::model::ModelFile;
 use mouthsync::{blob, corpus::Corpus, prepare, store::FeatureStore};
 use std::fmt::Write as _;
@@ -15,6 +15,7 @@ use mouthsync_files::note;
 mod cli;
 mod cli_animate;
 mod cli_avsr;
+mod cli_eval;
 mod cli_lipsync;
 mod cli_stream;
 mod cli_study;
@@ -292,38 +293,7 @@ enum Command {
         model: Option<PathBuf>,
     },
     /// Objective evaluation (PNME, RMSE, correlation) of models on a corpus in the GRID layout.
-    Eval {
-        /// Model files to compare (one or more).
-        #[arg(long, num_args = 1.., required = true)]
-        model: Vec<PathBuf>,
-        /// Corpus in the GRID layout (audio/, video/, align/).
-        #[arg(long)]
-        corpus: PathBuf,
-        /// Only the ids listed in this file (e.g. WORKDIR/dev.txt).
-        #[arg(long)]
-        ids: Option<PathBuf>,
-        /// Write per-utterance CSVs: DIR/actual/ID.csv and DIR/SYSTEM/ID.csv (normalised units).
-        #[arg(long)]
-        dump: Option<PathBuf>,
-        /// Write plots (pnme.png, trajectories.png) here.
-        #[arg(long)]
-        plots: Option<PathBuf>,
-        /// Apply the paper's 3-frame mean filter to every system's estimate.
-        #[arg(long)]
-        smooth: bool,
-        /// Also write the table as Markdown to this file.
-        #[arg(long)]
-        table: Option<PathBuf>,
-        /// Override the models' inversion start (global-mean = the paper's, audio-only).
-        #[arg(long)]
-        init: Option<String>,
-        /// Override the models' maximum number of inversion iterations.
-        #[arg(long)]
-        max_iters: Option<usize>,
-        /// Override the models' forward–backward beam (nats; 0 = exact).
-        #[arg(long)]
-        beam: Option<f64>,
-    },
+    Eval(cli_eval::EvalArgs),
     /// Builds face assets (base clip, blink, jaws) from a corpus's training videos.
     BuildFace {
         /// Corpus in the GRID layout whose videos give the face.
@@ -665,85 +635,7 @@ fn run(mut cli: Cli) -> Result<()> {
                 adapt.warp
             );
         }
-        Command::Eval {
-            model,
-            corpus,
-            ids,
-            dump,
-            plots,
-            smooth,
-            table,
-            init,
-            max_iters,
-            beam,
-        } => {
-            let init = match init.as_deref() {
-                None => None,
-                Some("global-mean") => Some(mouthsync_models::invert::Init::GlobalMean),
-                Some("audio-only") => Some(mouthsync_models::invert::Init::AudioOnly),
-                Some(x) => bail!("--init {x}: expected global-mean or audio-only"),
-            };
-            let mut models = mouthsync::cross_fit::named_models(&model)?;
-            for (_, m) in &mut models {
-                if let Some(i) = init {
-                    m.init = i;
-                }
-                if let Some(k) = max_iters {
-                    m.invert.max_iters = k;
-                }
-                if let Some(b) = beam {
-                    m.invert.beam = (b > 0.0).then_some(b);
-                }
-            }
-            let mut corpus = Corpus::open(&corpus)?;
-            if let Some(ids) = ids {
-                corpus = corpus.with_ids_file(&ids)?;
-            }
-            let bar = BarProgress::new();
-            use prepare::Progress as _;
-            bar.stage("front-ends", corpus.ids.len());
-            let (inputs, failed) =
-                experiment::front_ends(&corpus, &models[0].1.tracker, &|| bar.tick());
-            for (id, why) in &failed {
-                bar.message(&format!("skipping {id}: {why}"));
-            }
-            if inputs.is_empty() {
-                bail!("no utterance of the corpus could be read");
-            }
-            bar.stage("inversion", inputs.len() * models.len());
-            let ev = experiment::evaluate(&models, &inputs, smooth, cli.warp, &|| bar.tick())?;
-            bar.finish();
-            let md = eval_table(&ev, inputs.len());
-            print_stdout(&format!("{md}\n"))?;
-            if let Some(t) = table {
-                blob::write_atomic(&t, md.as_bytes())?;
-            }
-            if let Some(dir) = dump {
-                write_dumps(&ev, &dir)?;
-            }
-            if let Some(dir) = plots {
-                let series: Vec<(&str, &[f64], &[f64])> = ev
-                    .systems
-                    .iter()
-                    .map(|(n, _, s)| (n.as_str(), s.pnme_utt.as_slice(), s.pnme_param.as_slice()))
-                    .collect();
-                mouthsync::plot::pnme_png(&series, &dir.join("pnme.png"))?;
-                // Trajectories of parameter 1 for eight utterances, for the last model given.
-                let (name, est, _) = ev.systems.last().expect("at least one model");
-                let items: Vec<(String, Vec<f32>, Vec<f32>)> = (0..ev.ids.len().min(8))
-                    .map(|i| {
-                        let col =
-                            |m: &Vec<f32>| m.iter().step_by(90).copied().collect::<Vec<f32>>();
-                        (
-                            format!("{} ({name})", ev.ids[i]),
-                            col(&ev.actual[i]),
-                            col(&est[i]),
-                        )
-                    })
-                    .collect();
-                mouthsync::plot::trajectories_png(&items, &dir.join("trajectories.png"))?;
-            }
-        }
+        Command::Eval(args) => cli_eval::run(args, cli.warp)?,
         Command::Animate {
             speech,
             output,
@@ -861,24 +753,9 @@ pub(crate) fn read_params_csv(path: &Path) -> Result<(Vec<f32>, usize)> {
     Ok((v, n))
 }
 
-/// Per-utterance CSVs of an evaluation: DIR/actual/ID.csv and DIR/SYSTEM/ID.csv.
-fn write_dumps(ev: &Evaluation, dir: &Path) -> Result<()> {
-    for (i, id) in ev.ids.iter().enumerate() {
-        write_csv(
-            &dir.join("actual").join(format!("{id}.csv")),
-            &ev.actual[i],
-            90,
-        )?;
-        for (name, est, _) in &ev.systems {
-            write_csv(&dir.join(name).join(format!("{id}.csv")), &est[i], 90)?;
-        }
-    }
-    Ok(())
-}
-
 /// Writes `values` as CSV rows of `cols`, row by row (the text of 20 minutes of visual
 /// parameters would be 120 MB).
-fn write_csv(path: &Path, values: &[f32], cols: usize) -> Result<()> {
+pub(crate) fn write_csv(path: &Path, values: &[f32], cols: usize) -> Result<()> {
     blob::write_streamed(path, |w| {
         let mut s = String::new();
         for row in values.chunks(cols.max(1)) {
@@ -897,37 +774,6 @@ fn write_csv(path: &Path, values: &[f32], cols: usize) -> Result<()> {
     Ok(())
 }
 
-fn eval_table(ev: &Evaluation, n_utts: usize) -> String {
-    let mut md =
-        "| system | PNME (%) | RMSE | mean r | r of p1 | utterances |\n|---|---|---|---|---|---|\n"
-            .to_string();
-    for (name, _, s) in &ev.systems {
-        let _ = writeln!(
-            md,
-            "| {name} | {:.2} | {:.4} | {:.3} | {:.3} | {n_utts} |",
-            s.pnme, s.rmse, s.corr_mean, s.corr_p1
-        );
-    }
-    if ev.systems.len() > 1 {
-        md.push_str(
-            "\nPaired per-utterance PNME differences (points; negative: the first is better):\n\n\
-             | first − second | mean | t 95 % | bootstrap 95 % | first lower |\n|---|---|---|---|---|\n",
-        );
-        for (i, (na, _, sa)) in ev.systems.iter().enumerate() {
-            for (nb, _, sb) in &ev.systems[i + 1..] {
-                if let Some(p) = mouthsync::eval::paired_difference(&sa.pnme_utt, &sb.pnme_utt) {
-                    let _ = writeln!(
-                        md,
-                        "| {na} − {nb} | {:+.3} | [{:+.3}, {:+.3}] | [{:+.3}, {:+.3}] | {}/{} |",
-                        p.mean, p.t95.0, p.t95.1, p.bootstrap95.0, p.bootstrap95.1, p.a_lower, p.n
-                    );
-                }
-            }
-        }
-    }
-    md
-}
-
 fn save_png(img: &image::RgbImage, path: &Path) -> Result<()> {
     let mut bytes = Vec::new();
     img.write_to(
@@ -940,17 +786,17 @@ fn save_png(img: &image::RgbImage, path: &Path) -> Result<()> {
 }
 
 /// An indicatif bar per stage.
-struct BarProgress {
+pub(crate) struct BarProgress {
     bar: Mutex<Option<ProgressBar>>,
 }
 
 impl BarProgress {
-    fn new() -> Self {
+    pub(crate) fn new() -> Self {
         BarProgress {
             bar: Mutex::new(None),
         }
     }
-    fn finish(&self) {
+    pub(crate) fn finish(&self) {
         if let Some(b) = self.bar.lock().unwrap_or_else(|p| p.into_inner()).take() {
             b.finish();
         }

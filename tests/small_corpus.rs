@@ -518,7 +518,7 @@ fn eval_prints_the_librarys_scores() {
             "--init",
             "bogus",
         ],
-        "--init bogus",
+        "invalid value 'bogus' for '--init",
     );
     let small = &models()[0].1;
     run_err(
