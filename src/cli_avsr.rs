@@ -4,7 +4,8 @@
 
 use anyhow::{bail, Context, Result};
 use indicatif::ProgressBar;
-use mouthsync::cross_fit::{named_models, stem, HeldOutEstimator};
+use mouthsync::cross_fit::{actual_in_units, named_models, stem, HeldOutEstimator};
+use mouthsync::eval::Normaliser;
 use mouthsync::model::ModelFile;
 use mouthsync::speaker::WarpChoice;
 use mouthsync::{blob, store::FeatureStore};
@@ -70,11 +71,13 @@ pub struct AvsrArgs {
     out: PathBuf,
 }
 
-/// The estimators of `--models`, each with its `--cross-fit` models.
-fn estimators(
-    args: &AvsrArgs,
-    warp: WarpChoice,
-) -> Result<Vec<(VisualSystem, Arc<dyn VisualEstimator>)>> {
+type Estimators = Vec<(VisualSystem, Arc<dyn VisualEstimator>)>;
+/// The estimates' units: the models' normaliser and visual mean.
+type Units = (Normaliser, Option<Vec<f32>>);
+
+/// The estimators of `--models`, each with its `--cross-fit` models, and the units every
+/// estimate is in (the `--models` files must agree on them).
+fn estimators(args: &AvsrArgs, warp: WarpChoice) -> Result<(Estimators, Option<Units>)> {
     let mut folds: Vec<(String, ModelFile)> = args
         .cross_fit
         .iter()
@@ -89,7 +92,18 @@ fn estimators(
             m.invert.beam = (b > 0.0).then_some(b);
         }
     }
-    let mut out: Vec<(VisualSystem, Arc<dyn VisualEstimator>)> = Vec::new();
+    let units = full
+        .first()
+        .map(|(_, m)| (m.normaliser.clone(), m.visual_mean.clone()));
+    if let Some((n, g)) = &units {
+        if let Some((name, _)) = full
+            .iter()
+            .find(|(_, m)| m.normaliser != *n || m.visual_mean != *g)
+        {
+            bail!("--models {name}: trained on another feature store than the first (other units)");
+        }
+    }
+    let mut out: Estimators = Vec::new();
     for (name, model) in full {
         let mut models = vec![model];
         let mut k = 0;
@@ -110,7 +124,7 @@ fn estimators(
     if let Some((name, _)) = folds.first() {
         bail!("--cross-fit {name}: no --models file has that stem");
     }
-    Ok(out)
+    Ok((out, units))
 }
 
 pub fn run(args: AvsrArgs, warp: WarpChoice) -> Result<()> {
@@ -131,7 +145,8 @@ pub fn run(args: AvsrArgs, warp: WarpChoice) -> Result<()> {
     cfg.require_all_systems = args.require_all;
     cfg.max_train = args.max_train;
     cfg.max_test = args.max_test;
-    cfg.estimators = estimators(&args, warp)?;
+    let (estimators, units) = estimators(&args, warp)?;
+    cfg.estimators = estimators;
     cfg.estimate_from = match args.visual_from {
         VisualFrom::Clean => EstimateFrom::CleanAudio,
         VisualFrom::Noisy => EstimateFrom::NoisyAudio,
@@ -150,9 +165,21 @@ pub fn run(args: AvsrArgs, warp: WarpChoice) -> Result<()> {
         .is_some_and(|d| d.join("actual").is_dir());
     if cfg.systems.iter().any(VisualSystem::is_actual) && !actual_in_dumps {
         let utts = mouthsync::dataset::load_utterances(&st, &manifest.ids)?;
-        cfg.actual_visual_raw = Some(Arc::new(
-            utts.into_iter().map(|u| (u.id, u.visual)).collect(),
-        ));
+        match &units {
+            // In the estimates' units, so the real video and the estimates are one kind.
+            Some((n, g)) => {
+                cfg.actual_visual = Some(Arc::new(
+                    utts.into_iter()
+                        .map(|u| (u.id, actual_in_units(n, g.as_deref(), u.visual)))
+                        .collect(),
+                ))
+            }
+            None => {
+                cfg.actual_visual_raw = Some(Arc::new(
+                    utts.into_iter().map(|u| (u.id, u.visual)).collect(),
+                ))
+            }
+        }
     }
     // Each step is one line: a spinner on a terminal, the lines themselves in a log.
     let bar = std::io::stderr()

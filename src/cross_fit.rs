@@ -36,6 +36,19 @@ pub fn stem(p: &Path) -> Option<String> {
     p.file_stem().and_then(|s| s.to_str()).map(str::to_string)
 }
 
+/// The actual visual parameters `raw` (a feature store's, row-major `T × 90`) in the units of a
+/// model's estimates: its visual mean normalisation (when it has one), then its normaliser.
+pub fn actual_in_units(
+    normaliser: &Normaliser,
+    visual_mean: Option<&[f32]>,
+    mut raw: Vec<f32>,
+) -> Vec<f32> {
+    if let Some(g) = visual_mean {
+        crate::eval::mean_normalise(&mut raw, N_VISUAL, g);
+    }
+    normaliser.apply(&raw)
+}
+
 /// One system's models, each utterance estimated by the first that was not trained on it, in
 /// the units of the first (its visual mean and normaliser).
 pub struct HeldOutEstimator {

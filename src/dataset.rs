@@ -43,9 +43,13 @@ pub fn load_utterances(store: &FeatureStore, ids: &[String]) -> Result<Vec<AvUtt
     ids.par_iter().map(|id| load_utterance(store, id)).collect()
 }
 
-/// `mouthsync export-av`: writes the store's train and dev utterances as postcard
-/// `Vec<AvUtterance>` files `train.bin` and `dev.bin` in `out` (created if needed), for
-/// experiments outside the CLI (the AVSR crate reads them). Returns the counts written.
+/// The blob kind of `export-av`'s files.
+pub const AVDATA_KIND: &str = "avdata";
+
+/// `mouthsync export-av`: writes the store's train and dev utterances as checksummed
+/// `Vec<AvUtterance>` files (kind [`AVDATA_KIND`]) `train.bin` and `dev.bin` in `out` (created
+/// if needed), for the models crate's research examples, which cannot read a feature store.
+/// Returns the counts written.
 pub fn export_av(store_dir: &std::path::Path, out: &std::path::Path) -> Result<(usize, usize)> {
     let (store, m) = FeatureStore::open(store_dir)?;
     std::fs::create_dir_all(out).map_err(|e| Error::Io {
@@ -58,8 +62,7 @@ pub fn export_av(store_dir: &std::path::Path, out: &std::path::Path) -> Result<(
         .enumerate()
     {
         let utts = load_utterances(&store, ids)?;
-        let bytes = postcard::to_stdvec(&utts)
-            .map_err(|e| Error::Invalid(format!("serialising {name}.bin: {e}")))?;
+        let bytes = crate::blob::encode(AVDATA_KIND, &utts)?;
         crate::blob::write_atomic(&out.join(format!("{name}.bin")), &bytes)?;
         counts[k] = utts.len();
     }

@@ -52,6 +52,17 @@ impl Error {
     }
 }
 
+impl From<mouthsync_data::DataError> for Error {
+    fn from(e: mouthsync_data::DataError) -> Self {
+        use mouthsync_data::DataError as D;
+        match e {
+            D::Io { path, source } => Error::Io { path, source },
+            D::BadFile { path, msg } => Error::BadFile { path, msg },
+            D::Parse { path, line, msg } => Error::Parse { path, line, msg },
+        }
+    }
+}
+
 impl From<mouthsync_files::FilesError> for Error {
     fn from(e: mouthsync_files::FilesError) -> Self {
         use mouthsync_files::FilesError as F;

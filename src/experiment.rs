@@ -549,11 +549,12 @@ pub fn actual_visual(model: &ModelFile, input: &EvalInput) -> Result<Vec<f32>> {
             .ok_or_else(|| Error::Invalid(format!("{}: truncated mouth crops", input.id)))?;
         v.extend(model.eigenlips.visual_params(&crop)?);
     }
-    let mut up = upsample_25_to_100(&v, N_VISUAL, input.audio.n_frames);
-    if let Some(g) = &model.visual_mean {
-        crate::eval::mean_normalise(&mut up, N_VISUAL, g);
-    }
-    Ok(model.normaliser.apply(&up))
+    let up = upsample_25_to_100(&v, N_VISUAL, input.audio.n_frames);
+    Ok(crate::cross_fit::actual_in_units(
+        &model.normaliser,
+        model.visual_mean.as_deref(),
+        up,
+    ))
 }
 
 /// One model's normalised estimates for the inputs (parallel over utterances).

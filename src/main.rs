@@ -225,8 +225,8 @@ enum Command {
         #[arg(long)]
         transcripts: bool,
     },
-    /// Writes the store's train and dev utterances as postcard `Vec<AvUtterance>` files
-    /// (`train.bin`, `dev.bin`) for experiments outside the CLI.
+    /// Writes the store's train and dev utterances as checksummed `Vec<AvUtterance>` files
+    /// (`train.bin`, `dev.bin`) for the models crate's research examples.
     #[command(hide = true)]
     ExportAv {
         #[arg(long)]
@@ -567,18 +567,10 @@ fn run(mut cli: Cli) -> Result<()> {
             if !perturb_pitch.is_empty() && speaker_norm != SpeakerNormFlag::Vtln {
                 bail!("--perturb-pitch needs --speaker-norm vtln (the copies' warp is estimated)");
             }
-            let ids = match &ids {
-                None => None,
-                Some(p) => Some(
-                    std::fs::read_to_string(p)
-                        .with_context(|| format!("reading {}", p.display()))?
-                        .lines()
-                        .map(str::trim)
-                        .filter(|l| !l.is_empty())
-                        .map(str::to_string)
-                        .collect(),
-                ),
-            };
+            let ids = ids
+                .as_deref()
+                .map(mouthsync_data::ids::read_ids)
+                .transpose()?;
             let norm = experiment::TrainingData {
                 ids,
                 cmvn: speaker_norm != SpeakerNormFlag::None,
@@ -687,7 +679,7 @@ fn run(mut cli: Cli) -> Result<()> {
                 Some(s) => FeatureStore::open(&s)?.1.train,
                 None => opened.ids.clone(),
             };
-            let clips = opened.face_clips(&ids)?;
+            let clips = mouthsync::corpus::face_clips(&opened, &ids)?;
             let t0 = std::time::Instant::now();
             let assets = mouthsync_render::assets::build_assets(&clips, &Default::default())
                 .context("building face assets")?;
@@ -720,36 +712,10 @@ fn run(mut cli: Cli) -> Result<()> {
     Ok(())
 }
 
-/// Visual parameters from a CSV: one 100 Hz frame a row, 90 columns.
+/// Visual parameters from a CSV ([`mouthsync_data::visual_csv`]) and their frame count.
 pub(crate) fn read_params_csv(path: &Path) -> Result<(Vec<f32>, usize)> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let mut v = Vec::new();
-    let mut n = 0;
-    for (i, line) in text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty())
-    {
-        let row: Vec<f32> = line
-            .split(',')
-            .map(|x| x.trim().parse::<f32>())
-            .collect::<std::result::Result<_, _>>()
-            .with_context(|| format!("{}: line {}: not numbers", path.display(), i + 1))?;
-        if row.len() != 90 || row.iter().any(|x| !x.is_finite()) {
-            bail!(
-                "{}: line {}: expected 90 finite values, got {}",
-                path.display(),
-                i + 1,
-                row.len()
-            );
-        }
-        v.extend(row);
-        n += 1;
-    }
-    if n == 0 {
-        bail!("{}: no parameter rows", path.display());
-    }
+    let v = mouthsync_data::visual_csv::read_visual_csv(path)?;
+    let n = v.len() / mouthsync_data::VISUAL_DIM;
     Ok((v, n))
 }
 

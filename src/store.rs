@@ -156,7 +156,7 @@ impl FeatureStore {
         blob::load(&self.visual_path(id), VISUAL_KIND)
     }
     pub fn labels(&self, id: &str) -> Result<Vec<StateSpan>> {
-        read_labels(&self.labels_path(id))
+        Ok(read_labels(&self.labels_path(id))?)
     }
     pub fn eigenlips(&self) -> Result<crate::eigenlip::EigenlipBasis> {
         blob::load(&self.eigenlips_path(), EIGENLIP_KIND)

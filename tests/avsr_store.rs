@@ -1,21 +1,19 @@
 //! The AVSR experiment on real data it builds itself: a small GRID corpus (80 utterances spread
 //! over s1) copied from `../shared`, prepared into a feature store by the library code of
-//! `mouthsync prepare` and exported by that of `mouthsync export-av`, in a scratch directory.
-//! Then the AVSR crate's readers must agree with the store, and `run_table` must run end to end.
-//! (These were in `crates/avsr/tests`, skipped without a store at a developer's absolute path.)
+//! `mouthsync prepare`, in a scratch directory. Then the AVSR crate's readers must agree with the
+//! store, and `run_table` must run end to end.
 
 mod common;
 
 use mouthsync::corpus::Corpus;
 use mouthsync::prepare::{prepare, NoProgress, PrepareConfig};
 use mouthsync_audio::{MfccConfig, MfccExtractor};
-use mouthsync_avsr::data::{
-    actual_visual_from_avdata, load_utterances, read_avdata, read_ids, LabelSource,
-};
+use mouthsync_avsr::data::{load_utterances, normalise_by_train_range, read_ids, LabelSource};
 use mouthsync_avsr::experiment::LexiconSource;
 use mouthsync_avsr::{plot_wer, run_table, AvsrConfig, VisualSystem};
+use std::collections::HashMap;
 use std::path::PathBuf;
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
 /// Utterances in the small corpus: 72 train, 8 dev (every 10th of the sorted ids).
 const N_UTTERANCES: usize = 80;
@@ -23,11 +21,26 @@ const N_UTTERANCES: usize = 80;
 struct Fixture {
     corpus: PathBuf,
     store: PathBuf,
-    avdata: PathBuf,
+    /// The store's utterances (the main crate's reading), train then dev.
+    train: Vec<mouthsync_models::AvUtterance>,
+    dev: Vec<mouthsync_models::AvUtterance>,
+    /// The actual visual parameters as stored, by id.
+    actual: Arc<HashMap<String, Vec<f32>>>,
 }
 
-/// The corpus, store and exported AV data, made once per test binary in the target's scratch
-/// directory (removed and made again on every run).
+impl Fixture {
+    fn train_ids(&self) -> Vec<String> {
+        self.train.iter().map(|u| u.id.clone()).collect()
+    }
+    /// The actual parameters normalised by the training range, as the recogniser sees them.
+    fn normalised_actual(&self) -> HashMap<String, Vec<f32>> {
+        let all: Vec<String> = self.actual.keys().cloned().collect();
+        normalise_by_train_range(&self.actual, &self.train_ids(), &all).unwrap()
+    }
+}
+
+/// The corpus and store, made once per test binary in the target's scratch directory (removed
+/// and made again on every run).
 fn fixture() -> &'static Fixture {
     static F: OnceLock<Fixture> = OnceLock::new();
     F.get_or_init(|| {
@@ -48,17 +61,25 @@ fn fixture() -> &'static Fixture {
         let m = prepare(&Corpus::open(&corpus).unwrap(), &store, &cfg, &NoProgress).unwrap();
         assert!(m.failed.is_empty(), "prepare failed on {:?}", m.failed);
         assert_eq!((m.train.len(), m.dev.len()), (72, 8));
-        let avdata = root.join("avdata");
-        let (n_train, n_dev) = mouthsync::dataset::export_av(&store, &avdata).unwrap();
-        assert_eq!((n_train, n_dev), (72, 8));
+        let (st, manifest) = mouthsync::store::FeatureStore::open(&store).unwrap();
+        let train = mouthsync::dataset::load_utterances(&st, &manifest.train).unwrap();
+        let dev = mouthsync::dataset::load_utterances(&st, &manifest.dev).unwrap();
+        assert_eq!((train.len(), dev.len()), (72, 8));
+        let actual = train
+            .iter()
+            .chain(&dev)
+            .map(|u| (u.id.clone(), u.visual.clone()))
+            .collect();
         eprintln!(
-            "store of {N_UTTERANCES} utterances prepared and exported in {:.0} s",
+            "store of {N_UTTERANCES} utterances prepared in {:.0} s",
             t0.elapsed().as_secs_f64()
         );
         Fixture {
             corpus,
             store,
-            avdata,
+            train,
+            dev,
+            actual: Arc::new(actual),
         }
     })
 }
@@ -66,13 +87,12 @@ fn fixture() -> &'static Fixture {
 #[test]
 fn real_utterances_match_the_feature_store() {
     let f = fixture();
-    let dev = read_avdata(&f.avdata.join("dev.bin")).unwrap();
-    assert_eq!(dev.len(), 8);
+    let dev = &f.dev;
     let ids: Vec<String> = dev.iter().take(3).map(|u| u.id.clone()).collect();
     let utts = load_utterances(&f.corpus, &ids, &LabelSource::Dir(f.store.join("labels"))).unwrap();
     assert_eq!(utts.len(), ids.len());
     let ex = MfccExtractor::new(MfccConfig::default()).unwrap();
-    for (u, av) in utts.iter().zip(&dev) {
+    for (u, av) in utts.iter().zip(dev) {
         assert_eq!(u.id, av.id);
         assert_eq!(u.n_frames, av.n_frames);
         assert_eq!(u.states, av.states, "{}", u.id);
@@ -88,7 +108,7 @@ fn real_utterances_match_the_feature_store() {
         assert!(maxdiff < 1e-3, "{}: MFCC differs by {maxdiff}", u.id);
         assert_eq!(u.words.len(), 6);
     }
-    let vis = actual_visual_from_avdata(&f.avdata).unwrap();
+    let vis = f.normalised_actual();
     assert_eq!(vis.len(), 80);
     let v = &vis[&ids[0]];
     assert_eq!(v.len(), dev[0].n_frames * 90);
@@ -108,7 +128,7 @@ fn small_table_end_to_end_is_deterministic() {
     let lex = common::shared().join("lexicon/cmudict.dict");
     assert!(lex.is_file(), "the lexicon {} is missing", lex.display());
     let mut cfg = AvsrConfig::new(&f.corpus, &f.store, LexiconSource::File(lex));
-    cfg.avdata_dir = Some(f.avdata.clone());
+    cfg.actual_visual_raw = Some(f.actual.clone());
     cfg.dumps_dir = None;
     cfg.snrs_db = vec![20.0, 0.0];
     cfg.systems = vec![VisualSystem::actual(), VisualSystem::parse("avam").unwrap()];
@@ -178,18 +198,27 @@ fn small_table_end_to_end_is_deterministic() {
     plot_wer(&t1, &png).unwrap();
     let bytes = std::fs::read(&png).unwrap();
     assert_eq!(&bytes[1..4], b"PNG");
-    // The same actual parameters handed over in memory (raw) give the same table.
-    let mut raw = std::collections::HashMap::new();
-    for name in ["train.bin", "dev.bin"] {
-        for u in read_avdata(&f.avdata.join(name)).unwrap() {
-            raw.insert(u.id, u.visual);
-        }
+    // The same parameters read from dumps (normalised, as `eval --dump` writes them) give the
+    // same table.
+    let dumps = dir.path().join("dumps");
+    std::fs::create_dir_all(dumps.join("actual")).unwrap();
+    for (id, v) in f.normalised_actual() {
+        let rows: Vec<String> = v
+            .chunks(90)
+            .map(|r| r.iter().map(f32::to_string).collect::<Vec<_>>().join(","))
+            .collect();
+        std::fs::write(dumps.join(format!("actual/{id}.csv")), rows.join("\n")).unwrap();
     }
     let mut c3 = cfg.clone();
-    c3.avdata_dir = None;
-    c3.actual_visual_raw = Some(std::sync::Arc::new(raw));
+    c3.actual_visual_raw = None;
+    c3.dumps_dir = Some(dumps);
     let t3 = run_table(&c3, &|_| {}).unwrap();
     assert_eq!(t3.rows, t1.rows);
+    assert!(
+        t3.notes.iter().any(|n| n.contains("dumps/actual")),
+        "{:?}",
+        t3.notes
+    );
     // Requiring all systems turns the missing AVAM into an error.
     cfg.require_all_systems = true;
     assert!(run_table(&cfg, &|_| {}).is_err());
@@ -197,7 +226,7 @@ fn small_table_end_to_end_is_deterministic() {
 
 /// Hands back the actual parameters whatever it hears, and notes how loud what it heard was.
 struct Oracle {
-    actual: std::collections::HashMap<String, Vec<f32>>,
+    actual: HashMap<String, Vec<f32>>,
     heard: std::sync::Mutex<Vec<(String, f64)>>,
 }
 
@@ -214,11 +243,10 @@ impl mouthsync_avsr::VisualEstimator for Oracle {
 #[test]
 fn estimators_hear_what_the_audio_stream_hears() {
     use mouthsync_avsr::EstimateFrom;
-    use std::sync::Arc;
     let f = fixture();
     let lex = common::shared().join("lexicon/cmudict.dict");
     let mut cfg = AvsrConfig::new(&f.corpus, &f.store, LexiconSource::File(lex));
-    cfg.avdata_dir = Some(f.avdata.clone());
+    cfg.actual_visual_raw = Some(f.actual.clone());
     cfg.snrs_db = vec![20.0, 0.0];
     cfg.systems = vec![VisualSystem::actual()];
     cfg.dev_size = 12;
@@ -227,7 +255,7 @@ fn estimators_hear_what_the_audio_stream_hears() {
     cfg.delta_v_grid = vec![0.0, 0.1, 0.2];
     cfg.embedded.iterations = 1;
     let oracle = Arc::new(Oracle {
-        actual: actual_visual_from_avdata(&f.avdata).unwrap(),
+        actual: f.normalised_actual(),
         heard: Default::default(),
     });
     cfg.estimators = vec![(VisualSystem::parse("Oracle").unwrap(), oracle.clone())];
@@ -249,7 +277,7 @@ fn estimators_hear_what_the_audio_stream_hears() {
             1
         };
         assert_eq!(heard.len(), per_run * runs, "{from:?}");
-        let mut by_id: std::collections::HashMap<&str, Vec<f64>> = Default::default();
+        let mut by_id: HashMap<&str, Vec<f64>> = Default::default();
         for (id, p) in heard.iter() {
             by_id.entry(id).or_default().push(*p);
         }

@@ -210,7 +210,7 @@ pub fn observe(
         let dir = opts.corpus.as_ref().ok_or_else(|| {
             StudyError::Invalid("observe: the video reference needs --corpus".into())
         })?;
-        let corpus = Corpus::open(dir)?;
+        let corpus = Corpus::open(dir).map_err(crate::Error::from)?;
         let mut ids: Vec<&str> = manifest
             .clips
             .iter()

@@ -4,7 +4,7 @@
 //! `cargo run --release -p mouthsync-avsr --example avsr_table -- [OUT_DIR]`
 //!
 //! Environment: `AVSR_CORPUS` (default `/work/shared/corpus/grid-s1`), `AVSR_STORE`
-//! (`/work/store`), `AVSR_DUMPS` (`/work/dumps`), `AVSR_AVDATA` (`/work/avdata`),
+//! (`/work/store`), `AVSR_DUMPS` (`/work/dumps`),
 //! `AVSR_LEXICON` (`/work/shared/lexicon/cmudict.dict`), `AVSR_SNRS` (comma-separated dB,
 //! `inf` for clean), `AVSR_SYSTEMS` (comma-separated `avpm,avtm,avam,actual`),
 //! `AVSR_MAX_TRAIN`, `AVSR_MAX_TEST`, `AVSR_BW` (Baum–Welch iterations), `AVSR_MIX`.
@@ -29,7 +29,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         LexiconSource::File(env("AVSR_LEXICON", "/work/shared/lexicon/cmudict.dict").into()),
     );
     cfg.dumps_dir = Some(env("AVSR_DUMPS", "/work/dumps").into());
-    cfg.avdata_dir = Some(env("AVSR_AVDATA", "/work/avdata").into());
     if let Ok(s) = std::env::var("AVSR_SNRS") {
         cfg.snrs_db = s
             .split(',')

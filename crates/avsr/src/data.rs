@@ -1,194 +1,28 @@
-//! Reading the corpus (GRID layout), the feature store's labels and id lists, and the visual
-//! parameters (postcard `AvUtterance` files or CSV dumps), with normalisation.
+//! The recogniser's utterances (audio, alignment, labels from the corpus and the feature store,
+//! through `mouthsync-data`'s readers), uniform segmentation, and the visual parameters (CSV
+//! dumps, or the actual ones normalised by the training range).
 
 use crate::error::{AvsrError, Result};
-use crate::lexicon::{phone_id, Lexicon, SIL, SP, STATES_PER_PHONE, VISUAL_DIM};
+use crate::lexicon::{Lexicon, SIL, SP, STATES_PER_PHONE, VISUAL_DIM};
 use mouthsync_audio::MfccConfig;
+use mouthsync_data::corpus::UtteranceFiles;
 use mouthsync_hmm::{SegmentSpec, UtteranceSpec};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-/// GRID `.align` time unit: 1/25000 s.
-pub const ALIGN_UNITS_PER_SECOND: f64 = 25_000.0;
-/// Feature frames per second.
-pub const FRAME_RATE: f64 = 100.0;
+pub use mouthsync_data::align::{parse_alignment, read_alignment, spoken_words, AlignedWord};
+pub use mouthsync_data::ids::read_ids;
+pub use mouthsync_data::labels::{parse_labels, phone_sequence, read_labels, StateSpan};
+pub use mouthsync_data::visual_csv::parse_visual_csv;
 
-/// One span of a phone-state label file: frames `start..end` in `state` of `phone`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct StateSpan {
-    /// First frame.
-    pub start: usize,
-    /// One past the last frame.
-    pub end: usize,
-    /// Phone id.
-    pub phone: usize,
-    /// State `0..3`.
-    pub state: usize,
-}
-
-/// One entry of a GRID `.align` file.
-#[derive(Clone, Debug, PartialEq)]
-pub struct AlignEntry {
-    /// Start in 1/25000 s.
-    pub start: u64,
-    /// End in 1/25000 s.
-    pub end: u64,
-    /// Word (`sil` and `sp` included).
-    pub word: String,
-}
-
-fn read_text(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|e| AvsrError::io(path, e))
-}
-
-/// An id list: one id a line, blank lines and `#` comments ignored.
-pub fn read_ids(path: &Path) -> Result<Vec<String>> {
-    let ids: Vec<String> = read_text(path)?
-        .lines()
-        .map(|l| l.split('#').next().unwrap_or("").trim())
-        .filter(|l| !l.is_empty())
-        .map(str::to_string)
-        .collect();
-    if ids.is_empty() {
-        return Err(AvsrError::parse(path, 0, "no ids"));
-    }
-    Ok(ids)
-}
-
-/// Parses a GRID `.align` file (`start end word` a line).
-pub fn parse_align(text: &str, origin: &Path) -> Result<Vec<AlignEntry>> {
-    let mut out = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() {
-            continue;
-        }
-        let f: Vec<&str> = line.split_whitespace().collect();
-        if f.len() != 3 {
-            return Err(AvsrError::parse(origin, i + 1, "expected `start end word`"));
-        }
-        let num = |s: &str| {
-            s.parse::<u64>()
-                .map_err(|_| AvsrError::parse(origin, i + 1, format!("bad time `{s}`")))
-        };
-        let (start, end) = (num(f[0])?, num(f[1])?);
-        if end < start {
-            return Err(AvsrError::parse(origin, i + 1, "end before start"));
-        }
-        out.push(AlignEntry {
-            start,
-            end,
-            word: f[2].to_lowercase(),
-        });
-    }
-    if out.is_empty() {
-        return Err(AvsrError::parse(origin, 0, "empty align file"));
-    }
-    Ok(out)
-}
-
-/// Reads a GRID `.align` file.
-pub fn read_align(path: &Path) -> Result<Vec<AlignEntry>> {
-    parse_align(&read_text(path)?, path)
-}
-
-/// The reference words of an alignment: all words except `sil` and `sp`.
-pub fn reference_words(entries: &[AlignEntry]) -> Vec<String> {
-    entries
-        .iter()
-        .filter(|e| e.word != "sil" && e.word != "sp")
-        .map(|e| e.word.clone())
-        .collect()
-}
-
-/// Parses a phone-state label file (`start_frame end_frame phone state` a line). Spans must be
-/// contiguous from frame 0, non-empty, with states `< 3`.
-pub fn parse_labels(text: &str, origin: &Path) -> Result<Vec<StateSpan>> {
-    let mut out: Vec<StateSpan> = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() {
-            continue;
-        }
-        let f: Vec<&str> = line.split_whitespace().collect();
-        if f.len() != 4 {
-            return Err(AvsrError::parse(
-                origin,
-                i + 1,
-                "expected `start end phone state`",
-            ));
-        }
-        let num = |s: &str| {
-            s.parse::<usize>()
-                .map_err(|_| AvsrError::parse(origin, i + 1, format!("bad number `{s}`")))
-        };
-        let (start, end, state) = (num(f[0])?, num(f[1])?, num(f[3])?);
-        let phone = phone_id(f[2]).map_err(|e| AvsrError::parse(origin, i + 1, e.to_string()))?;
-        if end <= start {
-            return Err(AvsrError::parse(origin, i + 1, "empty span"));
-        }
-        if state >= STATES_PER_PHONE {
-            return Err(AvsrError::parse(
-                origin,
-                i + 1,
-                format!("state {state} >= {STATES_PER_PHONE}"),
-            ));
-        }
-        let expected = out.last().map_or(0, |s| s.end);
-        if start != expected {
-            return Err(AvsrError::parse(
-                origin,
-                i + 1,
-                format!("span starts at {start}, expected {expected}"),
-            ));
-        }
-        out.push(StateSpan {
-            start,
-            end,
-            phone,
-            state,
-        });
-    }
-    if out.is_empty() {
-        return Err(AvsrError::parse(origin, 0, "empty label file"));
-    }
-    Ok(out)
-}
-
-/// Reads a phone-state label file.
-pub fn read_labels(path: &Path) -> Result<Vec<StateSpan>> {
-    parse_labels(&read_text(path)?, path)
-}
-
-/// `(phone, state)` of every frame.
+/// `(phone, state)` of every frame, compact.
 pub fn frame_states(spans: &[StateSpan]) -> Vec<(u16, u8)> {
-    let mut out = Vec::with_capacity(spans.last().map_or(0, |s| s.end));
-    for s in spans {
-        for _ in s.start..s.end {
-            out.push((s.phone as u16, s.state as u8));
-        }
-    }
-    out
-}
-
-/// The phone sequence of a label file: a new phone instance starts where the phone changes or
-/// the state does not increase.
-pub fn phone_sequence(spans: &[StateSpan]) -> Vec<usize> {
-    let mut out = Vec::new();
-    let mut prev: Option<&StateSpan> = None;
-    for s in spans {
-        let new = match prev {
-            None => true,
-            Some(p) => p.phone != s.phone || s.state <= p.state,
-        };
-        if new {
-            out.push(s.phone);
-        }
-        prev = Some(s);
-    }
-    out
+    mouthsync_data::labels::frame_states(spans)
+        .into_iter()
+        .map(|(p, s)| (p as u16, s as u8))
+        .collect()
 }
 
 /// Uniform segmentation of a word alignment into phone-state spans (a flat start when no
@@ -196,7 +30,7 @@ pub fn phone_sequence(spans: &[StateSpan]) -> Vec<usize> {
 /// first pronunciation (`sil` and `sp` are the phones of that name). An entry too short for
 /// its states borrows frames from the next one. Returns spans covering `0..n_frames` exactly.
 pub fn uniform_labels(
-    entries: &[AlignEntry],
+    entries: &[AlignedWord],
     lexicon: &Lexicon,
     n_frames: usize,
 ) -> Result<Vec<StateSpan>> {
@@ -207,8 +41,7 @@ pub fn uniform_labels(
             "sp" => vec![SP],
             w => lexicon.pronunciations(w)?[0].clone(),
         };
-        let end = ((e.end as f64 / ALIGN_UNITS_PER_SECOND) * FRAME_RATE).round() as usize;
-        groups.push((phones, end));
+        groups.push((phones, e.frames().1));
     }
     let total: usize = groups.iter().map(|g| g.0.len() * STATES_PER_PHONE).sum();
     if total > n_frames {
@@ -245,7 +78,7 @@ pub fn uniform_labels(
 
 /// The training structure of an utterance from its word alignment: one segment per entry,
 /// its pronunciations as alternatives (`sil` / `sp` as themselves).
-pub fn word_spec(entries: &[AlignEntry], lexicon: &Lexicon) -> Result<UtteranceSpec> {
+pub fn word_spec(entries: &[AlignedWord], lexicon: &Lexicon) -> Result<UtteranceSpec> {
     let mut segments = Vec::with_capacity(entries.len());
     for e in entries {
         let alternatives = match e.word.as_str() {
@@ -271,7 +104,7 @@ pub struct Utterance {
     /// Number of 100 Hz feature frames.
     pub n_frames: usize,
     /// Word alignment.
-    pub align: Vec<AlignEntry>,
+    pub align: Vec<AlignedWord>,
     /// Reference words (align words without `sil` / `sp`).
     pub words: Vec<String>,
     /// Phone-state label spans (from the store, or a uniform segmentation).
@@ -310,12 +143,13 @@ fn load_utterance(
     labels: &LabelSource,
     mfcc: &MfccConfig,
 ) -> Result<Utterance> {
-    let audio = mouthsync_audio::load_16k(&corpus.join("audio").join(format!("{id}.flac")))?;
+    let files = UtteranceFiles::of(corpus, id);
+    let audio = mouthsync_audio::load_16k(files.audio_file()?)?;
     let n_frames = mfcc.num_frames(audio.samples.len());
     if n_frames == 0 {
         return Err(AvsrError::EmptyData("audio shorter than one frame".into()));
     }
-    let align = read_align(&corpus.join("align").join(format!("{id}.align")))?;
+    let align = read_alignment(&files.align)?;
     let spans = match labels {
         LabelSource::Dir(d) => read_labels(&d.join(format!("{id}.lab")))?,
         LabelSource::Uniform(lex) => uniform_labels(&align, lex, n_frames)?,
@@ -332,7 +166,7 @@ fn load_utterance(
         id: id.to_string(),
         samples: Arc::new(audio.samples),
         n_frames,
-        words: reference_words(&align),
+        words: spoken_words(&align),
         states: frame_states(&spans),
         phones: phone_sequence(&spans),
         spans,
@@ -385,94 +219,34 @@ impl VisualNorm {
     }
 }
 
-/// One utterance of the project's postcard training/inversion data: field for field the
-/// layout of `mouthsync_models::data::AvUtterance` (postcard is positional), decoded here so
-/// that this crate does not depend on the models crate.
-#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
-pub struct AvUtterance {
-    /// Utterance id.
-    pub id: String,
-    /// Frames at 100 Hz.
-    pub n_frames: usize,
-    /// Row-major `n_frames × 39` clean MFCC_0_D_A.
-    pub audio: Vec<f32>,
-    /// Row-major `n_frames × 90` actual eigenlip parameters.
-    pub visual: Vec<f32>,
-    /// `(phone id, state)` per frame.
-    pub states: Vec<(u16, u8)>,
-}
-
-/// Reads a postcard `Vec<AvUtterance>` file.
-pub fn read_avdata(path: &Path) -> Result<Vec<AvUtterance>> {
-    let bytes = std::fs::read(path).map_err(|e| AvsrError::io(path, e))?;
-    postcard::from_bytes(&bytes).map_err(|e| AvsrError::Decode {
-        path: path.to_path_buf(),
-        msg: e.to_string(),
-    })
-}
-
-/// The actual visual parameters of `train.bin` and `dev.bin` in `dir`, normalised with the
-/// per-parameter min and range over `train.bin`, by id.
-pub fn actual_visual_from_avdata(dir: &Path) -> Result<HashMap<String, Vec<f32>>> {
-    let train = read_avdata(&dir.join("train.bin"))?;
-    let dev = read_avdata(&dir.join("dev.bin"))?;
-    for u in train.iter().chain(&dev) {
-        if u.visual.len() != u.n_frames * VISUAL_DIM {
-            return Err(AvsrError::Mismatch {
-                what: format!("visual values of {} in avdata", u.id),
-                expected: u.n_frames * VISUAL_DIM,
-                got: u.visual.len(),
-            });
-        }
-        if u.visual.iter().any(|v| !v.is_finite()) {
+/// The actual visual parameters `raw` (as stored, by id) of `ids`, normalised by the
+/// per-parameter min and range over `train_ids` ([`VisualNorm`]).
+pub fn normalise_by_train_range(
+    raw: &HashMap<String, Vec<f32>>,
+    train_ids: &[String],
+    ids: &[String],
+) -> Result<HashMap<String, Vec<f32>>> {
+    let norm = VisualNorm::fit(
+        train_ids
+            .iter()
+            .filter_map(|id| raw.get(id).map(|v| v.as_slice())),
+    )?;
+    let mut out = HashMap::with_capacity(ids.len());
+    for id in ids {
+        let mut v = raw
+            .get(id)
+            .ok_or_else(|| AvsrError::MissingVisual {
+                system: "AV-actual".into(),
+                reason: format!("no actual visual parameters for {id}"),
+            })?
+            .clone();
+        if let Some(x) = v.iter().find(|x| !x.is_finite()) {
             return Err(AvsrError::InvalidParameter(format!(
-                "non-finite visual parameter in {}",
-                u.id
+                "non-finite visual parameter {x} in {id}"
             )));
         }
-    }
-    let norm = VisualNorm::fit(train.iter().map(|u| u.visual.as_slice()))?;
-    let mut out = HashMap::with_capacity(train.len() + dev.len());
-    for u in train.into_iter().chain(dev) {
-        let mut v = u.visual;
         norm.apply(&mut v);
-        out.insert(u.id, v);
-    }
-    Ok(out)
-}
-
-/// Parses a visual CSV dump: one row per frame, `VISUAL_DIM` comma-separated finite numbers;
-/// an optional first header line (not numeric) is skipped.
-pub fn parse_visual_csv(text: &str, origin: &Path) -> Result<Vec<f32>> {
-    let mut out = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() {
-            continue;
-        }
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        if i == 0 && fields[0].parse::<f32>().is_err() {
-            continue; // header
-        }
-        if fields.len() != VISUAL_DIM {
-            return Err(AvsrError::parse(
-                origin,
-                i + 1,
-                format!("{} columns, expected {VISUAL_DIM}", fields.len()),
-            ));
-        }
-        for f in fields {
-            let v: f32 = f
-                .parse()
-                .map_err(|_| AvsrError::parse(origin, i + 1, format!("bad number `{f}`")))?;
-            if !v.is_finite() {
-                return Err(AvsrError::parse(origin, i + 1, "non-finite value"));
-            }
-            out.push(v);
-        }
-    }
-    if out.is_empty() {
-        return Err(AvsrError::parse(origin, 0, "no rows"));
+        out.insert(id.clone(), v);
     }
     Ok(out)
 }
@@ -482,8 +256,7 @@ pub fn read_visual_dumps(dir: &Path, ids: &[String]) -> Result<HashMap<String, V
     ids.par_iter()
         .map(|id| {
             let p = dir.join(format!("{id}.csv"));
-            let text = read_text(&p)?;
-            Ok((id.clone(), parse_visual_csv(&text, &p)?))
+            Ok((id.clone(), mouthsync_data::visual_csv::read_visual_csv(&p)?))
         })
         .collect()
 }

@@ -24,14 +24,6 @@ pub enum AvsrError {
         /// What is wrong.
         msg: String,
     },
-    /// A postcard file could not be decoded.
-    #[error("{}: cannot decode: {msg}", .path.display())]
-    Decode {
-        /// The file.
-        path: PathBuf,
-        /// Decoder message.
-        msg: String,
-    },
     /// A word of a transcription or of the grammar is not in the lexicon.
     #[error("word `{0}` is not in the lexicon")]
     UnknownWord(String),
@@ -131,6 +123,17 @@ impl From<mouthsync_phonetics::PhoneticsError> for AvsrError {
             P::UnknownWord(w) => AvsrError::UnknownWord(w),
             P::UnknownPhone(p) => AvsrError::UnknownPhone(p),
             P::Invalid(m) => AvsrError::InvalidParameter(m),
+        }
+    }
+}
+
+impl From<mouthsync_data::DataError> for AvsrError {
+    fn from(e: mouthsync_data::DataError) -> Self {
+        use mouthsync_data::DataError as D;
+        match e {
+            D::Io { path, source } => AvsrError::Io { path, source },
+            D::Parse { path, line, msg } => AvsrError::Parse { path, line, msg },
+            D::BadFile { path, msg } => AvsrError::Parse { path, line: 0, msg },
         }
     }
 }

@@ -28,8 +28,7 @@
 //!   align files' words without `sil` / `sp`, counts summed over the test set.
 
 use crate::data::{
-    actual_visual_from_avdata, load_utterances, read_ids, read_visual_dumps, LabelSource,
-    Utterance, VisualNorm,
+    load_utterances, normalise_by_train_range, read_ids, read_visual_dumps, LabelSource, Utterance,
 };
 use crate::decoder::WordDecoder;
 use crate::error::{AvsrError, Result};
@@ -163,13 +162,12 @@ pub struct AvsrConfig {
     pub store_dir: PathBuf,
     /// Directory with `{avpm,avtm,avam,actual}/ID.csv` visual dumps (normalised units).
     pub dumps_dir: Option<PathBuf>,
-    /// Directory with postcard `train.bin` / `dev.bin` (`Vec<AvUtterance>`): the actual visual
-    /// parameters when the dumps have no `actual/` (normalised here by the train range).
-    pub avdata_dir: Option<PathBuf>,
-    /// The actual visual parameters as stored (not normalised), by id, for callers that hold
-    /// them in memory (e.g. loaded from the feature store); used for `actual` when the dumps
-    /// have no `actual/`, before `avdata_dir`. Normalised here by the per-parameter min and
-    /// range over the store's training ids.
+    /// The actual visual parameters already in the units of the estimates (e.g. through the
+    /// models' visual mean and normaliser), by id: `actual` as they are, before the dumps.
+    pub actual_visual: Option<Arc<HashMap<String, Vec<f32>>>>,
+    /// The actual visual parameters as stored (not normalised), by id (e.g. loaded from the
+    /// feature store), for `actual` when the dumps have no `actual/`; normalised here by the
+    /// per-parameter min and range over the store's training ids.
     pub actual_visual_raw: Option<Arc<HashMap<String, Vec<f32>>>>,
     /// Pronouncing dictionary.
     pub lexicon: LexiconSource,
@@ -218,7 +216,7 @@ impl AvsrConfig {
             corpus_dir: corpus_dir.into(),
             store_dir: store_dir.into(),
             dumps_dir: None,
-            avdata_dir: None,
+            actual_visual: None,
             actual_visual_raw: None,
             lexicon,
             snrs_db: vec![30.0, 28.0, 25.0, 23.0, 20.0, 15.0, 10.0],
@@ -674,6 +672,19 @@ fn load_visual(
     ids: &[String],
     train_ids: &[String],
 ) -> std::result::Result<(HashMap<String, Vec<f32>>, String), String> {
+    if let Some(v) = cfg.actual_visual.as_ref().filter(|_| system.is_actual()) {
+        let mut out = HashMap::with_capacity(ids.len());
+        for id in ids {
+            let x = v
+                .get(id)
+                .ok_or_else(|| format!("no actual visual parameters for {id}"))?;
+            out.insert(id.clone(), x.clone());
+        }
+        return Ok((
+            out,
+            "the caller's actual parameters, in the estimates' units".into(),
+        ));
+    }
     if let Some(d) = &cfg.dumps_dir {
         let dir = d.join(system.dump_name());
         if dir.is_dir() {
@@ -684,38 +695,11 @@ fn load_visual(
     }
     if system.is_actual() {
         if let Some(raw) = &cfg.actual_visual_raw {
-            let norm = VisualNorm::fit(
-                train_ids
-                    .iter()
-                    .filter_map(|id| raw.get(id).map(|v| v.as_slice())),
-            )
-            .map_err(|e| e.to_string())?;
-            let mut out = HashMap::with_capacity(ids.len());
-            for id in ids {
-                let mut v = raw
-                    .get(id)
-                    .ok_or_else(|| format!("no actual visual parameters for {id}"))?
-                    .clone();
-                if let Some(x) = v.iter().find(|x| !x.is_finite()) {
-                    return Err(format!("non-finite visual parameter {x} in {id}"));
-                }
-                norm.apply(&mut v);
-                out.insert(id.clone(), v);
-            }
-            return Ok((
-                out,
-                "the caller's actual parameters, normalised by the train range".into(),
-            ));
-        }
-        if let Some(a) = &cfg.avdata_dir {
-            return actual_visual_from_avdata(a)
+            return normalise_by_train_range(raw, train_ids, ids)
                 .map(|m| {
                     (
                         m,
-                        format!(
-                            "{}/{{train,dev}}.bin, normalised by the train range",
-                            a.display()
-                        ),
+                        "the caller's actual parameters, normalised by the train range".into(),
                     )
                 })
                 .map_err(|e| e.to_string());
@@ -726,7 +710,7 @@ fn load_visual(
         |d| format!("{} does not exist", d.join(system.dump_name()).display()),
     );
     Err(if system.is_actual() {
-        format!("{dumps} and no avdata directory given")
+        format!("{dumps} and no actual parameters given")
     } else {
         dumps
     })

@@ -4,12 +4,7 @@ use crate::error::Result;
 
 pub use mouthsync_phonetics::{phone_name, Lexicon, N_PHONES, PHONES, SIL, SP};
 
-/// Emitting states per phone model.
-pub const STATES_PER_PHONE: usize = 3;
-/// MFCC_0_D_A dimension.
-pub const AUDIO_DIM: usize = 39;
-/// Eigenlip parameters per frame (30 per RGB channel).
-pub const VISUAL_DIM: usize = 90;
+pub use mouthsync_data::{AUDIO_DIM, STATES_PER_PHONE, VISUAL_DIM};
 
 /// Phone id of an ARPAbet name (stress digits ignored) or `sil` / `sp`.
 pub fn phone_id(name: &str) -> Result<usize> {

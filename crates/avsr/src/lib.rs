@@ -8,7 +8,8 @@
 //! * [`noise`]: babble made from the corpus, mixing at an SNR over the whole utterance.
 //! * [`score`]: HResults-exact word alignment and WER / %Corr / Acc.
 //! * [`lexicon`]: phones, CMUdict, the GRID grammar's words.
-//! * [`data`]: corpus, labels, id lists, visual parameters (avdata or CSV dumps).
+//! * [`data`]: the recogniser's utterances, uniform segmentation, visual parameters (CSV dumps,
+//!   or the actual ones normalised by the training range).
 //! * [`model`]: two-stream phone HMMs (eq. 11), label initialisation, mixture splitting,
 //!   embedded Baum–Welch (through `mouthsync-hmm`), cached emission tables.
 //! * [`decoder`]: the GRID grammar as a state graph; Viterbi word decoding with the project's
@@ -28,7 +29,6 @@
 //!     LexiconSource::File("/work/shared/lexicon/cmudict.dict".into()),
 //! );
 //! cfg.dumps_dir = Some("/work/dumps".into()); // {avpm,avtm,avam,actual}/ID.csv
-//! cfg.avdata_dir = Some("/work/avdata".into()); // actual parameters if no dumps/actual
 //! let table = run_table(&cfg, &|line| eprintln!("{line}"))?;
 //! println!("{}", table.to_markdown());
 //! plot_wer(&table, std::path::Path::new("avsr_wer.png"))?;

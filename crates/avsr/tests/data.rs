@@ -3,7 +3,7 @@
 //! prepares the store it needs.)
 
 use mouthsync_avsr::data::{
-    frame_states, parse_align, parse_labels, phone_sequence, reference_words, uniform_labels,
+    frame_states, parse_alignment, parse_labels, phone_sequence, spoken_words, uniform_labels,
     VisualNorm,
 };
 use mouthsync_avsr::experiment::{evenly_spaced, split_development};
@@ -25,12 +25,12 @@ fn label_helpers() {
     assert_eq!(fs.len(), 13);
     assert_eq!(fs[4], (SIL as u16, 1));
     assert_eq!(fs[12], (b as u16, 2));
-    let al = parse_align(
+    let al = parse_alignment(
         "0 24500 sil\n24500 30000 bin\n30000 31000 sp\n31000 35500 blue\n35500 74500 sil\n",
         Path::new("y"),
     )
     .unwrap();
-    assert_eq!(reference_words(&al), vec!["bin", "blue"]);
+    assert_eq!(spoken_words(&al), vec!["bin", "blue"]);
 }
 
 #[test]
@@ -55,7 +55,7 @@ fn uniform_segmentation_covers_every_frame() {
     ])
     .unwrap();
     // `sp` of 1 frame is too short for its 3 states: it borrows from the next word.
-    let al = parse_align(
+    let al = parse_alignment(
         "0 24500 sil\n24500 30000 bin\n30000 30250 sp\n30250 35500 blue\n35500 74500 sil\n",
         Path::new("y"),
     )

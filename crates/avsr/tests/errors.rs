@@ -1,7 +1,7 @@
 //! Bad input gives typed errors, never a panic.
 
 use mouthsync_avsr::data::{
-    load_utterances, parse_align, parse_labels, parse_visual_csv, read_ids, LabelSource,
+    load_utterances, parse_alignment, parse_labels, parse_visual_csv, read_ids, LabelSource,
 };
 use mouthsync_avsr::experiment::{split_development, LexiconSource};
 use mouthsync_avsr::lexicon::{phone_id, SIL};
@@ -18,33 +18,33 @@ fn p() -> &'static Path {
 #[test]
 fn malformed_text_files() {
     assert!(matches!(
-        parse_labels("0 3 sil 0\n4 6 sil 1\n", p()),
+        parse_labels("0 3 sil 0\n4 6 sil 1\n", p()).map_err(AvsrError::from),
         Err(AvsrError::Parse { line: 2, .. })
     ));
     assert!(matches!(
-        parse_labels("0 3 QQ 0\n", p()),
+        parse_labels("0 3 QQ 0\n", p()).map_err(AvsrError::from),
         Err(AvsrError::Parse { line: 1, .. })
     ));
     assert!(matches!(
-        parse_labels("0 3 sil 3\n", p()),
+        parse_labels("0 3 sil 3\n", p()).map_err(AvsrError::from),
         Err(AvsrError::Parse { .. })
     ));
     assert!(matches!(
-        parse_labels("", p()),
+        parse_labels("", p()).map_err(AvsrError::from),
         Err(AvsrError::Parse { .. })
     ));
     assert!(matches!(
-        parse_labels("0 0 sil 0\n", p()),
+        parse_labels("0 0 sil 0\n", p()).map_err(AvsrError::from),
         Err(AvsrError::Parse { .. })
     ));
     let ok = parse_labels("0 3 sil 0\n3 4 sil 1\n4 9 sil 2\n9 12 B 0\n", p()).unwrap();
     assert_eq!(ok.len(), 4);
     assert!(matches!(
-        parse_align("0 100\n", p()),
+        parse_alignment("0 100\n", p()).map_err(AvsrError::from),
         Err(AvsrError::Parse { .. })
     ));
     assert!(matches!(
-        parse_align("100 50 bin\n", p()),
+        parse_alignment("100 50 bin\n", p()).map_err(AvsrError::from),
         Err(AvsrError::Parse { .. })
     ));
     let row: Vec<String> = (0..90).map(|i| format!("{}", i as f32 / 90.0)).collect();
@@ -58,13 +58,14 @@ fn malformed_text_files() {
         180
     );
     assert!(matches!(
-        parse_visual_csv("0.1,0.2\n", p()),
+        parse_visual_csv("0.1,0.2\n", p()).map_err(AvsrError::from),
         Err(AvsrError::Parse { .. })
     ));
     let mut bad = row.clone();
     bad[5] = "NaN".into();
     assert!(matches!(
-        parse_visual_csv(&format!("{}\n{}\n", row.join(","), bad.join(",")), p()),
+        parse_visual_csv(&format!("{}\n{}\n", row.join(","), bad.join(",")), p())
+            .map_err(AvsrError::from),
         Err(AvsrError::Parse { line: 2, .. })
     ));
     assert!(matches!(
@@ -181,7 +182,7 @@ fn bad_shapes_and_parameters() {
 fn missing_files_and_bad_configurations() {
     let dir = tempfile::tempdir().unwrap();
     assert!(matches!(
-        read_ids(&dir.path().join("nope.txt")),
+        read_ids(&dir.path().join("nope.txt")).map_err(AvsrError::from),
         Err(AvsrError::Io { .. })
     ));
     let r = load_utterances(
@@ -192,7 +193,11 @@ fn missing_files_and_bad_configurations() {
     match r {
         Err(AvsrError::Utterance { id, source }) => {
             assert_eq!(id, "bbaf2n");
-            assert!(matches!(*source, AvsrError::Audio(_)));
+            assert!(matches!(*source, AvsrError::Parse { .. }), "{source}");
+            assert!(
+                source.to_string().contains("no audio file for bbaf2n"),
+                "{source}"
+            );
         }
         other => panic!("expected an utterance error, got {other:?}"),
     }

@@ -13,7 +13,7 @@ const MAGIC: &[u8; 6] = b"MSYNC\0";
 pub const FORMAT_VERSION: u16 = 1;
 /// Kinds whose payload changed shape after [`FORMAT_VERSION`] 1, with their own version, so a
 /// model-format change does not invalidate prepared feature stores. `model` 2: the AVAM's
-/// visual stream became part of its structure (the CLG stream of issue 3); `model` 3: that
+/// visual stream became part of its structure (the conditional linear Gaussian stream); `model` 3: that
 /// stream may carry a network as its shared mean; `model` 4: the speaker normalisation of the
 /// audio front end (CMVN, VTLN) is part of the model; `model` 5: the trajectory statistics of
 /// the liveliness post-filter and the candidates' fine detail.

@@ -26,7 +26,7 @@ fn load(path: &PathBuf) -> Vec<AvUtterance> {
             path.display()
         )
     });
-    postcard::from_bytes(&bytes).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    mouthsync_files::blob::decode("avdata", &bytes, path).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn env_usize(name: &str) -> Option<usize> {

@@ -37,7 +37,9 @@ fn load(path: &PathBuf) -> (Vec<AvUtterance>, u64) {
     });
     let mut h = std::collections::hash_map::DefaultHasher::new();
     bytes.hash(&mut h);
-    (postcard::from_bytes(&bytes).unwrap(), h.finish())
+    let utts =
+        mouthsync_files::blob::decode("avdata", &bytes, path).unwrap_or_else(|e| panic!("{e}"));
+    (utts, h.finish())
 }
 
 fn pnme_of(

@@ -1,0 +1,48 @@
+use std::path::PathBuf;
+
+/// A file that cannot be read or does not say what its format says.
+#[derive(Debug, thiserror::Error)]
+pub enum DataError {
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    /// A file or directory that is not what it should be.
+    #[error("{path}: {msg}")]
+    BadFile { path: PathBuf, msg: String },
+    /// Line 0: the file as a whole (e.g. empty).
+    #[error("{path}: line {line}: {msg}")]
+    Parse {
+        path: PathBuf,
+        line: usize,
+        msg: String,
+    },
+}
+
+pub type Result<T, E = DataError> = std::result::Result<T, E>;
+
+impl DataError {
+    pub(crate) fn parse(path: &std::path::Path, line: usize, msg: impl Into<String>) -> Self {
+        DataError::Parse {
+            path: path.to_path_buf(),
+            line,
+            msg: msg.into(),
+        }
+    }
+}
+
+pub(crate) fn bad_file(path: &std::path::Path, msg: impl Into<String>) -> DataError {
+    DataError::BadFile {
+        path: path.to_path_buf(),
+        msg: msg.into(),
+    }
+}
+
+pub(crate) fn read_text(path: &std::path::Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|source| DataError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
+}

@@ -1,0 +1,40 @@
+//! # mouthsync-data
+//!
+//! The bottom of the crate graph: the numbers every stream and model agrees on, and the
+//! corpus's layout and text formats, each with one reader.
+//!
+//! * [`corpus`]: a corpus in the GRID layout (`ids.txt`, `audio/ID.*`, `video/ID.mp4`,
+//!   `align/ID.align`) and the fixed development split.
+//! * [`ids`]: id lists (one id a line, `#` comments).
+//! * [`align`]: GRID word alignments.
+//! * [`labels`]: phone-state labels (`start end phone state`, 100 Hz frames).
+//! * [`visual_csv`]: visual parameters as CSV, a frame a row.
+//!
+//! ```
+//! use mouthsync_data::{labels::parse_labels, FRAME_RATE, STATES_PER_PHONE};
+//! let spans = parse_labels("0 3 sil 0\n3 5 sil 1\n5 9 sil 2\n", "x.lab".as_ref()).unwrap();
+//! assert_eq!(spans.len(), STATES_PER_PHONE);
+//! assert_eq!(spans[2].end as f64 / FRAME_RATE, 0.09);
+//! ```
+
+#![forbid(unsafe_code)]
+
+pub mod align;
+pub mod corpus;
+mod error;
+pub mod ids;
+pub mod labels;
+pub mod visual_csv;
+
+pub use error::{DataError, Result};
+
+/// Audio features per frame: MFCC_0_D_A (12 cepstra + C0, deltas, accelerations).
+pub const AUDIO_DIM: usize = 39;
+/// Visual parameters per frame: 30 eigenlip coefficients per colour channel.
+pub const VISUAL_DIM: usize = 90;
+/// Emitting states of every phone model.
+pub const STATES_PER_PHONE: usize = 3;
+/// Feature frames per second (10 ms shift).
+pub const FRAME_RATE: f64 = 100.0;
+/// GRID's alignment time unit: 1/25000 s.
+pub const ALIGN_UNITS_PER_SECOND: f64 = 25_000.0;
