@@ -28,8 +28,8 @@
 use crate::avam::bank::{KeySpace, Stream};
 use crate::data::{audio_moments, context_window, AvUtterance, AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
+use crate::linalg::{ridge_solve, row_major};
 use crate::network::{AudioVisualNet, NetworkConfig};
-use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
 use mouthsync_hmm::VarianceFloor;
 use rayon::prelude::*;
@@ -435,19 +435,10 @@ impl ClgTables {
         let shared: Vec<f64> = if net.is_some() {
             Vec::new()
         } else {
-            let mut a = xtx.clone();
-            for i in 0..p {
-                a[(i, i)] += cfg.ridge;
-            }
-            a[(p, p)] += 1e-9;
-            let w0 = a
-                .llt(Side::Lower)
-                .map_err(|e| ModelError::Invalid(format!("visual regression: shared map: {e:?}")))?
-                .solve(&xty);
-            (0..q)
-                .flat_map(|i| (0..VISUAL_DIM).map(move |j| (i, j)))
-                .map(|(i, j)| w0[(i, j)])
-                .collect()
+            let w0 = ridge_solve(xtx.clone(), &xty, p, cfg.ridge).map_err(|e| {
+                ModelError::Invalid(format!("visual regression: shared map: {e:?}"))
+            })?;
+            row_major(&w0)
         };
         // 3. Principal directions of the standardised window (its covariance from the same
         // moments), largest first.
@@ -554,16 +545,10 @@ impl ClgTables {
             if *occ < min_frames.max(1.0) {
                 continue;
             }
-            let mut a = Mat::<f64>::from_fn(rq, rq, |i, j| am[i * rq + j]);
-            for i in 0..r {
-                a[(i, i)] += cfg.key_ridge;
-            }
-            a[(r, r)] += 1e-9;
+            let a = Mat::<f64>::from_fn(rq, rq, |i, j| am[i * rq + j]);
             let b = Mat::<f64>::from_fn(rq, VISUAL_DIM, |i, j| bm[i * VISUAL_DIM + j]);
-            let w = a
-                .llt(Side::Lower)
-                .map_err(|e| ModelError::Invalid(format!("visual regression key {key}: {e:?}")))?
-                .solve(&b);
+            let w = ridge_solve(a, &b, r, cfg.key_ridge)
+                .map_err(|e| ModelError::Invalid(format!("visual regression key {key}: {e:?}")))?;
             // Weighted residual variance Σγ (e − wᵀz̃)² / occ = (s − 2 wᵀb + wᵀ A w) / occ.
             let var: Vec<f64> = (0..VISUAL_DIM)
                 .map(|d| {
@@ -581,11 +566,10 @@ impl ClgTables {
                     v.max(fl.get(d).copied().unwrap_or(0.0)).max(1e-12)
                 })
                 .collect();
-            let coef: Vec<f64> = (0..rq)
-                .flat_map(|i| (0..VISUAL_DIM).map(move |j| (i, j)))
-                .map(|(i, j)| w[(i, j)])
-                .collect();
-            reg.sets.push(KeyFit { coef, var });
+            reg.sets.push(KeyFit {
+                coef: row_major(&w),
+                var,
+            });
             reg.owner.push(key as u16);
         }
         if cfg.tied_variance && !reg.sets.is_empty() {
