@@ -22,7 +22,7 @@ use super::articulators::{
 use super::cpd::{ArticulatorCpds, PhoneLoop};
 use crate::data::{N_PHONES, STATES_PER_PHONE};
 use crate::error::{ModelError, Result};
-use mouthsync_hmm::GraphBuilder;
+use mouthsync_hmm::{log_sum_exp, GraphBuilder};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
 
@@ -218,8 +218,7 @@ pub(crate) fn compile_decoder(
             if out.is_empty() {
                 continue;
             }
-            let m = out.iter().map(|x| x.1).fold(f64::NEG_INFINITY, f64::max);
-            let z = m + out.iter().map(|x| (x.1 - m).exp()).sum::<f64>().ln();
+            let z = log_sum_exp(&out.iter().map(|x| x.1).collect::<Vec<_>>());
             for &(t, lp, c2) in &out {
                 b.add_arc(s, t, lp - z)?;
                 arc_meta.push((state_q[t], c, c2));
@@ -246,8 +245,7 @@ pub(crate) fn compile_decoder(
             "decoding graph without initial states".into(),
         ));
     }
-    let m = init.iter().map(|x| x.1).fold(f64::NEG_INFINITY, f64::max);
-    let z = m + init.iter().map(|x| (x.1 - m).exp()).sum::<f64>().ln();
+    let z = log_sum_exp(&init.iter().map(|x| x.1).collect::<Vec<_>>());
     for &(s, lp) in &init {
         b.set_initial(s, lp - z)?;
     }
