@@ -8,36 +8,14 @@
 //! `w_k N(a; μ_ak, Σ_ak) N(v; μ_vk, Σ_vk)`, so during inversion (where the audio is fixed) the
 //! audio factor of every component is computed once per utterance ([`AudioLl`]) and only the
 //! 90-dim visual factor is re-evaluated at each iteration. [`JointBank`] stores both factors in
-//! padded, contiguous `f64` arrays (8 independent accumulators per quadratic form so that the
-//! compiler vectorises the loop).
+//! the crate's one packed Gaussian layout ([`crate::packed`]).
 
 use crate::data::{AUDIO_DIM, JOINT_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
-use mouthsync_hmm::{
-    log_sum_exp, sum_exp_above, DiagGmm, StateGraph, LN_2PI, NEGLIGIBLE_LOG_RATIO,
-};
+use crate::packed::{padded, Packed};
+use mouthsync_hmm::{log_sum_exp, DiagGmm, StateGraph, NEGLIGIBLE_LOG_RATIO};
 
-const AUDIO_PAD: usize = 40;
-const VISUAL_PAD: usize = 96;
-/// SIMD lane width the padded Gaussian layouts use.
-pub(crate) const LANES: usize = 8;
-
-/// `Σ (x − μ)² / σ²` over lanes of [`LANES`] (the inputs padded to a multiple of it).
-#[inline]
-pub(crate) fn quad(x: &[f64], mu: &[f64], iv: &[f64]) -> f64 {
-    let mut acc = [0.0f64; LANES];
-    for ((xc, mc), ic) in x
-        .chunks_exact(LANES)
-        .zip(mu.chunks_exact(LANES))
-        .zip(iv.chunks_exact(LANES))
-    {
-        for j in 0..LANES {
-            let d = xc[j] - mc[j];
-            acc[j] += d * d * ic[j];
-        }
-    }
-    acc.iter().sum()
-}
+const VISUAL_PAD: usize = padded(VISUAL_DIM);
 
 /// Audio log-likelihoods `ln w_k + ln N(a_t; μ_ak, Σ_ak)` of every component of a
 /// [`JointBank`] for every frame of one utterance (the audio cache of inversion).
@@ -58,14 +36,10 @@ impl AudioLl {
 /// The joint GMM emitters of a model in the factorised form inversion needs (see module docs).
 #[derive(Clone, Debug)]
 pub struct JointBank {
-    comp_start: Vec<usize>,
-    audio_mu: Vec<f64>,
-    audio_iv: Vec<f64>,
-    audio_konst: Vec<f64>,
-    vis_mu: Vec<f64>,
-    vis_iv: Vec<f64>,
-    vis_ivmu: Vec<f64>,
-    vis_konst: Vec<f64>,
+    /// The audio factors `w_k N(a; μ_ak, Σ_ak)`, one set per emitter.
+    audio: Packed,
+    /// The visual factors `N(v; μ_vk, Σ_vk)` (weights in the audio factor), one set per emitter.
+    visual: Packed,
     global_mean: Vec<f64>,
 }
 
@@ -76,21 +50,6 @@ impl JointBank {
         if gmms.is_empty() {
             return Err(ModelError::Invalid("model without emitters".into()));
         }
-        let mut b = JointBank {
-            comp_start: vec![0],
-            audio_mu: Vec::new(),
-            audio_iv: Vec::new(),
-            audio_konst: Vec::new(),
-            vis_mu: Vec::new(),
-            vis_iv: Vec::new(),
-            vis_ivmu: Vec::new(),
-            vis_konst: Vec::new(),
-            global_mean: vec![0.0; VISUAL_DIM],
-        };
-        let use_occ = occupancy.len() == gmms.len()
-            && occupancy.iter().all(|o| o.is_finite() && *o >= 0.0)
-            && occupancy.iter().sum::<f64>() > 0.0;
-        let mut total_w = 0.0;
         for (e, g) in gmms.iter().enumerate() {
             if g.dim() != JOINT_DIM {
                 return Err(ModelError::Invalid(format!(
@@ -98,51 +57,33 @@ impl JointBank {
                     g.dim()
                 )));
             }
+        }
+        let use_occ = occupancy.len() == gmms.len()
+            && occupancy.iter().all(|o| o.is_finite() && *o >= 0.0)
+            && occupancy.iter().sum::<f64>() > 0.0;
+        let mut global_mean = vec![0.0; VISUAL_DIM];
+        let mut total_w = 0.0;
+        for (e, g) in gmms.iter().enumerate() {
             let occ = if use_occ { occupancy[e] } else { 1.0 };
-            for c in 0..g.n_components() {
-                let (mu, var) = (g.mean(c), g.var(c));
-                let w = g.weights()[c];
-                let lw = if w > 0.0 { w.ln() } else { f64::NEG_INFINITY };
-                let mut la = 0.0;
-                for d in 0..AUDIO_PAD {
-                    if d < AUDIO_DIM {
-                        b.audio_mu.push(mu[d]);
-                        b.audio_iv.push(1.0 / var[d]);
-                        la += var[d].ln();
-                    } else {
-                        b.audio_mu.push(0.0);
-                        b.audio_iv.push(0.0);
-                    }
+            for (c, &w) in g.weights().iter().enumerate() {
+                for (o, &m) in global_mean.iter_mut().zip(&g.mean(c)[AUDIO_DIM..]) {
+                    *o += occ * w * m;
                 }
-                b.audio_konst
-                    .push(lw - 0.5 * (AUDIO_DIM as f64 * LN_2PI + la));
-                let mut lv = 0.0;
-                for d in 0..VISUAL_PAD {
-                    if d < VISUAL_DIM {
-                        let (m, v) = (mu[AUDIO_DIM + d], var[AUDIO_DIM + d]);
-                        b.vis_mu.push(m);
-                        b.vis_iv.push(1.0 / v);
-                        b.vis_ivmu.push(m / v);
-                        lv += v.ln();
-                        b.global_mean[d] += occ * w * m;
-                    } else {
-                        b.vis_mu.push(0.0);
-                        b.vis_iv.push(0.0);
-                        b.vis_ivmu.push(0.0);
-                    }
-                }
-                b.vis_konst.push(-0.5 * (VISUAL_DIM as f64 * LN_2PI + lv));
             }
             total_w += occ;
-            b.comp_start.push(b.audio_konst.len());
         }
-        b.global_mean.iter_mut().for_each(|m| *m /= total_w);
-        Ok(b)
+        global_mean.iter_mut().for_each(|m| *m /= total_w);
+        let sets = || gmms.iter().map(|&g| Some(g));
+        Ok(JointBank {
+            audio: Packed::new(sets(), 0..AUDIO_DIM, true),
+            visual: Packed::new(sets(), AUDIO_DIM..JOINT_DIM, false),
+            global_mean,
+        })
     }
 
     /// Number of emitters.
     pub fn n_emitters(&self) -> usize {
-        self.comp_start.len() - 1
+        self.audio.n_sets()
     }
 
     /// Replaces the global visual mean (90 finite values).
@@ -162,19 +103,16 @@ impl JointBank {
     /// Audio factor of every component at every frame. Frames past the end of `audio` (a
     /// contract violation) get `-inf`.
     pub fn audio_cache(&self, audio: &[f32], n_frames: usize) -> AudioLl {
-        let nc = self.audio_konst.len();
+        let nc = self.audio.n_components();
         let avail = n_frames.min(audio.len() / AUDIO_DIM);
         let mut data = vec![f64::NEG_INFINITY; n_frames * nc];
-        let mut x = [0.0f64; AUDIO_PAD];
+        let mut x = Vec::new();
         for t in 0..avail {
-            for (xd, &a) in x.iter_mut().zip(&audio[t * AUDIO_DIM..(t + 1) * AUDIO_DIM]) {
-                *xd = a as f64;
-            }
+            self.audio
+                .pad_into(&audio[t * AUDIO_DIM..(t + 1) * AUDIO_DIM], &mut x);
             let row = &mut data[t * nc..(t + 1) * nc];
             for (k, o) in row.iter_mut().enumerate() {
-                let r = k * AUDIO_PAD..(k + 1) * AUDIO_PAD;
-                *o = self.audio_konst[k]
-                    - 0.5 * quad(&x, &self.audio_mu[r.clone()], &self.audio_iv[r]);
+                *o = self.audio.component_ll(k, &x);
             }
         }
         AudioLl {
@@ -199,12 +137,11 @@ impl JointBank {
         if a == f64::NEG_INFINITY {
             return a;
         }
-        let r = k * VISUAL_PAD..(k + 1) * VISUAL_PAD;
-        a + self.vis_konst[k] - 0.5 * quad(v, &self.vis_mu[r.clone()], &self.vis_iv[r])
+        a + self.visual.konst(k) - 0.5 * self.visual.quad(k, v)
     }
 
     fn cache_ok(&self, cache: &AudioLl, t: usize) -> bool {
-        cache.n_comp == self.audio_konst.len() && t < cache.n_frames
+        cache.n_comp == self.audio.n_components() && t < cache.n_frames
     }
 
     /// `ln Σ_k w_k N(a_t) N(v)` of every emitter into `out` (see [`crate::AvStructure`]).
@@ -216,21 +153,15 @@ impl JointBank {
         let v = Self::pad_visual(visual);
         let mut buf = [0.0f64; 16];
         for (e, o) in out.iter_mut().enumerate().take(self.n_emitters()) {
-            let (c0, c1) = (self.comp_start[e], self.comp_start[e + 1]);
-            let mut m = f64::NEG_INFINITY;
-            if c1 - c0 <= buf.len() {
-                for k in c0..c1 {
-                    let l = self.comp_ll(cache, t, k, &v);
-                    buf[k - c0] = l;
-                    m = m.max(l);
+            let comps = self.audio.components(e);
+            if comps.len() <= buf.len() {
+                let lls = &mut buf[..comps.len()];
+                for (l, k) in lls.iter_mut().zip(comps) {
+                    *l = self.comp_ll(cache, t, k, &v);
                 }
-                *o = if m == f64::NEG_INFINITY {
-                    m
-                } else {
-                    m + sum_exp_above(&buf[..c1 - c0], m).ln()
-                };
+                *o = log_sum_exp(lls);
             } else {
-                let ls: Vec<f64> = (c0..c1).map(|k| self.comp_ll(cache, t, k, &v)).collect();
+                let ls: Vec<f64> = comps.map(|k| self.comp_ll(cache, t, k, &v)).collect();
                 *o = log_sum_exp(&ls);
             }
         }
@@ -248,38 +179,49 @@ impl JointBank {
         num: &mut [f64],
         den: &mut [f64],
     ) {
-        if e >= self.n_emitters() || !self.cache_ok(cache, t) || gamma <= 0.0 || !gamma.is_finite()
-        {
+        if !self.stats_ok(cache, t, e, gamma) {
             return;
         }
         let v = Self::pad_visual(visual);
-        let (c0, c1) = (self.comp_start[e], self.comp_start[e + 1]);
-        let ls: Vec<f64> = (c0..c1).map(|k| self.comp_ll(cache, t, k, &v)).collect();
-        let total = log_sum_exp(&ls);
+        let comps = self.audio.components(e);
+        let ls: Vec<f64> = comps
+            .clone()
+            .map(|k| self.comp_ll(cache, t, k, &v))
+            .collect();
+        self.add_responsibilities(comps, &ls, gamma, num, den);
+    }
+
+    fn stats_ok(&self, cache: &AudioLl, t: usize, e: usize, gamma: f64) -> bool {
+        e < self.n_emitters() && self.cache_ok(cache, t) && gamma > 0.0 && gamma.is_finite()
+    }
+
+    /// Adds `γ r_k Σ_k⁻¹ μ_k` and `γ r_k Σ_k⁻¹` of the visual factors of components `comps`,
+    /// with responsibilities `r_k` from their log-likelihoods `ls`.
+    fn add_responsibilities(
+        &self,
+        comps: std::ops::Range<usize>,
+        ls: &[f64],
+        gamma: f64,
+        num: &mut [f64],
+        den: &mut [f64],
+    ) {
+        let total = log_sum_exp(ls);
         if total == f64::NEG_INFINITY {
             return;
         }
         let nd = VISUAL_DIM.min(num.len()).min(den.len());
-        for (k, l) in (c0..c1).zip(ls) {
+        for (k, &l) in comps.zip(ls) {
             if l - total < NEGLIGIBLE_LOG_RATIO {
                 continue;
             }
             let w = gamma * (l - total).exp();
-            if w <= 0.0 {
-                continue;
-            }
-            let base = k * VISUAL_PAD;
-            let ivmu = &self.vis_ivmu[base..base + nd];
-            let iv = &self.vis_iv[base..base + nd];
-            for d in 0..nd {
-                num[d] += w * ivmu[d];
-                den[d] += w * iv[d];
+            if w > 0.0 {
+                self.visual
+                    .add_precision_weighted(k, w, &mut num[..nd], &mut den[..nd]);
             }
         }
     }
-}
 
-impl JointBank {
     /// Audio-only (visual marginalised) log-likelihood `ln Σ_k w_k N(a_t; μ_ak, Σ_ak)` of every
     /// emitter into `out`.
     pub fn audio_log_emissions(&self, cache: &AudioLl, t: usize, out: &mut [f64]) {
@@ -289,7 +231,7 @@ impl JointBank {
         }
         let row = &cache.data[t * cache.n_comp..(t + 1) * cache.n_comp];
         for (e, o) in out.iter_mut().enumerate().take(self.n_emitters()) {
-            *o = log_sum_exp(&row[self.comp_start[e]..self.comp_start[e + 1]]);
+            *o = log_sum_exp(&row[self.audio.components(e)]);
         }
     }
 
@@ -303,31 +245,12 @@ impl JointBank {
         num: &mut [f64],
         den: &mut [f64],
     ) {
-        if e >= self.n_emitters() || !self.cache_ok(cache, t) || gamma <= 0.0 || !gamma.is_finite()
-        {
+        if !self.stats_ok(cache, t, e, gamma) {
             return;
         }
         let row = &cache.data[t * cache.n_comp..(t + 1) * cache.n_comp];
-        let (c0, c1) = (self.comp_start[e], self.comp_start[e + 1]);
-        let total = log_sum_exp(&row[c0..c1]);
-        if total == f64::NEG_INFINITY {
-            return;
-        }
-        let nd = VISUAL_DIM.min(num.len()).min(den.len());
-        for (k, &l) in row.iter().enumerate().take(c1).skip(c0) {
-            if l - total < NEGLIGIBLE_LOG_RATIO {
-                continue;
-            }
-            let w = gamma * (l - total).exp();
-            if w <= 0.0 {
-                continue;
-            }
-            let base = k * VISUAL_PAD;
-            for d in 0..nd {
-                num[d] += w * self.vis_ivmu[base + d];
-                den[d] += w * self.vis_iv[base + d];
-            }
-        }
+        let comps = self.audio.components(e);
+        self.add_responsibilities(comps.clone(), &row[comps], gamma, num, den);
     }
 
     /// The visual estimate from the audio alone: state posteriors of forward–backward on the

@@ -21,6 +21,7 @@ use super::articulators::{
     value_distance, Config, ARTICULATOR_NAMES, CARDINALITIES, N_ARTICULATORS, VISIBLE,
 };
 use crate::error::{ModelError, Result};
+use crate::packed::Packed;
 use mouthsync_hmm::{DiagGmm, GmmAccumulator, GmmUpdateOptions, VarianceFloor};
 use serde::{Deserialize, Serialize};
 
@@ -198,6 +199,11 @@ impl GmmBank {
     /// Set `i`.
     pub fn set(&self, i: usize) -> Option<&DiagGmm> {
         self.sets.get(i)
+    }
+    /// The sets in the packed layout inversion evaluates (over `dim` dimensions, weights in
+    /// the constants).
+    pub(crate) fn packed(&self, dim: usize) -> Packed {
+        Packed::new((0..self.n_sets()).map(|s| self.set(s)), 0..dim, true)
     }
     /// Key owning set `i`.
     pub fn owner(&self, i: usize) -> Option<usize> {

@@ -37,7 +37,6 @@ pub mod articulators;
 pub mod bank;
 pub mod compile;
 pub mod cpd;
-mod packed;
 pub mod regress;
 mod train;
 
@@ -49,13 +48,13 @@ pub use train::{train, train_sharing};
 
 use crate::data::{AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
+use crate::packed::Packed;
 use crate::structure::AvStructure;
 use articulators::{CARDINALITIES, N_ARTICULATORS, N_Q};
 use bank::GmmBank;
 use compile::ProductGraph;
 use cpd::{ArticulatorCpds, PhoneLoop};
 use mouthsync_hmm::{forward_backward, EmissionMatrix, EngineOptions, Posteriors, StateGraph};
-use packed::Packed;
 use serde::{Deserialize, Serialize};
 use std::sync::Mutex;
 
@@ -423,8 +422,8 @@ impl TryFrom<AvamData> for Avam {
         {
             return Err(ModelError::Invalid("AVAM visual statistics".into()));
         }
-        let ap = Packed::new(&d.audio, AUDIO_DIM);
-        let vp = Packed::new(&d.visual, VISUAL_DIM);
+        let ap = d.audio.packed(AUDIO_DIM);
+        let vp = d.visual.packed(VISUAL_DIM);
         let rp = d.regression.as_ref().map(|r| r.tables().precisions());
         Ok(Avam { d, ap, vp, rp })
     }
@@ -609,17 +608,7 @@ fn log_emissions(
 /// Adds `w · Σ_k⁻¹ μ_k` and `w · Σ_k⁻¹` of packed visual component `k` to `num`/`den`.
 #[inline]
 fn add_component(m: &Avam, k: usize, w: f64, num: &mut [f64], den: &mut [f64]) {
-    let (ivmu, iv) = m.vp.ivmu_iv(k);
-    for (((n, d), &a), &b) in num
-        .iter_mut()
-        .zip(den.iter_mut())
-        .zip(ivmu)
-        .zip(iv)
-        .take(VISUAL_DIM)
-    {
-        *n += w * a;
-        *d += w * b;
-    }
+    m.vp.add_precision_weighted(k, w, num, den);
 }
 
 /// Adds `w · Σ_j⁻¹ μ_j(t)` and `w · Σ_j⁻¹` of graph slot `j` (regression set `s`) at frame
