@@ -158,6 +158,46 @@ fn window(
 /// key (an index into `owners`).
 pub type BackOff<'a> = dyn Fn(&[u16], &[f64]) -> Vec<u32> + 'a;
 
+/// Inverse variances (`sets × 90`) and log-normalisers of a CLG's sets: its Gaussians
+/// `N(v; μ_s(t), diag σ²_s)` once the frame's mean `μ_s(t)` is known (derived from the tables,
+/// never serialised).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(crate) struct Precisions {
+    iv: Vec<f64>,
+    konst: Vec<f64>,
+}
+
+impl Precisions {
+    /// `ln N(v; μ, diag σ²_s)` of set `s`.
+    #[inline]
+    pub fn log_density(&self, s: usize, mu: &[f64], v: &[f64]) -> f64 {
+        let iv = &self.iv[s * VISUAL_DIM..(s + 1) * VISUAL_DIM];
+        let mut q = 0.0;
+        for ((&x, &m), &i) in v.iter().zip(mu).zip(iv) {
+            let d = x - m;
+            q += d * d * i;
+        }
+        self.konst[s] - 0.5 * q
+    }
+
+    /// Adds `w Σ_s⁻¹ μ` to `num` and `w Σ_s⁻¹` to `den`: set `s`'s share of eq. 8 at mean `μ`.
+    #[inline]
+    pub fn add_precision_weighted(
+        &self,
+        s: usize,
+        mu: &[f64],
+        w: f64,
+        num: &mut [f64],
+        den: &mut [f64],
+    ) {
+        let iv = &self.iv[s * VISUAL_DIM..(s + 1) * VISUAL_DIM];
+        for (((n, d), &m), &i) in num.iter_mut().zip(den.iter_mut()).zip(mu).zip(iv) {
+            *n += w * i * m;
+            *d += w * i;
+        }
+    }
+}
+
 /// The fitted tables of a CLG stream over keys `0..n_keys` (module docs); what a key means is
 /// the owner's business.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -205,9 +245,8 @@ impl ClgTables {
     pub(crate) fn var(&self, s: usize) -> &[f64] {
         &self.sets[s].var
     }
-    /// Inverse variances (`sets × 90`) and Gaussian log-normalisers of every set: what the
-    /// log-density and eq. 8 read.
-    pub(crate) fn precisions(&self) -> (Vec<f64>, Vec<f64>) {
+    /// The sets' Gaussians given their means: what the log-density and eq. 8 read.
+    pub(crate) fn precisions(&self) -> Precisions {
         let mut iv = Vec::with_capacity(self.n_sets() * VISUAL_DIM);
         let mut konst = Vec::with_capacity(self.n_sets());
         for s in 0..self.n_sets() {
@@ -216,7 +255,7 @@ impl ClgTables {
             let logdet: f64 = var.iter().map(|v| v.ln()).sum();
             konst.push(-0.5 * (VISUAL_DIM as f64 * mouthsync_hmm::LN_2PI + logdet));
         }
-        (iv, konst)
+        Precisions { iv, konst }
     }
 
     pub(crate) fn validate(&self, cfg: &RegressionConfig, n_keys: usize) -> Result<()> {

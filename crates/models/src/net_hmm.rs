@@ -14,7 +14,7 @@
 
 use crate::avpm::Avpm;
 use crate::avtm::Avtm;
-use crate::clg::{ClgTables, RegFeatures, RegressionConfig};
+use crate::clg::{ClgTables, Precisions, RegFeatures, RegressionConfig};
 use crate::data::{AvUtterance, AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
 use crate::invert::posterior_visual_mean;
@@ -69,8 +69,7 @@ pub struct NetHmm<H> {
     parts: NetHmmParts<H>,
     /// Set of every emitter.
     set_of: Vec<u32>,
-    iv: Vec<f64>,
-    konst: Vec<f64>,
+    precisions: Precisions,
 }
 
 /// The AVPM with the network-mean visual stream.
@@ -101,12 +100,11 @@ impl<H: JointHmm> TryFrom<NetHmmParts<H>> for NetHmm<H> {
                 })
             })
             .collect::<Result<_>>()?;
-        let (iv, konst) = parts.tables.precisions();
+        let precisions = parts.tables.precisions();
         Ok(NetHmm {
             parts,
             set_of,
-            iv,
-            konst,
+            precisions,
         })
     }
 }
@@ -178,13 +176,7 @@ impl<H: JointHmm> NetHmm<H> {
     fn visual_ll(&self, f: &RegFeatures, e: usize, t: usize, v: &[f64], mu: &mut [f64]) -> f64 {
         let s = self.set_of[e] as usize;
         self.parts.tables.mean_into(f, s, t, mu);
-        let iv = &self.iv[s * VISUAL_DIM..(s + 1) * VISUAL_DIM];
-        let mut q = 0.0;
-        for ((&x, &m), &i) in v.iter().zip(mu.iter()).zip(iv) {
-            let d = x - m;
-            q += d * d * i;
-        }
-        self.konst[s] - 0.5 * q
+        self.precisions.log_density(s, mu, v)
     }
 
     /// Adds `γ Σ_e⁻¹ μ_e(t)` and `γ Σ_e⁻¹` to `num`/`den`.
@@ -200,11 +192,7 @@ impl<H: JointHmm> NetHmm<H> {
         let s = self.set_of[e] as usize;
         let mut mu = [0.0f64; VISUAL_DIM];
         self.parts.tables.mean_into(f, s, t, &mut mu);
-        let iv = &self.iv[s * VISUAL_DIM..(s + 1) * VISUAL_DIM];
-        for (((n, d), &m), &i) in num.iter_mut().zip(den.iter_mut()).zip(&mu).zip(iv) {
-            *n += g * i * m;
-            *d += g * i;
-        }
+        self.precisions.add_precision_weighted(s, &mu, g, num, den);
     }
 }
 

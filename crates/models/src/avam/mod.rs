@@ -46,6 +46,7 @@ pub use cpd::CpdPrior;
 pub use regress::{RegressionConfig, VisualRegression, VisualStream};
 pub use train::{train, train_sharing};
 
+use crate::clg::Precisions;
 use crate::data::{AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
 use crate::packed::Packed;
@@ -378,8 +379,8 @@ pub struct Avam {
     /// Packed copies of the GMM sets for fast evaluation (derived, not serialised).
     ap: Packed,
     vp: Packed,
-    /// Inverse variances (`sets × 90`) and log-normalisers of the regression's sets (derived).
-    rp: Option<(Vec<f64>, Vec<f64>)>,
+    /// The regression's sets' Gaussians given their means (derived).
+    rp: Option<Precisions>,
 }
 
 impl From<Avam> for AvamData {
@@ -523,17 +524,6 @@ fn audio_cache(view: &View, m: &Avam, audio: &[f32], n_frames: usize) -> AvamAud
     }
 }
 
-/// `ln N(v; μ, diag σ²_s)` of regression set `s`.
-fn regression_ll(rp: &(Vec<f64>, Vec<f64>), mu: &[f64], s: usize, visual: &[f64]) -> f64 {
-    let iv = &rp.0[s * VISUAL_DIM..(s + 1) * VISUAL_DIM];
-    let mut q = 0.0;
-    for ((&v, &m), &i) in visual.iter().zip(mu).zip(iv) {
-        let d = v - m;
-        q += d * d * i;
-    }
-    rp.1[s] - 0.5 * q
-}
-
 fn fill_visual(
     view: &View,
     m: &Avam,
@@ -557,7 +547,7 @@ fn fill_visual(
         let n_slots = view.visual_sets.len();
         for (j, &s) in view.visual_sets.iter().enumerate() {
             let mu = f.slot_mean(r, feats, n_slots, j, s as usize, t);
-            let ll = regression_ll(rp, mu, s as usize, visual);
+            let ll = rp.log_density(s as usize, mu, visual);
             if ll.is_finite() {
                 f.ll[j] = ll;
                 f.resp[offs[j]] = 1.0;
@@ -633,11 +623,7 @@ fn add_regression(
     let s = view.visual_sets[j] as usize;
     let mut f = lock(mx);
     let mu = f.slot_mean(r, feats, view.visual_sets.len(), j, s, t);
-    let iv = &rp.0[s * VISUAL_DIM..(s + 1) * VISUAL_DIM];
-    for (((n, d), &m), &i) in num.iter_mut().zip(den.iter_mut()).zip(mu).zip(iv) {
-        *n += w * i * m;
-        *d += w * i;
-    }
+    rp.add_precision_weighted(s, mu, w, num, den);
 }
 
 #[allow(clippy::too_many_arguments)]
