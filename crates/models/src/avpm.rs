@@ -34,9 +34,8 @@ pub mod synth;
 use crate::data::JOINT_DIM;
 use crate::data::{AvUtterance, N_PHONES, PHONES, STATES_PER_PHONE, VISUAL_DIM};
 use crate::error::{ModelError, Result};
-use crate::joint_bank::{AudioLl, JointBank};
+use crate::joint_bank::{JointBank, JointHmm};
 use crate::phone_ngrams::{ln_or_neg_inf, NetworkOptions, PhoneCounts, BOUNDARY};
-use crate::structure::AvStructure;
 use crate::training::{
     embedded_accumulate, frames_mean_var, global_stats, instance_spec, label_em, EmbeddedReport,
     FrameLists,
@@ -211,9 +210,7 @@ impl Avpm {
     }
 }
 
-crate::joint_bank::joint_bank_structure!(Avpm, |m| (&m.graph, m.bank));
-
-impl crate::net_hmm::JointHmm for Avpm {
+impl JointHmm for Avpm {
     fn graph(&self) -> &StateGraph {
         &self.graph
     }

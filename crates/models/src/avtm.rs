@@ -33,9 +33,8 @@ use crate::avpm::{self, label_transition_counts, self_prob, Avpm, AvpmConfig};
 use crate::data::JOINT_DIM;
 use crate::data::{AvUtterance, N_PHONES, PHONES, SIL, SP, STATES_PER_PHONE};
 use crate::error::{ModelError, Result};
-use crate::joint_bank::{AudioLl, JointBank};
+use crate::joint_bank::{JointBank, JointHmm};
 use crate::phone_ngrams::{ln_or_neg_inf, NetworkOptions, PhoneCounts, BOUNDARY};
-use crate::structure::AvStructure;
 use crate::training::{label_em, FrameLists};
 use crate::validation::validate_corpus;
 use mouthsync_hmm::{DiagGmm, GmmUpdateOptions, GraphBuilder, HmmSet, PhoneHmm, StateGraph};
@@ -512,9 +511,7 @@ impl Avtm {
     }
 }
 
-crate::joint_bank::joint_bank_structure!(Avtm, |m| (&m.net.graph, m.net.bank));
-
-impl crate::net_hmm::JointHmm for Avtm {
+impl JointHmm for Avtm {
     fn graph(&self) -> &StateGraph {
         &self.net.graph
     }

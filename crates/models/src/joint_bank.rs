@@ -1,5 +1,5 @@
 //! The joint audio-visual emitter bank of the HMM systems (AVPM, AVTM) and their one
-//! [`AvStructure`](crate::structure::AvStructure) implementation.
+//! [`AvStructure`] implementation, over [`JointHmm`].
 //!
 //! ## The emitter bank
 //!
@@ -10,9 +10,10 @@
 //! 90-dim visual factor is re-evaluated at each iteration. [`JointBank`] stores both factors in
 //! the crate's one packed Gaussian layout ([`crate::packed`]).
 
-use crate::data::{AUDIO_DIM, JOINT_DIM, VISUAL_DIM};
+use crate::data::{AvUtterance, AUDIO_DIM, JOINT_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
 use crate::packed::{padded, Packed};
+use crate::structure::AvStructure;
 use mouthsync_hmm::{log_sum_exp, DiagGmm, StateGraph, NEGLIGIBLE_LOG_RATIO};
 
 const VISUAL_PAD: usize = padded(VISUAL_DIM);
@@ -283,63 +284,64 @@ impl JointBank {
     }
 }
 
-/// The one [`AvStructure`](crate::structure::AvStructure) implementation of the HMM systems
-/// (AVPM, AVTM): a decoding graph over the emitters of a [`JointBank`]; `|m| (graph, bank)`
-/// names the two parts of `self`.
-macro_rules! joint_bank_structure {
-    ($ty:ty, |$s:ident| ($graph:expr, $bank:expr)) => {
-        impl AvStructure for $ty {
-            fn audio_only_visual_cached(
-                &self,
-                cache: &AudioLl,
-                n_frames: usize,
-                beam: Option<f64>,
-            ) -> Result<Vec<f64>> {
-                let $s = self;
-                $bank.audio_only_visual_cached($graph, cache, n_frames, beam)
-            }
-
-            type AudioCache = AudioLl;
-
-            fn graph(&self) -> &StateGraph {
-                let $s = self;
-                $graph
-            }
-
-            fn n_emitters(&self) -> usize {
-                let $s = self;
-                $bank.n_emitters()
-            }
-
-            fn audio_cache(&self, audio: &[f32], n_frames: usize) -> AudioLl {
-                let $s = self;
-                $bank.audio_cache(audio, n_frames)
-            }
-
-            fn log_emissions(&self, cache: &AudioLl, t: usize, visual: &[f64], out: &mut [f64]) {
-                let $s = self;
-                $bank.log_emissions(cache, t, visual, out)
-            }
-
-            fn accumulate_visual(
-                &self,
-                cache: &AudioLl,
-                t: usize,
-                e: usize,
-                visual: &[f64],
-                gamma: f64,
-                num: &mut [f64],
-                den: &mut [f64],
-            ) {
-                let $s = self;
-                $bank.accumulate_visual(cache, t, e, visual, gamma, num, den)
-            }
-
-            fn visual_global_mean(&self) -> Vec<f64> {
-                let $s = self;
-                $bank.global_mean().to_vec()
-            }
-        }
-    };
+/// An HMM system (AVPM, AVTM): a decoding graph over the emitters of a [`JointBank`], and
+/// which emitter labels every training frame. The graph and the bank make it an
+/// [`AvStructure`] (the one implementation below); the labels are what the network-mean visual
+/// family is fitted on ([`crate::net_hmm`]).
+pub trait JointHmm: Sync {
+    /// The decoding network.
+    fn graph(&self) -> &StateGraph;
+    /// The joint emitters the graph's states point at.
+    fn bank(&self) -> &JointBank;
+    /// The emitter (graph emission index) of every frame's labelled phone state; `None` where
+    /// the label's model is not in the network.
+    fn label_emitters(&self, u: &AvUtterance) -> Vec<Option<u32>>;
 }
-pub(crate) use joint_bank_structure;
+
+impl<H: JointHmm> AvStructure for H {
+    type AudioCache = AudioLl;
+
+    fn graph(&self) -> &StateGraph {
+        JointHmm::graph(self)
+    }
+
+    fn n_emitters(&self) -> usize {
+        self.bank().n_emitters()
+    }
+
+    fn audio_cache(&self, audio: &[f32], n_frames: usize) -> AudioLl {
+        self.bank().audio_cache(audio, n_frames)
+    }
+
+    fn log_emissions(&self, cache: &AudioLl, t: usize, visual: &[f64], out: &mut [f64]) {
+        self.bank().log_emissions(cache, t, visual, out)
+    }
+
+    fn accumulate_visual(
+        &self,
+        cache: &AudioLl,
+        t: usize,
+        e: usize,
+        visual: &[f64],
+        gamma: f64,
+        num: &mut [f64],
+        den: &mut [f64],
+    ) {
+        self.bank()
+            .accumulate_visual(cache, t, e, visual, gamma, num, den)
+    }
+
+    fn visual_global_mean(&self) -> Vec<f64> {
+        self.bank().global_mean().to_vec()
+    }
+
+    fn audio_only_visual_cached(
+        &self,
+        cache: &AudioLl,
+        n_frames: usize,
+        beam: Option<f64>,
+    ) -> Result<Vec<f64>> {
+        self.bank()
+            .audio_only_visual_cached(JointHmm::graph(self), cache, n_frames, beam)
+    }
+}

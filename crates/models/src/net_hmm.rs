@@ -18,7 +18,8 @@ use crate::clg::{ClgTables, Precisions, RegFeatures, RegressionConfig};
 use crate::data::{AvUtterance, AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
 use crate::invert::posterior_visual_mean;
-use crate::joint_bank::{AudioLl, JointBank};
+use crate::joint_bank::AudioLl;
+pub use crate::joint_bank::JointHmm;
 use crate::network::AudioVisualNet;
 use crate::structure::AvStructure;
 use crate::training::global_stats;
@@ -31,18 +32,6 @@ pub const MIN_FRAMES: f64 = 50.0;
 /// Variance floor of the visual residuals, as a fraction of the global visual variance (the
 /// HMMs' and the AVAM's).
 const VARIANCE_FLOOR: f64 = 0.01;
-
-/// What the visual family needs of an HMM system: its decoding graph over a joint emitter
-/// bank, and which emitter labels every training frame.
-pub trait JointHmm: Sync {
-    /// The decoding network.
-    fn graph(&self) -> &StateGraph;
-    /// The joint emitters the graph's states point at.
-    fn bank(&self) -> &JointBank;
-    /// The emitter (graph emission index) of every frame's labelled phone state; `None` where
-    /// the label's model is not in the network.
-    fn label_emitters(&self, u: &AvUtterance) -> Vec<Option<u32>>;
-}
 
 /// The serialised form of a [`NetHmm`] (precisions are derived on load).
 #[derive(Clone, Debug, Serialize, Deserialize)]
