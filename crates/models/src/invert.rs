@@ -26,7 +26,7 @@ use crate::data::VISUAL_DIM;
 use crate::error::{ModelError, Result};
 use crate::structure::AvStructure;
 use crate::validation::validate_audio;
-use mouthsync_hmm::{engine, with_beam_retry, Emissions, EngineOptions, Posteriors, StateGraph};
+use mouthsync_hmm::{engine, with_beam_retry, EngineOptions, FnEmissions, Posteriors, StateGraph};
 use serde::{Deserialize, Serialize};
 
 /// Options of [`invert`].
@@ -81,26 +81,6 @@ pub struct Inversion {
     pub reverted: bool,
 }
 
-/// Row-major `T × n` emission matrix borrowed from a buffer.
-struct Dense<'a> {
-    n_frames: usize,
-    n_emissions: usize,
-    data: &'a [f64],
-}
-
-impl Emissions for Dense<'_> {
-    fn n_frames(&self) -> usize {
-        self.n_frames
-    }
-    fn n_emissions(&self) -> usize {
-        self.n_emissions
-    }
-    #[inline]
-    fn log_likelihood(&self, t: usize, e: usize) -> f64 {
-        self.data[t * self.n_emissions + e]
-    }
-}
-
 fn validate_options(opts: &InvertOptions) -> Result<()> {
     if !opts.tol.is_finite() {
         return Err(ModelError::Invalid(format!(
@@ -125,11 +105,7 @@ fn e_step(
     n_emitters: usize,
     beam: Option<f64>,
 ) -> Result<Posteriors> {
-    let dense = Dense {
-        n_frames,
-        n_emissions: n_emitters,
-        data: em,
-    };
+    let dense = FnEmissions::new(n_frames, n_emitters, |t, e| em[t * n_emitters + e]);
     Ok(with_beam_retry(&EngineOptions { beam }, |o| {
         engine::forward_backward(graph, &dense, o)
     })?)
