@@ -178,9 +178,11 @@ impl VisualCpd<'_> {
         }
     }
 
-    /// Adds the eq. 8 statistics of slot `j` at frame `t` with state posterior `gamma`: each
-    /// mixture component weighted by its responsibility at `visual` (refilling `f` if it holds
-    /// another estimate), or the regression set's Gaussian (the estimate does not matter).
+    /// Adds the eq. 8 statistics of slot `j` at frame `t` with state posterior `gamma`. A
+    /// mixture weights each component by its responsibility at the visual estimate (refilling
+    /// `f` if it holds another) or, without one, by its mixture weight (the visual mixture
+    /// variable is independent of the audio given the articulators); a regression set is one
+    /// Gaussian whatever the estimate.
     #[allow(clippy::too_many_arguments)]
     fn add_stats(
         self,
@@ -189,54 +191,31 @@ impl VisualCpd<'_> {
         f: &mut VisFrame,
         j: usize,
         t: usize,
-        visual: &[f64],
+        visual: Option<&[f64]>,
         gamma: f64,
         num: &mut [f64],
         den: &mut [f64],
     ) {
-        match self {
-            VisualCpd::Regression { .. } => {
-                self.add_prior_stats(sets, cache, f, j, t, gamma, num, den)
+        let s = sets[j] as usize;
+        match (self, visual) {
+            (VisualCpd::Regression { clg, prec }, _) => {
+                let Some(feats) = &cache.reg else { return };
+                let mu = f.slot_mean(clg, feats, sets.len(), j, s, t);
+                prec.add_precision_weighted(s, mu, gamma, num, den);
             }
-            VisualCpd::Mixture { packed, .. } => {
+            (VisualCpd::Mixture { packed, .. }, Some(visual)) => {
                 if f.est.as_slice() != visual || f.ll.is_empty() {
                     self.fill(sets, cache, t, visual, f);
                 }
-                let comps = packed.components(sets[j] as usize);
                 let r = &f.resp[cache.vis_offsets[j]..cache.vis_offsets[j + 1]];
-                for (k, &rk) in comps.zip(r) {
+                for (k, &rk) in packed.components(s).zip(r) {
                     let w = gamma * rk;
                     if w > 1e-300 {
                         packed.add_precision_weighted(k, w, num, den);
                     }
                 }
             }
-        }
-    }
-
-    /// Like [`Self::add_stats`] without a visual observation: each mixture component weighted
-    /// by its mixture weight (the visual mixture variable is independent of the audio given the
-    /// articulators).
-    #[allow(clippy::too_many_arguments)]
-    fn add_prior_stats(
-        self,
-        sets: &[u32],
-        cache: &AvamAudioCache,
-        f: &mut VisFrame,
-        j: usize,
-        t: usize,
-        gamma: f64,
-        num: &mut [f64],
-        den: &mut [f64],
-    ) {
-        let s = sets[j] as usize;
-        match self {
-            VisualCpd::Regression { clg, prec } => {
-                let Some(feats) = &cache.reg else { return };
-                let mu = f.slot_mean(clg, feats, sets.len(), j, s, t);
-                prec.add_precision_weighted(s, mu, gamma, num, den);
-            }
-            VisualCpd::Mixture { packed, bank } => {
+            (VisualCpd::Mixture { packed, bank }, None) => {
                 if let Some(g) = bank.set(s) {
                     for (k, &w) in packed.components(s).zip(g.weights()) {
                         packed.add_precision_weighted(k, gamma * w, num, den);
@@ -248,8 +227,8 @@ impl VisualCpd<'_> {
 }
 
 impl AvamDecoder<'_> {
-    /// [`Self::add_prior_stats`] of visual slot `j` at frame `t`.
-    #[allow(clippy::too_many_arguments)]
+    /// The eq. 8 statistics of visual slot `j` at frame `t` without a visual estimate (see
+    /// [`VisualCpd::add_stats`]).
     pub(super) fn add_prior_stats(
         &self,
         cache: &AvamAudioCache,
@@ -260,12 +239,13 @@ impl AvamDecoder<'_> {
         den: &mut [f64],
     ) {
         let Some(mut f) = cache.frame(t) else { return };
-        self.model.visual_cpd().add_prior_stats(
+        self.model.visual_cpd().add_stats(
             &self.view.visual_sets,
             cache,
             &mut f,
             j,
             t,
+            None,
             gamma,
             num,
             den,
@@ -357,7 +337,7 @@ impl AvStructure for AvamDecoder<'_> {
             &mut f,
             view.emitter_visual[e] as usize,
             t,
-            visual,
+            Some(visual),
             gamma,
             num,
             den,
