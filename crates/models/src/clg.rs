@@ -28,8 +28,8 @@
 use crate::avam::bank::{KeySpace, Stream};
 use crate::data::{audio_moments, context_window, AvUtterance, AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
+use crate::linalg::{ridge_solve, row_major};
 use crate::network::{AudioVisualNet, NetworkConfig};
-use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
 use mouthsync_hmm::VarianceFloor;
 use rayon::prelude::*;
@@ -158,6 +158,46 @@ fn window(
 /// key (an index into `owners`).
 pub type BackOff<'a> = dyn Fn(&[u16], &[f64]) -> Vec<u32> + 'a;
 
+/// Inverse variances (`sets × 90`) and log-normalisers of a CLG's sets: its Gaussians
+/// `N(v; μ_s(t), diag σ²_s)` once the frame's mean `μ_s(t)` is known (derived from the tables,
+/// never serialised).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(crate) struct Precisions {
+    iv: Vec<f64>,
+    konst: Vec<f64>,
+}
+
+impl Precisions {
+    /// `ln N(v; μ, diag σ²_s)` of set `s`.
+    #[inline]
+    pub fn log_density(&self, s: usize, mu: &[f64], v: &[f64]) -> f64 {
+        let iv = &self.iv[s * VISUAL_DIM..(s + 1) * VISUAL_DIM];
+        let mut q = 0.0;
+        for ((&x, &m), &i) in v.iter().zip(mu).zip(iv) {
+            let d = x - m;
+            q += d * d * i;
+        }
+        self.konst[s] - 0.5 * q
+    }
+
+    /// Adds `w Σ_s⁻¹ μ` to `num` and `w Σ_s⁻¹` to `den`: set `s`'s share of eq. 8 at mean `μ`.
+    #[inline]
+    pub fn add_precision_weighted(
+        &self,
+        s: usize,
+        mu: &[f64],
+        w: f64,
+        num: &mut [f64],
+        den: &mut [f64],
+    ) {
+        let iv = &self.iv[s * VISUAL_DIM..(s + 1) * VISUAL_DIM];
+        for (((n, d), &m), &i) in num.iter_mut().zip(den.iter_mut()).zip(mu).zip(iv) {
+            *n += w * i * m;
+            *d += w * i;
+        }
+    }
+}
+
 /// The fitted tables of a CLG stream over keys `0..n_keys` (module docs); what a key means is
 /// the owner's business.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -205,9 +245,8 @@ impl ClgTables {
     pub(crate) fn var(&self, s: usize) -> &[f64] {
         &self.sets[s].var
     }
-    /// Inverse variances (`sets × 90`) and Gaussian log-normalisers of every set: what the
-    /// log-density and eq. 8 read.
-    pub(crate) fn precisions(&self) -> (Vec<f64>, Vec<f64>) {
+    /// The sets' Gaussians given their means: what the log-density and eq. 8 read.
+    pub(crate) fn precisions(&self) -> Precisions {
         let mut iv = Vec::with_capacity(self.n_sets() * VISUAL_DIM);
         let mut konst = Vec::with_capacity(self.n_sets());
         for s in 0..self.n_sets() {
@@ -216,7 +255,7 @@ impl ClgTables {
             let logdet: f64 = var.iter().map(|v| v.ln()).sum();
             konst.push(-0.5 * (VISUAL_DIM as f64 * mouthsync_hmm::LN_2PI + logdet));
         }
-        (iv, konst)
+        Precisions { iv, konst }
     }
 
     pub(crate) fn validate(&self, cfg: &RegressionConfig, n_keys: usize) -> Result<()> {
@@ -435,19 +474,10 @@ impl ClgTables {
         let shared: Vec<f64> = if net.is_some() {
             Vec::new()
         } else {
-            let mut a = xtx.clone();
-            for i in 0..p {
-                a[(i, i)] += cfg.ridge;
-            }
-            a[(p, p)] += 1e-9;
-            let w0 = a
-                .llt(Side::Lower)
-                .map_err(|e| ModelError::Invalid(format!("visual regression: shared map: {e:?}")))?
-                .solve(&xty);
-            (0..q)
-                .flat_map(|i| (0..VISUAL_DIM).map(move |j| (i, j)))
-                .map(|(i, j)| w0[(i, j)])
-                .collect()
+            let w0 = ridge_solve(xtx.clone(), &xty, p, cfg.ridge).map_err(|e| {
+                ModelError::Invalid(format!("visual regression: shared map: {e:?}"))
+            })?;
+            row_major(&w0)
         };
         // 3. Principal directions of the standardised window (its covariance from the same
         // moments), largest first.
@@ -554,16 +584,10 @@ impl ClgTables {
             if *occ < min_frames.max(1.0) {
                 continue;
             }
-            let mut a = Mat::<f64>::from_fn(rq, rq, |i, j| am[i * rq + j]);
-            for i in 0..r {
-                a[(i, i)] += cfg.key_ridge;
-            }
-            a[(r, r)] += 1e-9;
+            let a = Mat::<f64>::from_fn(rq, rq, |i, j| am[i * rq + j]);
             let b = Mat::<f64>::from_fn(rq, VISUAL_DIM, |i, j| bm[i * VISUAL_DIM + j]);
-            let w = a
-                .llt(Side::Lower)
-                .map_err(|e| ModelError::Invalid(format!("visual regression key {key}: {e:?}")))?
-                .solve(&b);
+            let w = ridge_solve(a, &b, r, cfg.key_ridge)
+                .map_err(|e| ModelError::Invalid(format!("visual regression key {key}: {e:?}")))?;
             // Weighted residual variance Σγ (e − wᵀz̃)² / occ = (s − 2 wᵀb + wᵀ A w) / occ.
             let var: Vec<f64> = (0..VISUAL_DIM)
                 .map(|d| {
@@ -581,11 +605,10 @@ impl ClgTables {
                     v.max(fl.get(d).copied().unwrap_or(0.0)).max(1e-12)
                 })
                 .collect();
-            let coef: Vec<f64> = (0..rq)
-                .flat_map(|i| (0..VISUAL_DIM).map(move |j| (i, j)))
-                .map(|(i, j)| w[(i, j)])
-                .collect();
-            reg.sets.push(KeyFit { coef, var });
+            reg.sets.push(KeyFit {
+                coef: row_major(&w),
+                var,
+            });
             reg.owner.push(key as u16);
         }
         if cfg.tied_variance && !reg.sets.is_empty() {
