@@ -9,8 +9,9 @@ use serde::{Deserialize, Serialize};
 
 /// Coefficients per colour channel used as visual parameters (the paper's 30).
 pub const PARAMS_PER_CHANNEL: usize = 30;
-/// Visual parameters per frame (3 × 30).
-pub const N_VISUAL: usize = 3 * PARAMS_PER_CHANNEL;
+/// Visual parameters per frame (3 × 30): the visual dimension every stream agrees on.
+pub const N_VISUAL: usize = mouthsync_data::VISUAL_DIM;
+const _: () = assert!(3 * PARAMS_PER_CHANNEL == N_VISUAL);
 /// Components summed side by side by [`EigenlipBasis::project_many`].
 const LANES: usize = 8;
 

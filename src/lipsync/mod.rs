@@ -119,11 +119,10 @@ pub fn noise_floor_db(loudness_db: &[f32]) -> f32 {
     v[((v.len() - 1) as f64 * NOISE_FLOOR_QUANTILE) as usize]
 }
 
+/// `HH` in the phone table (a test checks it against the table).
 const PHONE_HH: usize = 15;
-const PHONE_SIL: usize = 39;
-const PHONE_SP: usize = 40;
-const STATES_PER_PHONE: usize = 3;
-const N_PHONES: usize = mouthsync_phonetics::N_PHONES;
+use mouthsync_data::STATES_PER_PHONE;
+use mouthsync_phonetics::{N_PHONES, SIL as PHONE_SIL, SP as PHONE_SP};
 
 /// One 10 ms frame of an analysis.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -711,5 +710,16 @@ mod tests {
         assert_eq!(cues.len(), 1);
         assert_eq!((cues[0].shape, cues[0].end), (Shape::X, 100.0 / 16_000.0));
         assert_eq!(a.warnings.len(), 1);
+    }
+}
+
+#[cfg(test)]
+mod phone_table_tests {
+    #[test]
+    fn hh_is_the_tables() {
+        assert_eq!(
+            mouthsync_phonetics::phone_id("HH").unwrap(),
+            super::PHONE_HH
+        );
     }
 }

@@ -8,7 +8,7 @@ use crate::phones::{phone_id, PhoneId, SIL, SP};
 use mouthsync_hmm::align::{AlignUtterance, Aligner, WordSegment};
 use std::path::Path;
 
-const STATES_PER_PHONE: usize = 3;
+use mouthsync_data::STATES_PER_PHONE;
 
 /// The `(phone, state)` of every frame.
 pub type FrameStates = Vec<(u16, u8)>;

@@ -2,16 +2,11 @@
 
 use serde::{Deserialize, Serialize};
 
-/// MFCC_0_D_A dimensions.
-pub const AUDIO_DIM: usize = 39;
-/// Eigenlip parameters (30 per RGB channel).
-pub const VISUAL_DIM: usize = 90;
+pub use mouthsync_data::{AUDIO_DIM, STATES_PER_PHONE, VISUAL_DIM};
 
 /// The phones (39 ARPAbet + `sil` + `sp`) and their names, in this order (the one table of
 /// `mouthsync-phonetics`). Ids index this table; `sil` = 39, `sp` = 40.
 pub use mouthsync_phonetics::{N_PHONES, PHONES, SIL, SP};
-/// Emitting states per phone.
-pub const STATES_PER_PHONE: usize = 3;
 
 /// The MFCC frames `t + dt` for every offset `dt` (in order, frames past either end repeat the
 /// end frame) into `out`, `AUDIO_DIM` values each: the one audio context window of the project
