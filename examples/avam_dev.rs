@@ -70,7 +70,7 @@ fn main() -> Result<()> {
     for u in train.iter_mut().chain(dev.iter_mut()) {
         mean_normalise(&mut u.visual, VISUAL_DIM, &g);
     }
-    let norm = Normaliser::fit(&train)?;
+    let norm = mouthsync_models::pnme::normaliser_of(&train)?;
     let actual: Vec<Vec<f32>> = dev.iter().map(|u| norm.apply(&u.visual)).collect();
     eprintln!(
         "loaded {} train / {} dev utterances in {:.1} s",

@@ -6,7 +6,7 @@ use crate::corpus::Corpus;
 use crate::dataset::load_utterances;
 use crate::eigenlip::{upsample_25_to_100, N_VISUAL};
 use crate::error::{Error, Result};
-use crate::eval::{mean_filter3, score, Normaliser, Scores};
+use crate::eval::{mean_filter3, score, Scores};
 use crate::model::{truncate_basis, ModelFile, System, SystemKind};
 use crate::prepare::{audio_features, mouth_track};
 use crate::speaker::WarpChoice;
@@ -191,8 +191,8 @@ pub fn train_system(
     } else {
         None
     };
-    let normaliser =
-        Normaliser::fit(&utts).map_err(|e| Error::Invalid(format!("training: {e}")))?;
+    let normaliser = mouthsync_models::pnme::normaliser_of(&utts)
+        .map_err(|e| Error::Invalid(format!("training: {e}")))?;
     let trajectory = {
         let visual: Vec<&[f32]> = utts.iter().map(|u| u.visual.as_slice()).collect();
         Some(crate::trajectory::GlobalVariance::fit(&visual, N_VISUAL)?)

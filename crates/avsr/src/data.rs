@@ -3,7 +3,7 @@
 //! dumps, or the actual ones normalised by the training range).
 
 use crate::error::{AvsrError, Result};
-use crate::lexicon::{Lexicon, SIL, SP, STATES_PER_PHONE, VISUAL_DIM};
+use crate::lexicon::{Lexicon, SIL, SP, STATES_PER_PHONE};
 use mouthsync_audio::MfccConfig;
 use mouthsync_data::corpus::UtteranceFiles;
 use mouthsync_hmm::{SegmentSpec, UtteranceSpec};
@@ -174,63 +174,21 @@ fn load_utterance(
     })
 }
 
-/// Per-parameter `min` and `range` (`max − min`, or 1 where constant) of visual vectors.
-#[derive(Clone, Debug, PartialEq)]
-pub struct VisualNorm {
-    /// Minimum per parameter.
-    pub min: Vec<f32>,
-    /// Range per parameter.
-    pub range: Vec<f32>,
-}
-
-impl VisualNorm {
-    /// From row-major `VISUAL_DIM`-wide matrices.
-    pub fn fit<'a>(mats: impl IntoIterator<Item = &'a [f32]>) -> Result<Self> {
-        let mut lo = vec![f32::INFINITY; VISUAL_DIM];
-        let mut hi = vec![f32::NEG_INFINITY; VISUAL_DIM];
-        let mut rows = 0usize;
-        for m in mats {
-            for row in m.chunks_exact(VISUAL_DIM) {
-                rows += 1;
-                for ((l, h), &v) in lo.iter_mut().zip(hi.iter_mut()).zip(row) {
-                    *l = l.min(v);
-                    *h = h.max(v);
-                }
-            }
-        }
-        if rows == 0 {
-            return Err(AvsrError::EmptyData("no visual frames to normalise".into()));
-        }
-        let range = lo
-            .iter()
-            .zip(&hi)
-            .map(|(l, h)| if h > l { h - l } else { 1.0 })
-            .collect();
-        Ok(Self { min: lo, range })
-    }
-
-    /// `(v − min) / range` in place.
-    pub fn apply(&self, m: &mut [f32]) {
-        for row in m.chunks_exact_mut(VISUAL_DIM) {
-            for ((v, &l), &r) in row.iter_mut().zip(&self.min).zip(&self.range) {
-                *v = (*v - l) / r;
-            }
-        }
-    }
-}
+pub use mouthsync_data::Normaliser;
 
 /// The actual visual parameters `raw` (as stored, by id) of `ids`, normalised by the
-/// per-parameter min and range over `train_ids` ([`VisualNorm`]).
+/// per-parameter min and range over `train_ids` ([`Normaliser`]).
 pub fn normalise_by_train_range(
     raw: &HashMap<String, Vec<f32>>,
     train_ids: &[String],
     ids: &[String],
 ) -> Result<HashMap<String, Vec<f32>>> {
-    let norm = VisualNorm::fit(
+    let norm = Normaliser::fit_rows(
         train_ids
             .iter()
             .filter_map(|id| raw.get(id).map(|v| v.as_slice())),
-    )?;
+    )
+    .ok_or_else(|| AvsrError::EmptyData("no visual frames to normalise".into()))?;
     let mut out = HashMap::with_capacity(ids.len());
     for id in ids {
         let mut v = raw
@@ -245,7 +203,7 @@ pub fn normalise_by_train_range(
                 "non-finite visual parameter {x} in {id}"
             )));
         }
-        norm.apply(&mut v);
+        norm.apply_in_place(&mut v);
         out.insert(id.clone(), v);
     }
     Ok(out)

@@ -4,7 +4,6 @@
 
 use mouthsync_avsr::data::{
     frame_states, parse_alignment, parse_labels, phone_sequence, spoken_words, uniform_labels,
-    VisualNorm,
 };
 use mouthsync_avsr::experiment::{evenly_spaced, split_development};
 use mouthsync_avsr::lexicon::{phone_id, SIL, SP};
@@ -93,23 +92,6 @@ fn splits_are_deterministic_and_disjoint() {
     let idx: Vec<usize> = dev.iter().map(|d| d[1..].parse().unwrap()).collect();
     assert!(idx.windows(2).all(|w| (13..=14).contains(&(w[1] - w[0]))));
     assert_eq!(evenly_spaced(&ids, 1000).len(), 810);
-}
-
-#[test]
-fn visual_normalisation_maps_the_train_range_to_unit() {
-    let a: Vec<f32> = (0..90)
-        .map(|d| d as f32)
-        .chain((0..90).map(|d| 3.0 * d as f32 + 1.0))
-        .collect();
-    let n = VisualNorm::fit([a.as_slice()]).unwrap();
-    let mut b = a.clone();
-    n.apply(&mut b);
-    for d in 1..90 {
-        assert!((b[d] - 0.0).abs() < 1e-6 && (b[90 + d] - 1.0).abs() < 1e-6);
-    }
-    // Dimension 0: values 0 and 1 → 0 and 1.
-    assert_eq!((b[0], b[90]), (0.0, 1.0));
-    assert!(VisualNorm::fit(std::iter::empty::<&[f32]>()).is_err());
 }
 
 #[test]

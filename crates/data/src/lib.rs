@@ -9,6 +9,7 @@
 //! * [`align`]: GRID word alignments.
 //! * [`labels`]: phone-state labels (`start end phone state`, 100 Hz frames).
 //! * [`visual_csv`]: visual parameters as CSV, a frame a row.
+//! * [`Normaliser`]: the one normalisation of visual parameters (eq. 9's range).
 //!
 //! ```
 //! use mouthsync_data::{labels::parse_labels, FRAME_RATE, STATES_PER_PHONE};
@@ -24,9 +25,11 @@ pub mod corpus;
 mod error;
 pub mod ids;
 pub mod labels;
+mod norm;
 pub mod visual_csv;
 
 pub use error::{DataError, Result};
+pub use norm::Normaliser;
 
 /// Audio features per frame: MFCC_0_D_A (12 cepstra + C0, deltas, accelerations).
 pub const AUDIO_DIM: usize = 39;

@@ -12,7 +12,7 @@
 use mouthsync_models::avam::{self, Avam, AvamConfig};
 use mouthsync_models::data::AvUtterance;
 use mouthsync_models::invert::{Init, InvertOptions};
-use mouthsync_models::pnme::{pnme_sums, Normaliser};
+use mouthsync_models::pnme::pnme_sums;
 use mouthsync_models::AvStructure;
 use mouthsync_models::Invert;
 use std::path::PathBuf;
@@ -37,7 +37,7 @@ fn main() {
     let dir = PathBuf::from(std::env::var("AVAM_DATA").unwrap_or_else(|_| "/work/avdata".into()));
     let train = load(&dir.join("train.bin"));
     let dev = load(&dir.join("dev.bin"));
-    let range = Normaliser::fit(&train).unwrap();
+    let range = mouthsync_models::pnme::normaliser_of(&train).unwrap();
     eprintln!(
         "train {} utterances ({} frames), dev {}",
         train.len(),

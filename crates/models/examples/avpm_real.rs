@@ -101,7 +101,7 @@ fn main() {
         train.len(),
         dev.len()
     );
-    let range = Normaliser::fit(&train).unwrap();
+    let range = mouthsync_models::pnme::normaliser_of(&train).unwrap();
     let gm: Vec<f32> = avpm::global_mean_visual(&train)
         .unwrap()
         .iter()

@@ -330,31 +330,20 @@ impl AudioVisualNet {
         }
         // Input standardisation per MFCC dimension; output normalisation by the range.
         let (in_mean, in_std) = audio_moments(utts.iter().copied());
-        let mut lo = vec![f32::INFINITY; VISUAL_DIM];
-        let mut hi = vec![f32::NEG_INFINITY; VISUAL_DIM];
         let mut vsum = vec![0.0f64; VISUAL_DIM];
         for u in &utts {
             for row in u.visual.chunks_exact(VISUAL_DIM) {
                 for d in 0..VISUAL_DIM {
-                    lo[d] = lo[d].min(row[d]);
-                    hi[d] = hi[d].max(row[d]);
                     vsum[d] += row[d] as f64;
                 }
             }
         }
         let nf = n_total as f64;
         let out_mean: Vec<f32> = vsum.iter().map(|s| (s / nf) as f32).collect();
-        let out_scale: Vec<f32> = lo
-            .iter()
-            .zip(&hi)
-            .map(|(l, h)| {
-                if (h - l).is_finite() && h - l > 1e-9 {
-                    h - l
-                } else {
-                    1.0
-                }
-            })
-            .collect();
+        let out_scale =
+            mouthsync_data::Normaliser::fit_rows(utts.iter().map(|u| u.visual.as_slice()))
+                .ok_or_else(|| ModelError::NoData("network without training frames".into()))?
+                .range;
         let mut net = AudioVisualNet {
             cfg: cfg.clone(),
             in_mean: in_mean.iter().map(|&m| m as f32).collect(),

@@ -3,47 +3,13 @@
 
 use crate::data::{AvUtterance, VISUAL_DIM};
 use crate::error::{ModelError, Result};
-use serde::{Deserialize, Serialize};
 
-/// Per-parameter affine normalisation `(v - min) / range`, from the training data; a parameter
-/// that never varies gets the range 10⁻⁹ (so it scores its error in huge units rather than
-/// dividing by zero).
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
-pub struct Normaliser {
-    pub min: Vec<f32>,
-    pub range: Vec<f32>,
-}
+pub use mouthsync_data::Normaliser;
 
-impl Normaliser {
-    /// The per-parameter range (max − min) over every training frame.
-    pub fn fit(utts: &[AvUtterance]) -> Result<Self> {
-        let mut lo = vec![f32::INFINITY; VISUAL_DIM];
-        let mut hi = vec![f32::NEG_INFINITY; VISUAL_DIM];
-        for u in utts {
-            for t in 0..u.n_frames {
-                for (j, &v) in u.visual_row(t).iter().enumerate() {
-                    lo[j] = lo[j].min(v);
-                    hi[j] = hi[j].max(v);
-                }
-            }
-        }
-        if lo.iter().any(|v| !v.is_finite()) {
-            return Err(ModelError::NoData("normaliser: no training frames".into()));
-        }
-        let range = lo.iter().zip(&hi).map(|(l, h)| (h - l).max(1e-9)).collect();
-        Ok(Normaliser { min: lo, range })
-    }
-
-    /// Normalises a row-major `T × 90` matrix.
-    pub fn apply(&self, v: &[f32]) -> Vec<f32> {
-        v.chunks(VISUAL_DIM)
-            .flat_map(|row| {
-                row.iter()
-                    .enumerate()
-                    .map(|(j, x)| (x - self.min[j]) / self.range[j])
-            })
-            .collect()
-    }
+/// The normaliser of training utterances: the range of their visual parameters.
+pub fn normaliser_of(utts: &[AvUtterance]) -> Result<Normaliser> {
+    Normaliser::fit_rows(utts.iter().map(|u| u.visual.as_slice()))
+        .ok_or_else(|| ModelError::NoData("normaliser: no training frames".into()))
 }
 
 /// Σ|ĉ − c| / range over frames × parameters (the numerator of eq. 9, ×100) and the number of
