@@ -220,7 +220,7 @@ pub struct CueArgs {
         default_value = "tsv",
         alias = "exportFormat"
     )]
-    pub format: CueFormat,
+    pub format: FormatFlag,
     /// Output file (default: stdout).
     #[arg(short, long)]
     pub output: Option<PathBuf>,
@@ -272,6 +272,26 @@ pub struct CueArgs {
     pub threads: Option<u16>,
 }
 
+/// `cues --format`: the library's export formats, as flags.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FormatFlag {
+    Tsv,
+    Json,
+    Xml,
+    Dat,
+}
+
+impl From<FormatFlag> for CueFormat {
+    fn from(f: FormatFlag) -> Self {
+        match f {
+            FormatFlag::Tsv => CueFormat::Tsv,
+            FormatFlag::Json => CueFormat::Json,
+            FormatFlag::Xml => CueFormat::Xml,
+            FormatFlag::Dat => CueFormat::Dat,
+        }
+    }
+}
+
 /// What `cues` does, from its flags, checked once.
 struct CuePlan {
     format: CueFormat,
@@ -285,7 +305,7 @@ struct CuePlan {
 
 impl CuePlan {
     fn new(a: &CueArgs) -> Result<Self> {
-        if a.format == CueFormat::Dat && !(24.0..=100.0).contains(&a.dat_frame_rate) {
+        if a.format == FormatFlag::Dat && !(24.0..=100.0).contains(&a.dat_frame_rate) {
             bail!("--dat-frame-rate must be between 24 and 100");
         }
         if a.speech.len() > 1 && a.many.out_dir.is_none() {
@@ -303,7 +323,7 @@ impl CuePlan {
             _ => (a.known.constraint()?, None),
         };
         Ok(CuePlan {
-            format: a.format,
+            format: a.format.into(),
             rules: a.shape.rules()?,
             set: a.shape.set()?,
             dat: DatOptions {

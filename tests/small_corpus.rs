@@ -854,40 +854,13 @@ fn avsr_estimates_each_utterance_with_a_model_that_never_saw_it() {
         .is_err());
 
     // The recogniser end to end, its visual stream heard from the noisy audio and cross-fitted.
-    let out = dir.path().join("avsr");
-    let (table, _) = run_ok(&[
-        "avsr",
-        "--store",
-        s(&f.store),
-        "--models",
-        s(&full_path),
-        "--cross-fit",
-        s(&a_path),
-        s(&b_path),
-        "--visual-from",
-        "noisy",
-        "--snr",
-        "0",
-        "--max-train",
-        "20",
-        "--max-test",
-        "4",
-        "-o",
-        s(&out),
-    ]);
-    assert!(table.contains("| AV-RIDGE |"), "{table}");
-    assert!(table.contains("| AV-actual |"), "{table}");
-    assert!(out.join("avsr_table.json").is_file());
-    // One fold only: the other fold's utterances have no model that left them out.
-    run_err(
-        &[
-            "avsr",
-            "--store",
-            s(&f.store),
-            "--models",
-            s(&full_path),
-            "--cross-fit",
-            s(&a_path),
+    let quick = |folds: &[&Path], out: &Path| -> Vec<String> {
+        let mut a: Vec<String> = ["avsr", "--store", s(&f.store), "--models", s(&full_path)]
+            .map(String::from)
+            .to_vec();
+        a.push("--cross-fit".into());
+        a.extend(folds.iter().map(|p| s(p).to_string()));
+        for x in [
             "--visual-from",
             "noisy",
             "--snr",
@@ -896,9 +869,22 @@ fn avsr_estimates_each_utterance_with_a_model_that_never_saw_it() {
             "20",
             "--max-test",
             "4",
-            "-o",
-            s(&dir.path().join("x")),
-        ],
+        ] {
+            a.push(x.into());
+        }
+        a.extend(["-o".to_string(), s(out).to_string()]);
+        a
+    };
+    let out = dir.path().join("avsr");
+    let args = quick(&[&a_path, &b_path], &out);
+    let (table, _) = run_ok(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(table.contains("| AV-RIDGE |"), "{table}");
+    assert!(table.contains("| AV-actual |"), "{table}");
+    assert!(out.join("avsr_table.json").is_file());
+    // One fold only: the other fold's utterances have no model that left them out.
+    let args = quick(&[&a_path], &dir.path().join("x"));
+    run_err(
+        &args.iter().map(String::as_str).collect::<Vec<_>>(),
         "every model given was trained on",
     );
     let other = dir.path().join("other.model");

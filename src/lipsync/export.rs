@@ -18,7 +18,7 @@ use crate::error::{Error, Result};
 use std::fmt::Write as _;
 
 /// The export formats.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CueFormat {
     Tsv,
     Json,
