@@ -134,6 +134,9 @@ pub fn run(args: AvsrArgs, warp: WarpChoice) -> Result<()> {
     if args.visual_from == VisualFrom::Noisy && args.models.is_empty() {
         bail!("--visual-from noisy needs --models to estimate with");
     }
+    if let Some(b) = args.beam.filter(|b| !(b.is_finite() && *b >= 0.0)) {
+        bail!("--beam {b}: a width in nats, 0 or more (0: exact)");
+    }
     let (st, manifest) = FeatureStore::open(&args.store)?;
     let mut cfg = AvsrConfig::new(
         &manifest.corpus,

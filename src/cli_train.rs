@@ -1,8 +1,12 @@
-//! The flags of `mouthsync train` that only the binary knows (clap), turned into the library's
-//! plain option types.
+//! `mouthsync train`: its flags (clap, which only the binary knows), turned once into the
+//! library's plain option types, and the training run.
 
-use mouthsync::experiment::AvamOverrides;
+use anyhow::{bail, Result};
+use indicatif::ProgressBar;
+use mouthsync::experiment::{self, AvamOverrides, Perturbation, TrainingData};
 use mouthsync::model::SystemKind;
+use mouthsync_files::note;
+use std::path::PathBuf;
 
 /// The systems `train --system` names.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -94,4 +98,113 @@ impl From<AvamFlags> for AvamOverrides {
             network_from: f.network_from,
         }
     }
+}
+
+/// What `train --speaker-norm` builds into a model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum SpeakerNormFlag {
+    /// The raw HTK front end.
+    None,
+    /// Per-utterance cepstral mean and variance normalisation.
+    Cmvn,
+    /// CMVN and a per-input VTLN warp search.
+    Vtln,
+}
+
+#[derive(clap::Args)]
+pub struct TrainArgs {
+    /// Feature store made by `prepare`.
+    #[arg(long)]
+    pub store: PathBuf,
+    /// The system to train.
+    #[arg(long, value_enum)]
+    pub system: SystemFlag,
+    /// Model file to write.
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Train on raw visual parameters, without per-utterance visual mean normalisation.
+    #[arg(long)]
+    pub no_visual_mean_norm: bool,
+    /// Speaker normalisation of the audio front end the model is trained with and applies.
+    #[arg(long, value_enum, default_value = "vtln")]
+    pub speaker_norm: SpeakerNormFlag,
+    /// Vocal-tract-length perturbation: add a copy of the training audio through the
+    /// filterbank warped by each factor (e.g. 0.9,1.1).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub perturb: Vec<f64>,
+    /// Pitch perturbation: add a copy of the training audio pitch-shifted by each number
+    /// of cents (e.g. -300,300), through the front end with its warp estimated.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub perturb_pitch: Vec<f64>,
+    /// Train on only the utterances listed in this file (one id a line; all must be in
+    /// the store's training split), e.g. to keep a validation split out.
+    #[arg(long)]
+    pub ids: Option<PathBuf>,
+    #[command(flatten)]
+    pub avam: AvamFlags,
+}
+
+pub fn run(args: TrainArgs) -> Result<()> {
+    let TrainArgs {
+        store,
+        system,
+        output,
+        no_visual_mean_norm,
+        speaker_norm,
+        perturb,
+        perturb_pitch,
+        ids,
+        avam,
+    } = args;
+    let system = SystemKind::from(system);
+    let avam = AvamOverrides::from(avam);
+    if let Some(a) = perturb.iter().find(|a| !(0.5..=2.0).contains(*a)) {
+        bail!("--perturb {a}: warp factors must be in 0.5..=2.0");
+    }
+    if let Some(c) = perturb_pitch
+        .iter()
+        .find(|c| !(-2400.0..=2400.0).contains(*c))
+    {
+        bail!("--perturb-pitch {c}: shifts must be within ±2400 cents");
+    }
+    if !perturb_pitch.is_empty() && speaker_norm != SpeakerNormFlag::Vtln {
+        bail!("--perturb-pitch needs --speaker-norm vtln (the copies' warp is estimated)");
+    }
+    let ids = ids
+        .as_deref()
+        .map(mouthsync_data::ids::read_ids)
+        .transpose()?;
+    let norm = TrainingData {
+        ids,
+        cmvn: speaker_norm != SpeakerNormFlag::None,
+        vtln: speaker_norm == SpeakerNormFlag::Vtln,
+        perturb: perturb
+            .into_iter()
+            .map(Perturbation::Warp)
+            .chain(perturb_pitch.into_iter().map(Perturbation::Pitch))
+            .collect(),
+    };
+    let command = std::env::args().collect::<Vec<_>>().join(" ");
+    let t0 = std::time::Instant::now();
+    let bar = ProgressBar::new_spinner();
+    bar.enable_steady_tick(std::time::Duration::from_millis(200));
+    let say = |m: &str| bar.set_message(m.to_string());
+    let model = experiment::train_system(
+        &store,
+        system,
+        !no_visual_mean_norm,
+        &norm,
+        &avam,
+        &command,
+        &say,
+    )?;
+    bar.finish_and_clear();
+    model.save(&output)?;
+    note!(
+        "trained {} in {:.1} s → {}",
+        system.name(),
+        t0.elapsed().as_secs_f64(),
+        output.display()
+    );
+    Ok(())
 }

@@ -3,7 +3,6 @@
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use mouthsync::experiment;
 use mouthsync::model::ModelFile;
 use mouthsync::{blob, corpus::Corpus, prepare, store::FeatureStore};
 use std::fmt::Write as _;
@@ -43,17 +42,6 @@ struct Cli {
 
 fn parse_warp(s: &str) -> std::result::Result<mouthsync::speaker::WarpChoice, String> {
     s.parse()
-}
-
-/// What `train --speaker-norm` builds into a model.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-enum SpeakerNormFlag {
-    /// The raw HTK front end.
-    None,
-    /// Per-utterance cepstral mean and variance normalisation.
-    Cmvn,
-    /// CMVN and a per-input VTLN warp search.
-    Vtln,
 }
 
 #[derive(Subcommand)]
@@ -249,37 +237,7 @@ enum Command {
         no_cmvn: bool,
     },
     /// Trains one system (or a baseline) on a prepared feature store's training split.
-    Train {
-        /// Feature store made by `prepare`.
-        #[arg(long)]
-        store: PathBuf,
-        /// The system to train.
-        #[arg(long, value_enum)]
-        system: cli_train::SystemFlag,
-        /// Model file to write.
-        #[arg(short, long)]
-        output: PathBuf,
-        /// Train on raw visual parameters, without per-utterance visual mean normalisation.
-        #[arg(long)]
-        no_visual_mean_norm: bool,
-        /// Speaker normalisation of the audio front end the model is trained with and applies.
-        #[arg(long, value_enum, default_value = "vtln")]
-        speaker_norm: SpeakerNormFlag,
-        /// Vocal-tract-length perturbation: add a copy of the training audio through the
-        /// filterbank warped by each factor (e.g. 0.9,1.1).
-        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-        perturb: Vec<f64>,
-        /// Pitch perturbation: add a copy of the training audio pitch-shifted by each number
-        /// of cents (e.g. -300,300), through the front end with its warp estimated.
-        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-        perturb_pitch: Vec<f64>,
-        /// Train on only the utterances listed in this file (one id a line; all must be in
-        /// the store's training split), e.g. to keep a validation split out.
-        #[arg(long)]
-        ids: Option<PathBuf>,
-        #[command(flatten)]
-        avam: cli_train::AvamFlags,
-    },
+    Train(cli_train::TrainArgs),
     /// Audio → visual parameters by Baum–Welch inversion: one row per 100 Hz frame, 90 columns
     /// (eigenlip units).
     Invert {
@@ -541,69 +499,7 @@ fn run(mut cli: Cli) -> Result<()> {
                 output.display()
             );
         }
-        Command::Train {
-            store,
-            system,
-            output,
-            no_visual_mean_norm,
-            speaker_norm,
-            perturb,
-            perturb_pitch,
-            ids,
-            avam,
-        } => {
-            use experiment::Perturbation;
-            let system = mouthsync::model::SystemKind::from(system);
-            let avam = experiment::AvamOverrides::from(avam);
-            if let Some(a) = perturb.iter().find(|a| !(0.5..=2.0).contains(*a)) {
-                bail!("--perturb {a}: warp factors must be in 0.5..=2.0");
-            }
-            if let Some(c) = perturb_pitch
-                .iter()
-                .find(|c| !(-2400.0..=2400.0).contains(*c))
-            {
-                bail!("--perturb-pitch {c}: shifts must be within ±2400 cents");
-            }
-            if !perturb_pitch.is_empty() && speaker_norm != SpeakerNormFlag::Vtln {
-                bail!("--perturb-pitch needs --speaker-norm vtln (the copies' warp is estimated)");
-            }
-            let ids = ids
-                .as_deref()
-                .map(mouthsync_data::ids::read_ids)
-                .transpose()?;
-            let norm = experiment::TrainingData {
-                ids,
-                cmvn: speaker_norm != SpeakerNormFlag::None,
-                vtln: speaker_norm == SpeakerNormFlag::Vtln,
-                perturb: perturb
-                    .into_iter()
-                    .map(Perturbation::Warp)
-                    .chain(perturb_pitch.into_iter().map(Perturbation::Pitch))
-                    .collect(),
-            };
-            let command = std::env::args().collect::<Vec<_>>().join(" ");
-            let t0 = std::time::Instant::now();
-            let bar = ProgressBar::new_spinner();
-            bar.enable_steady_tick(std::time::Duration::from_millis(200));
-            let say = |m: &str| bar.set_message(m.to_string());
-            let model = experiment::train_system(
-                &store,
-                system,
-                !no_visual_mean_norm,
-                &norm,
-                &avam,
-                &command,
-                &say,
-            )?;
-            bar.finish_and_clear();
-            model.save(&output)?;
-            note!(
-                "trained {} in {:.1} s → {}",
-                system.name(),
-                t0.elapsed().as_secs_f64(),
-                output.display()
-            );
-        }
+        Command::Train(args) => cli_train::run(args)?,
         Command::Invert {
             model,
             audio,

@@ -915,5 +915,18 @@ fn avsr_estimates_each_utterance_with_a_model_that_never_saw_it() {
         ],
         "--visual-from noisy needs --models",
     );
+    run_err(
+        &[
+            "avsr",
+            "--store",
+            s(&f.store),
+            "--models",
+            s(&full_path),
+            "--beam=-1",
+            "-o",
+            s(&dir.path().join("x")),
+        ],
+        "--beam -1",
+    );
     assert!(!dir.path().join("x").exists());
 }
