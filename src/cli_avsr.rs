@@ -105,15 +105,11 @@ fn estimators(args: &AvsrArgs, warp: WarpChoice) -> Result<(Estimators, Option<U
     }
     let mut out: Estimators = Vec::new();
     for (name, model) in full {
-        let mut models = vec![model];
-        let mut k = 0;
-        while k < folds.len() {
-            if folds[k].0 == name {
-                models.push(folds.remove(k).1);
-            } else {
-                k += 1;
-            }
-        }
+        let (mine, rest): (Vec<_>, Vec<_>) = folds.into_iter().partition(|(n, _)| *n == name);
+        folds = rest;
+        let models: Vec<ModelFile> = std::iter::once(model)
+            .chain(mine.into_iter().map(|(_, m)| m))
+            .collect();
         let system = VisualSystem::parse(&name)?;
         let mut est = HeldOutEstimator::new(&name, models, warp)?;
         if args.cross_fit.is_empty() {
