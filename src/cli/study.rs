@@ -177,7 +177,7 @@ pub fn run(cmd: StudyCommand, warp: mouthsync::speaker::WarpChoice) -> Result<()
             let summary = study::report::Summary::compute(&manifest, &answers)?;
             let out = output.unwrap_or_else(|| study_dir.join("report"));
             summary.write(&out)?;
-            crate::print_stdout(&summary.to_markdown())?;
+            crate::cli::print_stdout(&summary.to_markdown())?;
             note!("report written to {}", out.display());
         }
         StudyCommand::Observe {
@@ -218,7 +218,7 @@ pub fn run(cmd: StudyCommand, warp: mouthsync::speaker::WarpChoice) -> Result<()
             let obs = study::observer::observe(&study_dir, &manifest, &opts, &|m| note!("{m}"))?;
             let out = output.unwrap_or_else(|| study_dir.join("observer"));
             obs.write(&out)?;
-            crate::print_stdout(&obs.to_markdown())?;
+            crate::cli::print_stdout(&obs.to_markdown())?;
             note!(
                 "observer written to {} in {:.1} s",
                 out.display(),

@@ -1,8 +1,9 @@
 //! `mouthsync stream`: live audio on stdin (raw PCM or a WAV stream), one JSON line per 10 ms
 //! frame on stdout.
 
-use crate::cli_lipsync::ShapeArgs;
+use crate::cli::lipsync::ShapeArgs;
 use anyhow::{Context, Result};
+use clap::Args;
 use mouthsync::lipsync::stream::{LipStream, StreamConfig, StreamFrame, StreamResampler};
 use mouthsync::lipsync::tracks;
 use mouthsync_audio::{open_live, PcmLayout, SampleFormat};
@@ -13,8 +14,33 @@ use std::io::{Read, Write};
 /// come out as soon as they can.
 const READ_BYTES: usize = 320;
 
+/// The flags of `stream`.
+#[derive(Args, Debug, Clone)]
+pub struct StreamArgs {
+    #[command(flatten)]
+    pub shape: ShapeArgs,
+    /// Sample rate of raw PCM input, Hz (a WAV header overrides it).
+    #[arg(long, default_value_t = 16000)]
+    pub rate: u32,
+    /// Interleaved channels of raw PCM input (mixed to mono).
+    #[arg(long, default_value_t = 1)]
+    pub channels: u16,
+    /// Target latency, ms (80 to 2000): the latency used is the largest 55 + 10·k ms within
+    /// it, and is announced on stderr (frame i, at i × 10 ms, is out once the audio up to
+    /// i × 10 ms + latency has arrived; compute time comes on top).
+    #[arg(long, default_value_t = 200.0)]
+    pub latency_ms: f64,
+}
+
 /// `mouthsync stream`.
-pub fn stream(shape: &ShapeArgs, rate: u32, channels: u16, latency_ms: f64) -> Result<()> {
+pub fn run(args: &StreamArgs) -> Result<()> {
+    let StreamArgs {
+        shape,
+        rate,
+        channels,
+        latency_ms,
+    } = args;
+    let (rate, channels, latency_ms) = (*rate, *channels, *latency_ms);
     let (rules, set) = (shape.rules()?, shape.set()?);
     let cfg = StreamConfig::for_latency_ms(latency_ms)?;
     mouthsync_files::stdio::check_stdout()?;

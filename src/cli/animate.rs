@@ -3,8 +3,9 @@
 
 use crate::cli::batch;
 use crate::cli::log::{Console, Level, Log};
-use crate::{read_params_csv, warn_all};
+use crate::cli::{read_params_csv, warn_all};
 use anyhow::{bail, Context, Result};
+use clap::Args;
 use image::RgbImage;
 use indicatif::{ProgressBar, ProgressStyle};
 use mouthsync::animate::{
@@ -18,6 +19,90 @@ use mouthsync_files::note;
 use mouthsync_render::compositor::Compositor;
 use mouthsync_render::{FrameSink, GifWriter, PngSequenceWriter, VideoConfig, VideoWriter};
 use std::path::{Path, PathBuf};
+
+/// The flags of `animate`.
+#[derive(Args, Debug, Clone)]
+pub struct AnimateArgs {
+    /// Speech file (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A; any rate, any channels); with
+    /// `--out-dir`, any number of files and directories.
+    #[arg(required = true, value_name = "SPEECH")]
+    pub speech: Vec<PathBuf>,
+    /// Output: .mp4 (video with the speech as its soundtrack), .gif, or a directory
+    /// (`frames/`) for PNG frames; the name decides.
+    #[arg(short, long, required_unless_present = "out_dir")]
+    pub output: Option<PathBuf>,
+    /// Batch: write DIR/NAME.mp4 (NAME.gif with `--gif`) for every input, with the model and
+    /// face loaded once; inputs whose output is newer are skipped, failures are listed at
+    /// the end (exit status 1).
+    #[arg(long, value_name = "DIR", conflicts_with = "output")]
+    pub out_dir: Option<PathBuf>,
+    /// With `--out-dir`: redo outputs that are up to date too.
+    #[arg(long, requires = "out_dir")]
+    pub force: bool,
+    /// Model file (default: the bundled AVAM trained on GRID s1).
+    #[arg(long)]
+    pub model: Option<PathBuf>,
+    /// Face assets (default: the bundled GRID s1 face), or a video to build them from.
+    #[arg(long)]
+    pub face: Option<PathBuf>,
+    /// Visual parameters (CSV, 90 columns, 100 Hz) instead of inverting the speech.
+    #[arg(long)]
+    pub params: Option<PathBuf>,
+    /// Write PNG frames into the output directory (the default for a name ending in `/`).
+    #[arg(long)]
+    pub frames: bool,
+    /// Write an animated GIF (the default for a name ending in .gif).
+    #[arg(long)]
+    pub gif: bool,
+    /// Output frame rate (1 to 120); the head's motion and the blinks keep their real-time
+    /// speed at any rate.
+    #[arg(long, default_value_t = 25.0)]
+    pub fps: f64,
+    /// Plain PCA expansion, without the fine-detail refinement of eqs. 12–13.
+    #[arg(long)]
+    pub no_refine: bool,
+    /// Weight of the real mouths' fine detail (teeth, lip edges) added at the video's own
+    /// resolution, 0 for none (models without it ignore it).
+    #[arg(long, default_value_t = 1.0, value_parser = parse_fine_detail)]
+    pub fine_detail: f32,
+    /// Liveliness post-filter: restore this share (0 to 2, 0 off) of the training
+    /// trajectories' variance the estimate lacks (models without the statistics ignore it).
+    #[arg(long, default_value_t = 0.0, value_parser = parse_liveliness)]
+    pub liveliness: f64,
+    /// Put this video (e.g. the speaker's own recording of the same speech) on the left of
+    /// every frame: `real | rendered`, for looking at the two together.
+    #[arg(long, value_name = "VIDEO")]
+    pub beside: Option<PathBuf>,
+}
+
+/// `mouthsync animate SPEECH -o OUT` or `mouthsync animate SPEECH… --out-dir DIR`: the options
+/// checked and the model, mouths and face loaded once, then every recording.
+pub fn run(args: AnimateArgs, warp: WarpChoice) -> Result<()> {
+    let opts = AnimateOptions {
+        fps: args.fps,
+        refine: !args.no_refine,
+        fine_detail: (args.fine_detail > 0.0).then_some(args.fine_detail),
+        liveliness: (args.liveliness > 0.0).then_some(args.liveliness),
+        ..Default::default()
+    };
+    let plan = AnimatePlan::new(
+        args.model.as_deref(),
+        args.face.as_deref(),
+        args.params,
+        args.beside.as_deref(),
+        opts,
+        warp,
+    )?;
+    animate_all(
+        &plan,
+        &args.speech,
+        args.output.as_deref(),
+        args.out_dir.as_deref(),
+        args.force,
+        args.gif,
+        args.frames,
+    )
+}
 
 /// What every file of one `animate` run shares: built once.
 pub struct AnimatePlan {
@@ -209,9 +294,8 @@ impl AnimatePlan {
     }
 }
 
-/// `mouthsync animate SPEECH -o OUT` or `mouthsync animate SPEECH… --out-dir DIR`.
-#[allow(clippy::too_many_arguments)]
-pub fn animate_cmd(
+/// Every recording of the run, to `output` (one recording) or into `out_dir`.
+fn animate_all(
     plan: &AnimatePlan,
     speech: &[PathBuf],
     output: Option<&Path>,
@@ -245,12 +329,26 @@ pub fn animate_cmd(
             };
             let jobs = batch::plan(speech, dir, ext, false)?;
             let log = Log::new(Console::Nice, Level::Error);
-            crate::cli_lipsync::run_batch(&jobs, force, &log, &|job| {
+            crate::cli::lipsync::run_batch(&jobs, force, &log, &|job| {
                 plan.animate(&job.input, &job.output, kind, true)
                     .with_context(|| job.input.display().to_string())
             })
         }
         (None, None) => bail!("animate: give -o FILE, or --out-dir DIR for many files"),
         (Some(_), Some(_)) => bail!("-o and --out-dir exclude each other"),
+    }
+}
+
+fn parse_fine_detail(s: &str) -> std::result::Result<f32, String> {
+    match s.parse::<f32>() {
+        Ok(w) if w.is_finite() && (0.0..=2.0).contains(&w) => Ok(w),
+        _ => Err(format!("'{s}' is not a weight from 0 to 2")),
+    }
+}
+
+fn parse_liveliness(s: &str) -> std::result::Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(w) if w.is_finite() && (0.0..=2.0).contains(&w) => Ok(w),
+        _ => Err(format!("'{s}' is not a strength from 0 to 2")),
     }
 }

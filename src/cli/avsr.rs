@@ -195,7 +195,7 @@ pub fn run(args: AvsrArgs, warp: WarpChoice) -> Result<()> {
         b.finish_and_clear();
     }
     let md = format!("{}\n{}", table.to_markdown(), paired_against_ao(&table));
-    crate::print_stdout(&format!("{md}\n"))?;
+    crate::cli::print_stdout(&format!("{md}\n"))?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     blob::write_atomic(&args.out.join("avsr_table.md"), md.as_bytes())?;

@@ -1,7 +1,7 @@
 //! `mouthsync eval`: the objective evaluation (PNME, RMSE, correlation) of model files on a
 //! corpus, with paired comparisons between every two of them.
 
-use crate::{print_stdout, write_csv, BarProgress};
+use crate::cli::{print_stdout, write_csv, BarProgress};
 use anyhow::{bail, Result};
 use mouthsync::blob;
 use mouthsync::corpus::Corpus;

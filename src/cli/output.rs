@@ -1,0 +1,61 @@
+//! What the verbs write: text on stdout, warnings on stderr, CSV tables and PNG images written
+//! atomically.
+
+use anyhow::{Context, Result};
+use mouthsync::blob;
+use mouthsync_files::note;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// Says each warning on stderr.
+pub(crate) fn warn_all(warnings: &[String]) {
+    for w in warnings {
+        note!("warning: {w}");
+    }
+}
+
+/// Writes text to stdout, failing if stdout is closed (rather than losing it).
+pub(crate) fn print_stdout(text: &str) -> Result<()> {
+    mouthsync_files::write_output(Path::new("-"), text.as_bytes())?;
+    Ok(())
+}
+
+/// Visual parameters from a CSV ([`mouthsync_data::visual_csv`]) and their frame count.
+pub(crate) fn read_params_csv(path: &Path) -> Result<(Vec<f32>, usize)> {
+    let v = mouthsync_data::visual_csv::read_visual_csv(path)?;
+    let n = v.len() / mouthsync_data::VISUAL_DIM;
+    Ok((v, n))
+}
+
+/// Writes `values` as CSV rows of `cols`, row by row (the text of 20 minutes of visual
+/// parameters would be 120 MB).
+pub(crate) fn write_csv(path: &Path, values: &[f32], cols: usize) -> Result<()> {
+    blob::write_streamed(path, |w| {
+        let mut s = String::new();
+        for row in values.chunks(cols.max(1)) {
+            s.clear();
+            for (i, v) in row.iter().enumerate() {
+                if i > 0 {
+                    s.push(',');
+                }
+                let _ = write!(s, "{v}");
+            }
+            s.push('\n');
+            w.write_all(s.as_bytes())?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// Writes `img` as a PNG.
+pub(crate) fn save_png(img: &image::RgbImage, path: &Path) -> Result<()> {
+    let mut bytes = Vec::new();
+    img.write_to(
+        &mut std::io::Cursor::new(&mut bytes),
+        image::ImageFormat::Png,
+    )
+    .context("encoding PNG")?;
+    blob::write_atomic(path, &bytes)?;
+    Ok(())
+}
