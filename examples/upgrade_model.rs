@@ -11,11 +11,11 @@
 //! ```
 
 use anyhow::{bail, Context, Result};
-use mouthsync::eigenlip::N_VISUAL;
 use mouthsync::experiment::{candidate_mouths, fine_detail_bank};
 use mouthsync::model::ModelFile;
 use mouthsync::store::FeatureStore;
 use mouthsync::trajectory::GlobalVariance;
+use mouthsync_data::VISUAL_DIM;
 use std::path::PathBuf;
 
 fn main() -> Result<()> {
@@ -46,13 +46,13 @@ fn main() -> Result<()> {
             .map(|u| {
                 let mut v = u.visual.clone();
                 if let Some(g) = &model.visual_mean {
-                    mouthsync::eval::mean_normalise(&mut v, N_VISUAL, g);
+                    mouthsync::eval::mean_normalise(&mut v, VISUAL_DIM, g);
                 }
                 v
             })
             .collect();
         let refs: Vec<&[f32]> = visual.iter().map(Vec::as_slice).collect();
-        model.trajectory = Some(GlobalVariance::fit(&refs, N_VISUAL)?);
+        model.trajectory = Some(GlobalVariance::fit(&refs, VISUAL_DIM)?);
         let n = model.candidates.images().len();
         let (again, sources) = candidate_mouths(&store, &manifest.train, &model.eigenlips, n)?;
         if again.pixels != model.candidates.pixels {

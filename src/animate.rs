@@ -5,9 +5,9 @@
 //! compositor (base clip, blink, jaw, mouth, Poisson cloning) → MP4 / GIF / PNG frames.
 //! Frames are made and written in batches, so memory stays bounded for input of any length.
 
-use crate::eigenlip::N_VISUAL;
 use crate::error::{Error, Result};
 use crate::synth::MouthSynth;
+use mouthsync_data::VISUAL_DIM;
 use mouthsync_render::compositor::{Compositor, CompositorConfig};
 use mouthsync_render::{FaceAssets, FrameSink, WriteSummary};
 use rayon::prelude::*;
@@ -96,8 +96,8 @@ pub fn params_at_video_frame(v100: &[f32], n100: usize, k: usize, fps: f64) -> V
     } else {
         (t - t0 as f64) as f32
     };
-    (0..N_VISUAL)
-        .map(|d| (1.0 - a) * v100[t0 * N_VISUAL + d] + a * v100[t1 * N_VISUAL + d])
+    (0..VISUAL_DIM)
+        .map(|d| (1.0 - a) * v100[t0 * VISUAL_DIM + d] + a * v100[t1 * VISUAL_DIM + d])
         .collect()
 }
 
@@ -357,9 +357,9 @@ pub fn render_with_energy(
     times: &mut StageTimes,
     tick: &(dyn Fn(u64, u64) + Sync),
 ) -> Result<WriteSummary> {
-    if n100 == 0 || v100.len() != n100 * N_VISUAL {
+    if n100 == 0 || v100.len() != n100 * VISUAL_DIM {
         return Err(Error::Invalid(format!(
-            "animate: {} visual values for {n100} frames of {N_VISUAL}",
+            "animate: {} visual values for {n100} frames of {VISUAL_DIM}",
             v100.len()
         )));
     }

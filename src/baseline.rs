@@ -3,9 +3,9 @@
 //! try first).
 
 use crate::error::{Error, Result};
-use faer::linalg::solvers::Solve;
-use faer::{Mat, Side};
+use faer::Mat;
 use mouthsync_models::data::{context_window, AvUtterance, AUDIO_DIM, VISUAL_DIM};
+use mouthsync_models::linalg::ridge_solve;
 use serde::{Deserialize, Serialize};
 
 /// Context frames either side of the current one.
@@ -88,14 +88,8 @@ impl Ridge {
             }
         }
         flush(&mut buf_x, &mut buf_y);
-        for i in 0..p {
-            xtx[(i, i)] += lambda;
-        }
-        xtx[(p, p)] += 1e-9;
-        let llt = xtx
-            .llt(Side::Lower)
+        let w = ridge_solve(xtx, &xty, p, lambda)
             .map_err(|e| Error::Invalid(format!("ridge: normal equations not solvable: {e:?}")))?;
-        let w = llt.solve(&xty);
         let weights = (0..q)
             .flat_map(|i| (0..VISUAL_DIM).map(move |j| (i, j)))
             .map(|(i, j)| w[(i, j)])

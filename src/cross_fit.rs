@@ -4,12 +4,12 @@
 //! training ones), so the recogniser's visual stream is trained on estimates of the same kind as
 //! those it is tested on.
 
-use crate::eigenlip::N_VISUAL;
 use crate::error::{Error, Result};
 use crate::eval::Normaliser;
 use crate::model::ModelFile;
 use crate::speaker::WarpChoice;
 use mouthsync_avsr::VisualEstimator;
+use mouthsync_data::VISUAL_DIM;
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
@@ -44,7 +44,7 @@ pub fn actual_in_units(
     mut raw: Vec<f32>,
 ) -> Vec<f32> {
     if let Some(g) = visual_mean {
-        crate::eval::mean_normalise(&mut raw, N_VISUAL, g);
+        crate::eval::mean_normalise(&mut raw, VISUAL_DIM, g);
     }
     normaliser.apply(&raw)
 }
@@ -146,7 +146,7 @@ impl HeldOutEstimator {
         }
         let mut est = m.estimate(&f.data, n_frames)?;
         if let Some(shift) = &self.shifts[k] {
-            for row in est.chunks_mut(N_VISUAL) {
+            for row in est.chunks_mut(VISUAL_DIM) {
                 for (x, s) in row.iter_mut().zip(shift) {
                     *x += s;
                 }

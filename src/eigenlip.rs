@@ -9,9 +9,8 @@ use serde::{Deserialize, Serialize};
 
 /// Coefficients per colour channel used as visual parameters (the paper's 30).
 pub const PARAMS_PER_CHANNEL: usize = 30;
-/// Visual parameters per frame (3 × 30): the visual dimension every stream agrees on.
-pub const N_VISUAL: usize = mouthsync_data::VISUAL_DIM;
-const _: () = assert!(3 * PARAMS_PER_CHANNEL == N_VISUAL);
+// The three channels' coefficients are the visual parameters every stream agrees on.
+const _: () = assert!(3 * PARAMS_PER_CHANNEL == mouthsync_data::VISUAL_DIM);
 /// Components summed side by side by [`EigenlipBasis::project_many`].
 const LANES: usize = 8;
 

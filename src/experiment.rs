@@ -4,13 +4,14 @@
 use crate::baseline::{global_mean, Ridge};
 use crate::corpus::Corpus;
 use crate::dataset::load_utterances;
-use crate::eigenlip::{upsample_25_to_100, N_VISUAL};
+use crate::eigenlip::upsample_25_to_100;
 use crate::error::{Error, Result};
 use crate::eval::{mean_filter3, score, Scores};
 use crate::model::{truncate_basis, ModelFile, System, SystemKind};
 use crate::prepare::{audio_features, mouth_track};
 use crate::speaker::WarpChoice;
 use crate::store::{AudioEntry, FeatureStore, MouthEntry};
+use mouthsync_data::VISUAL_DIM;
 use mouthsync_models::avam::VisualStream;
 use mouthsync_models::data::AUDIO_DIM;
 use mouthsync_models::invert::InvertOptions;
@@ -185,7 +186,7 @@ pub fn train_system(
     let visual_mean = if mean_norm {
         let g = global_mean(&utts);
         for u in &mut utts {
-            crate::eval::mean_normalise(&mut u.visual, N_VISUAL, &g);
+            crate::eval::mean_normalise(&mut u.visual, VISUAL_DIM, &g);
         }
         Some(g)
     } else {
@@ -195,7 +196,7 @@ pub fn train_system(
         .map_err(|e| Error::Invalid(format!("training: {e}")))?;
     let trajectory = {
         let visual: Vec<&[f32]> = utts.iter().map(|u| u.visual.as_slice()).collect();
-        Some(crate::trajectory::GlobalVariance::fit(&visual, N_VISUAL)?)
+        Some(crate::trajectory::GlobalVariance::fit(&visual, VISUAL_DIM)?)
     };
     // The copies come after the visual statistics, which stay those of the recordings.
     if !norm.perturb.is_empty() {
@@ -542,14 +543,14 @@ pub fn front_ends(
 /// normalised.
 pub fn actual_visual(model: &ModelFile, input: &EvalInput) -> Result<Vec<f32>> {
     let m = &input.mouth;
-    let mut v = Vec::with_capacity(m.n_frames() * N_VISUAL);
+    let mut v = Vec::with_capacity(m.n_frames() * VISUAL_DIM);
     for k in 0..m.n_frames() {
         let crop = m
             .crop(k)
             .ok_or_else(|| Error::Invalid(format!("{}: truncated mouth crops", input.id)))?;
         v.extend(model.eigenlips.visual_params(&crop)?);
     }
-    let up = upsample_25_to_100(&v, N_VISUAL, input.audio.n_frames);
+    let up = upsample_25_to_100(&v, VISUAL_DIM, input.audio.n_frames);
     Ok(crate::cross_fit::actual_in_units(
         &model.normaliser,
         model.visual_mean.as_deref(),
@@ -572,7 +573,7 @@ pub fn estimated_visual(
             let est = model.estimate(&f.data, f.n_frames())?;
             tick();
             let est = if smooth {
-                mean_filter3(&est, N_VISUAL)
+                mean_filter3(&est, VISUAL_DIM)
             } else {
                 est
             };

@@ -10,6 +10,7 @@ use crate::eval::Normaliser;
 use crate::speaker::{Adaptation, SpeakerNorm, WarpChoice};
 use crate::synth::{CandidateSet, MouthSynth};
 use crate::trajectory::GlobalVariance;
+use mouthsync_data::VISUAL_DIM;
 use mouthsync_models::avam::Avam;
 use mouthsync_models::avpm::Avpm;
 use mouthsync_models::avtm::Avtm;
@@ -160,7 +161,7 @@ impl ModelFile {
     /// [`CHUNK_FRAMES`] (cross-faded over [`CHUNK_OVERLAP`] frames), so memory stays bounded
     /// whatever the length.
     pub fn estimate(&self, audio: &[f32], n_frames: usize) -> Result<Vec<f32>> {
-        const D: usize = crate::eigenlip::N_VISUAL;
+        const D: usize = VISUAL_DIM;
         if audio.len() != n_frames * 39 || n_frames == 0 {
             return Err(Error::Invalid(format!(
                 "estimate: {} audio values for {n_frames} frames of 39",

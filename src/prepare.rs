@@ -10,12 +10,13 @@
 
 use crate::blob;
 use crate::corpus::{is_dev, read_alignment, AlignedWord, Corpus};
-use crate::eigenlip::{upsample_25_to_100, EigenlipBasis, N_VISUAL, PARAMS_PER_CHANNEL};
+use crate::eigenlip::{upsample_25_to_100, EigenlipBasis, PARAMS_PER_CHANNEL};
 use crate::error::{Error, Result};
 use crate::labels::{format_labels, StateSpan};
 use crate::lexicon::Lexicon;
 use crate::phones::{N_PHONES, SIL, SP};
 use crate::store::*;
+use mouthsync_data::VISUAL_DIM;
 use mouthsync_hmm::align::{AlignUtterance, Aligner, AlignerConfig, WordSegment};
 use rayon::prelude::*;
 use std::path::Path;
@@ -297,19 +298,19 @@ pub fn prepare(
             }
             let audio = store.audio(id)?;
             let mouth = store.mouth(id)?;
-            let mut video_rate = Vec::with_capacity(mouth.n_frames() * N_VISUAL);
+            let mut video_rate = Vec::with_capacity(mouth.n_frames() * VISUAL_DIM);
             for k in 0..mouth.n_frames() {
                 let crop = mouth
                     .crop(k)
                     .ok_or_else(|| Error::bad_file(store.mouth_path(id), "truncated crops"))?;
                 video_rate.extend(basis.project(&crop, PARAMS_PER_CHANNEL)?);
             }
-            let frame_rate = upsample_25_to_100(&video_rate, N_VISUAL, audio.n_frames);
+            let frame_rate = upsample_25_to_100(&video_rate, VISUAL_DIM, audio.n_frames);
             blob::save(
                 &vp,
                 VISUAL_KIND,
                 &VisualEntry {
-                    dim: N_VISUAL,
+                    dim: VISUAL_DIM,
                     video_rate,
                     frame_rate,
                 },

@@ -75,6 +75,7 @@ use crate::aligner::DialogAligner;
 use crate::bundled;
 use crate::error::{Error, Result};
 use crate::model::{chunk_spans, chunk_weight, ModelFile, System};
+use mouthsync_data::VISUAL_DIM;
 use mouthsync_hmm::Posteriors;
 use mouthsync_models::avam::articulators::{
     Config, ARTICULATOR_NAMES, CARDINALITIES, N_ARTICULATORS, VALUE_NAMES,
@@ -119,10 +120,8 @@ pub fn noise_floor_db(loudness_db: &[f32]) -> f32 {
     v[((v.len() - 1) as f64 * NOISE_FLOOR_QUANTILE) as usize]
 }
 
-/// `HH` in the phone table (a test checks it against the table).
-const PHONE_HH: usize = 15;
 use mouthsync_data::STATES_PER_PHONE;
-use mouthsync_phonetics::{N_PHONES, SIL as PHONE_SIL, SP as PHONE_SP};
+use mouthsync_phonetics::{HH as PHONE_HH, N_PHONES, SIL as PHONE_SIL, SP as PHONE_SP};
 
 /// One 10 ms frame of an analysis.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -675,7 +674,7 @@ impl LipSync {
                 }
             }
         };
-        const D: usize = crate::eigenlip::N_VISUAL;
+        const D: usize = VISUAL_DIM;
         let mut v32 = vec![0f32; D];
         for (t, f) in frames.iter_mut().enumerate() {
             for (o, &x) in v32.iter_mut().zip(&visual[t * D..(t + 1) * D]) {
@@ -710,16 +709,5 @@ mod tests {
         assert_eq!(cues.len(), 1);
         assert_eq!((cues[0].shape, cues[0].end), (Shape::X, 100.0 / 16_000.0));
         assert_eq!(a.warnings.len(), 1);
-    }
-}
-
-#[cfg(test)]
-mod phone_table_tests {
-    #[test]
-    fn hh_is_the_tables() {
-        assert_eq!(
-            mouthsync_phonetics::phone_id("HH").unwrap(),
-            super::PHONE_HH
-        );
     }
 }

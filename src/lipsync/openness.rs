@@ -10,11 +10,11 @@
 //! and the teeth are a few eigenlips), and ridge regularisation keeps it stable on the few
 //! hundred candidates.
 
-use crate::eigenlip::N_VISUAL;
 use crate::error::{Error, Result};
 use crate::model::ModelFile;
-use faer::linalg::solvers::Solve;
-use faer::{Mat, MatRef, Side};
+use faer::{Mat, MatRef};
+use mouthsync_data::VISUAL_DIM;
+use mouthsync_models::linalg::ridge_solve;
 
 /// Linear map from visual parameters to the mouth opening, with the scale that maps the
 /// training mouths' opening range onto 0–1.
@@ -49,7 +49,7 @@ impl OpennessHead {
     /// feature variance, the bias unpenalised).
     pub fn fit_samples(xs: &[Vec<f32>], ys: &[f64]) -> Result<Self> {
         let n = xs.len();
-        if n != ys.len() || n < 2 || xs.iter().any(|x| x.len() != N_VISUAL) {
+        if n != ys.len() || n < 2 || xs.iter().any(|x| x.len() != VISUAL_DIM) {
             return Err(Error::Invalid(
                 "opening read-out: need ≥ 2 samples of 90 parameters".into(),
             ));
@@ -57,7 +57,7 @@ impl OpennessHead {
         if ys.iter().any(|y| !y.is_finite()) || xs.iter().flatten().any(|v| !v.is_finite()) {
             return Err(Error::Invalid("opening read-out: non-finite sample".into()));
         }
-        let d = N_VISUAL;
+        let d = VISUAL_DIM;
         let mean_x: Vec<f64> = (0..d)
             .map(|j| xs.iter().map(|x| f64::from(x[j])).sum::<f64>() / n as f64)
             .collect();
@@ -75,16 +75,8 @@ impl OpennessHead {
         }
         let trace: f64 = (0..d).map(|i| xtx[(i, i)]).sum();
         let lambda = 1e-3 * trace / d as f64 + 1e-9;
-        for i in 0..d {
-            xtx[(i, i)] += lambda;
-            for j in 0..i {
-                xtx[(j, i)] = xtx[(i, j)];
-            }
-        }
-        let w = xtx
-            .llt(Side::Lower)
-            .map_err(|_| Error::Invalid("opening read-out: singular system".into()))?
-            .solve(&xty);
+        let w = ridge_solve(xtx, &xty, d, lambda)
+            .map_err(|_| Error::Invalid("opening read-out: singular system".into()))?;
         let weights: Vec<f64> = (0..d).map(|i| w[(i, 0)]).collect();
         let bias = mean_y - weights.iter().zip(&mean_x).map(|(a, b)| a * b).sum::<f64>();
         let mut sorted = ys.to_vec();
@@ -130,13 +122,13 @@ fn project_all(model: &ModelFile, images: &[image::RgbImage]) -> Result<Vec<Vec<
     if images
         .iter()
         .any(|im| im.dimensions() != (b.width, b.height))
-        || k * 3 != N_VISUAL
+        || k * 3 != VISUAL_DIM
     {
         return Err(Error::Invalid(
             "candidate mouths do not match the eigenlip basis".into(),
         ));
     }
-    let mut out = vec![Vec::with_capacity(N_VISUAL); images.len()];
+    let mut out = vec![Vec::with_capacity(VISUAL_DIM); images.len()];
     let mut xs = vec![0f32; images.len() * p];
     for c in 0..3 {
         for (row, im) in xs.chunks_exact_mut(p).zip(images) {
@@ -189,12 +181,12 @@ mod tests {
             ((s >> 33) as f64 / (1u64 << 31) as f64) as f32 - 0.5
         };
         for _ in 0..300 {
-            let x: Vec<f32> = (0..N_VISUAL).map(|_| rnd()).collect();
+            let x: Vec<f32> = (0..VISUAL_DIM).map(|_| rnd()).collect();
             ys.push(2.0 * f64::from(x[0]) - f64::from(x[5]) + 1.0);
             xs.push(x);
         }
         let h = OpennessHead::fit_samples(&xs, &ys).unwrap();
-        let mut probe = vec![0.0f32; N_VISUAL];
+        let mut probe = vec![0.0f32; VISUAL_DIM];
         assert!((h.opening_px(&probe) - 1.0).abs() < 0.02);
         probe[0] = 0.25;
         assert!((h.opening_px(&probe) - 1.5).abs() < 0.02);

@@ -11,9 +11,10 @@
 use super::{clip_path, Clip, Manifest, Result, SplitMix, StudyError, CLIPS, MANIFEST, ORIGINAL};
 use crate::animate::{render_params, AnimateOptions, StageTimes};
 use crate::corpus::Corpus;
-use crate::eigenlip::{upsample_25_to_100, N_VISUAL, PARAMS_PER_CHANNEL};
+use crate::eigenlip::{upsample_25_to_100, PARAMS_PER_CHANNEL};
 use crate::model::ModelFile;
 use crate::speaker::WarpChoice;
+use mouthsync_data::VISUAL_DIM;
 use mouthsync_render::{FaceAssets, Soundtrack, VideoConfig, VideoWriter};
 use std::path::{Path, PathBuf};
 
@@ -171,9 +172,9 @@ pub fn make_study(
 /// estimates are (so appearance drift of the recording does not mark the Ori clips).
 pub fn real_mouth(model: &ModelFile, video: &Path, n100: usize) -> Result<Vec<f32>> {
     let v = tracked_params(model, video, PARAMS_PER_CHANNEL)?;
-    let mut up = upsample_25_to_100(&v, N_VISUAL, n100);
+    let mut up = upsample_25_to_100(&v, VISUAL_DIM, n100);
     if let Some(g) = &model.visual_mean {
-        crate::eval::mean_normalise(&mut up, N_VISUAL, g);
+        crate::eval::mean_normalise(&mut up, VISUAL_DIM, g);
     }
     Ok(up)
 }

@@ -40,7 +40,6 @@ pub use live::{open_live, LiveInput, PcmLayout, SampleFormat};
 pub use mfcc::{
     append_dynamics, deltas, mel, mfcc_0_d_a, mfcc_0_d_a_audio, static_cepstra, DeltaStream,
     Features, FreqWarp, Mfcc, MfccConfig, MfccExtractor, MfccStream, Spectra, C0_COLUMN,
-    MFCC_0_D_A_DIM,
 };
 pub use norm::{cmvn, column_stats, RunningCmvn, CMVN_VAR_FLOOR};
 pub use pitch::pitch_shift;

@@ -41,9 +41,6 @@ use realfft::{RealFftPlanner, RealToComplex};
 use crate::decode::{check_finite, check_sample_rate, Audio};
 use crate::error::AudioError;
 
-/// Dimension of HTK `MFCC_0_D_A` features with the default configuration (13 × 3): the audio
-/// dimension every stream agrees on.
-pub const MFCC_0_D_A_DIM: usize = mouthsync_data::AUDIO_DIM;
 /// Column of `C0` in the default configuration (after `c1..c12`).
 pub const C0_COLUMN: usize = 12;
 

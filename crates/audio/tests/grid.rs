@@ -5,8 +5,9 @@ mod common;
 
 use common::{grid_flac, shared_dir};
 use mouthsync_audio::{
-    decode_file, load_16k, mfcc_0_d_a_audio, resampled_len, MfccConfig, C0_COLUMN, MFCC_0_D_A_DIM,
+    decode_file, load_16k, mfcc_0_d_a_audio, resampled_len, MfccConfig, C0_COLUMN,
 };
+use mouthsync_data::AUDIO_DIM;
 
 /// (start, end, word) in seconds from a GRID `.align` file (units of 1/25000 s).
 fn read_align(id: &str) -> Vec<(f64, f64, String)> {
@@ -39,7 +40,7 @@ fn grid_utterance_through_the_front_end() {
     assert_eq!(n16, resampled_len(native.samples.len(), 44_100, 16_000));
 
     let feats = mfcc_0_d_a_audio(&audio, &MfccConfig::default()).expect("mfcc");
-    assert_eq!(feats.dim, MFCC_0_D_A_DIM);
+    assert_eq!(feats.dim);
     assert_eq!(feats.n_frames(), (n16 - 400) / 160 + 1);
     assert!(
         (295..=300).contains(&feats.n_frames()),

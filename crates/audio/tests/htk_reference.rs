@@ -4,7 +4,8 @@
 //! floored at 1, DCT, liftering 22, C0, regression deltas and accelerations with window 2),
 //! run once on a generated signal; its output is committed beside it (CI needs no Python).
 
-use mouthsync_audio::{decode_file, mfcc_0_d_a, MfccConfig, MFCC_0_D_A_DIM};
+use mouthsync_audio::{decode_file, mfcc_0_d_a, MfccConfig};
+use mouthsync_data::AUDIO_DIM;
 use std::path::Path;
 
 #[test]
@@ -19,7 +20,7 @@ fn mfcc_0_d_a_matches_the_independent_htk_reference() {
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
     let ours = mfcc_0_d_a(&audio.samples, &MfccConfig::default()).unwrap();
-    assert_eq!(ours.dim, MFCC_0_D_A_DIM);
+    assert_eq!(ours.dim);
     assert_eq!(ours.n_frames(), reference.len());
     assert_eq!(reference.len(), 28);
     let mut worst = (0.0f64, 0usize, 0usize);

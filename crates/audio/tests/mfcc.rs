@@ -3,12 +3,13 @@
 
 mod common;
 
+use mouthsync_data::AUDIO_DIM;
 use std::f64::consts::PI;
 
 use common::{test_signal, Lcg};
 use mouthsync_audio::{
     append_dynamics, deltas, mfcc_0_d_a, mfcc_0_d_a_audio, static_cepstra, Audio, AudioError,
-    DeltaStream, Features, MfccConfig, MfccExtractor, MfccStream, C0_COLUMN, MFCC_0_D_A_DIM,
+    DeltaStream, Features, MfccConfig, MfccExtractor, MfccStream, C0_COLUMN,
 };
 
 /// HTK's MFCC_0 static vector `[c1..c12, c0]` for one 400-sample window at 16 kHz, written out
@@ -95,7 +96,7 @@ fn frames_match_by_hand_htk_computation() {
     let x = test_signal(8000, 16_000);
     let cfg = MfccConfig::default();
     let feats = mfcc_0_d_a(&x, &cfg).expect("mfcc");
-    assert_eq!(feats.dim, MFCC_0_D_A_DIM);
+    assert_eq!(feats.dim);
     assert_eq!(feats.n_frames(), (8000 - 400) / 160 + 1);
     let extractor = MfccExtractor::new(cfg).expect("extractor");
 

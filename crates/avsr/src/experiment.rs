@@ -39,7 +39,8 @@ use crate::model::{
 };
 use crate::noise::BabblePool;
 use crate::score::{align, ScoreCounts};
-use mouthsync_audio::{MfccConfig, MfccExtractor, MFCC_0_D_A_DIM};
+use mouthsync_audio::{MfccConfig, MfccExtractor};
+use mouthsync_data::AUDIO_DIM;
 use mouthsync_hmm::UtteranceSpec;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -600,7 +601,7 @@ pub fn train_audio_stream(
             states: &u.states,
         })
         .collect();
-    let mut stream = train_from_labels(&lab, MFCC_0_D_A_DIM, stream_cfg)?;
+    let mut stream = train_from_labels(&lab, AUDIO_DIM, stream_cfg)?;
     let specs: Vec<UtteranceSpec> = utts
         .iter()
         .map(|u| UtteranceSpec::from_phones(&u.phones))

@@ -14,7 +14,7 @@ pub mod data;
 pub mod error;
 pub mod invert;
 pub mod joint_bank;
-mod linalg;
+pub mod linalg;
 pub mod net_hmm;
 pub mod network;
 mod packed;

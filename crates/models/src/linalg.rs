@@ -1,13 +1,22 @@
-//! Dense linear algebra of the regressions fitted in this crate (on faer).
+//! Dense linear algebra of the project's regressions (on faer): the one ridge solver.
 
 use faer::linalg::cholesky::llt::factor::LltError;
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
 
-/// Solves the ridge normal equations `(XᵀX + λ D) W = XᵀY` for the unknowns of a design whose
-/// last column is the intercept: `D` shrinks the first `n_penalised` unknowns by `ridge`, the
-/// intercept by a whisker (`1e-9`) that only keeps the system definite.
-pub(crate) fn ridge_solve(
+/// Solves the ridge normal equations `(XᵀX + λ D) W = XᵀY` by Cholesky: `D` shrinks the first
+/// `n_penalised` unknowns by `ridge`, and any after them (an intercept column) by a whisker
+/// (`1e-9`) that only keeps the system definite. Only the lower triangle of `xtx` is read.
+///
+/// ```
+/// use faer::Mat;
+/// // x = [1, 2, 3] with an intercept column; y = 2x + 1: a negligible ridge recovers it.
+/// let x = Mat::from_fn(3, 2, |i, j| if j == 0 { (i + 1) as f64 } else { 1.0 });
+/// let y = Mat::from_fn(3, 1, |i, _| 2.0 * (i + 1) as f64 + 1.0);
+/// let w = mouthsync_models::linalg::ridge_solve(x.transpose() * &x, &(x.transpose() * &y), 1, 1e-12).unwrap();
+/// assert!((w[(0, 0)] - 2.0).abs() < 1e-6 && (w[(1, 0)] - 1.0).abs() < 1e-6);
+/// ```
+pub fn ridge_solve(
     mut xtx: Mat<f64>,
     xty: &Mat<f64>,
     n_penalised: usize,
@@ -16,7 +25,9 @@ pub(crate) fn ridge_solve(
     for i in 0..n_penalised {
         xtx[(i, i)] += ridge;
     }
-    xtx[(n_penalised, n_penalised)] += 1e-9;
+    for i in n_penalised..xtx.nrows() {
+        xtx[(i, i)] += 1e-9;
+    }
     Ok(xtx.llt(Side::Lower)?.solve(xty))
 }
 

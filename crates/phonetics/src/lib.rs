@@ -54,9 +54,32 @@ pub const N_PHONES: usize = PHONES.len();
 pub type PhoneId = usize;
 
 /// Id of `sil`.
-pub const SIL: PhoneId = 39;
+pub const SIL: PhoneId = table_id("sil");
 /// Id of `sp`.
-pub const SP: PhoneId = 40;
+pub const SP: PhoneId = table_id("sp");
+/// Id of `HH` (the one consonant whose mouth is the following vowel's).
+pub const HH: PhoneId = table_id("HH");
+
+/// The id of a name spelt exactly as in [`PHONES`], found when the crate is compiled (a name not
+/// in the table fails the build).
+const fn table_id(name: &str) -> PhoneId {
+    let want = name.as_bytes();
+    let mut i = 0;
+    while i < PHONES.len() {
+        let have = PHONES[i].as_bytes();
+        if have.len() == want.len() {
+            let mut k = 0;
+            while k < have.len() && have[k] == want[k] {
+                k += 1;
+            }
+            if k == have.len() {
+                return i;
+            }
+        }
+        i += 1;
+    }
+    panic!("not in the phone table")
+}
 
 /// Looks a phone up by name; CMUdict stress digits (`AH0`) are stripped, case is ignored.
 pub fn phone_id(name: &str) -> Result<PhoneId> {
@@ -270,6 +293,9 @@ mod tests {
             Err(PhoneticsError::UnknownPhone(_))
         ));
         assert!(is_silence(SIL) && is_silence(SP) && !is_silence(0));
+        // Model files index phones by these ids.
+        assert_eq!((SIL, SP, HH), (39, 40, 15));
+        assert_eq!(phone_name(HH), "HH");
     }
 
     #[test]
