@@ -24,6 +24,7 @@ use mouthsync::dataset::load_utterances;
 use mouthsync::eval::{mean_normalise, score, Normaliser};
 use mouthsync::model::ModelFile;
 use mouthsync::store::FeatureStore;
+use mouthsync_data::Frames;
 use mouthsync_models::avam::{self, Avam, AvamConfig};
 use mouthsync_models::data::{AvUtterance, VISUAL_DIM};
 use mouthsync_models::invert::{Init, Invert, InvertOptions};
@@ -93,7 +94,10 @@ fn main() -> Result<()> {
                 let t = Instant::now();
                 let est: Vec<Vec<f32>> = dev
                     .par_iter()
-                    .map(|u| m.estimate(&u.audio, u.n_frames).map(|e| norm.apply(&e)))
+                    .map(|u| {
+                        let audio = Frames::with_frames(u.audio.clone(), u.n_frames)?;
+                        m.estimate(&audio).map(|e| norm.apply(e.as_slice()))
+                    })
                     .collect::<mouthsync::error::Result<_>>()?;
                 report(p, est, t.elapsed().as_secs_f64())?;
             }

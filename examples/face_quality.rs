@@ -198,7 +198,7 @@ fn main() -> Result<()> {
                         }
                         mouthsync::eigenlip::upsample_25_to_100(&v, 90, f.n_frames())
                     } else {
-                        model.estimate(&f.data, f.n_frames())?
+                        model.estimate(&f)?.into_vec()
                     };
                     render_params(
                         &est,

@@ -50,7 +50,7 @@ fn main() -> anyhow::Result<()> {
                 let f = c.files(id);
                 let au = mouthsync_audio::load_16k(f.audio.as_ref().unwrap()).unwrap();
                 let (feats, _) = m.features(&au.samples, ls.warp).unwrap();
-                let v = m.estimate(&feats.data, feats.n_frames()).unwrap();
+                let v = m.estimate(&feats).unwrap().into_vec();
                 let o: Vec<f64> = v
                     .chunks_exact(90)
                     .map(|p| f64::from(ls.openness().opening(p)))

@@ -198,7 +198,7 @@ fn main() -> Result<()> {
                     let a = ls.analyse(&samples, &mouthsync::lipsync::Constraint::None)?;
                     let s = score(&x.id, &a, real, *fps, &rules, &set);
                     let (f, ad) = model.features(&samples, *warp)?;
-                    let est = model.estimate(&f.data, f.n_frames())?;
+                    let est = model.estimate(&f)?.into_vec();
                     let mut sink = FrameBuffer::new(25.0);
                     render_params(
                         &est,

@@ -144,7 +144,7 @@ impl HeldOutEstimator {
                 f.n_frames()
             )));
         }
-        let mut est = m.estimate(&f.data, n_frames)?;
+        let mut est = m.estimate(&f)?.into_vec();
         if let Some(shift) = &self.shifts[k] {
             for row in est.chunks_mut(VISUAL_DIM) {
                 for (x, s) in row.iter_mut().zip(shift) {

@@ -59,6 +59,7 @@ impl From<mouthsync_data::DataError> for Error {
             D::Io { path, source } => Error::Io { path, source },
             D::BadFile { path, msg } => Error::BadFile { path, msg },
             D::Parse { path, line, msg } => Error::Parse { path, line, msg },
+            shape @ D::Shape { .. } => Error::Invalid(shape.to_string()),
         }
     }
 }

@@ -570,7 +570,7 @@ pub fn estimated_visual(
         .par_iter()
         .map(|x| {
             let (f, _) = model.features(&x.samples, warp)?;
-            let est = model.estimate(&f.data, f.n_frames())?;
+            let est = model.estimate(&f)?.into_vec();
             tick();
             let est = if smooth {
                 mean_filter3(&est, VISUAL_DIM)

@@ -10,7 +10,7 @@ use crate::eval::Normaliser;
 use crate::speaker::{Adaptation, SpeakerNorm, WarpChoice};
 use crate::synth::{CandidateSet, MouthSynth};
 use crate::trajectory::GlobalVariance;
-use mouthsync_data::VISUAL_DIM;
+use mouthsync_data::{Frames, Mfcc, Visual, VISUAL_DIM};
 use mouthsync_models::avam::Avam;
 use mouthsync_models::avpm::Avpm;
 use mouthsync_models::avtm::Avtm;
@@ -152,28 +152,30 @@ impl ModelFile {
         &self,
         samples16k: &[f32],
         warp: WarpChoice,
-    ) -> Result<(mouthsync_audio::Features, Adaptation)> {
-        self.speaker_norm.features(samples16k, warp)
+    ) -> Result<(Frames<Mfcc>, Adaptation)> {
+        let (feats, adaptation) = self.speaker_norm.features(samples16k, warp)?;
+        Ok((Frames::new(feats.data)?, adaptation))
     }
 
     /// Estimates the visual parameters (row-major `T × 90`, in eigenlip units) of every 100 Hz
     /// frame of an utterance's MFCCs. Long input is inverted in overlapping chunks of
     /// [`CHUNK_FRAMES`] (cross-faded over [`CHUNK_OVERLAP`] frames), so memory stays bounded
     /// whatever the length.
-    pub fn estimate(&self, audio: &[f32], n_frames: usize) -> Result<Vec<f32>> {
+    pub fn estimate(&self, audio: &Frames<Mfcc>) -> Result<Frames<Visual>> {
         const D: usize = VISUAL_DIM;
-        if audio.len() != n_frames * 39 || n_frames == 0 {
-            return Err(Error::Invalid(format!(
-                "estimate: {} audio values for {n_frames} frames of 39",
-                audio.len()
-            )));
+        let n_frames = audio.n_frames();
+        if n_frames == 0 {
+            return Err(Error::Invalid("estimate: no audio frames".into()));
         }
         if n_frames <= CHUNK_FRAMES {
-            return self.estimate_chunk(audio, n_frames);
+            return Ok(Frames::with_frames(
+                self.estimate_chunk(audio.as_slice(), n_frames)?,
+                n_frames,
+            )?);
         }
         let mut out = vec![0.0f32; n_frames * D];
         for (start, end) in chunk_spans(n_frames) {
-            let est = self.estimate_chunk(&audio[start * 39..end * 39], end - start)?;
+            let est = self.estimate_chunk(audio.span(start, end), end - start)?;
             for t in start..end {
                 let w = chunk_weight(start, t);
                 for d in 0..D {
@@ -182,7 +184,7 @@ impl ModelFile {
                 }
             }
         }
-        Ok(out)
+        Ok(Frames::with_frames(out, n_frames)?)
     }
 
     fn estimate_chunk(&self, audio: &[f32], n_frames: usize) -> Result<Vec<f32>> {

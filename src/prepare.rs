@@ -78,7 +78,7 @@ pub fn audio_features_warning(path: &Path) -> Result<(AudioEntry, Vec<String>)> 
     let data: Vec<f32> = (0..n_frames).flat_map(|t| mfcc.row(t).to_vec()).collect();
     let entry = AudioEntry {
         n_frames,
-        dim: 39,
+        dim: mfcc.dim,
         data,
         duration: audio.duration_secs(),
     };

@@ -8,6 +8,7 @@ mod common;
 
 use mouthsync::model::{chunk_spans, ModelFile, System, CHUNK_FRAMES, CHUNK_OVERLAP};
 use mouthsync::speaker::WarpChoice;
+use mouthsync_data::Frames;
 use mouthsync_models::invert::Invert;
 
 const D: usize = 90;
@@ -57,7 +58,7 @@ fn chunked_inversion_of_long_input_matches_the_pieces_and_is_continuous() {
     let spans = chunk_spans(n);
     assert!(spans.len() >= 2, "{spans:?}");
     let t0 = std::time::Instant::now();
-    let est = model.estimate(&f.data, n).unwrap();
+    let est = model.estimate(&f).unwrap().into_vec();
     eprintln!(
         "{n} frames ({:.1} s) in chunks {spans:?}: {:.1} s",
         n as f64 / 100.0,
@@ -70,7 +71,10 @@ fn chunked_inversion_of_long_input_matches_the_pieces_and_is_continuous() {
     // overlap, between the two chunks' estimates.
     let pieces: Vec<Vec<f32>> = spans
         .iter()
-        .map(|&(s, e)| model.estimate(&f.data[s * 39..e * 39], e - s).unwrap())
+        .map(|&(s, e)| {
+            let piece = Frames::with_frames(f.span(s, e).to_vec(), e - s).unwrap();
+            model.estimate(&piece).unwrap().into_vec()
+        })
         .collect();
     let piece = |k: usize, t: usize| &pieces[k][(t - spans[k].0) * D..(t - spans[k].0 + 1) * D];
     let mut worst_piece = 0.0f32;
@@ -104,7 +108,7 @@ fn chunked_inversion_of_long_input_matches_the_pieces_and_is_continuous() {
     // away from the seams, and close across them.
     let whole = match &model.system {
         System::Avam(m) => {
-            m.invert_with(&f.data, n, model.init, &model.invert)
+            m.invert_with(f.as_slice(), n, model.init, &model.invert)
                 .unwrap()
                 .visual
         }

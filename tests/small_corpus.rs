@@ -416,7 +416,7 @@ fn invert_writes_the_models_estimate_per_frame() {
     let m = ModelFile::load(&model).unwrap();
     let a = mouthsync_audio::load_16k(&audio).unwrap();
     let (feats, _) = m.features(&a.samples, WarpChoice::Auto).unwrap();
-    let est = m.estimate(&feats.data, feats.n_frames()).unwrap();
+    let est = m.estimate(&feats).unwrap().into_vec();
     assert_eq!(rows.len(), feats.n_frames());
     let mut worst = 0.0f32;
     for (t, r) in rows.iter().enumerate() {
@@ -603,7 +603,7 @@ fn train_writes_a_model_of_the_stores_training_split() {
     // It inverts: an estimate per frame that moves.
     let a = mouthsync_audio::load_16k(&common::grid().join("audio/bbas3a.flac")).unwrap();
     let (feats, _) = m.features(&a.samples, WarpChoice::Auto).unwrap();
-    let est = m.estimate(&feats.data, feats.n_frames()).unwrap();
+    let est = m.estimate(&feats).unwrap().into_vec();
     assert_eq!(est.len(), feats.n_frames() * 90);
     run_err(
         &[
@@ -832,7 +832,7 @@ fn avsr_estimates_each_utterance_with_a_model_that_never_saw_it() {
     let id = &train[0];
     let audio = mouthsync_audio::load_16k(&f.corpus.join(format!("audio/{id}.flac"))).unwrap();
     let (feats, _) = fold_b.features(&audio.samples, WarpChoice::Auto).unwrap();
-    let raw = fold_b.estimate(&feats.data, feats.n_frames()).unwrap();
+    let raw = fold_b.estimate(&feats).unwrap().into_vec();
     let got = est.estimate(id, &audio.samples, feats.n_frames()).unwrap();
     assert_ne!(fold_b.normaliser, full.normaliser);
     let (g, gb) = (

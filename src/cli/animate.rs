@@ -3,7 +3,7 @@
 
 use crate::cli::batch;
 use crate::cli::log::{Console, Level, Log};
-use crate::cli::{read_params_csv, warn_all};
+use crate::cli::warn_all;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use image::RgbImage;
@@ -186,7 +186,11 @@ impl AnimatePlan {
         warn_all(&input.warnings);
         times.decode = t0.elapsed();
         let (v100, n100) = match &self.params {
-            Some(p) => read_params_csv(p)?,
+            Some(p) => {
+                let v = mouthsync_data::visual_csv::read_visual_csv(p)?;
+                let n = v.n_frames();
+                (v.into_vec(), n)
+            }
             None => {
                 let t1 = std::time::Instant::now();
                 let (feats, adapt) = self.model.features(&input.samples_16k, self.warp)?;
@@ -195,7 +199,7 @@ impl AnimatePlan {
                 times.features = t1.elapsed();
                 times.warp = Some(adapt.warp);
                 let t2 = std::time::Instant::now();
-                let v = self.model.estimate(&feats.data, feats.n_frames())?;
+                let v = self.model.estimate(&feats)?.into_vec();
                 times.inversion = t2.elapsed();
                 (v, feats.n_frames())
             }

@@ -8,6 +8,7 @@ use mouthsync::corpus::Corpus;
 use mouthsync::experiment::{self, Evaluation};
 use mouthsync::prepare::Progress as _;
 use mouthsync::speaker::WarpChoice;
+use mouthsync_data::VISUAL_DIM;
 use mouthsync_models::invert::Init;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -125,7 +126,8 @@ pub fn run(args: EvalArgs, warp: WarpChoice) -> Result<()> {
         let (name, est, _) = ev.systems.last().expect("at least one model");
         let items: Vec<(String, Vec<f32>, Vec<f32>)> = (0..ev.ids.len().min(8))
             .map(|i| {
-                let col = |m: &Vec<f32>| m.iter().step_by(90).copied().collect::<Vec<f32>>();
+                let col =
+                    |m: &Vec<f32>| m.iter().step_by(VISUAL_DIM).copied().collect::<Vec<f32>>();
                 (
                     format!("{} ({name})", ev.ids[i]),
                     col(&ev.actual[i]),
@@ -144,10 +146,14 @@ fn write_dumps(ev: &Evaluation, dir: &Path) -> Result<()> {
         write_csv(
             &dir.join("actual").join(format!("{id}.csv")),
             &ev.actual[i],
-            90,
+            VISUAL_DIM,
         )?;
         for (name, est, _) in &ev.systems {
-            write_csv(&dir.join(name).join(format!("{id}.csv")), &est[i], 90)?;
+            write_csv(
+                &dir.join(name).join(format!("{id}.csv")),
+                &est[i],
+                VISUAL_DIM,
+            )?;
         }
     }
     Ok(())

@@ -1,11 +1,10 @@
 //! `mouthsync invert`: audio → visual parameters by Baum–Welch inversion, as CSV.
 
-use crate::cli::{warn_all, write_csv};
+use crate::cli::{warn_all, write_frames_csv};
 use anyhow::Result;
 use clap::Args;
 use mouthsync::model::ModelFile;
 use mouthsync::speaker::WarpChoice;
-use mouthsync_data::VISUAL_DIM;
 use mouthsync_files::note;
 use std::path::PathBuf;
 
@@ -31,8 +30,8 @@ pub fn run(args: &InvertArgs, warp: WarpChoice) -> Result<()> {
     let a16 = mouthsync_audio::load_16k(&args.audio)?;
     warn_all(&a16.warnings);
     let (feats, adapt) = model.features(&a16.samples, warp)?;
-    let v = model.estimate(&feats.data, feats.n_frames())?;
-    write_csv(&args.output, &v, VISUAL_DIM)?;
+    let v = model.estimate(&feats)?;
+    write_frames_csv(&args.output, &v)?;
     note!(
         "{} frames written to {} (speaker normalisation: {}, warp {:.2})",
         feats.n_frames(),

@@ -3,6 +3,7 @@
 
 use anyhow::{Context, Result};
 use mouthsync::blob;
+use mouthsync_data::{FrameKind, Frames};
 use mouthsync_files::note;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -20,11 +21,9 @@ pub(crate) fn print_stdout(text: &str) -> Result<()> {
     Ok(())
 }
 
-/// Visual parameters from a CSV ([`mouthsync_data::visual_csv`]) and their frame count.
-pub(crate) fn read_params_csv(path: &Path) -> Result<(Vec<f32>, usize)> {
-    let v = mouthsync_data::visual_csv::read_visual_csv(path)?;
-    let n = v.len() / mouthsync_data::VISUAL_DIM;
-    Ok((v, n))
+/// Writes frames as CSV, a frame a row.
+pub(crate) fn write_frames_csv<K: FrameKind>(path: &Path, frames: &Frames<K>) -> Result<()> {
+    write_csv(path, frames.as_slice(), K::DIM)
 }
 
 /// Writes `values` as CSV rows of `cols`, row by row (the text of 20 minutes of visual

@@ -120,7 +120,7 @@ pub fn noise_floor_db(loudness_db: &[f32]) -> f32 {
     v[((v.len() - 1) as f64 * NOISE_FLOOR_QUANTILE) as usize]
 }
 
-use mouthsync_data::STATES_PER_PHONE;
+use mouthsync_data::{Frames, Mfcc, STATES_PER_PHONE};
 use mouthsync_phonetics::{HH as PHONE_HH, N_PHONES, SIL as PHONE_SIL, SP as PHONE_SP};
 
 /// One 10 ms frame of an analysis.
@@ -550,10 +550,9 @@ impl LipSync {
             }
         };
         progress(PROGRESS_ALIGNED);
-        let mut frames =
-            self.analyse_features_with(&feats.data, n, labels.as_deref(), &mut |done| {
-                progress(PROGRESS_ALIGNED + (PROGRESS_ANALYSED - PROGRESS_ALIGNED) * done)
-            })?;
+        let mut frames = self.analyse_features_with(&feats, labels.as_deref(), &mut |done| {
+            progress(PROGRESS_ALIGNED + (PROGRESS_ANALYSED - PROGRESS_ALIGNED) * done)
+        })?;
         let loud = frame_loudness(samples16k, n);
         let hushed_below = noise_floor_db(&loud) + NOISE_FLOOR_MARGIN_DB;
         for (t, (f, l)) in frames.iter_mut().zip(loud).enumerate() {
@@ -573,29 +572,25 @@ impl LipSync {
         })
     }
 
-    /// Analyses MFCC_0_D_A features (`n × 39`), optionally with the phone state of every frame
-    /// clamped; long input is processed in overlapping 20 s chunks (bounded memory).
+    /// Analyses MFCC_0_D_A features, optionally with the phone state of every frame clamped;
+    /// long input is processed in overlapping 20 s chunks (bounded memory).
     pub fn analyse_features(
         &self,
-        mfcc: &[f32],
-        n: usize,
+        mfcc: &Frames<Mfcc>,
         labels: Option<&[(u16, u8)]>,
     ) -> Result<Vec<Frame>> {
-        self.analyse_features_with(mfcc, n, labels, &mut |_| {})
+        self.analyse_features_with(mfcc, labels, &mut |_| {})
     }
 
     fn analyse_features_with(
         &self,
-        mfcc: &[f32],
-        n: usize,
+        mfcc: &Frames<Mfcc>,
         labels: Option<&[(u16, u8)]>,
         progress: &mut dyn FnMut(f64),
     ) -> Result<Vec<Frame>> {
-        if n == 0 || mfcc.len() != n * 39 {
-            return Err(Error::Invalid(format!(
-                "analysis: {} feature values for {n} frames of 39",
-                mfcc.len()
-            )));
+        let n = mfcc.n_frames();
+        if n == 0 {
+            return Err(Error::Invalid("analysis: no feature frames".into()));
         }
         if labels.is_some_and(|l| l.len() != n) {
             return Err(Error::Invalid(
@@ -606,7 +601,7 @@ impl LipSync {
         let spans = chunk_spans(n);
         for (k, &(start, end)) in spans.iter().enumerate() {
             let chunk = self.analyse_chunk(
-                &mfcc[start * 39..end * 39],
+                mfcc.span(start, end),
                 end - start,
                 labels.map(|l| &l[start..end]),
             )?;
@@ -648,7 +643,8 @@ impl LipSync {
             None => {
                 let visual: Vec<f64> = self
                     .model
-                    .estimate(mfcc, n)?
+                    .estimate(&Frames::with_frames(mfcc.to_vec(), n)?)?
+                    .into_vec()
                     .into_iter()
                     .map(f64::from)
                     .collect();

@@ -50,9 +50,9 @@ impl OpennessHead {
     pub fn fit_samples(xs: &[Vec<f32>], ys: &[f64]) -> Result<Self> {
         let n = xs.len();
         if n != ys.len() || n < 2 || xs.iter().any(|x| x.len() != VISUAL_DIM) {
-            return Err(Error::Invalid(
-                "opening read-out: need ≥ 2 samples of 90 parameters".into(),
-            ));
+            return Err(Error::Invalid(format!(
+                "opening read-out: need ≥ 2 samples of {VISUAL_DIM} parameters"
+            )));
         }
         if ys.iter().any(|y| !y.is_finite()) || xs.iter().flatten().any(|v| !v.is_finite()) {
             return Err(Error::Invalid("opening read-out: non-finite sample".into()));

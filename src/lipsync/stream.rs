@@ -17,6 +17,7 @@ use super::{frame_loudness, Frame, LipSync, FRAME_RATE};
 use crate::error::{Error, Result};
 use crate::speaker::WarpChoice;
 use mouthsync_audio::{DeltaStream, Features, FreqWarp, MfccConfig, MfccStream, RunningCmvn};
+use mouthsync_data::{Frames, AUDIO_DIM};
 use std::collections::VecDeque;
 
 /// Window settings of the stream (frames of 10 ms).
@@ -205,7 +206,7 @@ pub struct LipStream<'a> {
     mfcc: MfccStream,
     deltas: DeltaStream,
     /// Feature rows of frames `feat_base..`.
-    feats: VecDeque<[f32; 39]>,
+    feats: VecDeque<[f32; AUDIO_DIM]>,
     feat_base: usize,
     /// 16 kHz samples from sample `sample_base`.
     samples: VecDeque<f32>,
@@ -280,7 +281,7 @@ impl<'a> LipStream<'a> {
 
     fn add_features(&mut self, f: &Features) {
         for t in 0..f.n_frames() {
-            let mut row = [0f32; 39];
+            let mut row = [0f32; AUDIO_DIM];
             row.copy_from_slice(f.row(t));
             if let Some(c) = &mut self.cmvn {
                 c.normalise(&mut row);
@@ -358,11 +359,13 @@ impl<'a> LipStream<'a> {
             .max(self.feat_base);
         let w1 = self.n_feats().min(upto + self.cfg.lag);
         let n = w1 - w0;
-        let mut mfcc = Vec::with_capacity(n * 39);
+        let mut mfcc = Vec::with_capacity(n * AUDIO_DIM);
         for row in self.feats.range(w0 - self.feat_base..w1 - self.feat_base) {
             mfcc.extend_from_slice(row);
         }
-        let frames = self.lipsync.analyse_features(&mfcc, n, None)?;
+        let frames = self
+            .lipsync
+            .analyse_features(&Frames::with_frames(mfcc, n)?, None)?;
         // Loudness of the emitted frames.
         let s0 = (self.next_emit * 160).saturating_sub(self.sample_base);
         let samples: Vec<f32> = self

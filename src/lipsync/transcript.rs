@@ -8,7 +8,7 @@ use crate::phones::{phone_id, PhoneId, SIL, SP};
 use mouthsync_hmm::align::{AlignUtterance, Aligner, WordSegment};
 use std::path::Path;
 
-use mouthsync_data::STATES_PER_PHONE;
+use mouthsync_data::{AUDIO_DIM, STATES_PER_PHONE};
 
 /// The `(phone, state)` of every frame.
 pub type FrameStates = Vec<(u16, u8)>;
@@ -442,7 +442,7 @@ pub fn align_dialog_scored(
     segments.push(whole(vec![vec![SIL], vec![]]));
     let utt = AlignUtterance {
         features: mfcc.to_vec(),
-        dim: 39,
+        dim: AUDIO_DIM,
         segments,
     };
     let alignment = match align_words(aligner, &utt) {

@@ -115,7 +115,7 @@ pub fn make_study(
                     .ok_or_else(|| StudyError::Invalid(format!("no model for {condition}")))?
                     .1;
                 let (feats, _) = m.features(&a16.samples, opts.warp)?;
-                (m.estimate(&feats.data, feats.n_frames())?, feats.n_frames())
+                (m.estimate(&feats)?.into_vec(), feats.n_frames())
             };
             let name = fresh_name(&mut rng, &clips);
             let path = clip_path(out, &name);

@@ -40,7 +40,7 @@ fn grid_utterance_through_the_front_end() {
     assert_eq!(n16, resampled_len(native.samples.len(), 44_100, 16_000));
 
     let feats = mfcc_0_d_a_audio(&audio, &MfccConfig::default()).expect("mfcc");
-    assert_eq!(feats.dim);
+    assert_eq!(feats.dim, AUDIO_DIM);
     assert_eq!(feats.n_frames(), (n16 - 400) / 160 + 1);
     assert!(
         (295..=300).contains(&feats.n_frames()),

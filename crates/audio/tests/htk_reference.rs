@@ -20,7 +20,7 @@ fn mfcc_0_d_a_matches_the_independent_htk_reference() {
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
     let ours = mfcc_0_d_a(&audio.samples, &MfccConfig::default()).unwrap();
-    assert_eq!(ours.dim);
+    assert_eq!(ours.dim, AUDIO_DIM);
     assert_eq!(ours.n_frames(), reference.len());
     assert_eq!(reference.len(), 28);
     let mut worst = (0.0f64, 0usize, 0usize);

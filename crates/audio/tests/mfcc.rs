@@ -96,7 +96,7 @@ fn frames_match_by_hand_htk_computation() {
     let x = test_signal(8000, 16_000);
     let cfg = MfccConfig::default();
     let feats = mfcc_0_d_a(&x, &cfg).expect("mfcc");
-    assert_eq!(feats.dim);
+    assert_eq!(feats.dim, AUDIO_DIM);
     assert_eq!(feats.n_frames(), (8000 - 400) / 160 + 1);
     let extractor = MfccExtractor::new(cfg).expect("extractor");
 

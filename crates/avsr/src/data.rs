@@ -214,7 +214,10 @@ pub fn read_visual_dumps(dir: &Path, ids: &[String]) -> Result<HashMap<String, V
     ids.par_iter()
         .map(|id| {
             let p = dir.join(format!("{id}.csv"));
-            Ok((id.clone(), mouthsync_data::visual_csv::read_visual_csv(&p)?))
+            Ok((
+                id.clone(),
+                mouthsync_data::visual_csv::read_visual_csv(&p)?.into_vec(),
+            ))
         })
         .collect()
 }

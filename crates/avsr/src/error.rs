@@ -134,6 +134,7 @@ impl From<mouthsync_data::DataError> for AvsrError {
             D::Io { path, source } => AvsrError::Io { path, source },
             D::Parse { path, line, msg } => AvsrError::Parse { path, line, msg },
             D::BadFile { path, msg } => AvsrError::Parse { path, line: 0, msg },
+            shape @ D::Shape { .. } => AvsrError::InvalidParameter(shape.to_string()),
         }
     }
 }

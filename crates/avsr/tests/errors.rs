@@ -49,13 +49,13 @@ fn malformed_text_files() {
     ));
     let row: Vec<String> = (0..90).map(|i| format!("{}", i as f32 / 90.0)).collect();
     let good = format!("{}\n{}\n", row.join(","), row.join(","));
-    assert_eq!(parse_visual_csv(&good, p()).unwrap().len(), 180);
+    assert_eq!(parse_visual_csv(&good, p()).unwrap().n_frames(), 2);
     let header: Vec<String> = (0..90).map(|i| format!("v{i}")).collect();
     assert_eq!(
         parse_visual_csv(&format!("{}\n{good}", header.join(",")), p())
             .unwrap()
-            .len(),
-        180
+            .n_frames(),
+        2
     );
     assert!(matches!(
         parse_visual_csv("0.1,0.2\n", p()).map_err(AvsrError::from),

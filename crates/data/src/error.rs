@@ -12,6 +12,14 @@ pub enum DataError {
     /// A file or directory that is not what it should be.
     #[error("{path}: {msg}")]
     BadFile { path: PathBuf, msg: String },
+    /// Values that are not a whole number of frames (or not the number wanted).
+    #[error("{len} {stream} values are not {} of {dim}", match n_frames { Some(n) => format!("{n} frames"), None => "a whole number of frames".to_string() })]
+    Shape {
+        stream: &'static str,
+        len: usize,
+        dim: usize,
+        n_frames: Option<usize>,
+    },
     /// Line 0: the file as a whole (e.g. empty).
     #[error("{path}: line {line}: {msg}")]
     Parse {

@@ -9,6 +9,7 @@
 //! * [`align`]: GRID word alignments.
 //! * [`labels`]: phone-state labels (`start end phone state`, 100 Hz frames).
 //! * [`visual_csv`]: visual parameters as CSV, a frame a row.
+//! * [`Frames`]: a stream's frames ([`Mfcc`] or [`Visual`]), the matrix every crate passes.
 //! * [`Normaliser`]: the one normalisation of visual parameters (eq. 9's range).
 //!
 //! ```
@@ -23,12 +24,14 @@
 pub mod align;
 pub mod corpus;
 mod error;
+pub mod frames;
 pub mod ids;
 pub mod labels;
 mod norm;
 pub mod visual_csv;
 
 pub use error::{DataError, Result};
+pub use frames::{FrameKind, Frames, Mfcc, Visual};
 pub use norm::Normaliser;
 
 /// Audio features per frame: MFCC_0_D_A (12 cepstra + C0, deltas, accelerations).

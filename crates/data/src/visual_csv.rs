@@ -3,12 +3,12 @@
 //! header.
 
 use crate::error::{read_text, DataError, Result};
-use crate::VISUAL_DIM;
+use crate::{Frames, Visual, VISUAL_DIM};
 use std::path::Path;
 
-/// Parses visual-parameter CSV text into a row-major `T × 90` matrix; `origin` names it in
-/// errors. Text without a row is an error.
-pub fn parse_visual_csv(text: &str, origin: &Path) -> Result<Vec<f32>> {
+/// Parses visual-parameter CSV text into visual frames; `origin` names it in errors. Text
+/// without a row is an error.
+pub fn parse_visual_csv(text: &str, origin: &Path) -> Result<Frames<Visual>> {
     let mut out = Vec::new();
     for (i, line) in text.lines().enumerate() {
         let line = line.trim();
@@ -37,11 +37,11 @@ pub fn parse_visual_csv(text: &str, origin: &Path) -> Result<Vec<f32>> {
     if out.is_empty() {
         return Err(DataError::parse(origin, 0, "no parameter rows"));
     }
-    Ok(out)
+    Frames::new(out)
 }
 
 /// Reads a visual-parameter CSV file.
-pub fn read_visual_csv(path: &Path) -> Result<Vec<f32>> {
+pub fn read_visual_csv(path: &Path) -> Result<Frames<Visual>> {
     parse_visual_csv(&read_text(path)?, path)
 }
 
@@ -54,8 +54,8 @@ mod tests {
         let row = |x: f32| vec![x.to_string(); VISUAL_DIM].join(",");
         let text = format!("p0,p1\n{}\n\n{}\n", row(0.5), row(-1.0));
         let v = parse_visual_csv(&text, Path::new("x.csv")).unwrap();
-        assert_eq!(v.len(), 2 * VISUAL_DIM);
-        assert_eq!((v[0], v[VISUAL_DIM]), (0.5, -1.0));
+        assert_eq!(v.n_frames(), 2);
+        assert_eq!((v.frame(0)[0], v.frame(1)[0]), (0.5, -1.0));
         let p = Path::new("x.csv");
         assert!(parse_visual_csv("", p).is_err());
         assert!(parse_visual_csv("1,2,3\n", p).is_err());
