@@ -1,0 +1,589 @@
+//! Finding the assets in the training videos: every clip is analysed (tracked, its eye
+//! brightness and mouth opening measured per frame), then the base clip, the blink and the
+//! jaw set are chosen among them.
+
+use std::path::PathBuf;
+
+use image::RgbImage;
+use mouthsync_video::{crop, decode_mp4, FaceLayout, MouthBox, MouthTrack, MouthTracker};
+use rayon::prelude::*;
+
+use super::geometry::{clone_patch, eye_mask, eye_placement, jaw_placement};
+use super::{BaseClip, BaseFrame, Blink, FaceAssets, Geometry, Jaw, Patch, ASSETS_VERSION};
+use crate::error::RenderError;
+use crate::h264::{H264Encoder, H264Settings};
+use crate::opening::{frame_energies, mouth_opening};
+use crate::poisson::{Guidance, PoissonCloner};
+
+/// One recording of the face: its video and the speech that goes with it (which may be the
+/// video file itself, when it has a soundtrack).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FaceClip {
+    /// A name for messages and the assets' provenance (the corpus id).
+    pub id: String,
+    /// The MP4 video.
+    pub video: PathBuf,
+    /// The audio (any format the decoder reads).
+    pub audio: PathBuf,
+}
+
+/// Tunables of [`build_assets`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct BuildOptions {
+    /// How many of the given clips to analyse (spread evenly over the list; default 40).
+    pub max_clips: usize,
+    /// Number of jaw patches (default 24; the paper used 28).
+    pub jaws: usize,
+    /// Layer geometry.
+    pub geometry: Geometry,
+    /// Quality of the stored base clip.
+    pub base_h264: H264Settings,
+}
+
+impl Default for BuildOptions {
+    fn default() -> Self {
+        Self {
+            max_clips: 40,
+            jaws: 24,
+            geometry: Geometry::default(),
+            base_h264: H264Settings {
+                bitrate: 2_500_000,
+                qp_min: 10,
+                qp_max: 20,
+                intra_period: 0,
+            },
+        }
+    }
+}
+
+/// Finds the base clip, the blink and the jaw set automatically among `clips` (at most
+/// [`BuildOptions::max_clips`] of them, evenly spaced). Clips that fail to read or track are
+/// skipped.
+///
+/// # Errors
+/// [`RenderError::BuildAssets`] if no clip is usable as base or no jaw frames are
+/// found; codec errors while encoding the base clip.
+pub fn build_assets(clips: &[FaceClip], opts: &BuildOptions) -> Result<FaceAssets, RenderError> {
+    if clips.is_empty() || opts.max_clips == 0 {
+        return Err(RenderError::BuildAssets("no clips given".into()));
+    }
+    let step = clips.len().div_ceil(opts.max_clips).max(1);
+    let chosen: Vec<&FaceClip> = clips.iter().step_by(step).take(opts.max_clips).collect();
+    let g = opts.geometry;
+    let analysed: Vec<Result<(&FaceClip, ClipInfo), RenderError>> = chosen
+        .par_iter()
+        .map(|clip| analyse_clip(clip, &g).map(|info| (*clip, info)))
+        .collect();
+    let mut first_error = None;
+    let mut infos = Vec::new();
+    for a in analysed {
+        match a {
+            Ok(i) => infos.push(i),
+            Err(e) => {
+                first_error.get_or_insert(e);
+            }
+        }
+    }
+    if infos.is_empty() {
+        return Err(RenderError::BuildAssets(format!(
+            "none of the {} clips could be read and tracked{}",
+            chosen.len(),
+            first_error.map_or(String::new(), |e| format!(" (first: {e})"))
+        )));
+    }
+    let (sources, clips): (Vec<&FaceClip>, Vec<ClipInfo>) = infos.into_iter().unzip();
+    // Clips with an unusual colour balance are not used for the base or the blink.
+    let colour = |c: &ClipInfo| {
+        let mut m = [0f64; 3];
+        let mut n = 0f64;
+        for img in &c.jaw_patches {
+            for p in img.pixels() {
+                for (acc, &v) in m.iter_mut().zip(&p.0) {
+                    *acc += f64::from(v);
+                }
+                n += 1.0;
+            }
+        }
+        m.map(|v| (v / n.max(1.0)) as f32)
+    };
+    let colours: Vec<[f32; 3]> = clips.iter().map(colour).collect();
+    let med: Vec<f32> = (0..3)
+        .map(|k| median(&colours.iter().map(|m| m[k]).collect::<Vec<_>>()))
+        .collect();
+    let typical: Vec<&ClipInfo> = clips
+        .iter()
+        .zip(&colours)
+        .filter(|(_, m)| (0..3).all(|k| (m[k] - med[k]).abs() <= 10.0))
+        .map(|(c, _)| c)
+        .collect();
+    let base_clip = typical
+        .iter()
+        .copied()
+        .filter_map(|c| base_cost(c).map(|cost| (c, cost)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(c, _)| c)
+        .ok_or_else(|| RenderError::BuildAssets("no clip is usable as base face".into()))?;
+    let source = clips
+        .iter()
+        .position(|c| c.id == base_clip.id)
+        .map(|i| sources[i])
+        .ok_or_else(|| RenderError::BuildAssets("the base clip's files went missing".into()))?;
+    let base = make_base(source, base_clip, opts)?;
+    let blink = choose_blink(&typical);
+    let jaws = choose_jaws(&typical, base_clip, &g, opts.jaws);
+    if jaws.is_empty() {
+        return Err(RenderError::BuildAssets(
+            "no steady frames for jaw patches".into(),
+        ));
+    }
+    let assets = FaceAssets {
+        version: ASSETS_VERSION,
+        geometry: g,
+        base,
+        blink,
+        jaws,
+    };
+    assets.validate()?;
+    Ok(assets)
+}
+
+/// Eye-region brightness above which (relative to the clip's median) the eyes count as
+/// closing, grey levels.
+const EYES_CLOSING: f32 = 2.0;
+/// Below this the eyes count as fully open.
+const EYES_OPEN: f32 = 0.8;
+
+/// What one training clip offers.
+struct ClipInfo {
+    id: String,
+    fps: f64,
+    size: (u32, u32),
+    scale: f32,
+    eye_half: f32,
+    boxes: Vec<MouthBox>,
+    layouts: Vec<FaceLayout>,
+    opening: Vec<f32>,
+    energy: Vec<f32>,
+    /// Eye-region brightness minus the clip's median.
+    eye_z: Vec<f32>,
+    jaw_patches: Vec<RgbImage>,
+    eye_patches: Vec<RgbImage>,
+}
+
+fn read_clip(clip: &FaceClip) -> Result<(mouthsync_video::Video, MouthTrack), RenderError> {
+    let video = decode_mp4(&clip.video)?;
+    let track = MouthTracker::default().track(&video.frames)?;
+    Ok((video, track))
+}
+
+fn analyse_clip(clip: &FaceClip, g: &Geometry) -> Result<ClipInfo, RenderError> {
+    let (video, track) = read_clip(clip)?;
+    let n = video.frames.len();
+    let audio = mouthsync_audio::decode_file(&clip.audio)?;
+    let energy = frame_energies(&audio.samples, audio.sample_rate, video.fps, n);
+    let s = track.scale;
+    let eye_half = median(
+        &track
+            .layouts
+            .iter()
+            .map(|l| 0.5 * (l.eyes[1].0 - l.eyes[0].0) / s)
+            .collect::<Vec<_>>(),
+    );
+    let eye_mask = eye_weight_mask(g, eye_half);
+    let mut jaw_patches = Vec::with_capacity(n);
+    let mut eye_patches = Vec::with_capacity(n);
+    let mut eye_lum = Vec::with_capacity(n);
+    for (k, frame) in video.frames.iter().enumerate() {
+        let b = &track.boxes[k];
+        jaw_patches.push(crop(
+            frame,
+            &jaw_placement(b, g),
+            g.jaw_size.0,
+            g.jaw_size.1,
+        ));
+        let e = crop(
+            frame,
+            &eye_placement(&track.layouts[k].eyes, s, b.angle),
+            g.eye_size.0,
+            g.eye_size.1,
+        );
+        eye_lum.push(mean_lum_in(&e, &eye_mask));
+        eye_patches.push(e);
+    }
+    let med = median(&eye_lum);
+    Ok(ClipInfo {
+        id: clip.id.clone(),
+        fps: video.fps,
+        size: (video.width, video.height),
+        scale: s,
+        eye_half,
+        opening: track.crops.iter().map(mouth_opening).collect(),
+        boxes: track.boxes,
+        layouts: track.layouts,
+        energy,
+        eye_z: eye_lum.iter().map(|v| v - med).collect(),
+        jaw_patches,
+        eye_patches,
+    })
+}
+
+/// Semi-axes (crop pixels) of the region around each eye whose brightness tells open
+/// from closed: the lids and the iris, not the surrounding skin.
+const EYE_MEASURE_RADII: (f32, f32) = (11.0, 6.0);
+
+/// The measuring region of the two eyes in an eye-patch-sized crop-space grid.
+fn eye_weight_mask(g: &Geometry, eye_half: f32) -> Vec<bool> {
+    let (w, h) = g.eye_size;
+    let (cx, cy) = ((w as f32 - 1.0) * 0.5, (h as f32 - 1.0) * 0.5);
+    let (rx, ry) = EYE_MEASURE_RADII;
+    let mut m = Vec::with_capacity((w * h) as usize);
+    for y in 0..h {
+        for x in 0..w {
+            let dx = ((x as f32 - cx).abs() - eye_half) / rx;
+            let dy = (y as f32 - cy) / ry;
+            m.push(dx * dx + dy * dy <= 1.0);
+        }
+    }
+    m
+}
+
+fn mean_lum_in(img: &RgbImage, mask: &[bool]) -> f32 {
+    let (mut s, mut n) = (0f64, 0f64);
+    for (px, &m) in img.pixels().zip(mask) {
+        if m {
+            s += f64::from(px.0[0]) + f64::from(px.0[1]) + f64::from(px.0[2]);
+            n += 3.0;
+        }
+    }
+    if n > 0.0 {
+        (s / n) as f32
+    } else {
+        0.0
+    }
+}
+
+fn median(v: &[f32]) -> f32 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    let mut s = v.to_vec();
+    s.sort_by(f32::total_cmp);
+    s[s.len() / 2]
+}
+
+/// A blink found in a clip: frames `onset..=offset`, with its quality score.
+#[derive(Clone, Copy, Debug)]
+struct BlinkEvent {
+    onset: usize,
+    offset: usize,
+    score: f32,
+}
+
+/// Blinks in an eye-brightness signal: a peak ≥ 8 grey levels that rises from a steady
+/// open-eye baseline within 4 frames and falls back within 8.
+fn find_blinks(z: &[f32]) -> Vec<BlinkEvent> {
+    let n = z.len();
+    let mut out = Vec::new();
+    for p in 1..n.saturating_sub(1) {
+        if z[p] < 8.0 || z[p] < z[p - 1] || z[p] < z[p + 1] {
+            continue;
+        }
+        let Some(onset) = (p.saturating_sub(4)..p).rev().find(|&t| z[t] <= 1.5) else {
+            continue;
+        };
+        let Some(offset) = (p + 1..(p + 9).min(n)).find(|&t| z[t] <= 2.0) else {
+            continue;
+        };
+        if onset < 3 || offset + 2 >= n {
+            continue;
+        }
+        let before = z[onset - 3..onset].iter().fold(0f32, |m, v| m.max(v.abs()));
+        let after = z[offset..offset + 2]
+            .iter()
+            .fold(0f32, |m, v| m.max(v.abs()));
+        if before > 2.0 {
+            continue;
+        }
+        let score = z[p] - 2.0 * before - after - 0.5 * (offset - p) as f32;
+        out.push(BlinkEvent {
+            onset,
+            offset,
+            score,
+        });
+    }
+    out
+}
+
+/// How well a clip suits as base face (lower is better); `None` if unusable.
+fn base_cost(c: &ClipInfo) -> Option<f32> {
+    let n = c.layouts.len();
+    if n < 25 || c.layouts.iter().any(|l| !l.tracked) {
+        return None;
+    }
+    let off: Vec<(f32, f32)> = c.layouts.iter().map(|l| l.head_offset).collect();
+    let dist = |a: (f32, f32), b: (f32, f32)| (a.0 - b.0).hypot(a.1 - b.1);
+    let mean = (
+        off.iter().map(|o| o.0).sum::<f32>() / n as f32,
+        off.iter().map(|o| o.1).sum::<f32>() / n as f32,
+    );
+    let amplitude = off.iter().map(|&o| dist(o, mean)).fold(0f32, f32::max);
+    let jerk = (1..n - 1)
+        .map(|t| {
+            let d = (
+                off[t + 1].0 - 2.0 * off[t].0 + off[t - 1].0,
+                off[t + 1].1 - 2.0 * off[t].1 + off[t - 1].1,
+            );
+            d.0.hypot(d.1)
+        })
+        .sum::<f32>()
+        / (n - 2) as f32;
+    let end_speed = dist(off[1], off[0]) + dist(off[n - 1], off[n - 2]);
+    let amp_penalty = if amplitude < 0.5 {
+        0.5 - amplitude
+    } else if amplitude > 4.0 {
+        amplitude - 4.0
+    } else {
+        0.0
+    };
+    let repairs = c.eye_z.iter().filter(|&&z| z > EYES_CLOSING).count() as f32;
+    let opening = c.opening.iter().sum::<f32>() / n as f32;
+    // A clip needs open-eye frames to repair the others from.
+    if c.eye_z.iter().filter(|&&z| z <= EYES_OPEN).count() < n / 4 {
+        return None;
+    }
+    Some(0.05 * repairs + 0.5 * opening + 4.0 * jerk + 3.0 * end_speed + 2.0 * amp_penalty)
+}
+
+/// Base clip from the chosen clip: frames re-read, blinks repaired, H.264-encoded.
+fn make_base(clip: &FaceClip, c: &ClipInfo, opts: &BuildOptions) -> Result<BaseClip, RenderError> {
+    let g = &opts.geometry;
+    let (video, _) = read_clip(clip)?;
+    let mut frames = video.frames;
+    let cloner = PoissonCloner::new(eye_mask(g, c.eye_half, c.scale))?;
+    let open: Vec<usize> = (0..frames.len())
+        .filter(|&t| c.eye_z[t] <= EYES_OPEN)
+        .collect();
+    let mut repaired = Vec::new();
+    for (t, frame) in frames.iter_mut().enumerate() {
+        if c.eye_z[t] <= EYES_CLOSING {
+            continue;
+        }
+        let Some(&r) = open.iter().min_by_key(|&&r| r.abs_diff(t)) else {
+            continue;
+        };
+        let placement = eye_placement(&c.layouts[t].eyes, c.scale, c.boxes[t].angle);
+        let patch = crate::poisson::to_f32(&c.eye_patches[r]);
+        if clone_patch(frame, &cloner, &patch, &placement, Guidance::Source).is_ok() {
+            repaired.push(t);
+        }
+    }
+    let mut enc = H264Encoder::new(c.size.0, c.size.1, c.fps, &opts.base_h264)?;
+    let mut units = Vec::with_capacity(frames.len());
+    for f in &frames {
+        let e = enc.encode(f)?;
+        if e.data.is_empty() {
+            return Err(RenderError::VideoCodec(
+                "base frame skipped by the encoder".into(),
+            ));
+        }
+        units.push(e.data);
+    }
+    Ok(BaseClip {
+        id: c.id.clone(),
+        width: c.size.0,
+        height: c.size.1,
+        fps: c.fps,
+        scale: c.scale,
+        eye_half_distance: c.eye_half,
+        access_units: units,
+        frames: c
+            .boxes
+            .iter()
+            .zip(&c.layouts)
+            .map(|(b, l)| BaseFrame {
+                mouth: *b,
+                eyes: l.eyes,
+            })
+            .collect(),
+        repaired,
+    })
+}
+
+fn choose_blink(clips: &[&ClipInfo]) -> Blink {
+    let best = clips
+        .iter()
+        .copied()
+        .flat_map(|c| {
+            find_blinks(&c.eye_z)
+                .into_iter()
+                .filter(|e| (e.onset..=e.offset).all(|t| c.layouts[t].tracked))
+                .map(move |e| (c, e))
+        })
+        .max_by(|a, b| a.1.score.total_cmp(&b.1.score));
+    match best {
+        Some((c, e)) => Blink {
+            id: c.id.clone(),
+            first_frame: e.onset,
+            patches: (e.onset..=e.offset)
+                .map(|t| Patch::from_image(&c.eye_patches[t]))
+                .collect(),
+        },
+        None => Blink {
+            id: String::new(),
+            first_frame: 0,
+            patches: Vec::new(),
+        },
+    }
+}
+
+/// Per-pixel mean of the base clip's own jaw patches: what a jaw must blend into.
+fn mean_patch(patches: &[RgbImage]) -> Vec<f32> {
+    let Some(first) = patches.first() else {
+        return Vec::new();
+    };
+    let mut acc = vec![0f32; first.as_raw().len()];
+    for p in patches {
+        for (a, &v) in acc.iter_mut().zip(p.as_raw()) {
+            *a += f32::from(v);
+        }
+    }
+    let n = patches.len() as f32;
+    acc.iter_mut().for_each(|a| *a /= n);
+    acc
+}
+
+/// Indices (into the interleaved RGB buffer, red channel) of the pixels in the band
+/// `0.8 ≤ r ≤ 1` just inside the jaw region's ellipse, in patch coordinates.
+fn jaw_ring(g: &Geometry) -> Vec<usize> {
+    let (w, h) = g.jaw_size;
+    let (cx, cy) = ((w as f32 - 1.0) * 0.5, (h as f32 - 1.0) * 0.5);
+    let (rx, ry) = g.jaw_radii;
+    let mut out = Vec::new();
+    for y in 0..h {
+        for x in 0..w {
+            let r = ((x as f32 - cx) / rx).hypot((y as f32 - cy) / ry);
+            if (0.8..=1.0).contains(&r) {
+                out.push(3 * (y * w + x) as usize);
+            }
+        }
+    }
+    out
+}
+
+/// How badly a jaw patch blends into the base: the RMS, along the border band of the
+/// region, of its difference to the base's mean chin after removing the mean
+/// difference. (Poisson cloning absorbs a constant offset exactly; what varies along
+/// the border spreads into the region as a smooth smear.)
+fn boundary_mismatch(patch: &RgbImage, reference: &[f32], ring: &[usize]) -> f32 {
+    if ring.is_empty() || reference.len() != patch.as_raw().len() {
+        return 0.0;
+    }
+    let raw = patch.as_raw();
+    let mut total = 0f32;
+    for c in 0..3 {
+        let d: Vec<f32> = ring
+            .iter()
+            .map(|&i| f32::from(raw[i + c]) - reference[i + c])
+            .collect();
+        let m = d.iter().sum::<f32>() / d.len() as f32;
+        total += d.iter().map(|v| (v - m) * (v - m)).sum::<f32>() / d.len() as f32;
+    }
+    (total / 3.0).sqrt()
+}
+
+fn choose_jaws(clips: &[&ClipInfo], base: &ClipInfo, g: &Geometry, count: usize) -> Vec<Jaw> {
+    let reference = mean_patch(&base.jaw_patches);
+    let ring = jaw_ring(g);
+    // Candidates: tracked frames of a steady head (no motion blur, no interpolation).
+    struct Cand {
+        clip: usize,
+        frame: usize,
+        opening: f32,
+        motion: f32,
+        mismatch: f32,
+    }
+    let mut cands: Vec<Cand> = Vec::new();
+    for (ci, c) in clips.iter().enumerate() {
+        let n = c.layouts.len();
+        for t in 1..n.saturating_sub(1) {
+            let l = &c.layouts;
+            if !(l[t - 1].tracked && l[t].tracked && l[t + 1].tracked) || l[t].lips.is_none() {
+                continue;
+            }
+            let d = |a: (f32, f32), b: (f32, f32)| (a.0 - b.0).hypot(a.1 - b.1);
+            let motion = d(l[t].head_offset, l[t - 1].head_offset)
+                .max(d(l[t].head_offset, l[t + 1].head_offset));
+            if motion < 0.8 {
+                cands.push(Cand {
+                    clip: ci,
+                    frame: t,
+                    opening: c.opening[t],
+                    motion,
+                    mismatch: boundary_mismatch(&c.jaw_patches[t], &reference, &ring),
+                });
+            }
+        }
+    }
+    if cands.is_empty() || count == 0 {
+        return Vec::new();
+    }
+    let mut openings: Vec<f32> = cands.iter().map(|c| c.opening).collect();
+    openings.sort_by(f32::total_cmp);
+    let q = |f: f32| openings[((openings.len() - 1) as f32 * f) as usize];
+    let (lo, hi) = (q(0.02), q(0.995));
+    let step = ((hi - lo) / count.max(2) as f32).max(0.05);
+    let mut used = vec![false; cands.len()];
+    let mut jaws = Vec::with_capacity(count);
+    for i in 0..count {
+        let target = if count == 1 {
+            0.5 * (lo + hi)
+        } else {
+            lo + (hi - lo) * i as f32 / (count - 1) as f32
+        };
+        // Near the target opening (within about one step), the best-blending frame.
+        let cost = |c: &Cand| {
+            let off = (c.opening - target).abs() / step;
+            off * off + c.mismatch / 2.0 + 0.2 * c.motion
+        };
+        let best = (0..cands.len())
+            .filter(|&k| !used[k])
+            .min_by(|&a, &b| cost(&cands[a]).total_cmp(&cost(&cands[b])));
+        let Some(k) = best else { break };
+        used[k] = true;
+        let c = &cands[k];
+        let clip = clips[c.clip];
+        jaws.push(Jaw {
+            patch: Patch::from_image(&clip.jaw_patches[c.frame]),
+            opening: c.opening,
+            energy_db: clip.energy[c.frame].max(-100.0),
+            id: clip.id.clone(),
+            frame: c.frame,
+        });
+    }
+    jaws.sort_by(|a, b| a.opening.total_cmp(&b.opening));
+    jaws
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn blink_detector_finds_a_clean_peak_only() {
+        let mut z = vec![0.0f32; 40];
+        // A clean blink at 10..=15.
+        z[11] = 6.0;
+        z[12] = 14.0;
+        z[13] = 9.0;
+        z[14] = 4.0;
+        // A noisy rise without baseline before it (eyes already narrowed).
+        for v in &mut z[24..30] {
+            *v = 5.0;
+        }
+        z[30] = 12.0;
+        z[31] = 1.0;
+        let found = find_blinks(&z);
+        assert_eq!(found.len(), 1, "{found:?}");
+        assert_eq!((found[0].onset, found[0].offset), (10, 15));
+    }
+}
