@@ -76,15 +76,12 @@ impl PngSequenceWriter {
             return Err(RenderError::NoFrames);
         }
         self.pending.commit()?;
-        Ok(WriteSummary {
-            path: self.pending.final_path().to_path_buf(),
-            frames: self.frames,
-            duration_secs: self.frames as f64 / self.fps,
-            audio_secs: None,
-            bytes: self.bytes,
-            padded: 0,
-            dropped: 0,
-        })
+        Ok(WriteSummary::without_audio(
+            self.pending.final_path().to_path_buf(),
+            self.frames,
+            self.fps,
+            self.bytes,
+        ))
     }
 }
 

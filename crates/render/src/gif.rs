@@ -134,15 +134,12 @@ impl GifWriter {
             return Err(RenderError::Finished);
         };
         let bytes = close_file(writer, &path)?;
-        Ok(WriteSummary {
+        Ok(WriteSummary::without_audio(
             path,
-            frames: self.frames,
-            duration_secs: self.frames as f64 / self.fps,
-            audio_secs: None,
+            self.frames,
+            self.fps,
             bytes,
-            padded: 0,
-            dropped: 0,
-        })
+        ))
     }
 }
 

@@ -29,6 +29,22 @@ pub struct WriteSummary {
     pub dropped: u64,
 }
 
+impl WriteSummary {
+    /// The summary of an output without a soundtrack: `frames` at `fps`, `bytes` written,
+    /// nothing padded or dropped.
+    pub(crate) fn without_audio(path: PathBuf, frames: u64, fps: f64, bytes: u64) -> Self {
+        Self {
+            path,
+            frames,
+            duration_secs: frames as f64 / fps,
+            audio_secs: None,
+            bytes,
+            padded: 0,
+            dropped: 0,
+        }
+    }
+}
+
 /// Something frames can be pushed into, one at a time: [`crate::VideoWriter`] (MP4),
 /// [`crate::GifWriter`], [`crate::PngSequenceWriter`].
 ///
@@ -82,15 +98,12 @@ impl FrameSink for FrameBuffer {
     }
 
     fn finish(&mut self) -> Result<WriteSummary, RenderError> {
-        Ok(WriteSummary {
-            path: PathBuf::new(),
-            frames: self.frames.len() as u64,
-            duration_secs: self.frames.len() as f64 / self.fps.max(f64::MIN_POSITIVE),
-            audio_secs: None,
-            bytes: 0,
-            padded: 0,
-            dropped: 0,
-        })
+        Ok(WriteSummary::without_audio(
+            PathBuf::new(),
+            self.frames.len() as u64,
+            self.fps.max(f64::MIN_POSITIVE),
+            0,
+        ))
     }
 
     fn frames_pushed(&self) -> u64 {
