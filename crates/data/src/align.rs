@@ -1,7 +1,7 @@
 //! GRID word alignments: `start end word` a line, times in 1/25000 s, `sil` for silence and
 //! `sp` for a short pause.
 
-use crate::error::{read_text, DataError, Result};
+use crate::error::{read_text, records, DataError, Result};
 use crate::{ALIGN_UNITS_PER_SECOND, FRAME_RATE};
 use std::path::Path;
 
@@ -34,16 +34,9 @@ impl AlignedWord {
 /// non-negative, in order and not overlapping; a file without words is an error.
 pub fn parse_alignment(text: &str, origin: &Path) -> Result<Vec<AlignedWord>> {
     let mut words: Vec<AlignedWord> = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() {
-            continue;
-        }
-        let bad = |msg: String| DataError::parse(origin, i + 1, msg);
-        let f: Vec<&str> = line.split_whitespace().collect();
-        if f.len() != 3 {
-            return Err(bad(format!("expected `start end word`, got `{line}`")));
-        }
+    for record in records(text, origin, "start end word") {
+        let (line_no, f) = record?;
+        let bad = |msg: String| DataError::parse(origin, line_no, msg);
         let time = |s: &str| -> Result<f64> {
             s.parse::<f64>()
                 .ok()

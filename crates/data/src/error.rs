@@ -54,3 +54,29 @@ pub(crate) fn read_text(path: &std::path::Path) -> Result<String> {
         source,
     })
 }
+
+/// The records of a whitespace-separated text format: each non-blank line as its 1-based
+/// number and its fields, which must be `form`'s (e.g. `start end word`) in number.
+pub(crate) fn records<'a>(
+    text: &'a str,
+    origin: &'a std::path::Path,
+    form: &'a str,
+) -> impl Iterator<Item = Result<(usize, Vec<&'a str>)>> + 'a {
+    let n = form.split_whitespace().count();
+    text.lines().enumerate().filter_map(move |(i, line)| {
+        let line = line.trim();
+        if line.is_empty() {
+            return None;
+        }
+        let f: Vec<&str> = line.split_whitespace().collect();
+        Some(if f.len() == n {
+            Ok((i + 1, f))
+        } else {
+            Err(DataError::parse(
+                origin,
+                i + 1,
+                format!("expected `{form}`, got `{line}`"),
+            ))
+        })
+    })
+}

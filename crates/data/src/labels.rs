@@ -1,7 +1,7 @@
 //! Phone-state labels per utterance: `start_frame end_frame phone state` a line (100 Hz frames,
 //! end exclusive, state 0-based), the output of forced alignment and the input of training.
 
-use crate::error::{read_text, DataError, Result};
+use crate::error::{read_text, records, DataError, Result};
 use crate::STATES_PER_PHONE;
 use mouthsync_phonetics::{phone_id, phone_name, PhoneId};
 use std::fmt::Write as _;
@@ -36,18 +36,9 @@ pub fn format_labels(spans: &[StateSpan]) -> String {
 /// [`STATES_PER_PHONE`], at least one span.
 pub fn parse_labels(text: &str, origin: &Path) -> Result<Vec<StateSpan>> {
     let mut out: Vec<StateSpan> = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() {
-            continue;
-        }
-        let bad = |msg: String| DataError::parse(origin, i + 1, msg);
-        let f: Vec<&str> = line.split_whitespace().collect();
-        if f.len() != 4 {
-            return Err(bad(format!(
-                "expected `start end phone state`, got `{line}`"
-            )));
-        }
+    for record in records(text, origin, "start end phone state") {
+        let (line_no, f) = record?;
+        let bad = |msg: String| DataError::parse(origin, line_no, msg);
         let num = |s: &str| {
             s.parse::<usize>()
                 .map_err(|_| bad(format!("bad number `{s}`")))
