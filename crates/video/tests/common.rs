@@ -37,9 +37,25 @@ pub fn ids(dir: &std::path::Path) -> Vec<String> {
         .collect()
 }
 
-/// A fresh, unique scratch directory under the system temp dir.
-pub fn scratch(name: &str) -> PathBuf {
+/// A fresh, unique scratch directory under the system temp dir, removed when dropped.
+pub fn scratch(name: &str) -> Scratch {
     let d = std::env::temp_dir().join(format!("mouthsync-video-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&d).expect("create scratch dir");
-    d
+    Scratch(d)
+}
+
+/// A scratch directory that removes itself.
+pub struct Scratch(PathBuf);
+
+impl std::ops::Deref for Scratch {
+    type Target = std::path::Path;
+    fn deref(&self) -> &std::path::Path {
+        &self.0
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
 }
