@@ -1,4 +1,4 @@
-//! Dev-split tuning harness for the AVAM (issue 3): PNME (eq. 9) on the store's dev split from
+//! Dev-split tuning harness for the AVAM: PNME (eq. 9) on the store's dev split from
 //! the stored features, with the same per-utterance visual mean normalisation and range
 //! normalisation as `mouthsync train` / `mouthsync eval`, but without running the video
 //! front-ends (which only recompute the stored visual parameters).

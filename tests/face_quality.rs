@@ -1,5 +1,5 @@
 //! The rendered mouth beside the speaker's own: detail in the lips and the range of motion, on
-//! held-out dev utterances, with the bundled model and face (`docs/results.md`, issue 18).
+//! held-out dev utterances, with the bundled model and face (`docs/results.md`, "A sharper mouth, and how lively it is").
 
 mod common;
 

@@ -1,6 +1,5 @@
 //! Peak memory of the offline verbs on long input: 20 minutes of speech at 44.1 kHz must
-//! stay under [`LIMIT_MB`] of resident memory (issue 14: it was 0.9–2.3 GB, growing with the
-//! input). The peak is the child's own `ru_maxrss`, from `wait4`, so nothing else the test
+//! stay under [`LIMIT_MB`] of resident memory, whatever the input's length. The peak is the child's own `ru_maxrss`, from `wait4`, so nothing else the test
 //! process does counts.
 
 mod common;

@@ -76,8 +76,8 @@ impl Default for RegressionConfig {
 }
 
 impl RegressionConfig {
-    /// The linear stream: the ridge map `W₀ φ_t` as the shared mean (issue 3's first CLG,
-    /// cheaper to train).
+    /// The linear stream: the ridge map `W₀ φ_t` as the shared mean (cheaper to train than the
+    /// network mean).
     pub fn linear() -> Self {
         Self {
             parents: None,
