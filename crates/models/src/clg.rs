@@ -65,9 +65,9 @@ impl Default for RegressionConfig {
     fn default() -> Self {
         Self {
             network: Some(NetworkConfig::shipped()),
-            // Dev-tuned (docs/results.md): with the network the per-key corrections matter
-            // little (96 directions / key ridge 300: +0.013 PNME; 16 / 10 000: −0.002), and
-            // fewer directions are cheaper.
+            // With the network as the mean the per-key corrections matter little, so fewer
+            // directions (cheaper) and a stiffer key ridge (dev-tuned; the sweep is in
+            // docs/results.md).
             components: 32,
             key_ridge: 3000.0,
             ..Self::linear()
@@ -81,9 +81,9 @@ impl RegressionConfig {
     pub fn linear() -> Self {
         Self {
             parents: None,
-            // Dev-tuned (docs/results.md): ±5 frames as the ridge baseline; 96 directions
-            // (64: +0.03 PNME, 160: −0.01 at 1.6× the inversion time); the key ridge hardly
-            // matters between 30 and 1000.
+            // ±5 frames as the ridge baseline; the directions trade PNME against inversion
+            // time and the key ridge hardly matters (dev-tuned; the sweep is in
+            // docs/results.md).
             context: 5,
             components: 96,
             ridge: 100.0,
