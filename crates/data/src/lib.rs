@@ -10,6 +10,8 @@
 //! * [`labels`]: phone-state labels (`start end phone state`, 100 Hz frames).
 //! * [`visual_csv`]: visual parameters as CSV, a frame a row.
 //! * [`Frames`]: a stream's frames ([`Mfcc`] or [`Visual`]), the matrix every crate passes.
+//! * [`AvUtterance`]: one utterance as the models train on it (both streams and the frame
+//!   labels).
 //! * [`Normaliser`]: the one normalisation of visual parameters (eq. 9's range).
 //!
 //! ```
@@ -28,11 +30,13 @@ pub mod frames;
 pub mod ids;
 pub mod labels;
 mod norm;
+mod utterance;
 pub mod visual_csv;
 
 pub use error::{DataError, Result};
 pub use frames::{FrameKind, Frames, Mfcc, Visual};
 pub use norm::Normaliser;
+pub use utterance::AvUtterance;
 
 /// Audio features per frame: MFCC_0_D_A (12 cepstra + C0, deltas, accelerations).
 pub const AUDIO_DIM: usize = 39;
