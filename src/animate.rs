@@ -9,7 +9,7 @@ use crate::error::{Error, Result};
 use crate::synth::MouthSynth;
 use mouthsync_data::VISUAL_DIM;
 use mouthsync_render::compositor::{Compositor, CompositorConfig};
-use mouthsync_render::{FaceAssets, FrameSink, WriteSummary};
+use mouthsync_render::{FaceAssets, FrameSink, RenderError, WriteSummary};
 use rayon::prelude::*;
 use std::time::{Duration, Instant};
 
@@ -373,7 +373,7 @@ pub fn render_with_energy(
         }
         None => v100,
     };
-    let render_err = |e: mouthsync_render::RenderError| Error::Invalid(format!("render: {e}"));
+    let render_err = |e: RenderError| Error::Invalid(format!("render: {e}"));
     let energies = &sound.energies;
     let n_video = energies.len();
     if n_video == 0 {
@@ -389,73 +389,114 @@ pub fn render_with_energy(
     let mut prev_opening: Option<f32> = None;
     let detail_bank = synth.fine_detail();
     let mut detail_choice: Option<usize> = None;
-    for start in (0..n_video).step_by(BATCH) {
-        let end = (start + BATCH).min(n_video);
-        // One frame of look-ahead for the 1-2-1 smoothing of the mouth opening.
-        let la = (end + 1).min(n_video);
-        let t0 = Instant::now();
-        let params: Vec<Vec<f32>> = (start..la)
-            .map(|k| params_at_video_frame(v100, n100, k, opts.fps))
-            .collect();
-        let mouths: Vec<image::RgbImage> = params
-            .par_iter()
-            .map(|p| synth.mouth(p, opts.refine))
-            .collect::<Result<_>>()?;
-        let detail: Vec<Option<usize>> = match (detail_bank, opts.fine_detail) {
-            (Some(_), Some(_)) => params[..end - start]
-                .iter()
-                .map(|p| {
-                    let d = synth.candidate_distances(p);
-                    let best = (0..d.len()).min_by(|&a, &b| d[a].total_cmp(&d[b]));
-                    detail_choice = match (detail_choice, best) {
-                        (Some(c), Some(b)) if d[c] <= DETAIL_HYSTERESIS * d[b] => Some(c),
-                        (_, b) => b,
+    // Encoding runs on a thread of its own, a batch behind the mouths and compositing (which
+    // use the pool): on two cores the encoder, the largest stage, no longer waits for them.
+    // The channel holds no batch, so at most two are alive: one being encoded, one made. The
+    // output is finished only once every batch has come (`None`): after a failed batch the
+    // sink is left unfinished and its temporary file is removed with it.
+    let (to_encoder, batches) = std::sync::mpsc::sync_channel::<Option<Vec<image::RgbImage>>>(0);
+    std::thread::scope(|scope| -> Result<WriteSummary> {
+        let encoder = scope.spawn(
+            move || -> std::result::Result<Option<(WriteSummary, Duration)>, RenderError> {
+                let mut busy = Duration::ZERO;
+                for batch in batches {
+                    let t = Instant::now();
+                    let Some(frames) = batch else {
+                        let summary = sink.finish()?;
+                        return Ok(Some((summary, busy + t.elapsed())));
                     };
-                    detail_choice
-                })
-                .collect(),
-            _ => vec![None; end - start],
-        };
-        let raw: Vec<f32> = mouths
-            .par_iter()
-            .map(mouthsync_render::opening::mouth_opening)
-            .collect();
-        times.mouths += t0.elapsed();
-        let t1 = Instant::now();
-        let frames: Vec<image::RgbImage> = (start..end)
-            .into_par_iter()
-            .map(|k| {
-                let i = k - start;
-                let before = if i == 0 {
-                    prev_opening.unwrap_or(raw[0])
-                } else {
-                    raw[i - 1]
-                };
-                let after = raw[(i + 1).min(raw.len() - 1)];
-                let opening = 0.25 * before + 0.5 * raw[i] + 0.25 * after;
-                let mut f = comp
-                    .frame(k, &mouths[i], opening, energies[k])
-                    .map_err(render_err)?;
-                if let (Some(bank), Some(c), Some(w)) = (detail_bank, detail[i], opts.fine_detail) {
-                    bank.add(&mut f, c, &comp.mouth_box(k), w)
-                        .map_err(render_err)?;
+                    for f in &frames {
+                        sink.push(f)?;
+                    }
+                    busy += t.elapsed();
                 }
-                Ok(f)
-            })
-            .collect::<Result<_>>()?;
-        prev_opening = raw.get(end - start - 1).copied();
-        times.composite += t1.elapsed();
-        let t2 = Instant::now();
-        for f in &frames {
-            sink.push(f).map_err(render_err)?;
+                Ok(None)
+            },
+        );
+        let made = (|| -> Result<()> {
+            for start in (0..n_video).step_by(BATCH) {
+                let end = (start + BATCH).min(n_video);
+                // One frame of look-ahead for the 1-2-1 smoothing of the mouth opening.
+                let la = (end + 1).min(n_video);
+                let t0 = Instant::now();
+                let params: Vec<Vec<f32>> = (start..la)
+                    .map(|k| params_at_video_frame(v100, n100, k, opts.fps))
+                    .collect();
+                let mouths: Vec<image::RgbImage> = params
+                    .par_iter()
+                    .map(|p| synth.mouth(p, opts.refine))
+                    .collect::<Result<_>>()?;
+                let detail: Vec<Option<usize>> = match (detail_bank, opts.fine_detail) {
+                    (Some(_), Some(_)) => params[..end - start]
+                        .iter()
+                        .map(|p| {
+                            let d = synth.candidate_distances(p);
+                            let best = (0..d.len()).min_by(|&a, &b| d[a].total_cmp(&d[b]));
+                            detail_choice = match (detail_choice, best) {
+                                (Some(c), Some(b)) if d[c] <= DETAIL_HYSTERESIS * d[b] => Some(c),
+                                (_, b) => b,
+                            };
+                            detail_choice
+                        })
+                        .collect(),
+                    _ => vec![None; end - start],
+                };
+                let raw: Vec<f32> = mouths
+                    .par_iter()
+                    .map(mouthsync_render::opening::mouth_opening)
+                    .collect();
+                times.mouths += t0.elapsed();
+                let t1 = Instant::now();
+                let frames: Vec<image::RgbImage> = (start..end)
+                    .into_par_iter()
+                    .map(|k| {
+                        let i = k - start;
+                        let before = if i == 0 {
+                            prev_opening.unwrap_or(raw[0])
+                        } else {
+                            raw[i - 1]
+                        };
+                        let after = raw[(i + 1).min(raw.len() - 1)];
+                        let opening = 0.25 * before + 0.5 * raw[i] + 0.25 * after;
+                        let mut f = comp
+                            .frame(k, &mouths[i], opening, energies[k])
+                            .map_err(render_err)?;
+                        if let (Some(bank), Some(c), Some(w)) =
+                            (detail_bank, detail[i], opts.fine_detail)
+                        {
+                            bank.add(&mut f, c, &comp.mouth_box(k), w)
+                                .map_err(render_err)?;
+                        }
+                        Ok(f)
+                    })
+                    .collect::<Result<_>>()?;
+                prev_opening = raw.get(end - start - 1).copied();
+                times.composite += t1.elapsed();
+                if to_encoder.send(Some(frames)).is_err() {
+                    // The encoder stopped on an error, which its join returns.
+                    return Ok(());
+                }
+                tick(end as u64, n_video as u64);
+            }
+            // A send error here too means the encoder's own error, returned by its join.
+            let _ = to_encoder.send(None);
+            Ok(())
+        })();
+        drop(to_encoder);
+        let encoded = encoder
+            .join()
+            .map_err(|_| Error::Invalid("render: the encoder thread panicked".into()))?;
+        made?;
+        match encoded.map_err(render_err)? {
+            Some((summary, busy)) => {
+                times.encode += busy;
+                Ok(summary)
+            }
+            None => Err(Error::Invalid(
+                "render: the encoder stopped before the last frame".into(),
+            )),
         }
-        times.encode += t2.elapsed();
-        tick(end as u64, n_video as u64);
-    }
-    let t3 = Instant::now();
-    let summary = sink.finish().map_err(render_err)?;
-    times.encode += t3.elapsed();
-    Ok(summary)
+    })
 }
 
 #[cfg(test)]

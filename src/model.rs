@@ -18,6 +18,7 @@ use mouthsync_models::invert::{Init, Invert, InvertOptions};
 use mouthsync_models::net_hmm::{AvpmNet, AvtmNet};
 use mouthsync_models::network::AudioVisualNet;
 use mouthsync_video::MouthTrackerConfig;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -174,13 +175,21 @@ impl ModelFile {
             )?);
         }
         let mut out = vec![0.0f32; n_frames * D];
-        for (start, end) in chunk_spans(n_frames) {
-            let est = self.estimate_chunk(audio.span(start, end), end - start)?;
-            for t in start..end {
-                let w = chunk_weight(start, t);
-                for d in 0..D {
-                    let o = &mut out[t * D + d];
-                    *o = (1.0 - w) * *o + w * est[(t - start) * D + d];
+        // The chunks are independent: as many are inverted at once as there are threads, then
+        // blended in order, so the result is the serial one and at most a wave is held.
+        let spans = chunk_spans(n_frames);
+        for wave in spans.chunks(rayon::current_num_threads().max(1)) {
+            let estimates: Vec<Vec<f32>> = wave
+                .par_iter()
+                .map(|&(start, end)| self.estimate_chunk(audio.span(start, end), end - start))
+                .collect::<Result<_>>()?;
+            for (&(start, end), est) in wave.iter().zip(&estimates) {
+                for t in start..end {
+                    let w = chunk_weight(start, t);
+                    for d in 0..D {
+                        let o = &mut out[t * D + d];
+                        *o = (1.0 - w) * *o + w * est[(t - start) * D + d];
+                    }
                 }
             }
         }

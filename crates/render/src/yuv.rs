@@ -34,7 +34,10 @@ impl I420 {
 
     /// Converts `img` (even dimensions) into `self`, resizing if needed.
     ///
-    /// Luma per pixel; chroma from the 2x2 block mean of the RGB values (fixed point).
+    /// Luma per pixel; chroma from the 2x2 block mean of the RGB values (fixed point). Each row
+    /// pair is first split into planar R, G and B, so that the arithmetic runs over plain
+    /// arrays the compiler vectorises; the integer formulas are [`luma_of`] and
+    /// [`chroma_of`], exactly.
     pub fn fill_from_rgb(&mut self, img: &RgbImage) {
         let (w, h) = (img.width() as usize, img.height() as usize);
         if (self.width, self.height) != (w, h) {
@@ -42,43 +45,90 @@ impl I420 {
         }
         let raw = img.as_raw();
         let cw = w / 2;
-        // Y = 16 + (65.481 R + 128.553 G + 24.966 B) / 255, 16.16 fixed point.
-        const YR: i32 = 16_829;
-        const YG: i32 = 33_039;
-        const YB: i32 = 6_416;
-        for (row, out) in raw.chunks_exact(3 * w).zip(self.y.chunks_exact_mut(w)) {
-            for (px, o) in row.chunks_exact(3).zip(out.iter_mut()) {
-                let (r, g, b) = (i32::from(px[0]), i32::from(px[1]), i32::from(px[2]));
-                *o = ((YR * r + YG * g + YB * b + (16 << 16) + (1 << 15)) >> 16) as u8;
-            }
-        }
-        // Cb = 128 + (-37.797 R - 74.203 G + 112 B)/255, Cr = 128 + (112 R - 93.786 G - 18.214 B)/255.
-        const UR: i32 = -9_714;
-        const UG: i32 = -19_070;
-        const UB: i32 = 28_784;
-        const VR: i32 = 28_784;
-        const VG: i32 = -24_103;
-        const VB: i32 = -4_681;
+        // Planar R, G, B of the two rows of a chroma row.
+        let mut planes = vec![0u8; 6 * w];
+        // The 2x2 block sums of R, G and B along a chroma row.
+        let mut sums = vec![0i32; 3 * cw];
         for cy in 0..h / 2 {
-            let r0 = &raw[(2 * cy) * 3 * w..(2 * cy + 1) * 3 * w];
-            let r1 = &raw[(2 * cy + 1) * 3 * w..(2 * cy + 2) * 3 * w];
-            for cx in 0..cw {
-                let k = 6 * cx;
-                let sum = |c: usize| {
-                    i32::from(r0[k + c])
-                        + i32::from(r0[k + 3 + c])
-                        + i32::from(r1[k + c])
-                        + i32::from(r1[k + 3 + c])
-                };
-                let (r, g, b) = (sum(0), sum(1), sum(2));
-                // Sums are 4x: shift by 18 instead of 16.
-                let u = (UR * r + UG * g + UB * b + (128 << 18) + (1 << 17)) >> 18;
-                let v = (VR * r + VG * g + VB * b + (128 << 18) + (1 << 17)) >> 18;
-                self.u[cy * cw + cx] = u.clamp(0, 255) as u8;
-                self.v[cy * cw + cx] = v.clamp(0, 255) as u8;
+            let (p0, p1) = planes.split_at_mut(3 * w);
+            for (rgb, plane) in [(2 * cy, p0), (2 * cy + 1, p1)] {
+                let src = &raw[rgb * 3 * w..(rgb + 1) * 3 * w];
+                let (r, gb) = plane.split_at_mut(w);
+                let (g, b) = gb.split_at_mut(w);
+                split_rgb(src, r, g, b);
+                let out = &mut self.y[rgb * w..(rgb + 1) * w];
+                for (((o, &r), &g), &b) in out.iter_mut().zip(&*r).zip(&*g).zip(&*b) {
+                    *o = luma_of(r, g, b);
+                }
+            }
+            let (p0, p1) = planes.split_at(3 * w);
+            let (r0, g0, b0) = (&p0[..w], &p0[w..2 * w], &p0[2 * w..]);
+            let (r1, g1, b1) = (&p1[..w], &p1[w..2 * w], &p1[2 * w..]);
+            let u = &mut self.u[cy * cw..(cy + 1) * cw];
+            let v = &mut self.v[cy * cw..(cy + 1) * cw];
+            let block = |a: &[u8], b: &[u8], out: &mut [i32]| {
+                for ((o, a), b) in out.iter_mut().zip(a.chunks_exact(2)).zip(b.chunks_exact(2)) {
+                    *o = i32::from(a[0]) + i32::from(a[1]) + i32::from(b[0]) + i32::from(b[1]);
+                }
+            };
+            let (rs, rest) = sums.split_at_mut(cw);
+            let (gs, bs) = rest.split_at_mut(cw);
+            block(r0, r1, rs);
+            block(g0, g1, gs);
+            block(b0, b1, bs);
+            for ((((u, v), &r), &g), &b) in
+                u.iter_mut().zip(v.iter_mut()).zip(&*rs).zip(&*gs).zip(&*bs)
+            {
+                (*u, *v) = chroma_of(r, g, b);
             }
         }
     }
+}
+
+/// Splits packed RGB pixels into planes (`r`, `g`, `b` as long as `src` has pixels).
+fn split_rgb(src: &[u8], r: &mut [u8], g: &mut [u8], b: &mut [u8]) {
+    let mut done = 0;
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("ssse3") {
+        // SAFETY: the CPU has SSSE3 (checked above); `split16_ssse3` reads and writes only
+        // within the slices it is given.
+        done = unsafe { simd::split16_ssse3(src, r, g, b) };
+    }
+    for (((px, r), g), b) in src[3 * done..]
+        .chunks_exact(3)
+        .zip(&mut r[done..])
+        .zip(&mut g[done..])
+        .zip(&mut b[done..])
+    {
+        (*r, *g, *b) = (px[0], px[1], px[2]);
+    }
+}
+
+/// BT.601 limited-range luma of one pixel: `Y = 16 + (65.481 R + 128.553 G + 24.966 B) / 255`
+/// in 16.16 fixed point.
+#[inline(always)]
+fn luma_of(r: u8, g: u8, b: u8) -> u8 {
+    const YR: i32 = 16_829;
+    const YG: i32 = 33_039;
+    const YB: i32 = 6_416;
+    let (r, g, b) = (i32::from(r), i32::from(g), i32::from(b));
+    ((YR * r + YG * g + YB * b + (16 << 16) + (1 << 15)) >> 16) as u8
+}
+
+/// BT.601 limited-range chroma of a 2x2 block from the sums of its four pixels' channels:
+/// `Cb = 128 + (-37.797 R - 74.203 G + 112 B) / 255`,
+/// `Cr = 128 + (112 R - 93.786 G - 18.214 B) / 255` (the sums are 4x: a shift of 18).
+#[inline(always)]
+fn chroma_of(r: i32, g: i32, b: i32) -> (u8, u8) {
+    const UR: i32 = -9_714;
+    const UG: i32 = -19_070;
+    const UB: i32 = 28_784;
+    const VR: i32 = 28_784;
+    const VG: i32 = -24_103;
+    const VB: i32 = -4_681;
+    let u = (UR * r + UG * g + UB * b + (128 << 18) + (1 << 17)) >> 18;
+    let v = (VR * r + VG * g + VB * b + (128 << 18) + (1 << 17)) >> 18;
+    (u.clamp(0, 255) as u8, v.clamp(0, 255) as u8)
 }
 
 impl openh264::formats::YUVSource for I420 {
@@ -144,6 +194,58 @@ mod simd {
         }
         m
     };
+
+    /// For channel `c` and input block `k` (bytes `16k..16k+16` of 48 packed bytes): which byte
+    /// of the block goes to each of the channel's sixteen, `0x80` (zero) where another block
+    /// holds it.
+    const GATHERS: [[[u8; 16]; 3]; 3] = {
+        let mut m = [[[0x80u8; 16]; 3]; 3];
+        let mut c = 0;
+        while c < 3 {
+            let mut j = 0;
+            while j < 16 {
+                let n = 3 * j + c;
+                m[c][n / 16][j] = (n % 16) as u8;
+                j += 1;
+            }
+            c += 1;
+        }
+        m
+    };
+
+    /// Splits packed RGB into planes sixteen pixels at a time (byte shuffles); returns how many
+    /// pixels it split (a multiple of sixteen), the rest is the caller's.
+    #[target_feature(enable = "ssse3")]
+    pub(super) unsafe fn split16_ssse3(
+        src: &[u8],
+        r: &mut [u8],
+        g: &mut [u8],
+        b: &mut [u8],
+    ) -> usize {
+        let n = (src.len() / 48)
+            .min(r.len() / 16)
+            .min(g.len() / 16)
+            .min(b.len() / 16);
+        for i in 0..n {
+            // SAFETY: `48 i + 48 ≤ src.len()` and `16 i + 16 ≤` each plane's length (`n`).
+            let block = |k: usize| unsafe {
+                _mm_loadu_si128(src.as_ptr().add(48 * i + 16 * k).cast::<__m128i>())
+            };
+            let (b0, b1, b2) = (block(0), block(1), block(2));
+            for (c, plane) in [&mut *r, &mut *g, &mut *b].into_iter().enumerate() {
+                // SAFETY: the masks are 16 bytes each.
+                let mask =
+                    |k: usize| unsafe { _mm_loadu_si128(GATHERS[c][k].as_ptr().cast::<__m128i>()) };
+                let v = _mm_or_si128(
+                    _mm_or_si128(_mm_shuffle_epi8(b0, mask(0)), _mm_shuffle_epi8(b1, mask(1))),
+                    _mm_shuffle_epi8(b2, mask(2)),
+                );
+                // SAFETY: see above.
+                unsafe { _mm_storeu_si128(plane.as_mut_ptr().add(16 * i).cast::<__m128i>(), v) };
+            }
+        }
+        16 * n
+    }
 
     /// `(y − 16) · 76 309 + 2¹⁵` per lane.
     #[target_feature(enable = "avx2")]
@@ -362,6 +464,64 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    #[test]
+    fn rgb_to_i420_is_the_per_pixel_formula() {
+        // The formula written out pixel by pixel, with the constants of BT.601 limited range.
+        fn reference(img: &RgbImage) -> I420 {
+            let (w, h) = (img.width() as usize, img.height() as usize);
+            let mut p = I420::new(w, h);
+            let px = |x: usize, y: usize| img.get_pixel(x as u32, y as u32).0.map(i32::from);
+            for y in 0..h {
+                for x in 0..w {
+                    let [r, g, b] = px(x, y);
+                    let l = (16_829 * r + 33_039 * g + 6_416 * b + (16 << 16) + (1 << 15)) >> 16;
+                    p.y[y * w + x] = l as u8;
+                }
+            }
+            for cy in 0..h / 2 {
+                for cx in 0..w / 2 {
+                    let mut s = [0i32; 3];
+                    for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                        let q = px(2 * cx + dx, 2 * cy + dy);
+                        (0..3).for_each(|c| s[c] += q[c]);
+                    }
+                    let u =
+                        (-9_714 * s[0] - 19_070 * s[1] + 28_784 * s[2] + (128 << 18) + (1 << 17))
+                            >> 18;
+                    let v =
+                        (28_784 * s[0] - 24_103 * s[1] - 4_681 * s[2] + (128 << 18) + (1 << 17))
+                            >> 18;
+                    p.u[cy * (w / 2) + cx] = u.clamp(0, 255) as u8;
+                    p.v[cy * (w / 2) + cx] = v.clamp(0, 255) as u8;
+                }
+            }
+            p
+        }
+        let mut seed = 7u32;
+        let mut next = move || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (seed >> 24) as u8
+        };
+        let mut yuv = I420::new(0, 0);
+        for (w, h) in [(2, 2), (6, 4), (34, 10), (360, 288)] {
+            let img = RgbImage::from_fn(w, h, |_, _| image::Rgb([next(), next(), next()]));
+            yuv.fill_from_rgb(&img);
+            assert_eq!(yuv, reference(&img), "{w}x{h}");
+        }
+        // The extremes of every channel, where the chroma clamp acts.
+        for c in [
+            [255, 0, 0],
+            [0, 255, 0],
+            [0, 0, 255],
+            [255, 255, 0],
+            [0, 255, 255],
+        ] {
+            let img = RgbImage::from_pixel(4, 2, image::Rgb(c));
+            yuv.fill_from_rgb(&img);
+            assert_eq!(yuv, reference(&img), "{c:?}");
         }
     }
 
