@@ -1,6 +1,6 @@
 //! Peak memory of the offline verbs on long input: 20 minutes of speech at 44.1 kHz must
-//! stay under [`LIMIT_MB`] of resident memory, whatever the input's length. The peak is the child's own `ru_maxrss`, from `wait4`, so nothing else the test
-//! process does counts.
+//! stay under [`LIMIT_MB`] of resident memory, whatever the input's length. The peak is the
+//! child's own `ru_maxrss`, from `wait4`, so nothing else the test process does counts.
 
 mod common;
 
