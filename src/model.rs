@@ -204,7 +204,7 @@ impl ModelFile {
             init: Init,
             opts: &InvertOptions,
         ) -> mouthsync_models::Result<Vec<f32>> {
-            m.invert_with(audio, n_frames, init, opts).map(|i| i.visual)
+            m.estimate_with(audio, n_frames, init, opts)
         }
         let (init, opts) = (self.init, &self.invert);
         let out = match &self.system {

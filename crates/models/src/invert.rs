@@ -378,6 +378,38 @@ pub fn invert_with<S: AvStructure>(
     }
 }
 
+/// The visual estimate of [`invert_with`] without the likelihoods an [`Inversion`] reports.
+/// From the audio-only start with no re-estimation (`max_iters == 0`, how the shipped models
+/// invert) that start is the estimate, and the E-step `invert_with` runs only to measure its
+/// likelihood is skipped: the same values at about half the cost.
+pub fn estimate_with<S: AvStructure>(
+    model: &S,
+    audio: &[f32],
+    n_frames: usize,
+    init: Init,
+    opts: &InvertOptions,
+) -> Result<Vec<f32>> {
+    if init != Init::AudioOnly || opts.max_iters > 0 {
+        return invert_with(model, audio, n_frames, init, opts).map(|i| i.visual);
+    }
+    validate_audio(audio, n_frames)?;
+    validate_options(opts)?;
+    let cache = model.audio_cache(audio, n_frames);
+    let v0 = model.audio_only_visual_cached(&cache, n_frames, opts.beam)?;
+    if v0.len() != n_frames * VISUAL_DIM || v0.iter().any(|x| !x.is_finite()) {
+        return Err(ModelError::Invalid(format!(
+            "audio-only estimate has {} values (expected {n_frames} × {VISUAL_DIM}) or is not \
+             finite",
+            v0.len()
+        )));
+    }
+    let mut visual: Vec<f32> = v0.iter().map(|&x| x as f32).collect();
+    if opts.smooth {
+        smooth3(&mut visual, n_frames);
+    }
+    Ok(visual)
+}
+
 /// Inversion as a method of every [`AvStructure`] (AVPM, AVTM, AVAM, a clamped AVAM): the one
 /// routine of this module, so `model.invert_with(..)` reads the same for HMMI and DBNI.
 pub trait Invert: AvStructure + Sized {
@@ -394,6 +426,16 @@ pub trait Invert: AvStructure + Sized {
         opts: &InvertOptions,
     ) -> Result<Inversion> {
         invert_with(self, audio, n_frames, init, opts)
+    }
+    /// The estimate alone, [`estimate_with`].
+    fn estimate_with(
+        &self,
+        audio: &[f32],
+        n_frames: usize,
+        init: Init,
+        opts: &InvertOptions,
+    ) -> Result<Vec<f32>> {
+        estimate_with(self, audio, n_frames, init, opts)
     }
 }
 

@@ -331,6 +331,32 @@ fn dbni_recovers_visual_per_phone() {
         err < 0.35 * base,
         "DBNI error {err} vs global-mean baseline {base}"
     );
+    // Without re-estimation the estimate alone is the inversion's, and with it the same call
+    // is the full inversion's.
+    for smooth in [false, true] {
+        let start_only = InvertOptions {
+            max_iters: 0,
+            smooth,
+            ..opts
+        };
+        let u = &test[1];
+        let full = model
+            .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &start_only)
+            .unwrap();
+        assert_eq!(full.iterations, 0);
+        let alone = model
+            .estimate_with(&u.audio, u.n_frames, Init::AudioOnly, &start_only)
+            .unwrap();
+        assert_eq!(alone, full.visual);
+    }
+    let u = &test[1];
+    let iterated = model
+        .estimate_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)
+        .unwrap();
+    let full = model
+        .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)
+        .unwrap();
+    assert_eq!(iterated, full.visual);
     // Articulator posteriors are distributions and follow the phones.
     let u = &test[0];
     let inv = model
