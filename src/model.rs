@@ -175,15 +175,10 @@ impl ModelFile {
             )?);
         }
         let mut out = vec![0.0f32; n_frames * D];
-        // The chunks are independent: as many are inverted at once as there are threads, then
-        // blended in order, so the result is the serial one and at most a wave is held.
-        let spans = chunk_spans(n_frames);
-        for wave in spans.chunks(rayon::current_num_threads().max(1)) {
-            let estimates: Vec<Vec<f32>> = wave
-                .par_iter()
-                .map(|&(start, end)| self.estimate_chunk(audio.span(start, end), end - start))
-                .collect::<Result<_>>()?;
-            for (&(start, end), est) in wave.iter().zip(&estimates) {
+        for_each_chunk(
+            n_frames,
+            |start, end| self.estimate_chunk(audio.span(start, end), end - start),
+            |start, end, est| {
                 for t in start..end {
                     let w = chunk_weight(start, t);
                     for d in 0..D {
@@ -191,8 +186,9 @@ impl ModelFile {
                         *o = (1.0 - w) * *o + w * est[(t - start) * D + d];
                     }
                 }
-            }
-        }
+                Ok(())
+            },
+        )?;
         Ok(Frames::with_frames(out, n_frames)?)
     }
 
@@ -238,6 +234,27 @@ pub fn chunk_spans(n_frames: usize) -> Vec<(usize, usize)> {
         }
         start += step;
     }
+}
+
+/// Processes long input chunk by chunk ([`chunk_spans`]): `work` runs on as many chunks at
+/// once as there are threads, and `take` receives each result in chunk order, so the outcome is
+/// the serial one and at most one wave of results is held.
+pub fn for_each_chunk<T: Send>(
+    n_frames: usize,
+    work: impl Fn(usize, usize) -> Result<T> + Sync,
+    mut take: impl FnMut(usize, usize, T) -> Result<()>,
+) -> Result<()> {
+    let spans = chunk_spans(n_frames);
+    for wave in spans.chunks(rayon::current_num_threads().max(1)) {
+        let results: Vec<T> = wave
+            .par_iter()
+            .map(|&(start, end)| work(start, end))
+            .collect::<Result<_>>()?;
+        for (&(start, end), r) in wave.iter().zip(results) {
+            take(start, end, r)?;
+        }
+    }
+    Ok(())
 }
 
 /// Weight of the chunk starting at `start` at frame `t`: a linear cross-fade over its overlap
