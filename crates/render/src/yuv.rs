@@ -39,6 +39,24 @@ impl I420 {
     /// arrays the compiler vectorises; the integer formulas are [`luma_of`] and
     /// [`chroma_of`], exactly.
     pub fn fill_from_rgb(&mut self, img: &RgbImage) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            return unsafe { self.fill_from_rgb_avx2(img) };
+        }
+        self.fill_from_rgb_body(img);
+    }
+
+    /// [`I420::fill_from_rgb`] compiled for AVX2: the same integer arithmetic, eight 32-bit
+    /// products an instruction (baseline x86-64 has no 32-bit vector multiply).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn fill_from_rgb_avx2(&mut self, img: &RgbImage) {
+        self.fill_from_rgb_body(img);
+    }
+
+    #[inline(always)]
+    fn fill_from_rgb_body(&mut self, img: &RgbImage) {
         let (w, h) = (img.width() as usize, img.height() as usize);
         if (self.width, self.height) != (w, h) {
             *self = Self::new(w, h);
@@ -510,6 +528,10 @@ mod tests {
             let img = RgbImage::from_fn(w, h, |_, _| image::Rgb([next(), next(), next()]));
             yuv.fill_from_rgb(&img);
             assert_eq!(yuv, reference(&img), "{w}x{h}");
+            // The build without the run-time choice of instructions gives the same.
+            let mut plain = I420::new(0, 0);
+            plain.fill_from_rgb_body(&img);
+            assert_eq!(plain, yuv, "{w}x{h}");
         }
         // The extremes of every channel, where the chroma clamp acts.
         for c in [
