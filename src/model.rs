@@ -192,7 +192,9 @@ impl ModelFile {
         Ok(Frames::with_frames(out, n_frames)?)
     }
 
-    fn estimate_chunk(&self, audio: &[f32], n_frames: usize) -> Result<Vec<f32>> {
+    /// The model's one inversion of `n_frames` frames (at most [`CHUNK_FRAMES`]; what
+    /// [`ModelFile::estimate`] blends long input from), row-major `T × 90`.
+    pub(crate) fn estimate_chunk(&self, audio: &[f32], n_frames: usize) -> Result<Vec<f32>> {
         fn visual_of<S: Invert>(
             m: &S,
             audio: &[f32],

@@ -75,13 +75,14 @@ use crate::aligner::DialogAligner;
 use crate::bundled;
 use crate::error::{Error, Result};
 use crate::model::{chunk_spans, chunk_weight, ModelFile, System};
-use mouthsync_data::VISUAL_DIM;
+use mouthsync_data::{Frames, Mfcc, STATES_PER_PHONE, VISUAL_DIM};
 use mouthsync_hmm::Posteriors;
 use mouthsync_models::avam::articulators::{
     Config, ARTICULATOR_NAMES, CARDINALITIES, N_ARTICULATORS, VALUE_NAMES,
 };
 use mouthsync_models::avam::Avam;
 use mouthsync_models::invert::Invert;
+use mouthsync_phonetics::{HH as PHONE_HH, N_PHONES, SIL as PHONE_SIL, SP as PHONE_SP};
 use openness::OpennessHead;
 use shapes::{Cue, Shape, ShapeEvidence, ShapeRules, ShapeSet};
 use std::path::Path;
@@ -119,9 +120,6 @@ pub fn noise_floor_db(loudness_db: &[f32]) -> f32 {
     v.sort_by(f32::total_cmp);
     v[((v.len() - 1) as f64 * NOISE_FLOOR_QUANTILE) as usize]
 }
-
-use mouthsync_data::{Frames, Mfcc, STATES_PER_PHONE};
-use mouthsync_phonetics::{HH as PHONE_HH, N_PHONES, SIL as PHONE_SIL, SP as PHONE_SP};
 
 /// One 10 ms frame of an analysis.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -641,10 +639,10 @@ impl LipSync {
                 (visual, frame_marginals(&post, |s| avam.state(s)))
             }
             None => {
+                // A chunk is within the model's own chunk length: its one inversion.
                 let visual: Vec<f64> = self
                     .model
-                    .estimate(&Frames::with_frames(mfcc.to_vec(), n)?)?
-                    .into_vec()
+                    .estimate_chunk(mfcc, n)?
                     .into_iter()
                     .map(f64::from)
                     .collect();

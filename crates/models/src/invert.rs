@@ -252,13 +252,7 @@ fn invert_from_cache<S: AvStructure>(
             graph.n_emissions() - 1
         )));
     }
-    if init.len() != n_frames * VISUAL_DIM || init.iter().any(|x| !x.is_finite()) {
-        return Err(ModelError::Invalid(format!(
-            "initial visual estimate has {} values (expected {n_frames} × {VISUAL_DIM}) or is \
-             not finite",
-            init.len()
-        )));
-    }
+    check_estimate(init, n_frames)?;
     let mut v: Vec<f64> = init.to_vec();
     let mut em = vec![0.0f64; n_frames * ne];
     let mut lls: Vec<f64> = Vec::new();
@@ -345,12 +339,8 @@ fn invert_from_cache<S: AvStructure>(
         v = new_v;
         iterations += 1;
     }
-    let mut visual: Vec<f32> = v.iter().map(|&x| x as f32).collect();
-    if opts.smooth {
-        smooth3(&mut visual, n_frames);
-    }
     Ok(Inversion {
-        visual,
+        visual: visual_of(&v, n_frames, opts.smooth),
         log_likelihoods: lls,
         iterations,
         reverted,
@@ -369,10 +359,7 @@ pub fn invert_with<S: AvStructure>(
     match init {
         Init::GlobalMean => invert(model, audio, n_frames, opts),
         Init::AudioOnly => {
-            validate_audio(audio, n_frames)?;
-            validate_options(opts)?;
-            let cache = model.audio_cache(audio, n_frames);
-            let v0 = model.audio_only_visual_cached(&cache, n_frames, opts.beam)?;
+            let (cache, v0) = audio_only_start(model, audio, n_frames, opts)?;
             invert_from_cache(model, &cache, n_frames, &v0, opts)
         }
     }
@@ -392,22 +379,44 @@ pub fn estimate_with<S: AvStructure>(
     if init != Init::AudioOnly || opts.max_iters > 0 {
         return invert_with(model, audio, n_frames, init, opts).map(|i| i.visual);
     }
+    let (_, v0) = audio_only_start(model, audio, n_frames, opts)?;
+    check_estimate(&v0, n_frames)?;
+    Ok(visual_of(&v0, n_frames, opts.smooth))
+}
+
+/// The checked input's audio cache and the audio-only start of inversion from it.
+fn audio_only_start<S: AvStructure>(
+    model: &S,
+    audio: &[f32],
+    n_frames: usize,
+    opts: &InvertOptions,
+) -> Result<(S::AudioCache, Vec<f64>)> {
     validate_audio(audio, n_frames)?;
     validate_options(opts)?;
     let cache = model.audio_cache(audio, n_frames);
     let v0 = model.audio_only_visual_cached(&cache, n_frames, opts.beam)?;
-    if v0.len() != n_frames * VISUAL_DIM || v0.iter().any(|x| !x.is_finite()) {
+    Ok((cache, v0))
+}
+
+/// An estimate must be `n_frames × 90` finite values.
+fn check_estimate(v: &[f64], n_frames: usize) -> Result<()> {
+    if v.len() != n_frames * VISUAL_DIM || v.iter().any(|x| !x.is_finite()) {
         return Err(ModelError::Invalid(format!(
-            "audio-only estimate has {} values (expected {n_frames} × {VISUAL_DIM}) or is not \
-             finite",
-            v0.len()
+            "initial visual estimate has {} values (expected {n_frames} × {VISUAL_DIM}) or is \
+             not finite",
+            v.len()
         )));
     }
-    let mut visual: Vec<f32> = v0.iter().map(|&x| x as f32).collect();
-    if opts.smooth {
+    Ok(())
+}
+
+/// The returned estimate: in `f32`, with the paper's 3-frame filter when asked for.
+fn visual_of(v: &[f64], n_frames: usize, smooth: bool) -> Vec<f32> {
+    let mut visual: Vec<f32> = v.iter().map(|&x| x as f32).collect();
+    if smooth {
         smooth3(&mut visual, n_frames);
     }
-    Ok(visual)
+    visual
 }
 
 /// Inversion as a method of every [`AvStructure`] (AVPM, AVTM, AVAM, a clamped AVAM): the one
