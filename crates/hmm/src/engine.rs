@@ -1,25 +1,29 @@
 //! The one inference engine: forward–backward and Viterbi over any
 //! [`StateGraph`] with any [`Emissions`] source.
 //!
-//! ## Numerics: log space, per-target log-sum-exp
+//! ## Numerics: log space, linear sums within a frame
 //!
-//! Everything is computed with natural-log `f64` values. The forward
-//! recursion is evaluated *per target state* as
-//! `α_t(j) = m + ln Σ_i exp(α_{t−1}(i) + ln a_ij − m) + ln b_j(o_t)` with `m`
-//! the largest incoming term **of that target**. This was preferred over
-//! classic per-frame scaling because
+//! Everything is stored as natural-log `f64` values. The forward recursion
+//! `α_t(j) = ln Σ_i exp(α_{t−1}(i) + ln a_ij) + ln b_j(o_t)` is summed in the
+//! linear domain *within one frame*: with `M` the best `α_{t−1}` of the frame,
+//! `α_t(j) = M + ln Σ_i e^{α_{t−1}(i) − M} a_ij + ln b_j(o_t)`, where
+//! `e^{α_{t−1}(i) − M}` is taken once per state and `a_ij` once per graph, so
+//! the cost is one `exp` and one `ln` per active state instead of one `exp`
+//! per arc. The backward recursion does the same with `ln b + β` of the next
+//! frame. Terms more than [`crate::NEGLIGIBLE_LOG_RATIO`] below the frame's
+//! best are 0 in those sums; where a sum is below [`LINEAR_FLOOR`] (every
+//! incoming term that far below), the target is computed
+//! per target as `m + ln Σ_i exp(α_{t−1}(i) + ln a_ij − m)` with `m` its own
+//! largest incoming term, because
 //!
 //! * 39–129-dimensional Gaussian log-likelihoods differ by hundreds or
-//!   thousands of nats between states of one frame; per-frame scaling (or a
-//!   per-frame maximum shift) would underflow every state more than ~745 nats
-//!   below the best one to exactly 0, and with time windows the best state
-//!   can be a dead end while only such a "hopeless" state survives — scaling
-//!   would then report no path where one exists;
+//!   thousands of nats between states of one frame, and with time windows the
+//!   best state can be a dead end while only such a "hopeless" state survives
+//!   — plain per-frame scaling would underflow it to 0 and report no path
+//!   where one exists;
 //! * `-inf` (impossible transitions, emissions, windows) is handled exactly:
 //!   a target whose incoming terms are all `-inf` is simply not activated, so
-//!   no `inf − inf` and no NaN can arise;
-//! * the cost is one `exp` per arc plus one `ln` per active state, small next
-//!   to the Gaussian evaluations (3·D flops per mixture component).
+//!   no `inf − inf` and no NaN can arise.
 //!
 //! ## Sparsity, windows and beam
 //!
@@ -183,6 +187,35 @@ enum Mode {
 }
 
 const NONE: usize = usize::MAX;
+
+/// Below this (in practice 0: every term negligible), a frame-shifted linear sum (module docs)
+/// is recomputed per target in log space:
+/// far above the subnormal range, so the sums that are kept have full relative precision.
+pub const LINEAR_FLOOR: f64 = 1e-280;
+
+/// `ln Σ exp(v_i)` of the terms `terms` yields, with `m` their largest: the per-target
+/// log-sum-exp the linear sums fall back to (`-inf` when every term is).
+#[inline]
+fn log_sum_exp_of(terms: impl Iterator<Item = f64> + Clone) -> f64 {
+    let m = terms.clone().fold(f64::NEG_INFINITY, f64::max);
+    if m == f64::NEG_INFINITY {
+        return m;
+    }
+    m + terms.map(|v| (v - m).exp()).sum::<f64>().ln()
+}
+
+/// `lin[i] = exp(v[i] − M)` with `M` the largest of `v` (returned; `-inf` for none finite),
+/// terms below [`crate::NEGLIGIBLE_LOG_RATIO`] of it 0.
+fn shifted_exp(v: &[f64], lin: &mut Vec<f64>) -> f64 {
+    let m = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if m == f64::NEG_INFINITY {
+        lin.clear();
+        lin.resize(v.len(), 0.0);
+    } else {
+        crate::expsum::exp_shifted(v, m, lin);
+    }
+    m
+}
 
 /// Per-frame cache of emission values by emission id.
 struct EmCache {
@@ -366,6 +399,7 @@ fn run_span<E: Emissions + ?Sized>(
     let mut pos = vec![NONE; n];
     let mut mark = vec![NONE; n];
     let mut cands: Vec<usize> = Vec::new();
+    let mut lin: Vec<f64> = Vec::new();
     let mut lat = Lattice {
         frame_start: Vec::with_capacity(n_frames + 1),
         state: Vec::new(),
@@ -418,6 +452,11 @@ fn run_span<E: Emissions + ?Sized>(
         for idx in p0..p1 {
             pos[lat.state[idx] as usize] = idx;
         }
+        let shift = if viterbi {
+            0.0
+        } else {
+            shifted_exp(&lat.alpha[p0..p1], &mut lin)
+        };
         cands.clear();
         for idx in p0..p1 {
             for &a in g.arcs_from(lat.state[idx] as usize) {
@@ -435,26 +474,31 @@ fn run_span<E: Emissions + ?Sized>(
         for &j in &cands {
             let (val, bi, ba) = match mode {
                 Mode::Sum => {
-                    let mut m = f64::NEG_INFINITY;
+                    let (mut sum, mut any) = (0.0, false);
                     for &a in g.arcs_to(j) {
-                        let arc = g.arc(a as usize);
-                        let p = pos[arc.from];
+                        let p = pos[g.arc(a as usize).from];
                         if p != NONE {
-                            m = m.max(lat.alpha[p] + arc.log_prob);
+                            any = true;
+                            sum += lin[p - p0] * g.arc_prob(a as usize);
                         }
                     }
-                    if m == f64::NEG_INFINITY {
+                    if !any {
                         continue;
                     }
-                    let mut s = 0.0;
-                    for &a in g.arcs_to(j) {
-                        let arc = g.arc(a as usize);
-                        let p = pos[arc.from];
-                        if p != NONE {
-                            s += (lat.alpha[p] + arc.log_prob - m).exp();
-                        }
+                    let v = if sum >= LINEAR_FLOOR {
+                        shift + sum.ln()
+                    } else {
+                        let terms = g.arcs_to(j).iter().filter_map(|&a| {
+                            let arc = g.arc(a as usize);
+                            let p = pos[arc.from];
+                            (p != NONE).then(|| lat.alpha[p] + arc.log_prob)
+                        });
+                        log_sum_exp_of(terms)
+                    };
+                    if v == f64::NEG_INFINITY {
+                        continue;
                     }
-                    (m + s.ln(), NONE, u32::MAX)
+                    (v, NONE, u32::MAX)
                 }
                 Mode::Max => {
                     let (mut best, mut bi, mut ba) = (f64::NEG_INFINITY, NONE, u32::MAX);
@@ -625,6 +669,7 @@ pub fn forward_backward<E: Emissions + ?Sized>(
     let mut beta = vec![f64::NEG_INFINITY; len];
     let mut arc_counts = vec![0.0; g.n_arcs()];
     let mut pos = vec![NONE; g.n_states()];
+    let (mut lin, mut next): (Vec<f64>, Vec<f64>) = (Vec::new(), Vec::new());
     let (l0, l1) = (lat.frame_start[n_frames - 1], lat.frame_start[n_frames]);
     let mut exit_counts = Vec::new();
     for (idx, b) in beta.iter_mut().enumerate().take(l1).skip(l0) {
@@ -640,8 +685,35 @@ pub fn forward_backward<E: Emissions + ?Sized>(
         for idx in n0..n1 {
             pos[lat.state[idx] as usize] = idx;
         }
+        // ln b + β of frame t + 1, shifted by its best and made linear once per state.
+        next.clear();
+        next.extend((n0..n1).map(|p| lat.logb[p] + beta[p]));
+        let shift = shifted_exp(&next, &mut lin);
         for idx in lat.frame_start[t]..lat.frame_start[t + 1] {
             let arcs = g.arcs_from(lat.state[idx] as usize);
+            let (mut sum, mut any) = (0.0, false);
+            for &a in arcs {
+                let p = pos[g.arc(a as usize).to];
+                if p != NONE {
+                    any = true;
+                    sum += g.arc_prob(a as usize) * lin[p - n0];
+                }
+            }
+            if !any {
+                continue;
+            }
+            // ξ(a) = exp(α_t(i) + ln a + ln b + β − P) = scale · a · lin[p]
+            let scale = (lat.alpha[idx] + shift - total).exp();
+            if sum >= LINEAR_FLOOR && scale.is_finite() {
+                for &a in arcs {
+                    let p = pos[g.arc(a as usize).to];
+                    if p != NONE {
+                        arc_counts[a as usize] += scale * g.arc_prob(a as usize) * lin[p - n0];
+                    }
+                }
+                beta[idx] = shift + sum.ln();
+                continue;
+            }
             let mut m = f64::NEG_INFINITY;
             for &a in arcs {
                 let arc = g.arc(a as usize);
@@ -653,7 +725,6 @@ pub fn forward_backward<E: Emissions + ?Sized>(
             if m == f64::NEG_INFINITY {
                 continue;
             }
-            // ξ(a) = exp(α_t(i) + v_a − P) = exp(α_t(i) + m − P) · exp(v_a − m)
             let scale = (lat.alpha[idx] + m - total).exp();
             let mut s = 0.0;
             for &a in arcs {

@@ -178,9 +178,16 @@ impl DiagGmm {
                 )));
             }
         }
+        // Weights that already sum to one (to rounding) are kept as they are: dividing again
+        // moves their last bits, and a model must survive serialisation exactly.
+        let weights = if (total - 1.0).abs() <= 1e-12 {
+            weights
+        } else {
+            weights.into_iter().map(|w| w / total).collect()
+        };
         let mut g = DiagGmm {
             dim,
-            weights: weights.into_iter().map(|w| w / total).collect(),
+            weights,
             means,
             vars,
             inv_vars: Vec::new(),

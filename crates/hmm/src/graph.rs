@@ -131,6 +131,9 @@ pub struct StateGraph {
     initial_states: Vec<u32>,
     final_states: Vec<u32>,
     n_emissions: usize,
+    /// `exp(log_prob)` of every arc, by arc id: the forward–backward sums run in the linear
+    /// domain within a frame (see [`crate::engine`]), so they need no exponential per arc.
+    arc_prob: Vec<f64>,
 }
 
 impl From<StateGraph> for GraphBuilder {
@@ -210,7 +213,9 @@ impl TryFrom<GraphBuilder> for StateGraph {
             .map(|s| s as u32)
             .collect();
         let n_emissions = parts.emission.iter().map(|&e| e + 1).max().unwrap_or(0);
+        let arc_prob = parts.arcs.iter().map(|a| a.log_prob.exp()).collect();
         Ok(StateGraph {
+            arc_prob,
             parts,
             out_start,
             out_arc,
@@ -270,6 +275,11 @@ impl StateGraph {
     #[inline]
     pub fn arc(&self, a: usize) -> &Arc {
         &self.parts.arcs[a]
+    }
+    /// `exp(log_prob)` of arc `a`.
+    #[inline]
+    pub fn arc_prob(&self, a: usize) -> f64 {
+        self.arc_prob[a]
     }
     /// All arcs in id order.
     pub fn arcs(&self) -> &[Arc] {

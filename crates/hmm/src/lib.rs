@@ -49,6 +49,7 @@
 pub mod align;
 pub mod engine;
 pub mod error;
+pub mod expsum;
 pub mod gmm;
 pub mod graph;
 pub mod hmm;
@@ -64,6 +65,7 @@ pub use engine::{
     EmissionMatrix, Emissions, EngineOptions, FnEmissions, Posteriors, ViterbiPath,
 };
 pub use error::{HmmError, Result};
+pub use expsum::{sum_exp_above, NEGLIGIBLE_LOG_RATIO};
 pub use gmm::{DiagGmm, GmmAccumulator, GmmUpdateOptions, GmmUpdateStats, VarianceFloor};
 pub use graph::{Arc, GraphBuilder, StateGraph, ALWAYS};
 pub use hmm::{
@@ -104,19 +106,6 @@ pub fn log_add(a: f64, b: f64) -> f64 {
     } else {
         hi + (lo - hi).exp().ln_1p()
     }
-}
-
-/// Log-ratios below this are dropped from sums of probabilities: `e^-40 ≈ 4e-18`, below the
-/// rounding of a sum whose largest term is 1 (and it spares `exp` its slow underflow path).
-pub const NEGLIGIBLE_LOG_RATIO: f64 = -40.0;
-
-/// `Σ exp(x − m)` over the terms within [`NEGLIGIBLE_LOG_RATIO`] of `m` (`m` the maximum).
-#[inline]
-pub fn sum_exp_above(xs: &[f64], m: f64) -> f64 {
-    xs.iter()
-        .filter(|&&x| x - m >= NEGLIGIBLE_LOG_RATIO)
-        .map(|&x| (x - m).exp())
-        .sum()
 }
 
 /// `ln Σ exp(x_i)`; `-inf` for an empty slice or when all terms are `-inf`. Terms below

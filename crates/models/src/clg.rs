@@ -30,7 +30,8 @@ use crate::data::{audio_moments, context_window, AvUtterance, AUDIO_DIM, VISUAL_
 use crate::error::{ModelError, Result};
 use crate::linalg::{ridge_solve, row_major};
 use crate::network::{AudioVisualNet, NetworkConfig};
-use faer::{Mat, Side};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, MatMut, MatRef, Par, Side};
 use mouthsync_hmm::VarianceFloor;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -322,45 +323,49 @@ impl ClgTables {
         if audio.len() < n_frames * AUDIO_DIM || n_frames == 0 {
             return RegFeatures { base, z, r };
         }
-        let linear = self.net.is_none();
         if let Some(net) = &self.net {
             base = net.predict(audio, n_frames);
         }
-        // Both products as axpys over the window's entries (`p` rows of 90 and of `r`), which
-        // vectorise; `Pᵀ` is laid out `p × r` for that once per call (`r·p` copies, cheap).
-        let mut pt = vec![0.0; p * r];
-        for k in 0..r {
-            for i in 0..p {
-                pt[i * r + k] = self.proj[k * p + i];
+        // Both products per block of frames as matrix products of the block's windows.
+        const BLOCK: usize = 256;
+        let mut x = vec![0.0; BLOCK.min(n_frames) * p];
+        for t0 in (0..n_frames).step_by(BLOCK) {
+            let nb = BLOCK.min(n_frames - t0);
+            for (i, row) in x.chunks_exact_mut(p).take(nb).enumerate() {
+                window(
+                    audio,
+                    n_frames,
+                    t0 + i,
+                    cfg.context,
+                    &self.in_mean,
+                    &self.in_std,
+                    row,
+                );
             }
-        }
-        let mut x = vec![0.0; p];
-        for t in 0..n_frames {
-            window(
-                audio,
-                n_frames,
-                t,
-                cfg.context,
-                &self.in_mean,
-                &self.in_std,
-                &mut x,
+            let xb = MatRef::from_row_major_slice(&x[..nb * p], nb, p);
+            matmul(
+                MatMut::from_row_major_slice_mut(&mut z[t0 * r..(t0 + nb) * r], nb, r),
+                Accum::Replace,
+                xb,
+                MatRef::from_row_major_slice(&self.proj, r, p).transpose(),
+                1.0,
+                Par::Seq,
             );
-            let zt = &mut z[t * r..(t + 1) * r];
-            for (i, &xi) in x.iter().enumerate() {
-                for (o, &pv) in zt.iter_mut().zip(&pt[i * r..(i + 1) * r]) {
-                    *o += xi * pv;
+            if self.net.is_none() {
+                let b = &mut base[t0 * VISUAL_DIM..(t0 + nb) * VISUAL_DIM];
+                for row in b.chunks_exact_mut(VISUAL_DIM) {
+                    row.copy_from_slice(&self.shared[p * VISUAL_DIM..]);
                 }
+                matmul(
+                    MatMut::from_row_major_slice_mut(b, nb, VISUAL_DIM),
+                    Accum::Add,
+                    xb,
+                    MatRef::from_row_major_slice(&self.shared[..p * VISUAL_DIM], p, VISUAL_DIM),
+                    1.0,
+                    Par::Seq,
+                );
             }
-            if linear {
-                let b = &mut base[t * VISUAL_DIM..(t + 1) * VISUAL_DIM];
-                b.copy_from_slice(&self.shared[p * VISUAL_DIM..]);
-                for (i, &xi) in x.iter().enumerate() {
-                    let w = &self.shared[i * VISUAL_DIM..(i + 1) * VISUAL_DIM];
-                    for (o, &wv) in b.iter_mut().zip(w) {
-                        *o += xi * wv;
-                    }
-                }
-            }
+            crate::network::clear_upper_state();
         }
         RegFeatures { base, z, r }
     }

@@ -185,7 +185,7 @@ pub struct AudioVisualNet {
 /// program is compiled for baseline x86-64 (SSE), and on Intel cores every SSE instruction then
 /// pays a transition penalty. Measured here: the AVAM's audio GMM evaluation after the network
 /// ran at 31.6 ms instead of 4.0 ms for a 3 s utterance, until this was added.
-fn clear_upper_state() {
+pub(crate) fn clear_upper_state() {
     #[cfg(target_arch = "x86_64")]
     {
         if std::is_x86_feature_detected!("avx") {

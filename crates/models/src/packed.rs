@@ -6,7 +6,8 @@
 //! A component's log-likelihood is `c_k − ½ Σ_d (x_d − μ_kd)² / σ²_kd` with
 //! `c_k = ln w_k − ½ (D ln 2π + Σ_d ln σ²_kd)` (without `ln w_k` for a factor that leaves the
 //! weight to another); the quadratic form runs over [`LANES`] independent accumulators so that
-//! the compiler vectorises it.
+//! the compiler vectorises it. For many frames at once the same log-likelihoods are one matrix
+//! product, `[x, x²] · [Σ⁻¹μ, −½Σ⁻¹]ᵀ + (c_k − ½ μᵀΣ⁻¹μ)` ([`Packed::block_lls`]).
 
 use mouthsync_hmm::{log_sum_exp, DiagGmm, LN_2PI};
 use std::ops::Range;
@@ -36,6 +37,13 @@ pub(crate) fn quad(x: &[f64], mu: &[f64], iv: &[f64]) -> f64 {
     acc.iter().sum()
 }
 
+/// Scratch of [`Packed::set_lls`].
+#[derive(Default)]
+pub(crate) struct SetScratch {
+    shifted: Vec<f64>,
+    lin: Vec<f64>,
+}
+
 /// Sets of diagonal Gaussian components over `dim` dimensions, padded to [`padded`]`(dim)`.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub(crate) struct Packed {
@@ -48,6 +56,10 @@ pub(crate) struct Packed {
     means: Vec<f64>,
     iv: Vec<f64>,
     ivmu: Vec<f64>,
+    /// `[Σ⁻¹μ, −½Σ⁻¹]` of every component: `n_components × 2·dim` row-major.
+    expanded: Vec<f64>,
+    /// `c_k − ½ μᵀΣ⁻¹μ` of every component.
+    expanded_konst: Vec<f64>,
 }
 
 impl Packed {
@@ -90,6 +102,14 @@ impl Packed {
         } else {
             f64::NEG_INFINITY
         });
+        let k0 = self.konst.len() - 1;
+        self.expanded.extend(
+            (0..self.dim)
+                .map(|d| mu[d] / var[d])
+                .chain((0..self.dim).map(|d| -0.5 / var[d])),
+        );
+        let mu_iv_mu: f64 = (0..self.dim).map(|d| mu[d] * mu[d] / var[d]).sum();
+        self.expanded_konst.push(self.konst[k0] - 0.5 * mu_iv_mu);
         for d in 0..self.pad {
             let (m, iv, ivmu) = if d < self.dim {
                 (mu[d], 1.0 / var[d], mu[d] / var[d])
@@ -154,9 +174,58 @@ impl Packed {
         log_sum_exp(out)
     }
 
-    /// `ln p(x | set s)` at padded `x`.
-    pub fn log_likelihood(&self, s: usize, x: &[f64], scratch: &mut Vec<f64>) -> f64 {
-        self.component_lls(s, x, scratch)
+    /// The log-likelihoods of every component at each of `n` frames `x` (row-major
+    /// `n × dim`): `out` becomes row-major `n × n_components`. One matrix product, so the cost
+    /// per component is a fraction of [`Self::component_ll`]'s; the expanded form sums terms of
+    /// a few hundred nats in `f64`, so it agrees with the direct form to ~1e-12.
+    pub fn block_lls(&self, x: &[f32], n: usize, out: &mut Vec<f64>) {
+        use faer::linalg::matmul::matmul;
+        use faer::{Accum, MatMut, MatRef, Par};
+        let (d, k) = (self.dim, self.n_components());
+        let mut phi = Vec::with_capacity(n * 2 * d);
+        for row in x.chunks_exact(d).take(n) {
+            phi.extend(row.iter().map(|&v| f64::from(v)));
+            phi.extend(row.iter().map(|&v| f64::from(v) * f64::from(v)));
+        }
+        let n = phi.len() / (2 * d).max(1);
+        out.clear();
+        out.extend((0..n).flat_map(|_| self.expanded_konst.iter().copied()));
+        if n == 0 || k == 0 || d == 0 {
+            return;
+        }
+        matmul(
+            MatMut::from_row_major_slice_mut(out, n, k),
+            Accum::Add,
+            MatRef::from_row_major_slice(&phi, n, 2 * d),
+            MatRef::from_row_major_slice(&self.expanded, k, 2 * d).transpose(),
+            1.0,
+            Par::Seq,
+        );
+        crate::network::clear_upper_state();
+    }
+
+    /// `ln p(x | set s)` of every set from a row of [`Self::block_lls`] (one frame's component
+    /// log-likelihoods), into `out` (resized to [`Self::n_sets`]; `-inf` for a set without
+    /// components). The exponentials of all components run as one vector pass, each shifted by
+    /// its set's largest.
+    pub fn set_lls(&self, row: &[f64], out: &mut Vec<f64>, scratch: &mut SetScratch) {
+        let SetScratch { shifted, lin } = scratch;
+        out.clear();
+        shifted.clear();
+        for s in 0..self.n_sets() {
+            let r = &row[self.components(s)];
+            let m = r.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            out.push(m);
+            // A set whose components are all impossible adds zeros (its sum stays 0).
+            let m = if m == f64::NEG_INFINITY { 0.0 } else { m };
+            shifted.extend(r.iter().map(|&v| v - m));
+        }
+        mouthsync_hmm::expsum::exp_shifted(shifted, 0.0, lin);
+        for (s, o) in out.iter_mut().enumerate() {
+            if *o > f64::NEG_INFINITY {
+                *o += lin[self.components(s)].iter().sum::<f64>().ln();
+            }
+        }
     }
 
     /// Adds `w Σ_k⁻¹ μ_k` to `num` and `w Σ_k⁻¹` to `den` (over the first
@@ -202,10 +271,45 @@ mod tests {
         let mut xp = Vec::new();
         p.pad_into(&x, &mut xp);
         let mut buf = Vec::new();
-        for s in 0..bank.n_sets() {
-            let a = p.log_likelihood(s, &xp, &mut buf);
+        let x32: Vec<f32> = x.iter().map(|&v| v as f32).collect();
+        let (mut row, mut sets) = (Vec::new(), Vec::new());
+        p.block_lls(&x32, 1, &mut row);
+        p.set_lls(&row, &mut sets, &mut SetScratch::default());
+        assert_eq!(sets.len(), bank.n_sets());
+        for (s, &from_block) in sets.iter().enumerate() {
+            let a = p.component_lls(s, &xp, &mut buf);
             let b = bank.set(s).unwrap().log_likelihood(&x);
             assert!((a - b).abs() < 1e-9, "{a} {b}");
+            let b32 = bank.set(s).unwrap().log_likelihood(&x32);
+            assert!((from_block - b32).abs() < 1e-9, "{from_block} {b32}");
+        }
+    }
+
+    #[test]
+    fn the_matrix_product_form_matches_the_direct_form() {
+        let dim = 13;
+        let n = 4;
+        let means: Vec<f64> = (0..n * dim)
+            .map(|i| ((i * 5) % 9) as f64 * 0.4 - 1.5)
+            .collect();
+        let vars: Vec<f64> = (0..n * dim).map(|i| 0.2 + (i % 4) as f64 * 0.35).collect();
+        let g = DiagGmm::new(dim, vec![0.1, 0.2, 0.3, 0.4], means, vars).unwrap();
+        let h = DiagGmm::new(dim, vec![1.0], vec![0.5; dim], vec![2.0; dim]).unwrap();
+        let p = Packed::new([Some(&g), None, Some(&h)], 0..dim, true);
+        let frames = 37;
+        let x: Vec<f32> = (0..frames * dim)
+            .map(|i| ((i * 7919) % 101) as f32 / 25.0 - 2.0)
+            .collect();
+        let mut out = Vec::new();
+        p.block_lls(&x, frames, &mut out);
+        assert_eq!(out.len(), frames * p.n_components());
+        let mut xp = Vec::new();
+        for t in 0..frames {
+            p.pad_into(&x[t * dim..(t + 1) * dim], &mut xp);
+            for k in 0..p.n_components() {
+                let (a, b) = (out[t * p.n_components() + k], p.component_ll(k, &xp));
+                assert!((a - b).abs() < 1e-9 * b.abs().max(1.0), "{t} {k}: {a} {b}");
+            }
         }
     }
 

@@ -94,6 +94,7 @@ impl AvamDecoder<'_> {
         let mut gv = vec![0.0; nv];
         let mut out = Vec::with_capacity(n_frames * VISUAL_DIM);
         let (mut num, mut den) = (vec![0.0; VISUAL_DIM], vec![0.0; VISUAL_DIM]);
+        let mut slot_mean = vec![0.0; VISUAL_DIM];
         let mean = &self.model.d.visual_mean;
         for t in 0..n_frames {
             let (states, gammas) = post.frame(t);
@@ -105,7 +106,7 @@ impl AvamDecoder<'_> {
             den.iter_mut().for_each(|x| *x = 0.0);
             for (j, g) in gv.iter_mut().enumerate() {
                 if *g > 1e-12 {
-                    self.add_prior_stats(cache, j, t, *g, &mut num, &mut den);
+                    self.add_prior_stats(cache, j, t, *g, &mut num, &mut den, &mut slot_mean);
                 }
                 *g = 0.0;
             }

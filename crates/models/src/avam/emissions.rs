@@ -14,7 +14,7 @@ use super::regress::VisualRegression;
 use crate::clg::{Precisions, RegFeatures};
 use crate::data::{AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
-use crate::packed::Packed;
+use crate::packed::{Packed, SetScratch};
 use crate::structure::AvStructure;
 use mouthsync_hmm::StateGraph;
 use std::sync::{Mutex, MutexGuard};
@@ -178,11 +178,10 @@ impl VisualCpd<'_> {
         }
     }
 
-    /// Adds the eq. 8 statistics of slot `j` at frame `t` with state posterior `gamma`. A
-    /// mixture weights each component by its responsibility at the visual estimate (refilling
-    /// `f` if it holds another) or, without one, by its mixture weight (the visual mixture
-    /// variable is independent of the audio given the articulators); a regression set is one
-    /// Gaussian whatever the estimate.
+    /// Adds the eq. 8 statistics of slot `j` at frame `t` with state posterior `gamma` at the
+    /// visual estimate `visual`: a mixture weights each component by its responsibility there
+    /// (refilling `f` if it holds another estimate); a regression set is one Gaussian whatever
+    /// the estimate.
     #[allow(clippy::too_many_arguments)]
     fn add_stats(
         self,
@@ -191,19 +190,19 @@ impl VisualCpd<'_> {
         f: &mut VisFrame,
         j: usize,
         t: usize,
-        visual: Option<&[f64]>,
+        visual: &[f64],
         gamma: f64,
         num: &mut [f64],
         den: &mut [f64],
     ) {
         let s = sets[j] as usize;
-        match (self, visual) {
-            (VisualCpd::Regression { clg, prec }, _) => {
+        match self {
+            VisualCpd::Regression { clg, prec } => {
                 let Some(feats) = &cache.reg else { return };
                 let mu = f.slot_mean(clg, feats, sets.len(), j, s, t);
                 prec.add_precision_weighted(s, mu, gamma, num, den);
             }
-            (VisualCpd::Mixture { packed, .. }, Some(visual)) => {
+            VisualCpd::Mixture { packed, .. } => {
                 if f.est.as_slice() != visual || f.ll.is_empty() {
                     self.fill(sets, cache, t, visual, f);
                 }
@@ -215,7 +214,34 @@ impl VisualCpd<'_> {
                     }
                 }
             }
-            (VisualCpd::Mixture { packed, bank }, None) => {
+        }
+    }
+
+    /// The eq. 8 statistics of slot `j` at frame `t` without a visual estimate: a mixture
+    /// weights each component by its mixture weight (the visual mixture variable is
+    /// independent of the audio given the articulators). The audio-only estimate reads each
+    /// slot's mean once, so a regression set's mean goes into `mean` (90 values), not into the
+    /// frame's memo, which would cost a fresh `slots × 90` block per frame.
+    #[allow(clippy::too_many_arguments)]
+    fn add_prior_stats(
+        self,
+        sets: &[u32],
+        cache: &AvamAudioCache,
+        j: usize,
+        t: usize,
+        gamma: f64,
+        num: &mut [f64],
+        den: &mut [f64],
+        mean: &mut [f64],
+    ) {
+        let s = sets[j] as usize;
+        match self {
+            VisualCpd::Regression { clg, prec } => {
+                let Some(feats) = &cache.reg else { return };
+                clg.mean_into(feats, s, t, mean);
+                prec.add_precision_weighted(s, mean, gamma, num, den);
+            }
+            VisualCpd::Mixture { packed, bank } => {
                 if let Some(g) = bank.set(s) {
                     for (k, &w) in packed.components(s).zip(g.weights()) {
                         packed.add_precision_weighted(k, gamma * w, num, den);
@@ -228,7 +254,8 @@ impl VisualCpd<'_> {
 
 impl AvamDecoder<'_> {
     /// The eq. 8 statistics of visual slot `j` at frame `t` without a visual estimate (see
-    /// [`VisualCpd::add_stats`]).
+    /// [`VisualCpd::add_prior_stats`]; `mean` is 90 values of scratch).
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn add_prior_stats(
         &self,
         cache: &AvamAudioCache,
@@ -237,18 +264,17 @@ impl AvamDecoder<'_> {
         gamma: f64,
         num: &mut [f64],
         den: &mut [f64],
+        mean: &mut [f64],
     ) {
-        let Some(mut f) = cache.frame(t) else { return };
-        self.model.visual_cpd().add_stats(
+        self.model.visual_cpd().add_prior_stats(
             &self.view.visual_sets,
             cache,
-            &mut f,
             j,
             t,
-            None,
             gamma,
             num,
             den,
+            mean,
         );
     }
 }
@@ -268,15 +294,22 @@ impl AvStructure for AvamDecoder<'_> {
         let (view, m) = (&self.view, self.model);
         let n_audio = view.audio_sets.len();
         let mut a = vec![f64::NEG_INFINITY; n_frames * n_audio];
-        let (mut x, mut scratch) = (Vec::new(), Vec::new());
-        for t in 0..n_frames {
-            let Some(row) = audio.get(t * AUDIO_DIM..(t + 1) * AUDIO_DIM) else {
-                break; // missing frames stay impossible: the engine reports NoPath
-            };
-            m.ap.pad_into(row, &mut x);
-            for (j, &s) in view.audio_sets.iter().enumerate() {
-                let v = m.ap.log_likelihood(s as usize, &x, &mut scratch);
-                a[t * n_audio + j] = if v.is_nan() { f64::NEG_INFINITY } else { v };
+        // Frames in blocks: the components' log-likelihoods of a block are one matrix product.
+        // Frames missing from `audio` stay impossible: the engine reports NoPath.
+        const BLOCK: usize = 256;
+        let n_avail = (audio.len() / AUDIO_DIM).min(n_frames);
+        let nk = m.ap.n_components();
+        let (mut lls, mut sets, mut scratch) = (Vec::new(), Vec::new(), SetScratch::default());
+        for t0 in (0..n_avail).step_by(BLOCK) {
+            let nb = BLOCK.min(n_avail - t0);
+            m.ap.block_lls(&audio[t0 * AUDIO_DIM..(t0 + nb) * AUDIO_DIM], nb, &mut lls);
+            for (i, row) in lls.chunks_exact(nk).enumerate() {
+                m.ap.set_lls(row, &mut sets, &mut scratch);
+                let out = &mut a[(t0 + i) * n_audio..(t0 + i + 1) * n_audio];
+                for (o, &s) in out.iter_mut().zip(&view.audio_sets) {
+                    let v = sets[s as usize];
+                    *o = if v.is_nan() { f64::NEG_INFINITY } else { v };
+                }
             }
         }
         let cpd = m.visual_cpd();
@@ -337,7 +370,7 @@ impl AvStructure for AvamDecoder<'_> {
             &mut f,
             view.emitter_visual[e] as usize,
             t,
-            Some(visual),
+            visual,
             gamma,
             num,
             den,

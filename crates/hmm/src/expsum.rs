@@ -1,0 +1,177 @@
+//! `Σ exp(x_i − m)` over slices, the inner sum of every log-sum-exp of the project (mixture
+//! components, forward–backward frames), written so that it runs as SIMD: a branch-free
+//! exponential of non-positive arguments over [`LANES`] independent accumulators, compiled
+//! once for baseline x86-64 and once for AVX2, chosen when the program runs. Both bodies are
+//! the same arithmetic in the same order (no fused multiply–add), so the result does not
+//! depend on the machine.
+
+/// Accumulators (and the unrolling) of the sums.
+const LANES: usize = 8;
+
+/// Log-ratios below this are dropped from sums of probabilities: `e^-40 ≈ 4e-18`, below the
+/// rounding of a sum whose largest term is 1.
+pub const NEGLIGIBLE_LOG_RATIO: f64 = -40.0;
+
+/// `e^x` for `x ≤ 0`, within 2 ulp; exactly 0 for `x <` [`NEGLIGIBLE_LOG_RATIO`] (and NaN):
+/// what a sum relative to its largest term keeps. Cody–Waite reduction `x = n ln 2 + r`,
+/// `|r| ≤ ln 2 / 2`, and the degree-12 Taylor polynomial of `e^r` (remainder < 2e-16).
+#[inline(always)]
+pub fn exp_nonpositive(x: f64) -> f64 {
+    // ln 2 split so that `n · LN2_HI` is exact for the n that occur (fdlibm's constants).
+    const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
+    const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
+    // 1.5 · 2^52: adding and subtracting it rounds to the nearest integer.
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    let keep = x >= NEGLIGIBLE_LOG_RATIO;
+    let x = if keep { x } else { 0.0 };
+    let n = (x * std::f64::consts::LOG2_E + ROUND) - ROUND;
+    let r = (x - n * LN2_HI) - n * LN2_LO;
+    let mut p = 1.0 / 479_001_600.0;
+    for c in [
+        1.0 / 39_916_800.0,
+        1.0 / 3_628_800.0,
+        1.0 / 362_880.0,
+        1.0 / 40_320.0,
+        1.0 / 5_040.0,
+        1.0 / 720.0,
+        1.0 / 120.0,
+        1.0 / 24.0,
+        1.0 / 6.0,
+        0.5,
+        1.0,
+        1.0,
+    ] {
+        p = p * r + c;
+    }
+    // n ∈ [−58, 0]: 2^n is a normal number.
+    let scale = f64::from_bits(((n as i64 + 1023) as u64) << 52);
+    if keep {
+        p * scale
+    } else {
+        0.0
+    }
+}
+
+#[inline(always)]
+fn sum_exp_body(xs: &[f64], m: f64) -> f64 {
+    let mut acc = [0.0f64; LANES];
+    let chunks = xs.chunks_exact(LANES);
+    let tail = chunks.remainder();
+    for c in chunks {
+        for j in 0..LANES {
+            acc[j] += exp_nonpositive(c[j] - m);
+        }
+    }
+    for (j, &x) in tail.iter().enumerate() {
+        acc[j] += exp_nonpositive(x - m);
+    }
+    // Pairwise, in a fixed order.
+    let a = [
+        acc[0] + acc[4],
+        acc[1] + acc[5],
+        acc[2] + acc[6],
+        acc[3] + acc[7],
+    ];
+    (a[0] + a[2]) + (a[1] + a[3])
+}
+
+#[inline(always)]
+fn exp_shifted_body(xs: &[f64], m: f64, out: &mut [f64]) {
+    for (o, &x) in out.iter_mut().zip(xs) {
+        *o = exp_nonpositive(x - m);
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn sum_exp_avx2(xs: &[f64], m: f64) -> f64 {
+    sum_exp_body(xs, m)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn exp_shifted_avx2(xs: &[f64], m: f64, out: &mut [f64]) {
+    exp_shifted_body(xs, m, out)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn has_avx2() -> bool {
+    std::arch::is_x86_feature_detected!("avx2")
+}
+
+/// `Σ exp(x − m)` over the terms of `xs` within [`NEGLIGIBLE_LOG_RATIO`] of `m`, which must be
+/// at least every term (the maximum, in every caller). Fewer than 16 terms are summed in order
+/// with the library's `exp`; more, as SIMD.
+///
+/// ```
+/// use mouthsync_hmm::expsum::sum_exp_above;
+/// let xs = [0.0, 2f64.ln(), -1.0, f64::NEG_INFINITY, -50.0];
+/// let s = sum_exp_above(&xs, 2f64.ln());
+/// assert!((s - (1.0 + 2.0 + (-1f64).exp()) / 2.0).abs() < 1e-15);
+/// ```
+pub fn sum_exp_above(xs: &[f64], m: f64) -> f64 {
+    // A few terms (a mixture's components): skipping the negligible ones beats computing all.
+    if xs.len() < 2 * LANES {
+        return xs
+            .iter()
+            .filter(|&&x| x - m >= NEGLIGIBLE_LOG_RATIO)
+            .map(|&x| (x - m).exp())
+            .sum();
+    }
+    #[cfg(target_arch = "x86_64")]
+    if has_avx2() {
+        // SAFETY: AVX2 was detected on this machine.
+        return unsafe { sum_exp_avx2(xs, m) };
+    }
+    sum_exp_body(xs, m)
+}
+
+/// `out[i] = exp(xs[i] − m)` (0 below [`NEGLIGIBLE_LOG_RATIO`]), `m` at least every term; `out`
+/// is resized to `xs.len()`.
+pub fn exp_shifted(xs: &[f64], m: f64, out: &mut Vec<f64>) {
+    out.clear();
+    out.resize(xs.len(), 0.0);
+    #[cfg(target_arch = "x86_64")]
+    if has_avx2() {
+        // SAFETY: AVX2 was detected on this machine.
+        return unsafe { exp_shifted_avx2(xs, m, out) };
+    }
+    exp_shifted_body(xs, m, out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_exponential_is_within_two_ulp_of_the_library_one() {
+        let mut worst = 0.0f64;
+        for i in 0..=400_000 {
+            let x = -40.0 * i as f64 / 400_000.0;
+            let (a, b) = (exp_nonpositive(x), x.exp());
+            worst = worst.max(((a - b) / b).abs());
+        }
+        assert!(worst < 4.5e-16, "worst relative error {worst:e}");
+        assert_eq!(exp_nonpositive(0.0), 1.0);
+        assert_eq!(exp_nonpositive(-40.000_001), 0.0);
+        assert_eq!(exp_nonpositive(f64::NEG_INFINITY), 0.0);
+        assert_eq!(exp_nonpositive(f64::NAN), 0.0);
+    }
+
+    #[test]
+    fn both_bodies_give_the_same_sums() {
+        let xs: Vec<f64> = (0..1003).map(|i| -((i * 37) % 97) as f64 * 0.43).collect();
+        let base = sum_exp_body(&xs, 0.0);
+        assert_eq!(sum_exp_above(&xs, 0.0), base);
+        let few = &xs[..9];
+        let direct: f64 = few.iter().filter(|&&x| x >= -40.0).map(|x| x.exp()).sum();
+        assert_eq!(sum_exp_above(few, 0.0), direct);
+        let direct: f64 = xs.iter().filter(|&&x| x >= -40.0).map(|x| x.exp()).sum();
+        assert!((base - direct).abs() < 1e-13 * direct);
+        let mut out = Vec::new();
+        exp_shifted(&xs, 0.0, &mut out);
+        let mut plain = vec![0.0; xs.len()];
+        exp_shifted_body(&xs, 0.0, &mut plain);
+        assert_eq!(out, plain);
+    }
+}
