@@ -212,7 +212,7 @@ fn shifted_exp(v: &[f64], lin: &mut Vec<f64>) -> f64 {
         lin.clear();
         lin.resize(v.len(), 0.0);
     } else {
-        crate::expsum::exp_shifted(v, m, lin);
+        crate::logspace::exp_shifted(v, m, lin);
     }
     m
 }
@@ -399,7 +399,8 @@ fn run_span<E: Emissions + ?Sized>(
     let mut pos = vec![NONE; n];
     let mut mark = vec![NONE; n];
     let mut cands: Vec<usize> = Vec::new();
-    let mut lin: Vec<f64> = Vec::new();
+    let (mut lin, mut sums, mut logs): (Vec<f64>, Vec<f64>, Vec<f64>) =
+        (Vec::new(), Vec::new(), Vec::new());
     let mut lat = Lattice {
         frame_start: Vec::with_capacity(n_frames + 1),
         state: Vec::new(),
@@ -471,22 +472,39 @@ fn run_span<E: Emissions + ?Sized>(
                 }
             }
         }
-        for &j in &cands {
+        if !viterbi {
+            // Every target's linear sum first, then their logarithms in one vector pass.
+            sums.clear();
+            sums.extend(cands.iter().map(|&j| {
+                let (from, prob) = g.sources_into(j);
+                let (mut sum, mut any) = (0.0, false);
+                for (&i, &pr) in from.iter().zip(prob) {
+                    let p = pos[i as usize];
+                    if p != NONE {
+                        any = true;
+                        sum += lin[p - p0] * pr;
+                    }
+                }
+                // No surviving source: marked negative, never activated.
+                if any {
+                    sum
+                } else {
+                    -1.0
+                }
+            }));
+            logs.clear();
+            logs.extend_from_slice(&sums);
+            crate::logspace::ln_each(&mut logs);
+        }
+        for (ci, &j) in cands.iter().enumerate() {
             let (val, bi, ba) = match mode {
                 Mode::Sum => {
-                    let (mut sum, mut any) = (0.0, false);
-                    for &a in g.arcs_to(j) {
-                        let p = pos[g.arc(a as usize).from];
-                        if p != NONE {
-                            any = true;
-                            sum += lin[p - p0] * g.arc_prob(a as usize);
-                        }
-                    }
-                    if !any {
+                    let sum = sums[ci];
+                    if sum < 0.0 {
                         continue;
                     }
                     let v = if sum >= LINEAR_FLOOR {
-                        shift + sum.ln()
+                        shift + logs[ci]
                     } else {
                         let terms = g.arcs_to(j).iter().filter_map(|&a| {
                             let arc = g.arc(a as usize);
@@ -669,7 +687,8 @@ pub fn forward_backward<E: Emissions + ?Sized>(
     let mut beta = vec![f64::NEG_INFINITY; len];
     let mut arc_counts = vec![0.0; g.n_arcs()];
     let mut pos = vec![NONE; g.n_states()];
-    let (mut lin, mut next): (Vec<f64>, Vec<f64>) = (Vec::new(), Vec::new());
+    let (mut lin, mut next, mut sums, mut logs): (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) =
+        Default::default();
     let (l0, l1) = (lat.frame_start[n_frames - 1], lat.frame_start[n_frames]);
     let mut exit_counts = Vec::new();
     for (idx, b) in beta.iter_mut().enumerate().take(l1).skip(l0) {
@@ -689,31 +708,37 @@ pub fn forward_backward<E: Emissions + ?Sized>(
         next.clear();
         next.extend((n0..n1).map(|p| lat.logb[p] + beta[p]));
         let shift = shifted_exp(&next, &mut lin);
-        for idx in lat.frame_start[t]..lat.frame_start[t + 1] {
-            let arcs = g.arcs_from(lat.state[idx] as usize);
+        let (f0, f1) = (lat.frame_start[t], lat.frame_start[t + 1]);
+        sums.clear();
+        for idx in f0..f1 {
+            let s = lat.state[idx] as usize;
+            let (to, prob) = g.targets_from(s);
             let (mut sum, mut any) = (0.0, false);
-            for &a in arcs {
-                let p = pos[g.arc(a as usize).to];
+            for (&j, &pr) in to.iter().zip(prob) {
+                let p = pos[j as usize];
                 if p != NONE {
                     any = true;
-                    sum += g.arc_prob(a as usize) * lin[p - n0];
+                    sum += pr * lin[p - n0];
                 }
-            }
-            if !any {
-                continue;
             }
             // ξ(a) = exp(α_t(i) + ln a + ln b + β − P) = scale · a · lin[p]
             let scale = (lat.alpha[idx] + shift - total).exp();
-            if sum >= LINEAR_FLOOR && scale.is_finite() {
-                for &a in arcs {
-                    let p = pos[g.arc(a as usize).to];
+            if any && sum >= LINEAR_FLOOR && scale.is_finite() {
+                for ((&a, &j), &pr) in g.arcs_from(s).iter().zip(to).zip(prob) {
+                    let p = pos[j as usize];
                     if p != NONE {
-                        arc_counts[a as usize] += scale * g.arc_prob(a as usize) * lin[p - n0];
+                        arc_counts[a as usize] += scale * pr * lin[p - n0];
                     }
                 }
-                beta[idx] = shift + sum.ln();
+                sums.push(sum);
                 continue;
             }
+            // Marked negative: β is set here (or stays -inf), not from the sum.
+            sums.push(-1.0);
+            if !any {
+                continue;
+            }
+            let arcs = g.arcs_from(s);
             let mut m = f64::NEG_INFINITY;
             for &a in arcs {
                 let arc = g.arc(a as usize);
@@ -726,17 +751,25 @@ pub fn forward_backward<E: Emissions + ?Sized>(
                 continue;
             }
             let scale = (lat.alpha[idx] + m - total).exp();
-            let mut s = 0.0;
+            let mut sm = 0.0;
             for &a in arcs {
                 let arc = g.arc(a as usize);
                 let p = pos[arc.to];
                 if p != NONE {
                     let e = (arc.log_prob + lat.logb[p] + beta[p] - m).exp();
-                    s += e;
+                    sm += e;
                     arc_counts[a as usize] += scale * e;
                 }
             }
-            beta[idx] = m + s.ln();
+            beta[idx] = m + sm.ln();
+        }
+        logs.clear();
+        logs.extend_from_slice(&sums);
+        crate::logspace::ln_each(&mut logs);
+        for (k, idx) in (f0..f1).enumerate() {
+            if sums[k] >= 0.0 {
+                beta[idx] = shift + logs[k];
+            }
         }
         for idx in n0..n1 {
             pos[lat.state[idx] as usize] = NONE;

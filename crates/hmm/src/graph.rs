@@ -131,9 +131,13 @@ pub struct StateGraph {
     initial_states: Vec<u32>,
     final_states: Vec<u32>,
     n_emissions: usize,
-    /// `exp(log_prob)` of every arc, by arc id: the forward–backward sums run in the linear
-    /// domain within a frame (see [`crate::engine`]), so they need no exponential per arc.
-    arc_prob: Vec<f64>,
+    /// The sources of `in_arc` and the targets of `out_arc`, and `exp(log_prob)` of both:
+    /// the forward–backward sums run in the linear domain within a frame (see
+    /// [`crate::engine`]) and read these in order, without an exponential per arc.
+    in_from: Vec<u32>,
+    in_prob: Vec<f64>,
+    out_to: Vec<u32>,
+    out_prob: Vec<f64>,
 }
 
 impl From<StateGraph> for GraphBuilder {
@@ -213,9 +217,16 @@ impl TryFrom<GraphBuilder> for StateGraph {
             .map(|s| s as u32)
             .collect();
         let n_emissions = parts.emission.iter().map(|&e| e + 1).max().unwrap_or(0);
-        let arc_prob = parts.arcs.iter().map(|a| a.log_prob.exp()).collect();
+        let arc = |a: &u32| &parts.arcs[*a as usize];
+        let in_from = in_arc.iter().map(|a| arc(a).from as u32).collect();
+        let in_prob = in_arc.iter().map(|a| arc(a).log_prob.exp()).collect();
+        let out_to = out_arc.iter().map(|a| arc(a).to as u32).collect();
+        let out_prob = out_arc.iter().map(|a| arc(a).log_prob.exp()).collect();
         Ok(StateGraph {
-            arc_prob,
+            in_from,
+            in_prob,
+            out_to,
+            out_prob,
             parts,
             out_start,
             out_arc,
@@ -276,10 +287,19 @@ impl StateGraph {
     pub fn arc(&self, a: usize) -> &Arc {
         &self.parts.arcs[a]
     }
-    /// `exp(log_prob)` of arc `a`.
+    /// The sources of the arcs entering `s` and their probabilities (`exp(log_prob)`), in the
+    /// order of [`Self::arcs_to`].
     #[inline]
-    pub fn arc_prob(&self, a: usize) -> f64 {
-        self.arc_prob[a]
+    pub fn sources_into(&self, s: usize) -> (&[u32], &[f64]) {
+        let r = self.in_start[s]..self.in_start[s + 1];
+        (&self.in_from[r.clone()], &self.in_prob[r])
+    }
+    /// The targets of the arcs leaving `s` and their probabilities, in the order of
+    /// [`Self::arcs_from`].
+    #[inline]
+    pub fn targets_from(&self, s: usize) -> (&[u32], &[f64]) {
+        let r = self.out_start[s]..self.out_start[s + 1];
+        (&self.out_to[r.clone()], &self.out_prob[r])
     }
     /// All arcs in id order.
     pub fn arcs(&self) -> &[Arc] {

@@ -49,7 +49,7 @@
 pub mod align;
 pub mod engine;
 pub mod error;
-pub mod expsum;
+pub mod logspace;
 pub mod gmm;
 pub mod graph;
 pub mod hmm;
@@ -65,7 +65,7 @@ pub use engine::{
     EmissionMatrix, Emissions, EngineOptions, FnEmissions, Posteriors, ViterbiPath,
 };
 pub use error::{HmmError, Result};
-pub use expsum::{sum_exp_above, NEGLIGIBLE_LOG_RATIO};
+pub use logspace::{sum_exp_above, NEGLIGIBLE_LOG_RATIO};
 pub use gmm::{DiagGmm, GmmAccumulator, GmmUpdateOptions, GmmUpdateStats, VarianceFloor};
 pub use graph::{Arc, GraphBuilder, StateGraph, ALWAYS};
 pub use hmm::{

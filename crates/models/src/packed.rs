@@ -220,7 +220,7 @@ impl Packed {
             let m = if m == f64::NEG_INFINITY { 0.0 } else { m };
             shifted.extend(r.iter().map(|&v| v - m));
         }
-        mouthsync_hmm::expsum::exp_shifted(shifted, 0.0, lin);
+        mouthsync_hmm::logspace::exp_shifted(shifted, 0.0, lin);
         for (s, o) in out.iter_mut().enumerate() {
             if *o > f64::NEG_INFINITY {
                 *o += lin[self.components(s)].iter().sum::<f64>().ln();

@@ -1,9 +1,10 @@
-//! `Σ exp(x_i − m)` over slices, the inner sum of every log-sum-exp of the project (mixture
-//! components, forward–backward frames), written so that it runs as SIMD: a branch-free
-//! exponential of non-positive arguments over [`LANES`] independent accumulators, compiled
-//! once for baseline x86-64 and once for AVX2, chosen when the program runs. Both bodies are
-//! the same arithmetic in the same order (no fused multiply–add), so the result does not
-//! depend on the machine.
+//! The log-space kernels of the engine and the mixtures, written so that they run as SIMD:
+//! `Σ exp(x_i − m)` over slices (the inner sum of every log-sum-exp: mixture components,
+//! forward–backward frames) with a branch-free exponential of non-positive arguments over
+//! [`LANES`] independent accumulators, and the logarithm of many values at once. Each is
+//! compiled once for baseline x86-64 and once for AVX2, chosen when the program runs; both
+//! bodies are the same arithmetic in the same order (no fused multiply–add), so the result
+//! does not depend on the machine.
 
 /// Accumulators (and the unrolling) of the sums.
 const LANES: usize = 8;
@@ -50,6 +51,65 @@ pub fn exp_nonpositive(x: f64) -> f64 {
     } else {
         0.0
     }
+}
+
+/// `ln x` for normal positive `x`, within 2 ulp (anything else gives an unspecified value,
+/// never a panic): `x = 2^e m` with `m ∈ [√½, √2)`, `ln m = 2 atanh f`, `f = (m − 1)/(m + 1)`,
+/// `|f| ≤ 0.172`, from its odd series to `f^23` (remainder < 1e-18).
+#[inline(always)]
+pub fn ln_normal(x: f64) -> f64 {
+    const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
+    const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
+    let bits = x.to_bits();
+    let e = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
+    let big = m > std::f64::consts::SQRT_2;
+    let (m, e) = if big { (m * 0.5, e + 1) } else { (m, e) };
+    let f = (m - 1.0) / (m + 1.0);
+    let s = f * f;
+    let mut p = 1.0 / 23.0;
+    for c in [
+        1.0 / 21.0,
+        1.0 / 19.0,
+        1.0 / 17.0,
+        1.0 / 15.0,
+        1.0 / 13.0,
+        1.0 / 11.0,
+        1.0 / 9.0,
+        1.0 / 7.0,
+        1.0 / 5.0,
+        1.0 / 3.0,
+    ] {
+        p = p * s + c;
+    }
+    let e = e as f64;
+    // 2f(1 + s·P) = 2f + 2f·s·P: the leading term kept apart for its precision.
+    let two_f = 2.0 * f;
+    e * LN2_HI + (two_f + (two_f * s * p + e * LN2_LO))
+}
+
+#[inline(always)]
+fn ln_each_body(xs: &mut [f64]) {
+    for x in xs.iter_mut() {
+        *x = ln_normal(*x);
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn ln_each_avx2(xs: &mut [f64]) {
+    ln_each_body(xs)
+}
+
+/// Replaces every value of `xs` by its natural logarithm ([`ln_normal`]: the values must be
+/// normal positive numbers for the result to mean anything).
+pub fn ln_each(xs: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if has_avx2() {
+        // SAFETY: AVX2 was detected on this machine.
+        return unsafe { ln_each_avx2(xs) };
+    }
+    ln_each_body(xs)
 }
 
 #[inline(always)]
@@ -104,7 +164,7 @@ fn has_avx2() -> bool {
 /// with the library's `exp`; more, as SIMD.
 ///
 /// ```
-/// use mouthsync_hmm::expsum::sum_exp_above;
+/// use mouthsync_hmm::logspace::sum_exp_above;
 /// let xs = [0.0, 2f64.ln(), -1.0, f64::NEG_INFINITY, -50.0];
 /// let s = sum_exp_above(&xs, 2f64.ln());
 /// assert!((s - (1.0 + 2.0 + (-1f64).exp()) / 2.0).abs() < 1e-15);
@@ -156,6 +216,30 @@ mod tests {
         assert_eq!(exp_nonpositive(-40.000_001), 0.0);
         assert_eq!(exp_nonpositive(f64::NEG_INFINITY), 0.0);
         assert_eq!(exp_nonpositive(f64::NAN), 0.0);
+    }
+
+    #[test]
+    fn the_logarithm_is_within_two_ulp_of_the_library_one() {
+        let mut x = 1e-280;
+        while x < 1e280 {
+            for y in [x, x * 1.000_000_1, x * 1.414_213_5, x * 1.414_213_6, x * 1.9999] {
+                let (a, b) = (ln_normal(y), y.ln());
+                assert!((a - b).abs() <= 2.0 * f64::EPSILON * b.abs().max(1.0), "{y}: {a} {b}");
+            }
+            x *= 1.37;
+        }
+        for i in 1..100_000 {
+            let y = 0.5 + i as f64 / 50_000.0;
+            let (a, b) = (ln_normal(y), y.ln());
+            assert!((a - b).abs() <= 3e-16, "{y}: {a} {b}");
+        }
+        assert_eq!(ln_normal(1.0), 0.0);
+        let mut v = vec![1.0, 2.0, 10.0, 1e-100];
+        ln_each(&mut v);
+        let lib: Vec<f64> = [1.0f64, 2.0, 10.0, 1e-100].iter().map(|x| x.ln()).collect();
+        for (a, b) in v.iter().zip(&lib) {
+            assert!((a - b).abs() <= 2.0 * f64::EPSILON * b.abs().max(1.0));
+        }
     }
 
     #[test]
