@@ -18,8 +18,14 @@ fn main() -> anyhow::Result<()> {
     let t0 = Instant::now();
     let model = mouthsync::bundled::default_model()?;
     let read = t0.elapsed().as_secs_f64();
+    let t = Instant::now();
+    std::hint::black_box(mouthsync::lipsync::openness::OpennessHead::fit(&model)?);
+    let head = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    std::hint::black_box(model.candidates.images());
+    let images = t.elapsed().as_secs_f64();
     let ls = LipSync::new(model)?;
-    let load = t0.elapsed().as_secs_f64();
+    let load = t0.elapsed().as_secs_f64() - head - images;
     let System::Avam(avam) = &ls.model().system else {
         anyhow::bail!("the bundled model is not an AVAM")
     };
@@ -59,7 +65,10 @@ fn main() -> anyhow::Result<()> {
         .map(|g| g.n_components())
         .sum();
     println!("audio bank: {} sets, {comps} components", bank.n_sets());
-    println!("load {load:.3} s (reading the model {read:.3} s), features {features:.3} s");
+    println!(
+        "load {load:.3} s (reading the model {read:.3} s; the opening read-out {head:.3} s, \
+         of which copying the candidates {images:.3} s), features {features:.3} s"
+    );
     println!(
         "network {network:.3} s, audio cache (incl. network) {cache:.3} s, \
          analysis (cache + forward-backward + estimate) {analysis:.3} s"

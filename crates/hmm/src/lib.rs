@@ -49,10 +49,10 @@
 pub mod align;
 pub mod engine;
 pub mod error;
-pub mod logspace;
 pub mod gmm;
 pub mod graph;
 pub mod hmm;
+pub mod logspace;
 pub mod rng;
 pub mod synth;
 
@@ -65,13 +65,13 @@ pub use engine::{
     EmissionMatrix, Emissions, EngineOptions, FnEmissions, Posteriors, ViterbiPath,
 };
 pub use error::{HmmError, Result};
-pub use logspace::{sum_exp_above, NEGLIGIBLE_LOG_RATIO};
 pub use gmm::{DiagGmm, GmmAccumulator, GmmUpdateOptions, GmmUpdateStats, VarianceFloor};
 pub use graph::{Arc, GraphBuilder, StateGraph, ALWAYS};
 pub use hmm::{
     with_beam_retry, FeatureEmissions, GraphMap, HmmAccumulator, HmmSet, IterationReport, PhoneHmm,
     SegmentSpec, StateInfo, TrainOptions, TrainUtterance, UpdateReport, UtteranceSpec,
 };
+pub use logspace::{sum_exp_above, NEGLIGIBLE_LOG_RATIO};
 
 /// Natural log of 2π.
 pub const LN_2PI: f64 = 1.837_877_066_409_345_5;

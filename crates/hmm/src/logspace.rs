@@ -222,9 +222,18 @@ mod tests {
     fn the_logarithm_is_within_two_ulp_of_the_library_one() {
         let mut x = 1e-280;
         while x < 1e280 {
-            for y in [x, x * 1.000_000_1, x * 1.414_213_5, x * 1.414_213_6, x * 1.9999] {
+            for y in [
+                x,
+                x * 1.000_000_1,
+                x * 1.414_213_5,
+                x * 1.414_213_6,
+                x * 1.9999,
+            ] {
                 let (a, b) = (ln_normal(y), y.ln());
-                assert!((a - b).abs() <= 2.0 * f64::EPSILON * b.abs().max(1.0), "{y}: {a} {b}");
+                assert!(
+                    (a - b).abs() <= 2.0 * f64::EPSILON * b.abs().max(1.0),
+                    "{y}: {a} {b}"
+                );
             }
             x *= 1.37;
         }

@@ -7,6 +7,7 @@ use super::emissions::AvamAudioCache;
 use super::model::Avam;
 use super::view::{View, VisualSets};
 use crate::error::Result;
+use crate::packed::Packed;
 use crate::structure::AvStructure;
 use mouthsync_hmm::{EngineOptions, Posteriors, StateGraph};
 use std::borrow::Cow;
@@ -16,6 +17,8 @@ use std::borrow::Cow;
 pub struct AvamDecoder<'a> {
     pub(super) model: &'a Avam,
     pub(super) view: Cow<'a, View>,
+    /// The view's audio slots ([`View::audio_slots`]).
+    pub(super) audio: Cow<'a, Packed>,
     /// Engine options of [`Self::posteriors`].
     pub(super) opts: EngineOptions,
 }
@@ -38,6 +41,7 @@ impl Avam {
         AvamDecoder {
             model: self,
             view: Cow::Borrowed(&self.d.view),
+            audio: Cow::Borrowed(&self.ap),
             opts: self.engine_options(),
         }
     }
@@ -61,6 +65,7 @@ impl Avam {
         )?;
         Ok(AvamDecoder {
             model: self,
+            audio: Cow::Owned(view.audio_slots(&self.d.audio)),
             view: Cow::Owned(view),
             opts: EngineOptions::exact(),
         })

@@ -298,16 +298,17 @@ impl AvStructure for AvamDecoder<'_> {
         // Frames missing from `audio` stay impossible: the engine reports NoPath.
         const BLOCK: usize = 256;
         let n_avail = (audio.len() / AUDIO_DIM).min(n_frames);
-        let nk = m.ap.n_components();
-        let (mut lls, mut sets, mut scratch) = (Vec::new(), Vec::new(), SetScratch::default());
+        let ap = &self.audio;
+        let nk = ap.n_components();
+        let (mut lls, mut scratch) = (Vec::new(), SetScratch::default());
+        let mut sets = Vec::with_capacity(n_audio);
         for t0 in (0..n_avail).step_by(BLOCK) {
             let nb = BLOCK.min(n_avail - t0);
-            m.ap.block_lls(&audio[t0 * AUDIO_DIM..(t0 + nb) * AUDIO_DIM], nb, &mut lls);
+            ap.block_lls(&audio[t0 * AUDIO_DIM..(t0 + nb) * AUDIO_DIM], nb, &mut lls);
             for (i, row) in lls.chunks_exact(nk).enumerate() {
-                m.ap.set_lls(row, &mut sets, &mut scratch);
+                ap.set_lls(row, &mut sets, &mut scratch);
                 let out = &mut a[(t0 + i) * n_audio..(t0 + i + 1) * n_audio];
-                for (o, &s) in out.iter_mut().zip(&view.audio_sets) {
-                    let v = sets[s as usize];
+                for (o, &v) in out.iter_mut().zip(&sets) {
                     *o = if v.is_nan() { f64::NEG_INFINITY } else { v };
                 }
             }

@@ -72,7 +72,8 @@ pub(super) struct AvamData {
 #[serde(try_from = "AvamData", into = "AvamData")]
 pub struct Avam {
     pub(super) d: AvamData,
-    /// Packed copies of the GMM sets for fast evaluation (derived, not serialised).
+    /// Packed copies of the GMM sets for fast evaluation (derived, not serialised): the audio
+    /// sets of the model's own decoding graph in its slot order, and the visual bank.
     pub(super) ap: Packed,
     pub(super) vp: Packed,
     /// The regression's sets' Gaussians given their means (derived).
@@ -119,7 +120,7 @@ impl TryFrom<AvamData> for Avam {
         {
             return Err(ModelError::Invalid("AVAM visual statistics".into()));
         }
-        let ap = d.audio.packed(AUDIO_DIM);
+        let ap = d.view.audio_slots(&d.audio);
         let vp = d.visual.packed(VISUAL_DIM);
         let rp = d.regression.as_ref().map(|r| r.tables().precisions());
         Ok(Avam { d, ap, vp, rp })

@@ -6,7 +6,9 @@ use super::articulators::{self, Config, N_Q};
 use super::bank::GmmBank;
 use super::compile::ProductGraph;
 use super::regress::VisualRegression;
+use crate::data::AUDIO_DIM;
 use crate::error::{ModelError, Result};
+use crate::packed::Packed;
 use mouthsync_hmm::StateGraph;
 use serde::{Deserialize, Serialize};
 
@@ -71,6 +73,16 @@ impl View {
             audio_sets,
             visual_sets,
         })
+    }
+
+    /// The audio sets of the view's slots, packed in slot order (set `j` = audio slot `j`): a
+    /// frame's audio cache evaluates only the components the graph can reach.
+    pub(super) fn audio_slots(&self, audio: &GmmBank) -> Packed {
+        Packed::new(
+            self.audio_sets.iter().map(|&s| audio.set(s as usize)),
+            0..AUDIO_DIM,
+            true,
+        )
     }
 
     pub(super) fn validate(&self, audio: &GmmBank, visual: &VisualSets<'_>) -> Result<()> {
