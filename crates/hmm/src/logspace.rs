@@ -225,8 +225,9 @@ mod tests {
             for y in [
                 x,
                 x * 1.000_000_1,
-                x * 1.414_213_5,
-                x * 1.414_213_6,
+                // Either side of the mantissa's fold at √2.
+                x * std::f64::consts::SQRT_2 * (1.0 - 1e-12),
+                x * std::f64::consts::SQRT_2 * (1.0 + 1e-12),
                 x * 1.9999,
             ] {
                 let (a, b) = (ln_normal(y), y.ln());
