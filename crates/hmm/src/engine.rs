@@ -401,6 +401,7 @@ fn run_span<E: Emissions + ?Sized>(
     let mut cands: Vec<usize> = Vec::new();
     let (mut lin, mut sums, mut logs): (Vec<f64>, Vec<f64>, Vec<f64>) =
         (Vec::new(), Vec::new(), Vec::new());
+    let mut acc = vec![0.0f64; n];
     let mut lat = Lattice {
         frame_start: Vec::with_capacity(n_frames + 1),
         state: Vec::new(),
@@ -459,39 +460,48 @@ fn run_span<E: Emissions + ?Sized>(
             shifted_exp(&lat.alpha[p0..p1], &mut lin)
         };
         cands.clear();
-        for idx in p0..p1 {
-            for &a in g.arcs_from(lat.state[idx] as usize) {
-                let arc = g.arc(a as usize);
-                let j = arc.to;
-                if arc.log_prob == f64::NEG_INFINITY || mark[j] == t {
-                    continue;
-                }
-                mark[j] = t;
-                if g.allowed(j, t) {
-                    cands.push(j);
-                }
-            }
-        }
-        if !viterbi {
-            // Every target's linear sum first, then their logarithms in one vector pass.
-            sums.clear();
-            sums.extend(cands.iter().map(|&j| {
-                let (from, prob) = g.sources_into(j);
-                let (mut sum, mut any) = (0.0, false);
-                for (&i, &pr) in from.iter().zip(prob) {
-                    let p = pos[i as usize];
-                    if p != NONE {
-                        any = true;
-                        sum += lin[p - p0] * pr;
+        if viterbi {
+            for idx in p0..p1 {
+                for &a in g.arcs_from(lat.state[idx] as usize) {
+                    let arc = g.arc(a as usize);
+                    let j = arc.to;
+                    if arc.log_prob == f64::NEG_INFINITY || mark[j] == t {
+                        continue;
+                    }
+                    mark[j] = t;
+                    if g.allowed(j, t) {
+                        cands.push(j);
                     }
                 }
-                // No surviving source: marked negative, never activated.
-                if any {
-                    sum
-                } else {
-                    -1.0
+            }
+        } else {
+            // Each surviving state adds its share into its targets' linear sums (`acc`, one
+            // slot per graph state, zero between frames); the candidates are the targets in
+            // order of first reach, as for Viterbi. Then their logarithms in one vector pass.
+            for idx in p0..p1 {
+                let l = lin[idx - p0];
+                let s = lat.state[idx] as usize;
+                let (to, prob) = g.targets_from(s);
+                for ((&a, &j), &pr) in g.arcs_from(s).iter().zip(to).zip(prob) {
+                    let j = j as usize;
+                    acc[j] += l * pr;
+                    // A candidate as for Viterbi: reached by an arc that is not impossible.
+                    if mark[j] != t && (pr > 0.0 || g.arc(a as usize).log_prob > f64::NEG_INFINITY)
+                    {
+                        mark[j] = t;
+                        if g.allowed(j, t) {
+                            cands.push(j);
+                        }
+                    }
                 }
-            }));
+            }
+            sums.clear();
+            sums.extend(cands.iter().map(|&j| acc[j]));
+            for idx in p0..p1 {
+                for &j in g.targets_from(lat.state[idx] as usize).0 {
+                    acc[j as usize] = 0.0;
+                }
+            }
             logs.clear();
             logs.extend_from_slice(&sums);
             crate::logspace::ln_each(&mut logs);
@@ -500,9 +510,6 @@ fn run_span<E: Emissions + ?Sized>(
             let (val, bi, ba) = match mode {
                 Mode::Sum => {
                     let sum = sums[ci];
-                    if sum < 0.0 {
-                        continue;
-                    }
                     let v = if sum >= LINEAR_FLOOR {
                         shift + logs[ci]
                     } else {

@@ -241,6 +241,28 @@ fn hopeless_state_is_not_lost_to_underflow() {
 }
 
 #[test]
+fn an_arc_whose_probability_underflows_still_carries_the_path() {
+    // The only way to the exit is an arc of log-probability −900 (e^−900 is 0 in f64): the
+    // linear sums see nothing through it, the log-space fallback must.
+    let mut b = GraphBuilder::new();
+    let s0 = b.add_state(0);
+    let s1 = b.add_state(0);
+    let jump = b.add_arc(s0, s1, -900.0).unwrap();
+    b.add_arc(s0, s0, 0.0).unwrap();
+    b.add_arc(s1, s1, 0.0).unwrap();
+    b.set_initial(s0, 0.0).unwrap();
+    b.set_final(s1, 0.0).unwrap();
+    let g = b.build().unwrap();
+    let em = EmissionMatrix::from_fn(3, 1, |_, _| -1.0);
+    let bf = brute_force(&g, &em, 3);
+    let post = forward_backward(&g, &em, &EngineOptions::exact()).unwrap();
+    assert!((post.log_likelihood() - bf.total).abs() < 1e-9 * bf.total.abs());
+    assert!((post.arc_counts()[jump] - 1.0).abs() < 1e-9);
+    let path = viterbi(&g, &em, &EngineOptions::exact()).unwrap();
+    assert_eq!(path.states.last(), Some(&s1));
+}
+
+#[test]
 fn beam_keeps_posteriors_normalised() {
     let mut rng = SplitMix64::new(7);
     // A longer left-to-right-with-skips chain so that pruning happens.
