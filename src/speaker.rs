@@ -18,6 +18,7 @@ use mouthsync_audio::{
     append_dynamics, cmvn, Features, FreqWarp, MfccConfig, MfccExtractor, RunningCmvn,
 };
 use mouthsync_hmm::DiagGmm;
+use mouthsync_models::packed::{Packed, SetScratch};
 use serde::{Deserialize, Serialize};
 
 /// Frames of the input the warp search reads at most (blocks spread over the whole input).
@@ -220,6 +221,8 @@ impl SpeakerNorm {
         let at = ((sorted.len() as f64) * (1.0 - SEARCH_SPEECH_SHARE)) as usize;
         let cut = sorted[at.min(sorted.len() - 1)];
         let speech: Vec<usize> = (0..c0.len()).filter(|&t| c0[t] >= cut).collect();
+        // The GMM's components at all the deciding frames of a warp as one matrix product.
+        let packed = Packed::new([Some(&v.gmm)], 0..v.gmm.dim(), true);
         let score = |alpha: f64| -> Result<f64> {
             let mut all = if alpha == 1.0 {
                 plain.clone()
@@ -227,9 +230,15 @@ impl SpeakerNorm {
                 features(alpha)?
             };
             self.normalise(&mut all);
-            let total: f64 = speech
-                .iter()
-                .map(|&t| v.gmm.log_likelihood(all.row(t)))
+            let rows: Vec<f32> = speech.iter().flat_map(|&t| all.row(t).to_vec()).collect();
+            let (mut lls, mut one, mut scratch) = (Vec::new(), Vec::new(), SetScratch::default());
+            packed.block_lls(&rows, speech.len(), &mut lls);
+            let total: f64 = lls
+                .chunks_exact(packed.n_components().max(1))
+                .map(|row| {
+                    packed.set_lls(row, &mut one, &mut scratch);
+                    one[0]
+                })
                 .sum();
             Ok(total / speech.len().max(1) as f64)
         };

@@ -62,17 +62,12 @@ impl OpennessHead {
             .map(|j| xs.iter().map(|x| f64::from(x[j])).sum::<f64>() / n as f64)
             .collect();
         let mean_y = ys.iter().sum::<f64>() / n as f64;
-        let mut xtx = Mat::<f64>::zeros(d, d);
-        let mut xty = Mat::<f64>::zeros(d, 1);
-        for (x, &y) in xs.iter().zip(ys) {
-            for i in 0..d {
-                let xi = f64::from(x[i]) - mean_x[i];
-                xty[(i, 0)] += xi * (y - mean_y);
-                for j in 0..=i {
-                    xtx[(i, j)] += xi * (f64::from(x[j]) - mean_x[j]);
-                }
-            }
-        }
+        // The centred samples as an `n × d` matrix: XᵀX and Xᵀy as matrix products.
+        let xc = Mat::<f64>::from_fn(n, d, |t, i| f64::from(xs[t][i]) - mean_x[i]);
+        let yc = Mat::<f64>::from_fn(n, 1, |t, _| ys[t] - mean_y);
+        let xtx = xc.transpose() * &xc;
+        let xty = xc.transpose() * &yc;
+        mouthsync_models::linalg::clear_upper_state();
         let trace: f64 = (0..d).map(|i| xtx[(i, i)]).sum();
         let lambda = 1e-3 * trace / d as f64 + 1e-9;
         let w = ridge_solve(xtx, &xty, d, lambda)
@@ -144,6 +139,7 @@ fn project_all(model: &ModelFile, images: &[image::RgbImage]) -> Result<Vec<Vec<
         // Components are stored component × pixel: the transpose of the `p × k` we need.
         let comps = MatRef::from_row_major_slice(&b.components[c][..k * p], k, p);
         let y = x * comps.transpose();
+        mouthsync_models::linalg::clear_upper_state();
         for (i, o) in out.iter_mut().enumerate() {
             o.extend((0..k).map(|r| y[(i, r)]));
         }

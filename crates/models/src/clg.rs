@@ -365,7 +365,7 @@ impl ClgTables {
                     Par::Seq,
                 );
             }
-            crate::network::clear_upper_state();
+            crate::linalg::clear_upper_state();
         }
         RegFeatures { base, z, r }
     }

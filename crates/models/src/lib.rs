@@ -17,7 +17,7 @@ pub mod joint_bank;
 pub mod linalg;
 pub mod net_hmm;
 pub mod network;
-mod packed;
+pub mod packed;
 pub mod phone_ngrams;
 pub mod pnme;
 pub mod structure;

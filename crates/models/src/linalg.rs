@@ -37,3 +37,22 @@ pub(crate) fn row_major(m: &Mat<f64>) -> Vec<f64> {
         .flat_map(|i| (0..m.ncols()).map(move |j| m[(i, j)]))
         .collect()
 }
+
+/// Clears the upper halves of the AVX registers after a faer product. faer picks AVX2/AVX-512
+/// kernels at run time and can return with the upper register state dirty; the rest of the
+/// program is compiled for baseline x86-64 (SSE), and on Intel cores every SSE instruction then
+/// pays a transition penalty. Measured here: the AVAM's audio GMM evaluation after the network
+/// ran at 31.6 ms instead of 4.0 ms for a 3 s utterance, until this was added.
+pub fn clear_upper_state() {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx") {
+            #[target_feature(enable = "avx")]
+            fn zero_upper() {
+                std::arch::x86_64::_mm256_zeroupper()
+            }
+            // SAFETY: the `avx` target feature of `zero_upper` was detected at run time.
+            unsafe { zero_upper() }
+        }
+    }
+}

@@ -16,6 +16,7 @@
 
 use crate::data::{audio_moments, context_window, AvUtterance, AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
+use crate::linalg::clear_upper_state;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
 use mouthsync_hmm::rng::SplitMix64;
@@ -178,25 +179,6 @@ pub struct AudioVisualNet {
     out_scale: Vec<f32>,
     /// The members' layers (their outputs are averaged).
     members: Vec<Vec<Dense>>,
-}
-
-/// Clears the upper halves of the AVX registers after a faer product. faer picks AVX2/AVX-512
-/// kernels at run time and can return with the upper register state dirty; the rest of the
-/// program is compiled for baseline x86-64 (SSE), and on Intel cores every SSE instruction then
-/// pays a transition penalty. Measured here: the AVAM's audio GMM evaluation after the network
-/// ran at 31.6 ms instead of 4.0 ms for a 3 s utterance, until this was added.
-pub(crate) fn clear_upper_state() {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::is_x86_feature_detected!("avx") {
-            #[target_feature(enable = "avx")]
-            fn zero_upper() {
-                std::arch::x86_64::_mm256_zeroupper()
-            }
-            // SAFETY: the `avx` target feature of `zero_upper` was detected at run time.
-            unsafe { zero_upper() }
-        }
-    }
 }
 
 /// `out = x · w` for row-major slices (`x`: `n × k`, `w`: `k × m`).

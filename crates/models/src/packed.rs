@@ -39,14 +39,15 @@ pub(crate) fn quad(x: &[f64], mu: &[f64], iv: &[f64]) -> f64 {
 
 /// Scratch of [`Packed::set_lls`].
 #[derive(Default)]
-pub(crate) struct SetScratch {
+pub struct SetScratch {
     shifted: Vec<f64>,
     lin: Vec<f64>,
+    sums: Vec<f64>,
 }
 
 /// Sets of diagonal Gaussian components over `dim` dimensions, padded to [`padded`]`(dim)`.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub(crate) struct Packed {
+pub struct Packed {
     dim: usize,
     /// Padded dimension; padding has mean 0 and inverse variance 0.
     pad: usize,
@@ -201,7 +202,7 @@ impl Packed {
             1.0,
             Par::Seq,
         );
-        crate::network::clear_upper_state();
+        crate::linalg::clear_upper_state();
     }
 
     /// `ln p(x | set s)` of every set from a row of [`Self::block_lls`] (one frame's component
@@ -209,7 +210,7 @@ impl Packed {
     /// components). The exponentials of all components run as one vector pass, each shifted by
     /// its set's largest.
     pub fn set_lls(&self, row: &[f64], out: &mut Vec<f64>, scratch: &mut SetScratch) {
-        let SetScratch { shifted, lin } = scratch;
+        let SetScratch { shifted, lin, sums } = scratch;
         out.clear();
         shifted.clear();
         for s in 0..self.n_sets() {
@@ -221,9 +222,12 @@ impl Packed {
             shifted.extend(r.iter().map(|&v| v - m));
         }
         mouthsync_hmm::logspace::exp_shifted(shifted, 0.0, lin);
-        for (s, o) in out.iter_mut().enumerate() {
+        sums.clear();
+        sums.extend((0..self.n_sets()).map(|s| lin[self.components(s)].iter().sum::<f64>()));
+        mouthsync_hmm::logspace::ln_each(sums);
+        for (o, &l) in out.iter_mut().zip(sums.iter()) {
             if *o > f64::NEG_INFINITY {
-                *o += lin[self.components(s)].iter().sum::<f64>().ln();
+                *o += l;
             }
         }
     }

@@ -2,6 +2,19 @@
 
 use image::RgbImage;
 
+/// The `k`-th smallest luminance (from 0) of pixels whose channel sums have the histogram
+/// `counts`: the value a sort of the luminances puts at `k` (the largest one past the end).
+fn luminance_at(counts: &[u32; 766], k: usize) -> f32 {
+    let mut seen = 0;
+    for (sum, &c) in counts.iter().enumerate() {
+        seen += c as usize;
+        if seen > k {
+            return sum as f32 / 3.0;
+        }
+    }
+    765.0 / 3.0
+}
+
 /// How open the mouth in a crop is: roughly the height, in crop pixels, of the mouth
 /// cavity (the dark region and the teeth between the lips), averaged over the central
 /// columns. About 0-1 for a closed mouth, 4-8 for a wide-open one in the tracker's
@@ -27,19 +40,21 @@ pub fn mouth_opening(crop: &RgbImage) -> f32 {
     let raw = crop.as_raw();
     let mut lum = Vec::with_capacity(w * h);
     let mut ph = Vec::with_capacity(w * h);
+    // A pixel's luminance is its channel sum over 3, so its order statistics are those of
+    // the sums (766 values): read from their histogram, exactly the values a sort gives.
+    let mut counts = [0u32; 766];
     for px in raw.chunks_exact(3) {
         let (r, g, b) = (f32::from(px[0]), f32::from(px[1]), f32::from(px[2]));
+        counts[usize::from(px[0]) + usize::from(px[1]) + usize::from(px[2])] += 1;
         lum.push((r + g + b) / 3.0);
         ph.push(r / (r + g + 1.0));
     }
-    // Order statistics by selection (O(n)), not a full sort: the same values.
-    let mut sorted = lum.clone();
-    let n = sorted.len();
-    let (_, &mut skin_lum, _) = sorted.select_nth_unstable_by(n * 3 / 4, f32::total_cmp);
+    let n = lum.len();
+    let skin_lum = luminance_at(&counts, n * 3 / 4);
     if skin_lum < 8.0 {
         return 0.0;
     }
-    let (_, &mut median_lum, _) = sorted.select_nth_unstable_by(n / 2, f32::total_cmp);
+    let median_lum = luminance_at(&counts, n / 2);
     let mut skin_ph: Vec<f32> = lum
         .iter()
         .zip(&ph)
@@ -223,6 +238,26 @@ mod tests {
         let half = acc.finish(52, 0.5);
         for (a, b) in half.iter().zip(&whole).take(50) {
             assert!((a - (b - 20.0 * 2f32.log10())).abs() < 1e-3, "{a} {b}");
+        }
+    }
+
+    #[test]
+    fn the_histogram_gives_the_sorted_luminances() {
+        let mut state = 12345u32;
+        let mut byte = || {
+            state = state.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+            (state >> 16) as u8
+        };
+        let mut counts = [0u32; 766];
+        let mut lum = Vec::new();
+        for _ in 0..2560 {
+            let (r, g, b) = (byte(), byte(), byte());
+            counts[usize::from(r) + usize::from(g) + usize::from(b)] += 1;
+            lum.push((f32::from(r) + f32::from(g) + f32::from(b)) / 3.0);
+        }
+        lum.sort_by(f32::total_cmp);
+        for k in [0, 1, 640, 1280, 1920, 2559] {
+            assert_eq!(luminance_at(&counts, k), lum[k], "k = {k}");
         }
     }
 
