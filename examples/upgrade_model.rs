@@ -1,5 +1,7 @@
-//! Adds what model format 5 added to model files trained before `train` computed it, from the
-//! same store and training split, as `train` does: the liveliness post-filter's statistics
+//! Adds what model formats 5 and 6 added to model files trained before `train` computed it, as
+//! `train` does. Always the mouth-opening read-out fitted on the file's own candidates (format
+//! 6); with `--store`, from the same store and training split, the liveliness post-filter's
+//! statistics
 //! ([`mouthsync::trajectory::GlobalVariance`]: the real visual parameters of the training
 //! utterances, mean-normalised as the model's own were) and the candidates' fine detail at the
 //! video's resolution ([`mouthsync_render::detail::DetailBank`], from the same candidate
@@ -7,11 +9,12 @@
 //! place, atomically.
 //!
 //! ```sh
-//! cargo run --release --example upgrade_model -- --store /work/store models/*.model
+//! cargo run --release --example upgrade_model -- [--store /work/store] models/*.model
 //! ```
 
 use anyhow::{bail, Context, Result};
 use mouthsync::experiment::{candidate_mouths, fine_detail_bank};
+use mouthsync::lipsync::openness::OpennessHead;
 use mouthsync::model::ModelFile;
 use mouthsync::store::FeatureStore;
 use mouthsync::trajectory::GlobalVariance;
@@ -29,7 +32,15 @@ fn main() -> Result<()> {
             _ => models.push(PathBuf::from(a)),
         }
     }
-    let store_dir = store_dir.context("--store DIR is needed")?;
+    let Some(store_dir) = store_dir else {
+        for path in &models {
+            let mut model = ModelFile::load(path)?;
+            model.opening = Some(OpennessHead::fit(&model)?);
+            model.save(path)?;
+            eprintln!("{}: the opening read-out", path.display());
+        }
+        return Ok(());
+    };
     let (store, manifest) = FeatureStore::open(&store_dir)?;
     let utts = mouthsync::dataset::load_utterances(&store, &manifest.train)?;
     for path in &models {
@@ -65,6 +76,7 @@ fn main() -> Result<()> {
         let corpus = mouthsync::corpus::Corpus::open(&manifest.corpus)?;
         let crop = (model.tracker.crop_width, model.tracker.crop_height);
         model.fine_detail = Some(fine_detail_bank(&corpus, &store, &sources, crop)?);
+        model.opening = Some(OpennessHead::fit(&model)?);
         model.save(path)?;
         eprintln!(
             "{}: trajectory statistics of {} utterances, fine detail of {n} candidates",

@@ -273,11 +273,12 @@ pub fn train_system(
         &sources,
         (manifest.tracker.crop_width, manifest.tracker.crop_height),
     )?);
-    Ok(ModelFile {
+    let mut model = ModelFile {
         system,
         candidates,
         trajectory,
         fine_detail,
+        opening: None,
         eigenlips,
         normaliser,
         visual_mean,
@@ -287,7 +288,10 @@ pub fn train_system(
         speaker_norm,
         train_ids,
         command: command.to_string(),
-    })
+    };
+    progress("the mouth-opening read-out of the candidates");
+    model.opening = Some(crate::lipsync::openness::OpennessHead::fit(&model)?);
+    Ok(model)
 }
 
 /// The visual network (and its stream's settings, with `avam`'s overrides of the per-key

@@ -7,6 +7,7 @@ use crate::blob;
 use crate::eigenlip::{EigenlipBasis, PARAMS_PER_CHANNEL};
 use crate::error::{Error, Result};
 use crate::eval::Normaliser;
+use crate::lipsync::openness::OpennessHead;
 use crate::speaker::{Adaptation, SpeakerNorm, WarpChoice};
 use crate::synth::{CandidateSet, MouthSynth};
 use crate::trajectory::GlobalVariance;
@@ -96,6 +97,9 @@ pub struct ModelFile {
     /// The candidates' high-pass detail at the video's resolution, one patch per candidate
     /// (`None`: the rendered mouth has only what the crops carry).
     pub fine_detail: Option<mouthsync_render::detail::DetailBank>,
+    /// The mouth-opening read-out fitted on the candidates when the model was made
+    /// ([`crate::lipsync::openness`]; `None` in older files: fitted when an analysis loads it).
+    pub opening: Option<OpennessHead>,
     pub invert: InvertOptions,
     /// What the audio features go through before any stream reads them (CMVN, VTLN).
     pub speaker_norm: SpeakerNorm,
@@ -138,13 +142,19 @@ impl ModelFile {
     }
 
     /// Parses a model file's bytes (`origin` names it in errors). Files of the previous
-    /// format (4, without the trajectory statistics) are read too, without the post-filter.
+    /// formats are read too: 5 without the stored opening read-out, 4 also without the
+    /// trajectory statistics and the fine detail.
     pub fn from_bytes(bytes: &[u8], origin: &Path) -> Result<Self> {
-        if blob::version_in(bytes) == Some(4) {
-            let v4: ModelFileV4 = blob::decode_version(MODEL_KIND, 4, bytes, origin)?;
-            return Ok(v4.into());
+        let m: ModelFile = match blob::version_in(bytes) {
+            Some(4) => blob::decode_version::<ModelFileV4>(MODEL_KIND, 4, bytes, origin)?.into(),
+            Some(5) => blob::decode_version::<ModelFileV5>(MODEL_KIND, 5, bytes, origin)?.into(),
+            _ => blob::decode(MODEL_KIND, bytes, origin)?,
+        };
+        if let Some(head) = &m.opening {
+            head.check()
+                .map_err(|e| Error::Invalid(format!("{}: {e}", origin.display())))?;
         }
-        blob::decode(MODEL_KIND, bytes, origin)
+        Ok(m)
     }
 
     /// The model's audio features of 16 kHz samples: `MFCC_0_D_A` through its speaker
@@ -284,6 +294,46 @@ pub fn truncate_basis(b: &EigenlipBasis) -> EigenlipBasis {
     }
 }
 
+/// A model file of format 5: [`ModelFile`] without the stored opening read-out.
+#[derive(Deserialize)]
+#[cfg_attr(test, derive(Serialize))]
+struct ModelFileV5 {
+    system: System,
+    eigenlips: EigenlipBasis,
+    normaliser: Normaliser,
+    visual_mean: Option<Vec<f32>>,
+    tracker: MouthTrackerConfig,
+    candidates: CandidateSet,
+    trajectory: Option<GlobalVariance>,
+    fine_detail: Option<mouthsync_render::detail::DetailBank>,
+    invert: InvertOptions,
+    speaker_norm: SpeakerNorm,
+    init: Init,
+    train_ids: Vec<String>,
+    command: String,
+}
+
+impl From<ModelFileV5> for ModelFile {
+    fn from(m: ModelFileV5) -> Self {
+        ModelFile {
+            system: m.system,
+            eigenlips: m.eigenlips,
+            normaliser: m.normaliser,
+            visual_mean: m.visual_mean,
+            tracker: m.tracker,
+            candidates: m.candidates,
+            trajectory: m.trajectory,
+            fine_detail: m.fine_detail,
+            opening: None,
+            invert: m.invert,
+            speaker_norm: m.speaker_norm,
+            init: m.init,
+            train_ids: m.train_ids,
+            command: m.command,
+        }
+    }
+}
+
 /// A model file of format version 4: [`ModelFile`] without the trajectory statistics and the
 /// fine detail.
 #[derive(Deserialize)]
@@ -313,6 +363,7 @@ impl From<ModelFileV4> for ModelFile {
             candidates: m.candidates,
             trajectory: None,
             fine_detail: None,
+            opening: None,
             invert: m.invert,
             speaker_norm: m.speaker_norm,
             init: m.init,
@@ -355,5 +406,35 @@ mod tests {
         bytes[n - 1] ^= 1;
         let e = ModelFile::from_bytes(&bytes, Path::new("v4.model")).unwrap_err();
         assert!(e.to_string().contains("checksum"), "{e}");
+    }
+
+    /// The bundled model carries the read-out its candidates give; a version-5 file (without
+    /// it) reads with none, and the analysis fits the same one.
+    #[test]
+    fn the_stored_opening_read_out_is_the_candidates_own() {
+        let m = crate::bundled::default_model().unwrap();
+        let fitted = OpennessHead::fit(&m).unwrap();
+        assert_eq!(m.opening.as_ref(), Some(&fitted));
+        let v5 = ModelFileV5 {
+            system: m.system.clone(),
+            eigenlips: m.eigenlips.clone(),
+            normaliser: m.normaliser.clone(),
+            visual_mean: m.visual_mean.clone(),
+            tracker: m.tracker.clone(),
+            candidates: m.candidates.clone(),
+            trajectory: m.trajectory.clone(),
+            fine_detail: m.fine_detail.clone(),
+            invert: m.invert,
+            speaker_norm: m.speaker_norm.clone(),
+            init: m.init,
+            train_ids: m.train_ids.clone(),
+            command: m.command.clone(),
+        };
+        let mut bytes = blob::encode(MODEL_KIND, &v5).unwrap();
+        bytes[6..8].copy_from_slice(&5u16.to_le_bytes());
+        let back = ModelFile::from_bytes(&bytes, Path::new("v5.model")).unwrap();
+        assert!(back.opening.is_none() && back.trajectory.is_some());
+        let ls = crate::lipsync::LipSync::new(back).unwrap();
+        assert_eq!(ls.openness(), &fitted);
     }
 }

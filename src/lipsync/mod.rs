@@ -337,7 +337,11 @@ impl LipSync {
                 model.kind().name()
             )));
         }
-        let head = OpennessHead::fit(&model)?;
+        // Stored when the model was made; an older file's is fitted now.
+        let head = match &model.opening {
+            Some(h) => h.clone(),
+            None => OpennessHead::fit(&model)?,
+        };
         Ok(LipSync {
             model,
             head,

@@ -1,6 +1,7 @@
 //! Mouth opening from visual parameters: a linear read-out of the 90 eigenlip coefficients,
-//! fitted when a model is loaded on the model's own candidate mouths (the typical training
-//! mouths kept for eqs. 12–13), whose opening is measured on the images with
+//! fitted when a model is made (and stored in it; fitted when it is loaded for older files) on
+//! the model's own candidate mouths (the typical training mouths kept for eqs. 12–13), whose
+//! opening is measured on the images with
 //! [`mouthsync_render::opening::mouth_opening`] — the same measure the evaluation applies to
 //! the real video.
 //!
@@ -18,7 +19,7 @@ use mouthsync_models::linalg::ridge_solve;
 
 /// Linear map from visual parameters to the mouth opening, with the scale that maps the
 /// training mouths' opening range onto 0–1.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct OpennessHead {
     weights: Vec<f64>,
     bias: f64,
@@ -91,6 +92,26 @@ impl OpennessHead {
         })
     }
 
+    /// Checks a read-out read from a file: 90 finite weights, a finite bias and an opening
+    /// range that is not empty.
+    pub fn check(&self) -> Result<()> {
+        let ok = self.weights.len() == VISUAL_DIM
+            && self.weights.iter().all(|w| w.is_finite())
+            && self.bias.is_finite()
+            && self.closed.is_finite()
+            && self.open.is_finite()
+            && self.open > self.closed;
+        if ok {
+            Ok(())
+        } else {
+            Err(Error::Invalid(
+                "the model's opening read-out is damaged (it needs 90 finite weights and an \
+                 opening range)"
+                    .into(),
+            ))
+        }
+    }
+
     /// Mouth opening in crop pixels (the measure's own unit) of one 90-parameter vector.
     pub fn opening_px(&self, params: &[f32]) -> f64 {
         self.bias
@@ -161,6 +182,26 @@ mod tests {
             for (x, y) in one.iter().zip(b) {
                 assert!((x - y).abs() < 1e-3, "{x} vs {y}");
             }
+        }
+    }
+
+    #[test]
+    fn a_damaged_read_out_is_refused() {
+        let good = OpennessHead {
+            weights: vec![0.1; VISUAL_DIM],
+            bias: 1.0,
+            closed: 0.5,
+            open: 6.0,
+        };
+        assert!(good.check().is_ok());
+        let mut short = good.clone();
+        short.weights.pop();
+        let mut nan = good.clone();
+        nan.weights[7] = f64::NAN;
+        let mut empty = good.clone();
+        empty.open = empty.closed;
+        for bad in [short, nan, empty] {
+            assert!(bad.check().is_err(), "{bad:?}");
         }
     }
 
