@@ -155,6 +155,44 @@ fn window(
     }
 }
 
+/// `num += w · iv ⊙ mu`, `den += w · iv`.
+#[inline(always)]
+fn precision_weighted(iv: &[f64], mu: &[f64], w: f64, num: &mut [f64], den: &mut [f64]) {
+    for (((n, d), &m), &i) in num.iter_mut().zip(den.iter_mut()).zip(mu).zip(iv) {
+        *n += w * i * m;
+        *d += w * i;
+    }
+}
+
+/// [`precision_weighted`] compiled for AVX2 (bit for bit the same).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn precision_weighted_avx2(iv: &[f64], mu: &[f64], w: f64, num: &mut [f64], den: &mut [f64]) {
+    precision_weighted(iv, mu, w, num, den)
+}
+
+/// `out = base + intercept + Σ_k z_k rows_k` (rows of 90), each entry summed in the order of
+/// `k`: the same arithmetic whichever body runs.
+#[inline(always)]
+fn affine(out: &mut [f64], base: &[f64], intercept: &[f64], z: &[f64], rows: &[f64]) {
+    for ((m, &b), &c) in out.iter_mut().zip(base).zip(intercept) {
+        *m = b + c;
+    }
+    for (&zk, w) in z.iter().zip(rows.chunks_exact(VISUAL_DIM)) {
+        for (m, &wv) in out.iter_mut().zip(w) {
+            *m += zk * wv;
+        }
+    }
+}
+
+/// [`affine`] compiled for AVX2 (four lanes instead of baseline x86-64's two; no fused
+/// multiply–add, so bit for bit the same).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn affine_avx2(out: &mut [f64], base: &[f64], intercept: &[f64], z: &[f64], rows: &[f64]) {
+    affine(out, base, intercept, z, rows)
+}
+
 /// The back-off rule of a key space: `(owners, expected frames per key)` → the set of every
 /// key (an index into `owners`).
 pub type BackOff<'a> = dyn Fn(&[u16], &[f64]) -> Vec<u32> + 'a;
@@ -192,10 +230,12 @@ impl Precisions {
         den: &mut [f64],
     ) {
         let iv = &self.iv[s * VISUAL_DIM..(s + 1) * VISUAL_DIM];
-        for (((n, d), &m), &i) in num.iter_mut().zip(den.iter_mut()).zip(mu).zip(iv) {
-            *n += w * i * m;
-            *d += w * i;
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: AVX2 was detected on this machine.
+            return unsafe { precision_weighted_avx2(iv, mu, w, num, den) };
         }
+        precision_weighted(iv, mu, w, num, den)
     }
 }
 
@@ -378,21 +418,14 @@ impl ClgTables {
             return;
         };
         let (rows, intercept) = set.coef.split_at(r * VISUAL_DIM);
-        for ((m, &b), &c) in out
-            .iter_mut()
-            .zip(&f.base[t * VISUAL_DIM..(t + 1) * VISUAL_DIM])
-            .zip(intercept)
-        {
-            *m = b + c;
+        let base = &f.base[t * VISUAL_DIM..(t + 1) * VISUAL_DIM];
+        let z = &f.z[t * r..(t + 1) * r];
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: AVX2 was detected on this machine.
+            return unsafe { affine_avx2(out, base, intercept, z, rows) };
         }
-        for (&zk, w) in f.z[t * r..(t + 1) * r]
-            .iter()
-            .zip(rows.chunks_exact(VISUAL_DIM))
-        {
-            for (m, &wv) in out.iter_mut().zip(w) {
-                *m += zk * wv;
-            }
-        }
+        affine(out, base, intercept, z, rows)
     }
 
     /// Fits the tables (module docs) over keys `0..n_keys`. `posts[u][t]` lists `(key, γ)` of
