@@ -146,7 +146,10 @@ impl ModelFile {
     /// trajectory statistics and the fine detail.
     pub fn from_bytes(bytes: &[u8], origin: &Path) -> Result<Self> {
         let m: ModelFile = match blob::version_in(bytes) {
-            Some(4) => blob::decode_version::<ModelFileV4>(MODEL_KIND, 4, bytes, origin)?.into(),
+            Some(4) => ModelFileV5::from(blob::decode_version::<ModelFileV4>(
+                MODEL_KIND, 4, bytes, origin,
+            )?)
+            .into(),
             Some(5) => blob::decode_version::<ModelFileV5>(MODEL_KIND, 5, bytes, origin)?.into(),
             _ => blob::decode(MODEL_KIND, bytes, origin)?,
         };
@@ -352,9 +355,9 @@ struct ModelFileV4 {
     command: String,
 }
 
-impl From<ModelFileV4> for ModelFile {
+impl From<ModelFileV4> for ModelFileV5 {
     fn from(m: ModelFileV4) -> Self {
-        ModelFile {
+        ModelFileV5 {
             system: m.system,
             eigenlips: m.eigenlips,
             normaliser: m.normaliser,
@@ -363,7 +366,6 @@ impl From<ModelFileV4> for ModelFile {
             candidates: m.candidates,
             trajectory: None,
             fine_detail: None,
-            opening: None,
             invert: m.invert,
             speaker_norm: m.speaker_norm,
             init: m.init,

@@ -9,6 +9,16 @@
 /// Accumulators (and the unrolling) of the sums.
 const LANES: usize = 8;
 
+/// ln 2 split so that `n · LN2_HI` is exact for the exponents that occur (fdlibm's constants).
+const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
+const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
+
+/// `Σ c_i x^i` from the highest coefficient down (Horner), without fused multiply–add.
+#[inline(always)]
+fn horner(x: f64, highest_first: &[f64]) -> f64 {
+    highest_first.iter().fold(0.0, |p, &c| p * x + c)
+}
+
 /// Log-ratios below this are dropped from sums of probabilities: `e^-40 ≈ 4e-18`, below the
 /// rounding of a sum whose largest term is 1.
 pub const NEGLIGIBLE_LOG_RATIO: f64 = -40.0;
@@ -18,32 +28,30 @@ pub const NEGLIGIBLE_LOG_RATIO: f64 = -40.0;
 /// `|r| ≤ ln 2 / 2`, and the degree-12 Taylor polynomial of `e^r` (remainder < 2e-16).
 #[inline(always)]
 pub fn exp_nonpositive(x: f64) -> f64 {
-    // ln 2 split so that `n · LN2_HI` is exact for the n that occur (fdlibm's constants).
-    const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
-    const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
     // 1.5 · 2^52: adding and subtracting it rounds to the nearest integer.
     const ROUND: f64 = 6_755_399_441_055_744.0;
     let keep = x >= NEGLIGIBLE_LOG_RATIO;
     let x = if keep { x } else { 0.0 };
     let n = (x * std::f64::consts::LOG2_E + ROUND) - ROUND;
     let r = (x - n * LN2_HI) - n * LN2_LO;
-    let mut p = 1.0 / 479_001_600.0;
-    for c in [
-        1.0 / 39_916_800.0,
-        1.0 / 3_628_800.0,
-        1.0 / 362_880.0,
-        1.0 / 40_320.0,
-        1.0 / 5_040.0,
-        1.0 / 720.0,
-        1.0 / 120.0,
-        1.0 / 24.0,
-        1.0 / 6.0,
-        0.5,
-        1.0,
-        1.0,
-    ] {
-        p = p * r + c;
-    }
+    let p = horner(
+        r,
+        &[
+            1.0 / 479_001_600.0,
+            1.0 / 39_916_800.0,
+            1.0 / 3_628_800.0,
+            1.0 / 362_880.0,
+            1.0 / 40_320.0,
+            1.0 / 5_040.0,
+            1.0 / 720.0,
+            1.0 / 120.0,
+            1.0 / 24.0,
+            1.0 / 6.0,
+            0.5,
+            1.0,
+            1.0,
+        ],
+    );
     // n ∈ [−58, 0]: 2^n is a normal number.
     let scale = f64::from_bits(((n as i64 + 1023) as u64) << 52);
     if keep {
@@ -58,8 +66,6 @@ pub fn exp_nonpositive(x: f64) -> f64 {
 /// `|f| ≤ 0.172`, from its odd series to `f^23` (remainder < 1e-18).
 #[inline(always)]
 pub fn ln_normal(x: f64) -> f64 {
-    const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
-    const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
     let bits = x.to_bits();
     let e = ((bits >> 52) & 0x7ff) as i64 - 1023;
     let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
@@ -67,21 +73,22 @@ pub fn ln_normal(x: f64) -> f64 {
     let (m, e) = if big { (m * 0.5, e + 1) } else { (m, e) };
     let f = (m - 1.0) / (m + 1.0);
     let s = f * f;
-    let mut p = 1.0 / 23.0;
-    for c in [
-        1.0 / 21.0,
-        1.0 / 19.0,
-        1.0 / 17.0,
-        1.0 / 15.0,
-        1.0 / 13.0,
-        1.0 / 11.0,
-        1.0 / 9.0,
-        1.0 / 7.0,
-        1.0 / 5.0,
-        1.0 / 3.0,
-    ] {
-        p = p * s + c;
-    }
+    let p = horner(
+        s,
+        &[
+            1.0 / 23.0,
+            1.0 / 21.0,
+            1.0 / 19.0,
+            1.0 / 17.0,
+            1.0 / 15.0,
+            1.0 / 13.0,
+            1.0 / 11.0,
+            1.0 / 9.0,
+            1.0 / 7.0,
+            1.0 / 5.0,
+            1.0 / 3.0,
+        ],
+    );
     let e = e as f64;
     // 2f(1 + s·P) = 2f + 2f·s·P: the leading term kept apart for its precision.
     let two_f = 2.0 * f;

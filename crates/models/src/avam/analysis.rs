@@ -106,7 +106,16 @@ impl AvamDecoder<'_> {
             den.iter_mut().for_each(|x| *x = 0.0);
             for (j, g) in gv.iter_mut().enumerate() {
                 if *g > 1e-12 {
-                    self.add_prior_stats(cache, j, t, *g, &mut num, &mut den, &mut slot_mean);
+                    self.model.visual_cpd().add_prior_stats(
+                        &view.visual_sets,
+                        cache,
+                        j,
+                        t,
+                        *g,
+                        &mut num,
+                        &mut den,
+                        &mut slot_mean,
+                    );
                 }
                 *g = 0.0;
             }

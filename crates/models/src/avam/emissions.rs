@@ -223,7 +223,7 @@ impl VisualCpd<'_> {
     /// slot's mean once, so a regression set's mean goes into `mean` (90 values), not into the
     /// frame's memo, which would cost a fresh `slots × 90` block per frame.
     #[allow(clippy::too_many_arguments)]
-    fn add_prior_stats(
+    pub(super) fn add_prior_stats(
         self,
         sets: &[u32],
         cache: &AvamAudioCache,
@@ -249,33 +249,6 @@ impl VisualCpd<'_> {
                 }
             }
         }
-    }
-}
-
-impl AvamDecoder<'_> {
-    /// The eq. 8 statistics of visual slot `j` at frame `t` without a visual estimate (see
-    /// [`VisualCpd::add_prior_stats`]; `mean` is 90 values of scratch).
-    #[allow(clippy::too_many_arguments)]
-    pub(super) fn add_prior_stats(
-        &self,
-        cache: &AvamAudioCache,
-        j: usize,
-        t: usize,
-        gamma: f64,
-        num: &mut [f64],
-        den: &mut [f64],
-        mean: &mut [f64],
-    ) {
-        self.model.visual_cpd().add_prior_stats(
-            &self.view.visual_sets,
-            cache,
-            j,
-            t,
-            gamma,
-            num,
-            den,
-            mean,
-        );
     }
 }
 
