@@ -17,8 +17,8 @@ use crate::error::{Error, Result};
 use mouthsync_audio::{
     append_dynamics, cmvn, Features, FreqWarp, MfccConfig, MfccExtractor, RunningCmvn,
 };
-use mouthsync_hmm::DiagGmm;
-use mouthsync_models::packed::{Packed, SetScratch};
+use mouthsync_hmm::{log_sum_exp, DiagGmm};
+use mouthsync_models::packed::Packed;
 use serde::{Deserialize, Serialize};
 
 /// Frames of the input the warp search reads at most (blocks spread over the whole input).
@@ -230,15 +230,15 @@ impl SpeakerNorm {
                 features(alpha)?
             };
             self.normalise(&mut all);
-            let rows: Vec<f32> = speech.iter().flat_map(|&t| all.row(t).to_vec()).collect();
-            let (mut lls, mut one, mut scratch) = (Vec::new(), Vec::new(), SetScratch::default());
+            let mut rows = Vec::with_capacity(speech.len() * all.dim);
+            for &t in &speech {
+                rows.extend_from_slice(all.row(t));
+            }
+            let mut lls = Vec::new();
             packed.block_lls(&rows, speech.len(), &mut lls);
             let total: f64 = lls
                 .chunks_exact(packed.n_components().max(1))
-                .map(|row| {
-                    packed.set_lls(row, &mut one, &mut scratch);
-                    one[0]
-                })
+                .map(log_sum_exp)
                 .sum();
             Ok(total / speech.len().max(1) as f64)
         };

@@ -188,21 +188,10 @@ enum Mode {
 
 const NONE: usize = usize::MAX;
 
-/// Below this (in practice 0: every term negligible), a frame-shifted linear sum (module docs)
-/// is recomputed per target in log space:
-/// far above the subnormal range, so the sums that are kept have full relative precision.
+/// A frame-shifted linear sum (module docs) below this — in practice 0, every term
+/// negligible — is recomputed per target in log space. It is far above the subnormal range, so
+/// the sums that are kept have full relative precision.
 pub const LINEAR_FLOOR: f64 = 1e-280;
-
-/// `ln Σ exp(v_i)` of the terms `terms` yields, with `m` their largest: the per-target
-/// log-sum-exp the linear sums fall back to (`-inf` when every term is).
-#[inline]
-fn log_sum_exp_of(terms: impl Iterator<Item = f64> + Clone) -> f64 {
-    let m = terms.clone().fold(f64::NEG_INFINITY, f64::max);
-    if m == f64::NEG_INFINITY {
-        return m;
-    }
-    m + terms.map(|v| (v - m).exp()).sum::<f64>().ln()
-}
 
 /// `lin[i] = exp(v[i] − M)` with `M` the largest of `v` (returned; `-inf` for none finite),
 /// terms below [`crate::NEGLIGIBLE_LOG_RATIO`] of it 0.
@@ -399,8 +388,8 @@ fn run_span<E: Emissions + ?Sized>(
     let mut pos = vec![NONE; n];
     let mut mark = vec![NONE; n];
     let mut cands: Vec<usize> = Vec::new();
-    let (mut lin, mut sums, mut logs): (Vec<f64>, Vec<f64>, Vec<f64>) =
-        (Vec::new(), Vec::new(), Vec::new());
+    let (mut lin, mut sums, mut logs, mut terms): (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) =
+        Default::default();
     let mut acc = vec![0.0f64; n];
     let mut lat = Lattice {
         frame_start: Vec::with_capacity(n_frames + 1),
@@ -513,12 +502,13 @@ fn run_span<E: Emissions + ?Sized>(
                     let v = if sum >= LINEAR_FLOOR {
                         shift + logs[ci]
                     } else {
-                        let terms = g.arcs_to(j).iter().filter_map(|&a| {
+                        terms.clear();
+                        terms.extend(g.arcs_to(j).iter().filter_map(|&a| {
                             let arc = g.arc(a as usize);
                             let p = pos[arc.from];
                             (p != NONE).then(|| lat.alpha[p] + arc.log_prob)
-                        });
-                        log_sum_exp_of(terms)
+                        }));
+                        crate::log_sum_exp(&terms)
                     };
                     if v == f64::NEG_INFINITY {
                         continue;

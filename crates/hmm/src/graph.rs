@@ -131,11 +131,9 @@ pub struct StateGraph {
     initial_states: Vec<u32>,
     final_states: Vec<u32>,
     n_emissions: usize,
-    /// The sources of `in_arc` and the targets of `out_arc`, and `exp(log_prob)` of both:
-    /// the forward–backward sums run in the linear domain within a frame (see
-    /// [`crate::engine`]) and read these in order, without an exponential per arc.
-    in_from: Vec<u32>,
-    in_prob: Vec<f64>,
+    /// The targets of `out_arc` and their `exp(log_prob)`: the forward–backward sums run in
+    /// the linear domain within a frame (see [`crate::engine`]) and read these in order,
+    /// without an exponential per arc.
     out_to: Vec<u32>,
     out_prob: Vec<f64>,
 }
@@ -218,13 +216,9 @@ impl TryFrom<GraphBuilder> for StateGraph {
             .collect();
         let n_emissions = parts.emission.iter().map(|&e| e + 1).max().unwrap_or(0);
         let arc = |a: &u32| &parts.arcs[*a as usize];
-        let in_from = in_arc.iter().map(|a| arc(a).from as u32).collect();
-        let in_prob = in_arc.iter().map(|a| arc(a).log_prob.exp()).collect();
         let out_to = out_arc.iter().map(|a| arc(a).to as u32).collect();
         let out_prob = out_arc.iter().map(|a| arc(a).log_prob.exp()).collect();
         Ok(StateGraph {
-            in_from,
-            in_prob,
             out_to,
             out_prob,
             parts,
@@ -287,15 +281,8 @@ impl StateGraph {
     pub fn arc(&self, a: usize) -> &Arc {
         &self.parts.arcs[a]
     }
-    /// The sources of the arcs entering `s` and their probabilities (`exp(log_prob)`), in the
-    /// order of [`Self::arcs_to`].
-    #[inline]
-    pub fn sources_into(&self, s: usize) -> (&[u32], &[f64]) {
-        let r = self.in_start[s]..self.in_start[s + 1];
-        (&self.in_from[r.clone()], &self.in_prob[r])
-    }
-    /// The targets of the arcs leaving `s` and their probabilities, in the order of
-    /// [`Self::arcs_from`].
+    /// The targets of the arcs leaving `s` and their probabilities (`exp(log_prob)`), in the
+    /// order of [`Self::arcs_from`].
     #[inline]
     pub fn targets_from(&self, s: usize) -> (&[u32], &[f64]) {
         let r = self.out_start[s]..self.out_start[s + 1];

@@ -39,7 +39,7 @@ pub(crate) fn quad(x: &[f64], mu: &[f64], iv: &[f64]) -> f64 {
 
 /// Scratch of [`Packed::set_lls`].
 #[derive(Default)]
-pub struct SetScratch {
+pub(crate) struct SetScratch {
     shifted: Vec<f64>,
     lin: Vec<f64>,
     sums: Vec<f64>,
@@ -96,21 +96,21 @@ impl Packed {
         let logdet: f64 = var.iter().map(|v| v.ln()).sum();
         let w = g.weights()[k];
         let norm_dim = self.dim as f64 * LN_2PI;
-        self.konst.push(if !weighted {
+        let konst = if !weighted {
             -0.5 * (norm_dim + logdet)
         } else if w > 0.0 {
             w.ln() - 0.5 * (norm_dim + logdet)
         } else {
             f64::NEG_INFINITY
-        });
-        let k0 = self.konst.len() - 1;
+        };
+        self.konst.push(konst);
         self.expanded.extend(
             (0..self.dim)
                 .map(|d| mu[d] / var[d])
                 .chain((0..self.dim).map(|d| -0.5 / var[d])),
         );
         let mu_iv_mu: f64 = (0..self.dim).map(|d| mu[d] * mu[d] / var[d]).sum();
-        self.expanded_konst.push(self.konst[k0] - 0.5 * mu_iv_mu);
+        self.expanded_konst.push(konst - 0.5 * mu_iv_mu);
         for d in 0..self.pad {
             let (m, iv, ivmu) = if d < self.dim {
                 (mu[d], 1.0 / var[d], mu[d] / var[d])
@@ -209,7 +209,7 @@ impl Packed {
     /// log-likelihoods), into `out` (resized to [`Self::n_sets`]; `-inf` for a set without
     /// components). The exponentials of all components run as one vector pass, each shifted by
     /// its set's largest.
-    pub fn set_lls(&self, row: &[f64], out: &mut Vec<f64>, scratch: &mut SetScratch) {
+    pub(crate) fn set_lls(&self, row: &[f64], out: &mut Vec<f64>, scratch: &mut SetScratch) {
         let SetScratch { shifted, lin, sums } = scratch;
         out.clear();
         shifted.clear();

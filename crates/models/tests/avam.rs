@@ -331,32 +331,26 @@ fn dbni_recovers_visual_per_phone() {
         err < 0.35 * base,
         "DBNI error {err} vs global-mean baseline {base}"
     );
-    // Without re-estimation the estimate alone is the inversion's, and with it the same call
-    // is the full inversion's.
-    for smooth in [false, true] {
-        let start_only = InvertOptions {
-            max_iters: 0,
-            smooth,
-            ..opts
-        };
-        let u = &test[1];
+    // Without re-estimation (smoothed or not) the estimate alone is the inversion's, and with
+    // it the same call is the full inversion's.
+    let start_only = |smooth| InvertOptions {
+        max_iters: 0,
+        smooth,
+        ..opts
+    };
+    let u = &test[1];
+    for o in [start_only(false), start_only(true), opts] {
         let full = model
-            .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &start_only)
+            .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &o)
             .unwrap();
-        assert_eq!(full.iterations, 0);
+        if o.max_iters == 0 {
+            assert_eq!(full.iterations, 0);
+        }
         let alone = model
-            .estimate_with(&u.audio, u.n_frames, Init::AudioOnly, &start_only)
+            .estimate_with(&u.audio, u.n_frames, Init::AudioOnly, &o)
             .unwrap();
         assert_eq!(alone, full.visual);
     }
-    let u = &test[1];
-    let iterated = model
-        .estimate_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)
-        .unwrap();
-    let full = model
-        .invert_with(&u.audio, u.n_frames, Init::AudioOnly, &opts)
-        .unwrap();
-    assert_eq!(iterated, full.visual);
     // Articulator posteriors are distributions and follow the phones.
     let u = &test[0];
     let inv = model

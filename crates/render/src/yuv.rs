@@ -196,40 +196,33 @@ mod simd {
         _mm_storeu_si128,
     };
 
-    /// For output block `k` (bytes `16k..16k+16` of the 48) and channel `c`: which byte of that
-    /// channel's sixteen goes where, `0x80` (zero) where another channel's does.
-    const SHUFFLES: [[[u8; 16]; 3]; 3] = {
+    /// The byte masks between 16 packed RGB pixels (48 bytes, byte `n` is channel `n % 3` of
+    /// pixel `n / 3`) and their three planes, for `_mm_shuffle_epi8` (`0x80` gives zero):
+    /// `gather`, indexed `[channel][input block]`, picks from each 16-byte block of the packed
+    /// bytes the channel's sixteen; otherwise, indexed `[output block][channel]`, it places the
+    /// channel's sixteen into each block of the packed output.
+    const fn interleave_masks(gather: bool) -> [[[u8; 16]; 3]; 3] {
         let mut m = [[[0x80u8; 16]; 3]; 3];
-        let mut k = 0;
-        while k < 3 {
-            let mut j = 0;
-            while j < 16 {
-                let n = 16 * k + j;
-                m[k][n % 3][j] = (n / 3) as u8;
-                j += 1;
+        let mut n = 0;
+        while n < 48 {
+            let (block, at, channel, pixel) = (n / 16, n % 16, n % 3, n / 3);
+            if gather {
+                m[channel][block][pixel] = at as u8;
+            } else {
+                m[block][channel][at] = pixel as u8;
             }
-            k += 1;
+            n += 1;
         }
         m
-    };
+    }
+
+    /// For output block `k` (bytes `16k..16k+16` of the 48) and channel `c`: which byte of that
+    /// channel's sixteen goes where.
+    const SHUFFLES: [[[u8; 16]; 3]; 3] = interleave_masks(false);
 
     /// For channel `c` and input block `k` (bytes `16k..16k+16` of 48 packed bytes): which byte
-    /// of the block goes to each of the channel's sixteen, `0x80` (zero) where another block
-    /// holds it.
-    const GATHERS: [[[u8; 16]; 3]; 3] = {
-        let mut m = [[[0x80u8; 16]; 3]; 3];
-        let mut c = 0;
-        while c < 3 {
-            let mut j = 0;
-            while j < 16 {
-                let n = 3 * j + c;
-                m[c][n / 16][j] = (n % 16) as u8;
-                j += 1;
-            }
-            c += 1;
-        }
-        m
-    };
+    /// of the block goes to each of the channel's sixteen.
+    const GATHERS: [[[u8; 16]; 3]; 3] = interleave_masks(true);
 
     /// Splits packed RGB into planes sixteen pixels at a time (byte shuffles); returns how many
     /// pixels it split (a multiple of sixteen), the rest is the caller's.
