@@ -1,6 +1,6 @@
-//! Adds what model formats 5 and 6 added to model files trained before `train` computed it, as
+//! Adds what model formats 5 to 7 added to model files trained before `train` computed it, as
 //! `train` does. Always the mouth-opening read-out fitted on the file's own candidates (format
-//! 6); with `--store`, from the same store and training split, the liveliness post-filter's
+//! 6) and the candidates' eigenlip coefficients (format 7); with `--store`, from the same store and training split, the liveliness post-filter's
 //! statistics
 //! ([`mouthsync::trajectory::GlobalVariance`]: the real visual parameters of the training
 //! utterances, mean-normalised as the model's own were) and the candidates' fine detail at the
@@ -14,7 +14,6 @@
 
 use anyhow::{bail, Context, Result};
 use mouthsync::experiment::{candidate_mouths, fine_detail_bank};
-use mouthsync::lipsync::openness::OpennessHead;
 use mouthsync::model::ModelFile;
 use mouthsync::store::FeatureStore;
 use mouthsync::trajectory::GlobalVariance;
@@ -35,9 +34,12 @@ fn main() -> Result<()> {
     let Some(store_dir) = store_dir else {
         for path in &models {
             let mut model = ModelFile::load(path)?;
-            model.opening = Some(OpennessHead::fit(&model)?);
+            model.fill_derived()?;
             model.save(path)?;
-            eprintln!("{}: the opening read-out", path.display());
+            eprintln!(
+                "{}: the opening read-out and the candidates' coefficients",
+                path.display()
+            );
         }
         return Ok(());
     };
@@ -76,7 +78,7 @@ fn main() -> Result<()> {
         let corpus = mouthsync::corpus::Corpus::open(&manifest.corpus)?;
         let crop = (model.tracker.crop_width, model.tracker.crop_height);
         model.fine_detail = Some(fine_detail_bank(&corpus, &store, &sources, crop)?);
-        model.opening = Some(OpennessHead::fit(&model)?);
+        model.fill_derived()?;
         model.save(path)?;
         eprintln!(
             "{}: trajectory statistics of {} utterances, fine detail of {n} candidates",

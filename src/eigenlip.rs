@@ -5,6 +5,7 @@
 use crate::error::{Error, Result};
 use faer::{Mat, Side};
 use image::RgbImage;
+use mouthsync_render::warp::to_byte;
 use serde::{Deserialize, Serialize};
 
 /// Coefficients per colour channel used as visual parameters (the paper's 30).
@@ -234,7 +235,7 @@ impl EigenlipBasis {
                 acc.iter_mut().zip(comp).for_each(|(x, b)| *x += a * b);
             }
             for (j, v) in acc.iter().enumerate() {
-                img.as_mut()[j * 3 + c] = (v * 255.0).round().clamp(0.0, 255.0) as u8;
+                img.as_mut()[j * 3 + c] = to_byte(v * 255.0);
             }
         }
         img

@@ -279,6 +279,7 @@ pub fn train_system(
         trajectory,
         fine_detail,
         opening: None,
+        candidate_coeffs: None,
         eigenlips,
         normaliser,
         visual_mean,
@@ -289,8 +290,8 @@ pub fn train_system(
         train_ids,
         command: command.to_string(),
     };
-    progress("the mouth-opening read-out of the candidates");
-    model.opening = Some(crate::lipsync::openness::OpennessHead::fit(&model)?);
+    progress("the mouth-opening read-out and the coefficients of the candidates");
+    model.fill_derived()?;
     Ok(model)
 }
 

@@ -100,6 +100,10 @@ pub struct ModelFile {
     /// The mouth-opening read-out fitted on the candidates when the model was made
     /// ([`crate::lipsync::openness`]; `None` in older files: fitted when an analysis loads it).
     pub opening: Option<OpennessHead>,
+    /// The candidates' eigenlip coefficients ([`crate::synth::candidate_coefficients`]),
+    /// computed when the model was made (`None` in older files: computed when a renderer
+    /// loads it).
+    pub candidate_coeffs: Option<Vec<f32>>,
     pub invert: InvertOptions,
     /// What the audio features go through before any stream reads them (CMVN, VTLN).
     pub speaker_norm: SpeakerNorm,
@@ -127,9 +131,24 @@ impl ModelFile {
     /// The mouth synthesiser of this model (PCA expansion + refinement, and the liveliness
     /// post-filter when the model has its statistics).
     pub fn synth(&self) -> Result<MouthSynth> {
-        MouthSynth::new(self.eigenlips.clone(), &self.candidates)?
-            .with_trajectory(self.trajectory.clone())
-            .with_fine_detail(self.fine_detail.clone())
+        MouthSynth::new(
+            self.eigenlips.clone(),
+            &self.candidates,
+            self.candidate_coeffs.as_deref(),
+        )?
+        .with_trajectory(self.trajectory.clone())
+        .with_fine_detail(self.fine_detail.clone())
+    }
+
+    /// Computes what the file keeps so that no run has to at start-up: the mouth-opening
+    /// read-out and the candidates' coefficients (from the candidates and eigenlips).
+    pub fn fill_derived(&mut self) -> Result<()> {
+        self.opening = Some(OpennessHead::fit(self)?);
+        self.candidate_coeffs = Some(crate::synth::candidate_coefficients(
+            &self.eigenlips,
+            &self.candidates,
+        )?);
+        Ok(())
     }
 
     pub fn save(&self, path: &Path) -> Result<()> {
@@ -142,15 +161,19 @@ impl ModelFile {
     }
 
     /// Parses a model file's bytes (`origin` names it in errors). Files of the previous
-    /// formats are read too: 5 without the stored opening read-out, 4 also without the
-    /// trajectory statistics and the fine detail.
+    /// formats are read too: 6 without the stored candidate coefficients, 5 also without the
+    /// opening read-out, 4 also without the trajectory statistics and the fine detail.
     pub fn from_bytes(bytes: &[u8], origin: &Path) -> Result<Self> {
         let m: ModelFile = match blob::version_in(bytes) {
-            Some(4) => ModelFileV5::from(blob::decode_version::<ModelFileV4>(
+            Some(4) => ModelFileV6::from(ModelFileV5::from(blob::decode_version::<ModelFileV4>(
                 MODEL_KIND, 4, bytes, origin,
+            )?))
+            .into(),
+            Some(5) => ModelFileV6::from(blob::decode_version::<ModelFileV5>(
+                MODEL_KIND, 5, bytes, origin,
             )?)
             .into(),
-            Some(5) => blob::decode_version::<ModelFileV5>(MODEL_KIND, 5, bytes, origin)?.into(),
+            Some(6) => blob::decode_version::<ModelFileV6>(MODEL_KIND, 6, bytes, origin)?.into(),
             _ => blob::decode(MODEL_KIND, bytes, origin)?,
         };
         if let Some(head) = &m.opening {
@@ -297,6 +320,48 @@ pub fn truncate_basis(b: &EigenlipBasis) -> EigenlipBasis {
     }
 }
 
+/// A model file of format 6: [`ModelFile`] without the stored candidate coefficients.
+#[derive(Deserialize)]
+#[cfg_attr(test, derive(Serialize))]
+struct ModelFileV6 {
+    system: System,
+    eigenlips: EigenlipBasis,
+    normaliser: Normaliser,
+    visual_mean: Option<Vec<f32>>,
+    tracker: MouthTrackerConfig,
+    candidates: CandidateSet,
+    trajectory: Option<GlobalVariance>,
+    fine_detail: Option<mouthsync_render::detail::DetailBank>,
+    opening: Option<OpennessHead>,
+    invert: InvertOptions,
+    speaker_norm: SpeakerNorm,
+    init: Init,
+    train_ids: Vec<String>,
+    command: String,
+}
+
+impl From<ModelFileV6> for ModelFile {
+    fn from(m: ModelFileV6) -> Self {
+        ModelFile {
+            system: m.system,
+            eigenlips: m.eigenlips,
+            normaliser: m.normaliser,
+            visual_mean: m.visual_mean,
+            tracker: m.tracker,
+            candidates: m.candidates,
+            trajectory: m.trajectory,
+            fine_detail: m.fine_detail,
+            opening: m.opening,
+            candidate_coeffs: None,
+            invert: m.invert,
+            speaker_norm: m.speaker_norm,
+            init: m.init,
+            train_ids: m.train_ids,
+            command: m.command,
+        }
+    }
+}
+
 /// A model file of format 5: [`ModelFile`] without the stored opening read-out.
 #[derive(Deserialize)]
 #[cfg_attr(test, derive(Serialize))]
@@ -316,9 +381,9 @@ struct ModelFileV5 {
     command: String,
 }
 
-impl From<ModelFileV5> for ModelFile {
+impl From<ModelFileV5> for ModelFileV6 {
     fn from(m: ModelFileV5) -> Self {
-        ModelFile {
+        ModelFileV6 {
             system: m.system,
             eigenlips: m.eigenlips,
             normaliser: m.normaliser,
@@ -438,5 +503,48 @@ mod tests {
         assert!(back.opening.is_none() && back.trajectory.is_some());
         let ls = crate::lipsync::LipSync::new(back).unwrap();
         assert_eq!(ls.openness(), &fitted);
+    }
+
+    /// The bundled model carries its candidates' own coefficients; a version-6 file (without
+    /// them) computes the same ones, so both render the same mouths; stored coefficients of the
+    /// wrong count are refused.
+    #[test]
+    fn the_stored_candidate_coefficients_are_the_candidates_own() {
+        let m = crate::bundled::default_model().unwrap();
+        let fresh = crate::synth::candidate_coefficients(&m.eigenlips, &m.candidates).unwrap();
+        assert_eq!(fresh.len(), 500 * 90);
+        assert_eq!(m.candidate_coeffs.as_deref(), Some(&fresh[..]));
+        let v6 = ModelFileV6 {
+            system: m.system.clone(),
+            eigenlips: m.eigenlips.clone(),
+            normaliser: m.normaliser.clone(),
+            visual_mean: m.visual_mean.clone(),
+            tracker: m.tracker.clone(),
+            candidates: m.candidates.clone(),
+            trajectory: m.trajectory.clone(),
+            fine_detail: m.fine_detail.clone(),
+            opening: m.opening.clone(),
+            invert: m.invert,
+            speaker_norm: m.speaker_norm.clone(),
+            init: m.init,
+            train_ids: m.train_ids.clone(),
+            command: m.command.clone(),
+        };
+        let mut bytes = blob::encode(MODEL_KIND, &v6).unwrap();
+        bytes[6..8].copy_from_slice(&6u16.to_le_bytes());
+        let back = ModelFile::from_bytes(&bytes, Path::new("v6.model")).unwrap();
+        assert!(back.candidate_coeffs.is_none() && back.opening.is_some());
+        let params: Vec<f32> = (0..90)
+            .map(|i| ((i * 37 % 11) as f32 - 5.0) * 0.3)
+            .collect();
+        let (a, b) = (m.synth().unwrap(), back.synth().unwrap());
+        assert_eq!(
+            a.mouth(&params, true).unwrap(),
+            b.mouth(&params, true).unwrap()
+        );
+        let mut bad = m.clone();
+        bad.candidate_coeffs.as_mut().unwrap().pop();
+        let e = bad.synth().unwrap_err();
+        assert!(e.to_string().contains("candidate coefficients"), "{e}");
     }
 }

@@ -12,6 +12,7 @@ use crate::error::{Error, Result};
 use crate::trajectory::GlobalVariance;
 use image::RgbImage;
 use mouthsync_render::detail::DetailBank;
+use mouthsync_render::warp::to_byte;
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -50,6 +51,48 @@ impl CandidateSet {
     }
 }
 
+/// The bytes of one candidate, after checking that the candidates fit `basis`.
+fn check_candidates(basis: &EigenlipBasis, candidates: &CandidateSet) -> Result<usize> {
+    // In usize: a damaged file's sizes must not overflow.
+    let size = candidates.width as usize * candidates.height as usize * 3;
+    if size > 0
+        && !candidates.pixels.is_empty()
+        && (candidates.width, candidates.height) != (basis.width, basis.height)
+    {
+        return Err(Error::Invalid(format!(
+            "candidate mouths are {}x{}, the eigenlip basis is {}x{}",
+            candidates.width, candidates.height, basis.width, basis.height
+        )));
+    }
+    Ok(size)
+}
+
+/// The first [`PARAMS_PER_CHANNEL`] eigenlip coefficients of each channel of every candidate,
+/// `3 × PARAMS_PER_CHANNEL` per candidate (channel by channel): what the refinement of eq. 12
+/// compares the estimate with. A model computes them when it is made and stores them.
+pub fn candidate_coefficients(
+    basis: &EigenlipBasis,
+    candidates: &CandidateSet,
+) -> Result<Vec<f32>> {
+    let size = check_candidates(basis, candidates)?;
+    if size == 0 {
+        return Ok(Vec::new());
+    }
+    let per = PARAMS_PER_CHANNEL;
+    let mut out = Vec::new();
+    for c in basis.project_many(candidates.pixels.chunks_exact(size), per)? {
+        // `project_many` gives each channel's leading components; a basis with fewer than
+        // `per` of them leaves the rest zero.
+        let k = c.len() / 3;
+        for ch in 0..3 {
+            let mut row = [0f32; PARAMS_PER_CHANNEL];
+            row[..k.min(per)].copy_from_slice(&c[ch * k..ch * k + k.min(per)]);
+            out.extend_from_slice(&row);
+        }
+    }
+    Ok(out)
+}
+
 /// Synthesises mouth images from visual parameters.
 #[derive(Debug, Clone)]
 pub struct MouthSynth {
@@ -68,32 +111,41 @@ pub struct MouthSynth {
 }
 
 impl MouthSynth {
-    /// Without candidates the synthesis is plain PCA expansion.
-    pub fn new(basis: EigenlipBasis, candidates: &CandidateSet) -> Result<Self> {
-        // In usize: a damaged file's sizes must not overflow.
-        let size = candidates.width as usize * candidates.height as usize * 3;
-        if size > 0
-            && !candidates.pixels.is_empty()
-            && (candidates.width, candidates.height) != (basis.width, basis.height)
-        {
-            return Err(Error::Invalid(format!(
-                "candidate mouths are {}x{}, the eigenlip basis is {}x{}",
-                candidates.width, candidates.height, basis.width, basis.height
-            )));
-        }
-        let images = candidates.pixels.chunks_exact(size.max(1));
-        let coeffs: Vec<[Vec<f32>; 3]> = if size == 0 {
-            Vec::new()
-        } else {
-            basis
-                .project_many(images, PARAMS_PER_CHANNEL)?
-                .into_iter()
-                .map(|c| {
-                    let k = c.len() / 3;
-                    std::array::from_fn(|ch| c[ch * k..(ch + 1) * k].to_vec())
-                })
-                .collect()
+    /// Without candidates the synthesis is plain PCA expansion. `stored` are the candidates'
+    /// coefficients as [`candidate_coefficients`] gives them (a model file keeps them); without
+    /// them they are computed here.
+    pub fn new(
+        basis: EigenlipBasis,
+        candidates: &CandidateSet,
+        stored: Option<&[f32]>,
+    ) -> Result<Self> {
+        let size = check_candidates(&basis, candidates)?;
+        let per = 3 * PARAMS_PER_CHANNEL;
+        let computed;
+        let flat: &[f32] = match stored {
+            Some(c) => {
+                let n = candidates.pixels.len() / size.max(1);
+                if c.len() != n * per || c.iter().any(|v| !v.is_finite()) {
+                    return Err(Error::Invalid(format!(
+                        "{} stored candidate coefficients for {n} candidates of {per} (finite)",
+                        c.len()
+                    )));
+                }
+                c
+            }
+            None => {
+                computed = candidate_coefficients(&basis, candidates)?;
+                &computed
+            }
         };
+        let coeffs: Vec<[Vec<f32>; 3]> = flat
+            .chunks_exact(per)
+            .map(|c| {
+                std::array::from_fn(|ch| {
+                    c[ch * PARAMS_PER_CHANNEL..(ch + 1) * PARAMS_PER_CHANNEL].to_vec()
+                })
+            })
+            .collect();
         Ok(MouthSynth {
             basis,
             residuals: (0..coeffs.len()).map(|_| Default::default()).collect(),
@@ -203,7 +255,7 @@ impl MouthSynth {
             }
             let raw: &mut [u8] = &mut img;
             for j in 0..p {
-                raw[j * 3 + ch] = (v[j] * 255.0).round().clamp(0.0, 255.0) as u8;
+                raw[j * 3 + ch] = to_byte(v[j] * 255.0);
             }
         }
         Ok(img)
@@ -305,7 +357,8 @@ mod tests {
             })
             .collect();
         let basis = EigenlipBasis::fit(&imgs, 2).unwrap();
-        let synth = MouthSynth::new(basis.clone(), &CandidateSet::from_images(&imgs)).unwrap();
+        let synth =
+            MouthSynth::new(basis.clone(), &CandidateSet::from_images(&imgs), None).unwrap();
         let params = basis.project(&imgs[5], 2).unwrap();
         let plain = synth.mouth(&params, false).unwrap();
         let refined = synth.mouth(&params, true).unwrap();

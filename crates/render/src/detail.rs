@@ -12,6 +12,7 @@ use mouthsync_video::MouthBox;
 use serde::{Deserialize, Serialize};
 
 use crate::error::RenderError;
+use crate::warp::to_byte;
 
 /// High-pass luma patches of the candidate mouths, in source pixels.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -115,7 +116,7 @@ impl DetailBank {
                 let d = weight * fade_x[i] * fade_y[j] * f32::from(patch[j * w + i]);
                 let px = frame.get_pixel_mut(fx as u32, fy as u32);
                 for c in &mut px.0 {
-                    *c = (f32::from(*c) + d).round().clamp(0.0, 255.0) as u8;
+                    *c = to_byte(f32::from(*c) + d);
                 }
             }
         }

@@ -15,20 +15,22 @@
 //! The matrix (the 5-point Laplacian restricted to Ω) depends on the shape of Ω only, so
 //! a [`PoissonCloner`] is built once per mask: it orders the unknowns with AMD and
 //! factorises the matrix with faer's sparse Cholesky. Each paste then only assembles
-//! the right-hand side (O(|Ω|)) and does two sparse triangular solves for the three
-//! colour channels at once. For a 75x46-pixel mouth ellipse (≈2700 unknowns) that is
+//! the right-hand side (O(|Ω|)) and does the two sparse triangular solves itself, the
+//! three colour channels of each unknown together. For a 75x46-pixel mouth ellipse (≈2700 unknowns) that is
 //! well under a millisecond.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, LltRef, SymbolicCholesky, SymmetricOrdering,
+    factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholeskyRaw, SymmetricOrdering,
 };
+use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMat, Triplet};
-use faer::{Conj, MatMut, Par, Side};
+use faer::{Par, Side};
 use image::{Rgb32FImage, RgbImage};
 
 use crate::error::RenderError;
+use crate::warp::to_byte_f64;
 
 /// A boolean region Ω on a `width x height` grid.
 ///
@@ -190,14 +192,11 @@ pub enum Guidance {
     Mixed,
 }
 
-/// A neighbour of an unknown: another unknown, or a fixed (boundary) grid pixel.
-#[derive(Clone, Copy, Debug)]
-enum Neighbour {
-    Unknown(u32),
-    Boundary(u32),
-}
-
 /// Seamless cloning into a fixed region shape, with the Laplacian factorised once.
+///
+/// The unknowns are numbered in the fill-reducing order of the factor, so a solve needs no
+/// permutation; the three colour channels of an unknown sit side by side, so each entry of
+/// the factor is read once for all three.
 ///
 /// `Send + Sync`: one cloner can serve many threads (each solve allocates its own small
 /// workspace).
@@ -205,9 +204,14 @@ pub struct PoissonCloner {
     mask: Mask,
     /// Grid index (row-major) of each unknown.
     cells: Vec<u32>,
-    /// The four neighbours of each unknown.
-    neighbours: Vec<[Neighbour; 4]>,
-    symbolic: SymbolicCholesky<usize>,
+    /// Grid indices of the four neighbours of each unknown.
+    neighbours: Vec<[u32; 4]>,
+    /// Which of the four neighbours are fixed (bit k for neighbour k).
+    fixed: Vec<u8>,
+    /// The Cholesky factor `L` of the Laplacian (`A = L Lᵀ`), column-compressed, each
+    /// column's diagonal first.
+    col_ptr: Vec<u32>,
+    row_idx: Vec<u32>,
     values: Vec<f64>,
 }
 
@@ -231,7 +235,7 @@ impl PoissonCloner {
     pub fn new(mask: Mask) -> Result<Self, RenderError> {
         let (w, h) = (mask.width as usize, mask.height as usize);
         let mut index = vec![u32::MAX; w * h];
-        let mut cells = Vec::new();
+        let mut grid_cells = Vec::new();
         for y in 0..h {
             for x in 0..w {
                 if mask.inside[y * w + x] {
@@ -240,43 +244,35 @@ impl PoissonCloner {
                             "pixel ({x}, {y}) of the region lies on the border of the {w}x{h} grid"
                         )));
                     }
-                    index[y * w + x] = cells.len() as u32;
-                    cells.push((y * w + x) as u32);
+                    index[y * w + x] = grid_cells.len() as u32;
+                    grid_cells.push((y * w + x) as u32);
                 }
             }
         }
-        if cells.is_empty() {
+        if grid_cells.is_empty() {
             return Err(RenderError::InvalidMask("the region is empty".into()));
         }
-        let n = cells.len();
-        let mut neighbours = Vec::with_capacity(n);
+        let n = grid_cells.len();
+        let around = |g: usize| [g - 1, g + 1, g - w, g + w];
         let mut triplets = Vec::with_capacity(5 * n);
-        for (i, &g) in cells.iter().enumerate() {
-            let g = g as usize;
-            let around = [g - 1, g + 1, g - w, g + w];
-            let mut nb = [Neighbour::Boundary(0); 4];
+        for (i, &g) in grid_cells.iter().enumerate() {
             triplets.push(Triplet::new(i, i, 4.0f64));
-            for (k, &q) in around.iter().enumerate() {
-                let j = index[q];
-                if j == u32::MAX {
-                    nb[k] = Neighbour::Boundary(q as u32);
-                } else {
-                    nb[k] = Neighbour::Unknown(j);
-                    triplets.push(Triplet::new(i, j as usize, -1.0));
+            for q in around(g as usize) {
+                if index[q] != u32::MAX {
+                    triplets.push(Triplet::new(i, index[q] as usize, -1.0));
                 }
             }
-            neighbours.push(nb);
         }
         let solver_err = |e: &dyn std::fmt::Debug| RenderError::Solver(format!("{e:?}"));
         let a = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &triplets)
             .map_err(|e| solver_err(&e))?;
-        let symbolic = factorize_symbolic_cholesky(
-            a.symbolic(),
-            Side::Lower,
-            SymmetricOrdering::Amd,
-            Default::default(),
-        )
-        .map_err(|e| solver_err(&e))?;
+        let params = CholeskySymbolicParams {
+            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
+            ..Default::default()
+        };
+        let symbolic =
+            factorize_symbolic_cholesky(a.symbolic(), Side::Lower, SymmetricOrdering::Amd, params)
+                .map_err(|e| solver_err(&e))?;
         let mut values = vec![0.0f64; symbolic.len_val()];
         let req = symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default());
         let mut buf = MemBuffer::try_new(req).map_err(|e| solver_err(&e))?;
@@ -291,11 +287,35 @@ impl PoissonCloner {
                 Default::default(),
             )
             .map_err(|e| solver_err(&e))?;
+        let SymbolicCholeskyRaw::Simplicial(l) = symbolic.raw() else {
+            return Err(RenderError::Solver("expected a simplicial factor".into()));
+        };
+        // Unknown `i` of the factor's order is unknown `order[i]` of the grid's.
+        let order: Vec<usize> = match symbolic.perm() {
+            Some(p) => p.arrays().0.to_vec(),
+            None => (0..n).collect(),
+        };
+        let cells: Vec<u32> = order.iter().map(|&j| grid_cells[j]).collect();
+        let neighbours: Vec<[u32; 4]> = cells
+            .iter()
+            .map(|&g| around(g as usize).map(|q| q as u32))
+            .collect();
+        let fixed = neighbours
+            .iter()
+            .map(|nb| {
+                (0..4)
+                    .filter(|&k| index[nb[k] as usize] == u32::MAX)
+                    .fold(0u8, |m, k| m | 1 << k)
+            })
+            .collect();
+        let to_u32 = |v: &[usize]| v.iter().map(|&i| i as u32).collect::<Vec<_>>();
         Ok(Self {
             mask,
             cells,
             neighbours,
-            symbolic,
+            fixed,
+            col_ptr: to_u32(l.col_ptr()),
+            row_idx: to_u32(l.row_idx()),
             values,
         })
     }
@@ -337,53 +357,106 @@ impl PoissonCloner {
         let x = self.solve_raw(dst.as_raw(), src.as_raw(), guidance);
         let mut out = dst.clone();
         let raw: &mut [f32] = &mut out;
-        let n = self.cells.len();
-        for (i, &g) in self.cells.iter().enumerate() {
+        for (&g, v) in self.cells.iter().zip(&x) {
             for c in 0..3 {
-                raw[3 * g as usize + c] = x[c * n + i] as f32;
+                raw[3 * g as usize + c] = v[c] as f32;
             }
         }
         Ok(out)
     }
 
-    /// Solution for interleaved-RGB grid buffers, column-major `n x 3`.
-    fn solve_raw(&self, dst: &[f32], src: &[f32], guidance: Guidance) -> Vec<f64> {
-        let n = self.cells.len();
-        let mut rhs = vec![0.0f64; 3 * n];
-        for (i, (&g, nb)) in self.cells.iter().zip(&self.neighbours).enumerate() {
-            let p = 3 * g as usize;
-            for q in nb {
-                let qg = 3 * match *q {
-                    Neighbour::Unknown(j) => self.cells[j as usize],
-                    Neighbour::Boundary(b) => b,
-                } as usize;
-                for c in 0..3 {
-                    let vs = src[p + c] - src[qg + c];
-                    let v = match guidance {
-                        Guidance::Source => vs,
-                        Guidance::Mixed => {
-                            let vd = dst[p + c] - dst[qg + c];
-                            if vd.abs() > vs.abs() {
-                                vd
-                            } else {
-                                vs
+    /// Solution for interleaved-RGB grid buffers, one `[r, g, b, 0]` per unknown in the
+    /// factor's order.
+    fn solve_raw(&self, dst: &[f32], src: &[f32], guidance: Guidance) -> Vec<[f64; 4]> {
+        let mut x: Vec<[f64; 4]> = self
+            .cells
+            .iter()
+            .zip(&self.neighbours)
+            .zip(&self.fixed)
+            .map(|((&g, nb), &fixed)| {
+                let at = |buf: &[f32], g: u32| {
+                    let i = 3 * g as usize;
+                    [buf[i], buf[i + 1], buf[i + 2], 0.0]
+                };
+                let (sp, dp) = (at(src, g), at(dst, g));
+                let mut b = [0f64; 4];
+                for (k, &q) in nb.iter().enumerate() {
+                    let (sq, dq) = (at(src, q), at(dst, q));
+                    let mut v: [f32; 4] = std::array::from_fn(|c| sp[c] - sq[c]);
+                    if guidance == Guidance::Mixed {
+                        for c in 0..4 {
+                            let vd = dp[c] - dq[c];
+                            if vd.abs() > v[c].abs() {
+                                v[c] = vd;
                             }
                         }
-                    };
-                    let mut b = f64::from(v);
-                    if let Neighbour::Boundary(_) = q {
-                        b += f64::from(dst[qg + c]);
                     }
-                    rhs[c * n + i] += b;
+                    for c in 0..4 {
+                        b[c] += f64::from(v[c]);
+                    }
+                    if fixed & (1 << k) != 0 {
+                        for c in 0..4 {
+                            b[c] += f64::from(dq[c]);
+                        }
+                    }
+                }
+                b
+            })
+            .collect();
+        self.solve_in_place(&mut x);
+        x
+    }
+
+    /// `x ← A⁻¹ x` by the two triangular solves `L y = x`, `Lᵀ x = y`: four lanes (three
+    /// channels and a zero) per unknown, 256-bit wide where the CPU has AVX (the same
+    /// multiplications and subtractions in the same order, so the same result).
+    fn solve_in_place(&self, x: &mut [[f64; 4]]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            #[target_feature(enable = "avx")]
+            fn wide(cloner: &PoissonCloner, x: &mut [[f64; 4]]) {
+                cloner.solve_body(x);
+            }
+            // SAFETY: the `avx` target feature of `wide` was detected at run time.
+            unsafe { wide(self, x) };
+            return;
+        }
+        self.solve_body(x);
+    }
+
+    #[inline(always)]
+    fn solve_body(&self, x: &mut [[f64; 4]]) {
+        let col = |j: usize| self.col_ptr[j] as usize..self.col_ptr[j + 1] as usize;
+        for j in 0..x.len() {
+            let r = col(j);
+            let d = self.values[r.start];
+            let y = x[j].map(|v| v / d);
+            x[j] = y;
+            for (&i, &l) in self.row_idx[r.start + 1..r.end]
+                .iter()
+                .zip(&self.values[r.start + 1..r.end])
+            {
+                let t = &mut x[i as usize];
+                for c in 0..4 {
+                    t[c] -= l * y[c];
                 }
             }
         }
-        let llt = LltRef::<usize, f64>::new(&self.symbolic, &self.values);
-        let req = self.symbolic.solve_in_place_scratch::<f64>(3, Par::Seq);
-        let mut buf = MemBuffer::new(req);
-        let rhs_mat = MatMut::from_column_major_slice_mut(&mut rhs, n, 3);
-        llt.solve_in_place_with_conj(Conj::No, rhs_mat, Par::Seq, MemStack::new(&mut buf));
-        rhs
+        for j in (0..x.len()).rev() {
+            let r = col(j);
+            let mut s = x[j];
+            for (&i, &l) in self.row_idx[r.start + 1..r.end]
+                .iter()
+                .zip(&self.values[r.start + 1..r.end])
+            {
+                let t = x[i as usize];
+                for c in 0..4 {
+                    s[c] -= l * t[c];
+                }
+            }
+            let d = self.values[r.start];
+            x[j] = s.map(|v| v / d);
+        }
     }
 
     /// Clones `src` (mask-sized, float RGB in 0..255) into `dst` with the grid's top-left
@@ -424,13 +497,12 @@ impl PoissonCloner {
             }
         }
         let x = self.solve_raw(&grid, src.as_raw(), guidance);
-        let n = self.cells.len();
         let raw: &mut [u8] = dst;
-        for (i, &g) in self.cells.iter().enumerate() {
+        for (&g, v) in self.cells.iter().zip(&x) {
             let (gx, gy) = (g as usize % w, g as usize / w);
             let o = ((y0 as usize + gy) * dw as usize + x0 as usize + gx) * 3;
             for c in 0..3 {
-                raw[o + c] = x[c * n + i].round().clamp(0.0, 255.0) as u8;
+                raw[o + c] = to_byte_f64(v[c]);
             }
         }
         Ok(())

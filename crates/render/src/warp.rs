@@ -25,10 +25,10 @@ pub fn patch_to_source_grid(
     let (pwu, phu) = (pw as usize, ph as usize);
     let (maxu, maxv) = ((pw - 1) as f32, (ph - 1) as f32);
     let data: &mut [f32] = &mut out;
+    let to_crop = placement.source_to_crop_map(pw, ph);
     for j in 0..h as usize {
         for i in 0..w as usize {
-            let (u, v) =
-                placement.source_to_crop((x0 + i as i64) as f32, (y0 + j as i64) as f32, pw, ph);
+            let (u, v) = to_crop((x0 + i as i64) as f32, (y0 + j as i64) as f32);
             let (u, v) = (u.clamp(0.0, maxu), v.clamp(0.0, maxv));
             let (u0, v0) = (u as usize, v as usize);
             let (u1, v1) = ((u0 + 1).min(pwu - 1), (v0 + 1).min(phu - 1));
@@ -70,14 +70,30 @@ pub fn rgb_bytes_to_f32(width: u32, height: u32, rgb: &[u8]) -> Rgb32FImage {
     Rgb32FImage::from_raw(width, height, data).unwrap_or_else(|| Rgb32FImage::new(width, height))
 }
 
+/// `v.round().clamp(0.0, 255.0) as u8` (NaN to 0) without the call to libm's `roundf` that
+/// baseline x86-64 makes of `round`: on the clamped value the truncating conversion and one
+/// comparison round half away from zero exactly.
+#[inline]
+#[must_use]
+pub fn to_byte(v: f32) -> u8 {
+    let v = v.clamp(0.0, 255.0);
+    let t = v as u8;
+    t + u8::from(v - f32::from(t) >= 0.5)
+}
+
+/// [`to_byte`] for a double.
+#[inline]
+#[must_use]
+pub fn to_byte_f64(v: f64) -> u8 {
+    let v = v.clamp(0.0, 255.0);
+    let t = v as u8;
+    t + u8::from(v - f64::from(t) >= 0.5)
+}
+
 /// Rounds a float image to 8 bits.
 #[must_use]
 pub fn to_u8(img: &Rgb32FImage) -> RgbImage {
-    let data = img
-        .as_raw()
-        .iter()
-        .map(|&v| v.round().clamp(0.0, 255.0) as u8)
-        .collect();
+    let data = img.as_raw().iter().map(|&v| to_byte(v)).collect();
     RgbImage::from_raw(img.width(), img.height(), data)
         .unwrap_or_else(|| RgbImage::new(img.width(), img.height()))
 }
@@ -85,6 +101,29 @@ pub fn to_u8(img: &Rgb32FImage) -> RgbImage {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn to_byte_is_round_then_clamp() {
+        let mut values = vec![
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            -0.5,
+            -0.49,
+            0.49999997,
+        ];
+        for k in -4..(256 * 8 + 8) {
+            let v = k as f32 / 8.0;
+            values.extend([v, v.next_up(), v.next_down()]);
+        }
+        for v in values {
+            assert_eq!(to_byte(v), v.round().clamp(0.0, 255.0) as u8, "{v}");
+            let d = f64::from(v);
+            assert_eq!(to_byte_f64(d), d.round().clamp(0.0, 255.0) as u8, "{d}");
+            let d = d + 1e-12;
+            assert_eq!(to_byte_f64(d), d.round().clamp(0.0, 255.0) as u8, "{d}");
+        }
+    }
 
     #[test]
     fn identity_placement_reproduces_the_patch() {

@@ -76,12 +76,20 @@ impl MouthBox {
     /// Crop position of source point `(x, y)`; the inverse of [`Self::crop_to_source`].
     #[must_use]
     pub fn source_to_crop(&self, x: f32, y: f32, crop_w: u32, crop_h: u32) -> (f32, f32) {
-        let (dx, dy) = ((x - self.cx) / self.scale, (y - self.cy) / self.scale);
+        self.source_to_crop_map(crop_w, crop_h)(x, y)
+    }
+
+    /// [`Self::source_to_crop`] as a function of the source point, the rotation's sine and
+    /// cosine taken once (for mapping many points: the same values, point for point).
+    #[must_use]
+    pub fn source_to_crop_map(&self, crop_w: u32, crop_h: u32) -> impl Fn(f32, f32) -> (f32, f32) {
         let (s, c) = self.angle.sin_cos();
-        (
-            c * dx + s * dy + (crop_w as f32 - 1.0) * 0.5,
-            -s * dx + c * dy + (crop_h as f32 - 1.0) * 0.5,
-        )
+        let (cx, cy, scale) = (self.cx, self.cy, self.scale);
+        let (hw, hh) = ((crop_w as f32 - 1.0) * 0.5, (crop_h as f32 - 1.0) * 0.5);
+        move |x, y| {
+            let (dx, dy) = ((x - cx) / scale, (y - cy) / scale);
+            (c * dx + s * dy + hw, -s * dx + c * dy + hh)
+        }
     }
 
     /// The four source-frame corners of a `crop_w x crop_h` crop (outer pixel edges),
