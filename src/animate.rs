@@ -8,7 +8,7 @@
 use crate::error::{Error, Result};
 use crate::synth::MouthSynth;
 use mouthsync_data::VISUAL_DIM;
-use mouthsync_render::compositor::{Compositor, CompositorConfig};
+use mouthsync_render::compositor::{Composite, Compositor, CompositorConfig, FineDetail};
 use mouthsync_render::{FaceAssets, FrameSink, RenderError, WriteSummary};
 use rayon::prelude::*;
 use std::time::{Duration, Instant};
@@ -394,7 +394,7 @@ pub fn render_with_energy(
     // The channel holds no batch, so at most two are alive: one being encoded, one made. The
     // output is finished only once every batch has come (`None`): after a failed batch the
     // sink is left unfinished and its temporary file is removed with it.
-    let (to_encoder, batches) = std::sync::mpsc::sync_channel::<Option<Vec<image::RgbImage>>>(0);
+    let (to_encoder, batches) = std::sync::mpsc::sync_channel::<Option<Vec<Composite<'_>>>>(0);
     std::thread::scope(|scope| -> Result<WriteSummary> {
         let encoder = scope.spawn(
             move || -> std::result::Result<Option<(WriteSummary, Duration)>, RenderError> {
@@ -406,7 +406,7 @@ pub fn render_with_energy(
                         return Ok(Some((summary, busy + t.elapsed())));
                     };
                     for f in &frames {
-                        sink.push(f)?;
+                        sink.push_composite(f)?;
                     }
                     busy += t.elapsed();
                 }
@@ -447,7 +447,7 @@ pub fn render_with_energy(
                     .collect();
                 times.mouths += t0.elapsed();
                 let t1 = Instant::now();
-                let frames: Vec<image::RgbImage> = (start..end)
+                let frames: Vec<Composite<'_>> = (start..end)
                     .into_par_iter()
                     .map(|k| {
                         let i = k - start;
@@ -458,15 +458,17 @@ pub fn render_with_energy(
                         };
                         let after = raw[(i + 1).min(raw.len() - 1)];
                         let opening = 0.25 * before + 0.5 * raw[i] + 0.25 * after;
-                        let mut f = comp
-                            .frame(k, &mouths[i], opening, energies[k])
+                        let fine = match (detail_bank, detail[i], opts.fine_detail) {
+                            (Some(bank), Some(patch), Some(weight)) => Some(FineDetail {
+                                bank,
+                                patch,
+                                weight,
+                            }),
+                            _ => None,
+                        };
+                        let (f, _) = comp
+                            .composite(k, &mouths[i], opening, energies[k], fine)
                             .map_err(render_err)?;
-                        if let (Some(bank), Some(c), Some(w)) =
-                            (detail_bank, detail[i], opts.fine_detail)
-                        {
-                            bank.add(&mut f, c, &comp.mouth_box(k), w)
-                                .map_err(render_err)?;
-                        }
                         Ok(f)
                     })
                     .collect::<Result<_>>()?;

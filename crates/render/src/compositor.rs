@@ -8,13 +8,16 @@ use mouthsync_video::MouthBox;
 use rayon::prelude::*;
 
 use crate::assets::{
-    clone_patch, ellipse_mask, eye_mask, eye_placement, jaw_placement, FaceAssets, Geometry,
+    clone_patch, ellipse_mask, eye_mask, eye_placement, grid_origin, jaw_placement, FaceAssets,
+    Geometry,
 };
+use crate::detail::DetailBank;
 use crate::error::RenderError;
 use crate::opening::mouth_opening;
 use crate::output::FrameSink;
 use crate::poisson::{to_f32, Guidance, PoissonCloner};
-use crate::warp::{blend, patch_to_source_grid};
+use crate::warp::{blend, patch_to_source_grid, to_byte};
+use crate::yuv::{yuv_to_rgb, I420};
 
 /// Tunables of a [`Compositor`].
 #[derive(Clone, Debug, PartialEq)]
@@ -64,7 +67,7 @@ pub struct Compositor {
     geometry: Geometry,
     config: CompositorConfig,
     fps: f64,
-    base: Vec<RgbImage>,
+    base: Vec<I420>,
     placements: Vec<(MouthBox, [(f32, f32); 2])>,
     scale: f32,
     mouth: PoissonCloner,
@@ -175,7 +178,9 @@ impl Compositor {
     /// Output frame size.
     #[must_use]
     pub fn dimensions(&self) -> (u32, u32) {
-        self.base.first().map_or((0, 0), RgbImage::dimensions)
+        self.base
+            .first()
+            .map_or((0, 0), |b| (b.width as u32, b.height as u32))
     }
 
     /// Frame rate of the output (the base clip's unless [`CompositorConfig::output_fps`]).
@@ -235,8 +240,9 @@ impl Compositor {
 
     /// The unmodified base frame of output frame `k`.
     #[must_use]
-    pub fn base_frame(&self, k: usize) -> &RgbImage {
-        &self.base[self.base_index(k)]
+    pub fn base_frame(&self, k: usize) -> RgbImage {
+        let b = &self.base[self.base_index(k)];
+        yuv_to_rgb(b).unwrap_or_else(|| RgbImage::new(b.width as u32, b.height as u32))
     }
 
     /// Blink patch index at output frame `k`, if a blink is in progress.
@@ -349,43 +355,136 @@ impl Compositor {
         opening: f32,
         energy_db: f32,
     ) -> Result<(RgbImage, FrameInfo), RenderError> {
+        self.composite(k, mouth, opening, energy_db, None)
+            .map(|(c, info)| (c.to_rgb(), info))
+    }
+
+    /// [`Self::frame_with_info`] as its base frame and the one rectangle the layers change,
+    /// with the fine detail of `detail` added last over the mouth: only that rectangle is
+    /// made in RGB (see [`Composite`]).
+    ///
+    /// # Errors
+    /// As [`Self::frame`]; [`RenderError::InvalidConfig`] for a detail patch the bank does not
+    /// have.
+    pub fn composite(
+        &self,
+        k: usize,
+        mouth: &RgbImage,
+        opening: f32,
+        energy_db: f32,
+        detail: Option<FineDetail<'_>>,
+    ) -> Result<(Composite<'_>, FrameInfo), RenderError> {
+        let (layers, info) = self.layers(k, mouth, opening, energy_db, detail)?;
+        let base = &self.base[info.base_frame];
+        let (x0, y0, w, h) = changed_rect(
+            self.regions(&layers).iter().flatten(),
+            base.width,
+            base.height,
+        );
+        let mut patch = base
+            .rect_to_rgb(x0, y0, w, h)
+            .unwrap_or_else(|| RgbImage::new(0, 0));
+        if !patch.is_empty() {
+            self.paint(&mut patch, (x0 as u32, y0 as u32), &layers)?;
+        }
+        Ok((
+            Composite {
+                base,
+                x0: x0 as u32,
+                y0: y0 as u32,
+                patch,
+            },
+            info,
+        ))
+    }
+
+    /// What goes over base frame `k`: layer 3 the eye blink, layer 2 the jaw, layer 1 the
+    /// synthesised mouth (finer crops on a finer grid over the same box), then the detail.
+    fn layers<'a>(
+        &self,
+        k: usize,
+        mouth: &RgbImage,
+        opening: f32,
+        energy_db: f32,
+        detail: Option<FineDetail<'a>>,
+    ) -> Result<(Layers<'a>, FrameInfo), RenderError> {
         let factor = self.mouth_factor(mouth.dimensions())?;
         let bi = self.base_index(k);
         let (mbox, eyes) = self.placements[bi];
-        let mut out = self.base[bi].clone();
-        let guidance = self.config.guidance;
-
-        // Layer 3: eye blink.
         let blink = self.blink_at(k);
-        if let Some(b) = blink {
-            let placement = eye_placement(&eyes, self.scale, mbox.angle);
-            paste_layer(&mut out, &self.eyes, &self.blink[b], &placement, guidance);
-        }
-        // Layer 2: jaw.
         let jaws = self.choose_jaw(opening, energy_db);
-        if self.config.jaws {
-            let jaw_img = if jaws[1].1 > 0.0 && jaws[1].0 != jaws[0].0 {
+        let jaw = self.config.jaws.then(|| {
+            let img = if jaws[1].1 > 0.0 && jaws[1].0 != jaws[0].0 {
                 blend(&self.jaws[jaws[0].0].0, &self.jaws[jaws[1].0].0, jaws[1].1)
             } else {
                 self.jaws[jaws[0].0].0.clone()
             };
-            let jp = jaw_placement(&mbox, &self.geometry);
-            paste_layer(&mut out, &self.jaw, &jaw_img, &jp, guidance);
-        }
-        // Layer 1: the synthesised mouth, finer crops on a finer grid over the same box.
-        let fine_box = MouthBox {
-            scale: mbox.scale / factor as f32,
-            ..mbox
+            (img, jaw_placement(&mbox, &self.geometry))
+        });
+        let layers = Layers {
+            blink: blink.map(|b| (b, eye_placement(&eyes, self.scale, mbox.angle))),
+            jaw,
+            mouth: (
+                to_f32(mouth),
+                MouthBox {
+                    scale: mbox.scale / factor as f32,
+                    ..mbox
+                },
+            ),
+            detail: detail.map(|d| (d, mbox)),
         };
-        paste_layer(&mut out, &self.mouth, &to_f32(mouth), &fine_box, guidance);
-        Ok((
-            out,
-            FrameInfo {
-                base_frame: bi,
-                blink,
-                jaws,
-            },
-        ))
+        let info = FrameInfo {
+            base_frame: bi,
+            blink,
+            jaws,
+        };
+        Ok((layers, info))
+    }
+
+    /// The frame rectangles (left, top, right, bottom; right and bottom exclusive) the layers
+    /// may change.
+    fn regions(&self, layers: &Layers<'_>) -> [Option<[i64; 4]>; 4] {
+        let grid = |cloner: &PoissonCloner, p: &MouthBox| {
+            let m = cloner.mask();
+            let (x, y) = grid_origin(m, p.cx, p.cy);
+            [x, y, x + i64::from(m.width()), y + i64::from(m.height())]
+        };
+        [
+            layers.blink.map(|(_, p)| grid(&self.eyes, &p)),
+            layers.jaw.as_ref().map(|(_, p)| grid(&self.jaw, p)),
+            Some(grid(&self.mouth, &layers.mouth.1)),
+            layers.detail.map(|(d, b)| d.bank.region(&b)),
+        ]
+    }
+
+    /// Pastes the layers into `canvas`, the part of the frame whose top-left corner is at
+    /// frame pixel `origin`. The placements move by whole pixels, so every one of them
+    /// computes exactly what it would on the whole frame.
+    fn paint(
+        &self,
+        canvas: &mut RgbImage,
+        origin: (u32, u32),
+        layers: &Layers<'_>,
+    ) -> Result<(), RenderError> {
+        let (ox, oy) = (origin.0 as f32, origin.1 as f32);
+        let shift = |p: &MouthBox| MouthBox {
+            cx: p.cx - ox,
+            cy: p.cy - oy,
+            ..*p
+        };
+        let guidance = self.config.guidance;
+        if let Some((b, p)) = layers.blink {
+            paste_layer(canvas, &self.eyes, &self.blink[b], &shift(&p), guidance);
+        }
+        if let Some((img, p)) = &layers.jaw {
+            paste_layer(canvas, &self.jaw, img, &shift(p), guidance);
+        }
+        let (img, p) = &layers.mouth;
+        paste_layer(canvas, &self.mouth, img, &shift(p), guidance);
+        if let Some((d, b)) = layers.detail {
+            d.bank.add(canvas, d.patch, &shift(&b), d.weight)?;
+        }
+        Ok(())
     }
 
     /// Renders a whole sequence into `sink`: one frame per mouth image, the openings
@@ -424,17 +523,17 @@ impl Compositor {
         for start in (0..n).step_by(batch) {
             let t0 = Instant::now();
             let end = (start + batch).min(n);
-            let frames: Vec<Result<RgbImage, RenderError>> = (start..end)
+            let frames: Vec<Result<(Composite<'_>, FrameInfo), RenderError>> = (start..end)
                 .into_par_iter()
                 .map(|k| {
                     let e = energies_db.get(k).copied().unwrap_or(-100.0);
-                    self.frame(k, &mouths[k], openings[k], e)
+                    self.composite(k, &mouths[k], openings[k], e, None)
                 })
                 .collect();
             timings.composite += t0.elapsed();
             let t1 = Instant::now();
             for f in frames {
-                sink.push(&f?)?;
+                sink.push_composite(&f?.0)?;
             }
             timings.encode += t1.elapsed();
             timings.frames += (end - start) as u64;
@@ -452,6 +551,97 @@ pub struct RenderTimings {
     pub composite: Duration,
     /// Wall time pushing into the sink (encoding).
     pub encode: Duration,
+}
+
+/// The fine detail to add over a frame's mouth: patch `patch` of `bank` at `weight`.
+#[derive(Clone, Copy, Debug)]
+pub struct FineDetail<'a> {
+    /// The candidates' detail patches.
+    pub bank: &'a DetailBank,
+    /// Which patch.
+    pub patch: usize,
+    /// Its weight (1: as the real mouth had it).
+    pub weight: f32,
+}
+
+/// The layers of one frame, each image with its placement in frame pixels.
+struct Layers<'a> {
+    blink: Option<(usize, MouthBox)>,
+    jaw: Option<(Rgb32FImage, MouthBox)>,
+    mouth: (Rgb32FImage, MouthBox),
+    /// The detail, placed by the frame's mouth box.
+    detail: Option<(FineDetail<'a>, MouthBox)>,
+}
+
+/// A composited frame: its base frame, as decoded, with one rectangle (on the chroma grid)
+/// replaced by the layers pasted over it. Only that rectangle is made in RGB; a sink makes
+/// the whole frame in the form it needs ([`Composite::to_rgb`], [`Composite::write_i420`]).
+#[derive(Clone, Debug)]
+pub struct Composite<'a> {
+    base: &'a I420,
+    x0: u32,
+    y0: u32,
+    patch: RgbImage,
+}
+
+impl Composite<'_> {
+    /// Frame size.
+    #[must_use]
+    pub fn dimensions(&self) -> (u32, u32) {
+        (self.base.width as u32, self.base.height as u32)
+    }
+
+    /// The whole frame in RGB.
+    #[must_use]
+    pub fn to_rgb(&self) -> RgbImage {
+        let (w, h) = self.dimensions();
+        let mut out = yuv_to_rgb(self.base).unwrap_or_else(|| RgbImage::new(w, h));
+        image::imageops::replace(
+            &mut out,
+            &self.patch,
+            i64::from(self.x0),
+            i64::from(self.y0),
+        );
+        out
+    }
+
+    /// The whole frame in I420, into `out`: the base frame's samples outside the rectangle,
+    /// the rectangle's RGB converted as [`I420::fill_from_rgb`] does.
+    pub fn write_i420(&self, out: &mut I420) {
+        out.clone_from(self.base);
+        out.put_rgb(self.x0 as usize, self.y0 as usize, &self.patch);
+    }
+}
+
+/// The smallest rectangle on the chroma grid (even corners) holding every region (left,
+/// top, right, bottom, right and bottom exclusive) clipped to a `width × height` frame
+/// (even): `(x0, y0, w, h)`, empty if nothing is inside.
+fn changed_rect<'a>(
+    regions: impl Iterator<Item = &'a [i64; 4]>,
+    width: usize,
+    height: usize,
+) -> (usize, usize, usize, usize) {
+    let (fw, fh) = (width as i64, height as i64);
+    let mut r = [i64::MAX, i64::MAX, i64::MIN, i64::MIN];
+    for q in regions {
+        let c = [q[0].max(0), q[1].max(0), q[2].min(fw), q[3].min(fh)];
+        if c[0] < c[2] && c[1] < c[3] {
+            r = [
+                r[0].min(c[0]),
+                r[1].min(c[1]),
+                r[2].max(c[2]),
+                r[3].max(c[3]),
+            ];
+        }
+    }
+    if r[0] >= r[2] {
+        return (0, 0, 0, 0);
+    }
+    let even_down = |v: i64| (v & !1) as usize;
+    let even_up = |v: i64, lim: i64| ((v + 1) & !1).min(lim & !1) as usize;
+    let (x0, y0) = (even_down(r[0]), even_down(r[1]));
+    let (x1, y1) = (even_up(r[2], fw), even_up(r[3], fh));
+    (x0, y0, x1 - x0, y1 - y0)
 }
 
 /// Pastes one layer with Poisson cloning; if the region does not fit in the frame (a
@@ -475,12 +665,72 @@ fn paste_layer(
             let (fx, fy) = (x0 + x, y0 + y);
             if mask.contains(x, y) && fx >= 0 && fy >= 0 && fx < w && fy < h {
                 let p = src.get_pixel(x as u32, y as u32).0;
-                out.put_pixel(
-                    fx as u32,
-                    fy as u32,
-                    image::Rgb(p.map(|v| v.round().clamp(0.0, 255.0) as u8)),
-                );
+                out.put_pixel(fx as u32, fy as u32, image::Rgb(p.map(to_byte)));
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The bundled face's compositor (its base clip and layers).
+    fn bundled() -> Compositor {
+        let bytes = include_bytes!("../../../assets/default/face.bin");
+        let assets = FaceAssets::from_bytes(bytes).unwrap();
+        Compositor::new(&assets, CompositorConfig::default()).unwrap()
+    }
+
+    /// Painting only the changed rectangle gives what painting the whole frame gives, pixel
+    /// for pixel, for frames with and without a blink and with fine detail; the rectangle is
+    /// clipped to the frame and on the chroma grid.
+    #[test]
+    fn the_changed_rectangle_is_the_whole_frame_painted() {
+        let comp = bundled();
+        let (mw, mh) = comp.mouth_size();
+        let mouth = RgbImage::from_fn(mw, mh, |x, y| {
+            image::Rgb([
+                (40 + 3 * x) as u8,
+                (90 + 2 * y) as u8,
+                ((x * y) % 200) as u8,
+            ])
+        });
+        let bank = DetailBank {
+            width: 24,
+            height: 16,
+            sigma: 1.5,
+            patches: (0..24 * 16 * 2).map(|i| (i % 19) as i8 - 9).collect(),
+        };
+        let blinking = (0..400).find(|&k| comp.blink_at(k).is_some()).unwrap();
+        for (k, opening, detail) in [
+            (0, 0.4, None),
+            (blinking, 0.9, None),
+            (
+                7,
+                0.2,
+                Some(FineDetail {
+                    bank: &bank,
+                    patch: 1,
+                    weight: 0.7,
+                }),
+            ),
+        ] {
+            let (c, info) = comp.composite(k, &mouth, opening, -20.0, detail).unwrap();
+            let (layers, same) = comp.layers(k, &mouth, opening, -20.0, detail).unwrap();
+            assert_eq!(info, same);
+            let mut whole = comp.base_frame(k);
+            comp.paint(&mut whole, (0, 0), &layers).unwrap();
+            assert_eq!(c.to_rgb(), whole, "frame {k}");
+            assert!(c.patch.width() < whole.width() && c.patch.height() < whole.height());
+            assert!(c.x0 % 2 == 0 && c.y0 % 2 == 0);
+        }
+        assert!(comp.blink_at(blinking).is_some());
+        let r = changed_rect([[-5, 3, 9, 8], [350, 280, 400, 300]].iter(), 360, 288);
+        assert_eq!(r, (0, 2, 360, 286));
+        assert_eq!(
+            changed_rect([[-9, -9, -1, -1]].iter(), 360, 288),
+            (0, 0, 0, 0)
+        );
     }
 }

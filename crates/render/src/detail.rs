@@ -124,6 +124,20 @@ impl DetailBank {
     }
 }
 
+impl DetailBank {
+    /// The frame rectangle (left, top, right, bottom; right and bottom exclusive) that
+    /// [`DetailBank::add`] changes for mouth box `mbox`, before clipping to the frame.
+    pub(crate) fn region(&self, mbox: &MouthBox) -> [i64; 4] {
+        let (x0, y0) = origin(mbox, self.width, self.height);
+        [
+            x0,
+            y0,
+            x0 + i64::from(self.width),
+            y0 + i64::from(self.height),
+        ]
+    }
+}
+
 /// Top-left source pixel of a `w × h` patch centred on the box.
 fn origin(mbox: &MouthBox, w: u32, h: u32) -> (i64, i64) {
     (

@@ -13,7 +13,7 @@ use openh264::encoder::{
 use openh264::{OpenH264API, Timestamp};
 
 use crate::error::RenderError;
-use crate::yuv::{yuv_to_rgb, I420};
+use crate::yuv::I420;
 
 /// H.264 encoder settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -180,6 +180,28 @@ impl H264Encoder {
             });
         }
         self.yuv.fill_from_rgb(frame);
+        self.encode_picture()
+    }
+
+    /// The picture [`Self::encode_picture`] encodes: the last one encoded until it is changed.
+    /// Its size must stay the encoder's.
+    pub fn picture_mut(&mut self) -> &mut I420 {
+        &mut self.yuv
+    }
+
+    /// Encodes [`Self::picture_mut`] as the next frame.
+    ///
+    /// # Errors
+    /// [`RenderError::FrameSize`] if the picture was resized; [`RenderError::VideoCodec`] if
+    /// OpenH264 fails.
+    pub fn encode_picture(&mut self) -> Result<EncodedFrame, RenderError> {
+        let size = (self.yuv.width as u32, self.yuv.height as u32);
+        if size != (self.width, self.height) {
+            return Err(RenderError::FrameSize {
+                expected: (self.width, self.height),
+                got: size,
+            });
+        }
         let ms = (self.count as f64 * 1000.0 / self.fps).round() as u64;
         let (encoder, yuv) = (&mut self.encoder, &self.yuv);
         let result = catch_unwind(AssertUnwindSafe(|| {
@@ -201,11 +223,11 @@ impl H264Encoder {
 }
 
 /// Decodes H.264 access units (Annex B, one picture each, as written by
-/// [`H264Encoder`]) to RGB frames.
+/// [`H264Encoder`]) to I420 pictures.
 ///
 /// # Errors
 /// [`RenderError::VideoCodec`] if the decoder cannot be created or rejects the stream.
-pub fn decode_access_units(units: &[Vec<u8>]) -> Result<Vec<RgbImage>, RenderError> {
+pub fn decode_access_units(units: &[Vec<u8>]) -> Result<Vec<I420>, RenderError> {
     let config = DecoderConfig::new().flush_after_decode(Flush::NoFlush);
     let mut decoder = Decoder::with_api_config(OpenH264API::from_source(), config)
         .map_err(|e| RenderError::VideoCodec(format!("cannot create decoder: {e}")))?;
@@ -213,10 +235,7 @@ pub fn decode_access_units(units: &[Vec<u8>]) -> Result<Vec<RgbImage>, RenderErr
     let run = catch_unwind(AssertUnwindSafe(|| -> Result<(), RenderError> {
         for unit in units {
             match decoder.decode(unit) {
-                Ok(Some(yuv)) => frames.push(
-                    yuv_to_rgb(&yuv)
-                        .ok_or_else(|| RenderError::VideoCodec("bad decoded picture".into()))?,
-                ),
+                Ok(Some(yuv)) => frames.push(I420::from_source(&yuv)),
                 Ok(None) => {}
                 Err(e) => return Err(RenderError::VideoCodec(format!("decode: {e}"))),
             }
@@ -225,10 +244,7 @@ pub fn decode_access_units(units: &[Vec<u8>]) -> Result<Vec<RgbImage>, RenderErr
             .flush_remaining()
             .map_err(|e| RenderError::VideoCodec(format!("flush: {e}")))?
         {
-            frames.push(
-                yuv_to_rgb(&yuv)
-                    .ok_or_else(|| RenderError::VideoCodec("bad decoded picture".into()))?,
-            );
+            frames.push(I420::from_source(&yuv));
         }
         Ok(())
     }));

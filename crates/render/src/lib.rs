@@ -49,7 +49,9 @@ pub mod yuv;
 
 pub use aac::StreamedSoundtrack;
 pub use assets::{build_assets, BuildOptions, FaceAssets, Geometry};
-pub use compositor::{Compositor, CompositorConfig, FrameInfo, RenderTimings};
+pub use compositor::{
+    Composite, Compositor, CompositorConfig, FineDetail, FrameInfo, RenderTimings,
+};
 pub use error::RenderError;
 pub use frames::PngSequenceWriter;
 pub use gif::GifWriter;

@@ -16,6 +16,7 @@ use image::RgbImage;
 use mouthsync_files::OutputFile;
 
 use crate::aac::{AacStream, StreamedSoundtrack};
+use crate::compositor::Composite;
 use crate::container::Container;
 use crate::error::RenderError;
 use crate::h264::{check_dimensions, H264Encoder, H264Settings};
@@ -69,7 +70,9 @@ pub struct VideoWriter {
     written: u64,
     pushed: u64,
     dropped: u64,
-    last: Option<RgbImage>,
+    /// Whether a frame was written: the encoder's picture then holds the last one, which
+    /// the padding repeats.
+    has_picture: bool,
     finished: bool,
 }
 
@@ -154,7 +157,7 @@ impl VideoWriter {
             written: 0,
             pushed: 0,
             dropped: 0,
-            last: None,
+            has_picture: false,
             finished: false,
         })
     }
@@ -172,8 +175,9 @@ impl VideoWriter {
         self.encoder.dimensions()
     }
 
-    fn write_frame(&mut self, frame: &RgbImage) -> Result<(), RenderError> {
-        let encoded = self.encoder.encode(frame)?;
+    /// Encodes the encoder's picture as the next frame and muxes it.
+    fn write_picture(&mut self) -> Result<(), RenderError> {
+        let encoded = self.encoder.encode_picture()?;
         let muxer = self.muxer.as_mut().ok_or(RenderError::Finished)?;
         let pts = self.written as f64 / self.fps;
         if encoded.data.is_empty() {
@@ -212,13 +216,13 @@ impl VideoWriter {
             return Err(RenderError::Finished);
         }
         self.finished = true;
-        let Some(last) = self.last.take() else {
+        if !self.has_picture {
             return Err(RenderError::NoFrames);
-        };
+        }
         let mut padded = 0;
         let target = self.target.unwrap_or(0).max(MIN_FRAMES);
         while self.written < target {
-            self.write_frame(&last)?;
+            self.write_picture()?;
             padded += 1;
         }
         self.write_audio_until(f64::INFINITY)?;
@@ -244,27 +248,46 @@ impl VideoWriter {
     }
 }
 
-impl FrameSink for VideoWriter {
-    fn push(&mut self, frame: &RgbImage) -> Result<(), RenderError> {
+impl VideoWriter {
+    /// What both ways of pushing check and count first: false if the frame is to be dropped
+    /// (the soundtrack's length is reached).
+    fn accept(&mut self, size: (u32, u32)) -> Result<bool, RenderError> {
         if self.finished {
             return Err(RenderError::Finished);
         }
         let expected = self.encoder.dimensions();
-        if frame.dimensions() != expected {
+        if size != expected {
             return Err(RenderError::FrameSize {
                 expected,
-                got: frame.dimensions(),
+                got: size,
             });
         }
         self.pushed += 1;
         if self.target.is_some_and(|t| self.written >= t) {
             self.dropped += 1;
-            return Ok(());
+            return Ok(false);
         }
-        self.write_frame(frame)?;
-        match &mut self.last {
-            Some(l) => l.clone_from(frame),
-            None => self.last = Some(frame.clone()),
+        Ok(true)
+    }
+}
+
+impl FrameSink for VideoWriter {
+    fn push(&mut self, frame: &RgbImage) -> Result<(), RenderError> {
+        if self.accept(frame.dimensions())? {
+            self.encoder.picture_mut().fill_from_rgb(frame);
+            self.write_picture()?;
+            self.has_picture = true;
+        }
+        Ok(())
+    }
+
+    /// The composite goes into the encoder's I420 picture directly: its base frame as
+    /// decoded, its rectangle converted, no RGB frame made.
+    fn push_composite(&mut self, frame: &Composite<'_>) -> Result<(), RenderError> {
+        if self.accept(frame.dimensions())? {
+            frame.write_i420(self.encoder.picture_mut());
+            self.write_picture()?;
+            self.has_picture = true;
         }
         Ok(())
     }

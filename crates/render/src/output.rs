@@ -8,6 +8,7 @@ use mouthsync_files::{OutputFile, TempDir};
 
 use image::RgbImage;
 
+use crate::compositor::Composite;
 use crate::error::RenderError;
 
 /// What a finished writer produced.
@@ -58,6 +59,15 @@ pub trait FrameSink: Send {
     /// [`RenderError::FrameSize`] if it differs in size from the first frame, encoder
     /// or I/O errors, [`RenderError::Finished`] after `finish`.
     fn push(&mut self, frame: &RgbImage) -> Result<(), RenderError>;
+
+    /// Adds the next frame as a [`Compositor`](crate::Compositor) made it. Sinks that
+    /// encode YUV take it as it is; the others get its RGB frame.
+    ///
+    /// # Errors
+    /// As [`FrameSink::push`].
+    fn push_composite(&mut self, frame: &Composite<'_>) -> Result<(), RenderError> {
+        self.push(&frame.to_rgb())
+    }
 
     /// Completes the output and moves it to its final path.
     ///

@@ -32,6 +32,25 @@ impl I420 {
         }
     }
 
+    /// A copy of a decoded picture (its planes without the strides' padding; odd sizes are
+    /// cut to even ones).
+    #[must_use]
+    pub fn from_source(src: &impl openh264::formats::YUVSource) -> Self {
+        let (w, h) = src.dimensions();
+        let (w, h) = (w & !1, h & !1);
+        let (sy, su, sv) = src.strides();
+        let mut out = Self::new(w, h);
+        let cw = w / 2;
+        for r in 0..h {
+            out.y[r * w..(r + 1) * w].copy_from_slice(&src.y()[r * sy..r * sy + w]);
+        }
+        for r in 0..h / 2 {
+            out.u[r * cw..(r + 1) * cw].copy_from_slice(&src.u()[r * su..r * su + cw]);
+            out.v[r * cw..(r + 1) * cw].copy_from_slice(&src.v()[r * sv..r * sv + cw]);
+        }
+        out
+    }
+
     /// Converts `img` (even dimensions) into `self`, resizing if needed.
     ///
     /// Luma per pixel; chroma from the 2x2 block mean of the RGB values (fixed point). Each row
@@ -100,6 +119,86 @@ impl I420 {
                 (*u, *v) = chroma_of(r, g, b);
             }
         }
+    }
+}
+
+impl I420 {
+    /// The RGB pixels of the rectangle at `(x0, y0)` (even: on the chroma grid) of size
+    /// `w × h`: what [`yuv_to_rgb`] of the whole picture has there, pixel for pixel. `None` if
+    /// the rectangle is empty, not on the chroma grid or not inside the picture.
+    #[must_use]
+    pub fn rect_to_rgb(&self, x0: usize, y0: usize, w: usize, h: usize) -> Option<RgbImage> {
+        if !x0.is_multiple_of(2)
+            || !y0.is_multiple_of(2)
+            || x0 + w > self.width
+            || y0 + h > self.height
+        {
+            return None;
+        }
+        yuv_to_rgb(&Rect {
+            picture: self,
+            x0,
+            y0,
+            w,
+            h,
+        })
+    }
+
+    /// Replaces the rectangle at `(x0, y0)` (even) with `img` (even size), converted as
+    /// [`I420::fill_from_rgb`] converts a whole picture. Returns false (and changes nothing)
+    /// if it is not on the chroma grid or not inside the picture.
+    pub fn put_rgb(&mut self, x0: usize, y0: usize, img: &RgbImage) -> bool {
+        let (w, h) = (img.width() as usize, img.height() as usize);
+        if ![x0, y0, w, h].iter().all(|v| v.is_multiple_of(2)) {
+            return false;
+        }
+        if x0 + w > self.width || y0 + h > self.height {
+            return false;
+        }
+        let mut part = I420::new(w, h);
+        part.fill_from_rgb(img);
+        let (cw, pcw) = (self.width / 2, w / 2);
+        for r in 0..h {
+            let o = (y0 + r) * self.width + x0;
+            self.y[o..o + w].copy_from_slice(&part.y[r * w..(r + 1) * w]);
+        }
+        for r in 0..h / 2 {
+            let o = (y0 / 2 + r) * cw + x0 / 2;
+            self.u[o..o + pcw].copy_from_slice(&part.u[r * pcw..(r + 1) * pcw]);
+            self.v[o..o + pcw].copy_from_slice(&part.v[r * pcw..(r + 1) * pcw]);
+        }
+        true
+    }
+}
+
+/// A rectangle of an [`I420`] picture at even coordinates, as a picture of its own.
+struct Rect<'a> {
+    picture: &'a I420,
+    x0: usize,
+    y0: usize,
+    w: usize,
+    h: usize,
+}
+
+impl openh264::formats::YUVSource for Rect<'_> {
+    fn dimensions(&self) -> (usize, usize) {
+        (self.w, self.h)
+    }
+    fn strides(&self) -> (usize, usize, usize) {
+        let p = self.picture;
+        (p.width, p.width / 2, p.width / 2)
+    }
+    fn y(&self) -> &[u8] {
+        let p = self.picture;
+        &p.y[self.y0 * p.width + self.x0..]
+    }
+    fn u(&self) -> &[u8] {
+        let p = self.picture;
+        &p.u[(self.y0 / 2) * (p.width / 2) + self.x0 / 2..]
+    }
+    fn v(&self) -> &[u8] {
+        let p = self.picture;
+        &p.v[(self.y0 / 2) * (p.width / 2) + self.x0 / 2..]
     }
 }
 
@@ -431,6 +530,42 @@ fn yuv_to_rgb_with(src: &impl openh264::formats::YUVSource, wide: bool) -> Optio
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A rectangle's RGB is the whole picture's there; writing RGB into a rectangle changes
+    /// that rectangle only, as converting the whole picture would; off-grid or outside
+    /// rectangles are refused.
+    #[test]
+    fn rectangles_convert_as_the_whole_picture() {
+        let (w, h) = (38usize, 30usize);
+        let rgb = RgbImage::from_fn(w as u32, h as u32, |x, y| {
+            let v = (x * 37 + y * 91) as u8;
+            image::Rgb([v, v.wrapping_mul(3), (x * y) as u8])
+        });
+        let mut p = I420::new(w, h);
+        p.fill_from_rgb(&rgb);
+        let whole = yuv_to_rgb(&p).unwrap();
+        let part = p.rect_to_rgb(6, 4, 17, 11).unwrap();
+        for (x, y, px) in part.enumerate_pixels() {
+            assert_eq!(px, whole.get_pixel(x + 6, y + 4));
+        }
+        assert!(p.rect_to_rgb(5, 4, 4, 4).is_none());
+        assert!(p.rect_to_rgb(30, 4, 10, 4).is_none());
+        // Paint a rectangle: the result is the conversion of the painted RGB picture inside
+        // it and the old picture outside.
+        let patch = RgbImage::from_fn(12, 8, |x, y| {
+            image::Rgb([200, (x * 20) as u8, (y * 30) as u8])
+        });
+        let mut painted = rgb.clone();
+        image::imageops::replace(&mut painted, &patch, 10, 6);
+        let mut want = I420::new(w, h);
+        want.fill_from_rgb(&painted);
+        let mut got = p.clone();
+        assert!(got.put_rgb(10, 6, &patch));
+        assert_eq!(got, want);
+        assert!(!got.put_rgb(11, 6, &patch));
+        assert!(!got.put_rgb(30, 6, &patch));
+        assert_eq!(got, want);
+    }
 
     /// The conversion pixel by pixel, as the matrix is written: what [`yuv_to_rgb`] must equal.
     fn yuv_to_rgb_reference(p: &I420) -> RgbImage {

@@ -169,7 +169,7 @@ fn pasting_a_frames_own_mouth_back_changes_little() {
     .unwrap();
     let (mut worst_frame, mut worst_mouth, mut worst_full) = (99f64, 99f64, 99f64);
     for k in (0..c.base_len()).step_by(5) {
-        let base = c.base_frame(k);
+        let base = &c.base_frame(k);
         let own = crop(base, &c.mouth_box(k), 64, 40);
         let out = c.frame(k, &own, mouth_opening(&own), -30.0).unwrap();
         worst_frame = worst_frame.min(psnr(&out, base, None));
@@ -202,7 +202,7 @@ fn a_different_mouth_changes_the_mouth_region_seamlessly() {
     let t = MouthTracker::default().track(&v.frames).unwrap();
     let (open, closed) = (&t.crops[36], &t.crops[3]);
     let k = 10;
-    let base = c.base_frame(k);
+    let base = &c.base_frame(k);
     let with_open = c.frame(k, open, mouth_opening(open), -15.0).unwrap();
     let with_closed = c.frame(k, closed, mouth_opening(closed), -60.0).unwrap();
     let region = Some(mouth_region(&c, k));
@@ -325,7 +325,7 @@ fn blinks_are_inserted_every_two_to_four_seconds() {
         (4.0 * half) as u32,
         (12.0 * s) as u32,
     );
-    let mouth = crop(c.base_frame(0), &c.mouth_box(0), 64, 40);
+    let mouth = crop(&c.base_frame(0), &c.mouth_box(0), 64, 40);
     for k in [starts[0] - 5, starts[0] + 3] {
         let out = c.frame(k, &mouth, 1.0, -40.0).unwrap();
         let e = c.eyes(k);
@@ -335,7 +335,7 @@ fn blinks_are_inserted_every_two_to_four_seconds() {
             eye_box.2,
             eye_box.3,
         ));
-        let p = psnr(&out, c.base_frame(k), region);
+        let p = psnr(&out, &c.base_frame(k), region);
         if c.blink_at(k).is_some() {
             assert!(p < 28.0, "eyes closing at {k}: {p}");
         } else {

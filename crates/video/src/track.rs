@@ -81,7 +81,6 @@ impl MouthBox {
 
     /// [`Self::source_to_crop`] as a function of the source point, the rotation's sine and
     /// cosine taken once (for mapping many points: the same values, point for point).
-    #[must_use]
     pub fn source_to_crop_map(&self, crop_w: u32, crop_h: u32) -> impl Fn(f32, f32) -> (f32, f32) {
         let (s, c) = self.angle.sin_cos();
         let (cx, cy, scale) = (self.cx, self.cy, self.scale);

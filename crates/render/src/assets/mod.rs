@@ -35,6 +35,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::RenderError;
 use crate::h264::decode_access_units;
 use crate::warp::rgb_bytes_to_f32;
+use crate::yuv::I420;
 
 mod build;
 mod geometry;
@@ -338,7 +339,7 @@ impl FaceAssets {
     /// # Errors
     /// [`RenderError::VideoCodec`] if the stream does not decode, [`RenderError::Assets`]
     /// if it decodes to the wrong number or size of frames.
-    pub fn decode_base_frames(&self) -> Result<Vec<RgbImage>, RenderError> {
+    pub fn decode_base_frames(&self) -> Result<Vec<I420>, RenderError> {
         let frames = decode_access_units(&self.base.access_units)?;
         if frames.len() != self.base.frames.len() {
             return Err(RenderError::Assets(format!(
@@ -347,10 +348,8 @@ impl FaceAssets {
                 self.base.frames.len()
             )));
         }
-        if frames
-            .iter()
-            .any(|f| f.dimensions() != (self.base.width, self.base.height))
-        {
+        let size = (self.base.width as usize, self.base.height as usize);
+        if frames.iter().any(|f| (f.width, f.height) != size) {
             return Err(RenderError::Assets("base frames of the wrong size".into()));
         }
         Ok(frames)
