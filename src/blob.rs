@@ -96,11 +96,11 @@ mod tests {
             .to_string();
         assert!(e.contains("version 99"), "{e}");
         // Model files of the previous format versions are refused with a clear message (the
-        // model reader itself still takes versions 4 and 5: `model::tests`).
+        // model reader itself still takes versions 4 to 6: `model::tests`).
         let bytes = encode("model", &vec![1.0f32]).unwrap();
-        assert_eq!(u16::from_le_bytes([bytes[6], bytes[7]]), 6);
-        assert_eq!(version_in(&bytes), Some(6));
-        for v in [1u16, 2, 3, 4, 5] {
+        assert_eq!(u16::from_le_bytes([bytes[6], bytes[7]]), 7);
+        assert_eq!(version_in(&bytes), Some(7));
+        for v in [1u16, 2, 3, 4, 5, 6] {
             let mut old = bytes.clone();
             old[6..8].copy_from_slice(&v.to_le_bytes());
             let e = decode::<Vec<f32>>("model", &old, &p)

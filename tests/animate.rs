@@ -209,8 +209,35 @@ fn animate_handles_silence_and_very_short_input() {
         v.frames.len()
     );
     // The mouth stays at rest: as closed as the real speaker's in GRID's leading silence,
-    // and still.
-    let rest = openings(&out);
+    // and still. Measured on the frames as rendered (`--frames`, the same frames the MP4
+    // encodes): H.264 moves a frame's measured opening by up to ±0.07, as much as the margin.
+    let frames_dir = dir.path().join("silence_frames");
+    let o = bin()
+        .arg("animate")
+        .arg(&silence)
+        .arg("-o")
+        .arg(&frames_dir)
+        .arg("--frames")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rendered: Vec<image::RgbImage> = (0..)
+        .map(|k| frames_dir.join(format!("frame_{k:05}.png")))
+        .take_while(|p| p.exists())
+        .map(|p| image::open(p).unwrap().to_rgb8())
+        .collect();
+    assert!(
+        (rendered.len() as i64 - 50).abs() <= 1,
+        "{} frames",
+        rendered.len()
+    );
+    let rest: Vec<f32> = mouthsync_video::MouthTracker::default()
+        .track(&rendered)
+        .unwrap()
+        .crops
+        .iter()
+        .map(mouthsync_render::opening::mouth_opening)
+        .collect();
     let real = openings(&common::grid().join("video/bbas3a.mp4"));
     let (sil, _) = silence_and_speech_frames("bbas3a", real.len());
     let real_rest = sil.iter().map(|&k| f64::from(real[k])).sum::<f64>() / sil.len() as f64;

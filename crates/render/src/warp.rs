@@ -33,12 +33,16 @@ pub fn patch_to_source_grid(
             let (u0, v0) = (u as usize, v as usize);
             let (u1, v1) = ((u0 + 1).min(pwu - 1), (v0 + 1).min(phu - 1));
             let (fu, fv) = (u - u0 as f32, v - v0 as f32);
+            let px = |uu: usize, vv: usize| {
+                let o = 3 * (vv * pwu + uu);
+                &raw[o..o + 3]
+            };
+            let (p00, p10, p01, p11) = (px(u0, v0), px(u1, v0), px(u0, v1), px(u1, v1));
             let o = 3 * (j * w as usize + i);
-            for c in 0..3 {
-                let p = |uu: usize, vv: usize| raw[3 * (vv * pwu + uu) + c];
-                let top = p(u0, v0) + fu * (p(u1, v0) - p(u0, v0));
-                let bot = p(u0, v1) + fu * (p(u1, v1) - p(u0, v1));
-                data[o + c] = top + fv * (bot - top);
+            for (c, out) in data[o..o + 3].iter_mut().enumerate() {
+                let top = p00[c] + fu * (p10[c] - p00[c]);
+                let bot = p01[c] + fu * (p11[c] - p01[c]);
+                *out = top + fv * (bot - top);
             }
         }
     }
