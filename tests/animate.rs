@@ -193,15 +193,19 @@ fn animate_handles_silence_and_very_short_input() {
     // 2 s of silence: a correct video with the mouth at rest.
     let silence = dir.path().join("silence.wav");
     std::fs::write(&silence, common::wav_bytes(&vec![0.0; 32000], 16000)).unwrap();
+    let animate_silence = |out: &Path, more: &[&str]| {
+        let o = bin()
+            .arg("animate")
+            .arg(&silence)
+            .arg("-o")
+            .arg(out)
+            .args(more)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
     let out = dir.path().join("silence.mp4");
-    let o = bin()
-        .arg("animate")
-        .arg(&silence)
-        .arg("-o")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    animate_silence(&out, &[]);
     let v = mouthsync_video::decode_mp4(&out).unwrap();
     assert!(
         (v.frames.len() as i64 - 50).abs() <= 1,
@@ -212,15 +216,7 @@ fn animate_handles_silence_and_very_short_input() {
     // and still. Measured on the frames as rendered (`--frames`, the same frames the MP4
     // encodes): H.264 moves a frame's measured opening by up to ±0.07, as much as the margin.
     let frames_dir = dir.path().join("silence_frames");
-    let o = bin()
-        .arg("animate")
-        .arg(&silence)
-        .arg("-o")
-        .arg(&frames_dir)
-        .arg("--frames")
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    animate_silence(&frames_dir, &["--frames"]);
     let rendered: Vec<image::RgbImage> = (0..)
         .map(|k| frames_dir.join(format!("frame_{k:05}.png")))
         .take_while(|p| p.exists())
