@@ -468,6 +468,9 @@ pub struct MfccExtractor {
     lo_chan: Vec<usize>,
     /// HTK's `loWt` for the same bins.
     lo_wt: Vec<f64>,
+    /// Where each `loChan` value's bins start: bins with `loChan == c` are
+    /// `chan_start[c]..chan_start[c + 1]` (`loChan` never decreases), `num_chans + 2` entries.
+    chan_start: Vec<usize>,
     /// `num_ceps × num_chans` DCT matrix with `sqrt(2/M)` and the lifter folded in.
     dct: Vec<f64>,
     /// `sqrt(2/M)`, HTK's `mfnorm`, for C0.
@@ -556,6 +559,10 @@ impl MfccExtractor {
             lo_wt.push(wt);
         }
 
+        let chan_start: Vec<usize> = (0..=m + 1)
+            .map(|c| lo_chan.partition_point(|&l| l < c))
+            .collect();
+
         // FBank2MFCC with the lifter of WeightCepstrum folded in.
         let mfnorm = (2.0 / m as f64).sqrt();
         let pi_factor = std::f64::consts::PI / m as f64;
@@ -582,6 +589,7 @@ impl MfccExtractor {
             bin_lo: klo - 1,
             lo_chan,
             lo_wt,
+            chan_start,
             dct,
             mfnorm,
         })
@@ -644,17 +652,25 @@ impl MfccExtractor {
     }
 
     /// Step 7 on the band's spectral values `mags` (one per FFT bin of the band).
+    ///
+    /// HTK adds each bin into its two channels in bin order (`ek − loWt·ek` into channel
+    /// `loChan`, `loWt·ek` into `loChan − 1`). Since `loChan` never decreases, channel `c`
+    /// receives first its own bins' shares and then the next channel's, each run contiguous:
+    /// summed here channel by channel, the same terms in the same order, without a branch
+    /// or a scattered store per bin.
     fn log_fbank_of(&self, mags: &[f64], fbank: &mut [f64]) {
         let m = self.cfg.num_chans;
-        fbank.iter_mut().for_each(|v| *v = 0.0);
-        for ((&ek, &chan), &wt) in mags.iter().zip(&self.lo_chan).zip(&self.lo_wt) {
-            let t1 = wt * ek;
-            if chan > 0 {
-                fbank[chan - 1] += t1;
+        let n = mags.len().min(self.lo_wt.len());
+        let run = |c: usize| self.chan_start[c].min(n)..self.chan_start[c + 1].min(n);
+        for (c, out) in fbank[..m].iter_mut().enumerate() {
+            let mut sum = 0.0;
+            for (&ek, &wt) in mags[run(c)].iter().zip(&self.lo_wt[run(c)]) {
+                sum += ek - wt * ek;
             }
-            if chan < m {
-                fbank[chan] += ek - t1;
+            for (&ek, &wt) in mags[run(c + 1)].iter().zip(&self.lo_wt[run(c + 1)]) {
+                sum += wt * ek;
             }
+            *out = sum;
         }
         for v in fbank.iter_mut() {
             *v = v.max(1.0).ln();
@@ -1164,6 +1180,43 @@ impl DeltaStream {
         if keep_d > self.d_base {
             self.deltas.drain(..(keep_d - self.d_base) * self.dim);
             self.d_base = keep_d;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The filterbank summed channel by channel is bit for bit HTK's bin-by-bin scatter, for
+    /// the plain and warped filterbanks.
+    #[test]
+    fn channel_runs_are_htks_scatter() {
+        for warp in [None, Some(FreqWarp::new(0.88)), Some(FreqWarp::new(1.12))] {
+            let ex = MfccExtractor::new(MfccConfig {
+                warp,
+                ..MfccConfig::default()
+            })
+            .unwrap();
+            let m = ex.cfg.num_chans;
+            let mags: Vec<f64> = (0..ex.lo_chan.len())
+                .map(|k| ((k * 7919 % 1009) as f64 + 0.37) * 1.7e3)
+                .collect();
+            let mut scatter = vec![0.0f64; m];
+            for ((&ek, &chan), &wt) in mags.iter().zip(&ex.lo_chan).zip(&ex.lo_wt) {
+                let t1 = wt * ek;
+                if chan > 0 {
+                    scatter[chan - 1] += t1;
+                }
+                if chan < m {
+                    scatter[chan] += ek - t1;
+                }
+            }
+            let mut got = vec![0.0f64; m];
+            ex.log_fbank_of(&mags, &mut got);
+            for (g, s) in got.iter().zip(&scatter) {
+                assert_eq!(g.to_bits(), s.max(1.0).ln().to_bits());
+            }
         }
     }
 }
