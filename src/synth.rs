@@ -51,6 +51,9 @@ impl CandidateSet {
     }
 }
 
+/// Coefficients stored per candidate: [`PARAMS_PER_CHANNEL`] for each of the three channels.
+const PER_CANDIDATE: usize = 3 * PARAMS_PER_CHANNEL;
+
 /// The bytes of one candidate, after checking that the candidates fit `basis`.
 fn check_candidates(basis: &EigenlipBasis, candidates: &CandidateSet) -> Result<usize> {
     // In usize: a damaged file's sizes must not overflow.
@@ -97,8 +100,8 @@ pub fn candidate_coefficients(
 #[derive(Debug, Clone)]
 pub struct MouthSynth {
     basis: EigenlipBasis,
-    /// Per candidate, per channel: its first 30 coefficients.
-    coeffs: Vec<[Vec<f32>; 3]>,
+    /// Per candidate, per channel: its first 30 coefficients ([`candidate_coefficients`]).
+    coeffs: Vec<f32>,
     /// The candidates' RGB bytes, `width × height × 3` each.
     pixels: Vec<u8>,
     /// Per candidate, per channel: image minus its 30-component expansion, in [−1, 1] units;
@@ -120,35 +123,24 @@ impl MouthSynth {
         stored: Option<&[f32]>,
     ) -> Result<Self> {
         let size = check_candidates(&basis, candidates)?;
-        let per = 3 * PARAMS_PER_CHANNEL;
-        let computed;
-        let flat: &[f32] = match stored {
+        let coeffs = match stored {
             Some(c) => {
                 let n = candidates.pixels.len() / size.max(1);
-                if c.len() != n * per || c.iter().any(|v| !v.is_finite()) {
+                if c.len() != n * PER_CANDIDATE || c.iter().any(|v| !v.is_finite()) {
                     return Err(Error::Invalid(format!(
-                        "{} stored candidate coefficients for {n} candidates of {per} (finite)",
+                        "{} stored candidate coefficients for {n} candidates of {PER_CANDIDATE} \
+                         (finite)",
                         c.len()
                     )));
                 }
-                c
+                c.to_vec()
             }
-            None => {
-                computed = candidate_coefficients(&basis, candidates)?;
-                &computed
-            }
+            None => candidate_coefficients(&basis, candidates)?,
         };
-        let coeffs: Vec<[Vec<f32>; 3]> = flat
-            .chunks_exact(per)
-            .map(|c| {
-                std::array::from_fn(|ch| {
-                    c[ch * PARAMS_PER_CHANNEL..(ch + 1) * PARAMS_PER_CHANNEL].to_vec()
-                })
-            })
-            .collect();
+        let n = coeffs.len() / PER_CANDIDATE;
         Ok(MouthSynth {
             basis,
-            residuals: (0..coeffs.len()).map(|_| Default::default()).collect(),
+            residuals: (0..n).map(|_| Default::default()).collect(),
             coeffs,
             pixels: candidates.pixels.clone(),
             trajectory: None,
@@ -156,12 +148,18 @@ impl MouthSynth {
         })
     }
 
+    /// Candidate `j`'s first coefficients of channel `ch`.
+    fn coefficients(&self, j: usize, ch: usize) -> &[f32] {
+        let o = j * PER_CANDIDATE + ch * PARAMS_PER_CHANNEL;
+        &self.coeffs[o..o + PARAMS_PER_CHANNEL]
+    }
+
     /// Candidate `j`'s channel `ch` minus its own 30-component expansion.
     fn residual(&self, j: usize, ch: usize) -> &[f32] {
         self.residuals[j][ch].get_or_init(|| {
             let p = (self.basis.width * self.basis.height) as usize;
             let raw = &self.pixels[j * p * 3..(j + 1) * p * 3];
-            let recf = expand_channel(&self.basis, ch, &self.coeffs[j][ch]);
+            let recf = expand_channel(&self.basis, ch, self.coefficients(j, ch));
             (0..p)
                 .map(|i| raw[i * 3 + ch] as f32 / 255.0 - recf[i])
                 .collect()
@@ -172,11 +170,11 @@ impl MouthSynth {
     /// candidate).
     pub fn with_fine_detail(mut self, detail: Option<DetailBank>) -> Result<Self> {
         if let Some(d) = &detail {
-            if d.len() != self.coeffs.len() {
+            if d.len() != self.residuals.len() {
                 return Err(Error::Invalid(format!(
                     "fine detail for {} mouths, {} candidates",
                     d.len(),
-                    self.coeffs.len()
+                    self.residuals.len()
                 )));
             }
         }
@@ -191,12 +189,11 @@ impl MouthSynth {
 
     /// Squared distances of one frame's 90 parameters to every candidate's.
     pub fn candidate_distances(&self, params: &[f32]) -> Vec<f32> {
-        self.coeffs
-            .iter()
-            .map(|c| {
-                c.iter()
-                    .flatten()
-                    .zip(params)
+        let k = params.len() / 3;
+        (0..self.residuals.len())
+            .map(|j| {
+                (0..3)
+                    .flat_map(|ch| self.coefficients(j, ch).iter().zip(&params[ch * k..][..k]))
                     .map(|(a, b)| (a - b) * (a - b))
                     .sum()
             })
@@ -237,13 +234,11 @@ impl MouthSynth {
         for ch in 0..3 {
             let o = &params[ch * k..(ch + 1) * k];
             let mut v = expand_channel(&self.basis, ch, o);
-            if refine && !self.coeffs.is_empty() {
-                let best = self
-                    .coeffs
-                    .iter()
-                    .enumerate()
-                    .map(|(j, c)| {
-                        let d: f32 = c[ch].iter().zip(o).map(|(a, b)| (a - b) * (a - b)).sum();
+            if refine && !self.residuals.is_empty() {
+                let best = (0..self.residuals.len())
+                    .map(|j| {
+                        let c = self.coefficients(j, ch);
+                        let d: f32 = c.iter().zip(o).map(|(a, b)| (a - b) * (a - b)).sum();
                         (j, d)
                     })
                     .min_by(|a, b| a.1.total_cmp(&b.1))

@@ -122,9 +122,7 @@ impl DetailBank {
         }
         Ok(())
     }
-}
 
-impl DetailBank {
     /// The frame rectangle (left, top, right, bottom; right and bottom exclusive) that
     /// [`DetailBank::add`] changes for mouth box `mbox`, before clipping to the frame.
     pub(crate) fn region(&self, mbox: &MouthBox) -> [i64; 4] {

@@ -21,6 +21,7 @@ use crate::container::Container;
 use crate::error::RenderError;
 use crate::h264::{check_dimensions, H264Encoder, H264Settings};
 use crate::output::{FrameSink, WriteSummary};
+use crate::yuv::I420;
 
 /// Settings of a [`VideoWriter`].
 #[derive(Clone, Debug, PartialEq)]
@@ -246,12 +247,15 @@ impl VideoWriter {
     pub fn finish(mut self) -> Result<WriteSummary, RenderError> {
         self.finish_inner()
     }
-}
 
-impl VideoWriter {
-    /// What both ways of pushing check and count first: false if the frame is to be dropped
-    /// (the soundtrack's length is reached).
-    fn accept(&mut self, size: (u32, u32)) -> Result<bool, RenderError> {
+    /// What both ways of pushing share: the checks and counts, then, unless the frame is
+    /// dropped (the soundtrack's length is reached), `fill` writes it into the encoder's
+    /// picture and it is encoded.
+    fn push_with(
+        &mut self,
+        size: (u32, u32),
+        fill: impl FnOnce(&mut I420),
+    ) -> Result<(), RenderError> {
         if self.finished {
             return Err(RenderError::Finished);
         }
@@ -265,31 +269,24 @@ impl VideoWriter {
         self.pushed += 1;
         if self.target.is_some_and(|t| self.written >= t) {
             self.dropped += 1;
-            return Ok(false);
+            return Ok(());
         }
-        Ok(true)
+        fill(self.encoder.picture_mut());
+        self.write_picture()?;
+        self.has_picture = true;
+        Ok(())
     }
 }
 
 impl FrameSink for VideoWriter {
     fn push(&mut self, frame: &RgbImage) -> Result<(), RenderError> {
-        if self.accept(frame.dimensions())? {
-            self.encoder.picture_mut().fill_from_rgb(frame);
-            self.write_picture()?;
-            self.has_picture = true;
-        }
-        Ok(())
+        self.push_with(frame.dimensions(), |picture| picture.fill_from_rgb(frame))
     }
 
     /// The composite goes into the encoder's I420 picture directly: its base frame as
     /// decoded, its rectangle converted, no RGB frame made.
     fn push_composite(&mut self, frame: &Composite<'_>) -> Result<(), RenderError> {
-        if self.accept(frame.dimensions())? {
-            frame.write_i420(self.encoder.picture_mut());
-            self.write_picture()?;
-            self.has_picture = true;
-        }
-        Ok(())
+        self.push_with(frame.dimensions(), |picture| frame.write_i420(picture))
     }
 
     fn finish(&mut self) -> Result<WriteSummary, RenderError> {

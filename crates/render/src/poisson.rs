@@ -16,8 +16,8 @@
 //! a [`PoissonCloner`] is built once per mask: it orders the unknowns with AMD and
 //! factorises the matrix with faer's sparse Cholesky. Each paste then only assembles
 //! the right-hand side (O(|Ω|)) and does the two sparse triangular solves itself, the
-//! three colour channels of each unknown together. For a 75x46-pixel mouth ellipse (≈2700 unknowns) that is
-//! well under a millisecond.
+//! three colour channels of each unknown together. For a 75x46-pixel mouth ellipse (≈2700
+//! unknowns) that is well under a millisecond.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;

@@ -80,9 +80,8 @@ pub fn rgb_bytes_to_f32(width: u32, height: u32, rgb: &[u8]) -> Rgb32FImage {
 #[inline]
 #[must_use]
 pub fn to_byte(v: f32) -> u8 {
-    let v = v.clamp(0.0, 255.0);
-    let t = v as u8;
-    t + u8::from(v - f32::from(t) >= 0.5)
+    // Exact in f64 too: `v − t` is exact in either width for the clamped value.
+    to_byte_f64(f64::from(v))
 }
 
 /// [`to_byte`] for a double.

@@ -40,14 +40,10 @@ impl I420 {
         let (w, h) = (w & !1, h & !1);
         let (sy, su, sv) = src.strides();
         let mut out = Self::new(w, h);
-        let cw = w / 2;
-        for r in 0..h {
-            out.y[r * w..(r + 1) * w].copy_from_slice(&src.y()[r * sy..r * sy + w]);
-        }
-        for r in 0..h / 2 {
-            out.u[r * cw..(r + 1) * cw].copy_from_slice(&src.u()[r * su..r * su + cw]);
-            out.v[r * cw..(r + 1) * cw].copy_from_slice(&src.v()[r * sv..r * sv + cw]);
-        }
+        let (cw, ch) = (w / 2, h / 2);
+        copy_plane(&mut out.y, w, src.y(), sy, w, h);
+        copy_plane(&mut out.u, cw, src.u(), su, cw, ch);
+        copy_plane(&mut out.v, cw, src.v(), sv, cw, ch);
         out
     }
 
@@ -120,9 +116,7 @@ impl I420 {
             }
         }
     }
-}
 
-impl I420 {
     /// The RGB pixels of the rectangle at `(x0, y0)` (even: on the chroma grid) of size
     /// `w × h`: what [`yuv_to_rgb`] of the whole picture has there, pixel for pixel. `None` if
     /// the rectangle is empty, not on the chroma grid or not inside the picture.
@@ -157,17 +151,35 @@ impl I420 {
         }
         let mut part = I420::new(w, h);
         part.fill_from_rgb(img);
-        let (cw, pcw) = (self.width / 2, w / 2);
-        for r in 0..h {
-            let o = (y0 + r) * self.width + x0;
-            self.y[o..o + w].copy_from_slice(&part.y[r * w..(r + 1) * w]);
-        }
-        for r in 0..h / 2 {
-            let o = (y0 / 2 + r) * cw + x0 / 2;
-            self.u[o..o + pcw].copy_from_slice(&part.u[r * pcw..(r + 1) * pcw]);
-            self.v[o..o + pcw].copy_from_slice(&part.v[r * pcw..(r + 1) * pcw]);
-        }
+        let (cw, pcw, pch) = (self.width / 2, w / 2, h / 2);
+        let c0 = (y0 / 2) * cw + x0 / 2;
+        copy_plane(
+            &mut self.y[y0 * self.width + x0..],
+            self.width,
+            &part.y,
+            w,
+            w,
+            h,
+        );
+        copy_plane(&mut self.u[c0..], cw, &part.u, pcw, pcw, pch);
+        copy_plane(&mut self.v[c0..], cw, &part.v, pcw, pcw, pch);
         true
+    }
+}
+
+/// Copies `w × h` samples from `src` (rows `src_stride` apart) to `dst` (rows `dst_stride`
+/// apart), both slices starting at the first sample.
+fn copy_plane(
+    dst: &mut [u8],
+    dst_stride: usize,
+    src: &[u8],
+    src_stride: usize,
+    w: usize,
+    h: usize,
+) {
+    for r in 0..h {
+        dst[r * dst_stride..r * dst_stride + w]
+            .copy_from_slice(&src[r * src_stride..r * src_stride + w]);
     }
 }
 
