@@ -100,14 +100,15 @@ pub struct Outcome {
 }
 
 /// Runs `work` on every job not [`up_to_date`] (all of them with `force`) in parallel, telling
-/// `progress` how many of all are finished after each.
+/// `progress` how many of all are finished after each. The count is taken and reported under
+/// one lock, so `progress` sees 1, 2, … in order even when two jobs finish together.
 pub fn run(
     jobs: &[Job],
     force: bool,
     work: &(dyn Fn(&Job) -> Result<()> + Sync),
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Outcome {
-    let done = AtomicUsize::new(0);
+    let done = Mutex::new(0usize);
     let failed = Mutex::new(Vec::new());
     let (written, skipped) = (AtomicUsize::new(0), AtomicUsize::new(0));
     jobs.par_iter().enumerate().for_each(|(i, job)| {
@@ -125,7 +126,10 @@ pub fn run(
                 }
             }
         }
-        progress(done.fetch_add(1, Ordering::Relaxed) + 1, jobs.len());
+        if let Ok(mut done) = done.lock() {
+            *done += 1;
+            progress(*done, jobs.len());
+        }
     });
     let mut failed = failed.into_inner().unwrap_or_default();
     failed.sort_by_key(|f| f.0);
@@ -167,5 +171,32 @@ mod tests {
                 .len(),
             1
         );
+    }
+
+    #[test]
+    fn progress_counts_up_in_order_across_threads() {
+        let dir = tempfile::tempdir().unwrap();
+        let jobs: Vec<Job> = (0..400)
+            .map(|i| Job {
+                input: dir.path().join(format!("{i}.wav")),
+                output: dir.path().join(format!("{i}.tsv")),
+                dialog: None,
+            })
+            .collect();
+        let seen = Mutex::new(Vec::new());
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(4)
+            .build()
+            .unwrap();
+        let outcome = pool.install(|| {
+            run(&jobs, true, &|_| Ok(()), &|done, total| {
+                assert_eq!(total, 400);
+                // Widen the gap between counting and reporting that a race would fall into.
+                std::thread::yield_now();
+                seen.lock().unwrap().push(done);
+            })
+        });
+        assert_eq!(outcome.written, 400);
+        assert_eq!(seen.into_inner().unwrap(), (1..=400).collect::<Vec<_>>());
     }
 }
