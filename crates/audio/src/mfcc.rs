@@ -204,8 +204,8 @@ impl Default for MfccConfig {
             zero_mean: false,
             lo_freq: None,
             hi_freq: None,
-            delta_window: 2,
-            acc_window: 2,
+            delta_window: mouthsync_data::REGRESSION_WINDOW,
+            acc_window: mouthsync_data::REGRESSION_WINDOW,
             input_scale: 32768.0,
             warp: None,
         }

@@ -40,6 +40,12 @@ pub use utterance::AvUtterance;
 
 /// Audio features per frame: MFCC_0_D_A (12 cepstra + C0, deltas, accelerations).
 pub const AUDIO_DIM: usize = 39;
+/// Static cepstra per frame (`c1..c12, C0`): the first third of [`AUDIO_DIM`], followed by
+/// their deltas and accelerations.
+pub const STATIC_DIM: usize = AUDIO_DIM / 3;
+/// Half-width of the regression windows of the deltas and the accelerations (HTK's
+/// `DELTAWINDOW = ACCWINDOW = 2`).
+pub const REGRESSION_WINDOW: usize = 2;
 /// Visual parameters per frame: 30 eigenlip coefficients per colour channel.
 pub const VISUAL_DIM: usize = 90;
 /// Emitting states of every phone model.

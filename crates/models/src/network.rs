@@ -19,6 +19,7 @@ use crate::error::{ModelError, Result};
 use crate::linalg::clear_upper_state;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
+use mouthsync_data::{REGRESSION_WINDOW, STATIC_DIM};
 use mouthsync_hmm::rng::SplitMix64;
 use serde::{Deserialize, Serialize};
 use std::borrow::Borrow;
@@ -158,6 +159,9 @@ impl NetworkConfig {
     }
 }
 
+/// Frames predicted per matrix product.
+const BLOCK: usize = 512;
+
 /// One affine layer `y = x W + b` (`W` row-major `n_in × n_out`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct Dense {
@@ -260,29 +264,59 @@ impl AudioVisualNet {
 
     /// The visual mean of every frame of an utterance (`audio` row-major `T × 39`), row-major
     /// `T × 90` in the training data's units: the average of the members' outputs.
+    ///
+    /// Where the input's deltas and accelerations are the regressions of its statics (see
+    /// [`StaticsFirstLayers`]) the inner frames read a window of statics through each member's
+    /// first layer re-expressed on them (377 inputs instead of 819, the same outputs to float
+    /// rounding); the frames near the ends, and input made any other way, read the 39-dimensional
+    /// windows.
     pub fn predict(&self, audio: &[f32], n_frames: usize) -> Vec<f64> {
-        let mut out = vec![0.0f64; n_frames * VISUAL_DIM];
         if n_frames == 0 || audio.len() < n_frames * AUDIO_DIM || self.members.is_empty() {
-            return out;
+            return vec![0.0f64; n_frames * VISUAL_DIM];
         }
-        const BLOCK: usize = 512;
+        let audio = &audio[..n_frames * AUDIO_DIM];
+        let fast = StaticsFirstLayers::of(self, audio, n_frames);
+        self.predict_with(audio, n_frames, fast.as_ref())
+    }
+
+    /// [`Self::predict`] of checked input (`audio` exactly `n_frames × 39`, members present),
+    /// the inner frames through `fast` when given.
+    fn predict_with(
+        &self,
+        audio: &[f32],
+        n_frames: usize,
+        fast: Option<&StaticsFirstLayers>,
+    ) -> Vec<f64> {
+        let mut out = vec![0.0f64; n_frames * VISUAL_DIM];
+        let inner = fast.map_or(0..0, |f| f.frames.clone());
         let p = self.cfg.input_dim();
-        let mut x = vec![0.0f32; BLOCK.min(n_frames) * p];
         let share = 1.0 / self.members.len() as f32;
-        for t0 in (0..n_frames).step_by(BLOCK) {
-            let n = BLOCK.min(n_frames - t0);
-            self.windows(audio, n_frames, t0, n, &mut x);
-            let mut y = vec![0.0f32; n * VISUAL_DIM];
-            for layers in &self.members {
-                let acts = forward(layers, &x[..n * p], n);
-                if let Some(last) = acts.last() {
-                    y.iter_mut().zip(last).for_each(|(o, &v)| *o += share * v);
+        for (range, statics) in [
+            (0..inner.start, None),
+            (inner.clone(), fast),
+            (inner.end.max(inner.start)..n_frames, None),
+        ] {
+            let width = statics.map_or(p, |f| f.width());
+            let mut x = vec![0.0f32; BLOCK.min(range.len()) * width];
+            for t0 in range.clone().step_by(BLOCK) {
+                let n = BLOCK.min(range.end - t0);
+                let mut y = vec![0.0f32; n * VISUAL_DIM];
+                match statics {
+                    Some(f) => f.windows(t0, n, &mut x),
+                    None => self.windows(audio, n_frames, t0, n, &mut x),
                 }
-            }
-            for (i, row) in y.chunks_exact(VISUAL_DIM).enumerate() {
-                let o = &mut out[(t0 + i) * VISUAL_DIM..(t0 + i + 1) * VISUAL_DIM];
-                for d in 0..VISUAL_DIM {
-                    o[d] = (row[d] * self.out_scale[d] + self.out_mean[d]) as f64;
+                for (m, layers) in self.members.iter().enumerate() {
+                    let first = statics.map_or(&layers[0], |f| &f.layers[m]);
+                    let acts = forward(first, &layers[1..], &x[..n * width], n);
+                    if let Some(last) = acts.last() {
+                        y.iter_mut().zip(last).for_each(|(o, &v)| *o += share * v);
+                    }
+                }
+                for (i, row) in y.chunks_exact(VISUAL_DIM).enumerate() {
+                    let o = &mut out[(t0 + i) * VISUAL_DIM..(t0 + i + 1) * VISUAL_DIM];
+                    for d in 0..VISUAL_DIM {
+                        o[d] = (row[d] * self.out_scale[d] + self.out_mean[d]) as f64;
+                    }
                 }
             }
         }
@@ -406,7 +440,7 @@ impl TrainingFrames<'_> {
         let mut tot = 0.0;
         for c in self.held.chunks(1024) {
             self.gather(c, &mut x, &mut y);
-            let acts = forward(layers, &x, c.len());
+            let acts = forward(&layers[0], &layers[1..], &x, c.len());
             let out = acts.last().map(Vec::as_slice).unwrap_or(&[]);
             tot += out
                 .iter()
@@ -551,6 +585,208 @@ impl TrainingFrames<'_> {
     }
 }
 
+/// Each member's first layer re-expressed on a window of static cepstra, for input whose deltas
+/// and accelerations are the regressions of its statics.
+///
+/// Why it holds: a delta is a fixed linear filter of its static column, and an acceleration the
+/// same filter applied twice. Per-column affine normalisation (per-utterance CMVN, or none)
+/// keeps that relation up to a scale and an offset per column, `x_Δ(u) = r · (w ∗ s)(u) + q`,
+/// where `s` is the normalised static column. So the first layer's inputs, and hence its
+/// output, are an affine function of the statics of frames `t − context − 4 … t + context + 4`
+/// (29 × 13 = 377 numbers where the 39-dimensional window has 21 × 39 = 819).
+///
+/// Nothing is assumed: `r` and `q` are fitted to the input by least squares and the relation is
+/// checked on every frame it is used for; input that does not satisfy it (causal CMVN, other
+/// regression windows, features made another way) keeps the general path.
+struct StaticsFirstLayers {
+    /// The utterance's normalised statics, row-major `T × 13`.
+    statics: Vec<f32>,
+    /// Static frames in one window.
+    span: usize,
+    /// Frames the window starts before the frame it is for.
+    lead: usize,
+    /// The frames whose windows lie where the relation was checked.
+    frames: std::ops::Range<usize>,
+    /// Every member's first layer on the `span × 13` statics.
+    layers: Vec<Dense>,
+}
+
+/// Largest departure from the fitted relation, per unit of the column's size, accepted as
+/// float rounding: the deltas are rounded to `f32` once and the accelerations twice, ~10⁻⁷ of
+/// their size, while causal CMVN departs by 10⁻³ and more.
+const RELATION_TOLERANCE: f64 = 1e-5;
+
+/// HTK's regression filter of half-width [`REGRESSION_WINDOW`], taps `−W..=W`.
+fn regression_filter() -> Vec<f64> {
+    let w = REGRESSION_WINDOW as i64;
+    let norm = 2.0 * (1..=w).map(|t| (t * t) as f64).sum::<f64>();
+    (-w..=w).map(|t| t as f64 / norm).collect()
+}
+
+/// The full convolution of two filters.
+fn convolve(a: &[f64], b: &[f64]) -> Vec<f64> {
+    let mut out = vec![0.0; a.len() + b.len() - 1];
+    for (i, x) in a.iter().enumerate() {
+        for (j, y) in b.iter().enumerate() {
+            out[i + j] += x * y;
+        }
+    }
+    out
+}
+
+impl StaticsFirstLayers {
+    /// The re-expressed first layers for `audio` (`n_frames × 39`), or `None` when the input
+    /// does not satisfy the relation or is too short to gain from it.
+    fn of(net: &AudioVisualNet, audio: &[f32], n_frames: usize) -> Option<Self> {
+        let delta = regression_filter();
+        let filters = [vec![1.0], delta.clone(), convolve(&delta, &delta)];
+        let reach = filters[2].len() / 2; // frames an acceleration reads either side
+        let context = net.cfg.context;
+        let lead = context + reach;
+        let span = 2 * lead + 1;
+        // The relation is checked on frames `reach .. n − reach` (no end frame repeated), which
+        // the windows of frames `lead .. n − lead` read.
+        if n_frames < 2 * lead + BLOCK / 8 {
+            return None;
+        }
+        let statics: Vec<f32> = audio
+            .chunks_exact(AUDIO_DIM)
+            .flat_map(|row| &row[..STATIC_DIM])
+            .copied()
+            .collect();
+        // (scale, offset) of every column: the statics are themselves (1, 0).
+        let mut relation = vec![(1.0f64, 0.0f64); AUDIO_DIM];
+        for (j, rel) in relation.iter_mut().enumerate().skip(STATIC_DIM) {
+            *rel = fit_relation(
+                audio,
+                &statics,
+                n_frames,
+                j,
+                &filters[j / STATIC_DIM],
+                reach,
+            )?;
+        }
+        let offsets: Vec<i64> = net.cfg.offsets().collect();
+        let layers = net
+            .members
+            .iter()
+            .map(|m| Self::first_layer(net, &m[0], &offsets, &filters, &relation, lead, span))
+            .collect();
+        Some(Self {
+            statics,
+            span,
+            lead,
+            frames: lead..n_frames - lead,
+            layers,
+        })
+    }
+
+    /// `first` on the statics: every input `j` of window frame `o` is
+    /// `(r_j (filter_j ∗ s)(t + o) + q_j − mean_j) / std_j`, so its weight row is spread over
+    /// the statics its filter reads and its constant part moves into the bias.
+    fn first_layer(
+        net: &AudioVisualNet,
+        first: &Dense,
+        offsets: &[i64],
+        filters: &[Vec<f64>; 3],
+        relation: &[(f64, f64)],
+        lead: usize,
+        span: usize,
+    ) -> Dense {
+        let n_out = first.n_out;
+        let mut w = vec![0.0f64; span * STATIC_DIM * n_out];
+        let mut b: Vec<f64> = first.b.iter().map(|&v| f64::from(v)).collect();
+        for (oi, &o) in offsets.iter().enumerate() {
+            for (j, &(r, q)) in relation.iter().enumerate() {
+                let row = &first.w[(oi * AUDIO_DIM + j) * n_out..(oi * AUDIO_DIM + j + 1) * n_out];
+                let std = f64::from(net.in_std[j]);
+                let constant = (q - f64::from(net.in_mean[j])) / std;
+                for (bi, &wi) in b.iter_mut().zip(row) {
+                    *bi += f64::from(wi) * constant;
+                }
+                let filter = &filters[j / STATIC_DIM];
+                let half = (filter.len() / 2) as i64;
+                for (k, &tap) in filter.iter().enumerate() {
+                    let m = (lead as i64 + o + k as i64 - half) as usize;
+                    let g = r * tap / std;
+                    let out = &mut w[(m * STATIC_DIM + j % STATIC_DIM) * n_out..][..n_out];
+                    for (acc, &wi) in out.iter_mut().zip(row) {
+                        *acc += f64::from(wi) * g;
+                    }
+                }
+            }
+        }
+        Dense {
+            n_in: span * STATIC_DIM,
+            n_out,
+            w: w.into_iter().map(|v| v as f32).collect(),
+            b: b.into_iter().map(|v| v as f32).collect(),
+        }
+    }
+
+    /// Inputs of the re-expressed layers.
+    fn width(&self) -> usize {
+        self.span * STATIC_DIM
+    }
+
+    /// The statics windows of frames `t0 .. t0 + n` (all inside [`Self::frames`]) into `out`.
+    fn windows(&self, t0: usize, n: usize, out: &mut [f32]) {
+        let p = self.width();
+        for (i, row) in out.chunks_exact_mut(p).take(n).enumerate() {
+            let start = (t0 + i - self.lead) * STATIC_DIM;
+            row.copy_from_slice(&self.statics[start..start + p]);
+        }
+    }
+}
+
+/// The scale and offset by which column `j` of `audio` is `filter` applied to its static column
+/// (`statics`, `T × 13`), least squares over frames `reach .. n − reach`, or `None` when some
+/// frame there departs from it by more than rounding.
+fn fit_relation(
+    audio: &[f32],
+    statics: &[f32],
+    n: usize,
+    j: usize,
+    filter: &[f64],
+    reach: usize,
+) -> Option<(f64, f64)> {
+    let d = j % STATIC_DIM;
+    let half = filter.len() / 2;
+    let filtered = |u: usize| -> f64 {
+        filter
+            .iter()
+            .enumerate()
+            .map(|(k, &tap)| tap * f64::from(statics[(u + k - half) * STATIC_DIM + d]))
+            .sum()
+    };
+    let frames = reach..n - reach;
+    let count = frames.len() as f64;
+    let (mut sg, mut sx, mut sgg, mut sgx) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for u in frames.clone() {
+        let (g, x) = (filtered(u), f64::from(audio[u * AUDIO_DIM + j]));
+        sg += g;
+        sx += x;
+        sgg += g * g;
+        sgx += g * x;
+    }
+    let (mg, mx) = (sg / count, sx / count);
+    let vg = sgg / count - mg * mg;
+    let r = if vg > 1e-12 {
+        (sgx / count - mg * mx) / vg
+    } else {
+        0.0
+    };
+    let q = mx - r * mg;
+    let size = 1.0 + (sgg / count).sqrt() * r.abs() + mx.abs();
+    frames
+        .into_iter()
+        .all(|u| {
+            let x = f64::from(audio[u * AUDIO_DIM + j]);
+            (x - (r * filtered(u) + q)).abs() <= RELATION_TOLERANCE * size
+        })
+        .then_some((r, q))
+}
+
 /// Replaces every row of `x` (`n × dim`) by the mean of rows `t − k … t + k` (clipped at the
 /// ends), by running sums.
 fn moving_average(x: &mut [f64], n: usize, dim: usize, k: usize) {
@@ -582,14 +818,16 @@ fn moving_average(x: &mut [f64], n: usize, dim: usize, k: usize) {
     }
 }
 
-/// Forward pass of `n` rows; returns every layer's output (the last one linear).
-fn forward(layers: &[Dense], x: &[f32], n: usize) -> Vec<Vec<f32>> {
-    let mut acts: Vec<Vec<f32>> = Vec::with_capacity(layers.len());
-    for (li, l) in layers.iter().enumerate() {
+/// Forward pass of `n` rows through `first` then `rest`; returns every layer's output (the last
+/// one linear).
+fn forward(first: &Dense, rest: &[Dense], x: &[f32], n: usize) -> Vec<Vec<f32>> {
+    let depth = 1 + rest.len();
+    let mut acts: Vec<Vec<f32>> = Vec::with_capacity(depth);
+    for (li, l) in std::iter::once(first).chain(rest).enumerate() {
         let input: &[f32] = if li == 0 { x } else { &acts[li - 1] };
         let mut y = vec![0.0f32; n * l.n_out];
         gemm(&mut y, input, &l.w, n, l.n_in, l.n_out);
-        let relu = li + 1 < layers.len();
+        let relu = li + 1 < depth;
         for row in y.chunks_exact_mut(l.n_out) {
             for (v, &b) in row.iter_mut().zip(&l.b) {
                 *v += b;
@@ -613,7 +851,7 @@ fn shard_gradient(
     n: usize,
     grads: &mut [(Vec<f32>, Vec<f32>)],
 ) -> f64 {
-    let acts = forward(layers, x, n);
+    let acts = forward(&layers[0], &layers[1..], x, n);
     let last = layers.len() - 1;
     // d loss / d output, loss = Σ ℓ(ŷ − y) / 90 per frame.
     let mut total = 0.0f64;
@@ -653,6 +891,128 @@ fn shard_gradient(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A network of `cfg`'s shape with random weights and input standardisation.
+    fn random_net(cfg: &NetworkConfig, seed: u64) -> AudioVisualNet {
+        let mut rng = SplitMix64::new(seed);
+        let members = (0..cfg.members)
+            .map(|_| {
+                let mut n_in = cfg.input_dim();
+                let mut layers = Vec::new();
+                for &n_out in cfg.hidden.iter().chain(std::iter::once(&VISUAL_DIM)) {
+                    let scale = (1.0 / n_in as f64).sqrt();
+                    let w = (0..n_in * n_out)
+                        .map(|_| (rng.normal() * scale) as f32)
+                        .collect();
+                    let b = (0..n_out).map(|_| (rng.normal() * 0.1) as f32).collect();
+                    layers.push(Dense { n_in, n_out, w, b });
+                    n_in = n_out;
+                }
+                layers
+            })
+            .collect();
+        let net = AudioVisualNet {
+            cfg: cfg.clone(),
+            in_mean: (0..AUDIO_DIM)
+                .map(|_| (rng.normal() * 0.2) as f32)
+                .collect(),
+            in_std: (0..AUDIO_DIM)
+                .map(|_| (0.5 + rng.uniform()) as f32)
+                .collect(),
+            out_mean: vec![0.5; VISUAL_DIM],
+            out_scale: vec![2.0; VISUAL_DIM],
+            members,
+        };
+        net.validate().unwrap();
+        net
+    }
+
+    /// HTK's regression (first/last frame repeated) of the columns of `x` (`n × 13`).
+    fn htk_regression(x: &[f64], n: usize) -> Vec<f64> {
+        let mut d = vec![0.0; x.len()];
+        for t in 0..n {
+            for c in 0..STATIC_DIM {
+                let at = |u: usize| x[u.min(n - 1) * STATIC_DIM + c];
+                d[t * STATIC_DIM + c] = ((at(t + 1) - at(t.saturating_sub(1)))
+                    + 2.0 * (at(t + 2) - at(t.saturating_sub(2))))
+                    / 10.0;
+            }
+        }
+        d
+    }
+
+    /// `MFCC_0_D_A`-shaped rows of `n` smooth random statics: deltas and accelerations by HTK's
+    /// regression, then every column scaled by `gain(t, column)` and shifted (per-utterance CMVN
+    /// is a constant gain; causal CMVN's drifts with `t`).
+    fn htk_like_rows(n: usize, seed: u64, gain: impl Fn(usize, usize) -> f64) -> Vec<f32> {
+        let mut rng = SplitMix64::new(seed);
+        let mut s = vec![0.0f64; n * STATIC_DIM];
+        for c in 0..STATIC_DIM {
+            let mut v = 0.0;
+            for t in 0..n {
+                v = 0.8 * v + rng.normal();
+                s[t * STATIC_DIM + c] = v * (1.0 + c as f64);
+            }
+        }
+        let d = htk_regression(&s, n);
+        let a = htk_regression(&d, n);
+        let mut rows = vec![0.0f32; n * AUDIO_DIM];
+        for t in 0..n {
+            for c in 0..STATIC_DIM {
+                for (k, part) in [&s, &d, &a].into_iter().enumerate() {
+                    let j = k * STATIC_DIM + c;
+                    rows[t * AUDIO_DIM + j] =
+                        (part[t * STATIC_DIM + c] * gain(t, j) - 0.3 * j as f64) as f32;
+                }
+            }
+        }
+        rows
+    }
+
+    /// The first layer re-expressed on the statics gives the general path's outputs, for a
+    /// window with and without a stride, on input like the extractor's after per-utterance
+    /// CMVN; input that breaks the relation anywhere is left to the general path.
+    #[test]
+    fn statics_path_matches_the_general_path_and_refuses_other_input() {
+        for (context, stride) in [(10, 1), (6, 3)] {
+            let cfg = NetworkConfig {
+                context,
+                stride,
+                hidden: vec![48, 32],
+                members: 2,
+                smooth: 2,
+                ..NetworkConfig::default()
+            };
+            let net = random_net(&cfg, 5 + context as u64);
+            let n = 300;
+            let rows = htk_like_rows(n, 9, |_, j| 0.2 + 0.05 * j as f64);
+            let fast = StaticsFirstLayers::of(&net, &rows, n).expect("the relation holds");
+            assert_eq!(fast.frames, context + 4..n - context - 4);
+            let general = net.predict_with(&rows, n, None);
+            let through = net.predict(&rows, n);
+            let worst = general
+                .iter()
+                .zip(&through)
+                .map(|(a, b)| (a - b).abs() / (1.0 + a.abs()))
+                .fold(0.0, f64::max);
+            assert!(worst < 1e-5, "context {context} stride {stride}: {worst:e}");
+            // The outputs do move with the input (the comparison is not of constants).
+            let spread = general
+                .iter()
+                .fold(0.0f64, |m, v| m.max((v - general[0]).abs()));
+            assert!(spread > 0.1, "{spread}");
+
+            let mut nudged = rows.clone();
+            nudged[150 * AUDIO_DIM + 20] += 1e-3;
+            assert!(StaticsFirstLayers::of(&net, &nudged, n).is_none());
+            let drifting = htk_like_rows(n, 9, |t, j| {
+                (0.2 + 0.05 * j as f64) * (1.0 + 1e-3 * t as f64)
+            });
+            assert!(StaticsFirstLayers::of(&net, &drifting, n).is_none());
+            // Too short to gain: the general path.
+            assert!(StaticsFirstLayers::of(&net, &rows[..40 * AUDIO_DIM], 40).is_none());
+        }
+    }
 
     /// A known non-linear map: each visual parameter is |a| or min(a², 4) of one of four audio
     /// dimensions of the previous frame; the network must learn it far better than the mean
