@@ -694,7 +694,9 @@ impl StaticsFirstLayers {
         span: usize,
     ) -> Dense {
         let n_out = first.n_out;
-        let mut w = vec![0.0f64; span * STATIC_DIM * n_out];
+        // Each weight gathers at most 1 + 4 + 9 terms (a static, its delta's and its
+        // acceleration's non-zero taps): f32 sums; the bias gathers all 819 in f64.
+        let mut w = vec![0.0f32; span * STATIC_DIM * n_out];
         let mut b: Vec<f64> = first.b.iter().map(|&v| f64::from(v)).collect();
         for (oi, &o) in offsets.iter().enumerate() {
             for (j, &(r, q)) in relation.iter().enumerate() {
@@ -707,11 +709,14 @@ impl StaticsFirstLayers {
                 let filter = &filters[j / STATIC_DIM];
                 let half = (filter.len() / 2) as i64;
                 for (k, &tap) in filter.iter().enumerate() {
+                    let g = (r * tap / std) as f32;
+                    if g == 0.0 {
+                        continue;
+                    }
                     let m = (lead as i64 + o + k as i64 - half) as usize;
-                    let g = r * tap / std;
                     let out = &mut w[(m * STATIC_DIM + j % STATIC_DIM) * n_out..][..n_out];
                     for (acc, &wi) in out.iter_mut().zip(row) {
-                        *acc += f64::from(wi) * g;
+                        *acc += wi * g;
                     }
                 }
             }
@@ -719,7 +724,7 @@ impl StaticsFirstLayers {
         Dense {
             n_in: span * STATIC_DIM,
             n_out,
-            w: w.into_iter().map(|v| v as f32).collect(),
+            w,
             b: b.into_iter().map(|v| v as f32).collect(),
         }
     }
