@@ -190,7 +190,10 @@ impl Packed {
         }
         let n = phi.len() / (2 * d).max(1);
         out.clear();
-        out.extend((0..n).flat_map(|_| self.expanded_konst.iter().copied()));
+        out.reserve(n * k);
+        for _ in 0..n {
+            out.extend_from_slice(&self.expanded_konst);
+        }
         if n == 0 || k == 0 || d == 0 {
             return;
         }
@@ -211,19 +214,34 @@ impl Packed {
     /// its set's largest.
     pub(crate) fn set_lls(&self, row: &[f64], out: &mut Vec<f64>, scratch: &mut SetScratch) {
         let SetScratch { shifted, lin, sums } = scratch;
+        let row = &row[..self.n_components()];
         out.clear();
         shifted.clear();
-        for s in 0..self.n_sets() {
-            let r = &row[self.components(s)];
-            let m = r.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        shifted.resize(row.len(), 0.0);
+        // Sets have a handful of components each: one pass over the set boundaries, no
+        // per-set allocation checks.
+        for w in self.start.windows(2) {
+            let (r, o) = (&row[w[0]..w[1]], &mut shifted[w[0]..w[1]]);
+            let mut m = f64::NEG_INFINITY;
+            for &v in r {
+                if v > m {
+                    m = v;
+                }
+            }
             out.push(m);
             // A set whose components are all impossible adds zeros (its sum stays 0).
             let m = if m == f64::NEG_INFINITY { 0.0 } else { m };
-            shifted.extend(r.iter().map(|&v| v - m));
+            for (o, &v) in o.iter_mut().zip(r) {
+                *o = v - m;
+            }
         }
         mouthsync_hmm::logspace::exp_shifted(shifted, 0.0, lin);
         sums.clear();
-        sums.extend((0..self.n_sets()).map(|s| lin[self.components(s)].iter().sum::<f64>()));
+        sums.extend(
+            self.start
+                .windows(2)
+                .map(|w| lin[w[0]..w[1]].iter().sum::<f64>()),
+        );
         mouthsync_hmm::logspace::ln_each(sums);
         for (o, &l) in out.iter_mut().zip(sums.iter()) {
             if *o > f64::NEG_INFINITY {
