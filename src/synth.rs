@@ -14,16 +14,17 @@ use image::RgbImage;
 use mouthsync_render::detail::DetailBank;
 use mouthsync_render::warp::to_byte;
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
 /// The candidate set G of eq. 12: typical training mouth images, stored raw.
 #[derive(Debug, Clone, Serialize, Deserialize, Default)]
 pub struct CandidateSet {
     pub width: u32,
     pub height: u32,
-    /// RGB bytes, `width × height × 3` per candidate.
-    #[serde(with = "mouthsync_files::bytes::u8s")]
-    pub pixels: Vec<u8>,
+    /// RGB bytes, `width × height × 3` per candidate; shared with the synthesiser made from
+    /// it (4 MB for the bundled model, not copied at every start).
+    #[serde(with = "mouthsync_files::bytes::shared_u8s")]
+    pub pixels: Arc<Vec<u8>>,
 }
 
 impl CandidateSet {
@@ -32,10 +33,12 @@ impl CandidateSet {
         CandidateSet {
             width,
             height,
-            pixels: images
-                .iter()
-                .flat_map(|i| i.as_raw().iter().copied())
-                .collect(),
+            pixels: Arc::new(
+                images
+                    .iter()
+                    .flat_map(|i| i.as_raw().iter().copied())
+                    .collect(),
+            ),
         }
     }
 
@@ -103,7 +106,7 @@ pub struct MouthSynth {
     /// Per candidate, per channel: its first 30 coefficients ([`candidate_coefficients`]).
     coeffs: Vec<f32>,
     /// The candidates' RGB bytes, `width × height × 3` each.
-    pixels: Vec<u8>,
+    pixels: Arc<Vec<u8>>,
     /// Per candidate, per channel: image minus its 30-component expansion, in [−1, 1] units;
     /// made the first time the candidate is chosen (a line uses a few dozen of the 500).
     residuals: Vec<[OnceLock<Vec<f32>>; 3]>,
@@ -142,7 +145,7 @@ impl MouthSynth {
             basis,
             residuals: (0..n).map(|_| Default::default()).collect(),
             coeffs,
-            pixels: candidates.pixels.clone(),
+            pixels: Arc::clone(&candidates.pixels),
             trajectory: None,
             fine_detail: None,
         })

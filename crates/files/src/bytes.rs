@@ -58,6 +58,29 @@ pub mod u8s {
     }
 }
 
+/// `Arc<Vec<u8>>` as a byte string: the same bytes on disk as [`u8s`], for a buffer a loaded
+/// file shares with what is built from it instead of copying.
+pub mod shared_u8s {
+    use super::{Deserializer, Serializer};
+    use std::sync::Arc;
+
+    /// Writes `v` as a byte string.
+    ///
+    /// # Errors
+    /// The serialiser's.
+    pub fn serialize<S: Serializer>(v: &Arc<Vec<u8>>, s: S) -> Result<S::Ok, S::Error> {
+        super::u8s::serialize(v, s)
+    }
+
+    /// Reads a byte string (or a sequence of bytes).
+    ///
+    /// # Errors
+    /// The deserialiser's.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Arc<Vec<u8>>, D::Error> {
+        super::u8s::deserialize(d).map(Arc::new)
+    }
+}
+
 /// `Vec<i8>` as a byte string (two's complement, as postcard writes an `i8`).
 pub mod i8s {
     use super::{Bytes, Deserializer, Serializer};
@@ -123,5 +146,21 @@ mod tests {
         assert_eq!(back, plain);
         // A truncated byte string is an error, not a short vector.
         assert!(postcard::from_bytes::<Fast>(&wire[..wire.len() - 10]).is_err());
+        // The shared form is the same bytes on the wire.
+        let shared = Shared {
+            a: 7,
+            b: std::sync::Arc::new(fast.b.clone()),
+        };
+        let wire = postcard::to_stdvec(&shared).unwrap();
+        let plain_b: (u32, Vec<u8>) = postcard::from_bytes(&wire).unwrap();
+        assert_eq!(plain_b, (7, fast.b.clone()));
+        assert_eq!(postcard::from_bytes::<Shared>(&wire).unwrap(), shared);
+    }
+
+    #[derive(Serialize, Deserialize, PartialEq, Debug)]
+    struct Shared {
+        a: u32,
+        #[serde(with = "crate::bytes::shared_u8s")]
+        b: std::sync::Arc<Vec<u8>>,
     }
 }
