@@ -101,6 +101,7 @@ enum Command {
 }
 
 fn main() {
+    cli::allocator::tune();
     // Without it an interrupted run would leave its temporary outputs behind.
     if let Err(e) = mouthsync_files::install_interrupt_cleanup() {
         note!("warning: {e}");

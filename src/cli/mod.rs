@@ -3,6 +3,7 @@
 //! share: Rhubarb's log and status events and its entry point, batches over many files, output
 //! and progress.
 
+pub mod allocator;
 pub mod animate;
 pub mod avsr;
 pub mod batch;
