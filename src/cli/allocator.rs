@@ -19,9 +19,9 @@ pub const TRIM_THRESHOLD: usize = 64 << 20;
 pub fn tune() -> bool {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     {
-        // SAFETY: `mallopt` only changes the allocator's parameters; it is called before any
-        // other thread exists, and both values are within glibc's accepted ranges (the mmap
-        // threshold at most 32 MiB on 64-bit, the trim threshold any size).
+        // SAFETY: `mallopt` only changes the allocator's parameters, under the allocator's own
+        // lock, and both values are within glibc's accepted ranges (the mmap threshold at most
+        // 32 MiB on 64-bit, the trim threshold any size).
         let mmap = unsafe { libc::mallopt(libc::M_MMAP_THRESHOLD, MMAP_THRESHOLD as libc::c_int) };
         let trim = unsafe { libc::mallopt(libc::M_TRIM_THRESHOLD, TRIM_THRESHOLD as libc::c_int) };
         mmap == 1 && trim == 1

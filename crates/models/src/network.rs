@@ -765,10 +765,13 @@ fn fit_relation(
             .sum()
     };
     let frames = reach..n - reach;
-    let count = frames.len() as f64;
+    let g: Vec<f64> = frames.clone().map(filtered).collect();
+    let x: Vec<f64> = frames
+        .map(|u| f64::from(audio[u * AUDIO_DIM + j]))
+        .collect();
+    let count = g.len() as f64;
     let (mut sg, mut sx, mut sgg, mut sgx) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-    for u in frames.clone() {
-        let (g, x) = (filtered(u), f64::from(audio[u * AUDIO_DIM + j]));
+    for (&g, &x) in g.iter().zip(&x) {
         sg += g;
         sx += x;
         sgg += g * g;
@@ -783,12 +786,9 @@ fn fit_relation(
     };
     let q = mx - r * mg;
     let size = 1.0 + (sgg / count).sqrt() * r.abs() + mx.abs();
-    frames
-        .into_iter()
-        .all(|u| {
-            let x = f64::from(audio[u * AUDIO_DIM + j]);
-            (x - (r * filtered(u) + q)).abs() <= RELATION_TOLERANCE * size
-        })
+    g.iter()
+        .zip(&x)
+        .all(|(&g, &x)| (x - (r * g + q)).abs() <= RELATION_TOLERANCE * size)
         .then_some((r, q))
 }
 
@@ -932,46 +932,36 @@ mod tests {
         net
     }
 
-    /// HTK's regression (first/last frame repeated) of the columns of `x` (`n × 13`).
-    fn htk_regression(x: &[f64], n: usize) -> Vec<f64> {
-        let mut d = vec![0.0; x.len()];
-        for t in 0..n {
-            for c in 0..STATIC_DIM {
-                let at = |u: usize| x[u.min(n - 1) * STATIC_DIM + c];
-                d[t * STATIC_DIM + c] = ((at(t + 1) - at(t.saturating_sub(1)))
-                    + 2.0 * (at(t + 2) - at(t.saturating_sub(2))))
-                    / 10.0;
-            }
-        }
-        d
-    }
-
-    /// `MFCC_0_D_A`-shaped rows of `n` smooth random statics: deltas and accelerations by HTK's
-    /// regression, then every column scaled by `gain(t, column)` and shifted (per-utterance CMVN
-    /// is a constant gain; causal CMVN's drifts with `t`).
-    fn htk_like_rows(n: usize, seed: u64, gain: impl Fn(usize, usize) -> f64) -> Vec<f32> {
+    /// `MFCC_0_D_A` rows as the extractor makes them from `n` smooth random statics (its own
+    /// deltas and accelerations), normalised by per-utterance CMVN or, with `causal`, by the
+    /// running CMVN of live input (a per-frame scale that drifts).
+    fn htk_like_rows(n: usize, seed: u64, causal: bool) -> Vec<f32> {
         let mut rng = SplitMix64::new(seed);
-        let mut s = vec![0.0f64; n * STATIC_DIM];
+        let mut s = vec![0.0f32; n * STATIC_DIM];
         for c in 0..STATIC_DIM {
             let mut v = 0.0;
             for t in 0..n {
                 v = 0.8 * v + rng.normal();
-                s[t * STATIC_DIM + c] = v * (1.0 + c as f64);
+                s[t * STATIC_DIM + c] = (v * (1.0 + c as f64)) as f32;
             }
         }
-        let d = htk_regression(&s, n);
-        let a = htk_regression(&d, n);
-        let mut rows = vec![0.0f32; n * AUDIO_DIM];
-        for t in 0..n {
-            for c in 0..STATIC_DIM {
-                for (k, part) in [&s, &d, &a].into_iter().enumerate() {
-                    let j = k * STATIC_DIM + c;
-                    rows[t * AUDIO_DIM + j] =
-                        (part[t * STATIC_DIM + c] * gain(t, j) - 0.3 * j as f64) as f32;
-                }
-            }
+        let statics = mouthsync_audio::Features::from_data(STATIC_DIM, s).unwrap();
+        let mut rows =
+            mouthsync_audio::append_dynamics(&statics, REGRESSION_WINDOW, REGRESSION_WINDOW)
+                .unwrap();
+        if causal {
+            let mut running = mouthsync_audio::RunningCmvn::new(
+                vec![0.0; AUDIO_DIM],
+                vec![1.0; AUDIO_DIM],
+                10.0,
+                300.0,
+            )
+            .unwrap();
+            running.normalise_all(&mut rows);
+        } else {
+            mouthsync_audio::cmvn(&mut rows);
         }
-        rows
+        rows.data
     }
 
     /// The first layer re-expressed on the statics gives the general path's outputs, for a
@@ -990,7 +980,7 @@ mod tests {
             };
             let net = random_net(&cfg, 5 + context as u64);
             let n = 300;
-            let rows = htk_like_rows(n, 9, |_, j| 0.2 + 0.05 * j as f64);
+            let rows = htk_like_rows(n, 9, false);
             let fast = StaticsFirstLayers::of(&net, &rows, n).expect("the relation holds");
             assert_eq!(fast.frames, context + 4..n - context - 4);
             let general = net.predict_with(&rows, n, None);
@@ -1010,9 +1000,7 @@ mod tests {
             let mut nudged = rows.clone();
             nudged[150 * AUDIO_DIM + 20] += 1e-3;
             assert!(StaticsFirstLayers::of(&net, &nudged, n).is_none());
-            let drifting = htk_like_rows(n, 9, |t, j| {
-                (0.2 + 0.05 * j as f64) * (1.0 + 1e-3 * t as f64)
-            });
+            let drifting = htk_like_rows(n, 9, true);
             assert!(StaticsFirstLayers::of(&net, &drifting, n).is_none());
             // Too short to gain: the general path.
             assert!(StaticsFirstLayers::of(&net, &rows[..40 * AUDIO_DIM], 40).is_none());
