@@ -254,3 +254,31 @@ pub fn decode_access_units(units: &[Vec<u8>]) -> Result<Vec<I420>, RenderError> 
         Err(_) => Err(RenderError::VideoCodec("decoder panicked".into())),
     }
 }
+
+/// The vendored OpenH264's SSE2 kernels against its C ones (vendor/openh264-sys2): both
+/// are compiled into the library, and its check functions run them side by side.
+#[cfg(all(test, target_arch = "x86_64"))]
+mod sse2_kernels {
+    unsafe extern "C" {
+        fn WelsEncSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
+        fn WelsVaaSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
+    }
+
+    #[test]
+    fn encoder_kernels_give_the_c_kernels_results() {
+        // SAFETY: the check reads and writes only its own buffers.
+        assert_eq!(
+            unsafe { WelsEncSse2IntrinsicsMismatches(0x5eed_1234, 30_000) },
+            0
+        );
+    }
+
+    #[test]
+    fn background_analysis_gives_the_c_kernels_results() {
+        // SAFETY: as above.
+        assert_eq!(
+            unsafe { WelsVaaSse2IntrinsicsMismatches(0x5eed_5678, 300) },
+            0
+        );
+    }
+}
