@@ -262,6 +262,8 @@ mod sse2_kernels {
     unsafe extern "C" {
         fn WelsEncSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
         fn WelsVaaSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
+        fn WelsMcSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
+        fn WelsDecSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
     }
 
     #[test]
@@ -278,6 +280,24 @@ mod sse2_kernels {
         // SAFETY: as above.
         assert_eq!(
             unsafe { WelsVaaSse2IntrinsicsMismatches(0x5eed_5678, 300) },
+            0
+        );
+    }
+
+    #[test]
+    fn interpolation_and_averaging_give_the_c_kernels_results() {
+        // SAFETY: as above. 11 widths × 11 heights, each with 25 random pictures.
+        assert_eq!(
+            unsafe { WelsMcSse2IntrinsicsMismatches(0x5eed_9abc, 121 * 25) },
+            0
+        );
+    }
+
+    #[test]
+    fn decoder_reconstruction_gives_the_c_kernels_results() {
+        // SAFETY: as above.
+        assert_eq!(
+            unsafe { WelsDecSse2IntrinsicsMismatches(0x5eed_def0, 30_000) },
             0
         );
     }
