@@ -196,7 +196,8 @@ pub fn sum_exp_above(xs: &[f64], m: f64) -> f64 {
 /// `out[i] = exp(xs[i] − m)` (0 below [`NEGLIGIBLE_LOG_RATIO`]), `m` at least every term; `out`
 /// is resized to `xs.len()`.
 pub fn exp_shifted(xs: &[f64], m: f64, out: &mut Vec<f64>) {
-    out.clear();
+    // Every element is written below: a reused buffer of the right length is not cleared.
+    out.truncate(xs.len());
     out.resize(xs.len(), 0.0);
     #[cfg(target_arch = "x86_64")]
     if has_avx2() {

@@ -291,6 +291,7 @@ impl AudioVisualNet {
         let inner = fast.map_or(0..0, |f| f.frames.clone());
         let p = self.cfg.input_dim();
         let share = 1.0 / self.members.len() as f32;
+        let mut acts = Vec::new();
         for (range, statics) in [
             (0..inner.start, None),
             (inner.clone(), fast),
@@ -307,7 +308,7 @@ impl AudioVisualNet {
                 }
                 for (m, layers) in self.members.iter().enumerate() {
                     let first = statics.map_or(&layers[0], |f| &f.layers[m]);
-                    let acts = forward(first, &layers[1..], &x[..n * width], n);
+                    forward_into(first, &layers[1..], &x[..n * width], n, &mut acts);
                     if let Some(last) = acts.last() {
                         y.iter_mut().zip(last).for_each(|(o, &v)| *o += share * v);
                     }
@@ -826,12 +827,23 @@ fn moving_average(x: &mut [f64], n: usize, dim: usize, k: usize) {
 /// Forward pass of `n` rows through `first` then `rest`; returns every layer's output (the last
 /// one linear).
 fn forward(first: &Dense, rest: &[Dense], x: &[f32], n: usize) -> Vec<Vec<f32>> {
+    let mut acts = Vec::new();
+    forward_into(first, rest, x, n, &mut acts);
+    acts
+}
+
+/// [`forward`] into `acts`, whose buffers are reused from call to call.
+fn forward_into(first: &Dense, rest: &[Dense], x: &[f32], n: usize, acts: &mut Vec<Vec<f32>>) {
     let depth = 1 + rest.len();
-    let mut acts: Vec<Vec<f32>> = Vec::with_capacity(depth);
+    acts.resize_with(depth, Vec::new);
     for (li, l) in std::iter::once(first).chain(rest).enumerate() {
-        let input: &[f32] = if li == 0 { x } else { &acts[li - 1] };
-        let mut y = vec![0.0f32; n * l.n_out];
-        gemm(&mut y, input, &l.w, n, l.n_in, l.n_out);
+        let (done, todo) = acts.split_at_mut(li);
+        let input: &[f32] = if li == 0 { x } else { &done[li - 1] };
+        let y = &mut todo[0];
+        // The product replaces every element, so a reused buffer is not cleared first.
+        y.truncate(n * l.n_out);
+        y.resize(n * l.n_out, 0.0);
+        gemm(y, input, &l.w, n, l.n_in, l.n_out);
         let relu = li + 1 < depth;
         for row in y.chunks_exact_mut(l.n_out) {
             for (v, &b) in row.iter_mut().zip(&l.b) {
@@ -841,9 +853,7 @@ fn forward(first: &Dense, rest: &[Dense], x: &[f32], n: usize) -> Vec<Vec<f32>> 
                 }
             }
         }
-        acts.push(y);
     }
-    acts
 }
 
 /// Gradient of the loss of one shard (`x`: `n × p` windows, `y`: `n × 90` normalised targets)

@@ -216,7 +216,8 @@ impl Packed {
         let SetScratch { shifted, lin, sums } = scratch;
         let row = &row[..self.n_components()];
         out.clear();
-        shifted.clear();
+        // The sets cover every component, so each element is written below.
+        shifted.truncate(row.len());
         shifted.resize(row.len(), 0.0);
         // Sets have a handful of components each: one pass over the set boundaries, no
         // per-set allocation checks.

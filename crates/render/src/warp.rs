@@ -25,10 +25,15 @@ pub fn patch_to_source_grid(
     let (pwu, phu) = (pw as usize, ph as usize);
     let (maxu, maxv) = ((pw - 1) as f32, (ph - 1) as f32);
     let data: &mut [f32] = &mut out;
-    let to_crop = placement.source_to_crop_map(pw, ph);
+    // The grid's columns and rows scaled once each, not at every pixel.
+    let to_crop = placement.source_to_crop_parts(pw, ph);
+    let dxs: Vec<f32> = (0..w as i64)
+        .map(|i| to_crop.scaled_x((x0 + i) as f32))
+        .collect();
     for j in 0..h as usize {
-        for i in 0..w as usize {
-            let (u, v) = to_crop((x0 + i as i64) as f32, (y0 + j as i64) as f32);
+        let dy = to_crop.scaled_y((y0 + j as i64) as f32);
+        for (i, &dx) in dxs.iter().enumerate() {
+            let (u, v) = to_crop.crop_of(dx, dy);
             let (u, v) = (u.clamp(0.0, maxu), v.clamp(0.0, maxv));
             let (u0, v0) = (u as usize, v as usize);
             let (u1, v1) = ((u0 + 1).min(pwu - 1), (v0 + 1).min(phu - 1));

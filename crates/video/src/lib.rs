@@ -39,4 +39,6 @@ pub use decode::{decode_mp4, Video, VideoReader};
 pub use error::VideoError;
 pub use face::Rect;
 pub use sheet::{contact_sheet, draw_overlay, save_png};
-pub use track::{crop, FaceLayout, MouthBox, MouthTrack, MouthTracker, MouthTrackerConfig};
+pub use track::{
+    crop, FaceLayout, MouthBox, MouthTrack, MouthTracker, MouthTrackerConfig, SourceToCrop,
+};

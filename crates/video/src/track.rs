@@ -60,6 +60,42 @@ pub struct MouthBox {
     pub angle: f32,
 }
 
+/// The map from source points to a crop's pixels ([`MouthBox::source_to_crop_parts`]).
+#[derive(Clone, Copy, Debug)]
+pub struct SourceToCrop {
+    sin: f32,
+    cos: f32,
+    cx: f32,
+    cy: f32,
+    scale: f32,
+    half_w: f32,
+    half_h: f32,
+}
+
+impl SourceToCrop {
+    /// A source column's offset from the box centre in crop units.
+    #[must_use]
+    pub fn scaled_x(&self, x: f32) -> f32 {
+        (x - self.cx) / self.scale
+    }
+
+    /// A source row's offset from the box centre in crop units.
+    #[must_use]
+    pub fn scaled_y(&self, y: f32) -> f32 {
+        (y - self.cy) / self.scale
+    }
+
+    /// The crop pixel of the source point whose scaled offsets are `(dx, dy)`.
+    #[must_use]
+    pub fn crop_of(&self, dx: f32, dy: f32) -> (f32, f32) {
+        let (s, c) = (self.sin, self.cos);
+        (
+            c * dx + s * dy + self.half_w,
+            -s * dx + c * dy + self.half_h,
+        )
+    }
+}
+
 impl MouthBox {
     /// Source position of crop pixel `(u, v)` of a `crop_w x crop_h` crop.
     #[must_use]
@@ -82,12 +118,24 @@ impl MouthBox {
     /// [`Self::source_to_crop`] as a function of the source point, the rotation's sine and
     /// cosine taken once (for mapping many points: the same values, point for point).
     pub fn source_to_crop_map(&self, crop_w: u32, crop_h: u32) -> impl Fn(f32, f32) -> (f32, f32) {
+        let m = self.source_to_crop_parts(crop_w, crop_h);
+        move |x, y| m.crop_of(m.scaled_x(x), m.scaled_y(y))
+    }
+
+    /// [`Self::source_to_crop`] in its two steps, for grids: a grid's columns and rows are
+    /// scaled once each, then every point combines its column's and row's (the same values,
+    /// point for point, as [`Self::source_to_crop_map`]).
+    #[must_use]
+    pub fn source_to_crop_parts(&self, crop_w: u32, crop_h: u32) -> SourceToCrop {
         let (s, c) = self.angle.sin_cos();
-        let (cx, cy, scale) = (self.cx, self.cy, self.scale);
-        let (hw, hh) = ((crop_w as f32 - 1.0) * 0.5, (crop_h as f32 - 1.0) * 0.5);
-        move |x, y| {
-            let (dx, dy) = ((x - cx) / scale, (y - cy) / scale);
-            (c * dx + s * dy + hw, -s * dx + c * dy + hh)
+        SourceToCrop {
+            sin: s,
+            cos: c,
+            cx: self.cx,
+            cy: self.cy,
+            scale: self.scale,
+            half_w: (crop_w as f32 - 1.0) * 0.5,
+            half_h: (crop_h as f32 - 1.0) * 0.5,
         }
     }
 
