@@ -260,7 +260,27 @@ impl MouthSynth {
     }
 }
 
+/// Channel `ch` of the eigenlip image of `coeffs`: the mean plus each component times its
+/// coefficient, with the widest vectors the CPU has.
 fn expand_channel(b: &EigenlipBasis, ch: usize, coeffs: &[f32]) -> Vec<f32> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: the CPU has AVX, checked just above.
+        return unsafe { expand_channel_avx(b, ch, coeffs) };
+    }
+    expand_channel_body(b, ch, coeffs)
+}
+
+/// [`expand_channel_body`] compiled for AVX: eight pixels a multiply and an add (separate, so
+/// the sums round as the scalar ones do).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn expand_channel_avx(b: &EigenlipBasis, ch: usize, coeffs: &[f32]) -> Vec<f32> {
+    expand_channel_body(b, ch, coeffs)
+}
+
+#[inline(always)]
+fn expand_channel_body(b: &EigenlipBasis, ch: usize, coeffs: &[f32]) -> Vec<f32> {
     let p = (b.width * b.height) as usize;
     let mut acc = b.mean[ch].clone();
     for (r, &a) in coeffs.iter().enumerate().take(b.n_components) {
