@@ -368,15 +368,17 @@ impl PoissonCloner {
     /// Solution for interleaved-RGB grid buffers, one `[r, g, b, 0]` per unknown in the
     /// factor's order.
     fn solve_raw(&self, dst: &[f32], src: &[f32], guidance: Guidance) -> Vec<[f64; 4]> {
+        // Pixels as RGB triples: one bounds check a pixel, not one a channel.
+        let (src, dst) = (src.as_chunks::<3>().0, dst.as_chunks::<3>().0);
         let mut x: Vec<[f64; 4]> = self
             .cells
             .iter()
             .zip(&self.neighbours)
             .zip(&self.fixed)
             .map(|((&g, nb), &fixed)| {
-                let at = |buf: &[f32], g: u32| {
-                    let i = 3 * g as usize;
-                    [buf[i], buf[i + 1], buf[i + 2], 0.0]
+                let at = |buf: &[[f32; 3]], g: u32| {
+                    let [r, gr, b] = buf[g as usize];
+                    [r, gr, b, 0.0]
                 };
                 let (sp, dp) = (at(src, g), at(dst, g));
                 let mut b = [0f64; 4];
