@@ -103,19 +103,24 @@ impl DetailBank {
         let (fw, fh) = (i64::from(frame.width()), i64::from(frame.height()));
         let fade_x = fade(w);
         let fade_y = fade(h);
+        // The patch's columns inside the frame, the same for every row.
+        let i0 = (-x0).clamp(0, w as i64) as usize;
+        let i1 = (fw - x0).clamp(0, w as i64) as usize;
+        if i0 >= i1 {
+            return Ok(());
+        }
+        let raw: &mut [u8] = frame;
         for j in 0..h {
             let fy = y0 + j as i64;
             if fy < 0 || fy >= fh {
                 continue;
             }
-            for i in 0..w {
-                let fx = x0 + i as i64;
-                if fx < 0 || fx >= fw {
-                    continue;
-                }
-                let d = weight * fade_x[i] * fade_y[j] * f32::from(patch[j * w + i]);
-                let px = frame.get_pixel_mut(fx as u32, fy as u32);
-                for c in &mut px.0 {
+            let start = 3 * (fy as usize * fw as usize + (x0 + i0 as i64) as usize);
+            let row = &mut raw[start..start + 3 * (i1 - i0)];
+            let cols = &patch[j * w + i0..j * w + i1];
+            for ((px, &p), &fx) in row.chunks_exact_mut(3).zip(cols).zip(&fade_x[i0..i1]) {
+                let d = weight * fx * fade_y[j] * f32::from(p);
+                for c in px {
                     *c = to_byte(f32::from(*c) + d);
                 }
             }
@@ -242,5 +247,48 @@ mod tests {
         // Outside the patch nothing changed.
         assert_eq!(flat.get_pixel(5, 5).0, [130, 130, 130]);
         assert!(bank.add(&mut flat, 2, &b, 1.0).is_err());
+    }
+
+    /// A patch hanging over each edge of the frame changes the pixels inside by what the
+    /// per-pixel formula says and leaves the rest; one wholly outside changes nothing.
+    #[test]
+    fn a_patch_over_the_frames_edges_is_clipped_to_it() {
+        let texture = RgbImage::from_fn(80, 60, |x, y| {
+            let v = (40 + (x * 37 + y * 11) % 150) as u8;
+            image::Rgb([v, v / 2, 255 - v])
+        });
+        let mut bank = DetailBank::new(24, 16, 1.0);
+        let centre = MouthBox {
+            cx: 40.0,
+            cy: 30.0,
+            scale: 1.0,
+            angle: 0.0,
+        };
+        bank.push(&texture, &centre);
+        let base = RgbImage::from_pixel(30, 20, image::Rgb([100, 120, 140]));
+        for (cx, cy) in [
+            (2.0, 3.0),
+            (28.0, 18.0),
+            (15.0, 10.0),
+            (-40.0, 10.0),
+            (15.0, 90.0),
+        ] {
+            let b = MouthBox { cx, cy, ..centre };
+            let mut got = base.clone();
+            bank.add(&mut got, 0, &b, 0.7).unwrap();
+            let (x0, y0) = origin(&b, 24, 16);
+            let (fade_x, fade_y) = (fade(24), fade(16));
+            for (x, y, px) in got.enumerate_pixels() {
+                let (i, j) = (i64::from(x) - x0, i64::from(y) - y0);
+                let want = if (0..24).contains(&i) && (0..16).contains(&j) {
+                    let (i, j) = (i as usize, j as usize);
+                    let d = 0.7 * fade_x[i] * fade_y[j] * f32::from(bank.patches[j * 24 + i]);
+                    base.get_pixel(x, y).0.map(|c| to_byte(f32::from(c) + d))
+                } else {
+                    base.get_pixel(x, y).0
+                };
+                assert_eq!(px.0, want, "box at ({cx}, {cy}), pixel ({x}, {y})");
+            }
+        }
     }
 }
