@@ -223,17 +223,23 @@ impl EigenlipBasis {
         self.project(image, PARAMS_PER_CHANNEL)
     }
 
+    /// Channel `c` of the PCA expansion of `coeffs`, in 0..1 (missing coefficients count as
+    /// zero): what [`Self::reconstruct`] rounds to bytes.
+    pub fn expand_channel(&self, c: usize, coeffs: &[f32]) -> Vec<f32> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU has AVX, checked just above.
+            return unsafe { expand_channel_avx(self, c, coeffs) };
+        }
+        expand_channel_body(self, c, coeffs)
+    }
+
     /// PCA expansion: an image from per-channel coefficients (`coeffs[c]` may be shorter than
     /// the basis; missing coefficients count as zero).
     pub fn reconstruct(&self, coeffs: [&[f32]; 3]) -> RgbImage {
-        let p = self.pixels();
         let mut img = RgbImage::new(self.width, self.height);
         for (c, co) in coeffs.iter().enumerate() {
-            let mut acc: Vec<f32> = self.mean[c].clone();
-            for (r, &a) in co.iter().enumerate().take(self.n_components) {
-                let comp = &self.components[c][r * p..(r + 1) * p];
-                acc.iter_mut().zip(comp).for_each(|(x, b)| *x += a * b);
-            }
+            let acc = self.expand_channel(c, co);
             for (j, v) in acc.iter().enumerate() {
                 img.as_mut()[j * 3 + c] = to_byte(v * 255.0);
             }
@@ -246,6 +252,26 @@ impl EigenlipBasis {
         let k = params.len() / 3;
         self.reconstruct([&params[..k], &params[k..2 * k], &params[2 * k..3 * k]])
     }
+}
+
+/// [`EigenlipBasis::expand_channel`] compiled for AVX: eight pixels a multiply and an add
+/// (separate, so the sums round as the scalar ones do).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn expand_channel_avx(b: &EigenlipBasis, c: usize, coeffs: &[f32]) -> Vec<f32> {
+    expand_channel_body(b, c, coeffs)
+}
+
+/// The mean plus each component times its coefficient.
+#[inline(always)]
+fn expand_channel_body(b: &EigenlipBasis, c: usize, coeffs: &[f32]) -> Vec<f32> {
+    let p = b.pixels();
+    let mut acc = b.mean[c].clone();
+    for (r, &a) in coeffs.iter().enumerate().take(b.n_components) {
+        let comp = &b.components[c][r * p..(r + 1) * p];
+        acc.iter_mut().zip(comp).for_each(|(x, v)| *x += a * v);
+    }
+    acc
 }
 
 /// [`dot_lanes`] with the widest vectors the CPU has.

@@ -162,7 +162,7 @@ impl MouthSynth {
         self.residuals[j][ch].get_or_init(|| {
             let p = (self.basis.width * self.basis.height) as usize;
             let raw = &self.pixels[j * p * 3..(j + 1) * p * 3];
-            let recf = expand_channel(&self.basis, ch, self.coefficients(j, ch));
+            let recf = self.basis.expand_channel(ch, self.coefficients(j, ch));
             (0..p)
                 .map(|i| raw[i * 3 + ch] as f32 / 255.0 - recf[i])
                 .collect()
@@ -236,7 +236,7 @@ impl MouthSynth {
         let mut img = RgbImage::new(self.basis.width, self.basis.height);
         for ch in 0..3 {
             let o = &params[ch * k..(ch + 1) * k];
-            let mut v = expand_channel(&self.basis, ch, o);
+            let mut v = self.basis.expand_channel(ch, o);
             if refine && !self.residuals.is_empty() {
                 let best = (0..self.residuals.len())
                     .map(|j| {
@@ -258,36 +258,6 @@ impl MouthSynth {
         }
         Ok(img)
     }
-}
-
-/// Channel `ch` of the eigenlip image of `coeffs`: the mean plus each component times its
-/// coefficient, with the widest vectors the CPU has.
-fn expand_channel(b: &EigenlipBasis, ch: usize, coeffs: &[f32]) -> Vec<f32> {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx") {
-        // SAFETY: the CPU has AVX, checked just above.
-        return unsafe { expand_channel_avx(b, ch, coeffs) };
-    }
-    expand_channel_body(b, ch, coeffs)
-}
-
-/// [`expand_channel_body`] compiled for AVX: eight pixels a multiply and an add (separate, so
-/// the sums round as the scalar ones do).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx")]
-fn expand_channel_avx(b: &EigenlipBasis, ch: usize, coeffs: &[f32]) -> Vec<f32> {
-    expand_channel_body(b, ch, coeffs)
-}
-
-#[inline(always)]
-fn expand_channel_body(b: &EigenlipBasis, ch: usize, coeffs: &[f32]) -> Vec<f32> {
-    let p = (b.width * b.height) as usize;
-    let mut acc = b.mean[ch].clone();
-    for (r, &a) in coeffs.iter().enumerate().take(b.n_components) {
-        let comp = &b.components[ch][r * p..(r + 1) * p];
-        acc.iter_mut().zip(comp).for_each(|(x, c)| *x += a * c);
-    }
-    acc
 }
 
 /// Picks `n` typical mouths: k-means (deterministic farthest-point initialisation) over the
