@@ -118,3 +118,33 @@ fn long_input_stays_under_the_memory_limit() {
         "{frames} frames for {MINUTES} min"
     );
 }
+
+/// The 3 s example's first touches of memory come in the 2 MB pages the binary asks the kernel
+/// for (`cli::allocator`): with 4 kB pages it takes about 11 k page faults, with the huge-page
+/// heap about 1.5 k. Skipped where the kernel gives no transparent huge pages on request.
+#[test]
+fn a_short_line_touches_its_memory_in_huge_pages() {
+    let mode =
+        std::fs::read_to_string("/sys/kernel/mm/transparent_hugepage/enabled").unwrap_or_default();
+    if !(mode.contains("[madvise]") || mode.contains("[always]")) {
+        eprintln!(
+            "transparent huge pages are off ({}): not checked",
+            mode.trim()
+        );
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/bbas3a.flac");
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_mouthsync"));
+    cmd.current_dir(dir.path())
+        .arg("animate")
+        .arg(&example)
+        .args(["-o", "a.mp4"]);
+    let (ok, usage, err) = common::run_with_usage(&mut cmd);
+    assert!(ok, "animate failed: {err}");
+    let faults = usage.ru_minflt + usage.ru_majflt;
+    assert!(
+        faults < 5_000,
+        "{faults} page faults for the 3 s example (about 11 k without huge pages)"
+    );
+}

@@ -81,9 +81,16 @@ pub fn wav_bytes(samples: &[f32], rate: u32) -> Vec<u8> {
 
 /// Runs `cmd` and returns whether it succeeded, its peak resident set in MB and its stderr.
 /// (`ru_maxrss` starts from this process's size at the fork: keep the caller small.)
+pub fn run_measured(cmd: &mut std::process::Command) -> (bool, f64, String) {
+    let (ok, usage, err) = run_with_usage(cmd);
+    // Linux reports ru_maxrss in kilobytes.
+    (ok, usage.ru_maxrss as f64 / 1024.0, err)
+}
+
+/// Runs `cmd` and returns whether it succeeded, its resource usage and its stderr.
 // The child is reaped by `wait4`, which also gives its rusage; `Child::wait` cannot.
 #[allow(clippy::zombie_processes)]
-pub fn run_measured(cmd: &mut std::process::Command) -> (bool, f64, String) {
+pub fn run_with_usage(cmd: &mut std::process::Command) -> (bool, libc::rusage, String) {
     let child = cmd
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped())
@@ -103,8 +110,7 @@ pub fn run_measured(cmd: &mut std::process::Command) -> (bool, f64, String) {
     let r = unsafe { libc::wait4(pid, &mut status, 0, &mut usage) };
     assert_eq!(r, pid, "wait4 failed");
     let ok = libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0;
-    // Linux reports ru_maxrss in kilobytes.
-    (ok, usage.ru_maxrss as f64 / 1024.0, reader.join().unwrap())
+    (ok, usage, reader.join().unwrap())
 }
 
 /// Runs `mouthsync stream EXTRA…` with `input` on its standard input: (success, stdout lines,
