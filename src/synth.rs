@@ -105,6 +105,9 @@ pub struct MouthSynth {
     basis: EigenlipBasis,
     /// Per candidate, per channel: its first 30 coefficients ([`candidate_coefficients`]).
     coeffs: Vec<f32>,
+    /// The same transposed, one row of every candidate's value per coefficient (channel-major):
+    /// distances to all candidates are then sums over rows, many candidates a vector.
+    coeffs_by_row: Vec<f32>,
     /// The candidates' RGB bytes, `width × height × 3` each.
     pixels: Arc<Vec<u8>>,
     /// Per candidate, per channel: image minus its 30-component expansion, in [−1, 1] units;
@@ -141,10 +144,14 @@ impl MouthSynth {
             None => candidate_coefficients(&basis, candidates)?,
         };
         let n = coeffs.len() / PER_CANDIDATE;
+        let coeffs_by_row = (0..PER_CANDIDATE)
+            .flat_map(|i| coeffs.chunks_exact(PER_CANDIDATE).map(move |c| c[i]))
+            .collect();
         Ok(MouthSynth {
             basis,
             residuals: (0..n).map(|_| Default::default()).collect(),
             coeffs,
+            coeffs_by_row,
             pixels: Arc::clone(&candidates.pixels),
             trajectory: None,
             fine_detail: None,
@@ -193,14 +200,27 @@ impl MouthSynth {
     /// Squared distances of one frame's 90 parameters to every candidate's.
     pub fn candidate_distances(&self, params: &[f32]) -> Vec<f32> {
         let k = params.len() / 3;
-        (0..self.residuals.len())
-            .map(|j| {
-                (0..3)
-                    .flat_map(|ch| self.coefficients(j, ch).iter().zip(&params[ch * k..][..k]))
-                    .map(|(a, b)| (a - b) * (a - b))
-                    .sum()
-            })
-            .collect()
+        let mut d = vec![-0.0; self.residuals.len()];
+        for ch in 0..3 {
+            self.add_distances(ch, &params[ch * k..][..k], &mut d);
+        }
+        d
+    }
+
+    /// Adds to `d[j]`, coefficient by coefficient in order, candidate `j`'s squared differences
+    /// from `values` in channel `ch` (as many coefficients as both have): each `d[j]` the same
+    /// sum as the candidate's own loop would make, the candidates side by side in vectors.
+    fn add_distances(&self, ch: usize, values: &[f32], d: &mut [f32]) {
+        let n = self.residuals.len();
+        let rows = self.coeffs_by_row.chunks_exact(n.max(1));
+        for (&v, row) in values
+            .iter()
+            .zip(rows.skip(ch * PARAMS_PER_CHANNEL).take(PARAMS_PER_CHANNEL))
+        {
+            for (acc, &c) in d.iter_mut().zip(row) {
+                *acc += (c - v) * (c - v);
+            }
+        }
     }
 
     /// The synthesiser with the statistics of the liveliness post-filter.
@@ -234,18 +254,15 @@ impl MouthSynth {
         }
         let p = (self.basis.width * self.basis.height) as usize;
         let mut img = RgbImage::new(self.basis.width, self.basis.height);
+        let mut distances = vec![-0.0; self.residuals.len()];
         for ch in 0..3 {
             let o = &params[ch * k..(ch + 1) * k];
             let mut v = self.basis.expand_channel(ch, o);
             if refine && !self.residuals.is_empty() {
-                let best = (0..self.residuals.len())
-                    .map(|j| {
-                        let c = self.coefficients(j, ch);
-                        let d: f32 = c.iter().zip(o).map(|(a, b)| (a - b) * (a - b)).sum();
-                        (j, d)
-                    })
-                    .min_by(|a, b| a.1.total_cmp(&b.1))
-                    .map(|(j, _)| j)
+                distances.fill(-0.0);
+                self.add_distances(ch, o, &mut distances);
+                let best = (0..distances.len())
+                    .min_by(|&a, &b| distances[a].total_cmp(&distances[b]))
                     .unwrap_or(0);
                 for (x, r) in v.iter_mut().zip(self.residual(best, ch)) {
                     *x += r;
@@ -364,6 +381,51 @@ mod tests {
             err(&plain)
         );
         assert!(synth.mouth(&[f32::NAN; 6], true).is_err());
+    }
+
+    /// The distances summed over transposed rows are, bit for bit, each candidate's own sum of
+    /// squared differences in coefficient order (per channel, and over all 90).
+    #[test]
+    fn row_distances_are_each_candidates_own_sums() {
+        let imgs: Vec<RgbImage> = (0..37)
+            .map(|i| {
+                RgbImage::from_fn(12, 8, |x, y| {
+                    let h = (x * 31 + y * 17 + i as u32 * 101).wrapping_mul(2654435761) >> 24;
+                    image::Rgb([h as u8, (h >> 1) as u8, (x * 20 + y) as u8])
+                })
+            })
+            .collect();
+        let basis = EigenlipBasis::fit(&imgs, PARAMS_PER_CHANNEL).unwrap();
+        let synth =
+            MouthSynth::new(basis.clone(), &CandidateSet::from_images(&imgs), None).unwrap();
+        let params = basis.project(&imgs[3], PARAMS_PER_CHANNEL).unwrap();
+        let params: Vec<f32> = params
+            .iter()
+            .enumerate()
+            .map(|(i, v)| v + 0.01 * i as f32)
+            .collect();
+        let k = params.len() / 3;
+        let direct = |j: usize, chs: std::ops::Range<usize>| -> f32 {
+            chs.flat_map(|ch| synth.coefficients(j, ch).iter().zip(&params[ch * k..][..k]))
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum()
+        };
+        let all = synth.candidate_distances(&params);
+        assert_eq!(all.len(), imgs.len());
+        for ch in 0..3 {
+            let mut d = vec![-0.0; imgs.len()];
+            synth.add_distances(ch, &params[ch * k..][..k], &mut d);
+            for (j, dj) in d.iter().enumerate() {
+                assert_eq!(
+                    dj.to_bits(),
+                    direct(j, ch..ch + 1).to_bits(),
+                    "channel {ch}, candidate {j}"
+                );
+            }
+        }
+        for (j, d) in all.iter().enumerate() {
+            assert_eq!(d.to_bits(), direct(j, 0..3).to_bits(), "candidate {j}");
+        }
     }
 
     #[test]

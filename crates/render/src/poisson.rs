@@ -366,12 +366,40 @@ impl PoissonCloner {
     }
 
     /// Solution for interleaved-RGB grid buffers, one `[r, g, b, 0]` per unknown in the
-    /// factor's order.
+    /// factor's order: the right-hand side, then `x ← A⁻¹ x` by the two triangular solves
+    /// `L y = x`, `Lᵀ x = y`; four lanes (three channels and a zero) per unknown, 256-bit wide
+    /// where the CPU has AVX (the same operations in the same order, so the same result).
     fn solve_raw(&self, dst: &[f32], src: &[f32], guidance: Guidance) -> Vec<[f64; 4]> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            #[target_feature(enable = "avx")]
+            fn wide(
+                cloner: &PoissonCloner,
+                dst: &[f32],
+                src: &[f32],
+                guidance: Guidance,
+            ) -> Vec<[f64; 4]> {
+                cloner.solve_all(dst, src, guidance)
+            }
+            // SAFETY: the `avx` target feature of `wide` was detected at run time.
+            return unsafe { wide(self, dst, src, guidance) };
+        }
+        self.solve_all(dst, src, guidance)
+    }
+
+    #[inline(always)]
+    fn solve_all(&self, dst: &[f32], src: &[f32], guidance: Guidance) -> Vec<[f64; 4]> {
+        let mut x = self.right_hand_side(dst, src, guidance);
+        self.solve_body(&mut x);
+        x
+    }
+
+    /// The right-hand side of eq. 7 per unknown, in the factor's order.
+    #[inline(always)]
+    fn right_hand_side(&self, dst: &[f32], src: &[f32], guidance: Guidance) -> Vec<[f64; 4]> {
         // Pixels as RGB triples: one bounds check a pixel, not one a channel.
         let (src, dst) = (src.as_chunks::<3>().0, dst.as_chunks::<3>().0);
-        let mut x: Vec<[f64; 4]> = self
-            .cells
+        self.cells
             .iter()
             .zip(&self.neighbours)
             .zip(&self.fixed)
@@ -404,26 +432,7 @@ impl PoissonCloner {
                 }
                 b
             })
-            .collect();
-        self.solve_in_place(&mut x);
-        x
-    }
-
-    /// `x ← A⁻¹ x` by the two triangular solves `L y = x`, `Lᵀ x = y`: four lanes (three
-    /// channels and a zero) per unknown, 256-bit wide where the CPU has AVX (the same
-    /// multiplications and subtractions in the same order, so the same result).
-    fn solve_in_place(&self, x: &mut [[f64; 4]]) {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx") {
-            #[target_feature(enable = "avx")]
-            fn wide(cloner: &PoissonCloner, x: &mut [[f64; 4]]) {
-                cloner.solve_body(x);
-            }
-            // SAFETY: the `avx` target feature of `wide` was detected at run time.
-            unsafe { wide(self, x) };
-            return;
-        }
-        self.solve_body(x);
+            .collect()
     }
 
     #[inline(always)]

@@ -39,12 +39,14 @@ impl I420 {
         let (w, h) = src.dimensions();
         let (w, h) = (w & !1, h & !1);
         let (sy, su, sv) = src.strides();
-        let mut out = Self::new(w, h);
         let (cw, ch) = (w / 2, h / 2);
-        copy_plane(&mut out.y, w, src.y(), sy, w, h);
-        copy_plane(&mut out.u, cw, src.u(), su, cw, ch);
-        copy_plane(&mut out.v, cw, src.v(), sv, cw, ch);
-        out
+        Self {
+            width: w,
+            height: h,
+            y: packed_plane(src.y(), sy, w, h),
+            u: packed_plane(src.u(), su, cw, ch),
+            v: packed_plane(src.v(), sv, cw, ch),
+        }
     }
 
     /// Converts `img` (even dimensions) into `self`, resizing if needed.
@@ -165,6 +167,16 @@ impl I420 {
         copy_plane(&mut self.v[c0..], cw, &part.v, pcw, pcw, pch);
         true
     }
+}
+
+/// The `w × h` samples of `src` (rows `src_stride` apart, starting at the first sample) without
+/// the padding between rows (each byte written once, not zeroed first).
+fn packed_plane(src: &[u8], src_stride: usize, w: usize, h: usize) -> Vec<u8> {
+    let mut out = Vec::with_capacity(w * h);
+    for r in 0..h {
+        out.extend_from_slice(&src[r * src_stride..r * src_stride + w]);
+    }
+    out
 }
 
 /// Copies `w × h` samples from `src` (rows `src_stride` apart) to `dst` (rows `dst_stride`

@@ -63,13 +63,17 @@ pub struct MouthBox {
 /// The map from source points to a crop's pixels ([`MouthBox::source_to_crop_parts`]).
 #[derive(Clone, Copy, Debug)]
 pub struct SourceToCrop {
-    sin: f32,
-    cos: f32,
+    /// Sine of the box's angle.
+    pub sin: f32,
+    /// Cosine of the box's angle.
+    pub cos: f32,
     cx: f32,
     cy: f32,
     scale: f32,
-    half_w: f32,
-    half_h: f32,
+    /// The crop's centre column, `(crop_w − 1) / 2`.
+    pub half_w: f32,
+    /// The crop's centre row, `(crop_h − 1) / 2`.
+    pub half_h: f32,
 }
 
 impl SourceToCrop {
