@@ -394,45 +394,44 @@ impl PoissonCloner {
         x
     }
 
-    /// The right-hand side of eq. 7 per unknown, in the factor's order.
+    /// The right-hand side of eq. 7 per unknown, in the factor's order. (A plain loop: the
+    /// closure of an iterator chain would be compiled apart, outside [`Self::solve_raw`]'s
+    /// AVX.)
     #[inline(always)]
     fn right_hand_side(&self, dst: &[f32], src: &[f32], guidance: Guidance) -> Vec<[f64; 4]> {
         // Pixels as RGB triples: one bounds check a pixel, not one a channel.
         let (src, dst) = (src.as_chunks::<3>().0, dst.as_chunks::<3>().0);
-        self.cells
-            .iter()
-            .zip(&self.neighbours)
-            .zip(&self.fixed)
-            .map(|((&g, nb), &fixed)| {
-                let at = |buf: &[[f32; 3]], g: u32| {
-                    let [r, gr, b] = buf[g as usize];
-                    [r, gr, b, 0.0]
-                };
-                let (sp, dp) = (at(src, g), at(dst, g));
-                let mut b = [0f64; 4];
-                for (k, &q) in nb.iter().enumerate() {
-                    let (sq, dq) = (at(src, q), at(dst, q));
-                    let mut v: [f32; 4] = std::array::from_fn(|c| sp[c] - sq[c]);
-                    if guidance == Guidance::Mixed {
-                        for c in 0..4 {
-                            let vd = dp[c] - dq[c];
-                            if vd.abs() > v[c].abs() {
-                                v[c] = vd;
-                            }
-                        }
-                    }
+        let at = |buf: &[[f32; 3]], g: u32| {
+            let [r, gr, b] = buf[g as usize];
+            [r, gr, b, 0.0]
+        };
+        let mut x = Vec::with_capacity(self.cells.len());
+        for ((&g, nb), &fixed) in self.cells.iter().zip(&self.neighbours).zip(&self.fixed) {
+            let (sp, dp) = (at(src, g), at(dst, g));
+            let mut b = [0f64; 4];
+            for (k, &q) in nb.iter().enumerate() {
+                let (sq, dq) = (at(src, q), at(dst, q));
+                let mut v: [f32; 4] = std::array::from_fn(|c| sp[c] - sq[c]);
+                if guidance == Guidance::Mixed {
                     for c in 0..4 {
-                        b[c] += f64::from(v[c]);
-                    }
-                    if fixed & (1 << k) != 0 {
-                        for c in 0..4 {
-                            b[c] += f64::from(dq[c]);
+                        let vd = dp[c] - dq[c];
+                        if vd.abs() > v[c].abs() {
+                            v[c] = vd;
                         }
                     }
                 }
-                b
-            })
-            .collect()
+                for c in 0..4 {
+                    b[c] += f64::from(v[c]);
+                }
+                if fixed & (1 << k) != 0 {
+                    for c in 0..4 {
+                        b[c] += f64::from(dq[c]);
+                    }
+                }
+            }
+            x.push(b);
+        }
+        x
     }
 
     #[inline(always)]
