@@ -143,22 +143,27 @@ impl SpeakerNorm {
     pub fn features(&self, samples: &[f32], choice: WarpChoice) -> Result<(Features, Adaptation)> {
         let base = MfccExtractor::new(MfccConfig::default())?;
         let t0 = std::time::Instant::now();
-        let (warp, estimated, gain) = match (choice, &self.vtln) {
-            (WarpChoice::Off, _) | (WarpChoice::Auto, None) => (1.0, false, 0.0),
-            (WarpChoice::Fixed(a), _) => (a, false, 0.0),
+        let (warp, estimated, gain, searched) = match (choice, &self.vtln) {
+            (WarpChoice::Off, _) | (WarpChoice::Auto, None) => (1.0, false, 0.0, None),
+            (WarpChoice::Fixed(a), _) => (a, false, 0.0, None),
             // Shorter than one window: no search; the extractor below says what is wrong.
             (WarpChoice::Auto, Some(_)) if base.config().num_frames(samples.len()) == 0 => {
-                (1.0, false, 0.0)
+                (1.0, false, 0.0, None)
             }
             (WarpChoice::Auto, Some(v)) => {
-                let (a, gain) = self.search_warp(v, &base, samples)?;
-                (a, true, gain)
+                let (a, gain, f) = self.search_warp(v, &base, samples)?;
+                (a, true, gain, f)
             }
         };
         let search_secs = t0.elapsed().as_secs_f64();
-        let ex = base.with_warp(warp_of(warp))?;
-        let mut f = ex.mfcc_0_d_a(samples)?;
-        self.normalise(&mut f);
+        let f = match searched {
+            Some(f) => f,
+            None => {
+                let mut f = base.with_warp(warp_of(warp))?.mfcc_0_d_a(samples)?;
+                self.normalise(&mut f);
+                f
+            }
+        };
         Ok((
             f,
             Adaptation {
@@ -177,7 +182,8 @@ impl SpeakerNorm {
         let base = MfccExtractor::new(MfccConfig::default())?;
         match &self.vtln {
             Some(v) if base.config().num_frames(samples.len()) > 0 => {
-                self.search_warp(v, &base, samples).map(Some)
+                let (warp, gain, _) = self.search_warp(v, &base, samples)?;
+                Ok(Some((warp, gain)))
             }
             _ => Ok(None),
         }
@@ -193,10 +199,18 @@ impl SpeakerNorm {
         Ok(ex.mfcc_0_d_a(samples)?)
     }
 
-    /// The maximum-likelihood warp of `samples` under the VTLN GMM and its per-frame gain over
-    /// no warp.
-    fn search_warp(&self, v: &Vtln, base: &MfccExtractor, samples: &[f32]) -> Result<(f64, f64)> {
-        let blocks = search_blocks(base.config().num_frames(samples.len()));
+    /// The maximum-likelihood warp of `samples` under the VTLN GMM, its per-frame gain over no
+    /// warp, and — when the search ran on the whole input — that warp's normalised features
+    /// (bit for bit what [`MfccExtractor::mfcc_0_d_a`] and [`Self::normalise`] give them).
+    fn search_warp(
+        &self,
+        v: &Vtln,
+        base: &MfccExtractor,
+        samples: &[f32],
+    ) -> Result<(f64, f64, Option<Features>)> {
+        let n_frames = base.config().num_frames(samples.len());
+        let blocks = search_blocks(n_frames);
+        let whole = blocks == [(0, n_frames)];
         let shift = base.config().frame_shift;
         let window = base.config().window_size;
         let spectra = blocks
@@ -223,7 +237,7 @@ impl SpeakerNorm {
         let speech: Vec<usize> = (0..c0.len()).filter(|&t| c0[t] >= cut).collect();
         // The GMM's components at all the deciding frames of a warp as one matrix product.
         let packed = Packed::new([Some(&v.gmm)], 0..v.gmm.dim(), true);
-        let score = |alpha: f64| -> Result<f64> {
+        let score = |alpha: f64| -> Result<(f64, Features)> {
             let mut all = if alpha == 1.0 {
                 plain.clone()
             } else {
@@ -240,33 +254,37 @@ impl SpeakerNorm {
                 .chunks_exact(packed.n_components().max(1))
                 .map(log_sum_exp)
                 .sum();
-            Ok(total / speech.len().max(1) as f64)
+            Ok((total / speech.len().max(1) as f64, all))
         };
         let grid = |lo: f64, hi: f64, step: f64| -> Vec<f64> {
             let n = ((hi - lo) / step + 1e-9).floor() as usize;
             (0..=n).map(|k| round2(lo + step * k as f64)).collect()
         };
-        let mut best = (1.0, score(1.0)?);
-        let at_one = best.1;
-        for a in grid(v.min, v.max, v.coarse_step) {
-            let s = score(a)?;
+        let (at_one, one) = score(1.0)?;
+        let mut best = (1.0, at_one);
+        let mut best_features = whole.then_some(one);
+        let consider = |a: f64, best: &mut (f64, f64), kept: &mut Option<Features>| {
+            let (s, f) = score(a)?;
             if s > best.1 {
-                best = (a, s);
+                *best = (a, s);
+                if whole {
+                    *kept = Some(f);
+                }
             }
+            Ok::<_, Error>(())
+        };
+        for a in grid(v.min, v.max, v.coarse_step) {
+            consider(a, &mut best, &mut best_features)?;
         }
         let centre = best.0;
         let lo = (centre - v.coarse_step + v.fine_step).max(v.min);
         let hi = (centre + v.coarse_step - v.fine_step).min(v.max);
         for a in grid(lo, hi, v.fine_step) {
-            if a == centre {
-                continue;
-            }
-            let s = score(a)?;
-            if s > best.1 {
-                best = (a, s);
+            if a != centre {
+                consider(a, &mut best, &mut best_features)?;
             }
         }
-        Ok((best.0, best.1 - at_one))
+        Ok((best.0, best.1 - at_one, best_features))
     }
 
     /// Causal CMVN for live input, started from the training statistics (`None` when the
