@@ -264,6 +264,8 @@ mod sse2_kernels {
         fn WelsVaaSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
         fn WelsMcSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
         fn WelsDecSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
+        fn WelsDeblockSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
+        fn WelsCopySse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
     }
 
     #[test]
@@ -298,6 +300,25 @@ mod sse2_kernels {
         // SAFETY: as above.
         assert_eq!(
             unsafe { WelsDecSse2IntrinsicsMismatches(0x5eed_def0, 30_000) },
+            0
+        );
+    }
+
+    #[test]
+    fn deblocking_filters_give_the_c_filters_results() {
+        // SAFETY: as above. Each round runs the eight filters (luma and chroma, bS < 4 and
+        // bS 4, both edge directions) once.
+        assert_eq!(
+            unsafe { WelsDeblockSse2IntrinsicsMismatches(0x5eed_0db1, 10_000) },
+            0
+        );
+    }
+
+    #[test]
+    fn block_copies_give_the_c_copies_results() {
+        // SAFETY: as above.
+        assert_eq!(
+            unsafe { WelsCopySse2IntrinsicsMismatches(0x5eed_c0de, 2_000) },
             0
         );
     }
