@@ -130,6 +130,10 @@ impl H264Encoder {
             .skip_frames(false)
             .usage_type(UsageType::CameraVideoRealTime)
             .complexity(Complexity::Medium)
+            // The frames are one continuous shot (a base clip played back and forth), and the
+            // key frames come every `intra_period`: the detector would never fire, and its
+            // per-frame analysis is paid for nothing (the streams are byte for byte the same).
+            .scene_change_detect(false)
             .qp(QpRange::new(settings.qp_min, settings.qp_max))
             .intra_frame_period(IntraFramePeriod::from_num_frames(settings.intra_period))
             .num_threads(1)
