@@ -160,23 +160,20 @@ impl DiagGmm {
         if total <= 0.0 || !total.is_finite() {
             return Err(HmmError::InvalidParameter("GMM weights sum to zero".into()));
         }
-        for (i, &m) in means.iter().enumerate() {
-            if !m.is_finite() {
-                return Err(HmmError::NonFinite {
-                    what: "GMM mean",
-                    frame: i / dim,
-                    index: i % dim,
-                });
-            }
+        if let Some(i) = crate::finite::first_non_finite(&means) {
+            return Err(HmmError::NonFinite {
+                what: "GMM mean",
+                frame: i / dim,
+                index: i % dim,
+            });
         }
-        for (i, &v) in vars.iter().enumerate() {
-            if !v.is_finite() || v <= 0.0 {
-                return Err(HmmError::InvalidParameter(format!(
-                    "GMM variance of component {} dimension {} = {v} is not finite and positive",
-                    i / dim,
-                    i % dim
-                )));
-            }
+        if let Some(i) = crate::finite::first_failing(&vars, |v| v.is_finite() && v > 0.0) {
+            return Err(HmmError::InvalidParameter(format!(
+                "GMM variance of component {} dimension {} = {} is not finite and positive",
+                i / dim,
+                i % dim,
+                vars[i]
+            )));
         }
         // Weights that already sum to one (to rounding) are kept as they are: dividing again
         // moves their last bits, and a model must survive serialisation exactly.

@@ -49,6 +49,7 @@
 pub mod align;
 pub mod engine;
 pub mod error;
+pub mod finite;
 pub mod gmm;
 pub mod graph;
 pub mod hmm;

@@ -32,6 +32,7 @@ use crate::linalg::{ridge_solve, row_major};
 use crate::network::{AudioVisualNet, NetworkConfig};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par, Side};
+use mouthsync_hmm::finite::all_finite;
 use mouthsync_hmm::VarianceFloor;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -329,12 +330,9 @@ impl ClgTables {
                 .iter()
                 .all(|&x| (x as usize) < self.sets.len())
             && self.frames.len() == n
-            && self
-                .shared
-                .iter()
-                .chain(&self.proj)
-                .chain(self.sets.iter().flat_map(|s| &s.coef))
-                .all(|x| x.is_finite());
+            && all_finite(&self.shared)
+            && all_finite(&self.proj)
+            && self.sets.iter().all(|s| all_finite(&s.coef));
         if let Some(n) = &self.net {
             n.validate()?;
         }

@@ -20,6 +20,7 @@ use crate::linalg::clear_upper_state;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
 use mouthsync_data::{REGRESSION_WINDOW, STATIC_DIM};
+use mouthsync_hmm::finite::all_finite;
 use mouthsync_hmm::rng::SplitMix64;
 use serde::{Deserialize, Serialize};
 use std::borrow::Borrow;
@@ -237,7 +238,8 @@ impl AudioVisualNet {
                     && l.n_out == want
                     && l.w.len() == l.n_in * l.n_out
                     && l.b.len() == l.n_out
-                    && l.w.iter().chain(&l.b).all(|x| x.is_finite());
+                    && all_finite(&l.w)
+                    && all_finite(&l.b);
                 n_in = l.n_out;
             }
         }
