@@ -200,14 +200,24 @@ pub struct AnimateInput {
     pub gain: f32,
     /// What the decoder noticed (a file that ends early, a float file beyond full scale).
     pub warnings: Vec<String>,
+    /// The decoded packets at the file's own rate, unscaled, when they are at most
+    /// [`HELD_SOUNDTRACK_SAMPLES`]: the soundtrack of a short line then needs no second decode.
+    held: Option<Vec<Vec<f32>>>,
 }
 
-/// Both products of the first pass from the same decoded packets.
+/// Samples of a soundtrack kept from the first pass (4 MB; 21 s at 48 kHz): a line of dialog is
+/// decoded once, a longer file again as its video is written, so memory stays bounded.
+pub const HELD_SOUNDTRACK_SAMPLES: usize = 1 << 20;
+
+/// Both products of the first pass from the same decoded packets, and the packets themselves
+/// while they fit [`HELD_SOUNDTRACK_SAMPLES`].
 struct FirstPass {
     at_16k: mouthsync_audio::ResamplingSink,
     /// Made when the decoder tells the rate.
     energies: mouthsync_render::FrameEnergies,
     fps: f64,
+    held: Option<Vec<Vec<f32>>>,
+    held_samples: usize,
 }
 
 impl mouthsync_audio::MonoSink for FirstPass {
@@ -222,6 +232,12 @@ impl mouthsync_audio::MonoSink for FirstPass {
     fn push(&mut self, mono: &[f32]) -> std::result::Result<(), mouthsync_audio::AudioError> {
         self.at_16k.push(mono)?;
         self.energies.push(mono);
+        self.held_samples += mono.len();
+        if self.held_samples > HELD_SOUNDTRACK_SAMPLES {
+            self.held = None;
+        } else if let Some(h) = &mut self.held {
+            h.push(mono.to_vec());
+        }
         Ok(())
     }
     fn len(&self) -> usize {
@@ -239,6 +255,8 @@ impl AnimateInput {
             at_16k: mouthsync_audio::ResamplingSink::new(16_000)?,
             energies: mouthsync_render::FrameEnergies::new(0, fps),
             fps,
+            held: Some(Vec::new()),
+            held_samples: 0,
         };
         let audio = mouthsync_audio::decode_file_into(path, &mut pass)?;
         let gain = mouthsync_audio::full_scale_gain(pass.at_16k.peak());
@@ -257,13 +275,24 @@ impl AnimateInput {
             n_samples,
             gain,
             warnings,
+            held: pass.held,
         })
     }
 
-    /// The soundtrack of `path` (the file this was read from), decoded again on a thread of
-    /// its own as the encoder asks for it: a few packets are held at a time.
+    /// The soundtrack of `path` (the file this was read from): the packets of the first pass
+    /// if it kept them (once; a second call decodes), otherwise decoded again on a thread of
+    /// its own as the encoder asks for it, a few packets held at a time. Either way the same
+    /// chunks, scaled by the same gain.
     #[must_use]
-    pub fn soundtrack(&self, path: &std::path::Path) -> mouthsync_render::StreamedSoundtrack {
+    pub fn soundtrack(&mut self, path: &std::path::Path) -> mouthsync_render::StreamedSoundtrack {
+        if let Some(held) = self.held.take() {
+            let gain = self.gain;
+            return mouthsync_render::StreamedSoundtrack {
+                sample_rate: self.sample_rate,
+                n_samples: self.n_samples,
+                chunks: Box::new(held.into_iter().map(move |c| Ok(scaled(c, gain)))),
+            };
+        }
         let (tx, rx) = std::sync::mpsc::sync_channel::<std::result::Result<Vec<f32>, String>>(
             SOUNDTRACK_PACKETS,
         );
@@ -308,11 +337,7 @@ impl mouthsync_audio::MonoSink for ChannelSink {
     }
     fn push(&mut self, mono: &[f32]) -> std::result::Result<(), mouthsync_audio::AudioError> {
         self.n += mono.len();
-        let chunk = if self.gain == 1.0 {
-            mono.to_vec()
-        } else {
-            mono.iter().map(|&x| x * self.gain).collect()
-        };
+        let chunk = scaled(mono.to_vec(), self.gain);
         self.tx
             .send(Ok(chunk))
             .map_err(|_| mouthsync_audio::AudioError::Resample {
@@ -323,6 +348,16 @@ impl mouthsync_audio::MonoSink for ChannelSink {
     fn len(&self) -> usize {
         self.n
     }
+}
+
+/// A soundtrack packet brought within full scale by the first pass's gain.
+fn scaled(mut chunk: Vec<f32>, gain: f32) -> Vec<f32> {
+    if gain != 1.0 {
+        for x in &mut chunk {
+            *x *= gain;
+        }
+    }
+    chunk
 }
 
 /// Renders visual parameters (row-major `n100 × 90` at 100 Hz) with the face's compositor (see
