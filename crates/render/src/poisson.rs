@@ -208,11 +208,85 @@ pub struct PoissonCloner {
     neighbours: Vec<[u32; 4]>,
     /// Which of the four neighbours are fixed (bit k for neighbour k).
     fixed: Vec<u8>,
-    /// The Cholesky factor `L` of the Laplacian (`A = L Lᵀ`), column-compressed, each
-    /// column's diagonal first.
+    /// The Cholesky factor `L` of the Laplacian (`A = L Lᵀ`).
+    factor: Triangular,
+}
+
+/// A lower triangular factor kept twice, so that both triangular solves read it in the order
+/// they need and accumulate in registers: `L y = b` row by row (each row's entries in column
+/// order), `Lᵀ x = y` column by column.
+struct Triangular {
+    diag: Vec<f64>,
+    /// Strictly lower entries by row: row `i`'s columns `row_cols[row_ptr[i]..row_ptr[i + 1]]`,
+    /// ascending.
+    row_ptr: Vec<u32>,
+    row_cols: Vec<u32>,
+    row_values: Vec<f64>,
+    /// Strictly lower entries by column, in the factor's own order within a column.
     col_ptr: Vec<u32>,
-    row_idx: Vec<u32>,
-    values: Vec<f64>,
+    col_rows: Vec<u32>,
+    col_values: Vec<f64>,
+}
+
+impl Triangular {
+    /// From a column-compressed factor whose columns hold their diagonal first; `None` unless
+    /// every other entry lies strictly below it.
+    fn new(col_ptr: &[usize], row_idx: &[usize], values: &[f64]) -> Option<Self> {
+        let n = col_ptr.len().checked_sub(1)?;
+        if col_ptr[n] != row_idx.len() || row_idx.len() != values.len() || n > u32::MAX as usize {
+            return None;
+        }
+        let mut diag = Vec::with_capacity(n);
+        let mut counts = vec![0u32; n + 1];
+        let (mut c_ptr, mut c_rows, mut c_values) = (vec![0u32], Vec::new(), Vec::new());
+        for j in 0..n {
+            let (a, b) = (col_ptr[j], col_ptr[j + 1]);
+            if a >= b || b > row_idx.len() || row_idx[a] != j {
+                return None;
+            }
+            diag.push(values[a]);
+            for k in a + 1..b {
+                let i = row_idx[k];
+                if i <= j || i >= n {
+                    return None;
+                }
+                counts[i + 1] += 1;
+                c_rows.push(i as u32);
+                c_values.push(values[k]);
+            }
+            c_ptr.push(c_rows.len() as u32);
+        }
+        for i in 0..n {
+            counts[i + 1] += counts[i];
+        }
+        let row_ptr = counts.clone();
+        let mut at = counts;
+        let mut row_cols = vec![0u32; c_rows.len()];
+        let mut row_values = vec![0f64; c_rows.len()];
+        for j in 0..n {
+            for k in c_ptr[j] as usize..c_ptr[j + 1] as usize {
+                let i = c_rows[k] as usize;
+                let slot = at[i] as usize;
+                row_cols[slot] = j as u32;
+                row_values[slot] = c_values[k];
+                at[i] += 1;
+            }
+        }
+        Some(Self {
+            diag,
+            row_ptr,
+            row_cols,
+            row_values,
+            col_ptr: c_ptr,
+            col_rows: c_rows,
+            col_values: c_values,
+        })
+    }
+
+    /// Stored entries, the diagonal included.
+    fn nnz(&self) -> usize {
+        self.diag.len() + self.col_rows.len()
+    }
 }
 
 impl std::fmt::Debug for PoissonCloner {
@@ -221,7 +295,7 @@ impl std::fmt::Debug for PoissonCloner {
             .field("width", &self.mask.width)
             .field("height", &self.mask.height)
             .field("unknowns", &self.cells.len())
-            .field("factor_nnz", &self.values.len())
+            .field("factor_nnz", &self.factor.nnz())
             .finish()
     }
 }
@@ -308,15 +382,14 @@ impl PoissonCloner {
                     .fold(0u8, |m, k| m | 1 << k)
             })
             .collect();
-        let to_u32 = |v: &[usize]| v.iter().map(|&i| i as u32).collect::<Vec<_>>();
+        let factor = Triangular::new(l.col_ptr(), l.row_idx(), &values)
+            .ok_or_else(|| RenderError::Solver("the factor is not lower triangular".into()))?;
         Ok(Self {
             mask,
             cells,
             neighbours,
             fixed,
-            col_ptr: to_u32(l.col_ptr()),
-            row_idx: to_u32(l.row_idx()),
-            values,
+            factor,
         })
     }
 
@@ -434,37 +507,37 @@ impl PoissonCloner {
         x
     }
 
+    /// `L y = x` then `Lᵀ x = y` in place. Row `i` of the first subtracts its entries' terms
+    /// in column order, exactly the updates a column-by-column solve applies to it in turn.
     #[inline(always)]
     fn solve_body(&self, x: &mut [[f64; 4]]) {
-        let col = |j: usize| self.col_ptr[j] as usize..self.col_ptr[j + 1] as usize;
-        for j in 0..x.len() {
-            let r = col(j);
-            let d = self.values[r.start];
-            let y = x[j].map(|v| v / d);
-            x[j] = y;
-            for (&i, &l) in self.row_idx[r.start + 1..r.end]
-                .iter()
-                .zip(&self.values[r.start + 1..r.end])
-            {
-                let t = &mut x[i as usize];
+        let f = &self.factor;
+        let n = x.len();
+        assert_eq!(n, f.diag.len(), "one value per unknown");
+        for i in 0..n {
+            let r = f.row_ptr[i] as usize..f.row_ptr[i + 1] as usize;
+            let mut s = x[i];
+            for (&j, &l) in f.row_cols[r.clone()].iter().zip(&f.row_values[r]) {
+                // SAFETY: `Triangular::new` keeps only columns `j < i < n` in row `i`.
+                let y = unsafe { *x.get_unchecked(j as usize) };
                 for c in 0..4 {
-                    t[c] -= l * y[c];
+                    s[c] -= l * y[c];
                 }
             }
+            let d = f.diag[i];
+            x[i] = s.map(|v| v / d);
         }
-        for j in (0..x.len()).rev() {
-            let r = col(j);
+        for j in (0..n).rev() {
+            let r = f.col_ptr[j] as usize..f.col_ptr[j + 1] as usize;
             let mut s = x[j];
-            for (&i, &l) in self.row_idx[r.start + 1..r.end]
-                .iter()
-                .zip(&self.values[r.start + 1..r.end])
-            {
-                let t = x[i as usize];
+            for (&i, &l) in f.col_rows[r.clone()].iter().zip(&f.col_values[r]) {
+                // SAFETY: `Triangular::new` keeps only rows `j < i < n` in column `j`.
+                let t = unsafe { *x.get_unchecked(i as usize) };
                 for c in 0..4 {
                     s[c] -= l * t[c];
                 }
             }
-            let d = self.values[r.start];
+            let d = f.diag[j];
             x[j] = s.map(|v| v / d);
         }
     }
@@ -658,6 +731,30 @@ mod tests {
             Err(RenderError::InvalidMask(_))
         ));
         assert!(Mask::new(3, 3, vec![true; 8]).is_err());
+    }
+
+    /// The unchecked reads of the solves rely on the factor's entries lying strictly below the
+    /// diagonal of an `n × n` matrix: anything else is refused.
+    #[test]
+    fn only_lower_triangular_factors_are_taken() {
+        // L = [[2, 0, 0], [1, 3, 0], [0, 4, 5]], by columns with the diagonal first.
+        let good = Triangular::new(&[0, 2, 4, 5], &[0, 1, 1, 2, 2], &[2.0, 1.0, 3.0, 4.0, 5.0])
+            .expect("a lower triangular factor");
+        assert_eq!(
+            (good.nnz(), good.row_cols.as_slice()),
+            (5, [0u32, 1].as_slice())
+        );
+        for (ptr, rows) in [
+            (&[0, 2, 4, 5][..], &[0, 1, 1, 0, 2][..]), // an entry above the diagonal
+            (&[0, 2, 4, 5][..], &[0, 3, 1, 2, 2][..]), // a row beyond the matrix
+            (&[0, 2, 4, 5][..], &[1, 0, 1, 2, 2][..]), // a column not led by its diagonal
+            (&[0, 2, 4, 6][..], &[0, 1, 1, 2, 2][..]), // more entries declared than stored
+        ] {
+            assert!(
+                Triangular::new(ptr, rows, &[1.0; 5]).is_none(),
+                "{ptr:?} {rows:?}"
+            );
+        }
     }
 
     /// The unknowns satisfy the discrete Poisson equation exactly (residual check on
