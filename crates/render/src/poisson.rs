@@ -204,6 +204,8 @@ pub struct PoissonCloner {
     mask: Mask,
     /// Grid index (row-major) of each unknown.
     cells: Vec<u32>,
+    /// Grid column and row of each unknown (a division per pixel saved at every paste).
+    cell_xy: Vec<[u32; 2]>,
     /// Grid indices of the four neighbours of each unknown.
     neighbours: Vec<[u32; 4]>,
     /// Which of the four neighbours are fixed (bit k for neighbour k).
@@ -384,9 +386,14 @@ impl PoissonCloner {
             .collect();
         let factor = Triangular::new(l.col_ptr(), l.row_idx(), &values)
             .ok_or_else(|| RenderError::Solver("the factor is not lower triangular".into()))?;
+        let cell_xy = cells
+            .iter()
+            .map(|&g| [g % w as u32, g / w as u32])
+            .collect();
         Ok(Self {
             mask,
             cells,
+            cell_xy,
             neighbours,
             fixed,
             factor,
@@ -565,25 +572,20 @@ impl PoissonCloner {
         }
         check_bounds(dst, x0, y0, w, h)?;
         let (dw, _) = dst.dimensions();
-        let (w, h) = (w as usize, h as usize);
-        let mut grid = vec![0f32; 3 * w * h];
+        let (w, h, dw) = (w as usize, h as usize, dw as usize);
+        let corner = y0 as usize * dw + x0 as usize;
+        let mut grid = Vec::with_capacity(3 * w * h);
         {
             let raw = dst.as_raw();
             for y in 0..h {
-                let row = ((y0 as usize + y) * dw as usize + x0 as usize) * 3;
-                for (o, &v) in grid[3 * y * w..3 * (y + 1) * w]
-                    .iter_mut()
-                    .zip(&raw[row..row + 3 * w])
-                {
-                    *o = f32::from(v);
-                }
+                let row = 3 * (corner + y * dw);
+                grid.extend(raw[row..row + 3 * w].iter().map(|&v| f32::from(v)));
             }
         }
         let x = self.solve_raw(&grid, src.as_raw(), guidance);
         let raw: &mut [u8] = dst;
-        for (&g, v) in self.cells.iter().zip(&x) {
-            let (gx, gy) = (g as usize % w, g as usize / w);
-            let o = ((y0 as usize + gy) * dw as usize + x0 as usize + gx) * 3;
+        for (&[gx, gy], v) in self.cell_xy.iter().zip(&x) {
+            let o = 3 * (corner + gy as usize * dw + gx as usize);
             for c in 0..3 {
                 raw[o + c] = to_byte_f64(v[c]);
             }
