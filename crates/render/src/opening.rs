@@ -37,18 +37,22 @@ pub fn mouth_opening(crop: &RgbImage) -> f32 {
     if w < 8 || h < 8 {
         return 0.0;
     }
-    let raw = crop.as_raw();
-    let mut lum = Vec::with_capacity(w * h);
-    let mut ph = Vec::with_capacity(w * h);
+    let pixels = crop.as_raw().as_chunks::<3>().0;
     // A pixel's luminance is its channel sum over 3, so its order statistics are those of
     // the sums (766 values): read from their histogram, exactly the values a sort gives.
     let mut counts = [0u32; 766];
-    for px in raw.chunks_exact(3) {
-        let (r, g, b) = (f32::from(px[0]), f32::from(px[1]), f32::from(px[2]));
-        counts[usize::from(px[0]) + usize::from(px[1]) + usize::from(px[2])] += 1;
-        lum.push((r + g + b) / 3.0);
-        ph.push(r / (r + g + 1.0));
+    for &[r, g, b] in pixels {
+        counts[usize::from(r) + usize::from(g) + usize::from(b)] += 1;
     }
+    // Apart from the histogram's scattered counts, so that the divisions run in vectors.
+    let lum: Vec<f32> = pixels
+        .iter()
+        .map(|&[r, g, b]| (f32::from(r) + f32::from(g) + f32::from(b)) / 3.0)
+        .collect();
+    let ph: Vec<f32> = pixels
+        .iter()
+        .map(|&[r, g, _]| f32::from(r) / (f32::from(r) + f32::from(g) + 1.0))
+        .collect();
     let n = lum.len();
     let skin_lum = luminance_at(&counts, n * 3 / 4);
     if skin_lum < 8.0 {
