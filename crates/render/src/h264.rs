@@ -270,6 +270,8 @@ mod sse2_kernels {
         fn WelsDecSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
         fn WelsDeblockSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
         fn WelsCopySse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
+        fn WelsEncBsSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
+        fn WelsDecBsSse2IntrinsicsMismatches(seed: u64, rounds: i32) -> i32;
     }
 
     #[test]
@@ -323,6 +325,24 @@ mod sse2_kernels {
         // SAFETY: as above.
         assert_eq!(
             unsafe { WelsCopySse2IntrinsicsMismatches(0x5eed_c0de, 2_000) },
+            0
+        );
+    }
+
+    #[test]
+    fn encoder_boundary_strengths_give_the_c_strengths() {
+        // SAFETY: as above.
+        assert_eq!(
+            unsafe { WelsEncBsSse2IntrinsicsMismatches(0x5eed_0b5e, 100_000) },
+            0
+        );
+    }
+
+    #[test]
+    fn decoder_boundary_strengths_give_the_c_strengths() {
+        // SAFETY: as above. Each round compares the left and the top edge.
+        assert_eq!(
+            unsafe { WelsDecBsSse2IntrinsicsMismatches(0x5eed_0b5d, 100_000) },
             0
         );
     }
