@@ -29,9 +29,18 @@ pub const HUGE_HEAP: usize = 64 << 20;
 const HUGE_PAGE: usize = 2 << 20;
 
 /// Sets the thresholds above and reserves the huge-page heap (glibc on Linux; elsewhere the
-/// system allocator is left as it is). Returns whether the thresholds were set; the huge pages
-/// are a request the kernel may decline.
+/// system allocator is left as it is): the first thing `main` does, before any other thread.
+/// Returns whether the thresholds were set; the huge pages are a request the kernel may decline
+/// (`tests/memory.rs` counts the faults of a run).
 pub fn tune() -> bool {
+    let set = set_thresholds();
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    reserve_huge_heap();
+    set
+}
+
+/// Sets [`MMAP_THRESHOLD`] and [`TRIM_THRESHOLD`]; returns whether both were taken.
+fn set_thresholds() -> bool {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     {
         // SAFETY: `mallopt` only changes the allocator's parameters, under the allocator's own
@@ -39,7 +48,6 @@ pub fn tune() -> bool {
         // 32 MiB on 64-bit, the trim threshold any size).
         let mmap = unsafe { libc::mallopt(libc::M_MMAP_THRESHOLD, MMAP_THRESHOLD as libc::c_int) };
         let trim = unsafe { libc::mallopt(libc::M_TRIM_THRESHOLD, TRIM_THRESHOLD as libc::c_int) };
-        reserve_huge_heap();
         mmap == 1 && trim == 1
     }
     #[cfg(not(all(target_os = "linux", target_env = "gnu")))]
@@ -96,7 +104,9 @@ mod tests {
             assert_eq!(unsafe { libc::getrusage(libc::RUSAGE_THREAD, &mut u) }, 0);
             u.ru_minflt
         }
-        assert!(tune());
+        // The thresholds alone: the huge-page heap is one arena for all threads, which in a
+        // test process would be shared with the other tests' threads running beside this one.
+        assert!(set_thresholds());
         // Below the mmap threshold, above glibc's initial 128 kB one.
         let size = 2 << 20;
         let touch = || {
