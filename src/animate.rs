@@ -290,7 +290,7 @@ impl AnimateInput {
             return mouthsync_render::StreamedSoundtrack {
                 sample_rate: self.sample_rate,
                 n_samples: self.n_samples,
-                chunks: Box::new(held.into_iter().map(move |c| Ok(scaled(c, gain)))),
+                chunks: Box::new(held.into_iter().map(move |c| Ok(scaled(&c, gain)))),
             };
         }
         let (tx, rx) = std::sync::mpsc::sync_channel::<std::result::Result<Vec<f32>, String>>(
@@ -337,7 +337,7 @@ impl mouthsync_audio::MonoSink for ChannelSink {
     }
     fn push(&mut self, mono: &[f32]) -> std::result::Result<(), mouthsync_audio::AudioError> {
         self.n += mono.len();
-        let chunk = scaled(mono.to_vec(), self.gain);
+        let chunk = scaled(mono, self.gain);
         self.tx
             .send(Ok(chunk))
             .map_err(|_| mouthsync_audio::AudioError::Resample {
@@ -350,14 +350,14 @@ impl mouthsync_audio::MonoSink for ChannelSink {
     }
 }
 
-/// A soundtrack packet brought within full scale by the first pass's gain.
-fn scaled(mut chunk: Vec<f32>, gain: f32) -> Vec<f32> {
-    if gain != 1.0 {
-        for x in &mut chunk {
-            *x *= gain;
-        }
+/// A soundtrack packet brought within full scale by the first pass's gain (one pass: copied
+/// and scaled together).
+fn scaled(mono: &[f32], gain: f32) -> Vec<f32> {
+    if gain == 1.0 {
+        mono.to_vec()
+    } else {
+        mono.iter().map(|&x| x * gain).collect()
     }
-    chunk
 }
 
 /// Renders visual parameters (row-major `n100 × 90` at 100 Hz) with the face's compositor (see
