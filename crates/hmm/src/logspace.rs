@@ -13,10 +13,26 @@ const LANES: usize = 8;
 const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
 const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
 
-/// `Σ c_i x^i` from the highest coefficient down (Horner), without fused multiply–add.
+/// `Σ c_i x^i` (`lowest_first`) by Estrin's scheme, without fused multiply–add: pairs
+/// `c_2i + c_2i+1 x`, then pairs of those with `x²`, `x⁴`, … The dependency chain is
+/// logarithmic in the degree rather than linear (Horner's), so the SIMD lanes of a loop are
+/// not waiting on one another's latency; for the small `|x|` of the reductions below the
+/// rounding is Horner's.
 #[inline(always)]
-fn horner(x: f64, highest_first: &[f64]) -> f64 {
-    highest_first.iter().fold(0.0, |p, &c| p * x + c)
+fn estrin<const N: usize>(x: f64, lowest_first: [f64; N]) -> f64 {
+    let mut c = lowest_first;
+    let (mut n, mut power) = (N, x);
+    while n > 1 {
+        for i in 0..n / 2 {
+            c[i] = c[2 * i] + c[2 * i + 1] * power;
+        }
+        if n % 2 == 1 {
+            c[n / 2] = c[n - 1];
+        }
+        n = n.div_ceil(2);
+        power *= power;
+    }
+    c[0]
 }
 
 /// Log-ratios below this are dropped from sums of probabilities: `e^-40 ≈ 4e-18`, below the
@@ -32,28 +48,31 @@ pub fn exp_nonpositive(x: f64) -> f64 {
     const ROUND: f64 = 6_755_399_441_055_744.0;
     let keep = x >= NEGLIGIBLE_LOG_RATIO;
     let x = if keep { x } else { 0.0 };
-    let n = (x * std::f64::consts::LOG2_E + ROUND) - ROUND;
+    let rounded = x * std::f64::consts::LOG2_E + ROUND;
+    let n = rounded - ROUND;
     let r = (x - n * LN2_HI) - n * LN2_LO;
-    let p = horner(
+    // The four lowest terms by Horner's steps, whose last roundings set the accuracy; the
+    // higher ones, each below 2^-7 of the result, by Estrin's scheme.
+    let high = estrin(
         r,
-        &[
-            1.0 / 479_001_600.0,
-            1.0 / 39_916_800.0,
-            1.0 / 3_628_800.0,
-            1.0 / 362_880.0,
-            1.0 / 40_320.0,
-            1.0 / 5_040.0,
-            1.0 / 720.0,
-            1.0 / 120.0,
+        [
             1.0 / 24.0,
-            1.0 / 6.0,
-            0.5,
-            1.0,
-            1.0,
+            1.0 / 120.0,
+            1.0 / 720.0,
+            1.0 / 5_040.0,
+            1.0 / 40_320.0,
+            1.0 / 362_880.0,
+            1.0 / 3_628_800.0,
+            1.0 / 39_916_800.0,
+            1.0 / 479_001_600.0,
         ],
     );
-    // n ∈ [−58, 0]: 2^n is a normal number.
-    let scale = f64::from_bits(((n as i64 + 1023) as u64) << 52);
+    let p = 1.0 + r * (1.0 + r * (0.5 + r * (1.0 / 6.0 + r * high)));
+    // n ∈ [−58, 0]: 2^n is a normal number. `ROUND + n` is exact (its ulp is 1), so its bits
+    // are ROUND's plus n: the exponent field comes from integer lanes, with no float-to-integer
+    // conversion (which AVX2 has only for scalars).
+    let n_bits = rounded.to_bits().wrapping_sub(ROUND.to_bits());
+    let scale = f64::from_bits(n_bits.wrapping_add(1023) << 52);
     if keep {
         p * scale
     } else {
@@ -66,30 +85,36 @@ pub fn exp_nonpositive(x: f64) -> f64 {
 /// `|f| ≤ 0.172`, from its odd series to `f^23` (remainder < 1e-18).
 #[inline(always)]
 pub fn ln_normal(x: f64) -> f64 {
+    // 2^52 + k for an integer k < 2^52 has k as its mantissa bits: the biased exponent becomes
+    // a float with no integer-to-float conversion (which AVX2 has only for scalars).
+    const TWO_52: f64 = 4_503_599_627_370_496.0;
     let bits = x.to_bits();
-    let e = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    let biased = f64::from_bits(TWO_52.to_bits() | ((bits >> 52) & 0x7ff)) - TWO_52;
     let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
     let big = m > std::f64::consts::SQRT_2;
-    let (m, e) = if big { (m * 0.5, e + 1) } else { (m, e) };
+    let (m, e) = if big {
+        (m * 0.5, biased - 1022.0)
+    } else {
+        (m, biased - 1023.0)
+    };
     let f = (m - 1.0) / (m + 1.0);
     let s = f * f;
-    let p = horner(
+    let p = estrin(
         s,
-        &[
-            1.0 / 23.0,
-            1.0 / 21.0,
-            1.0 / 19.0,
-            1.0 / 17.0,
-            1.0 / 15.0,
-            1.0 / 13.0,
-            1.0 / 11.0,
-            1.0 / 9.0,
-            1.0 / 7.0,
-            1.0 / 5.0,
+        [
             1.0 / 3.0,
+            1.0 / 5.0,
+            1.0 / 7.0,
+            1.0 / 9.0,
+            1.0 / 11.0,
+            1.0 / 13.0,
+            1.0 / 15.0,
+            1.0 / 17.0,
+            1.0 / 19.0,
+            1.0 / 21.0,
+            1.0 / 23.0,
         ],
     );
-    let e = e as f64;
     // 2f(1 + s·P) = 2f + 2f·s·P: the leading term kept apart for its precision.
     let two_f = 2.0 * f;
     e * LN2_HI + (two_f + (two_f * s * p + e * LN2_LO))
@@ -205,6 +230,40 @@ pub fn exp_shifted(xs: &[f64], m: f64, out: &mut Vec<f64>) {
         return unsafe { exp_shifted_avx2(xs, m, out) };
     }
     exp_shifted_body(xs, m, out)
+}
+
+#[inline(always)]
+fn add_exp_shifted_body(xs: &[f64], shifts: &[f64], acc: &mut [f64]) {
+    for ((a, &x), &m) in acc.iter_mut().zip(xs).zip(shifts) {
+        *a += exp_nonpositive(x - m);
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn add_exp_shifted_avx2(xs: &[f64], shifts: &[f64], acc: &mut [f64]) {
+    add_exp_shifted_body(xs, shifts, acc)
+}
+
+/// `acc[i] += exp(xs[i] − shifts[i])` (0 below [`NEGLIGIBLE_LOG_RATIO`]), each shift at least
+/// its term: one rank of many log-sum-exps at once, element `i` of each rank belonging to sum
+/// `i`. Over the shortest of the three slices.
+///
+/// ```
+/// use mouthsync_hmm::logspace::add_exp_shifted_each;
+/// let mut acc = vec![0.0, 1.0];
+/// add_exp_shifted_each(&[0.0, -1.0], &[0.0, 0.0], &mut acc);
+/// add_exp_shifted_each(&[2f64.ln(), f64::NEG_INFINITY], &[2f64.ln(), 0.0], &mut acc);
+/// assert_eq!(acc[0], 2.0);
+/// assert!((acc[1] - (1.0 + (-1f64).exp())).abs() < 1e-15);
+/// ```
+pub fn add_exp_shifted_each(xs: &[f64], shifts: &[f64], acc: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if has_avx2() {
+        // SAFETY: AVX2 was detected on this machine.
+        return unsafe { add_exp_shifted_avx2(xs, shifts, acc) };
+    }
+    add_exp_shifted_body(xs, shifts, acc)
 }
 
 #[cfg(test)]

@@ -293,7 +293,7 @@ impl AudioVisualNet {
         let inner = fast.map_or(0..0, |f| f.frames.clone());
         let p = self.cfg.input_dim();
         let share = 1.0 / self.members.len() as f32;
-        let mut acts = Vec::new();
+        let (mut acts, mut scratch) = (Vec::new(), Vec::new());
         for (range, statics) in [
             (0..inner.start, None),
             (inner.clone(), fast),
@@ -310,9 +310,13 @@ impl AudioVisualNet {
                 }
                 for (m, layers) in self.members.iter().enumerate() {
                     let first = statics.map_or(&layers[0], |f| &f.layers[m]);
-                    forward_into(first, &layers[1..], &x[..n * width], n, &mut acts);
-                    if let Some(last) = acts.last() {
-                        y.iter_mut().zip(last).for_each(|(o, &v)| *o += share * v);
+                    // `validate`: every member has a hidden layer and an output layer.
+                    let Some((output, hidden)) = layers[1..].split_last() else {
+                        continue;
+                    };
+                    layers_into(first, hidden, &x[..n * width], n, &mut acts, false);
+                    if let Some(h) = acts.last() {
+                        add_output(output, h, n, share, &mut y, &mut scratch);
                     }
                 }
                 for (i, row) in y.chunks_exact(VISUAL_DIM).enumerate() {
@@ -836,6 +840,19 @@ fn forward(first: &Dense, rest: &[Dense], x: &[f32], n: usize) -> Vec<Vec<f32>> 
 
 /// [`forward`] into `acts`, whose buffers are reused from call to call.
 fn forward_into(first: &Dense, rest: &[Dense], x: &[f32], n: usize, acts: &mut Vec<Vec<f32>>) {
+    layers_into(first, rest, x, n, acts, true);
+}
+
+/// `n` rows through `first` then `rest` into `acts` (one buffer a layer, reused): ReLU after
+/// every layer, except after the last one when `linear_last`.
+fn layers_into(
+    first: &Dense,
+    rest: &[Dense],
+    x: &[f32],
+    n: usize,
+    acts: &mut Vec<Vec<f32>>,
+    linear_last: bool,
+) {
     let depth = 1 + rest.len();
     acts.resize_with(depth, Vec::new);
     for (li, l) in std::iter::once(first).chain(rest).enumerate() {
@@ -846,7 +863,7 @@ fn forward_into(first: &Dense, rest: &[Dense], x: &[f32], n: usize, acts: &mut V
         y.truncate(n * l.n_out);
         y.resize(n * l.n_out, 0.0);
         gemm(y, input, &l.w, n, l.n_in, l.n_out);
-        let relu = li + 1 < depth;
+        let relu = !linear_last || li + 1 < depth;
         for row in y.chunks_exact_mut(l.n_out) {
             for (v, &b) in row.iter_mut().zip(&l.b) {
                 *v += b;
@@ -856,6 +873,75 @@ fn forward_into(first: &Dense, rest: &[Dense], x: &[f32], n: usize, acts: &mut V
             }
         }
     }
+}
+
+/// `y += share · (h W + b)` row by row over the non-zero entries of `h`, found eight at a
+/// time; `acc`: `out.n_out` values of scratch.
+#[inline(always)]
+fn add_sparse_rows(out: &Dense, h: &[f32], share: f32, y: &mut [f32], acc: &mut [f32]) {
+    const GROUP: usize = 8;
+    for (yr, hr) in y.chunks_exact_mut(out.n_out).zip(h.chunks_exact(out.n_in)) {
+        acc.iter_mut().for_each(|a| *a = 0.0);
+        for (g, group) in hr.chunks(GROUP).enumerate() {
+            // Any bit but the sign set: a non-zero (or NaN) entry, whose row is added (`!=`
+            // holds for NaN too, so it propagates as through the product).
+            if group.iter().fold(0u32, |a, &v| a | (v.to_bits() << 1)) == 0 {
+                continue;
+            }
+            for (j, &hi) in group.iter().enumerate() {
+                if hi != 0.0 {
+                    let i = g * GROUP + j;
+                    let w = &out.w[i * out.n_out..(i + 1) * out.n_out];
+                    acc.iter_mut().zip(w).for_each(|(a, &wv)| *a += hi * wv);
+                }
+            }
+        }
+        for ((o, &a), &b) in yr.iter_mut().zip(acc.iter()).zip(&out.b) {
+            *o += share * (a + b);
+        }
+    }
+}
+
+/// [`add_sparse_rows`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn add_sparse_rows_avx2(out: &Dense, h: &[f32], share: f32, y: &mut [f32], acc: &mut [f32]) {
+    add_sparse_rows(out, h, share, y, acc)
+}
+
+/// Densest last hidden layer (non-zero fraction) for which the output layer is summed over
+/// the non-zero inputs rather than as a matrix product.
+const SPARSE_OUTPUT_DENSITY: f64 = 0.2;
+
+/// `y += share · (h W + b)` for the `n` rows of `h`, the last hidden layer's outputs (`y`:
+/// `n × out.n_out`). ReLU leaves most of them at exactly zero (98 % in the shipped networks, on
+/// speech), so a sparse block adds the weight rows of its non-zero inputs only; a dense one is
+/// a matrix product into `scratch`.
+fn add_output(out: &Dense, h: &[f32], n: usize, share: f32, y: &mut [f32], scratch: &mut Vec<f32>) {
+    let h = &h[..n * out.n_in];
+    let nonzero = h.iter().filter(|&&v| v != 0.0).count();
+    if nonzero as f64 > SPARSE_OUTPUT_DENSITY * h.len() as f64 {
+        scratch.truncate(n * out.n_out);
+        scratch.resize(n * out.n_out, 0.0);
+        gemm(scratch, h, &out.w, n, out.n_in, out.n_out);
+        for (yr, vr) in y
+            .chunks_exact_mut(out.n_out)
+            .zip(scratch.chunks_exact(out.n_out))
+        {
+            for ((o, &v), &b) in yr.iter_mut().zip(vr).zip(&out.b) {
+                *o += share * (v + b);
+            }
+        }
+        return;
+    }
+    scratch.truncate(out.n_out);
+    scratch.resize(out.n_out, 0.0);
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: AVX2 was detected on this machine.
+        return unsafe { add_sparse_rows_avx2(out, h, share, y, scratch) };
+    }
+    add_sparse_rows(out, h, share, y, scratch)
 }
 
 /// Gradient of the loss of one shard (`x`: `n × p` windows, `y`: `n × 90` normalised targets)
@@ -1148,6 +1234,47 @@ mod tests {
                 }
             }
             assert!(checked > 20);
+        }
+    }
+
+    #[test]
+    fn the_output_layer_is_the_same_sum_over_sparse_and_dense_inputs() {
+        let mut rng = SplitMix64::new(11);
+        // 53 inputs: the groups of eight end in a partial one.
+        let (n, n_in, n_out) = (37, 53, VISUAL_DIM);
+        let out = Dense {
+            n_in,
+            n_out,
+            w: (0..n_in * n_out).map(|_| rng.normal() as f32).collect(),
+            b: (0..n_out).map(|_| rng.normal() as f32).collect(),
+        };
+        let share = 1.0 / 3.0;
+        // 3 % non-zero as the shipped networks' last hidden layer on speech (the sums over the
+        // non-zero inputs), and 60 % (the matrix product); negative zeros among the zeros.
+        for density in [0.03, 0.6] {
+            let h: Vec<f32> = (0..n * n_in)
+                .map(|i| match rng.uniform() < density {
+                    true => (rng.uniform() * 3.0) as f32,
+                    false if i % 5 == 0 => -0.0,
+                    false => 0.0,
+                })
+                .collect();
+            let mut y = vec![0.25f32; n * n_out];
+            add_output(&out, &h, n, share, &mut y, &mut Vec::new());
+            for t in 0..n {
+                for d in 0..n_out {
+                    let sum: f64 = (0..n_in)
+                        .map(|i| f64::from(h[t * n_in + i]) * f64::from(out.w[i * n_out + d]))
+                        .sum::<f64>()
+                        + f64::from(out.b[d]);
+                    let want = 0.25 + f64::from(share) * sum;
+                    let got = f64::from(y[t * n_out + d]);
+                    assert!(
+                        (got - want).abs() < 1e-5 * (1.0 + want.abs()),
+                        "{t} {d}: {got} {want}"
+                    );
+                }
+            }
         }
     }
 

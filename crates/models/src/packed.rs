@@ -7,7 +7,10 @@
 //! `c_k = ln w_k − ½ (D ln 2π + Σ_d ln σ²_kd)` (without `ln w_k` for a factor that leaves the
 //! weight to another); the quadratic form runs over [`LANES`] independent accumulators so that
 //! the compiler vectorises it. For many frames at once the same log-likelihoods are one matrix
-//! product, `[x, x²] · [Σ⁻¹μ, −½Σ⁻¹]ᵀ + (c_k − ½ μᵀΣ⁻¹μ)` ([`Packed::block_lls`]).
+//! product, `[x, x²] · [Σ⁻¹μ, −½Σ⁻¹]ᵀ + (c_k − ½ μᵀΣ⁻¹μ)` ([`Packed::block_lls`]), whose columns
+//! are ordered by rank within the set (every set's first component, then every set's second, …)
+//! so that the log-sum-exps of all sets run as vector passes, one rank at a time
+//! ([`Packed::set_lls`]).
 
 use mouthsync_hmm::{log_sum_exp, DiagGmm, LN_2PI};
 use std::ops::Range;
@@ -40,8 +43,7 @@ pub(crate) fn quad(x: &[f64], mu: &[f64], iv: &[f64]) -> f64 {
 /// Scratch of [`Packed::set_lls`].
 #[derive(Default)]
 pub(crate) struct SetScratch {
-    shifted: Vec<f64>,
-    lin: Vec<f64>,
+    shifts: Vec<f64>,
     sums: Vec<f64>,
 }
 
@@ -57,9 +59,12 @@ pub struct Packed {
     means: Vec<f64>,
     iv: Vec<f64>,
     ivmu: Vec<f64>,
-    /// `[Σ⁻¹μ, −½Σ⁻¹]` of every component: `n_components × 2·dim` row-major.
+    /// Components of the largest set: the ranks of [`Self::block_lls`]'s columns.
+    width: usize,
+    /// `[Σ⁻¹μ, −½Σ⁻¹]` of every column of [`Self::block_lls`] (rank-major; zeros where a set
+    /// has no component of that rank): `width · n_sets × 2·dim` row-major.
     expanded: Vec<f64>,
-    /// `c_k − ½ μᵀΣ⁻¹μ` of every component.
+    /// `c_k − ½ μᵀΣ⁻¹μ` of every column (`-inf` where a set has no component of that rank).
     expanded_konst: Vec<f64>,
 }
 
@@ -87,7 +92,30 @@ impl Packed {
             }
             p.start.push(p.konst.len());
         }
+        p.expand();
         p
+    }
+
+    /// Reorders the matrix-product form, pushed component by component, into
+    /// [`Self::block_lls`]'s columns.
+    fn expand(&mut self) {
+        let (n_sets, row) = (self.n_sets(), 2 * self.dim);
+        self.width = (0..n_sets)
+            .map(|s| self.components(s).len())
+            .max()
+            .unwrap_or(0);
+        let mut expanded = vec![0.0; self.width * n_sets * row];
+        let mut konst = vec![f64::NEG_INFINITY; self.width * n_sets];
+        for s in 0..n_sets {
+            for (rank, k) in self.components(s).enumerate() {
+                let col = rank * n_sets + s;
+                expanded[col * row..(col + 1) * row]
+                    .copy_from_slice(&self.expanded[k * row..(k + 1) * row]);
+                konst[col] = self.expanded_konst[k];
+            }
+        }
+        self.expanded = expanded;
+        self.expanded_konst = konst;
     }
 
     fn push_component(&mut self, g: &DiagGmm, k: usize, dims: Range<usize>, weighted: bool) {
@@ -176,13 +204,15 @@ impl Packed {
     }
 
     /// The log-likelihoods of every component at each of `n` frames `x` (row-major
-    /// `n × dim`): `out` becomes row-major `n × n_components`. One matrix product, so the cost
-    /// per component is a fraction of [`Self::component_ll`]'s; the expanded form sums terms of
-    /// a few hundred nats in `f64`, so it agrees with the direct form to ~1e-12.
+    /// `n × dim`): `out` becomes row-major `n × `[`Self::n_columns`], column `r · n_sets + s`
+    /// the rank-`r` component of set `s` (`-inf` where the set has fewer; [`Self::column_of`]).
+    /// One matrix product, so the cost per component is a fraction of
+    /// [`Self::component_ll`]'s; the expanded form sums terms of a few hundred nats in `f64`, so
+    /// it agrees with the direct form to ~1e-12.
     pub fn block_lls(&self, x: &[f32], n: usize, out: &mut Vec<f64>) {
         use faer::linalg::matmul::matmul;
         use faer::{Accum, MatMut, MatRef, Par};
-        let (d, k) = (self.dim, self.n_components());
+        let (d, k) = (self.dim, self.n_columns());
         let mut phi = Vec::with_capacity(n * 2 * d);
         for row in x.chunks_exact(d).take(n) {
             phi.extend(row.iter().map(|&v| f64::from(v)));
@@ -208,41 +238,45 @@ impl Packed {
         crate::linalg::clear_upper_state();
     }
 
+    /// Columns of [`Self::block_lls`]: the largest set's components times the sets.
+    pub fn n_columns(&self) -> usize {
+        self.width * self.n_sets()
+    }
+
+    /// The column of [`Self::block_lls`] that holds component `k` (of any set).
+    pub fn column_of(&self, k: usize) -> usize {
+        // The set whose components begin at or before `k`: the last such start.
+        let s = self.start.partition_point(|&b| b <= k).saturating_sub(1);
+        (k - self.start[s]) * self.n_sets() + s
+    }
+
     /// `ln p(x | set s)` of every set from a row of [`Self::block_lls`] (one frame's component
     /// log-likelihoods), into `out` (resized to [`Self::n_sets`]; `-inf` for a set without
-    /// components). The exponentials of all components run as one vector pass, each shifted by
-    /// its set's largest.
+    /// components). Rank by rank over all sets at once: the sets' largest terms, then the sum
+    /// of every term's exponential shifted by its set's largest, then their logarithms.
     pub(crate) fn set_lls(&self, row: &[f64], out: &mut Vec<f64>, scratch: &mut SetScratch) {
-        let SetScratch { shifted, lin, sums } = scratch;
-        let row = &row[..self.n_components()];
+        let SetScratch { shifts, sums } = scratch;
+        let n_sets = self.n_sets();
+        let row = &row[..self.n_columns()];
         out.clear();
-        // The sets cover every component, so each element is written below.
-        shifted.truncate(row.len());
-        shifted.resize(row.len(), 0.0);
-        // Sets have a handful of components each: one pass over the set boundaries, no
-        // per-set allocation checks.
-        for w in self.start.windows(2) {
-            let (r, o) = (&row[w[0]..w[1]], &mut shifted[w[0]..w[1]]);
-            let mut m = f64::NEG_INFINITY;
-            for &v in r {
-                if v > m {
-                    m = v;
-                }
-            }
-            out.push(m);
-            // A set whose components are all impossible adds zeros (its sum stays 0).
-            let m = if m == f64::NEG_INFINITY { 0.0 } else { m };
-            for (o, &v) in o.iter_mut().zip(r) {
-                *o = v - m;
+        out.resize(n_sets, f64::NEG_INFINITY);
+        // `f64::max` ignores NaN, so a NaN term does not become its set's largest.
+        for rank in row.chunks_exact(n_sets.max(1)) {
+            for (m, &v) in out.iter_mut().zip(rank) {
+                *m = m.max(v);
             }
         }
-        mouthsync_hmm::logspace::exp_shifted(shifted, 0.0, lin);
-        sums.clear();
-        sums.extend(
-            self.start
-                .windows(2)
-                .map(|w| lin[w[0]..w[1]].iter().sum::<f64>()),
+        // A set whose components are all impossible adds zeros (its sum stays 0).
+        shifts.clear();
+        shifts.extend(
+            out.iter()
+                .map(|&m| if m == f64::NEG_INFINITY { 0.0 } else { m }),
         );
+        sums.clear();
+        sums.resize(n_sets, 0.0);
+        for rank in row.chunks_exact(n_sets.max(1)) {
+            mouthsync_hmm::logspace::add_exp_shifted_each(rank, shifts, sums);
+        }
         mouthsync_hmm::logspace::ln_each(sums);
         for (o, &l) in out.iter_mut().zip(sums.iter()) {
             if *o > f64::NEG_INFINITY {
@@ -325,13 +359,37 @@ mod tests {
             .collect();
         let mut out = Vec::new();
         p.block_lls(&x, frames, &mut out);
-        assert_eq!(out.len(), frames * p.n_components());
-        let mut xp = Vec::new();
+        // Four ranks (the largest set's components) of three sets.
+        assert_eq!(p.n_columns(), 12);
+        assert_eq!(out.len(), frames * p.n_columns());
+        let cols: Vec<usize> = (0..p.n_components()).map(|k| p.column_of(k)).collect();
+        assert_eq!(cols, [0, 3, 6, 9, 2]);
+        let (mut xp, mut buf, mut sets, mut scratch) =
+            (Vec::new(), Vec::new(), Vec::new(), SetScratch::default());
         for t in 0..frames {
+            let row = &out[t * p.n_columns()..(t + 1) * p.n_columns()];
+            // The second set has no components, the third only one of rank 0.
+            for c in [1, 4, 7, 10, 5, 8, 11] {
+                assert_eq!(row[c], f64::NEG_INFINITY);
+            }
             p.pad_into(&x[t * dim..(t + 1) * dim], &mut xp);
             for k in 0..p.n_components() {
-                let (a, b) = (out[t * p.n_components() + k], p.component_ll(k, &xp));
+                let (a, b) = (row[cols[k]], p.component_ll(k, &xp));
                 assert!((a - b).abs() < 1e-9 * b.abs().max(1.0), "{t} {k}: {a} {b}");
+            }
+            // Each set's log-sum-exp over its own components; none: impossible.
+            p.set_lls(row, &mut sets, &mut scratch);
+            assert_eq!(sets.len(), 3);
+            for (set, &got) in sets.iter().enumerate() {
+                let want = p.component_lls(set, &xp, &mut buf);
+                if want == f64::NEG_INFINITY {
+                    assert_eq!(got, want);
+                } else {
+                    assert!(
+                        (got - want).abs() < 1e-9 * want.abs().max(1.0),
+                        "{set}: {got} {want}"
+                    );
+                }
             }
         }
     }

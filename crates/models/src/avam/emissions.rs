@@ -272,7 +272,7 @@ impl AvStructure for AvamDecoder<'_> {
         const BLOCK: usize = 256;
         let n_avail = (audio.len() / AUDIO_DIM).min(n_frames);
         let ap = &self.audio;
-        let nk = ap.n_components();
+        let nk = ap.n_columns();
         let (mut lls, mut scratch) = (Vec::new(), SetScratch::default());
         let mut sets = Vec::with_capacity(n_audio);
         for t0 in (0..n_avail).step_by(BLOCK) {
