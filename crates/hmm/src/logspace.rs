@@ -232,38 +232,118 @@ pub fn exp_shifted(xs: &[f64], m: f64, out: &mut Vec<f64>) {
     exp_shifted_body(xs, m, out)
 }
 
+/// `e^x` for `x ≤ 0` in single precision, within 3e-7 of it relatively; exactly 0 for
+/// `x <` [`NEGLIGIBLE_LOG_RATIO`] (and NaN). [`exp_nonpositive`]'s reduction with `f32`
+/// constants and the degree-7 Taylor polynomial of `e^r` (remainder < 1.6e-8), by Estrin's
+/// scheme.
 #[inline(always)]
-fn add_exp_shifted_body(xs: &[f64], shifts: &[f64], acc: &mut [f64]) {
-    for ((a, &x), &m) in acc.iter_mut().zip(xs).zip(shifts) {
-        *a += exp_nonpositive(x - m);
+pub fn exp_nonpositive_f32(x: f32) -> f32 {
+    // 1.5 · 2^23: adding and subtracting it rounds to the nearest integer.
+    const ROUND: f32 = 12_582_912.0;
+    // ln 2 split so that `n · LN2_HI_F32` is exact for |n| < 2^8.
+    const LN2_HI_F32: f32 = 0.693_145_75;
+    const LN2_LO_F32: f32 = 1.428_606_8e-6;
+    let keep = x >= NEGLIGIBLE_LOG_RATIO as f32;
+    let x = if keep { x } else { 0.0 };
+    let rounded = x * std::f32::consts::LOG2_E + ROUND;
+    let n = rounded - ROUND;
+    let r = (x - n * LN2_HI_F32) - n * LN2_LO_F32;
+    let p = estrin_f32(
+        r,
+        [
+            1.0,
+            1.0,
+            0.5,
+            1.0 / 6.0,
+            1.0 / 24.0,
+            1.0 / 120.0,
+            1.0 / 720.0,
+            1.0 / 5_040.0,
+        ],
+    );
+    // n ∈ [−58, 0]: 2^n is a normal `f32`; its exponent field from integer lanes, as in
+    // [`exp_nonpositive`].
+    let n_bits = rounded.to_bits().wrapping_sub(ROUND.to_bits());
+    let scale = f32::from_bits(n_bits.wrapping_add(127) << 23);
+    if keep {
+        p * scale
+    } else {
+        0.0
+    }
+}
+
+/// [`estrin`] in `f32`.
+#[inline(always)]
+fn estrin_f32<const N: usize>(x: f32, lowest_first: [f32; N]) -> f32 {
+    let mut c = lowest_first;
+    let (mut n, mut power) = (N, x);
+    while n > 1 {
+        for i in 0..n / 2 {
+            c[i] = c[2 * i] + c[2 * i + 1] * power;
+        }
+        if n % 2 == 1 {
+            c[n / 2] = c[n - 1];
+        }
+        n = n.div_ceil(2);
+        power *= power;
+    }
+    c[0]
+}
+
+#[inline(always)]
+fn add_exp_shifted_single_body(xs: &[f64], shifts: &[f64], acc: &mut [f64]) {
+    // Through an `f32` block, one simple loop a step, so that the exponentials fill vectors
+    // of eight single-precision lanes rather than the four of the `f64` input.
+    const BLOCK: usize = 64;
+    let mut e = [0.0f32; BLOCK];
+    for ((a, x), m) in acc
+        .chunks_mut(BLOCK)
+        .zip(xs.chunks(BLOCK))
+        .zip(shifts.chunks(BLOCK))
+    {
+        let n = a.len().min(x.len()).min(m.len());
+        let e = &mut e[..n];
+        for ((v, &x), &m) in e.iter_mut().zip(x).zip(m) {
+            *v = (x - m) as f32;
+        }
+        for v in e.iter_mut() {
+            *v = exp_nonpositive_f32(*v);
+        }
+        for (a, &v) in a.iter_mut().zip(e.iter()) {
+            *a += f64::from(v);
+        }
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn add_exp_shifted_avx2(xs: &[f64], shifts: &[f64], acc: &mut [f64]) {
-    add_exp_shifted_body(xs, shifts, acc)
+fn add_exp_shifted_single_avx2(xs: &[f64], shifts: &[f64], acc: &mut [f64]) {
+    add_exp_shifted_single_body(xs, shifts, acc)
 }
 
 /// `acc[i] += exp(xs[i] − shifts[i])` (0 below [`NEGLIGIBLE_LOG_RATIO`]), each shift at least
 /// its term: one rank of many log-sum-exps at once, element `i` of each rank belonging to sum
-/// `i`. Over the shortest of the three slices.
+/// `i`. The differences are taken and the sums kept in `f64`; each exponential, a number in
+/// `[0, 1]` beside the sum's largest term 1, is evaluated to single precision
+/// ([`exp_nonpositive_f32`]), so the log-sum-exp is off by at most 3e-7 — below what the
+/// rounding of `f32` features already moves a log-likelihood of tens of nats. Over the
+/// shortest of the three slices.
 ///
 /// ```
-/// use mouthsync_hmm::logspace::add_exp_shifted_each;
+/// use mouthsync_hmm::logspace::add_exp_shifted_single;
 /// let mut acc = vec![0.0, 1.0];
-/// add_exp_shifted_each(&[0.0, -1.0], &[0.0, 0.0], &mut acc);
-/// add_exp_shifted_each(&[2f64.ln(), f64::NEG_INFINITY], &[2f64.ln(), 0.0], &mut acc);
+/// add_exp_shifted_single(&[0.0, -1.0], &[0.0, 0.0], &mut acc);
+/// add_exp_shifted_single(&[2f64.ln(), f64::NEG_INFINITY], &[2f64.ln(), 0.0], &mut acc);
 /// assert_eq!(acc[0], 2.0);
-/// assert!((acc[1] - (1.0 + (-1f64).exp())).abs() < 1e-15);
+/// assert!((acc[1] - (1.0 + (-1f64).exp())).abs() < 3e-7);
 /// ```
-pub fn add_exp_shifted_each(xs: &[f64], shifts: &[f64], acc: &mut [f64]) {
+pub fn add_exp_shifted_single(xs: &[f64], shifts: &[f64], acc: &mut [f64]) {
     #[cfg(target_arch = "x86_64")]
     if has_avx2() {
         // SAFETY: AVX2 was detected on this machine.
-        return unsafe { add_exp_shifted_avx2(xs, shifts, acc) };
+        return unsafe { add_exp_shifted_single_avx2(xs, shifts, acc) };
     }
-    add_exp_shifted_body(xs, shifts, acc)
+    add_exp_shifted_single_body(xs, shifts, acc)
 }
 
 #[cfg(test)]
@@ -283,6 +363,24 @@ mod tests {
         assert_eq!(exp_nonpositive(-40.000_001), 0.0);
         assert_eq!(exp_nonpositive(f64::NEG_INFINITY), 0.0);
         assert_eq!(exp_nonpositive(f64::NAN), 0.0);
+    }
+
+    #[test]
+    fn the_single_precision_exponential_is_within_3e_7_of_the_library_one() {
+        let mut worst = 0.0f64;
+        for i in 0..=400_000 {
+            let x = -40.0 * i as f64 / 400_000.0;
+            let (a, b) = (
+                f64::from(exp_nonpositive_f32(x as f32)),
+                (x as f32 as f64).exp(),
+            );
+            worst = worst.max(((a - b) / b).abs());
+        }
+        assert!(worst < 3e-7, "worst relative error {worst:e}");
+        assert_eq!(exp_nonpositive_f32(0.0), 1.0);
+        assert_eq!(exp_nonpositive_f32(-40.001), 0.0);
+        assert_eq!(exp_nonpositive_f32(f32::NEG_INFINITY), 0.0);
+        assert_eq!(exp_nonpositive_f32(f32::NAN), 0.0);
     }
 
     #[test]

@@ -364,21 +364,28 @@ impl ClgTables {
         if let Some(net) = &self.net {
             base = net.predict(audio, n_frames);
         }
+        // Every frame standardised once (each is in 2k + 1 windows), the windows copied from
+        // it: the values `window` gives, without a division per window entry.
+        let standard: Vec<f64> = audio[..n_frames * AUDIO_DIM]
+            .chunks_exact(AUDIO_DIM)
+            .flat_map(|row| {
+                row.iter()
+                    .zip(&self.in_mean)
+                    .zip(&self.in_std)
+                    .map(|((&a, m), s)| (f64::from(a) - m) / s)
+            })
+            .collect();
+        let (k, last) = (cfg.context as i64, n_frames as i64 - 1);
         // Both products per block of frames as matrix products of the block's windows.
         const BLOCK: usize = 256;
         let mut x = vec![0.0; BLOCK.min(n_frames) * p];
         for t0 in (0..n_frames).step_by(BLOCK) {
             let nb = BLOCK.min(n_frames - t0);
             for (i, row) in x.chunks_exact_mut(p).take(nb).enumerate() {
-                window(
-                    audio,
-                    n_frames,
-                    t0 + i,
-                    cfg.context,
-                    &self.in_mean,
-                    &self.in_std,
-                    row,
-                );
+                for (o, dt) in row.chunks_exact_mut(AUDIO_DIM).zip(-k..=k) {
+                    let at = ((t0 + i) as i64 + dt).clamp(0, last) as usize;
+                    o.copy_from_slice(&standard[at * AUDIO_DIM..(at + 1) * AUDIO_DIM]);
+                }
             }
             let xb = MatRef::from_row_major_slice(&x[..nb * p], nb, p);
             matmul(

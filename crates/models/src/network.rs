@@ -700,39 +700,12 @@ impl StaticsFirstLayers {
         lead: usize,
         span: usize,
     ) -> Dense {
-        let n_out = first.n_out;
-        // Each weight gathers at most 1 + 4 + 9 terms (a static, its delta's and its
-        // acceleration's non-zero taps): f32 sums; the bias gathers all 819 in f64.
-        let mut w = vec![0.0f32; span * STATIC_DIM * n_out];
-        let mut b: Vec<f64> = first.b.iter().map(|&v| f64::from(v)).collect();
-        for (oi, &o) in offsets.iter().enumerate() {
-            for (j, &(r, q)) in relation.iter().enumerate() {
-                let row = &first.w[(oi * AUDIO_DIM + j) * n_out..(oi * AUDIO_DIM + j + 1) * n_out];
-                let std = f64::from(net.in_std[j]);
-                let constant = (q - f64::from(net.in_mean[j])) / std;
-                for (bi, &wi) in b.iter_mut().zip(row) {
-                    *bi += f64::from(wi) * constant;
-                }
-                let filter = &filters[j / STATIC_DIM];
-                let half = (filter.len() / 2) as i64;
-                for (k, &tap) in filter.iter().enumerate() {
-                    let g = (r * tap / std) as f32;
-                    if g == 0.0 {
-                        continue;
-                    }
-                    let m = (lead as i64 + o + k as i64 - half) as usize;
-                    let out = &mut w[(m * STATIC_DIM + j % STATIC_DIM) * n_out..][..n_out];
-                    for (acc, &wi) in out.iter_mut().zip(row) {
-                        *acc += wi * g;
-                    }
-                }
-            }
-        }
+        let (w, b) = first_layer_tables(net, first, offsets, filters, relation, lead, span);
         Dense {
             n_in: span * STATIC_DIM,
-            n_out,
+            n_out: first.n_out,
             w,
-            b: b.into_iter().map(|v| v as f32).collect(),
+            b,
         }
     }
 
@@ -749,6 +722,86 @@ impl StaticsFirstLayers {
             row.copy_from_slice(&self.statics[start..start + p]);
         }
     }
+}
+
+/// The weights and bias of [`StaticsFirstLayers::first_layer`] (its arguments), compiled for
+/// AVX2 where the machine has it: the same separate multiplies and adds in the same order
+/// (Rust does not fuse them), eight lanes instead of four.
+#[allow(clippy::too_many_arguments)]
+fn first_layer_tables(
+    net: &AudioVisualNet,
+    first: &Dense,
+    offsets: &[i64],
+    filters: &[Vec<f64>; 3],
+    relation: &[(f64, f64)],
+    lead: usize,
+    span: usize,
+) -> (Vec<f32>, Vec<f32>) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: AVX2 was detected on this machine.
+        return unsafe {
+            first_layer_tables_avx2(net, first, offsets, filters, relation, lead, span)
+        };
+    }
+    first_layer_tables_body(net, first, offsets, filters, relation, lead, span)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(clippy::too_many_arguments)]
+fn first_layer_tables_avx2(
+    net: &AudioVisualNet,
+    first: &Dense,
+    offsets: &[i64],
+    filters: &[Vec<f64>; 3],
+    relation: &[(f64, f64)],
+    lead: usize,
+    span: usize,
+) -> (Vec<f32>, Vec<f32>) {
+    first_layer_tables_body(net, first, offsets, filters, relation, lead, span)
+}
+
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn first_layer_tables_body(
+    net: &AudioVisualNet,
+    first: &Dense,
+    offsets: &[i64],
+    filters: &[Vec<f64>; 3],
+    relation: &[(f64, f64)],
+    lead: usize,
+    span: usize,
+) -> (Vec<f32>, Vec<f32>) {
+    let n_out = first.n_out;
+    // Each weight gathers at most 1 + 4 + 9 terms (a static, its delta's and its
+    // acceleration's non-zero taps): f32 sums; the bias gathers all 819 in f64.
+    let mut w = vec![0.0f32; span * STATIC_DIM * n_out];
+    let mut b: Vec<f64> = first.b.iter().map(|&v| f64::from(v)).collect();
+    for (oi, &o) in offsets.iter().enumerate() {
+        for (j, &(r, q)) in relation.iter().enumerate() {
+            let row = &first.w[(oi * AUDIO_DIM + j) * n_out..(oi * AUDIO_DIM + j + 1) * n_out];
+            let std = f64::from(net.in_std[j]);
+            let constant = (q - f64::from(net.in_mean[j])) / std;
+            for (bi, &wi) in b.iter_mut().zip(row) {
+                *bi += f64::from(wi) * constant;
+            }
+            let filter = &filters[j / STATIC_DIM];
+            let half = (filter.len() / 2) as i64;
+            for (k, &tap) in filter.iter().enumerate() {
+                let g = (r * tap / std) as f32;
+                if g == 0.0 {
+                    continue;
+                }
+                let m = (lead as i64 + o + k as i64 - half) as usize;
+                let out = &mut w[(m * STATIC_DIM + j % STATIC_DIM) * n_out..][..n_out];
+                for (acc, &wi) in out.iter_mut().zip(row) {
+                    *acc += wi * g;
+                }
+            }
+        }
+    }
+    (w, b.into_iter().map(|v| v as f32).collect())
 }
 
 /// The scale and offset by which column `j` of `audio` is `filter` applied to its static column

@@ -253,7 +253,9 @@ impl Packed {
     /// `ln p(x | set s)` of every set from a row of [`Self::block_lls`] (one frame's component
     /// log-likelihoods), into `out` (resized to [`Self::n_sets`]; `-inf` for a set without
     /// components). Rank by rank over all sets at once: the sets' largest terms, then the sum
-    /// of every term's exponential shifted by its set's largest, then their logarithms.
+    /// of every term's exponential shifted by its set's largest (each exponential single
+    /// precision, the sums `f64`: [`mouthsync_hmm::logspace::add_exp_shifted_single`], within
+    /// 3e-7 of the exact log-sum-exp), then their logarithms.
     pub(crate) fn set_lls(&self, row: &[f64], out: &mut Vec<f64>, scratch: &mut SetScratch) {
         let SetScratch { shifts, sums } = scratch;
         let n_sets = self.n_sets();
@@ -275,7 +277,7 @@ impl Packed {
         sums.clear();
         sums.resize(n_sets, 0.0);
         for rank in row.chunks_exact(n_sets.max(1)) {
-            mouthsync_hmm::logspace::add_exp_shifted_each(rank, shifts, sums);
+            mouthsync_hmm::logspace::add_exp_shifted_single(rank, shifts, sums);
         }
         mouthsync_hmm::logspace::ln_each(sums);
         for (o, &l) in out.iter_mut().zip(sums.iter()) {
@@ -337,8 +339,9 @@ mod tests {
             let a = p.component_lls(s, &xp, &mut buf);
             let b = bank.set(s).unwrap().log_likelihood(&x);
             assert!((a - b).abs() < 1e-9, "{a} {b}");
+            // The sets' exponentials are single precision: within 3e-7 of the sum.
             let b32 = bank.set(s).unwrap().log_likelihood(&x32);
-            assert!((from_block - b32).abs() < 1e-9, "{from_block} {b32}");
+            assert!((from_block - b32).abs() < 1e-6, "{from_block} {b32}");
         }
     }
 
@@ -377,7 +380,8 @@ mod tests {
                 let (a, b) = (row[cols[k]], p.component_ll(k, &xp));
                 assert!((a - b).abs() < 1e-9 * b.abs().max(1.0), "{t} {k}: {a} {b}");
             }
-            // Each set's log-sum-exp over its own components; none: impossible.
+            // Each set's log-sum-exp over its own components (its exponentials single
+            // precision, within 3e-7 of the sum); none: impossible.
             p.set_lls(row, &mut sets, &mut scratch);
             assert_eq!(sets.len(), 3);
             for (set, &got) in sets.iter().enumerate() {
@@ -385,10 +389,7 @@ mod tests {
                 if want == f64::NEG_INFINITY {
                     assert_eq!(got, want);
                 } else {
-                    assert!(
-                        (got - want).abs() < 1e-9 * want.abs().max(1.0),
-                        "{set}: {got} {want}"
-                    );
+                    assert!((got - want).abs() < 1e-6, "{set}: {got} {want}");
                 }
             }
         }
