@@ -294,27 +294,39 @@ impl AudioVisualNet {
         let p = self.cfg.input_dim();
         let share = 1.0 / self.members.len() as f32;
         let (mut acts, mut scratch) = (Vec::new(), Vec::new());
+        let mut firsts = vec![Vec::new(); self.members.len()];
+        let mut pair_scratch = PairScratch::default();
         for (range, statics) in [
             (0..inner.start, None),
             (inner.clone(), fast),
             (inner.end.max(inner.start)..n_frames, None),
         ] {
-            let width = statics.map_or(p, |f| f.width());
-            let mut x = vec![0.0f32; BLOCK.min(range.len()) * width];
+            let mut x = match statics {
+                Some(_) => Vec::new(),
+                None => vec![0.0f32; BLOCK.min(range.len()) * p],
+            };
             for t0 in range.clone().step_by(BLOCK) {
                 let n = BLOCK.min(range.end - t0);
                 let mut y = vec![0.0f32; n * VISUAL_DIM];
                 match statics {
-                    Some(f) => f.windows(t0, n, &mut x),
+                    // `frames` holds whole pairs and `BLOCK` is even.
+                    Some(f) => f.first_outputs(t0, n / 2, &mut firsts, &mut pair_scratch),
                     None => self.windows(audio, n_frames, t0, n, &mut x),
                 }
                 for (m, layers) in self.members.iter().enumerate() {
-                    let first = statics.map_or(&layers[0], |f| &f.layers[m]);
                     // `validate`: every member has a hidden layer and an output layer.
                     let Some((output, hidden)) = layers[1..].split_last() else {
                         continue;
                     };
-                    layers_into(first, hidden, &x[..n * width], n, &mut acts, false);
+                    match statics {
+                        Some(_) => {
+                            acts.resize_with(1 + hidden.len(), Vec::new);
+                            std::mem::swap(&mut acts[0], &mut firsts[m]);
+                            rest_into(hidden, n, &mut acts, false);
+                            std::mem::swap(&mut acts[0], &mut firsts[m]);
+                        }
+                        None => layers_into(&layers[0], hidden, &x[..n * p], n, &mut acts, false),
+                    }
                     if let Some(h) = acts.last() {
                         add_output(output, h, n, share, &mut y, &mut scratch);
                     }
@@ -608,14 +620,15 @@ impl TrainingFrames<'_> {
 struct StaticsFirstLayers {
     /// The utterance's normalised statics, row-major `T × 13`.
     statics: Vec<f32>,
-    /// Static frames in one window.
-    span: usize,
     /// Frames the window starts before the frame it is for.
     lead: usize,
     /// The frames whose windows lie where the relation was checked.
     frames: std::ops::Range<usize>,
     /// Every member's first layer on the `span × 13` statics.
     layers: Vec<Dense>,
+    /// The same layers, all members side by side, as the three products of two frames at once
+    /// ([`PairLayers`]).
+    pairs: PairLayers,
 }
 
 /// Largest departure from the fitted relation, per unit of the column's size, accepted as
@@ -674,16 +687,18 @@ impl StaticsFirstLayers {
             )?;
         }
         let offsets: Vec<i64> = net.cfg.offsets().collect();
-        let layers = net
+        let layers: Vec<Dense> = net
             .members
             .iter()
             .map(|m| Self::first_layer(net, &m[0], &offsets, &filters, &relation, lead, span))
             .collect();
+        // The frames go in pairs: an odd one out at the end takes the general path.
+        let end = n_frames - lead - (n_frames - 2 * lead) % 2;
         Some(Self {
             statics,
-            span,
             lead,
-            frames: lead..n_frames - lead,
+            frames: lead..end,
+            pairs: PairLayers::new(&layers, span),
             layers,
         })
     }
@@ -709,17 +724,147 @@ impl StaticsFirstLayers {
         }
     }
 
-    /// Inputs of the re-expressed layers.
-    fn width(&self) -> usize {
-        self.span * STATIC_DIM
+    /// The first layers' outputs (ReLU applied) of frames `t0 .. t0 + 2·pairs` (inside
+    /// [`Self::frames`]), member `m`'s into `outs[m]` (`2·pairs × n_out`), through
+    /// [`PairLayers`]; `scratch` holds the windows and the three products.
+    fn first_outputs(
+        &self,
+        t0: usize,
+        pairs: usize,
+        outs: &mut [Vec<f32>],
+        scratch: &mut PairScratch,
+    ) {
+        let pl = &self.pairs;
+        let (ne, no) = (pl.even_taps, pl.even_taps - 1);
+        let d = STATIC_DIM;
+        let s = |k: usize| &self.statics[(t0 - self.lead + k) * d..(t0 - self.lead + k + 1) * d];
+        let PairScratch {
+            xa,
+            xd,
+            xp,
+            a,
+            dd,
+            p,
+        } = scratch;
+        // Rows: A and P one per pair, D one more (pair p + 1's is read by pair p).
+        xa.clear();
+        xd.clear();
+        xp.clear();
+        for q in 0..=pairs {
+            for j in 0..no {
+                xd.extend_from_slice(s(2 * q + 2 * j + 1));
+            }
+            if q == pairs {
+                break;
+            }
+            for j in 0..ne {
+                let (u0, u1) = (s(2 * q + 2 * j), s(2 * q + 2 * j + 1));
+                xa.extend_from_slice(u0);
+                xp.extend(u0.iter().zip(u1).map(|(x, y)| x + y));
+            }
+        }
+        let total = pl.bias.len();
+        for (buf, rows) in [(&mut *a, pairs), (&mut *dd, pairs + 1), (&mut *p, pairs)] {
+            buf.truncate(rows * total);
+            buf.resize(rows * total, 0.0);
+        }
+        gemm(a, xa, &pl.even, pairs, ne * d, total);
+        gemm(dd, xd, &pl.odd, pairs + 1, no * d, total);
+        gemm(p, xp, &pl.sum, pairs, ne * d, total);
+        let mut col = 0;
+        for (out, l) in outs.iter_mut().zip(&self.layers) {
+            let w = l.n_out;
+            out.truncate(2 * pairs * w);
+            out.resize(2 * pairs * w, 0.0);
+            let bias = &pl.bias[col..col + w];
+            for q in 0..pairs {
+                let r = q * total + col;
+                let (aq, pq) = (&a[r..r + w], &p[r..r + w]);
+                let (dq, dn) = (&dd[r..r + w], &dd[r + total..r + total + w]);
+                let (even, odd) = out[2 * q * w..(2 * q + 2) * w].split_at_mut(w);
+                for k in 0..w {
+                    even[k] = (bias[k] + (aq[k] + dq[k])).max(0.0);
+                    odd[k] = (bias[k] + ((pq[k] - aq[k]) - dn[k])).max(0.0);
+                }
+            }
+            col += w;
+        }
     }
+}
 
-    /// The statics windows of frames `t0 .. t0 + n` (all inside [`Self::frames`]) into `out`.
-    fn windows(&self, t0: usize, n: usize, out: &mut [f32]) {
-        let p = self.width();
-        for (i, row) in out.chunks_exact_mut(p).take(n).enumerate() {
-            let start = (t0 + i - self.lead) * STATIC_DIM;
-            row.copy_from_slice(&self.statics[start..start + p]);
+/// Buffers of [`StaticsFirstLayers::first_outputs`].
+#[derive(Default)]
+struct PairScratch {
+    xa: Vec<f32>,
+    xd: Vec<f32>,
+    xp: Vec<f32>,
+    a: Vec<f32>,
+    dd: Vec<f32>,
+    p: Vec<f32>,
+}
+
+/// A first layer on statics is a filter over time, `h(t) = b + Σ_i W_i u(t + i)` with taps
+/// `W_i` (`13 × n_out`, `i < span`) and `u(k)` the statics of frame `k − lead`. Two frames at
+/// once cost three half-length filters instead of four (the two-parallel fast FIR, Karatsuba's
+/// step over time): with `A(p) = Σ_j W_2j u(2p + 2j)`, `D(p) = Σ_j W_2j+1 u(2p + 2j + 1)` and
+/// `P(p) = Σ_j (W_2j + W_2j−1)(u(2p + 2j) + u(2p + 2j + 1))`,
+/// `h(2p) = b + A(p) + D(p)` and `h(2p + 1) = b + P(p) − A(p) − D(p + 1)`: 3/4 of the products
+/// for the price of a few additions per output, the same function to `f32` rounding. The
+/// members' layers side by side, so that the three products serve all of them.
+#[derive(Clone, Debug)]
+struct PairLayers {
+    /// Taps of the even filter (`W_2j`), then of the odd one less.
+    even_taps: usize,
+    /// `even_taps · 13 × Σ n_out` row-major: `W_2j`.
+    even: Vec<f32>,
+    /// `(even_taps − 1) · 13 × Σ n_out`: `W_2j+1`.
+    odd: Vec<f32>,
+    /// `even_taps · 13 × Σ n_out`: `W_2j + W_2j−1` (`W_−1 = 0`).
+    sum: Vec<f32>,
+    /// The members' biases side by side.
+    bias: Vec<f32>,
+}
+
+impl PairLayers {
+    /// From every member's first layer on `span` (odd) frames of statics.
+    fn new(layers: &[Dense], span: usize) -> Self {
+        let d = STATIC_DIM;
+        let even_taps = span.div_ceil(2);
+        let total: usize = layers.iter().map(|l| l.n_out).sum();
+        fn tap(l: &Dense, i: usize, r: usize) -> &[f32] {
+            &l.w[(i * STATIC_DIM + r) * l.n_out..(i * STATIC_DIM + r + 1) * l.n_out]
+        }
+        let (mut even, mut odd, mut sum) = (
+            vec![0.0f32; even_taps * d * total],
+            vec![0.0f32; (even_taps - 1) * d * total],
+            vec![0.0f32; even_taps * d * total],
+        );
+        let mut col = 0;
+        for l in layers {
+            for j in 0..even_taps {
+                for r in 0..d {
+                    let row = (j * d + r) * total + col;
+                    even[row..row + l.n_out].copy_from_slice(tap(l, 2 * j, r));
+                    let s = &mut sum[row..row + l.n_out];
+                    s.copy_from_slice(tap(l, 2 * j, r));
+                    if j > 0 {
+                        s.iter_mut()
+                            .zip(tap(l, 2 * j - 1, r))
+                            .for_each(|(a, &b)| *a += b);
+                    }
+                    if j + 1 < even_taps {
+                        odd[row..row + l.n_out].copy_from_slice(tap(l, 2 * j + 1, r));
+                    }
+                }
+            }
+            col += l.n_out;
+        }
+        Self {
+            even_taps,
+            even,
+            odd,
+            sum,
+            bias: layers.iter().flat_map(|l| l.b.iter().copied()).collect(),
         }
     }
 }
@@ -906,25 +1051,42 @@ fn layers_into(
     acts: &mut Vec<Vec<f32>>,
     linear_last: bool,
 ) {
-    let depth = 1 + rest.len();
-    acts.resize_with(depth, Vec::new);
-    for (li, l) in std::iter::once(first).chain(rest).enumerate() {
-        let (done, todo) = acts.split_at_mut(li);
-        let input: &[f32] = if li == 0 { x } else { &done[li - 1] };
-        let y = &mut todo[0];
-        // The product replaces every element, so a reused buffer is not cleared first.
-        y.truncate(n * l.n_out);
-        y.resize(n * l.n_out, 0.0);
-        gemm(y, input, &l.w, n, l.n_in, l.n_out);
-        let relu = !linear_last || li + 1 < depth;
-        for row in y.chunks_exact_mut(l.n_out) {
-            for (v, &b) in row.iter_mut().zip(&l.b) {
-                *v += b;
-                if relu && *v < 0.0 {
-                    *v = 0.0;
-                }
+    acts.resize_with(1 + rest.len(), Vec::new);
+    affine_into(&mut acts[0], first, x, n, !linear_last || !rest.is_empty());
+    rest_into(rest, n, acts, linear_last);
+}
+
+/// `y = x W + b` for `n` rows, ReLU after when `relu`; a reused `y` is not cleared first (the
+/// product replaces every element).
+fn affine_into(y: &mut Vec<f32>, l: &Dense, x: &[f32], n: usize, relu: bool) {
+    y.truncate(n * l.n_out);
+    y.resize(n * l.n_out, 0.0);
+    gemm(y, x, &l.w, n, l.n_in, l.n_out);
+    for row in y.chunks_exact_mut(l.n_out) {
+        for (v, &b) in row.iter_mut().zip(&l.b) {
+            *v += b;
+            if relu && *v < 0.0 {
+                *v = 0.0;
             }
         }
+    }
+}
+
+/// The layers after the first, `acts[0]` holding its outputs (ReLU applied): as
+/// [`layers_into`].
+fn rest_into(rest: &[Dense], n: usize, acts: &mut Vec<Vec<f32>>, linear_last: bool) {
+    let depth = 1 + rest.len();
+    acts.resize_with(depth, Vec::new);
+    for (k, l) in rest.iter().enumerate() {
+        let li = k + 1;
+        let (done, todo) = acts.split_at_mut(li);
+        affine_into(
+            &mut todo[0],
+            l,
+            &done[li - 1],
+            n,
+            !linear_last || li + 1 < depth,
+        );
     }
 }
 
