@@ -1292,23 +1292,30 @@ mod tests {
                 ..NetworkConfig::default()
             };
             let net = random_net(&cfg, 5 + context as u64);
+            // An odd number of inner frames leaves one out of the pairs, to the general path.
+            for (n, odd_one) in [(300, 0), (301, 1)] {
+                let rows = htk_like_rows(n, 9, false);
+                let fast = StaticsFirstLayers::of(&net, &rows, n).expect("the relation holds");
+                assert_eq!(fast.frames, context + 4..n - context - 4 - odd_one);
+                let general = net.predict_with(&rows, n, None);
+                let through = net.predict(&rows, n);
+                let worst = general
+                    .iter()
+                    .zip(&through)
+                    .map(|(a, b)| (a - b).abs() / (1.0 + a.abs()))
+                    .fold(0.0, f64::max);
+                assert!(
+                    worst < 1e-5,
+                    "context {context} stride {stride} n {n}: {worst:e}"
+                );
+                // The outputs do move with the input (the comparison is not of constants).
+                let spread = general
+                    .iter()
+                    .fold(0.0f64, |m, v| m.max((v - general[0]).abs()));
+                assert!(spread > 0.1, "{spread}");
+            }
             let n = 300;
             let rows = htk_like_rows(n, 9, false);
-            let fast = StaticsFirstLayers::of(&net, &rows, n).expect("the relation holds");
-            assert_eq!(fast.frames, context + 4..n - context - 4);
-            let general = net.predict_with(&rows, n, None);
-            let through = net.predict(&rows, n);
-            let worst = general
-                .iter()
-                .zip(&through)
-                .map(|(a, b)| (a - b).abs() / (1.0 + a.abs()))
-                .fold(0.0, f64::max);
-            assert!(worst < 1e-5, "context {context} stride {stride}: {worst:e}");
-            // The outputs do move with the input (the comparison is not of constants).
-            let spread = general
-                .iter()
-                .fold(0.0f64, |m, v| m.max((v - general[0]).abs()));
-            assert!(spread > 0.1, "{spread}");
 
             let mut nudged = rows.clone();
             nudged[150 * AUDIO_DIM + 20] += 1e-3;
