@@ -16,10 +16,13 @@ const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
 /// `Σ c_i x^i` (`lowest_first`) by Estrin's scheme, without fused multiply–add: pairs
 /// `c_2i + c_2i+1 x`, then pairs of those with `x²`, `x⁴`, … The dependency chain is
 /// logarithmic in the degree rather than linear (Horner's), so the SIMD lanes of a loop are
-/// not waiting on one another's latency; for the small `|x|` of the reductions below the
-/// rounding is Horner's.
+/// not waiting on one another's latency. Generic so that both precisions share it; the kernels
+/// below keep their accuracy bounds with it (tested).
 #[inline(always)]
-fn estrin<const N: usize>(x: f64, lowest_first: [f64; N]) -> f64 {
+fn estrin<T, const N: usize>(x: T, lowest_first: [T; N]) -> T
+where
+    T: Copy + std::ops::Add<Output = T> + std::ops::Mul<Output = T>,
+{
     let mut c = lowest_first;
     let (mut n, mut power) = (N, x);
     while n > 1 {
@@ -30,7 +33,7 @@ fn estrin<const N: usize>(x: f64, lowest_first: [f64; N]) -> f64 {
             c[n / 2] = c[n - 1];
         }
         n = n.div_ceil(2);
-        power *= power;
+        power = power * power;
     }
     c[0]
 }
@@ -248,7 +251,7 @@ pub fn exp_nonpositive_f32(x: f32) -> f32 {
     let rounded = x * std::f32::consts::LOG2_E + ROUND;
     let n = rounded - ROUND;
     let r = (x - n * LN2_HI_F32) - n * LN2_LO_F32;
-    let p = estrin_f32(
+    let p = estrin(
         r,
         [
             1.0,
@@ -270,24 +273,6 @@ pub fn exp_nonpositive_f32(x: f32) -> f32 {
     } else {
         0.0
     }
-}
-
-/// [`estrin`] in `f32`.
-#[inline(always)]
-fn estrin_f32<const N: usize>(x: f32, lowest_first: [f32; N]) -> f32 {
-    let mut c = lowest_first;
-    let (mut n, mut power) = (N, x);
-    while n > 1 {
-        for i in 0..n / 2 {
-            c[i] = c[2 * i] + c[2 * i + 1] * power;
-        }
-        if n % 2 == 1 {
-            c[n / 2] = c[n - 1];
-        }
-        n = n.div_ceil(2);
-        power *= power;
-    }
-    c[0]
 }
 
 #[inline(always)]

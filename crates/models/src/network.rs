@@ -687,11 +687,15 @@ impl StaticsFirstLayers {
             )?;
         }
         let offsets: Vec<i64> = net.cfg.offsets().collect();
-        let layers: Vec<Dense> = net
-            .members
-            .iter()
-            .map(|m| Self::first_layer(net, &m[0], &offsets, &filters, &relation, lead, span))
-            .collect();
+        let re = Reexpression {
+            net,
+            offsets: &offsets,
+            filters: &filters,
+            relation: &relation,
+            lead,
+            span,
+        };
+        let layers: Vec<Dense> = net.members.iter().map(|m| re.first_layer(&m[0])).collect();
         // The frames go in pairs: an odd one out at the end takes the general path.
         let end = n_frames - lead - (n_frames - 2 * lead) % 2;
         Some(Self {
@@ -701,27 +705,6 @@ impl StaticsFirstLayers {
             pairs: PairLayers::new(&layers, span),
             layers,
         })
-    }
-
-    /// `first` on the statics: every input `j` of window frame `o` is
-    /// `(r_j (filter_j ∗ s)(t + o) + q_j − mean_j) / std_j`, so its weight row is spread over
-    /// the statics its filter reads and its constant part moves into the bias.
-    fn first_layer(
-        net: &AudioVisualNet,
-        first: &Dense,
-        offsets: &[i64],
-        filters: &[Vec<f64>; 3],
-        relation: &[(f64, f64)],
-        lead: usize,
-        span: usize,
-    ) -> Dense {
-        let (w, b) = first_layer_tables(net, first, offsets, filters, relation, lead, span);
-        Dense {
-            n_in: span * STATIC_DIM,
-            n_out: first.n_out,
-            w,
-            b,
-        }
     }
 
     /// The first layers' outputs (ReLU applied) of frames `t0 .. t0 + 2·pairs` (inside
@@ -869,76 +852,73 @@ impl PairLayers {
     }
 }
 
-/// The weights and bias of [`StaticsFirstLayers::first_layer`] (its arguments), compiled for
-/// AVX2 where the machine has it: the same separate multiplies and adds in the same order
-/// (Rust does not fuse them), eight lanes instead of four.
-#[allow(clippy::too_many_arguments)]
-fn first_layer_tables(
-    net: &AudioVisualNet,
-    first: &Dense,
-    offsets: &[i64],
-    filters: &[Vec<f64>; 3],
-    relation: &[(f64, f64)],
+/// What re-expressing a first layer on statics needs: the window's offsets, the filters of
+/// the statics, deltas and accelerations, every column's fitted relation, and the statics
+/// window's lead and span.
+struct Reexpression<'a> {
+    net: &'a AudioVisualNet,
+    offsets: &'a [i64],
+    filters: &'a [Vec<f64>; 3],
+    relation: &'a [(f64, f64)],
     lead: usize,
     span: usize,
-) -> (Vec<f32>, Vec<f32>) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: AVX2 was detected on this machine.
-        return unsafe {
-            first_layer_tables_avx2(net, first, offsets, filters, relation, lead, span)
+}
+
+impl Reexpression<'_> {
+    /// `first` on the statics: every input `j` of window frame `o` is
+    /// `(r_j (filter_j ∗ s)(t + o) + q_j − mean_j) / std_j`, so its weight row is spread over
+    /// the statics its filter reads and its constant part moves into the bias.
+    fn first_layer(&self, first: &Dense) -> Dense {
+        // Compiled for AVX2 where the machine has it: the same separate multiplies and adds in
+        // the same order (Rust does not fuse them), eight lanes instead of four.
+        #[cfg(target_arch = "x86_64")]
+        let (w, b) = if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: AVX2 was detected on this machine.
+            unsafe { first_layer_avx2(self, first) }
+        } else {
+            first_layer_body(self, first)
         };
+        #[cfg(not(target_arch = "x86_64"))]
+        let (w, b) = first_layer_body(self, first);
+        Dense {
+            n_in: self.span * STATIC_DIM,
+            n_out: first.n_out,
+            w,
+            b,
+        }
     }
-    first_layer_tables_body(net, first, offsets, filters, relation, lead, span)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-#[allow(clippy::too_many_arguments)]
-fn first_layer_tables_avx2(
-    net: &AudioVisualNet,
-    first: &Dense,
-    offsets: &[i64],
-    filters: &[Vec<f64>; 3],
-    relation: &[(f64, f64)],
-    lead: usize,
-    span: usize,
-) -> (Vec<f32>, Vec<f32>) {
-    first_layer_tables_body(net, first, offsets, filters, relation, lead, span)
+fn first_layer_avx2(re: &Reexpression<'_>, first: &Dense) -> (Vec<f32>, Vec<f32>) {
+    first_layer_body(re, first)
 }
 
+/// The weights and bias of [`Reexpression::first_layer`].
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn first_layer_tables_body(
-    net: &AudioVisualNet,
-    first: &Dense,
-    offsets: &[i64],
-    filters: &[Vec<f64>; 3],
-    relation: &[(f64, f64)],
-    lead: usize,
-    span: usize,
-) -> (Vec<f32>, Vec<f32>) {
+fn first_layer_body(re: &Reexpression<'_>, first: &Dense) -> (Vec<f32>, Vec<f32>) {
     let n_out = first.n_out;
     // Each weight gathers at most 1 + 4 + 9 terms (a static, its delta's and its
     // acceleration's non-zero taps): f32 sums; the bias gathers all 819 in f64.
-    let mut w = vec![0.0f32; span * STATIC_DIM * n_out];
+    let mut w = vec![0.0f32; re.span * STATIC_DIM * n_out];
     let mut b: Vec<f64> = first.b.iter().map(|&v| f64::from(v)).collect();
-    for (oi, &o) in offsets.iter().enumerate() {
-        for (j, &(r, q)) in relation.iter().enumerate() {
+    for (oi, &o) in re.offsets.iter().enumerate() {
+        for (j, &(r, q)) in re.relation.iter().enumerate() {
             let row = &first.w[(oi * AUDIO_DIM + j) * n_out..(oi * AUDIO_DIM + j + 1) * n_out];
-            let std = f64::from(net.in_std[j]);
-            let constant = (q - f64::from(net.in_mean[j])) / std;
+            let std = f64::from(re.net.in_std[j]);
+            let constant = (q - f64::from(re.net.in_mean[j])) / std;
             for (bi, &wi) in b.iter_mut().zip(row) {
                 *bi += f64::from(wi) * constant;
             }
-            let filter = &filters[j / STATIC_DIM];
+            let filter = &re.filters[j / STATIC_DIM];
             let half = (filter.len() / 2) as i64;
             for (k, &tap) in filter.iter().enumerate() {
                 let g = (r * tap / std) as f32;
                 if g == 0.0 {
                     continue;
                 }
-                let m = (lead as i64 + o + k as i64 - half) as usize;
+                let m = (re.lead as i64 + o + k as i64 - half) as usize;
                 let out = &mut w[(m * STATIC_DIM + j % STATIC_DIM) * n_out..][..n_out];
                 for (acc, &wi) in out.iter_mut().zip(row) {
                     *acc += wi * g;
