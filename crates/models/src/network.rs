@@ -624,11 +624,11 @@ struct StaticsFirstLayers {
     lead: usize,
     /// The frames whose windows lie where the relation was checked.
     frames: std::ops::Range<usize>,
-    /// Every member's first layer on the `span × 13` statics.
-    layers: Vec<Dense>,
-    /// The same layers, all members side by side, as the three products of two frames at once
-    /// ([`PairLayers`]).
+    /// Every member's first layer on the `span × 13` statics, all members side by side, as the
+    /// three products of two frames at once ([`PairLayers`]).
     pairs: PairLayers,
+    /// The members' first-layer widths, in the order `pairs` holds them.
+    widths: Vec<usize>,
 }
 
 /// Largest departure from the fitted relation, per unit of the column's size, accepted as
@@ -703,7 +703,7 @@ impl StaticsFirstLayers {
             lead,
             frames: lead..end,
             pairs: PairLayers::new(&layers, span),
-            layers,
+            widths: layers.iter().map(|l| l.n_out).collect(),
         })
     }
 
@@ -755,8 +755,7 @@ impl StaticsFirstLayers {
         gemm(dd, xd, &pl.odd, pairs + 1, no * d, total);
         gemm(p, xp, &pl.sum, pairs, ne * d, total);
         let mut col = 0;
-        for (out, l) in outs.iter_mut().zip(&self.layers) {
-            let w = l.n_out;
+        for (out, &w) in outs.iter_mut().zip(&self.widths) {
             out.truncate(2 * pairs * w);
             out.resize(2 * pairs * w, 0.0);
             let bias = &pl.bias[col..col + w];
@@ -796,7 +795,7 @@ struct PairScratch {
 /// members' layers side by side, so that the three products serve all of them.
 #[derive(Clone, Debug)]
 struct PairLayers {
-    /// Taps of the even filter (`W_2j`), then of the odd one less.
+    /// Taps of the even filter (`W_2j`); the odd filter has one fewer.
     even_taps: usize,
     /// `even_taps · 13 × Σ n_out` row-major: `W_2j`.
     even: Vec<f32>,
