@@ -290,7 +290,13 @@ impl AnimateInput {
             return mouthsync_render::StreamedSoundtrack {
                 sample_rate: self.sample_rate,
                 n_samples: self.n_samples,
-                chunks: Box::new(held.into_iter().map(move |c| Ok(scaled(&c, gain)))),
+                chunks: Box::new(held.into_iter().map(move |mut c| {
+                    // The held packets are this soundtrack's own: scaled where they are.
+                    if gain != 1.0 {
+                        c.iter_mut().for_each(|x| *x *= gain);
+                    }
+                    Ok(c)
+                })),
             };
         }
         let (tx, rx) = std::sync::mpsc::sync_channel::<std::result::Result<Vec<f32>, String>>(

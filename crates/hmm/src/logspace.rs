@@ -310,7 +310,7 @@ fn add_exp_shifted_single_avx2(xs: &[f64], shifts: &[f64], acc: &mut [f64]) {
 /// its term: one rank of many log-sum-exps at once, element `i` of each rank belonging to sum
 /// `i`. The differences are taken and the sums kept in `f64`; each exponential, a number in
 /// `[0, 1]` beside the sum's largest term 1, is evaluated to single precision
-/// ([`exp_nonpositive_f32`]), so the log-sum-exp is off by at most 3e-7 — below what the
+/// ([`exp_nonpositive_f32`]), so the log-sum-exp is off by at most 3e-7, about what the
 /// rounding of `f32` features already moves a log-likelihood of tens of nats. Over the
 /// shortest of the three slices.
 ///

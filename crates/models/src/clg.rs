@@ -375,17 +375,14 @@ impl ClgTables {
                     .map(|((&a, m), s)| (f64::from(a) - m) / s)
             })
             .collect();
-        let (k, last) = (cfg.context as i64, n_frames as i64 - 1);
+        let k = cfg.context as i64;
         // Both products per block of frames as matrix products of the block's windows.
         const BLOCK: usize = 256;
         let mut x = vec![0.0; BLOCK.min(n_frames) * p];
         for t0 in (0..n_frames).step_by(BLOCK) {
             let nb = BLOCK.min(n_frames - t0);
             for (i, row) in x.chunks_exact_mut(p).take(nb).enumerate() {
-                for (o, dt) in row.chunks_exact_mut(AUDIO_DIM).zip(-k..=k) {
-                    let at = ((t0 + i) as i64 + dt).clamp(0, last) as usize;
-                    o.copy_from_slice(&standard[at * AUDIO_DIM..(at + 1) * AUDIO_DIM]);
-                }
+                context_window(&standard, n_frames, t0 + i, -k..=k, row);
             }
             let xb = MatRef::from_row_major_slice(&x[..nb * p], nb, p);
             matmul(

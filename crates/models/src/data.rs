@@ -8,10 +8,11 @@ pub use mouthsync_phonetics::{N_PHONES, PHONES, SIL, SP};
 
 /// The MFCC frames `t + dt` for every offset `dt` (in order, frames past either end repeat the
 /// end frame) into `out`, `AUDIO_DIM` values each: the one audio context window of the project
-/// (the ridge baseline's, the CLG's and the network's). `audio` is row-major `n_frames × 39`.
+/// (the ridge baseline's, the CLG's and the network's). `audio` is row-major `n_frames × 39`,
+/// the features themselves or frames already standardised.
 #[inline]
-pub fn context_window<T: From<f32>>(
-    audio: &[f32],
+pub fn context_window<S: Copy, T: From<S>>(
+    audio: &[S],
     n_frames: usize,
     t: usize,
     offsets: impl IntoIterator<Item = i64>,

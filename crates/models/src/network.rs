@@ -1115,17 +1115,10 @@ fn add_output(out: &Dense, h: &[f32], n: usize, share: f32, y: &mut [f32], scrat
     let h = &h[..n * out.n_in];
     let nonzero = h.iter().filter(|&&v| v != 0.0).count();
     if nonzero as f64 > SPARSE_OUTPUT_DENSITY * h.len() as f64 {
-        scratch.truncate(n * out.n_out);
-        scratch.resize(n * out.n_out, 0.0);
-        gemm(scratch, h, &out.w, n, out.n_in, out.n_out);
-        for (yr, vr) in y
-            .chunks_exact_mut(out.n_out)
-            .zip(scratch.chunks_exact(out.n_out))
-        {
-            for ((o, &v), &b) in yr.iter_mut().zip(vr).zip(&out.b) {
-                *o += share * (v + b);
-            }
-        }
+        affine_into(scratch, out, h, n, false);
+        y.iter_mut()
+            .zip(scratch.iter())
+            .for_each(|(o, &v)| *o += share * v);
         return;
     }
     scratch.truncate(out.n_out);
