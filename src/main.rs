@@ -71,6 +71,13 @@ enum Command {
     /// The correlation of the cues' openness with the video's mouth opening, against
     /// loudness-only references.
     EvalCues(cli::eval_cues::EvalCuesArgs),
+    /// Scores cues against the hand-labelled phones of a TIMIT-layout directory, mouthsync's
+    /// and other tools' (`--cues-dir`) side by side.
+    ///
+    /// Bilabial closures shown closed, open vowels shown open, the r of the cues' openness with
+    /// the phones' openness; with `--dialog`, the share of texts used and of phone boundaries
+    /// within 20 ms. A markdown table on stdout.
+    BenchTimit(cli::bench_timit::BenchTimitArgs),
     /// Writes the store's train and dev utterances as checksummed `Vec<AvUtterance>` files
     /// (`train.bin`, `dev.bin`) for the models crate's research examples.
     #[command(hide = true)]
@@ -184,7 +191,8 @@ fn run(mut cli: Cli) -> Result<()> {
     if let Command::Cues(cli::cues::CueArgs { shape, .. })
     | Command::Tracks(cli::tracks::TracksArgs { shape, .. })
     | Command::Stream(cli::stream::StreamArgs { shape, .. })
-    | Command::EvalCues(cli::eval_cues::EvalCuesArgs { shape, .. }) = &mut cli.command
+    | Command::EvalCues(cli::eval_cues::EvalCuesArgs { shape, .. })
+    | Command::BenchTimit(cli::bench_timit::BenchTimitArgs { shape, .. }) = &mut cli.command
     {
         shape.warp = warp;
         shape.verbose = verbose;
@@ -198,6 +206,7 @@ fn run(mut cli: Cli) -> Result<()> {
         Command::Tracks(args) => cli::tracks::run(&args),
         Command::Stream(args) => cli::stream::run(&args),
         Command::EvalCues(args) => cli::eval_cues::run(&args),
+        Command::BenchTimit(args) => cli::bench_timit::run(&args),
         Command::ExportAv(args) => cli::export_av::run(&args),
         Command::TrainAligner(args) => cli::train_aligner::run(&args),
         Command::Train(args) => cli::train::run(args),

@@ -7,6 +7,7 @@ pub mod allocator;
 pub mod animate;
 pub mod avsr;
 pub mod batch;
+pub mod bench_timit;
 pub mod build_face;
 pub mod cues;
 pub mod eval;

@@ -63,6 +63,7 @@
 //! # Ok(()) }
 //! ```
 
+pub mod bench;
 pub mod evaluate;
 pub mod export;
 pub mod openness;
