@@ -1,0 +1,516 @@
+//! One Viterbi engine over a graph of phone HMMs, and the two graphs built on it: a free phone
+//! loop weighted by a phone bigram (recognition) and a word sequence with optional pauses
+//! (forced alignment of known text). The graph is data; the search is the same for both.
+
+use crate::error::{Result, SphinxError};
+use crate::frontend::FEAT_DIM;
+use crate::model::{AcousticModel, WordPos, N_EMIT};
+use crate::score::codebook_top_n;
+use std::collections::HashMap;
+
+/// One phone HMM in a graph.
+#[derive(Debug, Clone, Copy)]
+pub struct Unit {
+    /// The model phone (CI or triphone) whose senones and transitions it has.
+    pub phone: usize,
+    /// The CI phone it stands for (its label).
+    pub label: usize,
+}
+
+/// A graph of phone HMMs: which unit may follow which, with what log weight.
+#[derive(Debug, Clone, Default)]
+pub struct UnitGraph {
+    pub units: Vec<Unit>,
+    /// `preds[v]`: units whose exit may enter `v`, with the transition's log weight.
+    pub preds: Vec<Vec<(u32, f32)>>,
+    /// Units a path may start in, with a log weight.
+    pub starts: Vec<(u32, f32)>,
+    /// Units a path may end in, with a log weight.
+    pub finals: Vec<(u32, f32)>,
+}
+
+impl UnitGraph {
+    fn add(&mut self, phone: usize, label: usize) -> u32 {
+        self.units.push(Unit { phone, label });
+        self.preds.push(Vec::new());
+        (self.units.len() - 1) as u32
+    }
+}
+
+/// A stretch of frames spent in one unit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    /// The CI phone.
+    pub label: usize,
+    /// First frame.
+    pub start: usize,
+    /// One past the last frame.
+    pub end: usize,
+}
+
+/// The best path.
+#[derive(Debug, Clone)]
+pub struct Path {
+    pub segments: Vec<Segment>,
+    /// Its log score (acoustics and graph weights).
+    pub score: f64,
+    /// Its acoustic log-likelihood alone.
+    pub acoustic: f64,
+}
+
+/// Scores of units more than this below the frame's best are dropped.
+pub const BEAM: f32 = 400.0;
+
+#[derive(Clone, Copy)]
+struct Token {
+    score: f32,
+    acoustic: f32,
+    rec: u32,
+}
+
+const NONE: Token = Token {
+    score: f32::NEG_INFINITY,
+    acoustic: 0.0,
+    rec: u32::MAX,
+};
+
+/// The best path through `graph` over the frames.
+pub fn viterbi(
+    model: &AcousticModel,
+    graph: &UnitGraph,
+    feats: &[[f32; FEAT_DIM]],
+) -> Result<Path> {
+    let nu = graph.units.len();
+    if feats.is_empty() || nu == 0 {
+        return Err(SphinxError::Decode("nothing to decode".into()));
+    }
+    // The distinct senones of the graph, scored once per frame.
+    let mut sen_index: HashMap<u16, usize> = HashMap::new();
+    let mut senones: Vec<u16> = Vec::new();
+    let unit_sen: Vec<[usize; N_EMIT]> = graph
+        .units
+        .iter()
+        .map(|u| {
+            let (seq, _) = model.mdef.phones[u.phone];
+            seq.map(|s| {
+                *sen_index.entry(s).or_insert_with(|| {
+                    senones.push(s);
+                    senones.len() - 1
+                })
+            })
+        })
+        .collect();
+    let unit_tmat: Vec<&[[f32; N_EMIT + 1]; N_EMIT]> = graph
+        .units
+        .iter()
+        .map(|u| &model.tmat.log[model.mdef.phones[u.phone].1])
+        .collect();
+    let mut succ: Vec<Vec<u32>> = vec![Vec::new(); nu];
+    for (v, p) in graph.preds.iter().enumerate() {
+        for &(u, _) in p {
+            succ[u as usize].push(v as u32);
+        }
+    }
+    // Segment records: (unit, start frame, previous record).
+    let mut recs: Vec<(u32, u32, u32)> = Vec::new();
+    let mut cur = vec![[NONE; N_EMIT]; nu];
+    let mut next = cur.clone();
+    let mut exit = vec![NONE; nu];
+    let mut active: Vec<u32> = graph.starts.iter().map(|s| s.0).collect();
+    let mut is_active = vec![false; nu];
+    let mut sen = vec![0f32; senones.len()];
+    let mut ll = Vec::new();
+    let mut start_w = vec![f32::NEG_INFINITY; nu];
+    for &(u, w) in &graph.starts {
+        start_w[u as usize] = start_w[u as usize].max(w);
+    }
+    for (t, x) in feats.iter().enumerate() {
+        let top = codebook_top_n(model, x, &mut ll);
+        // Candidates this frame: units active last frame and their successors.
+        let mut cand: Vec<u32> = Vec::new();
+        for &u in if t == 0 { &[][..] } else { &active[..] } {
+            for v in std::iter::once(u).chain(succ[u as usize].iter().copied()) {
+                if !is_active[v as usize] {
+                    is_active[v as usize] = true;
+                    cand.push(v);
+                }
+            }
+        }
+        if t == 0 {
+            cand.clone_from(&active);
+            cand.sort_unstable();
+            cand.dedup();
+        }
+        let mut scored = vec![false; senones.len()];
+        let mut best = f32::NEG_INFINITY;
+        for &v in &cand {
+            let vi = v as usize;
+            is_active[vi] = false;
+            // Entry: from a predecessor's exit last frame, or a start at frame 0.
+            let mut entry = NONE;
+            if t == 0 {
+                if start_w[vi] > f32::NEG_INFINITY {
+                    entry = Token {
+                        score: start_w[vi],
+                        acoustic: 0.0,
+                        rec: u32::MAX,
+                    };
+                }
+            } else {
+                for &(u, w) in &graph.preds[vi] {
+                    let e = exit[u as usize];
+                    if e.score + w > entry.score {
+                        entry = Token {
+                            score: e.score + w,
+                            acoustic: e.acoustic,
+                            rec: e.rec,
+                        };
+                    }
+                }
+            }
+            if entry.score > f32::NEG_INFINITY {
+                recs.push((v, t as u32, entry.rec));
+                entry.rec = (recs.len() - 1) as u32;
+            }
+            let a = unit_tmat[vi];
+            let old = cur[vi];
+            let mut new = [NONE; N_EMIT];
+            for j in 0..N_EMIT {
+                let mut b = if j == 0 { entry } else { NONE };
+                for (i, o) in old.iter().enumerate().take(j + 1) {
+                    let s = o.score + a[i][j];
+                    if s > b.score {
+                        b = Token {
+                            score: s,
+                            acoustic: o.acoustic,
+                            rec: o.rec,
+                        };
+                    }
+                }
+                if b.score > f32::NEG_INFINITY {
+                    let k = unit_sen[vi][j];
+                    if !scored[k] {
+                        sen[k] = top.senone(model, senones[k] as usize);
+                        scored[k] = true;
+                    }
+                    b.score += sen[k];
+                    b.acoustic += sen[k];
+                    best = best.max(b.score);
+                }
+                new[j] = b;
+            }
+            next[vi] = new;
+        }
+        if best == f32::NEG_INFINITY {
+            return Err(SphinxError::Decode(format!(
+                "no path through the graph reaches frame {t}"
+            )));
+        }
+        // Prune, then the exits for the next frame.
+        active.clear();
+        for &v in &cand {
+            let vi = v as usize;
+            let toks = &mut next[vi];
+            let mut keep = false;
+            for tk in toks.iter_mut() {
+                if tk.score < best - BEAM {
+                    *tk = NONE;
+                } else if tk.score > f32::NEG_INFINITY {
+                    keep = true;
+                }
+            }
+            cur[vi] = *toks;
+            next[vi] = [NONE; N_EMIT];
+            let a = unit_tmat[vi];
+            let mut e = NONE;
+            for (i, tk) in cur[vi].iter().enumerate() {
+                let s = tk.score + a[i][N_EMIT];
+                if s > e.score {
+                    e = Token {
+                        score: s,
+                        acoustic: tk.acoustic,
+                        rec: tk.rec,
+                    };
+                }
+            }
+            exit[vi] = e;
+            if keep {
+                active.push(v);
+            } else {
+                cur[vi] = [NONE; N_EMIT];
+            }
+        }
+        // Units that fell out of the beam must not leave a stale exit behind.
+        for &v in &cand {
+            if !active.contains(&v) {
+                exit[v as usize] = NONE;
+            }
+        }
+    }
+    let mut fin = NONE;
+    for &(u, w) in &graph.finals {
+        let e = exit[u as usize];
+        if e.score + w > fin.score {
+            fin = Token {
+                score: e.score + w,
+                acoustic: e.acoustic,
+                rec: e.rec,
+            };
+        }
+    }
+    if fin.score == f32::NEG_INFINITY {
+        return Err(SphinxError::Decode(
+            "no path through the graph ends at the last frame".into(),
+        ));
+    }
+    let mut segments = Vec::new();
+    let mut r = fin.rec;
+    let mut end = feats.len();
+    while r != u32::MAX {
+        let (u, start, prev) = recs[r as usize];
+        segments.push(Segment {
+            label: graph.units[u as usize].label,
+            start: start as usize,
+            end,
+        });
+        end = start as usize;
+        r = prev;
+    }
+    segments.reverse();
+    Ok(Path {
+        segments,
+        score: f64::from(fin.score),
+        acoustic: f64::from(fin.acoustic),
+    })
+}
+
+/// A phone bigram (log10 probabilities and back-offs, ARPA), over the CI phones of a model.
+#[derive(Debug, Clone)]
+pub struct PhoneBigram {
+    /// ln P(phone), by CI id; `<s>` and `</s>` at the two extra indices.
+    unigram: Vec<f32>,
+    backoff: Vec<f32>,
+    bigram: HashMap<(usize, usize), f32>,
+    start: usize,
+    end: usize,
+}
+
+impl PhoneBigram {
+    /// Reads the 1- and 2-grams of an ARPA file whose words are the model's CI phones.
+    pub fn parse_arpa(text: &str, model: &AcousticModel) -> Result<Self> {
+        let n_ci = model.mdef.ciphones.len();
+        let (start, end) = (n_ci, n_ci + 1);
+        let id = |w: &str| match w {
+            "<s>" => Some(start),
+            "</s>" => Some(end),
+            w => model.mdef.ci(w),
+        };
+        let ln10 = std::f32::consts::LN_10;
+        let mut unigram = vec![-99.0 * ln10; n_ci + 2];
+        let mut backoff = vec![0f32; n_ci + 2];
+        let mut bigram = HashMap::new();
+        let mut section = 0;
+        for line in text.lines() {
+            let line = line.trim();
+            if line.starts_with('\\') {
+                section = match line {
+                    "\\1-grams:" => 1,
+                    "\\2-grams:" => 2,
+                    _ => 0,
+                };
+                continue;
+            }
+            let f: Vec<&str> = line.split_whitespace().collect();
+            let bad = || SphinxError::Format {
+                file: "phone bigram",
+                msg: format!("bad line `{line}`"),
+            };
+            match (section, f.len()) {
+                (1, 2 | 3) => {
+                    let Some(w) = id(f[1]) else { continue };
+                    unigram[w] = f[0].parse::<f32>().map_err(|_| bad())? * ln10;
+                    if let Some(b) = f.get(2) {
+                        backoff[w] = b.parse::<f32>().map_err(|_| bad())? * ln10;
+                    }
+                }
+                (2, 3 | 4) => {
+                    let (Some(a), Some(b)) = (id(f[1]), id(f[2])) else {
+                        continue;
+                    };
+                    bigram.insert((a, b), f[0].parse::<f32>().map_err(|_| bad())? * ln10);
+                }
+                _ => {}
+            }
+        }
+        Ok(PhoneBigram {
+            unigram,
+            backoff,
+            bigram,
+            start,
+            end,
+        })
+    }
+
+    /// ln P(b | a), backing off to the unigram.
+    pub fn ln_p(&self, a: usize, b: usize) -> f32 {
+        match self.bigram.get(&(a, b)) {
+            Some(&p) => p,
+            None => self.backoff[a] + self.unigram[b],
+        }
+    }
+}
+
+/// Settings of the phone loop.
+#[derive(Debug, Clone, Copy)]
+pub struct LoopWeights {
+    /// Scale of the bigram's log probabilities against the acoustics.
+    pub lm_weight: f32,
+    /// Log weight added at every phone (negative: fewer, longer phones).
+    pub insertion: f32,
+}
+
+impl Default for LoopWeights {
+    fn default() -> Self {
+        LoopWeights {
+            lm_weight: 4.0,
+            insertion: -4.0,
+        }
+    }
+}
+
+/// The free phone loop: every CI phone but the noise fillers, any after any, weighted by the
+/// bigram.
+pub fn phone_loop(model: &AcousticModel, lm: &PhoneBigram, w: LoopWeights) -> UnitGraph {
+    let mut g = UnitGraph::default();
+    let phones: Vec<usize> = (0..model.mdef.ciphones.len())
+        .filter(|&p| !model.mdef.filler[p] || p == model.mdef.sil)
+        .collect();
+    for &p in &phones {
+        g.add(p, p);
+    }
+    for (vi, &v) in phones.iter().enumerate() {
+        g.preds[vi] = phones
+            .iter()
+            .enumerate()
+            .map(|(ui, &u)| (ui as u32, w.lm_weight * lm.ln_p(u, v) + w.insertion))
+            .collect();
+        g.starts
+            .push((vi as u32, w.lm_weight * lm.ln_p(lm.start, v)));
+        g.finals.push((vi as u32, w.lm_weight * lm.ln_p(v, lm.end)));
+    }
+    g
+}
+
+/// Log weight of a pause between words of known text.
+pub const PAUSE_WEIGHT: f32 = -3.0;
+
+/// The graph of known words: each word one of its pronunciations (CI phone ids), an optional
+/// pause before, between and after the words; triphones by the neighbouring words' first
+/// pronunciations (a pause does not change the context).
+pub fn word_graph(model: &AcousticModel, words: &[Vec<Vec<usize>>]) -> Result<UnitGraph> {
+    let sil = model.mdef.sil;
+    let mut g = UnitGraph::default();
+    if words.is_empty()
+        || words
+            .iter()
+            .any(|w| w.is_empty() || w.iter().any(|p| p.is_empty()))
+    {
+        return Err(SphinxError::Decode(
+            "every word needs a pronunciation".into(),
+        ));
+    }
+    let lead = g.add(sil, sil);
+    g.starts.push((lead, PAUSE_WEIGHT));
+    // Exits of what came before the next word: (unit, weight).
+    let mut exits: Vec<(u32, f32)> = vec![(lead, 0.0)];
+    let mut first_word = true;
+    for (wi, prons) in words.iter().enumerate() {
+        let left_ctx = if wi == 0 {
+            sil
+        } else {
+            *words[wi - 1][0].last().unwrap_or(&sil)
+        };
+        let right_ctx = words
+            .get(wi + 1)
+            .map_or(sil, |n| *n[0].first().unwrap_or(&sil));
+        let mut word_exits = Vec::new();
+        for pron in prons {
+            let n = pron.len();
+            let mut prev: Option<u32> = None;
+            for (i, &p) in pron.iter().enumerate() {
+                let l = if i == 0 { left_ctx } else { pron[i - 1] };
+                let r = if i + 1 == n { right_ctx } else { pron[i + 1] };
+                let pos = match (i == 0, i + 1 == n) {
+                    (true, true) => WordPos::Single,
+                    (true, false) => WordPos::Begin,
+                    (false, true) => WordPos::End,
+                    _ => WordPos::Internal,
+                };
+                let u = g.add(model.mdef.triphone(p, l, r, pos), p);
+                match prev {
+                    Some(pu) => g.preds[u as usize].push((pu, 0.0)),
+                    None => {
+                        g.preds[u as usize].extend(exits.iter().copied());
+                        if first_word {
+                            g.starts.push((u, 0.0));
+                        }
+                    }
+                }
+                prev = Some(u);
+            }
+            if let Some(pu) = prev {
+                word_exits.push((pu, 0.0));
+            }
+        }
+        first_word = false;
+        // An optional pause after the word.
+        let pause = g.add(sil, sil);
+        g.preds[pause as usize].extend(word_exits.iter().map(|&(u, _)| (u, PAUSE_WEIGHT)));
+        exits = word_exits;
+        exits.push((pause, 0.0));
+    }
+    g.finals = exits;
+    Ok(g)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn arpa_bigram_backs_off_to_the_unigram() {
+        let model = crate::bundled().unwrap();
+        let text = "\\data\\\n\\1-grams:\n-1.0\tAA\t-0.5\n-2.0\tB\n-1.5\t<s>\t0\n\\2-grams:\n-0.3\tAA\tB\n\\end\\\n";
+        let lm = PhoneBigram::parse_arpa(text, &model).unwrap();
+        let (aa, b) = (model.mdef.ci("AA").unwrap(), model.mdef.ci("B").unwrap());
+        let ln10 = std::f32::consts::LN_10;
+        assert!((lm.ln_p(aa, b) + 0.3 * ln10).abs() < 1e-5);
+        // No (B, AA) bigram: B's back-off (0) plus AA's unigram.
+        assert!((lm.ln_p(b, aa) + 1.0 * ln10).abs() < 1e-5);
+        assert!((lm.ln_p(aa, aa) + 1.5 * ln10).abs() < 1e-5);
+    }
+
+    #[test]
+    fn word_graph_links_words_through_optional_pauses() {
+        let model = crate::bundled().unwrap();
+        let p = |s: &str| model.mdef.ci(s).unwrap();
+        // "a b": [AH] then [B IY] or [B AH].
+        let words = vec![
+            vec![vec![p("AH")]],
+            vec![vec![p("B"), p("IY")], vec![p("B"), p("AH")]],
+        ];
+        let g = word_graph(&model, &words).unwrap();
+        // lead pause, AH, pause, B IY, B AH, pause.
+        assert_eq!(g.units.len(), 1 + 1 + 1 + 4 + 1);
+        // Each pronunciation's B is entered from AH's exit or the pause after it.
+        let bs: Vec<usize> = (0..g.units.len())
+            .filter(|&u| g.units[u].label == p("B"))
+            .collect();
+        assert_eq!(bs.len(), 2);
+        for b in bs {
+            assert_eq!(g.preds[b].len(), 2);
+        }
+        // Triphones were found for this common context.
+        assert!(g.units.iter().any(|u| u.phone >= model.mdef.ciphones.len()));
+    }
+}
