@@ -1,4 +1,4 @@
-//! `mouthsync stream`: live audio on stdin (raw PCM or a WAV stream), one JSON line per 10 ms
+//! `mouthsync stream`: live audio on stdin (raw PCM, a WAV stream or NIST SPHERE), one JSON line per 10 ms
 //! frame on stdout.
 
 use crate::cli::lipsync::ShapeArgs;
@@ -63,7 +63,13 @@ pub fn run(args: &StreamArgs) -> Result<()> {
     note!(
         "stream: {} {} {} Hz, {} channel(s); lag {} ms, hop {} ms: latency {:.0} ms + compute \
          (frame i, at i × 10 ms, is out once the audio up to i × 10 ms + {:.0} ms has come in)",
-        if live.wav { "WAV" } else { "raw PCM" },
+        if live.wav {
+            "WAV"
+        } else if live.sphere {
+            "NIST SPHERE"
+        } else {
+            "raw PCM"
+        },
         layout.format,
         layout.rate,
         layout.channels,

@@ -1,6 +1,8 @@
-//! Decoding audio files (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A) to mono `f32` samples.
+//! Decoding audio files (WAV, FLAC, MP3, Ogg Vorbis, AAC in MP4/M4A, NIST SPHERE) to mono `f32`
+//! samples.
 //!
-//! Decoding uses [symphonia] 0.6. Whatever the file holds (8/16/24/32-bit integer or float PCM,
+//! Decoding uses [symphonia] 0.6 (NIST SPHERE, which it does not know, is read by
+//! [`sphere`](crate::sphere)). Whatever the file holds (8/16/24/32-bit integer or float PCM,
 //! any number of channels, any sample rate), the result is one mono channel with full scale
 //! `1.0`: integer PCM is divided by `2^(bits-1)` (so a 16-bit sample `s` becomes exactly
 //! `s / 32768`, which the MFCC front end multiplies back to HTK's 16-bit integer units), and
@@ -31,6 +33,7 @@ use symphonia::core::meta::MetadataOptions;
 
 use crate::error::AudioError;
 use crate::mp4edit::{mp4_trim, Mp4Trim};
+use crate::sphere;
 
 /// Lowest sample rate accepted anywhere in this crate (Hz). Below this, speech is not
 /// intelligible and a rate this low almost always means a corrupt header.
@@ -414,6 +417,10 @@ fn decode_source_into(
     ext: Option<&str>,
     sink: &mut dyn MonoSink,
 ) -> Result<Audio, AudioError> {
+    let mut source = source;
+    if starts_with_sphere(&mut source) {
+        return decode_sphere_into(source, path, sink).map_err(|e| e.with_path(path));
+    }
     // symphonia is written not to panic, but it parses untrusted bytes; a panic in it must not
     // take the caller down, so it is turned into an error.
     match catch_unwind(AssertUnwindSafe(|| decode_inner(source, path, ext, sink))) {
@@ -641,6 +648,96 @@ fn decode_inner(
         samples: Vec::new(),
         sample_rate,
         warnings,
+    })
+}
+
+/// Whether a seekable source starts with the NIST SPHERE magic (its position restored).
+fn starts_with_sphere(source: &mut Box<dyn MediaSource>) -> bool {
+    use std::io::{Seek, SeekFrom};
+    if !source.is_seekable() {
+        return false;
+    }
+    let mut head = [0u8; 8];
+    let mut got = 0;
+    while got < head.len() {
+        match source.read(&mut head[got..]) {
+            Ok(0) => break,
+            Ok(n) => got += n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(_) => break,
+        }
+    }
+    source.seek(SeekFrom::Start(0)).is_ok() && got == head.len() && sphere::is_sphere(&head)
+}
+
+/// Decodes a NIST SPHERE stream into `sink`, a block at a time.
+fn decode_sphere_into(
+    mut source: Box<dyn MediaSource>,
+    path: &Path,
+    sink: &mut dyn MonoSink,
+) -> Result<Audio, AudioError> {
+    let read_full = |s: &mut Box<dyn MediaSource>, buf: &mut [u8]| -> Result<usize, AudioError> {
+        let mut got = 0;
+        while got < buf.len() {
+            match s.read(&mut buf[got..]) {
+                Ok(0) => break,
+                Ok(n) => got += n,
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+                Err(e) => return Err(io_error(path, e)),
+            }
+        }
+        Ok(got)
+    };
+    let mut header = vec![0u8; 16];
+    let n = read_full(&mut source, &mut header)?;
+    header.truncate(n);
+    let size = sphere::header_size(&header, path)?;
+    header.resize(size, 0);
+    let n = read_full(&mut source, &mut header[16..])?;
+    header.truncate(16 + n);
+    let h = sphere::parse_header(&header, path)?;
+    sink.start(h.sample_rate, h.sample_count)?;
+    let mut left = h.data_len();
+    let fb = h.frame_bytes();
+    let mut buf = vec![0u8; fb * 8192];
+    let mut mono = Vec::new();
+    let mut frames: u64 = 0;
+    loop {
+        let want = left.map_or(buf.len(), |l| (l as usize).min(buf.len()));
+        if want == 0 {
+            break;
+        }
+        let got = read_full(&mut source, &mut buf[..want])?;
+        mono.clear();
+        let used = h.mix_to_mono(&buf[..got], &mut mono);
+        frames += (used / fb) as u64;
+        if !mono.is_empty() {
+            sink.push(&mono)?;
+        }
+        if let Some(l) = &mut left {
+            *l -= got as u64;
+        }
+        if got < want {
+            break;
+        }
+    }
+    if let Some(declared) = h.sample_count {
+        if frames < declared {
+            return Err(corrupt(
+                path,
+                format!("decoded {frames} of {declared} declared frames (truncated)"),
+            ));
+        }
+    }
+    if sink.is_empty() {
+        return Err(AudioError::ZeroLength {
+            path: Some(path.to_path_buf()),
+        });
+    }
+    Ok(Audio {
+        samples: Vec::new(),
+        sample_rate: h.sample_rate,
+        warnings: Vec::new(),
     })
 }
 

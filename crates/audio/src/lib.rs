@@ -13,6 +13,7 @@
 //!
 //! * [`decode`](mod@decode): WAV/FLAC/MP3/Ogg Vorbis/AAC via symphonia, to mono `f32` in
 //!   `[-1, 1]`.
+//! * [`sphere`]: NIST SPHERE (TIMIT's format), linear PCM of either byte order.
 //! * [`resample`](mod@resample): band-limited FFT resampling (rubato) without delay.
 //! * [`mfcc`]: HTK's `HSigP.c`/`HParm.c` MFCC definition, batch ([`MfccExtractor`]) and
 //!   streaming ([`MfccStream`], [`DeltaStream`]).
@@ -29,6 +30,7 @@ mod mp4edit;
 pub mod norm;
 pub mod pitch;
 pub mod resample;
+pub mod sphere;
 pub mod wav;
 
 pub use decode::{
@@ -41,7 +43,9 @@ pub use mfcc::{
     append_dynamics, deltas, mel, mfcc_0_d_a, mfcc_0_d_a_audio, static_cepstra, DeltaStream,
     Features, FreqWarp, Mfcc, MfccConfig, MfccExtractor, MfccStream, Spectra, C0_COLUMN,
 };
-pub use norm::{cmvn, column_stats, RunningCmvn, CMVN_VAR_FLOOR};
+pub use norm::{
+    cmvn, cmvn_weighted, column_stats, column_stats_weighted, RunningCmvn, CMVN_VAR_FLOOR,
+};
 pub use pitch::pitch_shift;
 pub use resample::{
     load_16k, resample, resample_samples, resampled_len, ChunkedResampler, MFCC_SAMPLE_RATE,

@@ -1,5 +1,5 @@
-//! Audio arriving on a pipe (live input): raw interleaved PCM or a WAV stream, told apart by
-//! the first bytes, and compressed or container formats recognised and refused (they cannot be
+//! Audio arriving on a pipe (live input): raw interleaved PCM, a WAV stream or a NIST SPHERE
+//! stream (linear PCM), told apart by the first bytes, and compressed or container formats recognised and refused (they cannot be
 //! decoded packet by packet as they arrive here, and read as PCM they would be noise).
 
 use std::io::Read;
@@ -7,6 +7,11 @@ use std::path::PathBuf;
 
 use crate::decode::check_sample_rate;
 use crate::error::AudioError;
+use crate::sphere;
+
+/// The most interleaved channels a live input may have (a header declaring more is damaged,
+/// or not audio).
+pub const MAX_CHANNELS: u16 = sphere::MAX_CHANNELS;
 
 /// How one sample is stored.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -15,6 +20,8 @@ pub enum SampleFormat {
     U8,
     /// 16-bit signed little-endian integer.
     I16,
+    /// 16-bit signed big-endian integer (NIST SPHERE's `10` byte order).
+    I16Be,
     /// 24-bit signed little-endian integer, packed in 3 bytes.
     I24,
     /// 32-bit signed little-endian integer.
@@ -30,7 +37,7 @@ impl SampleFormat {
     pub fn bytes(self) -> usize {
         match self {
             SampleFormat::U8 => 1,
-            SampleFormat::I16 => 2,
+            SampleFormat::I16 | SampleFormat::I16Be => 2,
             SampleFormat::I24 => 3,
             SampleFormat::I32 | SampleFormat::F32 => 4,
             SampleFormat::F64 => 8,
@@ -42,6 +49,7 @@ impl SampleFormat {
         match self {
             SampleFormat::U8 => (f32::from(b[0]) - 128.0) / 128.0,
             SampleFormat::I16 => f32::from(i16::from_le_bytes([b[0], b[1]])) / 32_768.0,
+            SampleFormat::I16Be => f32::from(i16::from_be_bytes([b[0], b[1]])) / 32_768.0,
             SampleFormat::I24 => {
                 (i32::from_le_bytes([0, b[0], b[1], b[2]]) >> 8) as f32 / 8_388_608.0
             }
@@ -61,6 +69,7 @@ impl std::fmt::Display for SampleFormat {
         f.write_str(match self {
             SampleFormat::U8 => "8-bit",
             SampleFormat::I16 => "16-bit",
+            SampleFormat::I16Be => "16-bit big-endian",
             SampleFormat::I24 => "24-bit",
             SampleFormat::I32 => "32-bit integer",
             SampleFormat::F32 => "32-bit float",
@@ -114,6 +123,8 @@ pub struct LiveInput {
     pub layout: PcmLayout,
     /// True when a WAV header was read.
     pub wav: bool,
+    /// True when a NIST SPHERE header was read.
+    pub sphere: bool,
     /// Bytes of audio the WAV `data` chunk declares (`None`: until the input ends, as a
     /// streamed WAV whose writer could not know its length declares 0 or `0xFFFFFFFF`).
     pub data_len: Option<u64>,
@@ -223,6 +234,9 @@ pub fn open_live(r: &mut dyn Read, raw: PcmLayout) -> Result<LiveInput, AudioErr
              stream`), or give the file to `mouthsync tracks` or `mouthsync cues`"
         )));
     }
+    if sphere::is_sphere(head) {
+        return read_sphere_header(r, head);
+    }
     if head.starts_with(b"RIFF") {
         if n < 12 {
             return Err(corrupt(
@@ -233,21 +247,63 @@ pub fn open_live(r: &mut dyn Read, raw: PcmLayout) -> Result<LiveInput, AudioErr
         return Ok(LiveInput {
             layout,
             wav: true,
+            sphere: false,
             data_len,
             pending: Vec::new(),
         });
     }
     check_sample_rate(raw.rate).map_err(|e| e.with_path(std::path::Path::new("<stdin>")))?;
-    if raw.channels == 0 {
-        return Err(AudioError::InvalidConfig(
-            "raw PCM needs at least one channel".into(),
-        ));
+    if raw.channels == 0 || raw.channels > MAX_CHANNELS {
+        return Err(AudioError::InvalidConfig(format!(
+            "raw PCM needs 1 to {MAX_CHANNELS} channels (got {})",
+            raw.channels
+        )));
     }
     Ok(LiveInput {
         layout: raw,
         wav: false,
+        sphere: false,
         data_len: None,
         pending: head.to_vec(),
+    })
+}
+
+/// The rest of a NIST SPHERE header whose first bytes `head` are, read up to its samples.
+fn read_sphere_header(r: &mut dyn Read, head: &[u8]) -> Result<LiveInput, AudioError> {
+    let path = std::path::Path::new("<stdin>");
+    let mut bytes = head.to_vec();
+    bytes.resize(16, 0);
+    let got = read_up_to(r, &mut bytes[head.len()..])?;
+    bytes.truncate(head.len() + got);
+    let size = sphere::header_size(&bytes, path)?;
+    let have = bytes.len();
+    bytes.resize(size, 0);
+    let got = read_up_to(r, &mut bytes[have..])?;
+    bytes.truncate(have + got);
+    let h = sphere::parse_header(&bytes, path)?;
+    let format = match (h.sample_bytes, h.byte_order) {
+        (2, sphere::ByteOrder::Little) => SampleFormat::I16,
+        (2, sphere::ByteOrder::Big) => SampleFormat::I16Be,
+        (3, sphere::ByteOrder::Little) => SampleFormat::I24,
+        (4, sphere::ByteOrder::Little) => SampleFormat::I32,
+        (b, o) => {
+            return Err(unsupported(format!(
+                "NIST SPHERE samples of {b} byte(s), {o:?}-endian: `stream` reads SPHERE's \
+                 16-bit PCM of either byte order and 24/32-bit little-endian PCM; give the \
+                 file to `mouthsync cues` or `mouthsync tracks`"
+            )))
+        }
+    };
+    Ok(LiveInput {
+        layout: PcmLayout {
+            rate: h.sample_rate,
+            channels: h.channels,
+            format,
+        },
+        wav: false,
+        sphere: true,
+        data_len: h.data_len(),
+        pending: Vec::new(),
     })
 }
 
@@ -338,8 +394,11 @@ fn parse_fmt(f: &[u8]) -> Result<PcmLayout, AudioError> {
             )))
         }
     };
-    if channels == 0 {
-        return Err(corrupt("WAV header declares 0 channels".into()));
+    if channels == 0 || channels > MAX_CHANNELS {
+        return Err(corrupt(format!(
+            "WAV header declares {channels} channels (1 to {MAX_CHANNELS} read): a damaged \
+             header, or not audio"
+        )));
     }
     check_sample_rate(rate).map_err(|e| e.with_path(std::path::Path::new("<stdin>")))?;
     Ok(PcmLayout {
@@ -407,6 +466,61 @@ mod tests {
         let mut mono = Vec::new();
         let used = l.mix_to_mono(&[0, 0, 0x40, 0, 0, 0xC0, 1, 2], &mut mono);
         assert_eq!((used, mono), (6, vec![0.0]));
+    }
+
+    #[test]
+    fn sphere_streams_are_read_in_either_byte_order() {
+        use crate::sphere::{sphere16, ByteOrder};
+        for order in [ByteOrder::Little, ByteOrder::Big] {
+            let bytes = sphere16(&[-16_384, 1, 32_767], 8_000, 1, order);
+            let mut r = &bytes[..];
+            let live = open_live(&mut r, RAW).unwrap();
+            assert!(live.sphere && !live.wav && live.pending.is_empty());
+            assert_eq!((live.layout.rate, live.layout.channels), (8_000, 1));
+            assert_eq!(live.data_len, Some(6));
+            // The header is not read as samples: what is left is the data.
+            let mut rest = Vec::new();
+            r.read_to_end(&mut rest).unwrap();
+            let mut mono = Vec::new();
+            assert_eq!(live.layout.mix_to_mono(&rest, &mut mono), 6);
+            assert_eq!(
+                mono,
+                vec![-0.5, 1.0 / 32_768.0, 32_767.0 / 32_768.0],
+                "{order:?}"
+            );
+        }
+        // A compressed SPHERE file and one cut inside its header are refused by name.
+        let mut b = sphere16(&[0; 4], 16_000, 1, ByteOrder::Little);
+        let text = String::from_utf8_lossy(&b[..1024])
+            .replacen("sample_coding -s3 pcm", "sample_coding -s7 shorten", 1)
+            .into_bytes();
+        b[..1024].copy_from_slice(&text[..1024]);
+        let err = open_live(&mut &b[..], RAW).unwrap_err().to_string();
+        assert!(err.contains("shorten"), "{err}");
+        let err = open_live(&mut &b[..300], RAW).unwrap_err().to_string();
+        assert!(err.contains("SPHERE") && err.contains("header"), "{err}");
+    }
+
+    #[test]
+    fn absurd_channel_counts_and_cut_headers_are_refused() {
+        let mut bytes = wav(1, 16, 1, &[0; 8]);
+        bytes[22..24].copy_from_slice(&65_535u16.to_le_bytes());
+        let err = open_live(&mut &bytes[..], RAW).unwrap_err();
+        assert!(
+            matches!(err, AudioError::Corrupt { .. }) && err.to_string().contains("65535"),
+            "{err}"
+        );
+        let raw = PcmLayout {
+            channels: 65_535,
+            ..RAW
+        };
+        assert!(open_live(&mut &[0u8, 0, 0, 0][..], raw).is_err());
+        // A WAV header cut anywhere before its data is a clear error, never raw PCM.
+        let whole = wav(1, 16, 1, &[]);
+        for cut in [4, 11, 12, 20, 30, 40, 47] {
+            let err = open_live(&mut &whole[..cut], RAW).unwrap_err();
+            assert!(err.to_string().contains("WAV"), "cut at {cut}: {err}");
+        }
     }
 
     #[test]

@@ -51,6 +51,55 @@ pub fn column_stats(features: &Features) -> (Vec<f64>, Vec<f64>) {
     (mean, var)
 }
 
+/// Per-utterance CMVN in place with the statistics of the frames weighted by `weights` (one
+/// per frame, non-negative): every frame is normalised, by the mean and variance of the frames
+/// that count (the speech, not the pauses around it). With all weights equal it is [`cmvn`];
+/// weights of another length, or summing to zero, fall back to it.
+///
+/// ```
+/// use mouthsync_audio::{cmvn_weighted, Features};
+/// let mut f = Features::from_rows(&[[1.0f32], [3.0], [100.0]]).unwrap();
+/// cmvn_weighted(&mut f, &[1.0, 1.0, 0.0]); // the third frame does not count
+/// assert_eq!(f.column(0), vec![-1.0, 1.0, 98.0]);
+/// ```
+pub fn cmvn_weighted(features: &mut Features, weights: &[f64]) {
+    let (mean, var) = column_stats_weighted(features, weights);
+    apply(features, &mean, &var);
+}
+
+/// Weighted mean and (biased) variance of every column ([`column_stats`] when the weights do
+/// not fit: another length, a negative or non-finite one, or a zero sum).
+pub fn column_stats_weighted(features: &Features, weights: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let dim = features.dim;
+    let total: f64 = weights.iter().sum();
+    if weights.len() != features.n_frames()
+        || !(total.is_finite() && total > 0.0)
+        || weights.iter().any(|w| w.is_nan() || *w < 0.0)
+    {
+        return column_stats(features);
+    }
+    let mut mean = vec![0.0f64; dim];
+    let mut var = vec![0.0f64; dim];
+    for (row, &w) in features.rows().zip(weights) {
+        if w > 0.0 {
+            for (m, &x) in mean.iter_mut().zip(row) {
+                *m += w * f64::from(x);
+            }
+        }
+    }
+    mean.iter_mut().for_each(|m| *m /= total);
+    for (row, &w) in features.rows().zip(weights) {
+        if w > 0.0 {
+            for ((v, &m), &x) in var.iter_mut().zip(&mean).zip(row) {
+                let d = f64::from(x) - m;
+                *v += w * d * d;
+            }
+        }
+    }
+    var.iter_mut().for_each(|v| *v /= total);
+    (mean, var)
+}
+
 fn apply(features: &mut Features, mean: &[f64], var: &[f64]) {
     let dim = features.dim;
     let scale: Vec<f64> = var
@@ -140,6 +189,18 @@ impl RunningCmvn {
             *m += k * d;
             *v = (1.0 - k) * (*v + k * d * d);
             *x = ((xf - *m) / v.max(CMVN_VAR_FLOOR).sqrt()) as f32;
+        }
+    }
+
+    /// Normalises `frame` in place by the statistics so far, without adding it to them (a
+    /// frame of silence between the speech, which should not pull the statistics towards it).
+    /// A frame of another width is left untouched.
+    pub fn normalise_only(&self, frame: &mut [f32]) {
+        if frame.len() != self.mean.len() {
+            return;
+        }
+        for ((x, m), v) in frame.iter_mut().zip(&self.mean).zip(&self.var) {
+            *x = ((f64::from(*x) - *m) / v.max(CMVN_VAR_FLOOR).sqrt()) as f32;
         }
     }
 
