@@ -12,7 +12,9 @@
 //! A known transcript (`Constraint::Dialog`) is force-aligned with the bundled monophone
 //! aligner and external phone timings (`Constraint::Phones`) are used as they are; either way
 //! the AVAM's phone states are clamped to the labels and its articulators stay free to lag
-//! and lead.
+//! and lead, and every frame carries its label's [`shapes::PhoneClass`], which decides the
+//! shape where the label is decisive (closed lips on M, B, P and nowhere else, rest only in
+//! labelled silence; see [`shapes`]).
 //!
 //! # Example
 //!
@@ -85,7 +87,7 @@ use mouthsync_models::avam::Avam;
 use mouthsync_models::invert::Invert;
 use mouthsync_phonetics::{HH as PHONE_HH, N_PHONES, SIL as PHONE_SIL, SP as PHONE_SP};
 use openness::OpennessHead;
-use shapes::{Cue, Shape, ShapeEvidence, ShapeRules, ShapeSet};
+use shapes::{Cue, PhoneClass, Shape, ShapeEvidence, ShapeRules, ShapeSet};
 use std::path::Path;
 pub use transcript::{Constraint, PhoneSpan};
 
@@ -171,6 +173,7 @@ impl Frame {
         mix(&mut e.opening, o.opening);
         if w >= 0.5 {
             self.phone = other.phone;
+            e.label = o.label;
         }
     }
 }
@@ -210,10 +213,17 @@ impl Analysis {
             .collect()
     }
 
-    /// Timed mouth cues covering the recording.
+    /// Timed mouth cues covering the recording; the closure of a labelled bilabial is held
+    /// for the minimum hold however short it is ([`shapes::cues_holding`]).
     pub fn cues(&self, rules: &ShapeRules, set: &ShapeSet) -> Vec<Cue> {
-        shapes::cues_from_frames(
+        let held: Vec<bool> = self
+            .frames
+            .iter()
+            .map(|f| f.evidence.label == Some(PhoneClass::Bilabial))
+            .collect();
+        shapes::cues_holding(
             &self.shapes(rules),
+            &held,
             FRAME_RATE,
             self.duration,
             set,
@@ -286,6 +296,7 @@ pub(crate) fn frame_marginals(
                     slightly_rounded: n(slight),
                     opening: 0.0,
                     hushed: false,
+                    label: None,
                 };
             }
             f
@@ -575,8 +586,9 @@ impl LipSync {
         })
     }
 
-    /// Analyses MFCC_0_D_A features, optionally with the phone state of every frame clamped;
-    /// long input is processed in overlapping 20 s chunks (bounded memory).
+    /// Analyses MFCC_0_D_A features, optionally with the phone state of every frame clamped
+    /// (then each frame's evidence carries its label's [`PhoneClass`]); long input is processed
+    /// in overlapping 20 s chunks (bounded memory).
     pub fn analyse_features(
         &self,
         mfcc: &Frames<Mfcc>,
@@ -617,6 +629,11 @@ impl LipSync {
                 }
             }
             progress((k + 1) as f64 / spans.len() as f64);
+        }
+        if let Some(l) = labels {
+            for (f, &(phone, _)) in out.iter_mut().zip(l) {
+                f.evidence.label = Some(PhoneClass::of(usize::from(phone)));
+            }
         }
         Ok(out)
     }
@@ -689,6 +706,56 @@ impl LipSync {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_labelled_30ms_bilabial_between_vowels_is_closed_through_the_hold() {
+        // Vowel, 30 ms of M, vowel, as a clamped analysis gives them: the estimate never
+        // closes the mouth (s1's audio-to-visual map on another voice), the articulators are
+        // unsure of the closure.
+        let frame = |phone: &str, opening: f32| {
+            let id = crate::phones::phone_id(phone).unwrap();
+            Frame {
+                opening,
+                phone: id as u8,
+                evidence: ShapeEvidence {
+                    lips_closed: 0.4,
+                    opening,
+                    label: Some(PhoneClass::of(id)),
+                    ..Default::default()
+                },
+                ..Default::default()
+            }
+        };
+        let mut frames = vec![frame("AA", 0.6); 10];
+        frames.extend(vec![frame("M", 0.35); 3]);
+        frames.extend(vec![frame("AE", 0.55); 10]);
+        let a = Analysis {
+            duration: 0.23,
+            frames,
+            unknown_words: Vec::new(),
+            adaptation: None,
+            warnings: Vec::new(),
+        };
+        let rules = ShapeRules::default();
+        let cues = a.cues(&rules, &ShapeSet::default());
+        let closed: Vec<&Cue> = cues.iter().filter(|c| c.shape == Shape::A).collect();
+        assert_eq!(closed.len(), 1, "{cues:?}");
+        let c = closed[0];
+        assert!(c.end - c.start >= rules.min_hold - 1e-9, "{cues:?}");
+        assert!(c.start <= 0.10 + 1e-9 && c.end >= 0.13 - 1e-9, "{cues:?}");
+        // Nothing else closes, and the vowels show open.
+        assert!(cues
+            .iter()
+            .filter(|c| c.shape != Shape::A)
+            .all(|c| matches!(c.shape, Shape::C | Shape::D)));
+        // Without the labels the same evidence loses the closure.
+        let mut free = a.clone();
+        for f in &mut free.frames {
+            f.evidence.label = None;
+        }
+        let cues = free.cues(&rules, &ShapeSet::default());
+        assert!(cues.iter().all(|c| c.shape != Shape::A), "{cues:?}");
+    }
 
     #[test]
     fn the_noise_floor_is_the_quiet_tenth() {

@@ -11,6 +11,15 @@
 //! estimated opening. Because the articulators come from the DBN and the opening from the
 //! inverted visual parameters, a phone that the recogniser gets wrong but articulates alike still
 //! gets the right mouth.
+//!
+//! When the phones are known (given timings, aligned dialog text, a recogniser's labels) the
+//! label decides what it is sure of — where the lips close, touch the teeth or rest — and the
+//! AVAM, clamped to the labels, still grades the rounding and the opening
+//! ([`ShapeEvidence::label`]): a labelled M, B or P is closed (A) however open the audio-to-visual
+//! estimate makes it, and kept through the minimum hold ([`cues_holding`]); no other label is
+//! ever A; F, V are G; L is H when open enough; rounded phones are F or E by the opening; an open
+//! vowel is never shown closer than C. The estimate was learned on one speaker's face, the labels
+//! hold for any speaker, so where both speak the label wins.
 
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
@@ -197,6 +206,40 @@ impl ShapeSet {
     }
 }
 
+/// What a known phone label says about the mouth: the classes whose shape the label decides.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PhoneClass {
+    /// `sil`, `sp`: the rest shape (or, with [`ShapeRules::breaths`], the breath).
+    Silence,
+    /// M, B, P: the lips close.
+    Bilabial,
+    /// F, V: the upper teeth on the lower lip.
+    Labiodental,
+    /// L: the tongue on the ridge.
+    Lateral,
+    /// W, UW, OW, OY, UH: rounded lips.
+    Rounded,
+    /// AA, AE, AH, AO, AW, AY: the mouth open.
+    OpenVowel,
+    /// Every other phone: shaped by the articulators and the opening, the lips never shut.
+    Other,
+}
+
+impl PhoneClass {
+    /// The class of a phone (its id in the phone table).
+    pub fn of(phone: usize) -> PhoneClass {
+        match crate::phones::phone_name(phone) {
+            "sil" | "sp" => PhoneClass::Silence,
+            "M" | "B" | "P" => PhoneClass::Bilabial,
+            "F" | "V" => PhoneClass::Labiodental,
+            "L" => PhoneClass::Lateral,
+            "W" | "UW" | "OW" | "OY" | "UH" => PhoneClass::Rounded,
+            "AA" | "AE" | "AH" | "AO" | "AW" | "AY" => PhoneClass::OpenVowel,
+            _ => PhoneClass::Other,
+        }
+    }
+}
+
 /// What the shape decision looks at in one 100 Hz frame (all probabilities in 0–1).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ShapeEvidence {
@@ -218,6 +261,11 @@ pub struct ShapeEvidence {
     /// recording's noise floor. Such a frame shows the rest shape unless
     /// [`ShapeRules::breaths`] asks for the inhale.
     pub hushed: bool,
+    /// The class of the frame's known phone (given timings, aligned dialog text or a
+    /// recogniser's labels), `None` when the phones are not known. Where the class is decisive
+    /// (closed lips, teeth on the lip, the tongue, silence, an open vowel) the shape follows the
+    /// label rather than the audio-to-visual estimate, which was learned on one speaker's face.
+    pub label: Option<PhoneClass>,
 }
 
 /// Settings of the shape decision and the cue timing.
@@ -296,6 +344,9 @@ impl ShapeRules {
 
     /// The shape of one frame (before the shape set is applied).
     pub fn decide(&self, e: &ShapeEvidence) -> Shape {
+        if let Some(class) = e.label {
+            return self.decide_labelled(e, class);
+        }
         let p = self.decide;
         if e.silence > p && (e.opening < self.rest_below || (e.hushed && !self.breaths)) {
             return Shape::X;
@@ -317,12 +368,61 @@ impl ShapeRules {
         if e.lateral > p && e.opening >= self.open_c {
             return Shape::H;
         }
+        self.by_rounding_and_opening(e)
+    }
+
+    /// The shape of a frame whose phone is known: the label decides closure, teeth on the lip,
+    /// the tongue and rest; the articulators and the opening grade the rest. Only a labelled
+    /// bilabial is closed (A) — however open the estimate, which was learned on one face and
+    /// misses short or another speaker's closures — only labelled silence rests (X), and an
+    /// open vowel is at least C (the estimate may be compressed for another speaker's open
+    /// vowel).
+    fn decide_labelled(&self, e: &ShapeEvidence, class: PhoneClass) -> Shape {
+        let p = self.decide;
+        match class {
+            // Explicit silence (given timings, the noise floor) rests; an aligned pause that
+            // the mouth is already opening out of (or not yet closed after) is shaped by the
+            // opening, as without labels: coarticulation reaches into pauses.
+            PhoneClass::Silence => {
+                if e.opening < self.rest_below || (e.hushed && !self.breaths) {
+                    Shape::X
+                } else if e.opening < self.open_c {
+                    Shape::B
+                } else {
+                    Shape::C
+                }
+            }
+            PhoneClass::Bilabial => Shape::A,
+            PhoneClass::Labiodental => Shape::G,
+            PhoneClass::Lateral if e.opening >= self.open_c => Shape::H,
+            PhoneClass::Rounded => self.rounded(e),
+            PhoneClass::OpenVowel => {
+                if e.rounded > p || e.slightly_rounded > p {
+                    Shape::E
+                } else if e.opening < self.open_d {
+                    Shape::C
+                } else {
+                    Shape::D
+                }
+            }
+            PhoneClass::Lateral | PhoneClass::Other => self.by_rounding_and_opening(e),
+        }
+    }
+
+    /// Rounded lips: open (E) or puckered (F) by the opening.
+    fn rounded(&self, e: &ShapeEvidence) -> Shape {
+        if e.opening > self.rounded_open {
+            Shape::E
+        } else {
+            Shape::F
+        }
+    }
+
+    /// Rounded or slightly rounded lips by the articulators, otherwise B, C or D by the opening.
+    fn by_rounding_and_opening(&self, e: &ShapeEvidence) -> Shape {
+        let p = self.decide;
         if e.rounded > p {
-            return if e.opening > self.rounded_open {
-                Shape::E
-            } else {
-                Shape::F
-            };
+            return self.rounded(e);
         }
         if e.slightly_rounded > p && e.opening <= self.open_d {
             return Shape::E;
@@ -366,6 +466,36 @@ pub fn cues_from_frames(
     set: &ShapeSet,
     min_hold: f64,
 ) -> Vec<Cue> {
+    cues_holding(shapes, &[], frame_rate, duration, set, min_hold)
+}
+
+/// [`cues_from_frames`], with the runs that contain a `held` frame kept: a held run shorter
+/// than `min_hold` is widened to it into its neighbours (half each side where they allow)
+/// instead of being merged away, and a short run beside it goes to its other neighbour when it
+/// can. This is how a labelled bilabial stays closed for a visible cue however short its
+/// closure: the label says the lips shut, and a minimum hold that dropped it would lose the
+/// most visible event of speech. `held` may be shorter than `shapes` (missing frames are not
+/// held).
+///
+/// ```
+/// use mouthsync::lipsync::shapes::{cues_holding, Shape, ShapeSet};
+/// use Shape::*;
+/// let frames = [X, X, X, X, C, C, C, C, C, A, A, C, C, C, C, C, X, X, X, X];
+/// let mut held = [false; 20];
+/// held[9..11].fill(true);
+/// let cues = cues_holding(&frames, &held, 100.0, 0.2, &ShapeSet::default(), 0.04);
+/// let shapes: Vec<Shape> = cues.iter().map(|c| c.shape).collect();
+/// assert_eq!(shapes, [X, C, A, C, X]); // the 20 ms closure held for 40 ms
+/// assert_eq!((cues[2].start, cues[2].end), (0.08, 0.12));
+/// ```
+pub fn cues_holding(
+    shapes: &[Shape],
+    held: &[bool],
+    frame_rate: f64,
+    duration: f64,
+    set: &ShapeSet,
+    min_hold: f64,
+) -> Vec<Cue> {
     let rest = set.rest();
     let end = duration.max(0.0);
     if shapes.is_empty() || frame_rate.is_nan() || frame_rate <= 0.0 || end <= 0.0 {
@@ -375,24 +505,75 @@ pub fn cues_from_frames(
             shape: rest,
         }];
     }
-    // Runs in frames.
-    let mut runs: Vec<(usize, usize, Shape)> = Vec::new();
+    // Runs in frames: (start, end, shape, held).
+    let mut runs: Vec<(usize, usize, Shape, bool)> = Vec::new();
     for (t, &s) in shapes.iter().enumerate() {
         let s = set.map(s);
+        let h = held.get(t).copied().unwrap_or(false);
         match runs.last_mut() {
-            Some(r) if r.2 == s => r.1 = t + 1,
-            _ => runs.push((t, t + 1, s)),
+            Some(r) if r.2 == s => {
+                r.1 = t + 1;
+                r.3 |= h;
+            }
+            _ => runs.push((t, t + 1, s, h)),
         }
     }
     let min_frames = (min_hold * frame_rate).round() as usize;
+    let len = |r: &(usize, usize, Shape, bool)| r.1 - r.0;
+    // Joins neighbours that share a shape (after a run between them went).
+    let join = |runs: &mut Vec<(usize, usize, Shape, bool)>| {
+        runs.retain(|r| r.1 > r.0);
+        let mut k = 0;
+        while k + 1 < runs.len() {
+            if runs[k].2 == runs[k + 1].2 {
+                runs[k].1 = runs[k + 1].1;
+                runs[k].3 |= runs[k + 1].3;
+                runs.remove(k + 1);
+            } else {
+                k += 1;
+            }
+        }
+    };
+    // Widen every short held run into its unheld neighbours. Each step either gives the run
+    // its hold or uses a neighbour up, so this ends.
+    loop {
+        let widenable = |i: usize, runs: &[(usize, usize, Shape, bool)]| {
+            let left = i
+                .checked_sub(1)
+                .filter(|&l| !runs[l].3)
+                .map_or(0, |l| len(&runs[l]));
+            let right = runs.get(i + 1).filter(|r| !r.3).map_or(0, len);
+            (left, right)
+        };
+        let Some(i) = (0..runs.len()).find(|&i| {
+            let (l, r) = widenable(i, &runs);
+            runs[i].3 && len(&runs[i]) < min_frames && l + r > 0
+        }) else {
+            break;
+        };
+        let need = min_frames - len(&runs[i]);
+        let (avail_l, avail_r) = widenable(i, &runs);
+        let mut take_l = (need / 2).min(avail_l);
+        let take_r = (need - take_l).min(avail_r);
+        take_l = (need - take_r).min(avail_l);
+        if take_l > 0 {
+            runs[i - 1].1 -= take_l;
+            runs[i].0 -= take_l;
+        }
+        if take_r > 0 {
+            runs[i + 1].0 += take_r;
+            runs[i].1 += take_r;
+        }
+        join(&mut runs);
+    }
     // Merge the shortest too-short run first, repeatedly: the result does not depend on the
     // scan direction.
     while runs.len() > 1 {
         let Some((i, _)) = runs
             .iter()
             .enumerate()
-            .filter(|(_, r)| r.1 - r.0 < min_frames)
-            .min_by_key(|(i, r)| (r.1 - r.0, *i))
+            .filter(|(_, r)| !r.3 && len(r) < min_frames)
+            .min_by_key(|(i, r)| (len(r), *i))
         else {
             break;
         };
@@ -400,6 +581,14 @@ pub fn cues_from_frames(
         let left = i.checked_sub(1);
         let right = (i + 1 < runs.len()).then_some(i + 1);
         let j = match (left, right) {
+            // A held run does not take its neighbours' frames while another neighbour can.
+            (Some(l), Some(r)) if runs[l].3 != runs[r].3 => {
+                if runs[l].3 {
+                    r
+                } else {
+                    l
+                }
+            }
             (Some(l), Some(r)) => {
                 let dl = (runs[l].2.openness() - o).abs();
                 let dr = (runs[r].2.openness() - o).abs();
@@ -414,25 +603,17 @@ pub fn cues_from_frames(
             (None, None) => break,
         };
         let (a, b) = (runs[i].0.min(runs[j].0), runs[i].1.max(runs[j].1));
-        let keep = runs[j].2;
+        let (keep, h) = (runs[j].2, runs[j].3);
         let lo = i.min(j);
-        runs[lo] = (a, b, keep);
+        runs[lo] = (a, b, keep, h);
         runs.remove(lo + 1);
         // Neighbours of the merged run may now share its shape.
-        let mut k = 0;
-        while k + 1 < runs.len() {
-            if runs[k].2 == runs[k + 1].2 {
-                runs[k].1 = runs[k + 1].1;
-                runs.remove(k + 1);
-            } else {
-                k += 1;
-            }
-        }
+        join(&mut runs);
     }
     let to_time = |f: usize| ((f as f64 / frame_rate) * 100.0).round() / 100.0;
     let mut cues: Vec<Cue> = runs
         .iter()
-        .map(|&(a, b, s)| Cue {
+        .map(|&(a, b, s, _)| Cue {
             start: to_time(a),
             end: to_time(b),
             shape: s,
@@ -588,6 +769,102 @@ mod tests {
             }),
             Shape::H
         );
+    }
+
+    #[test]
+    fn labels_decide_closure_rest_and_the_open_floor() {
+        use PhoneClass::*;
+        let r = ShapeRules::default();
+        let with = |label, opening| ShapeEvidence {
+            label: Some(label),
+            opening,
+            ..Default::default()
+        };
+        // A labelled bilabial is closed however open the estimate.
+        assert_eq!(r.decide(&with(Bilabial, 0.8)), Shape::A);
+        // No A in a labelled vowel or consonant, even with a nearly shut estimate and the
+        // articulators sure of a closure (without the label both would be A).
+        for class in [OpenVowel, Other, Rounded, Lateral] {
+            let e = ShapeEvidence {
+                lips_closed: 0.99,
+                ..with(class, 0.05)
+            };
+            assert_ne!(r.decide(&e), Shape::A, "{class:?}");
+            assert_eq!(r.decide(&ShapeEvidence { label: None, ..e }), Shape::A);
+        }
+        // An open vowel is at least C; the opening still grades C and D, rounding gives E.
+        assert_eq!(r.decide(&with(OpenVowel, 0.05)), Shape::C);
+        assert_eq!(r.decide(&with(OpenVowel, 0.9)), Shape::D);
+        let ao = ShapeEvidence {
+            slightly_rounded: 0.99,
+            ..with(OpenVowel, 0.3)
+        };
+        assert_eq!(r.decide(&ao), Shape::E);
+        // F, V are G; L is H when open enough, else by the opening; rounded lips F or E.
+        assert_eq!(r.decide(&with(Labiodental, 0.5)), Shape::G);
+        assert_eq!(r.decide(&with(Lateral, 0.5)), Shape::H);
+        assert_eq!(r.decide(&with(Lateral, 0.3)), Shape::B);
+        assert_eq!(r.decide(&with(Rounded, 0.3)), Shape::F);
+        assert_eq!(r.decide(&with(Rounded, 0.6)), Shape::E);
+        // The articulators' labiodental or lateral does not override another label.
+        let e = ShapeEvidence {
+            labiodental: 0.99,
+            lateral: 0.99,
+            ..with(Other, 0.3)
+        };
+        assert_eq!(r.decide(&e), Shape::B);
+        // Only labelled silence rests: explicit silence always, an aligned pause while the
+        // mouth is at rest; a speech label never does, whatever the silence posterior.
+        let hushed = ShapeEvidence {
+            hushed: true,
+            ..with(Silence, 0.6)
+        };
+        assert_eq!(r.decide(&hushed), Shape::X);
+        assert_eq!(r.decide(&with(Silence, 0.1)), Shape::X);
+        assert_eq!(r.decide(&with(Silence, 0.6)), Shape::C);
+        let speech = ShapeEvidence {
+            silence: 0.99,
+            hushed: true,
+            ..with(Other, 0.1)
+        };
+        assert_eq!(r.decide(&speech), Shape::B);
+        for p in 0..crate::phones::N_PHONES {
+            let want = matches!(crate::phones::phone_name(p), "M" | "B" | "P");
+            assert_eq!(PhoneClass::of(p) == Bilabial, want);
+        }
+    }
+
+    #[test]
+    fn a_held_closure_is_widened_to_the_minimum_hold() {
+        use Shape::*;
+        let set = ShapeSet::default();
+        // 30 ms of A between vowels, a 40 ms hold: merged away unless held.
+        let mut f = vec![C; 10];
+        f.extend([A; 3]);
+        f.extend([C; 10]);
+        let plain = cues_from_frames(&f, 100.0, 0.23, &set, 0.04);
+        assert!(plain.iter().all(|c| c.shape != A), "{plain:?}");
+        let held: Vec<bool> = f.iter().map(|&s| s == A).collect();
+        let cues = cues_holding(&f, &held, 100.0, 0.23, &set, 0.04);
+        let a: Vec<&Cue> = cues.iter().filter(|c| c.shape == A).collect();
+        assert_eq!(a.len(), 1, "{cues:?}");
+        assert!(a[0].start <= 0.10 && a[0].end >= 0.13, "{cues:?}");
+        assert!((a[0].end - a[0].start - 0.04).abs() < 1e-9, "{cues:?}");
+        // A short run beside a held one goes to its other neighbour, not into the closure.
+        let mut g = vec![C; 10];
+        g.push(B);
+        g.extend([A; 5]);
+        g.extend([C; 10]);
+        let held: Vec<bool> = g.iter().map(|&s| s == A).collect();
+        let cues = cues_holding(&g, &held, 100.0, 0.26, &set, 0.04);
+        let shapes: Vec<Shape> = cues.iter().map(|c| c.shape).collect();
+        assert_eq!(shapes, [C, A, C], "{cues:?}");
+        assert_eq!((cues[1].start, cues[1].end), (0.11, 0.16));
+        // A held run at the start widens into the only neighbour it has.
+        let mut h = vec![A; 1];
+        h.extend([D; 10]);
+        let cues = cues_holding(&h, &[true], 100.0, 0.11, &set, 0.04);
+        assert_eq!((cues[0].shape, cues[0].end), (A, 0.04), "{cues:?}");
     }
 
     #[test]
