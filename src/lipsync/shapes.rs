@@ -278,7 +278,8 @@ pub struct ShapeRules {
     /// Opening above which rounded lips are E (open, rounded) rather than F (puckered).
     pub rounded_open: f32,
     /// Opening below which any speech frame reads as closed lips (A): the visual estimate says
-    /// the lips are shut even if the articulators are unsure.
+    /// the lips are shut even if the articulators are unsure. Only when the phones are not
+    /// known: a label says where the lips close ([`ShapeEvidence::label`]).
     pub closed_below: f32,
     /// Opening below which a silent frame is the idle mouth (X); above it the mouth is
     /// already moving towards the next sound (or still from the last: coarticulation reaches
@@ -287,9 +288,11 @@ pub struct ShapeRules {
     /// Posterior above which an articulatory class decides the shape.
     pub decide: f32,
     /// Opening above which the articulators' "lips shut" is not believed: the visual estimate
-    /// (the better-measured of the two) contradicts a closure there.
+    /// (the better-measured of the two) contradicts a closure there. Only when the phones are
+    /// not known: a labelled bilabial is closed whatever the estimate.
     pub closure_gate: f32,
-    /// Shortest cue (seconds); shorter ones are merged into a neighbour.
+    /// Shortest cue (seconds); shorter ones are merged into a neighbour, except the closure of
+    /// a labelled bilabial, which is widened to it ([`cues_holding`]).
     pub min_hold: f64,
     /// Shape explicit silence by the estimated opening too (the inhale before a phrase);
     /// without it explicit silence is the rest shape.
@@ -342,7 +345,8 @@ impl ShapeRules {
         Ok(())
     }
 
-    /// The shape of one frame (before the shape set is applied).
+    /// The shape of one frame (before the shape set is applied): by its label's class when the
+    /// phones are known, otherwise by the articulators and the opening alone.
     pub fn decide(&self, e: &ShapeEvidence) -> Shape {
         if let Some(class) = e.label {
             return self.decide_labelled(e, class);
