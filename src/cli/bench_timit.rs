@@ -240,7 +240,9 @@ fn with_counts(x: f64, hit: usize, of: usize, counts: bool) -> String {
 
 fn row(group: &str, system: &str, f: &Figures, counts: bool) -> String {
     let text = f.text_used.map_or("–".into(), share);
-    let bounds = f.boundaries.map_or("–".into(), |(x, n, h)| with_counts(x, h, n, counts));
+    let bounds = f
+        .boundaries
+        .map_or("–".into(), |(x, n, h)| with_counts(x, h, n, counts));
     format!(
         "| {group} | {system} | {} | {} | {} | {} | {text} | {bounds} |\n",
         f.sentences,
@@ -260,7 +262,8 @@ fn markdown(systems: &[System]) -> String {
         "| speakers | system | sentences | bilabial closures shown closed | open vowels shown open | openness r | text used | boundaries within 20 ms |\n|---|---|---|---|---|---|---|---|\n",
     );
     for (name, s) in &summaries {
-        let group = format!("mean of {} speakers", s.speakers.len());
+        let n = s.speakers.len();
+        let group = format!("mean of {n} speaker{}", if n == 1 { "" } else { "s" });
         t.push_str(&row(&group, name, &s.mean, false));
     }
     for (name, s) in &summaries {
@@ -284,15 +287,15 @@ fn markdown(systems: &[System]) -> String {
 
 fn per_sentence_tsv(systems: &[System]) -> String {
     let mut s = String::from(
-        "system\tspeaker\tutterance\tclosures\tclosed\tvowels\topen\tr\ttext_used\tboundaries\tboundaries_within_20ms\n",
+        "system\tspeaker\tutterance\tclosures\tclosed\tvowels\topen\tr\ttext_used\tboundaries\tboundaries_within_20ms\ttrack_boundaries\n",
     );
     for sys in systems {
         for x in &sys.scores {
-            let (bn, bh) = x
-                .boundaries
-                .map_or(("".into(), "".into()), |(n, h)| (n.to_string(), h.to_string()));
+            let (bn, bh) = x.boundaries.map_or(("".into(), "".into()), |(n, h)| {
+                (n.to_string(), h.to_string())
+            });
             s.push_str(&format!(
-                "{}\t{}\t{}\t{}\t{}\t{}\t{}\t{:.4}\t{}\t{bn}\t{bh}\n",
+                "{}\t{}\t{}\t{}\t{}\t{}\t{}\t{:.4}\t{}\t{bn}\t{bh}\t{}\n",
                 sys.name,
                 x.speaker,
                 x.utterance,
@@ -302,6 +305,7 @@ fn per_sentence_tsv(systems: &[System]) -> String {
                 x.open,
                 x.r,
                 x.text_used.map_or("", |u| if u { "1" } else { "0" }),
+                x.track_boundaries.map_or(String::new(), |n| n.to_string()),
             ));
         }
     }

@@ -55,9 +55,9 @@ pub const SMOOTHING_FRAMES: usize = 5;
 /// TIMIT's 61 phones.
 pub const TIMIT_PHONES: [&str; 61] = [
     "aa", "ae", "ah", "ao", "aw", "ax", "ax-h", "axr", "ay", "b", "bcl", "ch", "d", "dcl", "dh",
-    "dx", "eh", "el", "em", "en", "eng", "epi", "er", "ey", "f", "g", "gcl", "h#", "hh", "hv", "ih",
-    "ix", "iy", "jh", "k", "kcl", "l", "m", "n", "ng", "nx", "ow", "oy", "p", "pau", "pcl", "q",
-    "r", "s", "sh", "t", "tcl", "th", "uh", "uw", "ux", "v", "w", "y", "z", "zh",
+    "dx", "eh", "el", "em", "en", "eng", "epi", "er", "ey", "f", "g", "gcl", "h#", "hh", "hv",
+    "ih", "ix", "iy", "jh", "k", "kcl", "l", "m", "n", "ng", "nx", "ow", "oy", "p", "pau", "pcl",
+    "q", "r", "s", "sh", "t", "tcl", "th", "uh", "uw", "ux", "v", "w", "y", "z", "zh",
 ];
 
 /// The open vowels of measure (b).
@@ -118,7 +118,9 @@ pub fn parse_segments(text: &str, origin: &Path, phones: bool) -> Result<Vec<Seg
         };
         let (a, b) = (num(f[0])?, num(f[1])?);
         if b < a {
-            return Err(bad(format!("the segment ends ({b}) before it starts ({a})")));
+            return Err(bad(format!(
+                "the segment ends ({b}) before it starts ({a})"
+            )));
         }
         let (start, end) = (a as f64 / LABEL_RATE, b as f64 / LABEL_RATE);
         if let Some(prev) = out.last() {
@@ -264,8 +266,7 @@ pub fn closed_count(cues: &[Cue], rest: Shape, events: &[(f64, f64)]) -> usize {
     events
         .iter()
         .filter(|&&(a, b)| {
-            span_frames(a, b)
-                .any(|k| matches!(frame_shape(cues, k, rest), Shape::A | Shape::X))
+            span_frames(a, b).any(|k| matches!(frame_shape(cues, k, rest), Shape::A | Shape::X))
         })
         .count()
 }
@@ -569,6 +570,9 @@ pub struct SentenceScore {
     /// With a phone track: the hand labels' boundaries, and those matched within
     /// [`BOUNDARY_TOLERANCE`].
     pub boundaries: Option<(usize, usize)>,
+    /// With a phone track: its own boundaries (how many; a track that changes phone very often
+    /// matches many boundaries by chance).
+    pub track_boundaries: Option<usize>,
 }
 
 /// Scores a cue track (`rest` shown past its end) on a sentence, measures (a)–(c).
@@ -583,9 +587,13 @@ pub fn score_cues(s: &Sentence, cues: &[Cue], rest: Shape) -> SentenceScore {
         closed: closed_count(cues, rest, &events),
         vowels: vowels.len(),
         open: open_count(cues, rest, &vowels),
-        r: crate::eval::pearson(&cue_openness(cues, rest, n), &reference_openness(&s.phones, n)),
+        r: crate::eval::pearson(
+            &cue_openness(cues, rest, n),
+            &reference_openness(&s.phones, n),
+        ),
         text_used: None,
         boundaries: None,
+        track_boundaries: None,
     }
 }
 
@@ -606,8 +614,10 @@ pub fn score_analysis(
     let mut score = score_cues(s, cues, rest);
     let reference = reference_boundaries(&s.phones);
     let track: Vec<u8> = a.frames.iter().map(|f| f.phone).collect();
-    let hits = boundaries_within(&reference, &track_boundaries(&track), BOUNDARY_TOLERANCE);
+    let ours = track_boundaries(&track);
+    let hits = boundaries_within(&reference, &ours, BOUNDARY_TOLERANCE);
     score.boundaries = Some((reference.len(), hits));
+    score.track_boundaries = Some(ours.len());
     score.text_used = dialog.then(|| text_used(a));
     score
 }
@@ -656,9 +666,7 @@ impl Figures {
         let (vowels, open) = (sum(&|s| s.vowels), sum(&|s| s.open));
         let with_text: Vec<bool> = scores.iter().filter_map(|s| s.text_used).collect();
         let bounds: Vec<(usize, usize)> = scores.iter().filter_map(|s| s.boundaries).collect();
-        let (bn, bh) = bounds
-            .iter()
-            .fold((0, 0), |(n, h), &(a, b)| (n + a, h + b));
+        let (bn, bh) = bounds.iter().fold((0, 0), |(n, h), &(a, b)| (n + a, h + b));
         Figures {
             sentences: scores.len(),
             closures,
@@ -741,10 +749,7 @@ mod tests {
     }
 
     fn cues(spec: &[(f64, Shape)]) -> Vec<Cue> {
-        let text: String = spec
-            .iter()
-            .map(|(t, s)| format!("{t:.2}\t{s}\n"))
-            .collect();
+        let text: String = spec.iter().map(|(t, s)| format!("{t:.2}\t{s}\n")).collect();
         parse_cue_tsv(&text, Path::new("t.tsv")).unwrap()
     }
 
@@ -831,7 +836,14 @@ mod tests {
         ]);
         assert_eq!(closed_count(&c, X, &ev), 3);
         // Without the A on the b, 2 of the first 3 events only.
-        let c2 = cues(&[(0.0, X), (0.12, A), (0.19, C), (0.30, B), (0.36, X), (0.37, C)]);
+        let c2 = cues(&[
+            (0.0, X),
+            (0.12, A),
+            (0.19, C),
+            (0.30, B),
+            (0.36, X),
+            (0.37, C),
+        ]);
         assert_eq!(closed_count(&c2, X, &ev[..3]), 2);
         assert_eq!(closed_count(&c2, X, &ev), 2);
     }
@@ -848,7 +860,14 @@ mod tests {
         let v = open_vowels(&phones);
         assert_eq!(v.len(), 3);
         // aa: 5 of 10 frames D → open; ae: 4 of 10 H → not; ay: all E → open.
-        let c = cues(&[(0.0, B), (0.05, D), (0.10, B), (0.16, H), (0.2, B), (0.3, E)]);
+        let c = cues(&[
+            (0.0, B),
+            (0.05, D),
+            (0.10, B),
+            (0.16, H),
+            (0.2, B),
+            (0.3, E),
+        ]);
         assert_eq!(open_count(&c, X, &v), 2);
         assert_eq!(open_count(&c, X, &v[1..2]), 0);
     }
@@ -956,6 +975,7 @@ mod tests {
             r,
             text_used: Some(closed > 0),
             boundaries: Some((10, closed)),
+            track_boundaries: Some(12),
         };
         let all = [sc("a", 2, 2, 0.5), sc("a", 2, 0, 0.7), sc("b", 1, 1, 0.0)];
         let s = Summary::of(&all);
@@ -972,9 +992,15 @@ mod tests {
     fn finding_sentences_reports_bad_directories() {
         let d = std::env::temp_dir().join(format!("mouthsync-bench-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&d);
-        assert!(find_sentences(&d).unwrap_err().to_string().contains("not a directory"));
+        assert!(find_sentences(&d)
+            .unwrap_err()
+            .to_string()
+            .contains("not a directory"));
         std::fs::create_dir_all(d.join("spk")).unwrap();
-        assert!(find_sentences(&d).unwrap_err().to_string().contains("no sentences"));
+        assert!(find_sentences(&d)
+            .unwrap_err()
+            .to_string()
+            .contains("no sentences"));
         std::fs::write(d.join("spk/u1.phn"), "0 1600 h#\n1600 3200 m\n").unwrap();
         std::fs::write(d.join("spk/u1.txt"), "0 3200 Me.\n").unwrap();
         let s = find_sentences(&d).unwrap();
@@ -982,7 +1008,10 @@ mod tests {
         assert_eq!(s[0].text.as_deref(), Some("Me."));
         assert_eq!(s[0].cue_file_name(), "spk_u1.tsv");
         std::fs::write(d.join("spk/u2.phn"), "0 1600 h#\n1600 3200 qq\n").unwrap();
-        assert!(find_sentences(&d).unwrap_err().to_string().contains("u2.phn"));
+        assert!(find_sentences(&d)
+            .unwrap_err()
+            .to_string()
+            .contains("u2.phn"));
         std::fs::remove_dir_all(&d).unwrap();
     }
 }
