@@ -3,7 +3,11 @@
 //!
 //! * **CMVN** ([`mouthsync_audio::cmvn`]): every column of an utterance's `MFCC_0_D_A` shifted
 //!   to zero mean and unit variance (offline), or normalised by forgotten running statistics
-//!   started from the training data's ([`SpeakerNorm::running_cmvn`], live input).
+//!   started from the training data's ([`SpeakerNorm::running_cmvn`], live input). The
+//!   statistics come from the voice, not from the pauses ([`stats_weights`]): frames at the
+//!   level of digital silence or dither, or far below the recording's speech, do not count,
+//!   and long pauses count only up to the share they have in the training utterances, so that
+//!   padding, gain and leading or trailing silence leave the speech's features where they were.
 //! * **VTLN** ([`mouthsync_audio::FreqWarp`], HTK's `WARPFREQ`): the mel filterbank warped by the
 //!   factor that makes the input most likely under the model's audio stream, summarised here by
 //!   a diagonal GMM of the training frames ([`Vtln::gmm`]): a coarse grid, then a fine one
@@ -15,7 +19,8 @@
 
 use crate::error::{Error, Result};
 use mouthsync_audio::{
-    append_dynamics, cmvn, Features, FreqWarp, MfccConfig, MfccExtractor, RunningCmvn,
+    append_dynamics, cmvn, cmvn_weighted, Features, FreqWarp, MfccConfig, MfccExtractor,
+    RunningCmvn,
 };
 use mouthsync_hmm::{log_sum_exp, DiagGmm};
 use mouthsync_models::packed::Packed;
@@ -28,6 +33,37 @@ const SEARCH_BLOCK: usize = 100;
 /// Share of the searched frames, the loudest by `C0`, whose likelihood decides the warp:
 /// silence says nothing of the vocal tract.
 const SEARCH_SPEECH_SHARE: f64 = 0.6;
+
+pub use mouthsync_audio::speech::{
+    frame_loudness_db, quiet_sources, speech_weights as stats_weights_of, PAUSE_DB, PAUSE_SHARE,
+    QUIET_SHARE, STATS_FLOOR_DB, STATS_RANGE_DB,
+};
+
+/// [`stats_weights_of`] the frames of 16 kHz samples (`n_frames` of them).
+pub fn stats_weights(samples16k: &[f32], n_frames: usize) -> Option<Vec<f64>> {
+    stats_weights_of(&frame_loudness_db(samples16k, n_frames))
+}
+
+/// Frames that do not count in the statistics (weight 0: digital silence, dither, anything
+/// far below the voice) are heard as the recording's own background: their static cepstra are
+/// replaced by those of the quietest counted frames ([`quiet_sources`]), before the deltas.
+/// The models learnt silence as a room's noise, never as digital zeros, whose cepstra lie far
+/// outside anything they heard (and pull the decoding into a closure). Nothing changes when
+/// every frame counts or none does.
+pub fn fill_quiet_frames(statics: &mut Features, loudness_db: &[f32], weights: &[f64]) {
+    let n = statics.n_frames().min(loudness_db.len()).min(weights.len());
+    let dim = statics.dim;
+    for (t, q) in quiet_sources(&loudness_db[..n], &weights[..n]) {
+        statics.data.copy_within(q * dim..(q + 1) * dim, t * dim);
+    }
+}
+
+/// The loudness and statistics weights of the frames of 16 kHz samples.
+fn speech_frames(samples16k: &[f32], n_frames: usize) -> (Vec<f32>, Option<Vec<f64>>) {
+    let loud = frame_loudness_db(samples16k, n_frames);
+    let w = stats_weights_of(&loud);
+    (loud, w)
+}
 
 /// What the features of a model go through. [`SpeakerNorm::none`] is the raw HTK front end.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -132,10 +168,20 @@ impl SpeakerNorm {
         }
     }
 
-    /// Normalises raw (unwarped) features in place as the model expects: CMVN if it has it.
+    /// Normalises raw (unwarped) features in place as the model expects: CMVN if it has it,
+    /// with the statistics of all frames (the training utterances' way).
     pub fn normalise(&self, features: &mut Features) {
         if self.cmvn {
             cmvn(features);
+        }
+    }
+
+    /// [`Self::normalise`] with the statistics weighted per frame ([`stats_weights`]; `None`:
+    /// all frames alike).
+    pub fn normalise_weighted(&self, features: &mut Features, weights: Option<&[f64]>) {
+        match weights {
+            Some(w) if self.cmvn => cmvn_weighted(features, w),
+            _ => self.normalise(features),
         }
     }
 
@@ -143,6 +189,9 @@ impl SpeakerNorm {
     pub fn features(&self, samples: &[f32], choice: WarpChoice) -> Result<(Features, Adaptation)> {
         let base = MfccExtractor::new(MfccConfig::default())?;
         let t0 = std::time::Instant::now();
+        let (loud, weights) = speech_frames(samples, base.config().num_frames(samples.len()));
+        let speech = weights.as_deref().map(|w| (&loud[..], w));
+        let weights = weights.as_deref();
         let (warp, estimated, gain, searched) = match (choice, &self.vtln) {
             (WarpChoice::Off, _) | (WarpChoice::Auto, None) => (1.0, false, 0.0, None),
             (WarpChoice::Fixed(a), _) => (a, false, 0.0, None),
@@ -151,7 +200,7 @@ impl SpeakerNorm {
                 (1.0, false, 0.0, None)
             }
             (WarpChoice::Auto, Some(v)) => {
-                let (a, gain, f) = self.search_warp(v, &base, samples)?;
+                let (a, gain, f) = self.search_warp(v, &base, samples, speech)?;
                 (a, true, gain, f)
             }
         };
@@ -159,8 +208,16 @@ impl SpeakerNorm {
         let f = match searched {
             Some(f) => f,
             None => {
-                let mut f = base.with_warp(warp_of(warp))?.mfcc_0_d_a(samples)?;
-                self.normalise(&mut f);
+                let ex = base.with_warp(warp_of(warp))?;
+                let mut f = match speech {
+                    None => ex.mfcc_0_d_a(samples)?,
+                    Some((loud, w)) => {
+                        let mut st = ex.static_cepstra(samples)?;
+                        fill_quiet_frames(&mut st, loud, w);
+                        append_dynamics(&st, ex.config().delta_window, ex.config().acc_window)?
+                    }
+                };
+                self.normalise_weighted(&mut f, weights);
                 f
             }
         };
@@ -182,7 +239,9 @@ impl SpeakerNorm {
         let base = MfccExtractor::new(MfccConfig::default())?;
         match &self.vtln {
             Some(v) if base.config().num_frames(samples.len()) > 0 => {
-                let (warp, gain, _) = self.search_warp(v, &base, samples)?;
+                let (loud, w) = speech_frames(samples, base.config().num_frames(samples.len()));
+                let speech = w.as_deref().map(|w| (&loud[..], w));
+                let (warp, gain, _) = self.search_warp(v, &base, samples, speech)?;
                 Ok(Some((warp, gain)))
             }
             _ => Ok(None),
@@ -207,10 +266,29 @@ impl SpeakerNorm {
         v: &Vtln,
         base: &MfccExtractor,
         samples: &[f32],
+        speech: Option<(&[f32], &[f64])>,
     ) -> Result<(f64, f64, Option<Features>)> {
         let n_frames = base.config().num_frames(samples.len());
-        let blocks = search_blocks(n_frames);
+        // The search reads the span from the first to the last frame that counts (padding
+        // of digital silence is not searched through).
+        let (lo, hi) = speech
+            .and_then(|(_, w)| {
+                let first = w.iter().position(|&x| x > 0.0)?;
+                let last = w.iter().rposition(|&x| x > 0.0)?;
+                Some((first, last + 1))
+            })
+            .unwrap_or((0, n_frames));
+        let blocks: Vec<(usize, usize)> = search_blocks(hi - lo)
+            .into_iter()
+            .map(|(a, b)| (a + lo, b + lo))
+            .collect();
         let whole = blocks == [(0, n_frames)];
+        // The loudness and statistics weights of each block's frames.
+        let per_block: Option<Vec<(&[f32], &[f64])>> =
+            speech.map(|(l, w)| blocks.iter().map(|&(a, b)| (&l[a..b], &w[a..b])).collect());
+        let weights: Option<Vec<f64>> = per_block
+            .as_ref()
+            .map(|p| p.iter().flat_map(|(_, w)| w.iter().copied()).collect());
         let shift = base.config().frame_shift;
         let window = base.config().window_size;
         let spectra = blocks
@@ -220,21 +298,32 @@ impl SpeakerNorm {
         let features = |alpha: f64| -> Result<Features> {
             let ex = base.with_warp(warp_of(alpha))?;
             let mut all = Features::new(base.config().dim());
-            for s in &spectra {
-                let st = ex.static_cepstra_of(s)?;
+            for (k, s) in spectra.iter().enumerate() {
+                let mut st = ex.static_cepstra_of(s)?;
+                if let Some(p) = &per_block {
+                    fill_quiet_frames(&mut st, p[k].0, p[k].1);
+                }
                 let full = append_dynamics(&st, ex.config().delta_window, ex.config().acc_window)?;
                 all.extend(&full)?;
             }
             Ok(all)
         };
-        // The frames that decide: the loudest share by the unwarped C0.
+        // The frames that decide: the loudest share by the unwarped C0 of those that count in
+        // the statistics (digital silence and dither never do).
         let plain = features(1.0)?;
         let c0: Vec<f32> = plain.column(mouthsync_audio::C0_COLUMN);
-        let mut sorted = c0.clone();
+        let counted = weights.as_ref().filter(|w| w.iter().any(|&x| x > 0.0));
+        let counts = |t: usize| counted.is_none_or(|w| w[t] > 0.0);
+        let mut sorted: Vec<f32> = (0..c0.len())
+            .filter(|&t| counts(t))
+            .map(|t| c0[t])
+            .collect();
         sorted.sort_by(f32::total_cmp);
         let at = ((sorted.len() as f64) * (1.0 - SEARCH_SPEECH_SHARE)) as usize;
         let cut = sorted[at.min(sorted.len() - 1)];
-        let speech: Vec<usize> = (0..c0.len()).filter(|&t| c0[t] >= cut).collect();
+        let speech: Vec<usize> = (0..c0.len())
+            .filter(|&t| c0[t] >= cut && counts(t))
+            .collect();
         // The GMM's components at all the deciding frames of a warp as one matrix product.
         let packed = Packed::new([Some(&v.gmm)], 0..v.gmm.dim(), true);
         let score = |alpha: f64| -> Result<(f64, Features)> {
@@ -243,7 +332,7 @@ impl SpeakerNorm {
             } else {
                 features(alpha)?
             };
-            self.normalise(&mut all);
+            self.normalise_weighted(&mut all, weights.as_deref());
             let mut rows = Vec::with_capacity(speech.len() * all.dim);
             for &t in &speech {
                 rows.extend_from_slice(all.row(t));

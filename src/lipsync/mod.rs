@@ -568,7 +568,9 @@ impl LipSync {
             progress(PROGRESS_ALIGNED + (PROGRESS_ANALYSED - PROGRESS_ALIGNED) * done)
         })?;
         let loud = frame_loudness(samples16k, n);
-        let hushed_below = noise_floor_db(&loud) + NOISE_FLOOR_MARGIN_DB;
+        // The recording's own noise floor: digital silence or dither padding does not lower it.
+        let heard: Vec<f32> = loud.iter().copied().filter(|&l| l >= HUSHED_DB).collect();
+        let hushed_below = noise_floor_db(&heard) + NOISE_FLOOR_MARGIN_DB;
         for (t, (f, l)) in frames.iter_mut().zip(loud).enumerate() {
             f.loudness_db = l;
             let labelled_silence = labels

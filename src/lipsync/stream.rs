@@ -11,11 +11,17 @@
 //!
 //! Shapes are decided per frame as offline; the minimum hold is applied causally (a new shape
 //! replaces the current one only after the current has been shown for `min_hold`).
+//!
+//! Silence is handled as offline: frames at the level of digital silence or dither, or far
+//! below the speech so far, are normalised by the running CMVN without moving its statistics
+//! and are left out of the audio the warp is estimated on, so a pause does not change how
+//! the speech after it is heard; frames at the noise floor of the input so far are explicit
+//! silence (`hushed`), shown as the rest shape.
 
 use super::shapes::{Shape, ShapeRules, ShapeSet};
-use super::{frame_loudness, Frame, LipSync, FRAME_RATE};
+use super::{frame_loudness, Frame, LipSync, FRAME_RATE, HUSHED_DB, NOISE_FLOOR_MARGIN_DB};
 use crate::error::{Error, Result};
-use crate::speaker::WarpChoice;
+use crate::speaker::{WarpChoice, STATS_FLOOR_DB, STATS_RANGE_DB};
 use mouthsync_audio::{DeltaStream, Features, FreqWarp, MfccConfig, MfccStream, RunningCmvn};
 use mouthsync_data::{Frames, AUDIO_DIM};
 use std::collections::VecDeque;
@@ -197,6 +203,59 @@ impl StreamResampler {
     }
 }
 
+/// A histogram of frame loudness (dB full scale, 0.5 dB bins from −100 dB): quantiles of
+/// everything heard so far in constant memory.
+#[derive(Debug, Clone)]
+struct LoudnessHistogram {
+    bins: Vec<u64>,
+    total: u64,
+}
+
+impl LoudnessHistogram {
+    const LOW: f32 = -100.0;
+    const STEP: f32 = 0.5;
+    const N: usize = 240;
+
+    fn new() -> Self {
+        LoudnessHistogram {
+            bins: vec![0; Self::N],
+            total: 0,
+        }
+    }
+
+    fn add(&mut self, db: f32) {
+        let i = ((db - Self::LOW) / Self::STEP).floor().max(0.0) as usize;
+        self.bins[i.min(Self::N - 1)] += 1;
+        self.total += 1;
+    }
+
+    /// The `q` quantile (the bin's lower edge), `None` before the first frame.
+    fn quantile(&self, q: f64) -> Option<f32> {
+        if self.total == 0 {
+            return None;
+        }
+        let rank = ((self.total - 1) as f64 * q) as u64;
+        let mut seen = 0;
+        for (i, &c) in self.bins.iter().enumerate() {
+            seen += c;
+            if seen > rank {
+                return Some(Self::LOW + Self::STEP * i as f32);
+            }
+        }
+        None
+    }
+}
+
+/// The quantile of the loudness heard so far that is the noise floor (as offline).
+const NOISE_FLOOR_QUANTILE: f64 = 0.1;
+/// The quantile of the counted frames' loudness that is the loud level.
+const LOUD_QUANTILE: f64 = 0.9;
+/// Counted frames at or below this quantile of their loudness are the quiet background whose
+/// cepstra stand in for digital silence (as offline).
+const QUIET_QUANTILE: f64 = 0.1;
+/// The quiet background's frames kept (the latest).
+const QUIET_FRAMES: usize = 50;
+
 /// The streaming analyser.
 pub struct LipStream<'a> {
     lipsync: &'a LipSync,
@@ -215,13 +274,33 @@ pub struct LipStream<'a> {
     current: Option<(Shape, usize)>,
     /// Causal CMVN of the feature rows (when the model has CMVN).
     cmvn: Option<RunningCmvn>,
-    /// The last [`WARP_WINDOW`] samples, which the VTLN warp is re-estimated on.
+    /// The last [`WARP_WINDOW`] samples above the level of digital silence, which the VTLN
+    /// warp is re-estimated on.
     recent: VecDeque<f32>,
+    /// Samples added to `recent` so far.
     samples_in: usize,
     /// Sample count at which the warp is next re-estimated (`usize::MAX`: never).
     next_warp_at: usize,
     /// The warp the features are made with now.
     warp: f64,
+    /// Samples not yet a whole 10 ms block of the warp's audio.
+    warp_carry: Vec<f32>,
+    /// Loudness of the frames above [`HUSHED_DB`] so far (the noise floor).
+    heard: LoudnessHistogram,
+    /// Loudness of the frames counted in the CMVN statistics so far (the loud level).
+    counted: LoudnessHistogram,
+    /// Frames of static cepstra made so far.
+    n_statics: usize,
+    /// Whether each frame made but not yet normalised counts in the statistics.
+    counts: VecDeque<bool>,
+    /// Static cepstra of the latest quietest counted frames, the stand-ins for digital
+    /// silence (taken in turn).
+    quiet: VecDeque<Vec<f32>>,
+    quiet_next: usize,
+    /// Whether the last frame was silence with nothing to stand in for it.
+    after_unfilled: bool,
+    /// Whether each frame of `feats` counted in the statistics.
+    feat_counts: VecDeque<bool>,
 }
 
 /// Samples the live warp search reads (the last 5 s).
@@ -259,6 +338,15 @@ impl<'a> LipStream<'a> {
             samples_in: 0,
             next_warp_at,
             warp,
+            warp_carry: Vec::new(),
+            heard: LoudnessHistogram::new(),
+            counted: LoudnessHistogram::new(),
+            n_statics: 0,
+            counts: VecDeque::new(),
+            quiet: VecDeque::new(),
+            quiet_next: 0,
+            after_unfilled: false,
+            feat_counts: VecDeque::new(),
             lipsync,
             cfg,
             rules,
@@ -279,14 +367,96 @@ impl<'a> LipStream<'a> {
         self.feat_base + self.feats.len()
     }
 
+    /// Loudness (dB full scale) of frame `t`'s 25 ms window, from the samples kept.
+    fn loudness_of(&self, t: usize) -> f32 {
+        let a = (t * 160).saturating_sub(self.sample_base);
+        let b = (a + 400).min(self.samples.len());
+        let a = a.min(b);
+        let e: f64 = self
+            .samples
+            .range(a..b)
+            .map(|&s| f64::from(s) * f64::from(s))
+            .sum();
+        mouthsync_audio::power_db(e, b - a)
+    }
+
+    /// Decides for each new frame of static cepstra whether it counts in the statistics (as
+    /// offline: not digital silence, dither or anything far below the voice so far), and
+    /// gives the frames that do not the cepstra of the quietest counted frames so far, in
+    /// turn (the room's own background, as offline, when there has been one).
+    ///
+    /// Returns the rows where speech begins after frames that had no stand-in (digital
+    /// silence before any background was heard).
+    fn prepare_statics(&mut self, statics: &mut Features) -> Vec<usize> {
+        let dim = statics.dim;
+        let mut onsets = Vec::new();
+        for k in 0..statics.n_frames() {
+            let l = self.loudness_of(self.n_statics);
+            self.n_statics += 1;
+            if l >= HUSHED_DB {
+                self.heard.add(l);
+            }
+            let level = self.counted.quantile(LOUD_QUANTILE);
+            let counts = l >= STATS_FLOOR_DB && level.is_none_or(|v| l >= v - STATS_RANGE_DB);
+            let row = &mut statics.data[k * dim..(k + 1) * dim];
+            if counts {
+                self.counted.add(l);
+                let quiet = self.counted.quantile(QUIET_QUANTILE).unwrap_or(l);
+                if l <= quiet + LoudnessHistogram::STEP {
+                    self.quiet.push_back(row.to_vec());
+                    if self.quiet.len() > QUIET_FRAMES {
+                        self.quiet.pop_front();
+                    }
+                }
+            } else if !self.quiet.is_empty() {
+                let q = &self.quiet[self.quiet_next % self.quiet.len()];
+                self.quiet_next += 1;
+                row.copy_from_slice(q);
+            }
+            let unfilled = !counts && self.quiet.is_empty();
+            if counts && self.after_unfilled && self.n_statics > 1 {
+                onsets.push(k);
+            }
+            self.after_unfilled = unfilled;
+            self.counts.push_back(counts);
+        }
+        onsets
+    }
+
     fn add_features(&mut self, f: &Features) {
-        for t in 0..f.n_frames() {
+        for k in 0..f.n_frames() {
+            // The statistics follow the voice: silence far below it is normalised by them
+            // without moving them.
+            let counts = self.counts.pop_front().unwrap_or(true);
+            self.feat_counts.push_back(counts);
             let mut row = [0f32; AUDIO_DIM];
-            row.copy_from_slice(f.row(t));
+            row.copy_from_slice(f.row(k));
             if let Some(c) = &mut self.cmvn {
-                c.normalise(&mut row);
+                if counts {
+                    c.normalise(&mut row);
+                } else {
+                    c.normalise_only(&mut row);
+                }
             }
             self.feats.push_back(row);
+        }
+    }
+
+    /// Adds samples to the audio the warp is estimated on, a 10 ms block at a time, leaving
+    /// out blocks at the level of digital silence or dither.
+    fn add_warp_audio(&mut self, samples16k: &[f32]) {
+        self.warp_carry.extend_from_slice(samples16k);
+        let whole = self.warp_carry.len() / 160 * 160;
+        for block in self.warp_carry[..whole].chunks_exact(160) {
+            let e: f64 = block.iter().map(|&s| f64::from(s) * f64::from(s)).sum();
+            if mouthsync_audio::power_db(e, block.len()) >= STATS_FLOOR_DB {
+                self.recent.extend(block.iter().copied());
+                self.samples_in += block.len();
+            }
+        }
+        self.warp_carry.drain(..whole);
+        while self.recent.len() > WARP_WINDOW {
+            self.recent.pop_front();
         }
     }
 
@@ -321,16 +491,28 @@ impl<'a> LipStream<'a> {
         }
         self.samples.extend(samples16k.iter().copied());
         if self.next_warp_at != usize::MAX {
-            self.recent.extend(samples16k.iter().copied());
-            while self.recent.len() > WARP_WINDOW {
-                self.recent.pop_front();
-            }
+            self.add_warp_audio(samples16k);
         }
-        self.samples_in += samples16k.len();
         self.update_warp()?;
-        let statics = self.mfcc.push(samples16k)?;
-        let full = self.deltas.push(&statics)?;
-        self.add_features(&full);
+        let mut statics = self.mfcc.push(samples16k)?;
+        let onsets = self.prepare_statics(&mut statics);
+        // At an onset after silence nothing stood in for, the deltas start afresh, as at the
+        // start of a recording (digital zeros are not the past of the speech).
+        let dim = statics.dim;
+        let mut from = 0;
+        for at in onsets.into_iter().chain([statics.n_frames()]) {
+            if at > from {
+                let part = Features::from_data(dim, statics.data[from * dim..at * dim].to_vec())?;
+                let full = self.deltas.push(&part)?;
+                self.add_features(&full);
+            }
+            if at < statics.n_frames() {
+                let fresh = DeltaStream::for_config(&MfccConfig::default())?;
+                let full = std::mem::replace(&mut self.deltas, fresh).finish();
+                self.add_features(&full);
+            }
+            from = at;
+        }
         let mut out = Vec::new();
         while self.n_feats() >= self.next_emit + self.cfg.hop + self.cfg.lag {
             let upto = self.next_emit + self.cfg.hop;
@@ -353,10 +535,19 @@ impl<'a> LipStream<'a> {
 
     /// Analyses the window ending at the newest frame and emits frames `next_emit..upto`.
     fn run(&mut self, upto: usize) -> Result<Vec<StreamFrame>> {
-        let w0 = self
+        let mut w0 = self
             .next_emit
             .saturating_sub(self.cfg.context)
             .max(self.feat_base);
+        // The past the window reads starts after digital silence (frames that did not count),
+        // as the recording itself would start there: silence before the speech does not
+        // change how the speech is heard.
+        if let Some(k) = (w0..self.next_emit)
+            .rev()
+            .find(|&t| !self.feat_counts[t - self.feat_base])
+        {
+            w0 = k + 1;
+        }
         let w1 = self.n_feats().min(upto + self.cfg.lag);
         let n = w1 - w0;
         let mut mfcc = Vec::with_capacity(n * AUDIO_DIM);
@@ -374,11 +565,17 @@ impl<'a> LipStream<'a> {
             .copied()
             .collect();
         let loud = frame_loudness(&samples, upto - self.next_emit);
+        let hushed_below = self
+            .heard
+            .quantile(NOISE_FLOOR_QUANTILE)
+            .unwrap_or(HUSHED_DB)
+            + NOISE_FLOOR_MARGIN_DB;
         let min_hold = (self.rules.min_hold * FRAME_RATE).round() as usize;
         let mut out = Vec::with_capacity(upto - self.next_emit);
         for (k, t) in (self.next_emit..upto).enumerate() {
             let mut f = frames[t - w0].clone();
             f.loudness_db = loud[k];
+            f.evidence.hushed = loud[k] < hushed_below || loud[k] < HUSHED_DB;
             let proposed = self.set.map(self.rules.decide(&f.evidence));
             let shape = match self.current {
                 Some((cur, since)) if cur != proposed && t - since < min_hold => cur,
@@ -399,6 +596,7 @@ impl<'a> LipStream<'a> {
         let keep = self.next_emit.saturating_sub(self.cfg.context);
         while self.feat_base < keep && !self.feats.is_empty() {
             self.feats.pop_front();
+            self.feat_counts.pop_front();
             self.feat_base += 1;
         }
         let keep_s = self.next_emit * 160;

@@ -13,6 +13,8 @@
 //!
 //! * [`decode`](mod@decode): WAV/FLAC/MP3/Ogg Vorbis/AAC via symphonia, to mono `f32` in
 //!   `[-1, 1]`.
+//! * [`speech`]: which frames are the voice (normalisation statistics from speech, not
+//!   pauses or padding).
 //! * [`sphere`]: NIST SPHERE (TIMIT's format), linear PCM of either byte order.
 //! * [`resample`](mod@resample): band-limited FFT resampling (rubato) without delay.
 //! * [`mfcc`]: HTK's `HSigP.c`/`HParm.c` MFCC definition, batch ([`MfccExtractor`]) and
@@ -30,6 +32,7 @@ mod mp4edit;
 pub mod norm;
 pub mod pitch;
 pub mod resample;
+pub mod speech;
 pub mod sphere;
 pub mod wav;
 
