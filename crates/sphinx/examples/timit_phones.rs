@@ -60,12 +60,14 @@ fn main() {
         rec0.with_weights(LoopWeights {
             lm_weight: a[2].parse().unwrap(),
             insertion: a[3].parse().unwrap(),
+            bilabial: std::env::var("BILABIAL").map_or(0.0, |v| v.parse().unwrap()),
         })
     } else {
         rec0.with_weights(rec0.weights)
     };
     let prefixes: Vec<&String> = a.iter().skip(4).collect();
     let (mut agree, mut total, mut bil, mut bil_hit, mut n_rec, mut n_ref) = (0, 0, 0, 0, 0, 0);
+    let mut false_bil = 0;
     let t0 = std::time::Instant::now();
     let mut audio_s = 0.0;
     let mut spk: Vec<_> = std::fs::read_dir(dir).unwrap().flatten().map(|e| e.path()).filter(|p| p.is_dir() && p.file_name().unwrap() != "rhubarb").collect();
@@ -113,6 +115,20 @@ fn main() {
                     }
                 }
             }
+            // recognised bilabials outside any labelled one (±20 ms)
+            for seg in &path.segments {
+                if matches!(rec.phone_name(seg.label), "M" | "B" | "P") {
+                    let (a, b) = (seg.start * 160 + 200, seg.end * 160 + 200);
+                    let near = refs.iter().any(|r| {
+                        matches!(r.2.as_str(), "m" | "em" | "b" | "p" | "bcl" | "pcl")
+                            && r.0 < b + 320
+                            && a < r.1 + 320
+                    });
+                    if !near {
+                        false_bil += 1;
+                    }
+                }
+            }
             // bilabial events
             let mut i = 0;
             while i < refs.len() {
@@ -140,7 +156,7 @@ fn main() {
         }
     }
     println!(
-        "frames agree {:.3} ({agree}/{total}); bilabials hit {:.3} ({bil_hit}/{bil}); phones rec/ref {n_rec}/{n_ref}; {:.1}x real time",
+        "frames agree {:.3} ({agree}/{total}); bilabials hit {:.3} ({bil_hit}/{bil}); false bilabials {false_bil}; phones rec/ref {n_rec}/{n_ref}; {:.1}x real time",
         agree as f64 / total as f64,
         bil_hit as f64 / bil as f64,
         audio_s / t0.elapsed().as_secs_f64()

@@ -5,7 +5,7 @@
 use crate::error::{Result, SphinxError};
 use crate::frontend::FEAT_DIM;
 use crate::model::{AcousticModel, WordPos, N_EMIT};
-use crate::score::codebook_top_n;
+use crate::score::{codebook_top_n_block, FrameTopN, BLOCK};
 use std::collections::HashMap;
 
 /// One phone HMM in a graph.
@@ -119,13 +119,16 @@ pub fn viterbi(
     let mut active: Vec<u32> = graph.starts.iter().map(|s| s.0).collect();
     let mut is_active = vec![false; nu];
     let mut sen = vec![0f32; senones.len()];
-    let mut ll = Vec::new();
+    let mut block: Vec<FrameTopN> = Vec::new();
     let mut start_w = vec![f32::NEG_INFINITY; nu];
     for &(u, w) in &graph.starts {
         start_w[u as usize] = start_w[u as usize].max(w);
     }
-    for (t, x) in feats.iter().enumerate() {
-        let top = codebook_top_n(model, x, &mut ll);
+    for t in 0..feats.len() {
+        if t % BLOCK == 0 {
+            block = codebook_top_n_block(model, &feats[t..(t + BLOCK).min(feats.len())]);
+        }
+        let top = &block[t % BLOCK];
         // Candidates this frame: units active last frame and their successors.
         let mut cand: Vec<u32> = Vec::new();
         for &u in if t == 0 { &[][..] } else { &active[..] } {
@@ -367,13 +370,21 @@ pub struct LoopWeights {
     pub lm_weight: f32,
     /// Log weight added at every phone (negative: fewer, longer phones).
     pub insertion: f32,
+    /// Log weight added on entering M, B or P: a missed lip closure shows far more than an
+    /// extra one, so the loop leans towards them.
+    pub bilabial: f32,
 }
 
 impl Default for LoopWeights {
     fn default() -> Self {
+        // Chosen on timit-dev's dialect regions 1 and 2 (4 speakers) by the recogniser's own
+        // counts (`examples/timit_phones`): the bigram at 3 and no insertion weight agree best
+        // with the hand labels frame by frame; a bonus of 6 on bilabials finds 77 % of the
+        // labelled closures instead of 64 % for one false closure a sentence more.
         LoopWeights {
-            lm_weight: 4.0,
-            insertion: -4.0,
+            lm_weight: 3.0,
+            insertion: 0.0,
+            bilabial: 6.0,
         }
     }
 }
@@ -388,14 +399,25 @@ pub fn phone_loop(model: &AcousticModel, lm: &PhoneBigram, w: LoopWeights) -> Un
     for &p in &phones {
         g.add(p, p);
     }
+    let bilabials = ["M", "B", "P"].map(|p| model.mdef.ci(p));
     for (vi, &v) in phones.iter().enumerate() {
+        let bonus = if bilabials.contains(&Some(v)) {
+            w.bilabial
+        } else {
+            0.0
+        };
         g.preds[vi] = phones
             .iter()
             .enumerate()
-            .map(|(ui, &u)| (ui as u32, w.lm_weight * lm.ln_p(u, v) + w.insertion))
+            .map(|(ui, &u)| {
+                (
+                    ui as u32,
+                    w.lm_weight * lm.ln_p(u, v) + w.insertion + bonus,
+                )
+            })
             .collect();
         g.starts
-            .push((vi as u32, w.lm_weight * lm.ln_p(lm.start, v)));
+            .push((vi as u32, w.lm_weight * lm.ln_p(lm.start, v) + bonus));
         g.finals.push((vi as u32, w.lm_weight * lm.ln_p(v, lm.end)));
     }
     g

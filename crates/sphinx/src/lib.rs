@@ -117,6 +117,7 @@ impl Recogniser {
             LoopWeights {
                 lm_weight: 0.0,
                 insertion: 0.0,
+                bilabial: 0.0,
             },
         );
         Ok(decode::viterbi(&self.model, &g, feats)?.acoustic)

@@ -13,7 +13,6 @@
 //! All integers are little-endian in the files read here (the byte-order marker is checked).
 
 use crate::error::{Result, SphinxError};
-use std::collections::HashMap;
 
 /// Emitting states of every phone HMM.
 pub const N_EMIT: usize = 3;
@@ -25,6 +24,11 @@ pub enum WordPos {
     Begin = 1,
     End = 2,
     Single = 3,
+}
+
+/// The sort key of a triphone.
+pub fn triphone_key(base: u8, left: u8, right: u8, pos: WordPos) -> u32 {
+    u32::from_be_bytes([base, left, right, pos as u8])
 }
 
 /// A little-endian reader over a file's bytes.
@@ -122,8 +126,9 @@ pub struct Mdef {
     pub n_sen: usize,
     /// Senone sequence and transition matrix of every phone (CI phones first, then triphones).
     pub phones: Vec<([u16; N_EMIT], usize)>,
-    /// Triphone `(base, left, right, position)` → its index into `phones`.
-    pub triphones: HashMap<(u8, u8, u8, WordPos), u32>,
+    /// Triphones as `(key, index into phones)` sorted by key ([`triphone_key`]): looked up by
+    /// binary search, built without hashing (the model loads on every run).
+    pub triphones: Vec<(u32, u32)>,
     /// The codebook (CI phone) of every senone.
     pub sen2cb: Vec<u8>,
     /// Id of `SIL`.
@@ -194,7 +199,7 @@ impl Mdef {
             sseq.push(s);
         }
         let mut filler = vec![false; n_ci];
-        let mut triphones = HashMap::new();
+        let mut triphones = Vec::with_capacity(n_phone.saturating_sub(n_ci));
         let mut sen2cb = vec![u8::MAX; n_sen];
         let mut phones = Vec::with_capacity(n_phone);
         for (p, &(ssid, tmat, info)) in raw.iter().enumerate() {
@@ -212,7 +217,7 @@ impl Mdef {
                 if info[1..].iter().any(|&c| c as usize >= n_ci) {
                     return Err(r.err("triphone context beyond the CI phones"));
                 }
-                triphones.insert((info[1], info[2], info[3], pos), p as u32);
+                triphones.push((triphone_key(info[1], info[2], info[3], pos), p as u32));
                 info[1] as usize
             };
             for &s in &sseq[ssid] {
@@ -220,6 +225,7 @@ impl Mdef {
             }
             phones.push((sseq[ssid], tmat));
         }
+        triphones.sort_unstable();
         if sen2cb.contains(&u8::MAX) {
             return Err(r.err("a senone belongs to no phone"));
         }
@@ -251,14 +257,20 @@ impl Mdef {
         if self.filler[base] {
             return base;
         }
-        let key = (base as u8, ctx(left) as u8, ctx(right) as u8, pos);
-        self.triphones.get(&key).map_or(base, |&p| p as usize)
+        let key = triphone_key(base as u8, ctx(left) as u8, ctx(right) as u8, pos);
+        match self.triphones.binary_search_by_key(&key, |t| t.0) {
+            Ok(i) => self.triphones[i].1 as usize,
+            Err(_) => base,
+        }
     }
 }
 
 /// Gaussian codebooks: one per CI phone and feature stream, `n_density` diagonal Gaussians
-/// each, stored dimension-major (`[cb][stream][dim][density]`) so that the densities of a
-/// dimension are contiguous.
+/// each. The log density is kept expanded as a quadratic in the observation,
+/// `ln N(x) = c + Σ_d (a_d x_d² + b_d x_d)` with `a = −1/(2σ²)`, `b = μ/σ²`,
+/// `c = −½ Σ (ln 2πσ² + μ²/σ²)`, so that a frame costs two fused multiply-adds per density and
+/// dimension; `a` and `b` are stored dimension-major (`[cb][stream][dim][density]`), the
+/// densities of a dimension contiguous for the vector kernel.
 #[derive(Debug, Clone)]
 pub struct Codebooks {
     pub n_cb: usize,
@@ -266,12 +278,12 @@ pub struct Codebooks {
     pub n_density: usize,
     /// Length of every stream's vector.
     pub veclen: Vec<usize>,
-    /// Means, `[cb][stream][dim][density]`.
-    pub mean: Vec<f32>,
-    /// `1 / (2 var)`, same layout.
-    pub half_precision: Vec<f32>,
-    /// `-0.5 Σ ln(2π var)` of every Gaussian, `[cb][stream][density]`.
-    pub log_norm: Vec<f32>,
+    /// `−1/(2σ²)`, `[cb][stream][dim][density]`.
+    pub quad: Vec<f32>,
+    /// `μ/σ²`, same layout.
+    pub lin: Vec<f32>,
+    /// The constant of every Gaussian, `[cb][stream][density]`.
+    pub konst: Vec<f32>,
 }
 
 /// Variances below this are floored (pocketsphinx's `-varfloor`).
@@ -290,24 +302,25 @@ impl Codebooks {
         let (n_cb, n_density, veclen) = shape;
         let n_stream = veclen.len();
         let total: usize = veclen.iter().sum();
-        let mut mean = vec![0f32; n_cb * n_density * total];
-        let mut half_precision = vec![0f32; mean.len()];
-        let mut log_norm = vec![0f32; n_cb * n_stream * n_density];
+        let mut quad = vec![0f32; n_cb * n_density * total];
+        let mut lin = vec![0f32; quad.len()];
+        let mut konst = vec![0f32; n_cb * n_stream * n_density];
         // Files are `[cb][stream][density][dim]`; the stream offsets are the same in both.
         let mut src = 0;
         let mut dst_base = 0;
         for cb in 0..n_cb {
             for (f, &len) in veclen.iter().enumerate() {
                 for k in 0..n_density {
-                    let mut ln = 0f64;
+                    let mut c = 0f64;
                     for d in 0..len {
-                        let var = v[src + d].max(VAR_FLOOR);
+                        let var = f64::from(v[src + d].max(VAR_FLOOR));
+                        let mu = f64::from(m[src + d]);
                         let at = dst_base + d * n_density + k;
-                        mean[at] = m[src + d];
-                        half_precision[at] = 0.5 / var;
-                        ln += (2.0 * std::f64::consts::PI * f64::from(var)).ln();
+                        quad[at] = (-0.5 / var) as f32;
+                        lin[at] = (mu / var) as f32;
+                        c += (2.0 * std::f64::consts::PI * var).ln() + mu * mu / var;
                     }
-                    log_norm[(cb * n_stream + f) * n_density + k] = (-0.5 * ln) as f32;
+                    konst[(cb * n_stream + f) * n_density + k] = (-0.5 * c) as f32;
                     src += len;
                 }
                 dst_base += len * n_density;
@@ -318,13 +331,13 @@ impl Codebooks {
             n_stream,
             n_density,
             veclen,
-            mean,
-            half_precision,
-            log_norm,
+            quad,
+            lin,
+            konst,
         })
     }
 
-    /// Offset of codebook `cb`, stream `f` in [`Codebooks::mean`].
+    /// Offset of codebook `cb`, stream `f` in [`Codebooks::quad`] and [`Codebooks::lin`].
     pub fn offset(&self, cb: usize, f: usize) -> usize {
         let total: usize = self.veclen.iter().sum();
         let before: usize = self.veclen[..f].iter().sum();

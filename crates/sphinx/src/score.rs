@@ -15,45 +15,178 @@ pub struct FrameTopN {
     n_stream: usize,
 }
 
-/// Evaluates the codebooks of one frame.
-pub fn codebook_top_n(model: &AcousticModel, x: &[f32; FEAT_DIM], ll: &mut Vec<f32>) -> FrameTopN {
-    let cb = &model.codebooks;
-    let nd = cb.n_density;
-    let mut top = Vec::with_capacity(cb.n_cb * cb.n_stream);
-    ll.resize(nd, 0.0);
-    for c in 0..cb.n_cb {
-        let mut dim0 = 0;
-        for (f, &len) in cb.veclen.iter().enumerate() {
-            let base = cb.offset(c, f);
-            ll.copy_from_slice(&cb.log_norm[(c * cb.n_stream + f) * nd..][..nd]);
-            for d in 0..len {
-                let xd = x[dim0 + d];
-                let mean = &cb.mean[base + d * nd..][..nd];
-                let hp = &cb.half_precision[base + d * nd..][..nd];
-                for ((l, &m), &p) in ll.iter_mut().zip(mean).zip(hp) {
-                    let e = xd - m;
-                    *l -= e * e * p;
-                }
-            }
-            dim0 += len;
-            let mut best = [(0u16, f32::NEG_INFINITY); TOP_N];
-            for (k, &v) in ll.iter().enumerate() {
-                if v > best[TOP_N - 1].1 {
-                    let mut i = TOP_N - 1;
-                    while i > 0 && best[i - 1].1 < v {
-                        best[i] = best[i - 1];
-                        i -= 1;
-                    }
-                    best[i] = (k as u16, v);
-                }
-            }
-            top.push(best);
+/// Log densities of one codebook stream: `out[k] = c[k] + Σ_d (a[d][k] x_d² + b[d][k] x_d)`,
+/// two fused multiply-adds per term in this order (the vector kernel does the same, so the
+/// two agree bit for bit).
+pub fn log_densities_scalar(x: &[f32], quad: &[f32], lin: &[f32], konst: &[f32], out: &mut [f32]) {
+    let nd = out.len();
+    out.copy_from_slice(konst);
+    for (d, &xd) in x.iter().enumerate() {
+        let x2 = xd * xd;
+        let a = &quad[d * nd..][..nd];
+        let b = &lin[d * nd..][..nd];
+        for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
+            *o = b.mul_add(xd, a.mul_add(x2, *o));
         }
     }
-    FrameTopN {
-        top,
-        n_stream: cb.n_stream,
+}
+
+/// Frames scored together: the codebooks (1.7 MB) are read once per block of frames, not
+/// once per frame, which would make the scoring bound by memory.
+pub const BLOCK: usize = 8;
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn log_densities_avx2(
+    xs: &[f32],
+    len: usize,
+    quad: &[f32],
+    lin: &[f32],
+    konst: &[f32],
+    out: &mut [f32],
+) {
+    use std::arch::x86_64::*;
+    let nd = konst.len();
+    let nf = xs.len() / len;
+    debug_assert!(nd % 8 == 0 && nf == BLOCK && out.len() >= nf * nd);
+    debug_assert!(quad.len() >= len * nd && lin.len() >= len * nd);
+    let o = out.as_mut_ptr();
+    for blk in (0..nd).step_by(8) {
+        // SAFETY: blk + 8 <= nd; quad and lin hold `len` rows of nd; out holds nf rows of nd;
+        // xs holds nf rows of len (checked by the caller).
+        let k = _mm256_loadu_ps(konst.as_ptr().add(blk));
+        let mut acc = [k; BLOCK];
+        for d in 0..len {
+            let a = _mm256_loadu_ps(quad.as_ptr().add(d * nd + blk));
+            let b = _mm256_loadu_ps(lin.as_ptr().add(d * nd + blk));
+            for (f, acc) in acc.iter_mut().enumerate() {
+                let xv = _mm256_broadcast_ss(&*xs.as_ptr().add(f * len + d));
+                let x2 = _mm256_mul_ps(xv, xv);
+                *acc = _mm256_fmadd_ps(b, xv, _mm256_fmadd_ps(a, x2, *acc));
+            }
+        }
+        for (f, acc) in acc.iter().enumerate() {
+            _mm256_storeu_ps(o.add(f * nd + blk), *acc);
+        }
     }
+}
+
+/// [`log_densities_scalar`] for up to [`BLOCK`] frames at once (`xs` their `len`-long rows,
+/// `out` a row of densities per frame), by AVX2 and FMA where the machine has them.
+pub fn log_densities(xs: &[f32], len: usize, quad: &[f32], lin: &[f32], konst: &[f32], out: &mut [f32]) {
+    let nd = konst.len();
+    let nf = xs.len() / len.max(1);
+    assert!(
+        len > 0
+            && len <= FEAT_DIM
+            && xs.len() == nf * len
+            && nf <= BLOCK
+            && out.len() >= nf * nd
+            && quad.len() >= len * nd
+            && lin.len() >= len * nd
+    );
+    #[cfg(target_arch = "x86_64")]
+    if nd % 8 == 0 && is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+        // The kernel always scores a whole block: a short one is padded with zero frames.
+        if nf == BLOCK {
+            // SAFETY: the features were detected and the lengths checked above.
+            unsafe { log_densities_avx2(xs, len, quad, lin, konst, out) };
+        } else {
+            let mut padded = [0f32; BLOCK * FEAT_DIM];
+            padded[..xs.len()].copy_from_slice(xs);
+            let mut full = vec![0f32; BLOCK * nd];
+            // SAFETY: as above, on a whole padded block.
+            unsafe { log_densities_avx2(&padded[..BLOCK * len], len, quad, lin, konst, &mut full) };
+            out[..nf * nd].copy_from_slice(&full[..nf * nd]);
+        }
+        return;
+    }
+    for (x, o) in xs.chunks_exact(len).zip(out.chunks_exact_mut(nd)) {
+        log_densities_scalar(x, quad, lin, konst, o);
+    }
+}
+
+/// The [`TOP_N`] best of a codebook's log densities. The maxima of the eight lanes are
+/// eight of the values, so the N-th best of them bounds the N-th best of all from below:
+/// only values at or above it are sorted in.
+fn top_n(ll: &[f32]) -> [(u16, f32); TOP_N] {
+    let mut lane = [f32::NEG_INFINITY; 8];
+    for block in ll.chunks_exact(8) {
+        for (m, &v) in lane.iter_mut().zip(block) {
+            *m = if v > *m { v } else { *m };
+        }
+    }
+    for &v in ll.chunks_exact(8).remainder() {
+        lane[0] = if v > lane[0] { v } else { lane[0] };
+    }
+    lane.sort_by(|a, b| b.total_cmp(a));
+    let floor = lane[TOP_N - 1];
+    let mut best = [(0u16, f32::NEG_INFINITY); TOP_N];
+    for (b, block) in ll.chunks(8).enumerate() {
+        // Branch-free over the block (a vector compare); most blocks hold nothing to sort.
+        if !block.iter().fold(false, |any, &v| any | (v >= floor)) {
+            continue;
+        }
+        for (i, &v) in block.iter().enumerate() {
+            if v >= floor && v > best[TOP_N - 1].1 {
+                let mut j = TOP_N - 1;
+                while j > 0 && best[j - 1].1 < v {
+                    best[j] = best[j - 1];
+                    j -= 1;
+                }
+                best[j] = ((b * 8 + i) as u16, v);
+            }
+        }
+    }
+    best
+}
+
+/// Evaluates the codebooks of up to [`BLOCK`] frames.
+pub fn codebook_top_n_block(model: &AcousticModel, xs: &[[f32; FEAT_DIM]]) -> Vec<FrameTopN> {
+    let cb = &model.codebooks;
+    let nd = cb.n_density;
+    let nf = xs.len();
+    let mut out: Vec<FrameTopN> = (0..nf)
+        .map(|_| FrameTopN {
+            top: Vec::with_capacity(cb.n_cb * cb.n_stream),
+            n_stream: cb.n_stream,
+        })
+        .collect();
+    let mut ll = vec![0f32; BLOCK * nd];
+    let mut rows = Vec::with_capacity(BLOCK * FEAT_DIM);
+    for chunk_start in (0..nf).step_by(BLOCK) {
+        let chunk = &xs[chunk_start..(chunk_start + BLOCK).min(nf)];
+        for c in 0..cb.n_cb {
+            let mut dim0 = 0;
+            for (f, &len) in cb.veclen.iter().enumerate() {
+                rows.clear();
+                for x in chunk {
+                    rows.extend_from_slice(&x[dim0..dim0 + len]);
+                }
+                let base = cb.offset(c, f);
+                log_densities(
+                    &rows,
+                    len,
+                    &cb.quad[base..base + len * nd],
+                    &cb.lin[base..base + len * nd],
+                    &cb.konst[(c * cb.n_stream + f) * nd..][..nd],
+                    &mut ll,
+                );
+                for (i, o) in out[chunk_start..chunk_start + chunk.len()].iter_mut().enumerate() {
+                    o.top.push(top_n(&ll[i * nd..(i + 1) * nd]));
+                }
+                dim0 += len;
+            }
+        }
+    }
+    out
+}
+
+/// Evaluates the codebooks of one frame.
+pub fn codebook_top_n(model: &AcousticModel, x: &[f32; FEAT_DIM]) -> FrameTopN {
+    codebook_top_n_block(model, std::slice::from_ref(x))
+        .pop()
+        .expect("one frame in, one out")
 }
 
 impl FrameTopN {
@@ -75,17 +208,70 @@ impl FrameTopN {
     }
 }
 
-/// Log-likelihoods of the listed senones for every frame, `[frame][index into senones]`.
-pub fn senone_scores(
-    model: &AcousticModel,
-    feats: &[[f32; FEAT_DIM]],
-    senones: &[u16],
-) -> Vec<f32> {
-    let mut out = Vec::with_capacity(feats.len() * senones.len());
-    let mut ll = Vec::new();
-    for x in feats {
-        let top = codebook_top_n(model, x, &mut ll);
-        out.extend(senones.iter().map(|&s| top.senone(model, s as usize)));
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_vector_kernel_equals_its_scalar_twin_bit_for_bit() {
+        let mut rng = 12345u64;
+        let mut next = || {
+            rng = rng.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((rng >> 33) as f32 / (1u64 << 31) as f32) * 8.0 - 4.0
+        };
+        let (nd, dims) = (128, 13);
+        let quad: Vec<f32> = (0..nd * dims).map(|_| -next().abs() - 0.1).collect();
+        let lin: Vec<f32> = (0..nd * dims).map(|_| next()).collect();
+        let konst: Vec<f32> = (0..nd).map(|_| next() * 10.0).collect();
+        let x: Vec<f32> = (0..dims).map(|_| next()).collect();
+        let (mut a, mut b) = (vec![0f32; nd], vec![0f32; nd]);
+        log_densities(&x, dims, &quad, &lin, &konst, &mut a);
+        log_densities_scalar(&x, &quad, &lin, &konst, &mut b);
+        assert_eq!(a, b);
+        // A block of frames: each row as the scalar twin gives it alone.
+        let xs: Vec<f32> = (0..5 * dims).map(|_| next()).collect();
+        let mut block = vec![0f32; 5 * nd];
+        log_densities(&xs, dims, &quad, &lin, &konst, &mut block);
+        for f in 0..5 {
+            log_densities_scalar(&xs[f * dims..(f + 1) * dims], &quad, &lin, &konst, &mut b);
+            assert_eq!(&block[f * nd..(f + 1) * nd], &b[..]);
+        }
     }
-    out
+
+    #[test]
+    fn top_n_keeps_the_best_in_order() {
+        let ll: Vec<f32> = (0..128).map(|k| ((k * 37) % 128) as f32).collect();
+        let best = top_n(&ll);
+        assert_eq!(best.map(|b| b.1), [127.0, 126.0, 125.0, 124.0]);
+        assert!(best.iter().all(|&(k, v)| ll[k as usize] == v));
+    }
+
+    #[test]
+    fn densities_are_the_gaussians_of_the_files() {
+        // The expanded quadratic of the bundled model against −½ Σ (ln 2πσ² + (x−μ)²/σ²)
+        // computed from the files' own means and variances.
+        let m = crate::bundled().unwrap();
+        let files = crate::bundled_files();
+        let raw = |b: &[u8]| -> Vec<f32> {
+            let at = b.windows(7).position(|w| w == b"endhdr\n").unwrap() + 7 + 4 + 4 * 7;
+            b[at..].chunks_exact(4).take(42 * 3 * 128 * 13).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect()
+        };
+        let (mu, var) = (raw(files.means), raw(files.variances));
+        let x: Vec<f32> = (0..13).map(|d| 0.3 * d as f32 - 1.0).collect();
+        // Codebook 5, stream 1, density 17.
+        let (cb, f, k) = (5usize, 1usize, 17usize);
+        let src = ((cb * 3 + f) * 128 + k) * 13;
+        let want: f64 = (0..13)
+            .map(|d| {
+                let v = f64::from(var[src + d].max(crate::model::VAR_FLOOR));
+                let e = f64::from(x[d]) - f64::from(mu[src + d]);
+                -0.5 * ((2.0 * std::f64::consts::PI * v).ln() + e * e / v)
+            })
+            .sum();
+        let c = &m.codebooks;
+        let base = c.offset(cb, f);
+        let mut out = vec![0f32; 128];
+        log_densities(&x, 13, &c.quad[base..base + 13 * 128], &c.lin[base..base + 13 * 128], &c.konst[(cb * 3 + f) * 128..][..128], &mut out);
+        assert!((f64::from(out[k]) - want).abs() < 1e-3 * want.abs().max(1.0), "{} {want}", out[k]);
+    }
 }
