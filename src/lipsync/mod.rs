@@ -69,6 +69,7 @@ pub mod bench;
 pub mod evaluate;
 pub mod export;
 pub mod openness;
+pub mod recognise;
 pub mod shapes;
 pub mod stream;
 pub mod tracks;
@@ -336,8 +337,21 @@ pub struct LipSync {
     /// How the input voice's filterbank warp is chosen (VTLN).
     pub warp: crate::speaker::WarpChoice,
     /// Dialog text whose alignment fits the audio worse than this (nats per frame, see
-    /// [`transcript::alignment_fit`]) is set aside with a warning and the words are recognised.
+    /// [`recognise::TextAlignment::fit`]) is set aside with a warning and the phones are
+    /// recognised.
     pub dialog_fit_floor: f64,
+    /// Where the phones come from when no text or timings are given.
+    pub phone_source: PhoneSource,
+}
+
+/// Where an analysis without text takes its phones from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PhoneSource {
+    /// The speaker-independent recogniser ([`recognise`]); its phones clamp the AVAM as
+    /// `--phones` would.
+    Recognised,
+    /// The AVAM's own phone loop (s1's audio models: only for s1's voice).
+    Avam,
 }
 
 impl LipSync {
@@ -363,7 +377,8 @@ impl LipSync {
             bundled_tools: std::sync::OnceLock::new(),
             context_runs: 3,
             warp: crate::speaker::WarpChoice::Auto,
-            dialog_fit_floor: transcript::DIALOG_FIT_FLOOR,
+            dialog_fit_floor: recognise::TEXT_FIT_FLOOR,
+            phone_source: PhoneSource::Recognised,
         })
     }
 
@@ -441,45 +456,28 @@ impl LipSync {
     /// How well dialog text fits 16 kHz mono samples ([`transcript::alignment_fit`]), with the
     /// speaker normalisation [`LipSync::analyse`] would apply.
     pub fn dialog_fit(&self, samples16k: &[f32], text: &str) -> Result<f64> {
-        let (feats, adaptation) = self.model.features(samples16k, self.warp)?;
-        Ok(self
-            .align_text(samples16k, adaptation.warp, text, feats.n_frames())?
-            .fit)
+        Ok(recognise::align_text(samples16k, text, self.lexicon()?)?.fit)
     }
 
-    fn align_text(
-        &self,
-        samples16k: &[f32],
-        warp: f64,
-        text: &str,
-        n: usize,
-    ) -> Result<transcript::DialogAlignment> {
-        let (aligner, lexicon) = match (&self.aligner, &self.lexicon) {
-            (Some(a), Some(l)) => (a, l),
-            _ if self.bundled_text_tools => {
-                if self.bundled_tools.get().is_none() {
-                    let tools = (
-                        bundled::default_aligner()?,
-                        crate::lexicon::Lexicon::bundled()?,
-                    );
-                    // Another thread may have loaded them meanwhile: either copy is the same.
-                    let _ = self.bundled_tools.set(tools);
-                }
-                let (a, l) = self.bundled_tools.get().ok_or_else(|| {
-                    Error::Invalid("the bundled aligner could not be loaded".into())
-                })?;
-                (a, l)
-            }
-            _ => {
-                return Err(Error::Invalid(
-                    "dialog text needs a forced aligner and a lexicon".into(),
-                ))
-            }
-        };
-        // The aligner reads its own normalisation of the front end, warped as the model's
-        // features are.
-        let af = aligner.features(samples16k, warp)?;
-        transcript::align_dialog_scored(&aligner.aligner, lexicon, text, &af.data, n)
+    /// The lexicon for dialog text: the one given, else the bundled CMUdict.
+    fn lexicon(&self) -> Result<&crate::lexicon::Lexicon> {
+        if let Some(l) = &self.lexicon {
+            return Ok(l);
+        }
+        if !self.bundled_text_tools {
+            return Err(Error::Invalid("dialog text needs a lexicon".into()));
+        }
+        if self.bundled_tools.get().is_none() {
+            let tools = (
+                bundled::default_aligner()?,
+                crate::lexicon::Lexicon::bundled()?,
+            );
+            let _ = self.bundled_tools.set(tools);
+        }
+        self.bundled_tools
+            .get()
+            .map(|t| &t.1)
+            .ok_or_else(|| Error::Invalid("the bundled lexicon could not be loaded".into()))
     }
 
     /// [`LipSync::analyse`], telling `progress` how far it is (0–1) as it goes.
@@ -526,40 +524,38 @@ impl LipSync {
                 ));
             }
         }
+        let recognised = || -> Result<Option<transcript::FrameStates>> {
+            match self.phone_source {
+                PhoneSource::Recognised => Ok(Some(transcript::frame_states(
+                    &recognise::recognise(samples16k)?,
+                    n,
+                )?)),
+                PhoneSource::Avam => Ok(None),
+            }
+        };
         let (labels, unknown_words) = match constraint {
-            Constraint::None => (None, Vec::new()),
+            Constraint::None => (recognised()?, Vec::new()),
             Constraint::Phones(spans) => (Some(transcript::frame_states(spans, n)?), Vec::new()),
             // Dialog text is a hint, as in Rhubarb: none given is no constraint.
             Constraint::Dialog(text) if transcript::dialog_words(text).is_empty() => {
-                (None, Vec::new())
+                (recognised()?, Vec::new())
             }
             Constraint::Dialog(text) => {
-                let a = self.align_text(samples16k, adaptation.warp, text, n)?;
+                let a = recognise::align_text(samples16k, text, self.lexicon()?)?;
                 let floor = self.dialog_fit_floor;
-                let piece = a.worst_piece.filter(|p| p.fit < floor);
-                if a.fit < floor || piece.is_some() {
-                    let how = match piece {
-                        _ if !a.fit.is_finite() => "no alignment of its words exists".into(),
-                        _ if a.fit < floor => format!(
-                            "alignment fit {:.2} nats per frame, below {floor:.2}",
-                            a.fit
-                        ),
-                        Some(p) => format!(
-                            "from {:.1} s to {:.1} s the alignment fit is {:.2} nats per frame, \
-                             below {floor:.2}",
-                            p.start as f64 / FRAME_RATE,
-                            p.end as f64 / FRAME_RATE,
-                            p.fit
-                        ),
-                        None => String::new(),
+                if a.fit < floor {
+                    let how = if a.fit.is_finite() {
+                        format!("alignment fit {:.2} nats per frame, below {floor:.2}", a.fit)
+                    } else {
+                        "no alignment of its words exists".into()
                     };
                     warnings.push(format!(
                         "the dialog text does not fit the audio ({how}): is it what was said? \
                          The words are recognised instead"
                     ));
-                    (None, Vec::new())
+                    (recognised()?, Vec::new())
                 } else {
-                    (Some(a.states), a.unknown)
+                    (Some(transcript::frame_states(&a.spans, n)?), a.unknown)
                 }
             }
         };
