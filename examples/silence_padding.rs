@@ -3,6 +3,7 @@
 //!
 //! ```sh
 //! cargo run --release --example silence_padding -- [CLIP] [--save F | --against F]
+//! cargo run --release --example silence_padding -- --levels ../shared/corpus/grid-s1/audio
 //! ```
 //! For each padding, offline (`analyse` → cues) and live (`LipStream`, 200 ms): the openness r
 //! (per 10 ms frame, `Shape::openness`) of the speech part against the unpadded run of the same
@@ -10,6 +11,8 @@
 //! unpadded shapes against offline's. `--save F` writes the unpadded offline shapes (one letter
 //! a frame), `--against F` gives the r of today's unpadded offline shapes with those saved (a
 //! before/after check of unpadded input), and the time of `cues` on a minute of the clip.
+//! `--save-stream F` / `--against-stream F` do the same for the stream's shapes. `--levels DIR`
+//! gives the frame loudness of the recordings in a directory instead.
 
 #[path = "../tests/common/silence.rs"]
 mod silence;
@@ -75,6 +78,21 @@ fn main() -> anyhow::Result<()> {
         std::fs::write(&f, letters(&plain))?;
         println!("saved the unpadded offline shapes to {f}");
     }
+    if let Some(f) = opt("--save-stream") {
+        std::fs::write(&f, letters(&plain_stream))?;
+    }
+    if let Some(f) = opt("--against-stream") {
+        let before: Vec<Shape> = std::fs::read_to_string(&f)?
+            .trim()
+            .chars()
+            .filter_map(Shape::from_letter)
+            .collect();
+        let s = score(&before, &plain_stream, 0);
+        println!(
+            "unpadded stream vs {f}: r {:.4}, same {:.4} ({} frames)",
+            s.r, s.same, s.speech_frames
+        );
+    }
     if let Some(f) = opt("--against") {
         let before: Vec<Shape> = std::fs::read_to_string(&f)?
             .trim()
@@ -100,16 +118,26 @@ fn main() -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Frame loudness statistics of the recordings in `dir` (how loud speech and pauses are).
+/// Frame loudness statistics of the recordings in `dir` (how loud speech and pauses are; the
+/// first 20), and which of them all have normalisation statistics other than the whole
+/// utterance's ([`mouthsync::speaker::stats_weights`]).
 fn levels(dir: &std::path::Path) -> anyhow::Result<()> {
     let mut files: Vec<_> = std::fs::read_dir(dir)?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|e| e == "flac" || e == "wav"))
         .collect();
     files.sort();
-    for p in files.iter().take(60) {
+    let show = files.len().min(20);
+    let mut reweighted = Vec::new();
+    for (i, p) in files.iter().enumerate() {
         let s = mouthsync_audio::load_16k(p)?.samples;
         let n = (s.len().saturating_sub(400)) / 160 + 1;
+        if mouthsync::speaker::stats_weights(&s, n).is_some() {
+            reweighted.push(p.file_name().unwrap().to_string_lossy().to_string());
+        }
+        if i >= show {
+            continue;
+        }
         let mut l = mouthsync::lipsync::frame_loudness(&s, n);
         l.sort_by(f32::total_cmp);
         let q = |f: f64| l[((l.len() - 1) as f64 * f) as usize];
@@ -130,5 +158,11 @@ fn levels(dir: &std::path::Path) -> anyhow::Result<()> {
             below(50.0)
         );
     }
+    println!(
+        "{} of {} recordings have statistics other than the whole utterance's: {:?}",
+        reweighted.len(),
+        files.len(),
+        reweighted
+    );
     Ok(())
 }

@@ -15,11 +15,11 @@
 //! Silence is handled as offline: frames at the level of digital silence or dither, or far
 //! below the speech so far, are normalised by the running CMVN without moving its statistics
 //! and are left out of the audio the warp is estimated on, so a pause does not change how
-//! the speech after it is heard; frames at the noise floor of the input so far are explicit
+//! the speech after it is heard; audio at the level of digital silence or dither is explicit
 //! silence (`hushed`), shown as the rest shape.
 
 use super::shapes::{Shape, ShapeRules, ShapeSet};
-use super::{frame_loudness, Frame, LipSync, FRAME_RATE, HUSHED_DB, NOISE_FLOOR_MARGIN_DB};
+use super::{frame_loudness, Frame, LipSync, FRAME_RATE, HUSHED_DB};
 use crate::error::{Error, Result};
 use crate::speaker::{WarpChoice, STATS_FLOOR_DB, STATS_RANGE_DB};
 use mouthsync_audio::{DeltaStream, Features, FreqWarp, MfccConfig, MfccStream, RunningCmvn};
@@ -246,8 +246,6 @@ impl LoudnessHistogram {
     }
 }
 
-/// The quantile of the loudness heard so far that is the noise floor (as offline).
-const NOISE_FLOOR_QUANTILE: f64 = 0.1;
 /// The quantile of the counted frames' loudness that is the loud level.
 const LOUD_QUANTILE: f64 = 0.9;
 /// Counted frames at or below this quantile of their loudness are the quiet background whose
@@ -285,8 +283,6 @@ pub struct LipStream<'a> {
     warp: f64,
     /// Samples not yet a whole 10 ms block of the warp's audio.
     warp_carry: Vec<f32>,
-    /// Loudness of the frames above [`HUSHED_DB`] so far (the noise floor).
-    heard: LoudnessHistogram,
     /// Loudness of the frames counted in the CMVN statistics so far (the loud level).
     counted: LoudnessHistogram,
     /// Frames of static cepstra made so far.
@@ -339,7 +335,6 @@ impl<'a> LipStream<'a> {
             next_warp_at,
             warp,
             warp_carry: Vec::new(),
-            heard: LoudnessHistogram::new(),
             counted: LoudnessHistogram::new(),
             n_statics: 0,
             counts: VecDeque::new(),
@@ -393,9 +388,6 @@ impl<'a> LipStream<'a> {
         for k in 0..statics.n_frames() {
             let l = self.loudness_of(self.n_statics);
             self.n_statics += 1;
-            if l >= HUSHED_DB {
-                self.heard.add(l);
-            }
             let level = self.counted.quantile(LOUD_QUANTILE);
             let counts = l >= STATS_FLOOR_DB && level.is_none_or(|v| l >= v - STATS_RANGE_DB);
             let row = &mut statics.data[k * dim..(k + 1) * dim];
@@ -565,17 +557,16 @@ impl<'a> LipStream<'a> {
             .copied()
             .collect();
         let loud = frame_loudness(&samples, upto - self.next_emit);
-        let hushed_below = self
-            .heard
-            .quantile(NOISE_FLOOR_QUANTILE)
-            .unwrap_or(HUSHED_DB)
-            + NOISE_FLOOR_MARGIN_DB;
         let min_hold = (self.rules.min_hold * FRAME_RATE).round() as usize;
         let mut out = Vec::with_capacity(upto - self.next_emit);
         for (k, t) in (self.next_emit..upto).enumerate() {
             let mut f = frames[t - w0].clone();
             f.loudness_db = loud[k];
-            f.evidence.hushed = loud[k] < hushed_below || loud[k] < HUSHED_DB;
+            // Explicit silence is audio at the level of digital silence or dither: the
+            // recording's own noise floor, which offline takes from the whole recording, is
+            // not known yet, and one guessed from the first frames hushes the quiet onsets
+            // of speech.
+            f.evidence.hushed = loud[k] < HUSHED_DB;
             let proposed = self.set.map(self.rules.decide(&f.evidence));
             let shape = match self.current {
                 Some((cur, since)) if cur != proposed && t - since < min_hold => cur,

@@ -474,7 +474,7 @@ fn decode_inner(
             ),
             SymError::Unsupported(msg) => unsupported(
                 path,
-                format!("no WAV, FLAC, MP3, Ogg or MP4 stream recognised ({msg})"),
+                format!("no WAV, FLAC, MP3, Ogg, MP4 or NIST SPHERE stream recognised ({msg})"),
             ),
             other => stream_error(path, other),
         })?;
