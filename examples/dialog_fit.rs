@@ -1,11 +1,11 @@
 //! Calibrates when dialog text "does not fit the audio": the alignment fit
-//! ([`mouthsync::lipsync::transcript::alignment_fit`], nats per frame) of GRID s1 *training*
+//! ([`mouthsync::lipsync::LipSync::dialog_fit`], nats per frame) of GRID s1 *training*
 //! utterances (never the dev split) with their own transcript and with another utterance's,
 //! with one word of it changed, and with an unrelated sentence; prints the distributions and
 //! how many of each a floor keeps or sets aside.
 //!
 //! ```sh
-//! cargo run --release --example dialog_fit -- ../shared/corpus/grid-s1 /work/store/train.txt 10
+//! cargo run --release --example dialog_fit -- ../shared/corpus/grid-s1 TRAIN_IDS 10
 //! ```
 //! (corpus, id list, take every Nth id.)
 
@@ -88,7 +88,7 @@ fn main() -> anyhow::Result<()> {
             quantile(v, 1.0)
         );
     }
-    for floor in [-2.0, -2.5, -3.0, -3.5, -4.0, -4.5, -5.0] {
+    for floor in [-1.0, -1.25, -1.5, -1.75, -2.0, -2.5, -3.0] {
         let kept = right.iter().filter(|&&f| f >= floor).count();
         let caught = wrong.iter().filter(|&&f| f < floor).count();
         let caught_u = unrel.iter().filter(|&&f| f < floor).count();

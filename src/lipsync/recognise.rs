@@ -14,9 +14,11 @@ use mouthsync_phonetics::PHONES;
 use mouthsync_sphinx::{Path as PhonePath, Recogniser};
 
 /// Dialog text whose alignment's acoustic log-likelihood falls more than this many nats per
-/// frame below the free phone loop's is taken as not said (calibrated on GRID s1 training
-/// utterances, own transcript against another utterance's; see docs/results.md).
-pub const TEXT_FIT_FLOOR: f64 = -0.9;
+/// frame below the free phone loop's is taken as not said. On 162 GRID s1 training utterances
+/// the own transcript fits at −1.25 or better, another utterance's text (the same grammar,
+/// often the same words) at −1.28 or worse in 95 % of cases (85 % are below this floor); any
+/// other TIMIT sentence fits at −2.9 or worse (`examples/dialog_fit*.rs`, docs/results.md).
+pub const TEXT_FIT_FLOOR: f64 = -1.5;
 
 fn sphinx() -> Result<&'static Recogniser> {
     Recogniser::bundled().map_err(|e| Error::Invalid(format!("phone recogniser: {e}")))
