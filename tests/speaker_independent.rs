@@ -1,0 +1,48 @@
+//! A voice no model here has heard (timit-dev dr3-falk0, outside the speakers the recogniser's
+//! weights were chosen on), and words outside GRID's 51: "Will you please confirm government
+//! policy regarding waste removal?" has five lip closures (p, m, m, p, m). Without text the
+//! recognised phones close at least four of them; with the sentence as dialog its text is
+//! used, all five close and most phone boundaries fall within 20 ms of the hand labels; another
+//! sentence's text is refused. (The GRID-only models of the last round closed one of five and
+//! refused the true text.)
+
+mod common;
+
+use mouthsync::lipsync::bench::{find_sentences, score_analysis, text_used};
+use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
+use mouthsync::lipsync::{Constraint, LipSync};
+
+#[test]
+fn an_unheard_voice_closes_its_lips_and_its_text_is_used() {
+    let dir = common::shared().join("corpus/timit-dev");
+    let sentences = find_sentences(&dir).unwrap();
+    let s = sentences
+        .iter()
+        .find(|s| s.speaker == "dr3-falk0" && s.utterance == "sx366")
+        .unwrap();
+    let other = sentences
+        .iter()
+        .find(|s| s.speaker == "dr3-falk0" && s.utterance == "sx96")
+        .unwrap();
+    let ls = LipSync::bundled().unwrap();
+    let (rules, set) = (ShapeRules::default(), ShapeSet::default());
+    let samples = mouthsync_audio::load_16k(&s.audio).unwrap().samples;
+
+    let plain = ls.analyse(&samples, &Constraint::None).unwrap();
+    let score = score_analysis(s, &plain, &plain.cues(&rules, &set), set.rest(), false);
+    assert_eq!(score.closures, 5);
+    assert!(score.closed >= 4, "without text {} of 5 closed", score.closed);
+
+    let text = s.text.clone().unwrap();
+    let dialog = ls.analyse(&samples, &Constraint::Dialog(text)).unwrap();
+    assert!(text_used(&dialog), "{:?}", dialog.warnings);
+    let score = score_analysis(s, &dialog, &dialog.cues(&rules, &set), set.rest(), true);
+    assert_eq!(score.closed, 5, "with the text {} of 5 closed", score.closed);
+    let (n, hit) = score.boundaries.unwrap();
+    assert!(hit as f64 >= 0.7 * n as f64, "{hit} of {n} boundaries within 20 ms");
+
+    let wrong = ls
+        .analyse(&samples, &Constraint::Dialog(other.text.clone().unwrap()))
+        .unwrap();
+    assert!(!text_used(&wrong), "another sentence's text was used");
+}
