@@ -1,0 +1,143 @@
+//! Cue openness against the real mouth on `grid-faces-dev` (other GRID speakers, one clip each:
+//! `audio/ID.flac`, `video/ID.mp4`, `text/ID.txt`), without text and with the clip's text as
+//! dialog, as `eval-cues` scores s1 (the same [`score`]: Pearson r per video frame of the cue
+//! shown, the continuous opening, loudness, loudness-only cues and phone-lookup cues, each
+//! against the tracked real opening). With `--rendered`, also the r of the rendered face's
+//! mouth opening with the real one (the bundled face, frames tracked as the voices benchmark
+//! does, without the H.264 round trip). Also prints the tracked real opening's range, as a
+//! sanity check on the tracker for faces other than s1's.
+//!
+//! ```sh
+//! cargo run --release --example grid_faces_eval -- ../shared/corpus/grid-faces-dev [--rendered]
+//! ```
+
+use anyhow::{Context, Result};
+use mouthsync::animate::{render_params, AnimateOptions, StageTimes};
+use mouthsync::lipsync::evaluate::{pearson, real_opening, score};
+use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
+use mouthsync::lipsync::{Constraint, LipSync};
+use mouthsync_render::output::FrameBuffer;
+use mouthsync_render::FaceAssets;
+use std::path::PathBuf;
+
+fn openings_of(frames: &[image::RgbImage]) -> Result<Vec<f64>> {
+    let track = mouthsync_video::MouthTracker::default().track(frames)?;
+    Ok(track
+        .crops
+        .iter()
+        .map(|c| f64::from(mouthsync_render::opening::mouth_opening(c)))
+        .collect())
+}
+
+fn quantile(xs: &[f64], p: f64) -> f64 {
+    let mut v = xs.to_vec();
+    v.sort_by(f64::total_cmp);
+    v[((v.len() - 1) as f64 * p).round() as usize]
+}
+
+fn main() -> Result<()> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let rendered = args.iter().any(|a| a == "--rendered");
+    let dir = PathBuf::from(
+        args.iter()
+            .find(|a| !a.starts_with("--"))
+            .map_or("../shared/corpus/grid-faces-dev", |s| s),
+    );
+    let mut ids: Vec<String> = std::fs::read_dir(dir.join("audio"))?
+        .filter_map(|e| e.ok())
+        .filter_map(|e| {
+            let p = e.path();
+            (p.extension()? == "flac").then(|| p.file_stem().unwrap().to_string_lossy().into())
+        })
+        .collect();
+    ids.sort();
+    let ls = LipSync::bundled()?;
+    let (rules, set) = (ShapeRules::default(), ShapeSet::default());
+    let face = FaceAssets::from_bytes(mouthsync::bundled::DEFAULT_FACE)?;
+    let comp = AnimateOptions::default().compositor(&face)?;
+    println!(
+        "id\tmode\tframes\tcues\topening\tloudness\tloudness_cues\tphone_cues\trendered\treal_min\treal_p05\treal_median\treal_p95\treal_max\twarnings"
+    );
+    let mut sums = [[0.0f64; 6]; 2];
+    for id in &ids {
+        let audio = dir.join(format!("audio/{id}.flac"));
+        let video = dir.join(format!("video/{id}.mp4"));
+        let text = std::fs::read_to_string(dir.join(format!("text/{id}.txt")))
+            .with_context(|| format!("{id}: text"))?;
+        let (real, fps) = match real_opening(&ls, &video) {
+            Ok(x) => x,
+            Err(e) => {
+                println!("{id}\ttracker failed: {e}");
+                continue;
+            }
+        };
+        let samples = mouthsync_audio::load_16k(&audio)?.samples;
+        let rend = if rendered {
+            let model = ls.model();
+            let synth = model.synth()?;
+            let (f, _) = model.features(&samples, ls.warp)?;
+            let est = model.estimate(&f)?.into_vec();
+            let mut sink = FrameBuffer::new(fps);
+            render_params(
+                &est,
+                f.n_frames(),
+                &synth,
+                &comp,
+                &samples,
+                16_000,
+                &AnimateOptions::default(),
+                &mut sink,
+                &mut StageTimes::default(),
+                &|_, _| {},
+            )?;
+            let mut o = openings_of(&sink.frames)?;
+            o.resize(real.len(), *o.last().unwrap_or(&0.0));
+            pearson(&o, &real)
+        } else {
+            f64::NAN
+        };
+        for (m, (mode, constraint)) in [
+            ("none", Constraint::None),
+            ("dialog", Constraint::Dialog(text.trim().to_string())),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let a = ls.analyse(&samples, &constraint)?;
+            let s = score(id, &a, &real, fps, &rules, &set);
+            let row = [
+                s.cues,
+                s.opening,
+                s.loudness,
+                s.loudness_cues,
+                s.phone_cues,
+                rend,
+            ];
+            for (acc, x) in sums[m].iter_mut().zip(row) {
+                *acc += x;
+            }
+            println!(
+                "{id}\t{mode}\t{}\t{:.4}\t{:.4}\t{:.4}\t{:.4}\t{:.4}\t{:.4}\t{:.3}\t{:.3}\t{:.3}\t{:.3}\t{:.3}\t{}",
+                s.n_video_frames,
+                s.cues,
+                s.opening,
+                s.loudness,
+                s.loudness_cues,
+                s.phone_cues,
+                rend,
+                quantile(&real, 0.0),
+                quantile(&real, 0.05),
+                quantile(&real, 0.5),
+                quantile(&real, 0.95),
+                quantile(&real, 1.0),
+                a.warnings.join(" | ").replace(['\t', '\n'], " ")
+            );
+        }
+    }
+    let n = ids.len() as f64;
+    for (m, mode) in ["none", "dialog"].iter().enumerate() {
+        let v: Vec<String> = sums[m].iter().map(|s| format!("{:.4}", s / n)).collect();
+        println!("MEAN\t{mode}\t-\t{}", v.join("\t"));
+    }
+    Ok(())
+}
