@@ -8,8 +8,11 @@
 //! sanity check on the tracker for faces other than s1's.
 //!
 //! ```sh
-//! cargo run --release --example grid_faces_eval -- ../shared/corpus/grid-faces-dev [--rendered]
+//! cargo run --release --example grid_faces_eval -- ../shared/corpus/grid-faces-dev [--rendered] \
+//!     [--fit-floor NATS]
 //! ```
+//! `--fit-floor` sets [`LipSync::dialog_fit_floor`] (the dialog text's fit below which it is set
+//! aside), to compare floors on one build.
 
 use anyhow::{Context, Result};
 use mouthsync::animate::{render_params, AnimateOptions, StageTimes};
@@ -40,7 +43,9 @@ fn main() -> Result<()> {
     let rendered = args.iter().any(|a| a == "--rendered");
     let dir = PathBuf::from(
         args.iter()
-            .find(|a| !a.starts_with("--"))
+            .enumerate()
+            .find(|(i, a)| !a.starts_with("--") && (*i == 0 || args[i - 1] != "--fit-floor"))
+            .map(|(_, a)| a)
             .map_or("../shared/corpus/grid-faces-dev", |s| s),
     );
     let mut ids: Vec<String> = std::fs::read_dir(dir.join("audio"))?
@@ -51,7 +56,10 @@ fn main() -> Result<()> {
         })
         .collect();
     ids.sort();
-    let ls = LipSync::bundled()?;
+    let mut ls = LipSync::bundled()?;
+    if let Some(i) = args.iter().position(|a| a == "--fit-floor") {
+        ls.dialog_fit_floor = args.get(i + 1).context("--fit-floor NATS")?.parse()?;
+    }
     let (rules, set) = (ShapeRules::default(), ShapeSet::default());
     let face = FaceAssets::from_bytes(mouthsync::bundled::DEFAULT_FACE)?;
     let comp = AnimateOptions::default().compositor(&face)?;
