@@ -367,7 +367,10 @@ fn stream_lines(input: &[u8], extra: &[&str]) -> (bool, Vec<serde_json::Value>, 
 fn stream_matches_the_offline_analysis_frame_for_frame() {
     let id = "bgahzn";
     let a16 = mouthsync_audio::load_16k(&audio(id)).unwrap();
-    let ls = LipSync::bundled().unwrap();
+    // The stream still takes its phones from the AVAM's own loop (a fixed-lag phone
+    // recogniser is not there yet): it is held to the offline analysis of the same source.
+    let mut ls = LipSync::bundled().unwrap();
+    ls.phone_source = mouthsync::lipsync::PhoneSource::Avam;
     let offline = ls.analyse(&a16.samples, &Constraint::None).unwrap();
     // WAV at 48 kHz through the streaming resampler, and raw 16 kHz PCM.
     let a48 = mouthsync_audio::resample(&a16, 48_000).unwrap();

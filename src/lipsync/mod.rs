@@ -305,6 +305,12 @@ pub(crate) fn frame_marginals(
         .collect()
 }
 
+/// The speech weights of a recording's frames (`None`: every frame counts).
+fn speech_weights_of(samples16k: &[f32], n: usize) -> Option<Vec<f64>> {
+    let loud = mouthsync_audio::speech::frame_loudness_db(samples16k, n);
+    mouthsync_audio::speech::speech_weights(&loud)
+}
+
 /// Loudness (dB full scale) of the 25 ms window of every 10 ms frame.
 pub fn frame_loudness(samples16k: &[f32], n_frames: usize) -> Vec<f32> {
     (0..n_frames)
@@ -344,9 +350,21 @@ pub struct LipSync {
     pub phone_source: PhoneSource,
 }
 
+/// A recording whose speech fits the model's training voice (its VTLN GMM, nats per frame,
+/// after the speaker normalisation) at least this well is like what the AVAM's own audio
+/// models learnt: its phone loop is then used ([`PhoneSource::Auto`]). GRID s1's training
+/// utterances fit at −48.5 or better, timit-dev's sentences at −54.3 or worse; the three other
+/// GRID speakers of grid-faces-dev (the same studio, words and grammar) fit at −49.7 to −45.9,
+/// and the AVAM's loop follows their mouths better than the recogniser too (docs/results.md;
+/// `examples/voice_fit.rs`).
+pub const TRAINING_VOICE_FLOOR: f64 = -51.5;
+
 /// Where an analysis without text takes its phones from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PhoneSource {
+    /// The AVAM's own phone loop for the voice it was trained on (frames that fit its
+    /// training voice above [`TRAINING_VOICE_FLOOR`]), the recogniser for any other.
+    Auto,
     /// The speaker-independent recogniser ([`recognise`]); its phones clamp the AVAM as
     /// `--phones` would.
     Recognised,
@@ -378,7 +396,7 @@ impl LipSync {
             context_runs: 3,
             warp: crate::speaker::WarpChoice::Auto,
             dialog_fit_floor: recognise::TEXT_FIT_FLOOR,
-            phone_source: PhoneSource::Recognised,
+            phone_source: PhoneSource::Auto,
         })
     }
 
@@ -459,6 +477,35 @@ impl LipSync {
         Ok(recognise::align_text(samples16k, text, self.lexicon()?)?.fit)
     }
 
+    /// How well normalised features fit the model's training voice: the mean per-frame
+    /// log-likelihood under its VTLN GMM, over the frames of speech where `weights` (the
+    /// speech weights of [`mouthsync_audio::speech`]) are given (`None` for a model without
+    /// one).
+    pub fn training_voice_fit(&self, feats: &Frames<Mfcc>, weights: Option<&[f64]>) -> Option<f64> {
+        let v = self.model.speaker_norm.vtln.as_ref()?;
+        let n = feats.n_frames();
+        if n == 0 {
+            return None;
+        }
+        let d = v.gmm.dim();
+        let (mut sum, mut w_sum) = (0f64, 0f64);
+        for t in 0..n {
+            let w = weights.map_or(1.0, |w| w.get(t).copied().unwrap_or(0.0));
+            if w > 0.0 {
+                sum += w * v.gmm.log_likelihood(&feats.span(t, t + 1)[..d]);
+                w_sum += w;
+            }
+        }
+        (w_sum > 0.0).then(|| sum / w_sum)
+    }
+
+    /// [`LipSync::training_voice_fit`] of 16 kHz samples, normalised as an analysis would.
+    pub fn voice_fit(&self, samples16k: &[f32]) -> Result<Option<f64>> {
+        let (feats, _) = self.model.features(samples16k, self.warp)?;
+        let w = speech_weights_of(samples16k, feats.n_frames());
+        Ok(self.training_voice_fit(&feats, w.as_deref()))
+    }
+
     /// The lexicon for dialog text: the one given, else the bundled CMUdict.
     fn lexicon(&self) -> Result<&crate::lexicon::Lexicon> {
         if let Some(l) = &self.lexicon {
@@ -524,9 +571,15 @@ impl LipSync {
                 ));
             }
         }
+        let own_voice = || {
+            let w = speech_weights_of(samples16k, n);
+            self.training_voice_fit(&feats, w.as_deref())
+                .is_some_and(|f| f >= TRAINING_VOICE_FLOOR)
+        };
         let recognised = || -> Result<Option<transcript::FrameStates>> {
             match self.phone_source {
-                PhoneSource::Recognised => Ok(Some(transcript::frame_states(
+                PhoneSource::Auto if own_voice() => Ok(None),
+                PhoneSource::Recognised | PhoneSource::Auto => Ok(Some(transcript::frame_states(
                     &recognise::recognise(samples16k)?,
                     n,
                 )?)),
@@ -543,11 +596,21 @@ impl LipSync {
             Constraint::Dialog(text) => {
                 let a = recognise::align_text(samples16k, text, self.lexicon()?)?;
                 let floor = self.dialog_fit_floor;
-                if a.fit < floor {
-                    let how = if a.fit.is_finite() {
-                        format!("alignment fit {:.2} nats per frame, below {floor:.2}", a.fit)
-                    } else {
-                        "no alignment of its words exists".into()
+                let piece = a.worst_piece.filter(|p| p.2 < floor);
+                if a.fit < floor || piece.is_some() {
+                    let how = match piece {
+                        _ if !a.fit.is_finite() => "no alignment of its words exists".into(),
+                        _ if a.fit < floor => format!(
+                            "alignment fit {:.2} nats per frame, below {floor:.2}",
+                            a.fit
+                        ),
+                        Some((s, e, fit)) => format!(
+                            "from {:.1} s to {:.1} s the alignment fit is {fit:.2} nats per \
+                             frame, below {floor:.2}",
+                            s as f64 / FRAME_RATE,
+                            e as f64 / FRAME_RATE,
+                        ),
+                        None => String::new(),
                     };
                     warnings.push(format!(
                         "the dialog text does not fit the audio ({how}): is it what was said? \

@@ -14,11 +14,12 @@ use mouthsync_phonetics::PHONES;
 use mouthsync_sphinx::{Path as PhonePath, Recogniser};
 
 /// Dialog text whose alignment's acoustic log-likelihood falls more than this many nats per
-/// frame below the free phone loop's is taken as not said. On 162 GRID s1 training utterances
-/// the own transcript fits at −1.25 or better, another utterance's text (the same grammar,
-/// often the same words) at −1.28 or worse in 95 % of cases (85 % are below this floor); any
-/// other TIMIT sentence fits at −2.9 or worse (`examples/dialog_fit*.rs`, docs/results.md).
-pub const TEXT_FIT_FLOOR: f64 = -1.5;
+/// frame of speech below the free phone loop's is taken as not said. On 162 GRID s1 training
+/// utterances the own transcript fits at −3.0 or better (161 above this floor), another
+/// utterance's text (the same grammar, often the same words) at −2.07 or worse (159 below);
+/// on timit-dev every own sentence fits above it, every other sentence's text at −4.2 or worse
+/// (`examples/dialog_fit.rs`, `examples/dialog_fit_timit.rs`, docs/results.md).
+pub const TEXT_FIT_FLOOR: f64 = -2.5;
 
 fn sphinx() -> Result<&'static Recogniser> {
     Recogniser::bundled().map_err(|e| Error::Invalid(format!("phone recogniser: {e}")))
@@ -53,11 +54,35 @@ pub fn recognise(samples16k: &[f32]) -> Result<Vec<PhoneSpan>> {
 #[derive(Debug, Clone)]
 pub struct TextAlignment {
     pub spans: Vec<PhoneSpan>,
-    /// Acoustic log-likelihood per frame relative to the free phone loop (≤ 0 nearly always;
+    /// Acoustic log-likelihood relative to the free phone loop per frame of the alignment's
+    /// speech (≤ 0 nearly always;
     /// far below [`TEXT_FIT_FLOOR`] when the text was not said).
     pub fit: f64,
+    /// On long audio, the piece ([`PIECE_FRAMES`], half-overlapping) that fits worst: its
+    /// first and last frame and its fit.
+    pub worst_piece: Option<(usize, usize, f64)>,
     /// Words not in the lexicon, pronounced by letter rules.
     pub unknown: Vec<String>,
+}
+
+/// Audio longer than this (frames) has its text judged piece by piece as well as whole.
+pub const LONG_TEXT_FRAMES: usize = 6000;
+/// The pieces: 10 s.
+pub const PIECE_FRAMES: usize = 1000;
+
+/// The fit of frames `a..b`: the alignment's acoustic log-likelihood there minus the free
+/// loop's, per frame of the alignment's speech there (pauses fit any text alike and would
+/// dilute the measure: a GRID line is a third silence).
+fn window_fit(rec: &Recogniser, path: &PhonePath, free: &PhonePath, a: usize, b: usize) -> f64 {
+    let speech: usize = path
+        .segments
+        .iter()
+        .filter(|s| rec.phone_name(s.label) != "SIL")
+        .map(|s| s.end.min(b).saturating_sub(s.start.max(a)))
+        .sum();
+    let d = (path.acoustic_until(b) - path.acoustic_until(a))
+        - (free.acoustic_until(b) - free.acoustic_until(a));
+    d / speech.max(1) as f64
 }
 
 /// Force-aligns dialog text (every CMUdict pronunciation of each word a path; words outside
@@ -91,20 +116,36 @@ pub fn align_text(samples16k: &[f32], text: &str, lexicon: &Lexicon) -> Result<T
         return Err(Error::Invalid("the dialog text has no words".into()));
     }
     let feats = rec.features(samples16k);
-    let n = feats.len().max(1) as f64;
     let free = rec
-        .free_acoustic(&feats)
+        .free_path(&feats)
         .map_err(|e| Error::Invalid(format!("phone recognition: {e}")))?;
     match rec.align(&feats, &words) {
-        Ok(path) => Ok(TextAlignment {
-            spans: spans_of(rec, &path)?,
-            fit: (path.acoustic - free) / n,
-            unknown,
-        }),
+        Ok(path) => {
+            let fit = window_fit(rec, &path, &free, 0, feats.len());
+            // A few wrong sentences hardly move a long file's mean: its pieces are judged too.
+            let worst_piece = (feats.len() > LONG_TEXT_FRAMES)
+                .then(|| {
+                    (0..feats.len().saturating_sub(PIECE_FRAMES / 2))
+                        .step_by(PIECE_FRAMES / 2)
+                        .map(|a| {
+                            let b = (a + PIECE_FRAMES).min(feats.len());
+                            (a, b, window_fit(rec, &path, &free, a, b))
+                        })
+                        .min_by(|x, y| x.2.total_cmp(&y.2))
+                })
+                .flatten();
+            Ok(TextAlignment {
+                spans: spans_of(rec, &path)?,
+                fit,
+                worst_piece,
+                unknown,
+            })
+        }
         // Too many words for the frames: the text fits not at all.
         Err(mouthsync_sphinx::SphinxError::Decode(_)) => Ok(TextAlignment {
             spans: Vec::new(),
             fit: f64::NEG_INFINITY,
+            worst_piece: None,
             unknown,
         }),
         Err(e) => Err(Error::Invalid(format!("dialog alignment: {e}"))),

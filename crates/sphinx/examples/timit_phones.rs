@@ -8,7 +8,11 @@ use std::path::Path;
 fn read_wav(p: &Path) -> Vec<f32> {
     let b = std::fs::read(p).unwrap();
     let (start, len) = if b.starts_with(b"NIST_1A") {
-        let h: usize = std::str::from_utf8(&b[8..16]).unwrap().trim().parse().unwrap();
+        let h: usize = std::str::from_utf8(&b[8..16])
+            .unwrap()
+            .trim()
+            .parse()
+            .unwrap();
         (h, b.len() - h)
     } else {
         let mut i = 12;
@@ -70,14 +74,24 @@ fn main() {
     let mut false_bil = 0;
     let t0 = std::time::Instant::now();
     let mut audio_s = 0.0;
-    let mut spk: Vec<_> = std::fs::read_dir(dir).unwrap().flatten().map(|e| e.path()).filter(|p| p.is_dir() && p.file_name().unwrap() != "rhubarb").collect();
+    let mut spk: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.is_dir() && p.file_name().unwrap() != "rhubarb")
+        .collect();
     spk.sort();
     for s in spk {
         let name = s.file_name().unwrap().to_string_lossy().to_string();
         if !prefixes.is_empty() && !prefixes.iter().any(|p| name.starts_with(p.as_str())) {
             continue;
         }
-        let mut files: Vec<_> = std::fs::read_dir(&s).unwrap().flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|e| e == "wav")).collect();
+        let mut files: Vec<_> = std::fs::read_dir(&s)
+            .unwrap()
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|e| e == "wav"))
+            .collect();
         files.sort();
         for w in files {
             let x = read_wav(&w);
@@ -87,7 +101,12 @@ fn main() {
             let t2 = std::time::Instant::now();
             let path = rec.recognise(&f).unwrap();
             if std::env::var("TIMING").is_ok() {
-                eprintln!("features {:?} decode {:?} frames {}", t2 - t1, t2.elapsed(), f.len());
+                eprintln!(
+                    "features {:?} decode {:?} frames {}",
+                    t2 - t1,
+                    t2.elapsed(),
+                    f.len()
+                );
             }
             let mut hyp = vec![""; f.len()];
             for seg in &path.segments {
@@ -95,7 +114,11 @@ fn main() {
                     *h = rec.phone_name(seg.label);
                 }
             }
-            n_rec += path.segments.iter().filter(|s| rec.phone_name(s.label) != "SIL").count();
+            n_rec += path
+                .segments
+                .iter()
+                .filter(|s| rec.phone_name(s.label) != "SIL")
+                .count();
             let phn = std::fs::read_to_string(w.with_extension("phn")).unwrap();
             let mut refs = vec![];
             for l in phn.lines() {
@@ -136,7 +159,10 @@ fn main() {
                 let (mut a, mut b) = (r.0, r.1);
                 let is_b = matches!(r.2.as_str(), "m" | "em" | "b" | "p" | "bcl" | "pcl");
                 if is_b {
-                    if (r.2 == "bcl" || r.2 == "pcl") && i + 1 < refs.len() && matches!(refs[i + 1].2.as_str(), "b" | "p") {
+                    if (r.2 == "bcl" || r.2 == "pcl")
+                        && i + 1 < refs.len()
+                        && matches!(refs[i + 1].2.as_str(), "b" | "p")
+                    {
                         b = refs[i + 1].1;
                         i += 1;
                     }
@@ -150,7 +176,9 @@ fn main() {
                         bil_hit += 1;
                     }
                 }
-                if r.3 != "SIL" { n_ref += 1; }
+                if r.3 != "SIL" {
+                    n_ref += 1;
+                }
                 i += 1;
             }
         }

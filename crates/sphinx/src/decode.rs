@@ -29,6 +29,22 @@ pub struct UnitGraph {
     pub finals: Vec<(u32, f32)>,
 }
 
+impl Path {
+    /// The acoustic log-likelihood of the path up to frame `t` (linear within a segment).
+    pub fn acoustic_until(&self, t: usize) -> f64 {
+        let i = self.segments.partition_point(|s| s.end <= t);
+        let Some(s) = self.segments.get(i) else {
+            return self.acoustic;
+        };
+        let after = self
+            .segments
+            .get(i + 1)
+            .map_or(self.acoustic, |n| n.acoustic_before);
+        let w = (t.saturating_sub(s.start)) as f64 / (s.end - s.start).max(1) as f64;
+        s.acoustic_before + w.min(1.0) * (after - s.acoustic_before)
+    }
+}
+
 impl UnitGraph {
     fn add(&mut self, phone: usize, label: usize) -> u32 {
         self.units.push(Unit { phone, label });
@@ -46,6 +62,8 @@ pub struct Segment {
     pub start: usize,
     /// One past the last frame.
     pub end: usize,
+    /// The path's acoustic log-likelihood before the segment's first frame.
+    pub acoustic_before: f64,
 }
 
 /// The best path.
@@ -112,7 +130,7 @@ pub fn viterbi(
         }
     }
     // Segment records: (unit, start frame, previous record).
-    let mut recs: Vec<(u32, u32, u32)> = Vec::new();
+    let mut recs: Vec<(u32, u32, u32, f32)> = Vec::new();
     let mut cur = vec![[NONE; N_EMIT]; nu];
     let mut next = cur.clone();
     let mut exit = vec![NONE; nu];
@@ -172,7 +190,7 @@ pub fn viterbi(
                 }
             }
             if entry.score > f32::NEG_INFINITY {
-                recs.push((v, t as u32, entry.rec));
+                recs.push((v, t as u32, entry.rec, entry.acoustic));
                 entry.rec = (recs.len() - 1) as u32;
             }
             let a = unit_tmat[vi];
@@ -270,11 +288,12 @@ pub fn viterbi(
     let mut r = fin.rec;
     let mut end = feats.len();
     while r != u32::MAX {
-        let (u, start, prev) = recs[r as usize];
+        let (u, start, prev, acoustic) = recs[r as usize];
         segments.push(Segment {
             label: graph.units[u as usize].label,
             start: start as usize,
             end,
+            acoustic_before: f64::from(acoustic),
         });
         end = start as usize;
         r = prev;
@@ -409,12 +428,7 @@ pub fn phone_loop(model: &AcousticModel, lm: &PhoneBigram, w: LoopWeights) -> Un
         g.preds[vi] = phones
             .iter()
             .enumerate()
-            .map(|(ui, &u)| {
-                (
-                    ui as u32,
-                    w.lm_weight * lm.ln_p(u, v) + w.insertion + bonus,
-                )
-            })
+            .map(|(ui, &u)| (ui as u32, w.lm_weight * lm.ln_p(u, v) + w.insertion + bonus))
             .collect();
         g.starts
             .push((vi as u32, w.lm_weight * lm.ln_p(lm.start, v) + bonus));

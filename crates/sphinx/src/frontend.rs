@@ -36,6 +36,17 @@ const SPEECH_C0_RANGE: f32 = 8.0;
 /// The quantile of c0 that stands for the utterance's loud frames.
 const LOUD_QUANTILE: f64 = 0.98;
 
+/// ±1 LSB of noise (int16 scale) added to every sample, as Sphinx's `-dither`: digital
+/// silence then reads as the quietest recording would, not as an energy no model has heard.
+/// A hash of the sample's index, so any run over the same samples gives the same features.
+fn dither(i: usize) -> f32 {
+    let mut z = (i as u64).wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    ((z >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
+}
+
 /// Number of frames of `n` samples on the project's grid.
 pub fn n_frames(n: usize) -> usize {
     if n < GRID_WINDOW {
@@ -135,7 +146,7 @@ impl FrontEnd {
         let mut spec = self.fft.make_output_vec();
         let mut scratch = self.fft.make_scratch_vec();
         let mut power = vec![0f32; NFFT / 2 + 1];
-        let at = |i: usize| samples.get(i).copied().unwrap_or(0.0) * 32768.0;
+        let at = |i: usize| samples.get(i).copied().unwrap_or(0.0) * 32768.0 + dither(i);
         for t in 0..n {
             let s = t * FRAME_SHIFT;
             frame.iter_mut().for_each(|x| *x = 0.0);

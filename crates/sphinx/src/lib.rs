@@ -108,9 +108,9 @@ impl Recogniser {
         decode::viterbi(&self.model, &g, feats)
     }
 
-    /// The acoustic log-likelihood of the best free phone path (no bigram): what any text can
-    /// at most reach, the reference of an alignment's fit.
-    pub fn free_acoustic(&self, feats: &[[f32; FEAT_DIM]]) -> Result<f64> {
+    /// The best free phone path (no bigram, no weights): what any text can at most reach in
+    /// acoustic log-likelihood, the reference of an alignment's fit.
+    pub fn free_path(&self, feats: &[[f32; FEAT_DIM]]) -> Result<Path> {
         let g = decode::phone_loop(
             &self.model,
             &self.lm,
@@ -120,7 +120,7 @@ impl Recogniser {
                 bilabial: 0.0,
             },
         );
-        Ok(decode::viterbi(&self.model, &g, feats)?.acoustic)
+        decode::viterbi(&self.model, &g, feats)
     }
 
     /// Forced alignment of words, each given as its pronunciations (phone names, ARPAbet).

@@ -31,6 +31,13 @@ pub fn log_densities_scalar(x: &[f32], quad: &[f32], lin: &[f32], konst: &[f32],
     }
 }
 
+/// The log density given the Gaussians of a codebook not scored on a stream (far below any
+/// path the search keeps).
+pub const PRUNED: f32 = -1.0e4;
+/// A codebook is scored on the delta streams only when its best cepstral Gaussian is within this
+/// many nats of the best codebook's in some frame of the block.
+pub const PRUNE_MARGIN: f32 = 30.0;
+
 /// Frames scored together: the codebooks (1.7 MB) are read once per block of frames, not
 /// once per frame, which would make the scoring bound by memory.
 pub const BLOCK: usize = 8;
@@ -48,7 +55,7 @@ unsafe fn log_densities_avx2(
     use std::arch::x86_64::*;
     let nd = konst.len();
     let nf = xs.len() / len;
-    debug_assert!(nd % 8 == 0 && nf == BLOCK && out.len() >= nf * nd);
+    debug_assert!(nd.is_multiple_of(8) && nf == BLOCK && out.len() >= nf * nd);
     debug_assert!(quad.len() >= len * nd && lin.len() >= len * nd);
     let o = out.as_mut_ptr();
     for blk in (0..nd).step_by(8) {
@@ -73,7 +80,14 @@ unsafe fn log_densities_avx2(
 
 /// [`log_densities_scalar`] for up to [`BLOCK`] frames at once (`xs` their `len`-long rows,
 /// `out` a row of densities per frame), by AVX2 and FMA where the machine has them.
-pub fn log_densities(xs: &[f32], len: usize, quad: &[f32], lin: &[f32], konst: &[f32], out: &mut [f32]) {
+pub fn log_densities(
+    xs: &[f32],
+    len: usize,
+    quad: &[f32],
+    lin: &[f32],
+    konst: &[f32],
+    out: &mut [f32],
+) {
     let nd = konst.len();
     let nf = xs.len() / len.max(1);
     assert!(
@@ -86,7 +100,7 @@ pub fn log_densities(xs: &[f32], len: usize, quad: &[f32], lin: &[f32], konst: &
             && lin.len() >= len * nd
     );
     #[cfg(target_arch = "x86_64")]
-    if nd % 8 == 0 && is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+    if nd.is_multiple_of(8) && is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
         // The kernel always scores a whole block: a short one is padded with zero frames.
         if nf == BLOCK {
             // SAFETY: the features were detected and the lengths checked above.
@@ -154,14 +168,21 @@ pub fn codebook_top_n_block(model: &AcousticModel, xs: &[[f32; FEAT_DIM]]) -> Ve
         .collect();
     let mut ll = vec![0f32; BLOCK * nd];
     let mut rows = Vec::with_capacity(BLOCK * FEAT_DIM);
+    let ns = cb.n_stream;
+    let mut tops = vec![[(0u16, PRUNED); TOP_N]; BLOCK * cb.n_cb * ns];
+    let mut live = vec![false; cb.n_cb];
     for chunk_start in (0..nf).step_by(BLOCK) {
         let chunk = &xs[chunk_start..(chunk_start + BLOCK).min(nf)];
-        for c in 0..cb.n_cb {
-            let mut dim0 = 0;
-            for (f, &len) in cb.veclen.iter().enumerate() {
-                rows.clear();
-                for x in chunk {
-                    rows.extend_from_slice(&x[dim0..dim0 + len]);
+        tops.iter_mut().for_each(|t| *t = [(0u16, PRUNED); TOP_N]);
+        let mut dim0 = 0;
+        for (f, &len) in cb.veclen.iter().enumerate() {
+            rows.clear();
+            for x in chunk {
+                rows.extend_from_slice(&x[dim0..dim0 + len]);
+            }
+            for c in 0..cb.n_cb {
+                if f > 0 && !live[c] {
+                    continue;
                 }
                 let base = cb.offset(c, f);
                 log_densities(
@@ -169,14 +190,34 @@ pub fn codebook_top_n_block(model: &AcousticModel, xs: &[[f32; FEAT_DIM]]) -> Ve
                     len,
                     &cb.quad[base..base + len * nd],
                     &cb.lin[base..base + len * nd],
-                    &cb.konst[(c * cb.n_stream + f) * nd..][..nd],
+                    &cb.konst[(c * ns + f) * nd..][..nd],
                     &mut ll,
                 );
-                for (i, o) in out[chunk_start..chunk_start + chunk.len()].iter_mut().enumerate() {
-                    o.top.push(top_n(&ll[i * nd..(i + 1) * nd]));
+                for i in 0..chunk.len() {
+                    tops[(i * cb.n_cb + c) * ns + f] = top_n(&ll[i * nd..(i + 1) * nd]);
                 }
-                dim0 += len;
             }
+            if f == 0 {
+                // A codebook whose cepstra fit every frame of the block far worse than the
+                // best codebook's is not scored on the other streams: its phones' senones get
+                // a score no path keeps.
+                live.iter_mut().for_each(|l| *l = false);
+                for i in 0..chunk.len() {
+                    let best0 = |c: usize| tops[(i * cb.n_cb + c) * ns][0].1;
+                    let best = (0..cb.n_cb).map(best0).fold(f32::NEG_INFINITY, f32::max);
+                    for (c, l) in live.iter_mut().enumerate() {
+                        *l |= best0(c) >= best - PRUNE_MARGIN;
+                    }
+                }
+            }
+            dim0 += len;
+        }
+        for (i, o) in out[chunk_start..chunk_start + chunk.len()]
+            .iter_mut()
+            .enumerate()
+        {
+            o.top
+                .extend_from_slice(&tops[i * cb.n_cb * ns..(i + 1) * cb.n_cb * ns]);
         }
     }
     out
@@ -216,7 +257,9 @@ mod tests {
     fn the_vector_kernel_equals_its_scalar_twin_bit_for_bit() {
         let mut rng = 12345u64;
         let mut next = || {
-            rng = rng.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            rng = rng
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((rng >> 33) as f32 / (1u64 << 31) as f32) * 8.0 - 4.0
         };
         let (nd, dims) = (128, 13);
@@ -254,7 +297,11 @@ mod tests {
         let files = crate::bundled_files();
         let raw = |b: &[u8]| -> Vec<f32> {
             let at = b.windows(7).position(|w| w == b"endhdr\n").unwrap() + 7 + 4 + 4 * 7;
-            b[at..].chunks_exact(4).take(42 * 3 * 128 * 13).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect()
+            b[at..]
+                .chunks_exact(4)
+                .take(42 * 3 * 128 * 13)
+                .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+                .collect()
         };
         let (mu, var) = (raw(files.means), raw(files.variances));
         let x: Vec<f32> = (0..13).map(|d| 0.3 * d as f32 - 1.0).collect();
@@ -271,7 +318,18 @@ mod tests {
         let c = &m.codebooks;
         let base = c.offset(cb, f);
         let mut out = vec![0f32; 128];
-        log_densities(&x, 13, &c.quad[base..base + 13 * 128], &c.lin[base..base + 13 * 128], &c.konst[(cb * 3 + f) * 128..][..128], &mut out);
-        assert!((f64::from(out[k]) - want).abs() < 1e-3 * want.abs().max(1.0), "{} {want}", out[k]);
+        log_densities(
+            &x,
+            13,
+            &c.quad[base..base + 13 * 128],
+            &c.lin[base..base + 13 * 128],
+            &c.konst[(cb * 3 + f) * 128..][..128],
+            &mut out,
+        );
+        assert!(
+            (f64::from(out[k]) - want).abs() < 1e-3 * want.abs().max(1.0),
+            "{} {want}",
+            out[k]
+        );
     }
 }
