@@ -21,7 +21,11 @@ fn main() -> anyhow::Result<()> {
     let mut wavs = Vec::new();
     for s in std::fs::read_dir(&dir)? {
         let s = s?.path();
-        let name = s.file_name().unwrap_or_default().to_string_lossy().to_string();
+        let name = s
+            .file_name()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .to_string();
         if !s.is_dir() || name == "rhubarb" {
             continue;
         }

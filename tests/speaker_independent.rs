@@ -31,15 +31,26 @@ fn an_unheard_voice_closes_its_lips_and_its_text_is_used() {
     let plain = ls.analyse(&samples, &Constraint::None).unwrap();
     let score = score_analysis(s, &plain, &plain.cues(&rules, &set), set.rest(), false);
     assert_eq!(score.closures, 5);
-    assert!(score.closed >= 4, "without text {} of 5 closed", score.closed);
+    assert!(
+        score.closed >= 4,
+        "without text {} of 5 closed",
+        score.closed
+    );
 
     let text = s.text.clone().unwrap();
     let dialog = ls.analyse(&samples, &Constraint::Dialog(text)).unwrap();
     assert!(text_used(&dialog), "{:?}", dialog.warnings);
     let score = score_analysis(s, &dialog, &dialog.cues(&rules, &set), set.rest(), true);
-    assert_eq!(score.closed, 5, "with the text {} of 5 closed", score.closed);
+    assert_eq!(
+        score.closed, 5,
+        "with the text {} of 5 closed",
+        score.closed
+    );
     let (n, hit) = score.boundaries.unwrap();
-    assert!(hit as f64 >= 0.7 * n as f64, "{hit} of {n} boundaries within 20 ms");
+    assert!(
+        hit as f64 >= 0.7 * n as f64,
+        "{hit} of {n} boundaries within 20 ms"
+    );
 
     let wrong = ls
         .analyse(&samples, &Constraint::Dialog(other.text.clone().unwrap()))
