@@ -506,6 +506,34 @@ impl LipSync {
         Ok(self.training_voice_fit(&feats, w.as_deref()))
     }
 
+    /// Dialog text aligned by the AVAM's own monophone aligner (its training voice's), on its
+    /// own normalisation of the front end warped as the model's features are.
+    fn align_text_avam(
+        &self,
+        samples16k: &[f32],
+        warp: f64,
+        text: &str,
+        n: usize,
+    ) -> Result<transcript::DialogAlignment> {
+        let (aligner, lexicon) = match (&self.aligner, &self.lexicon) {
+            (Some(a), Some(l)) => (a, l),
+            _ if self.bundled_text_tools => {
+                self.lexicon()?;
+                let t = self.bundled_tools.get().ok_or_else(|| {
+                    Error::Invalid("the bundled aligner could not be loaded".into())
+                })?;
+                (&t.0, &t.1)
+            }
+            _ => {
+                return Err(Error::Invalid(
+                    "dialog text needs a forced aligner and a lexicon".into(),
+                ))
+            }
+        };
+        let af = aligner.features(samples16k, warp)?;
+        transcript::align_dialog_scored(&aligner.aligner, lexicon, text, &af.data, n)
+    }
+
     /// The lexicon for dialog text: the one given, else the bundled CMUdict.
     fn lexicon(&self) -> Result<&crate::lexicon::Lexicon> {
         if let Some(l) = &self.lexicon {
@@ -594,31 +622,51 @@ impl LipSync {
                 (recognised()?, Vec::new())
             }
             Constraint::Dialog(text) => {
-                let a = recognise::align_text(samples16k, text, self.lexicon()?)?;
-                let floor = self.dialog_fit_floor;
-                let piece = a.worst_piece.filter(|p| p.2 < floor);
-                if a.fit < floor || piece.is_some() {
-                    let how = match piece {
-                        _ if !a.fit.is_finite() => "no alignment of its words exists".into(),
-                        _ if a.fit < floor => format!(
-                            "alignment fit {:.2} nats per frame, below {floor:.2}",
-                            a.fit
-                        ),
-                        Some((s, e, fit)) => format!(
-                            "from {:.1} s to {:.1} s the alignment fit is {fit:.2} nats per \
-                             frame, below {floor:.2}",
-                            s as f64 / FRAME_RATE,
-                            e as f64 / FRAME_RATE,
-                        ),
-                        None => String::new(),
-                    };
-                    warnings.push(format!(
-                        "the dialog text does not fit the audio ({how}): is it what was said? \
-                         The words are recognised instead"
-                    ));
-                    (recognised()?, Vec::new())
+                // The voice the AVAM's audio models learnt keeps their own aligner too.
+                let own = match self.phone_source {
+                    PhoneSource::Avam => true,
+                    PhoneSource::Auto => own_voice(),
+                    PhoneSource::Recognised => false,
+                };
+                let (fit, floor, piece, piece_floor, accepted) = if own {
+                    let a = self.align_text_avam(samples16k, adaptation.warp, text, n)?;
+                    let floor = transcript::DIALOG_FIT_FLOOR;
+                    let piece = a.worst_piece.map(|p| (p.start, p.end, p.fit));
+                    (a.fit, floor, piece, floor, Some((a.states, a.unknown)))
                 } else {
-                    (Some(transcript::frame_states(&a.spans, n)?), a.unknown)
+                    let a = recognise::align_text(samples16k, text, self.lexicon()?)?;
+                    let floor = self.dialog_fit_floor;
+                    let states = (!a.spans.is_empty())
+                        .then(|| transcript::frame_states(&a.spans, n))
+                        .transpose()?;
+                    let piece_floor = floor - recognise::PIECE_FIT_MARGIN;
+                    (a.fit, floor, a.worst_piece, piece_floor, states.map(|s| (s, a.unknown)))
+                };
+                let piece = piece.filter(|p| p.2 < piece_floor);
+                match accepted {
+                    Some((states, unknown)) if fit >= floor && piece.is_none() => {
+                        (Some(states), unknown)
+                    }
+                    _ => {
+                        let how = match piece {
+                            _ if !fit.is_finite() => "no alignment of its words exists".into(),
+                            _ if fit < floor => {
+                                format!("alignment fit {fit:.2} nats per frame, below {floor:.2}")
+                            }
+                            Some((s, e, f)) => format!(
+                                "from {:.1} s to {:.1} s the alignment fit is {f:.2} nats per \
+                                 frame, below {piece_floor:.2}",
+                                s as f64 / FRAME_RATE,
+                                e as f64 / FRAME_RATE,
+                            ),
+                            None => String::new(),
+                        };
+                        warnings.push(format!(
+                            "the dialog text does not fit the audio ({how}): is it what was \
+                             said? The words are recognised instead"
+                        ));
+                        (recognised()?, Vec::new())
+                    }
                 }
             }
         };

@@ -69,6 +69,10 @@ pub struct TextAlignment {
 pub const LONG_TEXT_FRAMES: usize = 6000;
 /// The pieces: 10 s.
 pub const PIECE_FRAMES: usize = 1000;
+/// A piece is judged against the floor less this: a long file has a hundred pieces and the
+/// worst of a hundred right ones fits worse than a whole line does (one GRID line in 162 fits
+/// below −2.5, none below −3.0), while a piece of words not said fits near −5.
+pub const PIECE_FIT_MARGIN: f64 = 1.0;
 
 /// The fit of frames `a..b`: the alignment's acoustic log-likelihood there minus the free
 /// loop's, per frame of the alignment's speech there (pauses fit any text alike and would
