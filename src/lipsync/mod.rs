@@ -640,7 +640,13 @@ impl LipSync {
                         .then(|| transcript::frame_states(&a.spans, n))
                         .transpose()?;
                     let piece_floor = floor - recognise::PIECE_FIT_MARGIN;
-                    (a.fit, floor, a.worst_piece, piece_floor, states.map(|s| (s, a.unknown)))
+                    (
+                        a.fit,
+                        floor,
+                        a.worst_piece,
+                        piece_floor,
+                        states.map(|s| (s, a.unknown)),
+                    )
                 };
                 let piece = piece.filter(|p| p.2 < piece_floor);
                 match accepted {
