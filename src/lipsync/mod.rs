@@ -305,12 +305,6 @@ pub(crate) fn frame_marginals(
         .collect()
 }
 
-/// The speech weights of a recording's frames (`None`: every frame counts).
-fn speech_weights_of(samples16k: &[f32], n: usize) -> Option<Vec<f64>> {
-    let loud = mouthsync_audio::speech::frame_loudness_db(samples16k, n);
-    mouthsync_audio::speech::speech_weights(&loud)
-}
-
 /// Loudness (dB full scale) of the 25 ms window of every 10 ms frame.
 pub fn frame_loudness(samples16k: &[f32], n_frames: usize) -> Vec<f32> {
     (0..n_frames)
@@ -502,7 +496,8 @@ impl LipSync {
     /// [`LipSync::training_voice_fit`] of 16 kHz samples, normalised as an analysis would.
     pub fn voice_fit(&self, samples16k: &[f32]) -> Result<Option<f64>> {
         let (feats, _) = self.model.features(samples16k, self.warp)?;
-        let w = speech_weights_of(samples16k, feats.n_frames());
+        let loud = frame_loudness(samples16k, feats.n_frames());
+        let w = mouthsync_audio::speech::speech_weights(&loud);
         Ok(self.training_voice_fit(&feats, w.as_deref()))
     }
 
@@ -518,10 +513,7 @@ impl LipSync {
         let (aligner, lexicon) = match (&self.aligner, &self.lexicon) {
             (Some(a), Some(l)) => (a, l),
             _ if self.bundled_text_tools => {
-                self.lexicon()?;
-                let t = self.bundled_tools.get().ok_or_else(|| {
-                    Error::Invalid("the bundled aligner could not be loaded".into())
-                })?;
+                let t = self.bundled_tools()?;
                 (&t.0, &t.1)
             }
             _ => {
@@ -542,17 +534,22 @@ impl LipSync {
         if !self.bundled_text_tools {
             return Err(Error::Invalid("dialog text needs a lexicon".into()));
         }
+        Ok(&self.bundled_tools()?.1)
+    }
+
+    /// The bundled aligner and lexicon, loaded when first needed.
+    fn bundled_tools(&self) -> Result<&(DialogAligner, crate::lexicon::Lexicon)> {
         if self.bundled_tools.get().is_none() {
             let tools = (
                 bundled::default_aligner()?,
                 crate::lexicon::Lexicon::bundled()?,
             );
+            // Another thread may have loaded them meanwhile: either copy is the same.
             let _ = self.bundled_tools.set(tools);
         }
         self.bundled_tools
             .get()
-            .map(|t| &t.1)
-            .ok_or_else(|| Error::Invalid("the bundled lexicon could not be loaded".into()))
+            .ok_or_else(|| Error::Invalid("the bundled aligner could not be loaded".into()))
     }
 
     /// [`LipSync::analyse`], telling `progress` how far it is (0–1) as it goes.
@@ -599,10 +596,15 @@ impl LipSync {
                 ));
             }
         }
+        let loud = frame_loudness(samples16k, n);
+        // Asked at most once, whichever of text and recognition needs it first.
+        let own_voice_once = std::cell::OnceCell::new();
         let own_voice = || {
-            let w = speech_weights_of(samples16k, n);
-            self.training_voice_fit(&feats, w.as_deref())
-                .is_some_and(|f| f >= TRAINING_VOICE_FLOOR)
+            *own_voice_once.get_or_init(|| {
+                let w = mouthsync_audio::speech::speech_weights(&loud);
+                self.training_voice_fit(&feats, w.as_deref())
+                    .is_some_and(|f| f >= TRAINING_VOICE_FLOOR)
+            })
         };
         let recognised = || -> Result<Option<transcript::FrameStates>> {
             match self.phone_source {
@@ -680,11 +682,10 @@ impl LipSync {
         let mut frames = self.analyse_features_with(&feats, labels.as_deref(), &mut |done| {
             progress(PROGRESS_ALIGNED + (PROGRESS_ANALYSED - PROGRESS_ALIGNED) * done)
         })?;
-        let loud = frame_loudness(samples16k, n);
         // The recording's own noise floor: digital silence or dither padding does not lower it.
         let heard: Vec<f32> = loud.iter().copied().filter(|&l| l >= HUSHED_DB).collect();
         let hushed_below = noise_floor_db(&heard) + NOISE_FLOOR_MARGIN_DB;
-        for (t, (f, l)) in frames.iter_mut().zip(loud).enumerate() {
+        for (t, (f, &l)) in frames.iter_mut().zip(&loud).enumerate() {
             f.loudness_db = l;
             let labelled_silence = labels
                 .as_ref()
