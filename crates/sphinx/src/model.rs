@@ -365,14 +365,17 @@ fn read_gau(file: &'static str, bytes: &[u8]) -> Result<(GauShape, Vec<f32>)> {
     Ok(((n_cb, n_density, veclen), data))
 }
 
-/// Mixture weights as natural logs, `[stream][density][senone]`.
+/// Mixture weights, `[senone][stream][density]`: one senone's weights lie together, as the
+/// scorer reads them (the file stores them `[stream][density][senone]`).
 #[derive(Debug, Clone)]
 pub struct MixtureWeights {
     pub n_stream: usize,
     pub n_density: usize,
     pub n_sen: usize,
-    /// The quantised weights as stored (negated logs, base 1.0001, shifted by 10 bits).
+    /// The quantised weights (negated logs, base 1.0001, shifted by 10 bits).
     pub q: Vec<u8>,
+    /// The weight of each quantised value.
+    linear: [f32; 256],
 }
 
 /// Natural log of one step of the quantised weights: `ln(1.0001) · 2^10`.
@@ -403,21 +406,43 @@ impl MixtureWeights {
         let n_stream = n_feat.ok_or_else(|| r.err("no feature_count"))?;
         let n_density = r.count("rows", 1 << 16)?;
         let n_sen = r.count("columns", u16::MAX as usize)?;
-        let q = r
+        let stored = r
             .take(n_stream * n_density * n_sen)
-            .map_err(|_| r.err("weights end early"))?
-            .to_vec();
+            .map_err(|_| r.err("weights end early"))?;
+        let mut q = vec![0u8; stored.len()];
+        for f in 0..n_stream {
+            for k in 0..n_density {
+                let row = &stored[(f * n_density + k) * n_sen..][..n_sen];
+                for (s, &v) in row.iter().enumerate() {
+                    q[(s * n_stream + f) * n_density + k] = v;
+                }
+            }
+        }
+        let linear = std::array::from_fn(|v| (-MIXW_LOG_STEP * v as f32).exp());
         Ok(MixtureWeights {
             n_stream,
             n_density,
             n_sen,
             q,
+            linear,
         })
     }
 
     /// ln w of density `k` of stream `f` in senone `s`.
     pub fn ln(&self, f: usize, k: usize, s: usize) -> f32 {
-        -MIXW_LOG_STEP * f32::from(self.q[(f * self.n_density + k) * self.n_sen + s])
+        -MIXW_LOG_STEP * f32::from(self.q[(s * self.n_stream + f) * self.n_density + k])
+    }
+
+    /// The weights of senone `s` on stream `f`, by density.
+    #[inline]
+    pub fn row(&self, s: usize, f: usize) -> &[u8] {
+        &self.q[(s * self.n_stream + f) * self.n_density..][..self.n_density]
+    }
+
+    /// The weight a quantised value stands for.
+    #[inline]
+    pub fn linear(&self, q: u8) -> f32 {
+        self.linear[q as usize]
     }
 }
 

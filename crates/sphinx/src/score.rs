@@ -8,10 +8,33 @@ use crate::model::AcousticModel;
 /// Gaussians per codebook and stream that enter the senone mixtures.
 pub const TOP_N: usize = 4;
 
+/// The best Gaussians of one codebook and stream in one frame.
+#[derive(Debug, Clone, Copy)]
+struct Top {
+    /// The best log density.
+    best: f32,
+    /// The densities, best first.
+    density: [u16; TOP_N],
+    /// `exp(log density − best)` of each: the senone mixtures sum these, weighted, in the
+    /// linear domain, so a senone costs one logarithm however many streams and densities.
+    ratio: [f32; TOP_N],
+}
+
+impl Top {
+    fn of(ranked: &[(u16, f32); TOP_N]) -> Top {
+        let best = ranked[0].1;
+        Top {
+            best,
+            density: ranked.map(|r| r.0),
+            ratio: ranked.map(|r| (r.1 - best).exp()),
+        }
+    }
+}
+
 /// The best Gaussians of every codebook and stream for one frame.
 pub struct FrameTopN {
-    /// `[cb][stream][rank]`: (density, log density).
-    top: Vec<[(u16, f32); TOP_N]>,
+    /// `[cb][stream]`.
+    top: Vec<Top>,
     n_stream: usize,
 }
 
@@ -58,6 +81,11 @@ unsafe fn log_densities_avx2(
     debug_assert!(nd.is_multiple_of(8) && nf == BLOCK && out.len() >= nf * nd);
     debug_assert!(quad.len() >= len * nd && lin.len() >= len * nd);
     let o = out.as_mut_ptr();
+    // The squares once, not once per eight densities.
+    let mut x2s = [0f32; BLOCK * FEAT_DIM];
+    for (q, &x) in x2s.iter_mut().zip(xs) {
+        *q = x * x;
+    }
     for blk in (0..nd).step_by(8) {
         // SAFETY: blk + 8 <= nd; quad and lin hold `len` rows of nd; out holds nf rows of nd;
         // xs holds nf rows of len (checked by the caller).
@@ -68,7 +96,7 @@ unsafe fn log_densities_avx2(
             let b = _mm256_loadu_ps(lin.as_ptr().add(d * nd + blk));
             for (f, acc) in acc.iter_mut().enumerate() {
                 let xv = _mm256_broadcast_ss(&*xs.as_ptr().add(f * len + d));
-                let x2 = _mm256_mul_ps(xv, xv);
+                let x2 = _mm256_broadcast_ss(&x2s[f * len + d]);
                 *acc = _mm256_fmadd_ps(b, xv, _mm256_fmadd_ps(a, x2, *acc));
             }
         }
@@ -120,10 +148,11 @@ pub fn log_densities(
     }
 }
 
-/// The [`TOP_N`] best of a codebook's log densities. The maxima of the eight lanes are
-/// eight of the values, so the N-th best of them bounds the N-th best of all from below:
-/// only values at or above it are sorted in.
-fn top_n(ll: &[f32]) -> [(u16, f32); TOP_N] {
+/// The [`TOP_N`] best of a codebook's log densities, best first (ties: the lower density
+/// first). The maxima of the eight lanes are eight of the values, so the N-th best of them
+/// bounds the N-th best of all from below: only values at or above it, found eight at a time
+/// by a mask, are sorted in.
+pub fn top_n_scalar(ll: &[f32]) -> [(u16, f32); TOP_N] {
     let mut lane = [f32::NEG_INFINITY; 8];
     for block in ll.chunks_exact(8) {
         for (m, &v) in lane.iter_mut().zip(block) {
@@ -133,26 +162,86 @@ fn top_n(ll: &[f32]) -> [(u16, f32); TOP_N] {
     for &v in ll.chunks_exact(8).remainder() {
         lane[0] = if v > lane[0] { v } else { lane[0] };
     }
-    lane.sort_by(|a, b| b.total_cmp(a));
-    let floor = lane[TOP_N - 1];
+    let floor = nth_largest_of_8(lane);
     let mut best = [(0u16, f32::NEG_INFINITY); TOP_N];
     for (b, block) in ll.chunks(8).enumerate() {
-        // Branch-free over the block (a vector compare); most blocks hold nothing to sort.
-        if !block.iter().fold(false, |any, &v| any | (v >= floor)) {
-            continue;
-        }
+        let mut mask = 0u32;
         for (i, &v) in block.iter().enumerate() {
-            if v >= floor && v > best[TOP_N - 1].1 {
-                let mut j = TOP_N - 1;
-                while j > 0 && best[j - 1].1 < v {
-                    best[j] = best[j - 1];
-                    j -= 1;
+            mask |= u32::from(v >= floor) << i;
+        }
+        insert_masked(&mut best, block, b * 8, mask);
+    }
+    best
+}
+
+/// Sorts the values of `block` that `mask` marks into `best`, in index order.
+#[inline(always)]
+fn insert_masked(best: &mut [(u16, f32); TOP_N], block: &[f32], first: usize, mut mask: u32) {
+    while mask != 0 {
+        let i = mask.trailing_zeros() as usize;
+        mask &= mask - 1;
+        let v = block[i];
+        if v > best[TOP_N - 1].1 {
+            best[TOP_N - 1] = ((first + i) as u16, v);
+            for j in (1..TOP_N).rev() {
+                if best[j].1 > best[j - 1].1 {
+                    best.swap(j, j - 1);
                 }
-                best[j] = ((b * 8 + i) as u16, v);
             }
         }
     }
+}
+
+/// The [`TOP_N`]-th largest of eight values, by a partial selection network (no branches on
+/// the values).
+#[inline(always)]
+fn nth_largest_of_8(mut v: [f32; 8]) -> f32 {
+    for k in 0..TOP_N {
+        for i in k + 1..8 {
+            let (hi, lo) = (v[k].max(v[i]), v[k].min(v[i]));
+            v[k] = hi;
+            v[i] = lo;
+        }
+    }
+    v[TOP_N - 1]
+}
+
+/// [`top_n_scalar`] by AVX2: the same comparisons in the same order, so the same result.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn top_n_avx2(ll: &[f32]) -> [(u16, f32); TOP_N] {
+    use std::arch::x86_64::*;
+    debug_assert!(ll.len().is_multiple_of(8));
+    let p = ll.as_ptr();
+    let nb = ll.len() / 8;
+    // SAFETY: every load below reads 8 values of a block below nb (caller's length check).
+    let mut m = _mm256_set1_ps(f32::NEG_INFINITY);
+    for b in 0..nb {
+        m = _mm256_max_ps(_mm256_loadu_ps(p.add(b * 8)), m);
+    }
+    let mut lane = [0f32; 8];
+    _mm256_storeu_ps(lane.as_mut_ptr(), m);
+    let floor = _mm256_set1_ps(nth_largest_of_8(lane));
+    let mut best = [(0u16, f32::NEG_INFINITY); TOP_N];
+    for b in 0..nb {
+        let v = _mm256_loadu_ps(p.add(b * 8));
+        let mask = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(v, floor)) as u32;
+        if mask != 0 {
+            insert_masked(&mut best, &ll[b * 8..b * 8 + 8], b * 8, mask);
+        }
+    }
     best
+}
+
+/// The [`TOP_N`] best of a codebook's log densities ([`top_n_scalar`], by AVX2 where the
+/// machine has it).
+pub fn top_n(ll: &[f32]) -> [(u16, f32); TOP_N] {
+    #[cfg(target_arch = "x86_64")]
+    if ll.len().is_multiple_of(8) && is_x86_feature_detected!("avx2") {
+        // SAFETY: the feature was detected; the length is whole blocks.
+        return unsafe { top_n_avx2(ll) };
+    }
+    top_n_scalar(ll)
 }
 
 /// Evaluates the codebooks of up to [`BLOCK`] frames.
@@ -216,8 +305,11 @@ pub fn codebook_top_n_block(model: &AcousticModel, xs: &[[f32; FEAT_DIM]]) -> Ve
             .iter_mut()
             .enumerate()
         {
-            o.top
-                .extend_from_slice(&tops[i * cb.n_cb * ns..(i + 1) * cb.n_cb * ns]);
+            o.top.extend(
+                tops[i * cb.n_cb * ns..(i + 1) * cb.n_cb * ns]
+                    .iter()
+                    .map(Top::of),
+            );
         }
     }
     out
@@ -231,21 +323,26 @@ pub fn codebook_top_n(model: &AcousticModel, x: &[f32; FEAT_DIM]) -> FrameTopN {
 }
 
 impl FrameTopN {
-    /// Log-likelihood of senone `s`.
+    /// Log-likelihood of senone `s`: `Σ_f ln Σ_k w_fk N_fk` over each stream's best
+    /// densities, as `Σ_f best_f + ln Π_f Σ_k w_fk ratio_fk`.
     pub fn senone(&self, model: &AcousticModel, s: usize) -> f32 {
         let cb = model.mdef.sen2cb[s] as usize;
-        let mut total = 0f32;
-        for f in 0..self.n_stream {
-            let best = &self.top[cb * self.n_stream + f];
-            let mut terms = [0f32; TOP_N];
-            for (t, &(k, l)) in terms.iter_mut().zip(best) {
-                *t = model.mixw.ln(f, k as usize, s) + l;
+        let w = &model.mixw;
+        let mut base = 0f32;
+        let mut product = 1f32;
+        for (f, t) in self.top[cb * self.n_stream..][..self.n_stream]
+            .iter()
+            .enumerate()
+        {
+            let row = w.row(s, f);
+            let mut sum = 0f32;
+            for (&k, &r) in t.density.iter().zip(&t.ratio) {
+                sum += w.linear(row[k as usize]) * r;
             }
-            let m = terms.iter().copied().fold(f32::NEG_INFINITY, f32::max);
-            let sum: f32 = terms.iter().map(|t| (t - m).exp()).sum();
-            total += m + sum.ln();
+            base += t.best;
+            product *= sum;
         }
-        total
+        base + product.ln()
     }
 }
 
@@ -278,6 +375,77 @@ mod tests {
         for f in 0..5 {
             log_densities_scalar(&xs[f * dims..(f + 1) * dims], &quad, &lin, &konst, &mut b);
             assert_eq!(&block[f * nd..(f + 1) * nd], &b[..]);
+        }
+    }
+
+    #[test]
+    fn top_n_agrees_with_a_full_sort() {
+        let mut rng = 99u64;
+        for trial in 0..200 {
+            let ll: Vec<f32> = (0..128)
+                .map(|_| {
+                    rng = rng
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    // Coarse values make ties common.
+                    ((rng >> 40) % if trial % 2 == 0 { 50 } else { 100_000 }) as f32
+                })
+                .collect();
+            let mut sorted = ll.clone();
+            sorted.sort_by(|a, b| b.total_cmp(a));
+            let best = top_n(&ll);
+            assert_eq!(best, top_n_scalar(&ll), "trial {trial}: the kernels differ");
+            assert_eq!(best.map(|b| b.1)[..], sorted[..TOP_N], "trial {trial}");
+            assert!(best.iter().all(|&(k, v)| ll[k as usize] == v));
+            let mut ks = best.map(|b| b.0);
+            ks.sort_unstable();
+            assert!(
+                ks.windows(2).all(|w| w[0] != w[1]),
+                "a density twice: {ks:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn senones_are_the_log_sums_of_their_mixtures() {
+        let rec = crate::Recogniser::bundled().unwrap();
+        let m = &rec.model;
+        let s: Vec<f32> = (0..16_000)
+            .map(|i| 0.3 * (i as f32 * 0.05).sin() * (1.0 + (i as f32 * 0.003).sin()))
+            .collect();
+        let feats = rec.features(&s);
+        let x = &feats[40];
+        let top = codebook_top_n(m, x);
+        for sen in [0usize, 17, 1000, 5125] {
+            let cb = m.mdef.sen2cb[sen] as usize;
+            let mut want = 0f64;
+            let mut d0 = 0;
+            for (f, &len) in m.codebooks.veclen.iter().enumerate() {
+                let c = &m.codebooks;
+                let base = c.offset(cb, f);
+                let mut ll = vec![0f32; c.n_density];
+                log_densities_scalar(
+                    &x[d0..d0 + len],
+                    &c.quad[base..base + len * c.n_density],
+                    &c.lin[base..base + len * c.n_density],
+                    &c.konst[(cb * c.n_stream + f) * c.n_density..][..c.n_density],
+                    &mut ll,
+                );
+                d0 += len;
+                let mut order: Vec<usize> = (0..c.n_density).collect();
+                order.sort_by(|&a, &b| ll[b].total_cmp(&ll[a]));
+                let terms: Vec<f64> = order[..TOP_N]
+                    .iter()
+                    .map(|&k| f64::from(m.mixw.ln(f, k, sen)) + f64::from(ll[k]))
+                    .collect();
+                let mx = terms.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                want += mx + terms.iter().map(|t| (t - mx).exp()).sum::<f64>().ln();
+            }
+            let got = f64::from(top.senone(m, sen));
+            assert!(
+                (got - want).abs() < 1e-3 * want.abs().max(1.0),
+                "senone {sen}: {got} {want}"
+            );
         }
     }
 

@@ -168,15 +168,17 @@ impl ArticulatorCpds {
     /// `Σ_i ln P(to_i | from_i, q)` (`-inf` if any factor is 0).
     #[inline]
     pub fn log_transition(&self, q: usize, from: &Config, to: &Config) -> f64 {
-        let mut lp = 0.0;
+        // One logarithm of the product: six factors of at least the prior's smallest share
+        // stay far from f64's underflow.
+        let mut p = 1.0;
         for a in 0..N_ARTICULATORS {
-            let p = self.prob(a, q, from.get(a), to.get(a));
-            if p <= 0.0 {
-                return f64::NEG_INFINITY;
-            }
-            lp += p.ln();
+            p *= self.prob(a, q, from.get(a), to.get(a));
         }
-        lp
+        if p > 0.0 {
+            p.ln()
+        } else {
+            f64::NEG_INFINITY
+        }
     }
 
     pub(crate) fn validate(&self) -> crate::error::Result<()> {
