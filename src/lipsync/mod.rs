@@ -729,23 +729,31 @@ impl LipSync {
             ));
         }
         let mut out: Vec<Frame> = Vec::with_capacity(n);
-        let spans = chunk_spans(n);
-        for (k, &(start, end)) in spans.iter().enumerate() {
-            let chunk = self.analyse_chunk(
-                mfcc.span(start, end),
-                end - start,
-                labels.map(|l| &l[start..end]),
-            )?;
-            for (i, f) in chunk.into_iter().enumerate() {
-                let t = start + i;
-                if t < out.len() {
-                    out[t].blend(&f, chunk_weight(start, t));
-                } else {
-                    out.push(f);
+        let n_chunks = chunk_spans(n).len();
+        let mut done = 0;
+        crate::model::for_each_chunk(
+            n,
+            |start, end| {
+                self.analyse_chunk(
+                    mfcc.span(start, end),
+                    end - start,
+                    labels.map(|l| &l[start..end]),
+                )
+            },
+            |start, _, chunk| {
+                for (i, f) in chunk.into_iter().enumerate() {
+                    let t = start + i;
+                    if t < out.len() {
+                        out[t].blend(&f, chunk_weight(start, t));
+                    } else {
+                        out.push(f);
+                    }
                 }
-            }
-            progress((k + 1) as f64 / spans.len() as f64);
-        }
+                done += 1;
+                progress(done as f64 / n_chunks as f64);
+                Ok(())
+            },
+        )?;
         if let Some(l) = labels {
             for (f, &(phone, _)) in out.iter_mut().zip(l) {
                 f.evidence.label = Some(PhoneClass::of(usize::from(phone)));

@@ -92,94 +92,163 @@ const NONE: Token = Token {
     rec: u32::MAX,
 };
 
+/// Frames scored together; the next group is scored on other threads while the search steps
+/// through this one. Memory holds two groups' Gaussians, whatever the input's length.
+pub const GROUP: usize = 64 * BLOCK;
+
+/// The codebooks of a group of frames, blocks in parallel.
+fn score_group(model: &AcousticModel, feats: &[[f32; FEAT_DIM]]) -> Vec<FrameTopN> {
+    use rayon::prelude::*;
+    feats
+        .par_chunks(BLOCK)
+        .map(|xs| codebook_top_n_block(model, xs))
+        .collect::<Vec<_>>()
+        .into_iter()
+        .flatten()
+        .collect()
+}
+
 /// The best path through `graph` over the frames.
 pub fn viterbi(
     model: &AcousticModel,
     graph: &UnitGraph,
     feats: &[[f32; FEAT_DIM]],
 ) -> Result<Path> {
-    let nu = graph.units.len();
-    if feats.is_empty() || nu == 0 {
+    if feats.is_empty() || graph.units.is_empty() {
         return Err(SphinxError::Decode("nothing to decode".into()));
     }
-    // The distinct senones of the graph, scored once per frame.
-    let mut sen_index: HashMap<u16, usize> = HashMap::new();
-    let mut senones: Vec<u16> = Vec::new();
-    let unit_sen: Vec<[usize; N_EMIT]> = graph
-        .units
-        .iter()
-        .map(|u| {
-            let (seq, _) = model.mdef.phones[u.phone];
-            seq.map(|s| {
-                *sen_index.entry(s).or_insert_with(|| {
-                    senones.push(s);
-                    senones.len() - 1
+    let mut search = Search::new(model, graph);
+    let mut group = score_group(model, &feats[..GROUP.min(feats.len())]);
+    for start in (0..feats.len()).step_by(GROUP) {
+        let next = (start + GROUP).min(feats.len());
+        let (scored, stepped) = rayon::join(
+            || score_group(model, &feats[next..(next + GROUP).min(feats.len())]),
+            || -> Result<()> {
+                for (i, top) in group.iter().enumerate() {
+                    search.step(start + i, top)?;
+                }
+                Ok(())
+            },
+        );
+        stepped?;
+        group = scored;
+    }
+    search.finish(feats.len())
+}
+
+/// The state of a Viterbi search between frames.
+struct Search<'a> {
+    model: &'a AcousticModel,
+    graph: &'a UnitGraph,
+    senones: Vec<u16>,
+    unit_sen: Vec<[usize; N_EMIT]>,
+    unit_tmat: Vec<&'a [[f32; N_EMIT + 1]; N_EMIT]>,
+    succ: Vec<Vec<u32>>,
+    /// Segment records: (unit, start frame, previous record, acoustic score before).
+    recs: Vec<(u32, u32, u32, f32)>,
+    cur: Vec<[Token; N_EMIT]>,
+    next: Vec<[Token; N_EMIT]>,
+    exit: Vec<Token>,
+    active: Vec<u32>,
+    is_active: Vec<bool>,
+    sen: Vec<f32>,
+    scored: Vec<bool>,
+    cand: Vec<u32>,
+    start_w: Vec<f32>,
+}
+
+impl<'a> Search<'a> {
+    fn new(model: &'a AcousticModel, graph: &'a UnitGraph) -> Self {
+        let nu = graph.units.len();
+        // The distinct senones of the graph, scored once per frame.
+        let mut sen_index: HashMap<u16, usize> = HashMap::new();
+        let mut senones: Vec<u16> = Vec::new();
+        let unit_sen: Vec<[usize; N_EMIT]> = graph
+            .units
+            .iter()
+            .map(|u| {
+                let (seq, _) = model.mdef.phones[u.phone];
+                seq.map(|s| {
+                    *sen_index.entry(s).or_insert_with(|| {
+                        senones.push(s);
+                        senones.len() - 1
+                    })
                 })
             })
-        })
-        .collect();
-    let unit_tmat: Vec<&[[f32; N_EMIT + 1]; N_EMIT]> = graph
-        .units
-        .iter()
-        .map(|u| &model.tmat.log[model.mdef.phones[u.phone].1])
-        .collect();
-    let mut succ: Vec<Vec<u32>> = vec![Vec::new(); nu];
-    for (v, p) in graph.preds.iter().enumerate() {
-        for &(u, _) in p {
-            succ[u as usize].push(v as u32);
+            .collect();
+        let unit_tmat = graph
+            .units
+            .iter()
+            .map(|u| &model.tmat.log[model.mdef.phones[u.phone].1])
+            .collect();
+        let mut succ: Vec<Vec<u32>> = vec![Vec::new(); nu];
+        for (v, p) in graph.preds.iter().enumerate() {
+            for &(u, _) in p {
+                succ[u as usize].push(v as u32);
+            }
+        }
+        let mut start_w = vec![f32::NEG_INFINITY; nu];
+        for &(u, w) in &graph.starts {
+            start_w[u as usize] = start_w[u as usize].max(w);
+        }
+        let n_sen = senones.len();
+        Search {
+            model,
+            graph,
+            senones,
+            unit_sen,
+            unit_tmat,
+            succ,
+            recs: Vec::new(),
+            cur: vec![[NONE; N_EMIT]; nu],
+            next: vec![[NONE; N_EMIT]; nu],
+            exit: vec![NONE; nu],
+            active: graph.starts.iter().map(|s| s.0).collect(),
+            is_active: vec![false; nu],
+            sen: vec![0f32; n_sen],
+            scored: vec![false; n_sen],
+            cand: Vec::new(),
+            start_w,
         }
     }
-    // Segment records: (unit, start frame, previous record).
-    let mut recs: Vec<(u32, u32, u32, f32)> = Vec::new();
-    let mut cur = vec![[NONE; N_EMIT]; nu];
-    let mut next = cur.clone();
-    let mut exit = vec![NONE; nu];
-    let mut active: Vec<u32> = graph.starts.iter().map(|s| s.0).collect();
-    let mut is_active = vec![false; nu];
-    let mut sen = vec![0f32; senones.len()];
-    let mut block: Vec<FrameTopN> = Vec::new();
-    let mut start_w = vec![f32::NEG_INFINITY; nu];
-    for &(u, w) in &graph.starts {
-        start_w[u as usize] = start_w[u as usize].max(w);
-    }
-    for t in 0..feats.len() {
-        if t % BLOCK == 0 {
-            block = codebook_top_n_block(model, &feats[t..(t + BLOCK).min(feats.len())]);
-        }
-        let top = &block[t % BLOCK];
+
+    /// Advances the search over frame `t`, whose Gaussians are `top`.
+    fn step(&mut self, t: usize, top: &FrameTopN) -> Result<()> {
+        let (model, graph) = (self.model, self.graph);
         // Candidates this frame: units active last frame and their successors.
-        let mut cand: Vec<u32> = Vec::new();
-        for &u in if t == 0 { &[][..] } else { &active[..] } {
-            for v in std::iter::once(u).chain(succ[u as usize].iter().copied()) {
-                if !is_active[v as usize] {
-                    is_active[v as usize] = true;
-                    cand.push(v);
+        self.cand.clear();
+        if t == 0 {
+            self.cand.clone_from(&self.active);
+            self.cand.sort_unstable();
+            self.cand.dedup();
+        } else {
+            for &u in &self.active {
+                for v in std::iter::once(u).chain(self.succ[u as usize].iter().copied()) {
+                    if !self.is_active[v as usize] {
+                        self.is_active[v as usize] = true;
+                        self.cand.push(v);
+                    }
                 }
             }
         }
-        if t == 0 {
-            cand.clone_from(&active);
-            cand.sort_unstable();
-            cand.dedup();
-        }
-        let mut scored = vec![false; senones.len()];
+        self.scored.iter_mut().for_each(|s| *s = false);
         let mut best = f32::NEG_INFINITY;
-        for &v in &cand {
+        for &v in &self.cand {
             let vi = v as usize;
-            is_active[vi] = false;
+            self.is_active[vi] = false;
             // Entry: from a predecessor's exit last frame, or a start at frame 0.
             let mut entry = NONE;
             if t == 0 {
-                if start_w[vi] > f32::NEG_INFINITY {
+                if self.start_w[vi] > f32::NEG_INFINITY {
                     entry = Token {
-                        score: start_w[vi],
+                        score: self.start_w[vi],
                         acoustic: 0.0,
                         rec: u32::MAX,
                     };
                 }
             } else {
                 for &(u, w) in &graph.preds[vi] {
-                    let e = exit[u as usize];
+                    let e = self.exit[u as usize];
                     if e.score + w > entry.score {
                         entry = Token {
                             score: e.score + w,
@@ -190,11 +259,11 @@ pub fn viterbi(
                 }
             }
             if entry.score > f32::NEG_INFINITY {
-                recs.push((v, t as u32, entry.rec, entry.acoustic));
-                entry.rec = (recs.len() - 1) as u32;
+                self.recs.push((v, t as u32, entry.rec, entry.acoustic));
+                entry.rec = (self.recs.len() - 1) as u32;
             }
-            let a = unit_tmat[vi];
-            let old = cur[vi];
+            let a = self.unit_tmat[vi];
+            let old = self.cur[vi];
             let mut new = [NONE; N_EMIT];
             for j in 0..N_EMIT {
                 let mut b = if j == 0 { entry } else { NONE };
@@ -209,18 +278,18 @@ pub fn viterbi(
                     }
                 }
                 if b.score > f32::NEG_INFINITY {
-                    let k = unit_sen[vi][j];
-                    if !scored[k] {
-                        sen[k] = top.senone(model, senones[k] as usize);
-                        scored[k] = true;
+                    let k = self.unit_sen[vi][j];
+                    if !self.scored[k] {
+                        self.sen[k] = top.senone(model, self.senones[k] as usize);
+                        self.scored[k] = true;
                     }
-                    b.score += sen[k];
-                    b.acoustic += sen[k];
+                    b.score += self.sen[k];
+                    b.acoustic += self.sen[k];
                     best = best.max(b.score);
                 }
                 new[j] = b;
             }
-            next[vi] = new;
+            self.next[vi] = new;
         }
         if best == f32::NEG_INFINITY {
             return Err(SphinxError::Decode(format!(
@@ -228,10 +297,10 @@ pub fn viterbi(
             )));
         }
         // Prune, then the exits for the next frame.
-        active.clear();
-        for &v in &cand {
+        self.active.clear();
+        for &v in &self.cand {
             let vi = v as usize;
-            let toks = &mut next[vi];
+            let toks = &mut self.next[vi];
             let mut keep = false;
             for tk in toks.iter_mut() {
                 if tk.score < best - BEAM {
@@ -240,11 +309,11 @@ pub fn viterbi(
                     keep = true;
                 }
             }
-            cur[vi] = *toks;
-            next[vi] = [NONE; N_EMIT];
-            let a = unit_tmat[vi];
+            self.cur[vi] = *toks;
+            self.next[vi] = [NONE; N_EMIT];
+            let a = self.unit_tmat[vi];
             let mut e = NONE;
-            for (i, tk) in cur[vi].iter().enumerate() {
+            for (i, tk) in self.cur[vi].iter().enumerate() {
                 let s = tk.score + a[i][N_EMIT];
                 if s > e.score {
                     e = Token {
@@ -254,56 +323,57 @@ pub fn viterbi(
                     };
                 }
             }
-            exit[vi] = e;
+            // A unit that fell out of the beam must not leave a stale exit behind.
             if keep {
-                active.push(v);
+                self.exit[vi] = e;
+                self.active.push(v);
             } else {
-                cur[vi] = [NONE; N_EMIT];
+                self.exit[vi] = NONE;
+                self.cur[vi] = [NONE; N_EMIT];
             }
         }
-        // Units that fell out of the beam must not leave a stale exit behind.
-        for &v in &cand {
-            if !active.contains(&v) {
-                exit[v as usize] = NONE;
+        Ok(())
+    }
+
+    /// The best path ending at the last frame, `n` frames in all.
+    fn finish(self, n: usize) -> Result<Path> {
+        let mut fin = NONE;
+        for &(u, w) in &self.graph.finals {
+            let e = self.exit[u as usize];
+            if e.score + w > fin.score {
+                fin = Token {
+                    score: e.score + w,
+                    acoustic: e.acoustic,
+                    rec: e.rec,
+                };
             }
         }
-    }
-    let mut fin = NONE;
-    for &(u, w) in &graph.finals {
-        let e = exit[u as usize];
-        if e.score + w > fin.score {
-            fin = Token {
-                score: e.score + w,
-                acoustic: e.acoustic,
-                rec: e.rec,
-            };
+        if fin.score == f32::NEG_INFINITY {
+            return Err(SphinxError::Decode(
+                "no path through the graph ends at the last frame".into(),
+            ));
         }
+        let mut segments = Vec::new();
+        let mut r = fin.rec;
+        let mut end = n;
+        while r != u32::MAX {
+            let (u, start, prev, acoustic) = self.recs[r as usize];
+            segments.push(Segment {
+                label: self.graph.units[u as usize].label,
+                start: start as usize,
+                end,
+                acoustic_before: f64::from(acoustic),
+            });
+            end = start as usize;
+            r = prev;
+        }
+        segments.reverse();
+        Ok(Path {
+            segments,
+            score: f64::from(fin.score),
+            acoustic: f64::from(fin.acoustic),
+        })
     }
-    if fin.score == f32::NEG_INFINITY {
-        return Err(SphinxError::Decode(
-            "no path through the graph ends at the last frame".into(),
-        ));
-    }
-    let mut segments = Vec::new();
-    let mut r = fin.rec;
-    let mut end = feats.len();
-    while r != u32::MAX {
-        let (u, start, prev, acoustic) = recs[r as usize];
-        segments.push(Segment {
-            label: graph.units[u as usize].label,
-            start: start as usize,
-            end,
-            acoustic_before: f64::from(acoustic),
-        });
-        end = start as usize;
-        r = prev;
-    }
-    segments.reverse();
-    Ok(Path {
-        segments,
-        score: f64::from(fin.score),
-        acoustic: f64::from(fin.acoustic),
-    })
 }
 
 /// A phone bigram (log10 probabilities and back-offs, ARPA), over the CI phones of a model.
