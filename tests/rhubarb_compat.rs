@@ -300,6 +300,7 @@ fn vegas_scripts_read_the_xml_and_the_log() {
         assert!(c.1 >= c.0 && "ABCDEFGHX".contains(c.2.as_str()), "{c:?}");
     }
     let mut shapes = Vec::new();
+    let mut phones: Vec<(f64, f64, String)> = Vec::new();
     for line in std::fs::read_to_string(&log).unwrap().lines() {
         let Some((_, event)) = line.split_once("##") else {
             continue;
@@ -312,6 +313,17 @@ fn vegas_scripts_read_the_xml_and_the_log() {
             known.contains(&kind.to_ascii_lowercase().as_str()),
             "{line}"
         );
+        if kind == "phone" {
+            assert!(
+                shapes.is_empty(),
+                "phones are logged before the shapes: {line}"
+            );
+            phones.push((
+                a.parse::<f64>().unwrap(),
+                b.parse::<f64>().unwrap(),
+                value.to_string(),
+            ));
+        }
         if kind.eq_ignore_ascii_case("shape") {
             shapes.push((
                 a.parse::<f64>().unwrap(),
@@ -322,6 +334,23 @@ fn vegas_scripts_read_the_xml_and_the_log() {
     }
     // The logged shapes are the cues of the XML.
     assert_eq!(shapes, cues);
+    // "bin blue at f two now": the phones, in order and apart, of the CMU set, with the B of
+    // "bin" and "blue" and no silence among them.
+    let names: Vec<&str> = phones.iter().map(|p| p.2.as_str()).collect();
+    assert!(names.len() >= 8, "{names:?}");
+    assert!(
+        names.iter().filter(|&&n| n == "B").count() >= 2,
+        "{names:?}"
+    );
+    assert!(
+        names
+            .iter()
+            .all(|n| n.chars().all(|c| c.is_ascii_uppercase())),
+        "{names:?}"
+    );
+    assert!(phones
+        .windows(2)
+        .all(|w| w[0].1 <= w[1].0 + 1e-9 && w[0].0 < w[0].1));
 }
 
 #[test]

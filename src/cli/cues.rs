@@ -280,6 +280,10 @@ fn cue_file(ls: &LipSync, plan: &CuePlan, job: &CueJob, a: &CueArgs, log: &Log) 
         a.shape.report(ls, &analysis);
     }
     let cues = analysis.cues(&plan.rules, &plan.set);
+    // Rhubarb logs the phones before the shapes (its Vegas "Debug Rhubarb" script reads both).
+    for (start, end, phone) in analysis.phone_runs() {
+        log.timed("phone", start, end, phone);
+    }
     for c in &cues {
         log.timed("shape", c.start, c.end, &c.shape.to_string());
     }

@@ -214,6 +214,33 @@ impl Analysis {
             .collect()
     }
 
+    /// The phone track as timed runs `(start, end, phone name)`, seconds, silence (`sil`,
+    /// `sp`) left out: what Rhubarb logs as its `##phone` events.
+    pub fn phone_runs(&self) -> Vec<(f64, f64, &'static str)> {
+        let is_silence = |p: u8| {
+            let p = usize::from(p);
+            p == mouthsync_phonetics::SIL || p == mouthsync_phonetics::SP
+        };
+        let mut runs = Vec::new();
+        let mut start = 0;
+        for t in 1..=self.frames.len() {
+            let p = self.frames[start].phone;
+            if t < self.frames.len() && self.frames[t].phone == p {
+                continue;
+            }
+            if !is_silence(p) {
+                let end = (t as f64 / FRAME_RATE).min(self.duration);
+                let name = mouthsync_phonetics::PHONES
+                    .get(usize::from(p))
+                    .copied()
+                    .unwrap_or("?");
+                runs.push((start as f64 / FRAME_RATE, end, name));
+            }
+            start = t;
+        }
+        runs
+    }
+
     /// Timed mouth cues covering the recording; the closure of a labelled bilabial is held
     /// for the minimum hold however short it is ([`shapes::cues_holding`]).
     pub fn cues(&self, rules: &ShapeRules, set: &ShapeSet) -> Vec<Cue> {

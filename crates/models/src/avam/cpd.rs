@@ -101,10 +101,19 @@ impl CpdCounts {
 }
 
 /// `P(a^i_t | a^i_{t−1}, q_t)` for the six articulators.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct ArticulatorCpds {
     /// `probs[a][(q·c + prev)·c + next]`, `c` the cardinality of articulator `a`.
     probs: Vec<Vec<f64>>,
+    /// `ln probs`, made on first use: the clamped graphs ask for millions of transitions.
+    #[serde(skip)]
+    logs: std::sync::OnceLock<Vec<Vec<f64>>>,
+}
+
+impl PartialEq for ArticulatorCpds {
+    fn eq(&self, other: &Self) -> bool {
+        self.probs == other.probs
+    }
 }
 
 impl ArticulatorCpds {
@@ -146,7 +155,10 @@ impl ArticulatorCpds {
             }
             probs.push(t);
         }
-        Self { probs }
+        Self {
+            probs,
+            logs: Default::default(),
+        }
     }
 
     /// `P(next | prev, q)` of articulator `a` (0 for out-of-range arguments).
@@ -168,17 +180,28 @@ impl ArticulatorCpds {
     /// `Σ_i ln P(to_i | from_i, q)` (`-inf` if any factor is 0).
     #[inline]
     pub fn log_transition(&self, q: usize, from: &Config, to: &Config) -> f64 {
-        // One logarithm of the product: six factors of at least the prior's smallest share
-        // stay far from f64's underflow.
-        let mut p = 1.0;
-        for a in 0..N_ARTICULATORS {
-            p *= self.prob(a, q, from.get(a), to.get(a));
+        if q >= N_Q {
+            return f64::NEG_INFINITY;
         }
-        if p > 0.0 {
-            p.ln()
-        } else {
-            f64::NEG_INFINITY
+        let logs = self.logs.get_or_init(|| {
+            self.probs
+                .iter()
+                .map(|t| {
+                    t.iter()
+                        .map(|&p| if p > 0.0 { p.ln() } else { f64::NEG_INFINITY })
+                        .collect()
+                })
+                .collect()
+        });
+        let mut lp = 0.0;
+        for (a, t) in logs.iter().enumerate() {
+            let (prev, next) = (from.get(a), to.get(a));
+            if prev >= CARDINALITIES[a] || next >= CARDINALITIES[a] {
+                return f64::NEG_INFINITY;
+            }
+            lp += t[cell(a, q, prev, next)];
         }
+        lp
     }
 
     pub(crate) fn validate(&self) -> crate::error::Result<()> {
