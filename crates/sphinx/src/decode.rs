@@ -132,6 +132,7 @@ pub fn viterbi(
         );
         stepped?;
         group = scored;
+        search.compact();
     }
     search.finish(feats.len())
 }
@@ -333,6 +334,49 @@ impl<'a> Search<'a> {
             }
         }
         Ok(())
+    }
+
+    /// Drops the segment records no live token leads back to, so that memory follows the
+    /// paths still in the beam (and the history they share), not the input's length.
+    fn compact(&mut self) {
+        let n = self.recs.len();
+        let mut keep = vec![false; n];
+        let mut mark = |mut r: u32| {
+            while r != u32::MAX && !keep[r as usize] {
+                keep[r as usize] = true;
+                r = self.recs[r as usize].2;
+            }
+        };
+        for &v in &self.active {
+            for tk in &self.cur[v as usize] {
+                mark(tk.rec);
+            }
+            mark(self.exit[v as usize].rec);
+        }
+        let mut map = vec![u32::MAX; n];
+        let mut kept = Vec::with_capacity(keep.iter().filter(|&&k| k).count());
+        for (i, r) in self.recs.iter().enumerate() {
+            if keep[i] {
+                map[i] = kept.len() as u32;
+                kept.push(*r);
+            }
+        }
+        let remap = |r: &mut u32| {
+            if *r != u32::MAX {
+                *r = map[*r as usize];
+            }
+        };
+        // A record's predecessor comes before it and is kept with it.
+        for r in &mut kept {
+            remap(&mut r.2);
+        }
+        for &v in &self.active {
+            for tk in &mut self.cur[v as usize] {
+                remap(&mut tk.rec);
+            }
+            remap(&mut self.exit[v as usize].rec);
+        }
+        self.recs = kept;
     }
 
     /// The best path ending at the last frame, `n` frames in all.
@@ -618,5 +662,49 @@ mod tests {
         }
         // Triphones were found for this common context.
         assert!(g.units.iter().any(|u| u.phone >= model.mdef.ciphones.len()));
+    }
+
+    #[test]
+    fn compaction_keeps_the_path_and_bounds_the_records() {
+        let rec = crate::Recogniser::bundled().unwrap();
+        let model = &rec.model;
+        // Eight seconds of a buzz whose pitch and loudness wander, between pauses.
+        let s: Vec<f32> = (0..128_000)
+            .map(|i| {
+                let t = i as f32 / 16_000.0;
+                let on = if (t % 2.0) < 1.6 { 1.0 } else { 0.0 };
+                on * 0.3 * (t * (700.0 + 300.0 * (t * 1.3).sin())).sin() * (1.0 + (t * 7.0).sin())
+            })
+            .collect();
+        let feats = rec.features(&s);
+        let g = phone_loop(model, &rec.lm, LoopWeights::default());
+        let run = |compact_every: usize| {
+            let mut search = Search::new(model, &g);
+            let mut peak = 0;
+            for (t, x) in feats.iter().enumerate() {
+                search
+                    .step(t, &crate::score::codebook_top_n(model, x))
+                    .unwrap();
+                peak = peak.max(search.recs.len());
+                if compact_every > 0 && t % compact_every == 0 {
+                    search.compact();
+                }
+            }
+            (search.finish(feats.len()).unwrap(), peak)
+        };
+        let (plain, plain_peak) = run(0);
+        let (compacted, compacted_peak) = run(50);
+        assert_eq!(plain.segments, compacted.segments);
+        assert_eq!(plain.score, compacted.score);
+        assert!(
+            plain.segments.len() > 3,
+            "{} segments",
+            plain.segments.len()
+        );
+        // Without compaction a record a unit a frame; with it, what the beam still holds.
+        assert!(
+            compacted_peak * 5 < plain_peak,
+            "{compacted_peak} records against {plain_peak}"
+        );
     }
 }
