@@ -126,9 +126,11 @@ pub struct Mdef {
     pub n_sen: usize,
     /// Senone sequence and transition matrix of every phone (CI phones first, then triphones).
     pub phones: Vec<([u16; N_EMIT], usize)>,
-    /// Triphones as `(key, index into phones)` sorted by key ([`triphone_key`]): looked up by
-    /// binary search, built without hashing (the model loads on every run).
-    pub triphones: Vec<(u32, u32)>,
+    /// The key ([`triphone_key`]) of every triphone, in file order (`phones[ci + i]`).
+    triphone_keys: Vec<u32>,
+    /// Triphones as `(key, index into phones)` sorted by key, looked up by binary search; sorted
+    /// on first use, as only forced alignment needs them (the model loads on every run).
+    triphones: std::sync::OnceLock<Vec<(u32, u32)>>,
     /// The codebook (CI phone) of every senone.
     pub sen2cb: Vec<u8>,
     /// Id of `SIL`.
@@ -199,7 +201,7 @@ impl Mdef {
             sseq.push(s);
         }
         let mut filler = vec![false; n_ci];
-        let mut triphones = Vec::with_capacity(n_phone.saturating_sub(n_ci));
+        let mut triphone_keys = Vec::with_capacity(n_phone.saturating_sub(n_ci));
         let mut sen2cb = vec![u8::MAX; n_sen];
         let mut phones = Vec::with_capacity(n_phone);
         for (p, &(ssid, tmat, info)) in raw.iter().enumerate() {
@@ -217,7 +219,7 @@ impl Mdef {
                 if info[1..].iter().any(|&c| c as usize >= n_ci) {
                     return Err(r.err("triphone context beyond the CI phones"));
                 }
-                triphones.push((triphone_key(info[1], info[2], info[3], pos), p as u32));
+                triphone_keys.push(triphone_key(info[1], info[2], info[3], pos));
                 info[1] as usize
             };
             for &s in &sseq[ssid] {
@@ -225,7 +227,6 @@ impl Mdef {
             }
             phones.push((sseq[ssid], tmat));
         }
-        triphones.sort_unstable();
         if sen2cb.contains(&u8::MAX) {
             return Err(r.err("a senone belongs to no phone"));
         }
@@ -238,7 +239,8 @@ impl Mdef {
             filler,
             n_sen,
             phones,
-            triphones,
+            triphone_keys,
+            triphones: Default::default(),
             sen2cb,
             sil,
         })
@@ -258,8 +260,16 @@ impl Mdef {
             return base;
         }
         let key = triphone_key(base as u8, ctx(left) as u8, ctx(right) as u8, pos);
-        match self.triphones.binary_search_by_key(&key, |t| t.0) {
-            Ok(i) => self.triphones[i].1 as usize,
+        let triphones = self.triphones.get_or_init(|| {
+            let n_ci = self.ciphones.len();
+            let mut t: Vec<(u32, u32)> = (self.triphone_keys.iter().enumerate())
+                .map(|(i, &k)| (k, (n_ci + i) as u32))
+                .collect();
+            t.sort_unstable();
+            t
+        });
+        match triphones.binary_search_by_key(&key, |t| t.0) {
+            Ok(i) => triphones[i].1 as usize,
             Err(_) => base,
         }
     }
