@@ -120,10 +120,19 @@ pub fn align_text(samples16k: &[f32], text: &str, lexicon: &Lexicon) -> Result<T
         return Err(Error::Invalid("the dialog text has no words".into()));
     }
     let feats = rec.features(samples16k);
-    let free = rec
-        .free_path(&feats)
-        .map_err(|e| Error::Invalid(format!("phone recognition: {e}")))?;
-    match rec.align(&feats, &words) {
+    let (free, aligned) = match rec.free_path_and_align(&feats, &words) {
+        Ok(both) => both,
+        Err(mouthsync_sphinx::SphinxError::Decode(_)) => {
+            return Ok(TextAlignment {
+                spans: Vec::new(),
+                fit: f64::NEG_INFINITY,
+                worst_piece: None,
+                unknown,
+            })
+        }
+        Err(e) => return Err(Error::Invalid(format!("phone recognition: {e}"))),
+    };
+    match aligned {
         Ok(path) => {
             let fit = window_fit(rec, &path, &free, 0, feats.len());
             // A few wrong sentences hardly move a long file's mean: its pieces are judged too.

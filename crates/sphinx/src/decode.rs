@@ -114,27 +114,58 @@ pub fn viterbi(
     graph: &UnitGraph,
     feats: &[[f32; FEAT_DIM]],
 ) -> Result<Path> {
-    if feats.is_empty() || graph.units.is_empty() {
-        return Err(SphinxError::Decode("nothing to decode".into()));
+    viterbi_each(model, &[graph], feats)
+        .pop()
+        .unwrap_or_else(|| Err(SphinxError::Decode("nothing to decode".into())))
+}
+
+/// The best path through each graph over the same frames, the Gaussians scored once for all.
+pub fn viterbi_each(
+    model: &AcousticModel,
+    graphs: &[&UnitGraph],
+    feats: &[[f32; FEAT_DIM]],
+) -> Vec<Result<Path>> {
+    if feats.is_empty() {
+        return graphs
+            .iter()
+            .map(|_| Err(SphinxError::Decode("nothing to decode".into())))
+            .collect();
     }
-    let mut search = Search::new(model, graph);
+    let mut searches: Vec<Result<Search>> = graphs
+        .iter()
+        .map(|g| {
+            if g.units.is_empty() {
+                Err(SphinxError::Decode("nothing to decode".into()))
+            } else {
+                Ok(Search::new(model, g))
+            }
+        })
+        .collect();
     let mut group = score_group(model, &feats[..GROUP.min(feats.len())]);
     for start in (0..feats.len()).step_by(GROUP) {
         let next = (start + GROUP).min(feats.len());
-        let (scored, stepped) = rayon::join(
+        let (scored, ()) = rayon::join(
             || score_group(model, &feats[next..(next + GROUP).min(feats.len())]),
-            || -> Result<()> {
-                for (i, top) in group.iter().enumerate() {
-                    search.step(start + i, top)?;
+            || {
+                for search in &mut searches {
+                    let Ok(s) = search else { continue };
+                    let stepped = group
+                        .iter()
+                        .enumerate()
+                        .try_for_each(|(i, top)| s.step(start + i, top));
+                    match stepped {
+                        Ok(()) => s.compact(),
+                        Err(e) => *search = Err(e),
+                    }
                 }
-                Ok(())
             },
         );
-        stepped?;
         group = scored;
-        search.compact();
     }
-    search.finish(feats.len())
+    searches
+        .into_iter()
+        .map(|s| s.and_then(|s| s.finish(feats.len())))
+        .collect()
 }
 
 /// The state of a Viterbi search between frames.

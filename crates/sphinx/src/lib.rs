@@ -108,10 +108,10 @@ impl Recogniser {
         decode::viterbi(&self.model, &g, feats)
     }
 
-    /// The best free phone path (no bigram, no weights): what any text can at most reach in
-    /// acoustic log-likelihood, the reference of an alignment's fit.
-    pub fn free_path(&self, feats: &[[f32; FEAT_DIM]]) -> Result<Path> {
-        let g = decode::phone_loop(
+    /// The free phone loop with no bigram and no weights: the best path any text can at
+    /// most reach in acoustic log-likelihood, the reference of an alignment's fit.
+    fn free_loop(&self) -> decode::UnitGraph {
+        decode::phone_loop(
             &self.model,
             &self.lm,
             LoopWeights {
@@ -119,12 +119,37 @@ impl Recogniser {
                 insertion: 0.0,
                 bilabial: 0.0,
             },
-        );
-        decode::viterbi(&self.model, &g, feats)
+        )
+    }
+
+    /// The best free phone path ([`Recogniser::free_loop`]).
+    pub fn free_path(&self, feats: &[[f32; FEAT_DIM]]) -> Result<Path> {
+        decode::viterbi(&self.model, &self.free_loop(), feats)
     }
 
     /// Forced alignment of words, each given as its pronunciations (phone names, ARPAbet).
     pub fn align(&self, feats: &[[f32; FEAT_DIM]], words: &[Vec<Vec<&str>>]) -> Result<Path> {
+        let g = self.word_graph(words)?;
+        decode::viterbi(&self.model, &g, feats)
+    }
+
+    /// The free path and the forced alignment of `words` together, the frames scored once:
+    /// `(free path, alignment)`.
+    pub fn free_path_and_align(
+        &self,
+        feats: &[[f32; FEAT_DIM]],
+        words: &[Vec<Vec<&str>>],
+    ) -> Result<(Path, Result<Path>)> {
+        let words = self.word_graph(words)?;
+        let free = self.free_loop();
+        let mut paths = decode::viterbi_each(&self.model, &[&free, &words], feats).into_iter();
+        match (paths.next(), paths.next()) {
+            (Some(free), Some(aligned)) => Ok((free?, aligned)),
+            _ => Err(SphinxError::Decode("a search was lost".into())),
+        }
+    }
+
+    fn word_graph(&self, words: &[Vec<Vec<&str>>]) -> Result<decode::UnitGraph> {
         let ids = words
             .iter()
             .map(|prons| {
@@ -144,8 +169,7 @@ impl Recogniser {
                     .collect::<Result<Vec<_>>>()
             })
             .collect::<Result<Vec<_>>>()?;
-        let g = decode::word_graph(&self.model, &ids)?;
-        decode::viterbi(&self.model, &g, feats)
+        decode::word_graph(&self.model, &ids)
     }
 
     /// The name of a CI phone (`SIL` for silence).
