@@ -756,31 +756,25 @@ impl LipSync {
             ));
         }
         let mut out: Vec<Frame> = Vec::with_capacity(n);
-        let n_chunks = chunk_spans(n).len();
-        let mut done = 0;
-        crate::model::for_each_chunk(
-            n,
-            |start, end| {
-                self.analyse_chunk(
-                    mfcc.span(start, end),
-                    end - start,
-                    labels.map(|l| &l[start..end]),
-                )
-            },
-            |start, _, chunk| {
-                for (i, f) in chunk.into_iter().enumerate() {
-                    let t = start + i;
-                    if t < out.len() {
-                        out[t].blend(&f, chunk_weight(start, t));
-                    } else {
-                        out.push(f);
-                    }
+        // One chunk at a time: a clamped chunk's graph is tens of megabytes, and memory, not
+        // the second core, is what long input runs short of.
+        let spans = chunk_spans(n);
+        for (k, &(start, end)) in spans.iter().enumerate() {
+            let chunk = self.analyse_chunk(
+                mfcc.span(start, end),
+                end - start,
+                labels.map(|l| &l[start..end]),
+            )?;
+            for (i, f) in chunk.into_iter().enumerate() {
+                let t = start + i;
+                if t < out.len() {
+                    out[t].blend(&f, chunk_weight(start, t));
+                } else {
+                    out.push(f);
                 }
-                done += 1;
-                progress(done as f64 / n_chunks as f64);
-                Ok(())
-            },
-        )?;
+            }
+            progress((k + 1) as f64 / spans.len() as f64);
+        }
         if let Some(l) = labels {
             for (f, &(phone, _)) in out.iter_mut().zip(l) {
                 f.evidence.label = Some(PhoneClass::of(usize::from(phone)));
