@@ -513,3 +513,35 @@ fn an_interrupted_animate_leaves_no_temporary_and_stale_ones_are_removed() {
     assert!(!stale.exists());
     assert!(live.exists());
 }
+
+#[test]
+fn a_recording_without_samples_is_the_rest_shape_and_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let empty = dir.path().join("empty.wav");
+    fs::write(&empty, mouthsync_audio::wav16_mono(&[], 16_000)).unwrap();
+    let o = run(&["cues", s(&empty)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(String::from_utf8_lossy(&o.stdout), "0.00\tX\n0.00\tX\n");
+    assert!(stderr(&o).contains("holds no samples"), "{}", stderr(&o));
+}
+
+#[cfg(unix)]
+#[test]
+fn speech_through_a_fifo_gives_the_cues_of_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = wav(dir.path(), "speech.wav", 2.0);
+    let fifo = dir.path().join("pipe.wav");
+    let made = Command::new("mkfifo").arg(&fifo).status().unwrap();
+    assert!(made.success());
+    let bytes = fs::read(&file).unwrap();
+    let writer = {
+        let fifo = fifo.clone();
+        std::thread::spawn(move || fs::write(&fifo, bytes).unwrap())
+    };
+    let piped = run(&["cues", s(&fifo)]);
+    writer.join().unwrap();
+    assert!(piped.status.success(), "{}", stderr(&piped));
+    let plain = run(&["cues", s(&file)]);
+    assert_eq!(piped.stdout, plain.stdout);
+    assert!(piped.stdout.len() > 20);
+}

@@ -477,7 +477,13 @@ impl LipSync {
             Ok(a) => a,
             // An empty recording is a valid one: the rest shape for no time (as Rhubarb).
             Err(mouthsync_audio::AudioError::ZeroLength { .. }) => {
-                return Ok(Analysis::empty(0.0, Vec::new()))
+                return Ok(Analysis::empty(
+                    0.0,
+                    vec![format!(
+                        "{}: the recording holds no samples: shown as the rest shape",
+                        path.display()
+                    )],
+                ))
             }
             Err(e) => return Err(e.into()),
         };

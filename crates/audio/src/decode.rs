@@ -133,9 +133,9 @@ pub(crate) fn check_finite(samples: &[f32]) -> Result<(), AudioError> {
 /// [`AudioError::NonFinite`] (float files holding NaN/inf) and
 /// [`AudioError::UnsupportedSampleRate`], all naming `path`.
 pub fn decode_file(path: &Path) -> Result<Audio, AudioError> {
-    let file = open_input(path)?;
+    let source = open_input(path)?;
     let ext = path.extension().and_then(|e| e.to_str());
-    decode_source(Box::new(file), path, ext)
+    decode_source(source, path, ext)
 }
 
 /// Decode an audio file, downmix it and resample it to `rate` Hz as it is decoded: only the
@@ -165,14 +165,16 @@ pub fn decode_file_at(path: &Path, rate: u32) -> Result<Audio, AudioError> {
 /// # Errors
 /// As [`decode_file`], and whatever the sink returns.
 pub fn decode_file_into(path: &Path, sink: &mut dyn MonoSink) -> Result<Audio, AudioError> {
-    let file = open_input(path)?;
+    let source = open_input(path)?;
     let ext = path.extension().and_then(|e| e.to_str());
-    decode_source_into(Box::new(file), path, ext, sink)
+    decode_source_into(source, path, ext, sink)
 }
 
-/// Opens an input file, refusing directories and empty files.
-fn open_input(path: &Path) -> Result<std::fs::File, AudioError> {
-    let file = std::fs::File::open(path).map_err(|e| io_error(path, e))?;
+/// Opens an input file, refusing directories and empty files. A regular file is read as it
+/// is decoded; a pipe, FIFO or device (`<(…)`, `/dev/stdin`) has no length and cannot seek,
+/// so it is read to its end first.
+fn open_input(path: &Path) -> Result<Box<dyn MediaSource>, AudioError> {
+    let mut file = std::fs::File::open(path).map_err(|e| io_error(path, e))?;
     let meta = file.metadata().map_err(|e| io_error(path, e))?;
     if meta.is_dir() {
         return Err(AudioError::Io {
@@ -180,12 +182,22 @@ fn open_input(path: &Path) -> Result<std::fs::File, AudioError> {
             source: std::io::Error::other("is a directory"),
         });
     }
-    if meta.len() == 0 {
-        return Err(AudioError::EmptyFile {
-            path: path.to_path_buf(),
-        });
+    let empty = || AudioError::EmptyFile {
+        path: path.to_path_buf(),
+    };
+    if meta.is_file() {
+        if meta.len() == 0 {
+            return Err(empty());
+        }
+        return Ok(Box::new(file));
     }
-    Ok(file)
+    let mut bytes = Vec::new();
+    file.read_to_end(&mut bytes)
+        .map_err(|e| io_error(path, e))?;
+    if bytes.is_empty() {
+        return Err(empty());
+    }
+    Ok(Box::new(std::io::Cursor::new(bytes)))
 }
 
 /// Where the decoder puts the mono samples (the average of the channels), packet by packet.
@@ -619,9 +631,14 @@ fn decode_inner(
         None => return Err(unsupported(path, "sample rate unknown")),
     };
     if sink.is_empty() {
-        return Err(AudioError::ZeroLength {
-            path: Some(path.to_path_buf()),
-        });
+        // An empty recording says so (its container declares no frames); anything else that
+        // yields nothing is audio this decoder could not read, not silence.
+        if declared_frames == Some(0) {
+            return Err(AudioError::ZeroLength {
+                path: Some(path.to_path_buf()),
+            });
+        }
+        return Err(corrupt(path, "no audio samples could be decoded from it"));
     }
     let mut warnings = Vec::new();
     let secs = |frames: u64| frames as f64 / f64::from(sample_rate);

@@ -301,3 +301,36 @@ fn grid_flac_decodes_and_truncated_or_damaged_copies_fail() {
         }
     }
 }
+
+#[cfg(unix)]
+#[test]
+fn a_fifo_decodes_as_the_file_it_carries() {
+    // `mouthsync cues <(ffmpeg … -f wav -)` hands over a pipe: no length, no seeking.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let ints = ramp_values(16, 4001);
+    let bytes = wav_int(16, 1, 16_000, &ints);
+    let file = write(dir.path(), "plain.wav", &bytes);
+    let fifo = dir.path().join("pipe.wav");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    assert!(made.is_ok_and(|s| s.success()), "mkfifo");
+    let writer = {
+        let fifo = fifo.clone();
+        std::thread::spawn(move || std::fs::write(&fifo, &bytes).expect("write the fifo"))
+    };
+    let piped = decode_file(&fifo).expect("the fifo decodes");
+    writer.join().unwrap();
+    let plain = decode_file(&file).unwrap();
+    assert_eq!(piped.sample_rate, plain.sample_rate);
+    assert_eq!(piped.samples, plain.samples);
+    // A FIFO whose writer sends nothing is an empty file, said as such.
+    let silent = dir.path().join("silent.wav");
+    let made = std::process::Command::new("mkfifo").arg(&silent).status();
+    assert!(made.is_ok_and(|s| s.success()), "mkfifo");
+    let writer = {
+        let silent = silent.clone();
+        std::thread::spawn(move || drop(std::fs::File::create(&silent)))
+    };
+    let e = decode_file(&silent).expect_err("nothing was sent");
+    writer.join().unwrap();
+    assert!(matches!(e, AudioError::EmptyFile { .. }), "{e:?}");
+}
