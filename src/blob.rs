@@ -33,12 +33,16 @@ pub fn encode<T: Serialize>(kind: &str, value: &T) -> Result<Vec<u8>> {
 }
 
 /// Parses bytes written by [`encode`], checking magic, version, kind, length and checksum.
-pub fn decode<T: DeserializeOwned>(kind: &str, bytes: &[u8], origin: &Path) -> Result<T> {
+pub fn decode<T: DeserializeOwned + Serialize>(
+    kind: &str,
+    bytes: &[u8],
+    origin: &Path,
+) -> Result<T> {
     Ok(mouthsync_files::blob::decode(kind, bytes, origin)?)
 }
 
 /// [`decode`] of a file of format `expected` (an older version a reader still accepts).
-pub fn decode_version<T: DeserializeOwned>(
+pub fn decode_version<T: DeserializeOwned + Serialize>(
     kind: &str,
     expected: u16,
     bytes: &[u8],
@@ -55,7 +59,7 @@ pub fn save<T: Serialize>(path: &Path, kind: &str, value: &T) -> Result<()> {
 }
 
 /// Reads a value written by [`save`].
-pub fn load<T: DeserializeOwned>(path: &Path, kind: &str) -> Result<T> {
+pub fn load<T: DeserializeOwned + Serialize>(path: &Path, kind: &str) -> Result<T> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
     decode(kind, &bytes, path)
 }

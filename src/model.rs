@@ -321,8 +321,7 @@ pub fn truncate_basis(b: &EigenlipBasis) -> EigenlipBasis {
 }
 
 /// A model file of format 6: [`ModelFile`] without the stored candidate coefficients.
-#[derive(Deserialize)]
-#[cfg_attr(test, derive(Serialize))]
+#[derive(Deserialize, Serialize)]
 struct ModelFileV6 {
     system: System,
     eigenlips: EigenlipBasis,
@@ -363,8 +362,7 @@ impl From<ModelFileV6> for ModelFile {
 }
 
 /// A model file of format 5: [`ModelFile`] without the stored opening read-out.
-#[derive(Deserialize)]
-#[cfg_attr(test, derive(Serialize))]
+#[derive(Deserialize, Serialize)]
 struct ModelFileV5 {
     system: System,
     eigenlips: EigenlipBasis,
@@ -404,8 +402,7 @@ impl From<ModelFileV5> for ModelFileV6 {
 
 /// A model file of format version 4: [`ModelFile`] without the trajectory statistics and the
 /// fine detail.
-#[derive(Deserialize)]
-#[cfg_attr(test, derive(Serialize))]
+#[derive(Deserialize, Serialize)]
 struct ModelFileV4 {
     system: System,
     eigenlips: EigenlipBasis,

@@ -189,7 +189,11 @@ pub fn word_segments(
     Ok(segs)
 }
 
-fn exists_ok<T: serde::de::DeserializeOwned>(path: &Path, kind: &str, force: bool) -> bool {
+fn exists_ok<T: serde::de::DeserializeOwned + serde::Serialize>(
+    path: &Path,
+    kind: &str,
+    force: bool,
+) -> bool {
     !force && path.exists() && blob::load::<T>(path, kind).is_ok()
 }
 

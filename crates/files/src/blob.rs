@@ -133,7 +133,7 @@ pub fn payload_of_version<'a>(
 ///
 /// # Errors
 /// As [`payload`], and [`FilesError::BadFile`] if the payload does not decode.
-pub fn decode<T: DeserializeOwned>(
+pub fn decode<T: DeserializeOwned + Serialize>(
     kind: &str,
     bytes: &[u8],
     origin: &Path,
@@ -145,17 +145,25 @@ pub fn decode<T: DeserializeOwned>(
 ///
 /// # Errors
 /// As [`decode`].
-pub fn decode_version<T: DeserializeOwned>(
+pub fn decode_version<T: DeserializeOwned + Serialize>(
     kind: &str,
     expected: u16,
     bytes: &[u8],
     origin: &Path,
 ) -> Result<T, FilesError> {
     let p = payload_of_version(kind, expected, bytes, origin)?;
-    postcard::from_bytes(p).map_err(|e| FilesError::BadFile {
+    let value: T = postcard::from_bytes(p).map_err(|e| FilesError::BadFile {
         path: origin.to_path_buf(),
         msg: format!("cannot decode {kind}: {e}"),
-    })
+    })?;
+    // The checksum guards against damage, not against numbers no model can hold.
+    crate::finite::check(&value, crate::finite::Allowed::NegInfinity).map_err(|e| {
+        FilesError::BadFile {
+            path: origin.to_path_buf(),
+            msg: format!("{kind} holds a value no {kind} can have ({e}): the file is damaged"),
+        }
+    })?;
+    Ok(value)
 }
 
 fn kind_tag(kind: &str) -> [u8; 16] {
@@ -164,4 +172,50 @@ fn kind_tag(kind: &str) -> [u8; 16] {
         *d = s;
     }
     t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(serde::Serialize, serde::Deserialize, Debug, PartialEq)]
+    struct Model {
+        name: String,
+        weights: Vec<f32>,
+        log_prior: Option<f64>,
+    }
+
+    #[test]
+    fn a_file_whose_checksum_holds_but_whose_numbers_do_not_is_refused() {
+        let origin = Path::new("m.model");
+        let good = Model {
+            name: "m".into(),
+            weights: vec![0.5, -1.0],
+            log_prior: Some(f64::NEG_INFINITY),
+        };
+        let bytes = encode("model", &good).unwrap();
+        assert_eq!(decode::<Model>("model", &bytes, origin).unwrap(), good);
+        for bad in [f32::NAN, f32::INFINITY] {
+            let m = Model {
+                weights: vec![0.5, bad],
+                ..good.clone_shallow()
+            };
+            // encode computes a true checksum: only the value check can refuse it.
+            let bytes = encode("model", &m).unwrap();
+            let e = decode::<Model>("model", &bytes, origin)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("m.model") && e.contains("number 1"), "{e}");
+        }
+    }
+
+    impl Model {
+        fn clone_shallow(&self) -> Model {
+            Model {
+                name: self.name.clone(),
+                weights: self.weights.clone(),
+                log_prior: self.log_prior,
+            }
+        }
+    }
 }

@@ -12,6 +12,7 @@
 pub mod blob;
 pub mod bytes;
 mod error;
+pub mod finite;
 mod output;
 mod signals;
 pub mod stdio;

@@ -1,0 +1,231 @@
+//! Every floating-point value of a decoded file, looked at once: a file whose checksum holds
+//! can still carry a NaN (written by a bug, or made to pass the CRC), and a NaN in a model or a
+//! face changes every output silently. The value is walked by a [`serde::Serializer`] that
+//! writes nothing and stops at the first NaN or infinity not allowed.
+
+use serde::ser::{self, Serialize};
+
+/// What a file may hold besides finite numbers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Allowed {
+    /// Finite values only.
+    Finite,
+    /// Finite values and −∞ (log-probabilities of impossible events).
+    NegInfinity,
+}
+
+/// Why a value was refused: the first bad number and how many numbers came before it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NotFinite {
+    pub value: f64,
+    pub index: u64,
+}
+
+impl std::fmt::Display for NotFinite {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "number {} of the file is {}", self.index, self.value)
+    }
+}
+
+impl std::error::Error for NotFinite {}
+
+impl ser::Error for NotFinite {
+    fn custom<T: std::fmt::Display>(_: T) -> Self {
+        NotFinite {
+            value: f64::NAN,
+            index: u64::MAX,
+        }
+    }
+}
+
+/// Checks every `f32` and `f64` in `value`.
+///
+/// ```
+/// use mouthsync_files::finite::{check, Allowed};
+/// assert!(check(&vec![1.0f32, -2.5], Allowed::Finite).is_ok());
+/// let e = check(&(3u8, vec![0.0f64, f64::NAN]), Allowed::NegInfinity).unwrap_err();
+/// assert_eq!(e.index, 1);
+/// assert!(check(&[f64::NEG_INFINITY], Allowed::NegInfinity).is_ok());
+/// assert!(check(&[f64::NEG_INFINITY], Allowed::Finite).is_err());
+/// assert!(check(&[f64::INFINITY], Allowed::NegInfinity).is_err());
+/// ```
+///
+/// # Errors
+/// [`NotFinite`] naming the first value refused.
+pub fn check<T: Serialize + ?Sized>(value: &T, allowed: Allowed) -> Result<(), NotFinite> {
+    let mut walker = Walker { allowed, seen: 0 };
+    value.serialize(&mut walker)
+}
+
+struct Walker {
+    allowed: Allowed,
+    seen: u64,
+}
+
+impl Walker {
+    fn number(&mut self, v: f64) -> Result<(), NotFinite> {
+        let ok = v.is_finite() || (self.allowed == Allowed::NegInfinity && v == f64::NEG_INFINITY);
+        if !ok {
+            return Err(NotFinite {
+                value: v,
+                index: self.seen,
+            });
+        }
+        self.seen += 1;
+        Ok(())
+    }
+}
+
+type R = Result<(), NotFinite>;
+
+impl<'a> ser::Serializer for &'a mut Walker {
+    type Ok = ();
+    type Error = NotFinite;
+    type SerializeSeq = Self;
+    type SerializeTuple = Self;
+    type SerializeTupleStruct = Self;
+    type SerializeTupleVariant = Self;
+    type SerializeMap = Self;
+    type SerializeStruct = Self;
+    type SerializeStructVariant = Self;
+
+    fn serialize_f32(self, v: f32) -> R {
+        self.number(f64::from(v))
+    }
+    fn serialize_f64(self, v: f64) -> R {
+        self.number(v)
+    }
+    fn serialize_bool(self, _: bool) -> R {
+        Ok(())
+    }
+    fn serialize_i8(self, _: i8) -> R {
+        Ok(())
+    }
+    fn serialize_i16(self, _: i16) -> R {
+        Ok(())
+    }
+    fn serialize_i32(self, _: i32) -> R {
+        Ok(())
+    }
+    fn serialize_i64(self, _: i64) -> R {
+        Ok(())
+    }
+    fn serialize_u8(self, _: u8) -> R {
+        Ok(())
+    }
+    fn serialize_u16(self, _: u16) -> R {
+        Ok(())
+    }
+    fn serialize_u32(self, _: u32) -> R {
+        Ok(())
+    }
+    fn serialize_u64(self, _: u64) -> R {
+        Ok(())
+    }
+    fn serialize_char(self, _: char) -> R {
+        Ok(())
+    }
+    fn serialize_str(self, _: &str) -> R {
+        Ok(())
+    }
+    fn serialize_bytes(self, _: &[u8]) -> R {
+        Ok(())
+    }
+    fn serialize_none(self) -> R {
+        Ok(())
+    }
+    fn serialize_some<T: Serialize + ?Sized>(self, v: &T) -> R {
+        v.serialize(self)
+    }
+    fn serialize_unit(self) -> R {
+        Ok(())
+    }
+    fn serialize_unit_struct(self, _: &'static str) -> R {
+        Ok(())
+    }
+    fn serialize_unit_variant(self, _: &'static str, _: u32, _: &'static str) -> R {
+        Ok(())
+    }
+    fn serialize_newtype_struct<T: Serialize + ?Sized>(self, _: &'static str, v: &T) -> R {
+        v.serialize(self)
+    }
+    fn serialize_newtype_variant<T: Serialize + ?Sized>(
+        self,
+        _: &'static str,
+        _: u32,
+        _: &'static str,
+        v: &T,
+    ) -> R {
+        v.serialize(self)
+    }
+    fn serialize_seq(self, _: Option<usize>) -> Result<Self, NotFinite> {
+        Ok(self)
+    }
+    fn serialize_tuple(self, _: usize) -> Result<Self, NotFinite> {
+        Ok(self)
+    }
+    fn serialize_tuple_struct(self, _: &'static str, _: usize) -> Result<Self, NotFinite> {
+        Ok(self)
+    }
+    fn serialize_tuple_variant(
+        self,
+        _: &'static str,
+        _: u32,
+        _: &'static str,
+        _: usize,
+    ) -> Result<Self, NotFinite> {
+        Ok(self)
+    }
+    fn serialize_map(self, _: Option<usize>) -> Result<Self, NotFinite> {
+        Ok(self)
+    }
+    fn serialize_struct(self, _: &'static str, _: usize) -> Result<Self, NotFinite> {
+        Ok(self)
+    }
+    fn serialize_struct_variant(
+        self,
+        _: &'static str,
+        _: u32,
+        _: &'static str,
+        _: usize,
+    ) -> Result<Self, NotFinite> {
+        Ok(self)
+    }
+}
+
+macro_rules! compound {
+    ($trait:ident, $method:ident $(, $key:ident)?) => {
+        impl<'a> ser::$trait for &'a mut Walker {
+            type Ok = ();
+            type Error = NotFinite;
+            fn $method<T: Serialize + ?Sized>(&mut self, $($key: &'static str,)? v: &T) -> R {
+                $(let _ = $key;)?
+                v.serialize(&mut **self)
+            }
+            fn end(self) -> R {
+                Ok(())
+            }
+        }
+    };
+}
+
+compound!(SerializeSeq, serialize_element);
+compound!(SerializeTuple, serialize_element);
+compound!(SerializeTupleStruct, serialize_field);
+compound!(SerializeTupleVariant, serialize_field);
+compound!(SerializeStruct, serialize_field, key);
+compound!(SerializeStructVariant, serialize_field, key);
+
+impl<'a> ser::SerializeMap for &'a mut Walker {
+    type Ok = ();
+    type Error = NotFinite;
+    fn serialize_key<T: Serialize + ?Sized>(&mut self, k: &T) -> R {
+        k.serialize(&mut **self)
+    }
+    fn serialize_value<T: Serialize + ?Sized>(&mut self, v: &T) -> R {
+        v.serialize(&mut **self)
+    }
+    fn end(self) -> R {
+        Ok(())
+    }
+}
