@@ -261,15 +261,15 @@ async fn a_rater_in_a_real_browser_plays_answers_resumes_and_is_reported() {
         &study_dir,
         &db,
         ServeOptions {
-            admin_token: None,
+            admin_token: Some("tok".into()),
             session_size: 2,
+            ..Default::default()
         },
     )
     .unwrap();
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
     let site = format!("http://{}", listener.local_addr().unwrap());
-    let app = server.router();
-    tokio::spawn(async move { axum::serve(listener, app).await });
+    tokio::spawn(mouthsync::study::serve::run(server, listener));
 
     let profile = dir.path().join("chromium-profile");
     let (_driver, c) = start_browser(&browser, &profile).await;
@@ -277,7 +277,12 @@ async fn a_rater_in_a_real_browser_plays_answers_resumes_and_is_reported() {
         c.goto(&format!("{site}/")).await.unwrap();
         assert_eq!(c.title().await.unwrap(), "Talking-face viewer study");
         click_through(&c, Locator::Css("form[action='/start'] button")).await;
-        assert_eq!(c.title().await.unwrap(), "Clip 1 of 4");
+        assert_eq!(
+            c.title().await.unwrap(),
+            "Clip 1 of 4",
+            "{}",
+            c.source().await.unwrap()
+        );
 
         let mut given: Vec<(String, u8, bool)> = Vec::new();
         // First visit: two clips (the first session), the first one played.
@@ -324,7 +329,7 @@ async fn a_rater_in_a_real_browser_plays_answers_resumes_and_is_reported() {
         assert_eq!(c.title().await.unwrap(), "Clip 4 of 4");
 
         // The results page agrees.
-        c.goto(&format!("{site}/results")).await.unwrap();
+        c.goto(&format!("{site}/results?token=tok")).await.unwrap();
         let text = c
             .find(Locator::Css("body"))
             .await

@@ -41,10 +41,14 @@ pub enum StudyCommand {
         /// The answers database (created if missing).
         #[arg(long, default_value = "study.sqlite")]
         db: PathBuf,
-        /// Where to listen; a non-loopback address needs --admin-token.
+        /// Where to listen. Only requests naming this address (or localhost on a loopback
+        /// address) are answered; a non-loopback address needs --admin-token, and 0.0.0.0 is
+        /// refused (give the address the raters reach).
         #[arg(long, default_value = "127.0.0.1:8080")]
         addr: std::net::SocketAddr,
-        /// Token the results page (/results?token=T) asks for.
+        /// Token the results page (/results?token=T) asks for. Without it the server does
+        /// not serve /results at all (raters could read the hidden conditions there): use
+        /// `study report`.
         #[arg(long)]
         admin_token: Option<String>,
         /// Clips per session (a break page between sessions).
@@ -147,25 +151,35 @@ pub fn run(cmd: StudyCommand, warp: mouthsync::speaker::WarpChoice) -> Result<()
             admin_token,
             session_size,
         } => {
-            let server = study::serve::StudyServer::open(
-                &study_dir,
-                &db,
-                ServeOptions {
-                    admin_token,
-                    session_size,
-                },
-            )?;
+            let opts = ServeOptions {
+                admin_token,
+                session_size,
+                ..Default::default()
+            };
+            // Before anything is created or announced: a refused address leaves no database.
+            study::serve::check_address(addr, &opts)?;
             let rt = tokio::runtime::Builder::new_multi_thread()
                 .worker_threads(2)
                 .enable_all()
                 .build()
                 .context("starting the server's runtime")?;
-            note!(
-                "serving {} on http://{addr}/ (answers in {}); Ctrl-C stops",
-                study_dir.display(),
-                db.display()
-            );
-            rt.block_on(study::serve::serve(server, addr))?;
+            rt.block_on(async {
+                let listener = study::serve::bind(addr, &opts).await?;
+                let results = opts.admin_token.is_some();
+                let server = study::serve::StudyServer::open(&study_dir, &db, opts)?;
+                let at = listener.local_addr().unwrap_or(addr);
+                note!(
+                    "serving {} on http://{at}/ (answers in {}); {}; Ctrl-C stops",
+                    study_dir.display(),
+                    db.display(),
+                    if results {
+                        "results at /results?token=…"
+                    } else {
+                        "no /results without --admin-token (use `study report`)"
+                    }
+                );
+                study::serve::run(server, listener).await
+            })?;
         }
         StudyCommand::Report {
             study_dir,

@@ -1,6 +1,7 @@
 //! The study's answers in SQLite: one row per (rater, clip), so a repeated or replayed answer
 //! can never count twice, and CHECK constraints as a second guard behind the server's own
-//! validation.
+//! validation. The clips each rater's page has shown are kept too: an answer counts only for
+//! a clip its rater was shown.
 
 use super::{Result, StudyError};
 use rusqlite::{params, Connection, ErrorCode, OpenFlags, OptionalExtension};
@@ -18,6 +19,12 @@ CREATE TABLE IF NOT EXISTS answers (
     judged_real INTEGER NOT NULL CHECK (judged_real IN (0, 1)),
     session INTEGER NOT NULL CHECK (session >= 1),
     answered INTEGER NOT NULL,
+    PRIMARY KEY (rater, clip)
+);
+CREATE TABLE IF NOT EXISTS shown (
+    rater TEXT NOT NULL REFERENCES raters(id),
+    clip TEXT NOT NULL,
+    shown INTEGER NOT NULL,
     PRIMARY KEY (rater, clip)
 );
 ";
@@ -137,6 +144,31 @@ impl StudyDb {
             .query_row("SELECT COUNT(*) FROM raters WHERE id = ?1", [id], |r| {
                 r.get(0)
             })
+            .map_err(|e| self.err(e))?;
+        Ok(n > 0)
+    }
+
+    /// Notes that `rater`'s page showed `clip` (again: no change).
+    pub fn mark_shown(&self, rater: &str, clip: &str) -> Result<()> {
+        self.conn
+            .execute(
+                "INSERT INTO shown (rater, clip, shown) VALUES (?1, ?2, ?3)
+                 ON CONFLICT (rater, clip) DO NOTHING",
+                params![rater, clip, now()],
+            )
+            .map_err(|e| self.err(e))?;
+        Ok(())
+    }
+
+    /// Whether `rater`'s page has shown `clip`.
+    pub fn was_shown(&self, rater: &str, clip: &str) -> Result<bool> {
+        let n: i64 = self
+            .conn
+            .query_row(
+                "SELECT COUNT(*) FROM shown WHERE rater = ?1 AND clip = ?2",
+                [rater, clip],
+                |r| r.get(0),
+            )
             .map_err(|e| self.err(e))?;
         Ok(n > 0)
     }

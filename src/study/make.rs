@@ -154,6 +154,7 @@ pub fn make_study(
             });
         }
     }
+    equalise_sizes(out, &clips)?;
     let manifest = Manifest {
         format: 1,
         seed: opts.seed,
@@ -193,6 +194,43 @@ pub fn tracked_params(model: &ModelFile, video: &Path, per_channel: usize) -> Re
         v.extend(model.eigenlips.project(&crop, per_channel)?);
     }
     Ok(v)
+}
+
+/// Pads every clip with a trailing `free` box to one common size ([`super::common_size`]):
+/// a real mouth's clip encodes to more bytes than a synthesised one, and a rater sees the
+/// sizes in the browser. The size reached.
+pub fn equalise_sizes(study_dir: &Path, clips: &[Clip]) -> Result<u64> {
+    let paths: Vec<PathBuf> = clips
+        .iter()
+        .map(|c| clip_path(study_dir, &c.name))
+        .collect();
+    let mut sizes = Vec::with_capacity(paths.len());
+    for p in &paths {
+        sizes.push(
+            std::fs::metadata(p)
+                .map_err(|e| StudyError::io(p, e))?
+                .len(),
+        );
+    }
+    let target = super::common_size(&sizes);
+    for (p, &size) in paths.iter().zip(&sizes) {
+        let pad = super::free_box(target - size).ok_or_else(|| StudyError::BadFile {
+            path: p.clone(),
+            msg: format!("cannot pad {size} bytes to {target}"),
+        })?;
+        if pad.is_empty() {
+            continue;
+        }
+        use std::io::Write;
+        let mut f = std::fs::OpenOptions::new()
+            .append(true)
+            .open(p)
+            .map_err(|e| StudyError::io(p, e))?;
+        f.write_all(&pad)
+            .and_then(|()| f.sync_all())
+            .map_err(|e| StudyError::io(p, e))?;
+    }
+    Ok(target)
 }
 
 /// A name no clip has yet.

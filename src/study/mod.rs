@@ -4,7 +4,8 @@
 //!
 //! A study directory holds `clips/NAME.mp4` (random, meaningless names, so neither a rater nor
 //! the page source can tell the condition) and `manifest.json`, which maps each name to its
-//! utterance and condition and is never served.
+//! utterance and condition and is never served. Every clip has the same size (padded with a
+//! trailing `free` box), so a size in the rater's browser does not tell the condition either.
 
 pub mod db;
 pub mod make;
@@ -118,8 +119,23 @@ impl Manifest {
                 )));
             }
             let f = clip_path(study_dir, &c.name);
-            if !f.is_file() {
-                return Err(bad(format!("clip file {} is missing", f.display())));
+            // A link under clips/ could hand a rater any file the server can read (the
+            // manifest among them), so only regular files count.
+            match std::fs::symlink_metadata(&f) {
+                Ok(meta) if meta.file_type().is_file() => {}
+                Ok(meta) if meta.file_type().is_symlink() => {
+                    return Err(bad(format!(
+                        "clip file {} is a symbolic link: a study's clips must be regular files",
+                        f.display()
+                    )))
+                }
+                Ok(_) => {
+                    return Err(bad(format!(
+                        "clip file {} is not a regular file",
+                        f.display()
+                    )))
+                }
+                Err(_) => return Err(bad(format!("clip file {} is missing", f.display()))),
             }
         }
         if m.clips.is_empty() {
@@ -136,6 +152,39 @@ impl Manifest {
 /// `DIR/clips/NAME.mp4`.
 pub fn clip_path(study_dir: &Path, name: &str) -> PathBuf {
     study_dir.join(CLIPS).join(format!("{name}.mp4"))
+}
+
+/// The size every clip of a study is served at, given the clips' sizes: theirs if they are all
+/// equal, otherwise room for at least a `free` box ([`FREE_BOX_MIN`] bytes) after the largest,
+/// so that no clip's size tells its condition.
+pub fn common_size(sizes: &[u64]) -> u64 {
+    let max = sizes.iter().copied().max().unwrap_or(0);
+    if sizes.iter().all(|&s| s == max) {
+        max
+    } else {
+        max + FREE_BOX_MIN
+    }
+}
+
+/// The smallest ISO BMFF box: a 32-bit size and a four-letter type.
+pub const FREE_BOX_MIN: u64 = 8;
+
+/// A top-level `free` box of `len` bytes (players skip it), which pads a clip to
+/// [`common_size`]; `None` if no box has that size (1 to 7 bytes, or beyond 32-bit sizes).
+/// Zero bytes need no box: `Some` of nothing.
+pub fn free_box(len: u64) -> Option<Vec<u8>> {
+    if len == 0 {
+        return Some(Vec::new());
+    }
+    if len < FREE_BOX_MIN {
+        return None;
+    }
+    let size = u32::try_from(len).ok()?;
+    let mut b = Vec::with_capacity(len as usize);
+    b.extend_from_slice(&size.to_be_bytes());
+    b.extend_from_slice(b"free");
+    b.resize(len as usize, 0);
+    Some(b)
 }
 
 /// Clip names are [`NAME_LEN`] lowercase letters and digits: nothing a path or a page could
@@ -170,5 +219,31 @@ impl SplitMix {
             let j = self.below(i + 1);
             v.swap(i, j);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_are_made_equal_by_free_boxes() {
+        assert_eq!(common_size(&[100, 100, 100]), 100);
+        assert_eq!(common_size(&[100, 99, 40]), 108);
+        for (from, to) in [(100u64, 108u64), (99, 108), (40, 108), (108, 108)] {
+            let b = free_box(to - from).unwrap();
+            assert_eq!(from + b.len() as u64, to);
+            if !b.is_empty() {
+                assert_eq!(
+                    u32::from_be_bytes([b[0], b[1], b[2], b[3]]) as usize,
+                    b.len()
+                );
+                assert_eq!(&b[4..8], b"free");
+            }
+        }
+        for n in 1..8 {
+            assert!(free_box(n).is_none(), "{n}");
+        }
+        assert!(free_box(u64::from(u32::MAX) + 1).is_none());
     }
 }

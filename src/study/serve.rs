@@ -6,28 +6,42 @@
 //! page asks for the naturalness (1 Bad … 5 Excellent) and then "real recording or
 //! synthesised?"; both are sent in one form and stored in one transaction. The clip names are
 //! the study's random ones; the manifest that decodes them is never served.
+//!
+//! Blindness and locking to the machine: every clip is served at one size (padded with a
+//! `free` box) with no ETag or Last-Modified; a request naming any host but the bound address (DNS
+//! rebinding) gets 421, a POST from another origin 403; `/results` is served only with an
+//! admin token; an answer counts only for a clip its rater's page showed; headers must arrive
+//! within [`ServeOptions::header_timeout`]; every response carries security headers (no
+//! sniffing, no framing, no script, no referrer to other sites, nothing cached but clips and
+//! style).
 
 use super::db::{Answer, Recorded, StudyDb};
 use super::{clip_path, is_clip_name, Manifest, Result, SplitMix, StudyError};
 use axum::extract::rejection::FormRejection;
-use axum::extract::{Path as UrlPath, Query, State};
-use axum::http::{header, HeaderMap, HeaderValue, StatusCode};
+use axum::extract::{Path as UrlPath, Query, Request, State};
+use axum::http::{header, HeaderMap, HeaderName, HeaderValue, Method, StatusCode};
+use axum::middleware::{from_fn, from_fn_with_state, Next};
 use axum::response::{Html, IntoResponse, Redirect, Response};
 use axum::routing::{get, post};
 use axum::{Form, Router};
 use std::collections::HashMap;
 use std::hash::{BuildHasher, Hasher};
-use std::net::SocketAddr;
+use std::net::{IpAddr, SocketAddr};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
+use std::time::Duration;
 
 /// Settings of the server.
 #[derive(Debug, Clone)]
 pub struct ServeOptions {
-    /// When set, `/results` needs it (`?token=T` or `Authorization: Bearer T`).
+    /// The token `/results` needs (`?token=T` or `Authorization: Bearer T`); without one the
+    /// server does not serve `/results` at all (`study report` reads the database instead).
     pub admin_token: Option<String>,
     /// Clips per session, after which a break page comes.
     pub session_size: usize,
+    /// Longest a client may take to send a request's headers before the connection is closed
+    /// (a slow sender would otherwise hold a connection open for ever).
+    pub header_timeout: Duration,
 }
 
 impl Default for ServeOptions {
@@ -35,6 +49,7 @@ impl Default for ServeOptions {
         ServeOptions {
             admin_token: None,
             session_size: 10,
+            header_timeout: Duration::from_secs(10),
         }
     }
 }
@@ -45,6 +60,8 @@ pub struct StudyServer {
     manifest: Manifest,
     db: Mutex<StudyDb>,
     opts: ServeOptions,
+    /// The size every clip is served at ([`super::common_size`] of the files at start-up).
+    clip_size: u64,
     /// Randomly keyed per process: rater ids come from hashing a counter with it.
     id_keys: std::collections::hash_map::RandomState,
     counter: std::sync::atomic::AtomicU64,
@@ -64,20 +81,37 @@ impl StudyServer {
         if opts.admin_token.as_deref().is_some_and(str::is_empty) {
             return Err(StudyError::Invalid("the admin token is empty".into()));
         }
+        if opts.header_timeout.is_zero() {
+            return Err(StudyError::Invalid(
+                "the header timeout must be above zero".into(),
+            ));
+        }
         let manifest = Manifest::load(study_dir)?;
+        let mut sizes = Vec::with_capacity(manifest.clips.len());
+        for c in &manifest.clips {
+            let p = clip_path(study_dir, &c.name);
+            sizes.push(
+                std::fs::symlink_metadata(&p)
+                    .map_err(|e| StudyError::io(&p, e))?
+                    .len(),
+            );
+        }
+        let clip_size = super::common_size(&sizes);
         let db = StudyDb::open(db)?;
         Ok(StudyServer {
             dir: study_dir.to_path_buf(),
             manifest,
             db: Mutex::new(db),
             opts,
+            clip_size,
             id_keys: Default::default(),
             counter: Default::default(),
         })
     }
 
-    /// The routes, for [`serve`] or to drive in-process.
-    pub fn router(self) -> Router {
+    /// The routes, for [`run`] or to drive in-process: `addr` is the address the server is
+    /// reached at, the only host (with `localhost` on a loopback address) requests may name.
+    pub fn router(self, addr: SocketAddr) -> Router {
         Router::new()
             .route("/", get(index))
             .route("/start", post(start))
@@ -85,7 +119,11 @@ impl StudyServer {
             .route("/answer", post(answer))
             .route("/clips/{file}", get(clip_file))
             .route("/results", get(results))
+            .route("/style.css", get(style))
+            .fallback(not_found)
             .with_state(Arc::new(self))
+            .layer(from_fn_with_state(Arc::new(Site::new(addr)), guard))
+            .layer(from_fn(security_headers))
     }
 
     fn new_rater_id(&self) -> String {
@@ -139,20 +177,195 @@ impl StudyServer {
     }
 }
 
-/// Serves the study on `addr` until the process ends. A non-loopback address needs an admin
-/// token: the results page would otherwise be open to the network.
-pub async fn serve(server: StudyServer, addr: SocketAddr) -> Result<()> {
-    if !addr.ip().is_loopback() && server.opts.admin_token.is_none() {
+/// Checks an address to serve on, before anything is created: a non-loopback address needs
+/// an admin token (the network would otherwise reach the server with nothing to guard it), and
+/// an unspecified one (`0.0.0.0`, `::`) is refused, since requests are accepted only when
+/// they name the bound address.
+pub fn check_address(addr: SocketAddr, opts: &ServeOptions) -> Result<()> {
+    if !addr.ip().is_loopback() && opts.admin_token.is_none() {
         return Err(StudyError::Invalid(format!(
             "{addr} is not a loopback address: give --admin-token so the results are not public"
         )));
     }
-    let listener = tokio::net::TcpListener::bind(addr)
+    if addr.ip().is_unspecified() {
+        return Err(StudyError::Invalid(format!(
+            "{addr} is not one address: give the address raters reach (e.g. this machine's \
+             192.168.x.y:8080), the only host the server answers to"
+        )));
+    }
+    Ok(())
+}
+
+/// Checks `addr` ([`check_address`]) and listens on it.
+pub async fn bind(addr: SocketAddr, opts: &ServeOptions) -> Result<tokio::net::TcpListener> {
+    check_address(addr, opts)?;
+    tokio::net::TcpListener::bind(addr)
         .await
-        .map_err(|e| StudyError::Invalid(format!("cannot listen on {addr}: {e}")))?;
-    axum::serve(listener, server.router())
-        .await
-        .map_err(|e| StudyError::Invalid(format!("server on {addr}: {e}")))
+        .map_err(|e| StudyError::Invalid(format!("cannot listen on {addr}: {e}")))
+}
+
+/// Serves the study on `listener` (from [`bind`]) until the process ends: HTTP/1.1, each
+/// connection closed if a request's headers take longer than the header timeout.
+pub async fn run(server: StudyServer, listener: tokio::net::TcpListener) -> Result<()> {
+    let addr = listener
+        .local_addr()
+        .map_err(|e| StudyError::Invalid(format!("the server's address: {e}")))?;
+    let timeout = server.opts.header_timeout;
+    let app = server.router(addr);
+    loop {
+        let stream = match listener.accept().await {
+            Ok((s, _)) => s,
+            Err(e) => {
+                // Out of file descriptors or a connection reset before it was taken: the
+                // listener itself is fine, so wait a moment rather than spin or stop.
+                mouthsync_files::note!("study server: accepting a connection: {e}");
+                tokio::time::sleep(Duration::from_millis(100)).await;
+                continue;
+            }
+        };
+        let service = hyper_util::service::TowerToHyperService::new(app.clone());
+        tokio::spawn(async move {
+            let mut b = hyper::server::conn::http1::Builder::new();
+            b.timer(hyper_util::rt::TokioTimer::new())
+                .header_read_timeout(timeout);
+            // A client that goes away or sends garbage ends only its own connection.
+            let _ = b
+                .serve_connection(hyper_util::rt::TokioIo::new(stream), service)
+                .await;
+        });
+    }
+}
+
+/// [`bind`] and [`run`].
+pub async fn serve(server: StudyServer, addr: SocketAddr) -> Result<()> {
+    let listener = bind(addr, &server.opts).await?;
+    run(server, listener).await
+}
+
+/// The hosts and origins a request may name: the bound address, and `localhost` with its port
+/// when that is a loopback address.
+#[derive(Debug)]
+struct Site {
+    hosts: Vec<String>,
+    origins: Vec<String>,
+}
+
+impl Site {
+    fn new(addr: SocketAddr) -> Self {
+        let port = addr.port();
+        let mut names = vec![match addr.ip() {
+            IpAddr::V4(ip) => ip.to_string(),
+            IpAddr::V6(ip) => format!("[{ip}]"),
+        }];
+        if addr.ip().is_loopback() {
+            names.push("localhost".into());
+        }
+        let mut hosts: Vec<String> = names.iter().map(|n| format!("{n}:{port}")).collect();
+        if port == 80 {
+            hosts.extend(names);
+        }
+        let origins = hosts.iter().map(|h| format!("http://{h}")).collect();
+        Site { hosts, origins }
+    }
+
+    fn host_ok(&self, host: &str) -> bool {
+        self.hosts.iter().any(|h| h.eq_ignore_ascii_case(host))
+    }
+
+    fn origin_ok(&self, origin: &str) -> bool {
+        self.origins.iter().any(|o| o.eq_ignore_ascii_case(origin))
+    }
+}
+
+/// Refuses a request addressed to another host (a page elsewhere that rebinds its name to this
+/// machine names its own host) and a state-changing request from another origin.
+async fn guard(State(site): State<Arc<Site>>, req: Request, next: Next) -> Response {
+    let host = req
+        .headers()
+        .get(header::HOST)
+        .map(|v| v.to_str().unwrap_or(""));
+    let authority = req.uri().authority().map(|a| a.as_str());
+    let addressed_here = match (host, authority) {
+        (Some(h), a) => site.host_ok(h) && a.is_none_or(|a| site.host_ok(a)),
+        (None, Some(a)) => site.host_ok(a),
+        (None, None) => false,
+    };
+    if !addressed_here {
+        return fail(
+            StatusCode::MISDIRECTED_REQUEST,
+            "This server answers only requests addressed to it by its own address.",
+        );
+    }
+    if !matches!(*req.method(), Method::GET | Method::HEAD) {
+        let h = req.headers();
+        let foreign_origin = h
+            .get(header::ORIGIN)
+            .is_some_and(|o| !o.to_str().is_ok_and(|o| site.origin_ok(o)));
+        // Browsers name the requesting site here even where they send no Origin.
+        let foreign_site = h
+            .get("sec-fetch-site")
+            .is_some_and(|v| !matches!(v.to_str(), Ok("same-origin") | Ok("none")));
+        if foreign_origin || foreign_site {
+            return fail(
+                StatusCode::FORBIDDEN,
+                "Answers are taken only from the study's own pages.",
+            );
+        }
+    }
+    next.run(req).await
+}
+
+/// Headers every response carries: no MIME sniffing, no framing (clickjacking), no scripts or
+/// foreign resources, no referrer to other sites (the token of `/results?token=T` stays here;
+/// `no-referrer` would make browsers send `Origin: null` on the study's own form posts, which
+/// the origin check must refuse), clips not embeddable by other sites, and nothing cached
+/// unless the handler says so.
+async fn security_headers(req: Request, next: Next) -> Response {
+    let mut resp = next.run(req).await;
+    let h = resp.headers_mut();
+    let fixed: [(HeaderName, &'static str); 5] = [
+        (header::X_CONTENT_TYPE_OPTIONS, "nosniff"),
+        (header::X_FRAME_OPTIONS, "DENY"),
+        (header::REFERRER_POLICY, "same-origin"),
+        (header::CONTENT_SECURITY_POLICY, CSP),
+        (
+            HeaderName::from_static("cross-origin-resource-policy"),
+            "same-origin",
+        ),
+    ];
+    for (k, v) in fixed {
+        h.insert(k, HeaderValue::from_static(v));
+    }
+    h.entry(header::CACHE_CONTROL)
+        .or_insert(HeaderValue::from_static("no-store"));
+    resp
+}
+
+/// The pages have no script, one style sheet of their own and the clips.
+pub const CSP: &str = "default-src 'none'; style-src 'self'; media-src 'self'; \
+form-action 'self'; frame-ancestors 'none'; base-uri 'none'";
+
+const STYLE: &str = "body{font-family:sans-serif;max-width:46em;margin:2em auto;padding:0 1em;line-height:1.4}\
+video{max-width:100%;background:#000}fieldset{margin:1em 0}label{margin-right:1.2em;white-space:nowrap}\
+button{font-size:1.1em;padding:.4em 1.2em}table{border-collapse:collapse}td,th{border:1px solid #999;padding:.2em .6em;text-align:right}\
+.err{color:#a00}\n";
+
+async fn style() -> Response {
+    (
+        [
+            (header::CONTENT_TYPE, "text/css; charset=utf-8"),
+            (header::CACHE_CONTROL, "private, max-age=3600"),
+        ],
+        STYLE,
+    )
+        .into_response()
+}
+
+async fn not_found() -> Response {
+    fail(
+        StatusCode::NOT_FOUND,
+        "There is no such page in this study.",
+    )
 }
 
 type App = State<Arc<StudyServer>>;
@@ -179,10 +392,7 @@ fn page(title: &str, body: &str) -> Html<String> {
     Html(format!(
         "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
 <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
-<title>{t}</title><style>body{{font-family:sans-serif;max-width:46em;margin:2em auto;padding:0 1em;line-height:1.4}}\
-video{{max-width:100%;background:#000}}fieldset{{margin:1em 0}}label{{margin-right:1.2em;white-space:nowrap}}\
-button{{font-size:1.1em;padding:.4em 1.2em}}table{{border-collapse:collapse}}td,th{{border:1px solid #999;padding:.2em .6em;text-align:right}}\
-.err{{color:#a00}}</style></head><body><h1>{t}</h1>\n{body}\n</body></html>\n",
+<title>{t}</title><link rel=\"stylesheet\" href=\"/style.css\"></head><body><h1>{t}</h1>\n{body}\n</body></html>\n",
         t = esc(title)
     ))
 }
@@ -201,12 +411,20 @@ fn fail(status: StatusCode, msg: &str) -> Response {
         .into_response()
 }
 
+/// A server-side failure: the details (paths among them) go to the operator's log, the rater
+/// sees what it means for them.
 fn internal(e: StudyError) -> Response {
     mouthsync_files::note!("study server: {e}");
-    fail(
-        StatusCode::INTERNAL_SERVER_ERROR,
-        &format!("The study could not record or read answers: {e}"),
-    )
+    let msg = match e {
+        StudyError::LockedDb { .. } => {
+            "The answers database is locked by another process: try again in a moment."
+        }
+        StudyError::ReadOnlyDb { .. } => {
+            "The answers database cannot be written: please tell the study's organiser."
+        }
+        _ => "The study could not read or record this; the organiser's log says why.",
+    };
+    fail(StatusCode::INTERNAL_SERVER_ERROR, msg)
 }
 
 async fn index(State(app): App, headers: HeaderMap) -> Response {
@@ -303,6 +521,9 @@ async fn next(
         .into_response();
     }
     let name = &app.manifest.clips[i].name;
+    if let Err(e) = app.db().mark_shown(&rater, name) {
+        return internal(e);
+    }
     let scores = [
         (1, "Bad"),
         (2, "Poor"),
@@ -402,9 +623,24 @@ async fn answer(
     }
     let mut db = app.db();
     let done = match db.answered(&rater) {
-        Ok(d) => d.len(),
+        Ok(d) => d,
         Err(e) => return internal(e),
     };
+    // An answer to a clip the rater's page never showed (a guess at a name, another rater's
+    // clip) would count a judgement of nothing seen.
+    if !done.contains(&clip) {
+        match db.was_shown(&rater, &clip) {
+            Ok(true) => {}
+            Ok(false) => {
+                return fail(
+                    StatusCode::CONFLICT,
+                    "This clip has not been shown to you: answer the clip on your page.",
+                )
+            }
+            Err(e) => return internal(e),
+        }
+    }
+    let done = done.len();
     let a = Answer {
         rater,
         clip,
@@ -434,9 +670,11 @@ async fn clip_file(
         );
     }
     let path = clip_path(&app.dir, name);
-    let bytes = match tokio::fs::read(&path).await {
-        Ok(b) => b,
-        Err(e) => return internal(StudyError::io(&path, e)),
+    let size = app.clip_size;
+    let bytes = match tokio::task::spawn_blocking(move || read_clip(&path, size)).await {
+        Ok(Ok(b)) => b,
+        Ok(Err(e)) => return internal(e),
+        Err(e) => return internal(StudyError::Invalid(format!("reading a clip: {e}"))),
     };
     let len = bytes.len();
     let base = [
@@ -464,6 +702,47 @@ async fn clip_file(
     (StatusCode::OK, base, bytes).into_response()
 }
 
+/// A clip's bytes padded to `size` ([`super::free_box`]). Only a regular file is read: a link
+/// put under `clips/` after start-up (checked against the file opened, so not by a race
+/// either) is refused, as is a clip grown past the common size.
+fn read_clip(path: &Path, size: u64) -> Result<Vec<u8>> {
+    use std::io::Read;
+    let io = |e| StudyError::io(path, e);
+    let bad = |msg: String| StudyError::BadFile {
+        path: path.to_path_buf(),
+        msg,
+    };
+    let link = std::fs::symlink_metadata(path).map_err(io)?;
+    if !link.file_type().is_file() {
+        return Err(bad(
+            "not a regular file (a symbolic link?): not served".into()
+        ));
+    }
+    let mut f = std::fs::File::open(path).map_err(io)?;
+    let opened = f.metadata().map_err(io)?;
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        if (opened.dev(), opened.ino()) != (link.dev(), link.ino()) {
+            return Err(bad("replaced while being opened: not served".into()));
+        }
+    }
+    let mut bytes = Vec::with_capacity(usize::try_from(size).unwrap_or(0));
+    f.read_to_end(&mut bytes).map_err(io)?;
+    let pad = size
+        .checked_sub(bytes.len() as u64)
+        .and_then(super::free_box)
+        .ok_or_else(|| {
+            bad(format!(
+                "{} bytes, which cannot be served at the study's common size of {size} \
+                 (changed since the server started? restart it)",
+                bytes.len()
+            ))
+        })?;
+    bytes.extend_from_slice(&pad);
+    Ok(bytes)
+}
+
 /// A single `bytes=a-b`, `bytes=a-` or `bytes=-n` range within `len` bytes, inclusive.
 fn parse_range(s: &str, len: usize) -> Option<(usize, usize)> {
     let spec = s.trim().strip_prefix("bytes=")?;
@@ -487,18 +766,25 @@ async fn results(
     headers: HeaderMap,
     Query(q): Query<HashMap<String, String>>,
 ) -> Response {
-    if let Some(token) = &app.opts.admin_token {
-        let bearer = headers
-            .get(header::AUTHORIZATION)
-            .and_then(|v| v.to_str().ok())
-            .and_then(|v| v.strip_prefix("Bearer "));
-        let given = q.get("token").map(String::as_str).or(bearer);
-        if !given.is_some_and(|g| constant_time_eq(g.as_bytes(), token.as_bytes())) {
-            return fail(
-                StatusCode::UNAUTHORIZED,
-                "The results need the admin token (?token=T).",
-            );
-        }
+    // Without a token the page would show any rater the hidden conditions of the clips they
+    // answered: it is not served at all.
+    let Some(token) = &app.opts.admin_token else {
+        return fail(
+            StatusCode::FORBIDDEN,
+            "The results page is off: the server was started without --admin-token \
+             (`mouthsync study report` gives the results).",
+        );
+    };
+    let bearer = headers
+        .get(header::AUTHORIZATION)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.strip_prefix("Bearer "));
+    let given = q.get("token").map(String::as_str).or(bearer);
+    if !given.is_some_and(|g| constant_time_eq(g.as_bytes(), token.as_bytes())) {
+        return fail(
+            StatusCode::UNAUTHORIZED,
+            "The results need the admin token (?token=T).",
+        );
     }
     let answers = match app.db().answers() {
         Ok(a) => a,
@@ -528,6 +814,49 @@ mod tests {
         assert_eq!(parse_range("bytes=5-2", 100), None);
         assert_eq!(parse_range("bytes=0-1,3-4", 100), None);
         assert_eq!(parse_range("items=0-1", 100), None);
+    }
+
+    #[test]
+    fn only_the_bound_address_is_this_site() {
+        let lo = Site::new("127.0.0.1:8080".parse().unwrap());
+        for h in ["127.0.0.1:8080", "localhost:8080", "LOCALHOST:8080"] {
+            assert!(lo.host_ok(h), "{h}");
+        }
+        for h in [
+            "127.0.0.1",
+            "127.0.0.1:80",
+            "localhost",
+            "evil.example:8080",
+            "",
+        ] {
+            assert!(!lo.host_ok(h), "{h}");
+        }
+        assert!(lo.origin_ok("http://localhost:8080"));
+        assert!(!lo.origin_ok("https://localhost:8080"));
+        assert!(!lo.origin_ok("null"));
+        let v6 = Site::new("[::1]:80".parse().unwrap());
+        for h in ["[::1]:80", "[::1]", "localhost"] {
+            assert!(v6.host_ok(h), "{h}");
+        }
+        let lan = Site::new("192.0.2.7:8000".parse().unwrap());
+        assert!(lan.host_ok("192.0.2.7:8000"));
+        assert!(!lan.host_ok("localhost:8000"));
+    }
+
+    #[test]
+    fn addresses_are_checked_before_anything_is_made() {
+        let token = ServeOptions {
+            admin_token: Some("t".into()),
+            ..Default::default()
+        };
+        let none = ServeOptions::default();
+        let ok = |a: &str, o: &ServeOptions| check_address(a.parse().unwrap(), o).is_ok();
+        assert!(ok("127.0.0.1:0", &none));
+        assert!(ok("[::1]:8080", &none));
+        assert!(!ok("192.0.2.7:8000", &none));
+        assert!(ok("192.0.2.7:8000", &token));
+        assert!(!ok("0.0.0.0:8000", &token));
+        assert!(!ok("[::]:8000", &token));
     }
 
     #[test]
