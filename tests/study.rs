@@ -1267,11 +1267,12 @@ async fn talk(
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_client_slow_to_send_its_headers_is_cut_off() {
+async fn a_client_slow_to_send_its_request_is_cut_off() {
     let dir = tempfile::tempdir().unwrap();
     fake_study(dir.path());
     let opts = ServeOptions {
         header_timeout: std::time::Duration::from_millis(500),
+        request_timeout: std::time::Duration::from_millis(500),
         ..Default::default()
     };
     let listener = mouthsync::study::serve::bind("127.0.0.1:0".parse().unwrap(), &opts)
@@ -1308,6 +1309,40 @@ async fn a_client_slow_to_send_its_headers_is_cut_off() {
     )
     .await;
     assert!(closed, "a slow client kept its connection for 5 s");
+    assert!(
+        t0.elapsed() < std::time::Duration::from_secs(3),
+        "{:?}",
+        t0.elapsed()
+    );
+    // A kept-alive connection that sends nothing more is closed as well.
+    let t0 = std::time::Instant::now();
+    let (reply, closed) = talk(
+        at,
+        format!("GET / HTTP/1.1\r\nHost: {at}\r\n\r\n").as_bytes(),
+        std::time::Duration::from_secs(5),
+    )
+    .await;
+    assert!(reply.starts_with("HTTP/1.1 200"), "{reply}");
+    assert!(closed, "an idle kept-alive connection stayed open for 5 s");
+    // Whole headers, then a body that never comes: 408, and the connection closed.
+    let t0 = std::time::Instant::now();
+    let (reply, closed) = talk(
+        at,
+        format!(
+            "POST /answer HTTP/1.1\r\nHost: {at}\r\nContent-Type: application/x-www-form-urlencoded\r\n\
+             Content-Length: 100\r\n\r\nx="
+        )
+        .as_bytes(),
+        std::time::Duration::from_secs(5),
+    )
+    .await;
+    assert!(reply.starts_with("HTTP/1.1 408"), "{reply}");
+    assert!(closed, "a slow body kept its connection for 5 s");
+    assert!(
+        t0.elapsed() < std::time::Duration::from_secs(3),
+        "{:?}",
+        t0.elapsed()
+    );
     assert!(
         t0.elapsed() < std::time::Duration::from_secs(3),
         "{:?}",

@@ -11,7 +11,8 @@
 //! `free` box) with no ETag or Last-Modified; a request naming any host but the bound address (DNS
 //! rebinding) gets 421, a POST from another origin 403; `/results` is served only with an
 //! admin token; an answer counts only for a clip its rater's page showed; headers must arrive
-//! within [`ServeOptions::header_timeout`]; every response carries security headers (no
+//! within [`ServeOptions::header_timeout`] and a request be handled (its body read) within
+//! [`ServeOptions::request_timeout`]; every response carries security headers (no
 //! sniffing, no framing, no script, no referrer to other sites, nothing cached but clips and
 //! style).
 
@@ -42,6 +43,9 @@ pub struct ServeOptions {
     /// Longest a client may take to send a request's headers before the connection is closed
     /// (a slow sender would otherwise hold a connection open for ever).
     pub header_timeout: Duration,
+    /// Longest a request may take once its headers are in, its body read included (a slow
+    /// body would hold a connection as slow headers do); 408 after it.
+    pub request_timeout: Duration,
 }
 
 impl Default for ServeOptions {
@@ -50,6 +54,7 @@ impl Default for ServeOptions {
             admin_token: None,
             session_size: 10,
             header_timeout: Duration::from_secs(10),
+            request_timeout: Duration::from_secs(30),
         }
     }
 }
@@ -81,9 +86,9 @@ impl StudyServer {
         if opts.admin_token.as_deref().is_some_and(str::is_empty) {
             return Err(StudyError::Invalid("the admin token is empty".into()));
         }
-        if opts.header_timeout.is_zero() {
+        if opts.header_timeout.is_zero() || opts.request_timeout.is_zero() {
             return Err(StudyError::Invalid(
-                "the header timeout must be above zero".into(),
+                "the header and request timeouts must be above zero".into(),
             ));
         }
         let manifest = Manifest::load(study_dir)?;
@@ -112,6 +117,7 @@ impl StudyServer {
     /// The routes, for [`run`] or to drive in-process: `addr` is the address the server is
     /// reached at, the only host (with `localhost` on a loopback address) requests may name.
     pub fn router(self, addr: SocketAddr) -> Router {
+        let timeout = self.opts.request_timeout;
         Router::new()
             .route("/", get(index))
             .route("/start", post(start))
@@ -123,6 +129,7 @@ impl StudyServer {
             .fallback(not_found)
             .with_state(Arc::new(self))
             .layer(from_fn_with_state(Arc::new(Site::new(addr)), guard))
+            .layer(from_fn_with_state(timeout, time_limit))
             .layer(from_fn(security_headers))
     }
 
@@ -313,6 +320,22 @@ async fn guard(State(site): State<Arc<Site>>, req: Request, next: Next) -> Respo
         }
     }
     next.run(req).await
+}
+
+/// A request not handled within the request timeout gets 408 and its connection closed.
+async fn time_limit(State(limit): State<Duration>, req: Request, next: Next) -> Response {
+    match tokio::time::timeout(limit, next.run(req)).await {
+        Ok(resp) => resp,
+        Err(_) => {
+            let mut resp = fail(
+                StatusCode::REQUEST_TIMEOUT,
+                "The request took too long to arrive.",
+            );
+            resp.headers_mut()
+                .insert(header::CONNECTION, HeaderValue::from_static("close"));
+            resp
+        }
+    }
 }
 
 /// Headers every response carries: no MIME sniffing, no framing (clickjacking), no scripts or
