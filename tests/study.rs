@@ -1324,6 +1324,11 @@ async fn a_client_slow_to_send_its_request_is_cut_off() {
     .await;
     assert!(reply.starts_with("HTTP/1.1 200"), "{reply}");
     assert!(closed, "an idle kept-alive connection stayed open for 5 s");
+    assert!(
+        t0.elapsed() < std::time::Duration::from_secs(3),
+        "{:?}",
+        t0.elapsed()
+    );
     // Whole headers, then a body that never comes: 408, and the connection closed.
     let t0 = std::time::Instant::now();
     let (reply, closed) = talk(
@@ -1338,11 +1343,6 @@ async fn a_client_slow_to_send_its_request_is_cut_off() {
     .await;
     assert!(reply.starts_with("HTTP/1.1 408"), "{reply}");
     assert!(closed, "a slow body kept its connection for 5 s");
-    assert!(
-        t0.elapsed() < std::time::Duration::from_secs(3),
-        "{:?}",
-        t0.elapsed()
-    );
     assert!(
         t0.elapsed() < std::time::Duration::from_secs(3),
         "{:?}",
