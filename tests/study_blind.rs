@@ -139,12 +139,16 @@ async fn a_classifier_on_clip_size_is_at_chance() {
     let pair_content = larger_is_real(&utterances, &content, &real);
     let pairs = shape.len() as f64;
     let pair_chance = 0.5 + 2.0 * (0.25 / pairs).sqrt();
+    let overhead = served.iter().sum::<u64>() as f64 / content.iter().sum::<u64>() as f64 - 1.0;
     eprintln!(
         "best size threshold on {} clips: {acc_served:.3} on the served sizes, \
          {acc_content:.3} on the encoded content (chance allows {chance:.3}); \
          \"the larger of an utterance's two is real\" on {pairs} utterances: {pair_served:.3} \
-         served, {pair_content:.3} encoded (chance allows {pair_chance:.3})",
-        served.len()
+         served, {pair_content:.3} encoded (chance allows {pair_chance:.3}); every clip {} \
+         bytes, {:.1} % more than encoded",
+        served.len(),
+        served[0],
+        100.0 * overhead
     );
     assert!(served.iter().all(|&s| s == served[0]), "{served:?}");
     // The study directory itself is blind too: `make` padded the files, the server had

@@ -8,13 +8,12 @@
 //! the study's random ones; the manifest that decodes them is never served.
 //!
 //! Blindness and locking to the machine: every clip is served at one size (padded with a
-//! `free` box) with no ETag or Last-Modified; a request naming any host but the bound address (DNS
-//! rebinding) gets 421, a POST from another origin 403; `/results` is served only with an
+//! `free` box) with no ETag or Last-Modified; a request naming any host but the bound address
+//! (DNS rebinding) gets 421, a POST from another origin 403; `/results` is served only with an
 //! admin token; an answer counts only for a clip its rater's page showed; headers must arrive
 //! within [`ServeOptions::header_timeout`] and a request be handled (its body read) within
-//! [`ServeOptions::request_timeout`]; every response carries security headers (no
-//! sniffing, no framing, no script, no referrer to other sites, nothing cached but clips and
-//! style).
+//! [`ServeOptions::request_timeout`]; every response carries security headers (no sniffing, no
+//! framing, no script, no referrer to other sites, nothing cached but clips and style).
 
 use super::db::{Answer, Recorded, StudyDb};
 use super::{clip_path, is_clip_name, Manifest, Result, SplitMix, StudyError};
