@@ -1,7 +1,9 @@
 //! The viewer study in a real browser: headless Chromium driven through chromedriver
 //! (WebDriver, by fantoccini) against the study server on a loopback port. A rater starts,
 //! plays a clip, answers, leaves, comes back and resumes, answers more, and `study report`
-//! then counts exactly those answers.
+//! then counts exactly those answers. The same browser then opens the study under another
+//! site's name rebound to 127.0.0.1 (refused, 421) and submits a form of another origin to it
+//! (refused, 403, nothing stored).
 //!
 //! Needs Debian's `chromium` and `chromium-driver` (.ci/run installs them); `CHROMIUM` and
 //! `CHROMEDRIVER` override the paths.
@@ -91,6 +93,8 @@ async fn start_browser(b: &Browser, profile: &Path) -> (Driver, Client) {
                 "--disable-sync",
                 "--autoplay-policy=no-user-gesture-required",
                 "--window-size=900,1000",
+                // A name of another site that resolves to this machine, as DNS rebinding makes it.
+                "--host-resolver-rules=MAP rebound.test 127.0.0.1",
                 format!("--user-data-dir={}", profile.display()),
             ],
         },
@@ -338,6 +342,56 @@ async fn a_rater_in_a_real_browser_plays_answers_resumes_and_is_reported() {
             .await
             .unwrap();
         assert!(text.contains("3 answers from 1 rater"), "{text}");
+
+        // The study's clip 4, on screen again for the attacks below to name.
+        c.goto(&format!("{site}/next")).await.unwrap();
+        let clip4 = shown_clip(&c).await;
+        let body = |c: &Client| {
+            let c = c.clone();
+            async move {
+                c.find(Locator::Css("body"))
+                    .await
+                    .unwrap()
+                    .text()
+                    .await
+                    .unwrap()
+            }
+        };
+        // A page of another site whose name was rebound to 127.0.0.1: the browser sends that
+        // name, and the server answers nothing but the refusal.
+        let port = site.rsplit(':').next().unwrap();
+        for path in ["/", "/results?token=tok"] {
+            c.goto(&format!("http://rebound.test:{port}{path}"))
+                .await
+                .unwrap();
+            let text = body(&c).await;
+            assert!(
+                text.contains("addressed to it by its own address"),
+                "{path}: {text}"
+            );
+            assert!(!text.contains("answers from"), "{text}");
+        }
+        // A form on another origin posting an answer here, as the browser sends it.
+        let other = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+        let other_site = format!("http://{}", other.local_addr().unwrap());
+        let form = format!(
+            "<!doctype html><title>Elsewhere</title><form method=\"post\" action=\"{site}/answer\">\
+             <input name=\"clip\" value=\"{clip4}\"><input name=\"score\" value=\"1\">\
+             <input name=\"judged\" value=\"real\"><button>Go</button></form>"
+        );
+        let elsewhere = axum::Router::new().route(
+            "/",
+            axum::routing::get(move || async move { axum::response::Html(form) }),
+        );
+        tokio::spawn(async move { axum::serve(other, elsewhere).await });
+        c.goto(&format!("{other_site}/")).await.unwrap();
+        assert_eq!(c.title().await.unwrap(), "Elsewhere");
+        click_through(&c, Locator::Css("button")).await;
+        let text = body(&c).await;
+        assert!(
+            text.contains("Answers are taken only from the study's own pages"),
+            "{text}"
+        );
         given
     }
     .await;
