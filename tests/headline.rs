@@ -18,13 +18,44 @@ use mouthsync::study::report::mean_ci95;
 use std::path::Path;
 
 /// Dev PNME (%) of the shipped models, as docs/results.md reports them ("s1's held-out
-/// figures"), to the third decimal.
-const PNME_AVPM: f64 = 5.007;
-const PNME_AVTM: f64 = 4.845;
-const PNME_AVAM: f64 = 4.559;
+/// figures"), to the third decimal: the one source of these figures, and how docs/results.md
+/// writes each (checked below).
+const PNME_AVPM: (f64, &str) = (5.007, "5.007");
+const PNME_AVTM: (f64, &str) = (4.845, "4.845");
+const PNME_AVAM: (f64, &str) = (4.559, "4.559");
 /// The HMMs with the AVAM's visual family (its network, per-state corrections).
-const PNME_AVPM_NET: f64 = 4.523;
-const PNME_AVTM_NET: f64 = 4.492;
+const PNME_AVPM_NET: (f64, &str) = (4.523, "4.52");
+const PNME_AVTM_NET: (f64, &str) = (4.492, "4.49");
+/// How far a figure may come out above its documented value: the third decimal's rounding and
+/// the last bits of floating point that other machines' libm give. The evaluation is
+/// deterministic, so anything more is a regression; a lower figure is an improvement that
+/// docs/results.md should then report.
+const PNME_SLACK: f64 = 0.0006;
+
+#[test]
+fn the_pinned_figures_are_the_documented_ones() {
+    let docs =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/results.md"))
+            .unwrap();
+    for (value, written) in [
+        PNME_AVPM,
+        PNME_AVTM,
+        PNME_AVAM,
+        PNME_AVPM_NET,
+        PNME_AVTM_NET,
+    ] {
+        assert!(
+            docs.contains(written),
+            "docs/results.md does not report {value} as {written}"
+        );
+        let decimals = written.split('.').nth(1).map_or(0, str::len);
+        assert_eq!(
+            format!("{value:.decimals$}"),
+            written,
+            "{value} is not written {written}"
+        );
+    }
+}
 
 #[test]
 fn shipped_models_reproduce_the_dev_pnme_table() {
@@ -60,10 +91,14 @@ fn shipped_models_reproduce_the_dev_pnme_table() {
         (pnme[3], PNME_AVPM_NET, "AVPM-net"),
         (pnme[4], PNME_AVTM_NET, "AVTM-net"),
     ] {
+        let want = want.0;
         assert!(
-            (got - want).abs() < 0.001,
-            "{name} dev PNME {got:.4} % where docs/results.md reports {want:.3} %"
+            got <= want + PNME_SLACK,
+            "{name} dev PNME {got:.4} % is worse than the {want:.3} % docs/results.md reports"
         );
+        if got < want - PNME_SLACK {
+            eprintln!("{name}: {got:.4} % improves on the documented {want:.3} %: update the docs");
+        }
     }
     // Per-utterance paired differences: each better system is better outside noise.
     let per_utt = |i: usize| &ev.systems[i].2.pnme_utt;

@@ -279,16 +279,7 @@ impl<'a> Search<'a> {
                     };
                 }
             } else {
-                for &(u, w) in &graph.preds[vi] {
-                    let e = self.exit[u as usize];
-                    if e.score + w > entry.score {
-                        entry = Token {
-                            score: e.score + w,
-                            acoustic: e.acoustic,
-                            rec: e.rec,
-                        };
-                    }
-                }
+                entry = self.best_exit(&graph.preds[vi]);
             }
             if entry.score > f32::NEG_INFINITY {
                 self.recs.push((v, t as u32, entry.rec, entry.acoustic));
@@ -367,6 +358,21 @@ impl<'a> Search<'a> {
         Ok(())
     }
 
+    /// The best of the units' exits last frame, each with the weight of its arc.
+    fn best_exit(&self, arcs: &[(u32, f32)]) -> Token {
+        let mut best = NONE;
+        for &(u, w) in arcs {
+            let e = self.exit[u as usize];
+            if e.score + w > best.score {
+                best = Token {
+                    score: e.score + w,
+                    ..e
+                };
+            }
+        }
+        best
+    }
+
     /// Drops the segment records no live token leads back to, so that memory follows the
     /// paths still in the beam (and the history they share), not the input's length.
     fn compact(&mut self) {
@@ -412,17 +418,7 @@ impl<'a> Search<'a> {
 
     /// The best path ending at the last frame, `n` frames in all.
     fn finish(self, n: usize) -> Result<Path> {
-        let mut fin = NONE;
-        for &(u, w) in &self.graph.finals {
-            let e = self.exit[u as usize];
-            if e.score + w > fin.score {
-                fin = Token {
-                    score: e.score + w,
-                    acoustic: e.acoustic,
-                    rec: e.rec,
-                };
-            }
-        }
+        let fin = self.best_exit(&self.graph.finals);
         if fin.score == f32::NEG_INFINITY {
             return Err(SphinxError::Decode(
                 "no path through the graph ends at the last frame".into(),
