@@ -5,6 +5,7 @@
 # /usr/bin/time and taskset; the tests do not run it.
 #
 #   tools/bench_speed.sh [RUNS]        # default 5 runs a row (the 20-minute row runs once)
+#   BIN=/tmp/mouthsync-x tools/bench_speed.sh [RUNS]   # another build of the binary
 #
 # Rows: `animate` of the 3 s example on one core; `animate` of 59.6 s (20 dev utterances) and of
 # 20 minutes (the first 400 sorted ids) on all cores; `cues` of 59.6 s on one core; the
@@ -15,9 +16,13 @@ RUNS=${1:-5}
 CORPUS=${CORPUS:-../shared/corpus/grid-s1}
 WORK=${WORK:-$(mktemp -d)}
 mkdir -p "$WORK"
-BIN=target/release/mouthsync
+BIN=${BIN:-target/release/mouthsync}
 
-cargo build --release --quiet --bin mouthsync --example join_audio
+if [ "$BIN" = target/release/mouthsync ]; then
+  cargo build --release --quiet --bin mouthsync --example join_audio
+else
+  cargo build --release --quiet --example join_audio
+fi
 if [ ! -s "$WORK/long60.wav" ]; then
   LC_ALL=C sort "$CORPUS/ids.txt" | awk 'NR%10==0' | sed -n '1~4p' | head -20 \
     | sed "s#^#$CORPUS/audio/#; s#\$#.flac#" > "$WORK/long60.lst"
