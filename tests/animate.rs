@@ -99,7 +99,11 @@ fn rendered_mouth_follows_the_real_one_on_held_out_utterances() {
         loud_rs.push(r_loud);
     }
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    assert!(mean(&rs) > 0.5, "mouth opening correlation too low: {rs:?}");
+    // Measured 0.878 (0.884, 0.946, 0.803): the bound is that less a few hundredths.
+    assert!(
+        mean(&rs) > 0.85,
+        "mouth opening correlation too low: {rs:?}"
+    );
     // Measured: 0.87 against 0.53 for the loudness (0.61 in the issue); the model must beat it by
     // a margin, not merely match it.
     assert!(

@@ -180,7 +180,9 @@ fn cue_openness_follows_the_real_mouth_better_than_loudness_and_phone_lookup() {
         lookup.push(s.phone_cues);
     }
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    assert!(mean(&ours) > 0.55, "{ours:?}");
+    // Measured 0.779 (0.844, 0.822, 0.792, 0.659); deterministic, so the bound is the figure
+    // less what other machines' floating point and a shape flipping at a threshold can move.
+    assert!(mean(&ours) > 0.75, "{ours:?}");
     assert!(mean(&ours) > mean(&loud), "ours {ours:?} loudness {loud:?}");
     // Articulators + estimated opening beat a phone lookup from the same recogniser.
     assert!(
@@ -489,7 +491,7 @@ fn agrees_with_offline(
 const STREAM_OPENING_MEAN: f64 = 0.07;
 const STREAM_OPENING_SCALE: f64 = 0.15;
 const STREAM_ARTICULATOR_MEAN: f64 = 0.11;
-const STREAM_SHAPES_AGREE: f64 = 0.55;
+const STREAM_SHAPES_AGREE: f64 = 0.60;
 
 #[test]
 fn stream_latency_settings_are_the_documented_ones() {
