@@ -501,6 +501,43 @@ fn an_interrupted_animate_leaves_no_temporary_and_stale_ones_are_removed() {
         assert!(partials(d).is_empty(), "{sig}: {:?}", partials(d));
         assert!(!d.join("v.mp4").exists());
     }
+    // A PNG sequence: its directory is filled by the renderer's threads while the signal
+    // arrives.
+    let frames = d.join("frames");
+    for sig in ["TERM", "INT"] {
+        let mut child = bin()
+            .args(["animate", s(&long), "-o", &format!("{}/", s(&frames))])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        let t0 = std::time::Instant::now();
+        let pngs = || {
+            partials(d)
+                .first()
+                .and_then(|p| fs::read_dir(d.join(p)).ok())
+                .map_or(0, |r| r.count())
+        };
+        while pngs() < 20 && t0.elapsed().as_secs() < 60 {
+            std::thread::sleep(std::time::Duration::from_millis(10));
+        }
+        assert!(
+            pngs() >= 20,
+            "animate wrote frames into a temporary directory"
+        );
+        let ok = Command::new("kill")
+            .args([format!("-{sig}"), child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(ok.success());
+        child.wait().unwrap();
+        let left: Vec<String> = fs::read_dir(d)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.contains("frames"))
+            .collect();
+        assert!(left.is_empty(), "{sig}: {left:?}");
+    }
     // A temporary of a process that no longer runs is removed by the next run; one of a live
     // process (this test) is left alone.
     let stale = d.join(".v.mp4.partial-2147483646-0");

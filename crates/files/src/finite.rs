@@ -87,7 +87,7 @@ macro_rules! ignored {
     };
 }
 
-impl<'a> ser::Serializer for &'a mut Walker {
+impl ser::Serializer for &mut Walker {
     type Ok = ();
     type Error = NotFinite;
     type SerializeSeq = Self;
@@ -182,7 +182,7 @@ impl<'a> ser::Serializer for &'a mut Walker {
 
 macro_rules! compound {
     ($trait:ident, $method:ident $(, $key:ident)?) => {
-        impl<'a> ser::$trait for &'a mut Walker {
+        impl ser::$trait for &mut Walker {
             type Ok = ();
             type Error = NotFinite;
             fn $method<T: Serialize + ?Sized>(&mut self, $($key: &'static str,)? v: &T) -> R {
@@ -203,7 +203,7 @@ compound!(SerializeTupleVariant, serialize_field);
 compound!(SerializeStruct, serialize_field, key);
 compound!(SerializeStructVariant, serialize_field, key);
 
-impl<'a> ser::SerializeMap for &'a mut Walker {
+impl ser::SerializeMap for &mut Walker {
     type Ok = ();
     type Error = NotFinite;
     fn serialize_key<T: Serialize + ?Sized>(&mut self, k: &T) -> R {

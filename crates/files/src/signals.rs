@@ -26,7 +26,7 @@ pub fn install_interrupt_cleanup() -> Result<(), FilesError> {
                 let pending = crate::output::pending();
                 for p in pending.iter() {
                     if p.is_dir() {
-                        let _ = std::fs::remove_dir_all(p);
+                        remove_busy_dir(p);
                     } else {
                         let _ = std::fs::remove_file(p);
                     }
@@ -37,4 +37,24 @@ pub fn install_interrupt_cleanup() -> Result<(), FilesError> {
         })
         .map_err(|e| FilesError::io("signal handler thread", e))?;
     Ok(())
+}
+
+/// Removes a directory other threads may still be writing frames into: renamed first, so that
+/// no new entry can appear under the path they write to, then emptied (again, should a file
+/// opened before the rename have been closed into it meanwhile).
+fn remove_busy_dir(dir: &std::path::Path) {
+    let mut doomed = dir.as_os_str().to_owned();
+    doomed.push("-removing");
+    let doomed = std::path::PathBuf::from(doomed);
+    let gone = if std::fs::rename(dir, &doomed).is_ok() {
+        doomed
+    } else {
+        dir.to_path_buf()
+    };
+    for _ in 0..50 {
+        if std::fs::remove_dir_all(&gone).is_ok() || !gone.exists() {
+            return;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
 }
