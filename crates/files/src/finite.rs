@@ -29,12 +29,22 @@ impl std::fmt::Display for NotFinite {
 
 impl std::error::Error for NotFinite {}
 
-impl ser::Error for NotFinite {
+/// The walk's own error: empty, so that every step returns in a register (a model holds
+/// millions of numbers); what was refused is kept in the [`Walker`].
+#[derive(Debug)]
+struct Refused;
+
+impl std::fmt::Display for Refused {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("a number no file may hold")
+    }
+}
+
+impl std::error::Error for Refused {}
+
+impl ser::Error for Refused {
     fn custom<T: std::fmt::Display>(_: T) -> Self {
-        NotFinite {
-            value: f64::NAN,
-            index: u64::MAX,
-        }
+        Refused
     }
 }
 
@@ -53,30 +63,36 @@ impl ser::Error for NotFinite {
 /// # Errors
 /// [`NotFinite`] naming the first value refused.
 pub fn check<T: Serialize + ?Sized>(value: &T, allowed: Allowed) -> Result<(), NotFinite> {
-    let mut walker = Walker { allowed, seen: 0 };
-    value.serialize(&mut walker)
+    let mut walker = Walker {
+        allowed,
+        seen: 0,
+        bad: f64::NAN,
+    };
+    value.serialize(&mut walker).map_err(|Refused| NotFinite {
+        value: walker.bad,
+        index: walker.seen,
+    })
 }
 
 struct Walker {
     allowed: Allowed,
     seen: u64,
+    bad: f64,
 }
 
 impl Walker {
-    fn number(&mut self, v: f64) -> Result<(), NotFinite> {
-        let ok = v.is_finite() || (self.allowed == Allowed::NegInfinity && v == f64::NEG_INFINITY);
-        if !ok {
-            return Err(NotFinite {
-                value: v,
-                index: self.seen,
-            });
+    #[inline]
+    fn number(&mut self, v: f64) -> R {
+        if v.is_finite() || (self.allowed == Allowed::NegInfinity && v == f64::NEG_INFINITY) {
+            self.seen += 1;
+            return Ok(());
         }
-        self.seen += 1;
-        Ok(())
+        self.bad = v;
+        Err(Refused)
     }
 }
 
-type R = Result<(), NotFinite>;
+type R = Result<(), Refused>;
 
 /// Serializer methods for values that hold no floating point.
 macro_rules! ignored {
@@ -89,7 +105,7 @@ macro_rules! ignored {
 
 impl ser::Serializer for &mut Walker {
     type Ok = ();
-    type Error = NotFinite;
+    type Error = Refused;
     type SerializeSeq = Self;
     type SerializeTuple = Self;
     type SerializeTupleStruct = Self;
@@ -98,9 +114,11 @@ impl ser::Serializer for &mut Walker {
     type SerializeStruct = Self;
     type SerializeStructVariant = Self;
 
+    #[inline]
     fn serialize_f32(self, v: f32) -> R {
         self.number(f64::from(v))
     }
+    #[inline]
     fn serialize_f64(self, v: f64) -> R {
         self.number(v)
     }
@@ -145,13 +163,13 @@ impl ser::Serializer for &mut Walker {
     ) -> R {
         v.serialize(self)
     }
-    fn serialize_seq(self, _: Option<usize>) -> Result<Self, NotFinite> {
+    fn serialize_seq(self, _: Option<usize>) -> Result<Self, Refused> {
         Ok(self)
     }
-    fn serialize_tuple(self, _: usize) -> Result<Self, NotFinite> {
+    fn serialize_tuple(self, _: usize) -> Result<Self, Refused> {
         Ok(self)
     }
-    fn serialize_tuple_struct(self, _: &'static str, _: usize) -> Result<Self, NotFinite> {
+    fn serialize_tuple_struct(self, _: &'static str, _: usize) -> Result<Self, Refused> {
         Ok(self)
     }
     fn serialize_tuple_variant(
@@ -160,13 +178,13 @@ impl ser::Serializer for &mut Walker {
         _: u32,
         _: &'static str,
         _: usize,
-    ) -> Result<Self, NotFinite> {
+    ) -> Result<Self, Refused> {
         Ok(self)
     }
-    fn serialize_map(self, _: Option<usize>) -> Result<Self, NotFinite> {
+    fn serialize_map(self, _: Option<usize>) -> Result<Self, Refused> {
         Ok(self)
     }
-    fn serialize_struct(self, _: &'static str, _: usize) -> Result<Self, NotFinite> {
+    fn serialize_struct(self, _: &'static str, _: usize) -> Result<Self, Refused> {
         Ok(self)
     }
     fn serialize_struct_variant(
@@ -175,7 +193,7 @@ impl ser::Serializer for &mut Walker {
         _: u32,
         _: &'static str,
         _: usize,
-    ) -> Result<Self, NotFinite> {
+    ) -> Result<Self, Refused> {
         Ok(self)
     }
 }
@@ -184,7 +202,8 @@ macro_rules! compound {
     ($trait:ident, $method:ident $(, $key:ident)?) => {
         impl ser::$trait for &mut Walker {
             type Ok = ();
-            type Error = NotFinite;
+            type Error = Refused;
+            #[inline]
             fn $method<T: Serialize + ?Sized>(&mut self, $($key: &'static str,)? v: &T) -> R {
                 $(let _ = $key;)?
                 v.serialize(&mut **self)
@@ -205,7 +224,7 @@ compound!(SerializeStructVariant, serialize_field, key);
 
 impl ser::SerializeMap for &mut Walker {
     type Ok = ();
-    type Error = NotFinite;
+    type Error = Refused;
     fn serialize_key<T: Serialize + ?Sized>(&mut self, k: &T) -> R {
         k.serialize(&mut **self)
     }
