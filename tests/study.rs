@@ -750,19 +750,6 @@ fn fake_study_sized(dir: &Path, n: usize) -> Vec<(String, String, Vec<u8>)> {
     clips
 }
 
-/// The accuracy of the best single threshold on `x` (either way round) at telling `label`.
-fn best_threshold_accuracy(x: &[u64], label: &[bool]) -> f64 {
-    let n = x.len() as f64;
-    let mut cuts: Vec<u64> = x.to_vec();
-    cuts.push(0);
-    let mut best: f64 = 0.0;
-    for &t in &cuts {
-        let right = x.iter().zip(label).filter(|(&v, &l)| (v > t) == l).count() as f64;
-        best = best.max(right / n).max(1.0 - right / n);
-    }
-    best
-}
-
 /// What chance allows the best threshold on `label`: the larger class's share plus two
 /// standard errors of a proportion over the clips.
 fn chance_bound(label: &[bool]) -> f64 {
@@ -778,7 +765,7 @@ async fn every_clip_is_served_at_one_size_with_nothing_that_tells_the_condition(
     let files: Vec<u64> = clips.iter().map(|c| c.2.len() as u64).collect();
     let real: Vec<bool> = clips.iter().map(|c| c.1 == "ori").collect();
     // The study as rendering leaves it: the size alone tells every clip.
-    assert_eq!(best_threshold_accuracy(&files, &real), 1.0);
+    assert_eq!(common::best_threshold_accuracy(&files, &real), 1.0);
     let app = router(
         dir.path(),
         &dir.path().join("a.sqlite"),
@@ -831,7 +818,7 @@ async fn every_clip_is_served_at_one_size_with_nothing_that_tells_the_condition(
         );
     }
     assert!(served.iter().all(|&s| s == served[0]), "{served:?}");
-    let acc = best_threshold_accuracy(&served, &real);
+    let acc = common::best_threshold_accuracy(&served, &real);
     assert!(
         acc <= chance_bound(&real),
         "size tells the condition: {acc}"

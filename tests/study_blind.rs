@@ -20,19 +20,6 @@ use tower::ServiceExt;
 
 const HOST: &str = "127.0.0.1:8080";
 
-/// The accuracy of the best single threshold on `x` (either way round) at telling `label`.
-fn best_threshold_accuracy(x: &[u64], label: &[bool]) -> f64 {
-    let n = x.len() as f64;
-    let mut cuts: Vec<u64> = x.to_vec();
-    cuts.push(0);
-    let mut best: f64 = 0.0;
-    for &t in &cuts {
-        let right = x.iter().zip(label).filter(|(&v, &l)| (v > t) == l).count() as f64;
-        best = best.max(right / n).max(1.0 - right / n);
-    }
-    best
-}
-
 /// The bytes of a clip before its trailing `free` box (the encoded content).
 fn content_len(bytes: &[u8]) -> usize {
     let mut at = 0usize;
@@ -126,8 +113,8 @@ async fn a_classifier_on_clip_size_is_at_chance() {
     }
     let n = served.len() as f64;
     let chance = 0.5 + 2.0 * (0.25 / n).sqrt();
-    let acc_served = best_threshold_accuracy(&served, &real);
-    let acc_content = best_threshold_accuracy(&content, &real);
+    let acc_served = common::best_threshold_accuracy(&served, &real);
+    let acc_content = common::best_threshold_accuracy(&content, &real);
     // A rater hears which sentence a clip says, so can also compare the clips of one
     // utterance: "the larger is the real one".
     let utterances: Vec<&str> = manifest

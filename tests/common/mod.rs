@@ -149,3 +149,16 @@ pub fn run_stream(input: &[u8], extra: &[&str]) -> (bool, Vec<String>, String) {
         String::from_utf8_lossy(&o.stderr).into_owned(),
     )
 }
+
+/// The accuracy of the best single threshold on `x` (either way round) at telling `label`.
+pub fn best_threshold_accuracy(x: &[u64], label: &[bool]) -> f64 {
+    let n = x.len() as f64;
+    let mut cuts: Vec<u64> = x.to_vec();
+    cuts.push(0);
+    let mut best: f64 = 0.0;
+    for &t in &cuts {
+        let right = x.iter().zip(label).filter(|(&v, &l)| (v > t) == l).count() as f64;
+        best = best.max(right / n).max(1.0 - right / n);
+    }
+    best
+}

@@ -10,8 +10,10 @@
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par};
 
+/// One test, not two: the harness runs tests on threads of their own, and another test's
+/// thread (its stack, its glibc arena) would count in the address space measured below.
 #[test]
-fn the_matrix_products_assumed_l3_is_capped() {
+fn the_matrix_products_assumed_l3_is_capped_and_its_scratch_follows() {
     let [l1, l2, l3] = private_gemm_x86::mouthsync_assumed_cache_bytes();
     assert!(l1 > 0 && l2 >= l1 && l3 >= l2, "cache sizes {l1} {l2} {l3}");
     let cap = private_gemm_x86::MOUTHSYNC_L3_CAP_BYTES.max(4 * l2);
@@ -19,13 +21,14 @@ fn the_matrix_products_assumed_l3_is_capped() {
         l3 <= cap,
         "the product assumes an L3 of {l3} bytes, above the patch's cap of {cap}"
     );
+    #[cfg(target_os = "linux")]
+    a_products_scratch_follows_the_cap();
 }
 
 /// The address space a product adds on a fresh thread stays near twice the capped L3 (the
 /// scratch), whatever the machine reports; glibc's per-thread arena (64 MiB) and the thread's
 /// stack come on top.
 #[cfg(target_os = "linux")]
-#[test]
 fn a_products_scratch_follows_the_cap() {
     fn vm_size() -> usize {
         let status = std::fs::read_to_string("/proc/self/status").unwrap();
