@@ -89,6 +89,18 @@ fn window_fit(rec: &Recogniser, path: &PhonePath, free: &PhonePath, a: usize, b:
     d / speech.max(1) as f64
 }
 
+impl TextAlignment {
+    /// A text no path through the frames can say.
+    fn unfit(unknown: Vec<String>) -> Self {
+        TextAlignment {
+            spans: Vec::new(),
+            fit: f64::NEG_INFINITY,
+            worst_piece: None,
+            unknown,
+        }
+    }
+}
+
 /// Force-aligns dialog text (every CMUdict pronunciation of each word a path; words outside
 /// it by letter rules) with optional pauses between words.
 pub fn align_text(samples16k: &[f32], text: &str, lexicon: &Lexicon) -> Result<TextAlignment> {
@@ -122,14 +134,7 @@ pub fn align_text(samples16k: &[f32], text: &str, lexicon: &Lexicon) -> Result<T
     let feats = rec.features(samples16k);
     let (free, aligned) = match rec.free_path_and_align(&feats, &words) {
         Ok(both) => both,
-        Err(mouthsync_sphinx::SphinxError::Decode(_)) => {
-            return Ok(TextAlignment {
-                spans: Vec::new(),
-                fit: f64::NEG_INFINITY,
-                worst_piece: None,
-                unknown,
-            })
-        }
+        Err(mouthsync_sphinx::SphinxError::Decode(_)) => return Ok(TextAlignment::unfit(unknown)),
         Err(e) => return Err(Error::Invalid(format!("phone recognition: {e}"))),
     };
     match aligned {
@@ -155,12 +160,7 @@ pub fn align_text(samples16k: &[f32], text: &str, lexicon: &Lexicon) -> Result<T
             })
         }
         // Too many words for the frames: the text fits not at all.
-        Err(mouthsync_sphinx::SphinxError::Decode(_)) => Ok(TextAlignment {
-            spans: Vec::new(),
-            fit: f64::NEG_INFINITY,
-            worst_piece: None,
-            unknown,
-        }),
+        Err(mouthsync_sphinx::SphinxError::Decode(_)) => Ok(TextAlignment::unfit(unknown)),
         Err(e) => Err(Error::Invalid(format!("dialog alignment: {e}"))),
     }
 }
