@@ -1,7 +1,7 @@
 //! Development measurement: phone recognition on a TIMIT-layout directory against its
 //! hand labels (frame agreement over 39 phones + silence, and bilabial events hit by a
 //! recognised M/B/P). `cargo run --release -p mouthsync-sphinx --example timit_phones -- DIR
-//! [LM_WEIGHT INSERTION] [SPEAKER_PREFIX...]`
+//! [LM_WEIGHT INSERTION] [SPEAKER_PREFIX...]` (`UNADAPTED=1`: without the speaker adaptation).
 use mouthsync_sphinx::{LoopWeights, Recogniser};
 use std::path::Path;
 
@@ -99,7 +99,12 @@ fn main() {
             let t1 = std::time::Instant::now();
             let f = rec.features(&x);
             let t2 = std::time::Instant::now();
-            let path = rec.recognise(&f).unwrap();
+            // `UNADAPTED=1`: one pass over the features as they are.
+            let path = if std::env::var("UNADAPTED").is_ok() {
+                rec.recognise_unadapted(&f).unwrap()
+            } else {
+                rec.recognise(&f).unwrap()
+            };
             if std::env::var("TIMING").is_ok() {
                 eprintln!(
                     "features {:?} decode {:?} frames {}",

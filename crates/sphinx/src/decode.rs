@@ -58,6 +58,8 @@ impl UnitGraph {
 pub struct Segment {
     /// The CI phone.
     pub label: usize,
+    /// The model phone (CI or triphone) whose senones the frames were scored on.
+    pub phone: usize,
     /// First frame.
     pub start: usize,
     /// One past the last frame.
@@ -431,6 +433,7 @@ impl<'a> Search<'a> {
             let (u, start, prev, acoustic) = self.recs[r as usize];
             segments.push(Segment {
                 label: self.graph.units[u as usize].label,
+                phone: self.graph.units[u as usize].phone,
                 start: start as usize,
                 end,
                 acoustic_before: f64::from(acoustic),

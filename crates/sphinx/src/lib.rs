@@ -19,6 +19,7 @@
 //! assert!(path.segments.windows(2).all(|w| w[0].end == w[1].start));
 //! ```
 
+pub mod adapt;
 pub mod decode;
 pub mod error;
 pub mod frontend;
@@ -102,10 +103,20 @@ impl Recogniser {
         self.front.features(samples)
     }
 
-    /// The best phone sequence.
-    pub fn recognise(&self, feats: &[[f32; FEAT_DIM]]) -> Result<Path> {
+    /// The best phone sequence, in one pass over the features as they are.
+    pub fn recognise_unadapted(&self, feats: &[[f32; FEAT_DIM]]) -> Result<Path> {
         let g = decode::phone_loop(&self.model, &self.lm, self.weights);
         decode::viterbi(&self.model, &g, feats)
+    }
+
+    /// The best phone sequence of the recording's features adapted to the model: a first
+    /// pass finds the phones, [`adapt::estimate`] the diagonal transform that fits the
+    /// recording's speech frames to them best (silence left out: it says nothing of the
+    /// voice), and the second pass recognises the transformed features.
+    pub fn recognise(&self, feats: &[[f32; FEAT_DIM]]) -> Result<Path> {
+        let first = self.recognise_unadapted(feats)?;
+        let transform = adapt::estimate(&self.model, feats, &first, &[self.model.mdef.sil]);
+        self.recognise_unadapted(&transform.apply(feats))
     }
 
     /// The free phone loop with no bigram and no weights: the best path any text can at

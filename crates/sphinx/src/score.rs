@@ -327,23 +327,98 @@ impl FrameTopN {
     /// densities, as `Σ_f best_f + ln Π_f Σ_k w_fk ratio_fk`.
     pub fn senone(&self, model: &AcousticModel, s: usize) -> f32 {
         let cb = model.mdef.sen2cb[s] as usize;
-        let w = &model.mixw;
-        let mut base = 0f32;
-        let mut product = 1f32;
-        for (f, t) in self.top[cb * self.n_stream..][..self.n_stream]
-            .iter()
-            .enumerate()
-        {
-            let row = w.row(s, f);
-            let mut sum = 0f32;
-            for (&k, &r) in t.density.iter().zip(&t.ratio) {
-                sum += w.linear(row[k as usize]) * r;
-            }
-            base += t.best;
-            product *= sum;
-        }
-        base + product.ln()
+        senone_of(&self.top[cb * self.n_stream..][..self.n_stream], model, s)
     }
+}
+
+/// A senone's log-likelihood given its codebook's best densities in every stream.
+fn senone_of(tops: &[Top], model: &AcousticModel, s: usize) -> f32 {
+    let w = &model.mixw;
+    let mut base = 0f32;
+    let mut product = 1f32;
+    for (f, t) in tops.iter().enumerate() {
+        let row = w.row(s, f);
+        let mut sum = 0f32;
+        for (&k, &r) in t.density.iter().zip(&t.ratio) {
+            sum += w.linear(row[k as usize]) * r;
+        }
+        base += t.best;
+        product *= sum;
+    }
+    base + product.ln()
+}
+
+/// The best Gaussians of one codebook in one frame, every stream: all that the senones of
+/// one CI phone (which share the codebook) need.
+pub struct CodebookTopN {
+    top: Vec<Top>,
+}
+
+impl CodebookTopN {
+    /// Log-likelihood of senone `s` (of this codebook).
+    pub fn senone(&self, model: &AcousticModel, s: usize) -> f32 {
+        senone_of(&self.top, model, s)
+    }
+
+    /// The posterior of each of the best densities on stream `f` under senone `s`'s mixture:
+    /// `(density, posterior)`.
+    pub fn posteriors(&self, model: &AcousticModel, s: usize, f: usize) -> [(usize, f64); TOP_N] {
+        let t = &self.top[f];
+        let row = model.mixw.row(s, f);
+        let terms: [f64; TOP_N] = std::array::from_fn(|i| {
+            f64::from(model.mixw.linear(row[t.density[i] as usize]) * t.ratio[i])
+        });
+        let sum: f64 = terms.iter().sum();
+        std::array::from_fn(|i| {
+            let p = if sum > 0.0 { terms[i] / sum } else { 0.0 };
+            (usize::from(t.density[i]), p)
+        })
+    }
+}
+
+/// Codebook `c` alone evaluated on up to [`BLOCK`] frames.
+pub fn one_codebook_top_n(
+    model: &AcousticModel,
+    c: usize,
+    xs: &[[f32; FEAT_DIM]],
+) -> Vec<CodebookTopN> {
+    let cb = &model.codebooks;
+    let (nd, ns) = (cb.n_density, cb.n_stream);
+    let mut out: Vec<CodebookTopN> = xs
+        .iter()
+        .map(|_| CodebookTopN {
+            top: Vec::with_capacity(ns),
+        })
+        .collect();
+    let mut ll = vec![0f32; BLOCK * nd];
+    let mut rows = Vec::with_capacity(BLOCK * FEAT_DIM);
+    for chunk_start in (0..xs.len()).step_by(BLOCK) {
+        let chunk = &xs[chunk_start..(chunk_start + BLOCK).min(xs.len())];
+        let mut dim0 = 0;
+        for (f, &len) in cb.veclen.iter().enumerate() {
+            rows.clear();
+            for x in chunk {
+                rows.extend_from_slice(&x[dim0..dim0 + len]);
+            }
+            let base = cb.offset(c, f);
+            log_densities(
+                &rows,
+                len,
+                &cb.quad[base..base + len * nd],
+                &cb.lin[base..base + len * nd],
+                &cb.konst[(c * ns + f) * nd..][..nd],
+                &mut ll,
+            );
+            for (i, o) in out[chunk_start..chunk_start + chunk.len()]
+                .iter_mut()
+                .enumerate()
+            {
+                o.top.push(Top::of(&top_n(&ll[i * nd..(i + 1) * nd])));
+            }
+            dim0 += len;
+        }
+    }
+    out
 }
 
 #[cfg(test)]
