@@ -141,8 +141,10 @@ fn mp4_durations(bytes: &[u8]) -> (f64, Vec<(String, f64)>) {
     (movie, tracks)
 }
 
+/// ffprobe's report on the file; `None` when ffprobe is not installed (the built-in parser's
+/// checks then stand alone). A file that ffprobe is there to read but rejects fails the test.
 fn ffprobe(path: &Path, entries: &str) -> Option<String> {
-    let out = Command::new("ffprobe")
+    let out = match Command::new("ffprobe")
         .args([
             "-v",
             "error",
@@ -153,10 +155,18 @@ fn ffprobe(path: &Path, entries: &str) -> Option<String> {
         ])
         .arg(path)
         .output()
-        .ok()?;
-    out.status
-        .success()
-        .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
+    {
+        Ok(out) => out,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return None,
+        Err(e) => panic!("ffprobe could not be run: {e}"),
+    };
+    assert!(
+        out.status.success() && out.stderr.is_empty(),
+        "ffprobe rejects {}: {}",
+        path.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    Some(String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
 fn no_leftovers(dir: &Path) -> Vec<PathBuf> {
@@ -683,4 +693,25 @@ fn png_sequence_is_readable_and_replaces_an_earlier_one() {
         s.push(&RgbImage::new(10, 10)),
         Err(RenderError::FrameSize { .. })
     ));
+}
+
+#[test]
+fn a_file_ffprobe_rejects_fails_the_check() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("broken.mp4");
+    // Bytes of no format at all under an `.mp4` name.
+    std::fs::write(
+        &path,
+        (0..3000u32)
+            .map(|i| (i * 7919 % 251) as u8)
+            .collect::<Vec<u8>>(),
+    )
+    .unwrap();
+    let probe = std::panic::catch_unwind(|| ffprobe(&path, "format=duration"));
+    match probe {
+        // ffprobe is installed: the rejection must fail the check, not pass as "not there".
+        Err(_) => {}
+        Ok(None) => eprintln!("ffprobe not installed: its rejection cannot be exercised here"),
+        Ok(Some(out)) => panic!("ffprobe accepted a broken file: {out}"),
+    }
 }
