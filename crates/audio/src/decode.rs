@@ -531,7 +531,6 @@ fn decode_inner(
     let mut bad_packets: u64 = 0;
     let mut first_bad: Option<String> = None;
     let mut cut_short = false;
-    let mut packet_bytes: u64 = 0;
 
     loop {
         let packet = match format.next_packet() {
@@ -557,7 +556,6 @@ fn decode_inner(
             continue;
         }
         packets += 1;
-        packet_bytes += packet.data.len() as u64;
         let buf = match decoder.decode(&packet) {
             Ok(buf) => buf,
             Err(e @ (SymError::DecodeError(_) | SymError::IoError(_))) if !lossless => {
@@ -607,8 +605,7 @@ fn decode_inner(
         }
     }
     let partial_mp3 = params.codec == CODEC_ID_MP3
-        && mp3_layout
-            .is_some_and(|l| l.ends_in_partial_frame(packet_bytes, &mut format.into_inner()));
+        && mp3_layout.is_some_and(|l| l.ends_in_partial_frame(&mut format.into_inner()));
     if decoder.finalize().verify_ok == Some(false) {
         return Err(corrupt(
             path,
@@ -817,20 +814,100 @@ struct Mp3Layout {
 }
 
 impl Mp3Layout {
-    /// Whether bytes after the last decoded frame start another frame (its sync word) that
-    /// the file cuts off: symphonia drops such a fragment without an error.
-    fn ends_in_partial_frame(&self, packet_bytes: u64, stream: &mut MediaSourceStream) -> bool {
-        use std::io::{Seek, SeekFrom};
-        let frames_end = self.head_tag + packet_bytes;
-        if self.len.saturating_sub(self.tail_tag) <= frames_end {
+    /// Whether the file's last MPEG audio frame is cut off: the frames are walked header by
+    /// header from the end of the ID3v2 tag (an encoder's Xing/Info frame counted like any
+    /// other), and the last one whose header is sound declares more bytes than the file has
+    /// left before its ID3v1 tag. Symphonia drops such a fragment without an error. Bytes
+    /// that are not a frame header end the walk (another tag, padding): not a cut frame.
+    fn ends_in_partial_frame(&self, stream: &mut MediaSourceStream) -> bool {
+        use std::io::{Read, Seek, SeekFrom};
+        let end = self.len.saturating_sub(self.tail_tag);
+        if stream.seek(SeekFrom::Start(self.head_tag)).is_err() {
             return false;
         }
-        let mut sync = [0u8; 2];
-        stream.seek(SeekFrom::Start(frames_end)).is_ok()
-            && stream.read_exact(&mut sync).is_ok()
-            && sync[0] == 0xFF
-            && sync[1] & 0xE0 == 0xE0
+        // One read through the frames, each skipped by reading (no seek a frame).
+        let mut pos = self.head_tag;
+        let mut header = [0u8; 4];
+        while pos + 4 <= end {
+            if stream.read_exact(&mut header).is_err() {
+                return false;
+            }
+            let Some(len) = mpeg_frame_len(header) else {
+                return false;
+            };
+            if pos + len > end {
+                return true;
+            }
+            let skip = len.saturating_sub(4);
+            match std::io::copy(&mut stream.by_ref().take(skip), &mut std::io::sink()) {
+                Ok(n) if n == skip => pos += len,
+                _ => return false,
+            }
+        }
+        // Under a header's 4 bytes left: a cut frame if they begin a sync word.
+        let mut tail = [0u8; 4];
+        let n = (end - pos) as usize;
+        n > 0
+            && stream.read_exact(&mut tail[..n]).is_ok()
+            && tail[0] == 0xFF
+            && (n < 2 || tail[1] & 0xE0 == 0xE0)
     }
+}
+
+/// The length in bytes of the MPEG audio frame whose 4-byte header this is, `None` if it is
+/// not a valid header (ISO 11172-3 / 13818-3: sync, version, layer, bitrate, rate, padding).
+fn mpeg_frame_len(h: [u8; 4]) -> Option<u64> {
+    if h[0] != 0xFF || h[1] & 0xE0 != 0xE0 {
+        return None;
+    }
+    let version = (h[1] >> 3) & 3; // 3: MPEG-1, 2: MPEG-2, 0: MPEG-2.5
+    let layer = (h[1] >> 1) & 3; // 1: III, 2: II, 3: I
+    let bitrate_index = usize::from(h[2] >> 4);
+    let rate_index = usize::from((h[2] >> 2) & 3);
+    let padding = u64::from((h[2] >> 1) & 1);
+    if version == 1 || layer == 0 || bitrate_index == 0 || bitrate_index == 15 || rate_index == 3 {
+        return None;
+    }
+    const KBPS_V1: [[u64; 15]; 3] = [
+        [
+            0, 32, 64, 96, 128, 160, 192, 224, 256, 288, 320, 352, 384, 416, 448,
+        ],
+        [
+            0, 32, 48, 56, 64, 80, 96, 112, 128, 160, 192, 224, 256, 320, 384,
+        ],
+        [
+            0, 32, 40, 48, 56, 64, 80, 96, 112, 128, 160, 192, 224, 256, 320,
+        ],
+    ];
+    const KBPS_V2: [[u64; 15]; 2] = [
+        [
+            0, 32, 48, 56, 64, 80, 96, 112, 128, 144, 160, 176, 192, 224, 256,
+        ],
+        [0, 8, 16, 24, 32, 40, 48, 56, 64, 80, 96, 112, 128, 144, 160],
+    ];
+    const RATES: [u64; 3] = [44_100, 48_000, 32_000];
+    let mpeg1 = version == 3;
+    let rate = RATES[rate_index]
+        >> if mpeg1 {
+            0
+        } else if version == 2 {
+            1
+        } else {
+            2
+        };
+    // Layer index 0 = I, 1 = II, 2 = III.
+    let l = usize::from(3 - layer);
+    let kbps = if mpeg1 {
+        KBPS_V1[l][bitrate_index]
+    } else {
+        KBPS_V2[usize::from(l != 0)][bitrate_index]
+    };
+    let bps = kbps * 1000;
+    Some(match l {
+        0 => (12 * bps / rate + padding) * 4,
+        2 if !mpeg1 => 72 * bps / rate + padding,
+        _ => 144 * bps / rate + padding,
+    })
 }
 
 /// The tag sizes of a seekable source, and its length, restoring its position; `None` if the
@@ -901,5 +978,31 @@ fn downmix_append(planes: &[Vec<f32>], frames: usize, out: &mut Vec<f32>) {
                 (sum * scale) as f32
             }));
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::mpeg_frame_len;
+
+    #[test]
+    fn mpeg_frame_lengths_follow_the_standard() {
+        // MPEG-1 Layer III, 128 kb/s, 44.1 kHz: 417 bytes, 418 with the padding bit.
+        assert_eq!(mpeg_frame_len([0xFF, 0xFB, 0x90, 0x00]), Some(417));
+        assert_eq!(mpeg_frame_len([0xFF, 0xFB, 0x92, 0x00]), Some(418));
+        // MPEG-1 Layer III, 64 kb/s, 48 kHz: 192.
+        assert_eq!(mpeg_frame_len([0xFF, 0xFB, 0x54, 0x00]), Some(192));
+        // MPEG-2 Layer III, 64 kb/s, 22.05 kHz: 72 · 64000 / 22050 = 208.
+        assert_eq!(mpeg_frame_len([0xFF, 0xF3, 0x80, 0x00]), Some(208));
+        // MPEG-2.5 Layer III, 32 kb/s, 8 kHz: 72 · 32000 / 8000 = 288.
+        assert_eq!(mpeg_frame_len([0xFF, 0xE3, 0x48, 0x00]), Some(288));
+        // MPEG-1 Layer II, 192 kb/s, 48 kHz: 576.
+        assert_eq!(mpeg_frame_len([0xFF, 0xFD, 0xA4, 0x00]), Some(576));
+        // Not headers: no sync, the reserved version, a free or bad bitrate, a bad rate.
+        assert_eq!(mpeg_frame_len([0xFE, 0xFB, 0x90, 0x00]), None);
+        assert_eq!(mpeg_frame_len([0xFF, 0xEB, 0x90, 0x00]), None);
+        assert_eq!(mpeg_frame_len([0xFF, 0xFB, 0x00, 0x00]), None);
+        assert_eq!(mpeg_frame_len([0xFF, 0xFB, 0xF0, 0x00]), None);
+        assert_eq!(mpeg_frame_len([0xFF, 0xFB, 0x9C, 0x00]), None);
     }
 }

@@ -334,3 +334,27 @@ fn a_fifo_decodes_as_the_file_it_carries() {
     writer.join().unwrap();
     assert!(matches!(e, AudioError::EmptyFile { .. }), "{e:?}");
 }
+
+/// An MP3 as ffmpeg writes it (an Info frame first, every frame the same size at 48 kHz) is
+/// whole and says nothing; cut inside a frame it warns; cut where a frame ends it is whole.
+#[test]
+fn mp3_frames_are_walked_to_tell_a_cut_file_from_a_whole_one() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/tone48k.mp3");
+    let whole = decode_file(&path).unwrap();
+    assert!(whole.warnings.is_empty(), "{:?}", whole.warnings);
+    let bytes = std::fs::read(&path).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let cut = dir.path().join("cut.mp3");
+    // 64 kb/s at 48 kHz: 192-byte frames after the ID3v2 tag; 100 bytes short of the end is
+    // inside the last one, 192 short is where the one before it ends.
+    std::fs::write(&cut, &bytes[..bytes.len() - 100]).unwrap();
+    let a = decode_file(&cut).unwrap();
+    assert!(
+        a.warnings.iter().any(|w| w.contains("truncated")),
+        "{:?}",
+        a.warnings
+    );
+    std::fs::write(&cut, &bytes[..bytes.len() - 192]).unwrap();
+    let a = decode_file(&cut).unwrap();
+    assert!(a.warnings.is_empty(), "{:?}", a.warnings);
+}
