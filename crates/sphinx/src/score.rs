@@ -3,7 +3,7 @@
 //! mixture over those and the streams' sum.
 
 use crate::frontend::FEAT_DIM;
-use crate::model::AcousticModel;
+use crate::model::{AcousticModel, Codebooks};
 
 /// Gaussians per codebook and stream that enter the senone mixtures.
 pub const TOP_N: usize = 4;
@@ -244,6 +244,21 @@ pub fn top_n(ll: &[f32]) -> [(u16, f32); TOP_N] {
     top_n_scalar(ll)
 }
 
+/// The log densities of codebook `c` on stream `f` for up to [`BLOCK`] frames (`rows`, each
+/// the stream's part of a frame).
+fn stream_densities(cb: &Codebooks, c: usize, f: usize, rows: &[f32], out: &mut [f32]) {
+    let (nd, len) = (cb.n_density, cb.veclen[f]);
+    let base = cb.offset(c, f);
+    log_densities(
+        rows,
+        len,
+        &cb.quad[base..base + len * nd],
+        &cb.lin[base..base + len * nd],
+        &cb.konst[(c * cb.n_stream + f) * nd..][..nd],
+        out,
+    );
+}
+
 /// Evaluates the codebooks of up to [`BLOCK`] frames.
 pub fn codebook_top_n_block(model: &AcousticModel, xs: &[[f32; FEAT_DIM]]) -> Vec<FrameTopN> {
     let cb = &model.codebooks;
@@ -273,15 +288,7 @@ pub fn codebook_top_n_block(model: &AcousticModel, xs: &[[f32; FEAT_DIM]]) -> Ve
                 if f > 0 && !live[c] {
                     continue;
                 }
-                let base = cb.offset(c, f);
-                log_densities(
-                    &rows,
-                    len,
-                    &cb.quad[base..base + len * nd],
-                    &cb.lin[base..base + len * nd],
-                    &cb.konst[(c * ns + f) * nd..][..nd],
-                    &mut ll,
-                );
+                stream_densities(cb, c, f, &rows, &mut ll);
                 for i in 0..chunk.len() {
                     tops[(i * cb.n_cb + c) * ns + f] = top_n(&ll[i * nd..(i + 1) * nd]);
                 }
@@ -400,15 +407,7 @@ pub fn one_codebook_top_n(
             for x in chunk {
                 rows.extend_from_slice(&x[dim0..dim0 + len]);
             }
-            let base = cb.offset(c, f);
-            log_densities(
-                &rows,
-                len,
-                &cb.quad[base..base + len * nd],
-                &cb.lin[base..base + len * nd],
-                &cb.konst[(c * ns + f) * nd..][..nd],
-                &mut ll,
-            );
+            stream_densities(cb, c, f, &rows, &mut ll);
             for (i, o) in out[chunk_start..chunk_start + chunk.len()]
                 .iter_mut()
                 .enumerate()
