@@ -101,7 +101,7 @@ pub fn params_at_video_frame(v100: &[f32], n100: usize, k: usize, fps: f64) -> V
         .collect()
 }
 
-/// Options of [`animate`].
+/// Options of the rendering ([`render_with_energy`], [`render_params`]).
 #[derive(Debug, Clone)]
 pub struct AnimateOptions {
     /// Output frames per second; the base clip's head motion and the blinks keep their

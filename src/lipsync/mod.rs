@@ -9,9 +9,12 @@
 //!          └► per-frame posteriors, opening, ARKit-style weights ─► JSON / CSV            (tracks)
 //! ```
 //!
-//! A known transcript (`Constraint::Dialog`) is force-aligned with the bundled monophone
-//! aligner and external phone timings (`Constraint::Phones`) are used as they are; either way
-//! the AVAM's phone states are clamped to the labels and its articulators stay free to lag
+//! The phones come from the speaker-independent recogniser ([`recognise`]: the CMU Sphinx
+//! en-us model, adapted to the voice) or, for a known transcript (`Constraint::Dialog`), its
+//! forced alignment; a voice that fits the AVAM's training voice ([`TRAINING_VOICE_FLOOR`])
+//! keeps the AVAM's own phone loop and, for a transcript, the bundled monophone aligner.
+//! External phone timings (`Constraint::Phones`) are used as they are. With labels, the
+//! AVAM's phone states are clamped to them and its articulators stay free to lag
 //! and lead, and every frame carries its label's [`shapes::PhoneClass`], which decides the
 //! shape where the label is decisive (closed lips on M, B, P and nowhere else, rest only in
 //! labelled silence; see [`shapes`]).

@@ -3,6 +3,8 @@
 //! pause), and CMUdict with stress stripped and alternative pronunciations kept (the forced
 //! aligner picks among them, as HVite does).
 
+#![forbid(unsafe_code)]
+
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 
