@@ -1,11 +1,23 @@
 //! `mouthsync mouths`: video → a contact sheet of the tracked mouth crops.
 
 use crate::cli::save_png;
-use anyhow::{bail, Result};
+use anyhow::{bail, Context, Result};
 use clap::Args;
 use mouthsync::prepare;
+use mouthsync_facemesh::mouth::{mouth_boxes, MouthFraming};
+use mouthsync_facemesh::FaceMesh;
 use mouthsync_files::note;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+
+/// Which tracker places the mouth crops.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Tracker {
+    /// The colour tracker of `mouthsync-video` (skin, eyes, lip hue; tuned on GRID s1, whose
+    /// models learnt its crops).
+    Colour,
+    /// MediaPipe's face detector and face mesh (`mouthsync-facemesh`): any frontal face.
+    Mesh,
+}
 
 /// The flags of `mouths`.
 #[derive(Args, Debug, Clone)]
@@ -18,6 +30,23 @@ pub struct MouthsArgs {
     /// Take every Nth frame.
     #[arg(long, default_value_t = 5)]
     pub every: usize,
+    /// The tracker: `colour` (the default, what s1's models were trained on) or `mesh`.
+    #[arg(long, value_enum, default_value_t = Tracker::Colour)]
+    pub tracker: Tracker,
+}
+
+/// The mesh tracker's crops of every frame, framed like the colour tracker's.
+fn mesh_crops(video: &Path) -> Result<Vec<image::RgbImage>> {
+    let frames = mouthsync_video::decode_mp4(video)?.frames;
+    let track = FaceMesh::load_bundled()?.track(&frames)?;
+    let framing = MouthFraming::default();
+    let boxes = mouth_boxes(&track, &framing)
+        .with_context(|| format!("no face found in {}", video.display()))?;
+    Ok(frames
+        .iter()
+        .zip(&boxes)
+        .map(|(f, b)| mouthsync_video::crop(f, b, framing.crop_width, framing.crop_height))
+        .collect())
 }
 
 /// `mouthsync mouths`.
@@ -25,8 +54,13 @@ pub fn run(args: &MouthsArgs) -> Result<()> {
     if args.every == 0 {
         bail!("--every must be at least 1");
     }
-    let m = prepare::mouth_track(&args.video, &Default::default())?;
-    let crops: Vec<image::RgbImage> = (0..m.n_frames()).filter_map(|k| m.crop(k)).collect();
+    let crops = match args.tracker {
+        Tracker::Colour => {
+            let m = prepare::mouth_track(&args.video, &Default::default())?;
+            (0..m.n_frames()).filter_map(|k| m.crop(k)).collect()
+        }
+        Tracker::Mesh => mesh_crops(&args.video)?,
+    };
     let sheet = mouthsync_video::contact_sheet(&crops, args.every, 8);
     save_png(&sheet, &args.output)?;
     note!(

@@ -3,7 +3,7 @@
 //! `cargo run --release -p mouthsync-facemesh --example overlay -- VIDEO.mp4 OUT_DIR [EVERY]`
 //! writes `OUT_DIR/frame_NNN.png` (every EVERY-th frame, default 25): the mesh's points in
 //! green, the outer lip contour in red, the inner in blue, the mouth box's centre in yellow;
-//! and prints the time per frame.
+//! the frame itself as `raw_NNN.png`; and prints the time per frame.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -49,6 +49,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         track.iter().filter(|f| f.lost).count()
     );
     for (i, (frame, f)) in frames.iter().zip(&track).enumerate().step_by(every.max(1)) {
+        frame.save(out.join(format!("raw_{i:03}.png")))?;
         let mut img = frame.clone();
         if let Some(lm) = &f.landmarks {
             for p in &lm.points {

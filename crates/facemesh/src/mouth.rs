@@ -2,10 +2,10 @@
 //!
 //! [`mouth_boxes`] places the box the way [`mouthsync_video::MouthTracker`] does, so that
 //! crops from either tracker look alike: the mouth's place is fixed *on the head* for the
-//! clip (the median over the clip of the mouth-corner midpoint in a head frame made of rigid
-//! landmarks), so a speaking jaw moves the lips inside the crop, not the crop; the crop is
+//! clip (the median over the clip of the mouth-corner midpoint in a head frame made of the rigid
+//! landmarks of the nose, turned by the eye line), so a speaking jaw moves the lips inside the crop, not the crop; the crop is
 //! `width_face_widths` face widths wide and its centre `center_offset` crop heights below
-//! the lip line at the corners. The face width is the cheek-to-cheek distance of the mesh
+//! the lip line at the corners ([`LIP_LINE_BELOW_CORNERS`] below the corner landmarks). The face width is the cheek-to-cheek distance of the mesh
 //! (landmarks 234–454) times [`FACE_WIDTH_PER_CHEEKS`], measured on GRID s1 against the colour
 //! tracker's skin width, so on s1 both trackers give the same scale.
 
@@ -30,13 +30,21 @@ pub const INNER_LIP_MID: [usize; 2] = [13, 14];
 /// The face oval's points at the cheeks (level with the eyes' lower lids), image left
 /// first: the mesh's widest span of the face.
 pub const CHEEKS: [usize; 2] = [234, 454];
-/// Landmarks rigid with the skull (eye corners, nose bridge and tip): the head frame the
-/// mouth's place is measured in.
-pub const RIGID: [usize; 10] = [33, 133, 362, 263, 168, 6, 197, 195, 5, 4];
+/// Landmarks rigid with the skull close above the mouth (nose tip, the nose's base and its
+/// wings): the origin of the head frame the mouth's place is measured in. Close, so that a nod
+/// (which foreshortens the face vertically) hardly moves the mouth relative to them; eye
+/// landmarks as the origin put the box 3–4 px low on s27's nodding clip.
+pub const RIGID: [usize; 6] = [1, 2, 4, 5, 97, 326];
 
 /// The colour tracker's face width (skin span at eye height) per mesh cheek-to-cheek
 /// distance: the median ratio over GRID s1 clips (`tests/grid.rs` checks the scales agree).
-pub const FACE_WIDTH_PER_CHEEKS: f32 = 1.0;
+pub const FACE_WIDTH_PER_CHEEKS: f32 = 0.978;
+
+/// The colour tracker's lip line at the corners (from its lip segmentation) lies this far
+/// below the mesh's corner landmarks, in face widths: the median over GRID s1 clips of the
+/// two trackers' vertical difference (`examples/calibrate.rs`; with it, each of ten clips'
+/// median difference is within ±0.007 face widths, < 1 px).
+pub const LIP_LINE_BELOW_CORNERS: f32 = 0.013;
 
 /// How the mouth crop is framed; the defaults are `mouthsync-video`'s for GRID.
 #[derive(Clone, Debug, PartialEq)]
@@ -200,7 +208,7 @@ pub fn mouth_boxes(track: &[FaceFrame], framing: &MouthFraming) -> Option<Vec<Mo
                 let drop = framing.center_offset * framing.crop_height as f32 * scale;
                 let (s, c) = roll[i].sin_cos();
                 // Head coordinates → image: rotate by the roll, scale by the face width.
-                let (hx, hy) = (px * w, py * w + drop);
+                let (hx, hy) = (px * w, (py + LIP_LINE_BELOW_CORNERS) * w + drop);
                 MouthBox {
                     cx: ox[i] + c * hx - s * hy,
                     cy: oy[i] + s * hx + c * hy,
@@ -265,7 +273,7 @@ mod tests {
         assert!((b[0].scale - scale).abs() < 1e-3);
         assert!((b[0].cx - 100.0).abs() < 1e-3);
         assert!(
-            (b[0].cy - (140.0 + 0.04 * 40.0 * scale)).abs() < 1e-3,
+            (b[0].cy - (140.0 + LIP_LINE_BELOW_CORNERS * w + 0.04 * 40.0 * scale)).abs() < 1e-3,
             "{}",
             b[0].cy
         );
@@ -285,7 +293,8 @@ mod tests {
         .unwrap();
         assert!((b[0].angle - roll).abs() < 1e-4);
         // The box centre is the turned point below the corners' midpoint.
-        let drop = 0.04 * 40.0 * b[0].scale;
+        let drop =
+            0.04 * 40.0 * b[0].scale + LIP_LINE_BELOW_CORNERS * 100.0 * FACE_WIDTH_PER_CHEEKS;
         let (s, c) = roll.sin_cos();
         let (x, y) = (100.0 - s * (40.0 + drop), 100.0 + c * (40.0 + drop));
         assert!((b[0].cx - x).abs() < 1e-3 && (b[0].cy - y).abs() < 1e-3);
