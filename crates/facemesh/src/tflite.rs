@@ -684,14 +684,14 @@ impl Graph {
                     Op::Relu { input } => get(*input)?.iter().map(|x| x.max(0.0)).collect(),
                     Op::Prelu { input, alpha } => {
                         let a = konst(*alpha);
-                        get(*input)?
-                            .chunks_exact(a.len())
-                            .flat_map(|px| {
-                                px.iter()
-                                    .zip(a)
-                                    .map(|(&x, &s)| if x >= 0.0 { x } else { s * x })
-                            })
-                            .collect()
+                        let mut y = get(*input)?.to_vec();
+                        for px in y.chunks_exact_mut(a.len()) {
+                            // max + slope · min: no branch, so it vectorises.
+                            for (v, s) in px.iter_mut().zip(a) {
+                                *v = v.max(0.0) + s * v.min(0.0);
+                            }
+                        }
+                        y
                     }
                     Op::Reshape { input } => get(*input)?.to_vec(),
                     Op::Concat { inputs, axis } => {
@@ -802,6 +802,27 @@ fn conv(
     out
 }
 
+/// `acc[i] += src[i] * w[i]` over a pixel's channels (equal lengths, so it vectorises).
+#[inline(always)]
+fn fma_into(acc: &mut [f32], src: &[f32], w: &[f32]) {
+    let n = acc.len().min(src.len()).min(w.len());
+    let (acc, src, w) = (&mut acc[..n], &src[..n], &w[..n]);
+    for i in 0..n {
+        acc[i] += src[i] * w[i];
+    }
+}
+
+/// The output columns `lo..hi` whose kernel column `kx` falls inside the input.
+fn valid_columns(win: &Window, kx: usize, iw: usize) -> (usize, usize) {
+    // x · sw + kx − pad_left ∈ [0, iw).
+    let lo = win.pad_left.saturating_sub(kx).div_ceil(win.sw);
+    let hi = (iw + win.pad_left)
+        .saturating_sub(kx)
+        .div_ceil(win.sw)
+        .min(win.ow);
+    (lo, hi.max(lo))
+}
+
 fn depthwise(
     x: &[f32],
     (ih, iw, c): (usize, usize, usize),
@@ -809,22 +830,22 @@ fn depthwise(
     win: &Window,
 ) -> Vec<f32> {
     let mut out = vec![0f32; win.oh * win.ow * c];
-    for y in 0..win.oh {
-        for xo in 0..win.ow {
-            let acc = &mut out[(y * win.ow + xo) * c..][..c];
-            for ky in 0..win.kh {
-                let Some(sy) = win.in_y(y, ky, ih) else {
-                    continue;
-                };
-                for kx in 0..win.kw {
-                    let Some(sx) = win.in_x(xo, kx, iw) else {
-                        continue;
-                    };
-                    let src = &x[(sy * iw + sx) * c..][..c];
-                    let w = &filter[(ky * win.kw + kx) * c..][..c];
-                    for ((a, s), w) in acc.iter_mut().zip(src).zip(w) {
-                        *a += s * w;
-                    }
+    for (y, out_row) in out.chunks_exact_mut(win.ow * c).enumerate() {
+        for ky in 0..win.kh {
+            let Some(sy) = win.in_y(y, ky, ih) else {
+                continue;
+            };
+            let in_row = &x[sy * iw * c..(sy + 1) * iw * c];
+            for kx in 0..win.kw {
+                let w = &filter[(ky * win.kw + kx) * c..][..c];
+                let (lo, hi) = valid_columns(win, kx, iw);
+                for xo in lo..hi {
+                    let sx = xo * win.sw + kx - win.pad_left;
+                    fma_into(
+                        &mut out_row[xo * c..(xo + 1) * c],
+                        &in_row[sx * c..(sx + 1) * c],
+                        w,
+                    );
                 }
             }
         }
@@ -923,6 +944,37 @@ mod tests {
                     }
                     let got = y[(oy * iw + ox) * co + o];
                     assert!((got - s).abs() < 1e-4, "({oy},{ox},{o}): {got} vs {s}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn depthwise_matches_a_direct_sum_with_padding_and_stride() {
+        for (stride, padding) in [(1, Padding::Same), (2, Padding::Same), (2, Padding::Valid)] {
+            let (ih, iw, c) = (7, 6, 3);
+            let x: Vec<f32> = (0..ih * iw * c).map(|i| (i as f32 * 0.53).sin()).collect();
+            let f: Vec<f32> = (0..9 * c).map(|i| (i as f32 * 0.29).cos()).collect();
+            let win = Window::new((ih, iw), (3, 3), (stride, stride), padding).unwrap();
+            let y = depthwise(&x, (ih, iw, c), &f, &win);
+            for oy in 0..win.oh {
+                for ox in 0..win.ow {
+                    for ch in 0..c {
+                        let mut s = 0f32;
+                        for ky in 0..3 {
+                            for kx in 0..3 {
+                                let sy = (oy * stride + ky) as i64 - win.pad_top as i64;
+                                let sx = (ox * stride + kx) as i64 - win.pad_left as i64;
+                                if sy < 0 || sx < 0 || sy >= ih as i64 || sx >= iw as i64 {
+                                    continue;
+                                }
+                                let xi = (sy as usize * iw + sx as usize) * c + ch;
+                                s += x[xi] * f[(ky * 3 + kx) * c + ch];
+                            }
+                        }
+                        let got = y[(oy * win.ow + ox) * c + ch];
+                        assert!((got - s).abs() < 1e-5, "{stride} {padding:?}: {got} vs {s}");
+                    }
                 }
             }
         }
