@@ -131,25 +131,38 @@ impl Window {
             .checked_sub(self.pad_left)
             .filter(|&v| v < iw)
     }
+
+    /// Calls `f(out_pixel, tap, in_pixel)` for every kernel tap (`ky·kw + kx`) of every
+    /// output pixel that falls inside the `ih × iw` input (pixels numbered row-major).
+    fn each_tap(&self, ih: usize, iw: usize, mut f: impl FnMut(usize, usize, usize)) {
+        for y in 0..self.oh {
+            for x in 0..self.ow {
+                for ky in 0..self.kh {
+                    let Some(sy) = self.in_y(y, ky, ih) else {
+                        continue;
+                    };
+                    for kx in 0..self.kw {
+                        if let Some(sx) = self.in_x(x, kx, iw) {
+                            f(y * self.ow + x, ky * self.kw + kx, sy * iw + sx);
+                        }
+                    }
+                }
+            }
+        }
+    }
 }
 
 #[derive(Clone, Debug)]
 enum Op {
+    /// A convolution, or a depthwise one (one filter per channel).
     Conv {
         input: usize,
-        /// `[cout][kh][kw][cin]`, TFLite's layout.
+        /// `[cout][kh][kw][cin]`, TFLite's layout; `[1][kh][kw][c]` when depthwise.
         filter: usize,
         bias: Option<usize>,
         win: Window,
         act: Act,
-    },
-    Depthwise {
-        input: usize,
-        /// `[kh][kw][c]`.
-        filter: usize,
-        bias: Option<usize>,
-        win: Window,
-        act: Act,
+        depthwise: bool,
     },
     Add {
         a: usize,
@@ -377,6 +390,20 @@ impl Graph {
                     _ => Ok(None),
                 }
             };
+            // Both convolutions: padding in option 0, strides in 1 (w) and 2 (h), a constant
+            // `[_, kh, kw, depth]` filter whose depth is the input's.
+            let conv_window = |input: usize, filter: usize| -> Result<Window> {
+                need_const(filter, "a convolution filter")?;
+                let (ih, iw, ic) = hwc(&shapes[input])?;
+                let [_, kh, kw, fc] = shapes[filter][..] else {
+                    return Err(shape_err("convolution filter is not 4-D"));
+                };
+                if fc != ic {
+                    return Err(shape_err("filter depth differs from the input's"));
+                }
+                let strides = (pos(opt_i32(2, 1)?)?, pos(opt_i32(1, 1)?)?);
+                Window::new((ih, iw), (kh, kw), strides, padding(0)?)
+            };
             let built = match code {
                 DEQUANTIZE => {
                     // Float16 weights widened: done here, once.
@@ -385,61 +412,25 @@ impl Graph {
                     consts[out] = consts[src].clone();
                     continue;
                 }
-                CONV_2D => {
+                CONV_2D | DEPTHWISE_CONV_2D => {
                     let (input, filter) = (in_at(0)?, in_at(1)?);
-                    need_const(filter, "a convolution filter")?;
-                    if opt_i32(4, 1)? != 1 || opt_i32(5, 1)? != 1 {
+                    let depthwise = code == DEPTHWISE_CONV_2D;
+                    // Depthwise options have the depth multiplier where a convolution's have
+                    // its activation, so the later fields sit one further.
+                    let (act_field, dilation_field) = if depthwise { (4, 5) } else { (3, 4) };
+                    if depthwise && (opt_i32(3, 1)? != 1 || shapes[filter].first() != Some(&1)) {
+                        return Err(FaceMeshError::Unsupported("depth multiplier ≠ 1".into()));
+                    }
+                    if opt_i32(dilation_field, 1)? != 1 || opt_i32(dilation_field + 1, 1)? != 1 {
                         return Err(FaceMeshError::Unsupported("dilated convolution".into()));
                     }
-                    let (ih, iw, ic) = hwc(&shapes[input])?;
-                    let [_, kh, kw, fc] = shapes[filter][..] else {
-                        return Err(shape_err("convolution filter is not 4-D"));
-                    };
-                    if fc != ic {
-                        return Err(shape_err("filter depth differs from the input's"));
-                    }
-                    let win = Window::new(
-                        (ih, iw),
-                        (kh, kw),
-                        (pos(opt_i32(2, 1)?)?, pos(opt_i32(1, 1)?)?),
-                        padding(0)?,
-                    )?;
                     Op::Conv {
                         input,
                         filter,
                         bias: bias_of(2)?,
-                        win,
-                        act: Act::from_code(opt_u8(3, 0)?)?,
-                    }
-                }
-                DEPTHWISE_CONV_2D => {
-                    let (input, filter) = (in_at(0)?, in_at(1)?);
-                    need_const(filter, "a depthwise filter")?;
-                    if opt_i32(3, 1)? != 1 {
-                        return Err(FaceMeshError::Unsupported("depth multiplier ≠ 1".into()));
-                    }
-                    if opt_i32(5, 1)? != 1 || opt_i32(6, 1)? != 1 {
-                        return Err(FaceMeshError::Unsupported("dilated convolution".into()));
-                    }
-                    let (ih, iw, ic) = hwc(&shapes[input])?;
-                    let [1, kh, kw, fc] = shapes[filter][..] else {
-                        return Err(shape_err("depthwise filter is not 1×H×W×C"));
-                    };
-                    if fc != ic {
-                        return Err(shape_err("depthwise filter depth differs"));
-                    }
-                    let win = Window::new(
-                        (ih, iw),
-                        (kh, kw),
-                        (pos(opt_i32(2, 1)?)?, pos(opt_i32(1, 1)?)?),
-                        padding(0)?,
-                    )?;
-                    Op::Depthwise {
-                        input,
-                        filter,
-                        bias: bias_of(2)?,
-                        win,
-                        act: Act::from_code(opt_u8(4, 0)?)?,
+                        win: conv_window(input, filter)?,
+                        act: Act::from_code(opt_u8(act_field, 0)?)?,
+                        depthwise,
                     }
                 }
                 ADD => Op::Add {
@@ -535,22 +526,22 @@ impl Graph {
             let want = &self.shapes[*out];
             let got: Vec<usize> = match op {
                 Op::Conv {
-                    filter, win, bias, ..
+                    input,
+                    filter,
+                    win,
+                    bias,
+                    depthwise,
+                    ..
                 } => {
-                    let cout = self.shapes[*filter][0];
+                    let cout = if *depthwise {
+                        hwc(&self.shapes[*input])?.2
+                    } else {
+                        self.shapes[*filter][0]
+                    };
                     if bias.is_some_and(|b| n(b) != cout) {
-                        return Err(shape_err("bias length differs from the filter count"));
+                        return Err(shape_err("bias length differs from the output depth"));
                     }
                     vec![1, win.oh, win.ow, cout]
-                }
-                Op::Depthwise {
-                    input, win, bias, ..
-                } => {
-                    let c = hwc(&self.shapes[*input])?.2;
-                    if bias.is_some_and(|b| n(b) != c) {
-                        return Err(shape_err("bias length differs from the depth"));
-                    }
-                    vec![1, win.oh, win.ow, c]
                 }
                 Op::MaxPool { input, win } => {
                     vec![1, win.oh, win.ow, hwc(&self.shapes[*input])?.2]
@@ -650,24 +641,17 @@ impl Graph {
                         bias,
                         win,
                         act,
-                    } => {
-                        let (ih, iw, ic) = hwc(&self.shapes[*input])?;
-                        let cout = self.shapes[*filter][0];
-                        let mut y = conv(get(*input)?, (ih, iw, ic), konst(*filter), cout, win);
-                        add_bias(&mut y, bias.map(konst), cout);
-                        act.apply(&mut y);
-                        y
-                    }
-                    Op::Depthwise {
-                        input,
-                        filter,
-                        bias,
-                        win,
-                        act,
+                        depthwise,
                     } => {
                         let dims = hwc(&self.shapes[*input])?;
-                        let mut y = depthwise(get(*input)?, dims, konst(*filter), win);
-                        add_bias(&mut y, bias.map(konst), dims.2);
+                        let (x, f) = (get(*input)?, konst(*filter));
+                        let (mut y, cout) = if *depthwise {
+                            (depthwise_conv(x, dims, f, win), dims.2)
+                        } else {
+                            let cout = self.shapes[*filter][0];
+                            (conv(x, dims, f, cout, win), cout)
+                        };
+                        add_bias(&mut y, bias.map(konst), cout);
                         act.apply(&mut y);
                         y
                     }
@@ -734,7 +718,6 @@ impl Graph {
 fn op_inputs(op: &Op) -> Vec<usize> {
     match op {
         Op::Conv { input, .. }
-        | Op::Depthwise { input, .. }
         | Op::MaxPool { input, .. }
         | Op::Pad { input, .. }
         | Op::Relu { input }
@@ -770,23 +753,9 @@ fn conv(
     } else {
         // im2col: each output pixel's window, rows of `kh·kw·cin` in the filter's order.
         let mut cols = vec![0f32; p * k];
-        for y in 0..win.oh {
-            for xo in 0..win.ow {
-                let row = &mut cols[(y * win.ow + xo) * k..][..k];
-                for ky in 0..win.kh {
-                    let Some(sy) = win.in_y(y, ky, ih) else {
-                        continue;
-                    };
-                    for kx in 0..win.kw {
-                        let Some(sx) = win.in_x(xo, kx, iw) else {
-                            continue;
-                        };
-                        let src = &x[(sy * iw + sx) * ic..][..ic];
-                        row[(ky * win.kw + kx) * ic..][..ic].copy_from_slice(src);
-                    }
-                }
-            }
-        }
+        win.each_tap(ih, iw, |o, tap, i| {
+            cols[o * k + tap * ic..][..ic].copy_from_slice(&x[i * ic..][..ic]);
+        });
         cols_owned = cols;
         &cols_owned
     };
@@ -823,7 +792,7 @@ fn valid_columns(win: &Window, kx: usize, iw: usize) -> (usize, usize) {
     (lo, hi.max(lo))
 }
 
-fn depthwise(
+fn depthwise_conv(
     x: &[f32],
     (ih, iw, c): (usize, usize, usize),
     filter: &[f32],
@@ -855,25 +824,11 @@ fn depthwise(
 
 fn max_pool(x: &[f32], (ih, iw, c): (usize, usize, usize), win: &Window) -> Vec<f32> {
     let mut out = vec![f32::NEG_INFINITY; win.oh * win.ow * c];
-    for y in 0..win.oh {
-        for xo in 0..win.ow {
-            let acc = &mut out[(y * win.ow + xo) * c..][..c];
-            for ky in 0..win.kh {
-                let Some(sy) = win.in_y(y, ky, ih) else {
-                    continue;
-                };
-                for kx in 0..win.kw {
-                    let Some(sx) = win.in_x(xo, kx, iw) else {
-                        continue;
-                    };
-                    let src = &x[(sy * iw + sx) * c..][..c];
-                    for (a, s) in acc.iter_mut().zip(src) {
-                        *a = a.max(*s);
-                    }
-                }
-            }
+    win.each_tap(ih, iw, |o, _, i| {
+        for (a, s) in out[o * c..][..c].iter_mut().zip(&x[i * c..][..c]) {
+            *a = a.max(*s);
         }
-    }
+    });
     out
 }
 
@@ -956,7 +911,7 @@ mod tests {
             let x: Vec<f32> = (0..ih * iw * c).map(|i| (i as f32 * 0.53).sin()).collect();
             let f: Vec<f32> = (0..9 * c).map(|i| (i as f32 * 0.29).cos()).collect();
             let win = Window::new((ih, iw), (3, 3), (stride, stride), padding).unwrap();
-            let y = depthwise(&x, (ih, iw, c), &f, &win);
+            let y = depthwise_conv(&x, (ih, iw, c), &f, &win);
             for oy in 0..win.oh {
                 for ox in 0..win.ow {
                     for ch in 0..c {

@@ -117,16 +117,11 @@ fn s1_boxes_agree_with_the_colour_tracker() {
         );
         assert_eq!(track.iter().filter(|t| t.detected).count(), 1, "{clip}");
         let boxes = mouth_boxes(&track, &MouthFraming::default()).unwrap();
-        let dx: Vec<f32> = boxes
+        let (dx, dy): (Vec<f32>, Vec<f32>) = boxes
             .iter()
             .zip(&colour.boxes)
-            .map(|(a, b)| a.cx - b.cx)
-            .collect();
-        let dy: Vec<f32> = boxes
-            .iter()
-            .zip(&colour.boxes)
-            .map(|(a, b)| a.cy - b.cy)
-            .collect();
+            .map(|(a, b)| (a.cx - b.cx, a.cy - b.cy))
+            .unzip();
         assert!(
             median(dx.clone()).abs() < 1.0 && max_abs(&dx) < 2.5,
             "{clip} dx {dx:?}"
