@@ -340,6 +340,50 @@ fn mouths_writes_a_contact_sheet_of_the_tracked_mouths() {
     run_err(&["mouths", s(&bad), "-o", s(&png)], "not.mp4");
 }
 
+/// `--tracker mesh`: another speaker's clip (a woman with glasses), the crops of the face
+/// mesh's boxes, in place; the default stays the colour tracker.
+#[test]
+fn mouths_with_the_mesh_tracker() {
+    let dir = tempfile::tempdir().unwrap();
+    let video = common::shared().join("corpus/grid-faces-dev/video/s16_bgal9n.mp4");
+    let png = dir.path().join("sheet.png");
+    let (_, err) = run_ok(&[
+        "mouths",
+        s(&video),
+        "-o",
+        s(&png),
+        "--every",
+        "25",
+        "--tracker",
+        "mesh",
+    ]);
+    assert!(err.contains("75 frames tracked"), "{err}");
+    let img = image::open(&png).unwrap().to_rgb8();
+    assert_eq!(img.dimensions(), (3 * 130 + 2, 84));
+    let frames = mouthsync_video::decode_mp4(&video).unwrap().frames;
+    let track = mouthsync_facemesh::FaceMesh::load_bundled()
+        .unwrap()
+        .track(&frames)
+        .unwrap();
+    let framing = mouthsync_facemesh::mouth::MouthFraming::default();
+    let boxes = mouthsync_facemesh::mouth::mouth_boxes(&track, &framing).unwrap();
+    for (k, t) in [0usize, 25, 50].into_iter().enumerate() {
+        let c = mouthsync_video::crop(&frames[t], &boxes[t], 64, 40);
+        let x0 = 2 + k as u32 * 130;
+        for (x, y) in [(0u32, 0u32), (31, 19), (63, 39)] {
+            assert_eq!(
+                img.get_pixel(x0 + 2 * x, 2 + 2 * y),
+                c.get_pixel(x, y),
+                "frame {t}"
+            );
+        }
+    }
+    run_err(
+        &["mouths", s(&video), "-o", s(&png), "--tracker", "dlib"],
+        "dlib",
+    );
+}
+
 #[test]
 fn eval_cues_scores_cues_against_the_real_mouth() {
     let f = fixture();

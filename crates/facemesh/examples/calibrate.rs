@@ -2,10 +2,13 @@
 //! behind `mouth::FACE_WIDTH_PER_CHEEKS`).
 //!
 //! `cargo run --release -p mouthsync-facemesh --example calibrate -- CLIP.mp4…` prints per
-//! clip the colour tracker's face width over the mesh's cheek-to-cheek distance, and the
+//! clip the tracking (confidence, detections, lost frames, box steps, the first frame's mouth
+//! centre), the colour tracker's face width over the mesh's cheek-to-cheek distance, and the
 //! median and largest differences of the two trackers' box centres and scales.
 
-use mouthsync_facemesh::mouth::{mouth_boxes, MouthFraming, CHEEKS, FACE_WIDTH_PER_CHEEKS};
+use mouthsync_facemesh::mouth::{
+    mouth_boxes, mouth_center, MouthFraming, CHEEKS, FACE_WIDTH_PER_CHEEKS,
+};
 use mouthsync_facemesh::FaceMesh;
 use mouthsync_video::MouthTracker;
 
@@ -46,6 +49,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .map(|(a, b)| a.scale / b.scale)
             .collect();
         let max_abs = |v: &[f32]| v.iter().fold(0f32, |m, x| m.max(x.abs()));
+        let steps: Vec<f32> = boxes
+            .windows(2)
+            .map(|w| (w[1].cx - w[0].cx).hypot(w[1].cy - w[0].cy))
+            .collect();
+        let first = track[0].landmarks.as_ref().and_then(mouth_center);
+        println!(
+            "{path}: confidence min {:.3}, {} detections, {} lost; box step median {:.2} max {:.2} px; frame 0 mouth centre {first:?}",
+            track.iter().map(|t| t.confidence).fold(1f32, f32::min),
+            track.iter().filter(|t| t.detected).count(),
+            track.iter().filter(|t| t.lost).count(),
+            median(steps.clone()),
+            max_abs(&steps),
+        );
         println!(
             "{path}: width ratio {ratio:.4} (constant {FACE_WIDTH_PER_CHEEKS}); centre dx median {:.2} max {:.2}, dy median {:.2} max {:.2} ({:.4} face widths); scale ratio median {:.4}",
             median(dx.clone()),
