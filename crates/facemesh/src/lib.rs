@@ -2,8 +2,8 @@
 //!
 //! A face tracker for any frontal face: MediaPipe's BlazeFace detector and its 468-point
 //! face mesh (the TFLite files of the `mediapipe` 0.10.14 wheel, Apache-2.0, bundled under
-//! `assets/mediapipe/`), run by a small interpreter of our own ([`tflite`](crate) module
-//! docs say why not tract), and tracked through a clip the way MediaPipe's own pipeline
+//! `assets/mediapipe/`), run by a small interpreter of our own (the `tflite` module's docs
+//! say why not tract: it has neither `DEQUANTIZE` nor `PRELU`), and tracked through a clip the way MediaPipe's own pipeline
 //! does it.
 //!
 //! * [`FaceMesh::detect`]: the best face of a frame, a [`FaceBox`] with six keypoints.
@@ -17,6 +17,22 @@
 //!
 //! Never panics on bad input: errors are [`FaceMeshError`]; a frame without a face is
 //! `None` or a low confidence, not an error.
+//!
+//! ```no_run
+//! use mouthsync_facemesh::{mouth, FaceMesh};
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! let frames = mouthsync_video::decode_mp4(std::path::Path::new("clip.mp4"))?.frames;
+//! let track = FaceMesh::load_bundled()?.track(&frames)?;
+//! let lost = track.iter().filter(|f| f.lost).count();
+//! let boxes = mouth::mouth_boxes(&track, &mouth::MouthFraming::default());
+//! let crops: Vec<_> = frames
+//!     .iter()
+//!     .zip(boxes.iter().flatten())
+//!     .map(|(f, b)| mouthsync_video::crop(f, b, 64, 40))
+//!     .collect();
+//! # Ok(())
+//! # }
+//! ```
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]

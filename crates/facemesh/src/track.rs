@@ -105,9 +105,14 @@ impl FaceMesh {
     }
 }
 
-/// Gaussian weights `w[k] ∝ exp(−k²/2σ²)` for `k = 0..=⌈2.5σ⌉`.
+/// Gaussian weights `w[k] ∝ exp(−k²/2σ²)` for `k = 0..=⌈2.5σ⌉`; a σ that is not a positive
+/// number gives no smoothing, and the reach is capped (a window longer than any clip would
+/// only cost memory).
 pub(crate) fn gaussian(sigma: f32) -> Vec<f32> {
-    let radius = (2.5 * sigma).ceil() as usize;
+    if !(sigma.is_finite() && sigma > 0.0) {
+        return vec![1.0];
+    }
+    let radius = (2.5 * sigma).ceil().min(4096.0) as usize;
     (0..=radius)
         .map(|k| (-0.5 * (k as f32 / sigma).powi(2)).exp())
         .collect()
@@ -177,6 +182,11 @@ mod tests {
         }
         let zigzag = smooth_series(20, &w, |i| if i % 2 == 0 { 1.0 } else { -1.0 });
         assert!(zigzag[3..17].iter().all(|v| v.abs() < 0.5));
+        // Nonsense σ: no smoothing, no huge window.
+        for bad in [f32::NAN, -1.0, f32::INFINITY] {
+            assert_eq!(gaussian(bad), [1.0]);
+        }
+        assert_eq!(gaussian(1e30).len(), 4097);
     }
 
     #[test]
