@@ -3,7 +3,8 @@
 //!
 //! The detector runs on the first frame and whenever the face is lost; otherwise the crop
 //! comes from the previous frame's (unsmoothed) landmarks ([`Roi::from_landmarks`]), which
-//! is both cheaper (the mesh alone, ~half the work) and steadier than detecting again.
+//! is both cheaper (no detector: it is 4 of the 9–10 ms a detected frame costs) and steadier
+//! than detecting again.
 //! A frame whose face-presence confidence falls below [`TrackConfig::min_confidence`] is
 //! tried once more from a fresh detection before it is called lost. Afterwards every run
 //! of consecutive found frames is smoothed with a small Gaussian over time (offline: the
