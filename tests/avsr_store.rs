@@ -1,7 +1,10 @@
 //! The AVSR experiment on real data it builds itself: a small GRID corpus (80 utterances spread
-//! over s1) copied from `../shared`, prepared into a feature store by the library code of
-//! `mouthsync prepare`, in a scratch directory. Then the AVSR crate's readers must agree with the
+//! over s1, 60 of them in the default suite) copied from `../shared`, prepared into a feature
+//! store by the library code of `mouthsync prepare`, in a scratch directory. Then the AVSR crate's readers must agree with the
 //! store, and `run_table` must run end to end.
+//!
+//! The default suite runs it on [`SLICE`], `tools/evaluate.sh` (`MOUTHSYNC_EVAL=full`) on
+//! [`FULL`].
 
 mod common;
 
@@ -15,8 +18,37 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::{Arc, OnceLock};
 
-/// Utterances in the small corpus: 72 train, 8 dev (every 10th of the sorted ids).
-const N_UTTERANCES: usize = 80;
+/// The sizes of a run.
+struct Sizes {
+    /// Utterances in the small corpus (a tenth of them dev: every 10th of the sorted ids).
+    utterances: usize,
+    /// `run_table`'s development, training and test sentences for the table.
+    table: (usize, usize, usize),
+    /// The same for the estimators' runs.
+    estimators: (usize, usize, usize),
+}
+
+/// 80 utterances: 72 train, 8 dev.
+const FULL: Sizes = Sizes {
+    utterances: 80,
+    table: (12, 60, 8),
+    estimators: (12, 40, 6),
+};
+
+/// The default suite's slice, 60 of the 80 utterances: 54 train, 6 dev. (The babble pool,
+/// development and fit utterances, must hold more than its 32 sources. Of 60 utterances spread
+/// over s1 on their own, one's noisy power came out 2.12 times its power at 20 dB, outside the
+/// 0.1 of 2 / 1.01 allowed; the whole run's utterances keep within it.)
+const SLICE: Sizes = Sizes {
+    utterances: 60,
+    table: (12, 36, 6),
+    estimators: (12, 40, 6),
+};
+
+fn sizes() -> &'static Sizes {
+    static S: OnceLock<&'static Sizes> = OnceLock::new();
+    S.get_or_init(|| common::Size::from_env().pick(&SLICE, &FULL))
+}
 
 struct Fixture {
     corpus: PathBuf,
@@ -39,16 +71,19 @@ impl Fixture {
     }
 }
 
-/// The corpus and store, made once per test binary in the target's scratch directory (removed
-/// and made again on every run).
+/// The corpus and store, made once per test binary in a directory of its own under the target's
+/// scratch directory (removed when the binary exits).
 fn fixture() -> &'static Fixture {
     static F: OnceLock<Fixture> = OnceLock::new();
     F.get_or_init(|| {
-        let root = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("avsr-store");
-        let _ = std::fs::remove_dir_all(&root);
+        let root = common::fixture_dir("avsr-store");
         let all: Vec<String> = read_ids(&common::grid().join("ids.txt")).unwrap();
-        let ids: Vec<&str> = (0..N_UTTERANCES)
-            .map(|i| all[i * all.len() / N_UTTERANCES].as_str())
+        // The whole run's utterances spread over s1, of which a slice keeps the first three
+        // of every four.
+        let n = sizes().utterances;
+        let ids: Vec<&str> = (0..FULL.utterances)
+            .filter(|i| n == FULL.utterances || i % 4 != 3)
+            .map(|i| all[i * all.len() / FULL.utterances].as_str())
             .collect();
         let corpus = root.join("corpus");
         common::mini_corpus(&corpus, &ids);
@@ -60,18 +95,19 @@ fn fixture() -> &'static Fixture {
         };
         let m = prepare(&Corpus::open(&corpus).unwrap(), &store, &cfg, &NoProgress).unwrap();
         assert!(m.failed.is_empty(), "prepare failed on {:?}", m.failed);
-        assert_eq!((m.train.len(), m.dev.len()), (72, 8));
+        let (n_train, n_dev) = (n - n / 10, n / 10);
+        assert_eq!((m.train.len(), m.dev.len()), (n_train, n_dev));
         let (st, manifest) = mouthsync::store::FeatureStore::open(&store).unwrap();
         let train = mouthsync::dataset::load_utterances(&st, &manifest.train).unwrap();
         let dev = mouthsync::dataset::load_utterances(&st, &manifest.dev).unwrap();
-        assert_eq!((train.len(), dev.len()), (72, 8));
+        assert_eq!((train.len(), dev.len()), (n_train, n_dev));
         let actual = train
             .iter()
             .chain(&dev)
             .map(|u| (u.id.clone(), u.visual.clone()))
             .collect();
         eprintln!(
-            "store of {N_UTTERANCES} utterances prepared in {:.0} s",
+            "store of {n} utterances prepared in {:.0} s",
             t0.elapsed().as_secs_f64()
         );
         Fixture {
@@ -109,7 +145,7 @@ fn real_utterances_match_the_feature_store() {
         assert_eq!(u.words.len(), 6);
     }
     let vis = f.normalised_actual();
-    assert_eq!(vis.len(), 80);
+    assert_eq!(vis.len(), sizes().utterances);
     let v = &vis[&ids[0]];
     assert_eq!(v.len(), dev[0].n_frames * 90);
     // Test utterances are normalised with the train range: mostly inside [0, 1].
@@ -132,9 +168,10 @@ fn small_table_end_to_end_is_deterministic() {
     cfg.dumps_dir = None;
     cfg.snrs_db = vec![20.0, 0.0];
     cfg.systems = vec![VisualSystem::actual(), VisualSystem::parse("avam").unwrap()];
-    cfg.dev_size = 12;
-    cfg.max_train = Some(60);
-    cfg.max_test = Some(8);
+    let (n_dev, n_train, n_test) = sizes().table;
+    cfg.dev_size = n_dev;
+    cfg.max_train = Some(n_train);
+    cfg.max_test = Some(n_test);
     cfg.delta_v_grid = vec![0.0, 0.1, 0.2];
     cfg.embedded.iterations = 1;
     let lines = std::sync::Mutex::new(Vec::new());
@@ -152,16 +189,17 @@ fn small_table_end_to_end_is_deterministic() {
     assert!(t1.notes.iter().any(|n| n.contains("AV-AVAM skipped")));
     // AO and AV-actual.
     assert_eq!(t1.rows.len(), 2);
-    assert_eq!((t1.n_train, t1.n_dev, t1.n_test), (60, 12, 8));
+    assert_eq!((t1.n_train, t1.n_dev, t1.n_test), (n_train, n_dev, n_test));
     for r in &t1.rows {
         assert_eq!(r.cells.len(), 2);
         for c in &r.cells {
             let k = &c.counts;
-            assert_eq!(k.n, 48);
-            assert_eq!(k.sentences, 8);
+            // Six words a GRID sentence.
+            assert_eq!(k.n, 6 * n_test);
+            assert_eq!(k.sentences, n_test);
             assert_eq!(k.hits + k.subs + k.dels, k.n, "{k:?}");
             // The WER from the counts, by its definition: (S + D + I) / N.
-            let wer = 100.0 * (k.subs + k.dels + k.ins) as f64 / 48.0;
+            let wer = 100.0 * (k.subs + k.dels + k.ins) as f64 / k.n as f64;
             assert!((c.wer - wer).abs() < 1e-9, "WER {} vs counts {k:?}", c.wer);
             assert!(cfg.delta_v_grid.contains(&c.delta_v));
             if r.system != "AO" {
@@ -249,9 +287,10 @@ fn estimators_hear_what_the_audio_stream_hears() {
     cfg.actual_visual_raw = Some(f.actual.clone());
     cfg.snrs_db = vec![20.0, 0.0];
     cfg.systems = vec![VisualSystem::actual()];
-    cfg.dev_size = 12;
-    cfg.max_train = Some(40);
-    cfg.max_test = Some(6);
+    let (n_dev, n_train, n_test) = sizes().estimators;
+    cfg.dev_size = n_dev;
+    cfg.max_train = Some(n_train);
+    cfg.max_test = Some(n_test);
     cfg.delta_v_grid = vec![0.0, 0.1, 0.2];
     cfg.embedded.iterations = 1;
     let oracle = Arc::new(Oracle {
@@ -270,7 +309,7 @@ fn estimators_hear_what_the_audio_stream_hears() {
         assert_eq!(t.rows[1].cells, t.rows[2].cells, "{from:?}");
         let heard = oracle.heard.lock().unwrap();
         // Fit, development and test utterances, once per SNR or once in all.
-        let per_run = 40 + 12 + 6;
+        let per_run = n_train + n_dev + n_test;
         let runs = if from == EstimateFrom::NoisyAudio {
             2
         } else {

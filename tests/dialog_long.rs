@@ -2,17 +2,26 @@
 //! (beam, Viterbi in bounded spans) succeeds in bounded memory, and the library's alignment of
 //! the whole puts the words where aligning one utterance at a time does. Text that does not
 //! fit long audio, wholly or over a few sentences, is set aside for recognition.
+//!
+//! The default suite aligns [`SLICE_UTTERANCES`] (5 minutes) for the first test,
+//! `tools/evaluate.sh` (`MOUTHSYNC_EVAL=full`) [`UTTERANCES`] (20 minutes).
 
 mod common;
 
 use mouthsync::lipsync::transcript::{align_dialog, phone_agreement};
 use std::process::Command;
 
+/// GRID utterances joined into the long dialog (about 3 s each): 20 minutes.
+const UTTERANCES: usize = 400;
+/// In a slice run: 5 minutes, 50 times what the long-audio aligner takes over at.
+const SLICE_UTTERANCES: usize = 100;
+
 #[test]
 fn twenty_minutes_of_dialog_align_in_bounded_memory() {
     let grid = common::grid();
     let ids = common::sorted_ids();
-    let ids = &ids[..400];
+    let n = common::Size::from_env().pick(SLICE_UTTERANCES, UTTERANCES);
+    let ids = &ids[..n];
     let mut samples = Vec::new();
     let mut text = String::new();
     let aligner = mouthsync::bundled::default_aligner().unwrap();
@@ -28,7 +37,8 @@ fn twenty_minutes_of_dialog_align_in_bounded_memory() {
         text.push(' ');
         samples.extend_from_slice(&s);
     }
-    assert!(samples.len() as f64 / 16_000.0 > 1150.0);
+    let seconds = samples.len() as f64 / 16_000.0;
+    assert!(seconds > 2.875 * n as f64, "{seconds} s of {n} utterances");
     let dir = tempfile::tempdir().unwrap();
     let wav = dir.path().join("long.wav");
     std::fs::write(&wav, common::wav_bytes(&samples, 16_000)).unwrap();
@@ -48,7 +58,7 @@ fn twenty_minutes_of_dialog_align_in_bounded_memory() {
     );
     assert!(ok, "{err}");
     assert!(!err.contains("does not fit"), "the words said fit: {err}");
-    eprintln!("cues --dialog on 20 minutes: peak {peak_mb:.0} MB");
+    eprintln!("cues --dialog on {seconds:.0} s: peak {peak_mb:.0} MB");
     assert!(peak_mb < 300.0, "peak memory {peak_mb:.0} MB");
     assert!(std::fs::read_to_string(&out).unwrap().contains("mouthCues"));
     // The words go where aligning one utterance at a time puts them: the phone of nearly

@@ -1,6 +1,8 @@
 //! Peak memory of the offline verbs on long input: 20 minutes of speech at 44.1 kHz must
 //! stay under [`LIMIT_MB`] of resident memory, whatever the input's length. The peak is the
 //! child's own `ru_maxrss`, from `wait4`, so nothing else the test process does counts.
+//! The default suite runs it on [`SLICE_MINUTES`], `tools/evaluate.sh` (`MOUTHSYNC_EVAL=full`)
+//! on [`MINUTES`].
 
 mod common;
 
@@ -11,6 +13,8 @@ use std::process::Command;
 const LIMIT_MB: f64 = 300.0;
 /// Length of the generated input.
 const MINUTES: f64 = 20.0;
+/// Its length in a slice run: still longer than any buffer the verbs hold whole.
+const SLICE_MINUTES: f64 = 4.0;
 /// Address space allowed for one verb under `prlimit --as` (what `ulimit -v` limits): what a
 /// process reserves and never touches counts there, so a library's oversized scratch
 /// reservation (960 MiB per thread of faer's matrix product on a VM reporting a huge L3)
@@ -20,7 +24,7 @@ const ADDRESS_SPACE_BYTES: u64 = 1 << 30;
 /// A 16-bit WAV of `MINUTES` of GRID speech (20 utterances repeated, at the corpus' 44.1 kHz),
 /// written in pieces: a child's `ru_maxrss` starts from its parent's high-water mark (the
 /// forked or shared address space is accounted at `exec`), so this process must stay small.
-fn long_input(path: &Path) {
+fn long_input(path: &Path, minutes: f64) {
     use std::io::Write;
     let mut ids: Vec<String> = std::fs::read_to_string(common::grid().join("ids.txt"))
         .unwrap()
@@ -36,7 +40,7 @@ fn long_input(path: &Path) {
         rate = a.sample_rate;
         one.extend(a.samples);
     }
-    let n = (MINUTES * 60.0 * f64::from(rate)) as usize;
+    let n = (minutes * 60.0 * f64::from(rate)) as usize;
     let pcm = mouthsync_audio::pcm16(&one);
     // The header of `wav16_mono` for `n` samples, then the repeated PCM.
     let mut header = mouthsync_audio::wav16_mono(&[], rate);
@@ -56,9 +60,10 @@ fn long_input(path: &Path) {
 
 #[test]
 fn long_input_stays_under_the_memory_limit() {
+    let minutes = common::Size::from_env().pick(SLICE_MINUTES, MINUTES);
     let dir = tempfile::tempdir().unwrap();
     let input = dir.path().join("long.wav");
-    long_input(&input);
+    long_input(&input, minutes);
     let bin = env!("CARGO_BIN_EXE_mouthsync");
     let model = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/avam.model");
     let model = model.to_str().unwrap();
@@ -84,10 +89,10 @@ fn long_input_stays_under_the_memory_limit() {
         report.push(format!("{verb} {mb:.0} MB"));
         assert!(
             mb < limit,
-            "{verb}: peak {mb:.0} MB on {MINUTES} min (limit {limit} MB)"
+            "{verb}: peak {mb:.0} MB on {minutes} min (limit {limit} MB)"
         );
     }
-    eprintln!("peak memory on {MINUTES} min: {}", report.join(", "));
+    eprintln!("peak memory on {minutes} min: {}", report.join(", "));
     let prlimit = Command::new("prlimit").arg("--version").output();
     if prlimit.is_ok_and(|o| o.status.success()) {
         let mut cmd = Command::new("prlimit");
@@ -112,10 +117,10 @@ fn long_input_stays_under_the_memory_limit() {
     }
     let tracks = std::fs::read_to_string(dir.path().join("t.json")).unwrap();
     let frames = tracks.matches("\"time\":").count();
-    let expected = (MINUTES * 6000.0) as usize;
+    let expected = (minutes * 6000.0) as usize;
     assert!(
         frames.abs_diff(expected) < 5,
-        "{frames} frames for {MINUTES} min"
+        "{frames} frames for {minutes} min"
     );
 }
 

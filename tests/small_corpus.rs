@@ -2,7 +2,12 @@
 //! a model: a feature store is prepared once per test binary (by the library code of
 //! `mouthsync prepare`) from training utterances of `../shared`, the three systems are trained
 //! on it by the library code of `mouthsync train`, and evaluated on held-out dev utterances by
-//! that of `mouthsync eval`. Everything is made in the target's scratch directory.
+//! that of `mouthsync eval`. Everything is made in a directory of its own under the
+//! target's scratch directory, removed when the binary exits.
+//!
+//! The default suite makes the store of [`SLICE`]'s utterances and scores on its dev
+//! utterances; `tools/evaluate.sh` (`MOUTHSYNC_EVAL=full`) of [`FULL`]'s (docs/results.md,
+//! "The ordering on a small slice, as a test" and "Test time (issue 35)").
 
 mod common;
 
@@ -16,17 +21,67 @@ use std::process::Command;
 use std::sync::OnceLock;
 use std::time::Instant;
 
-/// Utterances of the training corpus (all from GRID s1's training split; the store's own
-/// every-10th split then holds out 14 of them, so 126 are trained on).
-const N_TRAIN_CORPUS: usize = 140;
-/// Dev utterances of GRID s1 (never trained on) the systems are scored on.
-const N_DEV: usize = 30;
+/// The sizes of a run, and the margins its PNME ordering must keep.
+struct Sizes {
+    /// Utterances of the training corpus (all from GRID s1's training split; the store's own
+    /// every-10th split then holds out a tenth of them).
+    train_corpus: usize,
+    /// Dev utterances of GRID s1 (never trained on) the systems are scored on.
+    dev: usize,
+    /// How far below the AVTM's PNME the AVAM's must be, the AVTM's below the AVPM's, and the
+    /// AVAM's below the AVPM's (percentage points).
+    avam_below_avtm: f64,
+    avtm_below_avpm: f64,
+    avam_below_avpm: f64,
+    /// The network-mean AVPM: at least this many states with corrections of their own, and
+    /// its PNME this far below the AVPM's (points).
+    own_corrections: usize,
+    avpm_net_below_avpm: f64,
+    /// How far below the network alone (points; negative: how far above it at most).
+    avpm_net_below_net: f64,
+}
+
+/// The whole small-corpus evaluation: 140 utterances (126 trained on), 30 dev. Measured
+/// (training is deterministic): AVPM 6.977, AVTM 6.851, AVAM 6.435 %, so margins of 0.126,
+/// 0.416 and 0.542 points; see docs/results.md.
+const FULL: Sizes = Sizes {
+    train_corpus: 140,
+    dev: 30,
+    avam_below_avtm: 0.25,
+    avtm_below_avpm: 0.06,
+    avam_below_avpm: 0.4,
+    own_corrections: 60,
+    avpm_net_below_avpm: 0.3,
+    avpm_net_below_net: 0.0,
+};
+
+/// The default suite's slice: 40 utterances (36 trained on), 10 dev. Measured: AVPM 8.336,
+/// AVTM 8.341, AVAM 7.562 % (margins 0.779, -0.005, 0.774: on 36 utterances the triphones
+/// are no better than the phones, and the test asks only that they are no worse than 0.05
+/// points); 42 own corrections, and the network-mean AVPM at 7.494 % is 0.842 below the AVPM
+/// but 0.049 above the network alone (7.444 %: 36 utterances are too few for the per-state
+/// corrections); see docs/results.md, "Test time (issue 35)".
+const SLICE: Sizes = Sizes {
+    train_corpus: 40,
+    dev: 10,
+    avam_below_avtm: 0.6,
+    avtm_below_avpm: -0.05,
+    avam_below_avpm: 0.6,
+    own_corrections: 40,
+    avpm_net_below_avpm: 0.6,
+    avpm_net_below_net: -0.1,
+};
+
+fn sizes() -> &'static Sizes {
+    static S: OnceLock<&'static Sizes> = OnceLock::new();
+    S.get_or_init(|| common::Size::from_env().pick(&SLICE, &FULL))
+}
 
 struct Fixture {
     /// The small training corpus and its store.
     corpus: PathBuf,
     store: PathBuf,
-    /// A corpus of `N_DEV` of GRID s1's dev utterances.
+    /// A corpus of `Sizes::dev` of GRID s1's dev utterances.
     dev: PathBuf,
     dev_ids: Vec<String>,
 }
@@ -34,16 +89,16 @@ struct Fixture {
 fn fixture() -> &'static Fixture {
     static F: OnceLock<Fixture> = OnceLock::new();
     F.get_or_init(|| {
-        let root = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("small-corpus");
-        let _ = std::fs::remove_dir_all(&root);
+        let root = common::fixture_dir("small-corpus");
         let all = common::sorted_ids();
         let (dev_all, train_all): (Vec<&String>, Vec<&String>) =
             all.iter().partition(|id| is_dev(&all, id));
         let pick = |from: &[&String], n: usize| -> Vec<String> {
             (0..n).map(|i| from[i * from.len() / n].clone()).collect()
         };
-        let train_ids = pick(&train_all, N_TRAIN_CORPUS);
-        let dev_ids = pick(&dev_all, N_DEV);
+        let n = sizes();
+        let train_ids = pick(&train_all, n.train_corpus);
+        let dev_ids = pick(&dev_all, n.dev);
         let corpus = root.join("corpus");
         common::mini_corpus(
             &corpus,
@@ -62,9 +117,14 @@ fn fixture() -> &'static Fixture {
         };
         let m = prepare(&Corpus::open(&corpus).unwrap(), &store, &cfg, &NoProgress).unwrap();
         assert!(m.failed.is_empty(), "prepare failed on {:?}", m.failed);
-        assert_eq!((m.train.len(), m.dev.len()), (126, 14));
+        let held_out = n.train_corpus / 10;
+        assert_eq!(
+            (m.train.len(), m.dev.len()),
+            (n.train_corpus - held_out, held_out)
+        );
         eprintln!(
-            "store of {N_TRAIN_CORPUS} utterances prepared in {:.0} s",
+            "store of {} utterances prepared in {:.0} s",
+            n.train_corpus,
             t0.elapsed().as_secs_f64()
         );
         Fixture {
@@ -119,14 +179,6 @@ fn models() -> &'static Vec<(SystemKind, PathBuf, ModelFile)> {
     })
 }
 
-/// How far below the AVTM's PNME the AVAM's must be, and the AVTM's below the AVPM's, and the
-/// AVAM's below the AVPM's (percentage points). Measured on this slice (training is
-/// deterministic): AVPM 6.977, AVTM 6.851, AVAM 6.435 %, so margins of 0.126, 0.416 and 0.542
-/// points; see docs/results.md.
-const AVAM_BELOW_AVTM: f64 = 0.25;
-const AVTM_BELOW_AVPM: f64 = 0.06;
-const AVAM_BELOW_AVPM: f64 = 0.4;
-
 #[test]
 fn pnme_ordering_avam_avtm_avpm_on_a_small_slice() {
     let f = fixture();
@@ -154,22 +206,25 @@ fn pnme_ordering_avam_avtm_avpm_on_a_small_slice() {
         t0.elapsed().as_secs_f64()
     );
     let (avpm, avtm, avam) = (pnme[0], pnme[1], pnme[2]);
+    let n = sizes();
+    let (avam_below_avtm, avtm_below_avpm, avam_below_avpm) =
+        (n.avam_below_avtm, n.avtm_below_avpm, n.avam_below_avpm);
     eprintln!(
         "margins: AVTM {:.3} below AVPM, AVAM {:.3} below AVTM (points)",
         avpm - avtm,
         avtm - avam
     );
     assert!(
-        avam < avtm - AVAM_BELOW_AVTM,
-        "AVAM {avam:.3} % is not {AVAM_BELOW_AVTM} below AVTM {avtm:.3} %"
+        avam < avtm - avam_below_avtm,
+        "AVAM {avam:.3} % is not {avam_below_avtm} below AVTM {avtm:.3} %"
     );
     assert!(
-        avam < avpm - AVAM_BELOW_AVPM,
-        "AVAM {avam:.3} % is not {AVAM_BELOW_AVPM} below AVPM {avpm:.3} %"
+        avam < avpm - avam_below_avpm,
+        "AVAM {avam:.3} % is not {avam_below_avpm} below AVPM {avpm:.3} %"
     );
     assert!(
-        avtm < avpm - AVTM_BELOW_AVPM,
-        "AVTM {avtm:.3} % is not {AVTM_BELOW_AVPM} below AVPM {avpm:.3} %"
+        avtm < avpm - avtm_below_avpm,
+        "AVTM {avtm:.3} % is not {avtm_below_avpm} below AVPM {avpm:.3} %"
     );
 }
 
@@ -215,7 +270,12 @@ fn network_mean_avpm_shares_the_avams_network() {
         hmm.tables().network() == avam.visual_regression().and_then(|r| r.network()),
         "the network is not the AVAM's"
     );
-    assert!(hmm.n_own_corrections() > 60, "{}", hmm.n_own_corrections());
+    let n = sizes();
+    assert!(
+        hmm.n_own_corrections() >= n.own_corrections,
+        "{}",
+        hmm.n_own_corrections()
+    );
     let corpus = Corpus::open(&f.dev).unwrap();
     let (inputs, _) = front_ends(&corpus, &m.tracker, &|| {});
     let named = vec![
@@ -229,8 +289,8 @@ fn network_mean_avpm_shares_the_avams_network() {
         "slice PNME: avpm {:.3}, net {:.3}, avpm-net {:.3}",
         pnme[0], pnme[1], pnme[2]
     );
-    assert!(pnme[2] < pnme[0] - 0.3, "{pnme:?}");
-    assert!(pnme[2] < pnme[1], "{pnme:?}");
+    assert!(pnme[2] < pnme[0] - n.avpm_net_below_avpm, "{pnme:?}");
+    assert!(pnme[2] < pnme[1] - n.avpm_net_below_net, "{pnme:?}");
     run_err(
         &[
             "train",
@@ -386,9 +446,10 @@ fn eval_cues_scores_cues_against_the_real_mouth() {
         "{cues:.3} in {out}"
     );
     assert!(cues > 0.5, "mean r of the cues {cues}");
-    // The default ids are the corpus's dev split: of its 30 ids, every 10th sorted.
+    // The default ids are the corpus's dev split: of its ids, every 10th sorted.
     let (out, _) = run_ok(&["eval-cues", "--corpus", s(&f.dev)]);
-    assert!(out.starts_with("3 utterances"), "{out}");
+    let split = f.dev_ids.len() / 10;
+    assert!(out.starts_with(&format!("{split} utterances")), "{out}");
     let missing = dir.path().join("missing.txt");
     std::fs::write(&missing, "nosuchid\n").unwrap();
     run_err(
@@ -559,7 +620,8 @@ fn train_writes_a_model_of_the_stores_training_split() {
     // `--ids` trains on a part of the split only (a validation split kept out), and refuses an
     // id outside it without writing.
     let part = dir.path().join("part.txt");
-    std::fs::write(&part, manifest.train[..40].join("\n") + "\n").unwrap();
+    let some = &manifest.train[..manifest.train.len() / 3];
+    std::fs::write(&part, some.join("\n") + "\n").unwrap();
     let sub = dir.path().join("ridge-part.model");
     run_ok(&[
         "train",
@@ -573,10 +635,10 @@ fn train_writes_a_model_of_the_stores_training_split() {
         s(&sub),
     ]);
     let ms = ModelFile::load(&sub).unwrap();
-    assert_eq!(ms.train_ids, manifest.train[..40].to_vec());
+    assert_eq!(ms.train_ids, some.to_vec());
     assert!(
         ms.normaliser != m.normaliser,
-        "the normaliser of 40 utterances is the whole split's"
+        "the normaliser of a third of the utterances is the whole split's"
     );
     let foreign = dir.path().join("foreign.txt");
     std::fs::write(
@@ -865,8 +927,10 @@ fn avsr_estimates_each_utterance_with_a_model_that_never_saw_it() {
             "noisy",
             "--snr",
             "0",
+            "--dev-size",
+            "12",
             "--max-train",
-            "20",
+            "24",
             "--max-test",
             "4",
         ] {

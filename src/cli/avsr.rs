@@ -60,6 +60,10 @@ pub struct AvsrArgs {
     /// Fail if a system's visual parameters are missing (default: skip it with a note).
     #[arg(long)]
     require_all: bool,
+    /// Training utterances held out as the development set that chooses each visual stream's
+    /// exponent, evenly spaced (default 60; fewer for quick runs on a small store).
+    #[arg(long)]
+    dev_size: Option<usize>,
     /// At most this many training utterances, evenly spaced (quick runs).
     #[arg(long)]
     max_train: Option<usize>,
@@ -142,6 +146,9 @@ pub fn run(args: AvsrArgs, warp: WarpChoice) -> Result<()> {
     cfg.dumps_dir = args.dumps.clone();
     cfg.snrs_db = args.snr.clone();
     cfg.require_all_systems = args.require_all;
+    if let Some(n) = args.dev_size {
+        cfg.dev_size = n;
+    }
     cfg.max_train = args.max_train;
     cfg.max_test = args.max_test;
     let (estimators, units) = estimators(&args, warp)?;

@@ -17,6 +17,43 @@ pub fn shared() -> PathBuf {
     panic!("the shared GRID corpus (../shared/corpus/grid-s1) is not beside the checkout");
 }
 
+/// How much of an evaluation a test runs: the default suite's slice, or the whole evaluation
+/// (`MOUTHSYNC_EVAL=full`, which `tools/evaluate.sh` sets; docs/architecture.md, "Tests and
+/// benchmarks"). Both run the same assertions, each with the bound measured at its size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Size {
+    Slice,
+    Full,
+}
+
+impl Size {
+    /// The size asked for by `MOUTHSYNC_EVAL` (unset or `slice`: the slice; `full`: the
+    /// whole); any other value is refused, so a misspelt request never runs the slice instead.
+    pub fn from_env() -> Size {
+        let size = match std::env::var("MOUTHSYNC_EVAL").as_deref() {
+            Err(std::env::VarError::NotPresent) | Ok("") | Ok("slice") => Size::Slice,
+            Ok("full") => Size::Full,
+            other => panic!("MOUTHSYNC_EVAL={other:?}: expected `full` or `slice`"),
+        };
+        eprintln!(
+            "evaluation size: {size:?} ({})",
+            match size {
+                Size::Slice => "MOUTHSYNC_EVAL=full or tools/evaluate.sh for the whole",
+                Size::Full => "MOUTHSYNC_EVAL=full",
+            }
+        );
+        size
+    }
+
+    /// `slice` or `full`, by the size.
+    pub fn pick<T>(self, slice: T, full: T) -> T {
+        match self {
+            Size::Slice => slice,
+            Size::Full => full,
+        }
+    }
+}
+
 pub fn grid() -> PathBuf {
     shared().join("corpus/grid-s1")
 }
@@ -31,6 +68,33 @@ pub fn sorted_ids() -> Vec<String> {
         .collect();
     ids.sort();
     ids
+}
+
+/// A fresh directory of its own under the target's scratch directory, for a fixture made once
+/// per test binary (held in a `static`, which is never dropped), removed when the test binary
+/// exits. Its name is unique, so test binaries run at once (a parallel runner, two runs sharing
+/// a target directory) never make, read or remove each other's.
+pub fn fixture_dir(name: &str) -> PathBuf {
+    static DIRS: std::sync::Mutex<Vec<PathBuf>> = std::sync::Mutex::new(Vec::new());
+    extern "C" fn remove_all() {
+        if let Ok(dirs) = DIRS.lock() {
+            for d in dirs.iter() {
+                let _ = std::fs::remove_dir_all(d);
+            }
+        }
+    }
+    let dir = tempfile::Builder::new()
+        .prefix(&format!("{name}-"))
+        .tempdir_in(env!("CARGO_TARGET_TMPDIR"))
+        .unwrap()
+        .keep();
+    let mut dirs = DIRS.lock().unwrap();
+    if dirs.is_empty() {
+        // SAFETY: `remove_all` is a plain function that neither unwinds nor calls `exit`.
+        assert_eq!(unsafe { libc::atexit(remove_all) }, 0);
+    }
+    dirs.push(dir.clone());
+    dir
 }
 
 /// A corpus in the GRID layout with copies of the given utterances.

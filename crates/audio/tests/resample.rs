@@ -164,8 +164,8 @@ fn decoding_to_16k_equals_decoding_then_resampling() {
             [(l * 20_000.0) as i32, (r * 20_000.0) as i32]
         })
         .collect();
-    let dir = std::env::temp_dir().join(format!("mouthsync-decode16k-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
     let int_path = dir.join("stereo.wav");
     std::fs::write(&int_path, common::wav_int(16, 2, 44_100, &interleaved)).unwrap();
     let loud: Vec<f32> = left.iter().map(|&x| 8.0 * x).collect();
@@ -187,5 +187,4 @@ fn decoding_to_16k_equals_decoding_then_resampling() {
         let allowed = if p == &int_path { 0.0 } else { 1e-6 };
         assert!(worst <= allowed, "{}: {worst}", p.display());
     }
-    let _ = std::fs::remove_dir_all(&dir);
 }
