@@ -36,9 +36,9 @@ const FULL: Sizes = Sizes {
 };
 
 /// The default suite's slice, 60 of the 80 utterances: 54 train, 6 dev. (The babble pool,
-/// development and fit utterances, must hold more than its 32 sources. Of 60 utterances spread
-/// over s1 on their own, one's noisy power came out 2.12 times its power at 20 dB, outside the
-/// 0.1 of 2 / 1.01 allowed; the whole run's utterances keep within it.)
+/// development and fit utterances, must hold more than its 32 sources; with every other of
+/// the 80, or 60 spread over s1 on their own, one utterance's noisy power came out 2.09 or
+/// 2.12 times its power at 20 dB, outside the 0.1 of 2 / 1.01 allowed.)
 const SLICE: Sizes = Sizes {
     utterances: 60,
     table: (12, 36, 6),

@@ -62,8 +62,8 @@ fn twenty_minutes_of_dialog_align_in_bounded_memory() {
     assert!(peak_mb < 300.0, "peak memory {peak_mb:.0} MB");
     assert!(std::fs::read_to_string(&out).unwrap().contains("mouthCues"));
     // The words go where aligning one utterance at a time puts them: the phone of nearly
-    // every frame agrees (96 % measured; CMVN over the whole file differs from per
-    // utterance, and boundaries move by a frame or two).
+    // every frame agrees (95.50 % measured on the 20 minutes, 96.28 % on the slice's 5; CMVN
+    // over the whole file differs from per utterance, and boundaries move by a frame or two).
     let aligner = mouthsync::bundled::default_aligner().unwrap();
     let lexicon = mouthsync::lexicon::Lexicon::bundled().unwrap();
     let f = aligner.features(&joined, 1.0).unwrap();
@@ -74,7 +74,7 @@ fn twenty_minutes_of_dialog_align_in_bounded_memory() {
         "phone agreement with one utterance at a time: {:.2} %",
         100.0 * share
     );
-    assert!(share > 0.93, "phone agreement {share:.4}");
+    assert!(share > 0.945, "phone agreement {share:.4}");
 }
 
 /// GRID utterance `id`: its 16 kHz samples and its words.

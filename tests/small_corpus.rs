@@ -28,6 +28,9 @@ struct Sizes {
     train_corpus: usize,
     /// Dev utterances of GRID s1 (never trained on) the systems are scored on.
     dev: usize,
+    /// The systems are trained on the first this many of the store's training split (`None`:
+    /// all of it, as `train` does by default; `Some`: as `train --ids` does).
+    train_on: Option<usize>,
     /// How far below the AVTM's PNME the AVAM's must be, the AVTM's below the AVPM's, and the
     /// AVAM's below the AVPM's (percentage points).
     avam_below_avtm: f64,
@@ -47,6 +50,7 @@ struct Sizes {
 const FULL: Sizes = Sizes {
     train_corpus: 140,
     dev: 30,
+    train_on: None,
     avam_below_avtm: 0.25,
     avtm_below_avpm: 0.06,
     avam_below_avpm: 0.4,
@@ -55,21 +59,21 @@ const FULL: Sizes = Sizes {
     avpm_net_below_net: 0.0,
 };
 
-/// The default suite's slice: 40 utterances (36 trained on), 10 dev. Measured: AVPM 8.336,
-/// AVTM 8.341, AVAM 7.562 % (margins 0.779, -0.005, 0.774: on 36 utterances the triphones
-/// are no better than the phones, and the test asks only that they are no worse than 0.05
-/// points); 42 own corrections, and the network-mean AVPM at 7.494 % is 0.842 below the AVPM
-/// but 0.049 above the network alone (7.444 %: 36 utterances are too few for the per-state
-/// corrections); see docs/results.md, "Test time (issue 35)".
+/// The default suite's slice: 40 utterances (36 in the store's training split), the systems
+/// trained on 18 of them, scored on 10 dev. Measured: AVPM 9.412, AVTM 9.373, AVAM 8.233 %
+/// (margins 1.140, 0.039, 1.179 points); 17 own corrections, and the network-mean AVPM at
+/// 8.246 % is 1.166 below the AVPM but 0.099 above the network alone (8.147 %: 18 utterances
+/// are too few for the per-state corrections); see docs/results.md, "Test time (issue 35)".
 const SLICE: Sizes = Sizes {
     train_corpus: 40,
     dev: 10,
-    avam_below_avtm: 0.6,
-    avtm_below_avpm: -0.05,
-    avam_below_avpm: 0.6,
-    own_corrections: 40,
-    avpm_net_below_avpm: 0.6,
-    avpm_net_below_net: -0.1,
+    train_on: Some(18),
+    avam_below_avtm: 0.9,
+    avtm_below_avpm: 0.0,
+    avam_below_avpm: 0.9,
+    own_corrections: 15,
+    avpm_net_below_avpm: 0.9,
+    avpm_net_below_net: -0.15,
 };
 
 fn sizes() -> &'static Sizes {
@@ -145,7 +149,7 @@ fn models() -> &'static Vec<(SystemKind, PathBuf, ModelFile)> {
     M.get_or_init(|| {
         let f = fixture();
         let norm = TrainingData {
-            ids: None,
+            ids: training_ids(),
             cmvn: true,
             vtln: true,
             perturb: Vec::new(),
@@ -238,30 +242,32 @@ fn network_mean_avpm_shares_the_avams_network() {
     let models = models();
     let avam_path = &models[2].1;
     let dir = tempfile::tempdir().unwrap();
+    // On the training utterances of the donor.
+    let ids_file = dir.path().join("ids.txt");
+    let mut on_ids = Vec::new();
+    if let Some(ids) = training_ids() {
+        std::fs::write(&ids_file, ids.join("\n") + "\n").unwrap();
+        on_ids = vec!["--ids", s(&ids_file)];
+    }
     let out = dir.path().join("avpm-net.model");
-    run_ok(&[
-        "train",
-        "--store",
-        s(&f.store),
-        "--system",
-        "avpm-net",
-        "--network-from",
-        s(avam_path),
-        "-o",
-        s(&out),
-    ]);
+    let train_net = |system: &str, out: &Path| {
+        let mut args = vec![
+            "train",
+            "--store",
+            s(&f.store),
+            "--system",
+            system,
+            "--network-from",
+            s(avam_path),
+            "-o",
+            s(out),
+        ];
+        args.extend(&on_ids);
+        run_ok(&args);
+    };
+    train_net("avpm-net", &out);
     let net_path = dir.path().join("net.model");
-    run_ok(&[
-        "train",
-        "--store",
-        s(&f.store),
-        "--system",
-        "net",
-        "--network-from",
-        s(avam_path),
-        "-o",
-        s(&net_path),
-    ]);
+    train_net("net", &net_path);
     let m = ModelFile::load(&out).unwrap();
     let (System::AvpmNet(hmm), System::Avam(avam)) = (&m.system, &models[2].2.system) else {
         panic!("{:?} / {:?}", m.kind(), models[2].2.kind());
@@ -320,6 +326,13 @@ fn network_mean_avpm_shares_the_avams_network() {
         "not an AVAM with a network-mean visual stream",
     );
     assert!(!dir.path().join("x.model").exists() && !dir.path().join("y.model").exists());
+}
+
+/// The training utterances the systems are trained on, if not the store's whole split.
+fn training_ids() -> Option<Vec<String>> {
+    let k = sizes().train_on?;
+    let (_, manifest) = mouthsync::store::FeatureStore::open(&fixture().store).unwrap();
+    Some(manifest.train[..k].to_vec())
 }
 
 fn bin() -> Command {
