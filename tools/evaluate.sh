@@ -3,7 +3,7 @@
 # evaluation, run at full size (MOUTHSYNC_EVAL=full). The default suite (`cargo test --release
 # --workspace`, what CI runs) runs each on its slice, with the same assertions and bounds
 # measured at that size; this runs them on everything docs/results.md reports. It needs the
-# corpus beside the checkout (../shared, or MOUTHSYNC_SHARED) and takes about 25 minutes on two
+# corpus beside the checkout (../shared, or MOUTHSYNC_SHARED) and takes about 16 minutes on two
 # cores after the build (docs/results.md, "Test time (issue 35)").
 #
 #   tools/evaluate.sh                  # every evaluation, full size
