@@ -33,7 +33,8 @@ impl Size {
         let size = match std::env::var("MOUTHSYNC_EVAL").as_deref() {
             Err(std::env::VarError::NotPresent) | Ok("") | Ok("slice") => Size::Slice,
             Ok("full") => Size::Full,
-            other => panic!("MOUTHSYNC_EVAL={other:?}: expected `full` or `slice`"),
+            Ok(other) => panic!("MOUTHSYNC_EVAL={other:?}: expected `full` or `slice`"),
+            Err(e) => panic!("MOUTHSYNC_EVAL: {e}"),
         };
         eprintln!(
             "evaluation size: {size:?} ({})",
