@@ -45,7 +45,7 @@ pub fn recognise(samples16k: &[f32]) -> Result<Vec<PhoneSpan>> {
     let rec = sphinx()?;
     let feats = rec.features(samples16k);
     let path = rec
-        .recognise(&feats)
+        .recognise(feats)
         .map_err(|e| Error::Invalid(format!("phone recognition: {e}")))?;
     spans_of(rec, &path)
 }

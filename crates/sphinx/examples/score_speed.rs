@@ -34,7 +34,7 @@ fn main() {
     }
     let ts = t.elapsed();
     let t = std::time::Instant::now();
-    let p = rec.recognise(&f).unwrap();
+    let p = rec.recognise(f.clone()).unwrap();
     let tr = t.elapsed();
     println!(
         "{} frames: features {tf:?}, codebooks {tc:?}, 200 senones {ts:?}, recognise {tr:?} ({} segs, {acc})",

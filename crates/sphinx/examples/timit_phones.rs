@@ -103,7 +103,7 @@ fn main() {
             let path = if std::env::var("UNADAPTED").is_ok() {
                 rec.recognise_unadapted(&f).unwrap()
             } else {
-                rec.recognise(&f).unwrap()
+                rec.recognise(f.clone()).unwrap()
             };
             if std::env::var("TIMING").is_ok() {
                 eprintln!(

@@ -32,18 +32,13 @@ impl FeatureTransform {
         }
     }
 
-    /// The transformed features.
-    pub fn apply(&self, feats: &[[f32; FEAT_DIM]]) -> Vec<[f32; FEAT_DIM]> {
-        feats
-            .iter()
-            .map(|x| {
-                let mut y = *x;
-                for ((y, &a), &b) in y.iter_mut().zip(&self.scale).zip(&self.offset) {
-                    *y = a.mul_add(*y, b);
-                }
-                y
-            })
-            .collect()
+    /// Transforms the features in place (no second copy of a long recording's features).
+    pub fn apply(&self, feats: &mut [[f32; FEAT_DIM]]) {
+        for x in feats {
+            for ((y, &a), &b) in x.iter_mut().zip(&self.scale).zip(&self.offset) {
+                *y = a.mul_add(*y, b);
+            }
+        }
     }
 }
 
@@ -123,7 +118,9 @@ pub fn estimate(
                     .iter()
                     .map(|&s| usize::from(s))
                     .filter(|&s| model.mdef.sen2cb[s] as usize == c)
-                    .max_by(|&a, &b| top.senone(model, a).total_cmp(&top.senone(model, b)))
+                    .map(|s| (s, top.senone(model, s)))
+                    .max_by(|a, b| a.1.total_cmp(&b.1))
+                    .map(|(s, _)| s)
                 else {
                     continue;
                 };

@@ -11,11 +11,12 @@
 //! s.extend((0..16_000).map(|i| 0.3 * (i as f32 * 0.07).sin() * (1.0 + (i as f32 * 0.013).sin())));
 //! s.extend(vec![0f32; 8000]);
 //! let feats = rec.features(&s);
-//! assert_eq!(feats.len(), mouthsync_sphinx::frontend::n_frames(s.len()));
-//! let path = rec.recognise(&feats).unwrap();
+//! let n = feats.len();
+//! assert_eq!(n, mouthsync_sphinx::frontend::n_frames(s.len()));
+//! let path = rec.recognise(feats).unwrap();
 //! // The segments tile the frames.
 //! assert_eq!(path.segments.first().unwrap().start, 0);
-//! assert_eq!(path.segments.last().unwrap().end, feats.len());
+//! assert_eq!(path.segments.last().unwrap().end, n);
 //! assert!(path.segments.windows(2).all(|w| w[0].end == w[1].start));
 //! ```
 
@@ -112,11 +113,12 @@ impl Recogniser {
     /// The best phone sequence of the recording's features adapted to the model: a first
     /// pass finds the phones, [`adapt::estimate`] the diagonal transform that fits the
     /// recording's speech frames to them best (silence left out: it says nothing of the
-    /// voice), and the second pass recognises the transformed features.
-    pub fn recognise(&self, feats: &[[f32; FEAT_DIM]]) -> Result<Path> {
-        let first = self.recognise_unadapted(feats)?;
-        let transform = adapt::estimate(&self.model, feats, &first, &[self.model.mdef.sil]);
-        self.recognise_unadapted(&transform.apply(feats))
+    /// voice), and the second pass recognises the transformed features (transformed in place).
+    pub fn recognise(&self, mut feats: Vec<[f32; FEAT_DIM]>) -> Result<Path> {
+        let first = self.recognise_unadapted(&feats)?;
+        let transform = adapt::estimate(&self.model, &feats, &first, &[self.model.mdef.sil]);
+        transform.apply(&mut feats);
+        self.recognise_unadapted(&feats)
     }
 
     /// The free phone loop with no bigram and no weights: the best path any text can at

@@ -74,7 +74,7 @@ fn a_channel_distortion_is_undone() {
     }
     // Recognition with the adaptation agrees with the clean features' far better than without.
     let n = clean.len();
-    let adapted = rec.recognise(&distorted).unwrap();
+    let adapted = rec.recognise(distorted).unwrap();
     let (without, with) = (
         agreement(&plain, &reference, n),
         agreement(&adapted, &reference, n),
