@@ -18,10 +18,12 @@
 //! [`SpeakerNorm`].
 
 use crate::error::{Error, Result};
+use mouthsync_audio::norm::{apply_cmvn, ColumnMoments};
 use mouthsync_audio::{
     append_dynamics, cmvn, cmvn_weighted, Features, FreqWarp, MfccConfig, MfccExtractor,
-    RunningCmvn,
+    RunningCmvn, SpooledAudio,
 };
+use std::borrow::Cow;
 use mouthsync_hmm::{log_sum_exp, DiagGmm};
 use mouthsync_models::packed::Packed;
 use serde::{Deserialize, Serialize};
@@ -200,7 +202,7 @@ impl SpeakerNorm {
                 (1.0, false, 0.0, None)
             }
             (WarpChoice::Auto, Some(v)) => {
-                let (a, gain, f) = self.search_warp(v, &base, samples, speech)?;
+                let (a, gain, f) = self.search_warp(v, &base, &samples, speech)?;
                 (a, true, gain, f)
             }
         };
@@ -241,7 +243,7 @@ impl SpeakerNorm {
             Some(v) if base.config().num_frames(samples.len()) > 0 => {
                 let (loud, w) = speech_frames(samples, base.config().num_frames(samples.len()));
                 let speech = w.as_deref().map(|w| (&loud[..], w));
-                let (warp, gain, _) = self.search_warp(v, &base, samples, speech)?;
+                let (warp, gain, _) = self.search_warp(v, &base, &samples, speech)?;
                 Ok(Some((warp, gain)))
             }
             _ => Ok(None),
@@ -265,10 +267,10 @@ impl SpeakerNorm {
         &self,
         v: &Vtln,
         base: &MfccExtractor,
-        samples: &[f32],
+        samples: &dyn Samples,
         speech: Option<(&[f32], &[f64])>,
     ) -> Result<(f64, f64, Option<Features>)> {
-        let n_frames = base.config().num_frames(samples.len());
+        let n_frames = base.config().num_frames(samples.n_samples());
         // The search reads the span from the first to the last frame that counts (padding
         // of digital silence is not searched through).
         let (lo, hi) = speech
@@ -293,8 +295,8 @@ impl SpeakerNorm {
         let window = base.config().window_size;
         let spectra = blocks
             .iter()
-            .map(|&(a, b)| base.spectra(&samples[a * shift..(b - 1) * shift + window]))
-            .collect::<std::result::Result<Vec<_>, _>>()?;
+            .map(|&(a, b)| Ok(base.spectra(&samples.read(a * shift, (b - 1) * shift + window)?)?))
+            .collect::<Result<Vec<_>>>()?;
         let features = |alpha: f64| -> Result<Features> {
             let ex = base.with_warp(warp_of(alpha))?;
             let mut all = Features::new(base.config().dim());
@@ -404,6 +406,201 @@ fn warp_of(alpha: f64) -> Option<FreqWarp> {
 
 fn round2(x: f64) -> f64 {
     (x * 100.0).round() / 100.0
+}
+
+/// 16 kHz samples read a piece at a time: a slice in memory, or a recording spooled to a
+/// temporary file ([`SpooledAudio`]) when it is too long to hold.
+pub trait Samples {
+    /// Number of samples.
+    fn n_samples(&self) -> usize;
+    /// Samples `start..end`, clamped to the recording.
+    fn read(&self, start: usize, end: usize) -> Result<Cow<'_, [f32]>>;
+}
+
+impl Samples for &[f32] {
+    fn n_samples(&self) -> usize {
+        self.len()
+    }
+    fn read(&self, start: usize, end: usize) -> Result<Cow<'_, [f32]>> {
+        let end = end.min(self.len());
+        Ok(Cow::Borrowed(&self[start.min(end)..end]))
+    }
+}
+
+impl Samples for SpooledAudio {
+    fn n_samples(&self) -> usize {
+        self.len()
+    }
+    fn read(&self, start: usize, end: usize) -> Result<Cow<'_, [f32]>> {
+        Ok(Cow::Owned(SpooledAudio::read(self, start, end)?))
+    }
+}
+
+/// Frames of loudness computed at a time when a recording is read in pieces.
+const LOUDNESS_BLOCK: usize = 10_000;
+
+/// The samples under frames `a..b` (each a window from its frame's start).
+fn frame_samples<'s>(
+    samples: &'s dyn Samples,
+    cfg: &MfccConfig,
+    a: usize,
+    b: usize,
+) -> Result<Cow<'s, [f32]>> {
+    samples.read(a * cfg.frame_shift, (b - 1) * cfg.frame_shift + cfg.window_size)
+}
+
+/// A model's features of a recording too long to hold, made a span of frames at a time: every
+/// frame bit for bit what [`SpeakerNorm::features`] gives it from the whole samples. The
+/// statistics (loudness, warp, CMVN) come from passes over the recording when it is made.
+pub struct SpanFeatures<'a> {
+    samples: &'a dyn Samples,
+    ex: MfccExtractor,
+    n_frames: usize,
+    /// `(frame, quiet frame whose statics it takes)`, by frame ([`fill_quiet_frames`]).
+    quiet: Vec<(usize, usize)>,
+    quiet_statics: std::collections::HashMap<usize, Vec<f32>>,
+    /// The CMVN statistics (`None`: the model has no CMVN).
+    cmvn: Option<(Vec<f64>, Vec<f64>)>,
+    /// What was done to the features.
+    pub adaptation: Adaptation,
+}
+
+impl SpeakerNorm {
+    /// [`SpeakerNorm::features`] of `samples`, made a span at a time ([`SpanFeatures::span`]).
+    pub fn span_features<'a>(
+        &self,
+        samples: &'a dyn Samples,
+        choice: WarpChoice,
+    ) -> Result<SpanFeatures<'a>> {
+        let base = MfccExtractor::new(MfccConfig::default())?;
+        let cfg = base.config().clone();
+        let t0 = std::time::Instant::now();
+        let n = cfg.num_frames(samples.n_samples());
+        if n == 0 {
+            return Err(Error::Invalid(
+                "the audio is shorter than one analysis window".into(),
+            ));
+        }
+        let mut loud = Vec::with_capacity(n);
+        for a in (0..n).step_by(LOUDNESS_BLOCK) {
+            let b = (a + LOUDNESS_BLOCK).min(n);
+            loud.extend(frame_loudness_db(&frame_samples(samples, &cfg, a, b)?, b - a));
+        }
+        let weights = stats_weights_of(&loud);
+        let speech = weights.as_deref().map(|w| (&loud[..], w));
+        let (warp, estimated, gain) = match (choice, &self.vtln) {
+            (WarpChoice::Off, _) | (WarpChoice::Auto, None) => (1.0, false, 0.0),
+            (WarpChoice::Fixed(a), _) => (a, false, 0.0),
+            (WarpChoice::Auto, Some(v)) => {
+                let (a, gain, _) = self.search_warp(v, &base, samples, speech)?;
+                (a, true, gain)
+            }
+        };
+        let search_secs = t0.elapsed().as_secs_f64();
+        let ex = base.with_warp(warp_of(warp))?;
+        let quiet = match &weights {
+            Some(w) => quiet_sources(&loud, w),
+            None => Vec::new(),
+        };
+        let mut quiet_statics = std::collections::HashMap::new();
+        for &(_, q) in &quiet {
+            if let std::collections::hash_map::Entry::Vacant(e) = quiet_statics.entry(q) {
+                let one = ex.static_cepstra(&frame_samples(samples, &cfg, q, q + 1)?)?;
+                e.insert(one.data);
+            }
+        }
+        let mut f = SpanFeatures {
+            samples,
+            ex,
+            n_frames: n,
+            quiet,
+            quiet_statics,
+            cmvn: None,
+            adaptation: Adaptation {
+                warp,
+                estimated,
+                log_likelihood_gain: gain,
+                cmvn: self.cmvn,
+                search_secs,
+            },
+        };
+        if self.cmvn {
+            // Unweighted statistics are those of weights all 1 (the same sums).
+            let ones;
+            let w: &[f64] = match &weights {
+                Some(w) => w,
+                None => {
+                    ones = vec![1.0; n];
+                    &ones
+                }
+            };
+            let mut m = ColumnMoments::new(cfg.dim());
+            let spans = f.spans();
+            for &(a, b) in &spans {
+                m.add_to_mean(&f.raw_span(a, b)?.data, &w[a..b]);
+            }
+            m.end_mean();
+            for &(a, b) in &spans {
+                m.add_to_variance(&f.raw_span(a, b)?.data, &w[a..b]);
+            }
+            f.cmvn = Some(m.finish());
+        }
+        Ok(f)
+    }
+}
+
+impl SpanFeatures<'_> {
+    /// Frames of a span the statistics are gathered by.
+    const SPAN: usize = 2_000;
+
+    /// Number of frames of the recording.
+    #[must_use]
+    pub fn n_frames(&self) -> usize {
+        self.n_frames
+    }
+
+    fn spans(&self) -> Vec<(usize, usize)> {
+        (0..self.n_frames)
+            .step_by(Self::SPAN)
+            .map(|a| (a, (a + Self::SPAN).min(self.n_frames)))
+            .collect()
+    }
+
+    /// The features of frames `a..b` before CMVN.
+    fn raw_span(&self, a: usize, b: usize) -> Result<Features> {
+        let cfg = self.ex.config();
+        // Deltas of deltas reach this many frames either side.
+        let margin = cfg.delta_window + cfg.acc_window;
+        let lo = a.saturating_sub(margin);
+        let hi = (b + margin).min(self.n_frames);
+        let mut st = self
+            .ex
+            .static_cepstra(&frame_samples(self.samples, cfg, lo, hi)?)?;
+        let dim = st.dim;
+        let first = self.quiet.partition_point(|&(t, _)| t < lo);
+        for &(t, q) in self.quiet[first..].iter().take_while(|&&(t, _)| t < hi) {
+            let row = &self.quiet_statics[&q];
+            st.data[(t - lo) * dim..(t - lo + 1) * dim].copy_from_slice(row);
+        }
+        let full = append_dynamics(&st, cfg.delta_window, cfg.acc_window)?;
+        let d = full.dim;
+        Ok(Features::from_data(d, full.data[(a - lo) * d..(b - lo) * d].to_vec())?)
+    }
+
+    /// The normalised features of frames `a..b` (`a < b ≤ n_frames`).
+    pub fn span(&self, a: usize, b: usize) -> Result<Features> {
+        if a >= b || b > self.n_frames {
+            return Err(Error::Invalid(format!(
+                "frames {a}..{b} of a recording of {} frames",
+                self.n_frames
+            )));
+        }
+        let mut f = self.raw_span(a, b)?;
+        if let Some((mean, var)) = &self.cmvn {
+            apply_cmvn(&mut f, mean, var);
+        }
+        Ok(f)
+    }
 }
 
 /// Frame spans `[a, b)` the warp search reads: everything when short, else blocks of

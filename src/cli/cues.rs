@@ -12,7 +12,7 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use mouthsync::lipsync::export::{self, CueFormat, DatOptions};
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
-use mouthsync::lipsync::{Constraint, LipSync};
+use mouthsync::lipsync::{Constraint, CueTrack, LipSync};
 use std::path::{Path, PathBuf};
 
 /// Rhubarb's recognisers (`-r`): both run the AVAM, which recognises phones and is what
@@ -268,20 +268,27 @@ fn cue_file(ls: &LipSync, plan: &CuePlan, job: &CueJob, a: &CueArgs, log: &Log) 
     if single {
         log.log(Level::Info, "Starting animation.");
     }
-    let analysis = ls
-        .analyse_file_with(speech, constraint, &mut |p| {
+    // A few bytes a frame are kept, not the frames: memory stays flat on long recordings.
+    let mut track = CueTrack::new(plan.rules);
+    ls.analyse_file_into(
+        speech,
+        constraint,
+        &mut |p| {
             if single {
                 log.progress(p);
             }
-        })
-        .with_context(|| format!("analysing {}", speech.display()))?;
-    report_analysis(log, (!single).then_some(speech), &analysis);
+        },
+        &mut track,
+    )
+    .with_context(|| format!("analysing {}", speech.display()))?;
+    let analysis = &track.head;
+    report_analysis(log, (!single).then_some(speech), analysis);
     if log.console() == Console::Nice {
-        a.shape.report(ls, &analysis);
+        a.shape.report(ls, analysis);
     }
-    let cues = analysis.cues(&plan.rules, &plan.set);
+    let cues = track.cues(&plan.set);
     // Rhubarb logs the phones before the shapes (its Vegas "Debug Rhubarb" script reads both).
-    for (start, end, phone) in analysis.phone_runs() {
+    for (start, end, phone) in track.phone_runs() {
         log.timed("phone", start, end, phone);
     }
     for c in &cues {

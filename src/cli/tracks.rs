@@ -110,26 +110,37 @@ fn track_file(
     shape: &ShapeArgs,
     log: &Log,
 ) -> Result<()> {
-    let a = ls
-        .analyse_file(speech, t.constraint)
-        .with_context(|| format!("analysing {}", speech.display()))?;
+    let sound_file = sound_file_name(speech);
+    let format = if t.csv {
+        tracks::TrackFormat::Csv
+    } else {
+        tracks::TrackFormat::Json
+    };
+    // The frames are written as the analysis makes them: memory stays flat on long recordings.
+    let mut head = None;
+    let mut written = 0;
+    let mut failure = None;
+    let wrote = blob::write_streamed(output, |w| {
+        let mut tw = tracks::TrackWriter::new(format, &sound_file, *t.rules, *t.set, w);
+        if let Err(e) = ls.analyse_file_into(speech, t.constraint, &mut |_| {}, &mut tw) {
+            let e = anyhow::Error::from(e).context(format!("analysing {}", speech.display()));
+            failure = Some(e);
+            return Err(std::io::Error::other("the analysis failed"));
+        }
+        head = tw.head.take();
+        written = tw.written();
+        tw.finish()
+    });
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    wrote.with_context(|| format!("writing {}", output.display()))?;
+    let a = head.context("the analysis gave nothing")?;
     report_analysis(log, (!t.single).then_some(speech), &a);
     if t.single {
         shape.report(ls, &a);
-    }
-    let sound_file = sound_file_name(speech);
-    blob::write_streamed(output, |w| {
-        if t.csv {
-            tracks::write_csv(&a, &sound_file, t.rules, t.set, w)
-        } else {
-            tracks::write_json(&a, &sound_file, t.rules, t.set, w)
-        }
-    })
-    .with_context(|| format!("writing {}", output.display()))?;
-    if t.single {
         log.say(&format!(
-            "{} frames ({:.2} s) written to {}",
-            a.frames.len(),
+            "{written} frames ({:.2} s) written to {}",
             a.duration,
             output.display()
         ));

@@ -71,6 +71,7 @@
 pub mod bench;
 pub mod evaluate;
 pub mod export;
+pub mod long;
 pub mod openness;
 pub mod recognise;
 pub mod shapes;
@@ -93,6 +94,7 @@ use mouthsync_phonetics::{HH as PHONE_HH, N_PHONES, SIL as PHONE_SIL, SP as PHON
 use openness::OpennessHead;
 use shapes::{Cue, PhoneClass, Shape, ShapeEvidence, ShapeRules, ShapeSet};
 use std::path::Path;
+pub use long::{AnalysisSink, LONG_INPUT_FRAMES};
 pub use transcript::{Constraint, PhoneSpan};
 
 /// Frames per second of every analysis (the MFCC frame rate).
@@ -220,15 +222,93 @@ impl Analysis {
     /// The phone track as timed runs `(start, end, phone name)`, seconds, silence (`sil`,
     /// `sp`) left out: what Rhubarb logs as its `##phone` events.
     pub fn phone_runs(&self) -> Vec<(f64, f64, &'static str)> {
+        self.cue_track(&ShapeRules::default()).phone_runs()
+    }
+
+    /// Timed mouth cues covering the recording; the closure of a labelled bilabial is held
+    /// for the minimum hold however short it is ([`shapes::cues_holding`]).
+    pub fn cues(&self, rules: &ShapeRules, set: &ShapeSet) -> Vec<Cue> {
+        self.cue_track(rules).cues(set)
+    }
+
+    /// What the cues need of the frames.
+    fn cue_track(&self, rules: &ShapeRules) -> CueTrack {
+        let mut c = CueTrack::new(rules.clone());
+        c.duration = self.duration;
+        for f in &self.frames {
+            c.push(f);
+        }
+        c
+    }
+}
+
+/// What the cues of an analysis need of its frames, three bytes a frame: the shape before the
+/// shape set, whether it is a labelled bilabial's (held through the minimum hold) and the
+/// phone. An [`AnalysisSink`] that keeps the analysis' head ([`CueTrack::head`]) and these.
+#[derive(Debug, Clone)]
+pub struct CueTrack {
+    rules: ShapeRules,
+    shapes: Vec<Shape>,
+    held: Vec<bool>,
+    phones: Vec<u8>,
+    duration: f64,
+    /// The analysis without its frames (duration, speaker normalisation, warnings).
+    pub head: Analysis,
+}
+
+impl CueTrack {
+    /// An empty track whose shapes `rules` decide.
+    pub fn new(rules: ShapeRules) -> Self {
+        CueTrack {
+            rules,
+            shapes: Vec::new(),
+            held: Vec::new(),
+            phones: Vec::new(),
+            duration: 0.0,
+            head: Analysis::empty(0.0, Vec::new()),
+        }
+    }
+
+    fn push(&mut self, f: &Frame) {
+        self.shapes.push(self.rules.decide(&f.evidence));
+        self.held
+            .push(f.evidence.label == Some(PhoneClass::Bilabial));
+        self.phones.push(f.phone);
+    }
+
+    /// Number of frames.
+    pub fn len(&self) -> usize {
+        self.shapes.len()
+    }
+
+    /// True before any frame.
+    pub fn is_empty(&self) -> bool {
+        self.shapes.is_empty()
+    }
+
+    /// [`Analysis::cues`].
+    pub fn cues(&self, set: &ShapeSet) -> Vec<Cue> {
+        shapes::cues_holding(
+            &self.shapes,
+            &self.held,
+            FRAME_RATE,
+            self.duration,
+            set,
+            self.rules.min_hold,
+        )
+    }
+
+    /// [`Analysis::phone_runs`].
+    pub fn phone_runs(&self) -> Vec<(f64, f64, &'static str)> {
         let is_silence = |p: u8| {
             let p = usize::from(p);
             p == mouthsync_phonetics::SIL || p == mouthsync_phonetics::SP
         };
         let mut runs = Vec::new();
         let mut start = 0;
-        for t in 1..=self.frames.len() {
-            let p = self.frames[start].phone;
-            if t < self.frames.len() && self.frames[t].phone == p {
+        for t in 1..=self.phones.len() {
+            let p = self.phones[start];
+            if t < self.phones.len() && self.phones[t] == p {
                 continue;
             }
             if !is_silence(p) {
@@ -243,23 +323,17 @@ impl Analysis {
         }
         runs
     }
+}
 
-    /// Timed mouth cues covering the recording; the closure of a labelled bilabial is held
-    /// for the minimum hold however short it is ([`shapes::cues_holding`]).
-    pub fn cues(&self, rules: &ShapeRules, set: &ShapeSet) -> Vec<Cue> {
-        let held: Vec<bool> = self
-            .frames
-            .iter()
-            .map(|f| f.evidence.label == Some(PhoneClass::Bilabial))
-            .collect();
-        shapes::cues_holding(
-            &self.shapes(rules),
-            &held,
-            FRAME_RATE,
-            self.duration,
-            set,
-            rules.min_hold,
-        )
+impl AnalysisSink for CueTrack {
+    fn begin(&mut self, head: &Analysis) -> Result<()> {
+        self.head = head.clone();
+        self.duration = head.duration;
+        Ok(())
+    }
+    fn frames(&mut self, frames: &[Frame]) -> Result<()> {
+        frames.iter().for_each(|f| self.push(f));
+        Ok(())
     }
 }
 
@@ -372,6 +446,9 @@ pub struct LipSync {
     pub dialog_fit_floor: f64,
     /// Where the phones come from when no text or timings are given.
     pub phone_source: PhoneSource,
+    /// A recording from a file longer than this many frames is analysed in passes over it
+    /// ([`long`]).
+    pub long_input_frames: usize,
 }
 
 /// A recording whose speech fits the model's training voice (its VTLN GMM, nats per frame,
@@ -421,6 +498,7 @@ impl LipSync {
             warp: crate::speaker::WarpChoice::Auto,
             dialog_fit_floor: recognise::TEXT_FIT_FLOOR,
             phone_source: PhoneSource::Auto,
+            long_input_frames: LONG_INPUT_FRAMES,
         })
     }
 
@@ -476,23 +554,8 @@ impl LipSync {
         constraint: &Constraint,
         progress: &mut dyn FnMut(f64),
     ) -> Result<Analysis> {
-        let audio = match mouthsync_audio::load_16k(path) {
-            Ok(a) => a,
-            // An empty recording is a valid one: the rest shape for no time (as Rhubarb).
-            Err(mouthsync_audio::AudioError::ZeroLength { .. }) => {
-                return Ok(Analysis::empty(
-                    0.0,
-                    vec![format!(
-                        "{}: the recording holds no samples: shown as the rest shape",
-                        path.display()
-                    )],
-                ))
-            }
-            Err(e) => return Err(e.into()),
-        };
-        progress(PROGRESS_DECODED);
-        let mut a = self.analyse_with(&audio.samples, constraint, progress)?;
-        a.warnings.splice(0..0, audio.warnings);
+        let mut a = Analysis::empty(0.0, Vec::new());
+        self.analyse_file_into(path, constraint, progress, &mut a)?;
         Ok(a)
     }
 
@@ -512,20 +575,38 @@ impl LipSync {
     /// speech weights of [`mouthsync_audio::speech`]) are given (`None` for a model without
     /// one).
     pub fn training_voice_fit(&self, feats: &Frames<Mfcc>, weights: Option<&[f64]>) -> Option<f64> {
-        let v = self.model.speaker_norm.vtln.as_ref()?;
-        let n = feats.n_frames();
-        if n == 0 {
-            return None;
-        }
+        self.model.speaker_norm.vtln.as_ref()?;
+        let mut sums = (0.0, 0.0);
+        self.add_voice_fit(feats.as_slice(), mouthsync_data::AUDIO_DIM, weights, &mut sums);
+        self.voice_fit_of(sums)
+    }
+
+    /// Adds frames (row-major, `dim` columns) to the weighted sums `(Σ w·ll, Σ w)` of
+    /// [`LipSync::training_voice_fit`], in order (a long recording a span at a time).
+    fn add_voice_fit(
+        &self,
+        rows: &[f32],
+        dim: usize,
+        weights: Option<&[f64]>,
+        sums: &mut (f64, f64),
+    ) {
+        let Some(v) = self.model.speaker_norm.vtln.as_ref() else {
+            return;
+        };
         let d = v.gmm.dim();
-        let (mut sum, mut w_sum) = (0f64, 0f64);
-        for t in 0..n {
+        for (t, row) in rows.chunks_exact(dim.max(1)).enumerate() {
             let w = weights.map_or(1.0, |w| w.get(t).copied().unwrap_or(0.0));
             if w > 0.0 {
-                sum += w * v.gmm.log_likelihood(&feats.span(t, t + 1)[..d]);
-                w_sum += w;
+                sums.0 += w * v.gmm.log_likelihood(&row[..d]);
+                sums.1 += w;
             }
         }
+    }
+
+    /// The fit from [`LipSync::add_voice_fit`]'s sums (`None`: no VTLN GMM, or no frame
+    /// counted).
+    fn voice_fit_of(&self, (sum, w_sum): (f64, f64)) -> Option<f64> {
+        self.model.speaker_norm.vtln.as_ref()?;
         (w_sum > 0.0).then(|| sum / w_sum)
     }
 

@@ -38,7 +38,7 @@
 //! whose lips are its neighbours', belongs to none.
 
 use super::shapes::{Shape, ShapeRules, ShapeSet};
-use super::{value_offset, Analysis, Frame, FRAME_RATE};
+use super::{value_offset, Analysis, AnalysisSink, Frame, FRAME_RATE};
 use crate::error::Result;
 use mouthsync_models::avam::articulators::{
     q_index, ArticulatorMap, ARTICULATOR_NAMES, N_ARTICULATORS, VALUE_NAMES,
@@ -297,41 +297,7 @@ pub fn write_json(
     set: &ShapeSet,
     w: &mut dyn std::io::Write,
 ) -> std::io::Result<()> {
-    // The document is pretty-printed with an empty frame list, which is then filled in: the
-    // pretty printer's layout depends only on depth, so each frame printed alone and indented
-    // by its depth (two levels, four spaces) is what printing the whole document would give.
-    let doc = json!({
-        "metadata": metadata(a, sound_file),
-        "frames": [],
-    });
-    let text = serde_json::to_string_pretty(&doc).map_err(std::io::Error::other)?;
-    // A quote inside a JSON string is always escaped, so this finds the key, not a file name.
-    const EMPTY: &str = "\n  \"frames\": []";
-    let at = text
-        .find(EMPTY)
-        .ok_or_else(|| std::io::Error::other("tracks JSON: no frame list in the document"))?;
-    let split = at + EMPTY.len() - 1;
-    w.write_all(&text.as_bytes()[..split])?;
-    if a.frames.is_empty() {
-        w.write_all(&text.as_bytes()[split..])?;
-        return w.write_all(b"\n");
-    }
-    let shapes = a.shapes(rules);
-    for (t, (f, &sh)) in a.frames.iter().zip(&shapes).enumerate() {
-        let frame = frame_json(t as f64 / FRAME_RATE, set.map(sh), f);
-        let one = serde_json::to_string_pretty(&frame).map_err(std::io::Error::other)?;
-        w.write_all(if t == 0 { b"\n" } else { b",\n" })?;
-        for (i, line) in one.split('\n').enumerate() {
-            if i > 0 {
-                w.write_all(b"\n")?;
-            }
-            w.write_all(b"    ")?;
-            w.write_all(line.as_bytes())?;
-        }
-    }
-    w.write_all(b"\n  ")?;
-    w.write_all(&text.as_bytes()[split..])?;
-    w.write_all(b"\n")
+    write_with(TrackFormat::Json, a, sound_file, rules, set, w)
 }
 
 /// Tracks as CSV: a comment line `# ` + the metadata as one line of JSON (what the JSON
@@ -357,47 +323,200 @@ pub fn write_csv(
     set: &ShapeSet,
     w: &mut dyn std::io::Write,
 ) -> std::io::Result<()> {
-    let meta = serde_json::to_string(&metadata(a, sound_file)).map_err(std::io::Error::other)?;
-    let mut s = format!("# {meta}\ntime,shape,opening,silence,phone,loudnessDb");
-    for a in 0..N_ARTICULATORS {
-        for v in VALUE_NAMES[a] {
-            let _ = write!(s, ",articulators.{}.{}", ARTICULATOR_NAMES[a], v);
+    write_with(TrackFormat::Csv, a, sound_file, rules, set, w)
+}
+
+fn write_with(
+    format: TrackFormat,
+    a: &Analysis,
+    sound_file: &str,
+    rules: &ShapeRules,
+    set: &ShapeSet,
+    w: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
+    let mut tw = TrackWriter::new(format, sound_file, *rules, *set, w);
+    tw.write_head(a)?;
+    tw.write_frames(&a.frames)?;
+    tw.finish()
+}
+
+/// The formats of [`TrackWriter`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TrackFormat {
+    /// [`to_json`]'s document.
+    Json,
+    /// [`to_csv`]'s rows.
+    Csv,
+}
+
+/// Writes tracks as an analysis makes its frames (an [`AnalysisSink`]): the bytes of
+/// [`write_json`] / [`write_csv`] of the whole analysis, with only one frame's text at a time.
+pub struct TrackWriter<'w> {
+    format: TrackFormat,
+    sound_file: String,
+    rules: ShapeRules,
+    set: ShapeSet,
+    w: &'w mut dyn std::io::Write,
+    /// Frames written so far.
+    written: usize,
+    /// The JSON document's text after its frame list (`None` before the head).
+    tail: Option<String>,
+    /// The analysis without its frames, once begun.
+    pub head: Option<Analysis>,
+}
+
+impl<'w> TrackWriter<'w> {
+    /// A writer of `format` to `w`.
+    pub fn new(
+        format: TrackFormat,
+        sound_file: &str,
+        rules: ShapeRules,
+        set: ShapeSet,
+        w: &'w mut dyn std::io::Write,
+    ) -> Self {
+        TrackWriter {
+            format,
+            sound_file: sound_file.to_string(),
+            rules,
+            set,
+            w,
+            written: 0,
+            tail: None,
+            head: None,
         }
     }
-    for n in ARKIT_NAMES {
-        let _ = write!(s, ",arkit.{n}");
+
+    /// Frames written so far.
+    pub fn written(&self) -> usize {
+        self.written
     }
-    for n in VISEME_NAMES {
-        let _ = write!(s, ",visemes.{n}");
+
+    fn write_head(&mut self, a: &Analysis) -> std::io::Result<()> {
+        match self.format {
+            TrackFormat::Json => {
+                // The document is pretty-printed with an empty frame list, which is then
+                // filled in: the pretty printer's layout depends only on depth, so each frame
+                // printed alone and indented by its depth (two levels, four spaces) is what
+                // printing the whole document would give.
+                let doc = json!({
+                    "metadata": metadata(a, &self.sound_file),
+                    "frames": [],
+                });
+                let text = serde_json::to_string_pretty(&doc).map_err(std::io::Error::other)?;
+                // A quote inside a JSON string is always escaped, so this finds the key, not
+                // a file name.
+                const EMPTY: &str = "\n  \"frames\": []";
+                let at = text.find(EMPTY).ok_or_else(|| {
+                    std::io::Error::other("tracks JSON: no frame list in the document")
+                })?;
+                let split = at + EMPTY.len() - 1;
+                self.w.write_all(&text.as_bytes()[..split])?;
+                self.tail = Some(text[split..].to_string());
+            }
+            TrackFormat::Csv => {
+                let meta = serde_json::to_string(&metadata(a, &self.sound_file))
+                    .map_err(std::io::Error::other)?;
+                let mut s = format!("# {meta}\ntime,shape,opening,silence,phone,loudnessDb");
+                for a in 0..N_ARTICULATORS {
+                    for v in VALUE_NAMES[a] {
+                        let _ = write!(s, ",articulators.{}.{}", ARTICULATOR_NAMES[a], v);
+                    }
+                }
+                for n in ARKIT_NAMES {
+                    let _ = write!(s, ",arkit.{n}");
+                }
+                for n in VISEME_NAMES {
+                    let _ = write!(s, ",visemes.{n}");
+                }
+                s.push('\n');
+                self.w.write_all(s.as_bytes())?;
+                self.tail = Some(String::new());
+            }
+        }
+        Ok(())
     }
-    s.push('\n');
-    w.write_all(s.as_bytes())?;
-    let shapes = a.shapes(rules);
-    for (t, (f, &sh)) in a.frames.iter().zip(&shapes).enumerate() {
-        s.clear();
-        let _ = write!(
-            s,
-            "{:.2},{},{:.3},{:.3},{},{:.1}",
-            t as f64 / FRAME_RATE,
-            set.map(sh),
-            f.opening,
-            f.evidence.silence,
-            crate::phones::phone_name(usize::from(f.phone)),
-            f.loudness_db
-        );
-        for x in f.articulators {
-            let _ = write!(s, ",{x:.3}");
+
+    fn write_frames(&mut self, frames: &[Frame]) -> std::io::Result<()> {
+        let mut s = String::new();
+        for f in frames {
+            let t = self.written;
+            let sh = self.set.map(self.rules.decide(&f.evidence));
+            match self.format {
+                TrackFormat::Json => {
+                    let frame = frame_json(t as f64 / FRAME_RATE, sh, f);
+                    let one =
+                        serde_json::to_string_pretty(&frame).map_err(std::io::Error::other)?;
+                    self.w.write_all(if t == 0 { b"\n" } else { b",\n" })?;
+                    for (i, line) in one.split('\n').enumerate() {
+                        if i > 0 {
+                            self.w.write_all(b"\n")?;
+                        }
+                        self.w.write_all(b"    ")?;
+                        self.w.write_all(line.as_bytes())?;
+                    }
+                }
+                TrackFormat::Csv => {
+                    s.clear();
+                    let _ = write!(
+                        s,
+                        "{:.2},{},{:.3},{:.3},{},{:.1}",
+                        t as f64 / FRAME_RATE,
+                        sh,
+                        f.opening,
+                        f.evidence.silence,
+                        crate::phones::phone_name(usize::from(f.phone)),
+                        f.loudness_db
+                    );
+                    for x in f.articulators {
+                        let _ = write!(s, ",{x:.3}");
+                    }
+                    for w in arkit_weights(f) {
+                        let _ = write!(s, ",{w:.3}");
+                    }
+                    for w in viseme_weights(f) {
+                        let _ = write!(s, ",{w:.3}");
+                    }
+                    s.push('\n');
+                    self.w.write_all(s.as_bytes())?;
+                }
+            }
+            self.written += 1;
         }
-        for w in arkit_weights(f) {
-            let _ = write!(s, ",{w:.3}");
-        }
-        for w in viseme_weights(f) {
-            let _ = write!(s, ",{w:.3}");
-        }
-        s.push('\n');
-        w.write_all(s.as_bytes())?;
+        Ok(())
     }
-    Ok(())
+
+    /// Ends the document (the JSON's closing brackets).
+    ///
+    /// # Errors
+    /// The writer's errors; a writer never begun.
+    pub fn finish(mut self) -> std::io::Result<()> {
+        let tail = self
+            .tail
+            .take()
+            .ok_or_else(|| std::io::Error::other("tracks: no analysis was written"))?;
+        if self.format == TrackFormat::Json {
+            if self.written > 0 {
+                self.w.write_all(b"\n  ")?;
+            }
+            self.w.write_all(tail.as_bytes())?;
+            self.w.write_all(b"\n")?;
+        }
+        Ok(())
+    }
+}
+
+impl AnalysisSink for TrackWriter<'_> {
+    fn begin(&mut self, head: &Analysis) -> crate::error::Result<()> {
+        self.head = Some(head.clone());
+        self.write_head(head).map_err(io_error)
+    }
+    fn frames(&mut self, frames: &[Frame]) -> crate::error::Result<()> {
+        self.write_frames(frames).map_err(io_error)
+    }
+}
+
+fn io_error(e: std::io::Error) -> crate::error::Error {
+    crate::error::Error::Invalid(format!("writing tracks: {e}"))
 }
 
 #[cfg(test)]

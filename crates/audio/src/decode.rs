@@ -245,6 +245,8 @@ pub struct ResamplingSink {
     out: Vec<f32>,
     seen: usize,
     peak: f32,
+    /// Whether the whole output will be held (then room for the declared length is reserved).
+    holds_all: bool,
 }
 
 impl ResamplingSink {
@@ -260,7 +262,37 @@ impl ResamplingSink {
             out: Vec::new(),
             seen: 0,
             peak: 0.0,
+            holds_all: true,
         })
+    }
+
+    /// A sink whose output is taken as it comes ([`ResamplingSink::drain`]): nothing is
+    /// reserved for the whole.
+    ///
+    /// # Errors
+    /// [`AudioError::UnsupportedSampleRate`].
+    pub fn draining(rate: u32) -> Result<Self, AudioError> {
+        Ok(Self {
+            holds_all: false,
+            ..Self::new(rate)?
+        })
+    }
+
+    /// The resampled samples made so far and not yet drained (unscaled).
+    pub fn drain(&mut self) -> std::vec::Drain<'_, f32> {
+        self.out.drain(..)
+    }
+
+    /// The resampled samples not yet drained, unscaled, and the peak of all the input: the
+    /// caller scales by [`full_scale_gain`] and warns by [`full_scale_warning`].
+    ///
+    /// # Errors
+    /// [`AudioError::Resample`].
+    pub fn finish_unscaled(mut self) -> Result<(Vec<f32>, f32), AudioError> {
+        if let Some(r) = self.resampler.take() {
+            r.finish(&mut self.out)?;
+        }
+        Ok((self.out, self.peak))
     }
 
     /// The largest magnitude of the samples pushed so far (before resampling).
@@ -295,11 +327,13 @@ pub fn full_scale_gain(peak: f32) -> f32 {
 
 impl MonoSink for ResamplingSink {
     fn start(&mut self, rate: u32, declared_frames: Option<u64>) -> Result<(), AudioError> {
-        self.out.reserve(crate::resample::resampled_len(
-            trusted_reserve(declared_frames),
-            rate,
-            self.rate,
-        ));
+        if self.holds_all {
+            self.out.reserve(crate::resample::resampled_len(
+                trusted_reserve(declared_frames),
+                rate,
+                self.rate,
+            ));
+        }
         self.resampler = Some(crate::resample::ChunkedResampler::new(rate, self.rate)?);
         Ok(())
     }
@@ -957,6 +991,13 @@ fn scale_to_full(samples: &mut [f32], peak: f32) -> Option<String> {
     for x in samples.iter_mut() {
         *x *= g;
     }
+    full_scale_warning(peak)
+}
+
+/// What to tell the user of input whose samples reach `peak` (scaled down by
+/// [`full_scale_gain`]): nothing up to a little beyond full scale.
+#[must_use]
+pub fn full_scale_warning(peak: f32) -> Option<String> {
     (peak > LOUD_PEAK_WARNING).then(|| {
         format!(
             "samples reach ±{peak:.3}, beyond full scale (±1): scaled down by {:.1} dB",

@@ -15,6 +15,7 @@
 //!   `[-1, 1]`.
 //! * [`speech`]: which frames are the voice (normalisation statistics from speech, not
 //!   pauses or padding).
+//! * [`spool`]: a recording decoded once into a temporary file, read back in pieces.
 //! * [`sphere`]: NIST SPHERE (TIMIT's format), linear PCM of either byte order.
 //! * [`resample`](mod@resample): band-limited FFT resampling (rubato) without delay.
 //! * [`mfcc`]: HTK's `HSigP.c`/`HParm.c` MFCC definition, batch ([`MfccExtractor`]) and
@@ -34,10 +35,12 @@ pub mod pitch;
 pub mod resample;
 pub mod speech;
 pub mod sphere;
+pub mod spool;
 pub mod wav;
 
 pub use decode::{
     decode_bytes, decode_file, decode_file_at, decode_file_into, decode_reader, full_scale_gain,
+    full_scale_warning,
     Audio, MonoSink, ResamplingSink, MAX_SAMPLE_RATE, MIN_SAMPLE_RATE,
 };
 pub use error::AudioError;
@@ -53,6 +56,7 @@ pub use pitch::pitch_shift;
 pub use resample::{
     load_16k, resample, resample_samples, resampled_len, ChunkedResampler, MFCC_SAMPLE_RATE,
 };
+pub use spool::SpooledAudio;
 pub use wav::{pcm16, wav16_mono};
 
 /// Mean power of `count` samples whose squares sum to `sum_sq`, in dB (floored at −100 dB;

@@ -70,7 +70,6 @@ pub fn cmvn_weighted(features: &mut Features, weights: &[f64]) {
 /// Weighted mean and (biased) variance of every column ([`column_stats`] when the weights do
 /// not fit: another length, a negative or non-finite one, or a zero sum).
 pub fn column_stats_weighted(features: &Features, weights: &[f64]) -> (Vec<f64>, Vec<f64>) {
-    let dim = features.dim;
     let total: f64 = weights.iter().sum();
     if weights.len() != features.n_frames()
         || !(total.is_finite() && total > 0.0)
@@ -78,26 +77,92 @@ pub fn column_stats_weighted(features: &Features, weights: &[f64]) -> (Vec<f64>,
     {
         return column_stats(features);
     }
-    let mut mean = vec![0.0f64; dim];
-    let mut var = vec![0.0f64; dim];
-    for (row, &w) in features.rows().zip(weights) {
-        if w > 0.0 {
-            for (m, &x) in mean.iter_mut().zip(row) {
-                *m += w * f64::from(x);
+    let mut m = ColumnMoments::new(features.dim);
+    m.add_to_mean(&features.data, weights);
+    m.end_mean();
+    m.add_to_variance(&features.data, weights);
+    m.finish()
+}
+
+/// The weighted mean and (biased) variance of feature columns gathered a block of frames at a
+/// time, in two passes over the frames (the mean, then the variance around it), for input too
+/// long to hold: over the same frames in the same order, bit for bit what
+/// [`column_stats_weighted`] gives with valid weights.
+///
+/// ```
+/// use mouthsync_audio::norm::ColumnMoments;
+/// let rows = [1.0f32, 3.0, 100.0];
+/// let w = [1.0, 1.0, 0.0];
+/// let mut m = ColumnMoments::new(1);
+/// m.add_to_mean(&rows[..2], &w[..2]);
+/// m.add_to_mean(&rows[2..], &w[2..]);
+/// m.end_mean();
+/// m.add_to_variance(&rows, &w);
+/// assert_eq!(m.finish(), (vec![2.0], vec![1.0]));
+/// ```
+#[derive(Debug, Clone)]
+pub struct ColumnMoments {
+    dim: usize,
+    total: f64,
+    mean: Vec<f64>,
+    var: Vec<f64>,
+}
+
+impl ColumnMoments {
+    /// Nothing gathered yet, for `dim` columns.
+    #[must_use]
+    pub fn new(dim: usize) -> Self {
+        Self {
+            dim,
+            total: 0.0,
+            mean: vec![0.0; dim],
+            var: vec![0.0; dim],
+        }
+    }
+
+    /// First pass: frames (row-major, `dim` columns) and their weights.
+    pub fn add_to_mean(&mut self, rows: &[f32], weights: &[f64]) {
+        for (row, &w) in rows.chunks_exact(self.dim.max(1)).zip(weights) {
+            self.total += w;
+            if w > 0.0 {
+                for (m, &x) in self.mean.iter_mut().zip(row) {
+                    *m += w * f64::from(x);
+                }
             }
         }
     }
-    mean.iter_mut().for_each(|m| *m /= total);
-    for (row, &w) in features.rows().zip(weights) {
-        if w > 0.0 {
-            for ((v, &m), &x) in var.iter_mut().zip(&mean).zip(row) {
-                let d = f64::from(x) - m;
-                *v += w * d * d;
+
+    /// Ends the first pass.
+    pub fn end_mean(&mut self) {
+        let total = self.total;
+        self.mean.iter_mut().for_each(|m| *m /= total);
+    }
+
+    /// Second pass: the same frames and weights again.
+    pub fn add_to_variance(&mut self, rows: &[f32], weights: &[f64]) {
+        for (row, &w) in rows.chunks_exact(self.dim.max(1)).zip(weights) {
+            if w > 0.0 {
+                for ((v, &m), &x) in self.var.iter_mut().zip(&self.mean).zip(row) {
+                    let d = f64::from(x) - m;
+                    *v += w * d * d;
+                }
             }
         }
     }
-    var.iter_mut().for_each(|v| *v /= total);
-    (mean, var)
+
+    /// The mean and variance of every column.
+    #[must_use]
+    pub fn finish(mut self) -> (Vec<f64>, Vec<f64>) {
+        let total = self.total;
+        self.var.iter_mut().for_each(|v| *v /= total);
+        (self.mean, self.var)
+    }
+}
+
+/// Normalises features in place by given column statistics (what [`cmvn`] does with the
+/// utterance's own).
+pub fn apply_cmvn(features: &mut Features, mean: &[f64], var: &[f64]) {
+    apply(features, mean, var);
 }
 
 fn apply(features: &mut Features, mean: &[f64], var: &[f64]) {
