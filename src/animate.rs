@@ -88,6 +88,11 @@ pub struct StageTimes {
 
 /// Visual parameters of video frame `k` (at `k / fps` s) from the 100 Hz sequence.
 pub fn params_at_video_frame(v100: &[f32], n100: usize, k: usize, fps: f64) -> Vec<f32> {
+    params_from_rows(v100, 0, n100, k, fps)
+}
+
+/// The two 100 Hz frames video frame `k` lies between, and how far it is from the first.
+fn video_frame_at(n100: usize, k: usize, fps: f64) -> (usize, usize, f32) {
     let t = k as f64 * 100.0 / fps;
     let t0 = (t.floor() as usize).min(n100.saturating_sub(1));
     let t1 = (t0 + 1).min(n100.saturating_sub(1));
@@ -96,9 +101,101 @@ pub fn params_at_video_frame(v100: &[f32], n100: usize, k: usize, fps: f64) -> V
     } else {
         (t - t0 as f64) as f32
     };
+    (t0, t1, a)
+}
+
+/// [`params_at_video_frame`] from `rows`, the 100 Hz frames from frame `first` on.
+fn params_from_rows(rows: &[f32], first: usize, n100: usize, k: usize, fps: f64) -> Vec<f32> {
+    let (t0, t1, a) = video_frame_at(n100, k, fps);
+    let (r0, r1) = ((t0 - first) * VISUAL_DIM, (t1 - first) * VISUAL_DIM);
     (0..VISUAL_DIM)
-        .map(|d| (1.0 - a) * v100[t0 * VISUAL_DIM + d] + a * v100[t1 * VISUAL_DIM + d])
+        .map(|d| (1.0 - a) * rows[r0 + d] + a * rows[r1 + d])
         .collect()
+}
+
+/// The 100 Hz visual parameters a video is rendered from: held, or spooled to a temporary
+/// file for a recording too long to hold ([`crate::model::ModelFile::estimate_spooled`]);
+/// with the liveliness post-filter applied as they are read.
+pub struct VisualTrack<'a> {
+    rows: TrackRows<'a>,
+    n100: usize,
+    lively: Option<crate::trajectory::Enlivening>,
+}
+
+enum TrackRows<'a> {
+    Held(&'a [f32]),
+    Spooled(&'a mouthsync_files::spool::F32Spool),
+}
+
+impl<'a> VisualTrack<'a> {
+    /// Parameters held in memory (row-major `n100 × 90`).
+    ///
+    /// # Errors
+    /// Values that are not `n100` rows.
+    pub fn held(v100: &'a [f32], n100: usize) -> Result<Self> {
+        if n100 == 0 || v100.len() != n100 * VISUAL_DIM {
+            return Err(Error::Invalid(format!(
+                "animate: {} visual values for {n100} frames of {VISUAL_DIM}",
+                v100.len()
+            )));
+        }
+        Ok(VisualTrack {
+            rows: TrackRows::Held(v100),
+            n100,
+            lively: None,
+        })
+    }
+
+    /// Parameters in a spool of rows of 90.
+    ///
+    /// # Errors
+    /// A spool that is empty or not whole rows.
+    pub fn spooled(spool: &'a mouthsync_files::spool::F32Spool) -> Result<Self> {
+        let n100 = spool.len() / VISUAL_DIM;
+        if n100 == 0 || !spool.len().is_multiple_of(VISUAL_DIM) {
+            return Err(Error::Invalid(format!(
+                "animate: {} visual values are not frames of {VISUAL_DIM}",
+                spool.len()
+            )));
+        }
+        Ok(VisualTrack {
+            rows: TrackRows::Spooled(spool),
+            n100,
+            lively: None,
+        })
+    }
+
+    /// Number of 100 Hz frames.
+    pub fn n_frames(&self) -> usize {
+        self.n100
+    }
+
+    /// Frames `a..b` as made (before the post-filter).
+    fn raw(&self, a: usize, b: usize) -> Result<Vec<f32>> {
+        match &self.rows {
+            TrackRows::Held(v) => Ok(v[a * VISUAL_DIM..b * VISUAL_DIM].to_vec()),
+            TrackRows::Spooled(s) => Ok(s.read(a * VISUAL_DIM, b * VISUAL_DIM)?),
+        }
+    }
+
+    /// Frames `a..b`, post-filtered.
+    fn rows(&self, a: usize, b: usize) -> Result<Vec<f32>> {
+        let mut r = self.raw(a, b)?;
+        if let Some(e) = &self.lively {
+            e.apply_rows(&mut r);
+        }
+        Ok(r)
+    }
+
+    /// The parameters of video frames `start..end` at `fps`.
+    fn video_params(&self, start: usize, end: usize, fps: f64) -> Result<Vec<Vec<f32>>> {
+        let first = video_frame_at(self.n100, start, fps).0;
+        let last = video_frame_at(self.n100, end - 1, fps).1;
+        let rows = self.rows(first, last + 1)?;
+        Ok((start..end)
+            .map(|k| params_from_rows(&rows, first, self.n100, k, fps))
+            .collect())
+    }
 }
 
 /// Options of the rendering ([`render_with_energy`], [`render_params`]).
@@ -183,14 +280,14 @@ impl SoundEnergy {
     }
 }
 
-/// The speech file as `animate` reads it, in one pass: the 16 kHz samples for the features and
-/// the energy under every video frame, never the samples at the file's own rate (210 MB for
-/// 20 minutes at 44.1 kHz). The soundtrack is decoded again as the video is written
-/// ([`AnimateInput::soundtrack`]).
+/// The speech file as `animate` reads it, in one pass: the 16 kHz samples for the features,
+/// spooled to a temporary file ([`mouthsync_audio::SpooledAudio`]), and the energy under every
+/// video frame; never the samples at the file's own rate (210 MB for 20 minutes at 44.1
+/// kHz). The soundtrack is decoded again as the video is written ([`AnimateInput::soundtrack`]).
 #[derive(Debug)]
 pub struct AnimateInput {
-    /// The speech at 16 kHz, scaled within full scale.
-    pub samples_16k: Vec<f32>,
+    /// The speech at 16 kHz, scaled within full scale as it is read.
+    pub samples_16k: mouthsync_audio::SpooledAudio,
     /// Duration and the energy under every video frame.
     pub sound: SoundEnergy,
     /// The file's own rate and length.
@@ -209,10 +306,9 @@ pub struct AnimateInput {
 /// decoded once, a longer file again as its video is written, so memory stays bounded.
 pub const HELD_SOUNDTRACK_SAMPLES: usize = 1 << 20;
 
-/// Both products of the first pass from the same decoded packets, and the packets themselves
-/// while they fit [`HELD_SOUNDTRACK_SAMPLES`].
+/// What the first pass makes of the decoded packets beside the 16 kHz samples, and the
+/// packets themselves while they fit [`HELD_SOUNDTRACK_SAMPLES`].
 struct FirstPass {
-    at_16k: mouthsync_audio::ResamplingSink,
     /// Made when the decoder tells the rate.
     energies: mouthsync_render::FrameEnergies,
     fps: f64,
@@ -224,13 +320,12 @@ impl mouthsync_audio::MonoSink for FirstPass {
     fn start(
         &mut self,
         rate: u32,
-        declared_frames: Option<u64>,
+        _declared_frames: Option<u64>,
     ) -> std::result::Result<(), mouthsync_audio::AudioError> {
         self.energies = mouthsync_render::FrameEnergies::new(rate, self.fps);
-        self.at_16k.start(rate, declared_frames)
+        Ok(())
     }
     fn push(&mut self, mono: &[f32]) -> std::result::Result<(), mouthsync_audio::AudioError> {
-        self.at_16k.push(mono)?;
         self.energies.push(mono);
         self.held_samples += mono.len();
         if self.held_samples > HELD_SOUNDTRACK_SAMPLES {
@@ -241,7 +336,7 @@ impl mouthsync_audio::MonoSink for FirstPass {
         Ok(())
     }
     fn len(&self) -> usize {
-        self.at_16k.len()
+        self.held_samples
     }
 }
 
@@ -252,26 +347,21 @@ impl AnimateInput {
     /// The decoder's, naming the file.
     pub fn read(path: &std::path::Path, fps: f64) -> Result<Self> {
         let mut pass = FirstPass {
-            at_16k: mouthsync_audio::ResamplingSink::new(16_000)?,
             energies: mouthsync_render::FrameEnergies::new(0, fps),
             fps,
             held: Some(Vec::new()),
             held_samples: 0,
         };
-        let audio = mouthsync_audio::decode_file_into(path, &mut pass)?;
-        let gain = mouthsync_audio::full_scale_gain(pass.at_16k.peak());
+        let (samples_16k, sample_rate) =
+            mouthsync_audio::SpooledAudio::decode_with(path, Some(&mut pass))?;
+        let gain = samples_16k.gain();
         let n_samples = pass.energies.len();
-        let sound = SoundEnergy::from_sums(pass.energies, audio.sample_rate, fps, gain);
-        let (samples_16k, warning) = pass
-            .at_16k
-            .finish()
-            .map_err(|e| mouthsync_audio::AudioError::with_path(e, path))?;
-        let mut warnings = audio.warnings;
-        warnings.extend(warning.map(|w| format!("{}: {w}", path.display())));
+        let sound = SoundEnergy::from_sums(pass.energies, sample_rate, fps, gain);
+        let warnings = samples_16k.warnings.clone();
         Ok(Self {
             samples_16k,
             sound,
-            sample_rate: audio.sample_rate,
+            sample_rate,
             n_samples,
             gain,
             warnings,
@@ -398,22 +488,26 @@ pub fn render_with_energy(
     times: &mut StageTimes,
     tick: &(dyn Fn(u64, u64) + Sync),
 ) -> Result<WriteSummary> {
-    if n100 == 0 || v100.len() != n100 * VISUAL_DIM {
-        return Err(Error::Invalid(format!(
-            "animate: {} visual values for {n100} frames of {VISUAL_DIM}",
-            v100.len()
-        )));
+    let track = VisualTrack::held(v100, n100)?;
+    render_track(track, synth, comp, sound, opts, sink, times, tick)
+}
+
+/// [`render_with_energy`] of a [`VisualTrack`]: the parameters are read a batch of frames at
+/// a time.
+#[allow(clippy::too_many_arguments)]
+pub fn render_track(
+    mut track: VisualTrack<'_>,
+    synth: &MouthSynth,
+    comp: &Compositor,
+    sound: &SoundEnergy,
+    opts: &AnimateOptions,
+    sink: &mut dyn FrameSink,
+    times: &mut StageTimes,
+    tick: &(dyn Fn(u64, u64) + Sync),
+) -> Result<WriteSummary> {
+    if let Some(strength) = opts.liveliness {
+        track.lively = synth.enlivening(track.n100, &|a, b| track.raw(a, b), strength)?;
     }
-    let enlivened;
-    let v100 = match opts.liveliness {
-        Some(strength) => {
-            let mut v = v100.to_vec();
-            synth.enliven(&mut v, strength)?;
-            enlivened = v;
-            &enlivened[..]
-        }
-        None => v100,
-    };
     let render_err = |e: RenderError| Error::Invalid(format!("render: {e}"));
     let energies = &sound.energies;
     let n_video = energies.len();
@@ -460,9 +554,7 @@ pub fn render_with_energy(
                 // One frame of look-ahead for the 1-2-1 smoothing of the mouth opening.
                 let la = (end + 1).min(n_video);
                 let t0 = Instant::now();
-                let params: Vec<Vec<f32>> = (start..la)
-                    .map(|k| params_at_video_frame(v100, n100, k, opts.fps))
-                    .collect();
+                let params = track.video_params(start, la, opts.fps)?;
                 let mouths: Vec<image::RgbImage> = params
                     .par_iter()
                     .map(|p| synth.mouth(p, opts.refine))

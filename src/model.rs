@@ -194,6 +194,51 @@ impl ModelFile {
         Ok((Frames::new(feats.data)?, adaptation))
     }
 
+    /// [`ModelFile::estimate`] of a recording too long to hold: the features made a chunk at a
+    /// time ([`SpanFeatures`]) and the estimate written to a temporary file as each frame is
+    /// final, the same values as [`ModelFile::estimate`] of the whole features.
+    pub fn estimate_spooled(
+        &self,
+        feats: &crate::speaker::SpanFeatures,
+    ) -> Result<mouthsync_files::spool::F32Spool> {
+        const D: usize = VISUAL_DIM;
+        let n = feats.n_frames();
+        let spans = chunk_spans(n);
+        let mut spool = mouthsync_files::spool::F32Spool::new()?;
+        // Frames `done..` are made but a later chunk may blend into them.
+        let mut pending: Vec<f32> = Vec::new();
+        let mut done = 0;
+        let per_wave = rayon::current_num_threads().max(1);
+        for (k, wave) in spans.chunks(per_wave).enumerate() {
+            let results: Vec<Vec<f32>> = wave
+                .par_iter()
+                .map(|&(start, end)| {
+                    self.estimate_chunk(&feats.span(start, end)?.data, end - start)
+                })
+                .collect::<Result<_>>()?;
+            for (i, (&(start, end), est)) in wave.iter().zip(results).enumerate() {
+                for t in start..end {
+                    let row = &est[(t - start) * D..(t - start + 1) * D];
+                    if t < done + pending.len() / D {
+                        let w = chunk_weight(start, t);
+                        let o = (t - done) * D;
+                        for (p, &e) in pending[o..o + D].iter_mut().zip(row) {
+                            *p = (1.0 - w) * *p + w * e;
+                        }
+                    } else {
+                        pending.extend_from_slice(row);
+                    }
+                }
+                let next = k * per_wave + i + 1;
+                let final_to = spans.get(next).map_or(n, |s| s.0);
+                spool.push(&pending[..(final_to - done) * D])?;
+                pending.drain(..(final_to - done) * D);
+                done = final_to;
+            }
+        }
+        Ok(spool.done()?)
+    }
+
     /// Estimates the visual parameters (row-major `T × 90`, in eigenlip units) of every 100 Hz
     /// frame of an utterance's MFCCs. Long input is inverted in overlapping chunks of
     /// [`CHUNK_FRAMES`] (cross-faded over [`CHUNK_OVERLAP`] frames), so memory stays bounded

@@ -23,10 +23,10 @@ use mouthsync_audio::{
     append_dynamics, cmvn, cmvn_weighted, Features, FreqWarp, MfccConfig, MfccExtractor,
     RunningCmvn, SpooledAudio,
 };
-use std::borrow::Cow;
 use mouthsync_hmm::{log_sum_exp, DiagGmm};
 use mouthsync_models::packed::Packed;
 use serde::{Deserialize, Serialize};
+use std::borrow::Cow;
 
 /// Frames of the input the warp search reads at most (blocks spread over the whole input).
 pub const SEARCH_FRAMES: usize = 1000;
@@ -410,7 +410,7 @@ fn round2(x: f64) -> f64 {
 
 /// 16 kHz samples read a piece at a time: a slice in memory, or a recording spooled to a
 /// temporary file ([`SpooledAudio`]) when it is too long to hold.
-pub trait Samples {
+pub trait Samples: Sync {
     /// Number of samples.
     fn n_samples(&self) -> usize;
     /// Samples `start..end`, clamped to the recording.
@@ -446,7 +446,10 @@ fn frame_samples<'s>(
     a: usize,
     b: usize,
 ) -> Result<Cow<'s, [f32]>> {
-    samples.read(a * cfg.frame_shift, (b - 1) * cfg.frame_shift + cfg.window_size)
+    samples.read(
+        a * cfg.frame_shift,
+        (b - 1) * cfg.frame_shift + cfg.window_size,
+    )
 }
 
 /// A model's features of a recording too long to hold, made a span of frames at a time: every
@@ -484,7 +487,10 @@ impl SpeakerNorm {
         let mut loud = Vec::with_capacity(n);
         for a in (0..n).step_by(LOUDNESS_BLOCK) {
             let b = (a + LOUDNESS_BLOCK).min(n);
-            loud.extend(frame_loudness_db(&frame_samples(samples, &cfg, a, b)?, b - a));
+            loud.extend(frame_loudness_db(
+                &frame_samples(samples, &cfg, a, b)?,
+                b - a,
+            ));
         }
         let weights = stats_weights_of(&loud);
         let speech = weights.as_deref().map(|w| (&loud[..], w));
@@ -584,7 +590,10 @@ impl SpanFeatures<'_> {
         }
         let full = append_dynamics(&st, cfg.delta_window, cfg.acc_window)?;
         let d = full.dim;
-        Ok(Features::from_data(d, full.data[(a - lo) * d..(b - lo) * d].to_vec())?)
+        Ok(Features::from_data(
+            d,
+            full.data[(a - lo) * d..(b - lo) * d].to_vec(),
+        )?)
     }
 
     /// The normalised features of frames `a..b` (`a < b ≤ n_frames`).

@@ -242,6 +242,20 @@ impl MouthSynth {
         }
     }
 
+    /// [`MouthSynth::enliven`] of a trajectory of `n_rows` rows read a block at a time (`None`:
+    /// the model has no trajectory statistics).
+    pub fn enlivening(
+        &self,
+        n_rows: usize,
+        read: &dyn Fn(usize, usize) -> Result<Vec<f32>>,
+        strength: f64,
+    ) -> Result<Option<crate::trajectory::Enlivening>> {
+        match &self.trajectory {
+            Some(gv) => gv.enlivening(n_rows, read, strength).map(Some),
+            None => Ok(None),
+        }
+    }
+
     /// The mouth image of one frame's 90 parameters; `refine` adds the nearest candidate's
     /// fine detail per channel (eq. 13), otherwise plain PCA expansion.
     pub fn mouth(&self, params: &[f32], refine: bool) -> Result<RgbImage> {

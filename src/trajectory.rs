@@ -42,7 +42,7 @@ impl GlobalVariance {
             if u.len() / dim < 2 {
                 continue;
             }
-            for (s, v) in sum.iter_mut().zip(column_variances(u, dim)) {
+            for (s, v) in sum.iter_mut().zip(column_moments(u, dim).1) {
                 *s += v;
             }
             n += 1;
@@ -63,10 +63,14 @@ impl GlobalVariance {
         if dim == 0 || v.len() / dim < 2 {
             return vec![1.0; dim];
         }
-        column_variances(v, dim)
-            .into_iter()
+        let (_, var) = column_moments(v, dim);
+        self.gains_of(&var, strength)
+    }
+
+    fn gains_of(&self, var: &[f64], strength: f64) -> Vec<f64> {
+        var.iter()
             .zip(&self.target)
-            .map(|(var, &g)| {
+            .map(|(&var, &g)| {
                 if var <= 0.0 || !var.is_finite() {
                     1.0
                 } else {
@@ -74,6 +78,28 @@ impl GlobalVariance {
                 }
             })
             .collect()
+    }
+
+    /// The post-filter of a trajectory of `n_rows` rows read a block at a time by `read`
+    /// (rows `a..b`, row-major): for one too long to hold.
+    pub fn enlivening(
+        &self,
+        n_rows: usize,
+        read: &dyn Fn(usize, usize) -> Result<Vec<f32>>,
+        strength: f64,
+    ) -> Result<Enlivening> {
+        check_strength(strength)?;
+        let dim = self.target.len();
+        if dim == 0 {
+            return Err(Error::Invalid("liveliness: zero dimensions".into()));
+        }
+        let (means, var) = moments(n_rows, dim, read)?;
+        let gains = if n_rows < 2 {
+            vec![1.0; dim]
+        } else {
+            self.gains_of(&var, strength)
+        };
+        Ok(Enlivening { means, gains })
     }
 
     /// Applies the post-filter to `v` (row-major `T × dim`) in place; returns the gains used.
@@ -85,44 +111,81 @@ impl GlobalVariance {
                 v.len()
             )));
         }
-        if !(strength.is_finite() && (0.0..=2.0).contains(&strength)) {
-            return Err(Error::Invalid(format!(
-                "liveliness strength {strength} (0 to 2)"
-            )));
-        }
-        let gains = self.gains(v, strength);
-        let means = column_means(v, dim);
-        for row in v.chunks_exact_mut(dim) {
-            for ((x, &m), &s) in row.iter_mut().zip(&means).zip(&gains) {
+        let whole: &[f32] = v;
+        let e = self.enlivening(
+            v.len() / dim,
+            &|a, b| Ok(whole[a * dim..b * dim].to_vec()),
+            strength,
+        )?;
+        e.apply_rows(v);
+        Ok(e.gains)
+    }
+}
+
+fn check_strength(strength: f64) -> Result<()> {
+    if !(strength.is_finite() && (0.0..=2.0).contains(&strength)) {
+        return Err(Error::Invalid(format!(
+            "liveliness strength {strength} (0 to 2)"
+        )));
+    }
+    Ok(())
+}
+
+/// The post-filter of one trajectory: `v' = μ + s (v − μ)` per parameter, with `μ` the
+/// trajectory's mean and `s` its gain.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Enlivening {
+    pub means: Vec<f64>,
+    pub gains: Vec<f64>,
+}
+
+impl Enlivening {
+    /// Applies it to rows of the trajectory in place.
+    pub fn apply_rows(&self, rows: &mut [f32]) {
+        for row in rows.chunks_exact_mut(self.means.len().max(1)) {
+            for ((x, &m), &s) in row.iter_mut().zip(&self.means).zip(&self.gains) {
                 *x = (m + s * (f64::from(*x) - m)) as f32;
             }
         }
-        Ok(gains)
     }
 }
 
-fn column_means(v: &[f32], dim: usize) -> Vec<f64> {
-    let t = (v.len() / dim).max(1) as f64;
+/// Rows of a trajectory read at a time by [`moments`].
+const MOMENT_BLOCK: usize = 4096;
+
+/// The mean and (biased) variance of every column of `n` rows of `dim`, read a block of rows
+/// at a time, in two passes (the mean, then the variance around it).
+fn moments(
+    n: usize,
+    dim: usize,
+    read: &dyn Fn(usize, usize) -> Result<Vec<f32>>,
+) -> Result<(Vec<f64>, Vec<f64>)> {
+    let t = n.max(1) as f64;
     let mut m = vec![0.0f64; dim];
-    for row in v.chunks_exact(dim) {
-        m.iter_mut().zip(row).for_each(|(a, &x)| *a += f64::from(x));
+    for a in (0..n).step_by(MOMENT_BLOCK) {
+        for row in read(a, (a + MOMENT_BLOCK).min(n))?.chunks_exact(dim) {
+            m.iter_mut().zip(row).for_each(|(a, &x)| *a += f64::from(x));
+        }
     }
     m.iter_mut().for_each(|a| *a /= t);
-    m
-}
-
-fn column_variances(v: &[f32], dim: usize) -> Vec<f64> {
-    let means = column_means(v, dim);
-    let t = (v.len() / dim).max(1) as f64;
     let mut s = vec![0.0f64; dim];
-    for row in v.chunks_exact(dim) {
-        for ((a, &x), &m) in s.iter_mut().zip(row).zip(&means) {
-            let d = f64::from(x) - m;
-            *a += d * d;
+    for a in (0..n).step_by(MOMENT_BLOCK) {
+        for row in read(a, (a + MOMENT_BLOCK).min(n))?.chunks_exact(dim) {
+            for ((a, &x), &m) in s.iter_mut().zip(row).zip(&m) {
+                let d = f64::from(x) - m;
+                *a += d * d;
+            }
         }
     }
     s.iter_mut().for_each(|a| *a /= t);
-    s
+    Ok((m, s))
+}
+
+/// [`moments`] of a trajectory in memory.
+fn column_moments(v: &[f32], dim: usize) -> (Vec<f64>, Vec<f64>) {
+    // Reading a slice cannot fail.
+    moments(v.len() / dim, dim, &|a, b| Ok(v[a * dim..b * dim].to_vec()))
+        .unwrap_or_else(|_| (vec![0.0; dim], vec![0.0; dim]))
 }
 
 #[cfg(test)]

@@ -38,7 +38,10 @@ fn passes_over_a_grid_recording_give_the_whole_analysis_bit_for_bit() {
     let whole = analyse(&mut ls, &input, usize::MAX);
     let passes = analyse(&mut ls, &input, 0);
     assert!(whole.frames.len() > 4_000, "{} frames", whole.frames.len());
-    assert_eq!(passes.adaptation.map(|a| a.warp), whole.adaptation.map(|a| a.warp));
+    assert_eq!(
+        passes.adaptation.map(|a| a.warp),
+        whole.adaptation.map(|a| a.warp)
+    );
     assert_eq!(passes.duration, whole.duration);
     assert_eq!(passes.frames.len(), whole.frames.len());
     let differ = (0..whole.frames.len())
@@ -77,4 +80,35 @@ fn passes_over_other_voices_recognise_each_chunk_and_keep_the_cues() {
     assert!(same > 0.93, "shapes agree on {same:.3} of the frames");
     let set = ShapeSet::default();
     assert!(!passes.cues(&rules, &set).is_empty());
+}
+
+#[test]
+fn the_spooled_estimate_is_the_whole_estimate() {
+    let ids = common::sorted_ids();
+    let mut samples = Vec::new();
+    // Three chunks: on two threads, a wave of two and a wave of one.
+    for id in &ids[..15] {
+        let f = common::grid().join(format!("audio/{id}.flac"));
+        samples.extend(mouthsync_audio::load_16k(&f).unwrap().samples);
+    }
+    let model = mouthsync::bundled::default_model().unwrap();
+    let warp = mouthsync::speaker::WarpChoice::Auto;
+    let (feats, adapt) = model.features(&samples, warp).unwrap();
+    let whole = model.estimate(&feats).unwrap().into_vec();
+    let source: &[f32] = &samples;
+    let span = model.speaker_norm.span_features(&source, warp).unwrap();
+    assert_eq!(span.adaptation.warp, adapt.warp);
+    assert_eq!(span.n_frames(), feats.n_frames());
+    // The features themselves, over a span that crosses chunks.
+    assert_eq!(
+        span.span(1_990, 2_110).unwrap().data,
+        feats.span(1_990, 2_110)
+    );
+    let spooled = model.estimate_spooled(&span).unwrap();
+    assert!(
+        feats.n_frames() > 2_000,
+        "more than one chunk: {}",
+        feats.n_frames()
+    );
+    assert_eq!(spooled.read(0, spooled.len()).unwrap(), whole);
 }

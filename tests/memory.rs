@@ -1,7 +1,9 @@
 //! Peak memory of the offline verbs on long input: 20 minutes of speech at 44.1 kHz must
-//! stay under [`LIMIT_MB`] of resident memory, whatever the input's length. The peak is the
-//! child's own `ru_maxrss`, from `wait4`, so nothing else the test process does counts.
-//! The default suite runs it on [`SLICE_MINUTES`], `tools/evaluate.sh` (`MOUTHSYNC_EVAL=full`)
+//! stay under [`LIMIT_MB`] of resident memory, and `cues`, `tracks` and `animate` of an input
+//! [`LONGER`] times as long within [`GROWTH`] of their peak on it (2 hours against 20 minutes):
+//! memory bounded by the work in flight, not by the length. The peak is the child's own
+//! `ru_maxrss`, from `wait4`, so nothing else the test process does counts. The default suite
+//! runs it on [`SLICE_MINUTES`] (and twice that), `tools/evaluate.sh` (`MOUTHSYNC_EVAL=full`)
 //! on [`MINUTES`].
 
 mod common;
@@ -13,8 +15,13 @@ use std::process::Command;
 const LIMIT_MB: f64 = 300.0;
 /// Length of the generated input.
 const MINUTES: f64 = 20.0;
-/// Its length in a slice run: still longer than any buffer the verbs hold whole.
-const SLICE_MINUTES: f64 = 4.0;
+/// Its length in a slice run: longer than a recording the verbs hold whole
+/// (`mouthsync::lipsync::LONG_INPUT_FRAMES`).
+const SLICE_MINUTES: f64 = 2.0;
+/// The longer input is this many times as long: 2 hours in the full run, 4 minutes in a slice.
+const LONGER: (f64, f64) = (2.0, 6.0);
+/// The longer input's peak may be this much above the shorter one's.
+const GROWTH: f64 = 1.10;
 /// Address space allowed for one verb under `prlimit --as` (what `ulimit -v` limits): what a
 /// process reserves and never touches counts there, so a library's oversized scratch
 /// reservation (960 MiB per thread of faer's matrix product on a VM reporting a huge L3)
@@ -76,7 +83,8 @@ fn long_input_stays_under_the_memory_limit() {
         ("animate", "a.mp4", &[]),
     ];
     let mut report = Vec::new();
-    for (verb, out, more) in runs {
+    let mut peaks = std::collections::HashMap::new();
+    for &(verb, out, more) in &runs {
         let limit = LIMIT_MB;
         let mut cmd = Command::new(bin);
         cmd.current_dir(dir.path())
@@ -87,6 +95,7 @@ fn long_input_stays_under_the_memory_limit() {
         let (ok, mb, err) = common::run_measured(&mut cmd);
         assert!(ok, "{verb} failed: {err}");
         report.push(format!("{verb} {mb:.0} MB"));
+        peaks.insert(verb, mb);
         assert!(
             mb < limit,
             "{verb}: peak {mb:.0} MB on {minutes} min (limit {limit} MB)"
@@ -121,6 +130,38 @@ fn long_input_stays_under_the_memory_limit() {
     assert!(
         frames.abs_diff(expected) < 5,
         "{frames} frames for {minutes} min"
+    );
+    drop(tracks);
+    // The same verbs on an input several times as long: their peaks must not follow it.
+    let times = common::Size::from_env().pick(LONGER.0, LONGER.1);
+    let longer = dir.path().join("longer.wav");
+    long_input(&longer, minutes * times);
+    let mut report = Vec::new();
+    for (verb, out, more) in runs
+        .iter()
+        .filter(|r| ["cues", "tracks", "animate"].contains(&r.0))
+    {
+        let shorter = peaks[verb];
+        let mut cmd = Command::new(bin);
+        cmd.current_dir(dir.path())
+            .arg(verb)
+            .arg(&longer)
+            .args(["-o", out])
+            .args(*more);
+        let (ok, mb, err) = common::run_measured(&mut cmd);
+        assert!(ok, "{verb} failed on {} min: {err}", minutes * times);
+        report.push(format!("{verb} {shorter:.0} → {mb:.0} MB"));
+        assert!(
+            mb <= GROWTH * shorter,
+            "{verb}: peak {mb:.0} MB on {} min against {shorter:.0} MB on {minutes} min (at most {:.0} %)",
+            minutes * times,
+            100.0 * (GROWTH - 1.0)
+        );
+    }
+    eprintln!(
+        "peak memory on {minutes} min → {} min: {}",
+        minutes * times,
+        report.join(", ")
     );
 }
 

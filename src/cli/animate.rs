@@ -9,7 +9,7 @@ use clap::Args;
 use image::RgbImage;
 use indicatif::{ProgressBar, ProgressStyle};
 use mouthsync::animate::{
-    render_with_energy, AnimateInput, AnimateOptions, OutputKind, StageTimes,
+    render_track, AnimateInput, AnimateOptions, OutputKind, StageTimes, VisualTrack,
 };
 use mouthsync::bundled::DEFAULT_FACE;
 use mouthsync::model::ModelFile;
@@ -185,24 +185,40 @@ impl AnimatePlan {
         let mut input = AnimateInput::read(speech, fps)?;
         warn_all(&input.warnings);
         times.decode = t0.elapsed();
-        let (v100, n100) = match &self.params {
-            Some(p) => {
-                let v = mouthsync_data::visual_csv::read_visual_csv(p)?;
-                let n = v.n_frames();
-                (v.into_vec(), n)
-            }
+        // Parameters held, or spooled for a recording too long to hold.
+        let (held, spooled) = match &self.params {
+            Some(p) => (
+                mouthsync_data::visual_csv::read_visual_csv(p)?.into_vec(),
+                None,
+            ),
             None => {
                 let t1 = std::time::Instant::now();
-                let (feats, adapt) = self.model.features(&input.samples_16k, self.warp)?;
-                // The 16 kHz copy lives only as long as the features are being made.
-                input.samples_16k = Vec::new();
-                times.features = t1.elapsed();
-                times.warp = Some(adapt.warp);
-                let t2 = std::time::Instant::now();
-                let v = self.model.estimate(&feats)?.into_vec();
-                times.inversion = t2.elapsed();
-                (v, feats.n_frames())
+                let spool = &input.samples_16k;
+                let n100 = mouthsync_audio::MfccConfig::default().num_frames(spool.len());
+                if n100 <= mouthsync::lipsync::LONG_INPUT_FRAMES {
+                    let samples = spool.read(0, spool.len())?;
+                    let (feats, adapt) = self.model.features(&samples, self.warp)?;
+                    drop(samples);
+                    times.features = t1.elapsed();
+                    times.warp = Some(adapt.warp);
+                    let t2 = std::time::Instant::now();
+                    let v = self.model.estimate(&feats)?.into_vec();
+                    times.inversion = t2.elapsed();
+                    (v, None)
+                } else {
+                    let feats = self.model.speaker_norm.span_features(spool, self.warp)?;
+                    times.features = t1.elapsed();
+                    times.warp = Some(feats.adaptation.warp);
+                    let t2 = std::time::Instant::now();
+                    let v = self.model.estimate_spooled(&feats)?;
+                    times.inversion = t2.elapsed();
+                    (Vec::new(), Some(v))
+                }
             }
+        };
+        let track = match &spooled {
+            Some(s) => VisualTrack::spooled(s)?,
+            None => VisualTrack::held(&held, held.len() / mouthsync_data::VISUAL_DIM)?,
         };
         let (w, h) = self.comp.dimensions();
         let size = match &self.beside {
@@ -251,9 +267,8 @@ impl AnimatePlan {
             }
             None => sink.as_mut(),
         };
-        let summary = render_with_energy(
-            &v100,
-            n100,
+        let summary = render_track(
+            track,
             &self.synth,
             &self.comp,
             &sound,

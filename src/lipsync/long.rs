@@ -19,8 +19,10 @@ use crate::speaker::{Samples, SpanFeatures};
 use mouthsync_audio::{AudioError, MfccConfig, SpooledAudio};
 use std::path::Path;
 
-/// Recordings longer than this many frames (5 minutes) are analysed in passes.
-pub const LONG_INPUT_FRAMES: usize = 30_000;
+/// Recordings longer than this many frames (a minute) are analysed in passes: below it the
+/// whole analysis' own peak (86 MB for a minute of `cues`) is under that of the passes on any
+/// length, and a line of dialog pays for no second pass.
+pub const LONG_INPUT_FRAMES: usize = 6_000;
 
 /// Where an analysis puts its frames, in order, as they become final.
 pub trait AnalysisSink {
@@ -124,7 +126,12 @@ impl LipSync {
                     let a = a.max(last);
                     if a < b {
                         let f = feats.span(a, b)?;
-                        self.add_voice_fit(&f.data, f.dim, w.as_deref().map(|w| &w[a..b]), &mut sums);
+                        self.add_voice_fit(
+                            &f.data,
+                            f.dim,
+                            w.as_deref().map(|w| &w[a..b]),
+                            &mut sums,
+                        );
                         last = b;
                     }
                 }

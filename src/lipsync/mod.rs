@@ -83,6 +83,7 @@ use crate::aligner::DialogAligner;
 use crate::bundled;
 use crate::error::{Error, Result};
 use crate::model::{chunk_spans, chunk_weight, ModelFile, System};
+pub use long::{AnalysisSink, LONG_INPUT_FRAMES};
 use mouthsync_data::{Frames, Mfcc, STATES_PER_PHONE, VISUAL_DIM};
 use mouthsync_hmm::Posteriors;
 use mouthsync_models::avam::articulators::{
@@ -94,7 +95,6 @@ use mouthsync_phonetics::{HH as PHONE_HH, N_PHONES, SIL as PHONE_SIL, SP as PHON
 use openness::OpennessHead;
 use shapes::{Cue, PhoneClass, Shape, ShapeEvidence, ShapeRules, ShapeSet};
 use std::path::Path;
-pub use long::{AnalysisSink, LONG_INPUT_FRAMES};
 pub use transcript::{Constraint, PhoneSpan};
 
 /// Frames per second of every analysis (the MFCC frame rate).
@@ -233,7 +233,7 @@ impl Analysis {
 
     /// What the cues need of the frames.
     fn cue_track(&self, rules: &ShapeRules) -> CueTrack {
-        let mut c = CueTrack::new(rules.clone());
+        let mut c = CueTrack::new(*rules);
         c.duration = self.duration;
         for f in &self.frames {
             c.push(f);
@@ -577,7 +577,12 @@ impl LipSync {
     pub fn training_voice_fit(&self, feats: &Frames<Mfcc>, weights: Option<&[f64]>) -> Option<f64> {
         self.model.speaker_norm.vtln.as_ref()?;
         let mut sums = (0.0, 0.0);
-        self.add_voice_fit(feats.as_slice(), mouthsync_data::AUDIO_DIM, weights, &mut sums);
+        self.add_voice_fit(
+            feats.as_slice(),
+            mouthsync_data::AUDIO_DIM,
+            weights,
+            &mut sums,
+        );
         self.voice_fit_of(sums)
     }
 

@@ -40,8 +40,7 @@ pub mod wav;
 
 pub use decode::{
     decode_bytes, decode_file, decode_file_at, decode_file_into, decode_reader, full_scale_gain,
-    full_scale_warning,
-    Audio, MonoSink, ResamplingSink, MAX_SAMPLE_RATE, MIN_SAMPLE_RATE,
+    full_scale_warning, Audio, MonoSink, ResamplingSink, MAX_SAMPLE_RATE, MIN_SAMPLE_RATE,
 };
 pub use error::AudioError;
 pub use live::{open_live, LiveInput, PcmLayout, SampleFormat};

@@ -18,20 +18,19 @@
 //! # Ok(()) }
 //! ```
 
-use crate::decode::{decode_file_into, full_scale_gain, full_scale_warning, ResamplingSink};
+use crate::decode::{
+    decode_file_into, full_scale_gain, full_scale_warning, MonoSink, ResamplingSink,
+};
 use crate::error::AudioError;
 use crate::resample::MFCC_SAMPLE_RATE;
-use std::fs::File;
-use std::io::{BufWriter, Write};
-use std::os::unix::fs::FileExt;
+use mouthsync_files::spool::F32Spool;
 use std::path::{Path, PathBuf};
 
-/// A recording's 16 kHz mono samples in a temporary file (native-endian `f32`), scaled to full
-/// scale on reading as [`crate::load_16k`] scales them.
+/// A recording's 16 kHz mono samples in a temporary file, scaled to full scale on reading as
+/// [`crate::load_16k`] scales them.
 #[derive(Debug)]
 pub struct SpooledAudio {
-    file: File,
-    len: usize,
+    spool: F32Spool,
     gain: f32,
     path: PathBuf,
     /// What the decoder worked around, as [`crate::load_16k`] reports it.
@@ -45,43 +44,60 @@ impl SpooledAudio {
     /// # Errors
     /// As [`crate::load_16k`]; [`AudioError::Io`] when the temporary file cannot be written.
     pub fn decode(path: &Path) -> Result<Self, AudioError> {
-        let io = |e: std::io::Error| AudioError::Io {
-            path: std::env::temp_dir(),
-            source: e,
-        };
-        let file = tempfile::tempfile().map_err(io)?;
+        Self::decode_with(path, None).map(|(s, _)| s)
+    }
+
+    /// [`SpooledAudio::decode`], handing the decoded samples at the file's own rate to `also`
+    /// as well (one decode for two uses); returns the file's rate too.
+    ///
+    /// # Errors
+    /// As [`SpooledAudio::decode`], and whatever `also` returns.
+    pub fn decode_with(
+        path: &Path,
+        also: Option<&mut dyn MonoSink>,
+    ) -> Result<(Self, u32), AudioError> {
         let mut sink = SpoolSink {
             inner: ResamplingSink::draining(MFCC_SAMPLE_RATE).map_err(|e| e.with_path(path))?,
-            out: BufWriter::with_capacity(1 << 16, file),
-            written: 0,
+            spool: F32Spool::new().map_err(io)?,
+            also,
         };
         let audio = decode_file_into(path, &mut sink)?;
-        let (tail, peak) = sink.inner.finish_unscaled().map_err(|e| e.with_path(path))?;
-        let mut out = sink.out;
-        write_samples(&mut out, &tail).map_err(io)?;
-        let len = sink.written + tail.len();
-        let file = out.into_inner().map_err(|e| io(e.into_error()))?;
+        let (tail, peak) = sink
+            .inner
+            .finish_unscaled()
+            .map_err(|e| e.with_path(path))?;
+        let mut spool = sink.spool;
+        spool.push(&tail).map_err(io)?;
+        let spool = spool.done().map_err(io)?;
         let mut warnings = audio.warnings;
         warnings.extend(full_scale_warning(peak).map(|w| format!("{}: {w}", path.display())));
-        Ok(Self {
-            file,
-            len,
-            gain: full_scale_gain(peak),
-            path: path.to_path_buf(),
-            warnings,
-        })
+        Ok((
+            Self {
+                spool,
+                gain: full_scale_gain(peak),
+                path: path.to_path_buf(),
+                warnings,
+            },
+            audio.sample_rate,
+        ))
     }
 
     /// Number of 16 kHz samples.
     #[must_use]
     pub fn len(&self) -> usize {
-        self.len
+        self.spool.len()
     }
 
     /// True for a recording without samples.
     #[must_use]
     pub fn is_empty(&self) -> bool {
-        self.len == 0
+        self.spool.is_empty()
+    }
+
+    /// The gain that brings the file within full scale (1 when it is), applied on reading.
+    #[must_use]
+    pub fn gain(&self) -> f32 {
+        self.gain
     }
 
     /// The samples `start..end` (clamped to the recording).
@@ -89,56 +105,45 @@ impl SpooledAudio {
     /// # Errors
     /// [`AudioError::Io`] when the temporary file cannot be read.
     pub fn read(&self, start: usize, end: usize) -> Result<Vec<f32>, AudioError> {
-        let end = end.min(self.len);
-        let start = start.min(end);
-        let mut bytes = vec![0u8; (end - start) * 4];
-        self.file
-            .read_exact_at(&mut bytes, (start * 4) as u64)
-            .map_err(|e| AudioError::Io {
-                path: self.path.clone(),
-                source: e,
-            })?;
-        Ok(bytes
-            .chunks_exact(4)
-            .map(|b| {
-                let x = f32::from_ne_bytes([b[0], b[1], b[2], b[3]]);
-                if self.gain == 1.0 {
-                    x
-                } else {
-                    x * self.gain
-                }
-            })
-            .collect())
+        let mut x = self.spool.read(start, end).map_err(|e| AudioError::Io {
+            path: self.path.clone(),
+            source: std::io::Error::other(e.to_string()),
+        })?;
+        if self.gain != 1.0 {
+            x.iter_mut().for_each(|v| *v *= self.gain);
+        }
+        Ok(x)
+    }
+}
+
+fn io(e: mouthsync_files::FilesError) -> AudioError {
+    AudioError::Io {
+        path: std::env::temp_dir(),
+        source: std::io::Error::other(e.to_string()),
     }
 }
 
 /// Resamples what the decoder pushes and writes it out as it comes.
-struct SpoolSink {
+struct SpoolSink<'a> {
     inner: ResamplingSink,
-    out: BufWriter<File>,
-    written: usize,
+    spool: F32Spool,
+    also: Option<&'a mut dyn MonoSink>,
 }
 
-fn write_samples(out: &mut impl Write, samples: &[f32]) -> std::io::Result<()> {
-    for x in samples {
-        out.write_all(&x.to_ne_bytes())?;
-    }
-    Ok(())
-}
-
-impl crate::decode::MonoSink for SpoolSink {
+impl MonoSink for SpoolSink<'_> {
     fn start(&mut self, rate: u32, declared_frames: Option<u64>) -> Result<(), AudioError> {
+        if let Some(a) = self.also.as_mut() {
+            a.start(rate, declared_frames)?;
+        }
         self.inner.start(rate, declared_frames)
     }
     fn push(&mut self, mono: &[f32]) -> Result<(), AudioError> {
         self.inner.push(mono)?;
+        if let Some(a) = self.also.as_mut() {
+            a.push(mono)?;
+        }
         let made: Vec<f32> = self.inner.drain().collect();
-        write_samples(&mut self.out, &made).map_err(|e| AudioError::Io {
-            path: std::env::temp_dir(),
-            source: e,
-        })?;
-        self.written += made.len();
-        Ok(())
+        self.spool.push(&made).map_err(io)
     }
     fn len(&self) -> usize {
         self.inner.len()
@@ -183,12 +188,18 @@ mod tests {
         let spool = SpooledAudio::decode(&path).unwrap();
         assert_eq!(spool.len(), whole.samples.len());
         assert_eq!(spool.warnings, whole.warnings);
-        assert!(spool.warnings.iter().any(|w| w.contains("beyond full scale")));
+        assert!(spool
+            .warnings
+            .iter()
+            .any(|w| w.contains("beyond full scale")));
         let mut joined = Vec::new();
         for a in (0..spool.len()).step_by(7_919) {
             joined.extend(spool.read(a, a + 7_919).unwrap());
         }
         assert_eq!(joined, whole.samples);
-        assert!(spool.read(spool.len() + 5, spool.len() + 9).unwrap().is_empty());
+        assert!(spool
+            .read(spool.len() + 5, spool.len() + 9)
+            .unwrap()
+            .is_empty());
     }
 }

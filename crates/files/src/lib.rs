@@ -7,6 +7,7 @@
 //!   [`remove_stale_temps`] for those of processes that died anyway;
 //! - [`blob`]: versioned, checksummed binary files, and [`bytes`]: their byte buffers read
 //!   as one slice;
+//! - [`spool`]: numbers too many to hold, in an unlinked temporary file;
 //! - [`stdio`]: stderr messages that never panic ([`note!`]) and the closed-stdout check.
 
 pub mod blob;
@@ -15,6 +16,7 @@ mod error;
 pub mod finite;
 mod output;
 mod signals;
+pub mod spool;
 pub mod stdio;
 
 pub use error::FilesError;
