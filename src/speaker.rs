@@ -37,8 +37,8 @@ const SEARCH_BLOCK: usize = 100;
 const SEARCH_SPEECH_SHARE: f64 = 0.6;
 
 pub use mouthsync_audio::speech::{
-    frame_loudness_db, quiet_sources, speech_weights as stats_weights_of, PAUSE_DB, PAUSE_SHARE,
-    QUIET_SHARE, STATS_FLOOR_DB, STATS_RANGE_DB,
+    frame_loudness_db, quiet_frames, quiet_sources, speech_weights as stats_weights_of, PAUSE_DB,
+    PAUSE_SHARE, QUIET_SHARE, STATS_FLOOR_DB, STATS_RANGE_DB,
 };
 
 /// [`stats_weights_of`] the frames of 16 kHz samples (`n_frames` of them).
@@ -459,9 +459,13 @@ pub struct SpanFeatures<'a> {
     samples: &'a dyn Samples,
     ex: MfccExtractor,
     n_frames: usize,
-    /// `(frame, quiet frame whose statics it takes)`, by frame ([`fill_quiet_frames`]).
-    quiet: Vec<(usize, usize)>,
-    quiet_statics: std::collections::HashMap<usize, Vec<f32>>,
+    /// The frames that do not count in the statistics, in order: the `i`-th takes the statics
+    /// of the quiet frame `i % n_quiet` ([`fill_quiet_frames`]; `u32`: a frame index of 497
+    /// days).
+    uncounted: Vec<u32>,
+    /// The statics of the quiet frames taken (row-major).
+    quiet_statics: Vec<f32>,
+    n_quiet: usize,
     /// The CMVN statistics (`None`: the model has no CMVN).
     cmvn: Option<(Vec<f64>, Vec<f64>)>,
     /// What was done to the features.
@@ -504,23 +508,36 @@ impl SpeakerNorm {
         };
         let search_secs = t0.elapsed().as_secs_f64();
         let ex = base.with_warp(warp_of(warp))?;
-        let quiet = match &weights {
-            Some(w) => quiet_sources(&loud, w),
-            None => Vec::new(),
+        let (quiet, uncounted): (Vec<usize>, Vec<u32>) = match &weights {
+            Some(w) => (
+                quiet_frames(&loud, w),
+                (0..n)
+                    .filter(|&t| w[t] == 0.0)
+                    .map(|t| u32::try_from(t).unwrap_or(u32::MAX))
+                    .collect(),
+            ),
+            None => (Vec::new(), Vec::new()),
         };
-        let mut quiet_statics = std::collections::HashMap::new();
-        for &(_, q) in &quiet {
-            if let std::collections::hash_map::Entry::Vacant(e) = quiet_statics.entry(q) {
-                let one = ex.static_cepstra(&frame_samples(samples, &cfg, q, q + 1)?)?;
-                e.insert(one.data);
-            }
+        let uncounted = if quiet.is_empty() {
+            Vec::new()
+        } else {
+            uncounted
+        };
+        // Only the first `uncounted.len()` quiet frames are ever taken.
+        let n_quiet = quiet.len().min(uncounted.len());
+        let mut quiet_statics = Vec::with_capacity(n_quiet * cfg.static_dim());
+        for &q in &quiet[..n_quiet] {
+            let one = ex.static_cepstra(&frame_samples(samples, &cfg, q, q + 1)?)?;
+            quiet_statics.extend_from_slice(&one.data);
         }
+        drop(quiet);
         let mut f = SpanFeatures {
             samples,
             ex,
             n_frames: n,
-            quiet,
+            uncounted,
             quiet_statics,
+            n_quiet,
             cmvn: None,
             adaptation: Adaptation {
                 warp,
@@ -583,9 +600,14 @@ impl SpanFeatures<'_> {
             .ex
             .static_cepstra(&frame_samples(self.samples, cfg, lo, hi)?)?;
         let dim = st.dim;
-        let first = self.quiet.partition_point(|&(t, _)| t < lo);
-        for &(t, q) in self.quiet[first..].iter().take_while(|&&(t, _)| t < hi) {
-            let row = &self.quiet_statics[&q];
+        let first = self.uncounted.partition_point(|&t| (t as usize) < lo);
+        for (i, &t) in self.uncounted.iter().enumerate().skip(first) {
+            let t = t as usize;
+            if t >= hi {
+                break;
+            }
+            let j = i % self.n_quiet;
+            let row = &self.quiet_statics[j * dim..(j + 1) * dim];
             st.data[(t - lo) * dim..(t - lo + 1) * dim].copy_from_slice(row);
         }
         let full = append_dynamics(&st, cfg.delta_window, cfg.acc_window)?;

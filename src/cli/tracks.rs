@@ -123,6 +123,10 @@ fn track_file(
     let wrote = blob::write_streamed(output, |w| {
         let mut tw = tracks::TrackWriter::new(format, &sound_file, *t.rules, *t.set, w);
         if let Err(e) = ls.analyse_file_into(speech, t.constraint, &mut |_| {}, &mut tw) {
+            // The output's own error is reported as one (a closed pipe ends quietly).
+            if let Some(w) = tw.take_write_error() {
+                return Err(w);
+            }
             let e = anyhow::Error::from(e).context(format!("analysing {}", speech.display()));
             failure = Some(e);
             return Err(std::io::Error::other("the analysis failed"));

@@ -363,6 +363,8 @@ pub struct TrackWriter<'w> {
     tail: Option<String>,
     /// The analysis without its frames, once begun.
     pub head: Option<Analysis>,
+    /// The writer's error that stopped the analysis (a closed pipe, a full disk).
+    failed: Option<std::io::Error>,
 }
 
 impl<'w> TrackWriter<'w> {
@@ -383,7 +385,14 @@ impl<'w> TrackWriter<'w> {
             written: 0,
             tail: None,
             head: None,
+            failed: None,
         }
+    }
+
+    /// The writer's error that stopped the analysis, if one did: the caller's to report as
+    /// an output error (a closed pipe ends quietly), not as the analysis'.
+    pub fn take_write_error(&mut self) -> Option<std::io::Error> {
+        self.failed.take()
     }
 
     /// Frames written so far.
@@ -508,15 +517,23 @@ impl<'w> TrackWriter<'w> {
 impl AnalysisSink for TrackWriter<'_> {
     fn begin(&mut self, head: &Analysis) -> crate::error::Result<()> {
         self.head = Some(head.clone());
-        self.write_head(head).map_err(io_error)
+        let r = self.write_head(head);
+        self.keep(r)
     }
     fn frames(&mut self, frames: &[Frame]) -> crate::error::Result<()> {
-        self.write_frames(frames).map_err(io_error)
+        let r = self.write_frames(frames);
+        self.keep(r)
     }
 }
 
-fn io_error(e: std::io::Error) -> crate::error::Error {
-    crate::error::Error::Invalid(format!("writing tracks: {e}"))
+impl TrackWriter<'_> {
+    fn keep(&mut self, r: std::io::Result<()>) -> crate::error::Result<()> {
+        r.map_err(|e| {
+            let msg = format!("writing tracks: {e}");
+            self.failed = Some(e);
+            crate::error::Error::Invalid(msg)
+        })
+    }
 }
 
 #[cfg(test)]

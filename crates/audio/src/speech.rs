@@ -116,6 +116,22 @@ pub const QUIET_SHARE: f64 = 0.1;
 /// deltas of exactly 0, is not heard as silence either). Pairs `(frame, stand-in)`; none
 /// when every frame counts or none does.
 pub fn quiet_sources(loudness_db: &[f32], weights: &[f64]) -> Vec<(usize, usize)> {
+    let quiet = quiet_frames(loudness_db, weights);
+    if quiet.is_empty() {
+        return Vec::new();
+    }
+    let n = loudness_db.len().min(weights.len());
+    (0..n)
+        .filter(|&t| weights[t] == 0.0)
+        .enumerate()
+        .map(|(i, t)| (t, quiet[i % quiet.len()]))
+        .collect()
+}
+
+/// The quiet frames of [`quiet_sources`] in the order they are taken (none when every frame
+/// counts or none does): the `i`-th frame that does not count takes the statics of
+/// `quiet[i % quiet.len()]`.
+pub fn quiet_frames(loudness_db: &[f32], weights: &[f64]) -> Vec<usize> {
     let n = loudness_db.len().min(weights.len());
     let mut counted: Vec<(f32, usize)> = (0..n)
         .filter(|&t| weights[t] > 0.0)
@@ -128,11 +144,7 @@ pub fn quiet_sources(loudness_db: &[f32], weights: &[f64]) -> Vec<(usize, usize)
     let k = ((counted.len() as f64 * QUIET_SHARE).ceil() as usize).clamp(1, counted.len());
     let mut quiet: Vec<usize> = counted[..k].iter().map(|&(_, t)| t).collect();
     quiet.sort_unstable();
-    (0..n)
-        .filter(|&t| weights[t] == 0.0)
-        .enumerate()
-        .map(|(i, t)| (t, quiet[i % quiet.len()]))
-        .collect()
+    quiet
 }
 
 #[cfg(test)]

@@ -46,27 +46,55 @@ fn ticks(secs: f64) -> u64 {
     (secs * f64::from(MEDIA_TIMESCALE)).round() as u64
 }
 
+/// One sample of a track, 16 bytes (two hours of video and AAC hold half a million).
 #[derive(Clone, Copy, Debug)]
 struct Sample {
-    pts: u64,
     /// Offset in the sample data (from the first byte after the `mdat` header).
     offset: u64,
-    size: u32,
-    key: bool,
+    /// Ticks since the track's previous sample (0 for the first), saturated at `u32::MAX`.
+    gap: u32,
+    /// The size in bytes, and in the top bit whether it is a key frame.
+    size_key: u32,
+}
+
+const KEY_BIT: u32 = 1 << 31;
+
+impl Sample {
+    fn size(&self) -> u32 {
+        self.size_key & !KEY_BIT
+    }
+    fn key(&self) -> bool {
+        self.size_key & KEY_BIT != 0
+    }
 }
 
 /// One track's sample table.
 #[derive(Default)]
 struct Track {
     samples: Vec<Sample>,
+    /// The last sample's time, ticks.
+    last_pts: Option<u64>,
 }
 
 impl Track {
+    /// Appends a sample at `pts` ticks (not before the last one).
+    fn push(&mut self, pts: u64, offset: u64, size: u32, key: bool) {
+        let gap = self
+            .last_pts
+            .map_or(0, |l| u32::try_from(pts - l).unwrap_or(u32::MAX));
+        self.samples.push(Sample {
+            offset,
+            gap,
+            size_key: size | if key { KEY_BIT } else { 0 },
+        });
+        self.last_pts = Some(pts);
+    }
+
     /// Each sample's duration: the gap to the next; the last lasts as long as the one before
     /// it (one tick when it is alone).
     fn durations(&self) -> impl Iterator<Item = u32> + '_ {
         let s = &self.samples;
-        let gap = |i: usize| u32::try_from(s[i + 1].pts - s[i].pts).unwrap_or(u32::MAX);
+        let gap = |i: usize| s[i + 1].gap;
         (0..s.len()).map(move |i| {
             if i + 1 < s.len() {
                 gap(i)
@@ -172,7 +200,10 @@ impl Container {
     }
 
     fn append(&mut self, data: &[u8]) -> Result<(u64, u32), RenderError> {
-        let size = u32::try_from(data.len()).map_err(|_| self.mux_err("sample over 4 GiB"))?;
+        let size = u32::try_from(data.len())
+            .ok()
+            .filter(|&n| n < KEY_BIT)
+            .ok_or_else(|| self.mux_err("sample of 2 GiB or more"))?;
         let w = match &mut self.media {
             Media::InPlace(w) | Media::Spool(w) => w,
         };
@@ -197,18 +228,13 @@ impl Container {
                         .ok_or_else(|| self.mux_err("the first video frame has no SPS/PPS"))?,
                 );
             }
-            Some(last) if pts <= last.pts => {
+            Some(_) if self.video.last_pts.is_some_and(|l| pts <= l) => {
                 return Err(self.mux_err("video times do not increase"));
             }
             Some(_) => {}
         }
         let (offset, size) = self.append(&annexb_to_avcc(annexb))?;
-        self.video.samples.push(Sample {
-            pts,
-            offset,
-            size,
-            key,
-        });
+        self.video.push(pts, offset, size, key);
         Ok(())
     }
 
@@ -218,17 +244,12 @@ impl Container {
             return Err(self.mux_err("audio given to an MP4 without an audio track"));
         }
         let pts = ticks(pts);
-        if self.audio.samples.last().is_some_and(|l| pts < l.pts) {
+        if self.audio.last_pts.is_some_and(|l| pts < l) {
             return Err(self.mux_err("audio times decrease"));
         }
         let raw = adts_payload(adts).ok_or_else(|| self.mux_err("malformed ADTS frame"))?;
         let (offset, size) = self.append(raw)?;
-        self.audio.samples.push(Sample {
-            pts,
-            offset,
-            size,
-            key: false,
-        });
+        self.audio.push(pts, offset, size, false);
         Ok(())
     }
 
@@ -327,7 +348,7 @@ impl Container {
                 sample_tables(b, &self.video, data_start, wide, one_chunk);
                 let keys: Vec<u32> = (1u32..)
                     .zip(&self.video.samples)
-                    .filter_map(|(i, s)| s.key.then_some(i))
+                    .filter_map(|(i, s)| s.key().then_some(i))
                     .collect();
                 if !keys.is_empty() {
                     b.full(b"stss", 0, 0);
@@ -480,7 +501,7 @@ fn sample_tables(b: &mut Boxes, track: &Track, data_start: u64, wide: bool, one_
     b.u32(0);
     b.u32(n);
     for s in &track.samples {
-        b.u32(s.size);
+        b.u32(s.size());
     }
     b.close();
     b.full(if wide { b"co64" } else { b"stco" }, 0, 0);
