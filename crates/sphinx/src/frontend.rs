@@ -5,8 +5,9 @@
 //! the utterance, and Sphinx's `1s_c_d_dd` feature: cepstra, `c[t+2] − c[t−2]`, and
 //! `(c[t+3] − c[t−1]) − (c[t+1] − c[t−3])`, in three streams of 13.
 //!
-//! The frames are on the same grid as the project's MFCCs: frame `t` starts at sample `160 t`
-//! and there are `⌊(N − 400) / 160⌋ + 1` of them (a window past the end reads zeros).
+//! The frames are on the same grid as the project's MFCCs: `⌊(N − 400) / 160⌋ + 1` of them,
+//! frame `t` standing for samples `160 t .. 160 t + 160`; its window is centred on that span
+//! ([`LEAD`]; a window before the start or past the end reads zeros).
 
 use realfft::RealFftPlanner;
 
@@ -21,6 +22,13 @@ pub const GRID_WINDOW: usize = 400;
 
 const SAMPLE_RATE: f64 = 16_000.0;
 const WINDOW: usize = 410;
+/// Samples by which each window starts before its grid frame: the window's centre then lies
+/// on the centre of the grid's frame `t` (sample `160 t + 80`), so that what the model hears in
+/// frame `t` is what happens during `[t, t + 1) × 10 ms`, the span the project's frames stand
+/// for; a change of phone between frames `t − 1` and `t` is then one at `t × 10 ms`, where the
+/// phone track puts it. A window starting at `160 t` would centre on `160 t + 205` and put
+/// every boundary 7.8 ms early.
+pub const LEAD: usize = WINDOW / 2 - FRAME_SHIFT / 2;
 const NFFT: usize = 512;
 const N_FILT: usize = 25;
 const LOWER_HZ: f64 = 130.0;
@@ -147,12 +155,22 @@ impl FrontEnd {
         let mut scratch = self.fft.make_scratch_vec();
         let mut power = vec![0f32; NFFT / 2 + 1];
         let at = |i: usize| samples.get(i).copied().unwrap_or(0.0) * 32768.0 + dither(i);
+        // Sample `i` of frame `t`'s window is `first + i − LEAD` of the input; before the
+        // input's start it reads zeros.
+        let at_frame = |first: usize, i: usize| match (first + i).checked_sub(LEAD) {
+            Some(j) => at(j),
+            None => 0.0,
+        };
         for t in 0..n {
-            let s = t * FRAME_SHIFT;
+            let first = t * FRAME_SHIFT;
             frame.iter_mut().for_each(|x| *x = 0.0);
             for (i, (x, w)) in frame.iter_mut().zip(&self.window).enumerate() {
-                let prev = if s + i == 0 { 0.0 } else { at(s + i - 1) };
-                *x = (at(s + i) - PRE_EMPHASIS * prev) * w;
+                let prev = if first + i <= LEAD {
+                    0.0
+                } else {
+                    at_frame(first, i - 1)
+                };
+                *x = (at_frame(first, i) - PRE_EMPHASIS * prev) * w;
             }
             // A fixed-size plan and buffers: the transform cannot fail.
             if self
@@ -292,6 +310,22 @@ mod tests {
             .0;
         assert!((7..=8).contains(&peak), "peak filter {peak}");
         assert!(cep.iter().all(|c| c.iter().all(|x| x.is_finite())));
+    }
+
+    #[test]
+    fn a_click_is_heard_in_the_grid_frame_that_holds_it() {
+        // A click in the middle of frame 20's span (samples 3200..3360) and one at the start
+        // of frame 40's: the loudest frame is the one whose span holds the click.
+        let fe = FrontEnd::new();
+        for (at, frame) in [(3280usize, 20usize), (6402, 40)] {
+            let mut s = vec![0f32; 16_000];
+            s[at] = 0.5;
+            let cep = fe.cepstra(&s);
+            let loudest = (0..cep.len())
+                .max_by(|&a, &b| cep[a][0].total_cmp(&cep[b][0]))
+                .unwrap();
+            assert_eq!(loudest, frame, "click at sample {at}");
+        }
     }
 
     #[test]
