@@ -11,7 +11,7 @@ use crate::error::{Error, Result};
 use crate::lexicon::Lexicon;
 use crate::phones::{phone_id, SIL};
 use mouthsync_phonetics::PHONES;
-use mouthsync_sphinx::{Path as PhonePath, Recogniser};
+use mouthsync_sphinx::{refine, Path as PhonePath, Recogniser};
 
 /// Dialog text whose alignment's acoustic log-likelihood falls more than this many nats per
 /// frame of speech below the free phone loop's is taken as not said. On 162 GRID s1 training
@@ -44,9 +44,11 @@ fn spans_of(rec: &Recogniser, path: &PhonePath) -> Result<Vec<PhoneSpan>> {
 pub fn recognise(samples16k: &[f32]) -> Result<Vec<PhoneSpan>> {
     let rec = sphinx()?;
     let feats = rec.features(samples16k);
-    let path = rec
+    let c0: Vec<f32> = feats.iter().map(|f| f[0]).collect();
+    let mut path = rec
         .recognise(feats)
         .map_err(|e| Error::Invalid(format!("phone recognition: {e}")))?;
+    refine::pause_edges(&mut path, &c0, rec.model.mdef.sil);
     spans_of(rec, &path)
 }
 
@@ -138,7 +140,7 @@ pub fn align_text(samples16k: &[f32], text: &str, lexicon: &Lexicon) -> Result<T
         Err(e) => return Err(Error::Invalid(format!("phone recognition: {e}"))),
     };
     match aligned {
-        Ok(path) => {
+        Ok(mut path) => {
             let fit = window_fit(rec, &path, &free, 0, feats.len());
             // A few wrong sentences hardly move a long file's mean: its pieces are judged too.
             let worst_piece = (feats.len() > LONG_TEXT_FRAMES)
@@ -152,6 +154,10 @@ pub fn align_text(samples16k: &[f32], text: &str, lexicon: &Lexicon) -> Result<T
                         .min_by(|x, y| x.2.total_cmp(&y.2))
                 })
                 .flatten();
+            // The fit is the Viterbi path's; the edges of its pauses are then placed by the
+            // energy.
+            let c0: Vec<f32> = feats.iter().map(|f| f[0]).collect();
+            refine::pause_edges(&mut path, &c0, rec.model.mdef.sil);
             Ok(TextAlignment {
                 spans: spans_of(rec, &path)?,
                 fit,

@@ -25,6 +25,7 @@ pub mod decode;
 pub mod error;
 pub mod frontend;
 pub mod model;
+pub mod refine;
 pub mod score;
 
 pub use decode::{LoopWeights, Path, Segment};
