@@ -44,11 +44,11 @@ fn spans_of(rec: &Recogniser, path: &PhonePath) -> Result<Vec<PhoneSpan>> {
 pub fn recognise(samples16k: &[f32]) -> Result<Vec<PhoneSpan>> {
     let rec = sphinx()?;
     let feats = rec.features(samples16k);
-    let c0: Vec<f32> = feats.iter().map(|f| f[0]).collect();
+    let edges = refine::Edges::of(&feats);
     let mut path = rec
         .recognise(feats)
         .map_err(|e| Error::Invalid(format!("phone recognition: {e}")))?;
-    refine::pause_edges(&mut path, &c0, rec.model.mdef.sil);
+    edges.apply(&mut path, &rec.model);
     spans_of(rec, &path)
 }
 
@@ -154,10 +154,9 @@ pub fn align_text(samples16k: &[f32], text: &str, lexicon: &Lexicon) -> Result<T
                         .min_by(|x, y| x.2.total_cmp(&y.2))
                 })
                 .flatten();
-            // The fit is the Viterbi path's; the edges of its pauses are then placed by the
-            // energy.
-            let c0: Vec<f32> = feats.iter().map(|f| f[0]).collect();
-            refine::pause_edges(&mut path, &c0, rec.model.mdef.sil);
+            // The fit is the Viterbi path's; its pauses' edges are then placed by the energy,
+            // its consonants' by the spectrum.
+            refine::Edges::of(&feats).apply(&mut path, &rec.model);
             Ok(TextAlignment {
                 spans: spans_of(rec, &path)?,
                 fit,
