@@ -15,9 +15,9 @@ use mouthsync_sphinx::{refine, Path as PhonePath, Recogniser};
 
 /// Dialog text whose alignment's acoustic log-likelihood falls more than this many nats per
 /// frame of speech below the free phone loop's is taken as not said. On 162 GRID s1 training
-/// utterances the own transcript fits at −3.0 or better (161 above this floor), another
+/// utterances the own transcript fits at −3.2 or better (161 above this floor), another
 /// utterance's text (the same grammar, often the same words) at −2.07 or worse (159 below);
-/// on timit-dev every own sentence fits above it, every other sentence's text at −4.2 or worse
+/// on timit-dev every own sentence fits above it, every other sentence's text at −4.0 or worse
 /// (`examples/dialog_fit.rs`, `examples/dialog_fit_timit.rs`, docs/results.md).
 pub const TEXT_FIT_FLOOR: f64 = -2.5;
 
