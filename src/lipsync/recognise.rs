@@ -11,13 +11,13 @@ use crate::error::{Error, Result};
 use crate::lexicon::Lexicon;
 use crate::phones::{phone_id, SIL};
 use mouthsync_phonetics::PHONES;
-use mouthsync_sphinx::{Path as PhonePath, Recogniser};
+use mouthsync_sphinx::{refine, Path as PhonePath, Recogniser};
 
 /// Dialog text whose alignment's acoustic log-likelihood falls more than this many nats per
 /// frame of speech below the free phone loop's is taken as not said. On 162 GRID s1 training
-/// utterances the own transcript fits at −3.0 or better (161 above this floor), another
+/// utterances the own transcript fits at −3.2 or better (161 above this floor), another
 /// utterance's text (the same grammar, often the same words) at −2.07 or worse (159 below);
-/// on timit-dev every own sentence fits above it, every other sentence's text at −4.2 or worse
+/// on timit-dev every own sentence fits above it, every other sentence's text at −4.0 or worse
 /// (`examples/dialog_fit.rs`, `examples/dialog_fit_timit.rs`, docs/results.md).
 pub const TEXT_FIT_FLOOR: f64 = -2.5;
 
@@ -44,9 +44,11 @@ fn spans_of(rec: &Recogniser, path: &PhonePath) -> Result<Vec<PhoneSpan>> {
 pub fn recognise(samples16k: &[f32]) -> Result<Vec<PhoneSpan>> {
     let rec = sphinx()?;
     let feats = rec.features(samples16k);
-    let path = rec
+    let edges = refine::Edges::of(&feats);
+    let mut path = rec
         .recognise(feats)
         .map_err(|e| Error::Invalid(format!("phone recognition: {e}")))?;
+    edges.apply(&mut path, &rec.model);
     spans_of(rec, &path)
 }
 
@@ -138,7 +140,7 @@ pub fn align_text(samples16k: &[f32], text: &str, lexicon: &Lexicon) -> Result<T
         Err(e) => return Err(Error::Invalid(format!("phone recognition: {e}"))),
     };
     match aligned {
-        Ok(path) => {
+        Ok(mut path) => {
             let fit = window_fit(rec, &path, &free, 0, feats.len());
             // A few wrong sentences hardly move a long file's mean: its pieces are judged too.
             let worst_piece = (feats.len() > LONG_TEXT_FRAMES)
@@ -152,6 +154,9 @@ pub fn align_text(samples16k: &[f32], text: &str, lexicon: &Lexicon) -> Result<T
                         .min_by(|x, y| x.2.total_cmp(&y.2))
                 })
                 .flatten();
+            // The fit is the Viterbi path's; its pauses' edges are then placed by the energy,
+            // its consonants' by the spectrum.
+            refine::Edges::of(&feats).apply(&mut path, &rec.model);
             Ok(TextAlignment {
                 spans: spans_of(rec, &path)?,
                 fit,
