@@ -198,7 +198,7 @@ impl<'a> VisualTrack<'a> {
     }
 }
 
-/// Options of the rendering ([`render_with_energy`], [`render_params`]).
+/// Options of the rendering ([`render_track`], [`render_params`]).
 #[derive(Debug, Clone)]
 pub struct AnimateOptions {
     /// Output frames per second; the base clip's head motion and the blinks keep their
@@ -472,28 +472,12 @@ pub fn render_params(
     tick: &(dyn Fn(u64, u64) + Sync),
 ) -> Result<WriteSummary> {
     let sound = SoundEnergy::of(samples, sample_rate, opts.fps);
-    render_with_energy(v100, n100, synth, comp, &sound, opts, sink, times, tick)
-}
-
-/// [`render_params`] with the soundtrack's [`SoundEnergy`] instead of its samples.
-#[allow(clippy::too_many_arguments)]
-pub fn render_with_energy(
-    v100: &[f32],
-    n100: usize,
-    synth: &MouthSynth,
-    comp: &Compositor,
-    sound: &SoundEnergy,
-    opts: &AnimateOptions,
-    sink: &mut dyn FrameSink,
-    times: &mut StageTimes,
-    tick: &(dyn Fn(u64, u64) + Sync),
-) -> Result<WriteSummary> {
     let track = VisualTrack::held(v100, n100)?;
-    render_track(track, synth, comp, sound, opts, sink, times, tick)
+    render_track(track, synth, comp, &sound, opts, sink, times, tick)
 }
 
-/// [`render_with_energy`] of a [`VisualTrack`]: the parameters are read a batch of frames at
-/// a time.
+/// [`render_params`] of a [`VisualTrack`] with the soundtrack's [`SoundEnergy`] instead of its
+/// samples: the parameters are read a batch of frames at a time.
 #[allow(clippy::too_many_arguments)]
 pub fn render_track(
     mut track: VisualTrack<'_>,

@@ -279,25 +279,9 @@ pub fn to_json(
     set: &ShapeSet,
 ) -> Result<String> {
     let mut out = Vec::new();
-    write_json(a, sound_file, rules, set, &mut out)
+    write(TrackFormat::Json, a, sound_file, rules, set, &mut out)
         .map_err(|e| crate::error::Error::Invalid(format!("tracks JSON: {e}")))?;
     String::from_utf8(out).map_err(|e| crate::error::Error::Invalid(format!("tracks JSON: {e}")))
-}
-
-/// Writes [`to_json`]'s document to `w` frame by frame: the bytes are the same, but only one
-/// frame's JSON value exists at a time (the whole document as `serde_json` values takes ~18 kB
-/// per second of audio).
-///
-/// # Errors
-/// The writer's errors; a serialisation error as [`std::io::Error`].
-pub fn write_json(
-    a: &Analysis,
-    sound_file: &str,
-    rules: &ShapeRules,
-    set: &ShapeSet,
-    w: &mut dyn std::io::Write,
-) -> std::io::Result<()> {
-    write_with(TrackFormat::Json, a, sound_file, rules, set, w)
 }
 
 /// Tracks as CSV: a comment line `# ` + the metadata as one line of JSON (what the JSON
@@ -308,25 +292,17 @@ pub fn write_json(
 pub fn to_csv(a: &Analysis, sound_file: &str, rules: &ShapeRules, set: &ShapeSet) -> String {
     let mut out = Vec::new();
     // Writing to memory cannot fail, and the text is UTF-8.
-    let _ = write_csv(a, sound_file, rules, set, &mut out);
+    let _ = write(TrackFormat::Csv, a, sound_file, rules, set, &mut out);
     String::from_utf8_lossy(&out).into_owned()
 }
 
-/// Writes [`to_csv`]'s text to `w` row by row.
+/// Writes [`to_json`]'s document or [`to_csv`]'s text to `w` frame by frame: the same bytes,
+/// but only one frame's text exists at a time (the whole JSON document as `serde_json` values
+/// would take ~18 kB per second of audio).
 ///
 /// # Errors
-/// The writer's errors.
-pub fn write_csv(
-    a: &Analysis,
-    sound_file: &str,
-    rules: &ShapeRules,
-    set: &ShapeSet,
-    w: &mut dyn std::io::Write,
-) -> std::io::Result<()> {
-    write_with(TrackFormat::Csv, a, sound_file, rules, set, w)
-}
-
-fn write_with(
+/// The writer's errors; a serialisation error as [`std::io::Error`].
+pub fn write(
     format: TrackFormat,
     a: &Analysis,
     sound_file: &str,
@@ -350,7 +326,7 @@ pub enum TrackFormat {
 }
 
 /// Writes tracks as an analysis makes its frames (an [`AnalysisSink`]): the bytes of
-/// [`write_json`] / [`write_csv`] of the whole analysis, with only one frame's text at a time.
+/// [`write`] of the whole analysis, with only one frame's text at a time.
 pub struct TrackWriter<'w> {
     format: TrackFormat,
     sound_file: String,
