@@ -384,6 +384,28 @@ fn mouths_writes_a_contact_sheet_of_the_tracked_mouths() {
     let img = image::open(&png).unwrap().to_rgb8();
     // 75 frames, every 5th: 15 crops of 64×40 zoomed ×2, 8 a row, 2 px gaps.
     assert_eq!(img.dimensions(), (8 * 130 + 2, 2 * 82 + 2));
+    // Independent of the tracker: each crop of the sheet is centred on the lips, the reddest
+    // tenth of its pixels (red over the mean of green and blue).
+    for k in 0..15u32 {
+        let (x0, y0) = (2 + (k % 8) * 130, 2 + (k / 8) * 82);
+        let mut px: Vec<(f32, u32, u32)> = Vec::new();
+        for y in 0..40 {
+            for x in 0..64 {
+                let p = img.get_pixel(x0 + 2 * x, y0 + 2 * y).0;
+                let red = f32::from(p[0]) - 0.5 * (f32::from(p[1]) + f32::from(p[2]));
+                px.push((red, x, y));
+            }
+        }
+        px.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let top = &px[..px.len() / 10];
+        let cx = top.iter().map(|p| f64::from(p.1)).sum::<f64>() / top.len() as f64;
+        let cy = top.iter().map(|p| f64::from(p.2)).sum::<f64>() / top.len() as f64;
+        // Measured: x 29.9–32.6, y 14.1–17.9 (the crop's centre is (31.5, 19.5)).
+        assert!(
+            (26.0..38.0).contains(&cx) && (10.0..24.0).contains(&cy),
+            "crop {k}: the lips' centre at ({cx:.1}, {cy:.1}) of 64×40"
+        );
+    }
     // The same crops as the library's tracker, in place.
     let m = mouthsync::prepare::mouth_track(&video, &Default::default()).unwrap();
     for t in [0usize, 5, 70] {
@@ -553,6 +575,29 @@ fn invert_writes_the_models_estimate_per_frame() {
         .iter()
         .fold((f32::MAX, f32::MIN), |(l, h), &x| (l.min(x), h.max(x)));
     assert!(hi - lo > 0.1, "parameter 1 spans {lo}..{hi}");
+    // Not only the library's own numbers: the opening the rows give follows the real mouth's,
+    // measured on the tracked crops of the utterance's own video (25 fps, every 4th row).
+    let head = m
+        .opening
+        .as_ref()
+        .expect("the shipped model's opening read-out");
+    let v = mouthsync_video::decode_mp4(&common::grid().join("video/bbas3a.mp4")).unwrap();
+    let track = mouthsync_video::MouthTracker::default()
+        .track(&v.frames)
+        .unwrap();
+    let (mut est, mut real) = (Vec::new(), Vec::new());
+    for (k, crop) in track.crops.iter().enumerate() {
+        if let Some(r) = rows.get(4 * k) {
+            est.push(f64::from(head.opening(r)));
+            real.push(f64::from(mouthsync_render::opening::mouth_opening(crop)));
+        }
+    }
+    let r = pearson(&est, &real);
+    // 0.917 measured.
+    assert!(
+        r > 0.85,
+        "the estimate's opening follows the real mouth's with r {r:.3}"
+    );
     let junk = dir.path().join("junk.model");
     std::fs::write(&junk, b"MSYNjunk").unwrap();
     run_err(
@@ -563,6 +608,19 @@ fn invert_writes_the_models_estimate_per_frame() {
         &["invert", "--model", s(&model), s(&junk), "-o", s(&csv)],
         "junk.model",
     );
+}
+
+/// Pearson's r of two equally long series.
+fn pearson(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len()) as f64;
+    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
+    for (x, y) in a.iter().zip(b) {
+        sab += (x - ma) * (y - mb);
+        saa += (x - ma) * (x - ma);
+        sbb += (y - mb) * (y - mb);
+    }
+    sab / (saa * sbb).sqrt()
 }
 
 #[test]
