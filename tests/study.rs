@@ -717,11 +717,11 @@ async fn raters_answering_at_the_same_time_all_count_once() {
 fn fake_study_sized(dir: &Path, n: usize) -> Vec<(String, String, Vec<u8>)> {
     std::fs::create_dir_all(dir.join("clips")).unwrap();
     let mut clips = Vec::new();
-    let mut rng = study::SplitMix(3);
+    let mut rng = study::SplitMix::new(3);
     for u in 0..n {
         for (condition, extra) in [("ori", 400), ("avam", 0)] {
             let name = format!("{condition:a<4}{u:06}");
-            let len = 1000 + 10 * u + extra + rng.below(50);
+            let len = 1000 + 10 * u + extra + rng.range(0, 50);
             let bytes: Vec<u8> = (0..len).map(|i| (i * 7 + u) as u8).collect();
             std::fs::write(study::clip_path(dir, &name), &bytes).unwrap();
             clips.push((name, condition.to_string(), bytes));

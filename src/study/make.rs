@@ -90,7 +90,7 @@ pub fn make_study(
 
     let mut conditions = vec![ORIGINAL.to_string()];
     conditions.extend(models.iter().map(|(n, _)| n.clone()));
-    let mut rng = SplitMix(opts.seed);
+    let mut rng = SplitMix::new(opts.seed);
     let mut clips = Vec::new();
     for id in &corpus.ids {
         let files = corpus.files(id);
@@ -238,7 +238,7 @@ fn fresh_name(rng: &mut SplitMix, taken: &[Clip]) -> String {
     const ALPHABET: &[u8] = b"abcdefghijklmnopqrstuvwxyz0123456789";
     loop {
         let name: String = (0..super::NAME_LEN)
-            .map(|_| ALPHABET[rng.below(ALPHABET.len())] as char)
+            .map(|_| ALPHABET[rng.range(0, ALPHABET.len())] as char)
             .collect();
         if !taken.iter().any(|c| c.name == name) {
             return name;

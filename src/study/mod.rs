@@ -197,30 +197,9 @@ pub fn is_clip_name(s: &str) -> bool {
 
 pub const NAME_LEN: usize = 10;
 
-/// SplitMix64: a few seeded draws need no generator crate, and the same seed must give the
-/// same names on every machine.
-#[derive(Debug, Clone)]
-pub struct SplitMix(pub u64);
-
-impl SplitMix {
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in `0..n` (`n > 0`); the modulo bias is negligible for study sizes.
-    pub fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() % n.max(1) as u64) as usize
-    }
-    pub fn shuffle<T>(&mut self, v: &mut [T]) {
-        for i in (1..v.len()).rev() {
-            let j = self.below(i + 1);
-            v.swap(i, j);
-        }
-    }
-}
+/// The seeded generator of the study's names and orders: the same seed gives the same names
+/// on every machine.
+pub use mouthsync_hmm::rng::SplitMix64 as SplitMix;
 
 #[cfg(test)]
 mod tests {

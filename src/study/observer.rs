@@ -623,7 +623,7 @@ fn assign_folds(groups: &[usize], folds: usize, seed: u64) -> Result<Vec<usize>>
             distinct.len()
         )));
     }
-    SplitMix(seed).shuffle(&mut distinct);
+    SplitMix::new(seed).shuffle(&mut distinct);
     Ok(groups
         .iter()
         .map(|g| distinct.iter().position(|d| d == g).unwrap_or(0) % folds)
@@ -789,11 +789,11 @@ mod tests {
         shift: f64,
         seed: u64,
     ) -> (Vec<Vec<f64>>, Vec<bool>, Vec<usize>) {
-        let mut rng = SplitMix(seed);
+        let mut rng = SplitMix::new(seed);
         let mut gauss = || {
             // Box–Muller from two uniforms in (0, 1].
-            let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-            let v = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+            let u = rng.uniform();
+            let v = rng.uniform();
             (-2.0 * (1.0 - u).ln()).sqrt() * (std::f64::consts::TAU * v).cos()
         };
         let (mut x, mut y, mut g) = (Vec::new(), Vec::new(), Vec::new());

@@ -163,7 +163,7 @@ impl StudyServer {
             seed = (seed ^ b as u64).wrapping_mul(0x0100_0000_01b3);
         }
         let mut order: Vec<usize> = (0..self.manifest.clips.len()).collect();
-        SplitMix(seed).shuffle(&mut order);
+        SplitMix::new(seed).shuffle(&mut order);
         order
     }
 

@@ -41,6 +41,14 @@ impl SplitMix64 {
         lo + (self.next_u64() % (hi - lo) as u64) as usize
     }
 
+    /// Shuffles `v` in place (Fisher–Yates, one draw per position from the last).
+    pub fn shuffle<T>(&mut self, v: &mut [T]) {
+        for i in (1..v.len()).rev() {
+            let j = self.range(0, i + 1);
+            v.swap(i, j);
+        }
+    }
+
     /// Standard normal sample (Box–Muller, the second value is cached).
     pub fn normal(&mut self) -> f64 {
         if let Some(z) = self.spare_normal.take() {
