@@ -34,6 +34,8 @@ fn parse_warp(s: &str) -> std::result::Result<mouthsync::speaker::WarpChoice, St
 enum Command {
     /// Speech in, a talking-face video out (MP4 with the speech as AAC; or GIF, or PNG frames).
     Animate(cli::animate::AnimateArgs),
+    /// A still portrait or a short video of anyone → a face file that `animate --face` drives.
+    Enrol(cli::enrol::EnrolArgs),
     /// Audio → HTK MFCC_0_D_A at 100 Hz: one frame a row, 39 comma-separated numbers.
     #[command(display_order = 8)]
     Features(cli::features::FeaturesArgs),
@@ -199,6 +201,7 @@ fn run(mut cli: Cli) -> Result<()> {
     }
     match cli.command {
         Command::Animate(args) => cli::animate::run(args, warp),
+        Command::Enrol(args) => cli::enrol::run(&args),
         Command::Features(args) => cli::features::run(&args),
         Command::Mouths(args) => cli::mouths::run(&args),
         Command::Prepare(args) => cli::prepare::run(&args),

@@ -42,7 +42,9 @@ pub struct AnimateArgs {
     /// Model file (default: the bundled AVAM trained on GRID s1).
     #[arg(long)]
     pub model: Option<PathBuf>,
-    /// Face assets (default: the bundled GRID s1 face), or a video to build them from.
+    /// Face: a face file from `mouthsync enrol` (anyone's face, from a photo or a video), face
+    /// assets from `build-face`, or a GRID-layout video to build them from (default: the
+    /// bundled GRID s1 face).
     #[arg(long)]
     pub face: Option<PathBuf>,
     /// Visual parameters (CSV, 90 columns, 100 Hz) instead of inverting the speech.
@@ -104,11 +106,38 @@ pub fn run(args: AnimateArgs, warp: WarpChoice) -> Result<()> {
     )
 }
 
+/// The face a run draws: the bundled kind (a base clip with mouths pasted by the compositor), or
+/// a face enrolled from anyone's photo or video.
+enum Face {
+    Composited(Compositor),
+    Enrolled(mouthsync_enrol::Renderer),
+}
+
+impl Face {
+    fn dimensions(&self) -> (u32, u32) {
+        match self {
+            Face::Composited(c) => c.dimensions(),
+            Face::Enrolled(r) => r.dimensions(),
+        }
+    }
+}
+
+/// An enrolled face file's renderer, `None` when `path` is not a face file (by its header).
+fn enrolled_face(path: &Path) -> Result<Option<mouthsync_enrol::Renderer>> {
+    let bytes = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+    if !mouthsync_enrol::EnrolledFace::is_face_file(&bytes) {
+        return Ok(None);
+    }
+    let face = mouthsync_enrol::EnrolledFace::from_bytes(&bytes, path)?;
+    let map = mouthsync_enrol::LipMap::bundled().context("the bundled lip map")?;
+    Ok(Some(mouthsync_enrol::Renderer::new(&face, map)?))
+}
+
 /// What every file of one `animate` run shares: built once.
 pub struct AnimatePlan {
     model: ModelFile,
     synth: MouthSynth,
-    comp: Compositor,
+    face: Face,
     opts: AnimateOptions,
     warp: WarpChoice,
     /// Visual parameters given instead of the speech's (one recording only).
@@ -135,16 +164,27 @@ impl AnimatePlan {
             Some(p) => ModelFile::load(p)?,
             None => mouthsync::bundled::default_model()?,
         };
+        let enrolled = match face {
+            Some(p) if p.is_file() => enrolled_face(p)?,
+            _ => None,
+        };
         let face = match face {
+            _ if enrolled.is_some() => None,
             Some(p) if p.extension().is_some_and(|e| e.eq_ignore_ascii_case("mp4")) => {
                 let clip = mouthsync::corpus::face_clip_of_video(p);
-                mouthsync_render::assets::build_assets(&[clip], &Default::default())
-                    .with_context(|| format!("building face assets from {}", p.display()))?
+                Some(
+                    mouthsync_render::assets::build_assets(&[clip], &Default::default())
+                        .with_context(|| format!("building face assets from {}", p.display()))?,
+                )
             }
-            Some(p) => mouthsync_render::FaceAssets::load(p)
-                .with_context(|| format!("reading face assets {}", p.display()))?,
-            None => mouthsync_render::FaceAssets::from_bytes(DEFAULT_FACE)
-                .context("bundled face assets")?,
+            Some(p) => Some(
+                mouthsync_render::FaceAssets::load(p)
+                    .with_context(|| format!("reading face assets {}", p.display()))?,
+            ),
+            None => Some(
+                mouthsync_render::FaceAssets::from_bytes(DEFAULT_FACE)
+                    .context("bundled face assets")?,
+            ),
         };
         let beside = match beside {
             Some(p) => {
@@ -160,7 +200,11 @@ impl AnimatePlan {
         };
         Ok(Self {
             synth: model.synth()?,
-            comp: opts.compositor(&face)?,
+            face: match (enrolled, face) {
+                (Some(r), _) => Face::Enrolled(r),
+                (None, Some(assets)) => Face::Composited(opts.compositor(&assets)?),
+                (None, None) => bail!("no face to draw"),
+            },
             model,
             opts,
             warp,
@@ -204,7 +248,7 @@ impl AnimatePlan {
                 (v, feats.n_frames())
             }
         };
-        let (w, h) = self.comp.dimensions();
+        let (w, h) = self.face.dimensions();
         let size = match &self.beside {
             Some(r) => (
                 mouthsync_render::beside::SideBySide::joined_width(&r[0], w, h),
@@ -251,20 +295,34 @@ impl AnimatePlan {
             }
             None => sink.as_mut(),
         };
-        let summary = render_with_energy(
-            &v100,
-            n100,
-            &self.synth,
-            &self.comp,
-            &sound,
-            &self.opts,
-            target,
-            &mut times,
-            &|done, total| {
-                bar.set_length(total);
-                bar.set_position(done);
-            },
-        )?;
+        let tick = |done, total| {
+            bar.set_length(total);
+            bar.set_position(done);
+        };
+        let summary = match &self.face {
+            Face::Composited(comp) => render_with_energy(
+                &v100,
+                n100,
+                &self.synth,
+                comp,
+                &sound,
+                &self.opts,
+                target,
+                &mut times,
+                &tick,
+            )?,
+            Face::Enrolled(renderer) => {
+                let t = std::time::Instant::now();
+                let mut v100 = v100;
+                if let Some(strength) = self.opts.liveliness {
+                    self.synth.enliven(&mut v100, strength)?;
+                }
+                let summary =
+                    renderer.render(&v100, n100, fps, sound.energies.len(), target, &tick)?;
+                times.composite = t.elapsed();
+                summary
+            }
+        };
         bar.finish_and_clear();
         if quiet {
             return Ok(());

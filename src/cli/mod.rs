@@ -10,6 +10,7 @@ pub mod batch;
 pub mod bench_timit;
 pub mod build_face;
 pub mod cues;
+pub mod enrol;
 pub mod eval;
 pub mod eval_cues;
 pub mod export_av;

@@ -1,0 +1,490 @@
+//! Rendering an enrolled face: per frame, the lip map's landmark displacements for that frame's
+//! visual parameters put on the face (scaled to its width, turned with its roll), the head's pose
+//! and blink, then one backward piecewise-affine warp of the base frame over the face mesh's
+//! triangles (and a ring of fixed anchors round the face, so the face moves against a still
+//! background without a seam), and the mouth's opening (a hole of the mesh) filled with an inner
+//! mouth: the person's own from their video, or a generic dark cavity with teeth.
+
+use crate::error::{EnrolError, Result};
+use crate::face::{EnrolledFace, InnerMouth, EYE_PAIRS};
+use crate::geometry::{edge_distance, inside, HeadFrame, Point, Pose};
+use crate::lipmap::LipMap;
+use crate::topology::{OVAL, TRIANGLES};
+use image::RgbImage;
+use mouthsync_facemesh::mouth::INNER_LIP;
+use mouthsync_facemesh::N_LANDMARKS;
+use mouthsync_render::{FrameSink, WriteSummary};
+use rayon::prelude::*;
+
+/// The anchor ring lies this many times further from the face's centre than the oval.
+const ANCHOR_SCALE: f32 = 1.35;
+
+/// Frames made at a time (in parallel) before they go to the sink.
+const BATCH: usize = 32;
+
+/// Bilinear sample of `img` at `q` (clamped to the frame).
+#[must_use]
+pub fn bilinear(img: &RgbImage, q: Point) -> [u8; 3] {
+    let (w, h) = (img.width() as f32, img.height() as f32);
+    let x = q[0].clamp(0.0, w - 1.0);
+    let y = q[1].clamp(0.0, h - 1.0);
+    let (x0, y0) = (x.floor() as u32, y.floor() as u32);
+    let (x1, y1) = (
+        (x0 + 1).min(img.width() - 1),
+        (y0 + 1).min(img.height() - 1),
+    );
+    let (fx, fy) = (x - x0 as f32, y - y0 as f32);
+    let (a, b, c, d) = (
+        img.get_pixel(x0, y0).0,
+        img.get_pixel(x1, y0).0,
+        img.get_pixel(x0, y1).0,
+        img.get_pixel(x1, y1).0,
+    );
+    let mut out = [0u8; 3];
+    for k in 0..3 {
+        let top = f32::from(a[k]) + fx * (f32::from(b[k]) - f32::from(a[k]));
+        let bot = f32::from(c[k]) + fx * (f32::from(d[k]) - f32::from(c[k]));
+        out[k] = (top + fy * (bot - top)).round().clamp(0.0, 255.0) as u8;
+    }
+    out
+}
+
+/// A face ready to render.
+#[derive(Debug, Clone)]
+pub struct Renderer {
+    base: RgbImage,
+    /// The landmarks at rest, then the anchors.
+    rest: Vec<Point>,
+    head: HeadFrame,
+    map: LipMap,
+    triangles: Vec<[usize; 3]>,
+    motion: Vec<Pose>,
+    motion_fps: f64,
+    inner: Option<InnerMouth>,
+    /// Skin brightness relative to a typical face, for the generic inner mouth.
+    light: f32,
+}
+
+impl Renderer {
+    /// Prepares `face` to be driven through `map`.
+    ///
+    /// # Errors
+    /// [`EnrolError::BadFace`] for a face whose frame does not decode or whose landmarks are
+    /// degenerate; [`EnrolError::Params`] for a map of another number of landmarks.
+    pub fn new(face: &EnrolledFace, map: LipMap) -> Result<Self> {
+        let bad = |reason: &str| EnrolError::BadFace {
+            path: face.source.clone().into(),
+            reason: reason.into(),
+        };
+        let base = face.image()?;
+        if face.landmarks.len() != N_LANDMARKS {
+            return Err(bad("it does not have 468 landmarks"));
+        }
+        let head = HeadFrame::of(&face.landmarks).ok_or_else(|| bad("degenerate landmarks"))?;
+        let mut rest = face.landmarks.clone();
+        let n = OVAL.len() as f32;
+        let centre = [
+            OVAL.iter().map(|&i| rest[i as usize][0]).sum::<f32>() / n,
+            OVAL.iter().map(|&i| rest[i as usize][1]).sum::<f32>() / n,
+        ];
+        for &i in &OVAL {
+            let p = rest[i as usize];
+            rest.push([
+                centre[0] + ANCHOR_SCALE * (p[0] - centre[0]),
+                centre[1] + ANCHOR_SCALE * (p[1] - centre[1]),
+            ]);
+        }
+        let mut triangles: Vec<[usize; 3]> = TRIANGLES
+            .iter()
+            .map(|t| [t[0] as usize, t[1] as usize, t[2] as usize])
+            .collect();
+        let k = OVAL.len();
+        for i in 0..k {
+            let j = (i + 1) % k;
+            let (oi, oj) = (OVAL[i] as usize, OVAL[j] as usize);
+            let (ai, aj) = (N_LANDMARKS + i, N_LANDMARKS + j);
+            triangles.push([oi, oj, ai]);
+            triangles.push([oj, aj, ai]);
+        }
+        // The eyes' openings as strips between the lids (the mesh leaves them holes), so that a
+        // blink can close them.
+        for (eye, corners) in [(&EYE_PAIRS[..7], [33, 133]), (&EYE_PAIRS[7..], [263, 362])] {
+            triangles.push([corners[0], eye[0].0, eye[0].1]);
+            for w in eye.windows(2) {
+                let ((u0, l0), (u1, l1)) = (w[0], w[1]);
+                triangles.push([u0, u1, l1]);
+                triangles.push([u0, l1, l0]);
+            }
+            triangles.push([eye[6].0, corners[1], eye[6].1]);
+        }
+        let light = skin_luminance(&base, &face.landmarks) / 160.0;
+        Ok(Renderer {
+            base,
+            rest,
+            head,
+            map,
+            triangles,
+            motion: face.motion.clone(),
+            motion_fps: face.fps,
+            inner: face.inner_mouth.clone(),
+            light: light.clamp(0.35, 1.4),
+        })
+    }
+
+    /// Frame size.
+    #[must_use]
+    pub fn dimensions(&self) -> (u32, u32) {
+        self.base.dimensions()
+    }
+
+    /// The head's pose in output frame `k` at `fps`: the video's own (played forwards and back),
+    /// or for a still a slow small sway and a blink every few seconds.
+    #[must_use]
+    pub fn pose_at(&self, k: usize, fps: f64) -> Pose {
+        let t = k as f64 / fps;
+        if !self.motion.is_empty() {
+            let n = self.motion.len();
+            if n == 1 {
+                return self.motion[0];
+            }
+            let j = ((t * self.motion_fps).round() as usize) % (2 * n - 2);
+            return self.motion[if j < n { j } else { 2 * n - 2 - j }];
+        }
+        let tau = std::f64::consts::TAU;
+        let s = |period: f64, phase: f64| (tau * t / period + phase).sin() as f32;
+        Pose {
+            dx: 0.004 * s(6.1, 0.5),
+            dy: 0.003 * s(4.3, 2.0),
+            droll: 0.007 * s(5.3, 0.0) + 0.003 * s(2.9, 1.0),
+            dscale: 0.0,
+            blink: still_blink(t),
+        }
+    }
+
+    /// The landmarks (then the anchors) of a frame with visual parameters `params` and `pose`.
+    ///
+    /// # Errors
+    /// [`EnrolError::Params`] for parameters the lip map does not take.
+    pub fn targets(&self, params: &[f32], pose: &Pose) -> Result<Vec<Point>> {
+        let d = self.map.displacement(params)?;
+        let mut pts = self.rest.clone();
+        for (p, d) in pts.iter_mut().zip(&d) {
+            let v = self.head.vector_to_image(*d);
+            p[0] += v[0];
+            p[1] += v[1];
+        }
+        let b = pose.blink.clamp(0.0, 1.0);
+        for &(u, l) in &EYE_PAIRS {
+            let (pu, pl) = (pts[u], pts[l]);
+            pts[u] = [pu[0] + b * (pl[0] - pu[0]), pu[1] + b * (pl[1] - pu[1])];
+        }
+        for p in pts.iter_mut().take(N_LANDMARKS) {
+            *p = pose.apply(&self.head, *p);
+        }
+        Ok(pts)
+    }
+
+    /// Output frame `k` at `fps` for visual parameters `params`.
+    ///
+    /// # Errors
+    /// As [`Self::targets`].
+    pub fn frame(&self, k: usize, fps: f64, params: &[f32]) -> Result<RgbImage> {
+        let pts = self.targets(params, &self.pose_at(k, fps))?;
+        let mut out = self.base.clone();
+        for t in &self.triangles {
+            let src = [self.rest[t[0]], self.rest[t[1]], self.rest[t[2]]];
+            let dst = [pts[t[0]], pts[t[1]], pts[t[2]]];
+            let moved = src
+                .iter()
+                .zip(&dst)
+                .any(|(a, b)| (a[0] - b[0]).abs() > 1e-3 || (a[1] - b[1]).abs() > 1e-3);
+            if moved {
+                warp_triangle(&self.base, &mut out, src, dst);
+            }
+        }
+        self.fill_mouth(&mut out, &pts);
+        Ok(out)
+    }
+
+    /// Paints the opening between the inner lips of `pts`.
+    fn fill_mouth(&self, out: &mut RgbImage, pts: &[Point]) {
+        let poly: Vec<Point> = INNER_LIP.iter().map(|&i| pts[i]).collect();
+        let (cl, cr) = (poly[0], poly[10]);
+        let len = (cr[0] - cl[0]).hypot(cr[1] - cl[1]);
+        if len < 1.0 {
+            return;
+        }
+        let ex = [(cr[0] - cl[0]) / len, (cr[1] - cl[1]) / len];
+        let ey = [-ex[1], ex[0]];
+        let mid = [(cl[0] + cr[0]) / 2.0, (cl[1] + cr[1]) / 2.0];
+        let uv = |p: Point| {
+            let (dx, dy) = (p[0] - mid[0], p[1] - mid[1]);
+            [dx * ex[0] + dy * ex[1], dx * ey[0] + dy * ey[1]]
+        };
+        let upper: Vec<Point> = poly[..=10].iter().map(|&p| uv(p)).collect();
+        let mut lower: Vec<Point> = poly[10..].iter().map(|&p| uv(p)).collect();
+        lower.push(uv(poly[0]));
+        lower.reverse();
+        let fw = self.head.width;
+        let half = len / 2.0;
+        let (w, h) = out.dimensions();
+        let x0 = poly
+            .iter()
+            .map(|p| p[0])
+            .fold(f32::INFINITY, f32::min)
+            .floor()
+            - 1.0;
+        let x1 = poly
+            .iter()
+            .map(|p| p[0])
+            .fold(f32::NEG_INFINITY, f32::max)
+            .ceil()
+            + 1.0;
+        let y0 = poly
+            .iter()
+            .map(|p| p[1])
+            .fold(f32::INFINITY, f32::min)
+            .floor()
+            - 1.0;
+        let y1 = poly
+            .iter()
+            .map(|p| p[1])
+            .fold(f32::NEG_INFINITY, f32::max)
+            .ceil()
+            + 1.0;
+        let clampx = |v: f32| v.clamp(0.0, w as f32 - 1.0) as u32;
+        let clampy = |v: f32| v.clamp(0.0, h as f32 - 1.0) as u32;
+        let widest = chain_span(&upper, &lower);
+        if widest < 0.3 {
+            return;
+        }
+        for y in clampy(y0)..=clampy(y1) {
+            for x in clampx(x0)..=clampx(x1) {
+                let p = [x as f32, y as f32];
+                let d = edge_distance(&poly, p);
+                let within = inside(&poly, p);
+                let alpha = if within { (d + 0.5).min(1.0) } else { 0.5 - d };
+                if alpha <= 0.0 {
+                    continue;
+                }
+                let q = uv(p);
+                let (vu, vl) = (chain_at(&upper, q[0]), chain_at(&lower, q[0]));
+                let open = (vl - vu).max(1e-3);
+                let t = ((q[1] - vu) / open).clamp(0.0, 1.0);
+                let s = (q[0] / half).clamp(-1.0, 1.0);
+                let c = match &self.inner {
+                    Some(m) => sample_inner(m, (s + 1.0) / 2.0, t),
+                    None => self.generic_inner(s, q[1] - vu, vl - q[1], open, widest, fw),
+                };
+                let px = out.get_pixel_mut(x, y);
+                for k in 0..3 {
+                    let v = f32::from(px.0[k]) + alpha * (c[k] - f32::from(px.0[k]));
+                    px.0[k] = v.round().clamp(0.0, 255.0) as u8;
+                }
+            }
+        }
+    }
+
+    /// A generic inner mouth at `s` across it (−1 to 1), `below_upper` and `above_lower`
+    /// pixels from the lips, the opening `open` here and `widest` at its widest.
+    fn generic_inner(
+        &self,
+        s: f32,
+        below_upper: f32,
+        above_lower: f32,
+        open: f32,
+        widest: f32,
+        fw: f32,
+    ) -> [f32; 3] {
+        let l = self.light;
+        let side = 1.0 - s.abs().powi(2);
+        let teeth_h = (0.04 * fw).min(0.55 * widest);
+        if s.abs() < 0.78 && below_upper < teeth_h {
+            // Upper teeth: lit from the front, shaded towards the corners and under the lip.
+            let shade = (0.55 + 0.45 * side) * (0.8 + 0.2 * (below_upper / teeth_h.max(1e-3)));
+            return [214.0 * l * shade, 208.0 * l * shade, 196.0 * l * shade];
+        }
+        if widest > 0.1 * fw && s.abs() < 0.55 && above_lower < 0.018 * fw {
+            let shade = 0.5 + 0.3 * side;
+            return [190.0 * l * shade, 184.0 * l * shade, 174.0 * l * shade];
+        }
+        let depth = (below_upper.min(above_lower) / (0.5 * open).max(1e-3)).clamp(0.0, 1.0);
+        if widest > 0.06 * fw && above_lower < 0.35 * open {
+            // The tongue, low in the mouth.
+            return [110.0 * l * side, 45.0 * l * side, 50.0 * l * side];
+        }
+        let dark = 1.0 - 0.5 * depth;
+        [60.0 * l * dark, 22.0 * l * dark, 26.0 * l * dark]
+    }
+
+    /// Renders `n_video` frames at `fps` from visual parameters at 100 Hz (row-major
+    /// `n100 × dim`) into `sink`, and finishes it. `tick(done, total)` after every batch.
+    ///
+    /// # Errors
+    /// [`EnrolError::Params`] for parameters of the wrong size; the sink's errors (the output
+    /// is then left unfinished, so its temporary file goes with it).
+    pub fn render(
+        &self,
+        v100: &[f32],
+        n100: usize,
+        fps: f64,
+        n_video: usize,
+        sink: &mut dyn FrameSink,
+        tick: &(dyn Fn(u64, u64) + Sync),
+    ) -> Result<WriteSummary> {
+        let dim = self.map.dim;
+        if n100 == 0 || v100.len() != n100 * dim || n_video == 0 {
+            return Err(EnrolError::Params(format!(
+                "{} values for {n100} frames of {dim}, {n_video} video frames",
+                v100.len()
+            )));
+        }
+        for start in (0..n_video).step_by(BATCH) {
+            let end = (start + BATCH).min(n_video);
+            let frames: Vec<RgbImage> = (start..end)
+                .into_par_iter()
+                .map(|k| self.frame(k, fps, &params_at(v100, n100, dim, k, fps)))
+                .collect::<Result<_>>()?;
+            for f in &frames {
+                sink.push(f)?;
+            }
+            tick(end as u64, n_video as u64);
+        }
+        Ok(sink.finish()?)
+    }
+}
+
+/// The parameters of video frame `k` (at `k / fps` s) from the 100 Hz sequence, interpolated.
+#[must_use]
+pub fn params_at(v100: &[f32], n100: usize, dim: usize, k: usize, fps: f64) -> Vec<f32> {
+    let t = k as f64 * 100.0 / fps;
+    let t0 = (t.floor() as usize).min(n100.saturating_sub(1));
+    let t1 = (t0 + 1).min(n100.saturating_sub(1));
+    let a = if t1 == t0 {
+        0.0
+    } else {
+        (t - t0 as f64) as f32
+    };
+    (0..dim)
+        .map(|d| (1.0 - a) * v100[t0 * dim + d] + a * v100[t1 * dim + d])
+        .collect()
+}
+
+/// A still's blinks: one every 2.6–4.8 s (a fixed pseudo-random sequence), each 0.24 s.
+fn still_blink(t: f64) -> f32 {
+    const LENGTH: f64 = 0.24;
+    let mut at = 1.3;
+    let mut state: u32 = 0x9e37_79b9;
+    while at <= t {
+        if t < at + LENGTH {
+            return ((t - at) / LENGTH * std::f64::consts::PI).sin() as f32;
+        }
+        state = state.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        at += 2.6 + 2.2 * f64::from(state >> 8) / f64::from(1u32 << 24);
+    }
+    0.0
+}
+
+/// The `v` of a chain of `(u, v)` points (ordered by `u`) at `u`, linearly between its points.
+fn chain_at(chain: &[Point], u: f32) -> f32 {
+    if u <= chain[0][0] {
+        return chain[0][1];
+    }
+    for w in chain.windows(2) {
+        if u <= w[1][0] {
+            let span = w[1][0] - w[0][0];
+            let t = if span > 1e-6 {
+                (u - w[0][0]) / span
+            } else {
+                0.0
+            };
+            return w[0][1] + t * (w[1][1] - w[0][1]);
+        }
+    }
+    chain[chain.len() - 1][1]
+}
+
+/// The opening at its widest: the largest lower-minus-upper over the upper chain's points.
+fn chain_span(upper: &[Point], lower: &[Point]) -> f32 {
+    upper
+        .iter()
+        .map(|p| chain_at(lower, p[0]) - p[1])
+        .fold(0.0, f32::max)
+}
+
+fn sample_inner(m: &InnerMouth, s: f32, t: f32) -> [f32; 3] {
+    let x = (s * m.width as f32 - 0.5).clamp(0.0, m.width as f32 - 1.0);
+    let y = (t * m.height as f32 - 0.5).clamp(0.0, m.height as f32 - 1.0);
+    let (x0, y0) = (x.floor() as usize, y.floor() as usize);
+    let (x1, y1) = (
+        (x0 + 1).min(m.width as usize - 1),
+        (y0 + 1).min(m.height as usize - 1),
+    );
+    let (fx, fy) = (x - x0 as f32, y - y0 as f32);
+    let at = |x: usize, y: usize, k: usize| f32::from(m.rgb[(y * m.width as usize + x) * 3 + k]);
+    let mut c = [0f32; 3];
+    for (k, v) in c.iter_mut().enumerate() {
+        let top = at(x0, y0, k) + fx * (at(x1, y0, k) - at(x0, y0, k));
+        let bot = at(x0, y1, k) + fx * (at(x1, y1, k) - at(x0, y1, k));
+        *v = top + fy * (bot - top);
+    }
+    c
+}
+
+/// The median luminance of the cheeks (discs round landmarks 50 and 280, a twentieth of the
+/// face width across).
+fn skin_luminance(img: &RgbImage, p: &[Point]) -> f32 {
+    let r = HeadFrame::of(p).map_or(3.0, |h| (h.width / 20.0).max(2.0));
+    let mut lum = Vec::new();
+    for &i in &[50usize, 280] {
+        let c = p[i];
+        let (x0, x1) = ((c[0] - r).floor() as i64, (c[0] + r).ceil() as i64);
+        let (y0, y1) = ((c[1] - r).floor() as i64, (c[1] + r).ceil() as i64);
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                if x < 0 || y < 0 || x >= i64::from(img.width()) || y >= i64::from(img.height()) {
+                    continue;
+                }
+                let px = img.get_pixel(x as u32, y as u32).0;
+                lum.push((f32::from(px[0]) + f32::from(px[1]) + f32::from(px[2])) / 3.0);
+            }
+        }
+    }
+    if lum.is_empty() {
+        return 160.0;
+    }
+    lum.sort_by(f32::total_cmp);
+    lum[lum.len() / 2]
+}
+
+/// Copies the triangle `src` of `base` onto the triangle `dst` of `out` (every pixel of `dst`
+/// sampled at the point of `src` with the same barycentric coordinates).
+fn warp_triangle(base: &RgbImage, out: &mut RgbImage, src: [Point; 3], dst: [Point; 3]) {
+    let [a, b, c] = dst;
+    let det = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+    if det.abs() < 1e-6 {
+        return;
+    }
+    let (w, h) = out.dimensions();
+    let xmin = a[0].min(b[0]).min(c[0]).floor().max(0.0) as i64;
+    let xmax = a[0].max(b[0]).max(c[0]).ceil().min(w as f32 - 1.0) as i64;
+    let ymin = a[1].min(b[1]).min(c[1]).floor().max(0.0) as i64;
+    let ymax = a[1].max(b[1]).max(c[1]).ceil().min(h as f32 - 1.0) as i64;
+    const EPS: f32 = -1e-4;
+    for y in ymin..=ymax {
+        for x in xmin..=xmax {
+            let (px, py) = (x as f32, y as f32);
+            let l1 = ((px - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (py - a[1])) / det;
+            let l2 = ((b[0] - a[0]) * (py - a[1]) - (px - a[0]) * (b[1] - a[1])) / det;
+            let l0 = 1.0 - l1 - l2;
+            if l0 < EPS || l1 < EPS || l2 < EPS {
+                continue;
+            }
+            let s = [
+                l0 * src[0][0] + l1 * src[1][0] + l2 * src[2][0],
+                l0 * src[0][1] + l1 * src[1][1] + l2 * src[2][1],
+            ];
+            out.put_pixel(x as u32, y as u32, image::Rgb(bilinear(base, s)));
+        }
+    }
+}
