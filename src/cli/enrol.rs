@@ -16,7 +16,7 @@ pub struct EnrolArgs {
     /// The face file to write.
     #[arg(short, long)]
     pub output: PathBuf,
-    /// For a video: use only its first N frames.
+    /// For a video: use only its first N frames (1: its first frame as a still).
     #[arg(long, value_name = "N")]
     pub frames: Option<usize>,
 }
@@ -45,7 +45,12 @@ pub fn run(args: &EnrolArgs) -> Result<()> {
         if v.frames.is_empty() {
             bail!("{what}: the video has no frames");
         }
-        enrol_video(&mesh, &v.frames, v.fps, &what)?
+        if v.frames.len() == 1 {
+            // One frame has no motion of its own: a still, with the still's sway and blinks.
+            enrol_image(&mesh, &v.frames[0], &what)?
+        } else {
+            enrol_video(&mesh, &v.frames, v.fps, &what)?
+        }
     } else {
         if args.frames.is_some() {
             bail!("--frames is for a video; {what} is read as a still image");
