@@ -124,10 +124,19 @@ impl Face {
 
 /// An enrolled face file's renderer, `None` when `path` is not a face file (by its header).
 fn enrolled_face(path: &Path) -> Result<Option<mouthsync_enrol::Renderer>> {
-    let bytes = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
-    if !mouthsync_enrol::EnrolledFace::is_face_file(&bytes) {
+    let mut header = Vec::new();
+    std::io::Read::read_to_end(
+        &mut std::io::Read::take(
+            std::fs::File::open(path).with_context(|| format!("reading {}", path.display()))?,
+            mouthsync_files::blob::HEADER as u64,
+        ),
+        &mut header,
+    )
+    .with_context(|| format!("reading {}", path.display()))?;
+    if !mouthsync_enrol::EnrolledFace::is_face_file(&header) {
         return Ok(None);
     }
+    let bytes = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
     let face = mouthsync_enrol::EnrolledFace::from_bytes(&bytes, path)?;
     let map = mouthsync_enrol::LipMap::bundled().context("the bundled lip map")?;
     Ok(Some(mouthsync_enrol::Renderer::new(&face, map)?))
