@@ -46,6 +46,9 @@ pub enum EnrolError {
     /// Decoding a video failed.
     #[error("{0}")]
     Video(#[from] mouthsync_video::VideoError),
+    /// The encoder thread stopped without an error of its own.
+    #[error("render: {0}")]
+    Stopped(String),
     /// Writing the video failed.
     #[error("render: {0}")]
     Render(#[from] mouthsync_render::RenderError),

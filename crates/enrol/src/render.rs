@@ -298,11 +298,11 @@ impl Renderer {
     ) -> [f32; 3] {
         let l = self.light;
         let side = 1.0 - s.abs().powi(2);
-        let teeth_h = (0.04 * fw).min(0.55 * widest);
+        let teeth_h = (0.035 * fw).min(0.5 * widest);
         if s.abs() < 0.78 && below_upper < teeth_h {
             // Upper teeth: lit from the front, shaded towards the corners and under the lip.
             let shade = (0.55 + 0.45 * side) * (0.8 + 0.2 * (below_upper / teeth_h.max(1e-3)));
-            return [214.0 * l * shade, 208.0 * l * shade, 196.0 * l * shade];
+            return [196.0 * l * shade, 190.0 * l * shade, 178.0 * l * shade];
         }
         if widest > 0.1 * fw && s.abs() < 0.55 && above_lower < 0.018 * fw {
             let shade = 0.5 + 0.3 * side;
@@ -339,18 +339,48 @@ impl Renderer {
                 v100.len()
             )));
         }
-        for start in (0..n_video).step_by(BATCH) {
-            let end = (start + BATCH).min(n_video);
-            let frames: Vec<RgbImage> = (start..end)
-                .into_par_iter()
-                .map(|k| self.frame(k, fps, &params_at(v100, n100, dim, k, fps)))
-                .collect::<Result<_>>()?;
-            for f in &frames {
-                sink.push(f)?;
-            }
-            tick(end as u64, n_video as u64);
-        }
-        Ok(sink.finish()?)
+        // The encoder runs on a thread of its own, a batch behind the frames (made on the pool),
+        // and finishes the output only once every batch has come (`None`): after a failed batch
+        // the sink is left unfinished and its temporary file goes with it.
+        let (to_encoder, batches) = std::sync::mpsc::sync_channel::<Option<Vec<RgbImage>>>(0);
+        std::thread::scope(|scope| -> Result<WriteSummary> {
+            let encoder = scope.spawn(move || -> Result<Option<WriteSummary>> {
+                for batch in batches {
+                    let Some(frames) = batch else {
+                        return Ok(Some(sink.finish()?));
+                    };
+                    for f in &frames {
+                        sink.push(f)?;
+                    }
+                }
+                Ok(None)
+            });
+            let made = (|| -> Result<()> {
+                for start in (0..n_video).step_by(BATCH) {
+                    let end = (start + BATCH).min(n_video);
+                    let frames: Vec<RgbImage> = (start..end)
+                        .into_par_iter()
+                        .map(|k| self.frame(k, fps, &params_at(v100, n100, dim, k, fps)))
+                        .collect::<Result<_>>()?;
+                    if to_encoder.send(Some(frames)).is_err() {
+                        // The encoder stopped on an error, which its join returns.
+                        return Ok(());
+                    }
+                    tick(end as u64, n_video as u64);
+                }
+                // A send error here too means the encoder's own error, returned by its join.
+                let _ = to_encoder.send(None);
+                Ok(())
+            })();
+            drop(to_encoder);
+            let encoded = encoder
+                .join()
+                .map_err(|_| EnrolError::Stopped("the encoder thread panicked".into()))?;
+            made?;
+            encoded?.ok_or_else(|| {
+                EnrolError::Stopped("the encoder stopped before the last frame".into())
+            })
+        })
     }
 }
 
