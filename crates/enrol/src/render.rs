@@ -17,7 +17,7 @@ use mouthsync_render::{FrameSink, WriteSummary};
 use rayon::prelude::*;
 
 /// The anchor ring lies this many times further from the face's centre than the oval.
-const ANCHOR_SCALE: f32 = 1.35;
+const ANCHOR_SCALE: f32 = 1.25;
 
 /// Frames made at a time (in parallel) before they go to the sink.
 const BATCH: usize = 32;
@@ -488,33 +488,77 @@ fn skin_luminance(img: &RgbImage, p: &[Point]) -> f32 {
 }
 
 /// Copies the triangle `src` of `base` onto the triangle `dst` of `out` (every pixel of `dst`
-/// sampled at the point of `src` with the same barycentric coordinates).
+/// sampled at the point of `src` with the same barycentric coordinates: one affine map), row by
+/// row over the pixels whose centres lie in `dst` (edges included, so neighbours leave no gap).
 fn warp_triangle(base: &RgbImage, out: &mut RgbImage, src: [Point; 3], dst: [Point; 3]) {
     let [a, b, c] = dst;
     let det = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
     if det.abs() < 1e-6 {
         return;
     }
-    let (w, h) = out.dimensions();
-    let xmin = a[0].min(b[0]).min(c[0]).floor().max(0.0) as i64;
-    let xmax = a[0].max(b[0]).max(c[0]).ceil().min(w as f32 - 1.0) as i64;
-    let ymin = a[1].min(b[1]).min(c[1]).floor().max(0.0) as i64;
-    let ymax = a[1].max(b[1]).max(c[1]).ceil().min(h as f32 - 1.0) as i64;
-    const EPS: f32 = -1e-4;
-    for y in ymin..=ymax {
-        for x in xmin..=xmax {
-            let (px, py) = (x as f32, y as f32);
-            let l1 = ((px - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (py - a[1])) / det;
-            let l2 = ((b[0] - a[0]) * (py - a[1]) - (px - a[0]) * (b[1] - a[1])) / det;
-            let l0 = 1.0 - l1 - l2;
-            if l0 < EPS || l1 < EPS || l2 < EPS {
+    // Barycentric l1, l2 as affine functions of (x, y), then the source point as one too.
+    let l1 = [(c[1] - a[1]) / det, -(c[0] - a[0]) / det];
+    let l2 = [-(b[1] - a[1]) / det, (b[0] - a[0]) / det];
+    let (e1, e2) = (
+        [src[1][0] - src[0][0], src[1][1] - src[0][1]],
+        [src[2][0] - src[0][0], src[2][1] - src[0][1]],
+    );
+    let sx = [e1[0] * l1[0] + e2[0] * l2[0], e1[0] * l1[1] + e2[0] * l2[1]];
+    let sy = [e1[1] * l1[0] + e2[1] * l2[0], e1[1] * l1[1] + e2[1] * l2[1]];
+    let (w, h) = (out.width() as usize, out.height() as usize);
+    let ymin = a[1].min(b[1]).min(c[1]).ceil().max(0.0) as usize;
+    let ymax = a[1].max(b[1]).max(c[1]).floor().min(h as f32 - 1.0);
+    if ymax < 0.0 {
+        return;
+    }
+    let (bw, bh) = (base.width() as usize, base.height() as usize);
+    let (braw, oraw) = (base.as_raw(), &mut **out);
+    const EPS: f32 = 1e-3;
+    for y in ymin..=ymax as usize {
+        let py = y as f32;
+        let (mut x0, mut x1) = (f32::INFINITY, f32::NEG_INFINITY);
+        for (p, q) in [(a, b), (b, c), (c, a)] {
+            let (lo, hi) = if p[1] <= q[1] { (p, q) } else { (q, p) };
+            if py < lo[1] - EPS || py > hi[1] + EPS {
                 continue;
             }
-            let s = [
-                l0 * src[0][0] + l1 * src[1][0] + l2 * src[2][0],
-                l0 * src[0][1] + l1 * src[1][1] + l2 * src[2][1],
-            ];
-            out.put_pixel(x as u32, y as u32, image::Rgb(bilinear(base, s)));
+            if hi[1] - lo[1] < 1e-6 {
+                x0 = x0.min(lo[0].min(hi[0]));
+                x1 = x1.max(lo[0].max(hi[0]));
+            } else {
+                let t = ((py - lo[1]) / (hi[1] - lo[1])).clamp(0.0, 1.0);
+                let x = lo[0] + t * (hi[0] - lo[0]);
+                x0 = x0.min(x);
+                x1 = x1.max(x);
+            }
+        }
+        if x0 > x1 {
+            continue;
+        }
+        let xa = (x0 - EPS).ceil().max(0.0) as usize;
+        let xb = (x1 + EPS).floor().min(w as f32 - 1.0);
+        if xb < 0.0 {
+            continue;
+        }
+        let (dy0, dx0) = (py - a[1], -a[0]);
+        for x in xa..=xb as usize {
+            let dx = x as f32 + dx0;
+            let qx = (src[0][0] + sx[0] * dx + sx[1] * dy0).clamp(0.0, (bw - 1) as f32);
+            let qy = (src[0][1] + sy[0] * dx + sy[1] * dy0).clamp(0.0, (bh - 1) as f32);
+            let (ix, iy) = (qx as usize, qy as usize);
+            let (fx, fy) = (qx - ix as f32, qy - iy as f32);
+            let i00 = (iy * bw + ix) * 3;
+            let right = if ix + 1 < bw { 3 } else { 0 };
+            let down = if iy + 1 < bh { 3 * bw } else { 0 };
+            let o = (y * w + x) * 3;
+            let px = &braw[i00..=i00 + right + down + 2];
+            for k in 0..3 {
+                let (p00, p10) = (f32::from(px[k]), f32::from(px[k + right]));
+                let (p01, p11) = (f32::from(px[k + down]), f32::from(px[k + right + down]));
+                let top = p00 + fx * (p10 - p00);
+                let bot = p01 + fx * (p11 - p01);
+                oraw[o + k] = (top + fy * (bot - top) + 0.5) as u8;
+            }
         }
     }
 }
