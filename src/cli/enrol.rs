@@ -3,7 +3,7 @@
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use mouthsync_enrol::{enrol_image, enrol_video};
+use mouthsync_enrol::{enrol_image, enrol_video_file};
 use mouthsync_facemesh::FaceMesh;
 use mouthsync_files::note;
 use std::path::PathBuf;
@@ -34,22 +34,19 @@ pub fn run(args: &EnrolArgs) -> Result<()> {
     let mesh = FaceMesh::load_bundled().context("the bundled face mesh")?;
     let what = args.input.display().to_string();
     let face = if is_video(&args.input) {
-        let mut v =
-            mouthsync_video::decode_mp4(&args.input).with_context(|| format!("reading {what}"))?;
-        if let Some(n) = args.frames {
-            if n == 0 {
-                bail!("--frames must be at least 1");
-            }
-            v.frames.truncate(n);
+        if args.frames == Some(0) {
+            bail!("--frames must be at least 1");
         }
-        if v.frames.is_empty() {
-            bail!("{what}: the video has no frames");
-        }
-        if v.frames.len() == 1 {
+        if args.frames == Some(1) {
             // One frame has no motion of its own: a still, with the still's sway and blinks.
-            enrol_image(&mesh, &v.frames[0], &what)?
+            let first = mouthsync_video::VideoReader::open(&args.input)
+                .with_context(|| format!("reading {what}"))?
+                .next()
+                .with_context(|| format!("{what}: the video has no frames"))?
+                .with_context(|| format!("reading {what}"))?;
+            enrol_image(&mesh, &first, &what)?
         } else {
-            enrol_video(&mesh, &v.frames, v.fps, &what)?
+            enrol_video_file(&mesh, &args.input, args.frames, &what)?
         }
     } else {
         if args.frames.is_some() {

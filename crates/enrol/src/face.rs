@@ -283,27 +283,33 @@ fn inner_mouth(img: &RgbImage, p: &[Point]) -> InnerMouth {
     }
 }
 
-/// Enrols a video: the base is the frame whose mouth is most nearly closed (eyes open), the
-/// motion is every frame's head pose and eye closure relative to it, and the inner mouth comes
-/// from the most open frame when the mouth opens far enough.
-///
-/// # Errors
-/// [`EnrolError::NoFace`] when no frame has a face, [`EnrolError::FaceTooSmall`].
-pub fn enrol_video(
-    mesh: &FaceMesh,
-    frames: &[RgbImage],
-    fps: f64,
-    what: &str,
-) -> Result<EnrolledFace> {
-    let track = mesh.track(frames)?;
-    let found: Vec<Option<(Vec<Point>, HeadFrame)>> = track
+/// A tracked frame: its landmarks and head frame, `None` where the face was lost.
+type Found = Option<(Vec<Point>, HeadFrame)>;
+
+fn found_of(track: &[mouthsync_facemesh::FaceFrame]) -> Vec<Found> {
+    track
         .iter()
         .map(|f| {
             let p = xy(f.landmarks.as_ref()?);
             let h = HeadFrame::of(&p)?;
             Some((p, h))
         })
-        .collect();
+        .collect()
+}
+
+/// What a tracked video gives: its base frame (index), every frame's pose relative to it, and
+/// the frame whose inside of the mouth to take.
+struct VideoPlan {
+    base: usize,
+    motion: Vec<Pose>,
+    open: Option<usize>,
+}
+
+/// The base is the frame whose mouth is most nearly closed among those with the eyes at least
+/// nearly as open as usual; the motion is every frame's head pose and eye closure relative to it
+/// (a lost frame keeps the last pose); the inner mouth comes from the most open frame when the
+/// mouth opens far enough.
+fn plan_video(found: &[Found], what: &str) -> Result<VideoPlan> {
     let mut eyes: Vec<f32> = found
         .iter()
         .flatten()
@@ -314,7 +320,6 @@ pub fn enrol_video(
     }
     eyes.sort_by(f32::total_cmp);
     let eyes_open = eyes[eyes.len() * 3 / 4];
-    // The base: the most closed mouth among frames with the eyes at least nearly as open as usual.
     let base = found
         .iter()
         .enumerate()
@@ -323,13 +328,14 @@ pub fn enrol_video(
         .min_by(|a, b| mouth_opening(a.1, a.2).total_cmp(&mouth_opening(b.1, b.2)))
         .map(|(k, _, _)| k)
         .ok_or_else(|| EnrolError::NoFace(what.into()))?;
-    let (base_p, base_h) = found[base]
-        .clone()
+    let base_h = found[base]
+        .as_ref()
+        .map(|(_, h)| *h)
         .ok_or_else(|| EnrolError::NoFace(what.into()))?;
     check_width(what, &base_h)?;
-    let mut motion = Vec::with_capacity(frames.len());
+    let mut motion = Vec::with_capacity(found.len());
     let mut last = Pose::default();
-    for f in &found {
+    for f in found {
         if let Some((p, h)) = f {
             let o = base_h.to_head(h.origin);
             last = Pose {
@@ -346,22 +352,114 @@ pub fn enrol_video(
         .iter()
         .enumerate()
         .filter_map(|(k, f)| f.as_ref().map(|(p, h)| (k, mouth_opening(p, h))))
-        .max_by(|a, b| a.1.total_cmp(&b.1));
-    let inner = match open {
-        Some((k, o)) if o >= OPEN_ENOUGH => {
-            found[k].as_ref().map(|(p, _)| inner_mouth(&frames[k], p))
-        }
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .and_then(|(k, o)| (o >= OPEN_ENOUGH).then_some(k));
+    Ok(VideoPlan { base, motion, open })
+}
+
+fn face_of_video(
+    plan: VideoPlan,
+    found: &[Found],
+    base: &RgbImage,
+    open: Option<&RgbImage>,
+    fps: f64,
+    what: &str,
+) -> Result<EnrolledFace> {
+    let landmarks = found[plan.base]
+        .as_ref()
+        .map(|(p, _)| p.clone())
+        .ok_or_else(|| EnrolError::NoFace(what.into()))?;
+    let inner = match (plan.open, open) {
+        (Some(k), Some(img)) => found[k].as_ref().map(|(p, _)| inner_mouth(img, p)),
         _ => None,
     };
-    let img = &frames[base];
     Ok(EnrolledFace {
-        width: img.width(),
-        height: img.height(),
-        png: png_of(img)?,
-        landmarks: base_p,
+        width: base.width(),
+        height: base.height(),
+        png: png_of(base)?,
+        landmarks,
         fps,
-        motion,
+        motion: plan.motion,
         inner_mouth: inner,
         source: what.into(),
     })
+}
+
+/// Enrols a video held in memory ([`enrol_video_file`] reads one from a file in bounded memory):
+/// the base is its most closed-mouthed frame with the eyes open, the motion every frame's head
+/// pose and eye closure relative to it, the inner mouth from the most open frame when the mouth
+/// opens far enough.
+///
+/// # Errors
+/// [`EnrolError::NoFace`] when no frame has a face, [`EnrolError::FaceTooSmall`].
+pub fn enrol_video(
+    mesh: &FaceMesh,
+    frames: &[RgbImage],
+    fps: f64,
+    what: &str,
+) -> Result<EnrolledFace> {
+    let found = found_of(&mesh.track(frames)?);
+    let plan = plan_video(&found, what)?;
+    let base = &frames[plan.base];
+    let open = plan.open.map(|k| &frames[k]);
+    face_of_video(plan, &found, base, open, fps, what)
+}
+
+/// Frames tracked at a time by [`enrol_video_file`] (the tracker detects afresh at each).
+const CHUNK: usize = 250;
+
+/// [`enrol_video`] of the first `max_frames` frames (all by default) of an MP4, read twice and
+/// never whole: the mesh is tracked through it [`CHUNK`] frames at a time, then the two frames
+/// it needs are decoded again.
+///
+/// # Errors
+/// [`EnrolError::Video`] for a file that does not decode; as [`enrol_video`].
+pub fn enrol_video_file(
+    mesh: &FaceMesh,
+    path: &Path,
+    max_frames: Option<usize>,
+    what: &str,
+) -> Result<EnrolledFace> {
+    let limit = max_frames.unwrap_or(usize::MAX);
+    let reader = mouthsync_video::VideoReader::open(path)?;
+    let fps = reader.fps();
+    let mut found = Vec::new();
+    let mut chunk = Vec::with_capacity(CHUNK);
+    let mut size = None;
+    for frame in reader.take(limit) {
+        let frame = frame?;
+        if *size.get_or_insert(frame.dimensions()) != frame.dimensions() {
+            return Err(EnrolError::Video(mouthsync_video::VideoError::ZeroSize {
+                width: frame.width(),
+                height: frame.height(),
+            }));
+        }
+        chunk.push(frame);
+        if chunk.len() == CHUNK {
+            found.extend(found_of(&mesh.track(&chunk)?));
+            chunk.clear();
+        }
+    }
+    found.extend(found_of(&mesh.track(&chunk)?));
+    drop(chunk);
+    if found.is_empty() {
+        return Err(EnrolError::Video(mouthsync_video::VideoError::NoFrames));
+    }
+    let plan = plan_video(&found, what)?;
+    let (mut base, mut open) = (None, None);
+    for (k, frame) in mouthsync_video::VideoReader::open(path)?
+        .take(found.len())
+        .enumerate()
+    {
+        if k == plan.base {
+            base = Some(frame?);
+        } else if Some(k) == plan.open {
+            open = Some(frame?);
+        }
+    }
+    let base = base.ok_or_else(|| EnrolError::NoFace(what.into()))?;
+    if Some(plan.base) == plan.open {
+        open = Some(base.clone());
+    }
+    face_of_video(plan, &found, &base, open.as_ref(), fps, what)
 }

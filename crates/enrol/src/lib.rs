@@ -28,7 +28,7 @@ pub mod render;
 pub mod topology;
 
 pub use error::{EnrolError, Result};
-pub use face::{enrol_image, enrol_video, EnrolledFace, FACE_KIND};
+pub use face::{enrol_image, enrol_video, enrol_video_file, EnrolledFace, FACE_KIND};
 pub use lipmap::LipMap;
 pub use render::Renderer;
 

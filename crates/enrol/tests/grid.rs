@@ -5,7 +5,9 @@ use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use image::{Rgb, RgbImage};
-use mouthsync_enrol::{enrol_image, enrol_video, EnrolError, EnrolledFace, LipMap, Renderer};
+use mouthsync_enrol::{
+    enrol_image, enrol_video, enrol_video_file, EnrolError, EnrolledFace, LipMap, Renderer,
+};
 use mouthsync_facemesh::FaceMesh;
 use mouthsync_render::output::FrameBuffer;
 
@@ -161,4 +163,10 @@ fn a_video_gives_its_own_motion_and_the_inside_of_its_open_mouth() {
     let moved = face.motion.iter().any(|p| p.dx.abs() + p.dy.abs() > 1e-3);
     assert!(moved);
     assert!(r.frame(10, 25.0, &LipMap::bundled().unwrap().rest).is_ok());
+    // Read from the file in bounded memory, the same face.
+    let path = corpus().join("grid-faces-dev/video/s25_bbwx8n.mp4");
+    let streamed = enrol_video_file(mesh(), &path, None, "s25").unwrap();
+    assert_eq!(streamed, face);
+    let first_40 = enrol_video_file(mesh(), &path, Some(40), "s25").unwrap();
+    assert_eq!(first_40.motion.len(), 40);
 }
