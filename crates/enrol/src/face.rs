@@ -343,7 +343,9 @@ fn plan_video(found: &[Found], what: &str) -> Result<VideoPlan> {
                 dy: o[1],
                 droll: h.roll - base_h.roll,
                 dscale: h.width / base_h.width - 1.0,
-                blink: (1.0 - eye_opening(p, h) / eyes_open).clamp(0.0, 1.0),
+                // Eyes within 15 % of their usual opening are open: the landmarks' own jitter
+                // would otherwise flicker the lids.
+                blink: ((0.85 - eye_opening(p, h) / eyes_open) / 0.85).clamp(0.0, 1.0),
             };
         }
         motion.push(last);
