@@ -34,8 +34,6 @@ fn parse_warp(s: &str) -> std::result::Result<mouthsync::speaker::WarpChoice, St
 enum Command {
     /// Speech in, a talking-face video out (MP4 with the speech as AAC; or GIF, or PNG frames).
     Animate(cli::animate::AnimateArgs),
-    /// A still portrait or a short video of anyone → a face file that `animate --face` drives.
-    Enrol(cli::enrol::EnrolArgs),
     /// Audio → HTK MFCC_0_D_A at 100 Hz: one frame a row, 39 comma-separated numbers.
     #[command(display_order = 8)]
     Features(cli::features::FeaturesArgs),
@@ -68,6 +66,8 @@ enum Command {
     /// input (FLAC, MP3, Ogg, MP4/M4A, …) is refused: decode it first, e.g. `ffmpeg -i IN -f
     /// wav - | mouthsync stream`. Each line is a `tracks` frame.
     Stream(cli::stream::StreamArgs),
+    /// A still portrait or a short video of anyone → a face file that `animate --face` drives.
+    Enrol(cli::enrol::EnrolArgs),
     /// Scores cues against the real mouths of a GRID-layout corpus.
     ///
     /// The correlation of the cues' openness with the video's mouth opening, against
