@@ -346,15 +346,24 @@ impl AnimatePlan {
             total,
             sound.duration / total.max(1e-9)
         );
-        note!(
-            "stages: decode {:.3} s, features {:.3} s, inversion {:.3} s, mouths {:.3} s, compositing {:.3} s, encoding {:.3} s",
-            times.decode.as_secs_f64(),
-            times.features.as_secs_f64(),
-            times.inversion.as_secs_f64(),
-            times.mouths.as_secs_f64(),
-            times.composite.as_secs_f64(),
-            times.encode.as_secs_f64()
-        );
+        match &self.face {
+            Face::Composited(_) => note!(
+                "stages: decode {:.3} s, features {:.3} s, inversion {:.3} s, mouths {:.3} s, compositing {:.3} s, encoding {:.3} s",
+                times.decode.as_secs_f64(),
+                times.features.as_secs_f64(),
+                times.inversion.as_secs_f64(),
+                times.mouths.as_secs_f64(),
+                times.composite.as_secs_f64(),
+                times.encode.as_secs_f64()
+            ),
+            Face::Enrolled(_) => note!(
+                "stages: decode {:.3} s, features {:.3} s, inversion {:.3} s, the enrolled face and encoding {:.3} s",
+                times.decode.as_secs_f64(),
+                times.features.as_secs_f64(),
+                times.inversion.as_secs_f64(),
+                times.composite.as_secs_f64()
+            ),
+        }
         if let Some(w) = times.warp {
             note!(
                 "speaker normalisation: {}, warp {w:.2}",
