@@ -562,3 +562,40 @@ fn warp_triangle(base: &RgbImage, out: &mut RgbImage, src: [Point; 3], dst: [Poi
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_triangle_warped_onto_itself_is_copied_and_a_shifted_one_moves_its_pixels() {
+        let base = RgbImage::from_fn(40, 30, |x, y| {
+            image::Rgb([(x * 6) as u8, (y * 8) as u8, 77])
+        });
+        let tri = [[2.0, 2.0], [30.0, 4.0], [10.0, 25.0]];
+        let mut out = RgbImage::new(40, 30);
+        warp_triangle(&base, &mut out, tri, tri);
+        assert_eq!(out.get_pixel(12, 10), base.get_pixel(12, 10));
+        // Outside the triangle nothing is written.
+        assert_eq!(out.get_pixel(38, 28).0, [0, 0, 0]);
+        // The same triangle drawn 3 px to the right: pixel (15, 10) shows the source's (12, 10).
+        let moved = tri.map(|p| [p[0] + 3.0, p[1]]);
+        let mut out = RgbImage::new(40, 30);
+        warp_triangle(&base, &mut out, tri, moved);
+        assert_eq!(out.get_pixel(15, 10), base.get_pixel(12, 10));
+    }
+
+    #[test]
+    fn a_still_blinks_now_and_then_and_briefly() {
+        assert_eq!(still_blink(0.5), 0.0);
+        assert!(still_blink(1.3 + 0.12) > 0.99);
+        let closed = (0..1000)
+            .filter(|&k| still_blink(f64::from(k) * 0.02) > 0.5)
+            .count();
+        // 20 s: four to eight blinks of about 0.08 s each above half closure.
+        assert!(
+            (20..=60).contains(&closed),
+            "{closed} frames of 20 ms closed"
+        );
+    }
+}
