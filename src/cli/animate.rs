@@ -109,8 +109,8 @@ pub fn run(args: AnimateArgs, warp: WarpChoice) -> Result<()> {
 /// The face a run draws: the bundled kind (a base clip with mouths pasted by the compositor), or
 /// a face enrolled from anyone's photo or video.
 enum Face {
-    Composited(Compositor),
-    Enrolled(mouthsync_enrol::Renderer),
+    Composited(Box<Compositor>),
+    Enrolled(Box<mouthsync_enrol::Renderer>),
 }
 
 impl Face {
@@ -210,8 +210,8 @@ impl AnimatePlan {
         Ok(Self {
             synth: model.synth()?,
             face: match (enrolled, face) {
-                (Some(r), _) => Face::Enrolled(r),
-                (None, Some(assets)) => Face::Composited(opts.compositor(&assets)?),
+                (Some(r), _) => Face::Enrolled(Box::new(r)),
+                (None, Some(assets)) => Face::Composited(Box::new(opts.compositor(&assets)?)),
                 (None, None) => bail!("no face to draw"),
             },
             model,

@@ -42,12 +42,13 @@ fn read_rows(path: &Path) -> Result<BTreeMap<String, Vec<Row>>, Box<dyn std::err
     Ok(out)
 }
 
+type Error = Box<dyn std::error::Error + Send + Sync>;
+
+/// Per utterance, per frame: the landmarks in head units (x0, y0, …), `None` where lost.
+type Tracked = BTreeMap<String, Vec<Option<Vec<f32>>>>;
+
 /// Per frame of every utterance: the landmarks in head units (x0, y0, …) or `None` where lost.
-fn landmarks(
-    corpus: &Path,
-    ids: &[String],
-    mesh: &FaceMesh,
-) -> Result<BTreeMap<String, Vec<Option<Vec<f32>>>>, Box<dyn std::error::Error + Send + Sync>> {
+fn landmarks(corpus: &Path, ids: &[String], mesh: &FaceMesh) -> Result<Tracked, Error> {
     let all: Vec<(String, Vec<Option<Vec<f32>>>)> = ids
         .par_iter()
         .map(|id| {
@@ -67,17 +68,14 @@ fn landmarks(
                     Some(p.iter().flat_map(|&q| h.to_head(q)).collect())
                 })
                 .collect();
-            Ok::<_, Box<dyn std::error::Error + Send + Sync>>((id.clone(), rows))
+            Ok::<_, Error>((id.clone(), rows))
         })
         .collect::<Result<_, _>>()?;
     Ok(all.into_iter().collect())
 }
 
 /// The frames of `rows` whose face was found, with their landmarks.
-fn pairs<'a>(
-    rows: &'a BTreeMap<String, Vec<Row>>,
-    lms: &BTreeMap<String, Vec<Option<Vec<f32>>>>,
-) -> Vec<(&'a Row, Vec<f32>)> {
+fn pairs<'a>(rows: &'a BTreeMap<String, Vec<Row>>, lms: &Tracked) -> Vec<(&'a Row, Vec<f32>)> {
     let mut v = Vec::new();
     for (id, r) in rows {
         for (row, lm) in r.iter().zip(&lms[id]) {
@@ -110,7 +108,7 @@ fn opening(row: &[f32]) -> f64 {
     f64::from(row[2 * 14 + 1] - row[2 * 13 + 1])
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+fn main() -> Result<(), Error> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let [corpus, train, dev, out] = &args[..] else {
         return Err("CORPUS TRAIN.tsv DEV.tsv OUT.bin".into());

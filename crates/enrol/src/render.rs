@@ -99,9 +99,9 @@ impl Renderer {
             .map(|t| [t[0] as usize, t[1] as usize, t[2] as usize])
             .collect();
         let k = OVAL.len();
-        for i in 0..k {
+        for (i, &o) in OVAL.iter().enumerate() {
             let j = (i + 1) % k;
-            let (oi, oj) = (OVAL[i] as usize, OVAL[j] as usize);
+            let (oi, oj) = (o as usize, OVAL[j] as usize);
             let (ai, aj) = (N_LANDMARKS + i, N_LANDMARKS + j);
             triangles.push([oi, oj, ai]);
             triangles.push([oj, aj, ai]);
@@ -277,9 +277,9 @@ impl Renderer {
                     None => self.generic_inner(s, q[1] - vu, vl - q[1], open, widest, fw),
                 };
                 let px = out.get_pixel_mut(x, y);
-                for k in 0..3 {
-                    let v = f32::from(px.0[k]) + alpha * (c[k] - f32::from(px.0[k]));
-                    px.0[k] = v.round().clamp(0.0, 255.0) as u8;
+                for (p, &c) in px.0.iter_mut().zip(&c) {
+                    let v = f32::from(*p) + alpha * (c - f32::from(*p));
+                    *p = v.round().clamp(0.0, 255.0) as u8;
                 }
             }
         }
