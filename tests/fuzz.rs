@@ -252,6 +252,44 @@ fn face_reader_never_panics() {
 }
 
 #[test]
+fn enrolled_face_and_lip_map_readers_never_panic() {
+    let clip = mouthsync_video::decode_mp4(
+        &common::shared().join("corpus/grid-faces-dev/video/s16_bgal9n.mp4"),
+    )
+    .unwrap();
+    let mesh = mouthsync_facemesh::FaceMesh::load_bundled().unwrap();
+    let face = mouthsync_enrol::enrol_image(&mesh, &clip.frames[0], "s16").unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("s16.face");
+    face.save(&path).unwrap();
+    let map = mouthsync_enrol::LipMap::bundled().unwrap();
+    fuzz_blob(
+        "enrolled-face",
+        mouthsync_enrol::FACE_KIND,
+        &std::fs::read(&path).unwrap(),
+        300,
+        |b| {
+            if let Ok(f) = mouthsync_enrol::EnrolledFace::from_bytes(b, Path::new("<fuzz>")) {
+                if let Ok(r) = mouthsync_enrol::Renderer::new(&f, map.clone()) {
+                    let _ = r.frame(7, 25.0, &map.rest);
+                }
+            }
+        },
+    );
+    fuzz_blob(
+        "enrol-lipmap",
+        mouthsync_enrol::lipmap::LIPMAP_KIND,
+        mouthsync_enrol::lipmap::BUNDLED_LIPMAP,
+        300,
+        |b| {
+            if let Ok(m) = mouthsync_enrol::LipMap::from_bytes(b, Path::new("<fuzz>")) {
+                let _ = m.displacement(&m.rest);
+            }
+        },
+    );
+}
+
+#[test]
 fn aligner_reader_never_panics() {
     fuzz_blob(
         "aligner",

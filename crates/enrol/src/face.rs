@@ -110,8 +110,19 @@ impl EnrolledFace {
         if !(face.fps.is_finite() && face.fps > 0.0) {
             return Err(bad("its frame rate is not positive"));
         }
+        let poses_finite = face.motion.iter().all(|p| {
+            [p.dx, p.dy, p.droll, p.dscale, p.blink]
+                .iter()
+                .all(|v| v.is_finite())
+        });
+        if !poses_finite {
+            return Err(bad("its head motion has non-finite values"));
+        }
         if let Some(m) = &face.inner_mouth {
-            if m.width == 0 || m.height == 0 || m.rgb.len() != (m.width * m.height * 3) as usize {
+            let n = (m.width as usize)
+                .checked_mul(m.height as usize)
+                .and_then(|n| n.checked_mul(3));
+            if m.width == 0 || m.height == 0 || n != Some(m.rgb.len()) {
                 return Err(bad("its inner mouth's size disagrees with its pixels"));
             }
         }
