@@ -103,6 +103,7 @@ fn main() -> Result<()> {
                 0,
             );
             let speaker = id.split('_').next().unwrap_or(id);
+            std::fs::create_dir_all(dir)?;
             let path = dir.join(format!("enrol_{speaker}.png"));
             sheet.save(&path)?;
             eprintln!(

@@ -63,6 +63,8 @@ pub struct Renderer {
     inner: Option<InnerMouth>,
     /// Skin brightness relative to a typical face, for the generic inner mouth.
     light: f32,
+    /// The base frame's own opening between the inner lips at their widest, pixels.
+    rest_open: f32,
 }
 
 impl Renderer {
@@ -118,6 +120,7 @@ impl Renderer {
             triangles.push([eye[6].0, corners[1], eye[6].1]);
         }
         let light = skin_luminance(&base, &face.landmarks) / 160.0;
+        let rest_open = opening_span(&face.landmarks);
         Ok(Renderer {
             base,
             rest,
@@ -128,6 +131,7 @@ impl Renderer {
             motion_fps: face.fps,
             inner: face.inner_mouth.clone(),
             light: light.clamp(0.35, 1.4),
+            rest_open,
         })
     }
 
@@ -233,37 +237,48 @@ impl Renderer {
             .map(|p| p[0])
             .fold(f32::INFINITY, f32::min)
             .floor()
-            - 1.0;
+            - 2.0;
         let x1 = poly
             .iter()
             .map(|p| p[0])
             .fold(f32::NEG_INFINITY, f32::max)
             .ceil()
-            + 1.0;
+            + 2.0;
         let y0 = poly
             .iter()
             .map(|p| p[1])
             .fold(f32::INFINITY, f32::min)
             .floor()
-            - 1.0;
+            - 2.0;
         let y1 = poly
             .iter()
             .map(|p| p[1])
             .fold(f32::NEG_INFINITY, f32::max)
             .ceil()
-            + 1.0;
+            + 2.0;
         let clampx = |v: f32| v.clamp(0.0, w as f32 - 1.0) as u32;
         let clampy = |v: f32| v.clamp(0.0, h as f32 - 1.0) as u32;
         let widest = chain_span(&upper, &lower);
-        if widest < 0.3 {
+        // The base frame's own opening shows as it is at rest; the inner mouth fades in as the
+        // lips part further than that.
+        let fade = ((widest - self.rest_open) / 1.5).clamp(0.0, 1.0);
+        if fade <= 0.0 {
             return;
         }
+        let grow = fade * (widest / 3.0).min(1.0);
         for y in clampy(y0)..=clampy(y1) {
             for x in clampx(x0)..=clampx(x1) {
                 let p = [x as f32, y as f32];
                 let d = edge_distance(&poly, p);
                 let within = inside(&poly, p);
-                let alpha = if within { (d + 0.5).min(1.0) } else { 0.5 - d };
+                // A little beyond the inner lips: their rest's dark crease, stretched along
+                // the edge of the opening, would otherwise outline it.
+                let alpha = fade
+                    * if within {
+                        1.0
+                    } else {
+                        (0.5 + grow - d).min(1.0)
+                    };
                 if alpha <= 0.0 {
                     continue;
                 }
@@ -274,7 +289,14 @@ impl Renderer {
                 let s = (q[0] / half).clamp(-1.0, 1.0);
                 let c = match &self.inner {
                     Some(m) => sample_inner(m, (s + 1.0) / 2.0, t),
-                    None => self.generic_inner(s, q[1] - vu, vl - q[1], open, widest, fw),
+                    None => self.generic_inner(
+                        s,
+                        (q[1] - vu).max(0.0),
+                        (vl - q[1]).max(0.0),
+                        open,
+                        widest,
+                        fw,
+                    ),
                 };
                 let px = out.get_pixel_mut(x, y);
                 for (p, &c) in px.0.iter_mut().zip(&c) {
@@ -298,23 +320,44 @@ impl Renderer {
     ) -> [f32; 3] {
         let l = self.light;
         let side = 1.0 - s.abs().powi(2);
-        let teeth_h = (0.035 * fw).min(0.5 * widest);
-        if s.abs() < 0.78 && below_upper < teeth_h {
-            // Upper teeth: lit from the front, shaded towards the corners and under the lip.
-            let shade = (0.55 + 0.45 * side) * (0.8 + 0.2 * (below_upper / teeth_h.max(1e-3)));
-            return [196.0 * l * shade, 190.0 * l * shade, 178.0 * l * shade];
-        }
-        if widest > 0.1 * fw && s.abs() < 0.55 && above_lower < 0.018 * fw {
-            let shade = 0.5 + 0.3 * side;
-            return [190.0 * l * shade, 184.0 * l * shade, 174.0 * l * shade];
-        }
+        let mix = |a: [f32; 3], b: [f32; 3], t: f32| {
+            [
+                a[0] + t * (b[0] - a[0]),
+                a[1] + t * (b[1] - a[1]),
+                a[2] + t * (b[2] - a[2]),
+            ]
+        };
+        // The cavity: dark red, darkest in the middle of the opening.
         let depth = (below_upper.min(above_lower) / (0.5 * open).max(1e-3)).clamp(0.0, 1.0);
-        if widest > 0.06 * fw && above_lower < 0.35 * open {
-            // The tongue, low in the mouth.
-            return [110.0 * l * side, 45.0 * l * side, 50.0 * l * side];
+        let dark = l * (1.0 - 0.35 * depth);
+        let mut c = [80.0 * dark, 38.0 * dark, 40.0 * dark];
+        // The tongue, low in a mouth open wide enough to show it.
+        let wide = ((widest - 0.06 * fw) / (0.04 * fw)).clamp(0.0, 1.0);
+        if wide > 0.0 {
+            let low = ((0.4 * open - above_lower) / (0.2 * open).max(1e-3)).clamp(0.0, 1.0);
+            c = mix(c, [128.0 * l, 56.0 * l, 60.0 * l], 0.8 * wide * low * side);
         }
-        let dark = 1.0 - 0.5 * depth;
-        [60.0 * l * dark, 22.0 * l * dark, 26.0 * l * dark]
+        // The upper teeth under the lip, in its shadow at the top, fading towards the corners
+        // and, over a pixel, into the cavity below.
+        let teeth_h = (0.032 * fw).min(0.45 * widest);
+        let across = 1.0 - ((s.abs() - 0.45) / 0.3).clamp(0.0, 1.0);
+        let down = (teeth_h - below_upper).clamp(0.0, 1.0);
+        if across * down > 0.0 {
+            let shade = (0.72 + 0.28 * (below_upper / (0.4 * teeth_h).max(1e-3)).min(1.0))
+                * (0.75 + 0.25 * side);
+            c = mix(
+                c,
+                [182.0 * l * shade, 176.0 * l * shade, 164.0 * l * shade],
+                across * down,
+            );
+        }
+        // The lower teeth, only in a wide-open mouth.
+        let lower_h = 0.015 * fw;
+        if widest > 0.1 * fw && s.abs() < 0.5 && above_lower < lower_h {
+            let t = ((lower_h - above_lower) / lower_h).clamp(0.0, 1.0) * (1.0 - 2.0 * s.abs());
+            c = mix(c, [150.0 * l, 145.0 * l, 136.0 * l], 0.8 * t);
+        }
+        c
     }
 
     /// Renders `n_video` frames at `fps` from visual parameters at 100 Hz (row-major
@@ -432,6 +475,26 @@ fn chain_at(chain: &[Point], u: f32) -> f32 {
         }
     }
     chain[chain.len() - 1][1]
+}
+
+/// The widest opening between the inner lips of `pts`, pixels, across the mouth's axis.
+fn opening_span(pts: &[Point]) -> f32 {
+    let poly: Vec<Point> = INNER_LIP.iter().map(|&i| pts[i]).collect();
+    let (cl, cr) = (poly[0], poly[10]);
+    let len = (cr[0] - cl[0]).hypot(cr[1] - cl[1]);
+    if len < 1.0 {
+        return 0.0;
+    }
+    let ex = [(cr[0] - cl[0]) / len, (cr[1] - cl[1]) / len];
+    let uv = |p: Point| {
+        let (dx, dy) = (p[0] - cl[0], p[1] - cl[1]);
+        [dx * ex[0] + dy * ex[1], -dx * ex[1] + dy * ex[0]]
+    };
+    let upper: Vec<Point> = poly[..=10].iter().map(|&p| uv(p)).collect();
+    let mut lower: Vec<Point> = poly[10..].iter().map(|&p| uv(p)).collect();
+    lower.push(uv(poly[0]));
+    lower.reverse();
+    chain_span(&upper, &lower)
 }
 
 /// The opening at its widest: the largest lower-minus-upper over the upper chain's points.
