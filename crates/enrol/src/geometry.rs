@@ -72,8 +72,9 @@ impl HeadFrame {
     }
 }
 
-/// The head frames of a face's landmarks in another pose: `frame` moved by `dx, dy` (face widths,
-/// in the head's axes), turned by `droll` and scaled by `scale`; where `p` goes.
+/// A head's pose relative to the frame it was enrolled on: moved by `dx, dy` (face widths, in
+/// the head's axes), turned by `droll` and scaled by `1 + dscale` about the head's origin; and how
+/// closed its eyes are.
 #[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Default)]
 pub struct Pose {
     /// Translation along the head's x axis, face widths.
