@@ -66,6 +66,8 @@ enum Command {
     /// input (FLAC, MP3, Ogg, MP4/M4A, …) is refused: decode it first, e.g. `ffmpeg -i IN -f
     /// wav - | mouthsync stream`. Each line is a `tracks` frame.
     Stream(cli::stream::StreamArgs),
+    /// A still portrait or a short video of anyone → a face file that `animate --face` drives.
+    Enrol(cli::enrol::EnrolArgs),
     /// Scores cues against the real mouths of a GRID-layout corpus.
     ///
     /// The correlation of the cues' openness with the video's mouth opening, against
@@ -199,6 +201,7 @@ fn run(mut cli: Cli) -> Result<()> {
     }
     match cli.command {
         Command::Animate(args) => cli::animate::run(args, warp),
+        Command::Enrol(args) => cli::enrol::run(&args),
         Command::Features(args) => cli::features::run(&args),
         Command::Mouths(args) => cli::mouths::run(&args),
         Command::Prepare(args) => cli::prepare::run(&args),
