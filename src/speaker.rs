@@ -440,7 +440,7 @@ impl Samples for SpooledAudio {
 const LOUDNESS_BLOCK: usize = 10_000;
 
 /// The samples under frames `a..b` (each a window from its frame's start).
-fn frame_samples<'s>(
+pub fn frame_samples<'s>(
     samples: &'s dyn Samples,
     cfg: &MfccConfig,
     a: usize,

@@ -15,7 +15,7 @@ use super::{
 };
 use crate::error::Result;
 use crate::model::{chunk_spans, chunk_weight};
-use crate::speaker::{Samples, SpanFeatures};
+use crate::speaker::{frame_samples, SpanFeatures};
 use mouthsync_audio::{AudioError, MfccConfig, SpooledAudio};
 use std::path::Path;
 
@@ -99,13 +99,7 @@ impl LipSync {
         let feats = self.model.speaker_norm.span_features(spool, self.warp)?;
         let n = feats.n_frames();
         let cfg = MfccConfig::default();
-        let frame_samples = |a: usize, b: usize| {
-            Samples::read(
-                spool,
-                a * cfg.frame_shift,
-                (b - 1) * cfg.frame_shift + cfg.window_size,
-            )
-        };
+        let frame_samples = |a: usize, b: usize| frame_samples(spool, &cfg, a, b);
         let spans = chunk_spans(n);
         let mut loud = Vec::with_capacity(n);
         for &(a, b) in &spans {
@@ -155,7 +149,7 @@ impl LipSync {
         let mut pending: Vec<Frame> = Vec::new();
         let mut done = 0;
         for (k, &(start, end)) in spans.iter().enumerate() {
-            let chunk = self.spooled_chunk(&feats, own_voice, start, end, &frame_samples)?;
+            let chunk = self.spooled_chunk(spool, &feats, own_voice, start, end)?;
             for (i, f) in chunk.into_iter().enumerate() {
                 let t = start + i;
                 if t < done + pending.len() {
@@ -187,19 +181,20 @@ impl LipSync {
 
     /// The frames of chunk `start..end`: on the AVAM's loop, or clamped to the phones the
     /// recogniser finds in the chunk's own samples.
-    fn spooled_chunk<'s>(
+    fn spooled_chunk(
         &self,
+        spool: &SpooledAudio,
         feats: &SpanFeatures,
         own_voice: bool,
         start: usize,
         end: usize,
-        frame_samples: &dyn Fn(usize, usize) -> Result<std::borrow::Cow<'s, [f32]>>,
     ) -> Result<Vec<Frame>> {
         let mfcc = feats.span(start, end)?;
         let labels = if own_voice {
             None
         } else {
-            let spans = recognise::recognise(&frame_samples(start, end)?)?;
+            let samples = frame_samples(spool, &MfccConfig::default(), start, end)?;
+            let spans = recognise::recognise(&samples)?;
             Some(transcript::frame_states(&spans, end - start)?)
         };
         let mut frames = self.analyse_chunk(&mfcc.data, end - start, labels.as_deref())?;

@@ -222,7 +222,8 @@ impl Analysis {
     /// The phone track as timed runs `(start, end, phone name)`, seconds, silence (`sil`,
     /// `sp`) left out: what Rhubarb logs as its `##phone` events.
     pub fn phone_runs(&self) -> Vec<(f64, f64, &'static str)> {
-        self.cue_track(&ShapeRules::default()).phone_runs()
+        let phones: Vec<u8> = self.frames.iter().map(|f| f.phone).collect();
+        phone_runs(&phones, self.duration)
     }
 
     /// Timed mouth cues covering the recording; the closure of a labelled bilabial is held
@@ -300,29 +301,35 @@ impl CueTrack {
 
     /// [`Analysis::phone_runs`].
     pub fn phone_runs(&self) -> Vec<(f64, f64, &'static str)> {
-        let is_silence = |p: u8| {
-            let p = usize::from(p);
-            p == mouthsync_phonetics::SIL || p == mouthsync_phonetics::SP
-        };
-        let mut runs = Vec::new();
-        let mut start = 0;
-        for t in 1..=self.phones.len() {
-            let p = self.phones[start];
-            if t < self.phones.len() && self.phones[t] == p {
-                continue;
-            }
-            if !is_silence(p) {
-                let end = (t as f64 / FRAME_RATE).min(self.duration);
-                let name = mouthsync_phonetics::PHONES
-                    .get(usize::from(p))
-                    .copied()
-                    .unwrap_or("?");
-                runs.push((start as f64 / FRAME_RATE, end, name));
-            }
-            start = t;
-        }
-        runs
+        phone_runs(&self.phones, self.duration)
     }
+}
+
+/// The phone track (a phone id per frame) as timed runs `(start, end, phone name)`, seconds,
+/// silence (`sil`, `sp`) left out.
+fn phone_runs(phones: &[u8], duration: f64) -> Vec<(f64, f64, &'static str)> {
+    let is_silence = |p: u8| {
+        let p = usize::from(p);
+        p == mouthsync_phonetics::SIL || p == mouthsync_phonetics::SP
+    };
+    let mut runs = Vec::new();
+    let mut start = 0;
+    for t in 1..=phones.len() {
+        let p = phones[start];
+        if t < phones.len() && phones[t] == p {
+            continue;
+        }
+        if !is_silence(p) {
+            let end = (t as f64 / FRAME_RATE).min(duration);
+            let name = mouthsync_phonetics::PHONES
+                .get(usize::from(p))
+                .copied()
+                .unwrap_or("?");
+            runs.push((start as f64 / FRAME_RATE, end, name));
+        }
+        start = t;
+    }
+    runs
 }
 
 impl AnalysisSink for CueTrack {
