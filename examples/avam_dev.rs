@@ -96,9 +96,11 @@ fn main() -> Result<()> {
                     .par_iter()
                     .map(|u| {
                         let audio = Frames::with_frames(u.audio.clone(), u.n_frames)?;
-                        m.estimate(&audio).map(|e| norm.apply(e.as_slice()))
+                        m.analysis
+                            .estimate(&audio)
+                            .map(|e| norm.apply(e.as_slice()))
                     })
-                    .collect::<mouthsync::error::Result<_>>()?;
+                    .collect::<mouthsync::lipsync::Result<_>>()?;
                 report(p, est, t.elapsed().as_secs_f64())?;
             }
         }
@@ -144,7 +146,7 @@ fn main() -> Result<()> {
         }
         Some("proto") => {
             let mf = ModelFile::load(args[1].as_ref())?;
-            let mouthsync::model::System::Avam(m) = &mf.system else {
+            let mouthsync::model::System::Avam(m) = &mf.analysis.system else {
                 bail!("not an AVAM")
             };
             proto(m, &train, &dev, &norm, &report)?;

@@ -8,9 +8,9 @@
 //! ```
 
 use anyhow::{bail, Context, Result};
-use mouthsync::lipsync::bench::{self, BOUNDARY_TOLERANCE};
 use mouthsync::lipsync::recognise;
 use mouthsync::lipsync::transcript::frame_states;
+use mouthsync::timit_bench::{self as bench, BOUNDARY_TOLERANCE};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::Path;

@@ -11,7 +11,7 @@
 //! ```
 
 use anyhow::{Context, Result};
-use mouthsync::lipsync::evaluate::{pearson, real_opening};
+use mouthsync::cue_eval::{pearson, real_opening};
 use mouthsync::lipsync::LipSync;
 use mouthsync_enrol::{enrol_image, LipMap, Renderer};
 use mouthsync_facemesh::FaceMesh;
@@ -44,7 +44,8 @@ fn main() -> Result<()> {
         .collect();
     ids.sort();
     let ls = LipSync::bundled()?;
-    let model = ls.model();
+    let full = mouthsync::bundled::default_model()?;
+    let model = &full.analysis;
     let mesh = FaceMesh::load_bundled()?;
     println!("id\tframes\tenrol_s\trender_s\tr\treal_p95\trendered_p95");
     let mut sum = 0.0;
@@ -55,7 +56,7 @@ fn main() -> Result<()> {
         let face = enrol_image(&mesh, &v.frames[0], id)?;
         let enrol_s = t.elapsed().as_secs_f64();
         let renderer = Renderer::new(&face, LipMap::bundled()?)?;
-        let (real, fps) = real_opening(&ls, &video)?;
+        let (real, fps) = real_opening(&full.face.tracker, &video)?;
         let samples = mouthsync_audio::load_16k(&dir.join(format!("audio/{id}.flac")))?.samples;
         let t = std::time::Instant::now();
         let (f, _) = model.features(&samples, ls.warp)?;

@@ -42,7 +42,7 @@ fn main() -> Result<()> {
         }
         other => anyhow::bail!("split is train or dev, not {other}"),
     };
-    let tracker = mouthsync_video::MouthTracker::new(model.tracker.clone())?;
+    let tracker = mouthsync_video::MouthTracker::new(model.face.tracker.clone())?;
     let rows: Vec<String> = ids
         .par_iter()
         .map(|id| -> Result<String> {
@@ -50,14 +50,14 @@ fn main() -> Result<()> {
             let crops = tracker.track(&video.frames)?.crops;
             let samples =
                 mouthsync_audio::load_16k(&corpus.join(format!("audio/{id}.flac")))?.samples;
-            let (feats, _) = model.features(&samples, WarpChoice::Auto)?;
-            let est = model.estimate(&feats)?.into_vec();
+            let (feats, _) = model.analysis.features(&samples, WarpChoice::Auto)?;
+            let est = model.analysis.estimate(&feats)?.into_vec();
             let n100 = feats.n_frames();
             let words =
                 mouthsync::corpus::read_alignment(&corpus.join(format!("align/{id}.align")))?;
             let mut s = String::new();
             for (k, crop) in crops.iter().enumerate() {
-                let real = model.eigenlips.visual_params(crop)?;
+                let real = model.face.eigenlips.visual_params(crop)?;
                 let e = params_at_video_frame(&est, n100, k, video.fps);
                 let t = (k as f64 + 0.5) / video.fps;
                 let sil = words

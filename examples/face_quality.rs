@@ -16,7 +16,7 @@
 
 use anyhow::{bail, Context, Result};
 use mouthsync::animate::{render_params, AnimateOptions, StageTimes};
-use mouthsync::lipsync::evaluate::pearson;
+use mouthsync::cue_eval::pearson;
 use mouthsync::model::ModelFile;
 use mouthsync::speaker::WarpChoice;
 use mouthsync_render::output::{FrameBuffer, FrameSink};
@@ -166,13 +166,13 @@ fn main() -> Result<()> {
         .map(|id| -> Result<Row> {
             let samples =
                 mouthsync_audio::load_16k(&corpus.join(format!("audio/{id}.flac")))?.samples;
-            let (f, _) = model.features(&samples, WarpChoice::Auto)?;
+            let (f, _) = model.analysis.features(&samples, WarpChoice::Auto)?;
             let video = mouthsync_video::decode_mp4(&corpus.join(format!("video/{id}.mp4")))?;
             let mut sink = FrameBuffer::new(25.0);
             match oracle.as_str() {
                 // The real mouth crops pasted as they are: what the compositor alone loses.
                 "crops" | "crops2" => {
-                    let mut cfg = model.tracker.clone();
+                    let mut cfg = model.face.tracker.clone();
                     if oracle == "crops2" {
                         // Twice as fine a grid over the same box.
                         cfg.crop_width *= 2;
@@ -190,15 +190,15 @@ fn main() -> Result<()> {
                 _ => {
                     let est = if oracle == "params" {
                         // The real mouths' own parameters: what the synthesis alone loses.
-                        let track = mouthsync_video::MouthTracker::new(model.tracker.clone())?
+                        let track = mouthsync_video::MouthTracker::new(model.face.tracker.clone())?
                             .track(&video.frames)?;
                         let mut v = Vec::new();
                         for c in &track.crops {
-                            v.extend(model.eigenlips.visual_params(c)?);
+                            v.extend(model.face.eigenlips.visual_params(c)?);
                         }
                         mouthsync::eigenlip::upsample_25_to_100(&v, 90, f.n_frames())
                     } else {
-                        model.estimate(&f)?.into_vec()
+                        model.analysis.estimate(&f)?.into_vec()
                     };
                     render_params(
                         &est,

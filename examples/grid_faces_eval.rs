@@ -16,7 +16,7 @@
 
 use anyhow::{Context, Result};
 use mouthsync::animate::{render_params, AnimateOptions, StageTimes};
-use mouthsync::lipsync::evaluate::{pearson, real_opening, score};
+use mouthsync::cue_eval::{pearson, real_opening, score};
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::{Constraint, LipSync};
 use mouthsync_render::output::FrameBuffer;
@@ -56,6 +56,7 @@ fn main() -> Result<()> {
         })
         .collect();
     ids.sort();
+    let full = mouthsync::bundled::default_model()?;
     let mut ls = LipSync::bundled()?;
     if let Some(i) = args.iter().position(|a| a == "--fit-floor") {
         ls.dialog_fit_floor = args.get(i + 1).context("--fit-floor NATS")?.parse()?;
@@ -72,7 +73,7 @@ fn main() -> Result<()> {
         let video = dir.join(format!("video/{id}.mp4"));
         let text = std::fs::read_to_string(dir.join(format!("text/{id}.txt")))
             .with_context(|| format!("{id}: text"))?;
-        let (real, fps) = match real_opening(&ls, &video) {
+        let (real, fps) = match real_opening(&full.face.tracker, &video) {
             Ok(x) => x,
             Err(e) => {
                 println!("{id}\ttracker failed: {e}");
@@ -81,10 +82,9 @@ fn main() -> Result<()> {
         };
         let samples = mouthsync_audio::load_16k(&audio)?.samples;
         let rend = if rendered {
-            let model = ls.model();
-            let synth = model.synth()?;
-            let (f, _) = model.features(&samples, ls.warp)?;
-            let est = model.estimate(&f)?.into_vec();
+            let synth = full.synth()?;
+            let (f, _) = full.analysis.features(&samples, ls.warp)?;
+            let est = full.analysis.estimate(&f)?.into_vec();
             let mut sink = FrameBuffer::new(fps);
             render_params(
                 &est,

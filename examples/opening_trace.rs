@@ -6,7 +6,7 @@
 //! ```
 //! With a third argument, also plots the real opening, the estimate and the cues.
 
-use mouthsync::lipsync::evaluate::{per_video_frame, real_opening};
+use mouthsync::cue_eval::{per_video_frame, real_opening};
 use mouthsync::lipsync::{Constraint, LipSync};
 use std::path::PathBuf;
 
@@ -16,7 +16,10 @@ fn main() -> anyhow::Result<()> {
     let id = args.get(2).map_or("bbas3a", |s| s);
     let ls = LipSync::bundled()?;
     let a = ls.analyse_file(&corpus.join(format!("audio/{id}.flac")), &Constraint::None)?;
-    let (real, fps) = real_opening(&ls, &corpus.join(format!("video/{id}.mp4")))?;
+    let (real, fps) = real_opening(
+        &mouthsync::bundled::default_model()?.face.tracker,
+        &corpus.join(format!("video/{id}.mp4")),
+    )?;
     let est: Vec<f64> = a.frames.iter().map(|f| f64::from(f.opening)).collect();
     let sil: Vec<f64> = a
         .frames

@@ -19,12 +19,12 @@ fn main() -> anyhow::Result<()> {
     let model = mouthsync::bundled::default_model()?;
     let read = t0.elapsed().as_secs_f64();
     let t = Instant::now();
-    std::hint::black_box(mouthsync::lipsync::openness::OpennessHead::fit(&model)?);
+    std::hint::black_box(model.face.fit_opening()?);
     let head = t.elapsed().as_secs_f64();
     let t = Instant::now();
-    std::hint::black_box(model.candidates.images());
+    std::hint::black_box(model.face.candidates.images());
     let images = t.elapsed().as_secs_f64();
-    let ls = LipSync::new(model)?;
+    let ls = LipSync::new(model.analysis)?;
     let load = t0.elapsed().as_secs_f64() - head - images;
     let System::Avam(avam) = &ls.model().system else {
         anyhow::bail!("the bundled model is not an AVAM")

@@ -22,7 +22,9 @@ fn main() -> anyhow::Result<()> {
     let latency_ms: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(200.0);
     let audio = mouthsync_audio::load_16k(std::path::Path::new(path))?;
     let ls = match args.get(3) {
-        Some(m) => LipSync::new(mouthsync::model::ModelFile::load(std::path::Path::new(m))?)?,
+        Some(m) => {
+            LipSync::new(mouthsync::model::ModelFile::load(std::path::Path::new(m))?.analysis)?
+        }
         None => LipSync::bundled()?,
     };
     let cfg = StreamConfig::for_latency_ms(latency_ms)?;

@@ -61,7 +61,7 @@ fn main() -> Result<()> {
             Some((p, w)) => (p.to_string(), w.parse().map_err(anyhow::Error::msg)?),
             None => (m.clone(), WarpChoice::Auto),
         };
-        let mut ls = LipSync::new(ModelFile::load(Path::new(&path))?)?;
+        let mut ls = LipSync::new(ModelFile::load(Path::new(&path))?.analysis)?;
         ls.warp = warp;
         let (rules, set) = (ShapeRules::default(), ShapeSet::default());
         // Per voice (the file name without its trailing _N).

@@ -8,7 +8,7 @@
 //! (corpus, id list, take every Nth id; `MODEL=FILE` for another AVAM than the bundled one).
 
 use mouthsync::corpus::Corpus;
-use mouthsync::lipsync::evaluate::{real_opening, score};
+use mouthsync::cue_eval::{real_opening, score};
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::{Analysis, Constraint, LipSync};
 use rayon::prelude::*;
@@ -23,16 +23,19 @@ fn main() -> anyhow::Result<()> {
     let ids: Vec<String> = c.ids.iter().step_by(every.max(1)).cloned().collect();
     // The bundled AVAM, or the model file in $MODEL.
     let ls = match std::env::var("MODEL") {
-        Ok(m) => LipSync::new(mouthsync::model::ModelFile::load(std::path::Path::new(&m))?)?,
+        Ok(m) => {
+            LipSync::new(mouthsync::model::ModelFile::load(std::path::Path::new(&m))?.analysis)?
+        }
         Err(_) => LipSync::bundled()?,
     };
+    let tracker = mouthsync::bundled::default_model()?.face.tracker;
     let t0 = std::time::Instant::now();
     let data: Vec<(String, Analysis, Vec<f64>, f64)> = ids
         .par_iter()
         .filter_map(|id| {
             let f = c.files(id);
             let a = ls.analyse_file(f.audio.as_ref()?, &Constraint::None).ok()?;
-            let (real, fps) = real_opening(&ls, &f.video).ok()?;
+            let (real, fps) = real_opening(&tracker, &f.video).ok()?;
             Some((id.clone(), a, real, fps))
         })
         .collect();
@@ -49,15 +52,15 @@ fn main() -> anyhow::Result<()> {
             .map(|(id, a, real, fps)| {
                 let f = c.files(id);
                 let au = mouthsync_audio::load_16k(f.audio.as_ref().unwrap()).unwrap();
-                let (feats, _) = m.features(&au.samples, ls.warp).unwrap();
-                let v = m.estimate(&feats).unwrap().into_vec();
+                let (feats, _) = m.analysis.features(&au.samples, ls.warp).unwrap();
+                let v = m.analysis.estimate(&feats).unwrap().into_vec();
                 let o: Vec<f64> = v
                     .chunks_exact(90)
                     .map(|p| f64::from(ls.openness().opening(p)))
                     .collect();
                 let _ = a;
-                let per = mouthsync::lipsync::evaluate::per_video_frame(&o, real.len(), *fps);
-                mouthsync::lipsync::evaluate::pearson(&per, real)
+                let per = mouthsync::cue_eval::per_video_frame(&o, real.len(), *fps);
+                mouthsync::cue_eval::pearson(&per, real)
             })
             .collect();
         println!(
@@ -75,8 +78,8 @@ fn main() -> anyhow::Result<()> {
                         f64::from(a.frames[u].opening)
                     })
                     .collect();
-                let per = mouthsync::lipsync::evaluate::per_video_frame(&o, real.len(), *fps);
-                mouthsync::lipsync::evaluate::pearson(&per, real)
+                let per = mouthsync::cue_eval::per_video_frame(&o, real.len(), *fps);
+                mouthsync::cue_eval::pearson(&per, real)
             })
             .collect();
         println!(
@@ -87,7 +90,7 @@ fn main() -> anyhow::Result<()> {
     // A learned read-out: per video frame, features from the analysis → real opening; fitted
     // on the even utterances, scored on the odd ones.
     {
-        use mouthsync::lipsync::evaluate::{pearson, per_video_frame};
+        use mouthsync::cue_eval::{pearson, per_video_frame};
         let feats = |a: &Analysis, n: usize, fps: f64| -> Vec<Vec<f64>> {
             let max_l = a
                 .frames

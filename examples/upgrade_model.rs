@@ -65,10 +65,10 @@ fn main() -> Result<()> {
             })
             .collect();
         let refs: Vec<&[f32]> = visual.iter().map(Vec::as_slice).collect();
-        model.trajectory = Some(GlobalVariance::fit(&refs, VISUAL_DIM)?);
-        let n = model.candidates.images().len();
-        let (again, sources) = candidate_mouths(&store, &manifest.train, &model.eigenlips, n)?;
-        if again.pixels != model.candidates.pixels {
+        model.face.trajectory = Some(GlobalVariance::fit(&refs, VISUAL_DIM)?);
+        let n = model.face.candidates.images().len();
+        let (again, sources) = candidate_mouths(&store, &manifest.train, &model.face.eigenlips, n)?;
+        if again.pixels != model.face.candidates.pixels {
             bail!(
                 "{}: its candidate mouths are not found again from {}",
                 path.display(),
@@ -76,8 +76,11 @@ fn main() -> Result<()> {
             );
         }
         let corpus = mouthsync::corpus::Corpus::open(&manifest.corpus)?;
-        let crop = (model.tracker.crop_width, model.tracker.crop_height);
-        model.fine_detail = Some(fine_detail_bank(&corpus, &store, &sources, crop)?);
+        let crop = (
+            model.face.tracker.crop_width,
+            model.face.tracker.crop_height,
+        );
+        model.face.fine_detail = Some(fine_detail_bank(&corpus, &store, &sources, crop)?);
         model.fill_derived()?;
         model.save(path)?;
         eprintln!(

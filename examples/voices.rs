@@ -21,8 +21,8 @@
 use anyhow::{bail, Context, Result};
 use mouthsync::animate::{render_params, AnimateOptions, StageTimes};
 use mouthsync::corpus::Corpus;
+use mouthsync::cue_eval::{pearson, real_opening, score};
 use mouthsync::experiment::{actual_visual, front_ends};
-use mouthsync::lipsync::evaluate::{pearson, real_opening, score};
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::LipSync;
 use mouthsync::model::ModelFile;
@@ -163,7 +163,7 @@ fn main() -> Result<()> {
     let comp = AnimateOptions::default().compositor(&face)?;
     let first = ModelFile::load(Path::new(&models[0].0))?;
     eprintln!("front-ends of {} utterances", c.ids.len());
-    let (inputs, failed) = front_ends(&c, &first.tracker, &|| ());
+    let (inputs, failed) = front_ends(&c, &first.face.tracker, &|| ());
     if !failed.is_empty() {
         bail!("front-ends failed: {failed:?}");
     }
@@ -171,10 +171,9 @@ fn main() -> Result<()> {
         .iter()
         .map(|x| actual_visual(&first, x))
         .collect::<mouthsync::Result<_>>()?;
-    let ls0 = LipSync::new(first.clone())?;
     let real: Vec<(Vec<f64>, f64)> = inputs
         .par_iter()
-        .map(|x| real_opening(&ls0, &c.files(&x.id).video))
+        .map(|x| real_opening(&first.face.tracker, &c.files(&x.id).video))
         .collect::<mouthsync::Result<_>>()?;
     let set = ShapeSet::default();
     println!("| model | warp | shift (cents) | cue r | opening r | rendered r | loudness r | PNME (%) | mean warp |");
@@ -183,7 +182,7 @@ fn main() -> Result<()> {
     for (path, warp) in &models {
         let mut per_model = Vec::new();
         let model = ModelFile::load(Path::new(path))?;
-        let mut ls = LipSync::new(model.clone())?;
+        let mut ls = LipSync::new(model.analysis.clone())?;
         ls.warp = *warp;
         let synth = model.synth()?;
         for &cents in &shifts {
@@ -197,8 +196,8 @@ fn main() -> Result<()> {
                     let samples = shifted_samples(&cache, &src, &x.id, cents, sox)?;
                     let a = ls.analyse(&samples, &mouthsync::lipsync::Constraint::None)?;
                     let s = score(&x.id, &a, real, *fps, &rules, &set);
-                    let (f, ad) = model.features(&samples, *warp)?;
-                    let est = model.estimate(&f)?.into_vec();
+                    let (f, ad) = model.analysis.features(&samples, *warp)?;
+                    let est = model.analysis.estimate(&f)?.into_vec();
                     let mut sink = FrameBuffer::new(25.0);
                     render_params(
                         &est,

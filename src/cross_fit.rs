@@ -69,7 +69,7 @@ impl HeldOutEstimator {
         let first = models
             .first()
             .ok_or_else(|| Error::Invalid(format!("{name}: no model")))?;
-        let basis = postcard::to_allocvec(&first.eigenlips)
+        let basis = postcard::to_allocvec(&first.face.eigenlips)
             .map_err(|e| Error::Invalid(format!("{name}: eigenlip basis: {e}")))?;
         let mut shifts = Vec::with_capacity(models.len());
         for (k, m) in models.iter().enumerate() {
@@ -81,7 +81,7 @@ impl HeldOutEstimator {
                     first.kind().name()
                 )));
             }
-            if postcard::to_allocvec(&m.eigenlips).ok().as_deref() != Some(basis.as_slice()) {
+            if postcard::to_allocvec(&m.face.eigenlips).ok().as_deref() != Some(basis.as_slice()) {
                 return Err(Error::Invalid(format!(
                     "{name}: model {} has another eigenlip basis (another feature store)",
                     k + 1
@@ -136,7 +136,7 @@ impl HeldOutEstimator {
             ))
         })?;
         let m = &self.models[k];
-        let (f, _) = m.features(samples16k, self.warp)?;
+        let (f, _) = m.analysis.features(samples16k, self.warp)?;
         if f.n_frames() != n_frames {
             return Err(Error::Invalid(format!(
                 "{}: {} feature frames of {id}, the recogniser has {n_frames}",
@@ -144,7 +144,7 @@ impl HeldOutEstimator {
                 f.n_frames()
             )));
         }
-        let mut est = m.estimate(&f)?.into_vec();
+        let mut est = m.analysis.estimate(&f)?.into_vec();
         if let Some(shift) = &self.shifts[k] {
             for row in est.chunks_mut(VISUAL_DIM) {
                 for (x, s) in row.iter_mut().zip(shift) {

@@ -87,3 +87,26 @@ impl From<mouthsync_phonetics::PhoneticsError> for Error {
         }
     }
 }
+
+impl From<mouthsync_lipsync::Error> for Error {
+    fn from(e: mouthsync_lipsync::Error) -> Self {
+        use mouthsync_lipsync::Error as L;
+        match e {
+            L::Io { path, source } => Error::Io { path, source },
+            L::Audio(a) => Error::Audio(a),
+            L::Hmm(h) => Error::Hmm(h),
+            L::Parse { path, line, msg } => Error::Parse { path, line, msg },
+            L::BadFile { path, msg } => Error::BadFile { path, msg },
+            L::UnknownWord { word } => Error::UnknownWord { word },
+            L::UnknownPhone(p) => Error::UnknownPhone(p),
+            L::Invalid(m) => Error::Invalid(m),
+            L::Output(o) => Error::Output(o),
+        }
+    }
+}
+
+impl From<mouthsync_models::ModelError> for Error {
+    fn from(e: mouthsync_models::ModelError) -> Self {
+        mouthsync_lipsync::Error::from(e).into()
+    }
+}

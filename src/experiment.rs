@@ -7,7 +7,7 @@ use crate::dataset::load_utterances;
 use crate::eigenlip::upsample_25_to_100;
 use crate::error::{Error, Result};
 use crate::eval::{mean_filter3, score, Scores};
-use crate::model::{truncate_basis, ModelFile, System, SystemKind};
+use crate::model::{truncate_basis, AnalysisModel, FaceModel, ModelFile, System, SystemKind};
 use crate::prepare::{audio_features, mouth_track};
 use crate::speaker::WarpChoice;
 use crate::store::{AudioEntry, FeatureStore, MouthEntry};
@@ -273,26 +273,33 @@ pub fn train_system(
         &sources,
         (manifest.tracker.crop_width, manifest.tracker.crop_height),
     )?);
-    let mut model = ModelFile {
-        system,
+    let candidate_coeffs = Some(crate::synth::candidate_coefficients(
+        &eigenlips,
+        &candidates,
+    )?);
+    let face = FaceModel {
+        eigenlips,
+        tracker: manifest.tracker.clone(),
         candidates,
         trajectory,
         fine_detail,
-        opening: None,
-        candidate_coeffs: None,
-        eigenlips,
-        normaliser,
-        visual_mean,
-        init: mouthsync_models::invert::Init::AudioOnly,
-        tracker: manifest.tracker.clone(),
-        invert,
-        speaker_norm,
-        train_ids,
-        command: command.to_string(),
+        candidate_coeffs,
     };
     progress("the mouth-opening read-out and the coefficients of the candidates");
-    model.fill_derived()?;
-    Ok(model)
+    Ok(ModelFile {
+        analysis: AnalysisModel {
+            system,
+            invert,
+            init: mouthsync_models::invert::Init::AudioOnly,
+            speaker_norm,
+            opening: face.fit_opening()?,
+        },
+        face,
+        normaliser,
+        visual_mean,
+        train_ids,
+        command: command.to_string(),
+    })
 }
 
 /// The visual network (and its stream's settings, with `avam`'s overrides of the per-key
@@ -311,7 +318,7 @@ fn shared_network(
         Error::Invalid("avpm-net, avtm-net and net need --network-from AVAM.model".into())
     })?;
     let donor = ModelFile::load(path)?;
-    let reg = match &donor.system {
+    let reg = match &donor.analysis.system {
         System::Avam(a) => a.visual_regression(),
         _ => None,
     };
@@ -325,7 +332,9 @@ fn shared_network(
     let stored = postcard::to_allocvec(speaker_norm)
         .ok()
         .and_then(|b| postcard::from_bytes::<crate::speaker::SpeakerNorm>(&b).ok());
-    if stored.as_ref() != Some(&donor.speaker_norm) || donor.visual_mean.as_deref() != visual_mean {
+    if stored.as_ref() != Some(&donor.analysis.speaker_norm)
+        || donor.visual_mean.as_deref() != visual_mean
+    {
         return Err(Error::Invalid(format!(
             "{}: its speaker normalisation or visual mean differs from this store's with these \
              settings, so its network reads other features",
@@ -553,7 +562,7 @@ pub fn actual_visual(model: &ModelFile, input: &EvalInput) -> Result<Vec<f32>> {
         let crop = m
             .crop(k)
             .ok_or_else(|| Error::Invalid(format!("{}: truncated mouth crops", input.id)))?;
-        v.extend(model.eigenlips.visual_params(&crop)?);
+        v.extend(model.face.eigenlips.visual_params(&crop)?);
     }
     let up = upsample_25_to_100(&v, VISUAL_DIM, input.audio.n_frames);
     Ok(crate::cross_fit::actual_in_units(
@@ -574,8 +583,8 @@ pub fn estimated_visual(
     inputs
         .par_iter()
         .map(|x| {
-            let (f, _) = model.features(&x.samples, warp)?;
-            let est = model.estimate(&f)?.into_vec();
+            let (f, _) = model.analysis.features(&x.samples, warp)?;
+            let est = model.analysis.estimate(&f)?.into_vec();
             tick();
             let est = if smooth {
                 mean_filter3(&est, VISUAL_DIM)

@@ -1,93 +1,36 @@
-//! Model files: a trained system together with everything needed to use it on new data — the
-//! eigenlip basis (30 components per channel), the tracker settings and the normalisation of the
-//! visual parameters — versioned and checksummed (see [`crate::blob`]).
+//! Model files: the analysis part a lip-sync run needs ([`AnalysisModel`]: the trained system,
+//! its inversion settings, the speaker normalisation and the opening read-out) followed by
+//! what the face needs ([`FaceModel`]: eigenlips, tracker settings, candidate mouths, the
+//! liveliness statistics and the fine detail) and the lab's provenance and evaluation units,
+//! versioned and checksummed (see [`crate::blob`]). Formats 4–7 (one flat struct) are read
+//! and converted.
 
-use crate::baseline::Ridge;
 use crate::blob;
 use crate::eigenlip::{EigenlipBasis, PARAMS_PER_CHANNEL};
 use crate::error::{Error, Result};
 use crate::eval::Normaliser;
-use crate::lipsync::openness::OpennessHead;
-use crate::speaker::{Adaptation, SpeakerNorm, WarpChoice};
 use crate::synth::{CandidateSet, MouthSynth};
 use crate::trajectory::GlobalVariance;
-use mouthsync_data::{Frames, Mfcc, Visual, VISUAL_DIM};
-use mouthsync_models::avam::Avam;
-use mouthsync_models::avpm::Avpm;
-use mouthsync_models::avtm::Avtm;
-use mouthsync_models::invert::{Init, Invert, InvertOptions};
-use mouthsync_models::net_hmm::{AvpmNet, AvtmNet};
-use mouthsync_models::network::AudioVisualNet;
+use faer::{Mat, MatRef};
+use mouthsync_data::VISUAL_DIM;
+pub use mouthsync_lipsync::model::{
+    chunk_spans, chunk_weight, for_each_chunk, AnalysisModel, CHUNK_FRAMES, CHUNK_OVERLAP,
+    MODEL_KIND,
+};
+use mouthsync_lipsync::openness::OpennessHead;
+use mouthsync_lipsync::speaker::SpeakerNorm;
+use mouthsync_models::invert::{Init, InvertOptions};
+pub use mouthsync_models::{System, SystemKind};
 use mouthsync_video::MouthTrackerConfig;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
-pub const MODEL_KIND: &str = "model";
-/// Longest stretch inverted at once (20 s).
-pub const CHUNK_FRAMES: usize = 2000;
-/// Overlap of consecutive chunks (1 s).
-pub const CHUNK_OVERLAP: usize = 100;
-
-/// Which system a model is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum SystemKind {
-    Avpm,
-    Avtm,
-    Avam,
-    /// The AVPM's structure with the AVAM's visual family (a network-mean CLG per state).
-    AvpmNet,
-    /// The AVTM's structure with the AVAM's visual family (a network-mean CLG per tied state).
-    AvtmNet,
-    /// Baseline: ridge regression from ±5 frames of MFCCs.
-    Ridge,
-    /// Baseline: the global mean of the training visual parameters.
-    Mean,
-    /// Baseline: an AVAM's visual network alone, as a regressor from the audio window.
-    Net,
-}
-
-impl SystemKind {
-    pub fn name(self) -> &'static str {
-        match self {
-            SystemKind::Avpm => "avpm",
-            SystemKind::Avtm => "avtm",
-            SystemKind::Avam => "avam",
-            SystemKind::Ridge => "ridge",
-            SystemKind::Mean => "mean",
-            SystemKind::AvpmNet => "avpm-net",
-            SystemKind::AvtmNet => "avtm-net",
-            SystemKind::Net => "net",
-        }
-    }
-}
-
-/// The trained system itself.
-#[allow(clippy::large_enum_variant)] // one per model file; boxing buys nothing
+/// What the rendered face needs of a model: the eigenlip basis the visual parameters are
+/// expressed in and the synthesiser's material.
 #[derive(Debug, Clone, Serialize, Deserialize)]
-pub enum System {
-    Avpm(Avpm),
-    Avtm(Avtm),
-    Avam(Avam),
-    Ridge(Ridge),
-    Mean(Vec<f32>),
-    AvpmNet(AvpmNet),
-    AvtmNet(AvtmNet),
-    Net(AudioVisualNet),
-}
-
-/// A model file's contents.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct ModelFile {
-    pub system: System,
+pub struct FaceModel {
     /// The eigenlip basis the visual parameters are expressed in (30 components per channel).
     pub eigenlips: EigenlipBasis,
-    pub normaliser: Normaliser,
-    /// Visual feature mean normalisation: when set, every utterance's actual visual parameters
-    /// have their own mean replaced by this global training mean (see
-    /// [`crate::eval::mean_normalise`]), removing per-recording appearance drift (lighting,
-    /// pose) that the audio cannot predict, as cepstral mean normalisation does for audio.
-    pub visual_mean: Option<Vec<f32>>,
     pub tracker: MouthTrackerConfig,
     /// Typical training mouths for the fine-detail refinement of eqs. 12–13.
     pub candidates: CandidateSet,
@@ -97,37 +40,13 @@ pub struct ModelFile {
     /// The candidates' high-pass detail at the video's resolution, one patch per candidate
     /// (`None`: the rendered mouth has only what the crops carry).
     pub fine_detail: Option<mouthsync_render::detail::DetailBank>,
-    /// The mouth-opening read-out fitted on the candidates when the model was made
-    /// ([`crate::lipsync::openness`]; `None` in older files: fitted when an analysis loads it).
-    pub opening: Option<OpennessHead>,
     /// The candidates' eigenlip coefficients ([`crate::synth::candidate_coefficients`]),
-    /// computed when the model was made (`None` in older files: computed when a renderer
-    /// loads it).
+    /// computed when the model was made (`None` in files of format 6 and older: computed when
+    /// a renderer loads it).
     pub candidate_coeffs: Option<Vec<f32>>,
-    pub invert: InvertOptions,
-    /// What the audio features go through before any stream reads them (CMVN, VTLN).
-    pub speaker_norm: SpeakerNorm,
-    /// Where inversion starts: the paper's global mean, or the audio-only posterior mean.
-    pub init: Init,
-    pub train_ids: Vec<String>,
-    /// The command line that made it.
-    pub command: String,
 }
 
-impl ModelFile {
-    pub fn kind(&self) -> SystemKind {
-        match self.system {
-            System::Avpm(_) => SystemKind::Avpm,
-            System::Avtm(_) => SystemKind::Avtm,
-            System::Avam(_) => SystemKind::Avam,
-            System::Ridge(_) => SystemKind::Ridge,
-            System::Mean(_) => SystemKind::Mean,
-            System::AvpmNet(_) => SystemKind::AvpmNet,
-            System::AvtmNet(_) => SystemKind::AvtmNet,
-            System::Net(_) => SystemKind::Net,
-        }
-    }
-
+impl FaceModel {
     /// The mouth synthesiser of this model (PCA expansion + refinement, and the liveliness
     /// post-filter when the model has its statistics).
     pub fn synth(&self) -> Result<MouthSynth> {
@@ -140,19 +59,107 @@ impl ModelFile {
         .with_fine_detail(self.fine_detail.clone())
     }
 
+    /// Fits the mouth-opening read-out of the analysis on the candidate mouths, whose opening
+    /// is measured on the images with [`mouthsync_render::opening::mouth_opening`] (the
+    /// measure the evaluation applies to the real video; see [`mouthsync_lipsync::openness`]).
+    pub fn fit_opening(&self) -> Result<OpennessHead> {
+        let images = self.candidates.images();
+        if images.len() < 20 {
+            return Err(Error::Invalid(format!(
+                "the model has {} candidate mouths; at least 20 are needed to calibrate the mouth opening",
+                images.len()
+            )));
+        }
+        let ys: Vec<f64> = images
+            .iter()
+            .map(|im| f64::from(mouthsync_render::opening::mouth_opening(im)))
+            .collect();
+        Ok(OpennessHead::fit_samples(
+            &project_all(&self.eigenlips, &images)?,
+            &ys,
+        )?)
+    }
+}
+
+/// The 90 visual parameters of many mouths at once: one matrix product per channel (the
+/// per-image projection would cost ~0.1 s at every start-up for 500 candidates).
+fn project_all(b: &EigenlipBasis, images: &[image::RgbImage]) -> Result<Vec<Vec<f32>>> {
+    let p = (b.width * b.height) as usize;
+    let k = PARAMS_PER_CHANNEL.min(b.n_components);
+    if images
+        .iter()
+        .any(|im| im.dimensions() != (b.width, b.height))
+        || k * 3 != VISUAL_DIM
+    {
+        return Err(Error::Invalid(
+            "candidate mouths do not match the eigenlip basis".into(),
+        ));
+    }
+    let mut out = vec![Vec::with_capacity(VISUAL_DIM); images.len()];
+    let mut xs = vec![0f32; images.len() * p];
+    for c in 0..3 {
+        for (row, im) in xs.chunks_exact_mut(p).zip(images) {
+            for ((o, px), m) in row
+                .iter_mut()
+                .zip(im.as_raw().chunks_exact(3))
+                .zip(&b.mean[c])
+            {
+                *o = f32::from(px[c]) / 255.0 - m;
+            }
+        }
+        let x = MatRef::from_row_major_slice(&xs, images.len(), p);
+        // Components are stored component × pixel: the transpose of the `p × k` we need.
+        let comps = MatRef::from_row_major_slice(&b.components[c][..k * p], k, p);
+        let y: Mat<f32> = x * comps.transpose();
+        mouthsync_models::linalg::clear_upper_state();
+        for (i, o) in out.iter_mut().enumerate() {
+            o.extend((0..k).map(|r| y[(i, r)]));
+        }
+    }
+    Ok(out)
+}
+
+/// A model file's contents.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ModelFile {
+    /// First in the file: what `mouthsync_lipsync` reads alone.
+    pub analysis: AnalysisModel,
+    pub face: FaceModel,
+    /// The visual parameters' units for PNME (each dimension's training range).
+    pub normaliser: Normaliser,
+    /// Visual feature mean normalisation: when set, every utterance's actual visual parameters
+    /// have their own mean replaced by this global training mean (see
+    /// [`crate::eval::mean_normalise`]), removing per-recording appearance drift (lighting,
+    /// pose) that the audio cannot predict, as cepstral mean normalisation does for audio.
+    pub visual_mean: Option<Vec<f32>>,
+    pub train_ids: Vec<String>,
+    /// The command line that made it.
+    pub command: String,
+}
+
+impl ModelFile {
+    pub fn kind(&self) -> SystemKind {
+        self.analysis.kind()
+    }
+
+    /// The mouth synthesiser of this model.
+    pub fn synth(&self) -> Result<MouthSynth> {
+        self.face.synth()
+    }
+
     /// Computes what the file keeps so that no run has to at start-up: the mouth-opening
     /// read-out and the candidates' coefficients (from the candidates and eigenlips).
     pub fn fill_derived(&mut self) -> Result<()> {
-        self.opening = Some(OpennessHead::fit(self)?);
-        self.candidate_coeffs = Some(crate::synth::candidate_coefficients(
-            &self.eigenlips,
-            &self.candidates,
+        self.analysis.opening = self.face.fit_opening()?;
+        self.face.candidate_coeffs = Some(crate::synth::candidate_coefficients(
+            &self.face.eigenlips,
+            &self.face.candidates,
         )?);
         Ok(())
     }
 
     pub fn save(&self, path: &Path) -> Result<()> {
-        blob::save(path, MODEL_KIND, self)
+        Ok(blob::save(path, MODEL_KIND, self)?)
     }
 
     pub fn load(path: &Path) -> Result<Self> {
@@ -161,192 +168,34 @@ impl ModelFile {
     }
 
     /// Parses a model file's bytes (`origin` names it in errors). Files of the previous
-    /// formats are read too: 6 without the stored candidate coefficients, 5 also without the
-    /// opening read-out, 4 also without the trajectory statistics and the fine detail.
+    /// formats are read too: 7 as one flat struct, 6 also without the stored candidate
+    /// coefficients, 5 also without the opening read-out (fitted now), 4 also without the
+    /// trajectory statistics and the fine detail.
     pub fn from_bytes(bytes: &[u8], origin: &Path) -> Result<Self> {
-        let m: ModelFile = match blob::version_in(bytes) {
-            Some(4) => ModelFileV6::from(ModelFileV5::from(blob::decode_version::<ModelFileV4>(
-                MODEL_KIND, 4, bytes, origin,
-            )?))
-            .into(),
-            Some(5) => ModelFileV6::from(blob::decode_version::<ModelFileV5>(
-                MODEL_KIND, 5, bytes, origin,
-            )?)
-            .into(),
-            Some(6) => blob::decode_version::<ModelFileV6>(MODEL_KIND, 6, bytes, origin)?.into(),
-            _ => blob::decode(MODEL_KIND, bytes, origin)?,
+        let flat = |v: u16| -> Result<Option<ModelFileV7>> {
+            Ok(Some(match v {
+                4 => ModelFileV6::from(ModelFileV5::from(blob::decode_version::<ModelFileV4>(
+                    MODEL_KIND, 4, bytes, origin,
+                )?))
+                .into(),
+                5 => ModelFileV6::from(blob::decode_version::<ModelFileV5>(
+                    MODEL_KIND, 5, bytes, origin,
+                )?)
+                .into(),
+                6 => blob::decode_version::<ModelFileV6>(MODEL_KIND, 6, bytes, origin)?.into(),
+                7 => blob::decode_version::<ModelFileV7>(MODEL_KIND, 7, bytes, origin)?,
+                _ => return Ok(None),
+            }))
         };
-        if let Some(head) = &m.opening {
-            head.check()
-                .map_err(|e| Error::Invalid(format!("{}: {e}", origin.display())))?;
-        }
+        let m = match blob::version_in(bytes).map(flat).transpose()?.flatten() {
+            Some(old) => old.into_model()?,
+            None => blob::decode::<ModelFile>(MODEL_KIND, bytes, origin)?,
+        };
+        m.analysis
+            .opening
+            .check()
+            .map_err(|e| Error::Invalid(format!("{}: {e}", origin.display())))?;
         Ok(m)
-    }
-
-    /// The model's audio features of 16 kHz samples: `MFCC_0_D_A` through its speaker
-    /// normalisation, the warp chosen as `warp` says.
-    pub fn features(
-        &self,
-        samples16k: &[f32],
-        warp: WarpChoice,
-    ) -> Result<(Frames<Mfcc>, Adaptation)> {
-        let (feats, adaptation) = self.speaker_norm.features(samples16k, warp)?;
-        Ok((Frames::new(feats.data)?, adaptation))
-    }
-
-    /// [`ModelFile::estimate`] of a recording too long to hold: the features made a chunk at a
-    /// time ([`SpanFeatures`]) and the estimate written to a temporary file as each frame is
-    /// final, the same values as [`ModelFile::estimate`] of the whole features.
-    pub fn estimate_spooled(
-        &self,
-        feats: &crate::speaker::SpanFeatures,
-    ) -> Result<mouthsync_files::spool::F32Spool> {
-        const D: usize = VISUAL_DIM;
-        let n = feats.n_frames();
-        let spans = chunk_spans(n);
-        let mut spool = mouthsync_files::spool::F32Spool::new()?;
-        // Frames `done..` are made but a later chunk may blend into them.
-        let mut pending: Vec<f32> = Vec::new();
-        let mut done = 0;
-        let per_wave = rayon::current_num_threads().max(1);
-        for (k, wave) in spans.chunks(per_wave).enumerate() {
-            let results: Vec<Vec<f32>> = wave
-                .par_iter()
-                .map(|&(start, end)| {
-                    self.estimate_chunk(&feats.span(start, end)?.data, end - start)
-                })
-                .collect::<Result<_>>()?;
-            for (i, (&(start, end), est)) in wave.iter().zip(results).enumerate() {
-                for t in start..end {
-                    let row = &est[(t - start) * D..(t - start + 1) * D];
-                    if t < done + pending.len() / D {
-                        let w = chunk_weight(start, t);
-                        let o = (t - done) * D;
-                        for (p, &e) in pending[o..o + D].iter_mut().zip(row) {
-                            *p = (1.0 - w) * *p + w * e;
-                        }
-                    } else {
-                        pending.extend_from_slice(row);
-                    }
-                }
-                let next = k * per_wave + i + 1;
-                let final_to = spans.get(next).map_or(n, |s| s.0);
-                spool.push(&pending[..(final_to - done) * D])?;
-                pending.drain(..(final_to - done) * D);
-                done = final_to;
-            }
-        }
-        Ok(spool.done()?)
-    }
-
-    /// Estimates the visual parameters (row-major `T × 90`, in eigenlip units) of every 100 Hz
-    /// frame of an utterance's MFCCs. Long input is inverted in overlapping chunks of
-    /// [`CHUNK_FRAMES`] (cross-faded over [`CHUNK_OVERLAP`] frames), so memory stays bounded
-    /// whatever the length.
-    pub fn estimate(&self, audio: &Frames<Mfcc>) -> Result<Frames<Visual>> {
-        const D: usize = VISUAL_DIM;
-        let n_frames = audio.n_frames();
-        if n_frames == 0 {
-            return Err(Error::Invalid("estimate: no audio frames".into()));
-        }
-        if n_frames <= CHUNK_FRAMES {
-            return Ok(Frames::with_frames(
-                self.estimate_chunk(audio.as_slice(), n_frames)?,
-                n_frames,
-            )?);
-        }
-        let mut out = vec![0.0f32; n_frames * D];
-        for_each_chunk(
-            n_frames,
-            |start, end| self.estimate_chunk(audio.span(start, end), end - start),
-            |start, end, est| {
-                for t in start..end {
-                    let w = chunk_weight(start, t);
-                    for d in 0..D {
-                        let o = &mut out[t * D + d];
-                        *o = (1.0 - w) * *o + w * est[(t - start) * D + d];
-                    }
-                }
-                Ok(())
-            },
-        )?;
-        Ok(Frames::with_frames(out, n_frames)?)
-    }
-
-    /// The model's one inversion of `n_frames` frames (at most [`CHUNK_FRAMES`]; what
-    /// [`ModelFile::estimate`] blends long input from), row-major `T × 90`.
-    pub(crate) fn estimate_chunk(&self, audio: &[f32], n_frames: usize) -> Result<Vec<f32>> {
-        fn visual_of<S: Invert>(
-            m: &S,
-            audio: &[f32],
-            n_frames: usize,
-            init: Init,
-            opts: &InvertOptions,
-        ) -> mouthsync_models::Result<Vec<f32>> {
-            m.estimate_with(audio, n_frames, init, opts)
-        }
-        let (init, opts) = (self.init, &self.invert);
-        let out = match &self.system {
-            System::Avpm(m) => visual_of(m, audio, n_frames, init, opts),
-            System::Avtm(m) => visual_of(m, audio, n_frames, init, opts),
-            System::Avam(m) => visual_of(m, audio, n_frames, init, opts),
-            System::AvpmNet(m) => visual_of(m, audio, n_frames, init, opts),
-            System::AvtmNet(m) => visual_of(m, audio, n_frames, init, opts),
-            System::Ridge(r) => return Ok(r.predict(audio, n_frames)),
-            System::Net(n) => {
-                let v = n.predict(audio, n_frames);
-                return Ok(v.iter().map(|&x| x as f32).collect());
-            }
-            System::Mean(m) => return Ok(m.repeat(n_frames)),
-        };
-        out.map_err(|e| Error::Invalid(format!("inversion failed: {e}")))
-    }
-}
-
-/// The `[start, end)` frame spans long input is processed in: [`CHUNK_FRAMES`] long, each
-/// overlapping the previous one by [`CHUNK_OVERLAP`].
-pub fn chunk_spans(n_frames: usize) -> Vec<(usize, usize)> {
-    let step = CHUNK_FRAMES - CHUNK_OVERLAP;
-    let mut spans = Vec::new();
-    let mut start = 0usize;
-    loop {
-        let end = (start + CHUNK_FRAMES).min(n_frames);
-        spans.push((start, end));
-        if end >= n_frames {
-            return spans;
-        }
-        start += step;
-    }
-}
-
-/// Processes long input chunk by chunk ([`chunk_spans`]): `work` runs on as many chunks at
-/// once as there are threads, and `take` receives each result in chunk order, so the outcome is
-/// the serial one and at most one wave of results is held.
-pub fn for_each_chunk<T: Send>(
-    n_frames: usize,
-    work: impl Fn(usize, usize) -> Result<T> + Sync,
-    mut take: impl FnMut(usize, usize, T) -> Result<()>,
-) -> Result<()> {
-    let spans = chunk_spans(n_frames);
-    for wave in spans.chunks(rayon::current_num_threads().max(1)) {
-        let results: Vec<T> = wave
-            .par_iter()
-            .map(|&(start, end)| work(start, end))
-            .collect::<Result<_>>()?;
-        for (&(start, end), r) in wave.iter().zip(results) {
-            take(start, end, r)?;
-        }
-    }
-    Ok(())
-}
-
-/// Weight of the chunk starting at `start` at frame `t`: a linear cross-fade over its overlap
-/// with the previous chunk, 1 elsewhere.
-pub fn chunk_weight(start: usize, t: usize) -> f32 {
-    if start > 0 && t < start + CHUNK_OVERLAP {
-        (t - start) as f32 / CHUNK_OVERLAP as f32
-    } else {
-        1.0
     }
 }
 
@@ -365,7 +214,59 @@ pub fn truncate_basis(b: &EigenlipBasis) -> EigenlipBasis {
     }
 }
 
-/// A model file of format 6: [`ModelFile`] without the stored candidate coefficients.
+/// A model file of format 7: every part in one flat struct.
+#[derive(Deserialize, Serialize)]
+struct ModelFileV7 {
+    system: System,
+    eigenlips: EigenlipBasis,
+    normaliser: Normaliser,
+    visual_mean: Option<Vec<f32>>,
+    tracker: MouthTrackerConfig,
+    candidates: CandidateSet,
+    trajectory: Option<GlobalVariance>,
+    fine_detail: Option<mouthsync_render::detail::DetailBank>,
+    opening: Option<OpennessHead>,
+    candidate_coeffs: Option<Vec<f32>>,
+    invert: InvertOptions,
+    speaker_norm: SpeakerNorm,
+    init: Init,
+    train_ids: Vec<String>,
+    command: String,
+}
+
+impl ModelFileV7 {
+    /// The parts of format 8; an opening read-out the file lacks is fitted on its candidates.
+    fn into_model(self) -> Result<ModelFile> {
+        let face = FaceModel {
+            eigenlips: self.eigenlips,
+            tracker: self.tracker,
+            candidates: self.candidates,
+            trajectory: self.trajectory,
+            fine_detail: self.fine_detail,
+            candidate_coeffs: self.candidate_coeffs,
+        };
+        let opening = match self.opening {
+            Some(h) => h,
+            None => face.fit_opening()?,
+        };
+        Ok(ModelFile {
+            analysis: AnalysisModel {
+                system: self.system,
+                invert: self.invert,
+                init: self.init,
+                speaker_norm: self.speaker_norm,
+                opening,
+            },
+            face,
+            normaliser: self.normaliser,
+            visual_mean: self.visual_mean,
+            train_ids: self.train_ids,
+            command: self.command,
+        })
+    }
+}
+
+/// A model file of format 6: [`ModelFileV7`] without the stored candidate coefficients.
 #[derive(Deserialize, Serialize)]
 struct ModelFileV6 {
     system: System,
@@ -384,9 +285,9 @@ struct ModelFileV6 {
     command: String,
 }
 
-impl From<ModelFileV6> for ModelFile {
+impl From<ModelFileV6> for ModelFileV7 {
     fn from(m: ModelFileV6) -> Self {
-        ModelFile {
+        ModelFileV7 {
             system: m.system,
             eigenlips: m.eigenlips,
             normaliser: m.normaliser,
@@ -406,7 +307,7 @@ impl From<ModelFileV6> for ModelFile {
     }
 }
 
-/// A model file of format 5: [`ModelFile`] without the stored opening read-out.
+/// A model file of format 5: [`ModelFileV6`] without the stored opening read-out.
 #[derive(Deserialize, Serialize)]
 struct ModelFileV5 {
     system: System,
@@ -445,7 +346,7 @@ impl From<ModelFileV5> for ModelFileV6 {
     }
 }
 
-/// A model file of format version 4: [`ModelFile`] without the trajectory statistics and the
+/// A model file of format version 4: [`ModelFileV5`] without the trajectory statistics and the
 /// fine detail.
 #[derive(Deserialize, Serialize)]
 struct ModelFileV4 {
@@ -486,31 +387,78 @@ impl From<ModelFileV4> for ModelFileV5 {
 mod tests {
     use super::*;
 
+    /// The bundled model in the flat layout of format 7.
+    fn flat(m: &ModelFile) -> ModelFileV7 {
+        ModelFileV7 {
+            system: m.analysis.system.clone(),
+            eigenlips: m.face.eigenlips.clone(),
+            normaliser: m.normaliser.clone(),
+            visual_mean: m.visual_mean.clone(),
+            tracker: m.face.tracker.clone(),
+            candidates: m.face.candidates.clone(),
+            trajectory: m.face.trajectory.clone(),
+            fine_detail: m.face.fine_detail.clone(),
+            opening: Some(m.analysis.opening.clone()),
+            candidate_coeffs: m.face.candidate_coeffs.clone(),
+            invert: m.analysis.invert,
+            speaker_norm: m.analysis.speaker_norm.clone(),
+            init: m.analysis.init,
+            train_ids: m.train_ids.clone(),
+            command: m.command.clone(),
+        }
+    }
+
+    fn encode_as(version: u16, value: &impl Serialize) -> Vec<u8> {
+        let mut bytes = blob::encode(MODEL_KIND, value).unwrap();
+        bytes[6..8].copy_from_slice(&version.to_le_bytes());
+        // The header's version is outside the checksum, which covers the payload alone.
+        bytes
+    }
+
+    /// A file of format 7 reads as the same model, and written again (format 8) gives the
+    /// same bytes as the bundled file; the lip-sync library reads the analysis part of format
+    /// 8 alone (the same values) and refuses format 7 with the way to upgrade it.
+    #[test]
+    fn format_7_files_read_as_the_same_model_and_the_analysis_part_reads_alone() {
+        let m = crate::bundled::default_model().unwrap();
+        let v7 = encode_as(7, &flat(&m));
+        let back = ModelFile::from_bytes(&v7, Path::new("v7.model")).unwrap();
+        let again = blob::encode(MODEL_KIND, &back).unwrap();
+        assert_eq!(again, crate::bundled::DEFAULT_MODEL);
+        let analysis = AnalysisModel::from_bytes(&again, Path::new("v8.model")).unwrap();
+        assert_eq!(
+            postcard::to_allocvec(&analysis).unwrap(),
+            postcard::to_allocvec(&m.analysis).unwrap()
+        );
+        let e = AnalysisModel::from_bytes(&v7, Path::new("v7.model")).unwrap_err();
+        assert!(e.to_string().contains("version 7"), "{e}");
+    }
+
     /// A version-4 file (the bundled model's contents without the format-5 fields) reads as the
     /// same model with the post-filter and the fine detail absent; a damaged one is refused.
     #[test]
     fn version_4_files_are_read_without_the_new_fields() {
         let m = crate::bundled::default_model().unwrap();
-        assert!(m.trajectory.is_some() && m.fine_detail.is_some());
+        assert!(m.face.trajectory.is_some() && m.face.fine_detail.is_some());
+        let f = flat(&m);
         let v4 = ModelFileV4 {
-            system: m.system.clone(),
-            eigenlips: m.eigenlips.clone(),
-            normaliser: m.normaliser.clone(),
-            visual_mean: m.visual_mean.clone(),
-            tracker: m.tracker.clone(),
-            candidates: m.candidates.clone(),
-            invert: m.invert,
-            speaker_norm: m.speaker_norm.clone(),
-            init: m.init,
-            train_ids: m.train_ids.clone(),
-            command: m.command.clone(),
+            system: f.system,
+            eigenlips: f.eigenlips,
+            normaliser: f.normaliser,
+            visual_mean: f.visual_mean,
+            tracker: f.tracker,
+            candidates: f.candidates,
+            invert: f.invert,
+            speaker_norm: f.speaker_norm,
+            init: f.init,
+            train_ids: f.train_ids,
+            command: f.command,
         };
-        let mut bytes = blob::encode(MODEL_KIND, &v4).unwrap();
-        bytes[6..8].copy_from_slice(&4u16.to_le_bytes());
+        let mut bytes = encode_as(4, &v4);
         let back = ModelFile::from_bytes(&bytes, Path::new("v4.model")).unwrap();
-        assert!(back.trajectory.is_none() && back.fine_detail.is_none());
+        assert!(back.face.trajectory.is_none() && back.face.fine_detail.is_none());
         assert_eq!(back.train_ids, m.train_ids);
-        assert_eq!(back.candidates.pixels, m.candidates.pixels);
+        assert_eq!(back.face.candidates.pixels, m.face.candidates.pixels);
         let n = bytes.len();
         bytes[n - 1] ^= 1;
         let e = ModelFile::from_bytes(&bytes, Path::new("v4.model")).unwrap_err();
@@ -518,33 +466,47 @@ mod tests {
     }
 
     /// The bundled model carries the read-out its candidates give; a version-5 file (without
-    /// it) reads with none, and the analysis fits the same one.
+    /// it) has the same one fitted as it is read.
     #[test]
     fn the_stored_opening_read_out_is_the_candidates_own() {
         let m = crate::bundled::default_model().unwrap();
-        let fitted = OpennessHead::fit(&m).unwrap();
-        assert_eq!(m.opening.as_ref(), Some(&fitted));
+        let fitted = m.face.fit_opening().unwrap();
+        assert_eq!(m.analysis.opening, fitted);
+        let f = flat(&m);
         let v5 = ModelFileV5 {
-            system: m.system.clone(),
-            eigenlips: m.eigenlips.clone(),
-            normaliser: m.normaliser.clone(),
-            visual_mean: m.visual_mean.clone(),
-            tracker: m.tracker.clone(),
-            candidates: m.candidates.clone(),
-            trajectory: m.trajectory.clone(),
-            fine_detail: m.fine_detail.clone(),
-            invert: m.invert,
-            speaker_norm: m.speaker_norm.clone(),
-            init: m.init,
-            train_ids: m.train_ids.clone(),
-            command: m.command.clone(),
+            system: f.system,
+            eigenlips: f.eigenlips,
+            normaliser: f.normaliser,
+            visual_mean: f.visual_mean,
+            tracker: f.tracker,
+            candidates: f.candidates,
+            trajectory: f.trajectory,
+            fine_detail: f.fine_detail,
+            invert: f.invert,
+            speaker_norm: f.speaker_norm,
+            init: f.init,
+            train_ids: f.train_ids,
+            command: f.command,
         };
-        let mut bytes = blob::encode(MODEL_KIND, &v5).unwrap();
-        bytes[6..8].copy_from_slice(&5u16.to_le_bytes());
-        let back = ModelFile::from_bytes(&bytes, Path::new("v5.model")).unwrap();
-        assert!(back.opening.is_none() && back.trajectory.is_some());
-        let ls = crate::lipsync::LipSync::new(back).unwrap();
+        let back = ModelFile::from_bytes(&encode_as(5, &v5), Path::new("v5.model")).unwrap();
+        assert!(back.face.trajectory.is_some());
+        assert_eq!(back.analysis.opening, fitted);
+        let ls = mouthsync_lipsync::LipSync::new(back.analysis).unwrap();
         assert_eq!(ls.openness(), &fitted);
+    }
+
+    /// The read-out's batch projection of the candidates is the basis's own, image by image.
+    #[test]
+    fn batch_projection_matches_the_basis() {
+        let model = crate::bundled::default_model().unwrap();
+        let ims: Vec<_> = model.face.candidates.images().into_iter().take(5).collect();
+        let batch = project_all(&model.face.eigenlips, &ims).unwrap();
+        for (im, b) in ims.iter().zip(&batch) {
+            let one = model.face.eigenlips.visual_params(im).unwrap();
+            for (x, y) in one.iter().zip(b) {
+                assert!((x - y).abs() < 1e-3, "{x} vs {y}");
+            }
+        }
     }
 
     /// The bundled model carries its candidates' own coefficients; a version-6 file (without
@@ -553,29 +515,29 @@ mod tests {
     #[test]
     fn the_stored_candidate_coefficients_are_the_candidates_own() {
         let m = crate::bundled::default_model().unwrap();
-        let fresh = crate::synth::candidate_coefficients(&m.eigenlips, &m.candidates).unwrap();
+        let fresh =
+            crate::synth::candidate_coefficients(&m.face.eigenlips, &m.face.candidates).unwrap();
         assert_eq!(fresh.len(), 500 * 90);
-        assert_eq!(m.candidate_coeffs.as_deref(), Some(&fresh[..]));
+        assert_eq!(m.face.candidate_coeffs.as_deref(), Some(&fresh[..]));
+        let f = flat(&m);
         let v6 = ModelFileV6 {
-            system: m.system.clone(),
-            eigenlips: m.eigenlips.clone(),
-            normaliser: m.normaliser.clone(),
-            visual_mean: m.visual_mean.clone(),
-            tracker: m.tracker.clone(),
-            candidates: m.candidates.clone(),
-            trajectory: m.trajectory.clone(),
-            fine_detail: m.fine_detail.clone(),
-            opening: m.opening.clone(),
-            invert: m.invert,
-            speaker_norm: m.speaker_norm.clone(),
-            init: m.init,
-            train_ids: m.train_ids.clone(),
-            command: m.command.clone(),
+            system: f.system,
+            eigenlips: f.eigenlips,
+            normaliser: f.normaliser,
+            visual_mean: f.visual_mean,
+            tracker: f.tracker,
+            candidates: f.candidates,
+            trajectory: f.trajectory,
+            fine_detail: f.fine_detail,
+            opening: f.opening,
+            invert: f.invert,
+            speaker_norm: f.speaker_norm,
+            init: f.init,
+            train_ids: f.train_ids,
+            command: f.command,
         };
-        let mut bytes = blob::encode(MODEL_KIND, &v6).unwrap();
-        bytes[6..8].copy_from_slice(&6u16.to_le_bytes());
-        let back = ModelFile::from_bytes(&bytes, Path::new("v6.model")).unwrap();
-        assert!(back.candidate_coeffs.is_none() && back.opening.is_some());
+        let back = ModelFile::from_bytes(&encode_as(6, &v6), Path::new("v6.model")).unwrap();
+        assert!(back.face.candidate_coeffs.is_none());
         let params: Vec<f32> = (0..90)
             .map(|i| ((i * 37 % 11) as f32 - 5.0) * 0.3)
             .collect();
@@ -585,7 +547,7 @@ mod tests {
             b.mouth(&params, true).unwrap()
         );
         let mut bad = m.clone();
-        bad.candidate_coeffs.as_mut().unwrap().pop();
+        bad.face.candidate_coeffs.as_mut().unwrap().pop();
         let e = bad.synth().unwrap_err();
         assert!(e.to_string().contains("candidate coefficients"), "{e}");
     }

@@ -18,6 +18,7 @@ use crate::phones::{N_PHONES, SIL, SP};
 use crate::store::*;
 use mouthsync_data::VISUAL_DIM;
 use mouthsync_hmm::align::{AlignUtterance, Aligner, AlignerConfig, WordSegment};
+use mouthsync_lipsync::aligner::DialogAligner;
 use rayon::prelude::*;
 use std::path::Path;
 use std::sync::Mutex;
@@ -106,6 +107,36 @@ pub fn mouth_track(path: &Path, cfg: &mouthsync_video::MouthTrackerConfig) -> Re
         boxes: track.boxes,
         crops,
     })
+}
+
+/// Trains the dialog aligner on a store's training split (its stored raw features and the
+/// corpus's word alignments), with or without CMVN.
+pub fn train_dialog_aligner(store_dir: &Path, cmvn: bool) -> Result<DialogAligner> {
+    let (store, manifest) = FeatureStore::open(store_dir)?;
+    let corpus = Corpus::open(&manifest.corpus)?;
+    let lexicon = Lexicon::bundled()?;
+    let utts: Vec<AlignUtterance> = manifest
+        .train
+        .par_iter()
+        .map(|id| {
+            let mut u = align_utterance(&store, &corpus, &lexicon, id)?;
+            if cmvn {
+                let mut f =
+                    mouthsync_audio::Features::from_data(u.dim, std::mem::take(&mut u.features))?;
+                mouthsync_audio::cmvn(&mut f);
+                u.features = f.data;
+            }
+            Ok(u)
+        })
+        .collect::<Result<_>>()?;
+    if utts.is_empty() {
+        return Err(Error::Invalid(
+            "the store has no training utterances".into(),
+        ));
+    }
+    let aligner =
+        mouthsync_hmm::align::train_aligner(&utts, N_PHONES, &AlignerConfig::default(), &|_| {})?;
+    Ok(DialogAligner { cmvn, aligner })
 }
 
 /// The aligner's training input for a stored utterance: its raw features and the word
@@ -310,7 +341,7 @@ pub fn prepare(
                 video_rate.extend(basis.project(&crop, PARAMS_PER_CHANNEL)?);
             }
             let frame_rate = upsample_25_to_100(&video_rate, VISUAL_DIM, audio.n_frames);
-            blob::save(
+            Ok(blob::save(
                 &vp,
                 VISUAL_KIND,
                 &VisualEntry {
@@ -318,7 +349,7 @@ pub fn prepare(
                     video_rate,
                     frame_rate,
                 },
-            )
+            )?)
         })();
         if let Err(e) = r {
             fail(id, &e);
@@ -365,7 +396,7 @@ pub fn prepare(
                     state: l.state,
                 })
                 .collect();
-            blob::write_atomic(&lp, format_labels(&spans).as_bytes())
+            Ok(blob::write_atomic(&lp, format_labels(&spans).as_bytes())?)
         })();
         if let Err(e) = r {
             fail(id, &e);

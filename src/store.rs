@@ -147,19 +147,19 @@ impl FeatureStore {
     }
 
     pub fn audio(&self, id: &str) -> Result<AudioEntry> {
-        blob::load(&self.audio_path(id), AUDIO_KIND)
+        Ok(blob::load(&self.audio_path(id), AUDIO_KIND)?)
     }
     pub fn mouth(&self, id: &str) -> Result<MouthEntry> {
-        blob::load(&self.mouth_path(id), MOUTH_KIND)
+        Ok(blob::load(&self.mouth_path(id), MOUTH_KIND)?)
     }
     pub fn visual(&self, id: &str) -> Result<VisualEntry> {
-        blob::load(&self.visual_path(id), VISUAL_KIND)
+        Ok(blob::load(&self.visual_path(id), VISUAL_KIND)?)
     }
     pub fn labels(&self, id: &str) -> Result<Vec<StateSpan>> {
         Ok(read_labels(&self.labels_path(id))?)
     }
     pub fn eigenlips(&self) -> Result<crate::eigenlip::EigenlipBasis> {
-        blob::load(&self.eigenlips_path(), EIGENLIP_KIND)
+        Ok(blob::load(&self.eigenlips_path(), EIGENLIP_KIND)?)
     }
 
     pub fn manifest(&self) -> Result<Manifest> {
@@ -188,6 +188,6 @@ impl FeatureStore {
     pub fn write_manifest(&self, m: &Manifest) -> Result<()> {
         let text = serde_json::to_string_pretty(m)
             .map_err(|e| Error::Invalid(format!("manifest: {e}")))?;
-        blob::write_atomic(&self.manifest_path(), text.as_bytes())
+        Ok(blob::write_atomic(&self.manifest_path(), text.as_bytes())?)
     }
 }

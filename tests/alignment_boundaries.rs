@@ -8,9 +8,9 @@
 
 mod common;
 
-use mouthsync::lipsync::bench::{self, BOUNDARY_TOLERANCE};
 use mouthsync::lipsync::recognise;
 use mouthsync::lipsync::transcript::frame_states;
+use mouthsync::timit_bench::{self as bench, BOUNDARY_TOLERANCE};
 
 #[test]
 fn aligned_boundaries_fall_on_the_hand_labels() {

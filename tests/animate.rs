@@ -50,7 +50,7 @@ fn rendered_mouth_follows_the_real_one_on_held_out_utterances() {
             rendered.len()
         );
         let f64s = |v: &[f32]| v.iter().map(|&x| f64::from(x)).collect::<Vec<f64>>();
-        let r = mouthsync::lipsync::evaluate::pearson(&f64s(&rendered), &f64s(&real));
+        let r = mouthsync::cue_eval::pearson(&f64s(&rendered), &f64s(&real));
         // The reference a model must beat: the loudness of the speech itself (dB per video
         // frame) against the real opening.
         let speech = mouthsync_audio::decode_file(&grid.join(format!("audio/{id}.flac"))).unwrap();
@@ -60,7 +60,7 @@ fn rendered_mouth_follows_the_real_one_on_held_out_utterances() {
             25.0,
             real.len(),
         );
-        let r_loud = mouthsync::lipsync::evaluate::pearson(&f64s(&loud), &f64s(&real));
+        let r_loud = mouthsync::cue_eval::pearson(&f64s(&loud), &f64s(&real));
         // The mouth at rest in the leading and trailing silence (GRID's `sil`, 0.1 s clear of
         // speech), open in speech.
         let (sil, spoken) = silence_and_speech_frames(id, rendered.len());

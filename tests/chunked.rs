@@ -49,7 +49,7 @@ fn chunked_inversion_of_long_input_matches_the_pieces_and_is_continuous() {
             mouthsync_audio::load_16k(&common::grid().join(format!("audio/{id}.flac"))).unwrap();
         samples.extend_from_slice(&a.samples);
     }
-    let (f, _) = model.features(&samples, WarpChoice::Auto).unwrap();
+    let (f, _) = model.analysis.features(&samples, WarpChoice::Auto).unwrap();
     let n = f.n_frames();
     assert!(
         n > CHUNK_FRAMES + 2 * CHUNK_OVERLAP,
@@ -58,7 +58,7 @@ fn chunked_inversion_of_long_input_matches_the_pieces_and_is_continuous() {
     let spans = chunk_spans(n);
     assert!(spans.len() >= 2, "{spans:?}");
     let t0 = std::time::Instant::now();
-    let est = model.estimate(&f).unwrap().into_vec();
+    let est = model.analysis.estimate(&f).unwrap().into_vec();
     eprintln!(
         "{n} frames ({:.1} s) in chunks {spans:?}: {:.1} s",
         n as f64 / 100.0,
@@ -73,7 +73,7 @@ fn chunked_inversion_of_long_input_matches_the_pieces_and_is_continuous() {
         .iter()
         .map(|&(s, e)| {
             let piece = Frames::with_frames(f.span(s, e).to_vec(), e - s).unwrap();
-            model.estimate(&piece).unwrap().into_vec()
+            model.analysis.estimate(&piece).unwrap().into_vec()
         })
         .collect();
     let piece = |k: usize, t: usize| &pieces[k][(t - spans[k].0) * D..(t - spans[k].0 + 1) * D];
@@ -106,9 +106,9 @@ fn chunked_inversion_of_long_input_matches_the_pieces_and_is_continuous() {
 
     // Against one inversion of the whole input (what chunking saves memory on): the same
     // away from the seams, and close across them.
-    let whole = match &model.system {
+    let whole = match &model.analysis.system {
         System::Avam(m) => {
-            m.invert_with(f.as_slice(), n, model.init, &model.invert)
+            m.invert_with(f.as_slice(), n, model.analysis.init, &model.analysis.invert)
                 .unwrap()
                 .visual
         }

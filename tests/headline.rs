@@ -115,7 +115,7 @@ fn shipped_models_reproduce_the_dev_pnme_table() {
             (n.to_string(), m)
         })
         .collect();
-    let (inputs, failed) = front_ends(&corpus, &models[0].1.tracker, &|| {});
+    let (inputs, failed) = front_ends(&corpus, &models[0].1.face.tracker, &|| {});
     assert!(failed.is_empty(), "front ends failed on {failed:?}");
     let ev = evaluate(&models, &inputs, false, WarpChoice::Auto, &|| {}).unwrap();
     let pnme: Vec<f64> = ev.systems.iter().map(|s| s.2.pnme).collect();

@@ -3,7 +3,7 @@
 
 mod common;
 
-use mouthsync::lipsync::evaluate::{real_opening, score};
+use mouthsync::cue_eval::{real_opening, score};
 use mouthsync::lipsync::shapes::{Shape, ShapeRules, ShapeSet};
 use mouthsync::lipsync::{Constraint, LipSync};
 use std::path::{Path, PathBuf};
@@ -168,8 +168,11 @@ fn cue_openness_follows_the_real_mouth_better_than_loudness_and_phone_lookup() {
     // Held out of all training: the dev split (every 10th sorted id).
     for id in ["bbas3a", "bbbm2p", "bgahzn", "lrbr5s"] {
         let a = ls.analyse_file(&audio(id), &Constraint::None).unwrap();
-        let (real, fps) =
-            real_opening(&ls, &common::grid().join(format!("video/{id}.mp4"))).unwrap();
+        let (real, fps) = real_opening(
+            &mouthsync::bundled::default_model().unwrap().face.tracker,
+            &common::grid().join(format!("video/{id}.mp4")),
+        )
+        .unwrap();
         let s = score(id, &a, &real, fps, &rules, &set);
         eprintln!(
             "{id}: cues r = {:.3}, loudness cues r = {:.3}, phone-lookup cues r = {:.3}",
@@ -399,7 +402,7 @@ fn stream_matches_the_offline_analysis_frame_for_frame() {
         .iter()
         .map(|f| f64::from(f.opening))
         .collect();
-    let r = mouthsync::lipsync::evaluate::pearson(&so, &oo);
+    let r = mouthsync::cue_eval::pearson(&so, &oo);
     assert!(r > 0.9, "stream vs offline opening r = {r}");
     agrees_with_offline(&lines, &offline, "48 kHz WAV, 200 ms");
 
@@ -411,7 +414,7 @@ fn stream_matches_the_offline_analysis_frame_for_frame() {
         .iter()
         .map(|l| l["opening"].as_f64().unwrap())
         .collect();
-    assert!(mouthsync::lipsync::evaluate::pearson(&s16, &oo) > 0.85);
+    assert!(mouthsync::cue_eval::pearson(&s16, &oo) > 0.85);
     agrees_with_offline(&lines16, &offline, "16 kHz PCM, 120 ms");
 }
 

@@ -95,10 +95,14 @@ fn the_spooled_estimate_is_the_whole_estimate() {
     }
     let model = mouthsync::bundled::default_model().unwrap();
     let warp = mouthsync::speaker::WarpChoice::Auto;
-    let (feats, adapt) = model.features(&samples, warp).unwrap();
-    let whole = model.estimate(&feats).unwrap().into_vec();
+    let (feats, adapt) = model.analysis.features(&samples, warp).unwrap();
+    let whole = model.analysis.estimate(&feats).unwrap().into_vec();
     let source: &[f32] = &samples;
-    let span = model.speaker_norm.span_features(&source, warp).unwrap();
+    let span = model
+        .analysis
+        .speaker_norm
+        .span_features(&source, warp)
+        .unwrap();
     assert_eq!(span.adaptation.warp, adapt.warp);
     assert_eq!(span.n_frames(), feats.n_frames());
     // The features themselves, over a span that crosses chunks.
@@ -106,7 +110,7 @@ fn the_spooled_estimate_is_the_whole_estimate() {
         span.span(1_990, 2_110).unwrap().data,
         feats.span(1_990, 2_110)
     );
-    let spooled = model.estimate_spooled(&span).unwrap();
+    let spooled = model.analysis.estimate_spooled(&span).unwrap();
     assert!(
         feats.n_frames() > 2_000,
         "more than one chunk: {}",

@@ -190,7 +190,7 @@ fn pnme_ordering_avam_avtm_avpm_on_a_small_slice() {
     let t0 = Instant::now();
     let corpus = Corpus::open(&f.dev).unwrap();
     assert_eq!(corpus.ids, f.dev_ids);
-    let (inputs, failed) = front_ends(&corpus, &models[0].2.tracker, &|| {});
+    let (inputs, failed) = front_ends(&corpus, &models[0].2.face.tracker, &|| {});
     assert!(failed.is_empty(), "{failed:?}");
     let named: Vec<(String, ModelFile)> = models
         .iter()
@@ -269,7 +269,9 @@ fn network_mean_avpm_shares_the_avams_network() {
     let net_path = dir.path().join("net.model");
     train_net("net", &net_path);
     let m = ModelFile::load(&out).unwrap();
-    let (System::AvpmNet(hmm), System::Avam(avam)) = (&m.system, &models[2].2.system) else {
+    let (System::AvpmNet(hmm), System::Avam(avam)) =
+        (&m.analysis.system, &models[2].2.analysis.system)
+    else {
         panic!("{:?} / {:?}", m.kind(), models[2].2.kind());
     };
     assert!(
@@ -283,7 +285,7 @@ fn network_mean_avpm_shares_the_avams_network() {
         hmm.n_own_corrections()
     );
     let corpus = Corpus::open(&f.dev).unwrap();
-    let (inputs, _) = front_ends(&corpus, &m.tracker, &|| {});
+    let (inputs, _) = front_ends(&corpus, &m.face.tracker, &|| {});
     let named = vec![
         ("avpm".to_string(), ModelFile::load(&models[0].1).unwrap()),
         ("net".to_string(), ModelFile::load(&net_path).unwrap()),
@@ -555,8 +557,8 @@ fn invert_writes_the_models_estimate_per_frame() {
         .collect();
     let m = ModelFile::load(&model).unwrap();
     let a = mouthsync_audio::load_16k(&audio).unwrap();
-    let (feats, _) = m.features(&a.samples, WarpChoice::Auto).unwrap();
-    let est = m.estimate(&feats).unwrap().into_vec();
+    let (feats, _) = m.analysis.features(&a.samples, WarpChoice::Auto).unwrap();
+    let est = m.analysis.estimate(&feats).unwrap().into_vec();
     assert_eq!(rows.len(), feats.n_frames());
     let mut worst = 0.0f32;
     for (t, r) in rows.iter().enumerate() {
@@ -577,10 +579,7 @@ fn invert_writes_the_models_estimate_per_frame() {
     assert!(hi - lo > 0.1, "parameter 1 spans {lo}..{hi}");
     // Not only the library's own numbers: the opening the rows give follows the real mouth's,
     // measured on the tracked crops of the utterance's own video (25 fps, every 4th row).
-    let head = m
-        .opening
-        .as_ref()
-        .expect("the shipped model's opening read-out");
+    let head = &m.analysis.opening;
     let v = mouthsync_video::decode_mp4(&common::grid().join("video/bbas3a.mp4")).unwrap();
     let track = mouthsync_video::MouthTracker::default()
         .track(&v.frames)
@@ -658,7 +657,7 @@ fn eval_prints_the_librarys_scores() {
             (m.kind().name().to_string(), m)
         })
         .collect();
-    let (inputs, _) = front_ends(&corpus, &named[0].1.tracker, &|| {});
+    let (inputs, _) = front_ends(&corpus, &named[0].1.face.tracker, &|| {});
     let ev = evaluate(&named, &inputs, false, WarpChoice::Auto, &|| {}).unwrap();
     let lines: Vec<&str> = out.trim_end().lines().collect();
     assert_eq!(lines.len(), 4 + 6, "{out}");
@@ -779,8 +778,8 @@ fn train_writes_a_model_of_the_stores_training_split() {
     assert!(!never.exists());
     // It inverts: an estimate per frame that moves.
     let a = mouthsync_audio::load_16k(&common::grid().join("audio/bbas3a.flac")).unwrap();
-    let (feats, _) = m.features(&a.samples, WarpChoice::Auto).unwrap();
-    let est = m.estimate(&feats).unwrap().into_vec();
+    let (feats, _) = m.analysis.features(&a.samples, WarpChoice::Auto).unwrap();
+    let est = m.analysis.estimate(&feats).unwrap().into_vec();
     assert_eq!(est.len(), feats.n_frames() * 90);
     run_err(
         &[
@@ -1008,8 +1007,11 @@ fn avsr_estimates_each_utterance_with_a_model_that_never_saw_it() {
     // A fold's estimate is put in the full model's units: its visual mean, its normaliser.
     let id = &train[0];
     let audio = mouthsync_audio::load_16k(&f.corpus.join(format!("audio/{id}.flac"))).unwrap();
-    let (feats, _) = fold_b.features(&audio.samples, WarpChoice::Auto).unwrap();
-    let raw = fold_b.estimate(&feats).unwrap().into_vec();
+    let (feats, _) = fold_b
+        .analysis
+        .features(&audio.samples, WarpChoice::Auto)
+        .unwrap();
+    let raw = fold_b.analysis.estimate(&feats).unwrap().into_vec();
     let got = est.estimate(id, &audio.samples, feats.n_frames()).unwrap();
     assert_ne!(fold_b.normaliser, full.normaliser);
     let (g, gb) = (

@@ -8,9 +8,9 @@
 
 mod common;
 
-use mouthsync::lipsync::bench::{find_sentences, score_analysis, text_used};
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::{Constraint, LipSync};
+use mouthsync::timit_bench::{find_sentences, score_analysis, text_used};
 
 #[test]
 fn an_unheard_voice_closes_its_lips_and_its_text_is_used() {

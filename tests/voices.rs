@@ -6,7 +6,7 @@
 
 mod common;
 
-use mouthsync::lipsync::evaluate::{real_opening, score};
+use mouthsync::cue_eval::{real_opening, score};
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::{Constraint, LipSync};
 use mouthsync::speaker::WarpChoice;
@@ -24,7 +24,11 @@ fn a_higher_voice_is_warped_back_and_its_cues_follow_the_mouth() {
             .unwrap()
             .samples;
         let shifted = mouthsync_audio::pitch_shift(&x, 16_000, cents).unwrap();
-        let (real, fps) = real_opening(&ls, &grid.join(format!("video/{id}.mp4"))).unwrap();
+        let (real, fps) = real_opening(
+            &mouthsync::bundled::default_model().unwrap().face.tracker,
+            &grid.join(format!("video/{id}.mp4")),
+        )
+        .unwrap();
         let mut r = |samples: &[f32], warp: WarpChoice| {
             ls.warp = warp;
             let a = ls.analyse(samples, &Constraint::None).unwrap();

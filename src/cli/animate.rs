@@ -250,20 +250,24 @@ impl AnimatePlan {
                 let n100 = mouthsync_audio::MfccConfig::default().num_frames(spool.len());
                 if n100 <= mouthsync::lipsync::LONG_INPUT_FRAMES {
                     let samples = spool.read(0, spool.len())?;
-                    let (feats, adapt) = self.model.features(&samples, self.warp)?;
+                    let (feats, adapt) = self.model.analysis.features(&samples, self.warp)?;
                     drop(samples);
                     times.features = t1.elapsed();
                     times.warp = Some(adapt.warp);
                     let t2 = std::time::Instant::now();
-                    let v = self.model.estimate(&feats)?.into_vec();
+                    let v = self.model.analysis.estimate(&feats)?.into_vec();
                     times.inversion = t2.elapsed();
                     (v, None)
                 } else {
-                    let feats = self.model.speaker_norm.span_features(spool, self.warp)?;
+                    let feats = self
+                        .model
+                        .analysis
+                        .speaker_norm
+                        .span_features(spool, self.warp)?;
                     times.features = t1.elapsed();
                     times.warp = Some(feats.adaptation.warp);
                     let t2 = std::time::Instant::now();
-                    let v = self.model.estimate_spooled(&feats)?;
+                    let v = self.model.analysis.estimate_spooled(&feats)?;
                     times.inversion = t2.elapsed();
                     (Vec::new(), Some(v))
                 }
@@ -389,7 +393,7 @@ impl AnimatePlan {
         if let Some(w) = times.warp {
             note!(
                 "speaker normalisation: {}, warp {w:.2}",
-                self.model.speaker_norm.describe()
+                self.model.analysis.speaker_norm.describe()
             );
         }
         Ok(())

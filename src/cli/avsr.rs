@@ -93,7 +93,7 @@ fn estimators(args: &AvsrArgs, warp: WarpChoice) -> Result<(Estimators, Option<U
     let mut full = named_models(&args.models)?;
     if let Some(b) = args.beam {
         for (_, m) in full.iter_mut().chain(folds.iter_mut()) {
-            m.invert.beam = (b > 0.0).then_some(b);
+            m.analysis.invert.beam = (b > 0.0).then_some(b);
         }
     }
     let units = full

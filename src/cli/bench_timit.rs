@@ -1,15 +1,15 @@
 //! `mouthsync bench-timit`: cues scored against the hand-labelled phones of a TIMIT-layout
 //! directory, mouthsync's and other tools' side by side (the measures are
-//! [`mouthsync::lipsync::bench`]'s).
+//! [`mouthsync::timit_bench`]'s).
 
 use crate::cli::lipsync::ShapeArgs;
 use crate::cli::print_stdout;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use mouthsync::blob;
-use mouthsync::lipsync::bench::{self, Figures, Sentence, SentenceScore, Summary};
 use mouthsync::lipsync::shapes::Shape;
 use mouthsync::lipsync::Constraint;
+use mouthsync::timit_bench::{self as bench, Figures, Sentence, SentenceScore, Summary};
 use mouthsync_files::note;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
@@ -151,7 +151,7 @@ fn run_mouthsync(args: &BenchTimitArgs, sentences: &[Sentence]) -> Result<Vec<Sy
                 }
                 let a = match ls.analyse_file(&s.audio, &constraint) {
                     Ok(a) => a,
-                    Err(mouthsync::Error::Audio(e)) => {
+                    Err(mouthsync::lipsync::Error::Audio(e)) => {
                         note!(
                             "warning: {}: cannot be decoded ({e}), left out of `{name}`",
                             s.audio.display()

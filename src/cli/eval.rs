@@ -82,13 +82,13 @@ pub fn run(args: EvalArgs, warp: WarpChoice) -> Result<()> {
     let mut models = mouthsync::cross_fit::named_models(&model)?;
     for (_, m) in &mut models {
         if let Some(i) = init {
-            m.init = i;
+            m.analysis.init = i;
         }
         if let Some(k) = max_iters {
-            m.invert.max_iters = k;
+            m.analysis.invert.max_iters = k;
         }
         if let Some(b) = beam {
-            m.invert.beam = (b > 0.0).then_some(b);
+            m.analysis.invert.beam = (b > 0.0).then_some(b);
         }
     }
     let mut corpus = Corpus::open(&corpus)?;
@@ -97,7 +97,8 @@ pub fn run(args: EvalArgs, warp: WarpChoice) -> Result<()> {
     }
     let bar = BarProgress::new();
     bar.stage("front-ends", corpus.ids.len());
-    let (inputs, failed) = experiment::front_ends(&corpus, &models[0].1.tracker, &|| bar.tick());
+    let (inputs, failed) =
+        experiment::front_ends(&corpus, &models[0].1.face.tracker, &|| bar.tick());
     for (id, why) in &failed {
         bar.message(&format!("skipping {id}: {why}"));
     }

@@ -36,7 +36,7 @@ pub fn run(args: &EvalCuesArgs) -> Result<()> {
         transcripts,
     } = args;
     let (ids, table, transcripts) = (ids.as_deref(), table.as_deref(), *transcripts);
-    use mouthsync::lipsync::evaluate;
+    use mouthsync::cue_eval as evaluate;
     let (rules, set) = (shape.rules()?, shape.set()?);
     let mut c = mouthsync::corpus::Corpus::open(corpus)?;
     c = match ids {
@@ -57,8 +57,9 @@ pub fn run(args: &EvalCuesArgs) -> Result<()> {
         bail!("no utterances to evaluate");
     }
     let ls = shape.lipsync()?;
+    let tracker = shape.model_file()?.face.tracker;
     let t0 = std::time::Instant::now();
-    let scores = evaluate::evaluate(&ls, &c, &c.ids, &rules, &set, transcripts)?;
+    let scores = evaluate::evaluate(&ls, &tracker, &c, &c.ids, &rules, &set, transcripts)?;
     let n = scores.len() as f64;
     let mean = |f: &dyn Fn(&evaluate::CueScore) -> f64| scores.iter().map(f).sum::<f64>() / n;
     print_stdout(&format!(

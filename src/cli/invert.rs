@@ -29,14 +29,14 @@ pub fn run(args: &InvertArgs, warp: WarpChoice) -> Result<()> {
     };
     let a16 = mouthsync_audio::load_16k(&args.audio)?;
     warn_all(&a16.warnings);
-    let (feats, adapt) = model.features(&a16.samples, warp)?;
-    let v = model.estimate(&feats)?;
+    let (feats, adapt) = model.analysis.features(&a16.samples, warp)?;
+    let v = model.analysis.estimate(&feats)?;
     write_frames_csv(&args.output, &v)?;
     note!(
         "{} frames written to {} (speaker normalisation: {}, warp {:.2})",
         feats.n_frames(),
         args.output.display(),
-        model.speaker_norm.describe(),
+        model.analysis.speaker_norm.describe(),
         adapt.warp
     );
     Ok(())

@@ -53,10 +53,19 @@ impl ShapeArgs {
         // A literal `""` is how some integrations (Spine's, on Unix) pass the empty set.
         Ok(ShapeSet::parse(&self.extended_shapes.replace('"', ""))?)
     }
+    /// The whole model file `--model` names (or the bundled one), for what the face's part
+    /// holds (the tracker's settings).
+    pub(crate) fn model_file(&self) -> Result<ModelFile> {
+        Ok(match &self.model {
+            None => mouthsync::bundled::default_model()?,
+            Some(p) => ModelFile::load(p)?,
+        })
+    }
+
     pub(crate) fn lipsync(&self) -> Result<LipSync> {
         let mut ls = match &self.model {
             None => LipSync::bundled()?,
-            Some(p) => LipSync::new(ModelFile::load(p)?)?.with_bundled_text_tools(),
+            Some(p) => LipSync::new(ModelFile::load(p)?.analysis)?.with_bundled_text_tools(),
         };
         ls.warp = self.warp;
         Ok(ls)

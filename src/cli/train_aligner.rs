@@ -22,7 +22,7 @@ pub struct TrainAlignerArgs {
 /// `mouthsync train-aligner`.
 pub fn run(args: &TrainAlignerArgs) -> Result<()> {
     let t0 = std::time::Instant::now();
-    let a = mouthsync::aligner::DialogAligner::train(&args.store, !args.no_cmvn)?;
+    let a = mouthsync::prepare::train_dialog_aligner(&args.store, !args.no_cmvn)?;
     a.save(&args.output)?;
     note!(
         "aligner trained in {:.1} s → {}",

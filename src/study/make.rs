@@ -103,7 +103,7 @@ pub fn make_study(
         for condition in &conditions {
             say(&format!("{id}: {condition}"));
             let (v100, n100) = if condition == ORIGINAL {
-                let (feats, _) = reference.features(&a16.samples, opts.warp)?;
+                let (feats, _) = reference.analysis.features(&a16.samples, opts.warp)?;
                 (
                     real_mouth(reference, &files.video, feats.n_frames())?,
                     feats.n_frames(),
@@ -114,8 +114,8 @@ pub fn make_study(
                     .find(|(n, _)| n == condition)
                     .ok_or_else(|| StudyError::Invalid(format!("no model for {condition}")))?
                     .1;
-                let (feats, _) = m.features(&a16.samples, opts.warp)?;
-                (m.estimate(&feats)?.into_vec(), feats.n_frames())
+                let (feats, _) = m.analysis.features(&a16.samples, opts.warp)?;
+                (m.analysis.estimate(&feats)?.into_vec(), feats.n_frames())
             };
             let name = fresh_name(&mut rng, &clips);
             let path = clip_path(out, &name);
@@ -184,14 +184,14 @@ pub fn real_mouth(model: &ModelFile, video: &Path, n100: usize) -> Result<Vec<f3
 /// coefficients of each channel per video frame (`3 · per_channel` values a frame): tracked
 /// and cropped by `model`'s tracker, projected on its eigenlips.
 pub fn tracked_params(model: &ModelFile, video: &Path, per_channel: usize) -> Result<Vec<f32>> {
-    let track = crate::prepare::mouth_track(video, &model.tracker)?;
+    let track = crate::prepare::mouth_track(video, &model.face.tracker)?;
     let mut v = Vec::with_capacity(track.n_frames() * 3 * per_channel);
     for k in 0..track.n_frames() {
         let crop = track.crop(k).ok_or_else(|| StudyError::BadFile {
             path: video.to_path_buf(),
             msg: "truncated mouth crops".into(),
         })?;
-        v.extend(model.eigenlips.project(&crop, per_channel)?);
+        v.extend(model.face.eigenlips.project(&crop, per_channel)?);
     }
     Ok(v)
 }

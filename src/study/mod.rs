@@ -48,6 +48,12 @@ pub enum StudyError {
 
 pub type Result<T, E = StudyError> = std::result::Result<T, E>;
 
+impl From<mouthsync_lipsync::Error> for StudyError {
+    fn from(e: mouthsync_lipsync::Error) -> Self {
+        StudyError::Library(e.into())
+    }
+}
+
 impl StudyError {
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         StudyError::Io {

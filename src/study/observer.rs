@@ -186,12 +186,12 @@ pub fn observe(
             model_path.display()
         ))
     })?;
-    if opts.per_channel > model.eigenlips.n_components {
+    if opts.per_channel > model.face.eigenlips.n_components {
         return Err(StudyError::Invalid(format!(
             "observe: {} eigenlip coefficients per channel asked for, {} has {}",
             opts.per_channel,
             model_path.display(),
-            model.eigenlips.n_components
+            model.face.eigenlips.n_components
         )));
     }
     // (utterance, source, video file): the study's clips, then the recordings if asked for.

@@ -9,6 +9,7 @@
 pub mod avam;
 pub mod avpm;
 pub mod avtm;
+pub mod baseline;
 pub mod clg;
 pub mod data;
 pub mod error;
@@ -21,6 +22,7 @@ pub mod packed;
 pub mod phone_ngrams;
 pub mod pnme;
 pub mod structure;
+pub mod system;
 pub mod training;
 pub mod validation;
 
@@ -28,3 +30,4 @@ pub use data::AvUtterance;
 pub use error::{ModelError, Result};
 pub use invert::Invert;
 pub use structure::AvStructure;
+pub use system::{System, SystemKind};

@@ -515,7 +515,7 @@ impl TrackWriter<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lipsync::shapes::ShapeEvidence;
+    use crate::shapes::ShapeEvidence;
 
     fn frame(lips: [f32; 4], opening: f32) -> Frame {
         let mut f = Frame::default();

@@ -455,7 +455,7 @@ pub struct Cue {
 /// long enough). Times are on the 10 ms grid, as Rhubarb's.
 ///
 /// ```
-/// use mouthsync::lipsync::shapes::{cues_from_frames, Shape, ShapeSet};
+/// use mouthsync_lipsync::shapes::{cues_from_frames, Shape, ShapeSet};
 /// use Shape::*;
 /// let frames = [X, X, X, X, A, A, A, A, A, D, C, C, C, C, C, C, X, X, X, X];
 /// let cues = cues_from_frames(&frames, 100.0, 0.2, &ShapeSet::default(), 0.04);
@@ -482,7 +482,7 @@ pub fn cues_from_frames(
 /// held).
 ///
 /// ```
-/// use mouthsync::lipsync::shapes::{cues_holding, Shape, ShapeSet};
+/// use mouthsync_lipsync::shapes::{cues_holding, Shape, ShapeSet};
 /// use Shape::*;
 /// let frames = [X, X, X, X, C, C, C, C, C, A, A, C, C, C, C, C, X, X, X, X];
 /// let mut held = [false; 20];

@@ -1,4 +1,5 @@
-//! Versioned, checksummed binary files (feature-store entries and model files) and atomic writes.
+//! Versioned, checksummed binary files (model files, the aligner, feature-store entries) and
+//! atomic writes, with the library's error type.
 //!
 //! Layout: magic `MSYNC\0`, format version (u16 LE), kind tag (16 bytes, NUL-padded), payload
 //! length (u64 LE), CRC-32 of the payload (u32 LE), then the postcard-encoded payload. A file from
@@ -100,11 +101,11 @@ mod tests {
             .to_string();
         assert!(e.contains("version 99"), "{e}");
         // Model files of the previous format versions are refused with a clear message (the
-        // model reader itself still takes versions 4 to 6: `model::tests`).
+        // full model reader, `mouthsync::model`, still takes versions 4 to 7).
         let bytes = encode("model", &vec![1.0f32]).unwrap();
-        assert_eq!(u16::from_le_bytes([bytes[6], bytes[7]]), 7);
-        assert_eq!(version_in(&bytes), Some(7));
-        for v in [1u16, 2, 3, 4, 5, 6] {
+        assert_eq!(u16::from_le_bytes([bytes[6], bytes[7]]), 8);
+        assert_eq!(version_in(&bytes), Some(8));
+        for v in [1u16, 2, 3, 4, 5, 6, 7] {
             let mut old = bytes.clone();
             old[6..8].copy_from_slice(&v.to_le_bytes());
             let e = decode::<Vec<f32>>("model", &old, &p)

@@ -2,10 +2,10 @@
 //! parameters, and ridge regression from a ±5-frame window of MFCCs (what an ML engineer would
 //! try first).
 
-use crate::error::{Error, Result};
+use crate::data::{context_window, AvUtterance, AUDIO_DIM, VISUAL_DIM};
+use crate::error::{ModelError as Error, Result};
+use crate::linalg::ridge_solve;
 use faer::Mat;
-use mouthsync_models::data::{context_window, AvUtterance, AUDIO_DIM, VISUAL_DIM};
-use mouthsync_models::linalg::ridge_solve;
 use serde::{Deserialize, Serialize};
 
 /// Context frames either side of the current one.

@@ -4,10 +4,11 @@
 //! for two loudness-only references: the loudness itself, and cues made from it (silence → X,
 //! then B / C / D by the utterance's loudness terciles, same minimum hold).
 
-use super::shapes::{cues_from_frames, shape_at, Shape, ShapeRules, ShapeSet};
-use super::{Analysis, Constraint, LipSync, FRAME_RATE};
 use crate::corpus::Corpus;
 use crate::error::{Error, Result};
+use crate::lipsync::shapes::{cues_from_frames, shape_at, Shape, ShapeRules, ShapeSet};
+use crate::lipsync::{Analysis, Constraint, LipSync, FRAME_RATE};
+use mouthsync_video::MouthTrackerConfig;
 use rayon::prelude::*;
 
 pub use crate::eval::pearson;
@@ -79,7 +80,12 @@ pub fn phone_shape(phone: usize) -> Shape {
 }
 
 /// Per video frame (`fps`), the openness of the cue track shown at the frame's centre.
-pub fn cue_openness(cues: &[super::shapes::Cue], rest: Shape, n: usize, fps: f64) -> Vec<f64> {
+pub fn cue_openness(
+    cues: &[crate::lipsync::shapes::Cue],
+    rest: Shape,
+    n: usize,
+    fps: f64,
+) -> Vec<f64> {
     (0..n)
         .map(|k| f64::from(shape_at(cues, (k as f64 + 0.5) / fps, rest).openness()))
         .collect()
@@ -140,11 +146,14 @@ pub fn score(
     }
 }
 
-/// The real mouth opening of an utterance's video, per video frame (tracked with the model's
+/// The real mouth opening of an utterance's video, per video frame (tracked with a model's
 /// tracker settings), and the video's frame rate.
-pub fn real_opening(ls: &LipSync, video: &std::path::Path) -> Result<(Vec<f64>, f64)> {
+pub fn real_opening(
+    tracker: &MouthTrackerConfig,
+    video: &std::path::Path,
+) -> Result<(Vec<f64>, f64)> {
     let v = mouthsync_video::decode_mp4(video)?;
-    let track = mouthsync_video::MouthTracker::new(ls.model().tracker.clone())?.track(&v.frames)?;
+    let track = mouthsync_video::MouthTracker::new(tracker.clone())?.track(&v.frames)?;
     Ok((
         track
             .crops
@@ -162,6 +171,7 @@ pub fn real_opening(ls: &LipSync, video: &std::path::Path) -> Result<(Vec<f64>, 
 /// given as dialog text, as an animator with a script would.
 pub fn evaluate(
     ls: &LipSync,
+    tracker: &MouthTrackerConfig,
     corpus: &Corpus,
     ids: &[String],
     rules: &ShapeRules,
@@ -185,7 +195,7 @@ pub fn evaluate(
                 Constraint::None
             };
             let a = ls.analyse_file(&audio, &constraint)?;
-            let (real, fps) = real_opening(ls, &files.video)?;
+            let (real, fps) = real_opening(tracker, &files.video)?;
             Ok(score(id, &a, &real, fps, rules, set))
         })
         .collect()

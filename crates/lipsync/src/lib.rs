@@ -22,11 +22,11 @@
 //! # Example
 //!
 //! ```
-//! use mouthsync::lipsync::{Constraint, LipSync};
-//! use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
-//! use mouthsync::lipsync::export::to_tsv;
+//! use mouthsync_lipsync::{Constraint, LipSync};
+//! use mouthsync_lipsync::shapes::{ShapeRules, ShapeSet};
+//! use mouthsync_lipsync::export::to_tsv;
 //!
-//! # fn main() -> mouthsync::Result<()> {
+//! # fn main() -> mouthsync_lipsync::Result<()> {
 //! let lipsync = LipSync::bundled()?; // the AVAM compiled into the library
 //! // 16 kHz mono samples (here a second of a vowel-like buzz; `analyse_file` reads files).
 //! let samples: Vec<f32> = (0..16_000)
@@ -49,9 +49,9 @@
 //! Streaming, for live avatars ([`stream::LipStream`]):
 //!
 //! ```
-//! use mouthsync::lipsync::{LipSync, stream::{LipStream, StreamConfig}};
-//! use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
-//! # fn main() -> mouthsync::Result<()> {
+//! use mouthsync_lipsync::{LipSync, stream::{LipStream, StreamConfig}};
+//! use mouthsync_lipsync::shapes::{ShapeRules, ShapeSet};
+//! # fn main() -> mouthsync_lipsync::Result<()> {
 //! let lipsync = LipSync::bundled()?;
 //! let cfg = StreamConfig::for_latency_ms(150.0)?;
 //! let mut live = LipStream::new(&lipsync, cfg, ShapeRules::default(), ShapeSet::default())?;
@@ -68,21 +68,28 @@
 //! # Ok(()) }
 //! ```
 
-pub mod bench;
-pub mod evaluate;
+#![forbid(unsafe_code)]
+
+pub mod aligner;
+pub mod blob;
+pub mod bundled;
+pub mod error;
 pub mod export;
+pub mod lexicon;
 pub mod long;
+pub mod model;
 pub mod openness;
+pub mod phones;
 pub mod recognise;
 pub mod shapes;
+pub mod speaker;
 pub mod stream;
 pub mod tracks;
 pub mod transcript;
 
 use crate::aligner::DialogAligner;
-use crate::bundled;
-use crate::error::{Error, Result};
-use crate::model::{chunk_spans, chunk_weight, ModelFile, System};
+use crate::model::{chunk_spans, chunk_weight, AnalysisModel, System};
+pub use error::{Error, Result};
 pub use long::{AnalysisSink, LONG_INPUT_FRAMES};
 use mouthsync_data::{Frames, Mfcc, STATES_PER_PHONE, VISUAL_DIM};
 use mouthsync_hmm::Posteriors;
@@ -434,8 +441,7 @@ pub fn frame_loudness(samples16k: &[f32], n_frames: usize) -> Vec<f32> {
 /// The analyser: an AVAM model with its opening read-out, the forced aligner for dialog text
 /// and the lexicon.
 pub struct LipSync {
-    model: ModelFile,
-    head: OpennessHead,
+    model: AnalysisModel,
     aligner: Option<DialogAligner>,
     lexicon: Option<crate::lexicon::Lexicon>,
     /// Load the bundled aligner and lexicon when dialog text first needs them.
@@ -481,22 +487,16 @@ pub enum PhoneSource {
 }
 
 impl LipSync {
-    /// An analyser over a model file, which must hold an AVAM (the articulators come from it).
-    pub fn new(model: ModelFile) -> Result<Self> {
+    /// An analyser over a model, which must hold an AVAM (the articulators come from it).
+    pub fn new(model: AnalysisModel) -> Result<Self> {
         if !matches!(model.system, System::Avam(_)) {
             return Err(Error::Invalid(format!(
                 "lip-sync cues and tracks need an AVAM model (articulator posteriors); this model is {}",
                 model.kind().name()
             )));
         }
-        // Stored when the model was made; an older file's is fitted now.
-        let head = match &model.opening {
-            Some(h) => h.clone(),
-            None => OpennessHead::fit(&model)?,
-        };
         Ok(LipSync {
             model,
-            head,
             aligner: None,
             lexicon: None,
             bundled_text_tools: false,
@@ -533,13 +533,13 @@ impl LipSync {
     }
 
     /// The model.
-    pub fn model(&self) -> &ModelFile {
+    pub fn model(&self) -> &AnalysisModel {
         &self.model
     }
 
     /// The opening read-out.
     pub fn openness(&self) -> &OpennessHead {
-        &self.head
+        &self.model.opening
     }
 
     fn avam(&self) -> &Avam {
@@ -943,7 +943,7 @@ impl LipSync {
             for (o, &x) in v32.iter_mut().zip(&visual[t * D..(t + 1) * D]) {
                 *o = x as f32;
             }
-            f.opening = self.head.opening(&v32);
+            f.opening = self.model.opening.opening(&v32);
             f.evidence.opening = f.opening;
         }
         Ok(frames)

@@ -1,9 +1,8 @@
 //! Mouth opening from visual parameters: a linear read-out of the 90 eigenlip coefficients,
-//! fitted when a model is made (and stored in it; fitted when it is loaded for older files) on
-//! the model's own candidate mouths (the typical training mouths kept for eqs. 12–13), whose
-//! opening is measured on the images with
-//! [`mouthsync_render::opening::mouth_opening`] — the same measure the evaluation applies to
-//! the real video.
+//! fitted when a model is made (and stored in it) on the model's own candidate mouths (the
+//! typical training mouths kept for eqs. 12–13), whose opening is measured on the images with
+//! the same measure the evaluation applies to the real video (the face's side fits it:
+//! `mouthsync::model::FaceModel::fit_opening`).
 //!
 //! Why a read-out and not "render, then measure": rendering a 64×40 mouth costs 0.7 M
 //! multiply-adds per frame; the read-out costs 90, so cues stay far faster than real time. The
@@ -12,8 +11,7 @@
 //! hundred candidates.
 
 use crate::error::{Error, Result};
-use crate::model::ModelFile;
-use faer::{Mat, MatRef};
+use faer::Mat;
 use mouthsync_data::VISUAL_DIM;
 use mouthsync_models::linalg::ridge_solve;
 
@@ -30,22 +28,6 @@ pub struct OpennessHead {
 }
 
 impl OpennessHead {
-    /// Fits the read-out on a model's candidate mouths.
-    pub fn fit(model: &ModelFile) -> Result<Self> {
-        let images = model.candidates.images();
-        if images.len() < 20 {
-            return Err(Error::Invalid(format!(
-                "the model has {} candidate mouths; at least 20 are needed to calibrate the mouth opening",
-                images.len()
-            )));
-        }
-        let ys: Vec<f64> = images
-            .iter()
-            .map(|im| f64::from(mouthsync_render::opening::mouth_opening(im)))
-            .collect();
-        Self::fit_samples(&project_all(model, &images)?, &ys)
-    }
-
     /// Ridge regression `y ≈ w·x + b` on samples of 90 parameters (λ = 1e-3 of the mean
     /// feature variance, the bias unpenalised).
     pub fn fit_samples(xs: &[Vec<f32>], ys: &[f64]) -> Result<Self> {
@@ -129,61 +111,9 @@ impl OpennessHead {
     }
 }
 
-/// The 90 visual parameters of many mouths at once: one matrix product per channel (the
-/// per-image projection would cost ~0.1 s at every start-up for 500 candidates).
-fn project_all(model: &ModelFile, images: &[image::RgbImage]) -> Result<Vec<Vec<f32>>> {
-    let b = &model.eigenlips;
-    let p = (b.width * b.height) as usize;
-    let k = crate::eigenlip::PARAMS_PER_CHANNEL.min(b.n_components);
-    if images
-        .iter()
-        .any(|im| im.dimensions() != (b.width, b.height))
-        || k * 3 != VISUAL_DIM
-    {
-        return Err(Error::Invalid(
-            "candidate mouths do not match the eigenlip basis".into(),
-        ));
-    }
-    let mut out = vec![Vec::with_capacity(VISUAL_DIM); images.len()];
-    let mut xs = vec![0f32; images.len() * p];
-    for c in 0..3 {
-        for (row, im) in xs.chunks_exact_mut(p).zip(images) {
-            for ((o, px), m) in row
-                .iter_mut()
-                .zip(im.as_raw().chunks_exact(3))
-                .zip(&b.mean[c])
-            {
-                *o = f32::from(px[c]) / 255.0 - m;
-            }
-        }
-        let x = MatRef::from_row_major_slice(&xs, images.len(), p);
-        // Components are stored component × pixel: the transpose of the `p × k` we need.
-        let comps = MatRef::from_row_major_slice(&b.components[c][..k * p], k, p);
-        let y = x * comps.transpose();
-        mouthsync_models::linalg::clear_upper_state();
-        for (i, o) in out.iter_mut().enumerate() {
-            o.extend((0..k).map(|r| y[(i, r)]));
-        }
-    }
-    Ok(out)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn batch_projection_matches_the_basis() {
-        let model = crate::bundled::default_model().unwrap();
-        let ims: Vec<_> = model.candidates.images().into_iter().take(5).collect();
-        let batch = project_all(&model, &ims).unwrap();
-        for (im, b) in ims.iter().zip(&batch) {
-            let one = model.eigenlips.visual_params(im).unwrap();
-            for (x, y) in one.iter().zip(b) {
-                assert!((x - y).abs() < 1e-3, "{x} vs {y}");
-            }
-        }
-    }
 
     #[test]
     fn a_damaged_read_out_is_refused() {
