@@ -2,17 +2,16 @@
 //! its inversion settings, the speaker normalisation and the opening read-out) followed by
 //! what the face needs ([`FaceModel`]: eigenlips, tracker settings, candidate mouths, the
 //! liveliness statistics and the fine detail) and the lab's provenance and evaluation units,
-//! versioned and checksummed (see [`crate::blob`]). Formats 4–7 (one flat struct) are read
+//! versioned and checksummed (see [`mouthsync_lipsync::blob`]). Formats 4–7 (one flat struct) are read
 //! and converted.
 
-use crate::blob;
 use crate::eigenlip::{EigenlipBasis, PARAMS_PER_CHANNEL};
 use crate::error::{Error, Result};
-use crate::eval::Normaliser;
 use crate::synth::{CandidateSet, MouthSynth};
 use crate::trajectory::GlobalVariance;
 use faer::{Mat, MatRef};
 use mouthsync_data::VISUAL_DIM;
+use mouthsync_lipsync::blob;
 pub use mouthsync_lipsync::model::{
     chunk_spans, chunk_weight, for_each_chunk, AnalysisModel, CHUNK_FRAMES, CHUNK_OVERLAP,
     MODEL_KIND,
@@ -20,6 +19,7 @@ pub use mouthsync_lipsync::model::{
 use mouthsync_lipsync::openness::OpennessHead;
 use mouthsync_lipsync::speaker::SpeakerNorm;
 use mouthsync_models::invert::{Init, InvertOptions};
+use mouthsync_models::pnme::Normaliser;
 pub use mouthsync_models::{System, SystemKind};
 use mouthsync_video::MouthTrackerConfig;
 use serde::{Deserialize, Serialize};
@@ -129,7 +129,7 @@ pub struct ModelFile {
     pub normaliser: Normaliser,
     /// Visual feature mean normalisation: when set, every utterance's actual visual parameters
     /// have their own mean replaced by this global training mean (see
-    /// [`crate::eval::mean_normalise`]), removing per-recording appearance drift (lighting,
+    /// `mouthsync_lab::eval::mean_normalise`), removing per-recording appearance drift (lighting,
     /// pose) that the audio cannot predict, as cepstral mean normalisation does for audio.
     pub visual_mean: Option<Vec<f32>>,
     pub train_ids: Vec<String>,

@@ -8,17 +8,17 @@
 //! 4. audio-only monophone HMMs trained by embedded Baum–Welch within the word boundaries,
 //!    then Viterbi phone-state labels for every utterance.
 
-use crate::blob;
 use crate::corpus::{is_dev, read_alignment, AlignedWord, Corpus};
-use crate::eigenlip::{upsample_25_to_100, EigenlipBasis, PARAMS_PER_CHANNEL};
 use crate::error::{Error, Result};
 use crate::labels::{format_labels, StateSpan};
-use crate::lexicon::Lexicon;
-use crate::phones::{N_PHONES, SIL, SP};
 use crate::store::*;
 use mouthsync_data::VISUAL_DIM;
+use mouthsync_face::eigenlip::{upsample_25_to_100, EigenlipBasis, PARAMS_PER_CHANNEL};
 use mouthsync_hmm::align::{AlignUtterance, Aligner, AlignerConfig, WordSegment};
 use mouthsync_lipsync::aligner::DialogAligner;
+use mouthsync_lipsync::blob;
+use mouthsync_lipsync::lexicon::Lexicon;
+use mouthsync_lipsync::phones::{N_PHONES, SIL, SP};
 use rayon::prelude::*;
 use std::path::Path;
 use std::sync::Mutex;

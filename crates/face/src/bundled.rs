@@ -7,7 +7,7 @@ pub use mouthsync_lipsync::bundled::{default_aligner, DEFAULT_ALIGNER, DEFAULT_M
 use std::path::Path;
 
 /// The default face assets' bytes (`assets/default/face.bin`).
-pub static DEFAULT_FACE: &[u8] = include_bytes!("../assets/default/face.bin");
+pub static DEFAULT_FACE: &[u8] = include_bytes!("../../../assets/default/face.bin");
 
 /// The bundled default model, every part of it.
 pub fn default_model() -> Result<ModelFile> {

@@ -6,10 +6,10 @@
 
 use crate::error::{Error, Result};
 use crate::eval::Normaliser;
-use crate::model::ModelFile;
-use crate::speaker::WarpChoice;
 use mouthsync_avsr::VisualEstimator;
 use mouthsync_data::VISUAL_DIM;
+use mouthsync_face::model::ModelFile;
+use mouthsync_lipsync::speaker::WarpChoice;
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 

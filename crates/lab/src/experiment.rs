@@ -1,18 +1,20 @@
 //! The model stages of the pipeline: train a system from a feature store, and evaluate models
 //! on any corpus in the GRID layout (running the front-ends with each model's own settings).
 
-use crate::baseline::{global_mean, Ridge};
 use crate::corpus::Corpus;
 use crate::dataset::load_utterances;
-use crate::eigenlip::upsample_25_to_100;
 use crate::error::{Error, Result};
 use crate::eval::{mean_filter3, score, Scores};
-use crate::model::{truncate_basis, AnalysisModel, FaceModel, ModelFile, System, SystemKind};
 use crate::prepare::{audio_features, mouth_track};
-use crate::speaker::WarpChoice;
 use crate::store::{AudioEntry, FeatureStore, MouthEntry};
 use mouthsync_data::VISUAL_DIM;
+use mouthsync_face::eigenlip::upsample_25_to_100;
+use mouthsync_face::model::{
+    truncate_basis, AnalysisModel, FaceModel, ModelFile, System, SystemKind,
+};
+use mouthsync_lipsync::speaker::WarpChoice;
 use mouthsync_models::avam::VisualStream;
+use mouthsync_models::baseline::{global_mean, Ridge};
 use mouthsync_models::data::AUDIO_DIM;
 use mouthsync_models::invert::InvertOptions;
 use mouthsync_models::net_hmm::NetHmm;
@@ -89,7 +91,7 @@ impl AvamOverrides {
 }
 
 /// What a system is trained on: which of the store's training utterances, and how its audio
-/// front end is normalised for who is speaking (see [`crate::speaker`]).
+/// front end is normalised for who is speaking (see [`mouthsync_lipsync::speaker`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrainingData {
     /// Only these utterances of the store's training split (e.g. to keep a validation split
@@ -176,7 +178,8 @@ pub fn train_system(
     let mut utts = load_utterances(&store, &train_ids)?;
     progress("speaker normalisation statistics");
     let raw: Vec<&[f32]> = utts.iter().map(|u| u.audio.as_slice()).collect();
-    let speaker_norm = crate::speaker::train(&raw, norm.cmvn, norm.vtln, VTLN_COMPONENTS)?;
+    let speaker_norm =
+        mouthsync_lipsync::speaker::train(&raw, norm.cmvn, norm.vtln, VTLN_COMPONENTS)?;
     drop(raw);
     for u in &mut utts {
         let mut f = mouthsync_audio::Features::from_data(AUDIO_DIM, std::mem::take(&mut u.audio))?;
@@ -196,7 +199,9 @@ pub fn train_system(
         .map_err(|e| Error::Invalid(format!("training: {e}")))?;
     let trajectory = {
         let visual: Vec<&[f32]> = utts.iter().map(|u| u.visual.as_slice()).collect();
-        Some(crate::trajectory::GlobalVariance::fit(&visual, VISUAL_DIM)?)
+        Some(mouthsync_face::trajectory::GlobalVariance::fit(
+            &visual, VISUAL_DIM,
+        )?)
     };
     // The copies come after the visual statistics, which stay those of the recordings.
     if !norm.perturb.is_empty() {
@@ -273,7 +278,7 @@ pub fn train_system(
         &sources,
         (manifest.tracker.crop_width, manifest.tracker.crop_height),
     )?);
-    let candidate_coeffs = Some(crate::synth::candidate_coefficients(
+    let candidate_coeffs = Some(mouthsync_face::synth::candidate_coefficients(
         &eigenlips,
         &candidates,
     )?);
@@ -308,7 +313,7 @@ pub fn train_system(
 /// run computed, or the network would read other features.
 fn shared_network(
     avam: &AvamOverrides,
-    speaker_norm: &crate::speaker::SpeakerNorm,
+    speaker_norm: &mouthsync_lipsync::speaker::SpeakerNorm,
     visual_mean: Option<&[f32]>,
 ) -> Result<(
     mouthsync_models::network::AudioVisualNet,
@@ -331,7 +336,7 @@ fn shared_network(
     // Compared as stored: loading renormalises a GMM's weights, which moves their last bits.
     let stored = postcard::to_allocvec(speaker_norm)
         .ok()
-        .and_then(|b| postcard::from_bytes::<crate::speaker::SpeakerNorm>(&b).ok());
+        .and_then(|b| postcard::from_bytes::<mouthsync_lipsync::speaker::SpeakerNorm>(&b).ok());
     if stored.as_ref() != Some(&donor.analysis.speaker_norm)
         || donor.visual_mean.as_deref() != visual_mean
     {
@@ -360,7 +365,7 @@ fn shared_network(
 fn perturbed(
     corpus_root: &Path,
     utts: Vec<mouthsync_models::AvUtterance>,
-    norm: &crate::speaker::SpeakerNorm,
+    norm: &mouthsync_lipsync::speaker::SpeakerNorm,
     factors: &[Perturbation],
 ) -> Result<Vec<mouthsync_models::AvUtterance>> {
     let corpus = Corpus::open(corpus_root)?;
@@ -380,12 +385,13 @@ fn perturbed(
                 .iter()
                 .map(|&p| {
                     let (f, _) = match p {
-                        Perturbation::Warp(a) => {
-                            norm.features(&audio.samples, crate::speaker::WarpChoice::Fixed(a))?
-                        }
+                        Perturbation::Warp(a) => norm.features(
+                            &audio.samples,
+                            mouthsync_lipsync::speaker::WarpChoice::Fixed(a),
+                        )?,
                         Perturbation::Pitch(c) => {
                             let x = mouthsync_audio::pitch_shift(&audio.samples, 16_000, c)?;
-                            norm.features(&x, crate::speaker::WarpChoice::Auto)?
+                            norm.features(&x, mouthsync_lipsync::speaker::WarpChoice::Auto)?
                         }
                     };
                     if f.n_frames() != u.n_frames {
@@ -427,9 +433,9 @@ pub const N_CANDIDATES: usize = 500;
 pub fn candidate_mouths(
     store: &FeatureStore,
     ids: &[String],
-    basis: &crate::eigenlip::EigenlipBasis,
+    basis: &mouthsync_face::eigenlip::EigenlipBasis,
     n: usize,
-) -> Result<(crate::synth::CandidateSet, Vec<(String, usize)>)> {
+) -> Result<(mouthsync_face::synth::CandidateSet, Vec<(String, usize)>)> {
     // Every 6th video frame of every training utterance: ~10 000 mouths.
     let crops: Vec<((String, usize), image::RgbImage, Vec<f32>)> = ids
         .par_iter()
@@ -449,10 +455,13 @@ pub fn candidate_mouths(
         .flatten()
         .collect();
     let params: Vec<Vec<f32>> = crops.iter().map(|(_, _, p)| p.clone()).collect();
-    let picked = crate::synth::typical_mouths(&params, n, 8);
+    let picked = mouthsync_face::synth::typical_mouths(&params, n, 8);
     let images: Vec<image::RgbImage> = picked.iter().map(|&i| crops[i].1.clone()).collect();
     let sources = picked.iter().map(|&i| crops[i].0.clone()).collect();
-    Ok((crate::synth::CandidateSet::from_images(&images), sources))
+    Ok((
+        mouthsync_face::synth::CandidateSet::from_images(&images),
+        sources,
+    ))
 }
 
 /// Standard deviation, source pixels, of the blur whose residue the fine-detail bank keeps.

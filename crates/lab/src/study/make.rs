@@ -1,7 +1,7 @@
 //! `mouthsync study make`: one clip per (utterance, condition) through the same face, so the
 //! only thing that differs between conditions is how the mouth moves.
 //!
-//! Every condition is rendered by the same path as `animate` ([`crate::animate::render_params`],
+//! Every condition is rendered by the same path as `animate` ([`mouthsync_face::animate::render_params`],
 //! the first model's mouth synthesiser, the same compositor): a model's clip from its inversion
 //! of the real audio, the "Ori" clip from the real mouth's own eigenlip parameters (the tracked
 //! crops projected on the first model's basis, mean-normalised as the models' estimates are).
@@ -9,12 +9,12 @@
 //! the rendering's own artefacts in every condition, as the paper's Ori condition does.
 
 use super::{clip_path, Clip, Manifest, Result, SplitMix, StudyError, CLIPS, MANIFEST, ORIGINAL};
-use crate::animate::{render_params, AnimateOptions, StageTimes};
 use crate::corpus::Corpus;
-use crate::eigenlip::{upsample_25_to_100, PARAMS_PER_CHANNEL};
-use crate::model::ModelFile;
-use crate::speaker::WarpChoice;
 use mouthsync_data::VISUAL_DIM;
+use mouthsync_face::animate::{render_params, AnimateOptions, StageTimes};
+use mouthsync_face::eigenlip::{upsample_25_to_100, PARAMS_PER_CHANNEL};
+use mouthsync_face::model::ModelFile;
+use mouthsync_lipsync::speaker::WarpChoice;
 use mouthsync_render::{FaceAssets, Soundtrack, VideoConfig, VideoWriter};
 use std::path::{Path, PathBuf};
 
@@ -78,7 +78,7 @@ pub fn make_study(
     let face = match &opts.face {
         Some(p) => FaceAssets::load(p)
             .map_err(|e| StudyError::Invalid(format!("face assets {}: {e}", p.display())))?,
-        None => FaceAssets::from_bytes(crate::bundled::DEFAULT_FACE)
+        None => FaceAssets::from_bytes(mouthsync_face::bundled::DEFAULT_FACE)
             .map_err(|e| StudyError::Invalid(format!("bundled face assets: {e}")))?,
     };
     let anim = AnimateOptions::default();
@@ -164,7 +164,7 @@ pub fn make_study(
     };
     let json = serde_json::to_string_pretty(&manifest)
         .map_err(|e| StudyError::Invalid(format!("manifest: {e}")))?;
-    crate::blob::write_atomic(&out.join(MANIFEST), json.as_bytes())?;
+    mouthsync_lipsync::blob::write_atomic(&out.join(MANIFEST), json.as_bytes())?;
     Ok(manifest)
 }
 

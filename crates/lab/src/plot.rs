@@ -3,12 +3,12 @@
 
 use crate::error::{Error, Result};
 use crate::labels::StateSpan;
-use crate::phones::phone_name;
+use mouthsync_lipsync::phones::phone_name;
 use plotters::prelude::*;
 use std::path::Path;
 use std::sync::Once;
 
-static FONT: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+static FONT: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
 static REGISTER: Once = Once::new();
 
 /// Registers the bundled font as "sans-serif" (once per process).
@@ -308,7 +308,7 @@ pub fn cues_png(
     real: &[f64],
     fps: f64,
     estimated: &[f32],
-    cues: &[crate::lipsync::shapes::Cue],
+    cues: &[mouthsync_lipsync::shapes::Cue],
     out: &Path,
 ) -> Result<()> {
     register_font();

@@ -6,8 +6,8 @@
 
 use crate::corpus::Corpus;
 use crate::error::{Error, Result};
-use crate::lipsync::shapes::{cues_from_frames, shape_at, Shape, ShapeRules, ShapeSet};
-use crate::lipsync::{Analysis, Constraint, LipSync, FRAME_RATE};
+use mouthsync_lipsync::shapes::{cues_from_frames, shape_at, Shape, ShapeRules, ShapeSet};
+use mouthsync_lipsync::{Analysis, Constraint, LipSync, FRAME_RATE};
 use mouthsync_video::MouthTrackerConfig;
 use rayon::prelude::*;
 
@@ -66,7 +66,7 @@ pub fn loudness_shapes(loudness_db: &[f32]) -> Vec<Shape> {
 /// M B P → A; F V → G; L → H; rounded UW OW W UH → F; AO ER OY R → E; open AA AH AY AW → D;
 /// EH AE EY → C; silence → X; the rest (IY IH Y and the other consonants) → B.
 pub fn phone_shape(phone: usize) -> Shape {
-    match crate::phones::phone_name(phone) {
+    match mouthsync_lipsync::phones::phone_name(phone) {
         "M" | "B" | "P" => Shape::A,
         "F" | "V" => Shape::G,
         "L" => Shape::H,
@@ -81,7 +81,7 @@ pub fn phone_shape(phone: usize) -> Shape {
 
 /// Per video frame (`fps`), the openness of the cue track shown at the frame's centre.
 pub fn cue_openness(
-    cues: &[crate::lipsync::shapes::Cue],
+    cues: &[mouthsync_lipsync::shapes::Cue],
     rest: Shape,
     n: usize,
     fps: f64,

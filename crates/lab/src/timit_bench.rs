@@ -25,7 +25,7 @@
 //!   the mean of the sentences' r.
 //! - **(d) With dialog text** (mouthsync's own analysis only): the share of sentences whose text
 //!   was used (no "does not fit" warning), and the share of the hand labels' phone boundaries
-//!   with a boundary of the analysis's phone track ([`crate::lipsync::Frame::phone`], `sil` and `sp` one
+//!   with a boundary of the analysis's phone track ([`mouthsync_lipsync::Frame::phone`], `sil` and `sp` one
 //!   phone) within [`BOUNDARY_TOLERANCE`]. The hand labels are first folded into the CMU phone
 //!   set ([`fold_phones`]): a closure merged into its release (`bcl b`, `dcl d`, `dcl jh`, `tcl
 //!   ch`, …, a lone closure its stop), `h#`/`pau` silence, `epi` and `q` (no phone of their own)
@@ -40,8 +40,8 @@
 //! over every sentence.
 
 use crate::error::{Error, Result};
-use crate::lipsync::shapes::{shape_at, Cue, Shape};
-use crate::lipsync::FRAME_RATE;
+use mouthsync_lipsync::shapes::{shape_at, Cue, Shape};
+use mouthsync_lipsync::FRAME_RATE;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -598,7 +598,7 @@ pub fn score_cues(s: &Sentence, cues: &[Cue], rest: Shape) -> SentenceScore {
 }
 
 /// Whether an analysis used its dialog text (no "does not fit" warning).
-pub fn text_used(a: &crate::lipsync::Analysis) -> bool {
+pub fn text_used(a: &mouthsync_lipsync::Analysis) -> bool {
     !a.warnings.iter().any(|w| w.contains("does not fit"))
 }
 
@@ -606,7 +606,7 @@ pub fn text_used(a: &crate::lipsync::Analysis) -> bool {
 /// given the sentence's text (measure (d)).
 pub fn score_analysis(
     s: &Sentence,
-    a: &crate::lipsync::Analysis,
+    a: &mouthsync_lipsync::Analysis,
     cues: &[Cue],
     rest: Shape,
     dialog: bool,

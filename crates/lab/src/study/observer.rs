@@ -16,9 +16,9 @@
 use super::make::tracked_params;
 use super::{clip_path, Manifest, Result, SplitMix, StudyError, ORIGINAL};
 use crate::corpus::Corpus;
-use crate::model::ModelFile;
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
+use mouthsync_face::model::ModelFile;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -771,8 +771,11 @@ impl Observation {
     /// Writes `observer.md` and `observer.csv` into `dir`.
     pub fn write(&self, dir: &Path) -> Result<()> {
         std::fs::create_dir_all(dir).map_err(|e| StudyError::io(dir, e))?;
-        crate::blob::write_atomic(&dir.join("observer.md"), self.to_markdown().as_bytes())?;
-        crate::blob::write_atomic(&dir.join("observer.csv"), self.to_csv().as_bytes())?;
+        mouthsync_lipsync::blob::write_atomic(
+            &dir.join("observer.md"),
+            self.to_markdown().as_bytes(),
+        )?;
+        mouthsync_lipsync::blob::write_atomic(&dir.join("observer.csv"), self.to_csv().as_bytes())?;
         Ok(())
     }
 }

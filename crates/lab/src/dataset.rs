@@ -62,8 +62,8 @@ pub fn export_av(store_dir: &std::path::Path, out: &std::path::Path) -> Result<(
         .enumerate()
     {
         let utts = load_utterances(&store, ids)?;
-        let bytes = crate::blob::encode(AVDATA_KIND, &utts)?;
-        crate::blob::write_atomic(&out.join(format!("{name}.bin")), &bytes)?;
+        let bytes = mouthsync_lipsync::blob::encode(AVDATA_KIND, &utts)?;
+        mouthsync_lipsync::blob::write_atomic(&out.join(format!("{name}.bin")), &bytes)?;
         counts[k] = utts.len();
     }
     Ok((counts[0], counts[1]))

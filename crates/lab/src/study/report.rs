@@ -286,9 +286,15 @@ clips taken for real recordings. Per rater: `cir.csv`; box plot: `cir_boxplot.pn
     /// Writes `report.md`, `table3.csv`, `cir.csv` and `cir_boxplot.png` into `dir`.
     pub fn write(&self, dir: &Path) -> Result<()> {
         std::fs::create_dir_all(dir).map_err(|e| StudyError::io(dir, e))?;
-        crate::blob::write_atomic(&dir.join("report.md"), self.to_markdown().as_bytes())?;
-        crate::blob::write_atomic(&dir.join("table3.csv"), self.table3_csv().as_bytes())?;
-        crate::blob::write_atomic(&dir.join("cir.csv"), self.cir_csv().as_bytes())?;
+        mouthsync_lipsync::blob::write_atomic(
+            &dir.join("report.md"),
+            self.to_markdown().as_bytes(),
+        )?;
+        mouthsync_lipsync::blob::write_atomic(
+            &dir.join("table3.csv"),
+            self.table3_csv().as_bytes(),
+        )?;
+        mouthsync_lipsync::blob::write_atomic(&dir.join("cir.csv"), self.cir_csv().as_bytes())?;
         let groups: Vec<(String, Vec<f64>)> = self
             .cir_by_condition()
             .into_iter()

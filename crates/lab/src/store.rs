@@ -9,13 +9,13 @@
 //! WORKDIR/visual/ID.bin      VisualEntry: 90 eigenlip parameters at 25 fps and at 100 Hz
 //! WORKDIR/labels/ID.lab      phone-state labels, `start_frame end_frame phone state`
 //! ```
-//! Every binary entry is a versioned, checksummed [`crate::blob`] file written atomically, so an
+//! Every binary entry is a versioned, checksummed [`mouthsync_lipsync::blob`] file written atomically, so an
 //! interrupted `prepare` resumes by skipping what is complete.
 
-use crate::blob;
 use crate::error::{Error, Result};
 use crate::labels::{read_labels, StateSpan};
 use image::RgbImage;
+use mouthsync_lipsync::blob;
 use mouthsync_video::MouthBox;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -158,7 +158,7 @@ impl FeatureStore {
     pub fn labels(&self, id: &str) -> Result<Vec<StateSpan>> {
         Ok(read_labels(&self.labels_path(id))?)
     }
-    pub fn eigenlips(&self) -> Result<crate::eigenlip::EigenlipBasis> {
+    pub fn eigenlips(&self) -> Result<mouthsync_face::eigenlip::EigenlipBasis> {
         Ok(blob::load(&self.eigenlips_path(), EIGENLIP_KIND)?)
     }
 

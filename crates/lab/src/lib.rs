@@ -1,0 +1,20 @@
+//! The paper's reproduction on GRID: corpus layout ([`corpus`]), preparation into a feature
+//! store ([`prepare`], [`store`], [`dataset`]), training ([`experiment`]), PNME and its paired
+//! intervals ([`eval`], [`cross_fit`]), the cue evaluations ([`cue_eval`], [`timit_bench`]),
+//! plots ([`plot`]) and the viewer study ([`study`]). Errors are the face crate's
+//! ([`mouthsync_face::Error`]), the study's its own.
+
+pub mod corpus;
+pub mod cross_fit;
+pub mod cue_eval;
+pub mod dataset;
+pub mod eval;
+pub mod experiment;
+pub mod labels;
+pub mod plot;
+pub mod prepare;
+pub mod store;
+pub mod study;
+pub mod timit_bench;
+
+pub use mouthsync_face::error::{self, Error, Result};
