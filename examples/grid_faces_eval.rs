@@ -15,12 +15,12 @@
 //! aside), to compare floors on one build.
 
 use anyhow::{Context, Result};
-use mouthsync::animate::{render_params, AnimateOptions, StageTimes};
+use mouthsync::animate::{AnimateOptions, SoundEnergy, StageTimes};
+use mouthsync::animator::{Animator, Face, Trajectory};
 use mouthsync::cue_eval::{pearson, real_opening, score};
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::{Constraint, LipSync};
 use mouthsync_render::output::FrameBuffer;
-use mouthsync_render::FaceAssets;
 use std::path::PathBuf;
 
 fn openings_of(frames: &[image::RgbImage]) -> Result<Vec<f64>> {
@@ -62,8 +62,8 @@ fn main() -> Result<()> {
         ls.dialog_fit_floor = args.get(i + 1).context("--fit-floor NATS")?.parse()?;
     }
     let (rules, set) = (ShapeRules::default(), ShapeSet::default());
-    let face = FaceAssets::from_bytes(mouthsync::bundled::DEFAULT_FACE)?;
-    let comp = AnimateOptions::default().compositor(&face)?;
+    let opts = AnimateOptions::default();
+    let animator = Animator::new(full.clone(), Face::load(None, &opts)?, opts)?;
     println!(
         "id\tmode\tframes\tcues\topening\tloudness\tloudness_cues\tphone_cues\trendered\treal_min\treal_p05\treal_median\treal_p95\treal_max\twarnings"
     );
@@ -82,18 +82,12 @@ fn main() -> Result<()> {
         };
         let samples = mouthsync_audio::load_16k(&audio)?.samples;
         let rend = if rendered {
-            let synth = full.synth()?;
             let (f, _) = full.analysis.features(&samples, ls.warp)?;
             let est = full.analysis.estimate(&f)?.into_vec();
             let mut sink = FrameBuffer::new(fps);
-            render_params(
-                &est,
-                f.n_frames(),
-                &synth,
-                &comp,
-                &samples,
-                16_000,
-                &AnimateOptions::default(),
+            animator.render(
+                Trajectory::Held(est),
+                &SoundEnergy::of(&samples, 16_000, animator.options().fps),
                 &mut sink,
                 &mut StageTimes::default(),
                 &|_, _| {},

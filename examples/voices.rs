@@ -19,7 +19,8 @@
 //! model's basis and normalisation).
 
 use anyhow::{bail, Context, Result};
-use mouthsync::animate::{render_params, AnimateOptions, StageTimes};
+use mouthsync::animate::{AnimateOptions, SoundEnergy, StageTimes};
+use mouthsync::animator::{Animator, Face, Trajectory};
 use mouthsync::corpus::Corpus;
 use mouthsync::cue_eval::{pearson, real_opening, score};
 use mouthsync::experiment::{actual_visual, front_ends};
@@ -28,7 +29,6 @@ use mouthsync::lipsync::LipSync;
 use mouthsync::model::ModelFile;
 use mouthsync::speaker::WarpChoice;
 use mouthsync_render::output::FrameBuffer;
-use mouthsync_render::FaceAssets;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -159,8 +159,6 @@ fn main() -> Result<()> {
         c = c.with_ids_file(f)?;
     }
     c.ids.truncate(n);
-    let face = FaceAssets::from_bytes(mouthsync::bundled::DEFAULT_FACE)?;
-    let comp = AnimateOptions::default().compositor(&face)?;
     let first = ModelFile::load(Path::new(&models[0].0))?;
     eprintln!("front-ends of {} utterances", c.ids.len());
     let (inputs, failed) = front_ends(&c, &first.face.tracker, &|| ());
@@ -184,7 +182,8 @@ fn main() -> Result<()> {
         let model = ModelFile::load(Path::new(path))?;
         let mut ls = LipSync::new(model.analysis.clone())?;
         ls.warp = *warp;
-        let synth = model.synth()?;
+        let opts = AnimateOptions::default();
+        let animator = Animator::new(model.clone(), Face::load(None, &opts)?, opts)?;
         for &cents in &shifts {
             let t0 = std::time::Instant::now();
             let rows: Vec<Row> = inputs
@@ -199,14 +198,9 @@ fn main() -> Result<()> {
                     let (f, ad) = model.analysis.features(&samples, *warp)?;
                     let est = model.analysis.estimate(&f)?.into_vec();
                     let mut sink = FrameBuffer::new(25.0);
-                    render_params(
-                        &est,
-                        f.n_frames(),
-                        &synth,
-                        &comp,
-                        &samples,
-                        16_000,
-                        &AnimateOptions::default(),
+                    animator.render(
+                        Trajectory::Held(est.clone()),
+                        &SoundEnergy::of(&samples, 16_000, animator.options().fps),
                         &mut sink,
                         &mut StageTimes::default(),
                         &|_, _| {},

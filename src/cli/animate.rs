@@ -1,5 +1,5 @@
 //! `mouthsync animate`: the flags checked once into an [`AnimatePlan`] that loads the model and
-//! the face and builds the compositor once, then one file or a batch (`--out-dir`) through it.
+//! the face into an [`Animator`] once, then one file or a batch (`--out-dir`) through it.
 
 use crate::cli::batch;
 use crate::cli::log::{Console, Level, Log};
@@ -8,15 +8,11 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use image::RgbImage;
 use indicatif::{ProgressBar, ProgressStyle};
-use mouthsync::animate::{
-    render_track, AnimateInput, AnimateOptions, OutputKind, StageTimes, VisualTrack,
-};
-use mouthsync::bundled::DEFAULT_FACE;
+use mouthsync::animate::{AnimateInput, AnimateOptions, OutputKind, StageTimes};
+use mouthsync::animator::{Animator, Face, Trajectory};
 use mouthsync::model::ModelFile;
 use mouthsync::speaker::WarpChoice;
-use mouthsync::synth::MouthSynth;
 use mouthsync_files::note;
-use mouthsync_render::compositor::Compositor;
 use mouthsync_render::{FrameSink, GifWriter, PngSequenceWriter, VideoConfig, VideoWriter};
 use std::path::{Path, PathBuf};
 
@@ -106,49 +102,10 @@ pub fn run(args: AnimateArgs, warp: WarpChoice) -> Result<()> {
     )
 }
 
-/// The face a run draws: the bundled kind (a base clip with mouths pasted by the compositor), or
-/// a face enrolled from anyone's photo or video.
-enum Face {
-    Composited(Box<Compositor>),
-    Enrolled(Box<mouthsync_enrol::Renderer>),
-}
-
-impl Face {
-    fn dimensions(&self) -> (u32, u32) {
-        match self {
-            Face::Composited(c) => c.dimensions(),
-            Face::Enrolled(r) => r.dimensions(),
-        }
-    }
-}
-
-/// An enrolled face file's renderer, `None` when `path` is not a face file (by its header).
-fn enrolled_face(path: &Path) -> Result<Option<mouthsync_enrol::Renderer>> {
-    let mut header = Vec::new();
-    std::io::Read::read_to_end(
-        &mut std::io::Read::take(
-            std::fs::File::open(path).with_context(|| format!("reading {}", path.display()))?,
-            mouthsync_files::blob::HEADER as u64,
-        ),
-        &mut header,
-    )
-    .with_context(|| format!("reading {}", path.display()))?;
-    if !mouthsync_enrol::EnrolledFace::is_face_file(&header) {
-        return Ok(None);
-    }
-    let bytes = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
-    let face = mouthsync_enrol::EnrolledFace::from_bytes(&bytes, path)?;
-    let map = mouthsync_enrol::LipMap::bundled().context("the bundled lip map")?;
-    Ok(Some(mouthsync_enrol::Renderer::new(&face, map)?))
-}
-
-/// What every file of one `animate` run shares: built once.
+/// What every file of one `animate` run shares: the [`Animator`], built once, and what
+/// describes one recording only.
 pub struct AnimatePlan {
-    model: ModelFile,
-    synth: MouthSynth,
-    face: Face,
-    opts: AnimateOptions,
-    warp: WarpChoice,
+    animator: Animator,
     /// Visual parameters given instead of the speech's (one recording only).
     params: Option<PathBuf>,
     /// Frames of a real video to put on the left (one recording only).
@@ -165,36 +122,11 @@ impl AnimatePlan {
         opts: AnimateOptions,
         warp: WarpChoice,
     ) -> Result<Self> {
-        let fps = opts.fps;
-        if !(fps.is_finite() && (1.0..=120.0).contains(&fps)) {
-            bail!("--fps must be 1 to 120 (frames per second), not {fps}");
-        }
         let model = match model {
             Some(p) => ModelFile::load(p)?,
             None => mouthsync::bundled::default_model()?,
         };
-        let enrolled = match face {
-            Some(p) if p.is_file() => enrolled_face(p)?,
-            _ => None,
-        };
-        let face = match face {
-            _ if enrolled.is_some() => None,
-            Some(p) if p.extension().is_some_and(|e| e.eq_ignore_ascii_case("mp4")) => {
-                let clip = mouthsync::corpus::face_clip_of_video(p);
-                Some(
-                    mouthsync_render::assets::build_assets(&[clip], &Default::default())
-                        .with_context(|| format!("building face assets from {}", p.display()))?,
-                )
-            }
-            Some(p) => Some(
-                mouthsync_render::FaceAssets::load(p)
-                    .with_context(|| format!("reading face assets {}", p.display()))?,
-            ),
-            None => Some(
-                mouthsync_render::FaceAssets::from_bytes(DEFAULT_FACE)
-                    .context("bundled face assets")?,
-            ),
-        };
+        let face = Face::load(face, &opts)?;
         let beside = match beside {
             Some(p) => {
                 let frames = mouthsync_video::decode_mp4(p)
@@ -207,16 +139,10 @@ impl AnimatePlan {
             }
             None => None,
         };
+        let mut animator = Animator::new(model, face, opts)?;
+        animator.warp = warp;
         Ok(Self {
-            synth: model.synth()?,
-            face: match (enrolled, face) {
-                (Some(r), _) => Face::Enrolled(Box::new(r)),
-                (None, Some(assets)) => Face::Composited(Box::new(opts.compositor(&assets)?)),
-                (None, None) => bail!("no face to draw"),
-            },
-            model,
-            opts,
-            warp,
+            animator,
             params,
             beside,
         })
@@ -231,49 +157,18 @@ impl AnimatePlan {
         kind: OutputKind,
         quiet: bool,
     ) -> Result<()> {
-        let fps = self.opts.fps;
+        let fps = self.animator.options().fps;
         let t_all = std::time::Instant::now();
         let mut times = StageTimes::default();
         let t0 = std::time::Instant::now();
         let mut input = AnimateInput::read(speech, fps)?;
         warn_all(&input.warnings);
         times.decode = t0.elapsed();
-        // Parameters held, or spooled for a recording too long to hold.
-        let (held, spooled) = match &self.params {
-            Some(p) => (
-                mouthsync_data::visual_csv::read_visual_csv(p)?.into_vec(),
-                None,
-            ),
-            None => {
-                let t1 = std::time::Instant::now();
-                let spool = &input.samples_16k;
-                let n100 = mouthsync_audio::MfccConfig::default().num_frames(spool.len());
-                if n100 <= mouthsync::lipsync::LONG_INPUT_FRAMES {
-                    let samples = spool.read(0, spool.len())?;
-                    let (feats, adapt) = self.model.analysis.features(&samples, self.warp)?;
-                    drop(samples);
-                    times.features = t1.elapsed();
-                    times.warp = Some(adapt.warp);
-                    let t2 = std::time::Instant::now();
-                    let v = self.model.analysis.estimate(&feats)?.into_vec();
-                    times.inversion = t2.elapsed();
-                    (v, None)
-                } else {
-                    let feats = self
-                        .model
-                        .analysis
-                        .speaker_norm
-                        .span_features(spool, self.warp)?;
-                    times.features = t1.elapsed();
-                    times.warp = Some(feats.adaptation.warp);
-                    let t2 = std::time::Instant::now();
-                    let v = self.model.analysis.estimate_spooled(&feats)?;
-                    times.inversion = t2.elapsed();
-                    (Vec::new(), Some(v))
-                }
-            }
+        let trajectory = match &self.params {
+            Some(p) => Trajectory::Held(mouthsync_data::visual_csv::read_visual_csv(p)?.into_vec()),
+            None => self.animator.estimate(&input, &mut times)?,
         };
-        let (w, h) = self.face.dimensions();
+        let (w, h) = self.animator.face().dimensions();
         let size = match &self.beside {
             Some(r) => (
                 mouthsync_render::beside::SideBySide::joined_width(&r[0], w, h),
@@ -324,40 +219,9 @@ impl AnimatePlan {
             bar.set_length(total);
             bar.set_position(done);
         };
-        let summary = match &self.face {
-            Face::Composited(comp) => {
-                let track = match &spooled {
-                    Some(s) => VisualTrack::spooled(s)?,
-                    None => VisualTrack::held(&held, held.len() / mouthsync_data::VISUAL_DIM)?,
-                };
-                render_track(
-                    track,
-                    &self.synth,
-                    comp,
-                    &sound,
-                    &self.opts,
-                    target,
-                    &mut times,
-                    &tick,
-                )?
-            }
-            Face::Enrolled(renderer) => {
-                let t = std::time::Instant::now();
-                // The enrolled face's renderer reads the whole trajectory.
-                let mut v100 = match &spooled {
-                    Some(s) => s.read(0, s.len())?,
-                    None => held,
-                };
-                let n100 = v100.len() / mouthsync_data::VISUAL_DIM;
-                if let Some(strength) = self.opts.liveliness {
-                    self.synth.enliven(&mut v100, strength)?;
-                }
-                let summary =
-                    renderer.render(&v100, n100, fps, sound.energies.len(), target, &tick)?;
-                times.composite = t.elapsed();
-                summary
-            }
-        };
+        let summary = self
+            .animator
+            .render(trajectory, &sound, target, &mut times, &tick)?;
         bar.finish_and_clear();
         if quiet {
             return Ok(());
@@ -372,7 +236,7 @@ impl AnimatePlan {
             total,
             sound.duration / total.max(1e-9)
         );
-        match &self.face {
+        match self.animator.face() {
             Face::Composited(_) => note!(
                 "stages: decode {:.3} s, features {:.3} s, inversion {:.3} s, mouths {:.3} s, compositing {:.3} s, encoding {:.3} s",
                 times.decode.as_secs_f64(),
@@ -393,7 +257,7 @@ impl AnimatePlan {
         if let Some(w) = times.warp {
             note!(
                 "speaker normalisation: {}, warp {w:.2}",
-                self.model.analysis.speaker_norm.describe()
+                self.animator.model().analysis.speaker_norm.describe()
             );
         }
         Ok(())

@@ -5,6 +5,7 @@
 //! `mouthsync-lipsync`'s.
 
 pub mod animate;
+pub mod animator;
 pub mod bundled;
 pub mod eigenlip;
 pub mod error;

@@ -3,7 +3,6 @@
 
 use crate::error::{Error, Result};
 use mouthsync_render::assets::FaceClip;
-use std::path::Path;
 
 pub use mouthsync_data::align::{parse_alignment, read_alignment, spoken_words, AlignedWord};
 pub use mouthsync_data::corpus::{is_dev, Corpus, UtteranceFiles, AUDIO_EXTENSIONS};
@@ -31,23 +30,4 @@ pub fn face_clips(corpus: &Corpus, ids: &[String]) -> Result<Vec<FaceClip>> {
             })
         })
         .collect()
-}
-
-/// A face from one video: its speech is the corpus layout's audio file beside it
-/// (`DIR/video/ID.mp4` → `DIR/audio/ID.*`) when there is one, else the video's own soundtrack.
-pub fn face_clip_of_video(video: &Path) -> FaceClip {
-    let id = video
-        .file_stem()
-        .and_then(|s| s.to_str())
-        .unwrap_or_default()
-        .to_string();
-    let beside = video
-        .parent()
-        .and_then(Path::parent)
-        .and_then(|root| UtteranceFiles::of(root, &id).audio);
-    FaceClip {
-        audio: beside.unwrap_or_else(|| video.to_path_buf()),
-        video: video.to_path_buf(),
-        id,
-    }
 }

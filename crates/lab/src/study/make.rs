@@ -1,7 +1,7 @@
 //! `mouthsync study make`: one clip per (utterance, condition) through the same face, so the
 //! only thing that differs between conditions is how the mouth moves.
 //!
-//! Every condition is rendered by the same path as `animate` ([`mouthsync_face::animate::render_params`],
+//! Every condition is rendered by the same path as `animate` ([`mouthsync_face::animator::Animator`],
 //! the first model's mouth synthesiser, the same compositor): a model's clip from its inversion
 //! of the real audio, the "Ori" clip from the real mouth's own eigenlip parameters (the tracked
 //! crops projected on the first model's basis, mean-normalised as the models' estimates are).
@@ -11,7 +11,8 @@
 use super::{clip_path, Clip, Manifest, Result, SplitMix, StudyError, CLIPS, MANIFEST, ORIGINAL};
 use crate::corpus::Corpus;
 use mouthsync_data::VISUAL_DIM;
-use mouthsync_face::animate::{render_params, AnimateOptions, StageTimes};
+use mouthsync_face::animate::{AnimateOptions, SoundEnergy, StageTimes};
+use mouthsync_face::animator::{Animator, Face, Trajectory};
 use mouthsync_face::eigenlip::{upsample_25_to_100, PARAMS_PER_CHANNEL};
 use mouthsync_face::model::ModelFile;
 use mouthsync_lipsync::speaker::WarpChoice;
@@ -82,9 +83,12 @@ pub fn make_study(
             .map_err(|e| StudyError::Invalid(format!("bundled face assets: {e}")))?,
     };
     let anim = AnimateOptions::default();
-    let comp = anim.compositor(&face)?;
     let reference = &models[0].1;
-    let synth = reference.synth()?;
+    let animator = Animator::new(
+        reference.clone(),
+        Face::Composited(Box::new(anim.compositor(&face)?)),
+        anim.clone(),
+    )?;
     let clips_dir = out.join(CLIPS);
     std::fs::create_dir_all(&clips_dir).map_err(|e| StudyError::io(&clips_dir, e))?;
 
@@ -102,12 +106,9 @@ pub fn make_study(
         let a16 = mouthsync_audio::resample(&audio, 16_000).map_err(crate::Error::from)?;
         for condition in &conditions {
             say(&format!("{id}: {condition}"));
-            let (v100, n100) = if condition == ORIGINAL {
+            let v100 = if condition == ORIGINAL {
                 let (feats, _) = reference.analysis.features(&a16.samples, opts.warp)?;
-                (
-                    real_mouth(reference, &files.video, feats.n_frames())?,
-                    feats.n_frames(),
-                )
+                real_mouth(reference, &files.video, feats.n_frames())?
             } else {
                 let m = &models
                     .iter()
@@ -115,11 +116,11 @@ pub fn make_study(
                     .ok_or_else(|| StudyError::Invalid(format!("no model for {condition}")))?
                     .1;
                 let (feats, _) = m.analysis.features(&a16.samples, opts.warp)?;
-                (m.analysis.estimate(&feats)?.into_vec(), feats.n_frames())
+                m.analysis.estimate(&feats)?.into_vec()
             };
             let name = fresh_name(&mut rng, &clips);
             let path = clip_path(out, &name);
-            let (w, h) = comp.dimensions();
+            let (w, h) = animator.face().dimensions();
             let cfg = VideoConfig {
                 fps: anim.fps,
                 ..Default::default()
@@ -135,14 +136,9 @@ pub fn make_study(
                 }),
             )
             .map_err(|e| StudyError::Invalid(format!("{}: {e}", path.display())))?;
-            render_params(
-                &v100,
-                n100,
-                &synth,
-                &comp,
-                &audio.samples,
-                audio.sample_rate,
-                &anim,
+            animator.render(
+                Trajectory::Held(v100),
+                &SoundEnergy::of(&audio.samples, audio.sample_rate, anim.fps),
                 &mut sink,
                 &mut StageTimes::default(),
                 &|_, _| {},
