@@ -9,7 +9,7 @@ use clap::Args;
 use mouthsync::blob;
 use mouthsync::lipsync::shapes::Shape;
 use mouthsync::lipsync::Constraint;
-use mouthsync::timit_bench::{self as bench, Figures, Sentence, SentenceScore, Summary};
+use mouthsync::timit_bench::{self as bench, ScoredSystem, Sentence, SentenceScore};
 use mouthsync_files::note;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
@@ -42,12 +42,6 @@ pub struct BenchTimitArgs {
     pub shape: ShapeArgs,
 }
 
-/// One system's scores.
-struct System {
-    name: String,
-    scores: Vec<SentenceScore>,
-}
-
 /// `mouthsync bench-timit`.
 pub fn run(args: &BenchTimitArgs) -> Result<()> {
     let sentences = bench::find_sentences(&args.dir)?;
@@ -75,7 +69,7 @@ pub fn run(args: &BenchTimitArgs) -> Result<()> {
             .get(i)
             .cloned()
             .unwrap_or_else(|| default_name(dir));
-        systems.push(System {
+        systems.push(ScoredSystem {
             scores: score_cue_dir(dir, &sentences)?,
             name,
         });
@@ -91,9 +85,9 @@ pub fn run(args: &BenchTimitArgs) -> Result<()> {
         systems.len(),
         t0.elapsed().as_secs_f64()
     );
-    print_stdout(&markdown(&systems))?;
+    print_stdout(&bench::markdown_table(&systems))?;
     if let Some(t) = &args.table {
-        blob::write_atomic(t, per_sentence_tsv(&systems).as_bytes())
+        blob::write_atomic(t, bench::per_sentence_tsv(&systems).as_bytes())
             .with_context(|| format!("writing {}", t.display()))?;
     }
     Ok(())
@@ -117,7 +111,7 @@ fn default_name(dir: &Path) -> String {
     }
 }
 
-fn run_mouthsync(args: &BenchTimitArgs, sentences: &[Sentence]) -> Result<Vec<System>> {
+fn run_mouthsync(args: &BenchTimitArgs, sentences: &[Sentence]) -> Result<Vec<ScoredSystem>> {
     let (rules, set) = (args.shape.rules()?, args.shape.set()?);
     let ls = args.shape.lipsync()?;
     let rest = set.rest();
@@ -176,7 +170,7 @@ fn run_mouthsync(args: &BenchTimitArgs, sentences: &[Sentence]) -> Result<Vec<Sy
         if scores.is_empty() {
             bail!("`{name}`: no sentence could be analysed (see the warnings above)");
         }
-        out.push(System { name, scores });
+        out.push(ScoredSystem { name, scores });
     }
     Ok(out)
 }
@@ -220,94 +214,4 @@ fn score_cue_dir(dir: &Path, sentences: &[Sentence]) -> Result<Vec<SentenceScore
         );
     }
     Ok(scores)
-}
-
-fn share(x: f64) -> String {
-    if x.is_nan() {
-        "–".into()
-    } else {
-        format!("{x:.2}")
-    }
-}
-
-fn with_counts(x: f64, hit: usize, of: usize, counts: bool) -> String {
-    if counts && !x.is_nan() {
-        format!("{} ({hit}/{of})", share(x))
-    } else {
-        share(x)
-    }
-}
-
-fn row(group: &str, system: &str, f: &Figures, counts: bool) -> String {
-    let text = f.text_used.map_or("–".into(), share);
-    let bounds = f
-        .boundaries
-        .map_or("–".into(), |(x, n, h)| with_counts(x, h, n, counts));
-    format!(
-        "| {group} | {system} | {} | {} | {} | {} | {text} | {bounds} |\n",
-        f.sentences,
-        with_counts(f.closed_share, f.closed, f.closures, counts),
-        with_counts(f.open_share, f.open, f.vowels, counts),
-        share(f.r),
-    )
-}
-
-/// The table: every system's mean over speakers, then pooled, then each speaker.
-fn markdown(systems: &[System]) -> String {
-    let summaries: Vec<(&str, Summary)> = systems
-        .iter()
-        .map(|s| (s.name.as_str(), Summary::of(&s.scores)))
-        .collect();
-    let mut t = String::from(
-        "| speakers | system | sentences | bilabial closures shown closed | open vowels shown open | openness r | text used | boundaries within 20 ms |\n|---|---|---|---|---|---|---|---|\n",
-    );
-    for (name, s) in &summaries {
-        let n = s.speakers.len();
-        let group = format!("mean of {n} speaker{}", if n == 1 { "" } else { "s" });
-        t.push_str(&row(&group, name, &s.mean, false));
-    }
-    for (name, s) in &summaries {
-        t.push_str(&row("all sentences pooled", name, &s.pooled, true));
-    }
-    let mut speakers: Vec<&str> = summaries
-        .iter()
-        .flat_map(|(_, s)| s.speakers.iter().map(|(k, _)| k.as_str()))
-        .collect();
-    speakers.sort_unstable();
-    speakers.dedup();
-    for sp in speakers {
-        for (name, s) in &summaries {
-            if let Some((_, f)) = s.speakers.iter().find(|(k, _)| k == sp) {
-                t.push_str(&row(sp, name, f, true));
-            }
-        }
-    }
-    t
-}
-
-fn per_sentence_tsv(systems: &[System]) -> String {
-    let mut s = String::from(
-        "system\tspeaker\tutterance\tclosures\tclosed\tvowels\topen\tr\ttext_used\tboundaries\tboundaries_within_20ms\ttrack_boundaries\n",
-    );
-    for sys in systems {
-        for x in &sys.scores {
-            let (bn, bh) = x.boundaries.map_or(("".into(), "".into()), |(n, h)| {
-                (n.to_string(), h.to_string())
-            });
-            s.push_str(&format!(
-                "{}\t{}\t{}\t{}\t{}\t{}\t{}\t{:.4}\t{}\t{bn}\t{bh}\t{}\n",
-                sys.name,
-                x.speaker,
-                x.utterance,
-                x.closures,
-                x.closed,
-                x.vowels,
-                x.open,
-                x.r,
-                x.text_used.map_or("", |u| if u { "1" } else { "0" }),
-                x.track_boundaries.map_or(String::new(), |n| n.to_string()),
-            ));
-        }
-    }
-    s
 }

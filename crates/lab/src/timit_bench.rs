@@ -736,6 +736,104 @@ impl Summary {
     }
 }
 
+/// One system's scores of the sentences, under the name its table rows carry.
+pub struct ScoredSystem {
+    pub name: String,
+    pub scores: Vec<SentenceScore>,
+}
+
+fn share(x: f64) -> String {
+    if x.is_nan() {
+        "–".into()
+    } else {
+        format!("{x:.2}")
+    }
+}
+
+fn with_counts(x: f64, hit: usize, of: usize, counts: bool) -> String {
+    if counts && !x.is_nan() {
+        format!("{} ({hit}/{of})", share(x))
+    } else {
+        share(x)
+    }
+}
+
+fn row(group: &str, system: &str, f: &Figures, counts: bool) -> String {
+    let text = f.text_used.map_or("–".into(), share);
+    let bounds = f
+        .boundaries
+        .map_or("–".into(), |(x, n, h)| with_counts(x, h, n, counts));
+    format!(
+        "| {group} | {system} | {} | {} | {} | {} | {text} | {bounds} |\n",
+        f.sentences,
+        with_counts(f.closed_share, f.closed, f.closures, counts),
+        with_counts(f.open_share, f.open, f.vowels, counts),
+        share(f.r),
+    )
+}
+
+/// The Markdown table of `bench-timit`: every system's mean over speakers, then pooled, then
+/// each speaker.
+pub fn markdown_table(systems: &[ScoredSystem]) -> String {
+    let summaries: Vec<(&str, Summary)> = systems
+        .iter()
+        .map(|s| (s.name.as_str(), Summary::of(&s.scores)))
+        .collect();
+    let mut t = String::from(
+        "| speakers | system | sentences | bilabial closures shown closed | open vowels shown open | openness r | text used | boundaries within 20 ms |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for (name, s) in &summaries {
+        let n = s.speakers.len();
+        let group = format!("mean of {n} speaker{}", if n == 1 { "" } else { "s" });
+        t.push_str(&row(&group, name, &s.mean, false));
+    }
+    for (name, s) in &summaries {
+        t.push_str(&row("all sentences pooled", name, &s.pooled, true));
+    }
+    let mut speakers: Vec<&str> = summaries
+        .iter()
+        .flat_map(|(_, s)| s.speakers.iter().map(|(k, _)| k.as_str()))
+        .collect();
+    speakers.sort_unstable();
+    speakers.dedup();
+    for sp in speakers {
+        for (name, s) in &summaries {
+            if let Some((_, f)) = s.speakers.iter().find(|(k, _)| k == sp) {
+                t.push_str(&row(sp, name, f, true));
+            }
+        }
+    }
+    t
+}
+
+/// Every system's score of every sentence, a TSV row each.
+pub fn per_sentence_tsv(systems: &[ScoredSystem]) -> String {
+    let mut s = String::from(
+        "system\tspeaker\tutterance\tclosures\tclosed\tvowels\topen\tr\ttext_used\tboundaries\tboundaries_within_20ms\ttrack_boundaries\n",
+    );
+    for sys in systems {
+        for x in &sys.scores {
+            let (bn, bh) = x.boundaries.map_or(("".into(), "".into()), |(n, h)| {
+                (n.to_string(), h.to_string())
+            });
+            s.push_str(&format!(
+                "{}\t{}\t{}\t{}\t{}\t{}\t{}\t{:.4}\t{}\t{bn}\t{bh}\t{}\n",
+                sys.name,
+                x.speaker,
+                x.utterance,
+                x.closures,
+                x.closed,
+                x.vowels,
+                x.open,
+                x.r,
+                x.text_used.map_or("", |u| if u { "1" } else { "0" }),
+                x.track_boundaries.map_or(String::new(), |n| n.to_string()),
+            ));
+        }
+    }
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
