@@ -2,7 +2,7 @@
 //! its mouth moving through the lip map's rest and an open mouth.
 //!
 //! ```sh
-//! cargo run --release -p mouthsync-enrol --example speed -- VIDEO.mp4 [FRAMES]
+//! cargo run --release -p mouthsync-enrol --example render_speed -- VIDEO.mp4 [FRAMES]
 //! ```
 
 use mouthsync_enrol::{enrol_image, LipMap, Renderer};
