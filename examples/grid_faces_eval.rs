@@ -15,9 +15,10 @@
 //! aside), to compare floors on one build.
 
 use anyhow::{Context, Result};
-use mouthsync::animate::{AnimateOptions, SoundEnergy, StageTimes};
+use mouthsync::animate::{AnimateOptions, StageTimes};
 use mouthsync::animator::{Animator, Face, Trajectory};
 use mouthsync::cue_eval::{pearson, real_opening, score};
+use mouthsync::input::SoundEnergy;
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::{Constraint, LipSync};
 use mouthsync_render::output::FrameBuffer;

@@ -19,11 +19,12 @@
 //! model's basis and normalisation).
 
 use anyhow::{bail, Context, Result};
-use mouthsync::animate::{AnimateOptions, SoundEnergy, StageTimes};
+use mouthsync::animate::{AnimateOptions, StageTimes};
 use mouthsync::animator::{Animator, Face, Trajectory};
 use mouthsync::corpus::Corpus;
 use mouthsync::cue_eval::{pearson, real_opening, score};
 use mouthsync::experiment::{actual_visual, front_ends};
+use mouthsync::input::SoundEnergy;
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::LipSync;
 use mouthsync::model::ModelFile;

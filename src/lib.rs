@@ -8,7 +8,9 @@
 //! the lip-sync library (`mouthsync-lipsync`), the face (`mouthsync-face`) and the lab
 //! (`mouthsync-lab`).
 
-pub use mouthsync_face::{animate, animator, bundled, eigenlip, error, model, synth, trajectory};
+pub use mouthsync_face::{
+    animate, animator, bundled, eigenlip, error, input, model, synth, trajectory,
+};
 pub use mouthsync_face::{Error, Result};
 pub use mouthsync_lab::{
     corpus, cross_fit, cue_eval, dataset, eval, experiment, labels, plot, prepare, store, study,

@@ -4,10 +4,9 @@
 //! to rendered frames in any [`FrameSink`] ([`Animator::render`]). `animate`, `study make` and
 //! the examples all run it; what they add is where the frames go.
 
-use crate::animate::{
-    render_track, AnimateInput, AnimateOptions, SoundEnergy, StageTimes, VisualTrack,
-};
+use crate::animate::{render_track, AnimateOptions, StageTimes, VisualTrack};
 use crate::error::{Error, Result};
+use crate::input::{AnimateInput, SoundEnergy};
 use crate::model::ModelFile;
 use crate::synth::MouthSynth;
 use mouthsync_data::VISUAL_DIM;

@@ -9,6 +9,7 @@ pub mod animator;
 pub mod bundled;
 pub mod eigenlip;
 pub mod error;
+pub mod input;
 pub mod model;
 pub mod synth;
 pub mod trajectory;

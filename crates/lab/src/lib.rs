@@ -4,6 +4,8 @@
 //! plots ([`plot`]) and the viewer study ([`study`]). Errors are the face crate's
 //! ([`mouthsync_face::Error`]), the study's its own.
 
+#![forbid(unsafe_code)]
+
 pub mod corpus;
 pub mod cross_fit;
 pub mod cue_eval;

@@ -11,9 +11,10 @@
 use super::{clip_path, Clip, Manifest, Result, SplitMix, StudyError, CLIPS, MANIFEST, ORIGINAL};
 use crate::corpus::Corpus;
 use mouthsync_data::VISUAL_DIM;
-use mouthsync_face::animate::{AnimateOptions, SoundEnergy, StageTimes};
+use mouthsync_face::animate::{AnimateOptions, StageTimes};
 use mouthsync_face::animator::{Animator, Face, Trajectory};
 use mouthsync_face::eigenlip::{upsample_25_to_100, PARAMS_PER_CHANNEL};
+use mouthsync_face::input::SoundEnergy;
 use mouthsync_face::model::ModelFile;
 use mouthsync_lipsync::speaker::WarpChoice;
 use mouthsync_render::{FaceAssets, Soundtrack, VideoConfig, VideoWriter};
