@@ -79,7 +79,7 @@ impl EigenlipBasis {
                 let lam = s[i].max(0.0);
                 vals.push(lam / (n - 1) as f64);
                 let ui = u.col(i);
-                let v = x.transpose() * ui;
+                let v = mouthsync_models::linalg::faer_op(|| x.transpose() * ui);
                 let norm = (0..p).map(|j| v[j] * v[j]).sum::<f64>().sqrt();
                 if norm > 1e-12 {
                     for j in 0..p {

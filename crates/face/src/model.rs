@@ -110,8 +110,7 @@ fn project_all(b: &EigenlipBasis, images: &[image::RgbImage]) -> Result<Vec<Vec<
         let x = MatRef::from_row_major_slice(&xs, images.len(), p);
         // Components are stored component × pixel: the transpose of the `p × k` we need.
         let comps = MatRef::from_row_major_slice(&b.components[c][..k * p], k, p);
-        let y: Mat<f32> = x * comps.transpose();
-        mouthsync_models::linalg::clear_upper_state();
+        let y: Mat<f32> = mouthsync_models::linalg::faer_op(|| x * comps.transpose());
         for (i, o) in out.iter_mut().enumerate() {
             o.extend((0..k).map(|r| y[(i, r)]));
         }

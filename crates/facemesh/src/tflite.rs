@@ -10,10 +10,10 @@
 //! Convolutions are matrix products on faer (im2col for the 3×3 and 5×5 ones).
 //!
 //! faer picks AVX kernels at run time and may return with the upper AVX state dirty, which
-//! on Intel cores slows the SSE code that runs next (`mouthsync_models::linalg` clears it
-//! after each product). This crate forbids `unsafe` and does not; on this machine's AMD cores
-//! there is no such penalty. A caller that mixes the tracker with hot SSE code on Intel can
-//! call `mouthsync_models::linalg::clear_upper_state` after tracking.
+//! on Intel cores slows the SSE code that runs next (`mouthsync_models::linalg::faer_op`
+//! clears it after each product). This crate forbids `unsafe` and does not depend on
+//! `models`; on this machine's AMD cores there is no such penalty. A caller that mixes the
+//! tracker with hot SSE code on Intel can run the tracking inside `faer_op`.
 
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};

@@ -48,9 +48,8 @@ impl OpennessHead {
         // The centred samples as an `n × d` matrix: XᵀX and Xᵀy as matrix products.
         let xc = Mat::<f64>::from_fn(n, d, |t, i| f64::from(xs[t][i]) - mean_x[i]);
         let yc = Mat::<f64>::from_fn(n, 1, |t, _| ys[t] - mean_y);
-        let xtx = xc.transpose() * &xc;
-        let xty = xc.transpose() * &yc;
-        mouthsync_models::linalg::clear_upper_state();
+        let (xtx, xty) =
+            mouthsync_models::linalg::faer_op(|| (xc.transpose() * &xc, xc.transpose() * &yc));
         let trace: f64 = (0..d).map(|i| xtx[(i, i)]).sum();
         let lambda = 1e-3 * trace / d as f64 + 1e-9;
         let w = ridge_solve(xtx, &xty, d, lambda)

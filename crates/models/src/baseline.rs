@@ -69,8 +69,10 @@ impl Ridge {
             }
             rows = Mat::from_fn(m, q, |i, j| bx[i * q + j]);
             ys = Mat::from_fn(m, VISUAL_DIM, |i, j| by[i * VISUAL_DIM + j]);
-            xtx += rows.transpose() * &rows;
-            xty += rows.transpose() * &ys;
+            crate::linalg::faer_op(|| {
+                xtx += rows.transpose() * &rows;
+                xty += rows.transpose() * &ys;
+            });
             bx.clear();
             by.clear();
         };

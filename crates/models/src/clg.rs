@@ -384,30 +384,31 @@ impl ClgTables {
             for (i, row) in x.chunks_exact_mut(p).take(nb).enumerate() {
                 context_window(&standard, n_frames, t0 + i, -k..=k, row);
             }
-            let xb = MatRef::from_row_major_slice(&x[..nb * p], nb, p);
-            matmul(
-                MatMut::from_row_major_slice_mut(&mut z[t0 * r..(t0 + nb) * r], nb, r),
-                Accum::Replace,
-                xb,
-                MatRef::from_row_major_slice(&self.proj, r, p).transpose(),
-                1.0,
-                Par::Seq,
-            );
-            if self.net.is_none() {
-                let b = &mut base[t0 * VISUAL_DIM..(t0 + nb) * VISUAL_DIM];
-                for row in b.chunks_exact_mut(VISUAL_DIM) {
-                    row.copy_from_slice(&self.shared[p * VISUAL_DIM..]);
-                }
+            crate::linalg::faer_op(|| {
+                let xb = MatRef::from_row_major_slice(&x[..nb * p], nb, p);
                 matmul(
-                    MatMut::from_row_major_slice_mut(b, nb, VISUAL_DIM),
-                    Accum::Add,
+                    MatMut::from_row_major_slice_mut(&mut z[t0 * r..(t0 + nb) * r], nb, r),
+                    Accum::Replace,
                     xb,
-                    MatRef::from_row_major_slice(&self.shared[..p * VISUAL_DIM], p, VISUAL_DIM),
+                    MatRef::from_row_major_slice(&self.proj, r, p).transpose(),
                     1.0,
                     Par::Seq,
                 );
-            }
-            crate::linalg::clear_upper_state();
+                if self.net.is_none() {
+                    let b = &mut base[t0 * VISUAL_DIM..(t0 + nb) * VISUAL_DIM];
+                    for row in b.chunks_exact_mut(VISUAL_DIM) {
+                        row.copy_from_slice(&self.shared[p * VISUAL_DIM..]);
+                    }
+                    matmul(
+                        MatMut::from_row_major_slice_mut(b, nb, VISUAL_DIM),
+                        Accum::Add,
+                        xb,
+                        MatRef::from_row_major_slice(&self.shared[..p * VISUAL_DIM], p, VISUAL_DIM),
+                        1.0,
+                        Par::Seq,
+                    );
+                }
+            });
         }
         RegFeatures { base, z, r }
     }

@@ -38,12 +38,20 @@ pub(crate) fn row_major(m: &Mat<f64>) -> Vec<f64> {
         .collect()
 }
 
-/// Clears the upper halves of the AVX registers after a faer product. faer picks AVX2/AVX-512
-/// kernels at run time and can return with the upper register state dirty; the rest of the
-/// program is compiled for baseline x86-64 (SSE), and on Intel cores every SSE instruction then
-/// pays a transition penalty. Measured here: the AVAM's audio GMM evaluation after the network
-/// ran at 31.6 ms instead of 4.0 ms for a 3 s utterance, until this was added.
-pub fn clear_upper_state() {
+/// Runs `f`, faer's matrix work, and leaves the upper halves of the AVX registers clear: the
+/// one way the project calls faer's products. faer picks AVX2/AVX-512 kernels at run time and
+/// can return with the upper register state dirty; the rest of the program is compiled for
+/// baseline x86-64 (SSE), and on Intel cores every SSE instruction then pays a transition
+/// penalty. Measured here: the AVAM's audio GMM evaluation after the network ran at 31.6 ms
+/// instead of 4.0 ms for a 3 s utterance, until the state was cleared.
+pub fn faer_op<T>(f: impl FnOnce() -> T) -> T {
+    let out = f();
+    clear_upper_state();
+    out
+}
+
+/// `vzeroupper` where the CPU has AVX.
+fn clear_upper_state() {
     #[cfg(target_arch = "x86_64")]
     {
         if std::is_x86_feature_detected!("avx") {

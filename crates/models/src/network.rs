@@ -16,7 +16,7 @@
 
 use crate::data::{audio_moments, context_window, AvUtterance, AUDIO_DIM, VISUAL_DIM};
 use crate::error::{ModelError, Result};
-use crate::linalg::clear_upper_state;
+use crate::linalg::faer_op;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
 use mouthsync_data::{REGRESSION_WINDOW, STATIC_DIM};
@@ -191,8 +191,7 @@ fn gemm(out: &mut [f32], x: &[f32], w: &[f32], n: usize, k: usize, m: usize) {
     let dst = MatMut::from_row_major_slice_mut(out, n, m);
     let lhs = MatRef::from_row_major_slice(x, n, k);
     let rhs = MatRef::from_row_major_slice(w, k, m);
-    matmul(dst, Accum::Replace, lhs, rhs, 1.0f32, Par::Seq);
-    clear_upper_state();
+    faer_op(|| matmul(dst, Accum::Replace, lhs, rhs, 1.0f32, Par::Seq));
 }
 
 /// `out (k × m) += xᵀ · d` with `x`: `n × k`, `d`: `n × m`.
@@ -200,8 +199,7 @@ fn gemm_tn(out: &mut [f32], x: &[f32], d: &[f32], n: usize, k: usize, m: usize) 
     let dst = MatMut::from_row_major_slice_mut(out, k, m);
     let lhs = MatRef::from_row_major_slice(x, n, k).transpose();
     let rhs = MatRef::from_row_major_slice(d, n, m);
-    matmul(dst, Accum::Add, lhs, rhs, 1.0f32, Par::Seq);
-    clear_upper_state();
+    faer_op(|| matmul(dst, Accum::Add, lhs, rhs, 1.0f32, Par::Seq));
 }
 
 /// `out (n × k) = d · wᵀ` with `d`: `n × m`, `w`: `k × m`.
@@ -209,8 +207,7 @@ fn gemm_nt(out: &mut [f32], d: &[f32], w: &[f32], n: usize, k: usize, m: usize) 
     let dst = MatMut::from_row_major_slice_mut(out, n, k);
     let lhs = MatRef::from_row_major_slice(d, n, m);
     let rhs = MatRef::from_row_major_slice(w, k, m).transpose();
-    matmul(dst, Accum::Replace, lhs, rhs, 1.0f32, Par::Seq);
-    clear_upper_state();
+    faer_op(|| matmul(dst, Accum::Replace, lhs, rhs, 1.0f32, Par::Seq));
 }
 
 impl AudioVisualNet {

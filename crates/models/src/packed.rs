@@ -227,15 +227,16 @@ impl Packed {
         if n == 0 || k == 0 || d == 0 {
             return;
         }
-        matmul(
-            MatMut::from_row_major_slice_mut(out, n, k),
-            Accum::Add,
-            MatRef::from_row_major_slice(&phi, n, 2 * d),
-            MatRef::from_row_major_slice(&self.expanded, k, 2 * d).transpose(),
-            1.0,
-            Par::Seq,
-        );
-        crate::linalg::clear_upper_state();
+        crate::linalg::faer_op(|| {
+            matmul(
+                MatMut::from_row_major_slice_mut(out, n, k),
+                Accum::Add,
+                MatRef::from_row_major_slice(&phi, n, 2 * d),
+                MatRef::from_row_major_slice(&self.expanded, k, 2 * d).transpose(),
+                1.0,
+                Par::Seq,
+            )
+        });
     }
 
     /// Columns of [`Self::block_lls`]: the largest set's components times the sets.
