@@ -35,7 +35,7 @@ impl OutputKind {
     pub fn for_output(output: &std::path::Path, gif: bool, frames: bool) -> Result<Self> {
         let shown = output.display();
         if gif && frames {
-            return Err(Error::Invalid(
+            return Err(Error::invalid(
                 "--gif and --frames exclude each other: give one (or neither, and let the \
                  output's name decide)"
                     .into(),
@@ -53,7 +53,7 @@ impl OutputKind {
             Some("gif") => Some(OutputKind::Gif),
             None => None,
             Some(other) => {
-                return Err(Error::Invalid(format!(
+                return Err(Error::invalid(format!(
                     "{shown}: animate writes .mp4 (video with sound), .gif, or PNG frames into \
                      a directory; .{other} is none of them: rename the output"
                 )))
@@ -61,11 +61,11 @@ impl OutputKind {
         };
         match (gif, frames, by_name) {
             (true, _, Some(OutputKind::Gif) | None) => Ok(OutputKind::Gif),
-            (true, _, Some(_)) => Err(Error::Invalid(format!(
+            (true, _, Some(_)) => Err(Error::invalid(format!(
                 "--gif writes a GIF but {shown} is not named .gif: name it .gif (or drop --gif)"
             ))),
             (_, true, Some(OutputKind::Frames) | None) => Ok(OutputKind::Frames),
-            (_, true, Some(_)) => Err(Error::Invalid(format!(
+            (_, true, Some(_)) => Err(Error::invalid(format!(
                 "--frames writes PNG frames into a directory but {shown} is a file name: give a \
                  directory (e.g. frames/) or drop --frames"
             ))),
@@ -135,7 +135,7 @@ impl<'a> VisualTrack<'a> {
     /// Values that are not `n100` rows.
     pub fn held(v100: &'a [f32], n100: usize) -> Result<Self> {
         if n100 == 0 || v100.len() != n100 * VISUAL_DIM {
-            return Err(Error::Invalid(format!(
+            return Err(Error::invalid(format!(
                 "animate: {} visual values for {n100} frames of {VISUAL_DIM}",
                 v100.len()
             )));
@@ -154,7 +154,7 @@ impl<'a> VisualTrack<'a> {
     pub fn spooled(spool: &'a mouthsync_files::spool::F32Spool) -> Result<Self> {
         let n100 = spool.len() / VISUAL_DIM;
         if n100 == 0 || !spool.len().is_multiple_of(VISUAL_DIM) {
-            return Err(Error::Invalid(format!(
+            return Err(Error::invalid(format!(
                 "animate: {} visual values are not frames of {VISUAL_DIM}",
                 spool.len()
             )));
@@ -235,6 +235,21 @@ const DETAIL_HYSTERESIS: f32 = 1.5;
 const BATCH: usize = 64;
 
 impl AnimateOptions {
+    /// Checks what the flags set: a frame rate of 1 to 120.
+    ///
+    /// # Errors
+    /// Naming the flag and the range.
+    pub fn check(&self) -> Result<()> {
+        let fps = self.fps;
+        if fps.is_finite() && (1.0..=120.0).contains(&fps) {
+            Ok(())
+        } else {
+            Err(Error::invalid(format!(
+                "--fps must be 1 to 120 (frames per second), not {fps}"
+            )))
+        }
+    }
+
     /// The compositor of `face` with these options: built once (it decodes the base clip and
     /// factorises the Poisson systems) and shared by every render.
     pub fn compositor(&self, face: &FaceAssets) -> Result<Compositor> {
@@ -242,7 +257,7 @@ impl AnimateOptions {
             output_fps: Some(self.fps),
             ..self.compositor.clone()
         };
-        Compositor::new(face, config).map_err(|e| Error::Invalid(format!("face assets: {e}")))
+        Compositor::new(face, config).map_err(|e| Error::invalid(format!("face assets: {e}")))
     }
 }
 
@@ -282,16 +297,16 @@ pub fn render_track(
     if let Some(strength) = opts.liveliness {
         track.lively = synth.enlivening(track.n100, &|a, b| track.raw(a, b), strength)?;
     }
-    let render_err = |e: RenderError| Error::Invalid(format!("render: {e}"));
+    let render_err = |e: RenderError| Error::invalid(format!("render: {e}"));
     let energies = &sound.energies;
     let n_video = energies.len();
     if n_video == 0 {
-        return Err(Error::Invalid("animate: no video frames".into()));
+        return Err(Error::invalid("animate: no video frames".into()));
     }
     let (mw, mh) = comp.mouth_size();
     let (bw, bh) = (synth.basis().width, synth.basis().height);
     if (mw, mh) != (bw, bh) {
-        return Err(Error::Invalid(format!(
+        return Err(Error::invalid(format!(
             "the face assets paste {mw}x{mh} mouths but the model's mouths are {bw}x{bh}"
         )));
     }
@@ -394,14 +409,14 @@ pub fn render_track(
         drop(to_encoder);
         let encoded = encoder
             .join()
-            .map_err(|_| Error::Invalid("render: the encoder thread panicked".into()))?;
+            .map_err(|_| Error::invalid("render: the encoder thread panicked".into()))?;
         made?;
         match encoded.map_err(render_err)? {
             Some((summary, busy)) => {
                 times.encode += busy;
                 Ok(summary)
             }
-            None => Err(Error::Invalid(
+            None => Err(Error::invalid(
                 "render: the encoder stopped before the last frame".into(),
             )),
         }

@@ -29,18 +29,19 @@ impl Face {
     /// The face `path` names, `None` for the bundled one: a face file from `enrol` (told by
     /// its header), an MP4 of a GRID-layout corpus to build face assets from, or face assets.
     pub fn load(path: Option<&Path>, opts: &AnimateOptions) -> Result<Self> {
+        opts.check()?;
         let read_err = |p: &Path, e: &dyn std::fmt::Display| {
-            Error::Invalid(format!("reading face {}: {e}", p.display()))
+            Error::invalid(format!("reading face {}: {e}", p.display()))
         };
         let assets = match path {
             None => FaceAssets::from_bytes(crate::bundled::DEFAULT_FACE)
-                .map_err(|e| Error::Invalid(format!("bundled face assets: {e}")))?,
+                .map_err(|e| Error::invalid(format!("bundled face assets: {e}")))?,
             Some(p) if p.is_file() && is_enrolled_face(p)? => {
                 let bytes = std::fs::read(p).map_err(|e| Error::io(p, e))?;
                 let face = mouthsync_enrol::EnrolledFace::from_bytes(&bytes, p)
                     .map_err(|e| read_err(p, &e))?;
                 let map = mouthsync_enrol::LipMap::bundled()
-                    .map_err(|e| Error::Invalid(format!("the bundled lip map: {e}")))?;
+                    .map_err(|e| Error::invalid(format!("the bundled lip map: {e}")))?;
                 let renderer =
                     mouthsync_enrol::Renderer::new(&face, map).map_err(|e| read_err(p, &e))?;
                 return Ok(Face::Enrolled(Box::new(renderer)));
@@ -51,11 +52,11 @@ impl Face {
                     &Default::default(),
                 )
                 .map_err(|e| {
-                    Error::Invalid(format!("building face assets from {}: {e}", p.display()))
+                    Error::invalid(format!("building face assets from {}: {e}", p.display()))
                 })?
             }
             Some(p) => FaceAssets::load(p)
-                .map_err(|e| Error::Invalid(format!("reading face assets {}: {e}", p.display())))?,
+                .map_err(|e| Error::invalid(format!("reading face assets {}: {e}", p.display())))?,
         };
         Ok(Face::Composited(Box::new(opts.compositor(&assets)?)))
     }
@@ -134,12 +135,7 @@ impl Animator {
     /// # Errors
     /// A frame rate outside 1–120, or a model whose mouths cannot be made.
     pub fn new(model: ModelFile, face: Face, opts: AnimateOptions) -> Result<Self> {
-        let fps = opts.fps;
-        if !(fps.is_finite() && (1.0..=120.0).contains(&fps)) {
-            return Err(Error::Invalid(format!(
-                "--fps must be 1 to 120 (frames per second), not {fps}"
-            )));
-        }
+        opts.check()?;
         Ok(Self {
             synth: model.synth()?,
             model,
@@ -238,7 +234,7 @@ impl Animator {
                         target,
                         tick,
                     )
-                    .map_err(|e| Error::Invalid(format!("render: {e}")))?;
+                    .map_err(|e| Error::invalid(format!("render: {e}")))?;
                 times.composite = t.elapsed();
                 Ok(summary)
             }

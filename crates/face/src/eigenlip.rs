@@ -37,16 +37,16 @@ impl EigenlipBasis {
     pub fn fit(images: &[RgbImage], max_components: usize) -> Result<Self> {
         let first = images
             .first()
-            .ok_or_else(|| Error::Invalid("eigenlips: no training images".into()))?;
+            .ok_or_else(|| Error::invalid("eigenlips: no training images".into()))?;
         let (w, h) = first.dimensions();
         if images.iter().any(|im| im.dimensions() != (w, h)) {
-            return Err(Error::Invalid(
+            return Err(Error::invalid(
                 "eigenlips: training images differ in size".into(),
             ));
         }
         let n = images.len();
         if n < 2 {
-            return Err(Error::Invalid("eigenlips: need at least 2 images".into()));
+            return Err(Error::invalid("eigenlips: need at least 2 images".into()));
         }
         let p = (w * h) as usize;
         let k = max_components.min(n - 1).max(1);
@@ -67,7 +67,7 @@ impl EigenlipBasis {
             });
             let gram = &x * x.transpose();
             let eig = gram.self_adjoint_eigen(Side::Lower).map_err(|e| {
-                Error::Invalid(format!("eigenlips: eigen-decomposition failed: {e:?}"))
+                Error::invalid(format!("eigenlips: eigen-decomposition failed: {e:?}"))
             })?;
             let s = eig.S().column_vector();
             let u = eig.U();
@@ -122,7 +122,7 @@ impl EigenlipBasis {
     /// The first `n` PCA coefficients of each channel, concatenated R, G, B (3n values).
     pub fn project(&self, image: &RgbImage, n: usize) -> Result<Vec<f32>> {
         if image.dimensions() != (self.width, self.height) {
-            return Err(Error::Invalid(format!(
+            return Err(Error::invalid(format!(
                 "eigenlips: image is {:?}, basis is {}x{}",
                 image.dimensions(),
                 self.width,
@@ -192,7 +192,7 @@ impl EigenlipBasis {
         let mut all = Vec::new();
         for raw in images {
             if raw.len() != 3 * p {
-                return Err(Error::Invalid(format!(
+                return Err(Error::invalid(format!(
                     "eigenlips: image of {} bytes, basis is {}x{} RGB",
                     raw.len(),
                     self.width,

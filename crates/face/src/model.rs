@@ -65,7 +65,7 @@ impl FaceModel {
     pub fn fit_opening(&self) -> Result<OpennessHead> {
         let images = self.candidates.images();
         if images.len() < 20 {
-            return Err(Error::Invalid(format!(
+            return Err(Error::invalid(format!(
                 "the model has {} candidate mouths; at least 20 are needed to calibrate the mouth opening",
                 images.len()
             )));
@@ -91,7 +91,7 @@ fn project_all(b: &EigenlipBasis, images: &[image::RgbImage]) -> Result<Vec<Vec<
         .any(|im| im.dimensions() != (b.width, b.height))
         || k * 3 != VISUAL_DIM
     {
-        return Err(Error::Invalid(
+        return Err(Error::invalid(
             "candidate mouths do not match the eigenlip basis".into(),
         ));
     }
@@ -193,7 +193,7 @@ impl ModelFile {
         m.analysis
             .opening
             .check()
-            .map_err(|e| Error::Invalid(format!("{}: {e}", origin.display())))?;
+            .map_err(|e| Error::invalid(format!("{}: {e}", origin.display())))?;
         Ok(m)
     }
 }

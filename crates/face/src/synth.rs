@@ -65,7 +65,7 @@ fn check_candidates(basis: &EigenlipBasis, candidates: &CandidateSet) -> Result<
         && !candidates.pixels.is_empty()
         && (candidates.width, candidates.height) != (basis.width, basis.height)
     {
-        return Err(Error::Invalid(format!(
+        return Err(Error::invalid(format!(
             "candidate mouths are {}x{}, the eigenlip basis is {}x{}",
             candidates.width, candidates.height, basis.width, basis.height
         )));
@@ -133,7 +133,7 @@ impl MouthSynth {
             Some(c) => {
                 let n = candidates.pixels.len() / size.max(1);
                 if c.len() != n * PER_CANDIDATE || c.iter().any(|v| !v.is_finite()) {
-                    return Err(Error::Invalid(format!(
+                    return Err(Error::invalid(format!(
                         "{} stored candidate coefficients for {n} candidates of {PER_CANDIDATE} \
                          (finite)",
                         c.len()
@@ -181,7 +181,7 @@ impl MouthSynth {
     pub fn with_fine_detail(mut self, detail: Option<DetailBank>) -> Result<Self> {
         if let Some(d) = &detail {
             if d.len() != self.residuals.len() {
-                return Err(Error::Invalid(format!(
+                return Err(Error::invalid(format!(
                     "fine detail for {} mouths, {} candidates",
                     d.len(),
                     self.residuals.len()
@@ -261,7 +261,7 @@ impl MouthSynth {
     pub fn mouth(&self, params: &[f32], refine: bool) -> Result<RgbImage> {
         let k = params.len() / 3;
         if k == 0 || !params.len().is_multiple_of(3) || params.iter().any(|v| !v.is_finite()) {
-            return Err(Error::Invalid(format!(
+            return Err(Error::invalid(format!(
                 "mouth synthesis: {} parameters (expected 3 × 30, finite)",
                 params.len()
             )));

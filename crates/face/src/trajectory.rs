@@ -28,13 +28,13 @@ impl GlobalVariance {
     /// frames; shorter ones are skipped).
     pub fn fit(utterances: &[&[f32]], dim: usize) -> Result<Self> {
         if dim == 0 {
-            return Err(Error::Invalid("global variance: zero dimensions".into()));
+            return Err(Error::invalid("global variance: zero dimensions".into()));
         }
         let mut sum = vec![0.0f64; dim];
         let mut n = 0usize;
         for u in utterances {
             if !u.len().is_multiple_of(dim) {
-                return Err(Error::Invalid(format!(
+                return Err(Error::invalid(format!(
                     "global variance: {} values are not rows of {dim}",
                     u.len()
                 )));
@@ -48,7 +48,7 @@ impl GlobalVariance {
             n += 1;
         }
         if n == 0 {
-            return Err(Error::Invalid(
+            return Err(Error::invalid(
                 "global variance: no utterance of two frames or more".into(),
             ));
         }
@@ -91,7 +91,7 @@ impl GlobalVariance {
         check_strength(strength)?;
         let dim = self.target.len();
         if dim == 0 {
-            return Err(Error::Invalid("liveliness: zero dimensions".into()));
+            return Err(Error::invalid("liveliness: zero dimensions".into()));
         }
         let (means, var) = moments(n_rows, dim, read)?;
         let gains = if n_rows < 2 {
@@ -106,7 +106,7 @@ impl GlobalVariance {
     pub fn apply(&self, v: &mut [f32], strength: f64) -> Result<Vec<f64>> {
         let dim = self.target.len();
         if dim == 0 || !v.len().is_multiple_of(dim) {
-            return Err(Error::Invalid(format!(
+            return Err(Error::invalid(format!(
                 "liveliness: {} values are not rows of {dim}",
                 v.len()
             )));
@@ -124,7 +124,7 @@ impl GlobalVariance {
 
 fn check_strength(strength: f64) -> Result<()> {
     if !(strength.is_finite() && (0.0..=2.0).contains(&strength)) {
-        return Err(Error::Invalid(format!(
+        return Err(Error::invalid(format!(
             "liveliness strength {strength} (0 to 2)"
         )));
     }

@@ -18,7 +18,7 @@ pub fn face_clips(corpus: &Corpus, ids: &[String]) -> Result<Vec<FaceClip>> {
         .map(|id| {
             let f = corpus.files(id);
             let audio = f.audio.ok_or_else(|| {
-                Error::Invalid(format!(
+                Error::invalid(format!(
                     "{id}: no audio file in {}",
                     corpus.root.join("audio").display()
                 ))

@@ -68,13 +68,13 @@ impl HeldOutEstimator {
     pub fn new(name: &str, models: Vec<ModelFile>, warp: WarpChoice) -> Result<Self> {
         let first = models
             .first()
-            .ok_or_else(|| Error::Invalid(format!("{name}: no model")))?;
+            .ok_or_else(|| Error::invalid(format!("{name}: no model")))?;
         let basis = postcard::to_allocvec(&first.face.eigenlips)
-            .map_err(|e| Error::Invalid(format!("{name}: eigenlip basis: {e}")))?;
+            .map_err(|e| Error::invalid(format!("{name}: eigenlip basis: {e}")))?;
         let mut shifts = Vec::with_capacity(models.len());
         for (k, m) in models.iter().enumerate() {
             if m.kind() != first.kind() {
-                return Err(Error::Invalid(format!(
+                return Err(Error::invalid(format!(
                     "{name}: model {} is an {} model, the first an {} model",
                     k + 1,
                     m.kind().name(),
@@ -82,7 +82,7 @@ impl HeldOutEstimator {
                 )));
             }
             if postcard::to_allocvec(&m.face.eigenlips).ok().as_deref() != Some(basis.as_slice()) {
-                return Err(Error::Invalid(format!(
+                return Err(Error::invalid(format!(
                     "{name}: model {} has another eigenlip basis (another feature store)",
                     k + 1
                 )));
@@ -91,7 +91,7 @@ impl HeldOutEstimator {
                 (None, None) => None,
                 (Some(g0), Some(g)) => Some(g0.iter().zip(g).map(|(a, b)| a - b).collect()),
                 _ => {
-                    return Err(Error::Invalid(format!(
+                    return Err(Error::invalid(format!(
                         "{name}: model {} and the first disagree on visual mean normalisation",
                         k + 1
                     )))
@@ -129,7 +129,7 @@ impl HeldOutEstimator {
     /// Normalised estimates of `id` from 16 kHz samples (`n_frames × 90`).
     pub fn estimate(&self, id: &str, samples16k: &[f32], n_frames: usize) -> Result<Vec<f32>> {
         let k = self.model_for(id).ok_or_else(|| {
-            Error::Invalid(format!(
+            Error::invalid(format!(
                 "{}: every model given was trained on {id}; add one trained without it \
                  (`train --ids`)",
                 self.name
@@ -138,7 +138,7 @@ impl HeldOutEstimator {
         let m = &self.models[k];
         let (f, _) = m.analysis.features(samples16k, self.warp)?;
         if f.n_frames() != n_frames {
-            return Err(Error::Invalid(format!(
+            return Err(Error::invalid(format!(
                 "{}: {} feature frames of {id}, the recogniser has {n_frames}",
                 self.name,
                 f.n_frames()

@@ -183,7 +183,7 @@ pub fn evaluate(
             let files = corpus.files(id);
             let audio = files
                 .audio
-                .ok_or_else(|| Error::Invalid(format!("{id}: no audio file")))?;
+                .ok_or_else(|| Error::invalid(format!("{id}: no audio file")))?;
             let constraint = if transcripts {
                 let words: Vec<String> = crate::corpus::read_alignment(&files.align)?
                     .into_iter()

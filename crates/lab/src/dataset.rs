@@ -14,13 +14,13 @@ pub fn load_utterance(store: &FeatureStore, id: &str) -> Result<AvUtterance> {
     let states = frame_states(&labels);
     let t = audio.n_frames;
     if audio.dim != AUDIO_DIM || visual.dim != VISUAL_DIM {
-        return Err(Error::Invalid(format!(
+        return Err(Error::invalid(format!(
             "{id}: feature dimensions {}/{} (expected {AUDIO_DIM}/{VISUAL_DIM})",
             audio.dim, visual.dim
         )));
     }
     if visual.n_frames() != t || states.len() != t {
-        return Err(Error::Invalid(format!(
+        return Err(Error::invalid(format!(
             "{id}: {t} audio frames but {} visual frames and {} labelled frames",
             visual.n_frames(),
             states.len()
@@ -52,10 +52,7 @@ pub const AVDATA_KIND: &str = "avdata";
 /// Returns the counts written.
 pub fn export_av(store_dir: &std::path::Path, out: &std::path::Path) -> Result<(usize, usize)> {
     let (store, m) = FeatureStore::open(store_dir)?;
-    std::fs::create_dir_all(out).map_err(|e| Error::Io {
-        path: out.to_path_buf(),
-        source: e,
-    })?;
+    std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
     let mut counts = [0usize; 2];
     for (k, (name, ids)) in [("train", &m.train), ("dev", &m.dev)]
         .into_iter()

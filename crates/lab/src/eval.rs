@@ -29,7 +29,7 @@ pub struct Scores {
 /// one pair per utterance with equal lengths).
 pub fn score(system: &str, actual: &[Vec<f32>], estimated: &[Vec<f32>]) -> Result<Scores> {
     if actual.len() != estimated.len() || actual.is_empty() {
-        return Err(Error::Invalid(format!(
+        return Err(Error::invalid(format!(
             "scoring {system}: {} actual vs {} estimated utterances",
             actual.len(),
             estimated.len()
@@ -43,7 +43,7 @@ pub fn score(system: &str, actual: &[Vec<f32>], estimated: &[Vec<f32>]) -> Resul
     let mut corr = [Correlation::default(); VISUAL_DIM];
     for (i, (a, e)) in actual.iter().zip(estimated).enumerate() {
         if a.len() != e.len() || a.len() % VISUAL_DIM != 0 || a.is_empty() {
-            return Err(Error::Invalid(format!(
+            return Err(Error::invalid(format!(
                 "scoring {system}: utterance {i} has {} actual and {} estimated values",
                 a.len(),
                 e.len()

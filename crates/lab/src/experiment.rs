@@ -153,7 +153,7 @@ pub fn train_system(
 ) -> Result<ModelFile> {
     let (store, manifest) = FeatureStore::open(store_dir)?;
     if manifest.train.is_empty() {
-        return Err(Error::Invalid(format!(
+        return Err(Error::invalid(format!(
             "{}: the store has no training utterances",
             store_dir.display()
         )));
@@ -163,13 +163,13 @@ pub fn train_system(
         Some(ids) => {
             let split: std::collections::HashSet<&String> = manifest.train.iter().collect();
             if let Some(bad) = ids.iter().find(|id| !split.contains(id)) {
-                return Err(Error::Invalid(format!(
+                return Err(Error::invalid(format!(
                     "{bad}: not in the training split of {}",
                     store_dir.display()
                 )));
             }
             if ids.is_empty() {
-                return Err(Error::Invalid("no training utterance listed".into()));
+                return Err(Error::invalid("no training utterance listed".into()));
             }
             ids.clone()
         }
@@ -196,7 +196,7 @@ pub fn train_system(
         None
     };
     let normaliser = mouthsync_models::pnme::normaliser_of(&utts)
-        .map_err(|e| Error::Invalid(format!("training: {e}")))?;
+        .map_err(|e| Error::invalid(format!("training: {e}")))?;
     let trajectory = {
         let visual: Vec<&[f32]> = utts.iter().map(|u| u.visual.as_slice()).collect();
         Some(mouthsync_face::trajectory::GlobalVariance::fit(
@@ -208,7 +208,7 @@ pub fn train_system(
         progress("perturbed copies of the training audio");
         utts = perturbed(&manifest.corpus, utts, &speaker_norm, &norm.perturb)?;
     }
-    let model_err = |e: mouthsync_models::ModelError| Error::Invalid(format!("training: {e}"));
+    let model_err = |e: mouthsync_models::ModelError| Error::invalid(format!("training: {e}"));
     // Tuned on the dev split: the audio-only posterior mean (eq. 8 with γ from the audio) is the
     // best estimate in PNME; further re-estimation raises the likelihood but moves the estimate
     // towards single Gaussians' means and raises PNME (docs/results.md). `eval --max-iters` and
@@ -236,7 +236,7 @@ pub fn train_system(
                     Some(net)
                 }
                 (Some(_), _) => {
-                    return Err(Error::Invalid(
+                    return Err(Error::invalid(
                         "--network-from needs the network-mean visual stream (not \
                          --visual-mixture or --visual-linear)"
                             .into(),
@@ -320,7 +320,7 @@ fn shared_network(
     mouthsync_models::clg::RegressionConfig,
 )> {
     let path = avam.network_from.as_deref().ok_or_else(|| {
-        Error::Invalid("avpm-net, avtm-net and net need --network-from AVAM.model".into())
+        Error::invalid("avpm-net, avtm-net and net need --network-from AVAM.model".into())
     })?;
     let donor = ModelFile::load(path)?;
     let reg = match &donor.analysis.system {
@@ -328,7 +328,7 @@ fn shared_network(
         _ => None,
     };
     let Some((reg, net)) = reg.and_then(|r| r.network().map(|n| (r, n))) else {
-        return Err(Error::Invalid(format!(
+        return Err(Error::invalid(format!(
             "{}: not an AVAM with a network-mean visual stream",
             path.display()
         )));
@@ -340,7 +340,7 @@ fn shared_network(
     if stored.as_ref() != Some(&donor.analysis.speaker_norm)
         || donor.visual_mean.as_deref() != visual_mean
     {
-        return Err(Error::Invalid(format!(
+        return Err(Error::invalid(format!(
             "{}: its speaker normalisation or visual mean differs from this store's with these \
              settings, so its network reads other features",
             path.display()
@@ -374,7 +374,7 @@ fn perturbed(
         .par_iter()
         .map(|u| -> Result<Vec<mouthsync_models::AvUtterance>> {
             let path = corpus.files(&u.id).audio.ok_or_else(|| {
-                Error::Invalid(format!(
+                Error::invalid(format!(
                     "{}: no audio file in {}",
                     u.id,
                     corpus_root.display()
@@ -395,7 +395,7 @@ fn perturbed(
                         }
                     };
                     if f.n_frames() != u.n_frames {
-                        return Err(Error::Invalid(format!(
+                        return Err(Error::invalid(format!(
                             "{}: {} frames warped, {} stored",
                             u.id,
                             f.n_frames(),
@@ -490,7 +490,7 @@ pub fn fine_detail_bank(
                     let f = video.frames.get(k).cloned();
                     match (f, boxes.get(k)) {
                         (Some(f), Some(b)) => Ok((j, f, *b)),
-                        _ => Err(Error::Invalid(format!("{id}: no video frame {k}"))),
+                        _ => Err(Error::invalid(format!("{id}: no video frame {k}"))),
                     }
                 })
                 .collect()
@@ -538,7 +538,7 @@ pub fn front_ends(
                 let audio_path = files
                     .audio
                     .clone()
-                    .ok_or_else(|| Error::Invalid(format!("{id}: no audio file")))?;
+                    .ok_or_else(|| Error::invalid(format!("{id}: no audio file")))?;
                 let samples = mouthsync_audio::load_16k(&audio_path)?.samples;
                 Ok(EvalInput {
                     id: id.clone(),
@@ -570,7 +570,7 @@ pub fn actual_visual(model: &ModelFile, input: &EvalInput) -> Result<Vec<f32>> {
     for k in 0..m.n_frames() {
         let crop = m
             .crop(k)
-            .ok_or_else(|| Error::Invalid(format!("{}: truncated mouth crops", input.id)))?;
+            .ok_or_else(|| Error::invalid(format!("{}: truncated mouth crops", input.id)))?;
         v.extend(model.face.eigenlips.visual_params(&crop)?);
     }
     let up = upsample_25_to_100(&v, VISUAL_DIM, input.audio.n_frames);
@@ -623,7 +623,7 @@ pub fn evaluate(
 ) -> Result<Evaluation> {
     let first = &models
         .first()
-        .ok_or_else(|| Error::Invalid("no model to evaluate".into()))?
+        .ok_or_else(|| Error::invalid("no model to evaluate".into()))?
         .1;
     let actual: Vec<Vec<f32>> = inputs
         .par_iter()
@@ -632,7 +632,7 @@ pub fn evaluate(
     let mut systems = Vec::new();
     for (name, m) in models {
         if m.normaliser != first.normaliser || m.visual_mean != first.visual_mean {
-            return Err(Error::Invalid(format!(
+            return Err(Error::invalid(format!(
                 "model {name} was trained on another feature store than the first model"
             )));
         }

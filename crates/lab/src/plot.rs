@@ -19,7 +19,7 @@ pub fn register_font() {
 }
 
 fn plot_err<E: std::fmt::Display>(e: E) -> Error {
-    Error::Invalid(format!("plot: {e}"))
+    Error::invalid(format!("plot: {e}"))
 }
 
 /// Waveform (top) and spectrogram (bottom) of an audio file with the phone boundaries of

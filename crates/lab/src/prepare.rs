@@ -130,7 +130,7 @@ pub fn train_dialog_aligner(store_dir: &Path, cmvn: bool) -> Result<DialogAligne
         })
         .collect::<Result<_>>()?;
     if utts.is_empty() {
-        return Err(Error::Invalid(
+        return Err(Error::invalid(
             "the store has no training utterances".into(),
         ));
     }
@@ -292,7 +292,7 @@ pub fn prepare(
         })
         .collect();
     if ok_ids.is_empty() {
-        return Err(Error::Invalid(
+        return Err(Error::invalid(
             "no utterance of the corpus could be prepared".into(),
         ));
     }

@@ -187,7 +187,7 @@ impl FeatureStore {
 
     pub fn write_manifest(&self, m: &Manifest) -> Result<()> {
         let text = serde_json::to_string_pretty(m)
-            .map_err(|e| Error::Invalid(format!("manifest: {e}")))?;
+            .map_err(|e| Error::invalid(format!("manifest: {e}")))?;
         Ok(blob::write_atomic(&self.manifest_path(), text.as_bytes())?)
     }
 }

@@ -103,11 +103,7 @@ pub fn parse_segments(text: &str, origin: &Path, phones: bool) -> Result<Vec<Seg
         if line.is_empty() {
             continue;
         }
-        let bad = |msg: String| Error::Parse {
-            path: origin.to_path_buf(),
-            line: i + 1,
-            msg,
-        };
+        let bad = |msg: String| Error::parse(origin, i + 1, msg);
         let f: Vec<&str> = line.split_whitespace().collect();
         if f.len() != 3 {
             return Err(bad(format!("expected `start end label`, got `{line}`")));
@@ -169,11 +165,7 @@ pub fn parse_cue_tsv(text: &str, origin: &Path) -> Result<Vec<Cue>> {
         if line.is_empty() {
             continue;
         }
-        let bad = |msg: String| Error::Parse {
-            path: origin.to_path_buf(),
-            line: i + 1,
-            msg,
-        };
+        let bad = |msg: String| Error::parse(origin, i + 1, msg);
         let f: Vec<&str> = line.split_whitespace().collect();
         if f.len() != 2 {
             return Err(bad(format!("expected `time<TAB>shape`, got `{line}`")));
@@ -503,7 +495,7 @@ pub fn find_sentences(dir: &Path) -> Result<Vec<Sentence>> {
         Ok(v)
     };
     if !dir.is_dir() {
-        return Err(Error::Invalid(format!(
+        return Err(Error::invalid(format!(
             "{}: not a directory (a TIMIT-layout directory SPEAKER/UTT.phn is expected)",
             dir.display()
         )));
@@ -544,7 +536,7 @@ pub fn find_sentences(dir: &Path) -> Result<Vec<Sentence>> {
         }
     }
     if out.is_empty() {
-        return Err(Error::Invalid(format!(
+        return Err(Error::invalid(format!(
             "{}: no sentences (no SPEAKER/UTT.phn files)",
             dir.display()
         )));

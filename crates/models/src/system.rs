@@ -83,21 +83,12 @@ impl System {
         init: Init,
         opts: &InvertOptions,
     ) -> Result<Vec<f32>> {
-        fn visual_of<S: Invert>(
-            m: &S,
-            audio: &[f32],
-            n_frames: usize,
-            init: Init,
-            opts: &InvertOptions,
-        ) -> Result<Vec<f32>> {
-            m.estimate_with(audio, n_frames, init, opts)
-        }
         match self {
-            System::Avpm(m) => visual_of(m, audio, n_frames, init, opts),
-            System::Avtm(m) => visual_of(m, audio, n_frames, init, opts),
-            System::Avam(m) => visual_of(m, audio, n_frames, init, opts),
-            System::AvpmNet(m) => visual_of(m, audio, n_frames, init, opts),
-            System::AvtmNet(m) => visual_of(m, audio, n_frames, init, opts),
+            System::Avpm(m) => m.estimate_with(audio, n_frames, init, opts),
+            System::Avtm(m) => m.estimate_with(audio, n_frames, init, opts),
+            System::Avam(m) => m.estimate_with(audio, n_frames, init, opts),
+            System::AvpmNet(m) => m.estimate_with(audio, n_frames, init, opts),
+            System::AvtmNet(m) => m.estimate_with(audio, n_frames, init, opts),
             System::Ridge(r) => Ok(r.predict(audio, n_frames)),
             System::Net(n) => Ok(n
                 .predict(audio, n_frames)
