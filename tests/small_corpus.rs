@@ -929,17 +929,62 @@ fn plot_alignment_draws_an_utterance_of_the_store() {
     // Not blank: many colours (the spectrogram).
     let colours: std::collections::HashSet<[u8; 3]> = img.pixels().map(|p| p.0).collect();
     assert!(colours.len() > 100, "{} colours", colours.len());
-    // The utterance's own audio and store labels, as the library draws them; other labels
-    // give another picture.
+    // Not only the library's picture: what is drawn follows the utterance itself. The
+    // spectrogram panel (the lower part; grey levels, darker where louder) spans the columns
+    // where most of its low band is grey; its darkness column by column follows the frame
+    // energy of the audio computed here, and a red boundary line stands at every labelled
+    // phone start.
     let (store, _) = mouthsync::store::FeatureStore::open(&f.store).unwrap();
     let audio = f.corpus.join(format!("audio/{id}.flac"));
     let labels = store.labels(id).unwrap();
-    let lib = dir.path().join("lib.png");
-    mouthsync::plot::alignment_png(&audio, &labels, id, &lib).unwrap();
+    let n_frames = labels.last().unwrap().end;
+    let band = (h * 5 / 8)..(h * 7 / 8);
+    let grey = |x: u32, y: u32| {
+        let p = img.get_pixel(x, y).0;
+        p[0] == p[1] && p[1] == p[2] && p[0] < 255
+    };
+    let grey_cols: Vec<u32> = (0..w)
+        .filter(|&x| band.clone().filter(|&y| grey(x, y)).count() * 2 > band.len())
+        .collect();
+    let (x0, x1) = (grey_cols[0], *grey_cols.last().unwrap());
+    assert!(x1 - x0 > w / 2, "spectrogram columns {x0}..{x1} of {w}");
+    let x = mouthsync_audio::load_16k(&audio).unwrap().samples;
+    let energy_db = |t: usize| {
+        let frame: Vec<f32> = (0..400)
+            .map(|i| x.get(t * 160 + i).copied().unwrap_or(0.0))
+            .collect();
+        10.0 * (frame.iter().map(|v| f64::from(*v).powi(2)).sum::<f64>() / 400.0 + 1e-10).log10()
+    };
+    let (mut dark, mut loud) = (Vec::new(), Vec::new());
+    for px in x0..=x1 {
+        let t = ((f64::from(px - x0) + 0.5) / f64::from(x1 - x0 + 1) * n_frames as f64) as usize;
+        let ys: Vec<f64> = band
+            .clone()
+            .filter(|&y| grey(px, y))
+            .map(|y| 255.0 - f64::from(img.get_pixel(px, y).0[0]))
+            .collect();
+        if ys.len() * 2 > band.len() {
+            dark.push(ys.iter().sum::<f64>() / ys.len() as f64);
+            loud.push(energy_db(t.min(n_frames - 1)));
+        }
+    }
+    let r = mouthsync::cue_eval::pearson(&dark, &loud);
     assert!(
-        img == image::open(&lib).unwrap().to_rgb8(),
-        "not the library's plot"
+        r > 0.7,
+        "spectrogram darkness vs the audio's frame energy: r {r:.3}"
     );
+    let red = |x: u32| (h / 2..h).any(|y| img.get_pixel(x, y).0 == [255, 0, 0]);
+    for l in labels.iter().filter(|l| l.state == 0 && l.start > 0) {
+        let at = f64::from(x0) + l.start as f64 / n_frames as f64 * f64::from(x1 - x0 + 1);
+        let near = (at as u32).saturating_sub(2)..=(at as u32 + 2).min(w - 1);
+        assert!(
+            near.clone().any(red),
+            "no boundary line near column {at:.1} (frame {})",
+            l.start
+        );
+    }
+    // Other labels give another picture.
+    let lib = dir.path().join("lib.png");
     let other = store.labels(&manifest.train[1]).unwrap();
     mouthsync::plot::alignment_png(&audio, &other, id, &lib).unwrap();
     assert!(
