@@ -933,7 +933,7 @@ fn plot_alignment_draws_an_utterance_of_the_store() {
     // spectrogram panel (the lower part; grey levels, darker where louder) spans the columns
     // where most of its low band is grey; its darkness column by column follows the frame
     // energy of the audio computed here, and a red boundary line stands at every labelled
-    // phone start.
+    // phone start. (r is 0.825 here; another utterance's audio gives 0.585.)
     let (store, _) = mouthsync::store::FeatureStore::open(&f.store).unwrap();
     let audio = f.corpus.join(format!("audio/{id}.flac"));
     let labels = store.labels(id).unwrap();
@@ -970,7 +970,7 @@ fn plot_alignment_draws_an_utterance_of_the_store() {
     }
     let r = mouthsync::cue_eval::pearson(&dark, &loud);
     assert!(
-        r > 0.7,
+        r > 0.75,
         "spectrogram darkness vs the audio's frame energy: r {r:.3}"
     );
     let red = |x: u32| (h / 2..h).any(|y| img.get_pixel(x, y).0 == [255, 0, 0]);
