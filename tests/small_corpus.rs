@@ -647,6 +647,23 @@ fn eval_prints_the_librarys_scores() {
         s(&plots),
     ]);
     assert_eq!(std::fs::read_to_string(&table).unwrap().trim(), out.trim());
+    // Not only the library's numbers: the figures docs/results.md gives for these models on
+    // the 90 dev utterances (PNME AVPM 5.01 %, AVAM 4.56 %; the AVAM better on the paired
+    // comparison) hold on these 5 of them (measured 5.36 and 4.94, the AVAM lower on all 5).
+    let row = |name: &str| -> Vec<f64> {
+        let line = out
+            .lines()
+            .find(|l| l.starts_with(&format!("| {name} |")))
+            .unwrap_or_else(|| panic!("no {name} row: {out}"));
+        line.split('|')
+            .filter_map(|c| c.trim().parse::<f64>().ok())
+            .collect()
+    };
+    let (p_avpm, p_avam) = (row("avpm"), row("avam"));
+    assert!((p_avpm[0] - 5.01).abs() < 0.6, "AVPM PNME {}", p_avpm[0]);
+    assert!((p_avam[0] - 4.56).abs() < 0.6, "AVAM PNME {}", p_avam[0]);
+    assert!(p_avam[2] > p_avpm[2], "mean r AVAM {} vs AVPM {}", p_avam[2], p_avpm[2]);
+    assert!(out.contains("| 0/5 |"), "the AVPM lower on some utterance: {out}");
     // The same scores from the library.
     let mut corpus = Corpus::open(&f.dev).unwrap();
     corpus.ids = few.to_vec();
