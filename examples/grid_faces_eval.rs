@@ -16,9 +16,10 @@
 
 use anyhow::{Context, Result};
 use mouthsync::animate::{AnimateOptions, StageTimes};
-use mouthsync::animator::{Animator, Face, Trajectory};
+use mouthsync::animator::{Animator, Face};
 use mouthsync::cue_eval::{pearson, real_opening, score};
 use mouthsync::input::SoundEnergy;
+use mouthsync::lipsync::model::VisualEstimate;
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::{Constraint, LipSync};
 use mouthsync_render::output::FrameBuffer;
@@ -87,7 +88,7 @@ fn main() -> Result<()> {
             let est = full.analysis.estimate(&f)?.into_vec();
             let mut sink = FrameBuffer::new(fps);
             animator.render(
-                Trajectory::Held(est),
+                VisualEstimate::Held(est),
                 &SoundEnergy::of(&samples, 16_000, animator.options().fps),
                 &mut sink,
                 &mut StageTimes::default(),

@@ -20,11 +20,12 @@
 
 use anyhow::{bail, Context, Result};
 use mouthsync::animate::{AnimateOptions, StageTimes};
-use mouthsync::animator::{Animator, Face, Trajectory};
+use mouthsync::animator::{Animator, Face};
 use mouthsync::corpus::Corpus;
 use mouthsync::cue_eval::{pearson, real_opening, score};
 use mouthsync::experiment::{actual_visual, front_ends};
 use mouthsync::input::SoundEnergy;
+use mouthsync::lipsync::model::VisualEstimate;
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::LipSync;
 use mouthsync::model::ModelFile;
@@ -200,7 +201,7 @@ fn main() -> Result<()> {
                     let est = model.analysis.estimate(&f)?.into_vec();
                     let mut sink = FrameBuffer::new(25.0);
                     animator.render(
-                        Trajectory::Held(est.clone()),
+                        VisualEstimate::Held(est.clone()),
                         &SoundEnergy::of(&samples, 16_000, animator.options().fps),
                         &mut sink,
                         &mut StageTimes::default(),

@@ -662,8 +662,16 @@ fn eval_prints_the_librarys_scores() {
     let (p_avpm, p_avam) = (row("avpm"), row("avam"));
     assert!((p_avpm[0] - 5.01).abs() < 0.6, "AVPM PNME {}", p_avpm[0]);
     assert!((p_avam[0] - 4.56).abs() < 0.6, "AVAM PNME {}", p_avam[0]);
-    assert!(p_avam[2] > p_avpm[2], "mean r AVAM {} vs AVPM {}", p_avam[2], p_avpm[2]);
-    assert!(out.contains("| 0/5 |"), "the AVPM lower on some utterance: {out}");
+    assert!(
+        p_avam[2] > p_avpm[2],
+        "mean r AVAM {} vs AVPM {}",
+        p_avam[2],
+        p_avpm[2]
+    );
+    assert!(
+        out.contains("| 0/5 |"),
+        "the AVPM lower on some utterance: {out}"
+    );
     // The same scores from the library.
     let mut corpus = Corpus::open(&f.dev).unwrap();
     corpus.ids = few.to_vec();

@@ -9,8 +9,9 @@ use clap::Args;
 use image::RgbImage;
 use indicatif::{ProgressBar, ProgressStyle};
 use mouthsync::animate::{AnimateOptions, OutputKind, StageTimes};
-use mouthsync::animator::{Animator, Face, Trajectory};
+use mouthsync::animator::{Animator, Face};
 use mouthsync::input::AnimateInput;
+use mouthsync::lipsync::model::VisualEstimate;
 use mouthsync::model::ModelFile;
 use mouthsync::speaker::WarpChoice;
 use mouthsync_files::note;
@@ -166,7 +167,9 @@ impl AnimatePlan {
         warn_all(&input.warnings);
         times.decode = t0.elapsed();
         let trajectory = match &self.params {
-            Some(p) => Trajectory::Held(mouthsync_data::visual_csv::read_visual_csv(p)?.into_vec()),
+            Some(p) => {
+                VisualEstimate::Held(mouthsync_data::visual_csv::read_visual_csv(p)?.into_vec())
+            }
             None => self.animator.estimate(&input, &mut times)?,
         };
         let (w, h) = self.animator.face().dimensions();

@@ -1,10 +1,12 @@
 //! `mouthsync invert`: audio → visual parameters by Baum–Welch inversion, as CSV.
 
-use crate::cli::{warn_all, write_frames_csv};
+use crate::cli::output::write_csv_blocks;
+use crate::cli::warn_all;
 use anyhow::Result;
 use clap::Args;
 use mouthsync::model::ModelFile;
 use mouthsync::speaker::WarpChoice;
+use mouthsync_data::VISUAL_DIM;
 use mouthsync_files::note;
 use std::path::PathBuf;
 
@@ -27,14 +29,17 @@ pub fn run(args: &InvertArgs, warp: WarpChoice) -> Result<()> {
         Some(p) => ModelFile::load(p)?,
         None => mouthsync::bundled::default_model()?,
     };
-    let a16 = mouthsync_audio::load_16k(&args.audio)?;
-    warn_all(&a16.warnings);
-    let (feats, adapt) = model.analysis.features(&a16.samples, warp)?;
-    let v = model.analysis.estimate(&feats)?;
-    write_frames_csv(&args.output, &v)?;
+    // Decoded to a temporary file, and past a minute estimated and written a chunk at a time.
+    let audio = mouthsync_audio::SpooledAudio::decode(&args.audio)?;
+    warn_all(&audio.warnings);
+    let (v, adapt, _) = model.analysis.estimate_audio(&audio, warp)?;
+    let n = v.n_frames();
+    write_csv_blocks(&args.output, VISUAL_DIM, n, |a, b| {
+        v.rows(a, b).map_err(std::io::Error::other)
+    })?;
     note!(
         "{} frames written to {} (speaker normalisation: {}, warp {:.2})",
-        feats.n_frames(),
+        n,
         args.output.display(),
         model.analysis.speaker_norm.describe(),
         adapt.warp

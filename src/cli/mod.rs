@@ -30,7 +30,7 @@ pub mod tracks;
 pub mod train;
 pub mod train_aligner;
 
-pub(crate) use output::{print_stdout, save_png, warn_all, write_csv, write_frames_csv};
+pub(crate) use output::{print_stdout, save_png, warn_all, write_csv};
 pub(crate) use progress::BarProgress;
 
 /// An error already said on stderr (as a `failure` event or a message): the caller exits

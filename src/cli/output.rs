@@ -3,7 +3,6 @@
 
 use anyhow::{Context, Result};
 use mouthsync::blob;
-use mouthsync_data::{FrameKind, Frames};
 use mouthsync_files::note;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -21,26 +20,39 @@ pub(crate) fn print_stdout(text: &str) -> Result<()> {
     Ok(())
 }
 
-/// Writes frames as CSV, a frame a row.
-pub(crate) fn write_frames_csv<K: FrameKind>(path: &Path, frames: &Frames<K>) -> Result<()> {
-    write_csv(path, frames.as_slice(), K::DIM)
-}
-
 /// Writes `values` as CSV rows of `cols`, row by row (the text of 20 minutes of visual
 /// parameters would be 120 MB).
 pub(crate) fn write_csv(path: &Path, values: &[f32], cols: usize) -> Result<()> {
+    let cols = cols.max(1);
+    write_csv_blocks(path, cols, values.len() / cols, |a, b| {
+        Ok(values[a * cols..b * cols].to_vec())
+    })
+}
+
+/// Writes `n_rows` CSV rows of `cols` that `rows(start, end)` reads a block at a time, so a
+/// table kept in a temporary file is never held whole.
+pub(crate) fn write_csv_blocks(
+    path: &Path,
+    cols: usize,
+    n_rows: usize,
+    rows: impl Fn(usize, usize) -> std::io::Result<Vec<f32>>,
+) -> Result<()> {
+    const BLOCK: usize = 1000;
     blob::write_streamed(path, |w| {
         let mut s = String::new();
-        for row in values.chunks(cols.max(1)) {
-            s.clear();
-            for (i, v) in row.iter().enumerate() {
-                if i > 0 {
-                    s.push(',');
+        for start in (0..n_rows).step_by(BLOCK) {
+            let block = rows(start, (start + BLOCK).min(n_rows))?;
+            for row in block.chunks(cols.max(1)) {
+                s.clear();
+                for (i, v) in row.iter().enumerate() {
+                    if i > 0 {
+                        s.push(',');
+                    }
+                    let _ = write!(s, "{v}");
                 }
-                let _ = write!(s, "{v}");
+                s.push('\n');
+                w.write_all(s.as_bytes())?;
             }
-            s.push('\n');
-            w.write_all(s.as_bytes())?;
         }
         Ok(())
     })?;

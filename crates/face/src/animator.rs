@@ -10,9 +10,8 @@ use crate::input::{AnimateInput, SoundEnergy};
 use crate::model::ModelFile;
 use crate::synth::MouthSynth;
 use mouthsync_data::VISUAL_DIM;
-use mouthsync_files::spool::F32Spool;
+use mouthsync_lipsync::model::VisualEstimate;
 use mouthsync_lipsync::speaker::WarpChoice;
-use mouthsync_lipsync::LONG_INPUT_FRAMES;
 use mouthsync_render::assets::FaceClip;
 use mouthsync_render::compositor::Compositor;
 use mouthsync_render::{FaceAssets, FrameSink, WriteSummary};
@@ -102,23 +101,6 @@ pub fn face_clip_of_video(video: &Path) -> FaceClip {
     }
 }
 
-/// A recording's visual parameters at 100 Hz (row-major, 90 a frame): held, or spooled to a
-/// temporary file for a recording too long to hold.
-pub enum Trajectory {
-    Held(Vec<f32>),
-    Spooled(F32Spool),
-}
-
-impl Trajectory {
-    /// Frames at 100 Hz.
-    pub fn n_frames(&self) -> usize {
-        match self {
-            Trajectory::Held(v) => v.len() / VISUAL_DIM,
-            Trajectory::Spooled(s) => s.len() / VISUAL_DIM,
-        }
-    }
-}
-
 /// What every recording of a run shares, built once.
 pub struct Animator {
     model: ModelFile,
@@ -157,41 +139,26 @@ impl Animator {
         &self.opts
     }
 
-    /// The visual parameters of the speech: features and the model's estimate, held up to
-    /// [`LONG_INPUT_FRAMES`], past it made a chunk at a time from the spooled samples and
-    /// spooled in turn, so memory stays bounded at any length. Fills `times`' features,
-    /// inversion and warp.
-    pub fn estimate(&self, input: &AnimateInput, times: &mut StageTimes) -> Result<Trajectory> {
-        let analysis = &self.model.analysis;
-        let spool = &input.samples_16k;
-        let t1 = std::time::Instant::now();
-        let n100 = mouthsync_audio::MfccConfig::default().num_frames(spool.len());
-        if n100 <= LONG_INPUT_FRAMES {
-            let samples = spool.read(0, spool.len())?;
-            let (feats, adapt) = analysis.features(&samples, self.warp)?;
-            drop(samples);
-            times.features = t1.elapsed();
-            times.warp = Some(adapt.warp);
-            let t2 = std::time::Instant::now();
-            let v = analysis.estimate(&feats)?.into_vec();
-            times.inversion = t2.elapsed();
-            Ok(Trajectory::Held(v))
-        } else {
-            let feats = analysis.speaker_norm.span_features(spool, self.warp)?;
-            times.features = t1.elapsed();
-            times.warp = Some(feats.adaptation.warp);
-            let t2 = std::time::Instant::now();
-            let v = analysis.estimate_spooled(&feats)?;
-            times.inversion = t2.elapsed();
-            Ok(Trajectory::Spooled(v))
-        }
+    /// The visual parameters of the speech ([`AnalysisModel::estimate_audio`]: held up to a
+    /// minute, spooled past it). Fills `times`' features, inversion and warp.
+    ///
+    /// [`AnalysisModel::estimate_audio`]: mouthsync_lipsync::model::AnalysisModel::estimate_audio
+    pub fn estimate(&self, input: &AnimateInput, times: &mut StageTimes) -> Result<VisualEstimate> {
+        let (v, adapt, t) = self
+            .model
+            .analysis
+            .estimate_audio(&input.samples_16k, self.warp)?;
+        times.features = t.features;
+        times.inversion = t.inversion;
+        times.warp = Some(adapt.warp);
+        Ok(v)
     }
 
     /// Renders `trajectory` under `sound`'s video frames into `target` (the liveliness
     /// post-filter of the options applied as it is read); `tick` hears frames done of all.
     pub fn render(
         &self,
-        trajectory: Trajectory,
+        trajectory: VisualEstimate,
         sound: &SoundEnergy,
         target: &mut dyn FrameSink,
         times: &mut StageTimes,
@@ -200,8 +167,8 @@ impl Animator {
         match &self.face {
             Face::Composited(comp) => {
                 let track = match &trajectory {
-                    Trajectory::Spooled(s) => VisualTrack::spooled(s)?,
-                    Trajectory::Held(v) => VisualTrack::held(v, v.len() / VISUAL_DIM)?,
+                    VisualEstimate::Spooled(s) => VisualTrack::spooled(s)?,
+                    VisualEstimate::Held(v) => VisualTrack::held(v, v.len() / VISUAL_DIM)?,
                 };
                 render_track(
                     track,
@@ -218,8 +185,8 @@ impl Animator {
                 let t = std::time::Instant::now();
                 // The enrolled face's renderer reads the whole trajectory.
                 let mut v100 = match trajectory {
-                    Trajectory::Spooled(s) => s.read(0, s.len())?,
-                    Trajectory::Held(v) => v,
+                    VisualEstimate::Spooled(s) => s.read(0, s.len())?,
+                    VisualEstimate::Held(v) => v,
                 };
                 let n100 = v100.len() / VISUAL_DIM;
                 if let Some(strength) = self.opts.liveliness {

@@ -21,6 +21,41 @@ pub const CHUNK_FRAMES: usize = 2000;
 /// Overlap of consecutive chunks (1 s).
 pub const CHUNK_OVERLAP: usize = 100;
 
+/// A recording's visual parameters at 100 Hz (row-major, 90 a frame): held, or spooled to a
+/// temporary file for a recording too long to hold.
+pub enum VisualEstimate {
+    Held(Vec<f32>),
+    Spooled(mouthsync_files::spool::F32Spool),
+}
+
+impl VisualEstimate {
+    /// Frames at 100 Hz.
+    pub fn n_frames(&self) -> usize {
+        match self {
+            VisualEstimate::Held(v) => v.len() / VISUAL_DIM,
+            VisualEstimate::Spooled(s) => s.len() / VISUAL_DIM,
+        }
+    }
+
+    /// The rows of frames `start..end`.
+    pub fn rows(&self, start: usize, end: usize) -> Result<Vec<f32>> {
+        let (a, b) = (start * VISUAL_DIM, end * VISUAL_DIM);
+        match self {
+            VisualEstimate::Held(v) => v.get(a..b).map(<[f32]>::to_vec).ok_or_else(|| {
+                Error::Invalid(format!("frames {start}..{end} of {}", v.len() / VISUAL_DIM))
+            }),
+            VisualEstimate::Spooled(s) => Ok(s.read(a, b)?),
+        }
+    }
+}
+
+/// Where the time of [`AnalysisModel::estimate_audio`] went.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct EstimateTimes {
+    pub features: std::time::Duration,
+    pub inversion: std::time::Duration,
+}
+
 /// The analysis part of a model file.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct AnalysisModel {
@@ -65,6 +100,37 @@ impl AnalysisModel {
     ) -> Result<(Frames<Mfcc>, Adaptation)> {
         let (feats, adaptation) = self.speaker_norm.features(samples16k, warp)?;
         Ok((Frames::new(feats.data)?, adaptation))
+    }
+
+    /// The visual parameters of a decoded recording: features and [`AnalysisModel::estimate`],
+    /// held up to `crate::LONG_INPUT_FRAMES`, past it made a chunk at a time from the spooled
+    /// samples and spooled in turn ([`AnalysisModel::estimate_spooled`]), so memory stays
+    /// bounded at any length. Also the warp the features were made with, and the times.
+    pub fn estimate_audio(
+        &self,
+        spool: &mouthsync_audio::SpooledAudio,
+        warp: WarpChoice,
+    ) -> Result<(VisualEstimate, Adaptation, EstimateTimes)> {
+        let mut times = EstimateTimes::default();
+        let t1 = std::time::Instant::now();
+        let n100 = mouthsync_audio::MfccConfig::default().num_frames(spool.len());
+        if n100 <= crate::LONG_INPUT_FRAMES {
+            let samples = spool.read(0, spool.len())?;
+            let (feats, adapt) = self.features(&samples, warp)?;
+            drop(samples);
+            times.features = t1.elapsed();
+            let t2 = std::time::Instant::now();
+            let v = self.estimate(&feats)?.into_vec();
+            times.inversion = t2.elapsed();
+            Ok((VisualEstimate::Held(v), adapt, times))
+        } else {
+            let feats = self.speaker_norm.span_features(spool, warp)?;
+            times.features = t1.elapsed();
+            let t2 = std::time::Instant::now();
+            let v = self.estimate_spooled(&feats)?;
+            times.inversion = t2.elapsed();
+            Ok((VisualEstimate::Spooled(v), feats.adaptation, times))
+        }
     }
 
     /// [`AnalysisModel::estimate`] of a recording too long to hold: the features made a chunk

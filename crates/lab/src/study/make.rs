@@ -12,10 +12,11 @@ use super::{clip_path, Clip, Manifest, Result, SplitMix, StudyError, CLIPS, MANI
 use crate::corpus::Corpus;
 use mouthsync_data::VISUAL_DIM;
 use mouthsync_face::animate::{AnimateOptions, StageTimes};
-use mouthsync_face::animator::{Animator, Face, Trajectory};
+use mouthsync_face::animator::{Animator, Face};
 use mouthsync_face::eigenlip::{upsample_25_to_100, PARAMS_PER_CHANNEL};
 use mouthsync_face::input::SoundEnergy;
 use mouthsync_face::model::ModelFile;
+use mouthsync_lipsync::model::VisualEstimate;
 use mouthsync_lipsync::speaker::WarpChoice;
 use mouthsync_render::{FaceAssets, Soundtrack, VideoConfig, VideoWriter};
 use std::path::{Path, PathBuf};
@@ -138,7 +139,7 @@ pub fn make_study(
             )
             .map_err(|e| StudyError::Invalid(format!("{}: {e}", path.display())))?;
             animator.render(
-                Trajectory::Held(v100),
+                VisualEstimate::Held(v100),
                 &SoundEnergy::of(&audio.samples, audio.sample_rate, anim.fps),
                 &mut sink,
                 &mut StageTimes::default(),
