@@ -37,6 +37,7 @@ mod container;
 pub mod detail;
 pub mod error;
 pub mod frames;
+pub mod framestats;
 pub mod gif;
 pub mod h264;
 pub mod mp4;
