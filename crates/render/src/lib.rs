@@ -45,6 +45,7 @@ pub mod opening;
 pub mod output;
 pub mod poisson;
 pub mod quality;
+pub mod texture;
 pub mod warp;
 pub mod yuv;
 
