@@ -17,8 +17,9 @@ pub const FORMAT_VERSION: u16 = 1;
 /// stream may carry a network as its shared mean; `model` 4: the speaker normalisation of the
 /// audio front end (CMVN, VTLN) is part of the model; `model` 5: the trajectory statistics of
 /// the liveliness post-filter and the candidates' fine detail; `model` 6: the mouth-opening
-/// read-out fitted on the candidates; `model` 7: the candidates' eigenlip coefficients.
-const KIND_VERSIONS: &[(&str, u16)] = &[("model", 7)];
+/// read-out fitted on the candidates; `model` 7: the candidates' eigenlip coefficients;
+/// `face` 2: the base face is a video texture (several snippets and the jumps between them).
+const KIND_VERSIONS: &[(&str, u16)] = &[("model", 7), ("face", 2)];
 
 /// The format version files of `kind` are written and read with.
 #[must_use]

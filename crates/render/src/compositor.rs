@@ -1,6 +1,8 @@
 //! The 4-layer face compositor (paper §IV-D2): base face, eye blink, jaw, mouth, each
 //! sewn in with Poisson cloning.
 
+use std::borrow::Cow;
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use image::{Rgb32FImage, RgbImage};
@@ -16,6 +18,7 @@ use crate::error::RenderError;
 use crate::opening::mouth_opening;
 use crate::output::FrameSink;
 use crate::poisson::{to_f32, Guidance, PoissonCloner};
+use crate::texture::{Step, TexturePath, TextureRules};
 use crate::warp::{blend, patch_to_source_grid, to_byte};
 use crate::yuv::{yuv_to_rgb, I420};
 
@@ -76,7 +79,45 @@ pub struct Compositor {
     jaws: Vec<(Rgb32FImage, f32, f32)>,
     opening_scale: f32,
     blink: Vec<Rgb32FImage>,
+    /// The walk through the base face's video texture (`None`: played back and forth).
+    texture: Option<Mutex<PathCache>>,
 }
+
+/// Steps of the texture's walk already taken, a window of them kept: frames are asked for
+/// nearly in order (batches in parallel), and the walk is sequential.
+struct PathCache {
+    /// Base-clip time of `steps[0]`.
+    start: usize,
+    steps: Vec<Step>,
+    /// The walk, at time `start + steps.len()`.
+    walker: TexturePath,
+    /// The walk at time 0, to start again for an earlier time.
+    fresh: TexturePath,
+}
+
+/// Steps kept; memory does not grow with the length of the speech.
+const PATH_WINDOW: usize = 4096;
+
+impl PathCache {
+    fn step(&mut self, t: usize) -> Step {
+        if t < self.start {
+            self.walker = self.fresh.clone();
+            self.start = 0;
+            self.steps.clear();
+        }
+        while self.start + self.steps.len() <= t {
+            if self.steps.len() >= PATH_WINDOW {
+                self.steps.drain(..PATH_WINDOW / 2);
+                self.start += PATH_WINDOW / 2;
+            }
+            self.steps.push(self.walker.next_step());
+        }
+        self.steps[t - self.start]
+    }
+}
+
+/// Seed of the texture's walk, apart from the blinks' stream.
+const TEXTURE_SEED: u64 = 0x7465_7874_7572_6573;
 
 impl std::fmt::Debug for Compositor {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -170,7 +211,25 @@ impl Compositor {
             eyes,
             jaws,
             opening_scale: var.sqrt().max(0.3),
-            blink: assets.blink.patches.iter().map(|p| p.to_f32()).collect(),
+            blink: if assets.base.blinks_kept {
+                Vec::new()
+            } else {
+                assets.blink.patches.iter().map(|p| p.to_f32()).collect()
+            },
+            texture: (!assets.base.jumps.is_empty()).then(|| {
+                let walk = TexturePath::new(
+                    &assets.base.segments,
+                    &assets.base.jumps,
+                    TextureRules::default(),
+                    config.seed ^ TEXTURE_SEED,
+                );
+                Mutex::new(PathCache {
+                    start: 0,
+                    steps: Vec::new(),
+                    walker: walk.clone(),
+                    fresh: walk,
+                })
+            }),
             config,
         })
     }
@@ -212,37 +271,94 @@ impl Compositor {
     /// The mouth box of output frame `k` (where the mouth goes, in frame pixels).
     #[must_use]
     pub fn mouth_box(&self, k: usize) -> MouthBox {
-        self.placements[self.base_index(k)].0
+        self.placement(self.base_step(k)).0
     }
 
     /// The eye centres of output frame `k` (frame pixels, the image's left eye first).
     #[must_use]
     pub fn eyes(&self, k: usize) -> [(f32, f32); 2] {
-        self.placements[self.base_index(k)].1
+        self.placement(self.base_step(k)).1
     }
 
-    /// Base frame shown at output frame `k`: the clip played forwards, then backwards, the
-    /// frame nearest in time at another output rate.
+    /// The mouth box and eyes of a step: a fade's placements are interpolated like its
+    /// pictures.
+    fn placement(&self, step: Step) -> (MouthBox, [(f32, f32); 2]) {
+        match step {
+            Step::Frame(f) => self.placements[f],
+            Step::Blend { from, to, weight } => {
+                let (a, b) = (self.placements[from], self.placements[to]);
+                let l = |x: f32, y: f32| x + weight * (y - x);
+                let lp = |p: (f32, f32), q: (f32, f32)| (l(p.0, q.0), l(p.1, q.1));
+                (
+                    MouthBox {
+                        cx: l(a.0.cx, b.0.cx),
+                        cy: l(a.0.cy, b.0.cy),
+                        scale: l(a.0.scale, b.0.scale),
+                        angle: l(a.0.angle, b.0.angle),
+                    },
+                    [lp(a.1[0], b.1[0]), lp(a.1[1], b.1[1])],
+                )
+            }
+        }
+    }
+
+    /// What the base face shows at output frame `k`: with a video texture the step of its
+    /// seeded walk at the frame's time; else the clip played forwards, then backwards. At
+    /// another output rate, the base-clip frame time nearest.
     #[must_use]
-    pub fn base_index(&self, k: usize) -> usize {
+    pub fn base_step(&self, k: usize) -> Step {
+        let t = (self.base_position(k) + 0.5).floor() as usize;
+        if let Some(cache) = &self.texture {
+            let mut c = cache
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            return c.step(t);
+        }
         let n = self.base.len();
         if n <= 1 {
-            return 0;
+            return Step::Frame(0);
         }
         let period = 2 * (n - 1);
-        let i = (self.base_position(k) + 0.5).floor() as usize % period;
-        if i < n {
-            i
-        } else {
-            period - i
+        let i = t % period;
+        Step::Frame(if i < n { i } else { period - i })
+    }
+
+    /// Base frame shown at output frame `k` (the one weighing most during a fade).
+    #[must_use]
+    pub fn base_index(&self, k: usize) -> usize {
+        self.base_step(k).dominant()
+    }
+
+    /// The base picture of a step (a fade mixes its two frames).
+    fn base_picture(&self, step: Step) -> Cow<'_, I420> {
+        match step {
+            Step::Frame(f) => Cow::Borrowed(&self.base[f]),
+            Step::Blend { from, to, weight } => {
+                let (a, b) = (&self.base[from], &self.base[to]);
+                let mix = |p: &[u8], q: &[u8]| -> Vec<u8> {
+                    p.iter()
+                        .zip(q)
+                        .map(|(&x, &y)| {
+                            (f32::from(x) + weight * (f32::from(y) - f32::from(x))).round() as u8
+                        })
+                        .collect()
+                };
+                Cow::Owned(I420 {
+                    width: a.width,
+                    height: a.height,
+                    y: mix(&a.y, &b.y),
+                    u: mix(&a.u, &b.u),
+                    v: mix(&a.v, &b.v),
+                })
+            }
         }
     }
 
     /// The unmodified base frame of output frame `k`.
     #[must_use]
     pub fn base_frame(&self, k: usize) -> RgbImage {
-        let b = &self.base[self.base_index(k)];
-        yuv_to_rgb(b).unwrap_or_else(|| RgbImage::new(b.width as u32, b.height as u32))
+        let b = self.base_picture(self.base_step(k));
+        yuv_to_rgb(&*b).unwrap_or_else(|| RgbImage::new(b.width as u32, b.height as u32))
     }
 
     /// Blink patch index at output frame `k`, if a blink is in progress.
@@ -374,8 +490,8 @@ impl Compositor {
         energy_db: f32,
         detail: Option<FineDetail<'_>>,
     ) -> Result<(Composite<'_>, FrameInfo), RenderError> {
-        let (layers, info) = self.layers(k, mouth, opening, energy_db, detail)?;
-        let base = &self.base[info.base_frame];
+        let (layers, info, step) = self.layers(k, mouth, opening, energy_db, detail)?;
+        let base = self.base_picture(step);
         let (x0, y0, w, h) = changed_rect(
             self.regions(&layers).iter().flatten(),
             base.width,
@@ -407,10 +523,11 @@ impl Compositor {
         opening: f32,
         energy_db: f32,
         detail: Option<FineDetail<'a>>,
-    ) -> Result<(Layers<'a>, FrameInfo), RenderError> {
+    ) -> Result<(Layers<'a>, FrameInfo, Step), RenderError> {
         let factor = self.mouth_factor(mouth.dimensions())?;
-        let bi = self.base_index(k);
-        let (mbox, eyes) = self.placements[bi];
+        let step = self.base_step(k);
+        let bi = step.dominant();
+        let (mbox, eyes) = self.placement(step);
         let blink = self.blink_at(k);
         let jaws = self.choose_jaw(opening, energy_db);
         let jaw = self.config.jaws.then(|| {
@@ -438,7 +555,7 @@ impl Compositor {
             blink,
             jaws,
         };
-        Ok((layers, info))
+        Ok((layers, info, step))
     }
 
     /// The frame rectangles (left, top, right, bottom; right and bottom exclusive) the layers
@@ -578,7 +695,7 @@ struct Layers<'a> {
 /// the whole frame in the form it needs ([`Composite::to_rgb`], [`Composite::write_i420`]).
 #[derive(Clone, Debug)]
 pub struct Composite<'a> {
-    base: &'a I420,
+    base: Cow<'a, I420>,
     x0: u32,
     y0: u32,
     patch: RgbImage,
@@ -595,7 +712,7 @@ impl Composite<'_> {
     #[must_use]
     pub fn to_rgb(&self) -> RgbImage {
         let (w, h) = self.dimensions();
-        let mut out = yuv_to_rgb(self.base).unwrap_or_else(|| RgbImage::new(w, h));
+        let mut out = yuv_to_rgb(&*self.base).unwrap_or_else(|| RgbImage::new(w, h));
         image::imageops::replace(
             &mut out,
             &self.patch,
@@ -608,7 +725,7 @@ impl Composite<'_> {
     /// The whole frame in I420, into `out`: the base frame's samples outside the rectangle,
     /// the rectangle's RGB converted as [`I420::fill_from_rgb`] does.
     pub fn write_i420(&self, out: &mut I420) {
-        out.clone_from(self.base);
+        out.clone_from(&self.base);
         out.put_rgb(self.x0 as usize, self.y0 as usize, &self.patch);
     }
 }
@@ -675,10 +792,12 @@ fn paste_layer(
 mod tests {
     use super::*;
 
-    /// The bundled face's compositor (its base clip and layers).
+    /// The bundled face's compositor (its base clip and layers), inserting blinks even where
+    /// the base keeps its own, so every layer is exercised.
     fn bundled() -> Compositor {
         let bytes = include_bytes!("../../../assets/default/face.bin");
-        let assets = FaceAssets::from_bytes(bytes).unwrap();
+        let mut assets = FaceAssets::from_bytes(bytes).unwrap();
+        assets.base.blinks_kept = false;
         Compositor::new(&assets, CompositorConfig::default()).unwrap()
     }
 
@@ -717,7 +836,7 @@ mod tests {
             ),
         ] {
             let (c, info) = comp.composite(k, &mouth, opening, -20.0, detail).unwrap();
-            let (layers, same) = comp.layers(k, &mouth, opening, -20.0, detail).unwrap();
+            let (layers, same, _) = comp.layers(k, &mouth, opening, -20.0, detail).unwrap();
             assert_eq!(info, same);
             let mut whole = comp.base_frame(k);
             comp.paint(&mut whole, (0, 0), &layers).unwrap();

@@ -26,7 +26,7 @@ pub struct Jump {
 }
 
 /// Frames cross-faded across a jump.
-pub const BLEND_FRAMES: usize = 4;
+pub const BLEND_FRAMES: usize = 6;
 
 /// Tunables of [`choose_jumps`] and [`TexturePath`], in frames.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,13 +35,17 @@ pub struct TextureRules {
     pub min_run: usize,
     /// Mean run before a jump is taken, when the snippet's end does not force one.
     pub mean_run: usize,
-    /// A jump within a snippet must go at least this far, forwards or back (no stutter, no
-    /// back-and-forth).
-    pub min_gap: usize,
-    /// Jumps kept per frame (the best ones).
-    pub per_frame: usize,
-    /// A jump is kept if its cost is at most this quantile of every frame's best cost.
+    /// Jumps kept from one snippet to another (the best ones, their departures at least
+    /// [`TextureRules::spread`] frames apart, so a snippet can be left from anywhere).
+    pub per_pair: usize,
+    /// Frames between the departures of one pair's jumps.
+    pub spread: usize,
+    /// A pair of snippets is joined if its best cost is at most this quantile of all pairs'
+    /// best costs (each snippet is joined at least to its [`TextureRules::min_targets`]
+    /// nearest).
     pub quantile: f32,
+    /// Snippets each snippet is joined to at least.
+    pub min_targets: usize,
 }
 
 impl Default for TextureRules {
@@ -49,9 +53,10 @@ impl Default for TextureRules {
         Self {
             min_run: 25,
             mean_run: 50,
-            min_gap: 50,
-            per_frame: 4,
-            quantile: 0.25,
+            per_pair: 6,
+            spread: 6,
+            quantile: 0.5,
+            min_targets: 3,
         }
     }
 }
@@ -67,25 +72,22 @@ fn segment_of(segments: &Segments, frame: usize) -> Option<(usize, usize)> {
 }
 
 /// Whether a jump `from → to` fits the rules: both sides inside snippets, room after `from`
-/// for the cross-fade and after `to` for the run that follows, and far enough from simply
-/// going on.
+/// for the cross-fade and after `to` for the run that follows, and to another snippet (a jump
+/// within one shows again what was just shown, or skips: a loop or a stutter).
 fn allowed(segments: &Segments, rules: &TextureRules, from: usize, to: usize) -> bool {
     let (Some((fs, fe)), Some((ts, te))) = (segment_of(segments, from), segment_of(segments, to))
     else {
         return false;
     };
-    let _ = ts;
-    if from + BLEND_FRAMES >= fe || to + BLEND_FRAMES + rules.min_run > te {
-        return false;
-    }
-    !(fs == ts && (to as i64 - (from as i64 + 1)).unsigned_abs() < rules.min_gap as u64)
+    fs != ts && from + BLEND_FRAMES < fe && to + BLEND_FRAMES + rules.min_run <= te
 }
 
 /// The transitions of a texture of `n` frames from their pairwise distances (`dist[i * n + j]`,
-/// symmetric, zero on the diagonal): per frame the best [`TextureRules::per_frame`] allowed
-/// jumps whose filtered cost is within the [`TextureRules::quantile`] of the frames' best
-/// costs, and for each snippet at least its best exit (so no snippet is a dead end). Sorted by
-/// `from`, then cost.
+/// symmetric, zero on the diagonal): for each ordered pair of snippets its best
+/// [`TextureRules::per_pair`] allowed jumps by filtered cost, departures spread apart; the pairs
+/// whose best cost is within [`TextureRules::quantile`] of all pairs', and at least each
+/// snippet's [`TextureRules::min_targets`] cheapest; then only jumps whose landing leaves a
+/// whole run before an exit. Sorted by `from`, then cost.
 #[must_use]
 pub fn choose_jumps(
     dist: &[f32],
@@ -117,25 +119,51 @@ pub fn choose_jumps(
             f32::INFINITY
         }
     };
-    let mut per_frame: Vec<Vec<Jump>> = Vec::with_capacity(n);
-    for from in 0..n {
-        let mut c: Vec<Jump> = (0..n)
-            .filter(|&to| allowed(segments, rules, from, to))
-            .map(|to| Jump {
-                from: from as u32,
-                to: to as u32,
-                cost: cost(from, to),
-            })
-            .filter(|j| j.cost.is_finite())
-            .collect();
-        c.sort_by(|a, b| a.cost.total_cmp(&b.cost).then(a.to.cmp(&b.to)));
-        c.truncate(rules.per_frame.max(1));
-        per_frame.push(c);
-    }
-    let mut best: Vec<f32> = per_frame
+    let segs: Vec<(usize, usize)> = segments
         .iter()
-        .filter_map(|c| c.first().map(|j| j.cost))
+        .map(|&(s, e)| (s as usize, (e as usize).min(n)))
         .collect();
+    // Per ordered pair of snippets: its best jumps, departures spread apart.
+    let mut pairs: Vec<(usize, usize, Vec<Jump>)> = Vec::new();
+    for (a, &(as_, ae)) in segs.iter().enumerate() {
+        for (b, &(bs, be)) in segs.iter().enumerate() {
+            if a == b {
+                continue;
+            }
+            let mut all: Vec<Jump> = (as_..ae)
+                .flat_map(|from| (bs..be).map(move |to| (from, to)))
+                .filter(|&(from, to)| allowed(segments, rules, from, to))
+                .map(|(from, to)| Jump {
+                    from: from as u32,
+                    to: to as u32,
+                    cost: cost(from, to),
+                })
+                .filter(|j| j.cost.is_finite())
+                .collect();
+            all.sort_by(|x, y| {
+                x.cost
+                    .total_cmp(&y.cost)
+                    .then(x.from.cmp(&y.from))
+                    .then(x.to.cmp(&y.to))
+            });
+            let mut kept: Vec<Jump> = Vec::new();
+            for j in all {
+                if kept.len() >= rules.per_pair.max(1) {
+                    break;
+                }
+                if kept
+                    .iter()
+                    .all(|k| (k.from as usize).abs_diff(j.from as usize) >= rules.spread)
+                {
+                    kept.push(j);
+                }
+            }
+            if !kept.is_empty() {
+                pairs.push((a, b, kept));
+            }
+        }
+    }
+    let mut best: Vec<f32> = pairs.iter().map(|p| p.2[0].cost).collect();
     if best.is_empty() {
         return Vec::new();
     }
@@ -143,22 +171,13 @@ pub fn choose_jumps(
     let q = rules.quantile.clamp(0.0, 1.0);
     let threshold = best[((best.len() - 1) as f32 * q).round() as usize];
     let mut out: Vec<Jump> = Vec::new();
-    for &(s, e) in segments {
-        let (s, e) = (s as usize, e as usize);
-        let kept: Vec<Jump> = (s..e.min(n))
-            .flat_map(|f| per_frame[f].iter().copied())
-            .filter(|j| j.cost <= threshold)
-            .collect();
-        if kept.is_empty() {
-            // No exit within the threshold: the snippet's best one, so it is no dead end.
-            if let Some(j) = (s..e.min(n))
-                .filter_map(|f| per_frame[f].first().copied())
-                .min_by(|a, b| a.cost.total_cmp(&b.cost))
-            {
-                out.push(j);
+    for a in 0..segs.len() {
+        let mut mine: Vec<&(usize, usize, Vec<Jump>)> = pairs.iter().filter(|p| p.0 == a).collect();
+        mine.sort_by(|x, y| x.2[0].cost.total_cmp(&y.2[0].cost).then(x.1.cmp(&y.1)));
+        for (rank, p) in mine.iter().enumerate() {
+            if rank < rules.min_targets || p.2[0].cost <= threshold {
+                out.extend(p.2.iter().copied());
             }
-        } else {
-            out.extend(kept);
         }
     }
     // A jump is kept only if where it lands has a kept exit after a whole run, so the walk
@@ -229,8 +248,11 @@ pub struct TexturePath {
     run: usize,
     /// A fade in progress: the left side's next frame and how many fade frames are done.
     fading: Option<(usize, usize)>,
-    /// Where the snippet will be left at the latest (its best exit, once near its end).
+    /// Where the snippet will be left at the latest (chosen on entering it).
     forced: Option<Jump>,
+    /// The last jumps taken, newest first: not taken again, nor back to where they came
+    /// from, while there is another way (no A → B → A, no cycle of a few jumps).
+    recent: [Option<Jump>; 3],
     started: bool,
 }
 
@@ -261,6 +283,7 @@ impl TexturePath {
             run: 0,
             fading: None,
             forced: None,
+            recent: [None; 3],
             started: false,
         }
     }
@@ -271,8 +294,23 @@ impl TexturePath {
         &self.jumps[lo..hi]
     }
 
-    /// A seeded choice among `options`, the cheaper likelier (weights 1/(1 + cost/cheapest)).
+    /// A seeded choice among `options`, the cheaper likelier (weights 1/(1 + cost/cheapest)),
+    /// leaving out the recent jumps and the way back while something else is left.
     fn pick(&mut self, options: &[Jump]) -> Option<Jump> {
+        let back = self.recent[0].and_then(|j| segment_of(&self.segments, j.from as usize));
+        let fresh: Vec<Jump> = options
+            .iter()
+            .copied()
+            .filter(|j| {
+                !self
+                    .recent
+                    .iter()
+                    .flatten()
+                    .any(|r| r.from == j.from && r.to == j.to)
+                    && segment_of(&self.segments, j.to as usize) != back
+            })
+            .collect();
+        let options = if fresh.is_empty() { options } else { &fresh };
         let cheapest = options
             .iter()
             .map(|j| f64::from(j.cost))
@@ -309,10 +347,15 @@ impl TexturePath {
         if options.is_empty() {
             options = exits_from(self.current);
         }
+        // The later half of them: runs as long as the snippet allows (hazard jumps shorten
+        // some).
+        let mid = options.get(options.len() / 2).map_or(0, |j| j.from);
+        options.retain(|j| j.from >= mid);
         self.pick(&options)
     }
 
     fn take(&mut self, j: Jump) -> Step {
+        self.recent = [Some(j), self.recent[0], self.recent[1]];
         self.fading = Some((j.from as usize + 1, 0));
         self.forced = None;
         self.run = 0;
@@ -349,8 +392,9 @@ impl TexturePath {
             self.run += 1;
             return self.fade_step();
         }
-        // Near the end: commit to the snippet's best exit from here on.
-        if self.forced.is_none() && self.current + self.rules.min_run + BLEND_FRAMES + 1 >= end {
+        // On entering a snippet: the exit it will be left by at the latest, so it is never
+        // run to its end (its exits may all lie early in it).
+        if self.forced.is_none() {
             self.forced = self.forced_exit();
         }
         if let Some(f) = self.forced {
@@ -403,11 +447,11 @@ pub fn feature_distance(a: &[f32], b: &[f32]) -> f32 {
 mod tests {
     use super::*;
 
-    /// Three snippets of 80 numbered frames whose "pose" is a slow sine with a different
+    /// Six snippets of 80 numbered frames whose "pose" is a slow sine with a different
     /// phase per snippet: frames of equal pose are close across snippets and within one.
     fn generated() -> (Vec<(u32, u32)>, Vec<f32>, usize) {
-        let segs = vec![(0u32, 80u32), (80, 160), (160, 240)];
-        let n = 240;
+        let segs: Vec<(u32, u32)> = (0..6).map(|k| (80 * k, 80 * k + 80)).collect();
+        let n = 480;
         let pose = |f: usize| {
             let (k, t) = (f / 80, (f % 80) as f32);
             (t * 0.08 + k as f32 * 1.3).sin() * 10.0 + k as f32 * 0.5
@@ -469,11 +513,7 @@ mod tests {
                     // Joined where frames are close: the filtered cost is small against the
                     // spread of all distances.
                     assert!(j.cost <= 2.0, "{j:?}");
-                    let (sa, sb) = (a / 80, to / 80);
-                    assert!(
-                        sa != sb || (to as i64 - a as i64 - 1).abs() >= 50,
-                        "{a} → {to}"
-                    );
+                    assert_ne!(a / 80, to / 80, "{a} → {to} within a snippet");
                     taken += 1;
                     runs.push(run);
                     run = 0;

@@ -112,8 +112,18 @@ fn assets_are_small_and_round_trip() {
         a.blink.first_frame,
         a.jaws.len()
     );
-    assert!(bytes.len() < 2_000_000, "assets must stay small");
+    assert!(bytes.len() < 4_000_000, "assets must stay small");
     assert!(a.base.frames.len() >= 50, "a few seconds of base face");
+    // A video texture: eight whole clips, each left by at least one jump.
+    assert_eq!(a.base.segments.len(), 8);
+    let mut ids = a.base.segment_ids.clone();
+    ids.sort();
+    ids.dedup();
+    assert_eq!(ids.len(), 8, "{:?}", a.base.segment_ids);
+    for &(s, e) in &a.base.segments {
+        assert!(a.base.jumps.iter().any(|j| j.from >= s && j.from < e));
+    }
+    assert!(a.base.blinks_kept && a.base.repaired.is_empty());
     assert!(
         (3..=16).contains(&a.blink.patches.len()),
         "a blink was found"
@@ -288,9 +298,19 @@ fn mouth_opening_is_larger_for_vowels_than_for_silence() {
     }
 }
 
+/// The assets with the base's own blinks not kept, so blinks are inserted.
+fn inserting_blinks() -> FaceAssets {
+    let mut a = assets().clone();
+    a.base.blinks_kept = false;
+    a
+}
+
 #[test]
 fn blinks_are_inserted_every_two_to_four_seconds() {
-    let a = assets();
+    // A base that keeps its own blinks gets none inserted.
+    let own = Compositor::new(assets(), CompositorConfig::default()).unwrap();
+    assert!((0..750).all(|k| own.blink_at(k).is_none()));
+    let a = &inserting_blinks();
     let c = Compositor::new(a, CompositorConfig::default()).unwrap();
     let n = 25 * 30;
     let starts: Vec<usize> = (0..n).filter(|&k| c.blink_at(k) == Some(0)).collect();
@@ -398,7 +418,7 @@ fn rendered_video_mouth_moves_like_the_real_one() {
 
 #[test]
 fn any_output_rate_keeps_the_head_and_the_blinks_in_real_time() {
-    let a = assets();
+    let a = &inserting_blinks();
     let at = |fps: Option<f64>| {
         Compositor::new(
             a,
@@ -428,7 +448,10 @@ fn any_output_rate_keeps_the_head_and_the_blinks_in_real_time() {
     assert!(blinks >= 3, "{blinks} blinks");
     let between: Vec<usize> = (0..20).map(|k| double.base_index(2 * k + 1)).collect();
     assert!(
-        between.iter().zip(0..).all(|(&b, k)| b == k || b == k + 1),
+        between
+            .iter()
+            .zip(0..)
+            .all(|(&b, k)| b == base.base_index(k) || b == base.base_index(k + 1)),
         "{between:?}"
     );
     for bad in [0.5, 300.0, f64::NAN] {
@@ -438,4 +461,80 @@ fn any_output_rate_keeps_the_head_and_the_blinks_in_real_time() {
         };
         assert!(Compositor::new(a, c).is_err(), "{bad}");
     }
+}
+
+/// The base face walks its snippets forwards and joins them only where the face is where it
+/// was: across every jump taken in two minutes the mouth box and the eyes move about as little
+/// as between two consecutive recorded frames, the fades mix the two sides, and most snippets
+/// are visited.
+#[test]
+fn the_base_face_is_a_video_texture_without_a_visible_loop() {
+    let a = assets();
+    let c = Compositor::new(a, CompositorConfig::default()).unwrap();
+    let n = 25 * 120;
+    let steps: Vec<mouthsync_render::texture::Step> = (0..n).map(|k| c.base_step(k)).collect();
+    let centre = |f: usize| (a.base.frames[f].mouth.cx, a.base.frames[f].mouth.cy);
+    let dist = |p: (f32, f32), q: (f32, f32)| (p.0 - q.0).hypot(p.1 - q.1);
+    // How far the mouth box moves between consecutive recorded frames (95th percentile).
+    let mut natural: Vec<f32> = a
+        .base
+        .segments
+        .iter()
+        .flat_map(|&(s, e)| (s as usize..e as usize - 1).map(move |f| (f, f + 1)))
+        .map(|(f, g)| dist(centre(f), centre(g)))
+        .collect();
+    natural.sort_by(f32::total_cmp);
+    let p95 = natural[natural.len() * 95 / 100];
+    let (mut jumps, mut worst) = (0, 0f32);
+    let mut visited = vec![false; a.base.segments.len()];
+    for w in steps.windows(2) {
+        use mouthsync_render::texture::Step::{Blend, Frame};
+        if let (Frame(f), Blend { to, .. }) = (w[0], w[1]) {
+            jumps += 1;
+            // The frame replaced (`f + 1`) against the frame shown instead.
+            worst = worst.max(dist(centre(f + 1), centre(to)));
+        }
+        let shown = w[1].dominant();
+        if let Some(s) = a
+            .base
+            .segments
+            .iter()
+            .position(|&(s, e)| shown >= s as usize && shown < e as usize)
+        {
+            visited[s] = true;
+        }
+    }
+    eprintln!(
+        "{jumps} jumps in {n} frames; mouth box across a jump ≤ {worst:.2} px (consecutive frames: 95 % ≤ {p95:.2} px); {} of {} snippets visited",
+        visited.iter().filter(|&&v| v).count(),
+        visited.len()
+    );
+    assert!(jumps >= n / 100, "{jumps} jumps");
+    assert!(worst <= 3.0 * p95.max(0.5), "{worst} vs {p95}");
+    assert!(visited.iter().filter(|&&v| v).count() * 4 >= visited.len() * 3);
+    // A fade is the two recorded frames mixed.
+    let (k, (from, to, weight)) = steps
+        .iter()
+        .enumerate()
+        .find_map(|(k, s)| match *s {
+            mouthsync_render::texture::Step::Blend { from, to, weight } => {
+                Some((k, (from, to, weight)))
+            }
+            _ => None,
+        })
+        .unwrap();
+    let frames = a.decode_base_frames().unwrap();
+    let shown = c.base_frame(k);
+    let rgb = |f: &mouthsync_render::yuv::I420| f.rect_to_rgb(0, 0, f.width, f.height).unwrap();
+    let (pa, pb) = (rgb(&frames[from]), rgb(&frames[to]));
+    let mut err = 0f64;
+    for ((x, y), z) in pa.pixels().zip(pb.pixels()).zip(shown.pixels()) {
+        for ch in 0..3 {
+            let want =
+                f64::from(x.0[ch]) + f64::from(weight) * (f64::from(y.0[ch]) - f64::from(x.0[ch]));
+            err += (want - f64::from(z.0[ch])).abs();
+        }
+    }
+    let err = err / (3 * shown.width() * shown.height()) as f64;
+    assert!(err < 2.0, "fade differs from the mix by {err}");
 }

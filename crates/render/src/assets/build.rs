@@ -8,12 +8,12 @@ use image::RgbImage;
 use mouthsync_video::{crop, decode_mp4, FaceLayout, MouthBox, MouthTrack, MouthTracker};
 use rayon::prelude::*;
 
-use super::geometry::{clone_patch, eye_mask, eye_placement, jaw_placement};
+use super::geometry::{eye_placement, jaw_placement};
 use super::{BaseClip, BaseFrame, Blink, FaceAssets, Geometry, Jaw, Patch, ASSETS_VERSION};
 use crate::error::RenderError;
 use crate::h264::{H264Encoder, H264Settings};
 use crate::opening::{frame_energies, mouth_opening};
-use crate::poisson::{Guidance, PoissonCloner};
+use crate::texture::{choose_jumps, feature_distance, TextureRules, BLEND_FRAMES};
 
 /// One recording of the face: its video and the speech that goes with it (which may be the
 /// video file itself, when it has a soundtrack).
@@ -30,7 +30,7 @@ pub struct FaceClip {
 /// Tunables of [`build_assets`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct BuildOptions {
-    /// How many of the given clips to analyse (spread evenly over the list; default 40).
+    /// How many of the given clips to analyse (spread evenly over the list; default 120).
     pub max_clips: usize,
     /// Number of jaw patches (default 24; the paper used 28).
     pub jaws: usize,
@@ -38,12 +38,16 @@ pub struct BuildOptions {
     pub geometry: Geometry,
     /// Quality of the stored base clip.
     pub base_h264: H264Settings,
+    /// Whole clips in the base face's video texture (default 8: 24 s of the speaker).
+    pub snippets: usize,
+    /// Rules of its transitions.
+    pub texture: TextureRules,
 }
 
 impl Default for BuildOptions {
     fn default() -> Self {
         Self {
-            max_clips: 40,
+            max_clips: 120,
             jaws: 24,
             geometry: Geometry::default(),
             base_h264: H264Settings {
@@ -52,6 +56,8 @@ impl Default for BuildOptions {
                 qp_max: 20,
                 intra_period: 0,
             },
+            snippets: 8,
+            texture: TextureRules::default(),
         }
     }
 }
@@ -123,12 +129,7 @@ pub fn build_assets(clips: &[FaceClip], opts: &BuildOptions) -> Result<FaceAsset
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map(|(c, _)| c)
         .ok_or_else(|| RenderError::BuildAssets("no clip is usable as base face".into()))?;
-    let source = clips
-        .iter()
-        .position(|c| c.id == base_clip.id)
-        .map(|i| sources[i])
-        .ok_or_else(|| RenderError::BuildAssets("the base clip's files went missing".into()))?;
-    let base = make_base(source, base_clip, opts)?;
+    let base = make_texture(&sources, &clips, base_clip, &typical, opts)?;
     let blink = choose_blink(&typical);
     let jaws = choose_jaws(&typical, base_clip, &g, opts.jaws);
     if jaws.is_empty() {
@@ -354,31 +355,172 @@ fn base_cost(c: &ClipInfo) -> Option<f32> {
     Some(0.05 * repairs + 0.5 * opening + 4.0 * jerk + 3.0 * end_speed + 2.0 * amp_penalty)
 }
 
-/// Base clip from the chosen clip: frames re-read, blinks repaired, H.264-encoded.
-fn make_base(clip: &FaceClip, c: &ClipInfo, opts: &BuildOptions) -> Result<BaseClip, RenderError> {
-    let g = &opts.geometry;
-    let (video, _) = read_clip(clip)?;
-    let mut frames = video.frames;
-    let cloner = PoissonCloner::new(eye_mask(g, c.eye_half, c.scale))?;
-    let open: Vec<usize> = (0..frames.len())
-        .filter(|&t| c.eye_z[t] <= EYES_OPEN)
+/// How much smaller than the frame the distance images are.
+const DISTANCE_DOWNSCALE: usize = 4;
+
+/// The base face's video texture: the best base clip and up to `snippets − 1` more spread
+/// over the other usable clips, their frames re-read, the distances between all frames
+/// outside the mouth and chin measured, the jumps chosen, all H.264-encoded as one stream.
+fn make_texture(
+    sources: &[&FaceClip],
+    clips: &[ClipInfo],
+    first: &ClipInfo,
+    typical: &[&ClipInfo],
+    opts: &BuildOptions,
+) -> Result<BaseClip, RenderError> {
+    let usable: Vec<&ClipInfo> = typical
+        .iter()
+        .copied()
+        .filter(|c| {
+            c.id != first.id
+                && c.size == first.size
+                && (c.fps - first.fps).abs() < 1e-6
+                && c.layouts.len() >= 2 * (opts.texture.min_run + BLEND_FRAMES)
+                && c.layouts.iter().all(|l| l.tracked)
+        })
         .collect();
-    let mut repaired = Vec::new();
-    for (t, frame) in frames.iter_mut().enumerate() {
-        if c.eye_z[t] <= EYES_CLOSING {
-            continue;
-        }
-        let Some(&r) = open.iter().min_by_key(|&&r| r.abs_diff(t)) else {
-            continue;
+    // The speaker sat a little differently in each recording (the head up to 20 px apart
+    // between clips, ~1 px within one): only clips where the head is where the first clip
+    // has it can be joined, so the nearest in mean placement are taken.
+    let where_ = |c: &ClipInfo| {
+        let n = c.boxes.len().max(1) as f32;
+        let m = c
+            .boxes
+            .iter()
+            .fold((0f32, 0f32), |a, b| (a.0 + b.cx, a.1 + b.cy));
+        let e = c.layouts.iter().fold((0f32, 0f32), |a, l| {
+            (
+                a.0 + 0.5 * (l.eyes[0].0 + l.eyes[1].0),
+                a.1 + 0.5 * (l.eyes[0].1 + l.eyes[1].1),
+            )
+        });
+        [m.0 / n, m.1 / n, e.0 / n, e.1 / n]
+    };
+    let home = where_(first);
+    let apart = |c: &ClipInfo| {
+        let w = where_(c);
+        (w[0] - home[0]).hypot(w[1] - home[1]) + (w[2] - home[2]).hypot(w[3] - home[3])
+    };
+    let mut usable = usable;
+    usable.sort_by(|a, b| apart(a).total_cmp(&apart(b)).then(a.id.cmp(&b.id)));
+    let source_of = |c: &ClipInfo| {
+        clips
+            .iter()
+            .position(|x| x.id == c.id)
+            .map(|i| sources[i])
+            .ok_or_else(|| RenderError::BuildAssets(format!("clip {}'s files went missing", c.id)))
+    };
+    // A pool of the nearest, then among them the snippets that join best: each added one
+    // the closest (mean of its two best links, frame to frame) to those already chosen.
+    let pool: Vec<&ClipInfo> = std::iter::once(first)
+        .chain(
+            usable
+                .iter()
+                .copied()
+                .take(POOL_PER_SNIPPET * opts.snippets.saturating_sub(1)),
+        )
+        .collect();
+    let covered = covered_blocks(
+        pool.iter().flat_map(|c| c.boxes.iter()),
+        first.size,
+        &opts.geometry,
+    );
+    let sampled: Vec<Vec<Vec<f32>>> = pool
+        .par_iter()
+        .map(|c| {
+            let (video, _) = read_clip(source_of(c)?)?;
+            Ok(video
+                .frames
+                .iter()
+                .step_by(POOL_FRAME_STEP)
+                .map(|f| block_luma(f, &covered))
+                .collect())
+        })
+        .collect::<Result<_, RenderError>>()?;
+    let m = pool.len();
+    let link: Vec<f32> = (0..m * m)
+        .into_par_iter()
+        .map(|ab| {
+            let (a, b) = (ab / m, ab % m);
+            if a == b {
+                return 0.0;
+            }
+            sampled[a]
+                .iter()
+                .flat_map(|x| sampled[b].iter().map(move |y| feature_distance(x, y)))
+                .fold(f32::INFINITY, f32::min)
+        })
+        .collect();
+    // Start from the most central clip (least sum of its three best links): one that many
+    // others join.
+    let central = (0..m)
+        .min_by(|&a, &b| {
+            let s = |c: usize| {
+                let mut l: Vec<f32> = (0..m)
+                    .filter(|&o| o != c)
+                    .map(|o| link[c * m + o].min(link[o * m + c]))
+                    .collect();
+                l.sort_by(f32::total_cmp);
+                l.iter().take(3).sum::<f32>()
+            };
+            s(a).total_cmp(&s(b)).then(a.cmp(&b))
+        })
+        .unwrap_or(0);
+    let mut picked = vec![central];
+    while picked.len() < opts.snippets.min(m) {
+        let score = |c: usize| {
+            let mut l: Vec<f32> = picked
+                .iter()
+                .map(|&p| link[c * m + p].min(link[p * m + c]))
+                .collect();
+            l.sort_by(f32::total_cmp);
+            l.iter().take(2).sum::<f32>() / l.len().min(2) as f32
         };
-        let placement = eye_placement(&c.layouts[t].eyes, c.scale, c.boxes[t].angle);
-        let patch = crate::poisson::to_f32(&c.eye_patches[r]);
-        if clone_patch(frame, &cloner, &patch, &placement, Guidance::Source).is_ok() {
-            repaired.push(t);
-        }
+        let Some(next) = (0..m)
+            .filter(|c| !picked.contains(c))
+            .min_by(|&a, &b| score(a).total_cmp(&score(b)).then(a.cmp(&b)))
+        else {
+            break;
+        };
+        picked.push(next);
     }
-    let mut enc = H264Encoder::new(c.size.0, c.size.1, c.fps, &opts.base_h264)?;
-    let mut units = Vec::with_capacity(frames.len());
+    let chosen: Vec<&ClipInfo> = picked.iter().map(|&i| pool[i]).collect();
+    let mut frames: Vec<RgbImage> = Vec::new();
+    let mut placements = Vec::new();
+    let mut segments = Vec::new();
+    let mut ids = Vec::new();
+    for c in &chosen {
+        let (video, _) = read_clip(source_of(c)?)?;
+        if video.frames.len() != c.boxes.len() {
+            return Err(RenderError::BuildAssets(format!(
+                "clip {} decodes to {} frames, {} tracked",
+                c.id,
+                video.frames.len(),
+                c.boxes.len()
+            )));
+        }
+        let start = frames.len() as u32;
+        frames.extend(video.frames);
+        segments.push((start, frames.len() as u32));
+        ids.push(c.id.clone());
+        placements.extend(c.boxes.iter().zip(&c.layouts).map(|(b, l)| BaseFrame {
+            mouth: *b,
+            eyes: l.eyes,
+        }));
+    }
+    let features: Vec<Vec<f32>> = frames.par_iter().map(|f| block_luma(f, &covered)).collect();
+    let n = frames.len();
+    let dist: Vec<f32> = (0..n)
+        .into_par_iter()
+        .flat_map_iter(|i| {
+            let f = &features;
+            (0..n).map(move |j| feature_distance(&f[i], &f[j]))
+        })
+        .collect();
+    let jumps = choose_jumps(&dist, n, &segments, &opts.texture);
+    let (w, h) = first.size;
+    let mut enc = H264Encoder::new(w, h, first.fps, &opts.base_h264)?;
+    let mut units = Vec::with_capacity(n);
     for f in &frames {
         let e = enc.encode(f)?;
         if e.data.is_empty() {
@@ -389,24 +531,89 @@ fn make_base(clip: &FaceClip, c: &ClipInfo, opts: &BuildOptions) -> Result<BaseC
         units.push(e.data);
     }
     Ok(BaseClip {
-        id: c.id.clone(),
-        width: c.size.0,
-        height: c.size.1,
-        fps: c.fps,
-        scale: c.scale,
-        eye_half_distance: c.eye_half,
+        id: chosen[0].id.clone(),
+        width: w,
+        height: h,
+        fps: first.fps,
+        scale: first.scale,
+        eye_half_distance: first.eye_half,
         access_units: units,
-        frames: c
-            .boxes
-            .iter()
-            .zip(&c.layouts)
-            .map(|(b, l)| BaseFrame {
-                mouth: *b,
-                eyes: l.eyes,
-            })
-            .collect(),
-        repaired,
+        frames: placements,
+        repaired: Vec::new(),
+        segments,
+        segment_ids: ids,
+        jumps,
+        blinks_kept: true,
     })
+}
+
+/// Candidate clips looked at per snippet wanted.
+const POOL_PER_SNIPPET: usize = 4;
+/// Every how many frames the candidates are compared when choosing the snippets.
+const POOL_FRAME_STEP: usize = 3;
+
+/// Which blocks of a frame the distances leave out.
+struct Covered {
+    blocks: (usize, usize),
+    covered: Vec<bool>,
+}
+
+/// The blocks of [`DISTANCE_DOWNSCALE`]² pixels any of these mouth boxes' mouth or chin layer
+/// may cover (the synthesised mouth and the jaw go there, so how they looked in the snippet
+/// does not matter), on a frame of `size`.
+fn covered_blocks<'a>(
+    boxes: impl Iterator<Item = &'a MouthBox>,
+    size: (u32, u32),
+    g: &Geometry,
+) -> Covered {
+    let k = DISTANCE_DOWNSCALE;
+    let (bw, bh) = (size.0 as usize / k, size.1 as usize / k);
+    let mut covered = vec![false; bw * bh];
+    for m in boxes {
+        let half_w = 0.5 * g.mouth_size.0.max(g.jaw_size.0) as f32 * m.scale;
+        let top = m.cy - 0.5 * g.mouth_size.1 as f32 * m.scale;
+        let bottom = m.cy + (g.jaw_offset + 0.5 * g.jaw_size.1 as f32) * m.scale;
+        let x0 = ((m.cx - half_w) / k as f32).floor().max(0.0) as usize;
+        let x1 = (((m.cx + half_w) / k as f32).ceil().max(0.0) as usize).min(bw);
+        let y0 = (top / k as f32).floor().max(0.0) as usize;
+        let y1 = ((bottom / k as f32).ceil().max(0.0) as usize).min(bh);
+        for y in y0..y1 {
+            for x in x0..x1 {
+                covered[y * bw + x] = true;
+            }
+        }
+    }
+    Covered {
+        blocks: (bw, bh),
+        covered,
+    }
+}
+
+/// A frame's luma averaged over blocks of [`DISTANCE_DOWNSCALE`]², the covered ones left out.
+fn block_luma(f: &RgbImage, c: &Covered) -> Vec<f32> {
+    let k = DISTANCE_DOWNSCALE;
+    let (bw, bh) = c.blocks;
+    let mut out = Vec::with_capacity(bw * bh);
+    if (f.width() as usize) < bw * k || (f.height() as usize) < bh * k {
+        return out;
+    }
+    for by in 0..bh {
+        for bx in 0..bw {
+            if c.covered[by * bw + bx] {
+                continue;
+            }
+            let mut s = 0f32;
+            for y in by * k..(by + 1) * k {
+                for x in bx * k..(bx + 1) * k {
+                    let p = f.get_pixel(x as u32, y as u32).0;
+                    s +=
+                        0.299 * f32::from(p[0]) + 0.587 * f32::from(p[1]) + 0.114 * f32::from(p[2]);
+                }
+            }
+            out.push(s / (k * k) as f32);
+        }
+    }
+    out
 }
 
 fn choose_blink(clips: &[&ClipInfo]) -> Blink {

@@ -1,13 +1,13 @@
 //! The face assets of the 4-layer compositor (paper §IV-D2) and how they are found
 //! automatically in the GRID training videos.
 //!
-//! * **Base face**: one whole clip (3 s at 25 fps) with all frames tracked, little
-//!   speech activity and smooth, small head motion, played back and forth. The speaker
-//!   blinks often (almost every GRID clip has two or three blinks and narrows the eyes
-//!   while speaking), so instead of looking for a blink-free clip the base clip's
-//!   blink frames are *repaired*: the eye region of the nearest open-eye frame of the
-//!   same clip is Poisson-cloned over them. Stored as an H.264 stream at high quality
-//!   (≈0.3 MB) with the tracker's mouth box and eye positions per frame.
+//! * **Base face**: a video texture ([`crate::texture`]): several whole clips of the
+//!   speaker (3 s at 25 fps each, every frame tracked) and the jumps between their frames
+//!   where they are close outside the mouth, walked forwards and joined across the jumps, so
+//!   head, body and blinks move as in the recording. The snippets keep their own blinks.
+//!   Stored as one H.264 stream at high quality with the tracker's mouth box and eye
+//!   positions per frame. (Faces of format 1 have one clip, played back and forth, its blink
+//!   frames *repaired* with the eye region of the nearest open-eye frame, and inserted blinks.)
 //! * **Eye blink**: the cleanest blink found in the analysed clips — the eye region's
 //!   brightness (closed lids are brighter than the dark iris and lashes) rises sharply
 //!   from a steady open-eye baseline and returns to it — stored as eye-region patches
@@ -34,6 +34,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::RenderError;
 use crate::h264::decode_access_units;
+use crate::texture::Jump;
 use crate::warp::rgb_bytes_to_f32;
 use crate::yuv::I420;
 
@@ -47,8 +48,9 @@ pub use geometry::{ellipse_mask_for, eye_placement, grid_origin_for, jaw_placeme
 /// The kind tag of face files in their checksummed header.
 pub const FACE_KIND: &str = "face";
 
-/// Version of the asset format; [`FaceAssets::validate`] rejects others.
-pub const ASSETS_VERSION: u32 = 1;
+/// Version of the asset format; [`FaceAssets::validate`] rejects others (format 1 is read
+/// and converted by [`FaceAssets::from_bytes`]).
+pub const ASSETS_VERSION: u32 = 2;
 
 /// An 8-bit RGB image stored as raw bytes.
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq, Eq)]
@@ -156,6 +158,67 @@ pub struct BaseClip {
     pub frames: Vec<BaseFrame>,
     /// Frames whose eye region was repaired (blinks of the source clip removed).
     pub repaired: Vec<usize>,
+    /// The snippets, `[start, end)` frame ranges in order, each a whole source clip.
+    pub segments: Vec<(u32, u32)>,
+    /// Corpus id of each snippet.
+    pub segment_ids: Vec<String>,
+    /// The texture's transitions ([`crate::texture::choose_jumps`]); empty: the clip is
+    /// played back and forth.
+    pub jumps: Vec<Jump>,
+    /// Whether the snippets keep their own blinks (then none are inserted).
+    pub blinks_kept: bool,
+}
+
+/// [`BaseClip`] of face format 1: one clip, no texture.
+#[derive(Serialize, Deserialize)]
+struct BaseClipV1 {
+    id: String,
+    width: u32,
+    height: u32,
+    fps: f64,
+    scale: f32,
+    eye_half_distance: f32,
+    access_units: Vec<Vec<u8>>,
+    frames: Vec<BaseFrame>,
+    repaired: Vec<usize>,
+}
+
+/// [`FaceAssets`] of face format 1.
+#[derive(Serialize, Deserialize)]
+struct FaceAssetsV1 {
+    version: u32,
+    geometry: Geometry,
+    base: BaseClipV1,
+    blink: Blink,
+    jaws: Vec<Jaw>,
+}
+
+impl From<FaceAssetsV1> for FaceAssets {
+    fn from(a: FaceAssetsV1) -> Self {
+        let b = a.base;
+        let n = b.frames.len() as u32;
+        Self {
+            version: ASSETS_VERSION,
+            geometry: a.geometry,
+            base: BaseClip {
+                segments: vec![(0, n)],
+                segment_ids: vec![b.id.clone()],
+                jumps: Vec::new(),
+                blinks_kept: false,
+                id: b.id,
+                width: b.width,
+                height: b.height,
+                fps: b.fps,
+                scale: b.scale,
+                eye_half_distance: b.eye_half_distance,
+                access_units: b.access_units,
+                frames: b.frames,
+                repaired: b.repaired,
+            },
+            blink: a.blink,
+            jaws: a.jaws,
+        }
+    }
 }
 
 /// The eye-blink sequence.
@@ -235,6 +298,20 @@ impl FaceAssets {
                 b.access_units.len()
             ));
         }
+        let n = b.frames.len() as u32;
+        let contiguous = b.segments.first().is_some_and(|s| s.0 == 0)
+            && b.segments.last().is_some_and(|s| s.1 == n)
+            && b.segments.iter().all(|s| s.0 < s.1)
+            && b.segments.windows(2).all(|w| w[0].1 == w[1].0);
+        if !contiguous || b.segment_ids.len() != b.segments.len() {
+            return bad("base snippets do not cover the frames in order".into());
+        }
+        if b.jumps
+            .iter()
+            .any(|j| j.from >= n || j.to >= n || !j.cost.is_finite())
+        {
+            return bad("base jump outside the frames".into());
+        }
         if b.width == 0 || b.height == 0 || b.width > 4096 || b.height > 4096 {
             return bad(format!("base size {}x{}", b.width, b.height));
         }
@@ -303,8 +380,13 @@ impl FaceAssets {
                 origin.display()
             )));
         }
-        let a: Self = blob::decode(FACE_KIND, bytes, origin)
-            .map_err(|e| RenderError::Assets(e.to_string()))?;
+        let a: Self = match blob::version_in(bytes) {
+            Some(1) => blob::decode_version::<FaceAssetsV1>(FACE_KIND, 1, bytes, origin)
+                .map_err(|e| RenderError::Assets(e.to_string()))?
+                .into(),
+            _ => blob::decode(FACE_KIND, bytes, origin)
+                .map_err(|e| RenderError::Assets(e.to_string()))?,
+        };
         a.validate()?;
         Ok(a)
     }
