@@ -233,6 +233,25 @@ const DETAIL_HYSTERESIS: f32 = 1.5;
 /// Frames per batch: bounded memory, and enough work for every core.
 const BATCH: usize = 64;
 
+/// Output frames over which a render's start in the base face's walk is spread (ten minutes
+/// at 25 fps).
+const WALK_STARTS: u64 = 25 * 600;
+
+/// The output frame of the base face's walk a render starts at: a hash of the soundtrack's
+/// frame energies, so the same speech renders the same way every time while other speech
+/// starts at another moment of the speaker's video (a recording of another sentence is
+/// another moment of the speaker, not the same head motion again).
+#[must_use]
+pub fn walk_start(energies: &[f32]) -> usize {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for e in energies {
+        for b in e.to_bits().to_le_bytes() {
+            h = (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    (mouthsync_hmm::rng::SplitMix64::new(h).next_u64() % WALK_STARTS) as usize
+}
+
 impl AnimateOptions {
     /// The compositor of `face` with these options: built once (it decodes the base clip and
     /// factorises the Poisson systems) and shared by every render.
@@ -506,6 +525,7 @@ pub fn render_track(
         )));
     }
     let mut prev_opening: Option<f32> = None;
+    let k0 = walk_start(energies);
     let detail_bank = synth.fine_detail();
     let mut detail_choice: Option<usize> = None;
     // Encoding runs on a thread of its own, a batch behind the mouths and compositing (which
@@ -584,7 +604,7 @@ pub fn render_track(
                             _ => None,
                         };
                         let (f, _) = comp
-                            .composite(k, &mouths[i], opening, energies[k], fine)
+                            .composite(k0 + k, &mouths[i], opening, energies[k], fine)
                             .map_err(render_err)?;
                         Ok(f)
                     })

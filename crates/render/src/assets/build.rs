@@ -131,7 +131,13 @@ pub fn build_assets(clips: &[FaceClip], opts: &BuildOptions) -> Result<FaceAsset
         .ok_or_else(|| RenderError::BuildAssets("no clip is usable as base face".into()))?;
     let base = make_texture(&sources, &clips, base_clip, &typical, opts)?;
     let blink = choose_blink(&typical);
-    let jaws = choose_jaws(&typical, base_clip, &g, opts.jaws);
+    // The jaws must blend into the chins of every snippet of the texture.
+    let chins: Vec<RgbImage> = clips
+        .iter()
+        .filter(|c| base.segment_ids.contains(&c.id))
+        .flat_map(|c| c.jaw_patches.iter().cloned())
+        .collect();
+    let jaws = choose_jaws(&typical, &mean_patch(&chins), &g, opts.jaws);
     if jaws.is_empty() {
         return Err(RenderError::BuildAssets(
             "no steady frames for jaw patches".into(),
@@ -643,7 +649,7 @@ fn choose_blink(clips: &[&ClipInfo]) -> Blink {
     }
 }
 
-/// Per-pixel mean of the base clip's own jaw patches: what a jaw must blend into.
+/// Per-pixel mean of the base's own jaw patches: what a jaw must blend into.
 fn mean_patch(patches: &[RgbImage]) -> Vec<f32> {
     let Some(first) = patches.first() else {
         return Vec::new();
@@ -698,8 +704,7 @@ fn boundary_mismatch(patch: &RgbImage, reference: &[f32], ring: &[usize]) -> f32
     (total / 3.0).sqrt()
 }
 
-fn choose_jaws(clips: &[&ClipInfo], base: &ClipInfo, g: &Geometry, count: usize) -> Vec<Jaw> {
-    let reference = mean_patch(&base.jaw_patches);
+fn choose_jaws(clips: &[&ClipInfo], reference: &[f32], g: &Geometry, count: usize) -> Vec<Jaw> {
     let ring = jaw_ring(g);
     // Candidates: tracked frames of a steady head (no motion blur, no interpolation).
     struct Cand {
@@ -726,7 +731,7 @@ fn choose_jaws(clips: &[&ClipInfo], base: &ClipInfo, g: &Geometry, count: usize)
                     frame: t,
                     opening: c.opening[t],
                     motion,
-                    mismatch: boundary_mismatch(&c.jaw_patches[t], &reference, &ring),
+                    mismatch: boundary_mismatch(&c.jaw_patches[t], reference, &ring),
                 });
             }
         }
