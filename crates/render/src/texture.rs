@@ -297,19 +297,7 @@ impl TexturePath {
     /// A seeded choice among `options`, the cheaper likelier (weights 1/(1 + cost/cheapest)),
     /// leaving out the recent jumps and the way back while something else is left.
     fn pick(&mut self, options: &[Jump]) -> Option<Jump> {
-        let back = self.recent[0].and_then(|j| segment_of(&self.segments, j.from as usize));
-        let fresh: Vec<Jump> = options
-            .iter()
-            .copied()
-            .filter(|j| {
-                !self
-                    .recent
-                    .iter()
-                    .flatten()
-                    .any(|r| r.from == j.from && r.to == j.to)
-                    && segment_of(&self.segments, j.to as usize) != back
-            })
-            .collect();
+        let fresh = self.fresh(options);
         let options = if fresh.is_empty() { options } else { &fresh };
         let cheapest = options
             .iter()
@@ -330,6 +318,23 @@ impl TexturePath {
         options.last().copied()
     }
 
+    /// `options` without the recent jumps and the way back to the snippet just left.
+    fn fresh(&self, options: &[Jump]) -> Vec<Jump> {
+        let back = self.recent[0].and_then(|j| segment_of(&self.segments, j.from as usize));
+        options
+            .iter()
+            .copied()
+            .filter(|j| {
+                !self
+                    .recent
+                    .iter()
+                    .flatten()
+                    .any(|r| r.from == j.from && r.to == j.to)
+                    && segment_of(&self.segments, j.to as usize) != back
+            })
+            .collect()
+    }
+
     /// Where to leave the current snippet at the latest: a seeded choice among its exits once
     /// the run is long enough (from `current` on if no exit is that late).
     fn forced_exit(&mut self) -> Option<Jump> {
@@ -346,6 +351,10 @@ impl TexturePath {
         let mut options = exits_from(earliest);
         if options.is_empty() {
             options = exits_from(self.current);
+        }
+        let fresh = self.fresh(&options);
+        if !fresh.is_empty() {
+            options = fresh;
         }
         // The later half of them: runs as long as the snippet allows (hazard jumps shorten
         // some).

@@ -516,14 +516,100 @@ fn make_texture(
     }
     let features: Vec<Vec<f32>> = frames.par_iter().map(|f| block_luma(f, &covered)).collect();
     let n = frames.len();
+    // Frames whose head is further apart than this are never joined, however alike they look.
+    let centre = |p: &BaseFrame| {
+        (
+            0.5 * (p.eyes[0].0 + p.eyes[1].0),
+            0.5 * (p.eyes[0].1 + p.eyes[1].1),
+        )
+    };
+    let shift = |a: &BaseFrame, b: &BaseFrame| {
+        let (ea, eb) = (centre(a), centre(b));
+        (a.mouth.cx - b.mouth.cx)
+            .hypot(a.mouth.cy - b.mouth.cy)
+            .max((ea.0 - eb.0).hypot(ea.1 - eb.1))
+    };
     let dist: Vec<f32> = (0..n)
         .into_par_iter()
         .flat_map_iter(|i| {
-            let f = &features;
-            (0..n).map(move |j| feature_distance(&f[i], &f[j]))
+            let (f, p) = (&features, &placements);
+            (0..n).map(move |j| {
+                if shift(&p[i], &p[j]) > MAX_JUMP_SHIFT {
+                    f32::INFINITY
+                } else {
+                    feature_distance(&f[i], &f[j])
+                }
+            })
         })
         .collect();
-    let jumps = choose_jumps(&dist, n, &segments, &opts.texture);
+    // Snippets the walk could not go round through are left out (it would never reach them,
+    // or never leave them), and the jumps chosen again without them.
+    let mut keep: Vec<usize> = (0..segments.len()).collect();
+    let (segments, jumps, frame_map) = loop {
+        let mut segs = Vec::new();
+        let mut map = Vec::new();
+        for &k in &keep {
+            let (s, e) = segments[k];
+            let start = map.len() as u32;
+            map.extend(s as usize..e as usize);
+            segs.push((start, map.len() as u32));
+        }
+        let m = map.len();
+        let sub: Vec<f32> = (0..m * m)
+            .map(|ij| dist[map[ij / m] * n + map[ij % m]])
+            .collect();
+        let jumps = choose_jumps(&sub, m, &segs, &opts.texture);
+        // The snippets the walk can go round: the largest set each reachable from every other.
+        let seg_of = |f: u32| segs.iter().position(|&(s, e)| f >= s && f < e);
+        let reach = |a: usize| {
+            let mut seen = vec![false; segs.len()];
+            let mut todo = vec![a];
+            seen[a] = true;
+            while let Some(x) = todo.pop() {
+                let (s, e) = segs[x];
+                for j in jumps.iter().filter(|j| j.from >= s && j.from < e) {
+                    if let Some(y) = seg_of(j.to) {
+                        if !seen[y] {
+                            seen[y] = true;
+                            todo.push(y);
+                        }
+                    }
+                }
+            }
+            seen
+        };
+        let reaches: Vec<Vec<bool>> = (0..segs.len()).map(reach).collect();
+        let round = |a: usize| {
+            (0..segs.len())
+                .filter(|&b| reaches[a][b] && reaches[b][a])
+                .count()
+        };
+        let hub = (0..segs.len())
+            .max_by_key(|&a| (round(a), usize::MAX - a))
+            .unwrap_or(0);
+        let joined: Vec<bool> = (0..segs.len())
+            .map(|a| reaches[hub][a] && reaches[a][hub] && !jumps.is_empty())
+            .collect();
+        if keep.len() <= 1 || joined.iter().all(|&j| j) {
+            break (segs, jumps, map);
+        }
+        keep = keep
+            .iter()
+            .zip(&joined)
+            .filter(|(_, &j)| j)
+            .map(|(&k, _)| k)
+            .collect();
+        if keep.is_empty() {
+            keep = vec![0];
+        }
+    };
+    let frames: Vec<RgbImage> = {
+        let mut all: Vec<Option<RgbImage>> = frames.into_iter().map(Some).collect();
+        frame_map.iter().filter_map(|&f| all[f].take()).collect()
+    };
+    let placements: Vec<BaseFrame> = frame_map.iter().map(|&f| placements[f]).collect();
+    let ids: Vec<String> = keep.iter().map(|&k| ids[k].clone()).collect();
+    let n = frames.len();
     let (w, h) = first.size;
     let mut enc = H264Encoder::new(w, h, first.fps, &opts.base_h264)?;
     let mut units = Vec::with_capacity(n);
@@ -537,7 +623,7 @@ fn make_texture(
         units.push(e.data);
     }
     Ok(BaseClip {
-        id: chosen[0].id.clone(),
+        id: ids[0].clone(),
         width: w,
         height: h,
         fps: first.fps,
@@ -552,6 +638,10 @@ fn make_texture(
         blinks_kept: true,
     })
 }
+
+/// Largest move of the mouth box or the eyes' midpoint across a jump, pixels: about twice the
+/// largest step between consecutive recorded frames (0.4–1.1 px in the s1 clips measured).
+const MAX_JUMP_SHIFT: f32 = 2.0;
 
 /// Candidate clips looked at per snippet wanted.
 const POOL_PER_SNIPPET: usize = 4;
