@@ -237,7 +237,7 @@ const BATCH: usize = 64;
 /// at 25 fps).
 const WALK_STARTS: u64 = 25 * 600;
 
-/// The output frame of the base face's walk a render starts at: a hash of the soundtrack's
+/// The output frame of the base face's walk (a video texture) a render starts at: a hash of the soundtrack's
 /// frame energies, so the same speech renders the same way every time while other speech
 /// starts at another moment of the speaker's video (a recording of another sentence is
 /// another moment of the speaker, not the same head motion again).
@@ -525,7 +525,12 @@ pub fn render_track(
         )));
     }
     let mut prev_opening: Option<f32> = None;
-    let k0 = walk_start(energies);
+    // A face of one clip played back and forth starts every render at its first frame.
+    let k0 = if comp.has_texture() {
+        walk_start(energies)
+    } else {
+        0
+    };
     let detail_bank = synth.fine_detail();
     let mut detail_choice: Option<usize> = None;
     // Encoding runs on a thread of its own, a batch behind the mouths and compositing (which

@@ -1,7 +1,8 @@
 //! Frame-level statistics of rendered clips beside the recordings they stand for, per region
 //! (`mouthsync_render::framestats`): head motion, frame-to-frame change, sharpness, tone and
 //! grain. Each line of the pairs file is `RENDERED.mp4 RECORDING.mp4`; the table gives the
-//! means over the pairs, recording and rendered side by side.
+//! means over the pairs, recording and rendered side by side, and the lip sync: the Pearson r
+//! of the rendered mouth's opening with the recording's (tracked crops, frame by frame).
 //!
 //! ```sh
 //! jq -r '.clips[] | select(.condition=="ori") | "study/clips/\(.name).mp4 CORPUS/video/\(.utterance).mp4"' \
@@ -12,10 +13,12 @@
 use std::path::Path;
 
 use mouthsync_render::framestats::{clip_stats, ClipStats, Region, Regions};
+use mouthsync_render::mouth_opening;
 use mouthsync_video::{decode_mp4, MouthTracker};
 use rayon::prelude::*;
 
-fn stats_of(path: &Path) -> Result<ClipStats, String> {
+/// A clip's statistics and its mouth opening per frame.
+fn stats_of(path: &Path) -> Result<(ClipStats, Vec<f32>), String> {
     let video = decode_mp4(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let track = MouthTracker::default()
         .track(&video.frames)
@@ -27,7 +30,28 @@ fn stats_of(path: &Path) -> Result<ClipStats, String> {
         (video.width, video.height),
     )
     .ok_or_else(|| format!("{}: no frames", path.display()))?;
-    clip_stats(&video.frames, &regions).ok_or_else(|| format!("{}: too short", path.display()))
+    let openings = track.crops.iter().map(mouth_opening).collect();
+    clip_stats(&video.frames, &regions)
+        .map(|s| (s, openings))
+        .ok_or_else(|| format!("{}: too short", path.display()))
+}
+
+fn pearson(a: &[f32], b: &[f32]) -> f64 {
+    let n = a.len().min(b.len());
+    if n < 2 {
+        return f64::NAN;
+    }
+    let (a, b) = (&a[..n], &b[..n]);
+    let mean = |v: &[f32]| v.iter().map(|&x| f64::from(x)).sum::<f64>() / n as f64;
+    let (ma, mb) = (mean(a), mean(b));
+    let (mut sab, mut saa, mut sbb) = (0f64, 0f64, 0f64);
+    for (&x, &y) in a.iter().zip(b) {
+        let (dx, dy) = (f64::from(x) - ma, f64::from(y) - mb);
+        sab += dx * dy;
+        saa += dx * dx;
+        sbb += dy * dy;
+    }
+    sab / (saa * sbb).sqrt()
 }
 
 /// The measures printed, each a function of a clip's statistics.
@@ -96,10 +120,12 @@ fn main() -> Result<(), String> {
             }
         })
         .collect::<Result<_, _>>()?;
-    let measured: Vec<(ClipStats, ClipStats)> = lines
+    let both: Vec<((ClipStats, Vec<f32>), (ClipStats, Vec<f32>))> = lines
         .par_iter()
         .map(|(a, b)| Ok((stats_of(Path::new(a))?, stats_of(Path::new(b))?)))
         .collect::<Result<_, String>>()?;
+    let rs: Vec<f64> = both.iter().map(|(x, r)| pearson(&x.1, &r.1)).collect();
+    let measured: Vec<(ClipStats, ClipStats)> = both.into_iter().map(|(x, r)| (x.0, r.0)).collect();
     let n = measured.len() as f64;
     println!(
         "{} pairs (means over clips; ratio rendered / recording)\n",
@@ -117,5 +143,14 @@ fn main() -> Result<(), String> {
         };
         println!("| {name} | {rec:.3} | {ren:.3} | {ratio:.2} |");
     }
+    let mean_r = rs.iter().sum::<f64>() / rs.len() as f64;
+    let sd = (rs.iter().map(|r| (r - mean_r).powi(2)).sum::<f64>()
+        / (rs.len() as f64 - 1.0).max(1.0))
+    .sqrt();
+    println!(
+        "\nmouth opening, rendered against recorded: mean r = {mean_r:.3} (± {:.3}, 95 % of the mean) over {} pairs",
+        1.96 * sd / (rs.len() as f64).sqrt(),
+        rs.len()
+    );
     Ok(())
 }

@@ -262,6 +262,12 @@ impl Compositor {
         self.geometry.mouth_size
     }
 
+    /// Whether the base face is a video texture (else one clip played back and forth).
+    #[must_use]
+    pub fn has_texture(&self) -> bool {
+        self.texture.is_some()
+    }
+
     /// Number of base frames.
     #[must_use]
     pub fn base_len(&self) -> usize {
