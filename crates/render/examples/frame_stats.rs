@@ -18,7 +18,10 @@ use mouthsync_video::{decode_mp4, MouthTracker};
 use rayon::prelude::*;
 
 /// A clip's statistics and its mouth opening per frame.
-fn stats_of(path: &Path) -> Result<(ClipStats, Vec<f32>), String> {
+type Measured = (ClipStats, Vec<f32>);
+
+/// The [`Measured`] of a video file.
+fn stats_of(path: &Path) -> Result<Measured, String> {
     let video = decode_mp4(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let track = MouthTracker::default()
         .track(&video.frames)
@@ -120,7 +123,7 @@ fn main() -> Result<(), String> {
             }
         })
         .collect::<Result<_, _>>()?;
-    let both: Vec<((ClipStats, Vec<f32>), (ClipStats, Vec<f32>))> = lines
+    let both: Vec<(Measured, Measured)> = lines
         .par_iter()
         .map(|(a, b)| Ok((stats_of(Path::new(a))?, stats_of(Path::new(b))?)))
         .collect::<Result<_, String>>()?;
