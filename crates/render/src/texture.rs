@@ -6,10 +6,10 @@
 //! [`choose_jumps`] finds the transitions once, when the face is built, from frame distances
 //! that leave the mouth out (the mouth is synthesised over it): a jump from frame `i` to
 //! frame `j` means `j` is shown where `i + 1` would have been, so its cost compares `i + 1`
-//! with `j` and their neighbours (Schödl's dynamics-preserving filter). [`TexturePath`] walks
-//! the snippets at run time: forwards, leaving a snippet by one of its jumps after a seeded
-//! random run, and at the latest at its best exit before its end; the two sides of each jump
-//! are cross-faded over [`BLEND_FRAMES`].
+//! with `j` and their neighbours (Schödl's dynamics-preserving filter); jumps go only to another
+//! snippet. [`TexturePath`] walks the snippets at run time: forwards, leaving a snippet by one
+//! of its jumps after a seeded random run, at the latest by the exit drawn on entering it; the
+//! two sides of each jump are cross-faded over [`BLEND_FRAMES`].
 
 use mouthsync_hmm::rng::SplitMix64;
 use serde::{Deserialize, Serialize};
@@ -33,7 +33,8 @@ pub const BLEND_FRAMES: usize = 6;
 pub struct TextureRules {
     /// Shortest run after a jump before the next (no jitter of jumps).
     pub min_run: usize,
-    /// Mean run before a jump is taken, when the snippet's end does not force one.
+    /// Mean run before a jump is taken, when the exit drawn on entering the snippet does not
+    /// come first.
     pub mean_run: usize,
     /// Jumps kept from one snippet to another (the best ones, their departures at least
     /// [`TextureRules::spread`] frames apart, so a snippet can be left from anywhere).
