@@ -234,6 +234,25 @@ const DETAIL_HYSTERESIS: f32 = 1.5;
 /// Frames per batch: bounded memory, and enough work for every core.
 const BATCH: usize = 64;
 
+/// Output frames over which a render's start in the base face's walk is spread (ten minutes
+/// at 25 fps).
+const WALK_STARTS: u64 = 25 * 600;
+
+/// The output frame of the base face's walk (a video texture) a render starts at: a hash of the soundtrack's
+/// frame energies, so the same speech renders the same way every time while other speech
+/// starts at another moment of the speaker's video (a recording of another sentence is
+/// another moment of the speaker, not the same head motion again).
+#[must_use]
+pub fn walk_start(energies: &[f32]) -> usize {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for e in energies {
+        for b in e.to_bits().to_le_bytes() {
+            h = (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    (mouthsync_hmm::rng::SplitMix64::new(h).next_u64() % WALK_STARTS) as usize
+}
+
 impl AnimateOptions {
     /// Checks what the flags set: a frame rate of 1 to 120.
     ///
@@ -311,6 +330,12 @@ pub fn render_track(
         )));
     }
     let mut prev_opening: Option<f32> = None;
+    // A face of one clip played back and forth starts every render at its first frame.
+    let k0 = if comp.has_texture() {
+        walk_start(energies)
+    } else {
+        0
+    };
     let detail_bank = synth.fine_detail();
     let mut detail_choice: Option<usize> = None;
     // Encoding runs on a thread of its own, a batch behind the mouths and compositing (which
@@ -389,7 +414,7 @@ pub fn render_track(
                             _ => None,
                         };
                         let (f, _) = comp
-                            .composite(k, &mouths[i], opening, energies[k], fine)
+                            .composite(k0 + k, &mouths[i], opening, energies[k], fine)
                             .map_err(render_err)?;
                         Ok(f)
                     })

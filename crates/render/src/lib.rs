@@ -37,6 +37,7 @@ mod container;
 pub mod detail;
 pub mod error;
 pub mod frames;
+pub mod framestats;
 pub mod gif;
 pub mod h264;
 pub mod mp4;
@@ -44,6 +45,7 @@ pub mod opening;
 pub mod output;
 pub mod poisson;
 pub mod quality;
+pub mod texture;
 pub mod warp;
 pub mod yuv;
 
