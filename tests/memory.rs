@@ -139,7 +139,7 @@ fn long_input_stays_under_the_memory_limit() {
     let mut report = Vec::new();
     for (verb, out, more) in runs
         .iter()
-        .filter(|r| ["cues", "tracks", "animate"].contains(&r.0))
+        .filter(|r| ["cues", "tracks", "invert", "animate"].contains(&r.0))
     {
         let shorter = peaks[verb];
         let mut cmd = Command::new(bin);

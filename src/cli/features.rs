@@ -1,9 +1,12 @@
 //! `mouthsync features`: audio → HTK MFCC_0_D_A at 100 Hz as CSV.
 
+use crate::cli::output::write_csv_blocks;
 use crate::cli::{warn_all, write_csv};
 use anyhow::Result;
 use clap::Args;
-use mouthsync::prepare;
+use mouthsync::lipsync::LONG_INPUT_FRAMES;
+use mouthsync::speaker::{SpeakerNorm, WarpChoice};
+use mouthsync_audio::{MfccConfig, SpooledAudio};
 use mouthsync_files::note;
 use std::path::PathBuf;
 
@@ -17,15 +20,31 @@ pub struct FeaturesArgs {
     pub output: PathBuf,
 }
 
-/// `mouthsync features`.
+/// `mouthsync features`: the file decoded to a spool; past a minute the features are made
+/// and written a span at a time (the same values: `SpeakerNorm::span_features` without
+/// normalisation), so memory does not grow with the length.
 pub fn run(args: &FeaturesArgs) -> Result<()> {
-    let (feats, warnings) = prepare::audio_features_warning(&args.audio)?;
-    warn_all(&warnings);
-    write_csv(&args.output, &feats.data, feats.dim)?;
-    note!(
-        "{} frames written to {}",
-        feats.n_frames,
-        args.output.display()
-    );
+    let audio = SpooledAudio::decode(&args.audio)?;
+    warn_all(&audio.warnings);
+    let n_frames = MfccConfig::default().num_frames(audio.len());
+    if n_frames <= LONG_INPUT_FRAMES {
+        let samples = audio.read(0, audio.len())?;
+        let feats = mouthsync_audio::mfcc_0_d_a(&samples, &Default::default())?;
+        write_csv(&args.output, &feats.data, feats.dim)?;
+    } else {
+        let feats = SpeakerNorm::none().span_features(&audio, WarpChoice::Off)?;
+        write_csv_blocks(
+            &args.output,
+            mouthsync_data::AUDIO_DIM,
+            feats.n_frames(),
+            |a, b| {
+                feats
+                    .span(a, b)
+                    .map(|f| f.data)
+                    .map_err(std::io::Error::other)
+            },
+        )?;
+    }
+    note!("{n_frames} frames written to {}", args.output.display());
     Ok(())
 }
