@@ -1,5 +1,5 @@
 //! Adds what model formats 5 to 7 added to model files trained before `train` computed it, as
-//! `train` does. Always the mouth-opening read-out fitted on the file's own candidates (format
+//! `train` does, and writes them in the current format (8: the analysis part first). Always the mouth-opening read-out fitted on the file's own candidates (format
 //! 6) and the candidates' eigenlip coefficients (format 7); with `--store`, from the same store and training split, the liveliness post-filter's
 //! statistics
 //! ([`mouthsync::trajectory::GlobalVariance`]: the real visual parameters of the training

@@ -68,11 +68,6 @@ const END_SLACK_SECS: f64 = 0.1;
 
 /// Computes the MFCC_0_D_A features of an audio file.
 pub fn audio_features(path: &Path) -> Result<AudioEntry> {
-    Ok(audio_features_warning(path)?.0)
-}
-
-/// [`audio_features`], with the decoder's warnings (see `mouthsync_audio::Audio::warnings`).
-pub fn audio_features_warning(path: &Path) -> Result<(AudioEntry, Vec<String>)> {
     let audio = mouthsync_audio::load_16k(path)?;
     let mfcc = mouthsync_audio::mfcc_0_d_a(&audio.samples, &Default::default())?;
     let n_frames = mfcc.n_frames();
@@ -83,7 +78,7 @@ pub fn audio_features_warning(path: &Path) -> Result<(AudioEntry, Vec<String>)> 
         data,
         duration: audio.duration_secs(),
     };
-    Ok((entry, audio.warnings))
+    Ok(entry)
 }
 
 /// Tracks the mouth through a video file.
