@@ -76,10 +76,11 @@ fn passes_over_other_voices_recognise_each_chunk_and_keep_the_cues() {
     let rules = ShapeRules::default();
     let (a, b) = (whole.shapes(&rules), passes.shapes(&rules));
     let same = a.iter().zip(&b).filter(|(x, y)| x == y).count() as f64 / a.len() as f64;
-    // Each chunk's own cepstral mean and adaptation move a few phones, and the seams more:
-    // 0.929 measured.
+    // Each chunk's own cepstral mean and adaptation move a few phones, and the seams more;
+    // each phone's jaw makes the shapes follow them: 0.903 measured (0.929 on the estimate
+    // alone).
     eprintln!("shapes agree on {same:.3} of the frames");
-    assert!(same > 0.91, "shapes agree on {same:.3} of the frames");
+    assert!(same > 0.88, "shapes agree on {same:.3} of the frames");
     let set = ShapeSet::default();
     assert!(!passes.cues(&rules, &set).is_empty());
 }

@@ -57,3 +57,61 @@ fn an_unheard_voice_closes_its_lips_and_its_text_is_used() {
         .unwrap();
     assert!(!text_used(&wrong), "another sentence's text was used");
 }
+
+/// The same voice's ten sentences without text: with each recognised phone's jaw weighed in,
+/// the cues' openness follows the phones' (mean r 0.821, documented in docs/results.md, "A
+/// known phone's jaw") far better than on the estimate alone (0.755), which is s1's
+/// audio-to-visual map applied to another voice. On s1's own voice the estimate is trusted and
+/// the labels carry no jaw.
+#[test]
+fn an_unheard_voice_opens_as_its_vowels_are_high_or_low() {
+    let dir = common::shared().join("corpus/timit-dev");
+    let sentences: Vec<_> = find_sentences(&dir)
+        .unwrap()
+        .into_iter()
+        .filter(|s| s.speaker == "dr3-falk0")
+        .collect();
+    assert_eq!(sentences.len(), 10);
+    let ls = LipSync::bundled().unwrap();
+    let set = ShapeSet::default();
+    let with_jaw = ShapeRules::default();
+    let estimate_only = ShapeRules {
+        phone_jaw: 0.0,
+        ..with_jaw
+    };
+    let (mut r_jaw, mut r_estimate) = (0.0, 0.0);
+    for s in &sentences {
+        let samples = mouthsync_audio::load_16k(&s.audio).unwrap().samples;
+        let a = ls.analyse(&samples, &Constraint::None).unwrap();
+        assert!(a
+            .frames
+            .iter()
+            .any(|f| f.evidence.label.is_some_and(|l| l.jaw.is_some())));
+        let r = |rules: &ShapeRules| {
+            score_analysis(s, &a, &a.cues(rules, &set), set.rest(), false).r / 10.0
+        };
+        r_jaw += r(&with_jaw);
+        r_estimate += r(&estimate_only);
+    }
+    assert!(r_jaw >= 0.80, "mean r {r_jaw:.3} with the phones' jaw");
+    assert!(
+        r_jaw >= r_estimate + 0.04,
+        "mean r {r_jaw:.3} with the jaw, {r_estimate:.3} on the estimate alone"
+    );
+
+    let own = common::shared().join("corpus/grid-s1");
+    let id = "bbaf2n";
+    let samples = mouthsync_audio::load_16k(&own.join(format!("audio/{id}.flac")))
+        .unwrap()
+        .samples;
+    let a = ls
+        .analyse(
+            &samples,
+            &Constraint::Dialog("bin blue at f two now".into()),
+        )
+        .unwrap();
+    assert!(a.warnings.is_empty(), "{:?}", a.warnings);
+    let labels: Vec<_> = a.frames.iter().filter_map(|f| f.evidence.label).collect();
+    assert_eq!(labels.len(), a.frames.len());
+    assert!(labels.iter().all(|l| l.jaw.is_none()));
+}

@@ -31,6 +31,11 @@ pub struct ShapeArgs {
     /// noise floor).
     #[arg(long)]
     pub breaths: bool,
+    /// Where the phones are known on a voice other than the models' own (recognised, from
+    /// `--dialog` or `--phones`): how much each vowel's height shapes the mouth against the
+    /// estimated opening, 0 (the estimate alone) – 1 (the phone alone).
+    #[arg(long, default_value_t = ShapeRules::default().phone_jaw)]
+    pub phone_jaw: f32,
     /// The global `--warp` choice (set by `main`).
     #[arg(skip = WarpChoice::Auto)]
     pub warp: WarpChoice,
@@ -44,6 +49,7 @@ impl ShapeArgs {
         let r = ShapeRules {
             min_hold: self.min_hold / 1000.0,
             breaths: self.breaths,
+            phone_jaw: self.phone_jaw,
             ..Default::default()
         };
         r.validate()?;

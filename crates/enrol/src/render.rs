@@ -376,10 +376,38 @@ impl Renderer {
         tick: &(dyn Fn(u64, u64) + Sync),
     ) -> Result<WriteSummary> {
         let dim = self.map.dim;
-        if n100 == 0 || v100.len() != n100 * dim || n_video == 0 {
+        if n100 == 0 || v100.len() != n100 * dim {
             return Err(EnrolError::Params(format!(
-                "{} values for {n100} frames of {dim}, {n_video} video frames",
+                "{} values for {n100} frames of {dim}",
                 v100.len()
+            )));
+        }
+        let mut params = |a: usize, b: usize| -> Result<Vec<Vec<f32>>> {
+            Ok((a..b).map(|k| params_at(v100, n100, dim, k, fps)).collect())
+        };
+        self.render_with(fps, n_video, &mut params, sink, tick)
+    }
+
+    /// [`Renderer::render`] with the parameters of video frames `a..b` asked of `params` a
+    /// batch at a time, in order: a track of any length is read as it is rendered (from a
+    /// spool, say), never held whole.
+    ///
+    /// # Errors
+    /// [`EnrolError::Params`] when `params` gives other than `b − a` frames of the lip map's
+    /// dimension; `params`' own errors; the sink's errors (the output is then left
+    /// unfinished).
+    pub fn render_with(
+        &self,
+        fps: f64,
+        n_video: usize,
+        params: &mut dyn FnMut(usize, usize) -> Result<Vec<Vec<f32>>>,
+        sink: &mut dyn FrameSink,
+        tick: &(dyn Fn(u64, u64) + Sync),
+    ) -> Result<WriteSummary> {
+        let dim = self.map.dim;
+        if n_video == 0 || !(fps.is_finite() && fps > 0.0) {
+            return Err(EnrolError::Params(format!(
+                "{n_video} video frames at {fps} frames per second"
             )));
         }
         // The encoder runs on a thread of its own, a batch behind the frames (made on the pool),
@@ -401,9 +429,17 @@ impl Renderer {
             let made = (|| -> Result<()> {
                 for start in (0..n_video).step_by(BATCH) {
                     let end = (start + BATCH).min(n_video);
+                    let p = params(start, end)?;
+                    if p.len() != end - start || p.iter().any(|v| v.len() != dim) {
+                        return Err(EnrolError::Params(format!(
+                            "{} parameter rows for video frames {start}..{end}, each of {dim} \
+                             needed",
+                            p.len()
+                        )));
+                    }
                     let frames: Vec<RgbImage> = (start..end)
                         .into_par_iter()
-                        .map(|k| self.frame(k, fps, &params_at(v100, n100, dim, k, fps)))
+                        .map(|k| self.frame(k, fps, &p[k - start]))
                         .collect::<Result<_>>()?;
                     if to_encoder.send(Some(frames)).is_err() {
                         // The encoder stopped on an error, which its join returns.

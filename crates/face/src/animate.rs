@@ -171,6 +171,16 @@ impl<'a> VisualTrack<'a> {
         self.n100
     }
 
+    /// Applies `synth`'s liveliness post-filter at `strength` as the frames are read (none
+    /// when the model has no trajectory statistics).
+    ///
+    /// # Errors
+    /// The track's read errors.
+    pub fn enliven(&mut self, synth: &MouthSynth, strength: f64) -> Result<()> {
+        self.lively = synth.enlivening(self.n100, &|a, b| self.raw(a, b), strength)?;
+        Ok(())
+    }
+
     /// Frames `a..b` as made (before the post-filter).
     fn raw(&self, a: usize, b: usize) -> Result<Vec<f32>> {
         match &self.rows {
@@ -188,8 +198,11 @@ impl<'a> VisualTrack<'a> {
         Ok(r)
     }
 
-    /// The parameters of video frames `start..end` at `fps`.
-    fn video_params(&self, start: usize, end: usize, fps: f64) -> Result<Vec<Vec<f32>>> {
+    /// The parameters of video frames `start..end` at `fps`, post-filtered.
+    ///
+    /// # Errors
+    /// A spool that cannot be read.
+    pub fn video_params(&self, start: usize, end: usize, fps: f64) -> Result<Vec<Vec<f32>>> {
         let first = video_frame_at(self.n100, start, fps).0;
         let last = video_frame_at(self.n100, end - 1, fps).1;
         let rows = self.rows(first, last + 1)?;
@@ -314,7 +327,7 @@ pub fn render_track(
     tick: &(dyn Fn(u64, u64) + Sync),
 ) -> Result<WriteSummary> {
     if let Some(strength) = opts.liveliness {
-        track.lively = synth.enlivening(track.n100, &|a, b| track.raw(a, b), strength)?;
+        track.enliven(synth, strength)?;
     }
     let render_err = |e: RenderError| Error::invalid(format!("render: {e}"));
     let energies = &sound.energies;

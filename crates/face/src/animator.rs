@@ -164,43 +164,35 @@ impl Animator {
         times: &mut StageTimes,
         tick: &(dyn Fn(u64, u64) + Sync),
     ) -> Result<WriteSummary> {
+        let mut track = match &trajectory {
+            VisualEstimate::Spooled(s) => VisualTrack::spooled(s)?,
+            VisualEstimate::Held(v) => VisualTrack::held(v, v.len() / VISUAL_DIM)?,
+        };
         match &self.face {
-            Face::Composited(comp) => {
-                let track = match &trajectory {
-                    VisualEstimate::Spooled(s) => VisualTrack::spooled(s)?,
-                    VisualEstimate::Held(v) => VisualTrack::held(v, v.len() / VISUAL_DIM)?,
-                };
-                render_track(
-                    track,
-                    &self.synth,
-                    comp,
-                    sound,
-                    &self.opts,
-                    target,
-                    times,
-                    tick,
-                )
-            }
+            Face::Composited(comp) => render_track(
+                track,
+                &self.synth,
+                comp,
+                sound,
+                &self.opts,
+                target,
+                times,
+                tick,
+            ),
             Face::Enrolled(renderer) => {
                 let t = std::time::Instant::now();
-                // The enrolled face's renderer reads the whole trajectory.
-                let mut v100 = match trajectory {
-                    VisualEstimate::Spooled(s) => s.read(0, s.len())?,
-                    VisualEstimate::Held(v) => v,
-                };
-                let n100 = v100.len() / VISUAL_DIM;
                 if let Some(strength) = self.opts.liveliness {
-                    self.synth.enliven(&mut v100, strength)?;
+                    track.enliven(&self.synth, strength)?;
                 }
+                let fps = self.opts.fps;
+                // Read a batch at a time, as the composited face reads it.
+                let mut params = |a: usize, b: usize| {
+                    track
+                        .video_params(a, b, fps)
+                        .map_err(|e| mouthsync_enrol::EnrolError::Params(e.to_string()))
+                };
                 let summary = renderer
-                    .render(
-                        &v100,
-                        n100,
-                        self.opts.fps,
-                        sound.energies.len(),
-                        target,
-                        tick,
-                    )
+                    .render_with(fps, sound.energies.len(), &mut params, target, tick)
                     .map_err(|e| Error::invalid(format!("render: {e}")))?;
                 times.composite = t.elapsed();
                 Ok(summary)

@@ -15,7 +15,7 @@
 //! keeps the AVAM's own phone loop and, for a transcript, the bundled monophone aligner.
 //! External phone timings (`Constraint::Phones`) are used as they are. With labels, the
 //! AVAM's phone states are clamped to them and its articulators stay free to lag
-//! and lead, and every frame carries its label's [`shapes::PhoneClass`], which decides the
+//! and lead, and every frame carries its label's [`shapes::Label`], which decides the
 //! shape where the label is decisive (closed lips on M, B, P and nowhere else, rest only in
 //! labelled silence; see [`shapes`]).
 //!
@@ -100,7 +100,7 @@ use mouthsync_models::avam::Avam;
 use mouthsync_models::invert::Invert;
 use mouthsync_phonetics::{HH as PHONE_HH, N_PHONES, SIL as PHONE_SIL, SP as PHONE_SP};
 use openness::OpennessHead;
-use shapes::{Cue, PhoneClass, Shape, ShapeEvidence, ShapeRules, ShapeSet};
+use shapes::{Cue, Label, PhoneClass, Shape, ShapeEvidence, ShapeRules, ShapeSet};
 use std::path::Path;
 pub use transcript::{Constraint, PhoneSpan};
 
@@ -280,7 +280,7 @@ impl CueTrack {
     fn push(&mut self, f: &Frame) {
         self.shapes.push(self.rules.decide(&f.evidence));
         self.held
-            .push(f.evidence.label == Some(PhoneClass::Bilabial));
+            .push(f.evidence.label.map(|l| l.class) == Some(PhoneClass::Bilabial));
         self.phones.push(f.phone);
     }
 
@@ -735,6 +735,13 @@ impl LipSync {
                     .is_some_and(|f| f >= TRAINING_VOICE_FLOOR)
             })
         };
+        // The voice the AVAM's audio models learnt: its estimate is trusted, and it keeps
+        // their own aligner for dialog text.
+        let training_voice = || match self.phone_source {
+            PhoneSource::Avam => true,
+            PhoneSource::Auto => own_voice(),
+            PhoneSource::Recognised => false,
+        };
         let recognised = || -> Result<Option<transcript::FrameStates>> {
             match self.phone_source {
                 PhoneSource::Auto if own_voice() => Ok(None),
@@ -753,12 +760,7 @@ impl LipSync {
                 (recognised()?, Vec::new())
             }
             Constraint::Dialog(text) => {
-                // The voice the AVAM's audio models learnt keeps their own aligner too.
-                let own = match self.phone_source {
-                    PhoneSource::Avam => true,
-                    PhoneSource::Auto => own_voice(),
-                    PhoneSource::Recognised => false,
-                };
+                let own = training_voice();
                 let (fit, floor, piece, piece_floor, accepted) = if own {
                     let a = self.align_text_avam(samples16k, adaptation.warp, text, n)?;
                     let floor = transcript::DIALOG_FIT_FLOOR;
@@ -811,6 +813,11 @@ impl LipSync {
         let mut frames = self.analyse_features_with(&feats, labels.as_deref(), &mut |done| {
             progress(PROGRESS_ALIGNED + (PROGRESS_ANALYSED - PROGRESS_ALIGNED) * done)
         })?;
+        if labels.is_some() && training_voice() {
+            for l in frames.iter_mut().filter_map(|f| f.evidence.label.as_mut()) {
+                l.jaw = None;
+            }
+        }
         // The recording's own noise floor: digital silence or dither padding does not lower it.
         let heard: Vec<f32> = loud.iter().copied().filter(|&l| l >= HUSHED_DB).collect();
         let hushed_below = noise_floor_db(&heard) + NOISE_FLOOR_MARGIN_DB;
@@ -832,7 +839,7 @@ impl LipSync {
     }
 
     /// Analyses MFCC_0_D_A features, optionally with the phone state of every frame clamped
-    /// (then each frame's evidence carries its label's [`PhoneClass`]); long input is processed
+    /// (then each frame's evidence carries its label's [`Label`]); long input is processed
     /// in overlapping 20 s chunks (bounded memory).
     pub fn analyse_features(
         &self,
@@ -879,7 +886,7 @@ impl LipSync {
         }
         if let Some(l) = labels {
             for (f, &(phone, _)) in out.iter_mut().zip(l) {
-                f.evidence.label = Some(PhoneClass::of(usize::from(phone)));
+                f.evidence.label = Some(Label::of(usize::from(phone)));
             }
         }
         Ok(out)
@@ -967,7 +974,7 @@ mod tests {
                 evidence: ShapeEvidence {
                     lips_closed: 0.4,
                     opening,
-                    label: Some(PhoneClass::of(id)),
+                    label: Some(Label::of(id)),
                     ..Default::default()
                 },
                 ..Default::default()

@@ -200,7 +200,7 @@ impl LipSync {
         let mut frames = self.analyse_chunk(&mfcc.data, end - start, labels.as_deref())?;
         if let Some(l) = &labels {
             for (f, &(phone, _)) in frames.iter_mut().zip(l) {
-                f.evidence.label = Some(super::PhoneClass::of(usize::from(phone)));
+                f.evidence.label = Some(super::Label::of(usize::from(phone)));
             }
         }
         Ok(frames)

@@ -106,7 +106,12 @@ impl OpennessHead {
 
     /// Opening on the 0 (closed) – 1 (wide open) scale, clamped.
     pub fn opening(&self, params: &[f32]) -> f32 {
-        ((self.opening_px(params) - self.closed) / (self.open - self.closed)).clamp(0.0, 1.0) as f32
+        self.scale(self.opening_px(params))
+    }
+
+    /// An opening measured in crop pixels (e.g. on a real mouth) on the 0–1 scale, clamped.
+    pub fn scale(&self, px: f64) -> f32 {
+        ((px - self.closed) / (self.open - self.closed)).clamp(0.0, 1.0) as f32
     }
 }
 

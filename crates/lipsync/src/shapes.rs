@@ -240,6 +240,52 @@ impl PhoneClass {
     }
 }
 
+/// A frame's known phone: its class, and how open phonetics says the jaw is for it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Label {
+    pub class: PhoneClass,
+    /// The phone's jaw opening, 0 (closed) – 1 (wide open): [`jaw_opening`]; `None` where
+    /// the estimate is trusted on its own (the voice is the one the models learnt: on GRID
+    /// s1's own real mouth the jaw lowered the cues' r, see docs/results.md).
+    pub jaw: Option<f32>,
+}
+
+impl Label {
+    /// The label of a phone (its id in the phone table).
+    pub fn of(phone: usize) -> Label {
+        Label {
+            class: PhoneClass::of(phone),
+            jaw: Some(jaw_opening(phone)),
+        }
+    }
+}
+
+/// How open the jaw is for a phone, 0 (closed) – 1 (wide open), by the phone's place on the
+/// vowel chart of General American: the low vowels (`AA AE`, and `AY AW`, which start
+/// there) widest, then the low-mid (`AO AH`), the mid (`EH EY OY OW ER`) and the high ones
+/// (`IH UH IY UW`); consonants nearly closed, the lips on the teeth (`F V`) or rounded
+/// narrow (`W`) nearly shut, `HH` (the vowel's mouth ahead of it) and `L` half open, the
+/// lips shut for `M B P` and silence.
+pub fn jaw_opening(phone: usize) -> f32 {
+    match crate::phones::phone_name(phone) {
+        "AA" | "AE" | "AY" | "AW" => 1.0,
+        "AO" => 0.7,
+        "AH" => 0.65,
+        "EH" => 0.6,
+        "EY" | "OY" => 0.55,
+        "OW" => 0.5,
+        "ER" => 0.45,
+        "IH" => 0.4,
+        "UH" => 0.35,
+        "IY" => 0.3,
+        "UW" => 0.25,
+        "HH" | "L" => 0.5,
+        "F" | "V" | "W" => 0.15,
+        "M" | "B" | "P" | "sil" | "sp" => 0.0,
+        _ => 0.25,
+    }
+}
+
 /// What the shape decision looks at in one 100 Hz frame (all probabilities in 0–1).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ShapeEvidence {
@@ -261,11 +307,12 @@ pub struct ShapeEvidence {
     /// recording's noise floor. Such a frame shows the rest shape unless
     /// [`ShapeRules::breaths`] asks for the inhale.
     pub hushed: bool,
-    /// The class of the frame's known phone (given timings, aligned dialog text or a
-    /// recogniser's labels), `None` when the phones are not known. Where the class is decisive
-    /// (closed lips, teeth on the lip, the tongue, silence, an open vowel) the shape follows the
-    /// label rather than the audio-to-visual estimate, which was learned on one speaker's face.
-    pub label: Option<PhoneClass>,
+    /// The frame's known phone (given timings, aligned dialog text or a recogniser's
+    /// labels), `None` when the phones are not known. Where its class is decisive (closed
+    /// lips, teeth on the lip, the tongue, silence, an open vowel) the shape follows the label
+    /// rather than the audio-to-visual estimate, which was learned on one speaker's face; its
+    /// jaw opening is weighed with the estimate ([`ShapeRules::phone_jaw`]).
+    pub label: Option<Label>,
 }
 
 /// Settings of the shape decision and the cue timing.
@@ -298,6 +345,16 @@ pub struct ShapeRules {
     /// without it explicit silence is the rest shape.
     #[serde(default)]
     pub breaths: bool,
+    /// In a frame whose phone is known, the weight (0–1) of the phone's jaw opening
+    /// ([`Label::jaw`]) against the estimated opening: the estimate is one speaker's
+    /// audio-to-visual map, and on another voice it is compressed and blurred, while the
+    /// phone says how high the vowel is.
+    #[serde(default = "default_phone_jaw")]
+    pub phone_jaw: f32,
+}
+
+fn default_phone_jaw() -> f32 {
+    ShapeRules::default().phone_jaw
 }
 
 impl Default for ShapeRules {
@@ -316,6 +373,8 @@ impl Default for ShapeRules {
             closure_gate: 0.25,
             min_hold: 0.04,
             breaths: false,
+            // Chosen on dr1 and dr2 of timit-dev (`bench-timit`; dr3 and dr4 not looked at).
+            phone_jaw: 0.6,
         }
     }
 }
@@ -337,6 +396,12 @@ impl ShapeRules {
                 "shape thresholds must lie in 0–1 with open_c <= open_d".into(),
             ));
         }
+        if !unit(self.phone_jaw) {
+            return Err(Error::Invalid(format!(
+                "the phones' jaw weight must lie in 0–1, not {}",
+                self.phone_jaw
+            )));
+        }
         if !(self.min_hold.is_finite() && (0.0..=1.0).contains(&self.min_hold)) {
             return Err(Error::Invalid(
                 "minimum hold must be between 0 and 1000 ms".into(),
@@ -348,8 +413,8 @@ impl ShapeRules {
     /// The shape of one frame (before the shape set is applied): by its label's class when the
     /// phones are known, otherwise by the articulators and the opening alone.
     pub fn decide(&self, e: &ShapeEvidence) -> Shape {
-        if let Some(class) = e.label {
-            return self.decide_labelled(e, class);
+        if let Some(label) = e.label {
+            return self.decide_labelled(e, label);
         }
         let p = self.decide;
         if e.silence > p && (e.opening < self.rest_below || (e.hushed && !self.breaths)) {
@@ -380,14 +445,25 @@ impl ShapeRules {
     /// bilabial is closed (A) — however open the estimate, which was learned on one face and
     /// misses short or another speaker's closures — only labelled silence rests (X), and an
     /// open vowel is at least C (the estimate may be compressed for another speaker's open
-    /// vowel).
-    fn decide_labelled(&self, e: &ShapeEvidence, class: PhoneClass) -> Shape {
+    /// vowel). In speech the opening is the estimate's weighed with the phone's jaw.
+    fn decide_labelled(&self, e: &ShapeEvidence, label: Label) -> Shape {
         let p = self.decide;
-        match class {
+        let pause = e;
+        let speech = ShapeEvidence {
+            opening: match label.jaw {
+                Some(jaw) => (1.0 - self.phone_jaw) * e.opening + self.phone_jaw * jaw,
+                None => e.opening,
+            },
+            ..*e
+        };
+        let e = &speech;
+        match label.class {
             // Explicit silence (given timings, the noise floor) rests; an aligned pause that
             // the mouth is already opening out of (or not yet closed after) is shaped by the
             // opening, as without labels: coarticulation reaches into pauses.
             PhoneClass::Silence => {
+                // The estimate alone: the mouth's way into and out of the pause.
+                let e = pause;
                 if e.opening < self.rest_below || (e.hushed && !self.breaths) {
                     Shape::X
                 } else if e.opening < self.open_c {
@@ -779,8 +855,9 @@ mod tests {
     fn labels_decide_closure_rest_and_the_open_floor() {
         use PhoneClass::*;
         let r = ShapeRules::default();
-        let with = |label, opening| ShapeEvidence {
-            label: Some(label),
+        // The estimate trusted (no jaw): the label's class alone decides.
+        let with = |class, opening| ShapeEvidence {
+            label: Some(Label { class, jaw: None }),
             opening,
             ..Default::default()
         };
@@ -836,6 +913,50 @@ mod tests {
             let want = matches!(crate::phones::phone_name(p), "M" | "B" | "P");
             assert_eq!(PhoneClass::of(p) == Bilabial, want);
         }
+    }
+
+    #[test]
+    fn a_known_vowel_is_as_open_as_its_height() {
+        let r = ShapeRules::default();
+        let id = |p| crate::phones::phone_id(p).unwrap();
+        // Another voice's estimate, compressed to the middle for every vowel.
+        let vowel = |p| ShapeEvidence {
+            label: Some(Label::of(id(p))),
+            opening: 0.55,
+            ..Default::default()
+        };
+        assert_eq!(r.decide(&vowel("AE")), Shape::D);
+        assert_eq!(r.decide(&vowel("EH")), Shape::C);
+        assert_eq!(r.decide(&vowel("IY")), Shape::B);
+        // Without the phone's jaw, or with the estimate trusted, all three are its C.
+        let estimate_only = ShapeRules {
+            phone_jaw: 0.0,
+            ..r
+        };
+        for p in ["AE", "EH", "IY"] {
+            assert_eq!(estimate_only.decide(&vowel(p)), Shape::C, "{p}");
+            let mut trusted = vowel(p);
+            trusted.label = trusted.label.map(|l| Label { jaw: None, ..l });
+            assert_eq!(r.decide(&trusted), Shape::C, "{p}");
+        }
+        // A pause is shaped by the estimate alone: silence's jaw does not shut it.
+        let pause = ShapeEvidence {
+            label: Some(Label::of(id("sil"))),
+            opening: 0.5,
+            ..Default::default()
+        };
+        assert_eq!(r.decide(&pause), Shape::C);
+        // The table orders the vowels by height.
+        assert!(jaw_opening(id("AA")) > jaw_opening(id("AH")));
+        assert!(jaw_opening(id("AH")) > jaw_opening(id("EH")));
+        assert!(jaw_opening(id("EH")) > jaw_opening(id("IH")));
+        assert!(jaw_opening(id("IH")) > jaw_opening(id("IY")));
+        assert!(ShapeRules {
+            phone_jaw: 1.5,
+            ..r
+        }
+        .validate()
+        .is_err());
     }
 
     #[test]
