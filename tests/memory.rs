@@ -1,5 +1,6 @@
 //! Peak memory of the offline verbs on long input: 20 minutes of speech at 44.1 kHz must
-//! stay under [`LIMIT_MB`] of resident memory, and `cues`, `tracks` and `animate` of an input
+//! stay under [`LIMIT_MB`] of resident memory, and `cues`, `tracks`, `invert` and `animate`
+//! (the bundled face and an enrolled one) of an input
 //! [`LONGER`] times as long within [`GROWTH`] of their peak on it (2 hours against 20 minutes):
 //! memory bounded by the work in flight, not by the length. The peak is the child's own
 //! `ru_maxrss`, from `wait4`, so nothing else the test process does counts. The default suite
@@ -74,17 +75,30 @@ fn long_input_stays_under_the_memory_limit() {
     let bin = env!("CARGO_BIN_EXE_mouthsync");
     let model = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/avam.model");
     let model = model.to_str().unwrap();
-    // (verb, output, further arguments)
-    let runs: [(&str, &str, &[&str]); 5] = [
-        ("cues", "c.tsv", &[]),
-        ("tracks", "t.json", &[]),
-        ("features", "f.csv", &[]),
-        ("invert", "v.csv", &["--model", model]),
-        ("animate", "a.mp4", &[]),
+    // A face enrolled from another speaker's clip: `animate --face` renders it.
+    let face = dir.path().join("s27.face");
+    let video = common::shared().join("corpus/grid-faces-dev/video/s27_bbbp8n.mp4");
+    let enrolled = Command::new(bin)
+        .arg("enrol")
+        .arg(&video)
+        .arg("-o")
+        .arg(&face)
+        .output()
+        .unwrap();
+    assert!(enrolled.status.success(), "{enrolled:?}");
+    let face = face.to_str().unwrap();
+    // (name, verb, output, further arguments)
+    let runs: [(&str, &str, &str, &[&str]); 6] = [
+        ("cues", "cues", "c.tsv", &[]),
+        ("tracks", "tracks", "t.json", &[]),
+        ("features", "features", "f.csv", &[]),
+        ("invert", "invert", "v.csv", &["--model", model]),
+        ("animate", "animate", "a.mp4", &[]),
+        ("animate --face", "animate", "e.mp4", &["--face", face]),
     ];
     let mut report = Vec::new();
     let mut peaks = std::collections::HashMap::new();
-    for &(verb, out, more) in &runs {
+    for &(name, verb, out, more) in &runs {
         let limit = LIMIT_MB;
         let mut cmd = Command::new(bin);
         cmd.current_dir(dir.path())
@@ -93,12 +107,12 @@ fn long_input_stays_under_the_memory_limit() {
             .args(["-o", out])
             .args(more);
         let (ok, mb, err) = common::run_measured(&mut cmd);
-        assert!(ok, "{verb} failed: {err}");
-        report.push(format!("{verb} {mb:.0} MB"));
-        peaks.insert(verb, mb);
+        assert!(ok, "{name} failed: {err}");
+        report.push(format!("{name} {mb:.0} MB"));
+        peaks.insert(name, mb);
         assert!(
             mb < limit,
-            "{verb}: peak {mb:.0} MB on {minutes} min (limit {limit} MB)"
+            "{name}: peak {mb:.0} MB on {minutes} min (limit {limit} MB)"
         );
     }
     eprintln!("peak memory on {minutes} min: {}", report.join(", "));
@@ -137,11 +151,8 @@ fn long_input_stays_under_the_memory_limit() {
     let longer = dir.path().join("longer.wav");
     long_input(&longer, minutes * times);
     let mut report = Vec::new();
-    for (verb, out, more) in runs
-        .iter()
-        .filter(|r| ["cues", "tracks", "invert", "animate"].contains(&r.0))
-    {
-        let shorter = peaks[verb];
+    for (name, verb, out, more) in runs.iter().filter(|r| r.0 != "features") {
+        let shorter = peaks[name];
         let mut cmd = Command::new(bin);
         cmd.current_dir(dir.path())
             .arg(verb)
@@ -149,11 +160,11 @@ fn long_input_stays_under_the_memory_limit() {
             .args(["-o", out])
             .args(*more);
         let (ok, mb, err) = common::run_measured(&mut cmd);
-        assert!(ok, "{verb} failed on {} min: {err}", minutes * times);
-        report.push(format!("{verb} {shorter:.0} → {mb:.0} MB"));
+        assert!(ok, "{name} failed on {} min: {err}", minutes * times);
+        report.push(format!("{name} {shorter:.0} → {mb:.0} MB"));
         assert!(
             mb <= GROWTH * shorter,
-            "{verb}: peak {mb:.0} MB on {} min against {shorter:.0} MB on {minutes} min (at most {:.0} %)",
+            "{name}: peak {mb:.0} MB on {} min against {shorter:.0} MB on {minutes} min (at most {:.0} %)",
             minutes * times,
             100.0 * (GROWTH - 1.0)
         );
