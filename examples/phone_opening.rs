@@ -1,14 +1,16 @@
-//! How open s1's real mouth is during each phone: the phone prior of the shape decision
-//! (`mouthsync_lipsync::shapes::PHONE_OPENING`), measured on GRID s1's *training* utterances
-//! (never the dev split, nor the validation tenth used to choose the prior's weight).
+//! How open s1's real mouth is during each phone, measured on GRID s1's *training* utterances
+//! (never the dev split, nor the validation tenth `eval-cues --transcripts` checks the shape
+//! decision on): the evidence that s1's real mouth is far flatter across phones than a vowel
+//! chart, so the phones' jaw (`mouthsync_lipsync::shapes::jaw_opening`) is not weighed in on
+//! the training voice (docs/results.md, "A known phone's jaw").
 //!
 //! ```sh
 //! cargo run --release --example phone_opening -- ../shared/corpus/grid-s1 3
 //! ```
-//! (corpus, take every Nth fitting id). Each utterance's words are aligned by the bundled
-//! model (its own aligner on its training voice); each 10 ms frame's real opening is that of
-//! the video frame it falls in, measured on the tracked mouth crop and put on the model's 0–1
-//! opening scale; a phone's prior is the mean over its frames. Prints the table as Rust.
+//! (corpus, take every Nth id). Each utterance's words are aligned by the bundled model (its
+//! own aligner on its training voice); each 10 ms frame's real opening is that of the video
+//! frame its centre falls in, measured on the tracked mouth crop and put on the model's 0–1
+//! opening scale; a phone's figure is the mean over its frames.
 
 use mouthsync::corpus::Corpus;
 use mouthsync::cue_eval::real_opening;
@@ -17,8 +19,8 @@ use mouthsync::lipsync::{Constraint, LipSync};
 use rayon::prelude::*;
 use std::path::PathBuf;
 
-/// The tenth of the training utterances kept to choose the prior's weight on.
-pub fn is_validation(i: usize) -> bool {
+/// The validation tenth of the training utterances (sorted index ≡ 4 mod 10).
+fn is_validation(i: usize) -> bool {
     i % 10 == 4
 }
 
@@ -38,10 +40,6 @@ fn main() -> anyhow::Result<()> {
         .collect();
     let ls = LipSync::bundled()?;
     let tracker = mouthsync::bundled::default_model()?.face.tracker;
-    let shift: f64 = std::env::var("SHIFT")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0.0);
     let t0 = std::time::Instant::now();
     let sums: Vec<[(f64, f64); N_PHONES]> = ids
         .par_iter()
@@ -59,7 +57,7 @@ fn main() -> anyhow::Result<()> {
             let (real, fps) = real_opening(&tracker, &f.video).ok()?;
             let mut acc = [(0.0f64, 0.0f64); N_PHONES];
             for (t, fr) in a.frames.iter().enumerate() {
-                let k = ((t as f64 + 0.5 + shift) / 100.0 * fps).max(0.0) as usize;
+                let k = ((t as f64 + 0.5) / 100.0 * fps) as usize;
                 let Some(&px) = real.get(k) else { break };
                 let o = &mut acc[usize::from(fr.phone)];
                 o.0 += 1.0;

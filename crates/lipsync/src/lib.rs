@@ -423,6 +423,19 @@ pub(crate) fn frame_marginals(
         .collect()
 }
 
+/// Marks every frame with its known phone's [`Label`]. `trusted`: the voice is the one the
+/// models learnt, whose estimate grades the opening alone (the label carries no jaw).
+fn attach_labels(frames: &mut [Frame], labels: &[(u16, u8)], trusted: bool) {
+    for (f, &(phone, _)) in frames.iter_mut().zip(labels) {
+        let label = Label::of(usize::from(phone));
+        f.evidence.label = Some(if trusted {
+            Label { jaw: None, ..label }
+        } else {
+            label
+        });
+    }
+}
+
 /// Loudness (dB full scale) of the 25 ms window of every 10 ms frame.
 pub fn frame_loudness(samples16k: &[f32], n_frames: usize) -> Vec<f32> {
     (0..n_frames)
@@ -810,14 +823,11 @@ impl LipSync {
             }
         };
         progress(PROGRESS_ALIGNED);
-        let mut frames = self.analyse_features_with(&feats, labels.as_deref(), &mut |done| {
-            progress(PROGRESS_ALIGNED + (PROGRESS_ANALYSED - PROGRESS_ALIGNED) * done)
-        })?;
-        if labels.is_some() && training_voice() {
-            for l in frames.iter_mut().filter_map(|f| f.evidence.label.as_mut()) {
-                l.jaw = None;
-            }
-        }
+        let trusted = labels.is_some() && training_voice();
+        let mut frames =
+            self.analyse_features_with(&feats, labels.as_deref(), trusted, &mut |done| {
+                progress(PROGRESS_ALIGNED + (PROGRESS_ANALYSED - PROGRESS_ALIGNED) * done)
+            })?;
         // The recording's own noise floor: digital silence or dither padding does not lower it.
         let heard: Vec<f32> = loud.iter().copied().filter(|&l| l >= HUSHED_DB).collect();
         let hushed_below = noise_floor_db(&heard) + NOISE_FLOOR_MARGIN_DB;
@@ -839,20 +849,24 @@ impl LipSync {
     }
 
     /// Analyses MFCC_0_D_A features, optionally with the phone state of every frame clamped
-    /// (then each frame's evidence carries its label's [`Label`]); long input is processed
-    /// in overlapping 20 s chunks (bounded memory).
+    /// (then each frame's evidence carries its label's [`Label`], the voice taken for one the
+    /// models did not learn); long input is processed in overlapping 20 s chunks (bounded
+    /// memory).
     pub fn analyse_features(
         &self,
         mfcc: &Frames<Mfcc>,
         labels: Option<&[(u16, u8)]>,
     ) -> Result<Vec<Frame>> {
-        self.analyse_features_with(mfcc, labels, &mut |_| {})
+        self.analyse_features_with(mfcc, labels, false, &mut |_| {})
     }
 
+    /// [`LipSync::analyse_features`]; `trusted`: the voice is the training voice
+    /// ([`attach_labels`]).
     fn analyse_features_with(
         &self,
         mfcc: &Frames<Mfcc>,
         labels: Option<&[(u16, u8)]>,
+        trusted: bool,
         progress: &mut dyn FnMut(f64),
     ) -> Result<Vec<Frame>> {
         let n = mfcc.n_frames();
@@ -885,9 +899,7 @@ impl LipSync {
             progress((k + 1) as f64 / spans.len() as f64);
         }
         if let Some(l) = labels {
-            for (f, &(phone, _)) in out.iter_mut().zip(l) {
-                f.evidence.label = Some(Label::of(usize::from(phone)));
-            }
+            attach_labels(&mut out, l, trusted);
         }
         Ok(out)
     }

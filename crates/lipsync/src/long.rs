@@ -199,9 +199,7 @@ impl LipSync {
         };
         let mut frames = self.analyse_chunk(&mfcc.data, end - start, labels.as_deref())?;
         if let Some(l) = &labels {
-            for (f, &(phone, _)) in frames.iter_mut().zip(l) {
-                f.evidence.label = Some(super::Label::of(usize::from(phone)));
-            }
+            super::attach_labels(&mut frames, l, own_voice);
         }
         Ok(frames)
     }

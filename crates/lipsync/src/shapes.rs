@@ -448,7 +448,8 @@ impl ShapeRules {
     /// vowel). In speech the opening is the estimate's weighed with the phone's jaw.
     fn decide_labelled(&self, e: &ShapeEvidence, label: Label) -> Shape {
         let p = self.decide;
-        let pause = e;
+        // Speech frames grade by the opening weighed with the phone's jaw; a pause by the
+        // estimate alone (the mouth's way into and out of it).
         let speech = ShapeEvidence {
             opening: match label.jaw {
                 Some(jaw) => (1.0 - self.phone_jaw) * e.opening + self.phone_jaw * jaw,
@@ -456,14 +457,11 @@ impl ShapeRules {
             },
             ..*e
         };
-        let e = &speech;
         match label.class {
             // Explicit silence (given timings, the noise floor) rests; an aligned pause that
             // the mouth is already opening out of (or not yet closed after) is shaped by the
             // opening, as without labels: coarticulation reaches into pauses.
             PhoneClass::Silence => {
-                // The estimate alone: the mouth's way into and out of the pause.
-                let e = pause;
                 if e.opening < self.rest_below || (e.hushed && !self.breaths) {
                     Shape::X
                 } else if e.opening < self.open_c {
@@ -474,18 +472,18 @@ impl ShapeRules {
             }
             PhoneClass::Bilabial => Shape::A,
             PhoneClass::Labiodental => Shape::G,
-            PhoneClass::Lateral if e.opening >= self.open_c => Shape::H,
-            PhoneClass::Rounded => self.rounded(e),
+            PhoneClass::Lateral if speech.opening >= self.open_c => Shape::H,
+            PhoneClass::Rounded => self.rounded(&speech),
             PhoneClass::OpenVowel => {
                 if e.rounded > p || e.slightly_rounded > p {
                     Shape::E
-                } else if e.opening < self.open_d {
+                } else if speech.opening < self.open_d {
                     Shape::C
                 } else {
                     Shape::D
                 }
             }
-            PhoneClass::Lateral | PhoneClass::Other => self.by_rounding_and_opening(e),
+            PhoneClass::Lateral | PhoneClass::Other => self.by_rounding_and_opening(&speech),
         }
     }
 
