@@ -5,7 +5,7 @@
 //! analysis frees and reallocates buffers of a few hundred kB to a few MB per block of frames
 //! (the network's layer outputs, the GMMs' component scores), so with the defaults each of
 //! those pages comes back through a page fault that zeroes it: 13.8 k of the 22.5 k faults of
-//! `cues` of a minute, about 8 % of its time (docs/results.md, "Speed (issue 16)"). Fixed
+//! `cues` of a minute, about 8 % of its time (docs/results.md, "How the speed was reached (issue 16)"). Fixed
 //! thresholds keep freed blocks in the heap for reuse. Peak memory does not grow: what is kept
 //! is what the run needed at its peak, and blocks above [`MMAP_THRESHOLD`] still go back at once.
 //!
