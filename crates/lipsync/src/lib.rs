@@ -40,7 +40,7 @@
 //! assert!(tsv.starts_with("0.00\t"));
 //! // Continuous controls: lip rounding and jaw opening of every 10 ms frame.
 //! for f in &analysis.frames {
-//!     let rounded = f.articulator("lipRounding", "rounded").unwrap();
+//!     let rounded = f.posterior(mouthsync_lipsync::LipRounding::Rounded);
 //!     assert!((0.0..=1.0).contains(&rounded) && (0.0..=1.0).contains(&f.opening));
 //! }
 //! # Ok(()) }
@@ -93,9 +93,10 @@ pub use error::{Error, Result};
 pub use long::{AnalysisSink, LONG_INPUT_FRAMES};
 use mouthsync_data::{Frames, Mfcc, STATES_PER_PHONE, VISUAL_DIM};
 use mouthsync_hmm::Posteriors;
-use mouthsync_models::avam::articulators::{
-    Config, ARTICULATOR_NAMES, CARDINALITIES, N_ARTICULATORS, VALUE_NAMES,
+pub use mouthsync_models::avam::articulators::{
+    Articulator, ArticulatorValue, LipRounding, Manner, TeethShow, TongueShow, Velum, Voicing,
 };
+use mouthsync_models::avam::articulators::{Config, CARDINALITIES};
 use mouthsync_models::avam::Avam;
 use mouthsync_models::invert::Invert;
 use mouthsync_phonetics::{HH as PHONE_HH, N_PHONES, SIL as PHONE_SIL, SP as PHONE_SP};
@@ -110,8 +111,8 @@ pub const FRAME_RATE: f64 = 100.0;
 pub const N_VALUES: usize = 18;
 
 /// Offset of articulator `a`'s values in [`Frame::articulators`].
-pub fn value_offset(a: usize) -> usize {
-    CARDINALITIES[..a].iter().sum()
+pub fn value_offset(a: Articulator) -> usize {
+    CARDINALITIES[..a.index()].iter().sum()
 }
 
 /// How far an analysis is when its stages end (for progress reports).
@@ -157,17 +158,32 @@ pub struct Frame {
 }
 
 impl Frame {
-    /// Posterior of one articulator value by name, e.g. `("lipRounding", "rounded")`.
+    /// Posterior of one articulator value.
+    ///
+    /// ```
+    /// use mouthsync_lipsync::{Frame, LipRounding};
+    /// let mut f = Frame::default();
+    /// let lips = mouthsync_lipsync::value_offset(mouthsync_lipsync::Articulator::LipRounding);
+    /// f.articulators[lips + 3] = 0.7;
+    /// assert_eq!(f.posterior(LipRounding::Wide), 0.7);
+    /// assert_eq!(f.articulator("lipRounding", "wide"), Some(0.7));
+    /// ```
+    pub fn posterior<V: ArticulatorValue>(&self, value: V) -> f32 {
+        self.articulators[value_offset(V::ARTICULATOR) + value.index()]
+    }
+
+    /// Posterior of one articulator value by name, e.g. `("lipRounding", "rounded")` (names
+    /// as tracks write them); `None` for a name that is not one.
     pub fn articulator(&self, articulator: &str, value: &str) -> Option<f32> {
-        let a = ARTICULATOR_NAMES.iter().position(|n| *n == articulator)?;
-        let v = VALUE_NAMES[a].iter().position(|n| *n == value)?;
+        let a = Articulator::from_name(articulator)?;
+        let v = a.value_names().iter().position(|n| *n == value)?;
         Some(self.articulators[value_offset(a) + v])
     }
 
-    /// The posteriors of articulator `a` (index into Table I).
-    pub fn values(&self, a: usize) -> &[f32] {
+    /// The posteriors of one articulator's values, in value order.
+    pub fn values(&self, a: Articulator) -> &[f32] {
         let o = value_offset(a);
-        &self.articulators[o..o + CARDINALITIES[a]]
+        &self.articulators[o..o + CARDINALITIES[a.index()]]
     }
 
     fn blend(&mut self, other: &Frame, w: f32) {
@@ -373,26 +389,27 @@ pub(crate) fn frame_marginals(
                 if let Some(p) = phones.get_mut(q / STATES_PER_PHONE) {
                     *p += g;
                 }
-                for a in 0..N_ARTICULATORS {
-                    acc[value_offset(a) + c.get(a)] += g;
+                for a in Articulator::ALL {
+                    acc[value_offset(a) + c.get(a.index())] += g;
                 }
                 let phone = q / STATES_PER_PHONE;
-                let (manner, lips, tongue, teeth) = (c.get(2), c.get(3), c.get(4), c.get(5));
                 if phone == PHONE_SIL || phone == PHONE_SP {
                     sil += g;
                 }
-                // Indices: manner closure 0 / sonorant 1 / fricative 2; lips rounded 0 /
-                // slight 1; tongue alveolar 2 / other 3; teeth on 0 / off 1.
-                if manner == 0 && teeth == 1 {
+                if c.is(Manner::Closure) && c.is(TeethShow::Off) {
                     closed += g;
                 }
-                if manner == 2 && tongue == 3 && teeth == 0 && phone != PHONE_HH {
+                if c.is(Manner::Fricative)
+                    && c.is(TongueShow::Other)
+                    && c.is(TeethShow::On)
+                    && phone != PHONE_HH
+                {
                     labio += g;
                 }
-                if manner == 1 && tongue == 2 {
+                if c.is(Manner::Sonorant) && c.is(TongueShow::Alveolar) {
                     lat += g;
                 }
-                if lips == 1 && teeth == 1 {
+                if c.is(LipRounding::Slight) && c.is(TeethShow::Off) {
                     slight += g;
                 }
             }
@@ -411,7 +428,7 @@ pub(crate) fn frame_marginals(
                     lips_closed: n(closed),
                     labiodental: n(labio),
                     lateral: n(lat),
-                    rounded: f.articulators[value_offset(3)],
+                    rounded: f.posterior(LipRounding::Rounded),
                     slightly_rounded: n(slight),
                     opening: 0.0,
                     hushed: false,

@@ -41,7 +41,7 @@ use super::shapes::{Shape, ShapeRules, ShapeSet};
 use super::{value_offset, Analysis, AnalysisSink, Frame, FRAME_RATE};
 use crate::error::Result;
 use mouthsync_models::avam::articulators::{
-    q_index, ArticulatorMap, ARTICULATOR_NAMES, N_ARTICULATORS, VALUE_NAMES,
+    q_index, Articulator, ArticulatorMap, LipRounding, TeethShow, TongueShow, N_ARTICULATORS,
 };
 use mouthsync_models::data::STATES_PER_PHONE;
 use mouthsync_phonetics::phone_id;
@@ -151,8 +151,8 @@ pub fn viseme_weights(f: &Frame) -> [f32; 15] {
             .iter()
             .map(|c| {
                 c.iter()
-                    .enumerate()
-                    .map(|(a, &x)| f64::from(f.articulators[value_offset(a) + usize::from(x)]))
+                    .zip(Articulator::ALL)
+                    .map(|(&x, a)| f64::from(f.articulators[value_offset(a) + usize::from(x)]))
                     .product::<f64>()
             })
             .fold(0.0, f64::max);
@@ -180,10 +180,13 @@ pub fn viseme_weights(f: &Frame) -> [f32; 15] {
 /// ARKit weights of a frame, in [`ARKIT_NAMES`] order.
 pub fn arkit_weights(f: &Frame) -> [f32; 16] {
     let o = f.opening.clamp(0.0, 1.0);
-    let lips = &f.articulators[value_offset(3)..value_offset(3) + 4];
-    let (rounded, slight, wide) = (lips[0], lips[1], lips[3]);
-    let teeth_on = f.articulators[value_offset(5)];
-    let tongue_teeth = f.articulators[value_offset(4)];
+    let (rounded, slight, wide) = (
+        f.posterior(LipRounding::Rounded),
+        f.posterior(LipRounding::Slight),
+        f.posterior(LipRounding::Wide),
+    );
+    let teeth_on = f.posterior(TeethShow::On);
+    let tongue_teeth = f.posterior(TongueShow::Teeth);
     let e = &f.evidence;
     let c = |x: f32| x.clamp(0.0, 1.0);
     let lower_down = c(0.5 * o * teeth_on * (1.0 - rounded));
@@ -216,15 +219,12 @@ fn round3(x: f32) -> f64 {
 /// blendshape → weight) and `visemes` (Meta viseme → weight).
 pub fn frame_json(time: f64, shape: Shape, f: &Frame) -> Value {
     let mut arts = Map::new();
-    for a in 0..N_ARTICULATORS {
+    for a in Articulator::ALL {
         let mut vals = Map::new();
-        for (v, name) in VALUE_NAMES[a].iter().enumerate() {
-            vals.insert(
-                (*name).to_string(),
-                json!(round3(f.articulators[value_offset(a) + v])),
-            );
+        for (name, &p) in a.value_names().iter().zip(f.values(a)) {
+            vals.insert((*name).to_string(), json!(round3(p)));
         }
-        arts.insert(ARTICULATOR_NAMES[a].to_string(), Value::Object(vals));
+        arts.insert(a.name().to_string(), Value::Object(vals));
     }
     let mut ark = Map::new();
     for (n, w) in ARKIT_NAMES.iter().zip(arkit_weights(f)) {
@@ -254,11 +254,8 @@ pub fn metadata(a: &Analysis, sound_file: &str) -> Value {
         "soundFile": sound_file,
         "duration": (a.duration * 100.0).floor() / 100.0,
         "frameRate": FRAME_RATE,
-        "articulators": ARTICULATOR_NAMES
-            .iter()
-            .zip(VALUE_NAMES)
-            .map(|(n, v)| json!({"name": n, "values": v}))
-            .collect::<Vec<_>>(),
+        "articulators": Articulator::ALL
+            .map(|a| json!({"name": a.name(), "values": a.value_names()})),
         "arkit": ARKIT_NAMES,
         "visemes": VISEME_NAMES,
         "units": units(),
@@ -402,9 +399,9 @@ impl<'w> TrackWriter<'w> {
                 let meta = serde_json::to_string(&metadata(a, &self.sound_file))
                     .map_err(std::io::Error::other)?;
                 let mut s = format!("# {meta}\ntime,shape,opening,silence,phone,loudnessDb");
-                for a in 0..N_ARTICULATORS {
-                    for v in VALUE_NAMES[a] {
-                        let _ = write!(s, ",articulators.{}.{}", ARTICULATOR_NAMES[a], v);
+                for a in Articulator::ALL {
+                    for v in a.value_names() {
+                        let _ = write!(s, ",articulators.{}.{}", a.name(), v);
                     }
                 }
                 for n in ARKIT_NAMES {
@@ -520,10 +517,11 @@ mod tests {
     fn frame(lips: [f32; 4], opening: f32) -> Frame {
         let mut f = Frame::default();
         // Every articulator sums to one: put the mass on the first value, then set the lips.
-        for a in 0..N_ARTICULATORS {
+        for a in Articulator::ALL {
             f.articulators[value_offset(a)] = 1.0;
         }
-        f.articulators[value_offset(3)..value_offset(3) + 4].copy_from_slice(&lips);
+        let o = value_offset(Articulator::LipRounding);
+        f.articulators[o..o + 4].copy_from_slice(&lips);
         f.opening = opening;
         f.evidence = ShapeEvidence {
             rounded: lips[0],
@@ -583,7 +581,7 @@ mod tests {
         let map = ArticulatorMap::builtin().unwrap();
         let uw = map.canonical(q_index(phone_id("UW").unwrap(), 1)).0;
         let mut f = Frame::default();
-        for (a, &v) in uw.iter().enumerate() {
+        for (a, &v) in Articulator::ALL.into_iter().zip(uw.iter()) {
             f.articulators[value_offset(a) + usize::from(v)] = 1.0;
         }
         f.evidence.silence = 0.2;

@@ -45,6 +45,97 @@ pub const VALUE_NAMES: [&[&str]; N_ARTICULATORS] = [
     &["teeth", "ridge", "alveolar", "other"],
     &["on", "off"],
 ];
+/// One of the six articulators of Table I; its discriminant is its index in every
+/// per-articulator array ([`ARTICULATOR_NAMES`], [`CARDINALITIES`], [`Config`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Articulator {
+    Voicing,
+    Velum,
+    Manner,
+    LipRounding,
+    TongueShow,
+    TeethShow,
+}
+
+impl Articulator {
+    /// All six, in Table I order.
+    pub const ALL: [Articulator; N_ARTICULATORS] = [
+        Articulator::Voicing,
+        Articulator::Velum,
+        Articulator::Manner,
+        Articulator::LipRounding,
+        Articulator::TongueShow,
+        Articulator::TeethShow,
+    ];
+
+    /// Its index in the per-articulator arrays.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// Its name as tracks and `articulators.tsv` write it (`lipRounding`).
+    pub fn name(self) -> &'static str {
+        ARTICULATOR_NAMES[self.index()]
+    }
+
+    /// Its values' names, in value order.
+    pub fn value_names(self) -> &'static [&'static str] {
+        VALUE_NAMES[self.index()]
+    }
+
+    /// The articulator of a name ([`Articulator::name`]).
+    ///
+    /// ```
+    /// use mouthsync_models::avam::articulators::Articulator;
+    /// assert_eq!(Articulator::from_name("lipRounding"), Some(Articulator::LipRounding));
+    /// assert_eq!(Articulator::from_name("jaw"), None);
+    /// ```
+    pub fn from_name(name: &str) -> Option<Articulator> {
+        Articulator::ALL.into_iter().find(|a| a.name() == name)
+    }
+}
+
+/// A value of one articulator: the value enums below, each tied to its articulator.
+pub trait ArticulatorValue: Copy {
+    /// The articulator this is a value of.
+    const ARTICULATOR: Articulator;
+    /// Its index among the articulator's values.
+    fn index(self) -> usize;
+    /// Its name ([`VALUE_NAMES`]).
+    fn name(self) -> &'static str {
+        Self::ARTICULATOR.value_names()[self.index()]
+    }
+}
+
+macro_rules! articulator_values {
+    ($($(#[$doc:meta])* $ty:ident of $art:ident { $($v:ident),+ })+) => {$(
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum $ty { $($v),+ }
+        impl ArticulatorValue for $ty {
+            const ARTICULATOR: Articulator = Articulator::$art;
+            fn index(self) -> usize {
+                self as usize
+            }
+        }
+    )+};
+}
+
+articulator_values! {
+    /// Values of [`Articulator::Voicing`].
+    Voicing of Voicing { On, Off }
+    /// Values of [`Articulator::Velum`].
+    Velum of Velum { Open, Closed }
+    /// Values of [`Articulator::Manner`].
+    Manner of Manner { Closure, Sonorant, Fricative, Burst }
+    /// Values of [`Articulator::LipRounding`] (ordinal: from rounded to wide).
+    LipRounding of LipRounding { Rounded, Slight, Mid, Wide }
+    /// Values of [`Articulator::TongueShow`].
+    TongueShow of TongueShow { Teeth, Ridge, Alveolar, Other }
+    /// Values of [`Articulator::TeethShow`].
+    TeethShow of TeethShow { On, Off }
+}
+
 /// Ordinal articulators: their value can only move to an adjacent value from one frame to the
 /// next (lips cannot go from rounded to wide without passing through slight and mid).
 pub const ORDINAL: [bool; N_ARTICULATORS] = [false, false, false, true, false, false];
@@ -116,6 +207,12 @@ impl Config {
     #[inline]
     pub fn get(&self, a: usize) -> usize {
         self.0[a] as usize
+    }
+
+    /// True if this configuration has value `v` (of `v`'s articulator).
+    #[inline]
+    pub fn is<V: ArticulatorValue>(&self, v: V) -> bool {
+        self.get(V::ARTICULATOR.index()) == v.index()
     }
 
     /// `voicing=on velum=closed …`.
@@ -298,5 +395,64 @@ impl ArticulatorMap {
             )));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod typed_tests {
+    use super::*;
+
+    #[test]
+    fn the_typed_articulators_and_values_are_table_i() {
+        assert_eq!(Articulator::ALL.map(Articulator::name), ARTICULATOR_NAMES);
+        for a in Articulator::ALL {
+            assert_eq!(a.value_names().len(), CARDINALITIES[a.index()]);
+            assert_eq!(Articulator::from_name(a.name()), Some(a));
+        }
+        // Each enum's last value closes its articulator's range and is named as the table.
+        let last = [
+            (
+                Voicing::Off.index(),
+                Voicing::Off.name(),
+                Voicing::ARTICULATOR,
+            ),
+            (
+                Velum::Closed.index(),
+                Velum::Closed.name(),
+                Velum::ARTICULATOR,
+            ),
+            (
+                Manner::Burst.index(),
+                Manner::Burst.name(),
+                Manner::ARTICULATOR,
+            ),
+            (
+                LipRounding::Wide.index(),
+                LipRounding::Wide.name(),
+                LipRounding::ARTICULATOR,
+            ),
+            (
+                TongueShow::Other.index(),
+                TongueShow::Other.name(),
+                TongueShow::ARTICULATOR,
+            ),
+            (
+                TeethShow::Off.index(),
+                TeethShow::Off.name(),
+                TeethShow::ARTICULATOR,
+            ),
+        ];
+        for (a, (i, name, art)) in Articulator::ALL.into_iter().zip(last) {
+            assert_eq!(art, a);
+            assert_eq!(i + 1, CARDINALITIES[a.index()]);
+            assert_eq!(name, *VALUE_NAMES[a.index()].last().unwrap());
+        }
+        assert_eq!(Manner::Fricative.name(), "fricative");
+        assert_eq!(LipRounding::Slight.index(), 1);
+        assert_eq!(TongueShow::Alveolar.name(), "alveolar");
+        let c = Config([0, 1, 0, 3, 2, 1]);
+        assert!(c.is(Voicing::On) && c.is(Velum::Closed) && c.is(Manner::Closure));
+        assert!(c.is(LipRounding::Wide) && c.is(TongueShow::Alveolar) && c.is(TeethShow::Off));
+        assert!(!c.is(TeethShow::On) && !c.is(LipRounding::Mid));
     }
 }
