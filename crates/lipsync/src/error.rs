@@ -27,6 +27,32 @@ pub enum Error {
     UnknownWord { word: String },
     #[error("unknown phone `{0}`")]
     UnknownPhone(String),
+    /// Samples that are NaN or infinite (a float WAV or a caller's buffer).
+    #[error("audio contains NaN or infinite samples")]
+    NonFiniteAudio,
+    /// Dialog text with no word to align (none given is no constraint).
+    #[error("the dialog text has no words")]
+    EmptyDialog,
+    /// Dialog text given to an analyser built without a lexicon and aligner for it.
+    #[error("dialog text needs a forced aligner and a lexicon")]
+    NoDialogTools,
+    /// A model that cannot drive lip sync (the articulators come from an AVAM).
+    #[error("lip-sync cues and tracks need an AVAM model (articulator posteriors); this model is {kind}")]
+    NotAnAvam { kind: &'static str },
+    /// The speaker-independent phone recogniser failed (`what`: which step).
+    #[error("{what}: {source}")]
+    Recogniser {
+        what: &'static str,
+        #[source]
+        source: mouthsync_sphinx::SphinxError,
+    },
+    /// The AVAM's inversion of a recording failed.
+    #[error("inversion: {0}")]
+    Inversion(#[source] mouthsync_models::ModelError),
+    /// A model the library reads or runs is inconsistent.
+    #[error(transparent)]
+    Model(mouthsync_models::ModelError),
+    /// An argument or setting out of its range (the message says which and why).
     #[error("{0}")]
     Invalid(String),
     #[error(transparent)]
@@ -36,6 +62,10 @@ pub enum Error {
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 impl Error {
+    /// A recogniser failure at step `what`.
+    pub fn recogniser(what: &'static str) -> impl FnOnce(mouthsync_sphinx::SphinxError) -> Self {
+        move |source| Error::Recogniser { what, source }
+    }
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         Error::Io {
             path: path.into(),
@@ -90,7 +120,7 @@ impl From<mouthsync_models::ModelError> for Error {
     fn from(e: mouthsync_models::ModelError) -> Self {
         match e {
             mouthsync_models::ModelError::Hmm(h) => Error::Hmm(h),
-            other => Error::Invalid(other.to_string()),
+            other => Error::Model(other),
         }
     }
 }

@@ -520,10 +520,9 @@ impl LipSync {
     /// An analyser over a model, which must hold an AVAM (the articulators come from it).
     pub fn new(model: AnalysisModel) -> Result<Self> {
         if !matches!(model.system, System::Avam(_)) {
-            return Err(Error::Invalid(format!(
-                "lip-sync cues and tracks need an AVAM model (articulator posteriors); this model is {}",
-                model.kind().name()
-            )));
+            return Err(Error::NotAnAvam {
+                kind: model.kind().name(),
+            });
         }
         Ok(LipSync {
             model,
@@ -675,11 +674,7 @@ impl LipSync {
                 let t = self.bundled_tools()?;
                 (&t.0, &t.1)
             }
-            _ => {
-                return Err(Error::Invalid(
-                    "dialog text needs a forced aligner and a lexicon".into(),
-                ))
-            }
+            _ => return Err(Error::NoDialogTools),
         };
         let af = aligner.features(samples16k, warp)?;
         transcript::align_dialog_scored(&aligner.aligner, lexicon, text, &af.data, n)
@@ -691,7 +686,7 @@ impl LipSync {
             return Ok(l);
         }
         if !self.bundled_text_tools {
-            return Err(Error::Invalid("dialog text needs a lexicon".into()));
+            return Err(Error::NoDialogTools);
         }
         Ok(&self.bundled_tools()?.1)
     }
@@ -719,9 +714,7 @@ impl LipSync {
         progress: &mut dyn FnMut(f64),
     ) -> Result<Analysis> {
         if samples16k.iter().any(|s| !s.is_finite()) {
-            return Err(Error::Invalid(
-                "audio contains NaN or infinite samples".into(),
-            ));
+            return Err(Error::NonFiniteAudio);
         }
         let duration = samples16k.len() as f64 / 16_000.0;
         let too_short = || {
@@ -928,7 +921,7 @@ impl LipSync {
         labels: Option<&[(u16, u8)]>,
     ) -> Result<Vec<Frame>> {
         let avam = self.avam();
-        let inv_err = |e: mouthsync_models::ModelError| Error::Invalid(format!("inversion: {e}"));
+        let inv_err = Error::Inversion;
         use mouthsync_models::invert::Init;
         // The shipped models invert with the audio-only start and no re-estimation: then one
         // pass gives both the estimate and the posteriors (over (q, articulators) given the

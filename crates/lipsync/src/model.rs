@@ -217,7 +217,7 @@ impl AnalysisModel {
     pub fn estimate_chunk(&self, audio: &[f32], n_frames: usize) -> Result<Vec<f32>> {
         self.system
             .estimate(audio, n_frames, self.init, &self.invert)
-            .map_err(|e| Error::Invalid(format!("inversion failed: {e}")))
+            .map_err(Error::Inversion)
     }
 }
 

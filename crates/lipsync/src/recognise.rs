@@ -22,7 +22,7 @@ use mouthsync_sphinx::{refine, Path as PhonePath, Recogniser};
 pub const TEXT_FIT_FLOOR: f64 = -2.5;
 
 fn sphinx() -> Result<&'static Recogniser> {
-    Recogniser::bundled().map_err(|e| Error::Invalid(format!("phone recogniser: {e}")))
+    Recogniser::bundled().map_err(Error::recogniser("phone recogniser"))
 }
 
 fn spans_of(rec: &Recogniser, path: &PhonePath) -> Result<Vec<PhoneSpan>> {
@@ -47,7 +47,7 @@ pub fn recognise(samples16k: &[f32]) -> Result<Vec<PhoneSpan>> {
     let edges = refine::Edges::of(&feats);
     let mut path = rec
         .recognise(feats)
-        .map_err(|e| Error::Invalid(format!("phone recognition: {e}")))?;
+        .map_err(Error::recogniser("phone recognition"))?;
     edges.apply(&mut path, &rec.model);
     spans_of(rec, &path)
 }
@@ -131,13 +131,13 @@ pub fn align_text(samples16k: &[f32], text: &str, lexicon: &Lexicon) -> Result<T
         }
     }
     if words.is_empty() {
-        return Err(Error::Invalid("the dialog text has no words".into()));
+        return Err(Error::EmptyDialog);
     }
     let feats = rec.features(samples16k);
     let (free, aligned) = match rec.free_path_and_align(&feats, &words) {
         Ok(both) => both,
         Err(mouthsync_sphinx::SphinxError::Decode(_)) => return Ok(TextAlignment::unfit(unknown)),
-        Err(e) => return Err(Error::Invalid(format!("phone recognition: {e}"))),
+        Err(e) => return Err(Error::recogniser("phone recognition")(e)),
     };
     match aligned {
         Ok(mut path) => {
@@ -166,6 +166,6 @@ pub fn align_text(samples16k: &[f32], text: &str, lexicon: &Lexicon) -> Result<T
         }
         // Too many words for the frames: the text fits not at all.
         Err(mouthsync_sphinx::SphinxError::Decode(_)) => Ok(TextAlignment::unfit(unknown)),
-        Err(e) => Err(Error::Invalid(format!("dialog alignment: {e}"))),
+        Err(e) => Err(Error::recogniser("dialog alignment")(e)),
     }
 }

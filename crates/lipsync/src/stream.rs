@@ -477,9 +477,7 @@ impl<'a> LipStream<'a> {
     /// Adds 16 kHz samples; returns the frames now final.
     pub fn push(&mut self, samples16k: &[f32]) -> Result<Vec<StreamFrame>> {
         if samples16k.iter().any(|s| !s.is_finite()) {
-            return Err(Error::Invalid(
-                "audio contains NaN or infinite samples".into(),
-            ));
+            return Err(Error::NonFiniteAudio);
         }
         self.samples.extend(samples16k.iter().copied());
         if self.next_warp_at != usize::MAX {

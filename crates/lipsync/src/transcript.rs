@@ -413,7 +413,7 @@ pub fn align_dialog_scored(
 ) -> Result<DialogAlignment> {
     let words = dialog_words(text);
     if words.is_empty() {
-        return Err(Error::Invalid("the dialog text has no words".into()));
+        return Err(Error::EmptyDialog);
     }
     let mut unknown = Vec::new();
     let whole = |pronunciations: Vec<Vec<usize>>| WordSegment {
