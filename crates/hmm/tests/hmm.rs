@@ -39,18 +39,23 @@ fn flat_set(feats: &[Vec<f32>], dim: usize, n_phones: usize) -> (HmmSet, Varianc
     (set, floor)
 }
 
-#[test]
-fn baum_welch_never_decreases_likelihood() {
-    let (feats, specs, dim) = corpus(3, 40);
-    let (mut set, floor) = flat_set(&feats, dim, 4);
-    let data: Vec<TrainUtterance<'_>> = feats
+/// The training view of [`corpus`]'s features and specs, utterance by utterance.
+fn train_data<'a>(feats: &'a [Vec<f32>], specs: &'a [UtteranceSpec]) -> Vec<TrainUtterance<'a>> {
+    feats
         .iter()
-        .zip(&specs)
+        .zip(specs)
         .map(|(f, s)| TrainUtterance {
             features: f,
             spec: s,
         })
-        .collect();
+        .collect()
+}
+
+#[test]
+fn baum_welch_never_decreases_likelihood() {
+    let (feats, specs, dim) = corpus(3, 40);
+    let (mut set, floor) = flat_set(&feats, dim, 4);
+    let data = train_data(&feats, &specs);
     let opts = TrainOptions::default();
     let mut lls = Vec::new();
     for stage in 1..=3 {
@@ -83,14 +88,7 @@ fn baum_welch_never_decreases_likelihood() {
 fn accumulation_is_deterministic_across_thread_counts() {
     let (feats, specs, dim) = corpus(4, 30);
     let (set, _) = flat_set(&feats, dim, 4);
-    let data: Vec<TrainUtterance<'_>> = feats
-        .iter()
-        .zip(&specs)
-        .map(|(f, s)| TrainUtterance {
-            features: f,
-            spec: s,
-        })
-        .collect();
+    let data = train_data(&feats, &specs);
     let opts = TrainOptions::default();
     let run = |threads: usize| {
         rayon::ThreadPoolBuilder::new()
