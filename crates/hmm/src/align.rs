@@ -140,6 +140,22 @@ pub struct Progress {
     pub failed_utterances: usize,
 }
 
+impl Progress {
+    /// A step outside re-estimation (initialisation, pronunciation selection): both come
+    /// while every state still has one Gaussian, and neither has a likelihood or failures.
+    fn outside_reestimation(phase: TrainPhase, step: usize, total_steps: usize) -> Self {
+        Self {
+            phase,
+            step,
+            total_steps,
+            mixtures: 1,
+            iteration: 0,
+            log_likelihood_per_frame: None,
+            failed_utterances: 0,
+        }
+    }
+}
+
 /// Summary of training.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct TrainReport {
@@ -433,15 +449,7 @@ pub fn train_aligner(
     step += 1;
     emit(
         &mut report,
-        Progress {
-            phase: TrainPhase::Initialised,
-            step,
-            total_steps,
-            mixtures: 1,
-            iteration: 0,
-            log_likelihood_per_frame: None,
-            failed_utterances: 0,
-        },
+        Progress::outside_reestimation(TrainPhase::Initialised, step, total_steps),
     );
 
     let topts = TrainOptions {
@@ -533,15 +541,7 @@ pub fn train_aligner(
         step += 1;
         emit(
             &mut report,
-            Progress {
-                phase: TrainPhase::PronunciationsSelected,
-                step,
-                total_steps,
-                mixtures: 1,
-                iteration: 0,
-                log_likelihood_per_frame: None,
-                failed_utterances: 0,
-            },
+            Progress::outside_reestimation(TrainPhase::PronunciationsSelected, step, total_steps),
         );
     }
 
