@@ -92,6 +92,54 @@ impl Emitters {
     }
 }
 
+/// A [`ProductGraph`] under construction: every state's `q` and configuration, and every
+/// arc's metadata, recorded beside the graph as the state or arc is added.
+struct ProductBuilder {
+    graph: GraphBuilder,
+    emitters: Emitters,
+    state_q: Vec<u8>,
+    state_config: Vec<u16>,
+    arc_meta: Vec<(u8, u16, u16)>,
+}
+
+impl ProductBuilder {
+    fn new() -> Self {
+        Self {
+            graph: GraphBuilder::new(),
+            emitters: Emitters::new(),
+            state_q: Vec::new(),
+            state_config: Vec::new(),
+            arc_meta: Vec::new(),
+        }
+    }
+
+    /// Adds state `(q, c)`, whose emitter is that of configuration `c`; returns its id.
+    fn add_state(&mut self, q: usize, c: u16) -> usize {
+        let s = self.graph.add_state(self.emitters.id(&cfg_of(c)));
+        self.state_q.push(q as u8);
+        self.state_config.push(c);
+        s
+    }
+
+    /// Adds the arc `s → t` with its metadata.
+    fn add_arc(&mut self, s: usize, t: usize, log_prob: f64) -> Result<()> {
+        self.graph.add_arc(s, t, log_prob)?;
+        self.arc_meta
+            .push((self.state_q[t], self.state_config[s], self.state_config[t]));
+        Ok(())
+    }
+
+    fn finish(self) -> ProductGraph {
+        ProductGraph {
+            builder: self.graph,
+            state_q: self.state_q,
+            state_config: self.state_config,
+            emitters: self.emitters.list,
+            arc_meta: self.arc_meta,
+        }
+    }
+}
+
 /// One step of every articulator of `from` towards `to` (see [`step_towards`]).
 pub fn step_config(from: &Config, to: &Config) -> Config {
     let mut v = from.0;
@@ -169,24 +217,17 @@ pub(crate) fn compile_decoder(
     kept: &[Vec<u16>],
     cfg: &CompileConfig,
 ) -> Result<ProductGraph> {
-    let mut em = Emitters::new();
-    let mut b = GraphBuilder::new();
-    let mut state_q = Vec::new();
-    let mut state_config = Vec::new();
+    let mut b = ProductBuilder::new();
     let mut first = vec![0usize; N_Q + 1];
     for q in 0..N_Q {
-        first[q] = b.n_states();
+        first[q] = b.graph.n_states();
         for &c in &kept[q] {
-            let e = em.id(&cfg_of(c));
-            b.add_state(e);
-            state_q.push(q as u8);
-            state_config.push(c);
+            b.add_state(q, c);
         }
     }
-    first[N_Q] = b.n_states();
+    first[N_Q] = b.graph.n_states();
     let thr = cfg.min_arc_prob.max(0.0).ln();
-    let mut arc_meta = Vec::new();
-    let mut out: Vec<(usize, f64, u16)> = Vec::new();
+    let mut out: Vec<(usize, f64)> = Vec::new();
     for q in 0..N_Q {
         for (k, &c) in kept[q].iter().enumerate() {
             let s = first[q] + k;
@@ -194,14 +235,14 @@ pub(crate) fn compile_decoder(
             out.clear();
             for &(q2, lq) in phone_loop.successors(q) {
                 let q2 = q2 as usize;
-                let mut best: Option<(usize, f64, u16)> = None;
+                let mut best: Option<(usize, f64)> = None;
                 let n_before = out.len();
                 for (k2, &c2) in kept[q2].iter().enumerate() {
                     let la = cpds.log_transition(q2, &from, &cfg_of(c2));
                     if la == f64::NEG_INFINITY {
                         continue;
                     }
-                    let cand = (first[q2] + k2, lq + la, c2);
+                    let cand = (first[q2] + k2, lq + la);
                     if la >= thr {
                         out.push(cand);
                     }
@@ -219,9 +260,8 @@ pub(crate) fn compile_decoder(
                 continue;
             }
             let z = log_sum_exp(&out.iter().map(|x| x.1).collect::<Vec<_>>());
-            for &(t, lp, c2) in &out {
+            for &(t, lp) in &out {
                 b.add_arc(s, t, lp - z)?;
-                arc_meta.push((state_q[t], c, c2));
             }
         }
     }
@@ -247,18 +287,12 @@ pub(crate) fn compile_decoder(
     }
     let z = log_sum_exp(&init.iter().map(|x| x.1).collect::<Vec<_>>());
     for &(s, lp) in &init {
-        b.set_initial(s, lp - z)?;
+        b.graph.set_initial(s, lp - z)?;
     }
-    for s in 0..b.n_states() {
-        b.set_final(s, 0.0)?;
+    for s in 0..b.graph.n_states() {
+        b.graph.set_final(s, 0.0)?;
     }
-    Ok(ProductGraph {
-        builder: b,
-        state_q,
-        state_config,
-        emitters: em.list,
-        arc_meta,
-    })
+    Ok(b.finish())
 }
 
 /// Maximal runs of equal labels: `(q, start, end)`.
@@ -374,22 +408,16 @@ pub(crate) fn build_clamped(
     }
     let runs = label_runs(states)?;
     let cands = clamped_candidates(map, &runs, context, max_configs);
-    let mut em = Emitters::new();
-    let mut b = GraphBuilder::new();
-    let mut state_q = Vec::new();
-    let mut state_config = Vec::new();
+    let mut b = ProductBuilder::new();
     let mut first = Vec::with_capacity(runs.len() + 1);
     for (r, &(q, start, end)) in runs.iter().enumerate() {
-        first.push(b.n_states());
+        first.push(b.graph.n_states());
         for &c in &cands[r] {
-            let s = b.add_state(em.id(&cfg_of(c)));
-            b.set_window(s, start, end)?;
-            state_q.push(q as u8);
-            state_config.push(c);
+            let s = b.add_state(q, c);
+            b.graph.set_window(s, start, end)?;
         }
     }
-    first.push(b.n_states());
-    let mut arc_meta = Vec::new();
+    first.push(b.graph.n_states());
     for r in 0..runs.len() {
         for (k, &c) in cands[r].iter().enumerate() {
             let s = first[r] + k;
@@ -403,7 +431,6 @@ pub(crate) fn build_clamped(
                     let la = cpds.log_transition(q2, &from, &cfg_of(c2));
                     if la > f64::NEG_INFINITY {
                         b.add_arc(s, first[r2] + k2, la)?;
-                        arc_meta.push((q2 as u8, c, c2));
                     }
                 }
             }
@@ -413,17 +440,11 @@ pub(crate) fn build_clamped(
     let canon = map.canonical(q0);
     for (k, &c) in cands[0].iter().enumerate() {
         let la = cpds.log_transition(q0, &canon, &cfg_of(c));
-        b.set_initial(first[0] + k, la)?;
+        b.graph.set_initial(first[0] + k, la)?;
     }
     let last = runs.len() - 1;
     for s in first[last]..first[last + 1] {
-        b.set_final(s, 0.0)?;
+        b.graph.set_final(s, 0.0)?;
     }
-    Ok(ProductGraph {
-        builder: b,
-        state_q,
-        state_config,
-        emitters: em.list,
-        arc_meta,
-    })
+    Ok(b.finish())
 }
