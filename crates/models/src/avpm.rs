@@ -461,6 +461,18 @@ pub fn train(utts: &[AvUtterance], cfg: &AvpmConfig, progress: &dyn Fn(&str)) ->
     };
 
     let gmm_opts = GmmUpdateOptions::default();
+    // Fixed-alignment EM of the states' mixtures on their labelled frames.
+    let label_em_on_frames = |gmms: &mut [DiagGmm]| {
+        label_em(
+            gmms,
+            &frames,
+            utts,
+            &floor,
+            &gmm_opts,
+            cfg.label_iters,
+            None,
+        )
+    };
     let instance_models: Vec<Vec<usize>> = utts
         .iter()
         .map(|u| u.phone_sequence().iter().map(|x| x.0).collect())
@@ -473,15 +485,7 @@ pub fn train(utts: &[AvUtterance], cfg: &AvpmConfig, progress: &dyn Fn(&str)) ->
             None => gmms.clone(),
         };
         cur.iter_mut().for_each(|g| g.mix_up(m));
-        label_em(
-            &mut cur,
-            &frames,
-            utts,
-            &floor,
-            &gmm_opts,
-            cfg.label_iters,
-            None,
-        )?;
+        label_em_on_frames(&mut cur)?;
         progress(&format!(
             "AVPM: {m} components, {} label EM iterations",
             cfg.label_iters
@@ -514,15 +518,7 @@ pub fn train(utts: &[AvUtterance], cfg: &AvpmConfig, progress: &dyn Fn(&str)) ->
         Some(s) => s,
         None => {
             // n_mix == 1
-            label_em(
-                &mut gmms,
-                &frames,
-                utts,
-                &floor,
-                &gmm_opts,
-                cfg.label_iters,
-                None,
-            )?;
+            label_em_on_frames(&mut gmms)?;
             build_set(&gmms)?
         }
     };
