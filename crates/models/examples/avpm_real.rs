@@ -87,6 +87,52 @@ fn cached<T: serde::Serialize + serde::de::DeserializeOwned>(
     m
 }
 
+/// One utterance's visual estimate from `model` under a run's `INIT`: `post`, the audio-only
+/// posterior mean; `ao` / `gm`, inversion from the audio-only or the global-mean start (whose
+/// likelihoods must not decrease when the inversion is exact).
+fn run_estimate<S: AvStructure>(
+    model: &S,
+    u: &AvUtterance,
+    init: &str,
+    o: &InvertOptions,
+) -> Result<Vec<f32>> {
+    let (aov, inv): (Result<Vec<f64>>, _) = match init {
+        "post" => (model.audio_only_visual(&u.audio, u.n_frames, o.beam), None),
+        i => (
+            Ok(vec![]),
+            Some(model.invert_with(
+                &u.audio,
+                u.n_frames,
+                if i == "ao" {
+                    Init::AudioOnly
+                } else {
+                    Init::GlobalMean
+                },
+                o,
+            )?),
+        ),
+    };
+    match inv {
+        Some(i) => {
+            // EM on the observation: no update may lower the likelihood (exact).
+            if o.beam.is_none() {
+                assert!(!i.reverted, "{}: likelihood decreased", u.id);
+                for w in i.log_likelihoods.windows(2) {
+                    assert!(w[1] >= w[0], "{}: {:?}", u.id, i.log_likelihoods);
+                }
+            }
+            Ok(i.visual)
+        }
+        None => {
+            let mut v: Vec<f32> = aov?.iter().map(|&x| x as f32).collect();
+            if o.smooth {
+                mouthsync_models::invert::smooth3(&mut v, u.n_frames);
+            }
+            Ok(v)
+        }
+    }
+}
+
 fn main() {
     let dir = PathBuf::from(std::env::var("AVDATA").unwrap_or("/work/avdata".into()));
     let (train, hash) = load(&dir.join("train.bin"));
@@ -329,55 +375,11 @@ fn main() {
         let mut tri = tri.clone();
         tri.set_network(nodes, net).unwrap();
         let (mono, tri) = (&mono, &tri);
-        let fun = |u: &AvUtterance| -> Result<Vec<f32>> {
-            let (aov, inv): (Result<Vec<f64>>, _) = match (model_is_tri, init) {
-                (false, "post") => (mono.audio_only_visual(&u.audio, u.n_frames, o.beam), None),
-                (true, "post") => (tri.audio_only_visual(&u.audio, u.n_frames, o.beam), None),
-                (false, i) => (
-                    Ok(vec![]),
-                    Some(mono.invert_with(
-                        &u.audio,
-                        u.n_frames,
-                        if i == "ao" {
-                            Init::AudioOnly
-                        } else {
-                            Init::GlobalMean
-                        },
-                        &o,
-                    )?),
-                ),
-                (true, i) => (
-                    Ok(vec![]),
-                    Some(tri.invert_with(
-                        &u.audio,
-                        u.n_frames,
-                        if i == "ao" {
-                            Init::AudioOnly
-                        } else {
-                            Init::GlobalMean
-                        },
-                        &o,
-                    )?),
-                ),
-            };
-            match inv {
-                Some(i) => {
-                    // EM on the observation: no update may lower the likelihood (exact).
-                    if o.beam.is_none() {
-                        assert!(!i.reverted, "{}: likelihood decreased", u.id);
-                        for w in i.log_likelihoods.windows(2) {
-                            assert!(w[1] >= w[0], "{}: {:?}", u.id, i.log_likelihoods);
-                        }
-                    }
-                    Ok(i.visual)
-                }
-                None => {
-                    let mut v: Vec<f32> = aov?.iter().map(|&x| x as f32).collect();
-                    if o.smooth {
-                        mouthsync_models::invert::smooth3(&mut v, u.n_frames);
-                    }
-                    Ok(v)
-                }
+        let fun = |u: &AvUtterance| {
+            if model_is_tri {
+                run_estimate(tri, u, init, &o)
+            } else {
+                run_estimate(mono, u, init, &o)
             }
         };
         let t = Instant::now();
