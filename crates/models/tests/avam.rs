@@ -17,7 +17,7 @@ use mouthsync_models::Invert;
 use mouthsync_models::{AvStructure, ModelError};
 
 mod common;
-use common::quiet;
+use common::{mae, quiet};
 
 fn pid(name: &str) -> usize {
     PHONES.iter().position(|&p| p == name).unwrap()
@@ -142,14 +142,6 @@ fn small_cfg() -> AvamConfig {
         visual_stream: avam::VisualStream::Regression(avam::RegressionConfig::linear()),
         ..AvamConfig::default()
     }
-}
-
-fn mae(a: &[f32], b: &[f32]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs() as f64)
-        .sum::<f64>()
-        / a.len() as f64
 }
 
 const PHONE_SET: [&str; 8] = ["B", "IY", "UW", "S", "AA", "T", "M", "AO"];

@@ -7,16 +7,8 @@ use mouthsync_models::invert::{invert, InvertOptions};
 use mouthsync_models::Invert;
 use mouthsync_models::{AvStructure, ModelError};
 
-fn quiet(_: &str) {}
-
-fn small_cfg() -> AvpmConfig {
-    AvpmConfig {
-        n_mix: 2,
-        label_iters: 3,
-        embedded_iters: 2,
-        ..AvpmConfig::default()
-    }
-}
+mod common;
+use common::{mae, quiet, small_avpm_config};
 
 fn source(context_effect: f64) -> SynthSource {
     SynthSource::new(SynthConfig {
@@ -26,21 +18,12 @@ fn source(context_effect: f64) -> SynthSource {
     .unwrap()
 }
 
-/// Mean absolute error per value between two `T × 90` matrices.
-fn mae(a: &[f32], b: &[f32]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs() as f64)
-        .sum::<f64>()
-        / a.len() as f64
-}
-
 #[test]
 fn inversion_recovers_state_visual_means() {
     let src = source(0.0);
     let train = src.corpus(120, 1);
     let test = src.corpus(10, 2);
-    let model = avpm::train(&train.utterances, &small_cfg(), &quiet).unwrap();
+    let model = avpm::train(&train.utterances, &small_avpm_config(), &quiet).unwrap();
     let opts = InvertOptions::default();
     let mut tot = 0.0;
     let mut base = 0.0;
@@ -75,7 +58,7 @@ fn inversion_recovers_state_visual_means() {
 fn serde_round_trip_gives_identical_inversion() {
     let src = source(0.0);
     let train = src.corpus(60, 3);
-    let model = avpm::train(&train.utterances, &small_cfg(), &quiet).unwrap();
+    let model = avpm::train(&train.utterances, &small_avpm_config(), &quiet).unwrap();
     let bytes = postcard::to_allocvec(&model).unwrap();
     let back: Avpm = postcard::from_bytes(&bytes).unwrap();
     assert_eq!(back.hmm_set(), model.hmm_set());
@@ -90,8 +73,8 @@ fn serde_round_trip_gives_identical_inversion() {
 fn training_is_deterministic() {
     let src = source(0.0);
     let train = src.corpus(40, 4);
-    let a = avpm::train(&train.utterances, &small_cfg(), &quiet).unwrap();
-    let b = avpm::train(&train.utterances, &small_cfg(), &quiet).unwrap();
+    let a = avpm::train(&train.utterances, &small_avpm_config(), &quiet).unwrap();
+    let b = avpm::train(&train.utterances, &small_avpm_config(), &quiet).unwrap();
     assert_eq!(a.hmm_set(), b.hmm_set());
 }
 
@@ -99,7 +82,7 @@ fn training_is_deterministic() {
 fn bad_input_gives_typed_errors() {
     let src = source(0.0);
     let train = src.corpus(30, 5);
-    let model = avpm::train(&train.utterances, &small_cfg(), &quiet).unwrap();
+    let model = avpm::train(&train.utterances, &small_avpm_config(), &quiet).unwrap();
     let opts = InvertOptions::default();
     let u = &train.utterances[0];
     // Zero frames.
@@ -135,25 +118,25 @@ fn bad_input_gives_typed_errors() {
 
     // Bad training data.
     assert!(matches!(
-        avpm::train(&[], &small_cfg(), &quiet),
+        avpm::train(&[], &small_avpm_config(), &quiet),
         Err(ModelError::NoData(_))
     ));
     let mut t = train.utterances.clone();
     t[3].visual[17] = f32::NAN;
     assert!(matches!(
-        avpm::train(&t, &small_cfg(), &quiet),
+        avpm::train(&t, &small_avpm_config(), &quiet),
         Err(ModelError::BadUtterance { .. })
     ));
     let mut t = train.utterances.clone();
     t[2].audio.pop();
     assert!(matches!(
-        avpm::train(&t, &small_cfg(), &quiet),
+        avpm::train(&t, &small_avpm_config(), &quiet),
         Err(ModelError::BadUtterance { .. })
     ));
     let mut t = train.utterances.clone();
     t[1].states[4] = (77, 0);
     assert!(matches!(
-        avpm::train(&t, &small_cfg(), &quiet),
+        avpm::train(&t, &small_avpm_config(), &quiet),
         Err(ModelError::BadUtterance { .. })
     ));
     let mut t = train.utterances.clone();
@@ -162,12 +145,12 @@ fn bad_input_gives_typed_errors() {
     t[0].visual.clear();
     t[0].states.clear();
     assert!(matches!(
-        avpm::train(&t, &small_cfg(), &quiet),
+        avpm::train(&t, &small_avpm_config(), &quiet),
         Err(ModelError::BadUtterance { .. })
     ));
     let cfg = AvpmConfig {
         n_mix: 0,
-        ..small_cfg()
+        ..small_avpm_config()
     };
     assert!(avpm::train(&train.utterances, &cfg, &quiet).is_err());
     // Corrupt serialised model.
@@ -179,7 +162,7 @@ fn bad_input_gives_typed_errors() {
 fn one_frame_and_short_utterances_do_not_panic() {
     let src = source(0.0);
     let train = src.corpus(30, 6);
-    let model = avpm::train(&train.utterances, &small_cfg(), &quiet).unwrap();
+    let model = avpm::train(&train.utterances, &small_avpm_config(), &quiet).unwrap();
     let u = &train.utterances[0];
     // 1 and 2 frames: shorter than any 3-state phone: no path, a typed error.
     for n in [1usize, 2] {

@@ -9,23 +9,11 @@ use mouthsync_models::invert::{Init, InvertOptions};
 use mouthsync_models::Invert;
 use mouthsync_models::ModelError;
 
-fn quiet(_: &str) {}
-
-fn mae(a: &[f32], b: &[f32]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs() as f64)
-        .sum::<f64>()
-        / a.len() as f64
-}
+mod common;
+use common::{mae, quiet, small_avpm_config};
 
 fn cfgs() -> (AvpmConfig, AvtmConfig) {
-    let p = AvpmConfig {
-        n_mix: 2,
-        label_iters: 3,
-        embedded_iters: 2,
-        ..AvpmConfig::default()
-    };
+    let p = small_avpm_config();
     let t = AvtmConfig {
         avpm: p,
         min_triphone: 8,

@@ -2,8 +2,8 @@
 //! corpus whose lips follow the audio within every state through an even function, which the
 //! joint Gaussians of the paper's family cannot carry.
 
+use mouthsync_models::avpm;
 use mouthsync_models::avpm::synth::{SynthConfig, SynthSource};
-use mouthsync_models::avpm::{self, AvpmConfig};
 use mouthsync_models::avtm::{self, AvtmConfig};
 use mouthsync_models::clg::RegressionConfig;
 use mouthsync_models::data::{AvUtterance, AUDIO_DIM, VISUAL_DIM};
@@ -13,7 +13,7 @@ use mouthsync_models::network::{AudioVisualNet, NetworkConfig};
 use mouthsync_models::{AvStructure, Invert};
 
 mod common;
-use common::quiet;
+use common::{quiet, small_avpm_config};
 
 /// The synthetic corpus with `v_d += |a_{d mod 39}|` added to every frame (and to the
 /// clean truth).
@@ -29,15 +29,6 @@ fn coupled(src: &SynthSource, n: usize, seed: u64) -> (Vec<AvUtterance>, Vec<Vec
         }
     }
     (c.utterances, c.clean_visual)
-}
-
-fn hmm_cfg() -> AvpmConfig {
-    AvpmConfig {
-        n_mix: 2,
-        label_iters: 3,
-        embedded_iters: 2,
-        ..AvpmConfig::default()
-    }
 }
 
 /// Mean absolute error of the audio-only estimate (the shipped inversion: zero iterations).
@@ -75,7 +66,7 @@ fn the_network_family_carries_what_joint_gaussians_cannot_and_keeps_em_monotone(
     let (test, clean) = coupled(&src, 8, 42);
     let cfg = common::small_network_stream();
     let net = AudioVisualNet::train(&train, cfg.network.as_ref().unwrap(), &quiet).unwrap();
-    let paper = avpm::train(&train, &hmm_cfg(), &quiet).unwrap();
+    let paper = avpm::train(&train, &small_avpm_config(), &quiet).unwrap();
     let with_net: AvpmNet = NetHmm::fit(paper.clone(), net.clone(), &cfg, &train).unwrap();
     // Every training frame is labelled with an emitter of the phone loop, and every state of
     // the four phones (and silence) has the frames to own a correction.
@@ -149,7 +140,7 @@ fn the_network_family_carries_what_joint_gaussians_cannot_and_keeps_em_monotone(
 
     // The triphone network takes the same family on its tied states.
     let tc = AvtmConfig {
-        avpm: hmm_cfg(),
+        avpm: small_avpm_config(),
         min_triphone: 8,
         min_biphone: 8,
         map_tau: 5.0,
@@ -189,7 +180,7 @@ fn mismatched_settings_are_refused() {
     let (train, _) = coupled(&src, 30, 5);
     let cfg = common::small_network_stream();
     let net = AudioVisualNet::train(&train, cfg.network.as_ref().unwrap(), &quiet).unwrap();
-    let paper = avpm::train(&train, &hmm_cfg(), &quiet).unwrap();
+    let paper = avpm::train(&train, &small_avpm_config(), &quiet).unwrap();
     let other = RegressionConfig {
         network: Some(NetworkConfig {
             members: 1,
