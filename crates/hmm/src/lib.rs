@@ -55,6 +55,7 @@ pub mod graph;
 pub mod hmm;
 pub mod logspace;
 pub mod rng;
+pub mod simd;
 pub mod synth;
 
 pub use align::{

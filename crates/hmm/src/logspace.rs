@@ -140,7 +140,7 @@ fn ln_each_avx2(xs: &mut [f64]) {
 /// normal positive numbers for the result to mean anything).
 pub fn ln_each(xs: &mut [f64]) {
     #[cfg(target_arch = "x86_64")]
-    if has_avx2() {
+    if crate::simd::avx2() {
         // SAFETY: AVX2 was detected on this machine.
         return unsafe { ln_each_avx2(xs) };
     }
@@ -189,11 +189,6 @@ fn exp_shifted_avx2(xs: &[f64], m: f64, out: &mut [f64]) {
     exp_shifted_body(xs, m, out)
 }
 
-#[cfg(target_arch = "x86_64")]
-fn has_avx2() -> bool {
-    std::arch::is_x86_feature_detected!("avx2")
-}
-
 /// `Σ exp(x − m)` over the terms of `xs` within [`NEGLIGIBLE_LOG_RATIO`] of `m`, which must be
 /// at least every term (the maximum, in every caller). Fewer than 16 terms are summed in order
 /// with the library's `exp`; more, as SIMD.
@@ -214,7 +209,7 @@ pub fn sum_exp_above(xs: &[f64], m: f64) -> f64 {
             .sum();
     }
     #[cfg(target_arch = "x86_64")]
-    if has_avx2() {
+    if crate::simd::avx2() {
         // SAFETY: AVX2 was detected on this machine.
         return unsafe { sum_exp_avx2(xs, m) };
     }
@@ -228,7 +223,7 @@ pub fn exp_shifted(xs: &[f64], m: f64, out: &mut Vec<f64>) {
     out.truncate(xs.len());
     out.resize(xs.len(), 0.0);
     #[cfg(target_arch = "x86_64")]
-    if has_avx2() {
+    if crate::simd::avx2() {
         // SAFETY: AVX2 was detected on this machine.
         return unsafe { exp_shifted_avx2(xs, m, out) };
     }
@@ -324,7 +319,7 @@ fn add_exp_shifted_single_avx2(xs: &[f64], shifts: &[f64], acc: &mut [f64]) {
 /// ```
 pub fn add_exp_shifted_single(xs: &[f64], shifts: &[f64], acc: &mut [f64]) {
     #[cfg(target_arch = "x86_64")]
-    if has_avx2() {
+    if crate::simd::avx2() {
         // SAFETY: AVX2 was detected on this machine.
         return unsafe { add_exp_shifted_single_avx2(xs, shifts, acc) };
     }

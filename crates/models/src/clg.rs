@@ -232,7 +232,7 @@ impl Precisions {
     ) {
         let iv = &self.iv[s * VISUAL_DIM..(s + 1) * VISUAL_DIM];
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
+        if mouthsync_hmm::simd::avx2() {
             // SAFETY: AVX2 was detected on this machine.
             return unsafe { precision_weighted_avx2(iv, mu, w, num, den) };
         }
@@ -424,7 +424,7 @@ impl ClgTables {
         let base = &f.base[t * VISUAL_DIM..(t + 1) * VISUAL_DIM];
         let z = &f.z[t * r..(t + 1) * r];
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
+        if mouthsync_hmm::simd::avx2() {
             // SAFETY: AVX2 was detected on this machine.
             return unsafe { affine_avx2(out, base, intercept, z, rows) };
         }

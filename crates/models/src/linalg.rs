@@ -54,7 +54,7 @@ pub fn faer_op<T>(f: impl FnOnce() -> T) -> T {
 fn clear_upper_state() {
     #[cfg(target_arch = "x86_64")]
     {
-        if std::is_x86_feature_detected!("avx") {
+        if mouthsync_hmm::simd::avx() {
             #[target_feature(enable = "avx")]
             fn zero_upper() {
                 std::arch::x86_64::_mm256_zeroupper()

@@ -868,7 +868,7 @@ impl Reexpression<'_> {
         // Compiled for AVX2 where the machine has it: the same separate multiplies and adds in
         // the same order (Rust does not fuse them), eight lanes instead of four.
         #[cfg(target_arch = "x86_64")]
-        let (w, b) = if std::arch::is_x86_feature_detected!("avx2") {
+        let (w, b) = if mouthsync_hmm::simd::avx2() {
             // SAFETY: AVX2 was detected on this machine.
             unsafe { first_layer_avx2(self, first) }
         } else {
@@ -1121,7 +1121,7 @@ fn add_output(out: &Dense, h: &[f32], n: usize, share: f32, y: &mut [f32], scrat
     scratch.truncate(out.n_out);
     scratch.resize(out.n_out, 0.0);
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
+    if mouthsync_hmm::simd::avx2() {
         // SAFETY: AVX2 was detected on this machine.
         return unsafe { add_sparse_rows_avx2(out, h, share, y, scratch) };
     }

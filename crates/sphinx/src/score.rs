@@ -128,7 +128,7 @@ pub fn log_densities(
             && lin.len() >= len * nd
     );
     #[cfg(target_arch = "x86_64")]
-    if nd.is_multiple_of(8) && is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+    if nd.is_multiple_of(8) && mouthsync_hmm::simd::avx2_fma() {
         // The kernel always scores a whole block: a short one is padded with zero frames.
         if nf == BLOCK {
             // SAFETY: the features were detected and the lengths checked above.
@@ -237,7 +237,7 @@ unsafe fn top_n_avx2(ll: &[f32]) -> [(u16, f32); TOP_N] {
 /// machine has it).
 pub fn top_n(ll: &[f32]) -> [(u16, f32); TOP_N] {
     #[cfg(target_arch = "x86_64")]
-    if ll.len().is_multiple_of(8) && is_x86_feature_detected!("avx2") {
+    if ll.len().is_multiple_of(8) && mouthsync_hmm::simd::avx2() {
         // SAFETY: the feature was detected; the length is whole blocks.
         return unsafe { top_n_avx2(ll) };
     }
