@@ -364,7 +364,7 @@ impl Compositor {
     #[must_use]
     pub fn base_frame(&self, k: usize) -> RgbImage {
         let b = self.base_picture(self.base_step(k));
-        yuv_to_rgb(&*b).unwrap_or_else(|| RgbImage::new(b.width as u32, b.height as u32))
+        yuv_to_rgb(&b.planes()).unwrap_or_else(|| RgbImage::new(b.width as u32, b.height as u32))
     }
 
     /// Blink patch index at output frame `k`, if a blink is in progress.
@@ -718,7 +718,7 @@ impl Composite<'_> {
     #[must_use]
     pub fn to_rgb(&self) -> RgbImage {
         let (w, h) = self.dimensions();
-        let mut out = yuv_to_rgb(&*self.base).unwrap_or_else(|| RgbImage::new(w, h));
+        let mut out = yuv_to_rgb(&self.base.planes()).unwrap_or_else(|| RgbImage::new(w, h));
         image::imageops::replace(
             &mut out,
             &self.patch,

@@ -1,16 +1,17 @@
-//! Thin wrappers around OpenH264 (built from its bundled source by the `openh264`
-//! crate): an RGB-in, Annex-B-out encoder, and an Annex-B decoder for the streams this
-//! crate stores itself (the base face clip of the assets).
+//! A thin wrapper around OpenH264's encoder (built from its bundled source by the `openh264`
+//! crate): RGB in, Annex B out; and the streams this crate stores itself (the base face clip of
+//! the assets) decoded back with `mouthsync-video`'s decoder.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use image::RgbImage;
-use openh264::decoder::{Decoder, DecoderConfig, Flush};
 use openh264::encoder::{
     BitRate, Complexity, Encoder, EncoderConfig, FrameRate, FrameType, IntraFramePeriod, QpRange,
     RateControlMode, UsageType, VuiConfig,
 };
 use openh264::{OpenH264API, Timestamp};
+
+use mouthsync_video::h264::{H264Decoder, H264Error};
 
 use crate::error::RenderError;
 use crate::yuv::I420;
@@ -232,29 +233,22 @@ impl H264Encoder {
 /// # Errors
 /// [`RenderError::VideoCodec`] if the decoder cannot be created or rejects the stream.
 pub fn decode_access_units(units: &[Vec<u8>]) -> Result<Vec<I420>, RenderError> {
-    let config = DecoderConfig::new().flush_after_decode(Flush::NoFlush);
-    let mut decoder = Decoder::with_api_config(OpenH264API::from_source(), config)
-        .map_err(|e| RenderError::VideoCodec(format!("cannot create decoder: {e}")))?;
+    let codec = |what: &str, e: H264Error| match e {
+        H264Error::Panicked => RenderError::VideoCodec("decoder panicked".into()),
+        H264Error::Codec(e) => RenderError::VideoCodec(format!("{what}: {e}")),
+    };
+    let mut decoder = H264Decoder::new().map_err(|e| codec("cannot create decoder", e))?;
     let mut frames = Vec::new();
-    let run = catch_unwind(AssertUnwindSafe(|| -> Result<(), RenderError> {
-        for unit in units {
-            match decoder.decode(unit) {
-                Ok(Some(yuv)) => frames.push(I420::from_source(&yuv)),
-                Ok(None) => {}
-                Err(e) => return Err(RenderError::VideoCodec(format!("decode: {e}"))),
-            }
-        }
-        for yuv in decoder
-            .flush_remaining()
-            .map_err(|e| RenderError::VideoCodec(format!("flush: {e}")))?
-        {
-            frames.push(I420::from_source(&yuv));
-        }
-        Ok(())
-    }));
-    match run {
-        Ok(Ok(())) => Ok(frames),
-        Ok(Err(e)) => Err(e),
-        Err(_) => Err(RenderError::VideoCodec("decoder panicked".into())),
+    for unit in units {
+        let picture = decoder
+            .decode(unit, |yuv| I420::from_source(yuv))
+            .map_err(|e| codec("decode", e))?;
+        frames.extend(picture);
     }
+    frames.extend(
+        decoder
+            .flush(|yuv| I420::from_source(yuv))
+            .map_err(|e| codec("flush", e))?,
+    );
+    Ok(frames)
 }

@@ -1,7 +1,10 @@
 //! RGB ⇄ I420 (BT.601, limited "studio" range — the matrix `mouthsync-video`'s decoder
-//! assumes, and the one signalled in the SPS of the streams written here).
+//! assumes, and the one signalled in the SPS of the streams written here): the encoder's
+//! RGB → I420, and the way back with [`mouthsync_video::yuv`]'s nearest-chroma conversion,
+//! sixteen pixels at a time with AVX2 where the CPU has it.
 
 use image::RgbImage;
+use mouthsync_video::yuv::{nearest_to_rgb_with, to_rgb, ChromaFilter, Planes};
 
 /// An I420 picture (planar Y, U, V; chroma subsampled 2x2), tightly packed.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -119,24 +122,43 @@ impl I420 {
         }
     }
 
+    /// The planes of the whole picture.
+    #[must_use]
+    pub fn planes(&self) -> Planes<'_> {
+        Planes {
+            width: self.width,
+            height: self.height,
+            y: &self.y,
+            u: &self.u,
+            v: &self.v,
+            y_stride: self.width,
+            u_stride: self.width / 2,
+            v_stride: self.width / 2,
+        }
+    }
+
     /// The RGB pixels of the rectangle at `(x0, y0)` (even: on the chroma grid) of size
     /// `w × h`: what [`yuv_to_rgb`] of the whole picture has there, pixel for pixel. `None` if
     /// the rectangle is empty, not on the chroma grid or not inside the picture.
     #[must_use]
     pub fn rect_to_rgb(&self, x0: usize, y0: usize, w: usize, h: usize) -> Option<RgbImage> {
-        if !x0.is_multiple_of(2)
+        if w == 0
+            || h == 0
+            || !x0.is_multiple_of(2)
             || !y0.is_multiple_of(2)
             || x0 + w > self.width
             || y0 + h > self.height
         {
             return None;
         }
-        yuv_to_rgb(&Rect {
-            picture: self,
-            x0,
-            y0,
-            w,
-            h,
+        let c0 = (y0 / 2) * (self.width / 2) + x0 / 2;
+        yuv_to_rgb(&Planes {
+            width: w,
+            height: h,
+            y: self.y.get(y0 * self.width + x0..)?,
+            u: self.u.get(c0..)?,
+            v: self.v.get(c0..)?,
+            ..self.planes()
         })
     }
 
@@ -192,37 +214,6 @@ fn copy_plane(
     for r in 0..h {
         dst[r * dst_stride..r * dst_stride + w]
             .copy_from_slice(&src[r * src_stride..r * src_stride + w]);
-    }
-}
-
-/// A rectangle of an [`I420`] picture at even coordinates, as a picture of its own.
-struct Rect<'a> {
-    picture: &'a I420,
-    x0: usize,
-    y0: usize,
-    w: usize,
-    h: usize,
-}
-
-impl openh264::formats::YUVSource for Rect<'_> {
-    fn dimensions(&self) -> (usize, usize) {
-        (self.w, self.h)
-    }
-    fn strides(&self) -> (usize, usize, usize) {
-        let p = self.picture;
-        (p.width, p.width / 2, p.width / 2)
-    }
-    fn y(&self) -> &[u8] {
-        let p = self.picture;
-        &p.y[self.y0 * p.width + self.x0..]
-    }
-    fn u(&self) -> &[u8] {
-        let p = self.picture;
-        &p.u[(self.y0 / 2) * (p.width / 2) + self.x0 / 2..]
-    }
-    fn v(&self) -> &[u8] {
-        let p = self.picture;
-        &p.v[(self.y0 / 2) * (p.width / 2) + self.x0 / 2..]
     }
 }
 
@@ -310,6 +301,7 @@ fn rows16(yr: &[u8], ur: &[u8], vr: &[u8], out: &mut [u8]) -> usize {
 /// 16 bits), and the planar result interleaved to RGB with byte shuffles.
 #[cfg(target_arch = "x86_64")]
 mod simd {
+    use mouthsync_video::yuv::{K_BU, K_GU, K_GV, K_RV, K_Y};
     use std::arch::x86_64::{
         __m128i, __m256i, _mm256_add_epi32, _mm256_castsi256_si128, _mm256_cvtepu16_epi32,
         _mm256_cvtepu8_epi32, _mm256_mullo_epi32, _mm256_packs_epi32, _mm256_packus_epi16,
@@ -381,13 +373,13 @@ mod simd {
         16 * n
     }
 
-    /// `(y − 16) · 76 309 + 2¹⁵` per lane.
+    /// `(y − 16) · K_Y + 2¹⁵` per lane.
     #[target_feature(enable = "avx2")]
     fn luma(y: __m256i) -> __m256i {
         _mm256_add_epi32(
             _mm256_mullo_epi32(
                 _mm256_sub_epi32(y, _mm256_set1_epi32(16)),
-                _mm256_set1_epi32(76_309),
+                _mm256_set1_epi32(K_Y),
             ),
             _mm256_set1_epi32(1 << 15),
         )
@@ -432,12 +424,12 @@ mod simd {
                 _mm_set1_epi16(0xff),
             )));
             let odd = luma(_mm256_cvtepu16_epi32(_mm_srli_epi16::<8>(y16)));
-            let cr = _mm256_mullo_epi32(v, _mm256_set1_epi32(104_597));
+            let cr = _mm256_mullo_epi32(v, _mm256_set1_epi32(K_RV));
             let cg = _mm256_add_epi32(
-                _mm256_mullo_epi32(u, _mm256_set1_epi32(-25_675)),
-                _mm256_mullo_epi32(v, _mm256_set1_epi32(-53_279)),
+                _mm256_mullo_epi32(u, _mm256_set1_epi32(-K_GU)),
+                _mm256_mullo_epi32(v, _mm256_set1_epi32(-K_GV)),
             );
-            let cb = _mm256_mullo_epi32(u, _mm256_set1_epi32(132_201));
+            let cb = _mm256_mullo_epi32(u, _mm256_set1_epi32(K_BU));
             let rgb = [
                 channel(even, odd, cr),
                 channel(even, odd, cg),
@@ -458,97 +450,27 @@ mod simd {
     }
 }
 
-/// `(Y − 16) · 1.164` in 16.16 fixed point with the rounding half added, per luma value.
-const LUMA_TERM: [i32; 256] = {
-    let mut t = [0i32; 256];
-    let mut y = 0;
-    while y < 256 {
-        t[y] = (y as i32 - 16) * 76_309 + (1 << 15);
-        y += 1;
-    }
-    t
-};
-
-/// Where 0 sits in [`CLAMP`]: luma and chroma terms of 8-bit samples sum to −277…534 after the
-/// shift, so every index lies inside the table and the mask in the lookup never changes one.
-const CLAMP_OFFSET: i32 = 384;
-
-/// `clamp(i − CLAMP_OFFSET, 0, 255)`.
-const CLAMP: [u8; 1024] = {
-    let mut t = [0u8; 1024];
-    let mut i = 0;
-    while i < 1024 {
-        let v = i as i32 - CLAMP_OFFSET;
-        t[i] = if v < 0 {
-            0
-        } else if v > 255 {
-            255
-        } else {
-            v as u8
-        };
-        i += 1;
-    }
-    t
-};
-
-/// Converts a decoded picture back to RGB (BT.601 limited range, nearest chroma).
+/// Converts a picture to RGB: [`ChromaFilter::Nearest`], the inverse of
+/// [`I420::fill_from_rgb`]'s block means.
 ///
-/// Used for the bundled base clip, which is decoded once when a compositor is built.
-pub(crate) fn yuv_to_rgb(src: &impl openh264::formats::YUVSource) -> Option<RgbImage> {
+/// Used for the base clip, decoded once when a compositor is built, and the rectangle each
+/// frame repaints.
+pub(crate) fn yuv_to_rgb(planes: &Planes<'_>) -> Option<RgbImage> {
     #[cfg(target_arch = "x86_64")]
     let wide = std::arch::is_x86_feature_detected!("avx2");
     #[cfg(not(target_arch = "x86_64"))]
     let wide = false;
-    yuv_to_rgb_with(src, wide)
+    yuv_to_rgb_with(planes, wide)
 }
 
 /// [`yuv_to_rgb`], sixteen pixels at a time with AVX2 if `wide` (the CPU must have it), the rest
-/// of each row (or all of it) a pair at a time.
-fn yuv_to_rgb_with(src: &impl openh264::formats::YUVSource, wide: bool) -> Option<RgbImage> {
-    let (w, h) = src.dimensions();
-    let (sy, su, sv) = src.strides();
-    let (yp, up, vp) = (src.y(), src.u(), src.v());
-    if w == 0 || h == 0 {
-        return None;
+/// of each row (or all of it) with the scalar conversion.
+fn yuv_to_rgb_with(planes: &Planes<'_>, wide: bool) -> Option<RgbImage> {
+    if wide {
+        nearest_to_rgb_with(planes, rows16)
+    } else {
+        to_rgb(planes, ChromaFilter::Nearest)
     }
-    let (cw, ch) = (w.div_ceil(2), h.div_ceil(2));
-    if yp.len() < sy * (h - 1) + w || up.len() < su * (ch - 1) + cw || vp.len() < sv * (ch - 1) + cw
-    {
-        return None;
-    }
-    let mut out = vec![0u8; w * h * 3];
-    // Row by row, two pixels per chroma sample: the chroma terms are computed once per pair,
-    // the luma term and the clamping looked up in tables (the same values as the arithmetic).
-    let pixel = |px: &mut [u8], y: u8, (r, g, b): (i32, i32, i32)| {
-        let yy = LUMA_TERM[usize::from(y)];
-        let clamp = |t: i32| CLAMP[((t >> 16) + CLAMP_OFFSET) as usize & (CLAMP.len() - 1)];
-        px[0] = clamp(yy + r);
-        px[1] = clamp(yy + g);
-        px[2] = clamp(yy + b);
-    };
-    let chroma = |u: u8, v: u8| {
-        let (u, v) = (i32::from(u) - 128, i32::from(v) - 128);
-        (104_597 * v, -25_675 * u - 53_279 * v, 132_201 * u)
-    };
-    for (y, row) in out.chunks_exact_mut(3 * w).enumerate() {
-        let yr = &yp[y * sy..y * sy + w];
-        let ur = &up[(y / 2) * su..(y / 2) * su + cw];
-        let vr = &vp[(y / 2) * sv..(y / 2) * sv + cw];
-        let done = if wide { rows16(yr, ur, vr, row) } else { 0 };
-        let mut pairs = row[3 * done..].chunks_exact_mut(6);
-        let pair_lumas = yr[done..].chunks_exact(2);
-        let pair_chromas = ur[done / 2..].iter().zip(&vr[done / 2..]);
-        for ((px, ys), (&u, &v)) in pairs.by_ref().zip(pair_lumas).zip(pair_chromas) {
-            let c = chroma(u, v);
-            pixel(&mut px[..3], ys[0], c);
-            pixel(&mut px[3..], ys[1], c);
-        }
-        let last = pairs.into_remainder();
-        if !last.is_empty() {
-            pixel(last, yr[w - 1], chroma(ur[cw - 1], vr[cw - 1]));
-        }
-    }
-    RgbImage::from_raw(u32::try_from(w).ok()?, u32::try_from(h).ok()?, out)
 }
 
 #[cfg(test)]
@@ -567,7 +489,7 @@ mod tests {
         });
         let mut p = I420::new(w, h);
         p.fill_from_rgb(&rgb);
-        let whole = yuv_to_rgb(&p).unwrap();
+        let whole = yuv_to_rgb(&p.planes()).unwrap();
         let part = p.rect_to_rgb(6, 4, 17, 11).unwrap();
         for (x, y, px) in part.enumerate_pixels() {
             assert_eq!(px, whole.get_pixel(x + 6, y + 4));
@@ -626,9 +548,9 @@ mod tests {
                     p.u[1] = 255 - u;
                     p.v[2] = 255 - v;
                     let want = yuv_to_rgb_reference(&p);
-                    assert_eq!(yuv_to_rgb(&p).unwrap(), want, "w {w} u {u} v {v}");
+                    assert_eq!(yuv_to_rgb(&p.planes()).unwrap(), want, "w {w} u {u} v {v}");
                     assert_eq!(
-                        yuv_to_rgb_with(&p, false).unwrap(),
+                        yuv_to_rgb_with(&p.planes(), false).unwrap(),
                         want,
                         "w {w} u {u} v {v}"
                     );
@@ -708,7 +630,7 @@ mod tests {
         let img = RgbImage::from_fn(16, 8, |x, y| *img.get_pixel(x & !1, y & !1));
         let mut yuv = I420::new(0, 0);
         yuv.fill_from_rgb(&img);
-        let back = yuv_to_rgb(&yuv).unwrap();
+        let back = yuv_to_rgb(&yuv.planes()).unwrap();
         for (a, b) in img.pixels().zip(back.pixels()) {
             for c in 0..3 {
                 assert!(

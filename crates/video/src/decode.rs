@@ -6,7 +6,7 @@
 //! crate) wants an Annex B byte stream instead, so every sample is rewritten with
 //! `00 00 00 01` start codes, and the SPS/PPS from `avcC` are inserted in front of every
 //! IDR picture that does not carry its own. The decoded I420 planes are converted to RGB
-//! here (BT.601, limited "studio" range, the matrix of the SD source material) with
+//! ([`crate::yuv`]: BT.601, limited "studio" range, the matrix of the SD source material) with
 //! correctly sited bilinear chroma up-sampling, in integer arithmetic.
 
 use std::collections::VecDeque;
@@ -16,11 +16,10 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 
 use image::RgbImage;
-use openh264::decoder::{Decoder, DecoderConfig, Flush};
-use openh264::formats::YUVSource;
-use openh264::OpenH264API;
 
 use crate::error::VideoError;
+use crate::h264::H264Decoder;
+use crate::yuv::{to_rgb, ChromaFilter, Planes};
 
 /// Frame rate assumed when the container does not give a usable one.
 pub const DEFAULT_FPS: f64 = 25.0;
@@ -93,7 +92,7 @@ pub struct VideoReader {
     length_size: usize,
     /// SPS and PPS from `avcC`, already in Annex B form.
     parameter_sets: Vec<u8>,
-    decoder: Decoder,
+    decoder: H264Decoder,
     width: u32,
     height: u32,
     fps: f64,
@@ -210,14 +209,10 @@ impl VideoReader {
         let fps = track_fps(track);
         let track_id = track.track_id();
 
-        let config = DecoderConfig::new().flush_after_decode(Flush::NoFlush);
-        let decoder =
-            Decoder::with_api_config(OpenH264API::from_source(), config).map_err(|e| {
-                VideoError::Decode {
-                    frame: 0,
-                    message: format!("cannot create decoder: {e}"),
-                }
-            })?;
+        let decoder = H264Decoder::new().map_err(|e| VideoError::Decode {
+            frame: 0,
+            message: format!("cannot create decoder: {e}"),
+        })?;
 
         Ok(Self {
             path: path.to_path_buf(),
@@ -305,10 +300,10 @@ impl VideoReader {
                     return None;
                 }
                 self.flushed = true;
-                match self.decoder.flush_remaining() {
+                match self.decoder.flush(|yuv| yuv_to_rgb(yuv)) {
                     Ok(images) => {
-                        for yuv in images {
-                            match yuv_to_rgb(&yuv) {
+                        for image in images {
+                            match image {
                                 Ok(img) => self.pending.push_back(img),
                                 Err(e) => return Some(Err(e)),
                             }
@@ -331,8 +326,8 @@ impl VideoReader {
                 Ok(false) => continue,
                 Err(e) => return Some(Err(e)),
             }
-            match self.decoder.decode(&self.annexb) {
-                Ok(Some(yuv)) => return Some(yuv_to_rgb(&yuv)),
+            match self.decoder.decode(&self.annexb, |yuv| yuv_to_rgb(yuv)) {
+                Ok(Some(image)) => return Some(image),
                 Ok(None) => {}
                 Err(e) => {
                     return Some(Err(VideoError::Decode {
@@ -417,124 +412,13 @@ fn avcc_to_annexb(
     Ok(())
 }
 
-// BT.601 limited range, 16.16 fixed point: R = 1.164(Y-16) + 1.596(V-128), etc.
-const K_Y: i32 = 76_309; // 255/219
-const K_RV: i32 = 104_597; // 1.402 * 255/224
-const K_GU: i32 = 25_675; // 0.344136 * 255/224
-const K_GV: i32 = 53_279; // 0.714136 * 255/224
-const K_BU: i32 = 132_201; // 1.772 * 255/224
-
-/// Converts a decoded I420 picture to RGB.
-///
-/// Chroma is up-sampled bilinearly with the H.264 default 4:2:0 siting (co-sited with
-/// even luma columns, half-way between luma rows), which avoids the colour fringes of
-/// nearest-neighbour replication at lip edges.
-fn yuv_to_rgb(yuv: &impl YUVSource) -> Result<RgbImage, VideoError> {
-    let (w, h) = yuv.dimensions();
-    let (sy, su, sv) = yuv.strides();
-    let (yp, up, vp) = (yuv.y(), yuv.u(), yuv.v());
-    let bad = || VideoError::ZeroSize {
-        width: u32::try_from(w).unwrap_or(u32::MAX),
-        height: u32::try_from(h).unwrap_or(u32::MAX),
-    };
-    if w == 0 || h == 0 {
-        return Err(bad());
-    }
-    let (cw, ch) = (w.div_ceil(2), h.div_ceil(2));
-    if sy < w
-        || su < cw
-        || sv < cw
-        || yp.len() < sy * (h - 1) + w
-        || up.len() < su * (ch - 1) + cw
-        || vp.len() < sv * (ch - 1) + cw
-    {
-        return Err(bad());
-    }
-    let width = u32::try_from(w).map_err(|_| bad())?;
-    let height = u32::try_from(h).map_err(|_| bad())?;
-    let mut out = vec![0u8; w * h * 3];
-    // Vertically interpolated chroma rows, scaled by 4.
-    let mut urow = vec![0i32; cw];
-    let mut vrow = vec![0i32; cw];
-    // Horizontally interpolated chroma of the current row, centred and scaled by 8
-    // (one spare element so that pairs can be written without a tail case).
-    let mut uu = vec![0i32; 2 * cw];
-    let mut vv = vec![0i32; 2 * cw];
-    // Planar RGB of the current row; interleaved at the end. Keeping the arithmetic
-    // planar and branch-free lets the compiler vectorise it.
-    let mut rr = vec![0u8; w];
-    let mut gg = vec![0u8; w];
-    let mut bb = vec![0u8; w];
-    for y in 0..h {
-        // Chroma sample j sits at luma row 2j + 0.5, so even rows mix rows j-1 and j with
-        // weights 1/4, 3/4; odd rows mix j and j+1 with weights 3/4, 1/4.
-        let j = y / 2;
-        let (ja, jb, wa, wb) = if y % 2 == 0 {
-            (j.saturating_sub(1), j, 1, 3)
-        } else {
-            (j, (j + 1).min(ch - 1), 3, 1)
-        };
-        let (ua, ub) = (&up[ja * su..ja * su + cw], &up[jb * su..jb * su + cw]);
-        let (va, vb) = (&vp[ja * sv..ja * sv + cw], &vp[jb * sv..jb * sv + cw]);
-        for (o, (&a, &b)) in urow.iter_mut().zip(ua.iter().zip(ub)) {
-            *o = wa * i32::from(a) + wb * i32::from(b);
-        }
-        for (o, (&a, &b)) in vrow.iter_mut().zip(va.iter().zip(vb)) {
-            *o = wa * i32::from(a) + wb * i32::from(b);
-        }
-        // Horizontal: chroma sample i is co-sited with luma column 2i.
-        for (src, dst) in [(&urow, &mut uu), (&vrow, &mut vv)] {
-            for (pair, ab) in dst.chunks_exact_mut(2).zip(src.windows(2)) {
-                pair[0] = 2 * ab[0] - 1024;
-                pair[1] = ab[0] + ab[1] - 1024;
-            }
-            // Last chroma column: no right neighbour, replicate.
-            let last = src[cw - 1];
-            dst[2 * cw - 2] = 2 * last - 1024;
-            dst[2 * cw - 1] = 2 * last - 1024;
-        }
-        let orow = &mut out[y * w * 3..(y + 1) * w * 3];
-        convert_row(
-            &yp[y * sy..y * sy + w],
-            &uu,
-            &vv,
-            (&mut rr, &mut gg, &mut bb),
-            orow,
-        );
-    }
-    RgbImage::from_raw(width, height, out).ok_or_else(bad)
-}
-
-/// One row of the YUV→RGB matrix. `uu`/`vv` are chroma minus 128, scaled by 8.
-/// All slices are re-bound to the row length first so that the loops carry no bounds
-/// checks and vectorise.
-fn convert_row(
-    yrow: &[u8],
-    uu: &[i32],
-    vv: &[i32],
-    planar: (&mut [u8], &mut [u8], &mut [u8]),
-    orow: &mut [u8],
-) {
-    let w = yrow.len().min(uu.len()).min(vv.len()).min(orow.len() / 3);
-    let (yrow, uu, vv) = (&yrow[..w], &uu[..w], &vv[..w]);
-    let (rr, gg, bb) = planar;
-    let w = w.min(rr.len()).min(gg.len()).min(bb.len());
-    let (rr, gg, bb) = (&mut rr[..w], &mut gg[..w], &mut bb[..w]);
-    for x in 0..w {
-        let c = (i32::from(yrow[x]) - 16) * K_Y + (1 << 15);
-        let (u, v) = (uu[x], vv[x]);
-        rr[x] = ((c + ((K_RV * v) >> 3)) >> 16).clamp(0, 255) as u8;
-        gg[x] = ((c - ((K_GU * u + K_GV * v) >> 3)) >> 16).clamp(0, 255) as u8;
-        bb[x] = ((c + ((K_BU * u) >> 3)) >> 16).clamp(0, 255) as u8;
-    }
-    for (px, ((&r, &g), &b)) in orow[..3 * w]
-        .chunks_exact_mut(3)
-        .zip(rr.iter().zip(gg.iter()).zip(bb.iter()))
-    {
-        px[0] = r;
-        px[1] = g;
-        px[2] = b;
-    }
+/// A decoded picture in RGB, chroma up-sampled bilinearly ([`ChromaFilter::Bilinear`]).
+fn yuv_to_rgb(yuv: &impl openh264::formats::YUVSource) -> Result<RgbImage, VideoError> {
+    let planes = Planes::of(yuv);
+    to_rgb(&planes, ChromaFilter::Bilinear).ok_or_else(|| VideoError::ZeroSize {
+        width: u32::try_from(planes.width).unwrap_or(u32::MAX),
+        height: u32::try_from(planes.height).unwrap_or(u32::MAX),
+    })
 }
 
 #[cfg(test)]
@@ -560,93 +444,5 @@ mod tests {
         let mut out = Vec::new();
         assert!(avcc_to_annexb(&[0, 0, 0, 9, 0x65], 4, &[], &mut out).is_err());
         assert!(avcc_to_annexb(&[0, 0], 4, &[], &mut out).is_err());
-    }
-
-    struct Planes {
-        w: usize,
-        h: usize,
-        y: Vec<u8>,
-        u: Vec<u8>,
-        v: Vec<u8>,
-    }
-
-    impl YUVSource for Planes {
-        fn dimensions(&self) -> (usize, usize) {
-            (self.w, self.h)
-        }
-        fn strides(&self) -> (usize, usize, usize) {
-            (self.w, self.w / 2, self.w / 2)
-        }
-        fn y(&self) -> &[u8] {
-            &self.y
-        }
-        fn u(&self) -> &[u8] {
-            &self.u
-        }
-        fn v(&self) -> &[u8] {
-            &self.v
-        }
-    }
-
-    #[test]
-    fn chroma_is_upsampled_with_h264_siting() {
-        // B = 1.164 (Y - 16) + 2.017 (U - 128); with Y = 128 and V = 128 only U matters.
-        let blue = |u: f64| (1.164_383 * 112.0 + 2.017_232 * (u - 128.0)).round() as i32;
-        // Horizontal: chroma columns 110 | 140 → luma columns 110, 125, 140, 140.
-        let p = Planes {
-            w: 4,
-            h: 2,
-            y: vec![128; 8],
-            u: vec![110, 140],
-            v: vec![128, 128],
-        };
-        let img = yuv_to_rgb(&p).unwrap();
-        for (x, u) in [(0, 110.0), (1, 125.0), (2, 140.0), (3, 140.0)] {
-            let b = i32::from(img.get_pixel(x, 0).0[2]);
-            assert!((b - blue(u)).abs() <= 1, "x={x}: {b} vs {}", blue(u));
-        }
-        // Vertical: chroma rows 110 / 140 sit between luma rows 0-1 and 2-3.
-        let p = Planes {
-            w: 2,
-            h: 4,
-            y: vec![128; 8],
-            u: vec![110, 140],
-            v: vec![128, 128],
-        };
-        let img = yuv_to_rgb(&p).unwrap();
-        for (y, u) in [(0, 110.0), (1, 117.5), (2, 132.5), (3, 140.0)] {
-            let b = i32::from(img.get_pixel(0, y).0[2]);
-            assert!((b - blue(u)).abs() <= 1, "y={y}: {b} vs {}", blue(u));
-        }
-    }
-
-    #[test]
-    fn bt601_limited_range_primaries() {
-        // Studio-range encodings of black, white, and saturated red/blue.
-        let cases = [
-            ((16, 128, 128), [0, 0, 0]),
-            ((235, 128, 128), [255, 255, 255]),
-            ((81, 90, 240), [255, 0, 0]),
-            ((41, 240, 110), [0, 0, 255]),
-        ];
-        for ((yy, uu, vv), want) in cases {
-            let p = Planes {
-                w: 4,
-                h: 4,
-                y: vec![yy; 16],
-                u: vec![uu; 4],
-                v: vec![vv; 4],
-            };
-            let img = yuv_to_rgb(&p).unwrap();
-            for px in img.pixels() {
-                for c in 0..3 {
-                    assert!(
-                        (i32::from(px.0[c]) - want[c]).abs() <= 2,
-                        "{:?} vs {want:?}",
-                        px.0
-                    );
-                }
-            }
-        }
     }
 }

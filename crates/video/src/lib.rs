@@ -7,6 +7,8 @@
 //! * [`decode_mp4`] / [`VideoReader`]: MP4 (H.264) → RGB frames with the pure-Rust
 //!   demuxer [`mp4`] and Cisco's OpenH264 built from source, so no system codec library
 //!   (ffmpeg) is needed. BT.601 limited-range colour conversion, as in the source.
+//! * [`h264::H264Decoder`] and [`yuv`]: the H.264 decoder and the I420 → RGB conversion
+//!   (bilinear or nearest chroma) under both the reader and the renderer's own clips.
 //! * [`MouthTracker`]: per-frame [`MouthBox`] (sub-pixel centre, fixed per-clip scale)
 //!   plus a [`FaceLayout`] (face box, eyes, lips, tracking flag) for pasting synthesised
 //!   mouths back; see [`track`] for the method. Bad frames never make it fail: they
@@ -31,9 +33,11 @@
 pub mod decode;
 pub mod error;
 pub mod face;
+pub mod h264;
 mod register;
 pub mod sheet;
 pub mod track;
+pub mod yuv;
 
 pub use decode::{decode_mp4, Video, VideoReader};
 pub use error::VideoError;
