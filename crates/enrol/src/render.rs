@@ -13,7 +13,7 @@ use crate::topology::{OVAL, TRIANGLES};
 use image::RgbImage;
 use mouthsync_facemesh::mouth::INNER_LIP;
 use mouthsync_facemesh::N_LANDMARKS;
-use mouthsync_render::{FrameSink, WriteSummary};
+use mouthsync_render::{push_behind, FrameSink, PushBehindError, WriteSummary};
 use rayon::prelude::*;
 
 /// The anchor ring lies this many times further from the face's centre than the oval.
@@ -410,23 +410,11 @@ impl Renderer {
                 "{n_video} video frames at {fps} frames per second"
             )));
         }
-        // The encoder runs on a thread of its own, a batch behind the frames (made on the pool),
-        // and finishes the output only once every batch has come (`None`): after a failed batch
-        // the sink is left unfinished and its temporary file goes with it.
-        let (to_encoder, batches) = std::sync::mpsc::sync_channel::<Option<Vec<RgbImage>>>(0);
-        std::thread::scope(|scope| -> Result<WriteSummary> {
-            let encoder = scope.spawn(move || -> Result<Option<WriteSummary>> {
-                for batch in batches {
-                    let Some(frames) = batch else {
-                        return Ok(Some(sink.finish()?));
-                    };
-                    for f in &frames {
-                        sink.push(f)?;
-                    }
-                }
-                Ok(None)
-            });
-            let made = (|| -> Result<()> {
+        // The encoder runs on a thread of its own, a batch behind the frames (made on the pool).
+        let pushed = push_behind(
+            sink,
+            |sink, f: &RgbImage| sink.push(f),
+            |batches| -> Result<()> {
                 for start in (0..n_video).step_by(BATCH) {
                     let end = (start + BATCH).min(n_video);
                     let p = params(start, end)?;
@@ -441,25 +429,26 @@ impl Renderer {
                         .into_par_iter()
                         .map(|k| self.frame(k, fps, &p[k - start]))
                         .collect::<Result<_>>()?;
-                    if to_encoder.send(Some(frames)).is_err() {
-                        // The encoder stopped on an error, which its join returns.
+                    if !batches.send(frames) {
+                        // The encoder stopped on an error, which push_behind returns.
                         return Ok(());
                     }
                     tick(end as u64, n_video as u64);
                 }
-                // A send error here too means the encoder's own error, returned by its join.
-                let _ = to_encoder.send(None);
                 Ok(())
-            })();
-            drop(to_encoder);
-            let encoded = encoder
-                .join()
-                .map_err(|_| EnrolError::Stopped("the encoder thread panicked".into()))?;
-            made?;
-            encoded?.ok_or_else(|| {
-                EnrolError::Stopped("the encoder stopped before the last frame".into())
-            })
-        })
+            },
+        );
+        match pushed {
+            Ok((summary, _)) => Ok(summary),
+            Err(PushBehindError::Panicked) => {
+                Err(EnrolError::Stopped("the encoder thread panicked".into()))
+            }
+            Err(PushBehindError::Make(e)) => Err(e),
+            Err(PushBehindError::Sink(e)) => Err(e.into()),
+            Err(PushBehindError::Unfinished) => Err(EnrolError::Stopped(
+                "the encoder stopped before the last frame".into(),
+            )),
+        }
     }
 }
 

@@ -10,7 +10,9 @@ use crate::input::SoundEnergy;
 use crate::synth::MouthSynth;
 use mouthsync_data::VISUAL_DIM;
 use mouthsync_render::compositor::{Composite, Compositor, CompositorConfig, FineDetail};
-use mouthsync_render::{FaceAssets, FrameSink, RenderError, WriteSummary};
+use mouthsync_render::{
+    push_behind, FaceAssets, FrameSink, PushBehindError, RenderError, WriteSummary,
+};
 use rayon::prelude::*;
 use std::time::{Duration, Instant};
 
@@ -353,29 +355,10 @@ pub fn render_track(
     let mut detail_choice: Option<usize> = None;
     // Encoding runs on a thread of its own, a batch behind the mouths and compositing (which
     // use the pool): on two cores the encoder, the largest stage, no longer waits for them.
-    // The channel holds no batch, so at most two are alive: one being encoded, one made. The
-    // output is finished only once every batch has come (`None`): after a failed batch the
-    // sink is left unfinished and its temporary file is removed with it.
-    let (to_encoder, batches) = std::sync::mpsc::sync_channel::<Option<Vec<Composite<'_>>>>(0);
-    std::thread::scope(|scope| -> Result<WriteSummary> {
-        let encoder = scope.spawn(
-            move || -> std::result::Result<Option<(WriteSummary, Duration)>, RenderError> {
-                let mut busy = Duration::ZERO;
-                for batch in batches {
-                    let t = Instant::now();
-                    let Some(frames) = batch else {
-                        let summary = sink.finish()?;
-                        return Ok(Some((summary, busy + t.elapsed())));
-                    };
-                    for f in &frames {
-                        sink.push_composite(f)?;
-                    }
-                    busy += t.elapsed();
-                }
-                Ok(None)
-            },
-        );
-        let made = (|| -> Result<()> {
+    let pushed = push_behind(
+        sink,
+        |sink, f: &Composite<'_>| sink.push_composite(f),
+        |batches| -> Result<()> {
             for start in (0..n_video).step_by(BATCH) {
                 let end = (start + BATCH).min(n_video);
                 // One frame of look-ahead for the 1-2-1 smoothing of the mouth opening.
@@ -434,31 +417,29 @@ pub fn render_track(
                     .collect::<Result<_>>()?;
                 prev_opening = raw.get(end - start - 1).copied();
                 times.composite += t1.elapsed();
-                if to_encoder.send(Some(frames)).is_err() {
-                    // The encoder stopped on an error, which its join returns.
+                if !batches.send(frames) {
+                    // The encoder stopped on an error, which push_behind returns.
                     return Ok(());
                 }
                 tick(end as u64, n_video as u64);
             }
-            // A send error here too means the encoder's own error, returned by its join.
-            let _ = to_encoder.send(None);
             Ok(())
-        })();
-        drop(to_encoder);
-        let encoded = encoder
-            .join()
-            .map_err(|_| Error::invalid("render: the encoder thread panicked".into()))?;
-        made?;
-        match encoded.map_err(render_err)? {
-            Some((summary, busy)) => {
-                times.encode += busy;
-                Ok(summary)
-            }
-            None => Err(Error::invalid(
-                "render: the encoder stopped before the last frame".into(),
-            )),
+        },
+    );
+    match pushed {
+        Ok((summary, busy)) => {
+            times.encode += busy;
+            Ok(summary)
         }
-    })
+        Err(PushBehindError::Panicked) => {
+            Err(Error::invalid("render: the encoder thread panicked".into()))
+        }
+        Err(PushBehindError::Make(e)) => Err(e),
+        Err(PushBehindError::Sink(e)) => Err(render_err(e)),
+        Err(PushBehindError::Unfinished) => Err(Error::invalid(
+            "render: the encoder stopped before the last frame".into(),
+        )),
+    }
 }
 
 #[cfg(test)]

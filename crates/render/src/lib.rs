@@ -10,7 +10,8 @@
 //! * [`opening`]: [`mouth_opening`] of any mouth crop, [`frame_energies`] of a waveform.
 //! * Output: [`VideoWriter`] (MP4: H.264 + AAC, fast start), [`GifWriter`],
 //!   [`PngSequenceWriter`], all streaming [`FrameSink`]s that write to a temporary name
-//!   and rename on `finish`.
+//!   and rename on `finish`; [`push_behind`] feeds one from a thread of its own while the
+//!   frames are made.
 //!
 //! ```no_run
 //! use mouthsync_render::*;
@@ -43,6 +44,7 @@ pub mod h264;
 pub mod mp4;
 pub mod opening;
 pub mod output;
+pub mod pipeline;
 pub mod poisson;
 pub mod quality;
 pub mod texture;
@@ -60,4 +62,5 @@ pub use gif::GifWriter;
 pub use mp4::{Soundtrack, VideoConfig, VideoWriter};
 pub use opening::{frame_energies, mouth_opening, FrameEnergies};
 pub use output::{FrameBuffer, FrameSink, WriteSummary};
+pub use pipeline::{push_behind, Batches, PushBehindError};
 pub use poisson::{Guidance, Mask, PoissonCloner};
