@@ -232,30 +232,16 @@ impl Renderer {
         let fw = self.head.width;
         let half = len / 2.0;
         let (w, h) = out.dimensions();
-        let x0 = poly
-            .iter()
-            .map(|p| p[0])
-            .fold(f32::INFINITY, f32::min)
-            .floor()
-            - 2.0;
-        let x1 = poly
-            .iter()
-            .map(|p| p[0])
-            .fold(f32::NEG_INFINITY, f32::max)
-            .ceil()
-            + 2.0;
-        let y0 = poly
-            .iter()
-            .map(|p| p[1])
-            .fold(f32::INFINITY, f32::min)
-            .floor()
-            - 2.0;
-        let y1 = poly
-            .iter()
-            .map(|p| p[1])
-            .fold(f32::NEG_INFINITY, f32::max)
-            .ceil()
-            + 2.0;
+        // The polygon's bounding box on whole pixels, with a margin of two.
+        let span = |axis: usize| {
+            let (lo, hi) = poly
+                .iter()
+                .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), p| {
+                    (lo.min(p[axis]), hi.max(p[axis]))
+                });
+            (lo.floor() - 2.0, hi.ceil() + 2.0)
+        };
+        let ((x0, x1), (y0, y1)) = (span(0), span(1));
         let clampx = |v: f32| v.clamp(0.0, w as f32 - 1.0) as u32;
         let clampy = |v: f32| v.clamp(0.0, h as f32 - 1.0) as u32;
         let widest = chain_span(&upper, &lower);

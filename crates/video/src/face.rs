@@ -101,6 +101,18 @@ impl Component {
 }
 
 impl Grid {
+    /// [`Grid::label`]'s labels with the largest component (the last of the largest) and its
+    /// label; `None` if no cell is on.
+    fn largest_component(&self) -> Option<(Vec<u32>, u32, Component)> {
+        let (labels, comps) = self.label();
+        let (id, c) = comps
+            .iter()
+            .enumerate()
+            .max_by_key(|(_, c)| c.area)
+            .map(|(i, c)| (i as u32, *c))?;
+        Some((labels, id, c))
+    }
+
     /// Labels the `on` cells; returns per-cell label (u32::MAX = off) and components.
     fn label(&self) -> (Vec<u32>, Vec<Component>) {
         let mut labels = vec![u32::MAX; self.w * self.h];
@@ -200,12 +212,7 @@ pub fn detect_face(img: &RgbImage) -> Option<FaceDetection> {
             lum[y * w + x] = ((r + g + b) / (3 * n)) as u16;
         }
     }
-    let (labels, comps) = skin.label();
-    let (blob_id, blob) = comps
-        .iter()
-        .enumerate()
-        .max_by_key(|(_, c)| c.area)
-        .map(|(i, c)| (i as u32, *c))?;
+    let (labels, blob_id, blob) = skin.largest_component()?;
     if blob.area < w * h / 100 {
         return None;
     }
@@ -225,12 +232,7 @@ pub fn detect_face(img: &RgbImage) -> Option<FaceDetection> {
             .map(|i| labels[i] == blob_id && f32::from(lum[i]) >= dark)
             .collect(),
     };
-    let (flabels, fcomps) = bright.label();
-    let (face_id, face) = fcomps
-        .iter()
-        .enumerate()
-        .max_by_key(|(_, c)| c.area)
-        .map(|(i, c)| (i as u32, *c))?;
+    let (flabels, face_id, face) = bright.largest_component()?;
     if face.area < w * h / 150 {
         return None;
     }
