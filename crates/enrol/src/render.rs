@@ -438,9 +438,10 @@ impl Renderer {
     }
 }
 
-/// The parameters of video frame `k` (at `k / fps` s) from the 100 Hz sequence, interpolated.
+/// The two frames of a 100 Hz sequence of `n100` that video frame `k` (at `k / fps` s) lies
+/// between, and how far it is from the first (0 past the last).
 #[must_use]
-pub fn params_at(v100: &[f32], n100: usize, dim: usize, k: usize, fps: f64) -> Vec<f32> {
+pub fn video_frame_at(n100: usize, k: usize, fps: f64) -> (usize, usize, f32) {
     let t = k as f64 * 100.0 / fps;
     let t0 = (t.floor() as usize).min(n100.saturating_sub(1));
     let t1 = (t0 + 1).min(n100.saturating_sub(1));
@@ -449,6 +450,13 @@ pub fn params_at(v100: &[f32], n100: usize, dim: usize, k: usize, fps: f64) -> V
     } else {
         (t - t0 as f64) as f32
     };
+    (t0, t1, a)
+}
+
+/// The parameters of video frame `k` (at `k / fps` s) from the 100 Hz sequence, interpolated.
+#[must_use]
+pub fn params_at(v100: &[f32], n100: usize, dim: usize, k: usize, fps: f64) -> Vec<f32> {
+    let (t0, t1, a) = video_frame_at(n100, k, fps);
     (0..dim)
         .map(|d| (1.0 - a) * v100[t0 * dim + d] + a * v100[t1 * dim + d])
         .collect()

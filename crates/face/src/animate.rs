@@ -9,6 +9,7 @@ use crate::error::{Error, Result};
 use crate::input::SoundEnergy;
 use crate::synth::MouthSynth;
 use mouthsync_data::VISUAL_DIM;
+use mouthsync_enrol::render::video_frame_at;
 use mouthsync_render::compositor::{Composite, Compositor, CompositorConfig, FineDetail};
 use mouthsync_render::{
     push_behind, FaceAssets, FrameSink, PushBehindError, RenderError, WriteSummary,
@@ -92,19 +93,6 @@ pub struct StageTimes {
 /// Visual parameters of video frame `k` (at `k / fps` s) from the 100 Hz sequence.
 pub fn params_at_video_frame(v100: &[f32], n100: usize, k: usize, fps: f64) -> Vec<f32> {
     params_from_rows(v100, 0, n100, k, fps)
-}
-
-/// The two 100 Hz frames video frame `k` lies between, and how far it is from the first.
-fn video_frame_at(n100: usize, k: usize, fps: f64) -> (usize, usize, f32) {
-    let t = k as f64 * 100.0 / fps;
-    let t0 = (t.floor() as usize).min(n100.saturating_sub(1));
-    let t1 = (t0 + 1).min(n100.saturating_sub(1));
-    let a = if t1 == t0 {
-        0.0
-    } else {
-        (t - t0 as f64) as f32
-    };
-    (t0, t1, a)
 }
 
 /// [`params_at_video_frame`] from `rows`, the 100 Hz frames from frame `first` on.
