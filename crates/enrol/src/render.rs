@@ -13,7 +13,7 @@ use crate::topology::{OVAL, TRIANGLES};
 use image::RgbImage;
 use mouthsync_facemesh::mouth::INNER_LIP;
 use mouthsync_facemesh::N_LANDMARKS;
-use mouthsync_render::{FrameSink, WriteSummary};
+use mouthsync_render::{push_behind, FrameSink, PushBehindError, WriteSummary};
 use rayon::prelude::*;
 
 /// The anchor ring lies this many times further from the face's centre than the oval.
@@ -232,30 +232,16 @@ impl Renderer {
         let fw = self.head.width;
         let half = len / 2.0;
         let (w, h) = out.dimensions();
-        let x0 = poly
-            .iter()
-            .map(|p| p[0])
-            .fold(f32::INFINITY, f32::min)
-            .floor()
-            - 2.0;
-        let x1 = poly
-            .iter()
-            .map(|p| p[0])
-            .fold(f32::NEG_INFINITY, f32::max)
-            .ceil()
-            + 2.0;
-        let y0 = poly
-            .iter()
-            .map(|p| p[1])
-            .fold(f32::INFINITY, f32::min)
-            .floor()
-            - 2.0;
-        let y1 = poly
-            .iter()
-            .map(|p| p[1])
-            .fold(f32::NEG_INFINITY, f32::max)
-            .ceil()
-            + 2.0;
+        // The polygon's bounding box on whole pixels, with a margin of two.
+        let span = |axis: usize| {
+            let (lo, hi) = poly
+                .iter()
+                .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), p| {
+                    (lo.min(p[axis]), hi.max(p[axis]))
+                });
+            (lo.floor() - 2.0, hi.ceil() + 2.0)
+        };
+        let ((x0, x1), (y0, y1)) = (span(0), span(1));
         let clampx = |v: f32| v.clamp(0.0, w as f32 - 1.0) as u32;
         let clampy = |v: f32| v.clamp(0.0, h as f32 - 1.0) as u32;
         let widest = chain_span(&upper, &lower);
@@ -410,23 +396,11 @@ impl Renderer {
                 "{n_video} video frames at {fps} frames per second"
             )));
         }
-        // The encoder runs on a thread of its own, a batch behind the frames (made on the pool),
-        // and finishes the output only once every batch has come (`None`): after a failed batch
-        // the sink is left unfinished and its temporary file goes with it.
-        let (to_encoder, batches) = std::sync::mpsc::sync_channel::<Option<Vec<RgbImage>>>(0);
-        std::thread::scope(|scope| -> Result<WriteSummary> {
-            let encoder = scope.spawn(move || -> Result<Option<WriteSummary>> {
-                for batch in batches {
-                    let Some(frames) = batch else {
-                        return Ok(Some(sink.finish()?));
-                    };
-                    for f in &frames {
-                        sink.push(f)?;
-                    }
-                }
-                Ok(None)
-            });
-            let made = (|| -> Result<()> {
+        // The encoder runs on a thread of its own, a batch behind the frames (made on the pool).
+        let pushed = push_behind(
+            sink,
+            |sink, f: &RgbImage| sink.push(f),
+            |batches| -> Result<()> {
                 for start in (0..n_video).step_by(BATCH) {
                     let end = (start + BATCH).min(n_video);
                     let p = params(start, end)?;
@@ -441,31 +415,33 @@ impl Renderer {
                         .into_par_iter()
                         .map(|k| self.frame(k, fps, &p[k - start]))
                         .collect::<Result<_>>()?;
-                    if to_encoder.send(Some(frames)).is_err() {
-                        // The encoder stopped on an error, which its join returns.
+                    if !batches.send(frames) {
+                        // The encoder stopped on an error, which push_behind returns.
                         return Ok(());
                     }
                     tick(end as u64, n_video as u64);
                 }
-                // A send error here too means the encoder's own error, returned by its join.
-                let _ = to_encoder.send(None);
                 Ok(())
-            })();
-            drop(to_encoder);
-            let encoded = encoder
-                .join()
-                .map_err(|_| EnrolError::Stopped("the encoder thread panicked".into()))?;
-            made?;
-            encoded?.ok_or_else(|| {
-                EnrolError::Stopped("the encoder stopped before the last frame".into())
-            })
-        })
+            },
+        );
+        match pushed {
+            Ok((summary, _)) => Ok(summary),
+            Err(PushBehindError::Panicked) => {
+                Err(EnrolError::Stopped("the encoder thread panicked".into()))
+            }
+            Err(PushBehindError::Make(e)) => Err(e),
+            Err(PushBehindError::Sink(e)) => Err(e.into()),
+            Err(PushBehindError::Unfinished) => Err(EnrolError::Stopped(
+                "the encoder stopped before the last frame".into(),
+            )),
+        }
     }
 }
 
-/// The parameters of video frame `k` (at `k / fps` s) from the 100 Hz sequence, interpolated.
+/// The two frames of a 100 Hz sequence of `n100` that video frame `k` (at `k / fps` s) lies
+/// between, and how far it is from the first (0 past the last).
 #[must_use]
-pub fn params_at(v100: &[f32], n100: usize, dim: usize, k: usize, fps: f64) -> Vec<f32> {
+pub fn video_frame_at(n100: usize, k: usize, fps: f64) -> (usize, usize, f32) {
     let t = k as f64 * 100.0 / fps;
     let t0 = (t.floor() as usize).min(n100.saturating_sub(1));
     let t1 = (t0 + 1).min(n100.saturating_sub(1));
@@ -474,6 +450,13 @@ pub fn params_at(v100: &[f32], n100: usize, dim: usize, k: usize, fps: f64) -> V
     } else {
         (t - t0 as f64) as f32
     };
+    (t0, t1, a)
+}
+
+/// The parameters of video frame `k` (at `k / fps` s) from the 100 Hz sequence, interpolated.
+#[must_use]
+pub fn params_at(v100: &[f32], n100: usize, dim: usize, k: usize, fps: f64) -> Vec<f32> {
+    let (t0, t1, a) = video_frame_at(n100, k, fps);
     (0..dim)
         .map(|d| (1.0 - a) * v100[t0 * dim + d] + a * v100[t1 * dim + d])
         .collect()
