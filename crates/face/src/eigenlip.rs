@@ -227,7 +227,7 @@ impl EigenlipBasis {
     /// zero): what [`Self::reconstruct`] rounds to bytes.
     pub fn expand_channel(&self, c: usize, coeffs: &[f32]) -> Vec<f32> {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx") {
+        if mouthsync_hmm::simd::avx() {
             // SAFETY: the CPU has AVX, checked just above.
             return unsafe { expand_channel_avx(self, c, coeffs) };
         }
@@ -277,7 +277,7 @@ fn expand_channel_body(b: &EigenlipBasis, c: usize, coeffs: &[f32]) -> Vec<f32> 
 /// [`dot_lanes`] with the widest vectors the CPU has.
 fn dot_lanes_fastest(block: &[[f32; LANES]], x: &[f32]) -> [f32; LANES] {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx") {
+    if mouthsync_hmm::simd::avx() {
         // SAFETY: the CPU has AVX, checked just above.
         return unsafe { dot_lanes_avx(block, x) };
     }

@@ -17,6 +17,15 @@ pub fn avx() -> bool {
     false
 }
 
+/// SSSE3 (128-bit byte shuffles).
+#[inline]
+pub fn ssse3() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    return std::arch::is_x86_feature_detected!("ssse3");
+    #[cfg(not(target_arch = "x86_64"))]
+    false
+}
+
 /// AVX2 (256-bit integer and float lanes, gathers, permutes).
 #[inline]
 pub fn avx2() -> bool {

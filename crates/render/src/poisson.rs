@@ -451,7 +451,7 @@ impl PoissonCloner {
     /// where the CPU has AVX (the same operations in the same order, so the same result).
     fn solve_raw(&self, dst: &[f32], src: &[f32], guidance: Guidance) -> Vec<[f64; 4]> {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx") {
+        if mouthsync_hmm::simd::avx() {
             #[target_feature(enable = "avx")]
             fn wide(
                 cloner: &PoissonCloner,

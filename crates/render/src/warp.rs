@@ -20,7 +20,7 @@ pub fn patch_to_source_grid(
     h: u32,
 ) -> Rgb32FImage {
     #[cfg(target_arch = "x86_64")]
-    let wide = std::arch::is_x86_feature_detected!("avx2");
+    let wide = mouthsync_hmm::simd::avx2();
     #[cfg(not(target_arch = "x86_64"))]
     let wide = false;
     sample_grid(patch, placement, (x0, y0, w, h), wide)
@@ -91,7 +91,7 @@ fn rows8(
 ) -> usize {
     #[cfg(target_arch = "x86_64")]
     {
-        // SAFETY: callers pass `wide` only when `is_x86_feature_detected!("avx2")` said so.
+        // SAFETY: callers pass `wide` only when `mouthsync_hmm::simd::avx2()` said so.
         unsafe { simd::rows8_avx2(px, size, to_crop, dxs, dy, out) }
     }
     #[cfg(not(target_arch = "x86_64"))]
@@ -279,7 +279,7 @@ mod tests {
     #[test]
     fn wide_rows_give_the_scalar_floats() {
         #[cfg(target_arch = "x86_64")]
-        if !std::arch::is_x86_feature_detected!("avx2") {
+        if !mouthsync_hmm::simd::avx2() {
             eprintln!("no AVX2: nothing to compare");
             return;
         }

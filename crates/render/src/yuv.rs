@@ -60,7 +60,7 @@ impl I420 {
     /// [`chroma_of`], exactly.
     pub fn fill_from_rgb(&mut self, img: &RgbImage) {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
+        if mouthsync_hmm::simd::avx2() {
             // SAFETY: the CPU has AVX2 (checked above).
             return unsafe { self.fill_from_rgb_avx2(img) };
         }
@@ -221,7 +221,7 @@ fn copy_plane(
 fn split_rgb(src: &[u8], r: &mut [u8], g: &mut [u8], b: &mut [u8]) {
     let mut done = 0;
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("ssse3") {
+    if mouthsync_hmm::simd::ssse3() {
         // SAFETY: the CPU has SSSE3 (checked above); `split16_ssse3` reads and writes only
         // within the slices it is given.
         done = unsafe { simd::split16_ssse3(src, r, g, b) };
@@ -286,7 +286,7 @@ impl openh264::formats::YUVSource for I420 {
 fn rows16(yr: &[u8], ur: &[u8], vr: &[u8], out: &mut [u8]) -> usize {
     #[cfg(target_arch = "x86_64")]
     {
-        // SAFETY: callers pass `wide` only when `is_x86_feature_detected!("avx2")` said so.
+        // SAFETY: callers pass `wide` only when `mouthsync_hmm::simd::avx2()` said so.
         unsafe { simd::rows16_avx2(yr, ur, vr, out) }
     }
     #[cfg(not(target_arch = "x86_64"))]
@@ -457,7 +457,7 @@ mod simd {
 /// frame repaints.
 pub(crate) fn yuv_to_rgb(planes: &Planes<'_>) -> Option<RgbImage> {
     #[cfg(target_arch = "x86_64")]
-    let wide = std::arch::is_x86_feature_detected!("avx2");
+    let wide = mouthsync_hmm::simd::avx2();
     #[cfg(not(target_arch = "x86_64"))]
     let wide = false;
     yuv_to_rgb_with(planes, wide)
