@@ -68,6 +68,11 @@ fn router(study_dir: &Path, db: &Path, opts: ServeOptions) -> Router {
         .router(addr())
 }
 
+/// The router of the study in `dir` with default options, its answers in `dir/a.sqlite`.
+fn default_router(dir: &Path) -> Router {
+    router(dir, &dir.join("a.sqlite"), ServeOptions::default())
+}
+
 fn get(uri: &str, cookie: Option<&str>) -> Request<Body> {
     let mut r = Request::get(uri).header(header::HOST, HOST);
     if let Some(c) = cookie {
@@ -113,6 +118,16 @@ async fn next_clip(app: &Router, cookie: &str) -> Option<String> {
     Some(t[start..end].to_string())
 }
 
+/// A new rater of the study in `dir` on its [`default_router`], shown a first clip: the router,
+/// the rater's cookie, and the form that answers the clip with a 3, judged real.
+async fn rater_shown_a_clip(dir: &Path) -> (Router, String, String) {
+    let app = default_router(dir);
+    let rater = new_rater(&app).await;
+    let clip = next_clip(&app, &rater).await.unwrap();
+    let form = format!("clip={clip}&score=3&judged=real");
+    (app, rater, form)
+}
+
 fn answers(db: &Path) -> Vec<Answer> {
     StudyDb::open_read_only(db).unwrap().answers().unwrap()
 }
@@ -126,18 +141,12 @@ async fn study_make_serve_report_end_to_end() {
     std::fs::write(&ids, "bbas3a\nbbbm2p\n").unwrap();
     let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
     let study_dir = dir.path().join("study");
-    let o = bin()
-        .args(["study", "make", "--corpus"])
-        .arg(&grid)
-        .arg("--ids")
-        .arg(&ids)
-        .arg("--models")
-        .arg(models.join("avpm.model"))
-        .arg(models.join("avam.model"))
-        .arg("-o")
-        .arg(&study_dir)
-        .output()
-        .unwrap();
+    let o = common::study_make(
+        &grid,
+        &ids,
+        &[models.join("avpm.model"), models.join("avam.model")],
+        &study_dir,
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let manifest = Manifest::load(&study_dir).unwrap();
     assert_eq!(manifest.conditions, ["ori", "avpm", "avam"]);
@@ -157,17 +166,7 @@ async fn study_make_serve_report_end_to_end() {
         .collect();
     assert_eq!(listed.len(), 6);
     // A second make into the same directory is refused rather than mixing two studies.
-    let again = bin()
-        .args(["study", "make", "--corpus"])
-        .arg(&grid)
-        .arg("--ids")
-        .arg(&ids)
-        .arg("--models")
-        .arg(models.join("avpm.model"))
-        .arg("-o")
-        .arg(&study_dir)
-        .output()
-        .unwrap();
+    let again = common::study_make(&grid, &ids, &[models.join("avpm.model")], &study_dir);
     assert!(!again.status.success());
     assert!(String::from_utf8_lossy(&again.stderr).contains("already holds a study"));
 
@@ -318,26 +317,11 @@ async fn study_make_serve_report_end_to_end() {
 
     // A second answer to the same clip (a replay, a double click) changes nothing.
     let before = answers(&db);
-    let r = send(
-        &app,
-        post_form(
-            "/answer",
-            Some(a.as_str()),
-            &format!("clip={first}&score=1&judged=synthesized"),
-        ),
-    )
-    .await;
-    assert_eq!(r.status, StatusCode::SEE_OTHER);
-    let r = send(
-        &app,
-        post_form(
-            "/answer",
-            Some(a.as_str()),
-            &format!("clip={first}&score=5&judged=real"),
-        ),
-    )
-    .await;
-    assert_eq!(r.status, StatusCode::SEE_OTHER);
+    for again in ["score=1&judged=synthesized", "score=5&judged=real"] {
+        let form = format!("clip={first}&{again}");
+        let r = send(&app, post_form("/answer", Some(a.as_str()), &form)).await;
+        assert_eq!(r.status, StatusCode::SEE_OTHER, "{form}");
+    }
     assert_eq!(answers(&db), before);
 
     // Malformed input, unknown clips, foreign values, no or forged rater: 4xx, nothing stored.
@@ -348,47 +332,26 @@ async fn study_make_serve_report_end_to_end() {
         .unwrap()
         .name
         .clone();
-    let bad: Vec<(Option<&str>, String, StatusCode)> = vec![
+    let mut bad: Vec<(Option<&str>, String, StatusCode)> = [
+        "&judged=real",
+        "&score=0&judged=real",
+        "&score=6&judged=real",
+        "&score=3.5&judged=real",
+        "&score=3&judged=maybe",
+        "&score=3",
+        "&score=3&score=4&judged=real",
+        "&score=3&judged=real&rater=x",
+    ]
+    .iter()
+    .map(|fields| {
         (
             Some(a.as_str()),
-            format!("clip={unanswered}&judged=real"),
+            format!("clip={unanswered}{fields}"),
             StatusCode::BAD_REQUEST,
-        ),
-        (
-            Some(a.as_str()),
-            format!("clip={unanswered}&score=0&judged=real"),
-            StatusCode::BAD_REQUEST,
-        ),
-        (
-            Some(a.as_str()),
-            format!("clip={unanswered}&score=6&judged=real"),
-            StatusCode::BAD_REQUEST,
-        ),
-        (
-            Some(a.as_str()),
-            format!("clip={unanswered}&score=3.5&judged=real"),
-            StatusCode::BAD_REQUEST,
-        ),
-        (
-            Some(a.as_str()),
-            format!("clip={unanswered}&score=3&judged=maybe"),
-            StatusCode::BAD_REQUEST,
-        ),
-        (
-            Some(a.as_str()),
-            format!("clip={unanswered}&score=3"),
-            StatusCode::BAD_REQUEST,
-        ),
-        (
-            Some(a.as_str()),
-            format!("clip={unanswered}&score=3&score=4&judged=real"),
-            StatusCode::BAD_REQUEST,
-        ),
-        (
-            Some(a.as_str()),
-            format!("clip={unanswered}&score=3&judged=real&rater=x"),
-            StatusCode::BAD_REQUEST,
-        ),
+        )
+    })
+    .collect();
+    bad.extend([
         (
             Some(a.as_str()),
             "score=3&judged=real".into(),
@@ -414,7 +377,7 @@ async fn study_make_serve_report_end_to_end() {
             format!("clip={unanswered}&score=3&judged=real"),
             StatusCode::FORBIDDEN,
         ),
-    ];
+    ]);
     for (cookie, form, want) in &bad {
         let r = send(&app, post_form("/answer", *cookie, form)).await;
         assert_eq!(r.status, *want, "{form}: {}", r.text());
@@ -464,15 +427,7 @@ async fn study_make_serve_report_end_to_end() {
 
     // The report shows exactly those answers.
     let out = dir.path().join("report");
-    let o = bin()
-        .args(["study", "report"])
-        .arg(&study_dir)
-        .arg("--db")
-        .arg(&db)
-        .arg("-o")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let o = common::study_report(&study_dir, &db, &out);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let mut want: HashMap<String, ([usize; 5], usize, f64)> = HashMap::new();
     for ((_, clip), (score, real)) in &given {
@@ -482,12 +437,10 @@ async fn study_make_serve_report_end_to_end() {
         e.1 += *real as usize;
         e.2 += *score as f64;
     }
-    let csv = std::fs::read_to_string(out.join("table3.csv")).unwrap();
     let mut rows = 0;
-    for line in csv.lines().skip(1) {
+    for (line, condition, got) in common::table3_rows(&out) {
         let f: Vec<&str> = line.split(',').collect();
-        let (counts, real, sum) = want.get(f[0]).cloned().unwrap_or_default();
-        let got: Vec<usize> = f[1..6].iter().map(|x| x.parse().unwrap()).collect();
+        let (counts, real, sum) = want.get(&condition).cloned().unwrap_or_default();
         assert_eq!(got, counts, "{line}");
         let n: usize = counts.iter().sum();
         assert_eq!(f[6].parse::<usize>().unwrap(), n, "{line}");
@@ -524,12 +477,9 @@ fn fake_study(dir: &Path) {
     for c in clips {
         std::fs::write(study::clip_path(dir, c), b"not really an mp4").unwrap();
     }
-    let m = Manifest {
-        format: 1,
-        seed: 1,
-        conditions: vec!["ori".into(), "avam".into()],
-        models: vec![("avam".into(), "models/avam.model".into())],
-        clips: vec![
+    write_manifest(
+        dir,
+        vec![
             study::Clip {
                 name: clips[0].into(),
                 utterance: "u1".into(),
@@ -541,12 +491,36 @@ fn fake_study(dir: &Path) {
                 condition: "avam".into(),
             },
         ],
+    );
+}
+
+/// Writes into `dir` the manifest of a study of the real mouth and the bundled AVAM on `clips`.
+fn write_manifest(dir: &Path, clips: Vec<study::Clip>) {
+    let m = Manifest {
+        format: 1,
+        seed: 1,
+        conditions: vec!["ori".into(), "avam".into()],
+        models: vec![("avam".into(), "models/avam.model".into())],
+        clips,
     };
     std::fs::write(
         dir.join("manifest.json"),
         serde_json::to_string(&m).unwrap(),
     )
     .unwrap();
+}
+
+/// Runs `mouthsync study serve STUDY --db DB ARGS…` (the tests give it settings it refuses,
+/// so it returns).
+fn study_serve(study_dir: &Path, db: &Path, args: &[&str]) -> std::process::Output {
+    bin()
+        .args(["study", "serve"])
+        .arg(study_dir)
+        .arg("--db")
+        .arg(db)
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 #[test]
@@ -562,14 +536,7 @@ fn a_read_only_database_is_refused_with_a_clear_error() {
         .err()
         .expect("a read-only database must be refused");
     assert!(matches!(e, StudyError::ReadOnlyDb { .. }), "{e}");
-    let o = bin()
-        .args(["study", "serve"])
-        .arg(dir.path())
-        .arg("--db")
-        .arg(&db)
-        .args(["--addr", "127.0.0.1:0"])
-        .output()
-        .unwrap();
+    let o = study_serve(dir.path(), &db, &["--addr", "127.0.0.1:0"]);
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(
@@ -577,15 +544,7 @@ fn a_read_only_database_is_refused_with_a_clear_error() {
         "{err}"
     );
     // The report only reads, so a read-only database is fine for it.
-    let r = bin()
-        .args(["study", "report"])
-        .arg(dir.path())
-        .arg("--db")
-        .arg(&db)
-        .arg("-o")
-        .arg(dir.path().join("rep"))
-        .output()
-        .unwrap();
+    let r = common::study_report(dir.path(), &db, &dir.path().join("rep"));
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     assert!(String::from_utf8_lossy(&r.stdout).contains("0 answers from 0 raters"));
 }
@@ -608,14 +567,7 @@ fn a_non_loopback_address_needs_the_admin_token() {
             "not one address",
         ),
     ] {
-        let o = bin()
-            .args(["study", "serve"])
-            .arg(dir.path())
-            .arg("--db")
-            .arg(&db)
-            .args(&args)
-            .output()
-            .unwrap();
+        let o = study_serve(dir.path(), &db, &args);
         assert!(!o.status.success(), "{args:?}");
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(err.contains(msg), "{args:?}: {err}");
@@ -647,14 +599,7 @@ async fn a_locked_database_gives_a_clear_error_and_stores_nothing() {
         r.text()
     );
     // A second server on the locked file is refused at start-up, by name.
-    let o = bin()
-        .args(["study", "serve"])
-        .arg(dir.path())
-        .arg("--db")
-        .arg(&db)
-        .args(["--addr", "127.0.0.1:0"])
-        .output()
-        .unwrap();
+    let o = study_serve(dir.path(), &db, &["--addr", "127.0.0.1:0"]);
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(
@@ -727,12 +672,9 @@ fn fake_study_sized(dir: &Path, n: usize) -> Vec<(String, String, Vec<u8>)> {
             clips.push((name, condition.to_string(), bytes));
         }
     }
-    let m = Manifest {
-        format: 1,
-        seed: 1,
-        conditions: vec!["ori".into(), "avam".into()],
-        models: vec![("avam".into(), "models/avam.model".into())],
-        clips: clips
+    write_manifest(
+        dir,
+        clips
             .iter()
             .enumerate()
             .map(|(k, (name, condition, _))| study::Clip {
@@ -741,12 +683,7 @@ fn fake_study_sized(dir: &Path, n: usize) -> Vec<(String, String, Vec<u8>)> {
                 condition: condition.clone(),
             })
             .collect(),
-    };
-    std::fs::write(
-        dir.join("manifest.json"),
-        serde_json::to_string(&m).unwrap(),
-    )
-    .unwrap();
+    );
     clips
 }
 
@@ -766,11 +703,7 @@ async fn every_clip_is_served_at_one_size_with_nothing_that_tells_the_condition(
     let real: Vec<bool> = clips.iter().map(|c| c.1 == "ori").collect();
     // The study as rendering leaves it: the size alone tells every clip.
     assert_eq!(common::best_threshold_accuracy(&files, &real), 1.0);
-    let app = router(
-        dir.path(),
-        &dir.path().join("a.sqlite"),
-        ServeOptions::default(),
-    );
+    let app = default_router(dir.path());
     let rater = new_rater(&app).await;
     let mut served = Vec::new();
     for (name, _, bytes) in &clips {
@@ -961,10 +894,7 @@ async fn cross_origin_posts_are_refused() {
     let dir = tempfile::tempdir().unwrap();
     fake_study(dir.path());
     let db = dir.path().join("a.sqlite");
-    let app = router(dir.path(), &db, ServeOptions::default());
-    let rater = new_rater(&app).await;
-    let clip = next_clip(&app, &rater).await.unwrap();
-    let form = format!("clip={clip}&score=3&judged=real");
+    let (app, rater, form) = rater_shown_a_clip(dir.path()).await;
     let post = |uri: &str, header: (&str, &str)| {
         let mut r = post_form(uri, Some(rater.as_str()), &form);
         r.headers_mut().insert(
@@ -1004,10 +934,7 @@ async fn the_results_are_never_served_without_a_token() {
     let dir = tempfile::tempdir().unwrap();
     fake_study(dir.path());
     let db = dir.path().join("a.sqlite");
-    let app = router(dir.path(), &db, ServeOptions::default());
-    let rater = new_rater(&app).await;
-    let clip = next_clip(&app, &rater).await.unwrap();
-    let form = format!("clip={clip}&score=3&judged=real");
+    let (app, rater, form) = rater_shown_a_clip(dir.path()).await;
     send(&app, post_form("/answer", Some(rater.as_str()), &form)).await;
     for uri in ["/results", "/results?token=", "/results?token=x"] {
         let r = send(&app, get(uri, Some(rater.as_str()))).await;
@@ -1049,11 +976,7 @@ async fn the_results_are_never_served_without_a_token() {
 async fn every_response_carries_the_security_headers() {
     let dir = tempfile::tempdir().unwrap();
     fake_study(dir.path());
-    let app = router(
-        dir.path(),
-        &dir.path().join("a.sqlite"),
-        ServeOptions::default(),
-    );
+    let app = default_router(dir.path());
     let rater = new_rater(&app).await;
     let mut misdirected = get("/", None);
     misdirected
@@ -1175,11 +1098,7 @@ async fn links_under_clips_are_not_followed() {
     // A link put there while serving: not followed.
     std::fs::remove_file(&clip).unwrap();
     std::fs::write(&clip, b"not really an mp4").unwrap();
-    let app = router(
-        dir.path(),
-        &dir.path().join("a.sqlite"),
-        ServeOptions::default(),
-    );
+    let app = default_router(dir.path());
     let rater = new_rater(&app).await;
     std::fs::remove_file(&clip).unwrap();
     std::os::unix::fs::symlink(dir.path().join("manifest.json"), &clip).unwrap();
@@ -1196,11 +1115,7 @@ async fn links_under_clips_are_not_followed() {
 async fn a_missing_clip_does_not_show_a_server_path() {
     let dir = tempfile::tempdir().unwrap();
     fake_study(dir.path());
-    let app = router(
-        dir.path(),
-        &dir.path().join("a.sqlite"),
-        ServeOptions::default(),
-    );
+    let app = default_router(dir.path());
     let rater = new_rater(&app).await;
     std::fs::remove_file(study::clip_path(dir.path(), "aaaaaaaaa1")).unwrap();
     let r = send(&app, get("/clips/aaaaaaaaa1.mp4", Some(rater.as_str()))).await;

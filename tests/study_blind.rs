@@ -15,7 +15,6 @@ use mouthsync::study::serve::{ServeOptions, StudyServer};
 use mouthsync::study::{self, Manifest};
 use std::collections::HashMap;
 use std::path::Path;
-use std::process::Command;
 use tower::ServiceExt;
 
 const HOST: &str = "127.0.0.1:8080";
@@ -52,17 +51,12 @@ async fn a_classifier_on_clip_size_is_at_chance() {
     )
     .unwrap();
     let study_dir = dir.path().join("study");
-    let o = Command::new(env!("CARGO_BIN_EXE_mouthsync"))
-        .args(["study", "make", "--corpus"])
-        .arg(&grid)
-        .arg("--ids")
-        .arg(&ids)
-        .arg("--models")
-        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("models/avam.model"))
-        .arg("-o")
-        .arg(&study_dir)
-        .output()
-        .unwrap();
+    let o = common::study_make(
+        &grid,
+        &ids,
+        &[Path::new(env!("CARGO_MANIFEST_DIR")).join("models/avam.model")],
+        &study_dir,
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let manifest = Manifest::load(&study_dir).unwrap();
     assert_eq!(manifest.clips.len(), 40);

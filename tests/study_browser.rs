@@ -20,10 +20,6 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_mouthsync"))
-}
-
 fn tool(var: &str, default: &str, package: &str) -> PathBuf {
     let p = std::env::var_os(var).map_or_else(|| PathBuf::from(default), PathBuf::from);
     assert!(
@@ -245,17 +241,12 @@ async fn a_rater_in_a_real_browser_plays_answers_resumes_and_is_reported() {
     std::fs::write(&ids, "bbas3a\nbbbm2p\n").unwrap();
     let study_dir = dir.path().join("study");
     let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
-    let o = bin()
-        .args(["study", "make", "--corpus"])
-        .arg(common::grid())
-        .arg("--ids")
-        .arg(&ids)
-        .arg("--models")
-        .arg(models.join("avam.model"))
-        .arg("-o")
-        .arg(&study_dir)
-        .output()
-        .unwrap();
+    let o = common::study_make(
+        &common::grid(),
+        &ids,
+        &[models.join("avam.model")],
+        &study_dir,
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let manifest = Manifest::load(&study_dir).unwrap();
     assert_eq!(manifest.clips.len(), 4);
@@ -412,15 +403,7 @@ async fn a_rater_in_a_real_browser_plays_answers_resumes_and_is_reported() {
     }
     // ...and the report counts exactly them.
     let out = dir.path().join("report");
-    let o = bin()
-        .args(["study", "report"])
-        .arg(&study_dir)
-        .arg("--db")
-        .arg(&db)
-        .arg("-o")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let o = common::study_report(&study_dir, &db, &out);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let mut want: HashMap<String, ([usize; 5], usize)> = HashMap::new();
     for (clip, score, real) in &given {
@@ -430,12 +413,10 @@ async fn a_rater_in_a_real_browser_plays_answers_resumes_and_is_reported() {
         e.0[*score as usize - 1] += 1;
         e.1 += usize::from(*real);
     }
-    let csv = std::fs::read_to_string(out.join("table3.csv")).unwrap();
     let mut total = 0;
-    for line in csv.lines().skip(1) {
+    for (line, condition, got) in common::table3_rows(&out) {
         let f: Vec<&str> = line.split(',').collect();
-        let (counts, real) = want.get(f[0]).cloned().unwrap_or_default();
-        let got: Vec<usize> = f[1..6].iter().map(|x| x.parse().unwrap()).collect();
+        let (counts, real) = want.get(&condition).cloned().unwrap_or_default();
         assert_eq!(got, counts, "{line}");
         assert_eq!(f[10].parse::<usize>().unwrap(), real, "{line}");
         total += got.iter().sum::<usize>();

@@ -227,3 +227,51 @@ pub fn best_threshold_accuracy(x: &[u64], label: &[bool]) -> f64 {
     }
     best
 }
+
+/// Runs `mouthsync study make --corpus CORPUS --ids IDS --models MODEL… -o OUT`.
+pub fn study_make(
+    corpus: &Path,
+    ids: &Path,
+    models: &[PathBuf],
+    out: &Path,
+) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_mouthsync"))
+        .args(["study", "make", "--corpus"])
+        .arg(corpus)
+        .arg("--ids")
+        .arg(ids)
+        .arg("--models")
+        .args(models)
+        .arg("-o")
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
+/// Runs `mouthsync study report STUDY --db DB -o OUT`.
+pub fn study_report(study: &Path, db: &Path, out: &Path) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_mouthsync"))
+        .args(["study", "report"])
+        .arg(study)
+        .arg("--db")
+        .arg(db)
+        .arg("-o")
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
+/// The rows of the `table3.csv` a study report wrote to `report`, below its header: each
+/// line, its condition (the first field), and its count of each score 1 to 5 (the next five).
+pub fn table3_rows(report: &Path) -> Vec<(String, String, Vec<usize>)> {
+    std::fs::read_to_string(report.join("table3.csv"))
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|line| {
+            let f: Vec<&str> = line.split(',').collect();
+            let counts = f[1..6].iter().map(|x| x.parse().unwrap()).collect();
+            (line.to_string(), f[0].to_string(), counts)
+        })
+        .collect()
+}
