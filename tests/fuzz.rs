@@ -16,10 +16,8 @@
 
 mod common;
 
-use std::io::Write;
 use std::panic::AssertUnwindSafe;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 /// splitmix64: a fixed-seed generator for the mutations.
@@ -358,16 +356,7 @@ fn wav_on_stdin_never_crashes_the_stream() {
         mouthsync_audio::wav16_mono(&tone(0.2, 48_000), 48_000),
     ];
     fuzz("stdin-wav", &seeds, 100, |b| {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_mouthsync"))
-            .arg("stream")
-            .stdin(Stdio::piped())
-            .stdout(Stdio::null())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        // The stream may stop reading early (a refused header): a broken pipe is fine.
-        let _ = child.stdin.take().unwrap().write_all(b);
-        let o = child.wait_with_output().unwrap();
+        let o = common::stream_output(b, &[]);
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(
             o.status.code().is_some_and(|c| c == 0 || c == 1),

@@ -2,8 +2,10 @@
 //! pipes, outputs that are links, devices, FIFOs or special files, missing directories,
 //! damaged face files, odd input. Every test runs the built binary on audio it generates.
 
+mod common;
+
 use std::fs;
-use std::io::{Read, Write};
+use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
@@ -354,15 +356,7 @@ fn messages_say_what_is_wrong() {
         &b"RIFF\x10\x00"[..],
         b"RIFF\x10\x00\x00\x00WAVEfmt \x10\x00",
     ] {
-        let mut child = bin()
-            .arg("stream")
-            .stdin(Stdio::piped())
-            .stdout(Stdio::null())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        child.stdin.take().unwrap().write_all(input).unwrap();
-        let o = child.wait_with_output().unwrap();
+        let o = common::stream_output(input, &[]);
         let e = stderr(&o);
         assert_eq!(o.status.code(), Some(1), "{e}");
         assert!(

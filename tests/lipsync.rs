@@ -7,7 +7,7 @@ use mouthsync::cue_eval::{real_opening, score};
 use mouthsync::lipsync::shapes::{Shape, ShapeRules, ShapeSet};
 use mouthsync::lipsync::{Constraint, LipSync};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Command;
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_mouthsync"))
@@ -217,17 +217,7 @@ fn dialog_and_phone_timings_constrain_the_cues() {
     // External phone timings (here: the forced alignment of the dialog, written as a phone
     // label file) are used as given: every bilabial of 40 ms or more shows closed lips (A, or
     // X where a short closure joins the rest before the first word).
-    let a16 = mouthsync_audio::load_16k(&audio(id)).unwrap();
-    let aligner = mouthsync::bundled::default_aligner().unwrap();
-    let feats = aligner.features(&a16.samples, 1.0).unwrap();
-    let (states, _) = mouthsync::lipsync::transcript::align_dialog(
-        &aligner.aligner,
-        &mouthsync::lexicon::Lexicon::bundled().unwrap(),
-        "bin blue at s three again",
-        &feats.data,
-        feats.n_frames(),
-    )
-    .unwrap();
+    let states = common::forced_alignment(&audio(id), "bin blue at s three again");
     let mut spans: Vec<(usize, usize, u16)> = Vec::new();
     for (t, &(p, st)) in states.iter().enumerate() {
         match spans.last_mut() {
@@ -516,21 +506,7 @@ fn stream_latency_settings_are_the_documented_ones() {
         assert!(StreamConfig::for_latency_ms(ms).is_err(), "{ms}");
     }
     // The verb's default is the 200 ms setting.
-    let mut child = bin()
-        .arg("stream")
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    {
-        use std::io::Write;
-        let mut stdin = child.stdin.take().unwrap();
-        stdin
-            .write_all(&mouthsync_audio::pcm16(&vec![0.0; 8000]))
-            .unwrap();
-    }
-    let o = child.wait_with_output().unwrap();
+    let o = common::stream_output(&mouthsync_audio::pcm16(&vec![0.0; 8000]), &[]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
     assert!(

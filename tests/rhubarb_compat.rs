@@ -533,17 +533,7 @@ fn explicit_silence_is_the_rest_shape_unless_breaths_are_asked_for() {
     // bbas3a: the speaker breathes in with the mouth open before "bin" (about 0.3–0.85 s),
     // inside the silence label of its phone timings.
     let id = "bbas3a";
-    let a16 = mouthsync_audio::load_16k(Path::new(&audio(id))).unwrap();
-    let aligner = mouthsync::bundled::default_aligner().unwrap();
-    let feats = aligner.features(&a16.samples, 1.0).unwrap();
-    let (states, _) = mouthsync::lipsync::transcript::align_dialog(
-        &aligner.aligner,
-        &mouthsync::lexicon::Lexicon::bundled().unwrap(),
-        "bin blue at s three again",
-        &feats.data,
-        feats.n_frames(),
-    )
-    .unwrap();
+    let states = common::forced_alignment(Path::new(&audio(id)), "bin blue at s three again");
     let mut lab = String::new();
     let mut t = 0;
     while t < states.len() {

@@ -178,11 +178,11 @@ pub fn run_with_usage(cmd: &mut std::process::Command) -> (bool, libc::rusage, S
     (ok, usage, reader.join().unwrap())
 }
 
-/// Runs `mouthsync stream EXTRA…` with `input` on its standard input: (success, stdout lines,
-/// stderr). The input is written from a thread, in pieces, because the stream's output fills
-/// its pipe while it is still reading; a stream that stops reading (a refused header) ends the
-/// writing, not the test.
-pub fn run_stream(input: &[u8], extra: &[&str]) -> (bool, Vec<String>, String) {
+/// Runs `mouthsync stream EXTRA…` with `input` on its standard input and returns its output.
+/// The input is written from a thread, in pieces, because the stream's output fills its pipe
+/// while it is still reading; a stream that stops reading (a refused header) ends the writing,
+/// not the test.
+pub fn stream_output(input: &[u8], extra: &[&str]) -> std::process::Output {
     use std::io::Write;
     use std::process::Stdio;
     let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_mouthsync"))
@@ -204,6 +204,13 @@ pub fn run_stream(input: &[u8], extra: &[&str]) -> (bool, Vec<String>, String) {
     });
     let o = child.wait_with_output().unwrap();
     writer.join().unwrap();
+    o
+}
+
+/// Runs `mouthsync stream EXTRA…` with `input` on its standard input ([`stream_output`]):
+/// (success, stdout lines, stderr).
+pub fn run_stream(input: &[u8], extra: &[&str]) -> (bool, Vec<String>, String) {
+    let o = stream_output(input, extra);
     (
         o.status.success(),
         String::from_utf8(o.stdout)
@@ -226,6 +233,23 @@ pub fn best_threshold_accuracy(x: &[u64], label: &[bool]) -> f64 {
         best = best.max(right / n).max(1.0 - right / n);
     }
     best
+}
+
+/// The bundled aligner's forced alignment of the words `text` to the speech in `audio`: the
+/// (phone, state) of each 10 ms frame.
+pub fn forced_alignment(audio: &Path, text: &str) -> mouthsync::lipsync::transcript::FrameStates {
+    let a16 = mouthsync_audio::load_16k(audio).unwrap();
+    let aligner = mouthsync::bundled::default_aligner().unwrap();
+    let feats = aligner.features(&a16.samples, 1.0).unwrap();
+    let (states, _) = mouthsync::lipsync::transcript::align_dialog(
+        &aligner.aligner,
+        &mouthsync::lexicon::Lexicon::bundled().unwrap(),
+        text,
+        &feats.data,
+        feats.n_frames(),
+    )
+    .unwrap();
+    states
 }
 
 /// Runs `mouthsync study make --corpus CORPUS --ids IDS --models MODEL… -o OUT`.
