@@ -46,8 +46,7 @@ const SLICE: Sizes = Sizes {
 };
 
 fn sizes() -> &'static Sizes {
-    static S: OnceLock<&'static Sizes> = OnceLock::new();
-    S.get_or_init(|| common::Size::from_env().pick(&SLICE, &FULL))
+    common::size().pick(&SLICE, &FULL)
 }
 
 struct Fixture {

@@ -77,8 +77,7 @@ const SLICE: Sizes = Sizes {
 };
 
 fn sizes() -> &'static Sizes {
-    static S: OnceLock<&'static Sizes> = OnceLock::new();
-    S.get_or_init(|| common::Size::from_env().pick(&SLICE, &FULL))
+    common::size().pick(&SLICE, &FULL)
 }
 
 struct Fixture {
@@ -251,17 +250,11 @@ fn network_mean_avpm_shares_the_avams_network() {
     }
     let out = dir.path().join("avpm-net.model");
     let train_net = |system: &str, out: &Path| {
-        let mut args = vec![
-            "train",
-            "--store",
-            s(&f.store),
-            "--system",
+        let mut args = train_args(
+            &f.store,
             system,
-            "--network-from",
-            s(avam_path),
-            "-o",
-            s(out),
-        ];
+            &["--network-from", s(avam_path), "-o", s(out)],
+        );
         args.extend(&on_ids);
         run_ok(&args);
     };
@@ -299,35 +292,25 @@ fn network_mean_avpm_shares_the_avams_network() {
     );
     assert!(pnme[2] < pnme[0] - n.avpm_net_below_avpm, "{pnme:?}");
     assert!(pnme[2] < pnme[1] - n.avpm_net_below_net, "{pnme:?}");
+    let donor = shipped("avam.model");
+    let (x, y) = (dir.path().join("x.model"), dir.path().join("y.model"));
     run_err(
-        &[
-            "train",
-            "--store",
-            s(&f.store),
-            "--system",
+        &train_args(
+            &f.store,
             "avpm-net",
-            "--network-from",
-            s(&shipped("avam.model")),
-            "-o",
-            s(&dir.path().join("x.model")),
-        ],
+            &["--network-from", s(&donor), "-o", s(&x)],
+        ),
         "speaker normalisation",
     );
     run_err(
-        &[
-            "train",
-            "--store",
-            s(&f.store),
-            "--system",
+        &train_args(
+            &f.store,
             "avtm-net",
-            "--network-from",
-            s(&models[0].1),
-            "-o",
-            s(&dir.path().join("y.model")),
-        ],
+            &["--network-from", s(&models[0].1), "-o", s(&y)],
+        ),
         "not an AVAM with a network-mean visual stream",
     );
-    assert!(!dir.path().join("x.model").exists() && !dir.path().join("y.model").exists());
+    assert!(!x.exists() && !y.exists());
 }
 
 /// The training utterances the systems are trained on, if not the store's whole split.
@@ -368,6 +351,15 @@ fn run_err(args: &[&str], needle: &str) {
 
 fn s(p: &Path) -> &str {
     p.to_str().unwrap()
+}
+
+/// The arguments of `train --store STORE --system SYSTEM REST…`.
+fn train_args<'a>(store: &'a Path, system: &'a str, rest: &[&'a str]) -> Vec<&'a str> {
+    [
+        &["train", "--store", s(store), "--system", system][..],
+        rest,
+    ]
+    .concat()
 }
 
 fn shipped(name: &str) -> PathBuf {
@@ -741,15 +733,7 @@ fn train_writes_a_model_of_the_stores_training_split() {
     let f = fixture();
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("ridge.model");
-    let (_, err) = run_ok(&[
-        "train",
-        "--store",
-        s(&f.store),
-        "--system",
-        "ridge",
-        "-o",
-        s(&out),
-    ]);
+    let (_, err) = run_ok(&train_args(&f.store, "ridge", &["-o", s(&out)]));
     assert!(err.contains("trained"), "{err}");
     let m = ModelFile::load(&out).unwrap();
     assert_eq!(m.kind(), SystemKind::Ridge);
@@ -762,17 +746,11 @@ fn train_writes_a_model_of_the_stores_training_split() {
     let some = &manifest.train[..manifest.train.len() / 3];
     std::fs::write(&part, some.join("\n") + "\n").unwrap();
     let sub = dir.path().join("ridge-part.model");
-    run_ok(&[
-        "train",
-        "--store",
-        s(&f.store),
-        "--system",
+    run_ok(&train_args(
+        &f.store,
         "ridge",
-        "--ids",
-        s(&part),
-        "-o",
-        s(&sub),
-    ]);
+        &["--ids", s(&part), "-o", s(&sub)],
+    ));
     let ms = ModelFile::load(&sub).unwrap();
     assert_eq!(ms.train_ids, some.to_vec());
     assert!(
@@ -787,17 +765,7 @@ fn train_writes_a_model_of_the_stores_training_split() {
     .unwrap();
     let never = dir.path().join("never.model");
     run_err(
-        &[
-            "train",
-            "--store",
-            s(&f.store),
-            "--system",
-            "ridge",
-            "--ids",
-            s(&foreign),
-            "-o",
-            s(&never),
-        ],
+        &train_args(&f.store, "ridge", &["--ids", s(&foreign), "-o", s(&never)]),
         "not in the training split",
     );
     assert!(!never.exists());
@@ -807,29 +775,11 @@ fn train_writes_a_model_of_the_stores_training_split() {
     let est = m.analysis.estimate(&feats).unwrap().into_vec();
     assert_eq!(est.len(), feats.n_frames() * 90);
     run_err(
-        &[
-            "train",
-            "--store",
-            s(&f.store),
-            "--system",
-            "ridge",
-            "-o",
-            s(&out),
-            "--perturb",
-            "3",
-        ],
+        &train_args(&f.store, "ridge", &["-o", s(&out), "--perturb", "3"]),
         "--perturb 3",
     );
     run_err(
-        &[
-            "train",
-            "--store",
-            s(&dir.path().join("none")),
-            "--system",
-            "avpm",
-            "-o",
-            s(&out),
-        ],
+        &train_args(&dir.path().join("none"), "avpm", &["-o", s(&out)]),
         "none",
     );
 }
@@ -1038,7 +988,7 @@ fn avsr_estimates_each_utterance_with_a_model_that_never_saw_it() {
     let train = &manifest.train;
     let half = train.len() / 2;
     let train_ridge = |ids: Option<&[String]>, out: &Path| {
-        let mut args = vec!["train", "--store", s(&f.store), "--system", "ridge"];
+        let mut args = train_args(&f.store, "ridge", &[]);
         let list = out.with_extension("txt");
         if let Some(ids) = ids {
             std::fs::write(&list, ids.join("\n") + "\n").unwrap();
@@ -1140,44 +1090,24 @@ fn avsr_estimates_each_utterance_with_a_model_that_never_saw_it() {
     );
     let other = dir.path().join("other.model");
     std::fs::copy(&a_path, &other).unwrap();
-    run_err(
-        &[
-            "avsr",
-            "--store",
-            s(&f.store),
-            "--models",
-            s(&full_path),
-            "--cross-fit",
-            s(&other),
-            "-o",
-            s(&dir.path().join("x")),
-        ],
+    let unwritten = dir.path().join("x");
+    let refused = |options: &[&str], needle: &str| {
+        let args = [
+            &["avsr", "--store", s(&f.store)][..],
+            options,
+            &["-o", s(&unwritten)],
+        ]
+        .concat();
+        run_err(&args, needle);
+    };
+    refused(
+        &["--models", s(&full_path), "--cross-fit", s(&other)],
         "no --models file has that stem",
     );
-    run_err(
-        &[
-            "avsr",
-            "--store",
-            s(&f.store),
-            "--visual-from",
-            "noisy",
-            "-o",
-            s(&dir.path().join("x")),
-        ],
+    refused(
+        &["--visual-from", "noisy"],
         "--visual-from noisy needs --models",
     );
-    run_err(
-        &[
-            "avsr",
-            "--store",
-            s(&f.store),
-            "--models",
-            s(&full_path),
-            "--beam=-1",
-            "-o",
-            s(&dir.path().join("x")),
-        ],
-        "--beam -1",
-    );
-    assert!(!dir.path().join("x").exists());
+    refused(&["--models", s(&full_path), "--beam=-1"], "--beam -1");
+    assert!(!unwritten.exists());
 }
