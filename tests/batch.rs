@@ -35,6 +35,22 @@ fn folder(dir: &Path) -> PathBuf {
     d
 }
 
+/// Runs `mouthsync ARGS… EXTRA…`: its exit status code and stderr.
+fn run_batch(args: &[&str], extra: &[&str]) -> (Option<i32>, String) {
+    let o = bin().args(args).args(extra).output().unwrap();
+    (o.status.code(), stderr(&o))
+}
+
+/// What a first run over a [`folder`] reports: the broken file failed, and only it.
+fn assert_all_but_the_broken_file_written(code: Option<i32>, err: &str) {
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("broken.wav") && err.contains("1 of 4 files failed"),
+        "{err}"
+    );
+    assert!(err.contains("3 written, 0 up to date"), "{err}");
+}
+
 fn modified(p: &Path) -> std::time::SystemTime {
     std::fs::metadata(p).unwrap().modified().unwrap()
 }
@@ -45,20 +61,13 @@ fn a_folder_with_a_broken_file_is_done_to_the_end() {
     let lines = folder(dir.path());
     let out = dir.path().join("cues");
     let run = |extra: &[&str]| {
-        let o = bin()
-            .args(["cues", s(&lines), "--out-dir", s(&out), "-f", "json"])
-            .args(extra)
-            .output()
-            .unwrap();
-        (o.status.code(), stderr(&o))
+        run_batch(
+            &["cues", s(&lines), "--out-dir", s(&out), "-f", "json"],
+            extra,
+        )
     };
     let (code, err) = run(&[]);
-    assert_eq!(code, Some(1), "{err}");
-    assert!(
-        err.contains("broken.wav") && err.contains("1 of 4 files failed"),
-        "{err}"
-    );
-    assert!(err.contains("3 written, 0 up to date"), "{err}");
+    assert_all_but_the_broken_file_written(code, &err);
     let mut names: Vec<String> = std::fs::read_dir(&out)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
@@ -248,21 +257,9 @@ fn animate_batch_renders_every_good_file_with_one_load() {
     let dir = tempfile::tempdir().unwrap();
     let lines = folder(dir.path());
     let out = dir.path().join("videos");
-    let run = |extra: &[&str]| {
-        let o = bin()
-            .args(["animate", s(&lines), "--out-dir", s(&out)])
-            .args(extra)
-            .output()
-            .unwrap();
-        (o.status.code(), stderr(&o))
-    };
+    let run = |extra: &[&str]| run_batch(&["animate", s(&lines), "--out-dir", s(&out)], extra);
     let (code, err) = run(&[]);
-    assert_eq!(code, Some(1), "{err}");
-    assert!(
-        err.contains("broken.wav") && err.contains("1 of 4 files failed"),
-        "{err}"
-    );
-    assert!(err.contains("3 written, 0 up to date"), "{err}");
+    assert_all_but_the_broken_file_written(code, &err);
     // Each video is the one the single-file command makes, byte for byte.
     let single = dir.path().join("single.mp4");
     let o = bin()

@@ -11,6 +11,16 @@ fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_mouthsync"))
 }
 
+/// Runs `cmd`, which must succeed (its stderr shown if not).
+fn run_ok(cmd: &mut Command) {
+    let out = cmd.output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 fn openings(frames: &[image::RgbImage]) -> Vec<f64> {
     mouthsync_video::MouthTracker::default()
         .track(frames)
@@ -42,32 +52,16 @@ fn a_first_frame_enrolled_talks_with_the_clips_speech() {
     let still = dir.path().join("s27.png");
     clip.frames[0].save(&still).unwrap();
     let face = dir.path().join("s27.face");
-    let out = bin()
-        .arg("enrol")
-        .arg(&still)
-        .arg("-o")
-        .arg(&face)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    run_ok(bin().arg("enrol").arg(&still).arg("-o").arg(&face));
     let mp4 = dir.path().join("s27.mp4");
-    let out = bin()
-        .arg("animate")
-        .arg(dev.join("audio/s27_bbbp8n.flac"))
-        .arg("--face")
-        .arg(&face)
-        .arg("-o")
-        .arg(&mp4)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    run_ok(
+        bin()
+            .arg("animate")
+            .arg(dev.join("audio/s27_bbbp8n.flac"))
+            .arg("--face")
+            .arg(&face)
+            .arg("-o")
+            .arg(&mp4),
     );
     let rendered = mouthsync_video::decode_mp4(&mp4).unwrap();
     assert_eq!(rendered.frames[0].dimensions(), clip.frames[0].dimensions());
