@@ -69,24 +69,23 @@ const VISEMES: [&str; 15] = [
     "sil", "PP", "FF", "TH", "DD", "kk", "CH", "SS", "nn", "RR", "aa", "E", "ih", "oh", "ou",
 ];
 
-/// The mouth blendshapes speech moves: every one must be driven.
-const DRIVEN: [&str; 16] = [
-    "jawOpen",
-    "mouthClose",
-    "mouthFunnel",
-    "mouthPucker",
-    "mouthSmile_L",
-    "mouthSmile_R",
-    "mouthStretch_L",
-    "mouthStretch_R",
-    "mouthRollLower",
-    "mouthPress_L",
-    "mouthPress_R",
-    "mouthLowerDown_L",
-    "mouthLowerDown_R",
-    "mouthUpperUp_L",
-    "mouthUpperUp_R",
-    "tongueOut",
+/// The ARKit blendshapes speech leaves alone: the eyes, brows, cheeks and nose (by prefix), and
+/// the jaw's and mouth's sideways, frowning, dimpling, upper-roll and shrug shapes. Every other
+/// one must be driven.
+const UNDRIVEN_PREFIXES: [&str; 4] = ["eye", "brow", "cheek", "nose"];
+const UNDRIVEN: [&str; 12] = [
+    "jawForward",
+    "jawLeft",
+    "jawRight",
+    "mouthLeft",
+    "mouthRight",
+    "mouthFrown_L",
+    "mouthFrown_R",
+    "mouthDimple_L",
+    "mouthDimple_R",
+    "mouthRollUpper",
+    "mouthShrugLower",
+    "mouthShrugUpper",
 ];
 
 fn run_tracks(audio: &Path, out: &Path, extra: &[&str]) {
@@ -137,9 +136,14 @@ fn arkit_names_are_arkits_and_weights_combine_as_arkit_rigs_apply_them() {
     }
     let mut sorted = names.clone();
     sorted.sort_unstable();
-    let mut driven = DRIVEN.to_vec();
+    let mut driven: Vec<&str> = ARKIT_52
+        .into_iter()
+        .filter(|n| !UNDRIVEN.contains(n) && !UNDRIVEN_PREFIXES.iter().any(|p| n.starts_with(p)))
+        .collect();
     driven.sort_unstable();
     assert_eq!(sorted, driven, "the mouth blendshapes, each once");
+    // In the order the library documents for its output.
+    assert_eq!(names, mouthsync::lipsync::tracks::ARKIT_NAMES);
     let frames = v["frames"].as_array().unwrap();
     assert!(frames.len() > 250, "{} frames", frames.len());
     let (mut tongue_th, mut n_th) = (0.0, 0);
