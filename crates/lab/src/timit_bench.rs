@@ -93,21 +93,41 @@ pub fn phone_openness(label: &str) -> Option<f64> {
     })
 }
 
+/// The non-blank lines of a text of `n_fields` whitespace-separated fields a line, in order:
+/// each line's number (from 1) and fields, or the error of a line with another number of them
+/// (`form` says what a line should hold).
+fn records<'a>(
+    text: &'a str,
+    origin: &'a Path,
+    n_fields: usize,
+    form: &'a str,
+) -> impl Iterator<Item = Result<(usize, Vec<&'a str>)>> + 'a {
+    text.lines()
+        .enumerate()
+        .map(|(i, line)| (i + 1, line.trim()))
+        .filter(|(_, line)| !line.is_empty())
+        .map(move |(number, line)| {
+            let f: Vec<&str> = line.split_whitespace().collect();
+            if f.len() == n_fields {
+                Ok((number, f))
+            } else {
+                Err(Error::parse(
+                    origin,
+                    number,
+                    format!("expected `{form}`, got `{line}`"),
+                ))
+            }
+        })
+}
+
 /// Reads a TIMIT `.phn` (or `.wrd`) file: `start end label` per line, times in samples at
 /// 16 kHz. With `phones`, every label must be one of TIMIT's 61 phones. Segments must be in
 /// order and not overlap.
 pub fn parse_segments(text: &str, origin: &Path, phones: bool) -> Result<Vec<Segment>> {
     let mut out: Vec<Segment> = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() {
-            continue;
-        }
-        let bad = |msg: String| Error::parse(origin, i + 1, msg);
-        let f: Vec<&str> = line.split_whitespace().collect();
-        if f.len() != 3 {
-            return Err(bad(format!("expected `start end label`, got `{line}`")));
-        }
+    for record in records(text, origin, 3, "start end label") {
+        let (number, f) = record?;
+        let bad = |msg: String| Error::parse(origin, number, msg);
         let num = |s: &str| {
             s.parse::<u64>()
                 .map_err(|_| bad(format!("bad sample index `{s}`")))
@@ -160,16 +180,9 @@ pub fn parse_sentence_text(text: &str, origin: &Path) -> Result<String> {
 /// X; each cue lasts until the next starts, the last until the end of time).
 pub fn parse_cue_tsv(text: &str, origin: &Path) -> Result<Vec<Cue>> {
     let mut cues: Vec<Cue> = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() {
-            continue;
-        }
-        let bad = |msg: String| Error::parse(origin, i + 1, msg);
-        let f: Vec<&str> = line.split_whitespace().collect();
-        if f.len() != 2 {
-            return Err(bad(format!("expected `time<TAB>shape`, got `{line}`")));
-        }
+    for record in records(text, origin, 2, "time<TAB>shape") {
+        let (number, f) = record?;
+        let bad = |msg: String| Error::parse(origin, number, msg);
         let t = f[0]
             .parse::<f64>()
             .ok()
@@ -914,7 +927,7 @@ mod tests {
         // Cues: A over the m, B over the p (but X over its last frame, the release at
         // 0.355–0.365), C everywhere else but the b, which shows A too; the bcl shows C.
         use Shape::*;
-        let c = cues(&[
+        let starts = [
             (0.0, X),
             (0.12, A),
             (0.19, C),
@@ -923,17 +936,11 @@ mod tests {
             (0.37, C),
             (0.60, A),
             (0.61, C),
-        ]);
+        ];
+        let c = cues(&starts);
         assert_eq!(closed_count(&c, X, &ev), 3);
         // Without the A on the b, 2 of the first 3 events only.
-        let c2 = cues(&[
-            (0.0, X),
-            (0.12, A),
-            (0.19, C),
-            (0.30, B),
-            (0.36, X),
-            (0.37, C),
-        ]);
+        let c2 = cues(&starts[..6]);
         assert_eq!(closed_count(&c2, X, &ev[..3]), 2);
         assert_eq!(closed_count(&c2, X, &ev), 2);
     }
