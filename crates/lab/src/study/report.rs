@@ -152,22 +152,18 @@ is it this study's database?",
         );
         for r in &self.rows {
             let (lo, hi) = interval(r);
-            let _ = writeln!(
-                s,
-                "{},{},{},{},{},{},{},{},{},{},{},{}",
-                r.condition,
-                r.counts[0],
-                r.counts[1],
-                r.counts[2],
-                r.counts[3],
-                r.counts[4],
-                r.n,
-                opt(r.mos, 3),
-                opt(lo, 3),
-                opt(hi, 3),
-                r.judged_real,
-                opt(share(r), 3)
+            let cells = score_cells(
+                r.condition.clone(),
+                r,
+                [
+                    opt(r.mos, 3),
+                    opt(lo, 3),
+                    opt(hi, 3),
+                    r.judged_real.to_string(),
+                    opt(share(r), 3),
+                ],
             );
+            let _ = writeln!(s, "{}", cells.join(","));
         }
         s
     }
@@ -199,22 +195,18 @@ is it this study's database?",
         );
         for r in &self.rows {
             let (lo, hi) = interval(r);
-            let _ = writeln!(
-                s,
-                "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            let cells = score_cells(
                 label(&r.condition),
-                r.counts[0],
-                r.counts[1],
-                r.counts[2],
-                r.counts[3],
-                r.counts[4],
-                r.n,
-                opt(r.mos, 2),
-                match (lo, hi) {
-                    (Some(l), Some(h)) => format!("{l:.2}–{h:.2}"),
-                    _ => "–".into(),
-                }
+                r,
+                [
+                    opt(r.mos, 2),
+                    match (lo, hi) {
+                        (Some(l), Some(h)) => format!("{l:.2}–{h:.2}"),
+                        _ => "–".into(),
+                    },
+                ],
             );
+            let _ = writeln!(s, "| {} |", cells.join(" | "));
         }
         s.push_str(
             "\n## Correct identification rate (eq. 14) across raters\n\n\
@@ -253,21 +245,16 @@ clips taken for real recordings. Per rater: `cir.csv`; box plot: `cir_boxplot.pn
             plural(self.raters)
         );
         for r in &self.rows {
-            let _ = write!(
-                s,
-                "<tr><th>{}</th><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
-<td>{}</td><td>{}</td><td>{}</td></tr>",
+            let cells = score_cells(
                 label(&r.condition),
-                r.counts[0],
-                r.counts[1],
-                r.counts[2],
-                r.counts[3],
-                r.counts[4],
-                r.n,
-                opt(r.mos, 2),
-                opt(r.ci95, 2),
-                r.judged_real
+                r,
+                [opt(r.mos, 2), opt(r.ci95, 2), r.judged_real.to_string()],
             );
+            let _ = write!(s, "<tr><th>{}</th>", cells[0]);
+            for c in &cells[1..] {
+                let _ = write!(s, "<td>{c}</td>");
+            }
+            s.push_str("</tr>");
         }
         s.push_str("</table><h2>CIR (eq. 14)</h2><table><tr><th>condition</th><th>raters</th><th>mean CIR</th></tr>");
         for (c, v) in self.cir_by_condition() {
@@ -311,6 +298,20 @@ clips taken for real recordings. Per rater: `cir.csv`; box plot: `cir_boxplot.pn
 }
 
 /// The paper's names: Ori, AVPM, AVTM, AVAM.
+/// The cells a row of Table III begins with in every form of the report: the condition (as
+/// `condition` names it), the count of each score and the number of answers; then `rest`.
+fn score_cells(
+    condition: String,
+    r: &ScoreRow,
+    rest: impl IntoIterator<Item = String>,
+) -> Vec<String> {
+    let mut cells = vec![condition];
+    cells.extend(r.counts.iter().map(usize::to_string));
+    cells.push(r.n.to_string());
+    cells.extend(rest);
+    cells
+}
+
 fn label(condition: &str) -> String {
     if condition == ORIGINAL {
         "Ori".into()
