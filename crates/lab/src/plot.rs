@@ -6,17 +6,10 @@ use crate::labels::StateSpan;
 use mouthsync_lipsync::phones::phone_name;
 use plotters::prelude::*;
 use std::path::Path;
-use std::sync::Once;
 
-static FONT: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
-static REGISTER: Once = Once::new();
-
-/// Registers the bundled font as "sans-serif" (once per process).
-pub fn register_font() {
-    REGISTER.call_once(|| {
-        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
-    });
-}
+/// The bundled font as "sans-serif", registered once per process for every plot of the
+/// workspace.
+pub use mouthsync_avsr::plot::register_font;
 
 fn plot_err<E: std::fmt::Display>(e: E) -> Error {
     Error::invalid(format!("plot: {e}"))
