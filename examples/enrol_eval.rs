@@ -11,21 +11,13 @@
 //! ```
 
 use anyhow::{Context, Result};
-use mouthsync::cue_eval::{pearson, real_opening};
+use mouthsync::cue_eval::{pearson, real_opening, tracked_openings};
 use mouthsync::lipsync::LipSync;
 use mouthsync_enrol::{enrol_image, LipMap, Renderer};
 use mouthsync_facemesh::FaceMesh;
 use mouthsync_render::output::FrameBuffer;
+use mouthsync_video::MouthTrackerConfig;
 use std::path::PathBuf;
-
-fn openings_of(frames: &[image::RgbImage]) -> Result<Vec<f64>> {
-    let track = mouthsync_video::MouthTracker::default().track(frames)?;
-    Ok(track
-        .crops
-        .iter()
-        .map(|c| f64::from(mouthsync_render::opening::mouth_opening(c)))
-        .collect())
-}
 
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -64,7 +56,7 @@ fn main() -> Result<()> {
         let mut sink = FrameBuffer::new(fps);
         renderer.render(&est, f.n_frames(), fps, real.len(), &mut sink, &|_, _| {})?;
         let render_s = t.elapsed().as_secs_f64();
-        let o = openings_of(&sink.frames)?;
+        let o = tracked_openings(&MouthTrackerConfig::default(), &sink.frames)?;
         let r = pearson(&o, &real);
         sum += r;
         let p95 = |x: &[f64]| {

@@ -17,22 +17,14 @@
 use anyhow::{Context, Result};
 use mouthsync::animate::{AnimateOptions, StageTimes};
 use mouthsync::animator::{Animator, Face};
-use mouthsync::cue_eval::{pearson, real_opening, score};
+use mouthsync::cue_eval::{pearson, real_opening, score, tracked_openings};
 use mouthsync::input::SoundEnergy;
 use mouthsync::lipsync::model::VisualEstimate;
 use mouthsync::lipsync::shapes::{ShapeRules, ShapeSet};
 use mouthsync::lipsync::{Constraint, LipSync};
 use mouthsync_render::output::FrameBuffer;
+use mouthsync_video::MouthTrackerConfig;
 use std::path::PathBuf;
-
-fn openings_of(frames: &[image::RgbImage]) -> Result<Vec<f64>> {
-    let track = mouthsync_video::MouthTracker::default().track(frames)?;
-    Ok(track
-        .crops
-        .iter()
-        .map(|c| f64::from(mouthsync_render::opening::mouth_opening(c)))
-        .collect())
-}
 
 fn quantile(xs: &[f64], p: f64) -> f64 {
     let mut v = xs.to_vec();
@@ -94,7 +86,7 @@ fn main() -> Result<()> {
                 &mut StageTimes::default(),
                 &|_, _| {},
             )?;
-            let mut o = openings_of(&sink.frames)?;
+            let mut o = tracked_openings(&MouthTrackerConfig::default(), &sink.frames)?;
             o.resize(real.len(), *o.last().unwrap_or(&0.0));
             pearson(&o, &real)
         } else {
@@ -120,20 +112,16 @@ fn main() -> Result<()> {
             for (acc, x) in sums[m].iter_mut().zip(row) {
                 *acc += x;
             }
+            let scores: Vec<String> = row.iter().map(|x| format!("{x:.4}")).collect();
+            let spread: Vec<String> = [0.0, 0.05, 0.5, 0.95, 1.0]
+                .iter()
+                .map(|&p| format!("{:.3}", quantile(&real, p)))
+                .collect();
             println!(
-                "{id}\t{mode}\t{}\t{:.4}\t{:.4}\t{:.4}\t{:.4}\t{:.4}\t{:.4}\t{:.3}\t{:.3}\t{:.3}\t{:.3}\t{:.3}\t{}",
+                "{id}\t{mode}\t{}\t{}\t{}\t{}",
                 s.n_video_frames,
-                s.cues,
-                s.opening,
-                s.loudness,
-                s.loudness_cues,
-                s.phone_cues,
-                rend,
-                quantile(&real, 0.0),
-                quantile(&real, 0.05),
-                quantile(&real, 0.5),
-                quantile(&real, 0.95),
-                quantile(&real, 1.0),
+                scores.join("\t"),
+                spread.join("\t"),
                 a.warnings.join(" | ").replace(['\t', '\n'], " ")
             );
         }

@@ -22,7 +22,7 @@ use anyhow::{bail, Context, Result};
 use mouthsync::animate::{AnimateOptions, StageTimes};
 use mouthsync::animator::{Animator, Face};
 use mouthsync::corpus::Corpus;
-use mouthsync::cue_eval::{pearson, real_opening, score};
+use mouthsync::cue_eval::{pearson, real_opening, score, tracked_openings};
 use mouthsync::experiment::{actual_visual, front_ends};
 use mouthsync::input::SoundEnergy;
 use mouthsync::lipsync::model::VisualEstimate;
@@ -31,17 +31,9 @@ use mouthsync::lipsync::LipSync;
 use mouthsync::model::ModelFile;
 use mouthsync::speaker::WarpChoice;
 use mouthsync_render::output::FrameBuffer;
+use mouthsync_video::MouthTrackerConfig;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
-
-fn openings_of(frames: &[image::RgbImage]) -> Result<Vec<f64>> {
-    let track = mouthsync_video::MouthTracker::default().track(frames)?;
-    Ok(track
-        .crops
-        .iter()
-        .map(|c| f64::from(mouthsync_render::opening::mouth_opening(c)))
-        .collect())
-}
 
 /// The shifted samples: sox's `pitch` effect (cached), or mouthsync's own WSOLA shift.
 fn shifted_samples(cache: &Path, src: &Path, id: &str, cents: i32, sox: bool) -> Result<Vec<f32>> {
@@ -207,7 +199,10 @@ fn main() -> Result<()> {
                         &mut StageTimes::default(),
                         &|_, _| {},
                     )?;
-                    let rendered = pearson(&openings_of(&sink.frames)?, real);
+                    let rendered = pearson(
+                        &tracked_openings(&MouthTrackerConfig::default(), &sink.frames)?,
+                        real,
+                    );
                     let est_n = first.normaliser.apply(&est);
                     let sc = mouthsync::eval::score("m", std::slice::from_ref(act), &[est_n])?;
                     Ok(Row {

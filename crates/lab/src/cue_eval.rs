@@ -153,15 +153,20 @@ pub fn real_opening(
     video: &std::path::Path,
 ) -> Result<(Vec<f64>, f64)> {
     let v = mouthsync_video::decode_mp4(video)?;
-    let track = mouthsync_video::MouthTracker::new(tracker.clone())?.track(&v.frames)?;
-    Ok((
-        track
-            .crops
-            .iter()
-            .map(|c| f64::from(mouthsync_render::opening::mouth_opening(c)))
-            .collect(),
-        v.fps,
-    ))
+    Ok((tracked_openings(tracker, &v.frames)?, v.fps))
+}
+
+/// The mouth opening in each of `frames`, the mouth tracked with `tracker`'s settings.
+pub fn tracked_openings(
+    tracker: &MouthTrackerConfig,
+    frames: &[image::RgbImage],
+) -> Result<Vec<f64>> {
+    let track = mouthsync_video::MouthTracker::new(tracker.clone())?.track(frames)?;
+    Ok(track
+        .crops
+        .iter()
+        .map(|c| f64::from(mouthsync_render::opening::mouth_opening(c)))
+        .collect())
 }
 
 /// Scores every utterance of `ids` in a GRID-layout corpus (in parallel); utterances whose
