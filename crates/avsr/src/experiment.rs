@@ -520,6 +520,20 @@ fn check_visual(sys: &VisualSystem, u: &Utterance, v: &[f32]) -> Result<()> {
     Ok(())
 }
 
+/// Each utterance's features beside its frames' labels.
+fn labelled<'a, F: AsRef<[f32]>>(
+    utts: &[&'a Utterance],
+    features: &'a [F],
+) -> Vec<LabelledFeatures<'a>> {
+    utts.iter()
+        .zip(features)
+        .map(|(&u, f)| LabelledFeatures {
+            features: f.as_ref(),
+            states: &u.states,
+        })
+        .collect()
+}
+
 /// Trains a visual stream on the fit utterances' parameters (from their labels) and caches its
 /// emissions on the evaluation (development and test) utterances.
 fn visual_stream_tables(
@@ -537,15 +551,7 @@ fn visual_stream_tables(
     {
         check_visual(sys, u, v)?;
     }
-    let lab: Vec<LabelledFeatures<'_>> = fit
-        .iter()
-        .zip(fit_visual)
-        .map(|(u, v)| LabelledFeatures {
-            features: v,
-            states: &u.states,
-        })
-        .collect();
-    let stream = train_from_labels(&lab, VISUAL_DIM, cfg)?;
+    let stream = train_from_labels(&labelled(fit, fit_visual), VISUAL_DIM, cfg)?;
     eval_visual
         .par_iter()
         .map(|v| EmissionTable::compute(&stream.hmms, v))
@@ -593,15 +599,7 @@ pub fn train_audio_stream(
     stream_cfg: &StreamTrainConfig,
     embedded: &EmbeddedConfig,
 ) -> Result<(Stream, crate::model::EmbeddedReport)> {
-    let lab: Vec<LabelledFeatures<'_>> = utts
-        .iter()
-        .zip(features)
-        .map(|(u, f)| LabelledFeatures {
-            features: f,
-            states: &u.states,
-        })
-        .collect();
-    let mut stream = train_from_labels(&lab, AUDIO_DIM, stream_cfg)?;
+    let mut stream = train_from_labels(&labelled(utts, features), AUDIO_DIM, stream_cfg)?;
     let specs: Vec<UtteranceSpec> = utts
         .iter()
         .map(|u| UtteranceSpec::from_phones(&u.phones))
