@@ -161,18 +161,23 @@ fn run_mouthsync(args: &BenchTimitArgs, sentences: &[Sentence]) -> Result<Vec<Sc
                 Ok(Some(bench::score_analysis(s, &a, &cues, rest, dialog)))
             })
             .collect();
-        let scores: Vec<SentenceScore> = done
-            .into_iter()
-            .collect::<Result<Vec<_>>>()?
-            .into_iter()
-            .flatten()
-            .collect();
+        let scores = scored(done)?;
         if scores.is_empty() {
             bail!("`{name}`: no sentence could be analysed (see the warnings above)");
         }
         out.push(ScoredSystem { name, scores });
     }
     Ok(out)
+}
+
+/// The scores of the sentences that were scored (`None`: left out), or the first error.
+fn scored(done: Vec<Result<Option<SentenceScore>>>) -> Result<Vec<SentenceScore>> {
+    Ok(done
+        .into_iter()
+        .collect::<Result<Vec<_>>>()?
+        .into_iter()
+        .flatten()
+        .collect())
 }
 
 fn score_cue_dir(dir: &Path, sentences: &[Sentence]) -> Result<Vec<SentenceScore>> {
@@ -192,12 +197,7 @@ fn score_cue_dir(dir: &Path, sentences: &[Sentence]) -> Result<Vec<SentenceScore
             Ok(Some(bench::score_cues(s, &cues, Shape::X)))
         })
         .collect();
-    let scores: Vec<SentenceScore> = done
-        .into_iter()
-        .collect::<Result<Vec<_>>>()?
-        .into_iter()
-        .flatten()
-        .collect();
+    let scores = scored(done)?;
     if scores.is_empty() {
         bail!(
             "--cues-dir {}: none of the {} sentences has a cue file (SPEAKER_UTT.tsv)",
