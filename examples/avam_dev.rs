@@ -312,6 +312,28 @@ pub fn proto(
             }
         }
     };
+    // The visual keys of one frame's state posteriors: each state's share spread over its key
+    // (states below `skip_below` passed over), keys of `keep_above` or less dropped.
+    let frame_keys = |states: &[u32],
+                      gammas: &[f64],
+                      state: &dyn Fn(usize) -> (usize, mouthsync_models::avam::Config),
+                      x: &[f32],
+                      skip_below: f64,
+                      keep_above: f64|
+     -> Vec<(usize, f64)> {
+        let mut acc: Vec<(usize, f64)> = Vec::new();
+        let mut buf = Vec::new();
+        for (&s, &g) in states.iter().zip(gammas) {
+            if g < skip_below {
+                continue;
+            }
+            let (qq, cf) = state(s as usize);
+            let k = key_of(qq, &cf);
+            spread(&mut acc, k, g, &cf, x, &mut buf);
+        }
+        acc.retain(|a| a.1 > keep_above);
+        acc
+    };
     let stride: usize = std::env::var("STRIDE")
         .ok()
         .and_then(|v| v.parse().ok())
@@ -404,15 +426,8 @@ pub fn proto(
             (0..u.n_frames)
                 .map(|t| {
                     let (st, g) = pp.frame(t);
-                    let mut acc: Vec<(usize, f64)> = Vec::new();
-                    let mut buf = Vec::new();
-                    for (&s, &g) in st.iter().zip(g) {
-                        let (qq, cf) = c.state(s as usize).unwrap();
-                        let k = key_of(qq, &cf);
-                        spread(&mut acc, k, g, &cf, u.audio_row(t), &mut buf);
-                    }
-                    acc.retain(|a| a.1 > 1e-3);
-                    acc
+                    let state = |s: usize| c.state(s).unwrap();
+                    frame_keys(st, g, &state, u.audio_row(t), f64::NEG_INFINITY, 1e-3)
                 })
                 .collect()
         })
@@ -503,18 +518,7 @@ pub fn proto(
             (0..u.n_frames)
                 .map(|t| {
                     let (st, g) = pp.frame(t);
-                    let mut acc: Vec<(usize, f64)> = Vec::new();
-                    let mut buf = Vec::new();
-                    for (&s, &g) in st.iter().zip(g) {
-                        if g < 1e-4 {
-                            continue;
-                        }
-                        let (qq, cf) = cfg_of(s as usize);
-                        let k = key_of(qq, &cf);
-                        spread(&mut acc, k, g, &cf, u.audio_row(t), &mut buf);
-                    }
-                    acc.retain(|a| a.1 > 1e-4);
-                    acc
+                    frame_keys(st, g, &cfg_of, u.audio_row(t), 1e-4, 1e-4)
                 })
                 .collect()
         })
