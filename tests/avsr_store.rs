@@ -46,7 +46,8 @@ const SLICE: Sizes = Sizes {
 };
 
 fn sizes() -> &'static Sizes {
-    common::size().pick(&SLICE, &FULL)
+    static S: OnceLock<&'static Sizes> = OnceLock::new();
+    S.get_or_init(|| common::Size::from_env().pick(&SLICE, &FULL))
 }
 
 struct Fixture {

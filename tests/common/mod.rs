@@ -55,12 +55,6 @@ impl Size {
     }
 }
 
-/// The evaluation size of this test binary ([`Size::from_env`], read and reported once).
-pub fn size() -> Size {
-    static SIZE: std::sync::OnceLock<Size> = std::sync::OnceLock::new();
-    *SIZE.get_or_init(Size::from_env)
-}
-
 pub fn grid() -> PathBuf {
     shared().join("corpus/grid-s1")
 }
