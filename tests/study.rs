@@ -1203,51 +1203,46 @@ async fn a_client_slow_to_send_its_request_is_cut_off() {
     .await;
     assert!(reply.starts_with("HTTP/1.1 421"), "{reply}");
     // Half a header, then nothing: the connection is closed soon after the timeout.
-    let t0 = std::time::Instant::now();
-    let (_, closed) = talk(
+    let (_, took) = closed_within_5_s(
         at,
         format!("GET / HTTP/1.1\r\nHost: {at}\r\nX-Slow: ").as_bytes(),
-        std::time::Duration::from_secs(5),
+        "a slow client kept its connection for 5 s",
     )
     .await;
-    assert!(closed, "a slow client kept its connection for 5 s");
-    assert!(
-        t0.elapsed() < std::time::Duration::from_secs(3),
-        "{:?}",
-        t0.elapsed()
-    );
+    assert!(took < std::time::Duration::from_secs(3), "{took:?}");
     // A kept-alive connection that sends nothing more is closed as well.
-    let t0 = std::time::Instant::now();
-    let (reply, closed) = talk(
+    let (reply, took) = closed_within_5_s(
         at,
         format!("GET / HTTP/1.1\r\nHost: {at}\r\n\r\n").as_bytes(),
-        std::time::Duration::from_secs(5),
+        "an idle kept-alive connection stayed open for 5 s",
     )
     .await;
     assert!(reply.starts_with("HTTP/1.1 200"), "{reply}");
-    assert!(closed, "an idle kept-alive connection stayed open for 5 s");
-    assert!(
-        t0.elapsed() < std::time::Duration::from_secs(3),
-        "{:?}",
-        t0.elapsed()
-    );
+    assert!(took < std::time::Duration::from_secs(3), "{took:?}");
     // Whole headers, then a body that never comes: 408, and the connection closed.
-    let t0 = std::time::Instant::now();
-    let (reply, closed) = talk(
+    let (reply, took) = closed_within_5_s(
         at,
         format!(
             "POST /answer HTTP/1.1\r\nHost: {at}\r\nContent-Type: application/x-www-form-urlencoded\r\n\
              Content-Length: 100\r\n\r\nx="
         )
         .as_bytes(),
-        std::time::Duration::from_secs(5),
+        "a slow body kept its connection for 5 s",
     )
     .await;
     assert!(reply.starts_with("HTTP/1.1 408"), "{reply}");
-    assert!(closed, "a slow body kept its connection for 5 s");
-    assert!(
-        t0.elapsed() < std::time::Duration::from_secs(3),
-        "{:?}",
-        t0.elapsed()
-    );
+    assert!(took < std::time::Duration::from_secs(3), "{took:?}");
+}
+
+/// [`talk`]s `head` with 5 s to wait, asserting that the server closed the connection
+/// (`kept_open` says what it was if not): what came back, and how long the talk took.
+async fn closed_within_5_s(
+    addr: std::net::SocketAddr,
+    head: &[u8],
+    kept_open: &str,
+) -> (String, std::time::Duration) {
+    let t0 = std::time::Instant::now();
+    let (reply, closed) = talk(addr, head, std::time::Duration::from_secs(5)).await;
+    assert!(closed, "{kept_open}");
+    (reply, t0.elapsed())
 }
