@@ -401,7 +401,19 @@ fn mouths_writes_a_contact_sheet_of_the_tracked_mouths() {
             "crop {k}: the lips' centre at ({cx:.1}, {cy:.1}) of 64×40"
         );
     }
-    // The same crops as the library's tracker, in place.
+    // `--tracker colour`: the same crops as the library's colour tracker (what `prepare`
+    // takes for s1's models), in place.
+    run_ok(&[
+        "mouths",
+        s(&video),
+        "-o",
+        s(&png),
+        "--every",
+        "5",
+        "--tracker",
+        "colour",
+    ]);
+    let img = image::open(&png).unwrap().to_rgb8();
     let m = mouthsync::prepare::mouth_track(&video, &Default::default()).unwrap();
     for t in [0usize, 5, 70] {
         let k = t / 5;
@@ -430,23 +442,14 @@ fn mouths_writes_a_contact_sheet_of_the_tracked_mouths() {
     run_err(&["mouths", s(&bad), "-o", s(&png)], "not.mp4");
 }
 
-/// `--tracker mesh`: another speaker's clip (a woman with glasses), the crops of the face
-/// mesh's boxes, in place; the default stays the colour tracker.
+/// The default tracker is the face mesh: another speaker's clip (a woman with glasses), the
+/// crops of the mesh's boxes, in place.
 #[test]
-fn mouths_with_the_mesh_tracker() {
+fn mouths_tracks_with_the_mesh_by_default() {
     let dir = tempfile::tempdir().unwrap();
     let video = common::shared().join("corpus/grid-faces-dev/video/s16_bgal9n.mp4");
     let png = dir.path().join("sheet.png");
-    let (_, err) = run_ok(&[
-        "mouths",
-        s(&video),
-        "-o",
-        s(&png),
-        "--every",
-        "25",
-        "--tracker",
-        "mesh",
-    ]);
+    let (_, err) = run_ok(&["mouths", s(&video), "-o", s(&png), "--every", "25"]);
     assert!(err.contains("75 frames tracked"), "{err}");
     let img = image::open(&png).unwrap().to_rgb8();
     assert_eq!(img.dimensions(), (3 * 130 + 2, 84));

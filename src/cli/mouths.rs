@@ -30,8 +30,9 @@ pub struct MouthsArgs {
     /// Take every Nth frame.
     #[arg(long, default_value_t = 5)]
     pub every: usize,
-    /// The tracker: `colour` (the default, what s1's models were trained on) or `mesh`.
-    #[arg(long, value_enum, default_value_t = Tracker::Colour)]
+    /// The tracker: `mesh` (the default: any frontal face, at any size) or `colour` (the crops
+    /// exactly as `prepare` takes them for s1's models).
+    #[arg(long, value_enum, default_value_t = Tracker::Mesh)]
     pub tracker: Tracker,
 }
 
