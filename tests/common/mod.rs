@@ -4,18 +4,7 @@
 use std::path::{Path, PathBuf};
 
 /// `../shared` beside the checkout (or `$MOUTHSYNC_SHARED`).
-pub fn shared() -> PathBuf {
-    if let Ok(p) = std::env::var("MOUTHSYNC_SHARED") {
-        return PathBuf::from(p);
-    }
-    for a in Path::new(env!("CARGO_MANIFEST_DIR")).ancestors() {
-        let c = a.join("../shared");
-        if c.join("corpus/grid-s1/ids.txt").exists() {
-            return c;
-        }
-    }
-    panic!("the shared GRID corpus (../shared/corpus/grid-s1) is not beside the checkout");
-}
+pub use mouthsync_testdata::shared_dir as shared;
 
 /// How much of an evaluation a test runs: the default suite's slice, or the whole evaluation
 /// (`MOUTHSYNC_EVAL=full`, which `tools/evaluate.sh` sets; docs/architecture.md, "Tests and

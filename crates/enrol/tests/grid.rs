@@ -1,7 +1,6 @@
 //! Enrolment and rendering on real faces: the other GRID speakers of `grid-faces-dev`, each
 //! enrolled from the first frame of their clip, driven by parameters from the bundled lip map.
 
-use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use image::{Rgb, RgbImage};
@@ -11,24 +10,12 @@ use mouthsync_enrol::{
 use mouthsync_facemesh::FaceMesh;
 use mouthsync_render::output::FrameBuffer;
 
-/// `.../shared/corpus` beside an ancestor of this crate (or `MOUTHSYNC_SHARED/corpus`).
-fn corpus() -> PathBuf {
-    let from_env = std::env::var("MOUTHSYNC_SHARED")
-        .ok()
-        .map(|s| PathBuf::from(s).join("corpus"));
-    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    from_env
-        .into_iter()
-        .chain(here.ancestors().map(|p| p.join("../shared/corpus")))
-        .find(|p| p.join("grid-faces-dev/video").is_dir())
-        .expect("the shared corpus (../shared/corpus/grid-faces-dev) is missing")
-}
-
 fn frames(id: &str, n: usize) -> Vec<RgbImage> {
-    let mut f =
-        mouthsync_video::decode_mp4(&corpus().join(format!("grid-faces-dev/video/{id}.mp4")))
-            .unwrap_or_else(|e| panic!("{id}: {e}"))
-            .frames;
+    let mut f = mouthsync_video::decode_mp4(
+        &mouthsync_testdata::corpus_dir().join(format!("grid-faces-dev/video/{id}.mp4")),
+    )
+    .unwrap_or_else(|e| panic!("{id}: {e}"))
+    .frames;
     f.truncate(n);
     f
 }
@@ -164,7 +151,7 @@ fn a_video_gives_its_own_motion_and_the_inside_of_its_open_mouth() {
     assert!(moved);
     assert!(r.frame(10, 25.0, &LipMap::bundled().unwrap().rest).is_ok());
     // Read from the file in bounded memory, the same face.
-    let path = corpus().join("grid-faces-dev/video/s25_bbwx8n.mp4");
+    let path = mouthsync_testdata::corpus_dir().join("grid-faces-dev/video/s25_bbwx8n.mp4");
     let streamed = enrol_video_file(mesh(), &path, None, "s25").unwrap();
     assert_eq!(streamed, face);
     let first_40 = enrol_video_file(mesh(), &path, Some(40), "s25").unwrap();

@@ -2,7 +2,6 @@
 //! three other GRID speakers (`grid-faces-dev`: a woman with glasses, a woman, a man with
 //! glasses), plus frames without a face and frames scaled, cropped, flipped and turned.
 
-use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use image::{imageops, Rgb, RgbImage};
@@ -10,21 +9,8 @@ use mouthsync_facemesh::mouth::{lip_contours, mouth_boxes, mouth_center, MouthFr
 use mouthsync_facemesh::{FaceMesh, FaceMeshError, Roi};
 use mouthsync_video::MouthTracker;
 
-/// `.../shared/corpus` beside an ancestor of this crate (or `MOUTHSYNC_SHARED/corpus`).
-fn corpus() -> PathBuf {
-    let from_env = std::env::var("MOUTHSYNC_SHARED")
-        .ok()
-        .map(|s| PathBuf::from(s).join("corpus"));
-    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    from_env
-        .into_iter()
-        .chain(here.ancestors().map(|p| p.join("../shared/corpus")))
-        .find(|p| p.join("grid-s1/video").is_dir())
-        .expect("the shared corpus (../shared/corpus/grid-s1) is missing")
-}
-
 fn frames(rel: &str) -> Vec<RgbImage> {
-    mouthsync_video::decode_mp4(&corpus().join(rel))
+    mouthsync_video::decode_mp4(&mouthsync_testdata::corpus_dir().join(rel))
         .unwrap_or_else(|e| panic!("{rel}: {e}"))
         .frames
 }

@@ -4,35 +4,13 @@
 #[path = "../examples/common/mod.rs"]
 mod grid_layout;
 use grid_layout::grid_clips;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::OnceLock;
 use std::time::Instant;
 
 use image::RgbImage;
 use mouthsync_render::*;
 use mouthsync_video::{crop, decode_mp4, MouthTracker};
-
-/// The GRID corpus: `$MOUTHSYNC_SHARED/corpus/grid-s1`, else `../shared/corpus/grid-s1` beside
-/// an ancestor of the crate (the rule of every other test). Panics, saying what is missing, when
-/// it is absent: no test passes without its data.
-fn corpus() -> PathBuf {
-    if let Ok(dir) = std::env::var("MOUTHSYNC_SHARED") {
-        let p = PathBuf::from(&dir).join("corpus/grid-s1");
-        assert!(
-            p.join("ids.txt").is_file(),
-            "MOUTHSYNC_SHARED={dir} has no corpus/grid-s1/ids.txt"
-        );
-        return p;
-    }
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .ancestors()
-        .map(|a| a.join("../shared/corpus/grid-s1"))
-        .find(|p| p.join("ids.txt").is_file())
-        .expect(
-            "the shared GRID corpus is missing: no ../shared/corpus/grid-s1/ids.txt beside the \
-             checkout (or set MOUTHSYNC_SHARED)",
-        )
-}
 
 fn ids(corpus: &Path) -> Vec<String> {
     std::fs::read_to_string(corpus.join("ids.txt"))
@@ -46,7 +24,7 @@ fn ids(corpus: &Path) -> Vec<String> {
 fn assets() -> &'static FaceAssets {
     static A: OnceLock<FaceAssets> = OnceLock::new();
     A.get_or_init(|| {
-        let c = corpus();
+        let c = mouthsync_testdata::grid_dir();
         let opts = BuildOptions {
             max_clips: 24,
             ..BuildOptions::default()
@@ -200,7 +178,7 @@ fn pasting_a_frames_own_mouth_back_changes_little() {
 
 #[test]
 fn a_different_mouth_changes_the_mouth_region_seamlessly() {
-    let (a, corpus) = (assets(), corpus());
+    let (a, corpus) = (assets(), mouthsync_testdata::grid_dir());
     let c = Compositor::new(
         a,
         CompositorConfig {
@@ -279,7 +257,7 @@ fn a_different_mouth_changes_the_mouth_region_seamlessly() {
 
 #[test]
 fn mouth_opening_is_larger_for_vowels_than_for_silence() {
-    let corpus = corpus();
+    let corpus = mouthsync_testdata::grid_dir();
     for id in ["bbaf2n", "lgaz8p", "pbio7a", "sgwp8n", "swwv6n"] {
         let v = decode_mp4(&corpus.join(format!("video/{id}.mp4"))).unwrap();
         let t = MouthTracker::default().track(&v.frames).unwrap();
@@ -375,7 +353,7 @@ fn blinks_are_inserted_every_two_to_four_seconds() {
 
 #[test]
 fn rendered_video_mouth_moves_like_the_real_one() {
-    let (a, corpus) = (assets(), corpus());
+    let (a, corpus) = (assets(), mouthsync_testdata::grid_dir());
     let c = Compositor::new(a, CompositorConfig::default()).unwrap();
     // Drive the face with a real clip's mouth crops and speech.
     let id = "lgaz8p";

@@ -1,6 +1,7 @@
 //! Helpers shared by the integration tests: WAV writing, deterministic noise, the shared corpus.
 #![allow(dead_code)]
 
+pub use mouthsync_testdata::shared_dir;
 use std::path::PathBuf;
 
 /// Little-endian RIFF/WAVE bytes. `format_tag` 1 = integer PCM, 3 = IEEE float.
@@ -91,29 +92,6 @@ pub fn test_signal(n: usize, rate: u32) -> Vec<f32> {
             x as f32
         })
         .collect()
-}
-
-/// The shared data directory (`../shared` beside the repository), found by walking up from the
-/// crate, or `$MOUTHSYNC_SHARED`. Panics, saying what is missing, when it is not there: the tests
-/// that need the corpus fail rather than pass silently.
-pub fn shared_dir() -> PathBuf {
-    if let Ok(dir) = std::env::var("MOUTHSYNC_SHARED") {
-        let p = PathBuf::from(&dir);
-        assert!(
-            p.join("corpus/grid-s1/ids.txt").exists(),
-            "MOUTHSYNC_SHARED={dir} has no corpus/grid-s1/ids.txt"
-        );
-        return p;
-    }
-    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    manifest
-        .ancestors()
-        .map(|p| p.join("../shared"))
-        .find(|p| p.join("corpus/grid-s1/ids.txt").exists())
-        .expect(
-            "the shared GRID corpus is missing: no ../shared/corpus/grid-s1/ids.txt beside the \
-             checkout (or set MOUTHSYNC_SHARED)",
-        )
 }
 
 /// A GRID audio file of the shared corpus (panics, naming it, when it is absent).
