@@ -21,7 +21,7 @@ use mouthsync::model::ModelFile;
 use mouthsync::speaker::WarpChoice;
 use mouthsync_render::output::{FrameBuffer, FrameSink};
 use mouthsync_render::quality::{
-    most_moving_window, motion_spread, mouth_detail, window_activity, window_detail,
+    lips_window, motion_spread, mouth_detail, window_activity, window_detail,
 };
 use mouthsync_render::FaceAssets;
 use rayon::prelude::*;
@@ -49,26 +49,8 @@ fn measure(frames: &[image::RgbImage]) -> Result<Measures> {
         .collect();
     let detail_box = mouth_detail(frames, &track.boxes, (cfg.crop_width, cfg.crop_height))
         .context("no frame's mouth window fits in the frame")?;
-    // The lips' window: half the crop each way, found within a quarter crop width of the
-    // median tracked mouth centre.
-    let med = |f: fn(&mouthsync_video::MouthBox) -> f32| {
-        let mut v: Vec<f32> = track.boxes.iter().map(f).collect();
-        v.sort_by(f32::total_cmp);
-        v[v.len() / 2]
-    };
-    let (cx, cy) = (med(|b| b.cx), med(|b| b.cy));
-    let s = track.scale;
-    let size = (
-        (0.5 * cfg.crop_width as f32 * s).round() as u32,
-        (0.5 * cfg.crop_height as f32 * s).round() as u32,
-    );
-    let win = most_moving_window(
-        frames,
-        (cx, cy),
-        (0.25 * cfg.crop_width as f32 * s) as u32,
-        size,
-    )
-    .context("no lips window")?;
+    let win =
+        lips_window(frames, &track, (cfg.crop_width, cfg.crop_height)).context("no lips window")?;
     Ok(Measures {
         opening,
         detail_box,

@@ -6,7 +6,7 @@ mod common;
 use std::path::Path;
 use std::process::Command;
 
-use mouthsync_render::quality::{most_moving_window, motion_spread, window_detail};
+use mouthsync_render::quality::{lips_window, motion_spread, window_detail};
 
 struct Measured {
     detail: f64,
@@ -19,22 +19,7 @@ fn measure(frames: &[image::RgbImage]) -> Measured {
         .unwrap()
         .track(frames)
         .unwrap();
-    let mut cx: Vec<f32> = track.boxes.iter().map(|b| b.cx).collect();
-    let mut cy: Vec<f32> = track.boxes.iter().map(|b| b.cy).collect();
-    cx.sort_by(f32::total_cmp);
-    cy.sort_by(f32::total_cmp);
-    let s = track.scale;
-    let size = (
-        (0.5 * cfg.crop_width as f32 * s).round() as u32,
-        (0.5 * cfg.crop_height as f32 * s).round() as u32,
-    );
-    let win = most_moving_window(
-        frames,
-        (cx[cx.len() / 2], cy[cy.len() / 2]),
-        (0.25 * cfg.crop_width as f32 * s) as u32,
-        size,
-    )
-    .unwrap();
+    let win = lips_window(frames, &track, (cfg.crop_width, cfg.crop_height)).unwrap();
     let opening: Vec<f32> = track
         .crops
         .iter()

@@ -77,6 +77,36 @@ fn luma_plane(f: &RgbImage) -> Vec<f32> {
         .collect()
 }
 
+/// The lips' window of a tracked clip: half the `crop` size each way (in source pixels, at the
+/// track's scale), the [`most_moving_window`] within a quarter crop width of the median tracked
+/// mouth centre. `None` for an empty track or a window larger than the frame.
+#[must_use]
+pub fn lips_window(
+    frames: &[RgbImage],
+    track: &mouthsync_video::MouthTrack,
+    (crop_w, crop_h): (u32, u32),
+) -> Option<Window> {
+    if track.boxes.is_empty() {
+        return None;
+    }
+    let median = |f: fn(&MouthBox) -> f32| {
+        let mut v: Vec<f32> = track.boxes.iter().map(f).collect();
+        v.sort_by(f32::total_cmp);
+        v[v.len() / 2]
+    };
+    let s = track.scale;
+    let size = (
+        (0.5 * crop_w as f32 * s).round() as u32,
+        (0.5 * crop_h as f32 * s).round() as u32,
+    );
+    most_moving_window(
+        frames,
+        (median(|b| b.cx), median(|b| b.cy)),
+        (0.25 * crop_w as f32 * s) as u32,
+        size,
+    )
+}
+
 /// The `w × h` window whose luma varies most over the clip (sum of per-pixel temporal
 /// variances), among windows whose centre lies within `reach` pixels of `(cx, cy)` — the most
 /// moving part of the lower face when `(cx, cy)` is the mouth. `None` for an empty clip or a
