@@ -162,11 +162,11 @@ fn main() -> Result<()> {
     let actual: Vec<Vec<f32>> = inputs
         .iter()
         .map(|x| actual_visual(&first, x))
-        .collect::<mouthsync::Result<_>>()?;
+        .collect::<mouthsync_lab::Result<_>>()?;
     let real: Vec<(Vec<f64>, f64)> = inputs
         .par_iter()
         .map(|x| real_opening(&first.face.tracker, &c.files(&x.id).video))
-        .collect::<mouthsync::Result<_>>()?;
+        .collect::<mouthsync_lab::Result<_>>()?;
     let set = ShapeSet::default();
     println!("| model | warp | shift (cents) | cue r | opening r | rendered r | loudness r | PNME (%) | mean warp |");
     println!("|---|---|---|---|---|---|---|---|---|");

@@ -54,6 +54,12 @@ impl From<mouthsync_lipsync::Error> for StudyError {
     }
 }
 
+impl From<mouthsync_face::Error> for StudyError {
+    fn from(e: mouthsync_face::Error) -> Self {
+        StudyError::Library(e.into())
+    }
+}
+
 impl StudyError {
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         StudyError::Io {
