@@ -1,31 +1,15 @@
-//! The lab's error: its own failures (a corpus, a store, a request it cannot use), or the face's
-//! and the lower crates' below it, kept with their source.
+//! The lab's error: a request or value it cannot use, or the face's (files, corpora, the
+//! analysis and the crates below), kept with its source.
 
 use std::path::PathBuf;
 
 /// Errors of the reproduction (the study has its own, [`crate::study::StudyError`]).
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
-    #[error("{path}: {source}")]
-    Io {
-        path: PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
-    /// A corpus, store or result file that is not what it should be.
-    #[error("{path}: {msg}")]
-    BadFile { path: PathBuf, msg: String },
-    /// Line `line` of a text file (labels, cues, a manifest) does not parse.
-    #[error("{path}: line {line}: {msg}")]
-    Parse {
-        path: PathBuf,
-        line: usize,
-        msg: String,
-    },
     /// A value or request that cannot be used, said in the message.
     #[error("{0}")]
     Invalid(String),
-    /// The face, the analysis or a crate below them.
+    /// A file, the face, the analysis or a crate below them.
     #[error(transparent)]
     Face(#[from] mouthsync_face::Error),
 }
@@ -34,16 +18,10 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 impl Error {
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
-        Error::Io {
-            path: path.into(),
-            source,
-        }
+        mouthsync_face::Error::io(path, source).into()
     }
     pub fn bad_file(path: impl Into<PathBuf>, msg: impl Into<String>) -> Self {
-        Error::BadFile {
-            path: path.into(),
-            msg: msg.into(),
-        }
+        mouthsync_face::Error::bad_file(path, msg).into()
     }
     /// A value or request that cannot be used, said in `msg`.
     pub fn invalid(msg: String) -> Self {
@@ -51,11 +29,7 @@ impl Error {
     }
     /// Line `line` of `path` does not parse, as `msg` says.
     pub fn parse(path: impl Into<PathBuf>, line: usize, msg: impl Into<String>) -> Self {
-        Error::Parse {
-            path: path.into(),
-            line,
-            msg: msg.into(),
-        }
+        mouthsync_face::Error::parse(path, line, msg).into()
     }
 }
 

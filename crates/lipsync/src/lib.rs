@@ -177,7 +177,7 @@ impl Frame {
     pub fn articulator(&self, articulator: &str, value: &str) -> Option<f32> {
         let a = Articulator::from_name(articulator)?;
         let v = a.value_names().iter().position(|n| *n == value)?;
-        Some(self.articulators[value_offset(a) + v])
+        Some(self.values(a)[v])
     }
 
     /// The posteriors of one articulator's values, in value order.
