@@ -63,6 +63,13 @@ pub fn bundled() -> Result<AcousticModel> {
     AcousticModel::parse(&bundled_files())
 }
 
+/// How many times [`Recogniser::recognise`] adapts the features to its last pass's phones and
+/// decodes again. The second transform starts from phones that the first already made more
+/// right: on timit-dev one pass agrees with the hand labels on 52.6 % of frames, two on 54.5 %,
+/// three on 55.2 %; the third cost bilabial closures in the cues (docs/results.md, "Two
+/// adaptation passes").
+pub const ADAPTATION_PASSES: usize = 2;
+
 /// Phone recognition and alignment with one model.
 pub struct Recogniser {
     pub model: AcousticModel,
@@ -114,12 +121,16 @@ impl Recogniser {
     /// The best phone sequence of the recording's features adapted to the model: a first
     /// pass finds the phones, [`adapt::estimate`] the diagonal transform that fits the
     /// recording's speech frames to them best (silence left out: it says nothing of the
-    /// voice), and the second pass recognises the transformed features (transformed in place).
+    /// voice), and the next pass recognises the transformed features (transformed in place);
+    /// [`ADAPTATION_PASSES`] times.
     pub fn recognise(&self, mut feats: Vec<[f32; FEAT_DIM]>) -> Result<Path> {
-        let first = self.recognise_unadapted(&feats)?;
-        let transform = adapt::estimate(&self.model, &feats, &first, &[self.model.mdef.sil]);
-        transform.apply(&mut feats);
-        self.recognise_unadapted(&feats)
+        let mut path = self.recognise_unadapted(&feats)?;
+        for _ in 0..ADAPTATION_PASSES {
+            let transform = adapt::estimate(&self.model, &feats, &path, &[self.model.mdef.sil]);
+            transform.apply(&mut feats);
+            path = self.recognise_unadapted(&feats)?;
+        }
+        Ok(path)
     }
 
     /// The free phone loop with no bigram and no weights: the best path any text can at

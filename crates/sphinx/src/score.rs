@@ -180,15 +180,20 @@ fn insert_masked(best: &mut [(u16, f32); TOP_N], block: &[f32], first: usize, mu
     while mask != 0 {
         let i = mask.trailing_zeros() as usize;
         mask &= mask - 1;
-        let v = block[i];
-        if v > best[TOP_N - 1].1 {
-            best[TOP_N - 1] = ((first + i) as u16, v);
-            for j in (1..TOP_N).rev() {
-                if best[j].1 > best[j - 1].1 {
-                    best.swap(j, j - 1);
-                }
-            }
-        }
+        insert(best, ((first + i) as u16, block[i]));
+    }
+}
+
+/// Puts `new` into `best` (best first), dropping the last; a value equal to one already there
+/// goes after it (it came later, so its density is the higher). By selects, not branches on
+/// the values, which a predictor cannot guess.
+#[inline(always)]
+fn insert(best: &mut [(u16, f32); TOP_N], mut new: (u16, f32)) {
+    for b in best.iter_mut() {
+        let ahead = new.1 > b.1;
+        let (hi, lo) = if ahead { (new, *b) } else { (*b, new) };
+        *b = hi;
+        new = lo;
     }
 }
 
@@ -222,13 +227,27 @@ unsafe fn top_n_avx2(ll: &[f32]) -> [(u16, f32); TOP_N] {
     let mut lane = [0f32; 8];
     _mm256_storeu_ps(lane.as_mut_ptr(), m);
     let floor = _mm256_set1_ps(nth_largest_of_8(lane));
+    // The values at or above the floor, one bit each, then taken in index order: one loop
+    // as long as there are such values, rather than a branch per block.
+    let mut marks = [0u64; 2];
+    for b in 0..nb.min(16) {
+        let v = _mm256_loadu_ps(p.add(b * 8));
+        let mask = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(v, floor)) as u64;
+        marks[b / 8] |= mask << (8 * (b % 8));
+    }
     let mut best = [(0u16, f32::NEG_INFINITY); TOP_N];
-    for b in 0..nb {
+    for (half, mut m) in marks.into_iter().enumerate() {
+        while m != 0 {
+            let i = half * 64 + m.trailing_zeros() as usize;
+            m &= m - 1;
+            insert(&mut best, (i as u16, ll[i]));
+        }
+    }
+    // Beyond 128 values, block by block.
+    for b in 16..nb {
         let v = _mm256_loadu_ps(p.add(b * 8));
         let mask = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(v, floor)) as u32;
-        if mask != 0 {
-            insert_masked(&mut best, &ll[b * 8..b * 8 + 8], b * 8, mask);
-        }
+        insert_masked(&mut best, &ll[b * 8..b * 8 + 8], b * 8, mask);
     }
     best
 }

@@ -72,12 +72,14 @@ fn a_channel_distortion_is_undone() {
             on_clean.scale[d]
         );
     }
-    // Recognition with the adaptation agrees with the clean features' far better than without.
+    // Recognition with the adaptation agrees with the clean features' (recognised the same
+    // way) far better than without.
     let n = clean.len();
+    let adapted_clean = rec.recognise(clean.clone()).unwrap();
     let adapted = rec.recognise(distorted).unwrap();
     let (without, with) = (
         agreement(&plain, &reference, n),
-        agreement(&adapted, &reference, n),
+        agreement(&adapted, &adapted_clean, n),
     );
     assert!(with > without + 0.15, "agreement {without:.3} → {with:.3}");
 }
