@@ -115,3 +115,72 @@ fn an_unheard_voice_opens_as_its_vowels_are_high_or_low() {
     assert_eq!(labels.len(), a.frames.len());
     assert!(labels.iter().all(|l| l.jaw.is_none()));
 }
+
+/// `stream` on the same voice's ten sentences, each its own stream in 10 ms packets: with the
+/// recogniser's live phones it closes the lips and follows the vowels as the offline analysis
+/// does, far better than the AVAM's own phone loop (s1's 51 words), which the stream ran on
+/// every voice before (docs/results.md, "Live phones on any voice").
+#[test]
+fn a_stream_of_an_unheard_voice_takes_the_recognisers_phones() {
+    use mouthsync::lipsync::shapes::Cue;
+    use mouthsync::lipsync::stream::{LipStream, StreamConfig};
+    use mouthsync::lipsync::PhoneSource;
+    use mouthsync::timit_bench::score_cues;
+    let dir = common::shared().join("corpus/timit-dev");
+    let sentences: Vec<_> = find_sentences(&dir)
+        .unwrap()
+        .into_iter()
+        .filter(|s| s.speaker == "dr3-falk0")
+        .collect();
+    let set = ShapeSet::default();
+    let cfg = StreamConfig::for_latency_ms(200.0).unwrap();
+    let score = |ls: &LipSync| {
+        let (mut closed, mut closures, mut open, mut vowels, mut r) = (0, 0, 0, 0, 0.0);
+        for s in &sentences {
+            let samples = mouthsync_audio::load_16k(&s.audio).unwrap().samples;
+            let mut lip = LipStream::new(ls, cfg, ShapeRules::default(), set).unwrap();
+            let mut frames = Vec::new();
+            for p in samples.chunks(160) {
+                frames.extend(lip.push(p).unwrap());
+            }
+            frames.extend(lip.finish().unwrap());
+            let cues: Vec<Cue> = frames
+                .chunk_by(|a, b| a.shape == b.shape)
+                .map(|run| Cue {
+                    start: run[0].time(),
+                    end: run[run.len() - 1].time() + 0.01,
+                    shape: run[0].shape,
+                })
+                .collect();
+            let sc = score_cues(s, &cues, set.rest());
+            (closed, closures) = (closed + sc.closed, closures + sc.closures);
+            (open, vowels) = (open + sc.open, vowels + sc.vowels);
+            r += sc.r / sentences.len() as f64;
+        }
+        (closed, closures, open, vowels, r)
+    };
+    let live = score(&LipSync::bundled().unwrap());
+    let mut own_loop = LipSync::bundled().unwrap();
+    own_loop.phone_source = PhoneSource::Avam;
+    let before = score(&own_loop);
+    eprintln!("live phones {live:?}, the AVAM's loop {before:?}");
+    let (closed, closures, open, vowels, r) = live;
+    assert!(
+        closed * 10 >= closures * 8,
+        "{closed} of {closures} closures closed"
+    );
+    assert!(
+        open * 10 >= vowels * 8,
+        "{open} of {vowels} open vowels open"
+    );
+    assert!(
+        closed >= before.0 + 5,
+        "{closed} closed against {}",
+        before.0
+    );
+    assert!(
+        r >= before.4 + 0.05,
+        "mean r {r:.3} against {:.3}",
+        before.4
+    );
+}

@@ -21,11 +21,11 @@ use mouthsync_sphinx::{refine, Path as PhonePath, Recogniser};
 /// (`examples/dialog_fit.rs`, `examples/dialog_fit_timit.rs`, docs/results.md).
 pub const TEXT_FIT_FLOOR: f64 = -2.5;
 
-fn sphinx() -> Result<&'static Recogniser> {
+pub(crate) fn sphinx() -> Result<&'static Recogniser> {
     Recogniser::bundled().map_err(Error::recogniser("phone recogniser"))
 }
 
-fn spans_of(rec: &Recogniser, path: &PhonePath) -> Result<Vec<PhoneSpan>> {
+pub(crate) fn spans_of(rec: &Recogniser, path: &PhonePath) -> Result<Vec<PhoneSpan>> {
     path.segments
         .iter()
         .map(|s| {

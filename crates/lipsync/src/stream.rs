@@ -12,6 +12,13 @@
 //! Shapes are decided per frame as offline; the minimum hold is applied causally (a new shape
 //! replaces the current one only after the current has been shown for `min_hold`).
 //!
+//! Phones come from where offline takes them: on a voice other than the models' own the
+//! speaker-independent recogniser decodes the stream as it arrives
+//! ([`mouthsync_sphinx::live::LivePhones`]) and its best path so far clamps each window's
+//! AVAM as recognised phones clamp an offline analysis; which voice it is
+//! ([`crate::PhoneSource::Auto`]) is decided on the first [`VOICE_DECISION_FRAMES`] frames of
+//! sound, before which the AVAM's own phone loop runs.
+//!
 //! Silence is handled as offline: frames at the level of digital silence or dither, or far
 //! below the speech so far, are normalised by the running CMVN without moving its statistics
 //! and are left out of the audio the warp is estimated on, so a pause does not change how
@@ -19,7 +26,11 @@
 //! silence (`hushed`), shown as the rest shape.
 
 use super::shapes::{Shape, ShapeRules, ShapeSet};
-use super::{frame_loudness, Frame, LipSync, FRAME_RATE, HUSHED_DB};
+use super::transcript::{self, PhoneSpan};
+use super::{
+    frame_loudness, recognise, Frame, LipSync, PhoneSource, FRAME_RATE, HUSHED_DB,
+    TRAINING_VOICE_FLOOR,
+};
 use crate::error::{Error, Result};
 use crate::speaker::{WarpChoice, STATS_FLOOR_DB, STATS_RANGE_DB};
 use mouthsync_audio::{DeltaStream, Features, FreqWarp, MfccConfig, MfccStream, RunningCmvn};
@@ -254,6 +265,20 @@ const QUIET_QUANTILE: f64 = 0.1;
 /// The quiet background's frames kept (the latest).
 const QUIET_FRAMES: usize = 50;
 
+/// Frames of sound (those counted in the statistics) on which the stream decides whether the
+/// voice is the models' own ([`crate::PhoneSource::Auto`]).
+pub const VOICE_DECISION_FRAMES: usize = 50;
+
+/// Whose phones the stream's windows are clamped to.
+enum Voice {
+    /// Not known yet: the sums of the training-voice fit over the frames counted so far.
+    Undecided { sums: (f64, f64), frames: usize },
+    /// The models' own: their phone loop.
+    Own,
+    /// Another: the recogniser's live phones.
+    Other,
+}
+
 /// The streaming analyser.
 pub struct LipStream<'a> {
     lipsync: &'a LipSync,
@@ -297,6 +322,9 @@ pub struct LipStream<'a> {
     after_unfilled: bool,
     /// Whether each frame of `feats` counted in the statistics.
     feat_counts: VecDeque<bool>,
+    voice: Voice,
+    /// The recogniser's phones of the stream, while the voice may be another's.
+    phones: Option<mouthsync_sphinx::live::LivePhones<'static>>,
 }
 
 /// Samples the live warp search reads (the last 5 s).
@@ -328,7 +356,26 @@ impl<'a> LipStream<'a> {
             warp: (warp != 1.0).then(|| FreqWarp::new(warp)),
             ..Default::default()
         };
+        let voice = match lipsync.phone_source {
+            PhoneSource::Avam => Voice::Own,
+            PhoneSource::Recognised => Voice::Other,
+            PhoneSource::Auto if norm.vtln.is_none() => Voice::Other,
+            PhoneSource::Auto => Voice::Undecided {
+                sums: (0.0, 0.0),
+                frames: 0,
+            },
+        };
+        let phones = match voice {
+            Voice::Own => None,
+            _ => Some(
+                recognise::sphinx()?
+                    .live()
+                    .map_err(Error::recogniser("live phone recognition"))?,
+            ),
+        };
         Ok(LipStream {
+            voice,
+            phones,
             cmvn: norm.running_cmvn()?,
             recent: VecDeque::new(),
             samples_in: 0,
@@ -430,8 +477,58 @@ impl<'a> LipStream<'a> {
                     c.normalise_only(&mut row);
                 }
             }
+            if counts {
+                self.weigh_voice(&row);
+            }
             self.feats.push_back(row);
         }
+    }
+
+    /// Adds a frame of sound to the decision whose voice it is, and decides once there are
+    /// enough (offline decides on the whole recording's speech, with the same floor).
+    fn weigh_voice(&mut self, row: &[f32; AUDIO_DIM]) {
+        let Voice::Undecided { sums, frames } = &mut self.voice else {
+            return;
+        };
+        self.lipsync.add_voice_fit(row, AUDIO_DIM, None, sums);
+        *frames += 1;
+        if *frames >= VOICE_DECISION_FRAMES {
+            let own = self
+                .lipsync
+                .voice_fit_of(*sums)
+                .is_some_and(|f| f >= TRAINING_VOICE_FLOOR);
+            self.voice = if own { Voice::Own } else { Voice::Other };
+            if own {
+                self.phones = None;
+            }
+        }
+    }
+
+    /// The recogniser's phone states of frames `w0..w1` (its best path so far; frames it has
+    /// not decoded yet continue its last phone), or `None` while the voice may be the models'
+    /// own.
+    fn window_labels(&self, w0: usize, w1: usize) -> Result<Option<Vec<(u16, u8)>>> {
+        let (Voice::Other, Some(live)) = (&self.voice, &self.phones) else {
+            return Ok(None);
+        };
+        let path = live.path_since(w0);
+        if path.segments.is_empty() {
+            return Ok(None);
+        }
+        let rec = recognise::sphinx()?;
+        let mut spans: Vec<PhoneSpan> = recognise::spans_of(rec, &path)?
+            .into_iter()
+            .filter(|s| s.end > w0 as f64 / FRAME_RATE)
+            .map(|s| PhoneSpan {
+                start: (s.start - w0 as f64 / FRAME_RATE).max(0.0),
+                end: s.end - w0 as f64 / FRAME_RATE,
+                ..s
+            })
+            .collect();
+        if let Some(last) = spans.last_mut() {
+            last.end = last.end.max((w1 - w0) as f64 / FRAME_RATE);
+        }
+        Ok(Some(transcript::frame_states(&spans, w1 - w0)?))
     }
 
     /// Adds samples to the audio the warp is estimated on, a 10 ms block at a time, leaving
@@ -480,6 +577,10 @@ impl<'a> LipStream<'a> {
             return Err(Error::NonFiniteAudio);
         }
         self.samples.extend(samples16k.iter().copied());
+        if let Some(live) = &mut self.phones {
+            live.push(samples16k)
+                .map_err(Error::recogniser("live phone recognition"))?;
+        }
         if self.next_warp_at != usize::MAX {
             self.add_warp_audio(samples16k);
         }
@@ -515,6 +616,10 @@ impl<'a> LipStream<'a> {
     pub fn finish(mut self) -> Result<Vec<StreamFrame>> {
         let full = std::mem::replace(&mut self.deltas, DeltaStream::new(13, 2, 2)?).finish();
         self.add_features(&full);
+        if let Some(live) = &mut self.phones {
+            live.finish()
+                .map_err(Error::recogniser("live phone recognition"))?;
+        }
         let mut out = Vec::new();
         while self.next_emit < self.n_feats() {
             let upto = (self.next_emit + self.cfg.hop).min(self.n_feats());
@@ -544,9 +649,10 @@ impl<'a> LipStream<'a> {
         for row in self.feats.range(w0 - self.feat_base..w1 - self.feat_base) {
             mfcc.extend_from_slice(row);
         }
+        let labels = self.window_labels(w0, w1)?;
         let frames = self
             .lipsync
-            .analyse_features(&Frames::with_frames(mfcc, n)?, None)?;
+            .analyse_features(&Frames::with_frames(mfcc, n)?, labels.as_deref())?;
         // Loudness of the emitted frames.
         let s0 = (self.next_emit * 160).saturating_sub(self.sample_base);
         let samples: Vec<f32> = self

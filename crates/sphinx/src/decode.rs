@@ -170,6 +170,74 @@ pub fn viterbi_each(
         .collect()
 }
 
+/// A search fed a frame at a time (live input), whose best path so far can be read at any
+/// frame: the path a token ending in the best state now came by. Its records are compacted
+/// as it goes, and the history more than [`LIVE_HISTORY`] frames back is forgotten, so
+/// memory follows the beam and that horizon, not the input's length.
+pub struct LiveSearch<'a> {
+    search: Search<'a>,
+    frames: usize,
+}
+
+/// Frames between compactions of a live search's records.
+const LIVE_COMPACT_EVERY: usize = 64;
+/// Frames of the past a live search's paths keep (10 s): a caller reads labels of the recent
+/// frames only.
+pub const LIVE_HISTORY: usize = 1000;
+
+impl<'a> LiveSearch<'a> {
+    /// A search over `graph` from its start.
+    pub fn new(model: &'a AcousticModel, graph: &'a UnitGraph) -> Result<Self> {
+        if graph.units.is_empty() {
+            return Err(SphinxError::Decode("nothing to decode".into()));
+        }
+        Ok(LiveSearch {
+            search: Search::new(model, graph),
+            frames: 0,
+        })
+    }
+
+    /// Advances over the next frame, whose Gaussians are `top`.
+    pub fn step(&mut self, top: &FrameTopN) -> Result<()> {
+        self.search.step(self.frames, top)?;
+        self.frames += 1;
+        if self.frames.is_multiple_of(LIVE_COMPACT_EVERY) {
+            if let Some(before) = self.frames.checked_sub(LIVE_HISTORY) {
+                self.search.forget_before(before as u32);
+            }
+            self.search.compact();
+        }
+        Ok(())
+    }
+
+    /// Frames stepped so far.
+    pub fn frames(&self) -> usize {
+        self.frames
+    }
+
+    /// The best path so far: to the best-scoring state of the last frame, whatever graph
+    /// position it is in (its last segment still open), as far back as the history kept.
+    /// Empty before the first frame.
+    pub fn best_so_far(&self) -> Path {
+        self.best_since(0)
+    }
+
+    /// [`LiveSearch::best_so_far`] from the segment that holds frame `from` on (the cost of
+    /// reading it is that of the frames asked for, not of the whole history).
+    pub fn best_since(&self, from: usize) -> Path {
+        let s = &self.search;
+        let mut best = NONE;
+        for &v in &s.active {
+            for tk in &s.cur[v as usize] {
+                if tk.score > best.score {
+                    best = *tk;
+                }
+            }
+        }
+        s.trace_since(best, self.frames, from)
+    }
+}
+
 /// The state of a Viterbi search between frames.
 struct Search<'a> {
     model: &'a AcousticModel,
@@ -375,6 +443,16 @@ impl<'a> Search<'a> {
         best
     }
 
+    /// Cuts the paths' history before frame `t`: a record of a segment that starts before it
+    /// no longer leads further back, and [`Search::compact`] then drops what it led to.
+    fn forget_before(&mut self, t: u32) {
+        for r in &mut self.recs {
+            if r.1 < t {
+                r.2 = u32::MAX;
+            }
+        }
+    }
+
     /// Drops the segment records no live token leads back to, so that memory follows the
     /// paths still in the beam (and the history they share), not the input's length.
     fn compact(&mut self) {
@@ -426,10 +504,17 @@ impl<'a> Search<'a> {
                 "no path through the graph ends at the last frame".into(),
             ));
         }
+        Ok(self.trace_since(fin, n, 0))
+    }
+
+    /// The path that led to `tok`, its last segment ending at frame `n`, back to the segment
+    /// that holds frame `from`.
+    fn trace_since(&self, tok: Token, n: usize, from: usize) -> Path {
+        let fin = tok;
         let mut segments = Vec::new();
         let mut r = fin.rec;
         let mut end = n;
-        while r != u32::MAX {
+        while r != u32::MAX && end > from {
             let (u, start, prev, acoustic) = self.recs[r as usize];
             segments.push(Segment {
                 label: self.graph.units[u as usize].label,
@@ -442,11 +527,11 @@ impl<'a> Search<'a> {
             r = prev;
         }
         segments.reverse();
-        Ok(Path {
+        Path {
             segments,
             score: f64::from(fin.score),
             acoustic: f64::from(fin.acoustic),
-        })
+        }
     }
 }
 

@@ -40,9 +40,9 @@ const LOG_FLOOR: f64 = 1e-4;
 /// A frame counts as speech for the cepstral mean when its energy (c0) is within this many
 /// nats of the utterance's loud frames: the mean then comes from speech, so leading or
 /// trailing silence of any length leaves the speech's features where they were.
-const SPEECH_C0_RANGE: f32 = 8.0;
+pub(crate) const SPEECH_C0_RANGE: f32 = 8.0;
 /// The quantile of c0 that stands for the utterance's loud frames.
-const LOUD_QUANTILE: f64 = 0.98;
+pub(crate) const LOUD_QUANTILE: f64 = 0.98;
 
 /// ±1 LSB of noise (int16 scale) added to every sample, as Sphinx's `-dither`: digital
 /// silence then reads as the quietest recording would, not as an energy no model has heard.
@@ -148,20 +148,40 @@ impl FrontEnd {
 
     /// The 13 cepstra of every frame of 16 kHz samples (full scale ±1), before normalisation.
     pub fn cepstra(&self, samples: &[f32]) -> Vec<[f32; N_CEP]> {
-        let n = n_frames(samples.len());
-        let mut out = Vec::with_capacity(n);
+        self.cepstra_span(samples, 0, 0..n_frames(samples.len()))
+    }
+
+    /// The cepstra of frames `frames` of a recording of which `samples` holds the samples
+    /// from `offset` on (live input, a window at a time): the same values as
+    /// [`FrontEnd::cepstra`] of the whole recording gives those frames, when `samples` reaches
+    /// from [`FrontEnd::first_sample`] of the first frame to the grid's end of the last
+    /// (`n_frames`); samples outside what is given read as zeros.
+    pub fn cepstra_span(
+        &self,
+        samples: &[f32],
+        offset: usize,
+        frames: std::ops::Range<usize>,
+    ) -> Vec<[f32; N_CEP]> {
+        let mut out = Vec::with_capacity(frames.len());
         let mut frame = vec![0f32; NFFT];
         let mut spec = self.fft.make_output_vec();
         let mut scratch = self.fft.make_scratch_vec();
         let mut power = vec![0f32; NFFT / 2 + 1];
-        let at = |i: usize| samples.get(i).copied().unwrap_or(0.0) * 32768.0 + dither(i);
+        let at = |i: usize| {
+            let x = i
+                .checked_sub(offset)
+                .and_then(|j| samples.get(j))
+                .copied()
+                .unwrap_or(0.0);
+            x * 32768.0 + dither(i)
+        };
         // Sample `i` of frame `t`'s window is `first + i − LEAD` of the input; before the
         // input's start it reads zeros.
         let at_frame = |first: usize, i: usize| match (first + i).checked_sub(LEAD) {
             Some(j) => at(j),
             None => 0.0,
         };
-        for t in 0..n {
+        for t in frames {
             let first = t * FRAME_SHIFT;
             frame.iter_mut().for_each(|x| *x = 0.0);
             for (i, (x, w)) in frame.iter_mut().zip(&self.window).enumerate() {
@@ -200,6 +220,11 @@ impl FrontEnd {
             out.push(cep);
         }
         out
+    }
+
+    /// The first sample frame `t`'s window reads (its pre-emphasis one before it).
+    pub fn first_sample(t: usize) -> usize {
+        (t * FRAME_SHIFT).saturating_sub(LEAD + 1)
     }
 
     /// Normalised `1s_c_d_dd` features of every frame.

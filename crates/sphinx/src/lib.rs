@@ -24,6 +24,7 @@ pub mod adapt;
 pub mod decode;
 pub mod error;
 pub mod frontend;
+pub mod live;
 pub mod model;
 pub mod refine;
 pub mod score;
@@ -76,6 +77,8 @@ pub struct Recogniser {
     lm: PhoneBigram,
     front: FrontEnd,
     pub weights: LoopWeights,
+    /// The phone loop under `weights`, made once: a live search borrows it.
+    loop_graph: decode::UnitGraph,
 }
 
 impl Recogniser {
@@ -87,11 +90,14 @@ impl Recogniser {
         }
         let model = bundled()?;
         let lm = PhoneBigram::parse_arpa(BUNDLED_PHONE_BIGRAM, &model)?;
+        let weights = LoopWeights::default();
+        let loop_graph = decode::phone_loop(&model, &lm, weights);
         let _ = REC.set(Recogniser {
             model,
             lm,
             front: FrontEnd::new(),
-            weights: LoopWeights::default(),
+            weights,
+            loop_graph,
         });
         REC.get()
             .ok_or_else(|| SphinxError::Inconsistent("the bundled model could not be kept".into()))
@@ -104,6 +110,7 @@ impl Recogniser {
             lm: self.lm.clone(),
             front: FrontEnd::new(),
             weights,
+            loop_graph: decode::phone_loop(&self.model, &self.lm, weights),
         }
     }
 
@@ -114,8 +121,12 @@ impl Recogniser {
 
     /// The best phone sequence, in one pass over the features as they are.
     pub fn recognise_unadapted(&self, feats: &[[f32; FEAT_DIM]]) -> Result<Path> {
-        let g = decode::phone_loop(&self.model, &self.lm, self.weights);
-        decode::viterbi(&self.model, &g, feats)
+        decode::viterbi(&self.model, &self.loop_graph, feats)
+    }
+
+    /// Phones of live input, recognised as it arrives ([`live::LivePhones`]).
+    pub fn live(&self) -> Result<live::LivePhones<'_>> {
+        live::LivePhones::new(self, &self.loop_graph)
     }
 
     /// The best phone sequence of the recording's features adapted to the model: a first
