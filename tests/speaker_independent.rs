@@ -58,6 +58,16 @@ fn an_unheard_voice_closes_its_lips_and_its_text_is_used() {
     assert!(!text_used(&wrong), "another sentence's text was used");
 }
 
+/// The ten sentences of the voice the tests here hear (dr3-falk0).
+fn falk0_sentences() -> Vec<mouthsync::timit_bench::Sentence> {
+    let dir = common::shared().join("corpus/timit-dev");
+    find_sentences(&dir)
+        .unwrap()
+        .into_iter()
+        .filter(|s| s.speaker == "dr3-falk0")
+        .collect()
+}
+
 /// The same voice's ten sentences without text: with each recognised phone's jaw weighed in,
 /// the cues' openness follows the phones' (mean r 0.821, documented in docs/results.md, "A
 /// known phone's jaw") far better than on the estimate alone (0.755), which is s1's
@@ -65,12 +75,7 @@ fn an_unheard_voice_closes_its_lips_and_its_text_is_used() {
 /// the labels carry no jaw.
 #[test]
 fn an_unheard_voice_opens_as_its_vowels_are_high_or_low() {
-    let dir = common::shared().join("corpus/timit-dev");
-    let sentences: Vec<_> = find_sentences(&dir)
-        .unwrap()
-        .into_iter()
-        .filter(|s| s.speaker == "dr3-falk0")
-        .collect();
+    let sentences = falk0_sentences();
     assert_eq!(sentences.len(), 10);
     let ls = LipSync::bundled().unwrap();
     let set = ShapeSet::default();
@@ -126,12 +131,7 @@ fn a_stream_of_an_unheard_voice_takes_the_recognisers_phones() {
     use mouthsync::lipsync::stream::{LipStream, StreamConfig};
     use mouthsync::lipsync::PhoneSource;
     use mouthsync::timit_bench::score_cues;
-    let dir = common::shared().join("corpus/timit-dev");
-    let sentences: Vec<_> = find_sentences(&dir)
-        .unwrap()
-        .into_iter()
-        .filter(|s| s.speaker == "dr3-falk0")
-        .collect();
+    let sentences = falk0_sentences();
     let set = ShapeSet::default();
     let cfg = StreamConfig::for_latency_ms(200.0).unwrap();
     let score = |ls: &LipSync| {
