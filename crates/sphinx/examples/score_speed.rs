@@ -21,7 +21,9 @@ fn main() {
     let mut blocks = Vec::new();
     for xs in f.chunks(8) {
         blocks.extend(mouthsync_sphinx::score::codebook_top_n_block(
-            &rec.model, xs,
+            &rec.model,
+            xs,
+            mouthsync_sphinx::score::Scoring::Full,
         ));
     }
     let tc = t.elapsed();

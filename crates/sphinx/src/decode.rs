@@ -5,7 +5,7 @@
 use crate::error::{Result, SphinxError};
 use crate::frontend::FEAT_DIM;
 use crate::model::{AcousticModel, WordPos, N_EMIT};
-use crate::score::{codebook_top_n_block, FrameTopN, BLOCK};
+use crate::score::{codebook_top_n_block, FrameTopN, Scoring, BLOCK};
 use std::collections::HashMap;
 
 /// One phone HMM in a graph.
@@ -99,11 +99,15 @@ const NONE: Token = Token {
 pub const GROUP: usize = 64 * BLOCK;
 
 /// The codebooks of a group of frames, blocks in parallel.
-fn score_group(model: &AcousticModel, feats: &[[f32; FEAT_DIM]]) -> Vec<FrameTopN> {
+fn score_group(
+    model: &AcousticModel,
+    feats: &[[f32; FEAT_DIM]],
+    scoring: Scoring,
+) -> Vec<FrameTopN> {
     use rayon::prelude::*;
     feats
         .par_chunks(BLOCK)
-        .map(|xs| codebook_top_n_block(model, xs))
+        .map(|xs| codebook_top_n_block(model, xs, scoring))
         .collect::<Vec<_>>()
         .into_iter()
         .flatten()
@@ -116,7 +120,17 @@ pub fn viterbi(
     graph: &UnitGraph,
     feats: &[[f32; FEAT_DIM]],
 ) -> Result<Path> {
-    viterbi_each(model, &[graph], feats)
+    viterbi_scored(model, graph, feats, Scoring::Full)
+}
+
+/// [`viterbi`] with the Gaussians scored as `scoring` says.
+pub fn viterbi_scored(
+    model: &AcousticModel,
+    graph: &UnitGraph,
+    feats: &[[f32; FEAT_DIM]],
+    scoring: Scoring,
+) -> Result<Path> {
+    viterbi_each_scored(model, &[graph], feats, scoring)
         .pop()
         .unwrap_or_else(|| Err(SphinxError::Decode("nothing to decode".into())))
 }
@@ -126,6 +140,15 @@ pub fn viterbi_each(
     model: &AcousticModel,
     graphs: &[&UnitGraph],
     feats: &[[f32; FEAT_DIM]],
+) -> Vec<Result<Path>> {
+    viterbi_each_scored(model, graphs, feats, Scoring::Full)
+}
+
+fn viterbi_each_scored(
+    model: &AcousticModel,
+    graphs: &[&UnitGraph],
+    feats: &[[f32; FEAT_DIM]],
+    scoring: Scoring,
 ) -> Vec<Result<Path>> {
     if feats.is_empty() {
         return graphs
@@ -143,11 +166,17 @@ pub fn viterbi_each(
             }
         })
         .collect();
-    let mut group = score_group(model, &feats[..GROUP.min(feats.len())]);
+    let mut group = score_group(model, &feats[..GROUP.min(feats.len())], scoring);
     for start in (0..feats.len()).step_by(GROUP) {
         let next = (start + GROUP).min(feats.len());
         let (scored, ()) = rayon::join(
-            || score_group(model, &feats[next..(next + GROUP).min(feats.len())]),
+            || {
+                score_group(
+                    model,
+                    &feats[next..(next + GROUP).min(feats.len())],
+                    scoring,
+                )
+            },
             || {
                 for search in &mut searches {
                     let Ok(s) = search else { continue };

@@ -133,13 +133,21 @@ impl Recogniser {
     /// pass finds the phones, [`adapt::estimate`] the diagonal transform that fits the
     /// recording's speech frames to them best (silence left out: it says nothing of the
     /// voice), and the next pass recognises the transformed features (transformed in place);
-    /// [`ADAPTATION_PASSES`] times.
+    /// [`ADAPTATION_PASSES`] times. The passes before the last score the Gaussians of every
+    /// other frame in full ([`score::Scoring::EveryOther`]): their paths only feed the
+    /// adaptation.
     pub fn recognise(&self, mut feats: Vec<[f32; FEAT_DIM]>) -> Result<Path> {
-        let mut path = self.recognise_unadapted(&feats)?;
-        for _ in 0..ADAPTATION_PASSES {
+        // The passes before the last only find the phones the adaptation is estimated on.
+        let scoring = |pass: usize| match pass < ADAPTATION_PASSES {
+            true => score::Scoring::EveryOther,
+            false => score::Scoring::Full,
+        };
+        let g = &self.loop_graph;
+        let mut path = decode::viterbi_scored(&self.model, g, &feats, scoring(0))?;
+        for pass in 1..=ADAPTATION_PASSES {
             let transform = adapt::estimate(&self.model, &feats, &path, &[self.model.mdef.sil]);
             transform.apply(&mut feats);
-            path = self.recognise_unadapted(&feats)?;
+            path = decode::viterbi_scored(&self.model, g, &feats, scoring(pass))?;
         }
         Ok(path)
     }

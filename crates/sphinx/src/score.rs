@@ -65,9 +65,10 @@ pub const PRUNE_MARGIN: f32 = 30.0;
 /// once per frame, which would make the scoring bound by memory.
 pub const BLOCK: usize = 8;
 
+/// The kernel over `NF` frames at once (a whole block, or half of one).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn log_densities_avx2(
+unsafe fn log_densities_avx2<const NF: usize>(
     xs: &[f32],
     len: usize,
     quad: &[f32],
@@ -78,7 +79,7 @@ unsafe fn log_densities_avx2(
     use std::arch::x86_64::*;
     let nd = konst.len();
     let nf = xs.len() / len;
-    debug_assert!(nd.is_multiple_of(8) && nf == BLOCK && out.len() >= nf * nd);
+    debug_assert!(nd.is_multiple_of(8) && nf == NF && NF <= BLOCK && out.len() >= nf * nd);
     debug_assert!(quad.len() >= len * nd && lin.len() >= len * nd);
     let o = out.as_mut_ptr();
     // The squares once, not once per eight densities.
@@ -90,7 +91,7 @@ unsafe fn log_densities_avx2(
         // SAFETY: blk + 8 <= nd; quad and lin hold `len` rows of nd; out holds nf rows of nd;
         // xs holds nf rows of len (checked by the caller).
         let k = _mm256_loadu_ps(konst.as_ptr().add(blk));
-        let mut acc = [k; BLOCK];
+        let mut acc = [k; NF];
         for d in 0..len {
             let a = _mm256_loadu_ps(quad.as_ptr().add(d * nd + blk));
             let b = _mm256_loadu_ps(lin.as_ptr().add(d * nd + blk));
@@ -129,16 +130,29 @@ pub fn log_densities(
     );
     #[cfg(target_arch = "x86_64")]
     if nd.is_multiple_of(8) && mouthsync_hmm::simd::avx2_fma() {
-        // The kernel always scores a whole block: a short one is padded with zero frames.
+        // The kernel scores a whole block or half of one: anything else is padded with zero
+        // frames to a whole block.
         if nf == BLOCK {
             // SAFETY: the features were detected and the lengths checked above.
-            unsafe { log_densities_avx2(xs, len, quad, lin, konst, out) };
+            unsafe { log_densities_avx2::<BLOCK>(xs, len, quad, lin, konst, out) };
+        } else if nf == BLOCK / 2 {
+            // SAFETY: as above.
+            unsafe { log_densities_avx2::<{ BLOCK / 2 }>(xs, len, quad, lin, konst, out) };
         } else {
             let mut padded = [0f32; BLOCK * FEAT_DIM];
             padded[..xs.len()].copy_from_slice(xs);
             let mut full = vec![0f32; BLOCK * nd];
             // SAFETY: as above, on a whole padded block.
-            unsafe { log_densities_avx2(&padded[..BLOCK * len], len, quad, lin, konst, &mut full) };
+            unsafe {
+                log_densities_avx2::<BLOCK>(
+                    &padded[..BLOCK * len],
+                    len,
+                    quad,
+                    lin,
+                    konst,
+                    &mut full,
+                )
+            };
             out[..nf * nd].copy_from_slice(&full[..nf * nd]);
         }
         return;
@@ -278,8 +292,24 @@ fn stream_densities(cb: &Codebooks, c: usize, f: usize, rows: &[f32], out: &mut 
     );
 }
 
+/// How many of a block's frames have every density of every codebook evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scoring {
+    /// All of them.
+    Full,
+    /// The first frame of each pair; the second re-evaluates exactly, at its own features,
+    /// the densities that were best in the first (pocketsphinx's frame down-sampling of
+    /// Gaussian selection): for a pass whose path only has to be nearly right, as the one
+    /// the speaker adaptation is estimated on.
+    EveryOther,
+}
+
 /// Evaluates the codebooks of up to [`BLOCK`] frames.
-pub fn codebook_top_n_block(model: &AcousticModel, xs: &[[f32; FEAT_DIM]]) -> Vec<FrameTopN> {
+pub fn codebook_top_n_block(
+    model: &AcousticModel,
+    xs: &[[f32; FEAT_DIM]],
+    scoring: Scoring,
+) -> Vec<FrameTopN> {
     let cb = &model.codebooks;
     let nd = cb.n_density;
     let nf = xs.len();
@@ -294,22 +324,31 @@ pub fn codebook_top_n_block(model: &AcousticModel, xs: &[[f32; FEAT_DIM]]) -> Ve
     let ns = cb.n_stream;
     let mut tops = vec![[(0u16, PRUNED); TOP_N]; BLOCK * cb.n_cb * ns];
     let mut live = vec![false; cb.n_cb];
+    let step = match scoring {
+        Scoring::Full => 1,
+        Scoring::EveryOther => 2,
+    };
     for chunk_start in (0..nf).step_by(BLOCK) {
         let chunk = &xs[chunk_start..(chunk_start + BLOCK).min(nf)];
         tops.iter_mut().for_each(|t| *t = [(0u16, PRUNED); TOP_N]);
         let mut dim0 = 0;
         for (f, &len) in cb.veclen.iter().enumerate() {
             rows.clear();
-            for x in chunk {
+            for x in chunk.iter().step_by(step) {
                 rows.extend_from_slice(&x[dim0..dim0 + len]);
             }
-            for c in 0..cb.n_cb {
-                if f > 0 && !live[c] {
+            for (c, &is_live) in live.iter().enumerate() {
+                if f > 0 && !is_live {
                     continue;
                 }
+                let at = |i: usize| (i * cb.n_cb + c) * ns + f;
                 stream_densities(cb, c, f, &rows, &mut ll);
-                for i in 0..chunk.len() {
-                    tops[(i * cb.n_cb + c) * ns + f] = top_n(&ll[i * nd..(i + 1) * nd]);
+                for (k, i) in (0..chunk.len()).step_by(step).enumerate() {
+                    tops[at(i)] = top_n(&ll[k * nd..(k + 1) * nd]);
+                }
+                for i in (1..chunk.len()).step_by(2).filter(|_| step == 2) {
+                    let list = tops[at(i - 1)].map(|t| t.0);
+                    tops[at(i)] = listed_top_n(cb, c, f, &chunk[i][dim0..dim0 + len], &list);
                 }
             }
             if f == 0 {
@@ -341,9 +380,80 @@ pub fn codebook_top_n_block(model: &AcousticModel, xs: &[[f32; FEAT_DIM]]) -> Ve
     out
 }
 
+/// The log densities `list` of codebook `c` on stream `f` at `x` (the stream's part of a
+/// frame), each as [`log_densities_scalar`] computes it, best first, ties the lower density
+/// first (as [`top_n`] orders them).
+fn listed_top_n(
+    cb: &Codebooks,
+    c: usize,
+    f: usize,
+    x: &[f32],
+    list: &[u16; TOP_N],
+) -> [(u16, f32); TOP_N] {
+    let (nd, len) = (cb.n_density, cb.veclen[f]);
+    let base = cb.offset(c, f);
+    let (quad, lin) = (
+        &cb.quad[base..base + len * nd],
+        &cb.lin[base..base + len * nd],
+    );
+    let konst = &cb.konst[(c * cb.n_stream + f) * nd..][..nd];
+    let mut ll = [0f32; TOP_N];
+    #[cfg(target_arch = "x86_64")]
+    if mouthsync_hmm::simd::avx2_fma() {
+        // SAFETY: the feature was detected.
+        unsafe { listed_densities_fma(x, quad, lin, konst, list, &mut ll) };
+    } else {
+        listed_densities(x, quad, lin, konst, list, &mut ll);
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    listed_densities(x, quad, lin, konst, list, &mut ll);
+    let mut scored: [(u16, f32); TOP_N] = std::array::from_fn(|i| (list[i], ll[i]));
+    scored.sort_unstable_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+    scored
+}
+
+/// [`listed_densities`] with the machine's fused multiply-add instruction (without it
+/// `mul_add` is a library call).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+unsafe fn listed_densities_fma(
+    x: &[f32],
+    quad: &[f32],
+    lin: &[f32],
+    konst: &[f32],
+    list: &[u16; TOP_N],
+    out: &mut [f32; TOP_N],
+) {
+    listed_densities(x, quad, lin, konst, list, out);
+}
+
+/// [`log_densities_scalar`] at the listed densities only, the same terms in the same order;
+/// dimension by dimension with the densities side by side, so their sums do not wait on one
+/// another.
+#[inline(always)]
+fn listed_densities(
+    x: &[f32],
+    quad: &[f32],
+    lin: &[f32],
+    konst: &[f32],
+    list: &[u16; TOP_N],
+    out: &mut [f32; TOP_N],
+) {
+    let nd = konst.len();
+    *out = list.map(|k| konst[usize::from(k)]);
+    for (d, &xd) in x.iter().enumerate() {
+        let x2 = xd * xd;
+        let (a, b) = (&quad[d * nd..][..nd], &lin[d * nd..][..nd]);
+        for (o, &k) in out.iter_mut().zip(list) {
+            let k = usize::from(k);
+            *o = b[k].mul_add(xd, a[k].mul_add(x2, *o));
+        }
+    }
+}
+
 /// Evaluates the codebooks of one frame.
 pub fn codebook_top_n(model: &AcousticModel, x: &[f32; FEAT_DIM]) -> FrameTopN {
-    codebook_top_n_block(model, std::slice::from_ref(x))
+    codebook_top_n_block(model, std::slice::from_ref(x), Scoring::Full)
         .pop()
         .expect("one frame in, one out")
 }
@@ -468,6 +578,58 @@ mod tests {
         for f in 0..5 {
             log_densities_scalar(&xs[f * dims..(f + 1) * dims], &quad, &lin, &konst, &mut b);
             assert_eq!(&block[f * nd..(f + 1) * nd], &b[..]);
+        }
+        // Half a block, which has a kernel of its own.
+        let mut half = vec![0f32; 4 * nd];
+        log_densities(&xs[..4 * dims], dims, &quad, &lin, &konst, &mut half);
+        assert_eq!(half[..], block[..4 * nd]);
+    }
+
+    #[test]
+    fn every_other_frame_rescores_the_best_densities_of_the_one_before() {
+        let rec = crate::Recogniser::bundled().unwrap();
+        let m = &rec.model;
+        let s: Vec<f32> = (0..8_000)
+            .map(|i| 0.3 * (i as f32 * 0.05).sin() * (1.0 + (i as f32 * 0.003).sin()))
+            .collect();
+        let feats = rec.features(&s);
+        let xs = &feats[20..31]; // a block and a part of one
+        let full = codebook_top_n_block(m, xs, Scoring::Full);
+        let every_other = codebook_top_n_block(m, xs, Scoring::EveryOther);
+        let cb = &m.codebooks;
+        for (i, (a, b)) in full.iter().zip(&every_other).enumerate() {
+            for (j, (ta, tb)) in a.top.iter().zip(&b.top).enumerate() {
+                if i % 2 == 0 {
+                    assert_eq!(ta.density, tb.density, "frame {i}, stream {j}");
+                    assert_eq!(ta.best, tb.best);
+                    continue;
+                }
+                // The densities of the frame before, their values this frame's exact ones.
+                let before = full[i - 1].top[j].density;
+                let mut got = tb.density;
+                got.sort_unstable();
+                let mut want = before;
+                want.sort_unstable();
+                assert_eq!(got, want, "frame {i}, stream {j}");
+                let (c, f) = (j / cb.n_stream, j % cb.n_stream);
+                let d0: usize = cb.veclen[..f].iter().sum();
+                let len = cb.veclen[f];
+                let base = cb.offset(c, f);
+                let mut ll = vec![0f32; cb.n_density];
+                log_densities_scalar(
+                    &xs[i][d0..d0 + len],
+                    &cb.quad[base..base + len * cb.n_density],
+                    &cb.lin[base..base + len * cb.n_density],
+                    &cb.konst[(c * cb.n_stream + f) * cb.n_density..][..cb.n_density],
+                    &mut ll,
+                );
+                assert_eq!(
+                    tb.best,
+                    ll[usize::from(tb.density[0])],
+                    "frame {i}, stream {j}"
+                );
+                assert!(tb.density.iter().all(|&k| ll[usize::from(k)] <= tb.best));
+            }
         }
     }
 
