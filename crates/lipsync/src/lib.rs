@@ -440,6 +440,34 @@ pub(crate) fn frame_marginals(
         .collect()
 }
 
+/// Whether an alignment of dialog text fits well enough to be taken as what was said: its fit
+/// (nats per frame against the free phone loop) at or above `floor` and its worst piece, on
+/// long audio, at or above `piece_floor`; otherwise why not.
+fn judge_fit(
+    fit: f64,
+    floor: f64,
+    worst_piece: Option<(usize, usize, f64)>,
+    piece_floor: f64,
+) -> std::result::Result<(), String> {
+    if !fit.is_finite() {
+        return Err("no alignment of its words exists".into());
+    }
+    if fit < floor {
+        return Err(format!(
+            "alignment fit {fit:.2} nats per frame, below {floor:.2}"
+        ));
+    }
+    match worst_piece.filter(|p| p.2 < piece_floor) {
+        Some((s, e, f)) => Err(format!(
+            "from {:.1} s to {:.1} s the alignment fit is {f:.2} nats per frame, below \
+             {piece_floor:.2}",
+            s as f64 / FRAME_RATE,
+            e as f64 / FRAME_RATE,
+        )),
+        None => Ok(()),
+    }
+}
+
 /// Marks every frame with its known phone's [`Label`]. `trusted`: the voice is the one the
 /// models learnt, whose estimate grades the opening alone (the label carries no jaw).
 fn attach_labels(frames: &mut [Frame], labels: &[(u16, u8)], trusted: bool) {
@@ -783,46 +811,38 @@ impl LipSync {
                 (recognised()?, Vec::new())
             }
             Constraint::Dialog(text) => {
-                let own = training_voice();
-                let (fit, floor, piece, piece_floor, accepted) = if own {
+                // The training voice's own aligner first where the voice is the training
+                // voice; where it or the voice is another's, the speaker-independent aligner:
+                // a voice can pass the gate and still say words the training voice's aligner
+                // never learnt. Recognition only when neither fits.
+                let mut judged = Err(String::new());
+                if training_voice() {
                     let a = self.align_text_avam(samples16k, adaptation.warp, text, n)?;
                     let floor = transcript::DIALOG_FIT_FLOOR;
                     let piece = a.worst_piece.map(|p| (p.start, p.end, p.fit));
-                    (a.fit, floor, piece, floor, Some((a.states, a.unknown)))
-                } else {
+                    judged = judge_fit(a.fit, floor, piece, floor).map(|()| (a.states, a.unknown));
+                }
+                if let Err(first) = &judged {
                     let a = recognise::align_text(samples16k, text, self.lexicon()?)?;
                     let floor = self.dialog_fit_floor;
-                    let states = (!a.spans.is_empty())
-                        .then(|| transcript::frame_states(&a.spans, n))
-                        .transpose()?;
                     let piece_floor = floor - recognise::PIECE_FIT_MARGIN;
-                    (
-                        a.fit,
-                        floor,
-                        a.worst_piece,
-                        piece_floor,
-                        states.map(|s| (s, a.unknown)),
-                    )
-                };
-                let piece = piece.filter(|p| p.2 < piece_floor);
-                match accepted {
-                    Some((states, unknown)) if fit >= floor && piece.is_none() => {
-                        (Some(states), unknown)
-                    }
-                    _ => {
-                        let how = match piece {
-                            _ if !fit.is_finite() => "no alignment of its words exists".into(),
-                            _ if fit < floor => {
-                                format!("alignment fit {fit:.2} nats per frame, below {floor:.2}")
-                            }
-                            Some((s, e, f)) => format!(
-                                "from {:.1} s to {:.1} s the alignment fit is {f:.2} nats per \
-                                 frame, below {piece_floor:.2}",
-                                s as f64 / FRAME_RATE,
-                                e as f64 / FRAME_RATE,
-                            ),
-                            None => String::new(),
-                        };
+                    let second = match judge_fit(a.fit, floor, a.worst_piece, piece_floor) {
+                        Ok(()) if !a.spans.is_empty() => {
+                            Ok((transcript::frame_states(&a.spans, n)?, a.unknown))
+                        }
+                        Ok(()) => Err("no alignment of its words exists".into()),
+                        Err(how) => Err(how),
+                    };
+                    // Where both refuse, the reason is the voice's own aligner's, if it ran.
+                    judged = match second {
+                        Err(how) if first.is_empty() => Err(how),
+                        Err(_) => Err(first.clone()),
+                        ok => ok,
+                    };
+                }
+                match judged {
+                    Ok((states, unknown)) => (Some(states), unknown),
+                    Err(how) => {
                         warnings.push(format!(
                             "the dialog text does not fit the audio ({how}): is it what was \
                              said? The words are recognised instead"
