@@ -8,11 +8,12 @@ use image::RgbImage;
 use mouthsync_video::{crop, decode_mp4, FaceLayout, MouthBox, MouthTrack, MouthTracker};
 use rayon::prelude::*;
 
-use super::geometry::{eye_placement, jaw_placement};
+use super::geometry::{clone_patch, ellipse_mask, eye_placement, jaw_placement};
 use super::{BaseClip, BaseFrame, Blink, FaceAssets, Geometry, Jaw, Patch, ASSETS_VERSION};
 use crate::error::RenderError;
 use crate::h264::{H264Encoder, H264Settings};
 use crate::opening::{frame_energies, mouth_opening};
+use crate::poisson::{to_f32, Guidance, PoissonCloner};
 use crate::texture::{choose_jumps, feature_distance, TextureRules, BLEND_FRAMES};
 
 /// One recording of the face: its video and the speech that goes with it (which may be the
@@ -122,12 +123,9 @@ pub fn build_assets(clips: &[FaceClip], opts: &BuildOptions) -> Result<FaceAsset
         .filter(|(_, m)| (0..3).all(|k| (m[k] - med[k]).abs() <= 10.0))
         .map(|(c, _)| c)
         .collect();
-    let base_clip = typical
-        .iter()
-        .copied()
-        .filter_map(|c| base_cost(c).map(|cost| (c, cost)))
-        .min_by(|a, b| a.1.total_cmp(&b.1))
-        .map(|(c, _)| c)
+    // The usual-looking clips first; any typical one if none of them is usable.
+    let base_clip = best_base(&usual_looking(&typical))
+        .or_else(|| best_base(&typical))
         .ok_or_else(|| RenderError::BuildAssets("no clip is usable as base face".into()))?;
     let base = make_texture(&sources, &clips, base_clip, &typical, opts)?;
     let blink = choose_blink(&typical);
@@ -321,6 +319,56 @@ fn find_blinks(z: &[f32]) -> Vec<BlinkEvent> {
     out
 }
 
+/// The share of clips (one in this many) whose chin and mouth look most like the speaker's
+/// usual that the base face is chosen among.
+const USUAL_LOOK_SHARE: usize = 4;
+
+/// The clips whose mean chin-and-mouth region (the jaw patches' per-pixel mean) is nearest,
+/// in RMS grey levels, the per-pixel median of all the clips' means: the nearest
+/// [`USUAL_LOOK_SHARE`]th, at least one, nearest first. The rendered mouth is cloned into the
+/// base face's surroundings and takes on their light and colour, so a base filmed in an
+/// unusual session (the light, the camera's white balance, where the speaker sat) makes every
+/// rendered mouth look like that session rather than like the speaker as usually filmed.
+fn usual_looking<'a>(clips: &[&'a ClipInfo]) -> Vec<&'a ClipInfo> {
+    let looks: Vec<Vec<f32>> = clips.iter().map(|c| mean_patch(&c.jaw_patches)).collect();
+    let len = looks.iter().map(Vec::len).max().unwrap_or(0);
+    let usual: Vec<f32> = (0..len)
+        .map(|i| {
+            median(
+                &looks
+                    .iter()
+                    .filter_map(|l| l.get(i).copied())
+                    .collect::<Vec<_>>(),
+            )
+        })
+        .collect();
+    let apart = |l: &[f32]| {
+        if l.len() != len || len == 0 {
+            return f32::INFINITY;
+        }
+        let ss: f32 = l.iter().zip(&usual).map(|(a, b)| (a - b) * (a - b)).sum();
+        (ss / len as f32).sqrt()
+    };
+    let mut order: Vec<(f32, &ClipInfo)> = looks
+        .iter()
+        .zip(clips)
+        .map(|(l, &c)| (apart(l), c))
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.id.cmp(&b.1.id)));
+    let keep = clips.len().div_ceil(USUAL_LOOK_SHARE).max(1);
+    order.into_iter().take(keep).map(|(_, c)| c).collect()
+}
+
+/// The clip of `among` of least [`base_cost`], if any is usable.
+fn best_base<'a>(among: &[&'a ClipInfo]) -> Option<&'a ClipInfo> {
+    among
+        .iter()
+        .copied()
+        .filter_map(|c| base_cost(c).map(|cost| (c, cost)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(c, _)| c)
+}
+
 /// How well a clip suits as base face (lower is better); `None` if unusable.
 fn base_cost(c: &ClipInfo) -> Option<f32> {
     let n = c.layouts.len();
@@ -506,7 +554,9 @@ fn make_texture(
             )));
         }
         let start = frames.len() as u32;
-        frames.extend(video.frames);
+        let mut clip_frames = video.frames;
+        at_rest(&mut clip_frames, c, &opts.geometry)?;
+        frames.extend(clip_frames);
         segments.push((start, frames.len() as u32));
         ids.push(c.id.clone());
         placements.extend(c.boxes.iter().zip(&c.layouts).map(|(b, l)| BaseFrame {
@@ -637,6 +687,64 @@ fn make_texture(
         jumps,
         blinks_kept: true,
     })
+}
+
+/// The region of a base frame held at rest, crop pixels: an ellipse of these semi-axes,
+/// centred [`REST_OFFSET`] below the mouth box's centre, holding the mouth layer's region and
+/// the jaw layer's with a margin (their borders must lie on still skin, not on the lips or
+/// the moving chin), its top under the nostrils.
+const REST_RADII: (f32, f32) = (38.0, 30.0);
+/// How far below the mouth box's centre the rest region's centre is, crop pixels.
+const REST_OFFSET: f32 = 9.0;
+
+/// The frame of `c` whose mouth is most at rest: the least open among its quietest quarter
+/// (GRID clips begin and end in silence with the lips closed).
+fn rest_frame(c: &ClipInfo) -> usize {
+    let n = c.opening.len();
+    let mut quiet: Vec<usize> = (0..n).collect();
+    quiet.sort_by(|&a, &b| {
+        let e = |i: usize| c.energy.get(i).copied().unwrap_or(f32::INFINITY);
+        e(a).total_cmp(&e(b)).then(a.cmp(&b))
+    });
+    quiet.truncate(n.div_ceil(4).max(1));
+    quiet
+        .into_iter()
+        .min_by(|&a, &b| c.opening[a].total_cmp(&c.opening[b]).then(a.cmp(&b)))
+        .unwrap_or(0)
+}
+
+/// Holds the mouth and chin of every frame of clip `c` at rest: the region of [`REST_RADII`],
+/// taken from the clip's [`rest_frame`] and Poisson-cloned over each
+/// frame at that frame's own placement. The base's surroundings of the mouth are what the
+/// rendered mouth and jaw are cloned into; left as recorded they move with the base clip's
+/// own speech, which has nothing to do with the speech being rendered (the same motion in
+/// every render, and an open mouth around a closed one at rest). The head, the cheeks'
+/// outline and the light still move as recorded: the region's border is each frame's own.
+fn at_rest(frames: &mut [RgbImage], c: &ClipInfo, g: &Geometry) -> Result<(), RenderError> {
+    if frames.is_empty() {
+        return Ok(());
+    }
+    let rest = rest_frame(c);
+    let (rx, ry) = REST_RADII;
+    let size = ((2.0 * rx).ceil() as u32 + 4, (2.0 * ry).ceil() as u32 + 4);
+    let (mw, mh) = g.mouth_size;
+    let place = |b: &MouthBox| {
+        let (cx, cy) = b.crop_to_source(
+            (mw as f32 - 1.0) * 0.5,
+            (mh as f32 - 1.0) * 0.5 + REST_OFFSET,
+            mw,
+            mh,
+        );
+        MouthBox { cx, cy, ..*b }
+    };
+    let patch = to_f32(&crop(&frames[rest], &place(&c.boxes[rest]), size.0, size.1));
+    let cloner = PoissonCloner::new(ellipse_mask(REST_RADII, c.scale))?;
+    frames
+        .par_iter_mut()
+        .zip(&c.boxes)
+        .enumerate()
+        .filter(|(k, _)| *k != rest)
+        .try_for_each(|(_, (f, b))| clone_patch(f, &cloner, &patch, &place(b), Guidance::Source))
 }
 
 /// Largest move of the mouth box or the eyes' midpoint across a jump, pixels: about twice the
@@ -887,5 +995,132 @@ mod tests {
         let found = find_blinks(&z);
         assert_eq!(found.len(), 1, "{found:?}");
         assert_eq!((found[0].onset, found[0].offset), (10, 15));
+    }
+
+    /// A clip of `n` frames with mouth boxes `boxes`, openings and energies as given, and jaw
+    /// patches of one grey level.
+    fn clip(id: &str, boxes: Vec<MouthBox>, opening: Vec<f32>, energy: Vec<f32>) -> ClipInfo {
+        let g = Geometry::default();
+        let n = boxes.len();
+        ClipInfo {
+            id: id.into(),
+            fps: 25.0,
+            size: (200, 200),
+            scale: 1.0,
+            eye_half: 18.0,
+            boxes,
+            layouts: Vec::new(),
+            opening,
+            energy,
+            eye_z: vec![0.0; n],
+            jaw_patches: vec![RgbImage::from_pixel(
+                g.jaw_size.0,
+                g.jaw_size.1,
+                image::Rgb([128, 128, 128]),
+            )],
+            eye_patches: Vec::new(),
+        }
+    }
+
+    fn boxes_at(centres: &[(f32, f32)]) -> Vec<MouthBox> {
+        centres
+            .iter()
+            .map(|&(cx, cy)| MouthBox {
+                cx,
+                cy,
+                scale: 1.0,
+                angle: 0.0,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_rest_frame_is_the_least_open_of_the_quiet_ones() {
+        // Frame 1 is the least open but loud (a closure inside speech); of the quietest
+        // quarter (frames 5 and 6) frame 6 is the less open.
+        let opening = vec![3.0, 0.1, 2.0, 2.5, 3.0, 2.0, 1.5, 2.8];
+        let energy = vec![-20.0, -15.0, -18.0, -22.0, -25.0, -60.0, -55.0, -30.0];
+        let c = clip("a", boxes_at(&[(100.0, 90.0); 8]), opening, energy);
+        assert_eq!(rest_frame(&c), 6);
+    }
+
+    #[test]
+    fn a_base_held_at_rest_shows_the_rest_mouth_lit_and_placed_as_each_frame() {
+        // Skin of level `light` (a gentle slope across the frame) with a dark mouth of height
+        // `open` at the box centre; the head moves right by a pixel a frame, the light rises.
+        let frame = |cx: f32, cy: f32, light: f32, open: f32| {
+            RgbImage::from_fn(200, 200, |x, y| {
+                let (dx, dy) = (x as f32 - cx, y as f32 - cy);
+                let v = if dx.abs() < 20.0 && dy.abs() < open {
+                    40.0
+                } else {
+                    light + 0.1 * x as f32
+                };
+                image::Rgb([v as u8; 3])
+            })
+        };
+        let centres: Vec<(f32, f32)> = (0..6).map(|k| (90.0 + k as f32, 90.0)).collect();
+        let opens = [8.0, 6.0, 3.0, 7.0, 9.0, 5.0];
+        let lights = [140.0, 142.0, 144.0, 146.0, 148.0, 150.0];
+        let mut frames: Vec<RgbImage> = (0..6)
+            .map(|k| frame(centres[k].0, centres[k].1, lights[k], opens[k]))
+            .collect();
+        let original = frames.clone();
+        let mut energy = vec![-20.0; 6];
+        energy[2] = -60.0;
+        let c = clip("a", boxes_at(&centres), opens.to_vec(), energy);
+        assert_eq!(rest_frame(&c), 2);
+        at_rest(&mut frames, &c, &Geometry::default()).unwrap();
+        for (k, f) in frames.iter().enumerate() {
+            let (cx, cy) = (centres[k].0 as u32, centres[k].1 as u32);
+            let skin = |x: u32| lights[k] + 0.1 * x as f32;
+            let at = |x: u32, y: u32| f32::from(f.get_pixel(x, y).0[0]);
+            // The rest mouth (5 px high) at this frame's place: its middle dark, the skin 4 px
+            // above and below it this frame's light (the region's border is the frame's);
+            // every other frame's own mouth is dark there.
+            assert!(at(cx, cy) < 60.0, "frame {k}: {}", at(cx, cy));
+            for y in [cy - 4, cy + 4] {
+                assert!(
+                    (at(cx, y) - skin(cx)).abs() < 3.0,
+                    "frame {k} y {y}: {}",
+                    at(cx, y)
+                );
+            }
+            // Far from the mouth, the frame as recorded.
+            for (x, y) in [(5, 5), (190, 190), (cx, cy - 45)] {
+                assert_eq!(f.get_pixel(x, y), original[k].get_pixel(x, y), "frame {k}");
+            }
+        }
+        assert_eq!(frames[2], original[2]);
+    }
+
+    #[test]
+    fn the_base_is_chosen_among_the_usual_looking_clips() {
+        // Eight clips, two filmed in unusual light: the nearest quarter (two clips) of the
+        // per-pixel median look are the two nearest grey 128, nearest first.
+        let g = Geometry::default();
+        let levels = [126u8, 131, 160, 128, 124, 170, 134, 129];
+        let clips: Vec<ClipInfo> = levels
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| {
+                let mut c = clip(
+                    &format!("c{i}"),
+                    boxes_at(&[(100.0, 90.0)]),
+                    vec![1.0],
+                    vec![-60.0],
+                );
+                c.jaw_patches = vec![RgbImage::from_pixel(
+                    g.jaw_size.0,
+                    g.jaw_size.1,
+                    image::Rgb([v; 3]),
+                )];
+                c
+            })
+            .collect();
+        let refs: Vec<&ClipInfo> = clips.iter().collect();
+        let ids: Vec<&str> = usual_looking(&refs).iter().map(|c| c.id.as_str()).collect();
+        // The median of the eight levels is 131 (the upper middle one).
+        assert_eq!(ids, ["c1", "c7"]);
     }
 }
