@@ -1,0 +1,138 @@
+//! The observer's per-clip features of a study, as CSV on stdout, and per feature how well it
+//! alone separates each condition from the recording (univariate AUC and standardised mean
+//! difference, on stderr): what gives the rendered clips away.
+//!
+//! ```sh
+//! cargo run --release -p mouthsync-lab --example observer_features -- STUDY_DIR CORPUS [MODEL] > f.csv
+//! ```
+
+use mouthsync_face::model::ModelFile;
+use mouthsync_lab::corpus::Corpus;
+use mouthsync_lab::study::make::tracked_params;
+use mouthsync_lab::study::observer::{auc, features};
+use mouthsync_lab::study::{clip_path, Manifest};
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// Coefficients per colour channel, as `study observe` uses by default.
+const PER_CHANNEL: usize = 4;
+
+/// The names of [`features`]' statistics, in its order.
+fn names(dim: usize) -> Vec<String> {
+    let per = [
+        "mean", "std", "mean|d|", "med|d|", "p90|d|", "std_d", "mean|dd|",
+    ];
+    let mut out = Vec::new();
+    for j in 0..dim {
+        let channel = ["R", "G", "B"][j / PER_CHANNEL];
+        for p in per {
+            out.push(format!("{channel}{}_{p}", j % PER_CHANNEL));
+        }
+    }
+    for s in [
+        "speed_mean",
+        "speed_med",
+        "speed_p90",
+        "speed_max",
+        "accel_mean",
+    ] {
+        out.push(s.to_string());
+    }
+    out
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let (study, corpus, model) = match args.as_slice() {
+        [s, c] => (s, c, None),
+        [s, c, m] => (s, c, Some(PathBuf::from(m))),
+        _ => return Err("usage: observer_features STUDY_DIR CORPUS [MODEL]".into()),
+    };
+    let study = Path::new(study);
+    let manifest = Manifest::load(study)?;
+    // The observer's eigenlips: the study's first model unless another path is given (a study
+    // moved from where it was made).
+    let model_path = match model {
+        Some(m) => m,
+        None => manifest
+            .models
+            .first()
+            .map(|(_, p)| PathBuf::from(p))
+            .ok_or("the study names no model")?,
+    };
+    let model = ModelFile::load(&model_path)?;
+    let corpus = Corpus::open(Path::new(corpus))?;
+    let mut sources: Vec<(String, String, PathBuf)> = manifest
+        .clips
+        .iter()
+        .map(|c| {
+            (
+                c.utterance.clone(),
+                c.condition.clone(),
+                clip_path(study, &c.name),
+            )
+        })
+        .collect();
+    let mut ids: Vec<String> = manifest.clips.iter().map(|c| c.utterance.clone()).collect();
+    ids.sort_unstable();
+    ids.dedup();
+    for id in ids {
+        let video = corpus.files(&id).video;
+        sources.push((id, "video".into(), video));
+    }
+    let dim = 3 * PER_CHANNEL;
+    let feats: Vec<Vec<f64>> = sources
+        .par_iter()
+        .map(|(_, _, path)| -> Result<Vec<f64>, String> {
+            let p = tracked_params(&model, path, PER_CHANNEL).map_err(|e| e.to_string())?;
+            let p: Vec<f64> = p.iter().map(|&x| f64::from(x)).collect();
+            features(&p, dim).ok_or_else(|| format!("{}: too few frames", path.display()))
+        })
+        .collect::<Result<_, _>>()?;
+    let names = names(dim);
+    println!("utterance,source,{}", names.join(","));
+    for ((id, source, _), f) in sources.iter().zip(&feats) {
+        let row: Vec<String> = f.iter().map(|v| format!("{v:.6}")).collect();
+        println!("{id},{source},{}", row.join(","));
+    }
+    let of = |source: &str, i: usize| -> Vec<f64> {
+        sources
+            .iter()
+            .zip(&feats)
+            .filter(|(s, _)| s.1 == source)
+            .map(|(_, f)| f[i])
+            .collect()
+    };
+    for condition in &manifest.conditions {
+        // Strongest separators first: |AUC − 0.5| of the recording against the condition.
+        let mut rows: Vec<(String, f64, f64, f64, f64)> = (0..names.len())
+            .map(|i| {
+                let (real, fake) = (of("video", i), of(condition, i));
+                let (mr, mf) = (mean(&real), mean(&fake));
+                let pooled = ((var(&real) + var(&fake)) / 2.0).sqrt().max(1e-12);
+                (
+                    names[i].clone(),
+                    auc(&real, &fake),
+                    (mr - mf) / pooled,
+                    mr,
+                    mf,
+                )
+            })
+            .collect();
+        rows.sort_by(|a, b| (b.1 - 0.5).abs().total_cmp(&(a.1 - 0.5).abs()));
+        eprintln!("{condition} against the recording: feature, AUC, d, recording, {condition}");
+        for (name, a, d, mr, mf) in rows.iter().take(30) {
+            eprintln!("  {name:>14} {a:.3} {d:+6.2} {mr:9.4} {mf:9.4}");
+        }
+    }
+    Ok(())
+}
+
+fn mean(v: &[f64]) -> f64 {
+    v.iter().sum::<f64>() / v.len().max(1) as f64
+}
+
+fn var(v: &[f64]) -> f64 {
+    let m = mean(v);
+    v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / v.len().max(1) as f64
+}
