@@ -41,6 +41,15 @@ pub struct CompositorConfig {
     pub jaw_energy_weight: f32,
     /// Scale of energy differences, dB (default 10).
     pub energy_scale_db: f32,
+    /// Weight of the seam when choosing the jaw for a mouth (default 4; 0: the opening and the
+    /// energy alone; past 4 the seam chooses jaws that close the re-cropped mouth more than
+    /// the mouth pasted, `tests/compositor.rs`). The seam
+    /// is how badly the jaw patch continues the mouth image along the part of the mouth
+    /// layer's border it covers (RMS, a constant difference removed), relative to the median
+    /// over the jaws. Poisson cloning spreads what differs along that border smoothly into
+    /// the mouth: a closed chin under an opening mouth shades the whole mouth with the opening,
+    /// as the camera never does.
+    pub jaw_seam_weight: f32,
     /// Frame rate of the output (`None`: the base clip's). The head's motion and the blinks
     /// keep their real-time speed at any rate: output frame `k` shows the base clip and the
     /// blink at time `k / rate`.
@@ -57,6 +66,7 @@ impl Default for CompositorConfig {
             guidance: Guidance::Source,
             jaw_energy_weight: 0.25,
             energy_scale_db: 10.0,
+            jaw_seam_weight: 4.0,
             output_fps: None,
         }
     }
@@ -77,6 +87,10 @@ pub struct Compositor {
     jaw: PoissonCloner,
     eyes: PoissonCloner,
     jaws: Vec<(Rgb32FImage, f32, f32)>,
+    /// The seam of [`CompositorConfig::jaw_seam_weight`]: mouth-image pixels of the band just
+    /// inside the mouth layer's border that a jaw patch covers, and per jaw its colours there.
+    seam: Vec<(u32, u32)>,
+    jaw_seams: Vec<Vec<[f32; 3]>>,
     opening_scale: f32,
     blink: Vec<Rgb32FImage>,
     /// The walk through the base face's video texture (`None`: played back and forth).
@@ -170,9 +184,11 @@ impl Compositor {
         if !(config.jaw_energy_weight.is_finite()
             && config.jaw_energy_weight >= 0.0
             && config.energy_scale_db.is_finite()
-            && config.energy_scale_db > 0.0)
+            && config.energy_scale_db > 0.0
+            && config.jaw_seam_weight.is_finite()
+            && config.jaw_seam_weight >= 0.0)
         {
-            return Err(RenderError::InvalidConfig("jaw energy weighting".into()));
+            return Err(RenderError::InvalidConfig("jaw choice weighting".into()));
         }
         if let Some(r) = config.output_fps {
             if !(r.is_finite() && (1.0..=240.0).contains(&r)) {
@@ -192,6 +208,16 @@ impl Compositor {
             .iter()
             .map(|j| (j.patch.to_f32(), j.opening, j.energy_db.clamp(-70.0, 0.0)))
             .collect();
+        let (seam, jaw_cells) = seam_band(&g);
+        let jaw_seams = jaws
+            .iter()
+            .map(|(img, _, _)| {
+                jaw_cells
+                    .iter()
+                    .map(|&(x, y)| img.get_pixel(x, y).0)
+                    .collect()
+            })
+            .collect();
         // Openings are compared relative to the spread of the jaw set.
         let mean = jaws.iter().map(|j| j.1).sum::<f32>() / jaws.len() as f32;
         let var = jaws.iter().map(|j| (j.1 - mean).powi(2)).sum::<f32>() / jaws.len() as f32;
@@ -210,6 +236,8 @@ impl Compositor {
             jaw,
             eyes,
             jaws,
+            seam,
+            jaw_seams,
             opening_scale: var.sqrt().max(0.3),
             blink: if assets.base.blinks_kept {
                 Vec::new()
@@ -403,20 +431,63 @@ impl Compositor {
     /// weights summing to 1.
     #[must_use]
     pub fn choose_jaw(&self, opening: f32, energy_db: f32) -> [(usize, f32); 2] {
+        let fit = self.jaw_fit(opening, energy_db);
+        self.best_two(&fit)
+    }
+
+    /// [`Self::choose_jaw`] for the mouth image `mouth` (`factor` times finer than
+    /// [`Self::mouth_size`]), the seam weighed in ([`CompositorConfig::jaw_seam_weight`]).
+    fn choose_jaw_for(
+        &self,
+        mouth: &RgbImage,
+        factor: u32,
+        opening: f32,
+        energy_db: f32,
+    ) -> [(usize, f32); 2] {
+        let fit = self.jaw_fit(opening, energy_db);
+        let w = self.config.jaw_seam_weight;
+        if w <= 0.0 || self.seam.is_empty() {
+            return self.best_two(&fit);
+        }
+        // A finer mouth is read at the first pixel of each block.
+        let m: Vec<[f32; 3]> = self
+            .seam
+            .iter()
+            .map(|&(x, y)| mouth.get_pixel(x * factor, y * factor).0.map(f32::from))
+            .collect();
+        let seams: Vec<f32> = self
+            .jaw_seams
+            .iter()
+            .map(|j| seam_mismatch(&m, j))
+            .collect();
+        let mut sorted = seams.clone();
+        sorted.sort_by(f32::total_cmp);
+        let scale = sorted[sorted.len() / 2].max(1e-3);
+        self.best_two(|i| fit(i) + w * (seams[i] / scale).powi(2))
+    }
+
+    /// The cost of jaw `i` for an opening and energy: their squared differences, each on its
+    /// scale.
+    fn jaw_fit(&self, opening: f32, energy_db: f32) -> impl Fn(usize) -> f32 + '_ {
         let e = if energy_db.is_finite() {
             energy_db.clamp(-70.0, 0.0)
         } else {
             -70.0
         };
         let o = if opening.is_finite() { opening } else { 0.0 };
-        let cost = |j: &(Rgb32FImage, f32, f32)| {
+        move |i| {
+            let j = &self.jaws[i];
             let dox = (o - j.1) / self.opening_scale;
             let de = (e - j.2) / self.config.energy_scale_db;
             dox * dox + self.config.jaw_energy_weight * de * de
-        };
+        }
+    }
+
+    /// The two jaws of least `cost`, weighted inversely to it (summing to 1).
+    fn best_two(&self, cost: impl Fn(usize) -> f32) -> [(usize, f32); 2] {
         let (mut best, mut second) = ((0usize, f32::INFINITY), (0usize, f32::INFINITY));
-        for (i, j) in self.jaws.iter().enumerate() {
-            let c = cost(j);
+        for i in 0..self.jaws.len() {
+            let c = cost(i);
             if c < best.1 {
                 second = best;
                 best = (i, c);
@@ -535,7 +606,7 @@ impl Compositor {
         let bi = step.dominant();
         let (mbox, eyes) = self.placement(step);
         let blink = self.blink_at(k);
-        let jaws = self.choose_jaw(opening, energy_db);
+        let jaws = self.choose_jaw_for(mouth, factor, opening, energy_db);
         let jaw = self.config.jaws.then(|| {
             let img = if jaws[1].1 > 0.0 && jaws[1].0 != jaws[0].0 {
                 blend(&self.jaws[jaws[0].0].0, &self.jaws[jaws[1].0].0, jaws[1].1)
@@ -767,6 +838,51 @@ fn changed_rect<'a>(
     (x0, y0, x1 - x0, y1 - y0)
 }
 
+/// Pixel coordinates (column, row).
+type Cells = Vec<(u32, u32)>;
+
+/// The seam's band: the pixels of a mouth image in the band `0.8 ≤ r ≤ 1` just inside the
+/// mouth layer's elliptical border that the jaw patch also covers, and the same points in jaw
+/// patch pixels (both placed on one box at one scale, so a mouth pixel is a jaw pixel).
+fn seam_band(g: &Geometry) -> (Cells, Cells) {
+    let (mw, mh) = g.mouth_size;
+    let (jw, jh) = g.jaw_size;
+    let (rx, ry) = g.mouth_radii;
+    let (cx, cy) = ((mw as f32 - 1.0) * 0.5, (mh as f32 - 1.0) * 0.5);
+    let (mut mouth, mut jaw) = (Vec::new(), Vec::new());
+    for y in 0..mh {
+        for x in 0..mw {
+            let r = ((x as f32 - cx) / rx).hypot((y as f32 - cy) / ry);
+            if !(0.8..=1.0).contains(&r) {
+                continue;
+            }
+            let jx = (x as f32 - cx + (jw as f32 - 1.0) * 0.5).round();
+            let jy = (y as f32 - cy - g.jaw_offset + (jh as f32 - 1.0) * 0.5).round();
+            if jx >= 0.0 && jy >= 0.0 && jx < jw as f32 && jy < jh as f32 {
+                mouth.push((x, y));
+                jaw.push((jx as u32, jy as u32));
+            }
+        }
+    }
+    (mouth, jaw)
+}
+
+/// RMS over the seam's pixels and channels of `mouth − jaw`, each channel's mean difference
+/// removed (Poisson cloning absorbs a constant difference exactly).
+fn seam_mismatch(mouth: &[[f32; 3]], jaw: &[[f32; 3]]) -> f32 {
+    let n = mouth.len().min(jaw.len());
+    if n == 0 {
+        return 0.0;
+    }
+    let mut total = 0f32;
+    for c in 0..3 {
+        let d: Vec<f32> = mouth.iter().zip(jaw).map(|(m, j)| m[c] - j[c]).collect();
+        let mean = d.iter().sum::<f32>() / n as f32;
+        total += d.iter().map(|v| (v - mean) * (v - mean)).sum::<f32>() / n as f32;
+    }
+    (total / 3.0).sqrt()
+}
+
 /// Pastes one layer with Poisson cloning; if the region does not fit in the frame (a
 /// head at the very edge), falls back to a direct copy of the part inside.
 fn paste_layer(
@@ -805,6 +921,60 @@ mod tests {
         let mut assets = FaceAssets::from_bytes(bytes).unwrap();
         assets.base.blinks_kept = false;
         Compositor::new(&assets, CompositorConfig::default()).unwrap()
+    }
+
+    /// A mouth whose border band continues one jaw patch (up to a constant, which Poisson
+    /// cloning absorbs) gets that jaw, for most jaws, at an opening and energy in the middle of
+    /// the jaw set's;
+    /// with the seam's weight 0 the opening and energy decide alone, the same jaw for any mouth.
+    #[test]
+    fn the_jaw_chosen_continues_the_mouth_along_the_seam() {
+        let seamed = bundled();
+        let plain = {
+            let bytes = include_bytes!("../../../assets/default/face.bin");
+            let assets = FaceAssets::from_bytes(bytes).unwrap();
+            Compositor::new(
+                &assets,
+                CompositorConfig {
+                    jaw_seam_weight: 0.0,
+                    ..CompositorConfig::default()
+                },
+            )
+            .unwrap()
+        };
+        let (mouth_cells, jaw_cells) = seam_band(&seamed.geometry);
+        assert!(mouth_cells.len() > 30, "{}", mouth_cells.len());
+        let (mw, mh) = seamed.mouth_size();
+        let n = seamed.jaws.len();
+        assert!(n >= 3);
+        let middle = |f: fn(&(Rgb32FImage, f32, f32)) -> f32| {
+            let mut v: Vec<f32> = seamed.jaws.iter().map(f).collect();
+            v.sort_by(f32::total_cmp);
+            v[v.len() / 2]
+        };
+        let (opening, energy) = (middle(|j| j.1), middle(|j| j.2));
+        let alone = plain.choose_jaw(opening, energy);
+        let mut matched = 0;
+        for target in 0..n {
+            let jaw = &seamed.jaws[target].0;
+            let mut mouth = RgbImage::from_pixel(mw, mh, image::Rgb([120, 60, 60]));
+            for (&(x, y), &(jx, jy)) in mouth_cells.iter().zip(&jaw_cells) {
+                let p = jaw
+                    .get_pixel(jx, jy)
+                    .0
+                    .map(|v| (v + 7.0).clamp(0.0, 255.0) as u8);
+                mouth.put_pixel(x, y, image::Rgb(p));
+            }
+            let by_seam = seamed.choose_jaw_for(&mouth, 1, opening, energy);
+            matched += usize::from(by_seam[0].0 == target);
+            assert_eq!(plain.choose_jaw_for(&mouth, 1, opening, energy), alone);
+        }
+        // Jaws far from the middle opening may lose to its neighbours; most must not (without
+        // the seam at most one of them could be chosen, the same one for every mouth).
+        assert!(
+            matched * 2 >= n,
+            "{matched} of {n} jaws chosen by their seam"
+        );
     }
 
     /// Painting only the changed rectangle gives what painting the whole frame gives, pixel
