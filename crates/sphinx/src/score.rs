@@ -585,14 +585,19 @@ mod tests {
         assert_eq!(half[..], block[..4 * nd]);
     }
 
+    /// Features of `n` samples of a vowel-like buzz whose loudness wanders.
+    fn vowel_features(rec: &crate::Recogniser, n: usize) -> Vec<[f32; FEAT_DIM]> {
+        let s: Vec<f32> = (0..n)
+            .map(|i| 0.3 * (i as f32 * 0.05).sin() * (1.0 + (i as f32 * 0.003).sin()))
+            .collect();
+        rec.features(&s)
+    }
+
     #[test]
     fn every_other_frame_rescores_the_best_densities_of_the_one_before() {
         let rec = crate::Recogniser::bundled().unwrap();
         let m = &rec.model;
-        let s: Vec<f32> = (0..8_000)
-            .map(|i| 0.3 * (i as f32 * 0.05).sin() * (1.0 + (i as f32 * 0.003).sin()))
-            .collect();
-        let feats = rec.features(&s);
+        let feats = vowel_features(rec, 8_000);
         let xs = &feats[20..31]; // a block and a part of one
         let full = codebook_top_n_block(m, xs, Scoring::Full);
         let every_other = codebook_top_n_block(m, xs, Scoring::EveryOther);
@@ -665,10 +670,7 @@ mod tests {
     fn senones_are_the_log_sums_of_their_mixtures() {
         let rec = crate::Recogniser::bundled().unwrap();
         let m = &rec.model;
-        let s: Vec<f32> = (0..16_000)
-            .map(|i| 0.3 * (i as f32 * 0.05).sin() * (1.0 + (i as f32 * 0.003).sin()))
-            .collect();
-        let feats = rec.features(&s);
+        let feats = vowel_features(rec, 16_000);
         let x = &feats[40];
         let top = codebook_top_n(m, x);
         for sen in [0usize, 17, 1000, 5125] {
