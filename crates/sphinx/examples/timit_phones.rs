@@ -67,7 +67,7 @@ fn main() {
             bilabial: std::env::var("BILABIAL").map_or(0.0, |v| v.parse().unwrap()),
         })
     } else {
-        rec0.with_weights(rec0.weights)
+        rec0.with_weights(rec0.weights())
     };
     let prefixes: Vec<&String> = a.iter().skip(4).collect();
     let (mut agree, mut total, mut bil, mut bil_hit, mut n_rec, mut n_ref) = (0, 0, 0, 0, 0, 0);

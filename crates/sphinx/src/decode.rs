@@ -538,8 +538,7 @@ impl<'a> Search<'a> {
 
     /// The path that led to `tok`, its last segment ending at frame `n`, back to the segment
     /// that holds frame `from`.
-    fn trace_since(&self, tok: Token, n: usize, from: usize) -> Path {
-        let fin = tok;
+    fn trace_since(&self, fin: Token, n: usize, from: usize) -> Path {
         let mut segments = Vec::new();
         let mut r = fin.rec;
         let mut end = n;

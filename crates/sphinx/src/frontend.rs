@@ -267,17 +267,19 @@ pub fn normalise(cep: &mut [[f32; N_CEP]]) {
 pub fn dynamic_features(cep: &[[f32; N_CEP]]) -> Vec<[f32; FEAT_DIM]> {
     let n = cep.len() as isize;
     let at = |t: isize| &cep[t.clamp(0, n - 1) as usize];
-    (0..n)
-        .map(|t| {
-            let mut f = [0f32; FEAT_DIM];
-            for d in 0..N_CEP {
-                f[d] = at(t)[d];
-                f[N_CEP + d] = at(t + 2)[d] - at(t - 2)[d];
-                f[2 * N_CEP + d] = (at(t + 3)[d] - at(t - 1)[d]) - (at(t + 1)[d] - at(t - 3)[d]);
-            }
-            f
-        })
-        .collect()
+    (0..n).map(|t| dynamic_frame(at, t)).collect()
+}
+
+/// The features of frame `t` from the cepstra `at(k)` of frames `t − 3 ..= t + 3` (the
+/// caller repeats the edges): the cepstra, deltas over ±2, second differences over ±3.
+pub fn dynamic_frame<'a>(at: impl Fn(isize) -> &'a [f32; N_CEP], t: isize) -> [f32; FEAT_DIM] {
+    let mut f = [0f32; FEAT_DIM];
+    for d in 0..N_CEP {
+        f[d] = at(t)[d];
+        f[N_CEP + d] = at(t + 2)[d] - at(t - 2)[d];
+        f[2 * N_CEP + d] = (at(t + 3)[d] - at(t - 1)[d]) - (at(t + 1)[d] - at(t - 3)[d]);
+    }
+    f
 }
 
 #[cfg(test)]

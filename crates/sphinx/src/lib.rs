@@ -76,8 +76,9 @@ pub struct Recogniser {
     pub model: AcousticModel,
     lm: PhoneBigram,
     front: FrontEnd,
-    pub weights: LoopWeights,
-    /// The phone loop under `weights`, made once: a live search borrows it.
+    weights: LoopWeights,
+    /// The phone loop under `weights`, made once: a live search borrows it (so the weights
+    /// change only through [`Recogniser::with_weights`]).
     loop_graph: decode::UnitGraph,
 }
 
@@ -101,6 +102,11 @@ impl Recogniser {
         });
         REC.get()
             .ok_or_else(|| SphinxError::Inconsistent("the bundled model could not be kept".into()))
+    }
+
+    /// The phone loop's weights.
+    pub fn weights(&self) -> LoopWeights {
+        self.weights
     }
 
     /// A recogniser with other loop weights.

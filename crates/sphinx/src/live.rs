@@ -202,13 +202,8 @@ impl<'a> LivePhones<'a> {
     fn step_next(&mut self) -> Result<()> {
         let t = self.search.frames() as isize;
         let last = self.n_cep as isize - 1;
-        let at = |k: isize| &self.cep[k.clamp(0, last) as usize - self.cep_base];
-        let mut f = [0f32; FEAT_DIM];
-        for d in 0..N_CEP {
-            f[d] = at(t)[d];
-            f[N_CEP + d] = at(t + 2)[d] - at(t - 2)[d];
-            f[2 * N_CEP + d] = (at(t + 3)[d] - at(t - 1)[d]) - (at(t + 1)[d] - at(t - 3)[d]);
-        }
+        let (cep, base) = (&self.cep, self.cep_base);
+        let f = frontend::dynamic_frame(|k| &cep[k.clamp(0, last) as usize - base], t);
         self.recent.push_back(f);
         if self.recent.len() > ADAPT_FRAMES {
             self.recent.pop_front();

@@ -346,9 +346,11 @@ pub fn codebook_top_n_block(
                 for (k, i) in (0..chunk.len()).step_by(step).enumerate() {
                     tops[at(i)] = top_n(&ll[k * nd..(k + 1) * nd]);
                 }
-                for i in (1..chunk.len()).step_by(2).filter(|_| step == 2) {
-                    let list = tops[at(i - 1)].map(|t| t.0);
-                    tops[at(i)] = listed_top_n(cb, c, f, &chunk[i][dim0..dim0 + len], &list);
+                if scoring == Scoring::EveryOther {
+                    for i in (1..chunk.len()).step_by(2) {
+                        let list = tops[at(i - 1)].map(|t| t.0);
+                        tops[at(i)] = listed_top_n(cb, c, f, &chunk[i][dim0..dim0 + len], &list);
+                    }
                 }
             }
             if f == 0 {
