@@ -815,31 +815,35 @@ impl LipSync {
                 // voice; where it or the voice is another's, the speaker-independent aligner:
                 // a voice can pass the gate and still say words the training voice's aligner
                 // never learnt. Recognition only when neither fits.
-                let mut judged = Err(String::new());
+                // The training voice's aligner's refusal, when it ran and refused.
+                let mut own_refusal = None;
+                let mut judged = None;
                 if training_voice() {
                     let a = self.align_text_avam(samples16k, adaptation.warp, text, n)?;
                     let floor = transcript::DIALOG_FIT_FLOOR;
                     let piece = a.worst_piece.map(|p| (p.start, p.end, p.fit));
-                    judged = judge_fit(a.fit, floor, piece, floor).map(|()| (a.states, a.unknown));
+                    match judge_fit(a.fit, floor, piece, floor) {
+                        Ok(()) => judged = Some(Ok((a.states, a.unknown))),
+                        Err(how) => own_refusal = Some(how),
+                    }
                 }
-                if let Err(first) = &judged {
-                    let a = recognise::align_text(samples16k, text, self.lexicon()?)?;
-                    let floor = self.dialog_fit_floor;
-                    let piece_floor = floor - recognise::PIECE_FIT_MARGIN;
-                    let second = match judge_fit(a.fit, floor, a.worst_piece, piece_floor) {
-                        Ok(()) if !a.spans.is_empty() => {
-                            Ok((transcript::frame_states(&a.spans, n)?, a.unknown))
+                let judged = match judged {
+                    Some(accepted) => accepted,
+                    None => {
+                        let a = recognise::align_text(samples16k, text, self.lexicon()?)?;
+                        let floor = self.dialog_fit_floor;
+                        let piece_floor = floor - recognise::PIECE_FIT_MARGIN;
+                        match judge_fit(a.fit, floor, a.worst_piece, piece_floor) {
+                            Ok(()) if !a.spans.is_empty() => {
+                                Ok((transcript::frame_states(&a.spans, n)?, a.unknown))
+                            }
+                            // Where both refuse, the reason is the voice's own aligner's.
+                            Ok(()) => Err(own_refusal
+                                .unwrap_or_else(|| "no alignment of its words exists".into())),
+                            Err(how) => Err(own_refusal.unwrap_or(how)),
                         }
-                        Ok(()) => Err("no alignment of its words exists".into()),
-                        Err(how) => Err(how),
-                    };
-                    // Where both refuse, the reason is the voice's own aligner's, if it ran.
-                    judged = match second {
-                        Err(how) if first.is_empty() => Err(how),
-                        Err(_) => Err(first.clone()),
-                        ok => ok,
-                    };
-                }
+                    }
+                };
                 match judged {
                     Ok((states, unknown)) => (Some(states), unknown),
                     Err(how) => {
