@@ -9,8 +9,8 @@
 use mouthsync_face::model::ModelFile;
 use mouthsync_lab::corpus::Corpus;
 use mouthsync_lab::study::make::tracked_params;
-use mouthsync_lab::study::observer::{auc, features};
-use mouthsync_lab::study::{clip_path, Manifest};
+use mouthsync_lab::study::observer::{auc, features, sources};
+use mouthsync_lab::study::Manifest;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -62,24 +62,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let model = ModelFile::load(&model_path)?;
     let corpus = Corpus::open(Path::new(corpus))?;
-    let mut sources: Vec<(String, String, PathBuf)> = manifest
-        .clips
-        .iter()
-        .map(|c| {
-            (
-                c.utterance.clone(),
-                c.condition.clone(),
-                clip_path(study, &c.name),
-            )
-        })
-        .collect();
-    let mut ids: Vec<String> = manifest.clips.iter().map(|c| c.utterance.clone()).collect();
-    ids.sort_unstable();
-    ids.dedup();
-    for id in ids {
-        let video = corpus.files(&id).video;
-        sources.push((id, "video".into(), video));
-    }
+    let sources = sources(&manifest, study, Some(&corpus));
     let dim = 3 * PER_CHANNEL;
     let feats: Vec<Vec<f64>> = sources
         .par_iter()

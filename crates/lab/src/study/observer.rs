@@ -194,34 +194,15 @@ pub fn observe(
             model.face.eigenlips.n_components
         )));
     }
-    // (utterance, source, video file): the study's clips, then the recordings if asked for.
-    let mut sources: Vec<(String, String, PathBuf)> = manifest
-        .clips
-        .iter()
-        .map(|c| {
-            (
-                c.utterance.clone(),
-                c.condition.clone(),
-                clip_path(study_dir, &c.name),
-            )
-        })
-        .collect();
-    if opts.references.contains(&Reference::Video) {
+    let corpus = if opts.references.contains(&Reference::Video) {
         let dir = opts.corpus.as_ref().ok_or_else(|| {
             StudyError::Invalid("observe: the video reference needs --corpus".into())
         })?;
-        let corpus = Corpus::open(dir).map_err(crate::Error::from)?;
-        let mut ids: Vec<&str> = manifest
-            .clips
-            .iter()
-            .map(|c| c.utterance.as_str())
-            .collect();
-        ids.sort_unstable();
-        ids.dedup();
-        for id in ids {
-            sources.push((id.to_string(), VIDEO.into(), corpus.files(id).video));
-        }
-    }
+        Some(Corpus::open(dir).map_err(crate::Error::from)?)
+    } else {
+        None
+    };
+    let sources = sources(manifest, study_dir, corpus.as_ref());
     let k = opts.per_channel;
     let all: Vec<Vec<f64>> = sources
         .par_iter()
@@ -325,6 +306,39 @@ pub fn observe(
         features: opts.features,
         model: model_path.display().to_string(),
     })
+}
+
+/// What the observer tracks, as `(utterance, source, video file)`: the study's clips (their
+/// condition the source), then, with a corpus, each utterance's recording (source `video`).
+pub fn sources(
+    manifest: &Manifest,
+    study_dir: &Path,
+    corpus: Option<&Corpus>,
+) -> Vec<(String, String, PathBuf)> {
+    let mut sources: Vec<(String, String, PathBuf)> = manifest
+        .clips
+        .iter()
+        .map(|c| {
+            (
+                c.utterance.clone(),
+                c.condition.clone(),
+                clip_path(study_dir, &c.name),
+            )
+        })
+        .collect();
+    if let Some(corpus) = corpus {
+        let mut ids: Vec<&str> = manifest
+            .clips
+            .iter()
+            .map(|c| c.utterance.as_str())
+            .collect();
+        ids.sort_unstable();
+        ids.dedup();
+        for id in ids {
+            sources.push((id.to_string(), VIDEO.into(), corpus.files(id).video));
+        }
+    }
+    sources
 }
 
 /// Per-clip statistics of a trajectory of `dim` parameters per frame (`None` below three
