@@ -320,7 +320,7 @@ fn parse_fine_detail(s: &str) -> std::result::Result<f32, String> {
     }
 }
 
-fn parse_liveliness(s: &str) -> std::result::Result<f64, String> {
+pub(super) fn parse_liveliness(s: &str) -> std::result::Result<f64, String> {
     match s.parse::<f64>() {
         Ok(w) if w.is_finite() && (0.0..=2.0).contains(&w) => Ok(w),
         _ => Err(format!("'{s}' is not a strength from 0 to 2")),

@@ -30,6 +30,10 @@ pub enum StudyCommand {
         /// Seed of the clip names.
         #[arg(long, default_value_t = 17)]
         seed: u64,
+        /// Strength of the liveliness post-filter on the models' estimates, as `animate
+        /// --liveliness` (0: off; the Ori clips are the real parameters, never filtered).
+        #[arg(long, default_value_t = 0.0, value_parser = super::animate::parse_liveliness)]
+        liveliness: f64,
         /// Directory the clips and the manifest are written to.
         #[arg(short, long, value_name = "STUDY_DIR")]
         output: PathBuf,
@@ -121,6 +125,7 @@ pub fn run(cmd: StudyCommand, warp: mouthsync::speaker::WarpChoice) -> Result<()
             models,
             face,
             seed,
+            liveliness,
             output,
         } => {
             let mut corpus = Corpus::open(&corpus)?;
@@ -133,6 +138,7 @@ pub fn run(cmd: StudyCommand, warp: mouthsync::speaker::WarpChoice) -> Result<()
                 face,
                 seed,
                 warp,
+                liveliness: (liveliness > 0.0).then_some(liveliness),
             };
             let m = study::make::make_study(&corpus, &opts, &output, &|m| note!("rendering {m}"))?;
             note!(

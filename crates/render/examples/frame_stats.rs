@@ -128,6 +128,10 @@ fn main() -> Result<(), String> {
         .map(|(a, b)| Ok((stats_of(Path::new(a))?, stats_of(Path::new(b))?)))
         .collect::<Result<_, String>>()?;
     let rs: Vec<f64> = both.iter().map(|(x, r)| pearson(&x.1, &r.1)).collect();
+    // Per pair on stderr, for paired comparisons of two renderings.
+    for ((a, _), r) in lines.iter().zip(&rs) {
+        eprintln!("r\t{a}\t{r:.4}");
+    }
     let measured: Vec<(ClipStats, ClipStats)> = both.into_iter().map(|(x, r)| (x.0, r.0)).collect();
     let n = measured.len() as f64;
     println!(

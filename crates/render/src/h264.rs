@@ -29,6 +29,13 @@ pub struct H264Settings {
     /// Frames between IDR pictures (default 50 = 2 s at 25 fps, for seeking); 0 = only
     /// the first frame.
     pub intra_period: u32,
+    /// OpenH264's background detection (default off). It codes the blocks it finds still as
+    /// skipped, copying the previous picture there: the camera's frame-to-frame grain in the
+    /// still parts of the picture (the backdrop, the face around the mouth) is then lost, and a
+    /// rendered clip is told from the recording by how still those parts are (the backdrop's
+    /// temporal grain was 0.45 of the recording's with it on, 1.08 off; docs/results.md). Off,
+    /// the grain is kept, at about twice the bytes.
+    pub background_detection: bool,
 }
 
 impl Default for H264Settings {
@@ -38,6 +45,7 @@ impl Default for H264Settings {
             qp_min: 12,
             qp_max: 34,
             intra_period: 50,
+            background_detection: false,
         }
     }
 }
@@ -135,6 +143,7 @@ impl H264Encoder {
             // key frames come every `intra_period`: the detector would never fire, and its
             // per-frame analysis is paid for nothing (the streams are byte for byte the same).
             .scene_change_detect(false)
+            .background_detection(settings.background_detection)
             .qp(QpRange::new(settings.qp_min, settings.qp_max))
             .intra_frame_period(IntraFramePeriod::from_num_frames(settings.intra_period))
             .num_threads(1)
@@ -251,4 +260,81 @@ pub fn decode_access_units(units: &[Vec<u8>]) -> Result<Vec<I420>, RenderError> 
             .map_err(|e| codec("flush", e))?,
     );
     Ok(frames)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Mean absolute frame-to-frame change of luma, over frames 1.. and every pixel.
+    fn temporal_change(frames: &[I420]) -> f64 {
+        let mut sum = 0.0;
+        let mut n = 0usize;
+        for w in frames.windows(2) {
+            for (a, b) in w[0].y.iter().zip(&w[1].y) {
+                sum += (f64::from(*a) - f64::from(*b)).abs();
+                n += 1;
+            }
+        }
+        sum / n.max(1) as f64
+    }
+
+    /// A still grey picture with a camera's grain: every pixel of every frame off by a small
+    /// seeded random amount.
+    fn grainy_frames(n: usize, w: u32, h: u32) -> Vec<RgbImage> {
+        let mut state = 0x1234_5678_9abc_def0u64;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 33) % 5) as i16 - 2
+        };
+        (0..n)
+            .map(|_| {
+                RgbImage::from_fn(w, h, |_, _| {
+                    let v = (120 + next()) as u8;
+                    image::Rgb([v, v, v])
+                })
+            })
+            .collect()
+    }
+
+    fn round_trip(frames: &[RgbImage], settings: &H264Settings) -> Vec<I420> {
+        let (w, h) = frames[0].dimensions();
+        let mut enc = H264Encoder::new(w, h, 25.0, settings).unwrap();
+        let units: Vec<Vec<u8>> = frames.iter().map(|f| enc.encode(f).unwrap().data).collect();
+        decode_access_units(&units).unwrap()
+    }
+
+    /// The default keeps most of a still picture's frame-to-frame grain; OpenH264's background
+    /// detection, off by default, codes the still blocks as skipped and loses it.
+    #[test]
+    fn a_still_pictures_grain_survives_the_default_encoding() {
+        let frames = grainy_frames(12, 96, 64);
+        let mut source = I420::new(96, 64);
+        let input: Vec<I420> = frames
+            .iter()
+            .map(|f| {
+                source.fill_from_rgb(f);
+                source.clone()
+            })
+            .collect();
+        let real = temporal_change(&input);
+        let kept = temporal_change(&round_trip(&frames, &H264Settings::default()));
+        let detected = temporal_change(&round_trip(
+            &frames,
+            &H264Settings {
+                background_detection: true,
+                ..H264Settings::default()
+            },
+        ));
+        eprintln!("grain: source {real:.3}, default {kept:.3}, background detection {detected:.3}");
+        // Uniform ±2 grain at every pixel is finer than the camera's: quantisation takes part
+        // of it, skipping takes all of it.
+        assert!(kept > 0.4 * real, "default kept {kept:.3} of {real:.3}");
+        assert!(
+            kept > 4.0 * detected,
+            "default {kept:.3}, detection {detected:.3}"
+        );
+    }
 }

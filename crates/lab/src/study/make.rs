@@ -30,6 +30,9 @@ pub struct MakeOptions {
     /// Seed of the clip names.
     pub seed: u64,
     pub warp: WarpChoice,
+    /// Strength of the liveliness post-filter on the models' estimates, each with its own
+    /// model's statistics (`animate --liveliness`; `None` off). Ori is never filtered.
+    pub liveliness: Option<f64>,
 }
 
 /// Makes a study of every utterance of `corpus` (its ids, e.g. narrowed by an ids file) in
@@ -118,7 +121,11 @@ pub fn make_study(
                     .ok_or_else(|| StudyError::Invalid(format!("no model for {condition}")))?
                     .1;
                 let (feats, _) = m.analysis.features(&a16.samples, opts.warp)?;
-                m.analysis.estimate(&feats)?.into_vec()
+                let mut v = m.analysis.estimate(&feats)?.into_vec();
+                if let (Some(strength), Some(gv)) = (opts.liveliness, &m.face.trajectory) {
+                    gv.apply(&mut v, strength)?;
+                }
+                v
             };
             let name = fresh_name(&mut rng, &clips);
             let path = clip_path(out, &name);

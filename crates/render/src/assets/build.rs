@@ -56,6 +56,7 @@ impl Default for BuildOptions {
                 qp_min: 10,
                 qp_max: 20,
                 intra_period: 0,
+                ..H264Settings::default()
             },
             snippets: 8,
             texture: TextureRules::default(),
