@@ -6,13 +6,12 @@
 //! cargo run --release -p mouthsync-lab --example observer_features -- STUDY_DIR CORPUS [MODEL] > f.csv
 //! ```
 
-use mouthsync_face::model::ModelFile;
-use mouthsync_lab::corpus::Corpus;
+mod common;
+
+use common::{open_study, OpenStudy};
 use mouthsync_lab::study::make::tracked_params;
 use mouthsync_lab::study::observer::{auc, features, sources};
-use mouthsync_lab::study::Manifest;
 use rayon::prelude::*;
-use std::path::{Path, PathBuf};
 
 /// Coefficients per colour channel, as `study observe` uses by default.
 const PER_CHANNEL: usize = 4;
@@ -42,26 +41,13 @@ fn names(dim: usize) -> Vec<String> {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let (study, corpus, model) = match args.as_slice() {
-        [s, c] => (s, c, None),
-        [s, c, m] => (s, c, Some(PathBuf::from(m))),
-        _ => return Err("usage: observer_features STUDY_DIR CORPUS [MODEL]".into()),
-    };
-    let study = Path::new(study);
-    let manifest = Manifest::load(study)?;
-    // The observer's eigenlips: the study's first model unless another path is given (a study
-    // moved from where it was made).
-    let model_path = match model {
-        Some(m) => m,
-        None => manifest
-            .models
-            .first()
-            .map(|(_, p)| PathBuf::from(p))
-            .ok_or("the study names no model")?,
-    };
-    let model = ModelFile::load(&model_path)?;
-    let corpus = Corpus::open(Path::new(corpus))?;
+    let OpenStudy {
+        dir,
+        manifest,
+        model,
+        corpus,
+    } = open_study("observer_features")?;
+    let study = dir.as_path();
     let sources = sources(&manifest, study, Some(&corpus));
     let dim = 3 * PER_CHANNEL;
     let feats: Vec<Vec<f64>> = sources

@@ -29,13 +29,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         return Err(format!("{} already holds a study", out.display()).into());
     }
     std::fs::create_dir_all(out.join(CLIPS))?;
-    let mut ids: Vec<&str> = manifest
-        .clips
-        .iter()
-        .map(|c| c.utterance.as_str())
-        .collect();
-    ids.sort_unstable();
-    ids.dedup();
+    let ids = manifest.utterances();
     let mut clips = Vec::new();
     for (i, id) in ids.iter().enumerate() {
         let video = mouthsync_video::decode_mp4(&corpus.files(id).video)?;

@@ -43,7 +43,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let track = mouthsync_video::MouthTracker::default().track(&video.frames)?;
     let mouth = &track.crops[36];
     let k = 0;
-    let base = comp.base_frame(k);
+    let base = comp.base_frame(k)?;
     let mbox = comp.mouth_box(k);
     let g = assets.geometry;
     let mask = ellipse_mask_for(g.mouth_radii, assets.base.scale);
@@ -81,7 +81,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             ((e[0].1 + e[1].1) / 2.0) as u32,
         );
         let eyes = side_by_side(&[
-            zoom(&comp.base_frame(b), ex - 50, ey - 20, 100, 40, 2),
+            zoom(&comp.base_frame(b)?, ex - 50, ey - 20, 100, 40, 2),
             zoom(&f, ex - 50, ey - 20, 100, 40, 2),
         ]);
         eyes.save(out.join("blink_base_vs_composite.png"))?;

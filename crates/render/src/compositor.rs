@@ -13,6 +13,7 @@ use crate::assets::{
     clone_patch, ellipse_mask, eye_mask, eye_placement, grid_origin, jaw_placement, FaceAssets,
     Geometry,
 };
+use crate::basestream::{BaseFrames, Frame};
 use crate::detail::DetailBank;
 use crate::error::RenderError;
 use crate::opening::mouth_opening;
@@ -80,7 +81,7 @@ pub struct Compositor {
     geometry: Geometry,
     config: CompositorConfig,
     fps: f64,
-    base: Vec<I420>,
+    base: BaseFrames,
     placements: Vec<(MouthBox, [(f32, f32); 2])>,
     scale: f32,
     mouth: PoissonCloner,
@@ -199,7 +200,11 @@ impl Compositor {
         }
         let g = assets.geometry;
         let s = assets.base.scale;
-        let base = assets.decode_base_frames()?;
+        let base = BaseFrames::new(
+            &assets.base.access_units,
+            (assets.base.width as usize, assets.base.height as usize),
+            || assets.decode_base_frames(),
+        )?;
         let mouth = PoissonCloner::new(ellipse_mask(g.mouth_radii, s))?;
         let jaw = PoissonCloner::new(ellipse_mask(g.jaw_radii, s))?;
         let eyes = PoissonCloner::new(eye_mask(&g, assets.base.eye_half_distance, s))?;
@@ -265,9 +270,8 @@ impl Compositor {
     /// Output frame size.
     #[must_use]
     pub fn dimensions(&self) -> (u32, u32) {
-        self.base
-            .first()
-            .map_or((0, 0), |b| (b.width as u32, b.height as u32))
+        let (w, h) = self.base.size();
+        (w as u32, h as u32)
     }
 
     /// Frame rate of the output (the base clip's unless [`CompositorConfig::output_fps`]).
@@ -364,11 +368,14 @@ impl Compositor {
     }
 
     /// The base picture of a step (a fade mixes its two frames).
-    fn base_picture(&self, step: Step) -> Cow<'_, I420> {
-        match step {
-            Step::Frame(f) => Cow::Borrowed(&self.base[f]),
+    fn base_picture(&self, step: Step) -> Result<Cow<'_, I420>, RenderError> {
+        Ok(match step {
+            Step::Frame(f) => match self.base.get(f)? {
+                Frame::Borrowed(b) => Cow::Borrowed(b),
+                Frame::Shared(b) => Cow::Owned((*b).clone()),
+            },
             Step::Blend { from, to, weight } => {
-                let (a, b) = (&self.base[from], &self.base[to]);
+                let (a, b) = (self.base.get(from)?, self.base.get(to)?);
                 let mix = |p: &[u8], q: &[u8]| -> Vec<u8> {
                     p.iter()
                         .zip(q)
@@ -385,14 +392,17 @@ impl Compositor {
                     v: mix(&a.v, &b.v),
                 })
             }
-        }
+        })
     }
 
     /// The unmodified base frame of output frame `k`.
-    #[must_use]
-    pub fn base_frame(&self, k: usize) -> RgbImage {
-        let b = self.base_picture(self.base_step(k));
-        yuv_to_rgb(&b.planes()).unwrap_or_else(|| RgbImage::new(b.width as u32, b.height as u32))
+    ///
+    /// # Errors
+    /// Codec errors decoding a video texture's frame.
+    pub fn base_frame(&self, k: usize) -> Result<RgbImage, RenderError> {
+        let b = self.base_picture(self.base_step(k))?;
+        Ok(yuv_to_rgb(&b.planes())
+            .unwrap_or_else(|| RgbImage::new(b.width as u32, b.height as u32)))
     }
 
     /// Blink patch index at output frame `k`, if a blink is in progress.
@@ -568,7 +578,7 @@ impl Compositor {
         detail: Option<FineDetail<'_>>,
     ) -> Result<(Composite<'_>, FrameInfo), RenderError> {
         let (layers, info, step) = self.layers(k, mouth, opening, energy_db, detail)?;
-        let base = self.base_picture(step);
+        let base = self.base_picture(step)?;
         let (x0, y0, w, h) = changed_rect(
             self.regions(&layers).iter().flatten(),
             base.width,
@@ -1014,7 +1024,7 @@ mod tests {
             let (c, info) = comp.composite(k, &mouth, opening, -20.0, detail).unwrap();
             let (layers, same, _) = comp.layers(k, &mouth, opening, -20.0, detail).unwrap();
             assert_eq!(info, same);
-            let mut whole = comp.base_frame(k);
+            let mut whole = comp.base_frame(k).unwrap();
             comp.paint(&mut whole, (0, 0), &layers).unwrap();
             assert_eq!(c.to_rgb(), whole, "frame {k}");
             assert!(c.patch.width() < whole.width() && c.patch.height() < whole.height());

@@ -32,6 +32,7 @@
 
 pub mod aac;
 pub mod assets;
+mod basestream;
 pub mod beside;
 pub mod compositor;
 mod container;

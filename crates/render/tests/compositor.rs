@@ -159,7 +159,7 @@ fn pasting_a_frames_own_mouth_back_changes_little() {
     .unwrap();
     let (mut worst_frame, mut worst_mouth, mut worst_full) = (99f64, 99f64, 99f64);
     for k in (0..c.base_len()).step_by(5) {
-        let base = &c.base_frame(k);
+        let base = &c.base_frame(k).unwrap();
         let own = crop(base, &c.mouth_box(k), 64, 40);
         let out = c.frame(k, &own, mouth_opening(&own), -30.0).unwrap();
         worst_frame = worst_frame.min(psnr(&out, base, None));
@@ -195,11 +195,12 @@ fn a_different_mouth_changes_the_mouth_region_seamlessly() {
     // are speech).
     let k = (0..50)
         .min_by(|&a, &b| {
-            let own = |k: usize| mouth_opening(&crop(&c.base_frame(k), &c.mouth_box(k), 64, 40));
+            let own =
+                |k: usize| mouth_opening(&crop(&c.base_frame(k).unwrap(), &c.mouth_box(k), 64, 40));
             own(a).total_cmp(&own(b))
         })
         .unwrap();
-    let base = &c.base_frame(k);
+    let base = &c.base_frame(k).unwrap();
     let with_open = c.frame(k, open, mouth_opening(open), -15.0).unwrap();
     let with_closed = c.frame(k, closed, mouth_opening(closed), -60.0).unwrap();
     let region = Some(mouth_region(&c, k));
@@ -332,7 +333,7 @@ fn blinks_are_inserted_every_two_to_four_seconds() {
         (4.0 * half) as u32,
         (12.0 * s) as u32,
     );
-    let mouth = crop(&c.base_frame(0), &c.mouth_box(0), 64, 40);
+    let mouth = crop(&c.base_frame(0).unwrap(), &c.mouth_box(0), 64, 40);
     for k in [starts[0] - 5, starts[0] + 3] {
         let out = c.frame(k, &mouth, 1.0, -40.0).unwrap();
         let e = c.eyes(k);
@@ -342,7 +343,7 @@ fn blinks_are_inserted_every_two_to_four_seconds() {
             eye_box.2,
             eye_box.3,
         ));
-        let p = psnr(&out, &c.base_frame(k), region);
+        let p = psnr(&out, &c.base_frame(k).unwrap(), region);
         if c.blink_at(k).is_some() {
             assert!(p < 28.0, "eyes closing at {k}: {p}");
         } else {
@@ -512,7 +513,7 @@ fn the_base_face_is_a_video_texture_without_a_visible_loop() {
         })
         .unwrap();
     let frames = a.decode_base_frames().unwrap();
-    let shown = c.base_frame(k);
+    let shown = c.base_frame(k).unwrap();
     let rgb = |f: &mouthsync_render::yuv::I420| f.rect_to_rgb(0, 0, f.width, f.height).unwrap();
     let (pa, pb) = (rgb(&frames[from]), rgb(&frames[to]));
     let mut err = 0f64;

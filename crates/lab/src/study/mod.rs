@@ -159,6 +159,19 @@ impl Manifest {
     pub fn clip(&self, name: &str) -> Option<&Clip> {
         self.clips.iter().find(|c| c.name == name)
     }
+
+    /// The utterances the clips are of, each once, sorted.
+    pub fn utterances(&self) -> Vec<&str> {
+        let mut ids: Vec<&str> = self.clips.iter().map(|c| c.utterance.as_str()).collect();
+        ids.sort_unstable();
+        ids.dedup();
+        ids
+    }
+
+    /// The first model's file (the one Ori was rendered with and the observer's eigenlips).
+    pub fn first_model(&self) -> Option<PathBuf> {
+        self.models.first().map(|(_, p)| PathBuf::from(p))
+    }
 }
 
 /// `DIR/clips/NAME.mp4`.

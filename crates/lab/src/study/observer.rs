@@ -175,9 +175,7 @@ pub fn observe(
     let model_path = match &opts.model {
         Some(p) => p.clone(),
         None => manifest
-            .models
-            .first()
-            .map(|(_, p)| PathBuf::from(p))
+            .first_model()
             .ok_or_else(|| StudyError::Invalid("the study names no model: give --model".into()))?,
     };
     let model = ModelFile::load(&model_path).map_err(|e| {
@@ -327,14 +325,7 @@ pub fn sources(
         })
         .collect();
     if let Some(corpus) = corpus {
-        let mut ids: Vec<&str> = manifest
-            .clips
-            .iter()
-            .map(|c| c.utterance.as_str())
-            .collect();
-        ids.sort_unstable();
-        ids.dedup();
-        for id in ids {
+        for id in manifest.utterances() {
             sources.push((id.to_string(), VIDEO.into(), corpus.files(id).video));
         }
     }

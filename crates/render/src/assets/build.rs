@@ -28,6 +28,10 @@ pub struct FaceClip {
     pub audio: PathBuf,
 }
 
+/// Frames between the IDR pictures of a video texture's stored stream (at most): a jump of the
+/// walk decodes from the one before its target, at most this many frames.
+pub const TEXTURE_IDR_PERIOD: u32 = 25;
+
 /// Tunables of [`build_assets`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct BuildOptions {
@@ -662,7 +666,18 @@ fn make_texture(
     let ids: Vec<String> = keep.iter().map(|&k| ids[k].clone()).collect();
     let n = frames.len();
     let (w, h) = first.size;
-    let mut enc = H264Encoder::new(w, h, first.fps, &opts.base_h264)?;
+    // A texture is decoded as its walk reaches each frame, from the IDR picture before it.
+    let settings = if n > crate::basestream::DECODE_WHOLE_UP_TO
+        && !(1..=TEXTURE_IDR_PERIOD).contains(&opts.base_h264.intra_period)
+    {
+        H264Settings {
+            intra_period: TEXTURE_IDR_PERIOD,
+            ..opts.base_h264
+        }
+    } else {
+        opts.base_h264
+    };
+    let mut enc = H264Encoder::new(w, h, first.fps, &settings)?;
     let mut units = Vec::with_capacity(n);
     for f in &frames {
         let e = enc.encode(f)?;

@@ -1,0 +1,37 @@
+//! Shared by the lab's examples: a study opened from the command line.
+
+use mouthsync_face::model::ModelFile;
+use mouthsync_lab::corpus::Corpus;
+use mouthsync_lab::study::Manifest;
+use std::path::{Path, PathBuf};
+
+/// A study directory, its manifest, the observer's model and the corpus.
+pub struct OpenStudy {
+    pub dir: PathBuf,
+    pub manifest: Manifest,
+    pub model: ModelFile,
+    pub corpus: Corpus,
+}
+
+/// `STUDY_DIR CORPUS [MODEL]` from the command line. The observer's eigenlips are the study's
+/// first model unless another path is given (a study moved from where it was made).
+pub fn open_study(usage: &str) -> Result<OpenStudy, Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let (dir, corpus, model) = match args.as_slice() {
+        [s, c] => (s, c, None),
+        [s, c, m] => (s, c, Some(PathBuf::from(m))),
+        _ => return Err(format!("usage: {usage} STUDY_DIR CORPUS [MODEL]").into()),
+    };
+    let dir = PathBuf::from(dir);
+    let manifest = Manifest::load(&dir)?;
+    let model_path = match model {
+        Some(m) => m,
+        None => manifest.first_model().ok_or("the study names no model")?,
+    };
+    Ok(OpenStudy {
+        model: ModelFile::load(&model_path)?,
+        corpus: Corpus::open(Path::new(corpus))?,
+        manifest,
+        dir,
+    })
+}
