@@ -8,10 +8,8 @@
 
 mod common;
 
-use common::{open_study, OpenStudy};
-use mouthsync_lab::study::make::tracked_params;
-use mouthsync_lab::study::observer::{auc, features, sources};
-use rayon::prelude::*;
+use common::open_study;
+use mouthsync_lab::study::observer::{auc, features};
 
 /// Coefficients per colour channel, as `study observe` uses by default.
 const PER_CHANNEL: usize = 4;
@@ -41,21 +39,14 @@ fn names(dim: usize) -> Vec<String> {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let OpenStudy {
-        dir,
-        manifest,
-        model,
-        corpus,
-    } = open_study("observer_features")?;
-    let study = dir.as_path();
-    let sources = sources(&manifest, study, Some(&corpus));
+    let study = open_study("observer_features")?;
     let dim = 3 * PER_CHANNEL;
+    let (sources, tracks) = study.tracks(PER_CHANNEL)?;
     let feats: Vec<Vec<f64>> = sources
-        .par_iter()
-        .map(|(_, _, path)| -> Result<Vec<f64>, String> {
-            let p = tracked_params(&model, path, PER_CHANNEL).map_err(|e| e.to_string())?;
-            let p: Vec<f64> = p.iter().map(|&x| f64::from(x)).collect();
-            features(&p, dim).ok_or_else(|| format!("{}: too few frames", path.display()))
+        .iter()
+        .zip(&tracks)
+        .map(|((_, _, path), p)| {
+            features(p, dim).ok_or_else(|| format!("{}: too few frames", path.display()))
         })
         .collect::<Result<_, _>>()?;
     let names = names(dim);
@@ -72,7 +63,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .map(|(_, f)| f[i])
             .collect()
     };
-    for condition in &manifest.conditions {
+    for condition in &study.manifest.conditions {
         // Strongest separators first: |AUC − 0.5| of the recording against the condition.
         let mut rows: Vec<(String, f64, f64, f64, f64)> = (0..names.len())
             .map(|i| {

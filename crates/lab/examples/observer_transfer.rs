@@ -13,10 +13,7 @@
 
 mod common;
 
-use common::{open_study, OpenStudy};
-use mouthsync_lab::study::make::tracked_params;
-use mouthsync_lab::study::observer::sources;
-use rayon::prelude::*;
+use common::open_study;
 use std::collections::BTreeMap;
 
 /// Coefficients per colour channel, as `study observe` uses by default.
@@ -64,21 +61,7 @@ fn compare(real: &[f64], clip: &[f64]) -> Vec<[f64; 5]> {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let OpenStudy {
-        dir,
-        manifest,
-        model,
-        corpus,
-    } = open_study("observer_transfer")?;
-    let study = dir.as_path();
-    let sources = sources(&manifest, study, Some(&corpus));
-    let tracks: Vec<Vec<f64>> = sources
-        .par_iter()
-        .map(|(_, _, path)| -> Result<Vec<f64>, String> {
-            let p = tracked_params(&model, path, PER_CHANNEL).map_err(|e| e.to_string())?;
-            Ok(p.iter().map(|&x| f64::from(x)).collect())
-        })
-        .collect::<Result<_, _>>()?;
+    let (sources, tracks) = open_study("observer_transfer")?.tracks(PER_CHANNEL)?;
     let real: BTreeMap<&str, &Vec<f64>> = sources
         .iter()
         .zip(&tracks)

@@ -2,7 +2,10 @@
 
 use mouthsync_face::model::ModelFile;
 use mouthsync_lab::corpus::Corpus;
+use mouthsync_lab::study::make::tracked_params;
+use mouthsync_lab::study::observer::sources;
 use mouthsync_lab::study::Manifest;
+use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
 /// A study directory, its manifest, the observer's model and the corpus.
@@ -34,4 +37,24 @@ pub fn open_study(usage: &str) -> Result<OpenStudy, Box<dyn std::error::Error>> 
         manifest,
         dir,
     })
+}
+
+/// What the observer tracks ([`sources`]: `(utterance, source, file)`) with each one's
+/// trajectory, `3 · per_channel` eigenlip coefficients a frame.
+pub type Tracks = (Vec<(String, String, PathBuf)>, Vec<Vec<f64>>);
+
+impl OpenStudy {
+    /// Every clip of the study and every recording, tracked as `study observe` tracks them.
+    pub fn tracks(&self, per_channel: usize) -> Result<Tracks, Box<dyn std::error::Error>> {
+        let sources = sources(&self.manifest, &self.dir, Some(&self.corpus));
+        let tracks = sources
+            .par_iter()
+            .map(|(_, _, path)| -> Result<Vec<f64>, String> {
+                let p =
+                    tracked_params(&self.model, path, per_channel).map_err(|e| e.to_string())?;
+                Ok(p.iter().map(|&x| f64::from(x)).collect())
+            })
+            .collect::<Result<_, _>>()?;
+        Ok((sources, tracks))
+    }
 }
