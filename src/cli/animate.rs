@@ -73,6 +73,12 @@ pub struct AnimateArgs {
     /// every frame: `real | rendered`, for looking at the two together.
     #[arg(long, value_name = "VIDEO")]
     pub beside: Option<PathBuf>,
+    /// Keep the camera's frame-to-frame grain in the still parts of the picture (the
+    /// backdrop, the face around the mouth), as a recording has it: the MP4 encoder codes
+    /// every block instead of copying the ones it finds still. About twice the bytes and half
+    /// the speed.
+    #[arg(long)]
+    pub camera_grain: bool,
 }
 
 /// `mouthsync animate SPEECH -o OUT` or `mouthsync animate SPEECH… --out-dir DIR`: the options
@@ -92,7 +98,8 @@ pub fn run(args: AnimateArgs, warp: WarpChoice) -> Result<()> {
         args.beside.as_deref(),
         opts,
         warp,
-    )?;
+    )?
+    .keep_camera_grain(args.camera_grain);
     animate_all(
         &plan,
         &args.speech,
@@ -112,9 +119,18 @@ pub struct AnimatePlan {
     params: Option<PathBuf>,
     /// Frames of a real video to put on the left (one recording only).
     beside: Option<Vec<RgbImage>>,
+    /// [`AnimateArgs::camera_grain`].
+    camera_grain: bool,
 }
 
 impl AnimatePlan {
+    /// The plan, its MP4s keeping the camera's grain or not ([`AnimateArgs::camera_grain`]).
+    #[must_use]
+    pub fn keep_camera_grain(mut self, on: bool) -> Self {
+        self.camera_grain = on;
+        self
+    }
+
     /// Checks the options and loads what they name.
     pub fn new(
         model: Option<&Path>,
@@ -147,6 +163,7 @@ impl AnimatePlan {
             animator,
             params,
             beside,
+            camera_grain: false,
         })
     }
 
@@ -184,10 +201,7 @@ impl AnimatePlan {
             OutputKind::Frames => Box::new(PngSequenceWriter::create(output, fps)?),
             OutputKind::Gif => Box::new(GifWriter::create(output, fps, None)?),
             OutputKind::Mp4 => {
-                let cfg = VideoConfig {
-                    fps,
-                    ..Default::default()
-                };
+                let cfg = VideoConfig::with_camera_grain(fps, self.camera_grain);
                 Box::new(VideoWriter::create_streamed(
                     output,
                     size.0,

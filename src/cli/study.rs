@@ -34,6 +34,9 @@ pub enum StudyCommand {
         /// --liveliness` (0: off; the Ori clips are the real parameters, never filtered).
         #[arg(long, default_value_t = 0.0, value_parser = super::animate::parse_liveliness)]
         liveliness: f64,
+        /// Keep the camera's grain in the clips, as `animate --camera-grain`.
+        #[arg(long)]
+        camera_grain: bool,
         /// Directory the clips and the manifest are written to.
         #[arg(short, long, value_name = "STUDY_DIR")]
         output: PathBuf,
@@ -126,6 +129,7 @@ pub fn run(cmd: StudyCommand, warp: mouthsync::speaker::WarpChoice) -> Result<()
             face,
             seed,
             liveliness,
+            camera_grain,
             output,
         } => {
             let mut corpus = Corpus::open(&corpus)?;
@@ -139,6 +143,7 @@ pub fn run(cmd: StudyCommand, warp: mouthsync::speaker::WarpChoice) -> Result<()
                 seed,
                 warp,
                 liveliness: (liveliness > 0.0).then_some(liveliness),
+                camera_grain,
             };
             let m = study::make::make_study(&corpus, &opts, &output, &|m| note!("rendering {m}"))?;
             note!(

@@ -4,7 +4,7 @@
 //! would meet this figure, not AUC 0.5.
 //!
 //! ```sh
-//! cargo run --release -p mouthsync-lab --example observer_floor -- STUDY_DIR OUT_DIR CORPUS MODEL
+//! cargo run --release -p mouthsync-lab --example observer_floor -- STUDY_DIR OUT_DIR CORPUS MODEL [--camera-grain]
 //! mouthsync study observe OUT_DIR --corpus CORPUS
 //! ```
 //!
@@ -19,8 +19,14 @@ use std::path::Path;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let [study, out, corpus, model] = args.as_slice() else {
-        return Err("usage: observer_floor STUDY_DIR OUT_DIR CORPUS MODEL".into());
+    let (study, out, corpus, model, grain) = match args.as_slice() {
+        [s, o, c, m] => (s, o, c, m, false),
+        [s, o, c, m, g] if g == "--camera-grain" => (s, o, c, m, true),
+        _ => {
+            return Err(
+                "usage: observer_floor STUDY_DIR OUT_DIR CORPUS MODEL [--camera-grain]".into(),
+            )
+        }
     };
     let manifest = Manifest::load(Path::new(study))?;
     let corpus = Corpus::open(Path::new(corpus))?;
@@ -34,10 +40,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for (i, id) in ids.iter().enumerate() {
         let video = mouthsync_video::decode_mp4(&corpus.files(id).video)?;
         let name = format!("reenc{i:05}");
-        let cfg = VideoConfig {
-            fps: video.fps,
-            ..Default::default()
-        };
+        let cfg = VideoConfig::with_camera_grain(video.fps, grain);
         let path = out.join(CLIPS).join(format!("{name}.mp4"));
         let mut sink = VideoWriter::create(&path, video.width, video.height, &cfg, None)?;
         for f in &video.frames {

@@ -29,12 +29,13 @@ pub struct H264Settings {
     /// Frames between IDR pictures (default 50 = 2 s at 25 fps, for seeking); 0 = only
     /// the first frame.
     pub intra_period: u32,
-    /// OpenH264's background detection (default off). It codes the blocks it finds still as
-    /// skipped, copying the previous picture there: the camera's frame-to-frame grain in the
-    /// still parts of the picture (the backdrop, the face around the mouth) is then lost, and a
-    /// rendered clip is told from the recording by how still those parts are (the backdrop's
-    /// temporal grain was 0.45 of the recording's with it on, 1.08 off; docs/results.md). Off,
-    /// the grain is kept, at about twice the bytes.
+    /// OpenH264's background detection (default on). It codes the blocks it finds still as
+    /// skipped, copying the previous picture there: fast and small, but the camera's
+    /// frame-to-frame grain in the still parts of the picture (the backdrop, the face around
+    /// the mouth) is lost, and a rendered clip is told from the recording by how still those
+    /// parts are (the backdrop's temporal grain 0.45 of the recording's with it on, 1.08 off;
+    /// docs/results.md). Off, the grain is kept, at about twice the bytes and half the
+    /// encoder's speed (`animate --camera-grain`).
     pub background_detection: bool,
 }
 
@@ -45,7 +46,7 @@ impl Default for H264Settings {
             qp_min: 12,
             qp_max: 34,
             intra_period: 50,
-            background_detection: false,
+            background_detection: true,
         }
     }
 }
@@ -306,10 +307,10 @@ mod tests {
         decode_access_units(&units).unwrap()
     }
 
-    /// The default keeps most of a still picture's frame-to-frame grain; OpenH264's background
-    /// detection, off by default, codes the still blocks as skipped and loses it.
+    /// Without background detection most of a still picture's frame-to-frame grain survives;
+    /// with it (the default) the still blocks are coded as skipped and the grain is lost.
     #[test]
-    fn a_still_pictures_grain_survives_the_default_encoding() {
+    fn a_still_pictures_grain_survives_without_background_detection() {
         let frames = grainy_frames(12, 96, 64);
         let mut source = I420::new(96, 64);
         let input: Vec<I420> = frames
@@ -320,21 +321,21 @@ mod tests {
             })
             .collect();
         let real = temporal_change(&input);
-        let kept = temporal_change(&round_trip(&frames, &H264Settings::default()));
-        let detected = temporal_change(&round_trip(
+        let kept = temporal_change(&round_trip(
             &frames,
             &H264Settings {
-                background_detection: true,
+                background_detection: false,
                 ..H264Settings::default()
             },
         ));
-        eprintln!("grain: source {real:.3}, default {kept:.3}, background detection {detected:.3}");
+        let detected = temporal_change(&round_trip(&frames, &H264Settings::default()));
+        eprintln!("grain: source {real:.3}, kept {kept:.3}, background detection {detected:.3}");
         // Uniform ±2 grain at every pixel is finer than the camera's: quantisation takes part
         // of it, skipping takes all of it.
-        assert!(kept > 0.4 * real, "default kept {kept:.3} of {real:.3}");
+        assert!(kept > 0.4 * real, "kept {kept:.3} of {real:.3}");
         assert!(
             kept > 4.0 * detected,
-            "default {kept:.3}, detection {detected:.3}"
+            "kept {kept:.3}, detection {detected:.3}"
         );
     }
 }

@@ -45,6 +45,22 @@ impl Default for VideoConfig {
     }
 }
 
+impl VideoConfig {
+    /// The default settings at `fps`, keeping the camera's grain in the still parts of the
+    /// picture or not ([`H264Settings::background_detection`] off or on).
+    #[must_use]
+    pub fn with_camera_grain(fps: f64, grain: bool) -> Self {
+        Self {
+            fps,
+            h264: H264Settings {
+                background_detection: !grain,
+                ..H264Settings::default()
+            },
+            ..Self::default()
+        }
+    }
+}
+
 /// A mono soundtrack.
 #[derive(Clone, Copy, Debug)]
 pub struct Soundtrack<'a> {

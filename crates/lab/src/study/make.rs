@@ -33,6 +33,9 @@ pub struct MakeOptions {
     /// Strength of the liveliness post-filter on the models' estimates, each with its own
     /// model's statistics (`animate --liveliness`; `None` off). Ori is never filtered.
     pub liveliness: Option<f64>,
+    /// Clips keep the camera's grain in the still parts of the picture (`animate
+    /// --camera-grain`).
+    pub camera_grain: bool,
 }
 
 /// Makes a study of every utterance of `corpus` (its ids, e.g. narrowed by an ids file) in
@@ -130,10 +133,7 @@ pub fn make_study(
             let name = fresh_name(&mut rng, &clips);
             let path = clip_path(out, &name);
             let (w, h) = animator.face().dimensions();
-            let cfg = VideoConfig {
-                fps: anim.fps,
-                ..Default::default()
-            };
+            let cfg = VideoConfig::with_camera_grain(anim.fps, opts.camera_grain);
             let mut sink = VideoWriter::create(
                 &path,
                 w,

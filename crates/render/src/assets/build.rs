@@ -60,7 +60,9 @@ impl Default for BuildOptions {
                 qp_min: 10,
                 qp_max: 20,
                 intra_period: 0,
-                ..H264Settings::default()
+                // The stored base keeps its grain, for clips that keep it
+                // (`animate --camera-grain`).
+                background_detection: false,
             },
             snippets: 8,
             texture: TextureRules::default(),
