@@ -5,9 +5,10 @@
 use std::collections::VecDeque;
 use std::sync::{Arc, Mutex, PoisonError};
 
-use mouthsync_video::h264::{H264Decoder, H264Error};
+use mouthsync_video::h264::H264Decoder;
 
 use crate::error::RenderError;
+use crate::h264::codec;
 use crate::yuv::I420;
 
 /// Base clips of at most this many frames are decoded whole at start-up (a GRID clip: 75).
@@ -45,13 +46,6 @@ struct Decoding {
 fn is_idr(unit: &[u8]) -> bool {
     unit.windows(4)
         .any(|w| w[0] == 0 && w[1] == 0 && w[2] == 1 && w[3] & 0x1f == 5)
-}
-
-fn codec(what: &str, e: H264Error) -> RenderError {
-    match e {
-        H264Error::Panicked => RenderError::VideoCodec("decoder panicked".into()),
-        H264Error::Codec(e) => RenderError::VideoCodec(format!("{what}: {e}")),
-    }
 }
 
 impl BaseFrames {
@@ -130,10 +124,13 @@ impl BaseFrames {
     }
 }
 
-/// A base frame: borrowed from a clip decoded whole, or shared from a texture's cache.
+/// A base frame: borrowed from a clip decoded whole, shared from a texture's cache, or made
+/// for one output frame (a fade's mix).
+#[derive(Clone, Debug)]
 pub(crate) enum Frame<'a> {
     Borrowed(&'a I420),
     Shared(Arc<I420>),
+    Owned(I420),
 }
 
 impl std::ops::Deref for Frame<'_> {
@@ -142,6 +139,7 @@ impl std::ops::Deref for Frame<'_> {
         match self {
             Frame::Borrowed(f) => f,
             Frame::Shared(f) => f,
+            Frame::Owned(f) => f,
         }
     }
 }

@@ -1,7 +1,6 @@
 //! The 4-layer face compositor (paper §IV-D2): base face, eye blink, jaw, mouth, each
 //! sewn in with Poisson cloning.
 
-use std::borrow::Cow;
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
@@ -368,12 +367,9 @@ impl Compositor {
     }
 
     /// The base picture of a step (a fade mixes its two frames).
-    fn base_picture(&self, step: Step) -> Result<Cow<'_, I420>, RenderError> {
+    fn base_picture(&self, step: Step) -> Result<Frame<'_>, RenderError> {
         Ok(match step {
-            Step::Frame(f) => match self.base.get(f)? {
-                Frame::Borrowed(b) => Cow::Borrowed(b),
-                Frame::Shared(b) => Cow::Owned((*b).clone()),
-            },
+            Step::Frame(f) => self.base.get(f)?,
             Step::Blend { from, to, weight } => {
                 let (a, b) = (self.base.get(from)?, self.base.get(to)?);
                 let mix = |p: &[u8], q: &[u8]| -> Vec<u8> {
@@ -384,7 +380,7 @@ impl Compositor {
                         })
                         .collect()
                 };
-                Cow::Owned(I420 {
+                Frame::Owned(I420 {
                     width: a.width,
                     height: a.height,
                     y: mix(&a.y, &b.y),
@@ -782,7 +778,7 @@ struct Layers<'a> {
 /// the whole frame in the form it needs ([`Composite::to_rgb`], [`Composite::write_i420`]).
 #[derive(Clone, Debug)]
 pub struct Composite<'a> {
-    base: Cow<'a, I420>,
+    base: Frame<'a>,
     x0: u32,
     y0: u32,
     patch: RgbImage,

@@ -237,16 +237,20 @@ impl H264Encoder {
     }
 }
 
+/// The decoder's error while doing `what`, as this crate's.
+pub(crate) fn codec(what: &str, e: H264Error) -> RenderError {
+    match e {
+        H264Error::Panicked => RenderError::VideoCodec("decoder panicked".into()),
+        H264Error::Codec(e) => RenderError::VideoCodec(format!("{what}: {e}")),
+    }
+}
+
 /// Decodes H.264 access units (Annex B, one picture each, as written by
 /// [`H264Encoder`]) to I420 pictures.
 ///
 /// # Errors
 /// [`RenderError::VideoCodec`] if the decoder cannot be created or rejects the stream.
 pub fn decode_access_units(units: &[Vec<u8>]) -> Result<Vec<I420>, RenderError> {
-    let codec = |what: &str, e: H264Error| match e {
-        H264Error::Panicked => RenderError::VideoCodec("decoder panicked".into()),
-        H264Error::Codec(e) => RenderError::VideoCodec(format!("{what}: {e}")),
-    };
     let mut decoder = H264Decoder::new().map_err(|e| codec("cannot create decoder", e))?;
     let mut frames = Vec::new();
     for unit in units {
@@ -283,13 +287,8 @@ mod tests {
     /// A still grey picture with a camera's grain: every pixel of every frame off by a small
     /// seeded random amount.
     fn grainy_frames(n: usize, w: u32, h: u32) -> Vec<RgbImage> {
-        let mut state = 0x1234_5678_9abc_def0u64;
-        let mut next = move || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((state >> 33) % 5) as i16 - 2
-        };
+        let mut rng = mouthsync_hmm::rng::SplitMix64::new(0x1234_5678_9abc_def0);
+        let mut next = move || (rng.next_u64() % 5) as i16 - 2;
         (0..n)
             .map(|_| {
                 RgbImage::from_fn(w, h, |_, _| {
