@@ -9,7 +9,7 @@
 //! (`mouthsync-lab`).
 
 pub use mouthsync_face::{
-    animate, animator, bundled, eigenlip, error, input, model, synth, trajectory,
+    animate, animator, bundled, eigenlip, error, input, model, surround, synth, trajectory,
 };
 pub use mouthsync_face::{Error, Result};
 pub use mouthsync_lab::{

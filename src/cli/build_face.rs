@@ -1,4 +1,5 @@
-//! `mouthsync build-face`: the face assets (base clip, blink, jaws) from a corpus's videos.
+//! `mouthsync build-face`: the face assets (base clip, blink, jaws, surround) from a corpus's
+//! videos.
 
 use anyhow::{Context, Result};
 use clap::Args;
@@ -24,7 +25,20 @@ pub struct BuildFaceArgs {
     /// Face assets file to write.
     #[arg(short, long)]
     pub output: PathBuf,
+    /// The model whose mouths drive the surround layer (the face around the mouth moving
+    /// with it), fitted on every 6th of the clips (default: the bundled model; every model
+    /// trained on the same store shares its eigenlips).
+    #[arg(long, conflicts_with = "no_surround")]
+    pub model: Option<PathBuf>,
+    /// Build no surround layer: the jaw patches alone move the chin.
+    #[arg(long)]
+    pub no_surround: bool,
 }
+
+/// Every how many clips one goes into the surround's fit, and at most how many: a few
+/// thousand frames fit its 13 unknowns per pixel many times over.
+const SURROUND_EVERY: usize = 6;
+const SURROUND_CLIPS: usize = 150;
 
 /// `mouthsync build-face`.
 pub fn run(args: &BuildFaceArgs) -> Result<()> {
@@ -43,8 +57,29 @@ pub fn run(args: &BuildFaceArgs) -> Result<()> {
         snippets: args.snippets,
         ..Default::default()
     };
-    let assets =
+    let mut assets =
         mouthsync_render::assets::build_assets(&clips, &opts).context("building face assets")?;
+    if !args.no_surround {
+        let model = match &args.model {
+            Some(p) => mouthsync::model::ModelFile::load(p)?,
+            None => mouthsync::bundled::default_model()?,
+        };
+        let videos: Vec<PathBuf> = ids
+            .iter()
+            .step_by(SURROUND_EVERY)
+            .take(SURROUND_CLIPS)
+            .map(|id| opened.files(id).video)
+            .collect();
+        assets.surround = Some(
+            mouthsync::surround::fit_surround(
+                &assets,
+                &videos,
+                &model.face.tracker,
+                &model.face.eigenlips,
+            )
+            .context("fitting the surround layer")?,
+        );
+    }
     assets.save(&args.output).context("saving face assets")?;
     note!(
         "face assets ({} bytes) written to {} in {:.1} s",

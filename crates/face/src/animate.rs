@@ -5,8 +5,10 @@
 //! compositor (base clip, blink, jaw, mouth, Poisson cloning) → MP4 / GIF / PNG frames.
 //! Frames are made and written in batches, so memory stays bounded for input of any length.
 
+use crate::eigenlip::PARAMS_PER_CHANNEL;
 use crate::error::{Error, Result};
 use crate::input::SoundEnergy;
+use crate::surround::fingerprint;
 use crate::synth::MouthSynth;
 use mouthsync_data::VISUAL_DIM;
 use mouthsync_enrol::render::video_frame_at;
@@ -339,6 +341,11 @@ pub fn render_track(
     } else {
         0
     };
+    // The face's surround moves only with the mouths of the eigenlips it was fitted on.
+    let surround = comp
+        .surround_input()
+        .filter(|&(keyed, k)| keyed == fingerprint(synth.basis()) && k <= PARAMS_PER_CHANNEL)
+        .map(|(_, k)| k);
     let detail_bank = synth.fine_detail();
     let mut detail_choice: Option<usize> = None;
     // Encoding runs on a thread of its own, a batch behind the mouths and compositing (which
@@ -397,8 +404,22 @@ pub fn render_track(
                             }),
                             _ => None,
                         };
+                        let around: Option<Vec<f32>> = surround.map(|n| {
+                            (0..3)
+                                .flat_map(|c| {
+                                    params[i][c * PARAMS_PER_CHANNEL..][..n].iter().copied()
+                                })
+                                .collect()
+                        });
                         let (f, _) = comp
-                            .composite(k0 + k, &mouths[i], opening, energies[k], fine)
+                            .composite_around(
+                                k0 + k,
+                                &mouths[i],
+                                around.as_deref(),
+                                opening,
+                                energies[k],
+                                fine,
+                            )
                             .map_err(render_err)?;
                         Ok(f)
                     })

@@ -11,6 +11,7 @@ pub mod eigenlip;
 pub mod error;
 pub mod input;
 pub mod model;
+pub mod surround;
 pub mod synth;
 pub mod trajectory;
 

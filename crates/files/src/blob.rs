@@ -19,8 +19,9 @@ pub const FORMAT_VERSION: u16 = 1;
 /// the liveliness post-filter and the candidates' fine detail; `model` 6: the mouth-opening
 /// read-out fitted on the candidates; `model` 7: the candidates' eigenlip coefficients;
 /// `model` 8: the analysis part first, the face's after it (`mouthsync_lipsync::model`).
-/// `face` 2: the base face is a video texture (several snippets and the jumps between them).
-const KIND_VERSIONS: &[(&str, u16)] = &[("model", 8), ("face", 2)];
+/// `face` 2: the base face is a video texture (several snippets and the jumps between them);
+/// `face` 3: the surround layer (how the face around the mouth moves with it).
+const KIND_VERSIONS: &[(&str, u16)] = &[("model", 8), ("face", 3)];
 
 /// The format version files of `kind` are written and read with.
 #[must_use]

@@ -9,8 +9,8 @@ use mouthsync_video::MouthBox;
 use rayon::prelude::*;
 
 use crate::assets::{
-    clone_patch, ellipse_mask, eye_mask, eye_placement, grid_origin, jaw_placement, FaceAssets,
-    Geometry,
+    clone_patch, ellipse_mask, eye_mask, eye_placement, grid_origin, jaw_placement, skin_region,
+    FaceAssets, Geometry, Surround,
 };
 use crate::basestream::{BaseFrames, Frame};
 use crate::detail::DetailBank;
@@ -86,6 +86,9 @@ pub struct Compositor {
     mouth: PoissonCloner,
     jaw: PoissonCloner,
     eyes: PoissonCloner,
+    /// The surround layer and its region (the face's skin around the mouth), when the face
+    /// has one.
+    surround: Option<(Surround, PoissonCloner)>,
     jaws: Vec<(Rgb32FImage, f32, f32)>,
     /// The seam of [`CompositorConfig::jaw_seam_weight`]: mouth-image pixels of the band just
     /// inside the mouth layer's border that a jaw patch covers, and per jaw its colours there.
@@ -225,7 +228,7 @@ impl Compositor {
         // Openings are compared relative to the spread of the jaw set.
         let mean = jaws.iter().map(|j| j.1).sum::<f32>() / jaws.len() as f32;
         let var = jaws.iter().map(|j| (j.1 - mean).powi(2)).sum::<f32>() / jaws.len() as f32;
-        Ok(Self {
+        let compositor = Self {
             geometry: g,
             fps: assets.base.fps,
             placements: assets
@@ -263,7 +266,54 @@ impl Compositor {
                 })
             }),
             config,
-        })
+            surround: None,
+        };
+        compositor.with_surround(assets.surround.as_ref())
+    }
+
+    /// Base frames whose skin bounds the surround's region: spread over the base.
+    const SURROUND_VIEWS: usize = 8;
+
+    /// Adds the face's surround layer, its region the skin around the mouth in every one of
+    /// a few base frames.
+    fn with_surround(mut self, surround: Option<&Surround>) -> Result<Self, RenderError> {
+        let Some(sur) = surround else {
+            return Ok(self);
+        };
+        let probe = ellipse_mask(sur.radii, self.scale);
+        let (w, h) = (probe.width(), probe.height());
+        let n = self.placements.len();
+        let mut views = Vec::with_capacity(Self::SURROUND_VIEWS);
+        for i in 0..Self::SURROUND_VIEWS.min(n) {
+            let f = i * n / Self::SURROUND_VIEWS.min(n);
+            let (b, _) = self.placements[f];
+            let (x0, y0) = grid_origin(&probe, b.cx, b.cy);
+            let pic = self.base_picture(Step::Frame(f))?;
+            let rgb = yuv_to_rgb(&pic.planes())
+                .ok_or_else(|| RenderError::Assets("base frame of the wrong size".into()))?;
+            let (fw, fh) = (i64::from(rgb.width()), i64::from(rgb.height()));
+            views.push(
+                (0..i64::from(h))
+                    .flat_map(|y| (0..i64::from(w)).map(move |x| (x0 + x, y0 + y)))
+                    .map(|(x, y)| {
+                        (x >= 0 && y >= 0 && x < fw && y < fh)
+                            .then(|| rgb.get_pixel(x as u32, y as u32).0)
+                    })
+                    .collect(),
+            );
+        }
+        let region = skin_region(sur.radii, self.geometry.mouth_radii, self.scale, &views);
+        self.surround = Some((sur.clone(), PoissonCloner::new(region)?));
+        Ok(self)
+    }
+
+    /// The eigenlip basis the face's surround layer is driven by
+    /// ([`Surround::eigenlips`]) and its coefficients per channel; `None` without one.
+    #[must_use]
+    pub fn surround_input(&self) -> Option<(u64, usize)> {
+        self.surround
+            .as_ref()
+            .map(|(s, _)| (s.eigenlips, s.per_channel as usize))
     }
 
     /// Output frame size.
@@ -573,7 +623,38 @@ impl Compositor {
         energy_db: f32,
         detail: Option<FineDetail<'_>>,
     ) -> Result<(Composite<'_>, FrameInfo), RenderError> {
-        let (layers, info, step) = self.layers(k, mouth, opening, energy_db, detail)?;
+        self.composite_around(k, mouth, None, opening, energy_db, detail)
+    }
+
+    /// [`Self::composite`], the face around the mouth moved by the surround layer for the
+    /// mouth's first eigenlip coefficients `surround` (per channel as many as
+    /// [`Self::surround_input`] says, channel-major); the jaw patches are then not pasted,
+    /// the surround moving the chin. Without a surround in the face it is ignored.
+    ///
+    /// # Errors
+    /// As [`Self::composite`]; [`RenderError::InvalidConfig`] for another number of
+    /// coefficients.
+    pub fn composite_around(
+        &self,
+        k: usize,
+        mouth: &RgbImage,
+        surround: Option<&[f32]>,
+        opening: f32,
+        energy_db: f32,
+        detail: Option<FineDetail<'_>>,
+    ) -> Result<(Composite<'_>, FrameInfo), RenderError> {
+        let (mut layers, info, step) = self.layers(k, mouth, opening, energy_db, detail)?;
+        if let (Some(coefficients), Some((sur, _))) = (surround, &self.surround) {
+            let p = layers.mouth.1;
+            layers.surround = Some((
+                sur.change(coefficients)?,
+                MouthBox {
+                    scale: p.scale * self.mouth_factor(mouth.dimensions())? as f32,
+                    ..p
+                },
+            ));
+            layers.jaw = None;
+        }
         let base = self.base_picture(step)?;
         let (x0, y0, w, h) = changed_rect(
             self.regions(&layers).iter().flatten(),
@@ -631,6 +712,7 @@ impl Compositor {
                     ..mbox
                 },
             ),
+            surround: None,
             detail: detail.map(|d| (d, mbox)),
         };
         let info = FrameInfo {
@@ -643,7 +725,7 @@ impl Compositor {
 
     /// The frame rectangles (left, top, right, bottom; right and bottom exclusive) the layers
     /// may change.
-    fn regions(&self, layers: &Layers<'_>) -> [Option<[i64; 4]>; 4] {
+    fn regions(&self, layers: &Layers<'_>) -> [Option<[i64; 4]>; 5] {
         let grid = |cloner: &PoissonCloner, p: &MouthBox| {
             let m = cloner.mask();
             let (x, y) = grid_origin(m, p.cx, p.cy);
@@ -652,6 +734,10 @@ impl Compositor {
         [
             layers.blink.map(|(_, p)| grid(&self.eyes, &p)),
             layers.jaw.as_ref().map(|(_, p)| grid(&self.jaw, p)),
+            match (&layers.surround, &self.surround) {
+                (Some((_, p)), Some((_, c))) => Some(grid(c, p)),
+                _ => None,
+            },
             Some(grid(&self.mouth, &layers.mouth.1)),
             layers.detail.map(|(d, b)| d.bank.region(&b)),
         ]
@@ -678,6 +764,9 @@ impl Compositor {
         }
         if let Some((img, p)) = &layers.jaw {
             paste_layer(canvas, &self.jaw, img, &shift(p), guidance);
+        }
+        if let (Some((change, p)), Some((_, cloner))) = (&layers.surround, &self.surround) {
+            add_change(canvas, cloner, change, &shift(p), guidance);
         }
         let (img, p) = &layers.mouth;
         paste_layer(canvas, &self.mouth, img, &shift(p), guidance);
@@ -769,6 +858,8 @@ struct Layers<'a> {
     blink: Option<(usize, MouthBox)>,
     jaw: Option<(Rgb32FImage, MouthBox)>,
     mouth: (Rgb32FImage, MouthBox),
+    /// The surround's change of the face (crop space) and its placement.
+    surround: Option<(Rgb32FImage, MouthBox)>,
     /// The detail, placed by the frame's mouth box.
     detail: Option<(FineDetail<'a>, MouthBox)>,
 }
@@ -891,6 +982,40 @@ fn seam_mismatch(mouth: &[[f32; 3]], jaw: &[[f32; 3]]) -> f32 {
 
 /// Pastes one layer with Poisson cloning; if the region does not fit in the frame (a
 /// head at the very edge), falls back to a direct copy of the part inside.
+/// Adds `change` (crop space, placed by `placement`) to what `out` shows over `cloner`'s
+/// region, Poisson-cloned so that it fades to nothing at the region's border: the base's
+/// own skin, grain and light stay, moved as the mouth moves them. Where the grid would leave
+/// the frame nothing is changed.
+fn add_change(
+    out: &mut RgbImage,
+    cloner: &PoissonCloner,
+    change: &Rgb32FImage,
+    placement: &MouthBox,
+    guidance: Guidance,
+) {
+    let mask = cloner.mask();
+    let (x0, y0) = grid_origin(mask, placement.cx, placement.cy);
+    let (w, h) = (mask.width(), mask.height());
+    if x0 < 0
+        || y0 < 0
+        || x0 + i64::from(w) > i64::from(out.width())
+        || y0 + i64::from(h) > i64::from(out.height())
+    {
+        return;
+    }
+    let mut src = patch_to_source_grid(change, placement, x0, y0, w, h);
+    for (y, row) in src.as_mut().chunks_exact_mut(3 * w as usize).enumerate() {
+        for (x, px) in row.chunks_exact_mut(3).enumerate() {
+            let b = out.get_pixel(x0 as u32 + x as u32, y0 as u32 + y as u32).0;
+            for (v, &base) in px.iter_mut().zip(&b) {
+                *v += f32::from(base);
+            }
+        }
+    }
+    // In bounds and of the mask's size, so the cloning cannot fail.
+    let _ = cloner.clone_into(out, x0, y0, &src, guidance);
+}
+
 fn paste_layer(
     out: &mut RgbImage,
     cloner: &PoissonCloner,
@@ -927,6 +1052,83 @@ mod tests {
         let mut assets = FaceAssets::from_bytes(bytes).unwrap();
         assets.base.blinks_kept = false;
         Compositor::new(&assets, CompositorConfig::default()).unwrap()
+    }
+
+    /// The surround layer: the base's own mouth changes nothing around the mouth layer; a
+    /// mouth of other coefficients changes the face around the mouth within the layer's
+    /// region and nothing outside it; the region never covers the background beside the jaw.
+    #[test]
+    fn the_surround_moves_the_face_around_the_mouth_and_leaves_the_background() {
+        let c = bundled();
+        let (sur, cloner) = c
+            .surround
+            .as_ref()
+            .expect("the bundled face has a surround");
+        let k = 5;
+        let (mw, mh) = c.mouth_size();
+        let mouth = RgbImage::from_pixel(mw, mh, image::Rgb([170, 90, 90]));
+        let rest = sur.rest.clone();
+        let mut open = rest.clone();
+        // the first red, green and blue coefficients: the mouth's overall shading and opening
+        for ch in 0..3 {
+            open[ch * sur.per_channel as usize] += 3.0;
+        }
+        let at = |coeffs: &[f32]| {
+            c.composite_around(k, &mouth, Some(coeffs), 0.5, -20.0, None)
+                .unwrap()
+                .0
+                .to_rgb()
+        };
+        let (base, still, moved) = (c.base_frame(k).unwrap(), at(&rest), at(&open));
+        let b = c.mouth_box(k);
+        let region = cloner.mask();
+        let (x0, y0) = grid_origin(region, b.cx, b.cy);
+        let mouth_r = c.geometry.mouth_radii;
+        let (mut around, mut changed, mut outside_changed, mut still_off) = (0, 0, 0, 0u32);
+        for y in 0..region.height() {
+            for x in 0..region.width() {
+                let (fx, fy) = ((x0 + i64::from(x)) as u32, (y0 + i64::from(y)) as u32);
+                let (dx, dy) = (
+                    (fx as f32 - b.cx) / (mouth_r.0 * b.scale + 3.0),
+                    (fy as f32 - b.cy) / (mouth_r.1 * b.scale + 3.0),
+                );
+                if dx * dx + dy * dy <= 1.0 {
+                    continue; // the mouth layer's
+                }
+                let p = |img: &RgbImage| img.get_pixel(fx, fy).0;
+                let diff = |a: [u8; 3], b: [u8; 3]| {
+                    (0..3)
+                        .map(|i| (i32::from(a[i]) - i32::from(b[i])).abs())
+                        .max()
+                        .unwrap()
+                };
+                if region.contains(i64::from(x), i64::from(y)) {
+                    around += 1;
+                    still_off = still_off.max(diff(p(&still), p(&base)) as u32);
+                    changed += usize::from(diff(p(&moved), p(&base)) >= 3);
+                    let q = p(&base);
+                    // the backdrop is blue-green, well bluer than red; skin in the jaw's
+                    // shadow is green-grey
+                    assert!(
+                        q[0] >= 60 && i32::from(q[2]) < i32::from(q[0]) + 40,
+                        "background {q:?} in the surround at ({fx}, {fy})"
+                    );
+                } else {
+                    outside_changed += usize::from(p(&moved) != p(&base));
+                }
+            }
+        }
+        assert!(around > 1200, "{around} pixels around the mouth");
+        assert!(
+            still_off <= 1,
+            "the base's own mouth changed the face by {still_off}"
+        );
+        assert!(changed * 2 > around, "{changed} of {around} moved");
+        assert_eq!(outside_changed, 0);
+        // another number of coefficients is refused
+        assert!(c
+            .composite_around(k, &mouth, Some(&rest[1..]), 0.5, -20.0, None)
+            .is_err());
     }
 
     /// A mouth whose border band continues one jaw patch (up to a constant, which Poisson

@@ -154,6 +154,7 @@ pub fn build_assets(clips: &[FaceClip], opts: &BuildOptions) -> Result<FaceAsset
         base,
         blink,
         jaws,
+        surround: None,
     };
     assets.validate()?;
     Ok(assets)
@@ -180,6 +181,45 @@ struct ClipInfo {
     eye_z: Vec<f32>,
     jaw_patches: Vec<RgbImage>,
     eye_patches: Vec<RgbImage>,
+    /// How far the light on the mouth drifts over the clip: per channel the linear trend of
+    /// the mouth crop's mean level from the first frame to the last, 8-bit levels, the
+    /// largest of the three.
+    light_drift: f32,
+}
+
+/// The largest over R, G, B of the least-squares linear trend of the crops' mean level over
+/// the clip (slope × length), 8-bit levels: the camera's white balance or the light moving,
+/// which a base played for any length of speech would repeat.
+fn light_drift(crops: &[RgbImage]) -> f32 {
+    let n = crops.len();
+    if n < 2 {
+        return 0.0;
+    }
+    let levels: Vec<[f64; 3]> = crops
+        .iter()
+        .map(|c| {
+            let mut sum = [0f64; 3];
+            for p in c.pixels() {
+                for (s, &v) in sum.iter_mut().zip(&p.0) {
+                    *s += f64::from(v);
+                }
+            }
+            sum.map(|v| v / f64::from((c.width() * c.height()).max(1)))
+        })
+        .collect();
+    let tm = (n as f64 - 1.0) / 2.0;
+    let sxx: f64 = (0..n).map(|t| (t as f64 - tm).powi(2)).sum();
+    (0..3)
+        .map(|c| {
+            let mean = levels.iter().map(|l| l[c]).sum::<f64>() / n as f64;
+            let sxy: f64 = levels
+                .iter()
+                .enumerate()
+                .map(|(t, l)| (t as f64 - tm) * (l[c] - mean))
+                .sum();
+            (sxy / sxx * n as f64).abs() as f32
+        })
+        .fold(0.0, f32::max)
 }
 
 fn read_clip(clip: &FaceClip) -> Result<(mouthsync_video::Video, MouthTrack), RenderError> {
@@ -230,6 +270,7 @@ fn analyse_clip(clip: &FaceClip, g: &Geometry) -> Result<ClipInfo, RenderError> 
         scale: s,
         eye_half,
         opening: track.crops.iter().map(mouth_opening).collect(),
+        light_drift: light_drift(&track.crops),
         boxes: track.boxes,
         layouts: track.layouts,
         energy,
@@ -376,6 +417,11 @@ fn best_base<'a>(among: &[&'a ClipInfo]) -> Option<&'a ClipInfo> {
         .map(|(c, _)| c)
 }
 
+/// Cost per 8-bit level of [`ClipInfo::light_drift`]: a base whose light drifts by a few
+/// levels (the recordings' median is a quarter of one) shades every render with that drift,
+/// forwards and back, as no recording is.
+const LIGHT_DRIFT_WEIGHT: f32 = 1.0;
+
 /// How well a clip suits as base face (lower is better); `None` if unusable.
 fn base_cost(c: &ClipInfo) -> Option<f32> {
     let n = c.layouts.len();
@@ -413,7 +459,14 @@ fn base_cost(c: &ClipInfo) -> Option<f32> {
     if c.eye_z.iter().filter(|&&z| z <= EYES_OPEN).count() < n / 4 {
         return None;
     }
-    Some(0.05 * repairs + 0.5 * opening + 4.0 * jerk + 3.0 * end_speed + 2.0 * amp_penalty)
+    Some(
+        0.05 * repairs
+            + 0.5 * opening
+            + 4.0 * jerk
+            + 3.0 * end_speed
+            + 2.0 * amp_penalty
+            + LIGHT_DRIFT_WEIGHT * c.light_drift,
+    )
 }
 
 /// How much smaller than the frame the distance images are.
@@ -1037,7 +1090,29 @@ mod tests {
                 image::Rgb([128, 128, 128]),
             )],
             eye_patches: Vec::new(),
+            light_drift: 0.0,
         }
+    }
+
+    /// The light's drift is the linear trend of the crops' level over the clip, in the
+    /// channel that drifts most; a level that only flickers about its mean does not drift.
+    #[test]
+    fn the_light_drift_is_the_trend_of_the_level() {
+        let frames = |level: &dyn Fn(usize) -> [u8; 3]| -> Vec<RgbImage> {
+            (0..50)
+                .map(|t| RgbImage::from_pixel(8, 6, image::Rgb(level(t))))
+                .collect()
+        };
+        // blue rising by 4 levels over the clip (0.08 a frame × 50 frames), red steady
+        let rising = frames(&|t| [150, 120, 80 + (t as f32 * 0.08).round() as u8]);
+        assert!(
+            (light_drift(&rising) - 4.0).abs() < 0.3,
+            "{}",
+            light_drift(&rising)
+        );
+        let flicker = frames(&|t| [150, 120 + 3 * (t % 2) as u8, 80]);
+        assert!(light_drift(&flicker) < 0.2, "{}", light_drift(&flicker));
+        assert_eq!(light_drift(&rising[..1]), 0.0);
     }
 
     fn boxes_at(centres: &[(f32, f32)]) -> Vec<MouthBox> {

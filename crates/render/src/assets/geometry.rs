@@ -45,6 +45,100 @@ pub(crate) fn eye_mask(g: &Geometry, eye_half: f32, s: f32) -> Mask {
         .unwrap_or_else(|_| Mask::ellipse(w, h, cx, cy, rx, ry))
 }
 
+/// How far the chromaticity (each channel's share of R + G + B) of a pixel may be from the
+/// skin's for the surround layer to cover it: background, hair and clothes are further.
+const SKIN_CHROMA: f32 = 0.08;
+
+/// Pixels kept clear of anything that is not skin, source pixels: the head moves a little
+/// against the mouth box from frame to frame.
+const SKIN_MARGIN: i64 = 3;
+
+/// Crop pixels around the mouth layer's ellipse always in the surround's region, whatever
+/// their colour: the lips, the mouth's shadows and the moustache are not skin-coloured but the
+/// surround must reach the mouth layer's border.
+const MOUTH_MARGIN: f32 = 2.0;
+
+/// The surround layer's Poisson region: the ellipse of radii `r` (crop pixels) at scale `s`,
+/// less what is not the speaker's skin in any of `views` (each the base frame under the
+/// grid, as many pixels as the ellipse's grid, `None` outside the frame) and a margin
+/// around that. The skin's colour is the median over the region outside the mouth layer
+/// (`mouth_r`); the mouth layer's neighbourhood is always kept.
+pub(crate) fn skin_region(
+    r: (f32, f32),
+    mouth_r: (f32, f32),
+    s: f32,
+    views: &[Vec<Option<[u8; 3]>>],
+) -> Mask {
+    let ell = ellipse_mask(r, s);
+    let (w, h) = (ell.width() as i64, ell.height() as i64);
+    let (cx, cy) = ((w as f32 - 1.0) * 0.5, (h as f32 - 1.0) * 0.5);
+    let within = |x: i64, y: i64, (rx, ry): (f32, f32)| {
+        let (dx, dy) = ((x as f32 - cx) / (rx * s), (y as f32 - cy) / (ry * s));
+        dx * dx + dy * dy <= 1.0
+    };
+    let near_mouth = (mouth_r.0 + MOUTH_MARGIN, mouth_r.1 + MOUTH_MARGIN);
+    let chroma = |p: [u8; 3]| {
+        let sum = (f32::from(p[0]) + f32::from(p[1]) + f32::from(p[2])).max(1.0);
+        p.map(|v| f32::from(v) / sum)
+    };
+    let mut keep = vec![true; (w * h) as usize];
+    for view in views {
+        if view.len() != keep.len() {
+            continue;
+        }
+        let mut ring: [Vec<f32>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+        for (i, p) in view.iter().enumerate() {
+            let (x, y) = (i as i64 % w, i as i64 / w);
+            if let Some(p) = p.filter(|_| ell.contains(x, y) && !within(x, y, mouth_r)) {
+                for (c, v) in chroma(p).into_iter().enumerate() {
+                    ring[c].push(v);
+                }
+            }
+        }
+        if ring[0].is_empty() {
+            continue;
+        }
+        let skin_chroma: Vec<f32> = ring
+            .iter_mut()
+            .map(|v| {
+                v.sort_by(f32::total_cmp);
+                v[v.len() / 2]
+            })
+            .collect();
+        let skin: Vec<bool> = view
+            .iter()
+            .map(|p| {
+                p.is_some_and(|p| {
+                    let c = chroma(p);
+                    (0..3).all(|k| (c[k] - skin_chroma[k]).abs() < SKIN_CHROMA)
+                })
+            })
+            .collect();
+        for (i, k) in keep.iter_mut().enumerate() {
+            let (x, y) = (i as i64 % w, i as i64 / w);
+            if within(x, y, near_mouth) {
+                continue;
+            }
+            let m = SKIN_MARGIN;
+            let clear = (-m..=m).all(|dy| {
+                (-m..=m).all(|dx| {
+                    let (u, v) = (x + dx, y + dy);
+                    dx * dx + dy * dy > m * m
+                        || u < 0
+                        || v < 0
+                        || u >= w
+                        || v >= h
+                        || skin[(v * w + u) as usize]
+                })
+            });
+            *k &= clear && skin[i];
+        }
+    }
+    Mask::from_fn(w as u32, h as u32, |x, y| {
+        ell.contains(i64::from(x), i64::from(y)) && keep[(i64::from(y) * w + i64::from(x)) as usize]
+    })
+}
+
 /// The elliptical region of radii `r` (crop pixels) at scale `s`, with its grid.
 pub(crate) fn ellipse_mask(r: (f32, f32), s: f32) -> Mask {
     let (rx, ry) = (r.0 * s, r.1 * s);

@@ -40,17 +40,19 @@ use crate::yuv::I420;
 
 mod build;
 mod geometry;
+mod surround;
 
 pub use build::{build_assets, BuildOptions, FaceClip};
-pub(crate) use geometry::{clone_patch, ellipse_mask, eye_mask, grid_origin};
+pub(crate) use geometry::{clone_patch, ellipse_mask, eye_mask, grid_origin, skin_region};
 pub use geometry::{ellipse_mask_for, eye_placement, grid_origin_for, jaw_placement};
+pub use surround::Surround;
 
 /// The kind tag of face files in their checksummed header.
 pub const FACE_KIND: &str = "face";
 
-/// Version of the asset format; [`FaceAssets::validate`] rejects others (format 1 is read
-/// and converted by [`FaceAssets::from_bytes`]).
-pub const ASSETS_VERSION: u32 = 2;
+/// Version of the asset format; [`FaceAssets::validate`] rejects others (formats 1 and 2 are
+/// read and converted by [`FaceAssets::from_bytes`]).
+pub const ASSETS_VERSION: u32 = 3;
 
 /// An 8-bit RGB image stored as raw bytes.
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq, Eq)]
@@ -217,6 +219,30 @@ impl From<FaceAssetsV1> for FaceAssets {
             },
             blink: a.blink,
             jaws: a.jaws,
+            surround: None,
+        }
+    }
+}
+
+/// [`FaceAssets`] of face format 2: no surround layer.
+#[derive(Serialize, Deserialize)]
+struct FaceAssetsV2 {
+    version: u32,
+    geometry: Geometry,
+    base: BaseClip,
+    blink: Blink,
+    jaws: Vec<Jaw>,
+}
+
+impl From<FaceAssetsV2> for FaceAssets {
+    fn from(a: FaceAssetsV2) -> Self {
+        Self {
+            version: ASSETS_VERSION,
+            geometry: a.geometry,
+            base: a.base,
+            blink: a.blink,
+            jaws: a.jaws,
+            surround: None,
         }
     }
 }
@@ -260,6 +286,9 @@ pub struct FaceAssets {
     pub blink: Blink,
     /// The jaw candidates, sorted by opening.
     pub jaws: Vec<Jaw>,
+    /// How the face around the mouth moves with the mouth, for the eigenlips it was fitted
+    /// on (`build-face --model`); without it the jaw patches stand in.
+    pub surround: Option<Surround>,
 }
 
 impl FaceAssets {
@@ -350,6 +379,9 @@ impl FaceAssets {
         }) {
             return bad("jaw patch of the wrong size or with non-finite tags".into());
         }
+        if let Some(s) = &self.surround {
+            s.validate()?;
+        }
         Ok(())
     }
 
@@ -382,6 +414,9 @@ impl FaceAssets {
         }
         let a: Self = match blob::version_in(bytes) {
             Some(1) => blob::decode_version::<FaceAssetsV1>(FACE_KIND, 1, bytes, origin)
+                .map_err(|e| RenderError::Assets(e.to_string()))?
+                .into(),
+            Some(2) => blob::decode_version::<FaceAssetsV2>(FACE_KIND, 2, bytes, origin)
                 .map_err(|e| RenderError::Assets(e.to_string()))?
                 .into(),
             _ => blob::decode(FACE_KIND, bytes, origin)
