@@ -104,18 +104,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 g.extend([u, u]);
             }
             let cv = cross_validate(&x, &y, &g, 5, 17)?;
-            let of = |label: bool| -> Vec<f64> {
-                cv.prob
-                    .iter()
-                    .zip(&y)
-                    .filter(|(_, &l)| l == label)
-                    .map(|(&p, _)| p)
-                    .collect()
-            };
-            let judged_real = of(false).iter().filter(|&&p| p >= 0.5).count();
+            let (real, shown) = (cv.of_label(&y, true), cv.of_label(&y, false));
+            let judged_real = shown.iter().filter(|&&p| p >= 0.5).count();
             println!(
                 "{condition}, {name}: AUC {:.3}, judged real {judged_real}/{}",
-                auc(&of(true), &of(false)),
+                auc(&real, &shown),
                 per.len()
             );
         }

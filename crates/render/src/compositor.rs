@@ -980,8 +980,6 @@ fn seam_mismatch(mouth: &[[f32; 3]], jaw: &[[f32; 3]]) -> f32 {
     (total / 3.0).sqrt()
 }
 
-/// Pastes one layer with Poisson cloning; if the region does not fit in the frame (a
-/// head at the very edge), falls back to a direct copy of the part inside.
 /// Adds `change` (crop space, placed by `placement`) to what `out` shows over `cloner`'s
 /// region, Poisson-cloned so that it fades to nothing at the region's border: the base's
 /// own skin, grain and light stay, moved as the mouth moves them. Where the grid would leave
@@ -1016,6 +1014,8 @@ fn add_change(
     let _ = cloner.clone_into(out, x0, y0, &src, guidance);
 }
 
+/// Pastes one layer with Poisson cloning; if the region does not fit in the frame (a
+/// head at the very edge), falls back to a direct copy of the part inside.
 fn paste_layer(
     out: &mut RgbImage,
     cloner: &PoissonCloner,

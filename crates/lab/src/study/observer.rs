@@ -274,16 +274,8 @@ pub fn observe(
             };
             let (n, judged_real) = judged(false);
             let (real_n, real_judged_real) = judged(true);
-            let of = |label: bool| -> Vec<f64> {
-                cv.prob
-                    .iter()
-                    .zip(&y)
-                    .filter(|(_, &l)| l == label)
-                    .map(|(&p, _)| p)
-                    .collect()
-            };
             rows.push(SystemRow {
-                auc: auc(&of(true), &of(false)),
+                auc: auc(&cv.of_label(&y, true), &cv.of_label(&y, false)),
                 reference,
                 system: system.clone(),
                 n,
@@ -573,6 +565,20 @@ pub struct CrossValidated {
     pub prob: Vec<f64>,
     /// The regularisation each outer fold chose.
     pub lambdas: Vec<f64>,
+}
+
+impl CrossValidated {
+    /// The held-out probabilities of the samples labelled `label` in `y` (the labels the
+    /// cross-validation was given).
+    #[must_use]
+    pub fn of_label(&self, y: &[bool], label: bool) -> Vec<f64> {
+        self.prob
+            .iter()
+            .zip(y)
+            .filter(|(_, &l)| l == label)
+            .map(|(&p, _)| p)
+            .collect()
+    }
 }
 
 /// Cross-validated logistic regression with folds of whole groups (`groups[i]` is sample
