@@ -643,18 +643,7 @@ impl Compositor {
         energy_db: f32,
         detail: Option<FineDetail<'_>>,
     ) -> Result<(Composite<'_>, FrameInfo), RenderError> {
-        let (mut layers, info, step) = self.layers(k, mouth, opening, energy_db, detail)?;
-        if let (Some(coefficients), Some((sur, _))) = (surround, &self.surround) {
-            let p = layers.mouth.1;
-            layers.surround = Some((
-                sur.change(coefficients)?,
-                MouthBox {
-                    scale: p.scale * self.mouth_factor(mouth.dimensions())? as f32,
-                    ..p
-                },
-            ));
-            layers.jaw = None;
-        }
+        let (layers, info, step) = self.layers(k, mouth, surround, opening, energy_db, detail)?;
         let base = self.base_picture(step)?;
         let (x0, y0, w, h) = changed_rect(
             self.regions(&layers).iter().flatten(),
@@ -678,12 +667,15 @@ impl Compositor {
         ))
     }
 
-    /// What goes over base frame `k`: layer 3 the eye blink, layer 2 the jaw, layer 1 the
-    /// synthesised mouth (finer crops on a finer grid over the same box), then the detail.
+    /// What goes over base frame `k`: layer 3 the eye blink, layer 2 the jaw (or, for the
+    /// mouth's coefficients `surround` and a face with a surround, the surround instead),
+    /// layer 1 the synthesised mouth (finer crops on a finer grid over the same box), then the
+    /// detail.
     fn layers<'a>(
         &self,
         k: usize,
         mouth: &RgbImage,
+        surround: Option<&[f32]>,
         opening: f32,
         energy_db: f32,
         detail: Option<FineDetail<'a>>,
@@ -694,7 +686,11 @@ impl Compositor {
         let (mbox, eyes) = self.placement(step);
         let blink = self.blink_at(k);
         let jaws = self.choose_jaw_for(mouth, factor, opening, energy_db);
-        let jaw = self.config.jaws.then(|| {
+        let surround = match (surround, &self.surround) {
+            (Some(coefficients), Some((sur, _))) => Some((sur.change(coefficients)?, mbox)),
+            _ => None,
+        };
+        let jaw = (self.config.jaws && surround.is_none()).then(|| {
             let img = if jaws[1].1 > 0.0 && jaws[1].0 != jaws[0].0 {
                 blend(&self.jaws[jaws[0].0].0, &self.jaws[jaws[1].0].0, jaws[1].1)
             } else {
@@ -712,7 +708,7 @@ impl Compositor {
                     ..mbox
                 },
             ),
-            surround: None,
+            surround,
             detail: detail.map(|d| (d, mbox)),
         };
         let info = FrameInfo {
@@ -1220,7 +1216,9 @@ mod tests {
             ),
         ] {
             let (c, info) = comp.composite(k, &mouth, opening, -20.0, detail).unwrap();
-            let (layers, same, _) = comp.layers(k, &mouth, opening, -20.0, detail).unwrap();
+            let (layers, same, _) = comp
+                .layers(k, &mouth, None, opening, -20.0, detail)
+                .unwrap();
             assert_eq!(info, same);
             let mut whole = comp.base_frame(k).unwrap();
             comp.paint(&mut whole, (0, 0), &layers).unwrap();
