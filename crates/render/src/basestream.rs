@@ -17,9 +17,16 @@ pub(crate) const DECODE_WHOLE_UP_TO: usize = 150;
 /// Decoded frames a texture keeps: a batch of output frames reads a few consecutive ones.
 const CACHE_FRAMES: usize = 16;
 
-/// Decoders a texture keeps, each where it stopped: a fade reads two places of the stream in
-/// turn, and one decoder would go back to an IDR picture for every frame.
-const DECODERS: usize = 2;
+/// Decoders a texture keeps per compositing thread, each where it stopped: a fade reads two
+/// places of the stream in turn, and every thread reads its own part of a batch (which may lie
+/// across a jump). With fewer decoders than places being read, each read sent a decoder back
+/// to an IDR picture (docs/results.md, "The video texture decoded as its walk needs it").
+const DECODERS_PER_THREAD: usize = 2;
+
+/// The decoders a texture keeps: [`DECODERS_PER_THREAD`] for each thread of the pool.
+fn decoders() -> usize {
+    (DECODERS_PER_THREAD * rayon::current_num_threads()).clamp(DECODERS_PER_THREAD, 16)
+}
 
 /// The base frames.
 pub(crate) enum BaseFrames {
@@ -39,6 +46,10 @@ struct Decoding {
     idr: Vec<usize>,
     /// Each decoder with the frame it gives next, the one used last at the end.
     decoders: Vec<(H264Decoder, usize)>,
+    /// How many decoders are kept.
+    max_decoders: usize,
+    /// Pictures decoded so far.
+    decoded: usize,
     cache: VecDeque<(usize, Arc<I420>)>,
 }
 
@@ -83,7 +94,9 @@ impl BaseFrames {
             state: Mutex::new(Decoding {
                 units: units.to_vec(),
                 idr,
-                decoders: Vec::with_capacity(DECODERS),
+                decoders: Vec::with_capacity(decoders()),
+                max_decoders: decoders(),
+                decoded: 0,
                 cache: VecDeque::with_capacity(CACHE_FRAMES),
             }),
         }));
@@ -165,7 +178,7 @@ impl Decoding {
         {
             Some(i) => self.decoders.remove(i),
             None => {
-                if self.decoders.len() == DECODERS {
+                if self.decoders.len() >= self.max_decoders {
                     self.decoders.remove(0);
                 }
                 let d = H264Decoder::new().map_err(|e| codec("cannot create decoder", e))?;
@@ -183,6 +196,7 @@ impl Decoding {
             if (picture.width, picture.height) != size {
                 return Err(RenderError::Assets("base frames of the wrong size".into()));
             }
+            self.decoded += 1;
             let picture = Arc::new(picture);
             if self.cache.len() == CACHE_FRAMES {
                 self.cache.pop_front();
@@ -241,6 +255,32 @@ mod tests {
             assert_eq!(got.v, whole[f].v, "frame {f}");
         }
         assert!(frames.get(n).is_err());
+    }
+
+    /// Four places of the stream read in turn, a frame at a time (two threads, each in a
+    /// fade), decode every frame once when there is a decoder for each place; one decoder
+    /// short, every read starts again from an IDR picture.
+    #[test]
+    fn places_read_in_turn_keep_their_decoders() {
+        let units = stream();
+        let decoded = |decoders: usize| {
+            let frames = BaseFrames::new(&units, (64, 48), || unreachable!()).unwrap();
+            let BaseFrames::OnDemand(d) = &frames else {
+                unreachable!()
+            };
+            d.state.lock().unwrap().max_decoders = decoders;
+            let before = d.state.lock().unwrap().decoded;
+            for k in 0..20 {
+                for start in [30, 55, 80, 105] {
+                    frames.get(start + k).unwrap();
+                }
+            }
+            let after = d.state.lock().unwrap().decoded;
+            after - before
+        };
+        // 80 frames shown, each place starting from the IDR picture 5 frames before it
+        assert_eq!(decoded(4), 80 + 4 * 5);
+        assert!(decoded(3) > 4 * 80, "{}", decoded(3));
     }
 
     /// A short clip is decoded whole, once.

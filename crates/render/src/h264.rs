@@ -204,6 +204,11 @@ impl H264Encoder {
         &mut self.yuv
     }
 
+    /// Makes the next frame encoded an IDR picture, one a decoder can start from.
+    pub fn force_idr(&mut self) {
+        self.encoder.force_intra_frame();
+    }
+
     /// Encodes [`Self::picture_mut`] as the next frame.
     ///
     /// # Errors

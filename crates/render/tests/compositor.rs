@@ -498,6 +498,16 @@ fn the_base_face_is_a_video_texture_without_a_visible_loop() {
         visited.len()
     );
     assert!(jumps >= n / 100, "{jumps} jumps");
+    // Every jump lands on an IDR picture (NAL type 5): a decoder starts there.
+    for j in &a.base.jumps {
+        let unit = &a.base.access_units[j.to as usize];
+        assert!(
+            unit.windows(4)
+                .any(|w| w[..3] == [0, 0, 1] && w[3] & 0x1f == 5),
+            "the jump to frame {} lands on a picture that is not IDR",
+            j.to
+        );
+    }
     assert!(worst <= 3.0 * p95.max(0.5), "{worst} vs {p95}");
     // More than two snippets: no A → B → A → B.
     assert!(visited.iter().filter(|&&v| v).count() >= 3.min(visited.len()));

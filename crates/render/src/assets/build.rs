@@ -734,7 +734,13 @@ fn make_texture(
     };
     let mut enc = H264Encoder::new(w, h, first.fps, &settings)?;
     let mut units = Vec::with_capacity(n);
-    for f in &frames {
+    // The walk lands on these frames: an IDR picture there spares the decoder a restart
+    // from the one before (up to a period of frames decoded for each jump).
+    let landings: std::collections::BTreeSet<usize> = jumps.iter().map(|j| j.to as usize).collect();
+    for (k, f) in frames.iter().enumerate() {
+        if landings.contains(&k) {
+            enc.force_idr();
+        }
         let e = enc.encode(f)?;
         if e.data.is_empty() {
             return Err(RenderError::VideoCodec(
