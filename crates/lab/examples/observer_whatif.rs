@@ -34,6 +34,9 @@ const STATS: [&str; PER_PARAM] = [
 
 type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 
+/// A condition's trajectories: its recordings' and its clips', utterance by utterance.
+type Paired = (Vec<Vec<f64>>, Vec<Vec<f64>>);
+
 fn coefficient(j: usize) -> String {
     format!("{}{}", ["R", "G", "B"][j / PER_CHANNEL], j % PER_CHANNEL)
 }
@@ -105,7 +108,7 @@ fn main() -> Result<()> {
         .map(|(s, t)| (s.0.as_str(), t))
         .collect();
     // Per condition: (recording, clip), both cut to the frames both have.
-    let mut by: BTreeMap<&str, (Vec<Vec<f64>>, Vec<Vec<f64>>)> = BTreeMap::new();
+    let mut by: BTreeMap<&str, Paired> = BTreeMap::new();
     for (s, t) in sources.iter().zip(&tracks) {
         let Some(r) = recordings.get(s.0.as_str()).filter(|_| s.1 != "video") else {
             continue;
