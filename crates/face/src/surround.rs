@@ -211,32 +211,44 @@ pub fn fit_on_videos(
         .try_fold(SurroundFit::new(WINDOW, PER_CHANNEL), |acc, f| acc.merge(f))
 }
 
-/// The base clip's own mouth as the surround's coefficients: the mean over its frames of their
-/// mouth crops (at the stored mouth boxes) projected on `basis`.
+/// The base's own mouth as the surround's coefficients, for each snippet of the base in
+/// turn: the mean over the snippet's frames of their mouth crops (at the stored mouth boxes)
+/// projected on `basis`. Each snippet is a recording of its own, its lips and the light on
+/// them its own.
 ///
 /// # Errors
-/// If the base does not decode.
+/// If the base does not decode, or a snippet has no frame that does.
 pub fn base_mouth(assets: &FaceAssets, basis: &EigenlipBasis) -> Result<Vec<f32>> {
     let frames = assets
         .decode_base_frames()
         .map_err(|e| Error::invalid(format!("face assets: {e}")))?;
     let (w, h) = (basis.width, basis.height);
-    let mut sum = vec![0f64; 3 * PER_CHANNEL];
-    let mut n = 0usize;
-    for (f, placement) in frames.iter().zip(&assets.base.frames) {
-        let Some(rgb) = f.rect_to_rgb(0, 0, f.width, f.height) else {
-            continue;
-        };
-        let p = basis.project(&crop(&rgb, &placement.mouth, w, h), PER_CHANNEL)?;
-        for (s, v) in sum.iter_mut().zip(&p) {
-            *s += f64::from(*v);
+    let k = 3 * PER_CHANNEL;
+    let mut out = Vec::with_capacity(k * assets.base.segments.len());
+    for &(start, end) in &assets.base.segments {
+        let mut sum = vec![0f64; k];
+        let mut n = 0usize;
+        for f in start as usize..end as usize {
+            let (Some(frame), Some(placement)) = (frames.get(f), assets.base.frames.get(f)) else {
+                continue;
+            };
+            let Some(rgb) = frame.rect_to_rgb(0, 0, frame.width, frame.height) else {
+                continue;
+            };
+            let p = basis.project(&crop(&rgb, &placement.mouth, w, h), PER_CHANNEL)?;
+            for (s, v) in sum.iter_mut().zip(&p) {
+                *s += f64::from(*v);
+            }
+            n += 1;
         }
-        n += 1;
+        if n == 0 {
+            return Err(Error::invalid(format!(
+                "face assets: no frame of base snippet {start}..{end} decodes"
+            )));
+        }
+        out.extend(sum.iter().map(|s| (s / n as f64) as f32));
     }
-    if n == 0 {
-        return Err(Error::invalid("face assets: no base frame decodes".into()));
-    }
-    Ok(sum.iter().map(|s| (s / n as f64) as f32).collect())
+    Ok(out)
 }
 
 /// The surround of `assets` for the mouths of `basis`, fitted on `videos` of the speaker.

@@ -89,6 +89,8 @@ pub struct Compositor {
     /// The surround layer and its region (the face's skin around the mouth), when the face
     /// has one.
     surround: Option<(Surround, PoissonCloner)>,
+    /// The first frame of each snippet of the base after the first.
+    snippet_starts: Vec<usize>,
     jaws: Vec<(Rgb32FImage, f32, f32)>,
     /// The seam of [`CompositorConfig::jaw_seam_weight`]: mouth-image pixels of the band just
     /// inside the mouth layer's border that a jaw patch covers, and per jaw its colours there.
@@ -267,6 +269,13 @@ impl Compositor {
             }),
             config,
             surround: None,
+            snippet_starts: assets
+                .base
+                .segments
+                .iter()
+                .skip(1)
+                .map(|&(start, _)| start as usize)
+                .collect(),
         };
         compositor.with_surround(assets.surround.as_ref())
     }
@@ -280,6 +289,13 @@ impl Compositor {
         let Some(sur) = surround else {
             return Ok(self);
         };
+        let snippets = self.snippet_starts.len() + 1;
+        if sur.rests() != 1 && sur.rests() != snippets {
+            return Err(RenderError::Assets(format!(
+                "the surround has the base's mouth for {} snippets, the base has {snippets}",
+                sur.rests()
+            )));
+        }
         let probe = ellipse_mask(sur.radii, self.scale);
         let (w, h) = (probe.width(), probe.height());
         let n = self.placements.len();
@@ -305,6 +321,21 @@ impl Compositor {
         let region = skin_region(sur.radii, self.geometry.mouth_radii, self.scale, &views);
         self.surround = Some((sur.clone(), PoissonCloner::new(region)?));
         Ok(self)
+    }
+
+    /// The snippet of the base that base frame `f` belongs to.
+    fn snippet_of(&self, f: usize) -> usize {
+        self.snippet_starts.partition_point(|&start| start <= f)
+    }
+
+    /// The base's own mouth under output frame `k`, as the surround layer's coefficients
+    /// (the change it adds starts there); `None` without a surround.
+    #[must_use]
+    pub fn surround_rest(&self, k: usize) -> Option<&[f32]> {
+        let f = self.base_step(k).dominant();
+        self.surround
+            .as_ref()
+            .map(|(s, _)| s.rest_of(self.snippet_of(f)))
     }
 
     /// The eigenlip basis the face's surround layer is driven by
@@ -687,7 +718,9 @@ impl Compositor {
         let blink = self.blink_at(k);
         let jaws = self.choose_jaw_for(mouth, factor, opening, energy_db);
         let surround = match (surround, &self.surround) {
-            (Some(coefficients), Some((sur, _))) => Some((sur.change(coefficients)?, mbox)),
+            (Some(coefficients), Some((sur, _))) => {
+                Some((sur.change(coefficients, self.snippet_of(bi))?, mbox))
+            }
             _ => None,
         };
         let jaw = (self.config.jaws && surround.is_none()).then(|| {
@@ -1063,7 +1096,7 @@ mod tests {
         let k = 5;
         let (mw, mh) = c.mouth_size();
         let mouth = RgbImage::from_pixel(mw, mh, image::Rgb([170, 90, 90]));
-        let rest = sur.rest.clone();
+        let rest = c.surround_rest(k).unwrap().to_vec();
         let mut open = rest.clone();
         // the first red, green and blue coefficients: the mouth's overall shading and opening
         for ch in 0..3 {

@@ -29,8 +29,9 @@ pub struct Surround {
     pub eigenlips: u64,
     /// Coefficients per colour channel.
     pub per_channel: u32,
-    /// The base clip's own mouth, `3 · per_channel` coefficients (channel-major): the change
-    /// added is from this mouth to the one pasted.
+    /// The base's own mouth, `3 · per_channel` coefficients (channel-major), for each snippet
+    /// of the base in turn or once for all of them: the change added is from the mouth of the
+    /// snippet shown to the one pasted.
     pub rest: Vec<f32>,
     /// Quantisation step of each component, `3 · per_channel`.
     pub steps: Vec<f32>,
@@ -101,7 +102,11 @@ impl Surround {
         if self.per_channel == 0 || n == 0 || self.size.0 > 1024 || self.size.1 > 1024 {
             return bad("empty or oversized window");
         }
-        if self.rest.len() != k || self.steps.len() != k || self.components.len() != k * n {
+        if self.rest.is_empty()
+            || !self.rest.len().is_multiple_of(k)
+            || self.steps.len() != k
+            || self.components.len() != k * n
+        {
             return bad("coefficients and components of different lengths");
         }
         if !(rx.is_finite() && ry.is_finite() && rx > 1.0 && ry > 1.0) {
@@ -113,13 +118,29 @@ impl Surround {
         Ok(())
     }
 
-    /// The change of the window (crop space, 0..255 units) from the base's mouth to the mouth
-    /// of `coefficients`: per channel its first [`Self::per_channel`] eigenlip coefficients
-    /// (`coefficients` holds `3 · per_channel`, channel-major).
+    /// How many sets of the base's own mouth [`Self::rest`] holds: one, or one per snippet.
+    #[must_use]
+    pub fn rests(&self) -> usize {
+        self.rest.len() / (3 * self.per_channel as usize).max(1)
+    }
+
+    /// The base's own mouth in snippet `snippet` (the only one if there is one for all).
+    #[must_use]
+    pub fn rest_of(&self, snippet: usize) -> &[f32] {
+        let k = 3 * self.per_channel as usize;
+        let s = snippet.min(self.rests().saturating_sub(1));
+        &self.rest[s * k..(s + 1) * k]
+    }
+
+    /// The change of the window (crop space, 0..255 units) from the mouth of base snippet
+    /// `snippet` to the mouth of `coefficients`: per channel its first
+    /// [`Self::per_channel`] eigenlip coefficients (`coefficients` holds `3 · per_channel`,
+    /// channel-major).
     ///
     /// # Errors
     /// [`RenderError::InvalidConfig`] for another number of coefficients.
-    pub fn change(&self, coefficients: &[f32]) -> Result<Rgb32FImage, RenderError> {
+    pub fn change(&self, coefficients: &[f32], snippet: usize) -> Result<Rgb32FImage, RenderError> {
+        let rest = self.rest_of(snippet);
         let k = self.per_channel as usize;
         if coefficients.len() != 3 * k {
             return Err(RenderError::InvalidConfig(format!(
@@ -134,7 +155,7 @@ impl Surround {
             let mut acc = vec![0f32; n];
             for j in 0..k {
                 let row = c * k + j;
-                let w = (coefficients[row] - self.rest[row]) * self.steps[row] * 255.0;
+                let w = (coefficients[row] - rest[row]) * self.steps[row] * 255.0;
                 if w == 0.0 {
                     continue;
                 }
@@ -170,9 +191,9 @@ mod tests {
     #[test]
     fn the_base_mouth_changes_nothing_and_the_change_is_linear() {
         let s = two_by_two();
-        let none = s.change(&[1.0, -1.0, 0.0]).unwrap();
+        let none = s.change(&[1.0, -1.0, 0.0], 0).unwrap();
         assert!(none.as_raw().iter().all(|&v| v == 0.0));
-        let c = s.change(&[3.0, 0.0, 5.0]).unwrap();
+        let c = s.change(&[3.0, 0.0, 5.0], 0).unwrap();
         // red: (3 − 1) · 0.1 · 255 on the left column, nothing on the right
         assert!((c.get_pixel(0, 1).0[0] - 51.0).abs() < 0.01);
         assert!(c.get_pixel(1, 0).0[0].abs() < 1e-6);
@@ -182,10 +203,31 @@ mod tests {
             .all(|p| (p.0[1] - 5.1).abs() < 0.01 && p.0[2] == 0.0));
     }
 
+    /// With a base mouth per snippet, each snippet's is the one the change starts from.
+    #[test]
+    fn each_snippet_changes_from_its_own_mouth() {
+        let mut s = two_by_two();
+        s.rest = vec![1.0, -1.0, 0.0, 2.0, -1.0, 0.0];
+        s.validate().unwrap();
+        assert_eq!(s.rests(), 2);
+        assert!(s
+            .change(&[2.0, -1.0, 0.0], 1)
+            .unwrap()
+            .as_raw()
+            .iter()
+            .all(|&v| v == 0.0));
+        let first = s.change(&[2.0, -1.0, 0.0], 0).unwrap();
+        assert!((first.get_pixel(0, 0).0[0] - 25.5).abs() < 0.01);
+        // past the last snippet: the last snippet's
+        assert_eq!(s.rest_of(7), &[2.0, -1.0, 0.0]);
+        s.rest.pop();
+        assert!(s.validate().is_err());
+    }
+
     #[test]
     fn wrong_sizes_are_refused() {
         let s = two_by_two();
-        assert!(s.change(&[0.0; 4]).is_err());
+        assert!(s.change(&[0.0; 4], 0).is_err());
         let comps = vec![vec![0.0; 4], vec![0.0; 3], vec![0.0; 4]];
         assert!(Surround::new((2, 2), (8.0, 6.0), 7, vec![0.0; 3], &comps).is_err());
         let mut broken = two_by_two();
