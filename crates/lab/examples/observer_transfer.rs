@@ -13,7 +13,7 @@
 
 mod common;
 
-use common::open_study;
+use common::{open_study, recordings};
 use std::collections::BTreeMap;
 
 /// Coefficients per colour channel, as `study observe` uses by default.
@@ -61,15 +61,11 @@ fn compare(real: &[f64], clip: &[f64]) -> Vec<[f64; 5]> {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let (sources, tracks) = open_study("observer_transfer")?.tracks(PER_CHANNEL)?;
-    let real: BTreeMap<&str, &Vec<f64>> = sources
-        .iter()
-        .zip(&tracks)
-        .filter(|(s, _)| s.1 == "video")
-        .map(|(s, t)| (s.0.as_str(), t))
-        .collect();
+    let all = open_study("observer_transfer")?.tracks(PER_CHANNEL)?;
+    let real = recordings(&all);
+    let (sources, tracks) = &all;
     let mut by: BTreeMap<&str, Vec<Vec<[f64; 5]>>> = BTreeMap::new();
-    for (s, t) in sources.iter().zip(&tracks) {
+    for (s, t) in sources.iter().zip(tracks) {
         if s.1 == "video" {
             continue;
         }

@@ -19,7 +19,7 @@
 
 mod common;
 
-use common::open_study;
+use common::{open_study, recordings};
 use mouthsync_lab::study::observer::{auc, cross_validate, features};
 use std::collections::BTreeMap;
 
@@ -100,17 +100,13 @@ fn shared_change(trajectories: &[Vec<f64>]) -> Vec<f64> {
 }
 
 fn main() -> Result<()> {
-    let (sources, tracks) = open_study("observer_whatif")?.tracks(PER_CHANNEL)?;
-    let recordings: BTreeMap<&str, &Vec<f64>> = sources
-        .iter()
-        .zip(&tracks)
-        .filter(|(s, _)| s.1 == "video")
-        .map(|(s, t)| (s.0.as_str(), t))
-        .collect();
+    let all = open_study("observer_whatif")?.tracks(PER_CHANNEL)?;
+    let recorded = recordings(&all);
+    let (sources, tracks) = &all;
     // Per condition: (recording, clip), both cut to the frames both have.
     let mut by: BTreeMap<&str, Paired> = BTreeMap::new();
-    for (s, t) in sources.iter().zip(&tracks) {
-        let Some(r) = recordings.get(s.0.as_str()).filter(|_| s.1 != "video") else {
+    for (s, t) in sources.iter().zip(tracks) {
+        let Some(r) = recorded.get(s.0.as_str()).filter(|_| s.1 != "video") else {
             continue;
         };
         let n = (r.len() / DIM).min(t.len() / DIM);
@@ -118,7 +114,7 @@ fn main() -> Result<()> {
         e.0.push(r[..n * DIM].to_vec());
         e.1.push(t[..n * DIM].to_vec());
     }
-    let all_recordings: Vec<Vec<f64>> = recordings.values().map(|t| t.to_vec()).collect();
+    let all_recordings: Vec<Vec<f64>> = recorded.values().map(|t| t.to_vec()).collect();
     let shared_real = shared_change(&all_recordings);
     for (cond, (real, shown)) in &by {
         let (fr, fs) = (stats(real)?, stats(shown)?);

@@ -6,6 +6,7 @@ use mouthsync_lab::study::make::tracked_params;
 use mouthsync_lab::study::observer::sources;
 use mouthsync_lab::study::Manifest;
 use rayon::prelude::*;
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// A study directory, its manifest, the observer's model and the corpus.
@@ -57,4 +58,17 @@ impl OpenStudy {
             .collect::<Result<_, _>>()?;
         Ok((sources, tracks))
     }
+}
+
+/// Each utterance's recording's trajectory among `tracks` (its source `video`).
+// Not every example that opens a study compares with the recordings.
+#[allow(dead_code)]
+pub fn recordings(tracks: &Tracks) -> BTreeMap<&str, &Vec<f64>> {
+    let (sources, trajectories) = tracks;
+    sources
+        .iter()
+        .zip(trajectories)
+        .filter(|(s, _)| s.1 == "video")
+        .map(|(s, t)| (s.0.as_str(), t))
+        .collect()
 }
