@@ -1089,10 +1089,11 @@ mod tests {
     #[test]
     fn the_surround_moves_the_face_around_the_mouth_and_leaves_the_background() {
         let c = bundled();
-        let (sur, cloner) = c
+        let sur = &c
             .surround
             .as_ref()
-            .expect("the bundled face has a surround");
+            .expect("the bundled face has a surround")
+            .0;
         let k = 5;
         let (mw, mh) = c.mouth_size();
         let mouth = RgbImage::from_pixel(mw, mh, image::Rgb([170, 90, 90]));
@@ -1109,42 +1110,22 @@ mod tests {
                 .to_rgb()
         };
         let (base, still, moved) = (c.base_frame(k).unwrap(), at(&rest), at(&open));
-        let b = c.mouth_box(k);
-        let region = cloner.mask();
-        let (x0, y0) = grid_origin(region, b.cx, b.cy);
-        let mouth_r = c.geometry.mouth_radii;
         let (mut around, mut changed, mut outside_changed, mut still_off) = (0, 0, 0, 0u32);
-        for y in 0..region.height() {
-            for x in 0..region.width() {
-                let (fx, fy) = ((x0 + i64::from(x)) as u32, (y0 + i64::from(y)) as u32);
-                let (dx, dy) = (
-                    (fx as f32 - b.cx) / (mouth_r.0 * b.scale + 3.0),
-                    (fy as f32 - b.cy) / (mouth_r.1 * b.scale + 3.0),
+        for ((fx, fy), in_region) in around_the_mouth(&c, k) {
+            let p = |img: &RgbImage| img.get_pixel(fx, fy).0;
+            if in_region {
+                around += 1;
+                still_off = still_off.max(max_difference(p(&still), p(&base)));
+                changed += usize::from(max_difference(p(&moved), p(&base)) >= 3);
+                let q = p(&base);
+                // the backdrop is blue-green, well bluer than red; skin in the jaw's
+                // shadow is green-grey
+                assert!(
+                    q[0] >= 60 && i32::from(q[2]) < i32::from(q[0]) + 40,
+                    "background {q:?} in the surround at ({fx}, {fy})"
                 );
-                if dx * dx + dy * dy <= 1.0 {
-                    continue; // the mouth layer's
-                }
-                let p = |img: &RgbImage| img.get_pixel(fx, fy).0;
-                let diff = |a: [u8; 3], b: [u8; 3]| {
-                    (0..3)
-                        .map(|i| (i32::from(a[i]) - i32::from(b[i])).abs())
-                        .max()
-                        .unwrap()
-                };
-                if region.contains(i64::from(x), i64::from(y)) {
-                    around += 1;
-                    still_off = still_off.max(diff(p(&still), p(&base)) as u32);
-                    changed += usize::from(diff(p(&moved), p(&base)) >= 3);
-                    let q = p(&base);
-                    // the backdrop is blue-green, well bluer than red; skin in the jaw's
-                    // shadow is green-grey
-                    assert!(
-                        q[0] >= 60 && i32::from(q[2]) < i32::from(q[0]) + 40,
-                        "background {q:?} in the surround at ({fx}, {fy})"
-                    );
-                } else {
-                    outside_changed += usize::from(p(&moved) != p(&base));
-                }
+            } else {
+                outside_changed += usize::from(p(&moved) != p(&base));
             }
         }
         assert!(around > 1200, "{around} pixels around the mouth");
@@ -1158,6 +1139,109 @@ mod tests {
         assert!(c
             .composite_around(k, &mouth, Some(&rest[1..]), 0.5, -20.0, None)
             .is_err());
+    }
+
+    /// The frame pixels of the surround's grid at output frame `k` outside the mouth layer
+    /// (its ellipse grown by 3 pixels), each with whether it is in the surround's region.
+    fn around_the_mouth(c: &Compositor, k: usize) -> Vec<((u32, u32), bool)> {
+        let (_, cloner) = c
+            .surround
+            .as_ref()
+            .expect("the bundled face has a surround");
+        let b = c.mouth_box(k);
+        let region = cloner.mask();
+        let (x0, y0) = grid_origin(region, b.cx, b.cy);
+        let mouth_r = c.geometry.mouth_radii;
+        let mut out = Vec::new();
+        for y in 0..region.height() {
+            for x in 0..region.width() {
+                let (fx, fy) = ((x0 + i64::from(x)) as u32, (y0 + i64::from(y)) as u32);
+                let (dx, dy) = (
+                    (fx as f32 - b.cx) / (mouth_r.0 * b.scale + 3.0),
+                    (fy as f32 - b.cy) / (mouth_r.1 * b.scale + 3.0),
+                );
+                if dx * dx + dy * dy > 1.0 {
+                    out.push(((fx, fy), region.contains(i64::from(x), i64::from(y))));
+                }
+            }
+        }
+        out
+    }
+
+    /// The largest difference of two pixels over the channels.
+    fn max_difference(a: [u8; 3], b: [u8; 3]) -> u32 {
+        (0..3)
+            .map(|i| u32::from(a[i].abs_diff(b[i])))
+            .max()
+            .unwrap_or(0)
+    }
+
+    /// Over a texture each snippet's own mouth changes nothing around the mouth layer: the
+    /// change starts from the mouth of the snippet the frame shows (another snippet's moves
+    /// the face).
+    #[test]
+    fn every_snippet_changes_from_its_own_mouth() {
+        let c = bundled();
+        let sur = &c
+            .surround
+            .as_ref()
+            .expect("the bundled face has a surround")
+            .0;
+        let segments = FaceAssets::from_bytes(include_bytes!("../../../assets/default/face.bin"))
+            .unwrap()
+            .base
+            .segments;
+        assert_eq!(sur.rests(), segments.len());
+        let (mw, mh) = c.mouth_size();
+        let mouth = RgbImage::from_pixel(mw, mh, image::Rgb([170, 90, 90]));
+        let mut seen = std::collections::BTreeSet::new();
+        let mut others_moved = 0;
+        for k in (0..25 * 120).step_by(13) {
+            let Step::Frame(f) = c.base_step(k) else {
+                continue;
+            };
+            let snippet = segments
+                .iter()
+                .position(|&(a, b)| (a as usize..b as usize).contains(&f))
+                .unwrap();
+            if !seen.insert(snippet) {
+                continue;
+            }
+            let base = c.base_frame(k).unwrap();
+            let shown = |coeffs: &[f32]| {
+                c.composite_around(k, &mouth, Some(coeffs), 0.5, -20.0, None)
+                    .unwrap()
+                    .0
+                    .to_rgb()
+            };
+            let (own, other) = (
+                shown(sur.rest_of(snippet)),
+                shown(sur.rest_of((snippet + 1) % sur.rests())),
+            );
+            let pixels = around_the_mouth(&c, k);
+            let off = |img: &RgbImage| {
+                pixels
+                    .iter()
+                    .filter(|(_, r)| *r)
+                    .map(|&((x, y), _)| {
+                        max_difference(img.get_pixel(x, y).0, base.get_pixel(x, y).0)
+                    })
+                    .max()
+                    .unwrap_or(0)
+            };
+            assert!(
+                off(&own) <= 1,
+                "snippet {snippet}: its own mouth moved the face by {}",
+                off(&own)
+            );
+            others_moved += usize::from(off(&other) >= 2);
+        }
+        assert!(seen.len() >= 3, "{} snippets shown", seen.len());
+        assert!(
+            others_moved * 2 >= seen.len(),
+            "{others_moved} of {}",
+            seen.len()
+        );
     }
 
     /// A mouth whose border band continues one jaw patch (up to a constant, which Poisson
