@@ -12,10 +12,10 @@
 #[allow(dead_code)]
 mod common;
 
-use common::open_study;
+use common::{judge, open_study};
 use mouthsync_lab::prepare::mouth_track;
 use mouthsync_lab::study::clip_path;
-use mouthsync_lab::study::observer::{auc, cross_validate, features};
+use mouthsync_lab::study::observer::features;
 use rayon::prelude::*;
 
 /// Coefficients per colour channel, as `study observe` uses by default.
@@ -97,18 +97,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .iter()
         .enumerate()
         {
-            let (mut x, mut y, mut g) = (Vec::new(), Vec::new(), Vec::new());
-            for (u, (real, shown)) in per.iter().enumerate() {
-                x.extend([real.clone(), shown[v].clone()]);
-                y.extend([true, false]);
-                g.extend([u, u]);
-            }
-            let cv = cross_validate(&x, &y, &g, 5, 17)?;
-            let (real, shown) = (cv.of_label(&y, true), cv.of_label(&y, false));
-            let judged_real = shown.iter().filter(|&&p| p >= 0.5).count();
+            let real: Vec<Vec<f64>> = per.iter().map(|(r, _)| r.clone()).collect();
+            let shown: Vec<Vec<f64>> = per.iter().map(|(_, s)| s[v].clone()).collect();
+            let (auc, judged_real) = judge(&real, &shown)?;
             println!(
-                "{condition}, {name}: AUC {:.3}, judged real {judged_real}/{}",
-                auc(&real, &shown),
+                "{condition}, {name}: AUC {auc:.3}, judged real {judged_real}/{}",
                 per.len()
             );
         }

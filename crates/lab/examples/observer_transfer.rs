@@ -13,7 +13,7 @@
 
 mod common;
 
-use common::{open_study, recordings};
+use common::{coefficient_name, open_study, recordings};
 use std::collections::BTreeMap;
 
 /// Coefficients per colour channel, as `study observe` uses by default.
@@ -81,7 +81,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for (cond, rows) in &by {
         for j in 0..DIM {
             let avg = |q: usize| rows.iter().map(|r| r[j][q]).sum::<f64>() / rows.len() as f64;
-            let name = format!("{}{}", ["R", "G", "B"][j / PER_CHANNEL], j % PER_CHANNEL);
+            let name = coefficient_name(j, PER_CHANNEL);
             println!(
                 "{cond:9} {name:5} {:8.3} {:9.3} {:7.3} {:8.3} {:8.3}",
                 avg(0),

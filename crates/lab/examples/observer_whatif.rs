@@ -19,8 +19,8 @@
 
 mod common;
 
-use common::{open_study, recordings};
-use mouthsync_lab::study::observer::{auc, cross_validate, features};
+use common::{coefficient_name, judge, open_study, recordings};
+use mouthsync_lab::study::observer::features;
 use std::collections::BTreeMap;
 
 /// Coefficients per colour channel, as `study observe` uses by default.
@@ -38,20 +38,7 @@ type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 type Paired = (Vec<Vec<f64>>, Vec<Vec<f64>>);
 
 fn coefficient(j: usize) -> String {
-    format!("{}{}", ["R", "G", "B"][j / PER_CHANNEL], j % PER_CHANNEL)
-}
-
-/// Cross-validated AUC and clips judged real, the recordings' rows against the clips' rows.
-fn judge(real: &[Vec<f64>], shown: &[Vec<f64>]) -> Result<(f64, usize)> {
-    let (mut x, mut y, mut g) = (Vec::new(), Vec::new(), Vec::new());
-    for (u, (r, s)) in real.iter().zip(shown).enumerate() {
-        x.extend([r.clone(), s.clone()]);
-        y.extend([true, false]);
-        g.extend([u, u]);
-    }
-    let cv = cross_validate(&x, &y, &g, 5, 17)?;
-    let (r, s) = (cv.of_label(&y, true), cv.of_label(&y, false));
-    Ok((auc(&r, &s), s.iter().filter(|&&p| p >= 0.5).count()))
+    coefficient_name(j, PER_CHANNEL)
 }
 
 fn stats(trajectories: &[Vec<f64>]) -> Result<Vec<Vec<f64>>> {

@@ -88,14 +88,15 @@ impl BaseFrames {
         // The first pictures are decoded now: a stream that does not decode is refused here,
         // not at the first frame (a fault further on fails the frame that reads it).
         let first = units.len().min(CACHE_FRAMES);
+        let max_decoders = decoders();
         let frames = BaseFrames::OnDemand(Box::new(OnDemand {
             len: units.len(),
             size,
             state: Mutex::new(Decoding {
                 units: units.to_vec(),
                 idr,
-                decoders: Vec::with_capacity(decoders()),
-                max_decoders: decoders(),
+                decoders: Vec::with_capacity(max_decoders),
+                max_decoders,
                 decoded: 0,
                 cache: VecDeque::with_capacity(CACHE_FRAMES),
             }),

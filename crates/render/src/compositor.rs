@@ -289,13 +289,6 @@ impl Compositor {
         let Some(sur) = surround else {
             return Ok(self);
         };
-        let snippets = self.snippet_starts.len() + 1;
-        if sur.rests() != 1 && sur.rests() != snippets {
-            return Err(RenderError::Assets(format!(
-                "the surround has the base's mouth for {} snippets, the base has {snippets}",
-                sur.rests()
-            )));
-        }
         let probe = ellipse_mask(sur.radii, self.scale);
         let (w, h) = (probe.width(), probe.height());
         let n = self.placements.len();
@@ -1083,17 +1076,20 @@ mod tests {
         Compositor::new(&assets, CompositorConfig::default()).unwrap()
     }
 
+    /// The bundled face's surround layer and its region.
+    fn surround_of(c: &Compositor) -> &(Surround, PoissonCloner) {
+        c.surround
+            .as_ref()
+            .expect("the bundled face has a surround")
+    }
+
     /// The surround layer: the base's own mouth changes nothing around the mouth layer; a
     /// mouth of other coefficients changes the face around the mouth within the layer's
     /// region and nothing outside it; the region never covers the background beside the jaw.
     #[test]
     fn the_surround_moves_the_face_around_the_mouth_and_leaves_the_background() {
         let c = bundled();
-        let sur = &c
-            .surround
-            .as_ref()
-            .expect("the bundled face has a surround")
-            .0;
+        let sur = &surround_of(&c).0;
         let k = 5;
         let (mw, mh) = c.mouth_size();
         let mouth = RgbImage::from_pixel(mw, mh, image::Rgb([170, 90, 90]));
@@ -1144,10 +1140,7 @@ mod tests {
     /// The frame pixels of the surround's grid at output frame `k` outside the mouth layer
     /// (its ellipse grown by 3 pixels), each with whether it is in the surround's region.
     fn around_the_mouth(c: &Compositor, k: usize) -> Vec<((u32, u32), bool)> {
-        let (_, cloner) = c
-            .surround
-            .as_ref()
-            .expect("the bundled face has a surround");
+        let cloner = &surround_of(c).1;
         let b = c.mouth_box(k);
         let region = cloner.mask();
         let (x0, y0) = grid_origin(region, b.cx, b.cy);
@@ -1182,11 +1175,7 @@ mod tests {
     #[test]
     fn every_snippet_changes_from_its_own_mouth() {
         let c = bundled();
-        let sur = &c
-            .surround
-            .as_ref()
-            .expect("the bundled face has a surround")
-            .0;
+        let sur = &surround_of(&c).0;
         let segments = FaceAssets::from_bytes(include_bytes!("../../../assets/default/face.bin"))
             .unwrap()
             .base

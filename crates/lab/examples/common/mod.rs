@@ -3,7 +3,7 @@
 use mouthsync_face::model::ModelFile;
 use mouthsync_lab::corpus::Corpus;
 use mouthsync_lab::study::make::tracked_params;
-use mouthsync_lab::study::observer::sources;
+use mouthsync_lab::study::observer::{auc, cross_validate, sources};
 use mouthsync_lab::study::Manifest;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
@@ -71,4 +71,31 @@ pub fn recordings(tracks: &Tracks) -> BTreeMap<&str, &Vec<f64>> {
         .filter(|(s, _)| s.1 == "video")
         .map(|(s, t)| (s.0.as_str(), t))
         .collect()
+}
+
+/// `study observe`'s own cross-validated classifier (5 folds by utterance, its seed) on the
+/// recordings' feature rows against a condition's, utterance by utterance: the AUC and how
+/// many of the condition's clips it judged real.
+// Not every example that opens a study runs the classifier.
+#[allow(dead_code)]
+pub fn judge(
+    real: &[Vec<f64>],
+    shown: &[Vec<f64>],
+) -> Result<(f64, usize), Box<dyn std::error::Error>> {
+    let (mut x, mut y, mut g) = (Vec::new(), Vec::new(), Vec::new());
+    for (u, (r, s)) in real.iter().zip(shown).enumerate() {
+        x.extend([r.clone(), s.clone()]);
+        y.extend([true, false]);
+        g.extend([u, u]);
+    }
+    let cv = cross_validate(&x, &y, &g, 5, 17)?;
+    let (r, s) = (cv.of_label(&y, true), cv.of_label(&y, false));
+    Ok((auc(&r, &s), s.iter().filter(|&&p| p >= 0.5).count()))
+}
+
+/// The name of trajectory coefficient `j` of `per_channel` a channel (R0, …, B3).
+// Not every example names coefficients.
+#[allow(dead_code)]
+pub fn coefficient_name(j: usize, per_channel: usize) -> String {
+    format!("{}{}", ["R", "G", "B"][j / per_channel], j % per_channel)
 }

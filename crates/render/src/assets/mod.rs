@@ -381,6 +381,13 @@ impl FaceAssets {
         }
         if let Some(s) = &self.surround {
             s.validate()?;
+            let snippets = self.base.segments.len();
+            if s.rests() != 1 && s.rests() != snippets {
+                return bad(format!(
+                    "the surround has the base's mouth for {} snippets, the base has {snippets}",
+                    s.rests()
+                ));
+            }
         }
         Ok(())
     }
